@@ -1,0 +1,50 @@
+# Telltale: upwind sail aerodynamics and flying shape (Maskew & DeBord 2009 method).
+# SPDX-License-Identifier: GPL-3.0-or-later
+cmake_minimum_required(VERSION 3.25)
+# C is enabled because Debian's VTK config defines VTK::mpi, which needs MPI::MPI_C.
+project(Telltale VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Upwind sail performance and flying-shape prediction")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(TELLTALE_BUILD_GUI "Build viz/ and the Qt 6 desktop application" ON)
+option(TELLTALE_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(TELLTALE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(TELLTALE_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_C_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+if(TELLTALE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+include(GNUInstallDirs)
+enable_testing()
+
+add_subdirectory(solver)
+if(TELLTALE_BUILD_GUI)
+  add_subdirectory(viz)
+endif()
+add_subdirectory(app)
+if(TELLTALE_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(TELLTALE_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+add_subdirectory(installers)

@@ -1,0 +1,1 @@
+# Owned by the viz/GUI work: the telltale desktop executable.

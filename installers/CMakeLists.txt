@@ -1,0 +1,1 @@
+# CPack packaging (filled by the foundation/viz work).

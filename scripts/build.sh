@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Configure and build one flavour: build.sh release|asan
+# release: RelWithDebInfo, everything (GUI, CLI, tests, benchmarks) in build/release
+# asan:    solver + CLI + solver tests with ASan/UBSan in build/asan (no GUI)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+flavour=${1:-release}
+gen=()
+command -v ninja >/dev/null && gen=(-G Ninja)
+jobs=${TELLTALE_JOBS:-$(nproc)}
+case "$flavour" in
+  release) cmake -S . -B build/release "${gen[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo ;;
+  asan)    cmake -S . -B build/asan "${gen[@]}" -DCMAKE_BUILD_TYPE=Debug -DTELLTALE_SANITIZE=ON \
+                 -DTELLTALE_BUILD_GUI=OFF -DTELLTALE_BUILD_BENCHMARKS=OFF ;;
+  *) echo "build.sh: unknown flavour '$flavour' (release|asan)" >&2; exit 2 ;;
+esac
+cmake --build "build/$flavour" -j "$jobs"

@@ -1,0 +1,1 @@
+telltale_solver_library(aero SOURCES placeholder.cpp DEPS telltale::core)

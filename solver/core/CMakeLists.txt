@@ -1,0 +1,1 @@
+telltale_solver_library(core SOURCES core.cpp)

@@ -1,0 +1,1 @@
+telltale_solver_library(coupling SOURCES placeholder.cpp DEPS telltale::core)

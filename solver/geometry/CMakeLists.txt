@@ -1,0 +1,1 @@
+telltale_solver_library(geometry SOURCES placeholder.cpp DEPS telltale::core)

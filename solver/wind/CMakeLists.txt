@@ -1,0 +1,1 @@
+telltale_solver_library(wind SOURCES placeholder.cpp DEPS telltale::core)

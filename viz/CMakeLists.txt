@@ -1,0 +1,1 @@
+# VTK pipelines and the Qt 6 bridge widget (filled by the viz work).
