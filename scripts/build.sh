@@ -10,7 +10,7 @@ command -v ninja >/dev/null && gen=(-G Ninja)
 jobs=${TELLTALE_JOBS:-$(nproc)}
 case "$flavour" in
   release) cmake -S . -B build/release "${gen[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo ;;
-  asan)    cmake -S . -B build/asan "${gen[@]}" -DCMAKE_BUILD_TYPE=Debug -DTELLTALE_SANITIZE=ON \
+  asan)    cmake -S . -B build/asan "${gen[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTELLTALE_SANITIZE=ON \
                  -DTELLTALE_BUILD_GUI=OFF -DTELLTALE_BUILD_BENCHMARKS=OFF ;;
   *) echo "build.sh: unknown flavour '$flavour' (release|asan)" >&2; exit 2 ;;
 esac
