@@ -1,1 +1,9 @@
-telltale_solver_library(io SOURCES placeholder.cpp DEPS telltale::core)
+# Project files (JSON), result writers (VTP/PVD, OBJ, STL, CSV) and CAD export (STEP/IGES).
+# OpenCASCADE stays PRIVATE: no OCCT type appears in a public header.
+find_package(nlohmann_json 3 REQUIRED)
+find_package(OpenCASCADE REQUIRED CONFIG)
+telltale_solver_library(io
+  SOURCES atomic_file.cpp vtp_writer.cpp mesh_export.cpp csv_writer.cpp cad_export.cpp json_reader.cpp
+  DEPS telltale::core nlohmann_json::nlohmann_json
+  PRIVATE_DEPS TKSTEP TKIGES TKBRep TKG3d TKGeomAlgo TKTopAlgo TKXSBase TKernel TKMath)
+target_include_directories(telltale_io SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})

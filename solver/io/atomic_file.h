@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Crash-safe file output: every writer of telltale_io goes through here, so an
+// interrupted run (SIGINT, power loss) leaves either the old file or the complete new
+// one, never a truncated file.
+#pragma once
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace telltale::io {
+
+/// Thrown by every telltale_io reader and writer; the message names the file and the
+/// cause (errno text, JSON path, line/column).
+class IoError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Writes `content` to `path` atomically: a temporary file in the same directory,
+/// fsync, rename over the target, fsync of the directory. Throws IoError.
+void write_file_atomic(const std::filesystem::path& path, std::string_view content);
+
+/// Reads a whole file; throws IoError naming the path when it cannot be read.
+std::string read_file(const std::filesystem::path& path);
+
+/// Creates `dir` (and parents) if needed and proves it writable by creating and
+/// removing a probe file. Throws IoError with the reason. Front ends call this
+/// BEFORE a run starts so that an unwritable output directory fails early.
+void ensure_writable_directory(const std::filesystem::path& dir);
+
+}  // namespace telltale::io
+
+#include <functional>
+namespace telltale::io {
+/// For writers that only take a file name (OpenCASCADE): `write(tmp)` writes a
+/// temporary file in the target's directory, which is then renamed onto `path`.
+/// `write` returns false (or throws) on failure; the temporary is removed.
+void write_via_temporary(const std::filesystem::path& path,
+                         const std::function<bool(const std::filesystem::path& tmp)>& write);
+}  // namespace telltale::io

@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// VTK XML PolyData (.vtp) and ParaView collection (.pvd) written by hand: the solver
+// does not link VTK (style.md: heavy dependencies stay out of the solver).
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/types.h"
+
+namespace telltale::io {
+
+/// A named data array: `components` values per point (or cell), stored tuple by tuple.
+struct DataArray {
+  std::string name;
+  int components = 1;
+  std::vector<double> values;
+};
+
+/// Polygons, lines and their fields. VTK orders PolyData cells as lines before polygons,
+/// so `cell_data` arrays hold (lines.size() + polys.size()) tuples, lines first.
+struct PolyData {
+  std::vector<Vec3> points;
+  std::vector<std::vector<int>> lines;  ///< polylines, point indices
+  std::vector<std::vector<int>> polys;  ///< polygons, point indices
+  std::vector<DataArray> point_data;
+  std::vector<DataArray> cell_data;
+
+  /// Appends the quads of a structured grid; returns the index of its first point.
+  int append_grid(const StructuredGrid& grid);
+  /// Appends one polyline through `pts`; returns the index of its first point.
+  int append_polyline(const std::vector<Vec3>& pts);
+};
+
+enum class VtpEncoding { kAscii, kBase64Binary };
+
+/// The .vtp document text. Throws IoError when an array has the wrong number of tuples
+/// or a non-finite value (NaN is never written silently).
+std::string to_vtp(const PolyData& data, VtpEncoding encoding);
+void write_vtp(const std::filesystem::path& path, const PolyData& data, VtpEncoding encoding);
+
+/// A ParaView time series: the .pvd file is rewritten (atomically) after each added
+/// step, so it always lists only complete .vtp files.
+class PvdSeries {
+ public:
+  explicit PvdSeries(std::filesystem::path pvd_path) : path_(std::move(pvd_path)) {}
+  /// Records `vtp_file` (relative to the .pvd's directory) at time `time` and rewrites the .pvd.
+  void add(double time, const std::string& vtp_file);
+  const std::filesystem::path& path() const { return path_; }
+  size_t size() const { return entries_.size(); }
+
+ private:
+  struct Entry {
+    double time;
+    std::string file;
+  };
+  std::filesystem::path path_;
+  std::vector<Entry> entries_;
+};
+
+/// RFC 4648 base64 (used for VTK inline binary data).
+std::string base64_encode(const unsigned char* data, size_t n);
+
+}  // namespace telltale::io
