@@ -1,0 +1,170 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The time-stepping quadrilateral vortex-ring lattice of the sails (paper sections
+// "The Flow Problem and Assumptions" to "Force and Moment Evaluation"; method.md §1, §3).
+// Frame: the GFF (X downwind, Y starboard, Z up; the water is the mirror plane Z = 0).
+//
+// Usage:
+//   aero::UnsteadySolver s({{"main", grid}}, flow, aero::Options{});
+//   aero::RunSummary sum = s.run([](const aero::StepResult& r) { ...; return kContinue; }, token);
+// or advance by hand with s.step(). The coupling loop calls set_geometry() between steps.
+#pragma once
+#include <functional>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "aero/options.h"
+#include "core/cancel.h"
+#include "core/types.h"
+#include "wind/onset_flow.h"
+
+namespace telltale::aero {
+
+/// One sail. Grid: i chordwise luff (0) -> leech (ni-1), j foot (0) -> head (nj-1),
+/// (dP/di x dP/dj) pointing to WINDWARD. The leech (i = ni-1) sheds the wake.
+struct LiftingSurface {
+  std::string name;
+  StructuredGrid grid;
+};
+
+/// Per-panel results of one sail, panel index p = j * (ni-1) + i (i-fastest, as the grid).
+struct SailSnapshot {
+  std::string name;
+  int panels_i = 0;                           ///< chordwise panel count (ni-1)
+  int panels_j = 0;                           ///< spanwise panel count (nj-1)
+  std::vector<double> ring_strength_m2ps;     ///< Gamma of each ring (= doublet mu) [m^2/s]
+  std::vector<Vec3> panel_centre_gff_m;       ///< bilinear centre of the grid panel
+  std::vector<Vec3> collocation_gff_m;        ///< where the Neumann condition holds
+  std::vector<Vec3> normal_gff;               ///< unit normal, to windward
+  std::vector<double> panel_area_m2;
+  std::vector<Vec3> mean_velocity_gff_mps;    ///< V_m at the collocation point
+  std::vector<Vec3> windward_velocity_gff_mps;  ///< V_W = V_m + gamma/2
+  std::vector<Vec3> leeward_velocity_gff_mps;   ///< V_L = V_m - gamma/2
+  std::vector<double> cp_windward;            ///< 1 - (V_W/V_R)^2 - H(z)
+  std::vector<double> cp_leeward;             ///< 1 - (V_L/V_R)^2 - H(z)
+  std::vector<double> delta_cp;               ///< Cp_L - Cp_W = (V_W^2 - V_L^2)/V_R^2 (method.md §3)
+  std::vector<Vec3> panel_force_gff_N;        ///< Kutta-Joukowski share + unsteady term per panel
+  std::vector<Vec3> strip_force_gff_N;        ///< force of each spanwise strip j (panels_j entries)
+  Vec3 force_gff_N = Vec3::Zero();
+  Vec3 moment_gff_Nm = Vec3::Zero();          ///< about the GFF origin
+};
+
+/// Wake of one sail for drawing: (rows x points_per_row) points, row 0 at the shed line.
+struct WakeSnapshot {
+  std::string sail_name;
+  int rows = 0;                                ///< point rows (ring rows + 1), 0 if no wake yet
+  int points_per_row = 0;                      ///< nj of the sail
+  std::vector<Vec3> points_gff_m;              ///< row-major: row r, point j at r * points_per_row + j
+  std::vector<double> ring_strength_m2ps;      ///< (rows-1) x (points_per_row-1), row-major
+};
+
+/// Integrated loads of one sail or of the whole rig.
+struct Loads {
+  Vec3 force_gff_N = Vec3::Zero();
+  Vec3 moment_gff_Nm = Vec3::Zero();  ///< about the GFF origin
+  double lift_N = 0.0;          ///< horizontal, normal to the reference apparent wind
+  double drag_N = 0.0;          ///< along the reference apparent wind
+  double CL = 0.0;              ///< lift / (q_R S_R)
+  double CD = 0.0;              ///< drag / (q_R S_R) (induced drag here: potential flow)
+  double thrust_N = 0.0;        ///< -Fx (the course is -X)
+  double side_force_N = 0.0;    ///< Fy
+  double heeling_moment_Nm = 0.0;  ///< Mx about the X axis through the origin on the water
+  double yawing_moment_Nm = 0.0;   ///< Mz
+  /// Point of the central axis of the force system in the plane Y = mean sail Y
+  /// (r0 = F x M / |F|^2 moved along F); NaN components if |F| is ~0.
+  Vec3 centre_of_effort_gff_m = Vec3::Zero();
+};
+
+/// Everything one time step produced (streamed to the GUI, read by the coupling).
+struct StepResult {
+  int step = 0;                 ///< 1 for the first solved step
+  double time_s = 0.0;
+  double wake_length_chords = 0.0;  ///< V_R * time / mean chord
+  std::vector<SailSnapshot> sails;
+  std::vector<WakeSnapshot> wakes;
+  std::vector<Loads> sail_loads;    ///< per sail, same order as the input
+  Loads total;
+  double relative_force_change = 0.0;  ///< |F_n - F_{n-1}| / |F_n| (total)
+  int linear_iterations = 0;        ///< 0 for a direct (LU) solve
+  bool matrix_refactorised = false;
+  double max_wake_speed_mps = 0.0;  ///< largest convection speed this step
+};
+
+enum class TerminationType { kConverged, kStepLimit, kCancelled, kAborted, kDiverged };
+std::string to_string(TerminationType t);
+
+struct RunSummary {
+  TerminationType termination = TerminationType::kStepLimit;
+  std::string message;          ///< human-readable reason, names the quantity if diverged
+  int steps = 0;                ///< steps taken in this run() call
+  int diverged_step = -1;       ///< step at which a non-finite / runaway quantity appeared
+  std::string diverged_quantity;  ///< e.g. "ring_strength_m2ps", "wake_speed_mps"
+  std::optional<StepResult> last;  ///< the final step's results (if any step ran)
+};
+
+using StepCallback = std::function<CallbackResult(const StepResult&)>;
+
+/// Thrown by step() when the solution blows up (also reported by run() as kDiverged).
+class DivergenceError : public std::runtime_error {
+ public:
+  DivergenceError(int step, std::string quantity, const std::string& what)
+      : std::runtime_error(what), step_(step), quantity_(std::move(quantity)) {}
+  int step() const { return step_; }
+  const std::string& quantity() const { return quantity_; }
+
+ private:
+  int step_;
+  std::string quantity_;
+};
+
+class SolverImpl;
+
+/// The unsteady lattice solver. Not thread-safe; one instance per case. Constructors and
+/// setters throw ValidationError on bad input (message names field, value, limit).
+class UnsteadySolver {
+ public:
+  /// Non-owning: `onset` must outlive the solver.
+  UnsteadySolver(std::vector<LiftingSurface> sails, const wind::OnsetFlow& onset, Options options);
+  UnsteadySolver(std::vector<LiftingSurface> sails, std::shared_ptr<const wind::OnsetFlow> onset,
+                 Options options);
+  ~UnsteadySolver();
+  UnsteadySolver(UnsteadySolver&&) noexcept;
+  UnsteadySolver& operator=(UnsteadySolver&&) noexcept;
+
+  /// Advance one time step (solve, forces, shed and convect the wake). Throws DivergenceError.
+  StepResult step();
+  /// Step until converged, options.max_steps taken (in this call), the callback aborts or
+  /// the token is cancelled. Never throws on divergence: reports kDiverged.
+  RunSummary run(const StepCallback& callback = {}, const CancellationToken* cancel = nullptr);
+  RunSummary run(const StepCallback& callback, const CancellationToken& cancel) { return run(callback, &cancel); }
+
+  /// Replace the sail grids (same count and dimensions); the wake is KEPT and new rows
+  /// shed from the new leech; the influence matrix is rebuilt (GMRES / refactor per options).
+  void set_geometry(const std::vector<StructuredGrid>& grids);
+  /// New onset flow ("more cases"); continue from the current state.
+  void set_onset_flow(std::shared_ptr<const wind::OnsetFlow> onset);
+  /// Prescribed normal velocity V_N per panel of sail `sail` (paper eq. 1; zero by default;
+  /// the boundary-layer normal-velocity term). Size = panel count.
+  void set_transpiration(int sail, std::vector<double> normal_velocity_mps);
+  /// Net source strength zeta per panel of sail `sail` (paper eq. 1; zero by default; the
+  /// boundary-layer displacement). Size = panel count.
+  void set_source_strength(int sail, std::vector<double> zeta_mps);
+
+  const Options& options() const;
+  /// Reference quantities actually used (resolved defaults, method.md §1).
+  double reference_area_m2() const;
+  double reference_speed_mps() const;
+  double reference_height_m() const;
+  double time_step_s() const;
+  double mean_chord_m() const;
+  int steps_taken() const;
+  int unknown_count() const;
+
+ private:
+  std::unique_ptr<SolverImpl> impl_;
+};
+
+}  // namespace telltale::aero
