@@ -1,1 +1,4 @@
-telltale_solver_library(geometry SOURCES placeholder.cpp DEPS telltale::core)
+# Sail geometry: camber lines, sail plan, mould surface, meshing, shape analysis.
+telltale_solver_library(geometry
+  SOURCES camber.cpp interp.cpp sail.cpp mould.cpp project.cpp mesh.cpp rig_examples.cpp
+  DEPS telltale::core)

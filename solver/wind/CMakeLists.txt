@@ -1,1 +1,2 @@
-telltale_solver_library(wind SOURCES placeholder.cpp DEPS telltale::core)
+# Onset flow: true / apparent wind with gradient (method.md §1).
+telltale_solver_library(wind SOURCES wind.cpp DEPS telltale::core)

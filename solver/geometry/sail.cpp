@@ -1,0 +1,142 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SailPlan / RigAttitude / Rig validation and the paper's Test 2 sail.
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/constants.h"
+#include "geometry/sail.h"
+
+namespace telltale::geometry {
+namespace {
+
+constexpr double kDeg = constants::kDegToRad;
+constexpr int kMaxStations = 12;
+constexpr double kMaxLength_m = 200.0;  // a J-class main's luff is ~50 m: generous
+
+bool finite(const Vec3& p) { return p.allFinite(); }
+
+std::string fmt(double x) {
+  std::ostringstream os;
+  os << x;
+  return os.str();
+}
+
+void validate_stations(const SailPlan& s, const std::string& pre, Validator& v) {
+  const int n = static_cast<int>(s.stations.size());
+  v.require(n >= 1 && n <= kMaxStations, pre + "stations.size() = " + std::to_string(n) +
+                                             ", violated constraint: 1 <= stations.size() <= " +
+                                             std::to_string(kMaxStations));
+  for (int k = 0; k < n; ++k) {
+    const MouldStation& st = s.stations[static_cast<size_t>(k)];
+    const std::string f = pre + "stations[" + std::to_string(k) + "].";
+    v.in_range(f + "height_fraction", st.height_fraction, 0.0, 1.0);
+    v.in_range(f + "camber_ratio", st.camber_ratio, 0.0, kMaxCamberRatio);
+    v.in_range(f + "draft_fraction", st.draft_fraction, kMinDraftFraction, kMaxDraftFraction);
+    v.in_range(f + "twist_deg", st.twist_deg, -60.0, 60.0, " deg");
+    if (k > 0) {
+      const double prev = s.stations[static_cast<size_t>(k - 1)].height_fraction;
+      v.require(st.height_fraction > prev,
+                f + "height_fraction = " + fmt(st.height_fraction) +
+                    ", violated constraint: > stations[" + std::to_string(k - 1) +
+                    "].height_fraction = " + fmt(prev) + " (strictly increasing)");
+    }
+  }
+}
+
+void validate_luff(const SailPlan& s, const std::string& pre, Validator& v) {
+  v.require(finite(s.tack_gff_m), pre + "tack_gff_m: violated constraint: finite coordinates");
+  v.in_range(pre + "tack_gff_m.z", s.tack_gff_m.z(), 0.0, kMaxLength_m, " m");
+  if (s.luff_input == LuffInput::kLengthAndRake) {
+    v.in_range(pre + "luff_length_m", s.luff_length_m, 0.1, kMaxLength_m, " m");
+    v.in_range(pre + "luff_rake_deg", s.luff_rake_deg, -45.0, 45.0, " deg");
+  } else {
+    v.require(finite(s.head_gff_m), pre + "head_gff_m: violated constraint: finite coordinates");
+  }
+  const Vec3 luff = s.head_point_gff_m() - s.tack_gff_m;
+  const double len = luff.norm();
+  if (!std::isfinite(len) || len < 0.1) {
+    v.require(false, pre + "luff length = " + fmt(len) + " m, violated constraint: >= 0.1 m");
+    return;
+  }
+  // The chord is horizontal from the luff: a luff within 45 deg of vertical keeps the
+  // (u, v) map regular and the luff curve direction defined.
+  const double from_vertical_deg = std::acos(std::clamp(luff.z() / len, -1.0, 1.0)) / kDeg;
+  v.in_range(pre + "luff angle from vertical", from_vertical_deg, 0.0, 45.0, " deg");
+  v.in_range(pre + "luff_curve_m", s.luff_curve_m, -0.1 * len, 0.1 * len, " m");
+}
+
+void validate_planform(const SailPlan& s, const std::string& pre, Validator& v) {
+  v.in_range(pre + "foot_chord_m", s.foot_chord_m, 0.01, kMaxLength_m, " m");
+  v.in_range(pre + "head_chord_m", s.head_chord_m, 0.001, kMaxLength_m, " m");
+  const double len = (s.head_point_gff_m() - s.tack_gff_m).norm();
+  if (std::isfinite(len)) v.in_range(pre + "roach_m", s.roach_m, -0.05 * len, 0.3 * len, " m");
+  v.in_range(pre + "sheeting_angle_deg", s.sheeting_angle_deg, -45.0, 90.0, " deg");
+}
+
+}  // namespace
+
+Vec3 SailPlan::head_point_gff_m() const {
+  if (luff_input == LuffInput::kHeadPoint) return head_gff_m;
+  const double r = luff_rake_deg * kDeg;
+  return tack_gff_m + luff_length_m * Vec3(std::sin(r), 0.0, std::cos(r));
+}
+
+Validator SailPlan::validate(const std::string& prefix) const {
+  Validator v;
+  v.require(!name.empty(), prefix + "name = \"\", violated constraint: non-empty");
+  validate_luff(*this, prefix, v);
+  validate_planform(*this, prefix, v);
+  validate_stations(*this, prefix, v);
+  return v;
+}
+
+Validator RigAttitude::validate(const std::string& prefix) const {
+  Validator v;
+  v.in_range(prefix + "heel_deg", heel_deg, -60.0, 60.0, " deg");
+  v.in_range(prefix + "leeway_deg", leeway_deg, -20.0, 20.0, " deg");
+  return v;
+}
+
+Eigen::Matrix3d RigAttitude::rotation() const {
+  const Eigen::Matrix3d heel = Eigen::AngleAxisd(-heel_deg * kDeg, Vec3::UnitX()).toRotationMatrix();
+  const Eigen::Matrix3d yaw = Eigen::AngleAxisd(leeway_deg * kDeg, Vec3::UnitZ()).toRotationMatrix();
+  return heel * yaw;
+}
+
+Vec3 RigAttitude::to_gff(const Vec3& p_boat_m) const { return rotation() * p_boat_m; }
+
+Validator Rig::validate() const {
+  Validator v;
+  v.require(!sails.empty(), "rig.sails.size() = 0, violated constraint: >= 1");
+  for (size_t k = 0; k < sails.size(); ++k)
+    v.merge(sails[k].validate("rig.sails[" + std::to_string(k) + "]."));
+  v.merge(attitude.validate("rig.attitude."));
+  return v;
+}
+
+std::vector<MouldSurface> Rig::mould_surfaces() const {
+  validate().throw_if_any();
+  std::vector<MouldSurface> out;
+  out.reserve(sails.size());
+  for (const SailPlan& s : sails) out.emplace_back(s, attitude);
+  return out;
+}
+
+SailPlan paper_test2_sail() {
+  SailPlan s;  // paper, "Aero-Structures Verification Exercises", Test 2 (validation A3)
+  s.name = "test2";
+  s.tack_gff_m = Vec3(0.0, 0.0, 1.0);  // foot raised 1 m above the reflection plane
+  s.luff_input = LuffInput::kHeadPoint;
+  s.head_gff_m = Vec3(0.0, 0.0, 11.0);  // vertical luff, 10 m
+  s.foot_chord_m = 5.0;
+  s.head_chord_m = 2.0;
+  s.roach_m = 0.0;
+  s.sheeting_angle_deg = 13.5;
+  s.camber_family = CamberFamily::kNacaA08;
+  s.stations = {{0.0, 0.125, 0.5, 0.0}, {0.5, 0.125, 0.5, 0.0}, {1.0, 0.125, 0.5, 0.0}};
+  return s;
+}
+
+}  // namespace telltale::geometry

@@ -1,0 +1,148 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Sail plan, rig and mould surface (method.md §2). Frame: the GFF (X downwind/aft,
+// Y starboard, Z up, water Z = 0). The course is along -X, so a luff lies at smaller X
+// than its leech. Sails are built for PORT tack: wind from port, leeward is +Y, so the
+// sheeting angle and the camber both move the sail towards +Y (starboard tack is the
+// mirror image in Y and is not built here).
+#pragma once
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "core/types.h"
+#include "core/validation.h"
+#include "geometry/camber.h"
+#include "geometry/interp.h"
+
+namespace telltale::geometry {
+
+/// One mould station. Values between stations come from a monotone cubic Hermite
+/// (Fritsch-Carlson / PCHIP) through the stations: C1, no overshoot, so a camber or
+/// draft never leaves the range the stations span. Outside the first/last station the
+/// end value is held.
+struct MouldStation {
+  double height_fraction = 0.0;  ///< v along the luff, 0 foot .. 1 head
+  double camber_ratio = 0.1;     ///< max camber / chord
+  double draft_fraction = 0.5;   ///< x/c of max camber (used by the parabolic family only)
+  double twist_deg = 0.0;        ///< chord angle relative to the foot chord, + opens the leech to +Y
+};
+
+enum class LuffInput { kHeadPoint, kLengthAndRake };
+enum class RoachShape {
+  kParabolic,  ///< offset r * 4 v (1 - v)
+  kSine,       ///< offset r * sin(pi v)
+};
+
+/// Planform and mould of one sail, in the upright boat frame (= GFF when heel and
+/// leeway are zero). All lengths in metres, angles in degrees.
+struct SailPlan {
+  std::string name = "sail";
+  Vec3 tack_gff_m{0.0, 0.0, 1.0};
+  LuffInput luff_input = LuffInput::kHeadPoint;
+  Vec3 head_gff_m{0.0, 0.0, 11.0};  ///< used when luff_input == kHeadPoint
+  double luff_length_m = 10.0;       ///< used when luff_input == kLengthAndRake
+  double luff_rake_deg = 0.0;        ///< ... head moves aft (+X) for a positive rake
+  /// Luff curve (mast bend / luff round): max offset at mid-luff, parabolic 4 v (1 - v),
+  /// perpendicular to the luff in the plane of the luff and the X axis; + is forward (-X).
+  double luff_curve_m = 0.0;
+  double foot_chord_m = 5.0;
+  double head_chord_m = 2.0;
+  /// Roach: max leech offset from the straight clew-to-head-leech line, measured
+  /// perpendicular to that line in the flat (unsheeted) sail plane; negative = hollow.
+  double roach_m = 0.0;
+  RoachShape roach_shape = RoachShape::kParabolic;
+  /// Chord angle at the foot from the centreline (X), + moves the leech to +Y.
+  double sheeting_angle_deg = 0.0;
+  std::vector<MouldStation> stations{{0.0, 0.1, 0.5, 0.0}, {1.0, 0.1, 0.5, 0.0}};
+  CamberFamily camber_family = CamberFamily::kNacaA08;
+
+  /// Head point from either luff input.
+  Vec3 head_point_gff_m() const;
+  /// Every field checked; messages are prefixed by `prefix` (e.g. "sails[1].").
+  Validator validate(const std::string& prefix = "") const;
+};
+
+/// Heel and leeway of the whole rig. Applied as p_gff = Rx(-heel) * Rz(+leeway) * p_boat:
+/// leeway first about Z (positive turns the bow, at -X, towards windward -Y on port
+/// tack, so the sails see less incidence), then heel about the GFF X axis through the
+/// origin on the water plane (positive heels the mast to leeward, +Y).
+struct RigAttitude {
+  double heel_deg = 0.0;
+  double leeway_deg = 0.0;
+  Validator validate(const std::string& prefix = "") const;
+  Vec3 to_gff(const Vec3& p_boat_m) const;
+  /// Rotation only (for directions).
+  Eigen::Matrix3d rotation() const;
+};
+
+/// The mould surface S(u, v) of one sail: u in [0,1] luff -> leech (chord fraction
+/// x/c, not arc length), v in [0,1] foot -> head (fraction along the straight luff).
+/// The chord at v is the straight horizontal line from the luff point L(v) to the leech
+/// point; it makes the angle sheeting + twist(v) - twist(0) with X (rotation about the
+/// vertical through L(v), so chords stay horizontal). The camber is laid off
+/// perpendicular to the chord in the horizontal plane, to leeward (+Y side).
+class MouldSurface {
+ public:
+  /// Throws ValidationError if plan or attitude is invalid.
+  explicit MouldSurface(SailPlan plan, RigAttitude attitude = {});
+
+  Vec3 point(double u, double v) const;  ///< GFF [m]
+  Vec3 d_du(double u, double v) const;   ///< dS/du [m]
+  Vec3 d_dv(double u, double v) const;   ///< dS/dv [m] (central difference, h = 1e-6)
+  /// Unit normal d_du x d_dv: points to WINDWARD (-Y for an upright port-tack sail).
+  Vec3 normal(double u, double v) const;
+
+  // Interpolated mould quantities at height fraction v.
+  double chord_m(double v) const;
+  double camber_ratio(double v) const;
+  double draft_fraction(double v) const;
+  double twist_deg(double v) const;  ///< relative to the foot: twist(v) - twist(0)
+  double chord_angle_deg(double v) const { return plan_.sheeting_angle_deg + twist_deg(v); }
+  Vec3 luff_point_boat_m(double v) const;  ///< before heel/leeway
+
+  const SailPlan& plan() const { return plan_; }
+  const RigAttitude& attitude() const { return attitude_; }
+
+ private:
+  Vec3 point_boat(double u, double v) const;
+
+  SailPlan plan_;
+  RigAttitude attitude_;
+  Eigen::Matrix3d rotation_;
+  Vec3 head_m_;
+  Vec3 luff_curve_dir_;   // unit, forward, in the plane of luff and X
+  double roach_factor_;   // chord extension per metre of perpendicular roach
+  MonotoneCubic camber_, draft_, twist_;
+};
+
+/// Termination of a closest-point search.
+enum class ProjectionStatus { kConverged, kIterationLimit };
+
+struct SurfaceProjection {
+  double u = 0.0;
+  double v = 0.0;
+  Vec3 point_gff_m = Vec3::Zero();  ///< S(u, v)
+  double distance_m = 0.0;          ///< |q - S(u, v)|
+  int iterations = 0;
+  ProjectionStatus status = ProjectionStatus::kIterationLimit;
+};
+
+/// Closest point of the mould to q (u, v clamped to [0,1]): coarse 11 x 11 search, then
+/// Gauss-Newton on (u, v) with the bounds as an active set. Tolerance 1e-10 in (u, v).
+SurfaceProjection project(const MouldSurface& surface, const Vec3& q_gff_m, int max_iterations = 50);
+
+/// Several sails, one attitude.
+struct Rig {
+  std::vector<SailPlan> sails;
+  RigAttitude attitude;
+  Validator validate() const;
+  /// One mould per sail, in order. Throws ValidationError if the rig is invalid.
+  std::vector<MouldSurface> mould_surfaces() const;
+};
+
+/// The paper's Test 2 sail (validation A3): tack (0,0,1), vertical luff 10 m, foot
+/// chord 5 m, head chord 2 m, no roach, sheeting 13.5 deg, NACA a=0.8 f/c 0.125 at
+/// every height, no twist. With an apparent wind beta = 25 deg: 11.5 deg incidence.
+SailPlan paper_test2_sail();
+
+}  // namespace telltale::geometry
