@@ -1,1 +1,4 @@
-telltale_solver_library(coupling SOURCES placeholder.cpp DEPS telltale::core)
+# The coupled aero-structures loop (paper Figure 6, method.md §6) and the case description.
+telltale_solver_library(coupling
+  SOURCES case.cpp transfer.cpp sail_model.cpp runner.cpp
+  DEPS telltale::core telltale::geometry telltale::wind telltale::aero telltale::structure)

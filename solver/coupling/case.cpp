@@ -1,0 +1,145 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "coupling/case.h"
+
+#include <algorithm>
+
+namespace telltale::coupling {
+
+std::string to_string(AnalysisKind k) {
+  switch (k) {
+    case AnalysisKind::kAero: return "aero";
+    case AnalysisKind::kStructureOnly: return "structure";
+    case AnalysisKind::kCoupled: return "coupled";
+  }
+  return "coupled";
+}
+
+AnalysisKind analysis_kind_from_string(const std::string& s) {
+  for (AnalysisKind k : {AnalysisKind::kAero, AnalysisKind::kStructureOnly, AnalysisKind::kCoupled})
+    if (to_string(k) == s) return k;
+  throw ValidationError({"analysis = \"" + s + "\", violated constraint: one of \"aero\", \"structure\", \"coupled\""});
+}
+
+std::string to_string(FibreLayoutKind k) {
+  switch (k) {
+    case FibreLayoutKind::kCrossCut: return "cross_cut";
+    case FibreLayoutKind::kRadial: return "radial";
+    case FibreLayoutKind::kString: return "string";
+    case FibreLayoutKind::kTriRadial: return "tri_radial";
+  }
+  return "tri_radial";
+}
+
+Validator SailCase::validate(const std::string& p) const {
+  Validator v = plan.validate(p + "plan.");
+  v.in_range(p + "grids.aero_chord_panels", aero_chord_panels, 2, 200);
+  v.in_range(p + "grids.aero_span_panels", aero_span_panels, 1, 200);
+  v.in_range(p + "grids.structure_chord_intervals", structure_grid.intervals_u, 1, 200);
+  v.in_range(p + "grids.structure_span_intervals", structure_grid.intervals_v, 1, 200);
+  for (size_t k = 0; k < battens.size(); ++k) {
+    const std::string b = p + "battens[" + std::to_string(k) + "].";
+    v.in_range(b + "height_fraction", battens[k].height_fraction, 0.01, 0.99);
+    v.in_range(b + "length_fraction", battens[k].length_fraction, 0.01, 1.0);
+    v.in_range(b + "bending_stiffness_Nm2", battens[k].bending_stiffness_Nm2, 0.0, 1e6, " N m^2");
+    v.in_range(b + "end_load_N", battens[k].end_load_N, 0.0, 1e5, " N");
+  }
+  for (size_t k = 1; k < battens.size(); ++k)
+    v.require(battens[k].height_fraction > battens[k - 1].height_fraction,
+              p + "battens: height_fraction must increase from one batten to the next");
+  for (size_t k = 0; k < fibre_layouts.size(); ++k) {
+    const std::string f = p + "fibre_layouts[" + std::to_string(k) + "].";
+    v.in_range(f + "count", fibre_layouts[k].count, 1, 2000);
+    v.in_range(f + "strength_N_each", fibre_layouts[k].strength_N_each, 0.0, 1e9, " N");
+    v.in_range(f + "bow", fibre_layouts[k].bow, -0.5, 0.5);
+  }
+  return v;
+}
+
+double PrescribedPressure::at(double u, double v) const {
+  if (!tabulated) return uniform_Pa;
+  const auto bracket = [](const std::vector<double>& t, double x, size_t& k, double& w) {
+    if (t.size() == 1) {
+      k = 0;
+      w = 0;
+      return;
+    }
+    x = std::clamp(x, t.front(), t.back());
+    k = std::clamp<size_t>(static_cast<size_t>(std::upper_bound(t.begin(), t.end(), x) - t.begin()), 1, t.size() - 1) - 1;
+    w = (x - t[k]) / (t[k + 1] - t[k]);
+  };
+  size_t iu = 0, iv = 0;
+  double wu = 0, wv = 0;
+  bracket(table_u, u, iu, wu);
+  bracket(table_v, v, iv, wv);
+  const auto val = [&](size_t a, size_t b) {
+    return table_Pa[std::min(b, table_v.size() - 1)][std::min(a, table_u.size() - 1)];
+  };
+  return (1 - wv) * ((1 - wu) * val(iu, iv) + wu * val(iu + 1, iv)) + wv * ((1 - wu) * val(iu, iv + 1) + wu * val(iu + 1, iv + 1));
+}
+
+Validator PrescribedPressure::validate(const std::string& p) const {
+  Validator v;
+  if (!tabulated) {
+    v.in_range(p + "uniform_Pa", uniform_Pa, -1e6, 1e6, " Pa");
+    return v;
+  }
+  v.require(!table_u.empty() && !table_v.empty(), p + "table: u and v must not be empty");
+  for (size_t k = 1; k < table_u.size(); ++k) v.require(table_u[k] > table_u[k - 1], p + "table.u must increase");
+  for (size_t k = 1; k < table_v.size(); ++k) v.require(table_v[k] > table_v[k - 1], p + "table.v must increase");
+  v.require(table_Pa.size() == table_v.size(), p + "table.pressure_Pa must have one row per v value");
+  for (size_t r = 0; r < table_Pa.size(); ++r) {
+    v.require(table_Pa[r].size() == table_u.size(),
+              p + "table.pressure_Pa[" + std::to_string(r) + "] must have one value per u value");
+    for (size_t c = 0; c < table_Pa[r].size(); ++c)
+      v.in_range(p + "table.pressure_Pa[" + std::to_string(r) + "][" + std::to_string(c) + "]", table_Pa[r][c], -1e6,
+                 1e6, " Pa");
+  }
+  return v;
+}
+
+Validator CouplingOptions::validate(const std::string& p) const {
+  Validator v;
+  v.in_range(p + "relaxation_start_step", relaxation_start_step, 1, 100000);
+  v.in_range(p + "max_steps", max_steps, 1, 100000);
+  v.in_range(p + "damping", damping, 0.01, 1.0);
+  v.in_range(p + "force_tolerance_rel", force_tolerance_rel, 1e-9, 0.5);
+  v.in_range(p + "shape_tolerance_rel", shape_tolerance_rel, 1e-9, 0.5);
+  v.in_range(p + "convergence_window", convergence_window, 1, 1000);
+  v.in_range(p + "structure_iterations", structure_iterations, 1, 10000);
+  return v;
+}
+
+Validator Case::validate() const {
+  Validator v;
+  v.require(!sails.empty(), "sails: at least one sail is required");
+  v.require(sails.size() <= 8, "sails has " + std::to_string(sails.size()) + " entries, violated constraint: size <= 8");
+  for (size_t k = 0; k < sails.size(); ++k) v.merge(sails[k].validate("sails[" + std::to_string(k) + "]."));
+  v.require(trims.empty() || trims.size() == sails.size(), "trim.sails must have one entry per sail (or none)");
+  for (size_t k = 0; k < trims.size(); ++k) {
+    const std::string t = "trim.sails[" + std::to_string(k) + "].";
+    v.in_range(t + "sheeting_delta_deg", trims[k].sheeting_delta_deg, -45.0, 45.0, " deg");
+    v.in_range(t + "twist_delta_deg", trims[k].twist_delta_deg, -45.0, 45.0, " deg");
+    v.in_range(t + "camber_scale", trims[k].camber_scale, 0.0, 3.0);
+  }
+  v.merge(attitude.validate("trim."));
+  if (kind != AnalysisKind::kStructureOnly) {
+    v.merge(wind.validate("wind."));
+    v.merge(aero.validate("aero."));
+  } else {
+    v.merge(pressure.validate("pressure."));
+  }
+  v.merge(coupling.validate("coupling."));
+  return v;
+}
+
+geometry::SailPlan trimmed_plan(const SailCase& sail, const SailTrim& trim) {
+  geometry::SailPlan p = sail.plan;
+  p.sheeting_angle_deg += trim.sheeting_delta_deg;
+  for (auto& s : p.stations) {
+    s.camber_ratio *= trim.camber_scale;
+    s.twist_deg += trim.twist_delta_deg * s.height_fraction;  // linear in v: 0 at the foot
+  }
+  return p;
+}
+
+}  // namespace telltale::coupling

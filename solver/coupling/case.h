@@ -1,0 +1,117 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The case description: everything one analysis needs, built from the discipline spec
+// structs (geometry::SailPlan, structure::MembraneSpec, wind::WindSpec, aero::Options)
+// rather than copies of them. The project file (io/project.h) maps JSON onto this; the
+// structure-only cases of the structures issue run through the same description.
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "aero/options.h"
+#include "core/validation.h"
+#include "geometry/mesh.h"
+#include "geometry/sail.h"
+#include "structure/layouts.h"
+#include "structure/membrane.h"
+#include "structure/structures_grid.h"
+#include "wind/wind.h"
+
+namespace telltale::coupling {
+
+enum class AnalysisKind {
+  kAero,           ///< rigid mould, aerodynamics only
+  kStructureOnly,  ///< membrane under a prescribed pressure (uniform or tabulated)
+  kCoupled,        ///< paper Figure 6: aero steps, then one damped structural update per step
+};
+std::string to_string(AnalysisKind k);                    ///< "aero", "structure", "coupled"
+AnalysisKind analysis_kind_from_string(const std::string&);  ///< throws ValidationError
+
+/// A batten placed by height instead of grid row (the row is known once the
+/// structures grid exists; the grid's region edges are put on the batten heights).
+struct BattenPlacement {
+  double height_fraction = 0.5;     ///< v along the luff, (0, 1)
+  double length_fraction = 0.3;     ///< from the leech forward, fraction of the chord, (0, 1]
+  double bending_stiffness_Nm2 = 50.0;
+  double end_load_N = 0.0;
+};
+
+/// A fibre-layout preset (structure/layouts.h), expanded when the model is built.
+enum class FibreLayoutKind { kCrossCut, kRadial, kString, kTriRadial };
+std::string to_string(FibreLayoutKind k);  ///< "cross_cut", "radial", "string", "tri_radial"
+struct FibreLayout {
+  FibreLayoutKind kind = FibreLayoutKind::kTriRadial;
+  structure::SailCorner corner = structure::SailCorner::kClew;  ///< radial / string only
+  int count = 10;
+  double strength_N_each = 1e4;
+  double bow = 0.08;  ///< string only
+};
+
+/// One sail: plan and mould, grids, membrane.
+struct SailCase {
+  geometry::SailPlan plan;
+  int aero_chord_panels = 30;  ///< method.md §2: 30-40 equal chordwise panels
+  int aero_span_panels = 10;
+  geometry::Spacing aero_chord_spacing = geometry::Spacing::kEqual;
+  geometry::Spacing aero_span_spacing = geometry::Spacing::kFullCosine;
+  structure::StructuresGridSpec structure_grid;  ///< batten heights filled from `battens`
+  structure::MembraneSpec membrane;  ///< material, fibres (free-form), constraints, PR
+  std::vector<FibreLayout> fibre_layouts;
+  std::vector<BattenPlacement> battens;
+
+  Validator validate(const std::string& prefix) const;
+};
+
+/// Trim changes between "more cases" (paper Figure 6: new delta, twist, V_B, V_T, gamma, heel).
+struct SailTrim {
+  double sheeting_delta_deg = 0.0;  ///< added to the plan's sheeting angle
+  double twist_delta_deg = 0.0;     ///< added to the head twist, linearly in v
+  double camber_scale = 1.0;        ///< multiplies every station's camber ratio
+};
+
+/// Pressure of a structure-only case, along the node's CURRENT +normal (windward, as in
+/// structure::NodeLoads): positive pushes to windward. Table: bilinear in mould (u, v).
+struct PrescribedPressure {
+  bool tabulated = false;
+  double uniform_Pa = 0.0;
+  std::vector<double> table_u;                   ///< increasing, in [0, 1]
+  std::vector<double> table_v;                   ///< increasing, in [0, 1]
+  std::vector<std::vector<double>> table_Pa;     ///< [v index][u index]
+  double at(double u, double v) const;
+  Validator validate(const std::string& prefix) const;
+};
+
+/// Coupled-loop settings (method.md §6). Convergence: for `convergence_window`
+/// consecutive steps after relaxation started, the total-force change
+/// |F_n - F_{n-1}| / |F_n| < force_tolerance_rel AND the largest node move of the step
+/// < shape_tolerance_rel x the sail's luff length.
+struct CouplingOptions {
+  int relaxation_start_step = 40;  ///< first step that carries a structural update (paper: 40)
+  int max_steps = 120;             ///< total steps (aero-only ones included)
+  double damping = 0.5;            ///< fraction of the Newton displacement applied per step
+  double force_tolerance_rel = 1e-3;
+  double shape_tolerance_rel = 2e-4;
+  int convergence_window = 3;
+  int structure_iterations = 60;   ///< structure-only: Newton iteration budget
+  Validator validate(const std::string& prefix = "coupling.") const;
+};
+
+struct Case {
+  std::string name = "case";
+  AnalysisKind kind = AnalysisKind::kCoupled;
+  std::vector<SailCase> sails;
+  geometry::RigAttitude attitude;   ///< heel, leeway
+  std::vector<SailTrim> trims;      ///< one per sail, or empty = no change
+  wind::WindSpec wind;
+  aero::Options aero;
+  CouplingOptions coupling;
+  PrescribedPressure pressure;      ///< structure-only cases
+
+  /// Every field checked; messages name the field (as its project-file path), value, limit.
+  Validator validate() const;
+};
+
+/// The plan of sail k with its trim applied (sheeting, twist, camber).
+geometry::SailPlan trimmed_plan(const SailCase& sail, const SailTrim& trim);
+
+}  // namespace telltale::coupling

@@ -1,0 +1,116 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The coupled aero-structures time loop of paper Figure 6 (method.md §6), plus the
+// aero-only and structure-only analyses of the same Case. Usage (CLI or a GUI worker):
+//
+//   coupling::Runner r(the_case);                       // throws ValidationError
+//   coupling::RunSummary s = r.run(on_step, &token);     // or: while (...) r.advance();
+//   r.apply_trim(...); r.run(on_step, &token);           // "more cases", from the current state
+//
+// Not thread-safe: one thread drives a Runner; the callback runs on that thread and
+// may copy snapshot() to hand it to another (the GUI) thread.
+#pragma once
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "aero/solver.h"
+#include "core/cancel.h"
+#include "coupling/case.h"
+#include "structure/membrane.h"
+
+namespace telltale::coupling {
+
+enum class Phase { kAero, kCoupled, kStructure };
+std::string to_string(Phase p);  ///< "aero", "coupled", "structure"
+
+/// One row of the history (history.csv).
+struct StepRecord {
+  int step = 0;
+  Phase phase = Phase::kAero;
+  aero::Loads total;                    ///< rig loads, GFF (zero for structure-only)
+  std::vector<aero::Loads> sails;
+  double max_deflection_m = 0.0;        ///< largest |x - x_mould| over all structures nodes
+  double max_strain = 0.0;              ///< largest cord strain (eq. 10 eps)
+  double force_change_rel = 0.0;        ///< |F_n - F_{n-1}| / |F_n|
+  double shape_change_m = 0.0;          ///< largest node move in this step's structural update
+  std::string structure_status;         ///< structure::to_string of the update, empty if none
+};
+
+/// Per-sail state for output and drawing.
+struct SailState {
+  std::string name;
+  StructuredGrid mould_aero;            ///< aero grid on the (trimmed) mould
+  StructuredGrid flying_aero;           ///< aero grid on the current flying shape
+  StructuredGrid mould_structure;
+  structure::Result structure;          ///< positions, cords (strain, tension), reactions
+  std::vector<double> node_delta_cp;    ///< ΔCp moved to each structures node
+  std::vector<double> node_pressure_Pa; ///< along the current +normal (windward)
+  std::vector<double> node_deflection_m;
+  std::vector<double> node_strain;      ///< largest strain of the cords at each node
+  std::vector<double> node_tension_N;   ///< largest tension of the cords at each node
+};
+
+struct Snapshot {
+  StepRecord record;
+  std::optional<aero::StepResult> aero;  ///< Cp, ΔCp per panel, wakes (not structure-only)
+  std::vector<SailState> sails;
+};
+
+enum class Termination { kConverged, kStepLimit, kCancelled, kAborted, kDiverged, kStructureFailed };
+std::string to_string(Termination t);
+
+struct RunSummary {
+  Termination termination = Termination::kStepLimit;
+  std::string message;
+  int steps = 0;                         ///< steps taken so far (all run() calls)
+  int relaxation_start_step = 0;         ///< 0 when the case has no structural relaxation
+  int converged_step = -1;               ///< step at which the criteria were met, -1 if not
+  std::string convergence_criteria;      ///< the criteria in words, with their values
+  std::vector<StepRecord> history;       ///< all steps (all run() calls)
+};
+
+/// Called after every step; return kAbort to stop at the end of this step.
+using StepCallback = std::function<CallbackResult(const StepRecord& record, const class Runner& runner)>;
+
+class Runner {
+ public:
+  explicit Runner(Case c);  ///< builds moulds, grids, solver and membranes; throws ValidationError
+  ~Runner();
+  Runner(Runner&&) noexcept;
+  Runner& operator=(Runner&&) noexcept;
+
+  /// One time step (aero solve, forces, wake; a structural update once relaxation started).
+  /// Structure-only: the whole Newton solve, recorded as one row per iteration.
+  /// Throws aero::DivergenceError or CouplingError; run() reports them instead.
+  StepRecord advance();
+  /// Steps until converged, the step limit, the callback's kAbort or the token's cancel.
+  RunSummary run(const StepCallback& callback = {}, const CancellationToken* cancel = nullptr);
+
+  /// "More cases" (paper Figure 6): new trim / wind / heel, continue from the current
+  /// state. The wake is kept; the membranes restart from the new mould (the new
+  /// relaxation starts `restart_relaxation_after` aero steps later). Resets convergence.
+  void apply_trim(const std::vector<SailTrim>& trims, const geometry::RigAttitude& attitude,
+                  const wind::WindSpec& wind, int restart_relaxation_after = 5);
+
+  Snapshot snapshot() const;
+  const Case& current_case() const;
+  int steps_taken() const;
+  const RunSummary& summary() const;
+  /// The aero solver (nullptr for structure-only cases), e.g. for reference quantities.
+  const aero::UnsteadySolver* aero_solver() const;
+  bool converged() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Thrown when the structural update fails (no equilibrium, mechanism, NaN).
+class CouplingError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace telltale::coupling

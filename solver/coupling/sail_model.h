@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Internal: one sail of a running case: its mould, aero grid, structures grid and membrane,
+// and the two transfers of paper Figure 6 (ΔCp to the nodes, flying shape to the aero grid).
+#pragma once
+#include <memory>
+#include <vector>
+
+#include "aero/solver.h"
+#include "coupling/case.h"
+#include "geometry/mesh.h"
+#include "geometry/sail.h"
+#include "structure/membrane.h"
+#include "structure/structures_grid.h"
+
+namespace telltale::coupling {
+
+class SailModel {
+ public:
+  SailModel(const SailCase& sail, const SailTrim& trim, const geometry::RigAttitude& attitude);
+
+  const std::string& name() const { return name_; }
+  const StructuredGrid& mould_aero() const { return mould_aero_; }
+  const StructuredGrid& flying_aero() const { return flying_aero_; }
+  const structure::StructuresGrid& structures_grid() const { return sgrid_; }
+  structure::Membrane& membrane() { return *membrane_; }
+  const structure::Membrane& membrane() const { return *membrane_; }
+  double luff_length_m() const { return luff_m_; }
+
+  /// ΔCp of the current aero step moved to every structures node, and the node pressure
+  /// p = q ΔCp along the +normal. Sign: ΔCp = Cp_L - Cp_W (aero/solver.h) and the +normal
+  /// of both grids points to windward, so the net pressure p_W - p_L pushes the sail to
+  /// leeward (-normal) by q (Cp_W - Cp_L) = -q ΔCp, i.e. +q ΔCp along +normal.
+  void load_from_aero(const aero::SailSnapshot& aero, double q_Pa);
+  /// Structure-only: the prescribed pressure at each node's mould (u, v).
+  void load_prescribed(const PrescribedPressure& pressure);
+
+  /// One damped structural update under the current loads, then the aero grid rebuilt on
+  /// the new flying shape. Returns the report and the largest node move [m].
+  structure::StepReport relax(double damping, double& max_move_m);
+
+  const structure::NodeLoads& loads() const { return loads_; }
+  const std::vector<double>& node_delta_cp() const { return node_dcp_; }
+  std::vector<Vec3> displacement_gff_m() const;
+  double max_deflection_m() const;
+
+ private:
+  void rebuild_flying_aero();
+
+  std::string name_;
+  geometry::GridParameters aero_params_;
+  StructuredGrid mould_aero_, flying_aero_;
+  structure::StructuresGrid sgrid_;
+  std::unique_ptr<structure::Membrane> membrane_;
+  structure::NodeLoads loads_;
+  std::vector<double> node_dcp_;
+  double luff_m_ = 1.0;
+};
+
+/// The membrane spec of `sail` on its structures grid: grid parameters, expanded fibre
+/// layouts and battens placed on their rows.
+structure::MembraneSpec membrane_spec_on_grid(const SailCase& sail, const structure::StructuresGrid& grid);
+
+}  // namespace telltale::coupling
