@@ -1,1 +1,14 @@
-telltale_solver_library(structure SOURCES placeholder.cpp DEPS telltale::core)
+telltale_solver_library(structure
+  SOURCES
+    assembly.cpp
+    fibre_mapping.cpp
+    layouts.cpp
+    material.cpp
+    membrane.cpp
+    model.cpp
+    network.cpp
+    newton.cpp
+    results.cpp
+    spec_validate.cpp
+    structures_grid.cpp
+  DEPS telltale::core)

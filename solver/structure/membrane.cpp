@@ -1,0 +1,211 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Membrane: the state holder and the two entry points (solve_equilibrium, relax_step).
+#include "structure/membrane.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "structure/model.h"
+#include "structure/newton.h"
+#include "structure/results.h"
+
+namespace telltale::structure {
+
+const char* to_string(Termination t) {
+  switch (t) {
+    case Termination::kConverged: return "converged";
+    case Termination::kMaxIterations: return "maximum iterations";
+    case Termination::kStrengthExceeded: return "strength exceeded (no equilibrium)";
+    case Termination::kMechanism: return "mechanism (singular)";
+    case Termination::kDiverged: return "diverged";
+    case Termination::kNonFinite: return "non-finite";
+    case Termination::kCancelled: return "cancelled";
+  }
+  return "unknown";
+}
+
+Validator SolveOptions::validate() const {
+  Validator v;
+  v.in_range("max_iterations", max_iterations, 1, 100000);
+  v.positive("residual_tolerance_rel", residual_tolerance_rel);
+  v.positive("displacement_tolerance_rel", displacement_tolerance_rel);
+  v.positive("max_step_rel", max_step_rel);
+  v.in_range("load_steps", load_steps, 1, 10000);
+  v.in_range("slack_stiffness_fraction", slack_stiffness_fraction, 0.0, 1.0);
+  return v;
+}
+
+NodeLoads NodeLoads::uniform(const StructuredGrid& grid, double pressure_Pa) {
+  NodeLoads l;
+  l.pressure_Pa.assign(static_cast<size_t>(grid.ni * grid.nj), pressure_Pa);
+  return l;
+}
+
+Membrane::Membrane(const StructuredGrid& mould, const MembraneSpec& spec)
+    : model_(std::make_unique<Model>(mould, spec)), current_(mould) {}
+Membrane::~Membrane() = default;
+Membrane::Membrane(Membrane&&) noexcept = default;
+Membrane& Membrane::operator=(Membrane&&) noexcept = default;
+
+const StructuredGrid& Membrane::mould() const { return model_->mould; }
+const StructuredGrid& Membrane::current() const { return current_; }
+const Model& Membrane::model() const { return *model_; }
+
+void Membrane::reset() {
+  current_ = model_->mould;
+  started_ = false;
+}
+
+void Membrane::set_prescribed_displacements(const std::vector<PrescribedDisplacement>& prescribed) {
+  for (const auto& p : prescribed) {
+    const int k = p.node.j * model_->mould.ni + p.node.i;
+    if (p.node.i < 0 || p.node.i >= model_->mould.ni || p.node.j < 0 || p.node.j >= model_->mould.nj ||
+        !model_->is_fixed(k) || !p.displacement_gff_m.allFinite())
+      throw ValidationError({"set_prescribed_displacements: node (" + std::to_string(p.node.i) + ", " +
+                             std::to_string(p.node.j) + ") is not a fixed node or the displacement is not finite"});
+    model_->prescribed_disp_gff_m[static_cast<size_t>(k)] = p.displacement_gff_m;
+  }
+  place_fixed_nodes(*model_, current_.points_gff_m);
+}
+
+namespace {
+
+Validator check_loads(const NodeLoads& l, int n) {
+  Validator v;
+  auto size_ok = [&](const char* f, size_t s) {
+    v.require(s == 0 || s == static_cast<size_t>(n), std::string(f) + " has " + std::to_string(s) +
+                                                         " entries, violated constraint: 0 or " + std::to_string(n));
+  };
+  size_ok("loads.pressure_Pa", l.pressure_Pa.size());
+  size_ok("loads.friction_traction_gff_Pa", l.friction_traction_gff_Pa.size());
+  for (size_t k = 0; k < l.pressure_Pa.size(); ++k)
+    v.require(std::isfinite(l.pressure_Pa[k]), "loads.pressure_Pa[" + std::to_string(k) + "] is not finite");
+  for (size_t k = 0; k < l.friction_traction_gff_Pa.size(); ++k)
+    v.require(l.friction_traction_gff_Pa[k].allFinite(),
+              "loads.friction_traction_gff_Pa[" + std::to_string(k) + "] is not finite");
+  return v;
+}
+
+// Why Newton stopped without converging: past the eq. 10 peak means no equilibrium exists.
+Termination classify_failure(const Model& m, double max_strain, std::string& msg) {
+  const double pr = m.spec.poisson_ratio;
+  if (pr > 0.0 && max_strain >= 0.95 / (2.0 * pr)) {
+    std::ostringstream os;
+    os << "no equilibrium: cord strain " << max_strain << " reached the eq. 10 peak strain 1/(2 PR) = "
+       << 1.0 / (2.0 * pr) << ", where tension is at its maximum AE/(4 PR) = " << m.max_strength_N / (4.0 * pr)
+       << " N for the strongest cord: the load is too high for the strength";
+    msg = os.str();
+    return Termination::kStrengthExceeded;
+  }
+  return Termination::kMaxIterations;
+}
+
+}  // namespace
+
+Result Membrane::solve_equilibrium(const NodeLoads& loads, const SolveOptions& opt) {
+  opt.validate().throw_if_any();
+  check_loads(loads, model_->node_count()).throw_if_any();
+  auto& x = current_.points_gff_m;
+  if (!started_) apply_initial_shape(*model_, loads, x);
+  started_ = true;
+  place_fixed_nodes(*model_, x);
+  Result res;
+  res.termination = Termination::kMaxIterations;
+  const double dtol = opt.displacement_tolerance_rel * model_->size_m;
+  int it = 0;
+  for (int ls = 1; ls <= opt.load_steps; ++ls) {
+    const double lf = static_cast<double>(ls) / opt.load_steps;
+    res.termination = Termination::kMaxIterations;
+    double last_update = HUGE_VAL, last_scale = 0.0;
+    for (; it < opt.max_iterations; ++it) {
+      if (opt.cancel && opt.cancel->cancel_requested()) {
+        res.termination = Termination::kCancelled;
+        res.message = "cancelled by the caller";
+        break;
+      }
+      const std::vector<Vec3> before = x;
+      const NewtonUpdate u = newton_update(*model_, x, loads, opt, lf, 1.0);
+      const double ftol = opt.residual_tolerance_rel * std::max(u.external_scale_N, 1e-12 * model_->max_strength_N);
+      if (u.status != Termination::kConverged) {
+        x = before;
+        res.termination = u.status;
+        res.message = u.message;
+        break;
+      }
+      const bool converged_before = u.residual_before_N <= ftol || (last_update <= dtol && last_scale == 1.0);
+      if (converged_before) {  // nothing to do: undo a needless update
+        x = before;
+        res.termination = Termination::kConverged;
+        break;
+      }
+      res.history.push_back({it + 1, lf, u.residual_before_N, u.max_update_m, u.step_scale});
+      last_update = u.max_update_m;
+      last_scale = u.step_scale;
+      if (u.residual_after_N <= ftol) {
+        ++it;
+        res.termination = Termination::kConverged;
+        break;
+      }
+      // Divergence: the residual has grown a millionfold over the load scale.
+      if (u.residual_after_N > 1e6 * std::max(u.external_scale_N, u.residual_before_N)) {
+        ++it;
+        res.termination = Termination::kDiverged;
+        res.message = "residual grew without bound";
+        break;
+      }
+    }
+    if (res.termination != Termination::kConverged) break;
+  }
+  res.iterations = it;
+  if (res.termination == Termination::kMaxIterations) {
+    const NewtonUpdate e = evaluate(*model_, x, loads, 1.0);
+    res.termination = classify_failure(*model_, e.max_strain, res.message);
+    if (res.message.empty())
+      res.message = "not converged in " + std::to_string(opt.max_iterations) +
+                    " iterations, residual " + std::to_string(e.residual_before_N) + " N";
+  }
+  if (res.termination == Termination::kConverged)
+    res.message = "converged in " + std::to_string(res.iterations) + " iterations";
+  auto history = std::move(res.history);
+  const Termination term = res.termination;
+  const std::string msg = res.message;
+  res = state(loads);
+  res.history = std::move(history);
+  res.termination = term;
+  res.message = msg;
+  res.iterations = it;
+  return res;
+}
+
+StepReport Membrane::relax_step(const NodeLoads& loads, double damping, const SolveOptions& opt) {
+  StepReport rep;
+  Validator v = opt.validate();
+  v.in_range("damping", damping, 1e-6, 1.0);
+  v.merge(check_loads(loads, model_->node_count()));
+  v.throw_if_any();
+  auto& x = current_.points_gff_m;
+  if (!started_) apply_initial_shape(*model_, loads, x);
+  started_ = true;
+  place_fixed_nodes(*model_, x);
+  const std::vector<Vec3> before = x;
+  const NewtonUpdate u = newton_update(*model_, x, loads, opt, 1.0, damping);
+  if (u.status != Termination::kConverged) x = before;
+  rep.status = u.status;
+  rep.message = u.message;
+  rep.residual_before_N = u.residual_before_N;
+  rep.residual_after_N = u.residual_after_N;
+  rep.max_update_m = u.max_update_m;
+  rep.step_scale = u.step_scale;
+  if (u.status == Termination::kConverged && u.max_strain >= 0.95 / (2.0 * model_->spec.poisson_ratio) &&
+      model_->spec.poisson_ratio > 0.0) {
+    rep.status = classify_failure(*model_, u.max_strain, rep.message);
+  }
+  return rep;
+}
+
+Result Membrane::state(const NodeLoads& loads) const {
+  check_loads(loads, model_->node_count()).throw_if_any();
+  return make_state(*model_, current_, loads);
+}
+
+}  // namespace telltale::structure
