@@ -1,1 +1,71 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "core/constants.h"
+#include "geometry/mesh.h"
+#include "geometry/rig_examples.h"
+
+namespace tg = telltale::geometry;
+using telltale::Vec3;
+constexpr double kPi = telltale::constants::kPi;
+
+TEST(Mesh, DefaultGridIs31By11WithFullCosineSpan) {
+  const tg::MouldSurface s(tg::paper_test2_sail());
+  const auto g = tg::mesh(s);
+  ASSERT_EQ(g.ni, 31);
+  ASSERT_EQ(g.nj, 11);
+  for (int j = 0; j < g.nj; ++j)  // method.md §2: full cosine up the span; vertical luff from z = 1
+    EXPECT_NEAR(g.at(0, j).z(), 1.0 + 10.0 * 0.5 * (1 - std::cos(kPi * j / 10.0)), 1e-12);
+  // Equal chordwise: the chord-line projection of vertex i is i/30 of the chord.
+  const Vec3 along = (g.at(30, 0) - g.at(0, 0)).normalized();
+  for (int i = 0; i < g.ni; ++i) EXPECT_NEAR((g.at(i, 0) - g.at(0, 0)).dot(along), 5.0 * i / 30.0, 1e-12);
+}
+
+TEST(Mesh, OrientationPointsToWindward) {
+  for (const auto& s : tg::masthead_sloop_rig().mould_surfaces()) {
+    const auto g = tg::mesh(s, 20, 8, tg::Spacing::kEqual, tg::Spacing::kHalfCosine);
+    for (int j = 0; j + 1 < g.nj; ++j)
+      for (int i = 0; i + 1 < g.ni; ++i) {
+        const Vec3 n = (g.at(i + 1, j) - g.at(i, j)).cross(g.at(i, j + 1) - g.at(i, j));
+        EXPECT_LT(n.y(), 0.0) << s.plan().name << " panel " << i << "," << j;  // windward is -Y
+      }
+    EXPECT_LT(s.normal(0.5, 0.5).y(), 0.0);
+  }
+}
+
+TEST(Mesh, SpacingValuesAndBadCounts) {
+  const auto t = tg::spacing_values(4, tg::Spacing::kHalfCosine);
+  EXPECT_DOUBLE_EQ(t.front(), 0.0);
+  EXPECT_DOUBLE_EQ(t.back(), 1.0);
+  EXPECT_NEAR(t[2], 1 - std::cos(kPi / 4), 1e-15);
+  const tg::MouldSurface s(tg::paper_test2_sail());
+  EXPECT_THROW((void)tg::mesh(s, 0, 10), telltale::ValidationError);
+  EXPECT_THROW((void)tg::mesh(s, 30, 5000), telltale::ValidationError);
+}
+
+TEST(Projection, RecoversParametersOfOffsetPoints) {
+  tg::SailPlan p = tg::paper_test2_sail();
+  p.stations = {{0.0, 0.1, 0.5, 0.0}, {1.0, 0.14, 0.5, 12.0}};  // twisted, varying camber
+  const tg::MouldSurface s(p);
+  for (double u : {0.1, 0.5, 0.9})
+    for (double v : {0.05, 0.5, 0.95}) {
+      const Vec3 q = s.point(u, v) + 0.05 * s.normal(u, v);  // 5 cm off along the normal
+      const auto r = tg::project(s, q);
+      ASSERT_EQ(r.status, tg::ProjectionStatus::kConverged);
+      // Gauss-Newton converges to the closest point; 1e-7 in (u, v) ~ 0.5 um on a 5 m chord.
+      EXPECT_NEAR(r.u, u, 1e-7);
+      EXPECT_NEAR(r.v, v, 1e-7);
+      EXPECT_NEAR(r.distance_m, 0.05, 1e-9);
+    }
+}
+
+TEST(Projection, ClampsToTheEdges) {
+  const tg::MouldSurface s(tg::paper_test2_sail());
+  const auto r = tg::project(s, s.point(1.0, 0.5) + Vec3(2.0, 0.0, 0.0) + Vec3(0, 0, 0.1));
+  EXPECT_EQ(r.status, tg::ProjectionStatus::kConverged);
+  EXPECT_NEAR(r.u, 1.0, 1e-12);  // beyond the leech: closest point on the leech edge
+  const auto h = tg::project(s, Vec3(0.5, 0.2, 20.0));
+  EXPECT_NEAR(h.v, 1.0, 1e-12);  // far above the head
+}

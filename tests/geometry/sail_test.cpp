@@ -1,1 +1,152 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "core/constants.h"
+#include "geometry/rig_examples.h"
+#include "geometry/sail.h"
+
+namespace tg = telltale::geometry;
+using telltale::Vec3;
+constexpr double kDeg = telltale::constants::kDegToRad;
+
+namespace {
+// Angle of the chord line at height v from +X in the horizontal plane [deg].
+double chord_angle(const tg::MouldSurface& s, double v) {
+  const Vec3 c = s.point(1, v) - s.point(0, v);
+  return std::atan2(c.y(), c.x()) / kDeg;
+}
+bool mentions(const telltale::Validator& v, const std::string& text) {
+  return v.message().find(text) != std::string::npos;
+}
+}  // namespace
+
+// Round-off on metre-scale coordinates built from a few trig products.
+constexpr double kTol = 1e-12;
+
+TEST(PaperTest2Sail, PlanformMatchesValidationA3) {
+  const tg::MouldSurface s(tg::paper_test2_sail());
+  // validation A3: tack (0,0,1), vertical 10 m luff, foot chord 5 m, head chord 2 m.
+  EXPECT_NEAR((s.point(0, 0) - Vec3(0, 0, 1)).norm(), 0.0, kTol);
+  EXPECT_NEAR((s.point(0, 1) - Vec3(0, 0, 11)).norm(), 0.0, kTol);
+  EXPECT_NEAR((s.point(1, 0) - s.point(0, 0)).norm(), 5.0, kTol);
+  EXPECT_NEAR((s.point(1, 1) - s.point(0, 1)).norm(), 2.0, kTol);
+  EXPECT_NEAR((s.point(1, 0.5) - s.point(0, 0.5)).norm(), 3.5, kTol);  // straight leech
+  // Sheeting 13.5 deg at every height (no twist): 25 - 13.5 = 11.5 deg incidence.
+  for (double v : {0.0, 0.5, 1.0}) EXPECT_NEAR(25.0 - chord_angle(s, v), 11.5, 1e-10);
+  // Chords are horizontal and the luff is upstream of the leech (course along -X).
+  EXPECT_NEAR(s.point(1, 0.3).z(), s.point(0, 0.3).z(), kTol);
+  EXPECT_GT(s.point(1, 0.3).x(), s.point(0, 0.3).x());
+}
+
+TEST(PaperTest2Sail, CamberIsToLeewardWithTheRightDepth) {
+  const tg::MouldSurface s(tg::paper_test2_sail());
+  const double v = 0.4, c = s.chord_m(v);
+  const Vec3 luff = s.point(0, v), leech = s.point(1, v);
+  const Vec3 along = (leech - luff).normalized();
+  const Vec3 lee = Vec3::UnitZ().cross(along);  // horizontal, +90 deg from the chord
+  ASSERT_GT(lee.y(), 0.9);                      // leeward is +Y on port tack
+  // Offset at the a=0.8 peak x/c = 0.5153 (validation B1) = f c = 0.125 c.
+  const double u = tg::NacaA08MeanLine::max_camber_location();
+  const Vec3 p = s.point(u, v);
+  EXPECT_NEAR((p - luff).dot(along), u * c, 1e-12);
+  EXPECT_NEAR((p - luff).dot(lee), 0.125 * c, 1e-12);
+}
+
+TEST(SailPlan, LuffLengthAndRakeGiveTheHeadPoint) {
+  tg::SailPlan p = tg::paper_test2_sail();
+  p.luff_input = tg::LuffInput::kLengthAndRake;
+  p.luff_length_m = 12.0;
+  p.luff_rake_deg = 5.0;
+  const Vec3 head = tg::MouldSurface(p).point(0, 1);
+  EXPECT_NEAR((head - Vec3(12 * std::sin(5 * kDeg), 0, 1 + 12 * std::cos(5 * kDeg))).norm(), 0.0, kTol);
+}
+
+TEST(SailPlan, LuffCurveBulgesForwardByItsMaxOffset) {
+  tg::SailPlan p = tg::paper_test2_sail();
+  p.luff_curve_m = 0.15;
+  const tg::MouldSurface s(p);
+  EXPECT_NEAR((s.point(0, 0.5) - Vec3(-0.15, 0, 6)).norm(), 0.0, kTol);  // vertical luff: forward = -X
+  EXPECT_NEAR((s.point(0, 0) - Vec3(0, 0, 1)).norm(), 0.0, kTol);        // ends stay on the luff line
+}
+
+TEST(SailPlan, RoachIsThePerpendicularLeechOffset) {
+  tg::SailPlan p = tg::paper_test2_sail();
+  p.sheeting_angle_deg = 0.0;
+  p.stations = {{0.0, 0.0, 0.5, 0.0}};  // flat, unsheeted: the sail is in the XZ plane
+  p.roach_m = 0.4;
+  const tg::MouldSurface s(p);
+  const Vec3 clew(5, 0, 1), head_leech(2, 0, 11);
+  const Vec3 e = (head_leech - clew).normalized();
+  const Vec3 q = s.point(1, 0.5) - clew;  // parabolic shape peaks at v = 0.5
+  EXPECT_NEAR((q - q.dot(e) * e).norm(), 0.4, kTol);
+  EXPECT_NEAR((s.point(1, 0) - clew).norm(), 0.0, kTol);  // roach vanishes at clew and head
+}
+
+TEST(SailPlan, TwistFollowsStationsMonotonically) {
+  tg::SailPlan p = tg::paper_test2_sail();
+  p.stations = {{0.0, 0.1, 0.5, 0.0}, {0.3, 0.12, 0.5, 4.0}, {0.7, 0.12, 0.5, 9.0}, {1.0, 0.08, 0.5, 15.0}};
+  const tg::MouldSurface s(p);
+  for (const auto& st : p.stations) EXPECT_NEAR(chord_angle(s, st.height_fraction), 13.5 + st.twist_deg, 1e-10);
+  // PCHIP: between stations the twist stays within the neighbours (no overshoot) and
+  // the camber plateau between two equal stations stays flat.
+  double prev = -1e9;
+  for (int k = 0; k <= 100; ++k) {
+    const double t = s.twist_deg(k / 100.0);
+    EXPECT_GE(t, prev - 1e-12);
+    prev = t;
+  }
+  for (double v = 0.3; v <= 0.7; v += 0.05) EXPECT_NEAR(s.camber_ratio(v), 0.12, 1e-15);
+}
+
+TEST(RigAttitude, HeelToLeewardAndLeewayReduceIncidence) {
+  tg::RigAttitude heel{20.0, 0.0};
+  const tg::MouldSurface h(tg::paper_test2_sail(), heel);
+  const Vec3 head = h.point(0, 1);  // (0,0,11) heeled 20 deg about X
+  EXPECT_NEAR((head - Vec3(0, 11 * std::sin(20 * kDeg), 11 * std::cos(20 * kDeg))).norm(), 0.0, kTol);
+  const tg::MouldSurface l(tg::paper_test2_sail(), {0.0, 4.0});
+  EXPECT_NEAR(chord_angle(l, 0.0), 13.5 + 4.0, 1e-10);  // bow to windward: chord angle grows
+}
+
+TEST(Rig, SloopAndKetchAreDescribable) {
+  const tg::Rig sloop = tg::masthead_sloop_rig();
+  ASSERT_TRUE(sloop.validate().ok()) << sloop.validate().message();
+  const auto s = sloop.mould_surfaces();
+  ASSERT_EQ(s.size(), 2u);
+  // Overlap: the genoa clew lies aft of the main's tack (mast), to leeward of the main.
+  EXPECT_GT(s[1].point(1, 0).x(), s[0].point(0, 0).x() + 1.0);
+  EXPECT_GT(s[1].point(1, 0).y(), s[0].point(0.3, 0).y());
+  const tg::Rig ketch = tg::ketch_rig();
+  ASSERT_TRUE(ketch.validate().ok()) << ketch.validate().message();
+  const auto k = ketch.mould_surfaces();
+  ASSERT_EQ(k.size(), 3u);
+  EXPECT_GT(k[2].point(0, 0).x(), k[1].point(1, 0).x());  // mizzen luff aft of the main's clew
+  tg::Rig heeled = sloop;
+  heeled.attitude.heel_deg = 15.0;
+  for (const auto& m : heeled.mould_surfaces()) EXPECT_GT(m.point(0, 1).y(), 0.0);
+}
+
+TEST(SailPlan, ValidationNamesFieldValueAndLimit) {
+  tg::SailPlan p = tg::paper_test2_sail();
+  p.foot_chord_m = -1.0;
+  p.stations[1].height_fraction = 0.0;  // not increasing
+  p.stations[2].camber_ratio = 0.5;
+  const auto v = p.validate("main.");
+  EXPECT_TRUE(mentions(v, "main.foot_chord_m = -1 m, violated constraint: 0.01 m <= main.foot_chord_m"));
+  EXPECT_TRUE(mentions(v, "main.stations[1].height_fraction = 0"));
+  EXPECT_TRUE(mentions(v, "main.stations[2].camber_ratio = 0.5"));
+  EXPECT_THROW(tg::MouldSurface{p}, telltale::ValidationError);
+  tg::SailPlan flat = tg::paper_test2_sail();
+  flat.head_gff_m = Vec3(10, 0, 2);  // luff 84 deg from vertical
+  EXPECT_TRUE(mentions(flat.validate(), "luff angle from vertical"));
+  tg::SailPlan nan = tg::paper_test2_sail();
+  nan.sheeting_angle_deg = NAN;
+  EXPECT_TRUE(mentions(nan.validate(), "sheeting_angle_deg = nan"));
+  EXPECT_TRUE(mentions(tg::RigAttitude{70, 0}.validate(), "heel_deg = 70 deg"));
+  tg::SailPlan hollow = tg::paper_test2_sail();
+  hollow.roach_m = -0.5;       // passes its range (>= -0.05 luff) ...
+  hollow.foot_chord_m = 0.3;   // ... but on a 0.3 m / 0.05 m planform it turns
+  hollow.head_chord_m = 0.05;  // the mid-height chord negative
+  EXPECT_THROW(tg::MouldSurface{hollow}, telltale::ValidationError);
+}
