@@ -11,30 +11,45 @@
 namespace telltale::geometry {
 namespace {
 
-double clamp01(double x) { return std::clamp(x, 0.0, 1.0); }
+double clamp01(double x) {
+  return std::clamp(x, 0.0, 1.0);
+}
 
 // u^2 ln|u| / 2 with its limit 0 at u = 0 (the a-series terms at x = a and x = 1).
-double half_sq_log(double u) { return u == 0.0 ? 0.0 : 0.5 * u * u * std::log(std::abs(u)); }
+double half_sq_log(double u) {
+  return u == 0.0 ? 0.0 : 0.5 * u * u * std::log(std::abs(u));
+}
 // u ln|u| with its limit 0 at u = 0.
-double lin_log(double u) { return u == 0.0 ? 0.0 : u * std::log(std::abs(u)); }
+double lin_log(double u) {
+  return u == 0.0 ? 0.0 : u * std::log(std::abs(u));
+}
 
 // Abbott & von Doenhoff eq. 4.26 constants g and h for a < 1.
-double a_series_g(double a) { return -1.0 / (1.0 - a) * (a * a * (0.5 * std::log(a) - 0.25) + 0.25); }
+double a_series_g(double a) {
+  return -1.0 / (1.0 - a) * (a * a * (0.5 * std::log(a) - 0.25) + 0.25);
+}
 double a_series_h(double a) {
   const double b = 1.0 - a;
   return 1.0 / b * (0.5 * b * b * std::log(b) - 0.25 * b * b) + a_series_g(a);
 }
-double a_series_k(double a) { return 1.0 / (2.0 * constants::kPi * (a + 1.0)); }
+double a_series_k(double a) {
+  return 1.0 / (2.0 * constants::kPi * (a + 1.0));
+}
 
-void check_camber(Validator& v, double f) { v.in_range("camber_ratio", f, 0.0, kMaxCamberRatio); }
+void check_camber(Validator& v, double f) {
+  v.in_range("camber_ratio", f, 0.0, kMaxCamberRatio);
+}
 
 }  // namespace
 
 std::string to_string(CamberFamily family) {
   switch (family) {
-    case CamberFamily::kNacaA08: return "naca_a08";
-    case CamberFamily::kCircularArc: return "circular_arc";
-    case CamberFamily::kParabolic: return "parabolic";
+    case CamberFamily::kNacaA08:
+      return "naca_a08";
+    case CamberFamily::kCircularArc:
+      return "circular_arc";
+    case CamberFamily::kParabolic:
+      return "parabolic";
   }
   return "unknown";
 }
@@ -42,8 +57,8 @@ std::string to_string(CamberFamily family) {
 CamberFamily camber_family_from_string(const std::string& name) {
   for (auto f : {CamberFamily::kNacaA08, CamberFamily::kCircularArc, CamberFamily::kParabolic})
     if (to_string(f) == name) return f;
-  throw ValidationError({"camber_family = \"" + name +
-                         "\", violated constraint: one of naca_a08, circular_arc, parabolic"});
+  throw ValidationError(
+      {"camber_family = \"" + name + "\", violated constraint: one of naca_a08, circular_arc, parabolic"});
 }
 
 // ---- NACA a = 0.8 ------------------------------------------------------------
@@ -51,8 +66,9 @@ CamberFamily camber_family_from_string(const std::string& name) {
 double NacaA08MeanLine::z_unit_cl(double x) {
   x = clamp01(x);
   const double a = kA;
-  const double bracket = (half_sq_log(a - x) - half_sq_log(1.0 - x) + 0.25 * (1.0 - x) * (1.0 - x) -
-                          0.25 * (a - x) * (a - x)) / (1.0 - a);
+  const double bracket =
+      (half_sq_log(a - x) - half_sq_log(1.0 - x) + 0.25 * (1.0 - x) * (1.0 - x) - 0.25 * (a - x) * (a - x)) /
+      (1.0 - a);
   return a_series_k(a) * (bracket - lin_log(x) + a_series_g(a) - a_series_h(a) * x);
 }
 
@@ -75,7 +91,10 @@ UnitMax find_unit_max() {
   double lo = 0.3, hi = 0.7;
   for (int it = 0; it < 200 && hi - lo > 1e-13; ++it) {
     const double x1 = hi - r * (hi - lo), x2 = lo + r * (hi - lo);
-    if (NacaA08MeanLine::z_unit_cl(x1) < NacaA08MeanLine::z_unit_cl(x2)) lo = x1; else hi = x2;
+    if (NacaA08MeanLine::z_unit_cl(x1) < NacaA08MeanLine::z_unit_cl(x2))
+      lo = x1;
+    else
+      hi = x2;
   }
   const double x = 0.5 * (lo + hi);
   return {x, NacaA08MeanLine::z_unit_cl(x)};
@@ -86,8 +105,12 @@ const UnitMax& unit_max() {
 }
 }  // namespace
 
-double NacaA08MeanLine::max_camber_per_unit_cl() { return unit_max().z; }
-double NacaA08MeanLine::max_camber_location() { return unit_max().x; }
+double NacaA08MeanLine::max_camber_per_unit_cl() {
+  return unit_max().z;
+}
+double NacaA08MeanLine::max_camber_location() {
+  return unit_max().x;
+}
 
 NacaA08MeanLine::NacaA08MeanLine(double camber_ratio) : camber_ratio_(camber_ratio) {
   Validator v;
@@ -96,8 +119,12 @@ NacaA08MeanLine::NacaA08MeanLine(double camber_ratio) : camber_ratio_(camber_rat
   ideal_cl_ = camber_ratio / max_camber_per_unit_cl();
 }
 
-double NacaA08MeanLine::z(double x) const { return ideal_cl_ * z_unit_cl(x); }
-double NacaA08MeanLine::slope(double x) const { return ideal_cl_ * slope_unit_cl(x); }
+double NacaA08MeanLine::z(double x) const {
+  return ideal_cl_ * z_unit_cl(x);
+}
+double NacaA08MeanLine::slope(double x) const {
+  return ideal_cl_ * slope_unit_cl(x);
+}
 
 // ---- circular arc --------------------------------------------------------------
 
@@ -146,9 +173,12 @@ double ParabolicCamber::slope(double x) const {
 std::unique_ptr<CamberLine> make_camber_line(CamberFamily family, double camber_ratio,
                                              double draft_fraction) {
   switch (family) {
-    case CamberFamily::kNacaA08: return std::make_unique<NacaA08MeanLine>(camber_ratio);
-    case CamberFamily::kCircularArc: return std::make_unique<CircularArcCamber>(camber_ratio);
-    case CamberFamily::kParabolic: return std::make_unique<ParabolicCamber>(camber_ratio, draft_fraction);
+    case CamberFamily::kNacaA08:
+      return std::make_unique<NacaA08MeanLine>(camber_ratio);
+    case CamberFamily::kCircularArc:
+      return std::make_unique<CircularArcCamber>(camber_ratio);
+    case CamberFamily::kParabolic:
+      return std::make_unique<ParabolicCamber>(camber_ratio, draft_fraction);
   }
   throw ValidationError({"camber_family: unknown enumerator"});
 }

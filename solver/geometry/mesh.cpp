@@ -13,9 +13,8 @@ namespace {
 constexpr int kMaxPanels = 2000;
 
 void check_count(Validator& v, const std::string& field, int n) {
-  v.require(n >= 1 && n <= kMaxPanels, field + " = " + std::to_string(n) +
-                                           ", violated constraint: 1 <= " + field + " <= " +
-                                           std::to_string(kMaxPanels));
+  v.require(n >= 1 && n <= kMaxPanels, field + " = " + std::to_string(n) + ", violated constraint: 1 <= " +
+                                           field + " <= " + std::to_string(kMaxPanels));
 }
 
 }  // namespace
@@ -28,9 +27,15 @@ std::vector<double> spacing_values(int n, Spacing spacing) {
   for (int k = 0; k <= n; ++k) {
     const double s = static_cast<double>(k) / n;
     switch (spacing) {
-      case Spacing::kEqual: t[k] = s; break;
-      case Spacing::kFullCosine: t[k] = 0.5 * (1.0 - std::cos(constants::kPi * s)); break;
-      case Spacing::kHalfCosine: t[k] = 1.0 - std::cos(0.5 * constants::kPi * s); break;
+      case Spacing::kEqual:
+        t[k] = s;
+        break;
+      case Spacing::kFullCosine:
+        t[k] = 0.5 * (1.0 - std::cos(constants::kPi * s));
+        break;
+      case Spacing::kHalfCosine:
+        t[k] = 1.0 - std::cos(0.5 * constants::kPi * s);
+        break;
     }
   }
   t.front() = 0.0;  // exact ends whatever the round-off of cos
@@ -51,7 +56,8 @@ StructuredGrid mesh(const MouldSurface& surface, int n_chord_panels, int n_span_
   const GridParameters p = mesh_parameters(n_chord_panels, n_span_panels, chord, span);
   StructuredGrid g(n_chord_panels + 1, n_span_panels + 1);
   for (int j = 0; j < g.nj; ++j)
-    for (int i = 0; i < g.ni; ++i) g.at(i, j) = surface.point(p.u[static_cast<size_t>(i)], p.v[static_cast<size_t>(j)]);
+    for (int i = 0; i < g.ni; ++i)
+      g.at(i, j) = surface.point(p.u[static_cast<size_t>(i)], p.v[static_cast<size_t>(j)]);
   return g;
 }
 

@@ -37,9 +37,18 @@ struct CamberSample {
 };
 CamberSample sample_camber(CamberFamily fam, double f, double d, double x) {
   switch (fam) {
-    case CamberFamily::kNacaA08: { const NacaA08MeanLine c(f); return {c.z(x), c.slope(x)}; }
-    case CamberFamily::kCircularArc: { const CircularArcCamber c(f); return {c.z(x), c.slope(x)}; }
-    case CamberFamily::kParabolic: { const ParabolicCamber c(f, d); return {c.z(x), c.slope(x)}; }
+    case CamberFamily::kNacaA08: {
+      const NacaA08MeanLine c(f);
+      return {c.z(x), c.slope(x)};
+    }
+    case CamberFamily::kCircularArc: {
+      const CircularArcCamber c(f);
+      return {c.z(x), c.slope(x)};
+    }
+    case CamberFamily::kParabolic: {
+      const ParabolicCamber c(f, d);
+      return {c.z(x), c.slope(x)};
+    }
   }
   return {0.0, 0.0};
 }
@@ -81,9 +90,15 @@ double MouldSurface::chord_m(double v) const {
   return straight + plan_.roach_m * roach_factor_ * roach_shape(plan_.roach_shape, v);
 }
 
-double MouldSurface::camber_ratio(double v) const { return camber_(v); }
-double MouldSurface::draft_fraction(double v) const { return draft_(v); }
-double MouldSurface::twist_deg(double v) const { return twist_(v) - twist_(0.0); }
+double MouldSurface::camber_ratio(double v) const {
+  return camber_(v);
+}
+double MouldSurface::draft_fraction(double v) const {
+  return draft_(v);
+}
+double MouldSurface::twist_deg(double v) const {
+  return twist_(v) - twist_(0.0);
+}
 
 Vec3 MouldSurface::point_boat(double u, double v) const {
   const double th = chord_angle_deg(v) * kDeg;
@@ -115,6 +130,8 @@ Vec3 MouldSurface::d_dv(double u, double v) const {
   return (point(u, hi) - point(u, lo)) / (hi - lo);
 }
 
-Vec3 MouldSurface::normal(double u, double v) const { return d_du(u, v).cross(d_dv(u, v)).normalized(); }
+Vec3 MouldSurface::normal(double u, double v) const {
+  return d_du(u, v).cross(d_dv(u, v)).normalized();
+}
 
 }  // namespace telltale::geometry

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <string>
 
 #include "geometry/sail.h"
 
@@ -12,7 +13,9 @@ namespace {
 
 constexpr double kTolUv = 1e-10;
 
-double dist2(const MouldSurface& s, double u, double v, const Vec3& q) { return (s.point(u, v) - q).squaredNorm(); }
+double dist2(const MouldSurface& s, double u, double v, const Vec3& q) {
+  return (s.point(u, v) - q).squaredNorm();
+}
 
 // Best of a coarse 11 x 11 lattice: a start inside the right basin of attraction.
 std::array<double, 2> coarse_start(const MouldSurface& s, const Vec3& q) {
@@ -21,7 +24,10 @@ std::array<double, 2> coarse_start(const MouldSurface& s, const Vec3& q) {
   for (int j = 0; j <= 10; ++j)
     for (int i = 0; i <= 10; ++i) {
       const double d = dist2(s, i / 10.0, j / 10.0, q);
-      if (d < best_d) { best_d = d; best = {i / 10.0, j / 10.0}; }
+      if (d < best_d) {
+        best_d = d;
+        best = {i / 10.0, j / 10.0};
+      }
     }
   return best;
 }
@@ -45,6 +51,11 @@ Eigen::Vector2d gn_step(const MouldSurface& s, double u, double v, const Vec3& q
 }  // namespace
 
 SurfaceProjection project(const MouldSurface& s, const Vec3& q, int max_iterations) {
+  Validator val;
+  val.require(q.allFinite(), "project: point = (" + std::to_string(q.x()) + ", " + std::to_string(q.y()) +
+                                 ", " + std::to_string(q.z()) + "), violated constraint: finite coordinates");
+  val.in_range("project: max_iterations", max_iterations, 1, 10000);
+  val.throw_if_any();
   auto [u, v] = coarse_start(s, q);
   SurfaceProjection out;
   double f = dist2(s, u, v, q);
@@ -59,7 +70,11 @@ SurfaceProjection project(const MouldSurface& s, const Vec3& q, int max_iteratio
       if (fn <= f) break;
     }
     const double moved = std::max(std::abs(un - u), std::abs(vn - v));
-    if (fn <= f) { u = un; v = vn; f = fn; }
+    if (fn <= f) {
+      u = un;
+      v = vn;
+      f = fn;
+    }
     if (moved < kTolUv || !(fn <= f)) {
       out.status = ProjectionStatus::kConverged;
       break;

@@ -6,8 +6,11 @@ namespace {
 
 // A cruising mould: deeper low, flatter and more open high, draft near 45%.
 std::vector<MouldStation> main_stations() {
-  return {{0.0, 0.08, 0.45, 0.0}, {0.25, 0.11, 0.45, 3.0}, {0.5, 0.12, 0.45, 6.0},
-          {0.75, 0.11, 0.47, 10.0}, {1.0, 0.08, 0.50, 15.0}};
+  return {{0.0, 0.08, 0.45, 0.0},
+          {0.25, 0.11, 0.45, 3.0},
+          {0.5, 0.12, 0.45, 6.0},
+          {0.75, 0.11, 0.47, 10.0},
+          {1.0, 0.08, 0.50, 15.0}};
 }
 std::vector<MouldStation> headsail_stations() {
   return {{0.0, 0.10, 0.40, 0.0}, {0.5, 0.12, 0.40, 6.0}, {1.0, 0.09, 0.45, 12.0}};
@@ -30,14 +33,15 @@ SailPlan mainsail(const std::string& name, double mast_x_m, double luff_m, doubl
   return s;
 }
 
-SailPlan headsail(const std::string& name, Vec3 tack, Vec3 head, double foot_m, double sheet_deg) {
+SailPlan headsail(const std::string& name, const Vec3& tack, const Vec3& head, double foot_m,
+                  double sheet_deg) {
   SailPlan s;
   s.name = name;
   s.tack_gff_m = tack;
   s.luff_input = LuffInput::kHeadPoint;
   s.head_gff_m = head;  // along the forestay, raked aft
   s.foot_chord_m = foot_m;
-  s.head_chord_m = 0.08;  // a headsail head is nearly a point; keep panels non-degenerate
+  s.head_chord_m = 0.08;                     // a headsail head is nearly a point; keep panels non-degenerate
   s.roach_m = -0.01 * (head - tack).norm();  // slightly hollow leech
   s.sheeting_angle_deg = sheet_deg;
   s.stations = headsail_stations();

@@ -15,7 +15,9 @@ constexpr double kDeg = constants::kDegToRad;
 constexpr int kMaxStations = 12;
 constexpr double kMaxLength_m = 200.0;  // a J-class main's luff is ~50 m: generous
 
-bool finite(const Vec3& p) { return p.allFinite(); }
+bool finite(const Vec3& p) {
+  return p.allFinite();
+}
 
 std::string fmt(double x) {
   std::ostringstream os;
@@ -25,9 +27,9 @@ std::string fmt(double x) {
 
 void validate_stations(const SailPlan& s, const std::string& pre, Validator& v) {
   const int n = static_cast<int>(s.stations.size());
-  v.require(n >= 1 && n <= kMaxStations, pre + "stations.size() = " + std::to_string(n) +
-                                             ", violated constraint: 1 <= stations.size() <= " +
-                                             std::to_string(kMaxStations));
+  v.require(n >= 1 && n <= kMaxStations,
+            pre + "stations.size() = " + std::to_string(n) +
+                ", violated constraint: 1 <= stations.size() <= " + std::to_string(kMaxStations));
   for (int k = 0; k < n; ++k) {
     const MouldStation& st = s.stations[static_cast<size_t>(k)];
     const std::string f = pre + "stations[" + std::to_string(k) + "].";
@@ -37,10 +39,9 @@ void validate_stations(const SailPlan& s, const std::string& pre, Validator& v) 
     v.in_range(f + "twist_deg", st.twist_deg, -60.0, 60.0, " deg");
     if (k > 0) {
       const double prev = s.stations[static_cast<size_t>(k - 1)].height_fraction;
-      v.require(st.height_fraction > prev,
-                f + "height_fraction = " + fmt(st.height_fraction) +
-                    ", violated constraint: > stations[" + std::to_string(k - 1) +
-                    "].height_fraction = " + fmt(prev) + " (strictly increasing)");
+      v.require(st.height_fraction > prev, f + "height_fraction = " + fmt(st.height_fraction) +
+                                               ", violated constraint: > stations[" + std::to_string(k - 1) +
+                                               "].height_fraction = " + fmt(prev) + " (strictly increasing)");
     }
   }
 }
@@ -105,7 +106,9 @@ Eigen::Matrix3d RigAttitude::rotation() const {
   return heel * yaw;
 }
 
-Vec3 RigAttitude::to_gff(const Vec3& p_boat_m) const { return rotation() * p_boat_m; }
+Vec3 RigAttitude::to_gff(const Vec3& p_boat_m) const {
+  return rotation() * p_boat_m;
+}
 
 Validator Rig::validate() const {
   Validator v;

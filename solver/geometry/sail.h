@@ -40,8 +40,8 @@ struct SailPlan {
   Vec3 tack_gff_m{0.0, 0.0, 1.0};
   LuffInput luff_input = LuffInput::kHeadPoint;
   Vec3 head_gff_m{0.0, 0.0, 11.0};  ///< used when luff_input == kHeadPoint
-  double luff_length_m = 10.0;       ///< used when luff_input == kLengthAndRake
-  double luff_rake_deg = 0.0;        ///< ... head moves aft (+X) for a positive rake
+  double luff_length_m = 10.0;      ///< used when luff_input == kLengthAndRake
+  double luff_rake_deg = 0.0;       ///< ... head moves aft (+X) for a positive rake
   /// Luff curve (mast bend / luff round): max offset at mid-luff, parabolic 4 v (1 - v),
   /// perpendicular to the luff in the plane of the luff and the X axis; + is forward (-X).
   double luff_curve_m = 0.0;
@@ -110,8 +110,8 @@ class MouldSurface {
   RigAttitude attitude_;
   Eigen::Matrix3d rotation_;
   Vec3 head_m_;
-  Vec3 luff_curve_dir_;   // unit, forward, in the plane of luff and X
-  double roach_factor_;   // chord extension per metre of perpendicular roach
+  Vec3 luff_curve_dir_;  // unit, forward, in the plane of luff and X
+  double roach_factor_;  // chord extension per metre of perpendicular roach
   MonotoneCubic camber_, draft_, twist_;
 };
 
@@ -129,6 +129,7 @@ struct SurfaceProjection {
 
 /// Closest point of the mould to q (u, v clamped to [0,1]): coarse 11 x 11 search, then
 /// Gauss-Newton on (u, v) with the bounds as an active set. Tolerance 1e-10 in (u, v).
+/// Throws ValidationError if q is not finite or max_iterations is outside [1, 10000].
 SurfaceProjection project(const MouldSurface& surface, const Vec3& q_gff_m, int max_iterations = 50);
 
 /// Several sails, one attitude.

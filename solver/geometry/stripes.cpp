@@ -20,8 +20,8 @@ void validate_input(const StructuredGrid& g, double h) {
             "grid = " + std::to_string(g.ni) + " x " + std::to_string(g.nj) +
                 ", violated constraint: ni >= 3, nj >= 2, points = ni * nj");
   for (size_t k = 0; v.ok() && k < g.points_gff_m.size(); ++k)
-    v.require(g.points_gff_m[k].allFinite(), "grid vertex " + std::to_string(k % g.ni) + "," +
-                                                 std::to_string(k / g.ni) + " is not finite");
+    v.require(g.points_gff_m[k].allFinite(),
+              "grid vertex " + std::to_string(k % g.ni) + "," + std::to_string(k / g.ni) + " is not finite");
   v.throw_if_any();
 }
 
@@ -53,7 +53,10 @@ ChordFrame chord_frame(const std::vector<Vec3>& p) {
   for (const Vec3& q : p) {
     const Vec3 r = q - p.front();
     const Vec3 perp = r - r.dot(e1) * e1;
-    if (perp.norm() > best) { best = perp.norm(); e2 = perp; }
+    if (perp.norm() > best) {
+      best = perp.norm();
+      e2 = perp;
+    }
   }
   if (best > 0.0) e2.normalize();
   ChordFrame f;
@@ -98,7 +101,9 @@ void end_angles(const ChordFrame& f, StripeSection& out) {
   out.exit_angle_deg = -std::atan(b.b + 2 * b.c * f.s[n - 1]) / kDeg;
 }
 
-double horizontal_angle_deg(const Vec3& chord) { return std::atan2(chord.y(), chord.x()) / kDeg; }
+double horizontal_angle_deg(const Vec3& chord) {
+  return std::atan2(chord.y(), chord.x()) / kDeg;
+}
 
 }  // namespace
 

@@ -19,13 +19,13 @@ struct StripeSection {
   double height_fraction = 0.0;
   /// The cut, luff -> leech, one point per grid column i [GFF, m].
   std::vector<Vec3> points_gff_m;
-  double chord_m = 0.0;            ///< |leech point - luff point|
-  double camber_percent = 0.0;     ///< 100 * max distance from the chord line / chord
-  double draft_percent = 0.0;      ///< 100 * chordwise position of that max / chord
-  double entry_angle_deg = 0.0;    ///< tangent at the luff vs the chord line (+ for a normal camber)
-  double exit_angle_deg = 0.0;     ///< tangent at the leech vs the chord line (+ for a normal camber)
-  double chord_angle_deg = 0.0;    ///< horizontal projection of the chord, from +X (+ towards +Y)
-  double twist_deg = 0.0;          ///< chord_angle_deg minus the foot section's (height 0)
+  double chord_m = 0.0;          ///< |leech point - luff point|
+  double camber_percent = 0.0;   ///< 100 * max distance from the chord line / chord
+  double draft_percent = 0.0;    ///< 100 * chordwise position of that max / chord
+  double entry_angle_deg = 0.0;  ///< tangent at the luff vs the chord line (+ for a normal camber)
+  double exit_angle_deg = 0.0;   ///< tangent at the leech vs the chord line (+ for a normal camber)
+  double chord_angle_deg = 0.0;  ///< horizontal projection of the chord, from +X (+ towards +Y)
+  double twist_deg = 0.0;        ///< chord_angle_deg minus the foot section's (height 0)
   StripeStatus status = StripeStatus::kOk;
 };
 

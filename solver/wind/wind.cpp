@@ -14,8 +14,8 @@ constexpr double kDeg = constants::kDegToRad;
 double table_factor(const std::vector<std::pair<double, double>>& t, double z) {
   if (z <= t.front().first) return t.front().second;
   if (z >= t.back().first) return t.back().second;
-  const auto hi = std::upper_bound(t.begin(), t.end(), z,
-                                   [](double zz, const std::pair<double, double>& p) { return zz < p.first; });
+  const auto hi = std::upper_bound(
+      t.begin(), t.end(), z, [](double zz, const std::pair<double, double>& p) { return zz < p.first; });
   const auto lo = hi - 1;
   const double s = (z - lo->first) / (hi->first - lo->first);
   return lo->second + s * (hi->second - lo->second);
@@ -28,10 +28,10 @@ void validate_table(const std::vector<std::pair<double, double>>& t, const std::
     v.in_range(f + "z_m", t[k].first, 0.0, 1000.0, " m");
     v.in_range(f + "factor", t[k].second, 0.0, 10.0);
     if (k > 0)
-      v.require(t[k].first > t[k - 1].first,
-                f + "z_m = " + std::to_string(t[k].first) + ", violated constraint: > table[" +
-                    std::to_string(k - 1) + "].z_m = " + std::to_string(t[k - 1].first) +
-                    " (strictly increasing)");
+      v.require(t[k].first > t[k - 1].first, f + "z_m = " + std::to_string(t[k].first) +
+                                                 ", violated constraint: > table[" + std::to_string(k - 1) +
+                                                 "].z_m = " + std::to_string(t[k - 1].first) +
+                                                 " (strictly increasing)");
   }
 }
 
@@ -39,30 +39,38 @@ void validate_table(const std::vector<std::pair<double, double>>& t, const std::
 
 std::string to_string(GradientKind kind) {
   switch (kind) {
-    case GradientKind::kUniform: return "uniform";
-    case GradientKind::kPowerLaw: return "power_law";
-    case GradientKind::kLogLaw: return "log_law";
-    case GradientKind::kTable: return "table";
+    case GradientKind::kUniform:
+      return "uniform";
+    case GradientKind::kPowerLaw:
+      return "power_law";
+    case GradientKind::kLogLaw:
+      return "log_law";
+    case GradientKind::kTable:
+      return "table";
   }
   return "unknown";
 }
 
 GradientKind gradient_kind_from_string(const std::string& name) {
-  for (auto k : {GradientKind::kUniform, GradientKind::kPowerLaw, GradientKind::kLogLaw, GradientKind::kTable})
+  for (auto k :
+       {GradientKind::kUniform, GradientKind::kPowerLaw, GradientKind::kLogLaw, GradientKind::kTable})
     if (to_string(k) == name) return k;
-  throw ValidationError({"gradient.kind = \"" + name +
-                         "\", violated constraint: one of uniform, power_law, log_law, table"});
+  throw ValidationError(
+      {"gradient.kind = \"" + name + "\", violated constraint: one of uniform, power_law, log_law, table"});
 }
 
 double WindGradient::factor(double z_m, double h_w) const {
   const double z = std::max(z_m, kMinGradientHeight_m);
   switch (kind) {
-    case GradientKind::kUniform: return 1.0;
-    case GradientKind::kPowerLaw: return std::pow(z / h_w, power_exponent);
+    case GradientKind::kUniform:
+      return 1.0;
+    case GradientKind::kPowerLaw:
+      return std::pow(z / h_w, power_exponent);
     case GradientKind::kLogLaw:
       // Below z0 the log law turns negative: hold f = 0 there.
       return std::log(std::max(z, roughness_z0_m) / roughness_z0_m) / std::log(h_w / roughness_z0_m);
-    case GradientKind::kTable: return table.empty() ? 1.0 : table_factor(table, z);
+    case GradientKind::kTable:
+      return table.empty() ? 1.0 : table_factor(table, z);
   }
   return 1.0;
 }
@@ -117,7 +125,9 @@ std::unique_ptr<OnsetFlow> make_onset_flow(const WindSpec& spec) {
   return std::make_unique<TrueWindOnsetFlow>(spec);
 }
 
-double reference_speed_mps(const OnsetFlow& flow, double z_ref_m) { return flow.apparent_speed_mps(z_ref_m); }
+double reference_speed_mps(const OnsetFlow& flow, double z_ref_m) {
+  return flow.apparent_speed_mps(z_ref_m);
+}
 
 double total_head_H(const OnsetFlow& flow, double z_m, double V_R_mps) {
   Validator v;

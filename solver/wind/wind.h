@@ -16,8 +16,12 @@
 namespace telltale::wind {
 
 inline constexpr double kMpsPerKnot = 1852.0 / 3600.0;  // 1 kn = 1852 m/h (exact)
-inline constexpr double knots_to_mps(double kn) { return kn * kMpsPerKnot; }
-inline constexpr double mps_to_knots(double mps) { return mps / kMpsPerKnot; }
+inline constexpr double knots_to_mps(double kn) {
+  return kn * kMpsPerKnot;
+}
+inline constexpr double mps_to_knots(double mps) {
+  return mps / kMpsPerKnot;
+}
 
 /// Heights at or below this are evaluated here (power and log laws are singular at 0).
 inline constexpr double kMinGradientHeight_m = 1e-3;
@@ -51,13 +55,13 @@ struct WindGradient {
 
 struct WindSpec {
   WindMode mode = WindMode::kTrueWind;
-  double true_wind_speed_mps = 6.0;    ///< V_T at reference_height_m
-  double reference_height_m = 10.0;    ///< H_W
+  double true_wind_speed_mps = 6.0;  ///< V_T at reference_height_m
+  double reference_height_m = 10.0;  ///< H_W
   WindGradient gradient;
-  double true_wind_angle_deg = 40.0;   ///< gamma from the course, > 0 port tack
-  double boat_speed_mps = 3.0;         ///< V_B along the course (-X)
-  double apparent_angle_deg = 25.0;    ///< beta, kApparentDirect only
-  double apparent_speed_mps = 10.0;    ///< |V_A|, kApparentDirect only
+  double true_wind_angle_deg = 40.0;  ///< gamma from the course, > 0 port tack
+  double boat_speed_mps = 3.0;        ///< V_B along the course (-X)
+  double apparent_angle_deg = 25.0;   ///< beta, kApparentDirect only
+  double apparent_speed_mps = 10.0;   ///< |V_A|, kApparentDirect only
 
   /// Every field the mode uses is checked (name, value, limit).
   Validator validate(const std::string& prefix = "wind.") const;

@@ -14,12 +14,17 @@ std::pair<double, double> sampled_max(const tg::CamberLine& c) {
   double xb = 0, zb = -1;
   for (int k = 0; k <= 100000; ++k) {
     const double x = k / 100000.0;
-    if (c.z(x) > zb) { zb = c.z(x); xb = x; }
+    if (c.z(x) > zb) {
+      zb = c.z(x);
+      xb = x;
+    }
   }
   return {xb, zb};
 }
 // Central-difference slope to compare with the analytic one.
-double fd_slope(const tg::CamberLine& c, double x) { return (c.z(x + 1e-6) - c.z(x - 1e-6)) / 2e-6; }
+double fd_slope(const tg::CamberLine& c, double x) {
+  return (c.z(x + 1e-6) - c.z(x - 1e-6)) / 2e-6;
+}
 }  // namespace
 
 TEST(NacaA08, UnitLineMaxCamberMatchesValidationB1) {
@@ -32,8 +37,8 @@ TEST(NacaA08, UnitLineMaxCamberMatchesValidationB1) {
 TEST(NacaA08, ScaledToCamberRatioGivesPaperIdealCl) {
   const tg::NacaA08MeanLine line(0.125);
   const auto [x, z] = sampled_max(line);
-  EXPECT_NEAR(z, 0.125, 1e-9);         // scaled so that max camber = f/c (sampled at the peak)
-  EXPECT_NEAR(x, 0.5153, 1e-4);        // peak location, sampling resolution 1e-5
+  EXPECT_NEAR(z, 0.125, 1e-9);   // scaled so that max camber = f/c (sampled at the peak)
+  EXPECT_NEAR(x, 0.5153, 1e-4);  // peak location, sampling resolution 1e-5
   // Paper Test 2 / validation A3: f/c 0.125 -> Cl_i 1.841. The paper divides by the
   // rounded 0.0679; the exact 0.067943 gives 1.8398, so 0.1% covers the rounding.
   EXPECT_NEAR(line.ideal_cl(), 1.841, 1.841e-3);
@@ -44,7 +49,8 @@ TEST(NacaA08, ScaledToCamberRatioGivesPaperIdealCl) {
 TEST(NacaA08, SlopeIsDerivativeOfOrdinate) {
   const tg::NacaA08MeanLine line(0.1);
   for (double x : {0.05, 0.3, 0.515, 0.79, 0.81, 0.95})  // both sides of the kink region at a = 0.8
-    EXPECT_NEAR(line.slope(x), fd_slope(line, x), 1e-6) << "x = " << x;  // FD error ~h^2 f''' ~1e-9, round-off 1e-10
+    EXPECT_NEAR(line.slope(x), fd_slope(line, x), 1e-6)
+        << "x = " << x;                         // FD error ~h^2 f''' ~1e-9, round-off 1e-10
   EXPECT_TRUE(std::isfinite(line.slope(0.0)));  // log singularity evaluated at 1e-9
   EXPECT_GT(line.slope(0.0), 1.0);
 }
@@ -58,8 +64,7 @@ TEST(CircularArc, GeometryIsExact) {
   EXPECT_NEAR(arc.z(0.0), 0.0, 1e-15);
   EXPECT_NEAR(arc.z(1.0), 0.0, 1e-15);
   // Every point lies on the circle centred (0.5, f - R): distance R to 1e-15 (round-off).
-  for (double x = 0.0; x <= 1.0; x += 0.05)
-    EXPECT_NEAR(std::hypot(x - 0.5, arc.z(x) - (f - R)), R, 1e-14);
+  for (double x = 0.0; x <= 1.0; x += 0.05) EXPECT_NEAR(std::hypot(x - 0.5, arc.z(x) - (f - R)), R, 1e-14);
   // End tangent angle = 2 atan(2f) (tangent-chord angle = twice the inscribed angle).
   EXPECT_NEAR(std::atan(arc.slope(0.0)), 2 * std::atan(2 * f), 1e-14);
   EXPECT_NEAR(std::atan(-arc.slope(1.0)), 2 * std::atan(2 * f), 1e-14);
@@ -72,9 +77,9 @@ TEST(Parabolic, DraftPositionIsHonoured) {
     const auto [x, z] = sampled_max(p);
     EXPECT_NEAR(x, d, 1e-5) << "draft " << d;  // sampling resolution 1e-5
     EXPECT_NEAR(z, 0.1, 1e-12);
-    EXPECT_NEAR(p.slope(d), 0.0, 1e-15);                  // C1 join at the draft
-    EXPECT_NEAR(p.slope(0.0), 2 * 0.1 / d, 1e-14);        // entry 2f/d
-    EXPECT_NEAR(p.slope(1.0), -2 * 0.1 / (1 - d), 1e-14); // exit -2f/(1-d)
+    EXPECT_NEAR(p.slope(d), 0.0, 1e-15);                   // C1 join at the draft
+    EXPECT_NEAR(p.slope(0.0), 2 * 0.1 / d, 1e-14);         // entry 2f/d
+    EXPECT_NEAR(p.slope(1.0), -2 * 0.1 / (1 - d), 1e-14);  // exit -2f/(1-d)
   }
   const tg::ParabolicCamber single(0.1, 0.5);  // d = 0.5 is 4 f x (1 - x)
   EXPECT_NEAR(single.z(0.2), 4 * 0.1 * 0.2 * 0.8, 1e-15);

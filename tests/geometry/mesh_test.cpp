@@ -61,6 +61,19 @@ TEST(Projection, RecoversParametersOfOffsetPoints) {
     }
 }
 
+TEST(Projection, FarPointsAndBadInput) {
+  const tg::MouldSurface s(tg::paper_test2_sail());
+  for (double off : {-1.0, 0.5, 2.0}) {  // up to 2 m off a 3.5 m chord, both faces
+    const Vec3 q = s.point(0.4, 0.5) + off * s.normal(0.4, 0.5);
+    const auto r = tg::project(s, q);
+    EXPECT_EQ(r.status, tg::ProjectionStatus::kConverged) << "offset " << off;
+    EXPECT_NEAR(r.distance_m, std::abs(off), 1e-8)
+        << "offset " << off;  // the foot of the normal is the closest point
+    EXPECT_NEAR(r.u, 0.4, 1e-6);
+  }
+  EXPECT_THROW((void)tg::project(s, Vec3(NAN, 0, 0)), telltale::ValidationError);
+}
+
 TEST(Projection, ClampsToTheEdges) {
   const tg::MouldSurface s(tg::paper_test2_sail());
   const auto r = tg::project(s, s.point(1.0, 0.5) + Vec3(2.0, 0.0, 0.0) + Vec3(0, 0, 0.1));

@@ -88,7 +88,8 @@ TEST(SailPlan, TwistFollowsStationsMonotonically) {
   tg::SailPlan p = tg::paper_test2_sail();
   p.stations = {{0.0, 0.1, 0.5, 0.0}, {0.3, 0.12, 0.5, 4.0}, {0.7, 0.12, 0.5, 9.0}, {1.0, 0.08, 0.5, 15.0}};
   const tg::MouldSurface s(p);
-  for (const auto& st : p.stations) EXPECT_NEAR(chord_angle(s, st.height_fraction), 13.5 + st.twist_deg, 1e-10);
+  for (const auto& st : p.stations)
+    EXPECT_NEAR(chord_angle(s, st.height_fraction), 13.5 + st.twist_deg, 1e-10);
   // PCHIP: between stations the twist stays within the neighbours (no overshoot) and
   // the camber plateau between two equal stations stays flat.
   double prev = -1e9;

@@ -74,8 +74,8 @@ TEST(Stripes, NacaA08DraftIs515Percent) {
   // validation B1: the a=0.8 line peaks at x/c 0.515 (0.5153 exact). 30 panels
   // (validation A3 grid): the 3-point vertex fit gives 51.528%, 1e-4 from the peak.
   const auto s = tg::analyse_stripe(grid(uniform_sail(tg::CamberFamily::kNacaA08, 0.125), 30, 10), 0.5);
-  EXPECT_NEAR(s.draft_percent, 51.5, 0.05);   // B1 quotes 3 figures
-  EXPECT_NEAR(s.camber_percent, 12.5, 1e-3);  // vertex fit error 1e-5 relative at 30 panels
+  EXPECT_NEAR(s.draft_percent, 51.5, 0.05);        // B1 quotes 3 figures
+  EXPECT_NEAR(s.camber_percent, 12.5, 1e-3);       // vertex fit error 1e-5 relative at 30 panels
   EXPECT_GT(s.entry_angle_deg, s.exit_angle_deg);  // log-singular entry, finite exit
 }
 
@@ -83,7 +83,8 @@ TEST(Stripes, TwistOfATwistedMouldIsRecovered) {
   // Circular arcs: the peak is at mid-chord, a vertex of the even grid, so the camber
   // is exact too while it varies with height.
   tg::SailPlan p = uniform_sail(tg::CamberFamily::kCircularArc, 0.1);
-  p.stations = {{0.0, 0.1, 0.5, 0.0}, {0.4, 0.12, 0.45, 5.0}, {0.8, 0.11, 0.45, 11.0}, {1.0, 0.09, 0.5, 16.0}};
+  p.stations = {
+      {0.0, 0.1, 0.5, 0.0}, {0.4, 0.12, 0.45, 5.0}, {0.8, 0.11, 0.45, 11.0}, {1.0, 0.09, 0.5, 16.0}};
   const tg::MouldSurface m(p);
   const auto g = tg::mesh(m, 30, 20, tg::Spacing::kEqual, tg::Spacing::kEqual);
   for (double h : {0.25, 0.5, 0.75, 0.8}) {  // all on j-lines of the 20-panel equal grid
@@ -98,7 +99,8 @@ TEST(Stripes, TwistOfATwistedMouldIsRecovered) {
   const double v0 = 0.6, v1 = 0.65, vm = 0.6125;
   double curv = 0.0;  // max |theta''| on [v0, v1] by central differences
   for (double v = v0; v <= v1; v += 0.005)
-    curv = std::max(curv, std::abs(m.twist_deg(v + 1e-3) - 2 * m.twist_deg(v) + m.twist_deg(v - 1e-3)) / 1e-6);
+    curv =
+        std::max(curv, std::abs(m.twist_deg(v + 1e-3) - 2 * m.twist_deg(v) + m.twist_deg(v - 1e-3)) / 1e-6);
   const auto mid = tg::analyse_stripe(g, vm);
   EXPECT_NEAR(mid.twist_deg, m.twist_deg(vm), (v1 - v0) * (v1 - v0) / 8 * curv + 1e-6);
   std::printf("twist between j-lines: %.5f deg vs mould %.5f deg (bound %.5f)\n", mid.twist_deg,

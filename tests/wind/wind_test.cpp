@@ -53,7 +53,7 @@ TEST(Wind, GradientLaws) {
   tw::WindGradient g;  // power 1/7
   EXPECT_NEAR(g.factor(10, 10), 1.0, 1e-15);
   EXPECT_NEAR(g.factor(20, 10), std::pow(2.0, 1.0 / 7.0), 1e-15);
-  EXPECT_TRUE(std::isfinite(g.factor(0.0, 10)));   // z <= 0 clamped to 1 mm
+  EXPECT_TRUE(std::isfinite(g.factor(0.0, 10)));  // z <= 0 clamped to 1 mm
   EXPECT_GT(g.factor(-3.0, 10), 0.0);
   g.kind = tw::GradientKind::kLogLaw;
   g.roughness_z0_m = 1e-3;
@@ -100,7 +100,8 @@ TEST(Wind, UnitsAndValidation) {
   w.gradient.kind = tw::GradientKind::kTable;
   w.gradient.table = {{5, 1.0}, {3, 1.1}};
   const std::string m = w.validate().message();
-  EXPECT_NE(m.find("wind.true_wind_speed_mps = -1 m/s, violated constraint: 0 m/s <="), std::string::npos) << m;
+  EXPECT_NE(m.find("wind.true_wind_speed_mps = -1 m/s, violated constraint: 0 m/s <="), std::string::npos)
+      << m;
   EXPECT_NE(m.find("wind.gradient.table[1].z_m"), std::string::npos) << m;
   EXPECT_THROW((void)tw::make_onset_flow(w), telltale::ValidationError);
   EXPECT_THROW((void)tw::gradient_kind_from_string("cubic"), telltale::ValidationError);
