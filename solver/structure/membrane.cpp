@@ -113,10 +113,13 @@ Result Membrane::solve_equilibrium(const NodeLoads& loads, const SolveOptions& o
   res.termination = Termination::kMaxIterations;
   const double dtol = opt.displacement_tolerance_rel * model_->size_m;
   int it = 0;
+  bool last_singular = false;
+  std::string singular_message;
   for (int ls = 1; ls <= opt.load_steps; ++ls) {
     const double lf = static_cast<double>(ls) / opt.load_steps;
     res.termination = Termination::kMaxIterations;
     double last_update = HUGE_VAL, last_scale = 0.0;
+    last_singular = false;
     for (; it < opt.max_iterations; ++it) {
       if (opt.cancel && opt.cancel->cancel_requested()) {
         res.termination = Termination::kCancelled;
@@ -139,6 +142,8 @@ Result Membrane::solve_equilibrium(const NodeLoads& loads, const SolveOptions& o
         break;
       }
       res.history.push_back({it + 1, lf, u.residual_before_N, u.max_update_m, u.step_scale});
+      last_singular = u.singular;
+      if (u.singular) singular_message = u.message;
       last_update = u.max_update_m;
       last_scale = u.step_scale;
       if (u.residual_after_N <= ftol) {
@@ -157,6 +162,10 @@ Result Membrane::solve_equilibrium(const NodeLoads& loads, const SolveOptions& o
     if (res.termination != Termination::kConverged) break;
   }
   res.iterations = it;
+  if (res.termination == Termination::kMaxIterations && last_singular) {
+    res.termination = Termination::kMechanism;
+    res.message = singular_message + "; not converged in " + std::to_string(it) + " iterations";
+  }
   if (res.termination == Termination::kMaxIterations) {
     const NewtonUpdate e = evaluate(*model_, x, loads, 1.0);
     res.termination = classify_failure(*model_, e.max_strain, res.message);
@@ -196,6 +205,7 @@ StepReport Membrane::relax_step(const NodeLoads& loads, double damping, const So
   rep.residual_after_N = u.residual_after_N;
   rep.max_update_m = u.max_update_m;
   rep.step_scale = u.step_scale;
+  if (u.singular && u.status == Termination::kConverged) rep.message = u.message;  // warn, step applied
   if (u.status == Termination::kConverged && u.max_strain >= 0.95 / (2.0 * model_->spec.poisson_ratio) &&
       model_->spec.poisson_ratio > 0.0) {
     rep.status = classify_failure(*model_, u.max_strain, rep.message);

@@ -122,6 +122,9 @@ struct MembraneSpec {
   /// tensioned membrane (discrete Poisson problem, zero on supported nodes); its sign follows
   /// the net normal load of the first solve. 0 = start exactly from the mould.
   double initial_normal_displacement_m = 0.01;
+  /// Scale that shape (one-mode Ritz balance of load and cord work, amplitude >= the value
+  /// above) before the first Newton update: a good start for large deflections (validation A2).
+  bool fit_initial_amplitude = true;
   /// Mould parameters of the grid rows/columns (size ni / nj, increasing from 0 to 1). Empty:
   /// uniform. structures_grid.h fills them.
   std::vector<double> grid_u;

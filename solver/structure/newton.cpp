@@ -44,6 +44,61 @@ void apply(const Model& m, std::vector<Vec3>& x, const Eigen::VectorXd& dx, doub
   }
 }
 
+// One-mode Ritz balance: the amplitude in [lo, hi] where the mode's generalised force changes
+// sign (load work = cord work), by doubling then bisection. Returns lo if the load never
+// balances inside hi (then Newton starts from the small displacement, as in the paper).
+template <class F>
+double balance_amplitude(F&& work, double lo, double hi) {
+  if (!(work(lo) > 0.0)) return lo;
+  double a = lo, b = lo;
+  while (b < hi) {
+    b = std::min(2.0 * b, hi);
+    const double w = work(b);
+    if (!std::isfinite(w)) return lo;
+    if (w <= 0.0) break;
+    a = b;
+  }
+  if (work(b) > 0.0) return lo;
+  for (int it = 0; it < 50 && b - a > 1e-6 * b; ++it) {
+    const double c = 0.5 * (a + b);
+    (work(c) > 0.0 ? a : b) = c;
+  }
+  return 0.5 * (a + b);
+}
+
+struct Trial {
+  double scale = 0.0;
+  double residual = HUGE_VAL;  // |R|_2 after the trial step
+  double step = 0.0;
+  bool descent = false;
+};
+
+// Backtracking on |R|_2 from s0: the Newton direction is a descent direction of |R|^2 for an
+// exact tangent, so halving finds a decrease unless the tangent is badly off.
+Trial backtrack(const Model& m, const std::vector<Vec3>& x, const NodeLoads& loads, double lf,
+                const Eigen::VectorXd& dx, double s0, double r0) {
+  Trial best;
+  std::vector<Vec3> trial;
+  double s = s0;
+  for (int ls = 0; ls < 6; ++ls, s *= 0.5) {
+    trial = x;
+    apply(m, trial, dx, s);
+    Assembly at;
+    assemble(m, trial, loads, AssemblyOptions{false, false, 0.0, lf}, at);
+    const double rn = free_residual(m, at).norm();
+    if (std::isfinite(rn) && rn < best.residual) best = {s, rn, 0.0, rn < r0};
+    if (rn < r0) break;
+  }
+  return best;
+}
+
+std::string unbounded_message(double step, double size) {
+  std::ostringstream os;
+  os << "unbounded Newton update " << step << " m > 1000 x grid size " << size
+     << " m: the sail or part of it is unsupported (mechanism)";
+  return os.str();
+}
+
 }  // namespace
 
 NewtonUpdate evaluate(const Model& m, const std::vector<Vec3>& x, const NodeLoads& loads, double lf) {
@@ -78,46 +133,50 @@ NewtonUpdate newton_update(const Model& m, std::vector<Vec3>& x, const NodeLoads
   }
   SpMat k(3 * m.free_count, 3 * m.free_count);
   k.setFromTriplets(a.triplets.begin(), a.triplets.end());
-  Eigen::VectorXd dx;
-  const bool has_pressure = !loads.pressure_Pa.empty();
-  if (!solve_tangent(k, r, !(opt.follower_stiffness && has_pressure), dx)) {
-    u.status = Termination::kMechanism;
-    u.message = "singular tangent stiffness: a node or region has no supporting cords (mechanism)";
-    return u;
-  }
-  const double step = max_node_norm(dx);
-  // An update a thousand times the sail's size only comes from a near-singular direction.
-  if (step > 1e3 * m.size_m) {
-    std::ostringstream os;
-    os << "unbounded Newton update " << step << " m > 1000 x grid size " << m.size_m
-       << " m: the sail or part of it is unsupported (mechanism)";
-    u.status = Termination::kMechanism;
-    u.message = os.str();
-    return u;
-  }
-  double s = damping * (step > 0.0 ? std::min(1.0, opt.max_step_rel * m.size_m / step) : 1.0);
-  // Backtracking on |R|_2: the Newton direction is a descent direction of |R|^2 for an exact
-  // tangent, so halving finds a decrease unless the tangent is badly off.
+  const bool symmetric = !(opt.follower_stiffness && !loads.pressure_Pa.empty());
+  const double limit = opt.max_step_rel * m.size_m;
   const double r0 = r.norm();
-  double best_s = s, best_r = HUGE_VAL;
-  std::vector<Vec3> trial;
-  for (int ls = 0; ls < 8; ++ls, s *= 0.5) {
-    trial = x;
-    apply(m, trial, dx, s);
-    Assembly at;
-    assemble(m, trial, loads, AssemblyOptions{false, false, 0.0, lf}, at);
-    const double rn = free_residual(m, at).norm();
-    if (std::isfinite(rn) && rn < best_r) {
-      best_r = rn;
-      best_s = s;
+  // Newton first; if its step must be cut by the step limit or backtracking finds no descent
+  // near the full step, the tangent is a poor model this far from equilibrium: shift it
+  // Levenberg-Marquardt style, K + mu dbar I, which turns the step towards steepest descent
+  // and shortens it (a trust region on the node update).
+  const double dbar = k.diagonal().cwiseAbs().mean();
+  Trial best;
+  Eigen::VectorXd dx;
+  for (int attempt = 0; attempt < 8; ++attempt) {
+    const double mu = attempt == 0 ? 0.0 : dbar * std::pow(10.0, attempt - 7);
+    SpMat km = k;
+    if (mu > 0.0)
+      for (int d = 0; d < km.rows(); ++d) km.coeffRef(d, d) += mu;
+    Eigen::VectorXd step_dx;
+    if (!solve_tangent(km, r, symmetric, step_dx)) {
+      if (attempt > 0) break;
+      u.singular = true;
+      u.message = "singular tangent stiffness: a node or region has no supporting cords (mechanism)";
+      continue;
     }
-    if (rn < r0) break;
+    const double step = max_node_norm(step_dx);
+    // An update a thousand times the sail's size only comes from a near-singular direction.
+    if (attempt == 0 && step > 1e3 * m.size_m) {
+      u.singular = true;
+      u.message = unbounded_message(step, m.size_m);
+      continue;
+    }
+    const double s0 = damping * (step > 0.0 ? std::min(1.0, limit / step) : 1.0);
+    Trial t = backtrack(m, x, loads, lf, step_dx, s0, r0);
+    t.step = step;
+    if (t.residual < best.residual) {
+      best = t;
+      dx = step_dx;
+    }
+    if (t.descent && t.scale >= 0.25 * damping && step <= limit) break;  // a good, unclipped step
   }
-  if (!std::isfinite(best_r)) {
-    u.status = Termination::kNonFinite;
-    u.message = "non-finite residual after the update; state kept at the last finite shape";
+  if (!std::isfinite(best.residual)) {
+    u.status = u.singular ? Termination::kMechanism : Termination::kNonFinite;
+    if (!u.singular) u.message = "non-finite residual after the update; state kept at the last finite shape";
     return u;
   }
+  const double best_s = best.scale, step = best.step;
   apply(m, x, dx, best_s);
   u.step_scale = best_s;
   u.max_update_m = best_s * step;
@@ -168,13 +227,29 @@ void apply_initial_shape(const Model& m, const NodeLoads& loads, std::vector<Vec
   const double pmax = phi.cwiseAbs().maxCoeff();
   if (!(pmax > 0.0) || !phi.allFinite()) return;
   // Sign: the way the load pushes, i.e. the sign of the work of the mould-state loads on phi n.
-  Assembly a;
-  assemble(m, x, loads, AssemblyOptions{false, false, 0.0, 1.0}, a);
-  double work = 0.0;
-  for (int k = 0; k < m.node_count(); ++k) work += phi[k] * a.external_N.segment<3>(3 * k).dot(m.mould_normal[static_cast<size_t>(k)]);
-  const double sign = work < 0.0 ? -1.0 : 1.0;
+  std::vector<Vec3> mode(static_cast<size_t>(m.node_count()), Vec3::Zero());
   for (int k = 0; k < m.node_count(); ++k)
-    if (!m.is_fixed(k)) x[static_cast<size_t>(k)] += sign * amp * phi[k] / pmax * m.mould_normal[static_cast<size_t>(k)];
+    if (!m.is_fixed(k)) mode[static_cast<size_t>(k)] = phi[k] / pmax * m.mould_normal[static_cast<size_t>(k)];
+  const std::vector<Vec3> x0 = x;
+  auto work = [&](double a) {  // generalised force of the mode: phi n . R(x0 + a phi n)
+    for (size_t k = 0; k < x.size(); ++k) x[k] = x0[k] + a * mode[k];
+    Assembly as;
+    assemble(m, x, loads, AssemblyOptions{false, false, 0.0, 1.0}, as);
+    double w = 0.0;
+    for (int k = 0; k < m.node_count(); ++k) w += as.force_N.segment<3>(3 * k).dot(mode[static_cast<size_t>(k)]);
+    return w;
+  };
+  double ext = 0.0;
+  {
+    Assembly as;
+    assemble(m, x0, loads, AssemblyOptions{false, false, 0.0, 1.0}, as);
+    for (int k = 0; k < m.node_count(); ++k) ext += as.external_N.segment<3>(3 * k).dot(mode[static_cast<size_t>(k)]);
+  }
+  const double sign = ext < 0.0 ? -1.0 : 1.0;
+  for (auto& v : mode) v *= sign;
+  double a = amp;
+  if (m.spec.fit_initial_amplitude && ext != 0.0) a = balance_amplitude(work, amp, m.size_m);
+  for (size_t k = 0; k < x.size(); ++k) x[k] = x0[k] + a * mode[k];
 }
 
 }  // namespace telltale::structure

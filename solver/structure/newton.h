@@ -17,6 +17,7 @@ struct NewtonUpdate {
   double max_update_m = 0.0;
   double step_scale = 0.0;
   double max_strain = 0.0;
+  bool singular = false;           ///< the plain Newton tangent was singular / unbounded
 };
 
 /// Solves K dx = R and applies s dx, s = damping x step limit x backtracking on |R|_2.
