@@ -94,6 +94,9 @@ Validator WindSpec::validate(const std::string& pre) const {
   v.in_range(pre + "reference_height_m", reference_height_m, 0.1, 1000.0, " m");
   v.in_range(pre + "true_wind_angle_deg", true_wind_angle_deg, -180.0, 180.0, " deg");
   v.in_range(pre + "boat_speed_mps", boat_speed_mps, 0.0, 50.0, " m/s");
+  v.require(!(true_wind_speed_mps == 0.0 && boat_speed_mps == 0.0),
+            pre + "true_wind_speed_mps = 0 and " + pre +
+                "boat_speed_mps = 0, violated constraint: at least one > 0 (no apparent wind)");
   v.merge(gradient.validate(pre + "gradient."));
   if (gradient.kind == GradientKind::kLogLaw && std::isfinite(gradient.roughness_z0_m))
     v.require(reference_height_m > gradient.roughness_z0_m,

@@ -105,4 +105,5 @@ TEST(Wind, UnitsAndValidation) {
   EXPECT_NE(m.find("wind.gradient.table[1].z_m"), std::string::npos) << m;
   EXPECT_THROW((void)tw::make_onset_flow(w), telltale::ValidationError);
   EXPECT_THROW((void)tw::gradient_kind_from_string("cubic"), telltale::ValidationError);
+  EXPECT_NE(true_wind(0, 40, 0).validate().message().find("no apparent wind"), std::string::npos);
 }
