@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Monotone cubic Hermite interpolation (Fritsch & Carlson 1980, the PCHIP slopes).
+// Monotone cubic Hermite interpolation (Fritsch & Carlson 1980): interior slopes by the
+// weighted harmonic mean of Fritsch & Butland 1984 (the PCHIP rule), zero at a local
+// extremum of the data; end slopes are the end secants.
 #pragma once
 #include <vector>
 

@@ -151,3 +151,20 @@ TEST(SailPlan, ValidationNamesFieldValueAndLimit) {
   hollow.head_chord_m = 0.05;  // the mid-height chord negative
   EXPECT_THROW(tg::MouldSurface{hollow}, telltale::ValidationError);
 }
+
+TEST(MonotoneCubic, InterpolatesWithoutOvershoot) {
+  const tg::MonotoneCubic c({0.0, 0.3, 0.5, 1.0}, {0.0, 1.0, 1.0, 4.0});
+  EXPECT_DOUBLE_EQ(c(0.3), 1.0);  // passes through the knots
+  EXPECT_DOUBLE_EQ(c(1.0), 4.0);
+  for (int k = 0; k <= 100; ++k) {  // monotone data -> monotone curve, flat between equal knots
+    const double x = k / 100.0;
+    EXPECT_LE(c(x), c(x + 0.01) + 1e-15);
+    if (x >= 0.3 && x <= 0.5) {
+      EXPECT_NEAR(c(x), 1.0, 1e-15);
+    }
+  }
+  const tg::MonotoneCubic line({0.0, 1.0}, {2.0, 4.0});
+  EXPECT_NEAR(line(0.25), 2.5, 1e-15);  // two knots: the straight line
+  EXPECT_EQ(line(-1.0), 2.0);           // end values held outside
+  EXPECT_EQ(line(3.0), 4.0);
+}
