@@ -1,0 +1,201 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Biot-Savart law of a straight segment (Katz & Plotkin, Low-Speed Aerodynamics, eq. 10.115)
+// with an algebraic core (Vatistas, Kozel & Mih 1991, n = 1 or 2): the 1/h^2 of the line
+// vortex becomes h / (h^2 + d^2) (n = 1) or h / sqrt(h^4 + d^4) (n = 2), h the
+// perpendicular distance. With |r1 x r2| = h |r0| the core is added in the same units.
+#include "aero/biot_savart.h"
+
+#include <cmath>
+
+#include "core/constants.h"
+
+namespace telltale::aero {
+namespace {
+
+constexpr double kInv4Pi = 1.0 / (4.0 * constants::kPi);
+constexpr double kTinyLength2 = 1e-30;  // m^2: keeps r / |r| finite at a segment end
+constexpr double kMinRelDistance2 = 1e-12;  // h >= 1e-6 |r0|: the self term at a midpoint is 0
+
+/// Unit-circulation velocity of segment (a, b) at p, times 4 pi (accumulated by callers).
+template <CoreModel M>
+__attribute__((always_inline)) inline void kernel(double px, double py, double pz, double ax, double ay, double az, double bx, double by,
+                   double bz, double core, double& vx, double& vy, double& vz) {
+  const double r1x = px - ax, r1y = py - ay, r1z = pz - az;
+  const double r2x = px - bx, r2y = py - by, r2z = pz - bz;
+  const double r0x = bx - ax, r0y = by - ay, r0z = bz - az;
+  const double cx = r1y * r2z - r1z * r2y;
+  const double cy = r1z * r2x - r1x * r2z;
+  const double cz = r1x * r2y - r1y * r2x;
+  const double c2 = cx * cx + cy * cy + cz * cz;
+  const double r1n = std::sqrt(r1x * r1x + r1y * r1y + r1z * r1z + kTinyLength2);
+  const double r2n = std::sqrt(r2x * r2x + r2y * r2y + r2z * r2z + kTinyLength2);
+  const double k = (r0x * r1x + r0y * r1y + r0z * r1z) / r1n - (r0x * r2x + r0y * r2y + r0z * r2z) / r2n;
+  const double r0sq = r0x * r0x + r0y * r0y + r0z * r0z;
+  double denom;
+  if constexpr (M == CoreModel::kVatistas1) {
+    denom = c2 + core;
+  } else if constexpr (M == CoreModel::kVatistas2) {
+    denom = std::sqrt(c2 * c2 + core);
+  } else {
+    denom = c2;
+  }
+  const double floor = kMinRelDistance2 * r0sq * r0sq + 1e-300;
+  denom = denom > floor ? denom : floor;
+  const double f = k / denom;
+  vx = f * cx;
+  vy = f * cy;
+  vz = f * cz;
+}
+
+template <CoreModel M>
+__attribute__((always_inline)) inline Vec3 sum_at_impl(const SegmentSet& s, const Vec3& p) {
+  double sx = 0.0, sy = 0.0, sz = 0.0;
+  const int n = s.size();
+  const double *ax = s.ax.data(), *ay = s.ay.data(), *az = s.az.data();
+  const double *bx = s.bx.data(), *by = s.by.data(), *bz = s.bz.data();
+  const double *g = s.gamma.data(), *core = s.core_term.data();
+  const double px = p.x(), py = p.y(), pz = p.z();
+#pragma omp simd reduction(+ : sx, sy, sz)
+  for (int k = 0; k < n; ++k) {
+    double vx, vy, vz;
+    kernel<M>(px, py, pz, ax[k], ay[k], az[k], bx[k], by[k], bz[k], core[k], vx, vy, vz);
+    sx += g[k] * vx;
+    sy += g[k] * vy;
+    sz += g[k] * vz;
+  }
+  return Vec3(sx, sy, sz) * kInv4Pi;
+}
+
+template <CoreModel M>
+__attribute__((always_inline)) inline void normal_row_impl(const SegmentSet& s, const Vec3& p, const Vec3& nrm, double* out) {
+  const int n = s.size();
+  const double *ax = s.ax.data(), *ay = s.ay.data(), *az = s.az.data();
+  const double *bx = s.bx.data(), *by = s.by.data(), *bz = s.bz.data();
+  const double *g = s.gamma.data(), *core = s.core_term.data();
+  const double px = p.x(), py = p.y(), pz = p.z();
+  const double nx = nrm.x() * kInv4Pi, ny = nrm.y() * kInv4Pi, nz = nrm.z() * kInv4Pi;
+#pragma omp simd
+  for (int k = 0; k < n; ++k) {
+    double vx, vy, vz;
+    kernel<M>(px, py, pz, ax[k], ay[k], az[k], bx[k], by[k], bz[k], core[k], vx, vy, vz);
+    out[k] = g[k] * (nx * vx + ny * vy + nz * vz);
+  }
+}
+
+// Runtime ISA dispatch (GCC ifunc): AVX-512 / AVX2 where the CPU has them, SSE2 otherwise.
+#define TELLTALE_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+TELLTALE_CLONES Vec3 sum_at_v1(const SegmentSet& s, const Vec3& p) { return sum_at_impl<CoreModel::kVatistas1>(s, p); }
+TELLTALE_CLONES Vec3 sum_at_v2(const SegmentSet& s, const Vec3& p) { return sum_at_impl<CoreModel::kVatistas2>(s, p); }
+TELLTALE_CLONES Vec3 sum_at_s(const SegmentSet& s, const Vec3& p) { return sum_at_impl<CoreModel::kSingular>(s, p); }
+TELLTALE_CLONES void normal_row_v1(const SegmentSet& s, const Vec3& p, const Vec3& n, double* o) {
+  normal_row_impl<CoreModel::kVatistas1>(s, p, n, o);
+}
+TELLTALE_CLONES void normal_row_v2(const SegmentSet& s, const Vec3& p, const Vec3& n, double* o) {
+  normal_row_impl<CoreModel::kVatistas2>(s, p, n, o);
+}
+TELLTALE_CLONES void normal_row_s(const SegmentSet& s, const Vec3& p, const Vec3& n, double* o) {
+  normal_row_impl<CoreModel::kSingular>(s, p, n, o);
+}
+
+template <CoreModel M>
+Vec3 sum_at(const SegmentSet& s, const Vec3& p) {
+  if constexpr (M == CoreModel::kVatistas1) return sum_at_v1(s, p);
+  else if constexpr (M == CoreModel::kVatistas2) return sum_at_v2(s, p);
+  else return sum_at_s(s, p);
+}
+
+template <CoreModel M>
+void normal_row(const SegmentSet& s, const Vec3& p, const Vec3& n, double* o) {
+  if constexpr (M == CoreModel::kVatistas1) normal_row_v1(s, p, n, o);
+  else if constexpr (M == CoreModel::kVatistas2) normal_row_v2(s, p, n, o);
+  else normal_row_s(s, p, n, o);
+}
+
+template <CoreModel M>
+void add_all(const SegmentSet& s, const std::vector<Vec3>& points, std::vector<Vec3>& velocity, int threads) {
+  const int np = static_cast<int>(points.size());
+  const int nt = threads > 0 ? threads : 0;
+#pragma omp parallel for schedule(dynamic, 16) num_threads(nt) if (nt != 1 && np > 32)
+  for (int i = 0; i < np; ++i) velocity[static_cast<size_t>(i)] += sum_at<M>(s, points[static_cast<size_t>(i)]);
+}
+
+double core_term(double core_radius_m, double length_m, CoreModel model) {
+  const double d2 = core_radius_m * core_radius_m * length_m * length_m;
+  switch (model) {
+    case CoreModel::kVatistas1: return d2;
+    case CoreModel::kVatistas2: return d2 * d2;
+    case CoreModel::kSingular: return 0.0;
+  }
+  return 0.0;
+}
+
+}  // namespace
+
+void SegmentSet::clear() {
+  for (auto* v : {&ax, &ay, &az, &bx, &by, &bz, &gamma, &core_term}) v->clear();
+}
+
+void SegmentSet::reserve(int n) {
+  for (auto* v : {&ax, &ay, &az, &bx, &by, &bz, &gamma, &core_term}) v->reserve(static_cast<size_t>(n));
+}
+
+void SegmentSet::add(const Vec3& a, const Vec3& b, double gamma_m2ps, double core_radius_m, CoreModel model) {
+  ax.push_back(a.x());
+  ay.push_back(a.y());
+  az.push_back(a.z());
+  bx.push_back(b.x());
+  by.push_back(b.y());
+  bz.push_back(b.z());
+  gamma.push_back(gamma_m2ps);
+  core_term.push_back(aero::core_term(core_radius_m, (b - a).norm(), model));
+}
+
+void SegmentSet::append_mirror_images(int count) {
+  reserve(size() + count);
+  for (int k = 0; k < count; ++k) {
+    const auto u = static_cast<size_t>(k);
+    ax.push_back(ax[u]);
+    ay.push_back(ay[u]);
+    az.push_back(-az[u]);
+    bx.push_back(bx[u]);
+    by.push_back(by[u]);
+    bz.push_back(-bz[u]);
+    gamma.push_back(-gamma[u]);
+    core_term.push_back(core_term[u]);
+  }
+}
+
+void add_induced_velocity(const SegmentSet& s, CoreModel model, const std::vector<Vec3>& points,
+                          std::vector<Vec3>& velocity, int threads) {
+  if (s.size() == 0) return;
+  switch (model) {
+    case CoreModel::kVatistas1: add_all<CoreModel::kVatistas1>(s, points, velocity, threads); break;
+    case CoreModel::kVatistas2: add_all<CoreModel::kVatistas2>(s, points, velocity, threads); break;
+    case CoreModel::kSingular: add_all<CoreModel::kSingular>(s, points, velocity, threads); break;
+  }
+}
+
+Vec3 induced_velocity(const SegmentSet& s, CoreModel model, const Vec3& p) {
+  switch (model) {
+    case CoreModel::kVatistas1: return sum_at<CoreModel::kVatistas1>(s, p);
+    case CoreModel::kVatistas2: return sum_at<CoreModel::kVatistas2>(s, p);
+    case CoreModel::kSingular: return sum_at<CoreModel::kSingular>(s, p);
+  }
+  return Vec3::Zero();
+}
+
+void normal_influence_row(const SegmentSet& s, CoreModel model, const Vec3& p, const Vec3& n, double* out) {
+  switch (model) {
+    case CoreModel::kVatistas1: normal_row<CoreModel::kVatistas1>(s, p, n, out); break;
+    case CoreModel::kVatistas2: normal_row<CoreModel::kVatistas2>(s, p, n, out); break;
+    case CoreModel::kSingular: normal_row<CoreModel::kSingular>(s, p, n, out); break;
+  }
+}
+
+Vec3 segment_velocity(const Vec3& a, const Vec3& b, const Vec3& p, double core_radius_m, CoreModel model) {
+  SegmentSet s;
+  s.add(a, b, 1.0, core_radius_m, model);
+  return induced_velocity(s, model, p);
+}
+
+}  // namespace telltale::aero

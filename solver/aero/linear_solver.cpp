@@ -1,0 +1,96 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "aero/linear_solver.h"
+
+#include <cmath>
+#include <vector>
+
+namespace telltale::aero {
+
+void LinearSolver::set_matrix(Eigen::MatrixXd A) {
+  A_ = std::move(A);
+  lu_current_ = false;
+}
+
+void LinearSolver::factorise(int threads) {
+  if (threads > 0) Eigen::setNbThreads(threads);
+  lu_.compute(A_);
+  lu_valid_ = true;
+  lu_current_ = true;
+}
+
+Eigen::VectorXd LinearSolver::solve(const Eigen::VectorXd& b, const Eigen::VectorXd& x0, const Options& opt,
+                                    SolveInfo& info) {
+  info = SolveInfo{};
+  if (!lu_current_) {
+    const bool try_gmres = lu_valid_ && x0.size() == b.size() &&
+                           (opt.linear_solver == LinearSolverPolicy::kGmresOnly ||
+                            (opt.linear_solver == LinearSolverPolicy::kAuto && A_.rows() > opt.gmres_threshold_unknowns));
+    if (try_gmres) {
+      Eigen::VectorXd x = x0;
+      if (gmres(b, x, opt, info)) return x;
+    }
+    factorise(opt.threads);  // no factorisation yet, policy, or GMRES stalled
+    info.refactorised = true;
+  }
+  Eigen::VectorXd x = lu_.solve(b);
+  const double bn = b.norm();
+  info.relative_residual = bn > 0.0 ? (A_ * x - b).norm() / bn : 0.0;
+  return x;
+}
+
+// Right-preconditioned GMRES (Saad, Iterative Methods for Sparse Linear Systems, alg. 9.5)
+// with M^-1 = the LU of a previous geometry: for small shape changes a handful of
+// iterations. Returns false if the tolerance was not reached.
+bool LinearSolver::gmres(const Eigen::VectorXd& b, Eigen::VectorXd& x, const Options& opt, SolveInfo& info) const {
+  const int m = opt.gmres_max_iterations;
+  const double bn = b.norm();
+  if (bn == 0.0) {
+    x.setZero();
+    return true;
+  }
+  Eigen::VectorXd r = b - A_ * x;
+  double beta = r.norm();
+  if (beta / bn <= opt.gmres_tolerance) {
+    info.relative_residual = beta / bn;
+    return true;
+  }
+  const Eigen::Index n = b.size();
+  Eigen::MatrixXd V(n, m + 1), H = Eigen::MatrixXd::Zero(m + 1, m);
+  std::vector<double> cs(static_cast<size_t>(m)), sn(static_cast<size_t>(m));
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(m + 1);
+  V.col(0) = r / beta;
+  g(0) = beta;
+  int k = 0;
+  for (; k < m; ++k) {
+    Eigen::VectorXd w = A_ * lu_.solve(V.col(k));
+    for (int i = 0; i <= k; ++i) {  // modified Gram-Schmidt
+      H(i, k) = w.dot(V.col(i));
+      w -= H(i, k) * V.col(i);
+    }
+    H(k + 1, k) = w.norm();
+    if (H(k + 1, k) > 0.0) V.col(k + 1) = w / H(k + 1, k);
+    for (int i = 0; i < k; ++i) {  // previous Givens rotations
+      const double t = cs[size_t(i)] * H(i, k) + sn[size_t(i)] * H(i + 1, k);
+      H(i + 1, k) = -sn[size_t(i)] * H(i, k) + cs[size_t(i)] * H(i + 1, k);
+      H(i, k) = t;
+    }
+    const double d = std::hypot(H(k, k), H(k + 1, k));
+    cs[size_t(k)] = H(k, k) / d;
+    sn[size_t(k)] = H(k + 1, k) / d;
+    H(k, k) = d;
+    H(k + 1, k) = 0.0;
+    g(k + 1) = -sn[size_t(k)] * g(k);
+    g(k) = cs[size_t(k)] * g(k);
+    info.iterations = k + 1;
+    if (std::abs(g(k + 1)) / bn <= opt.gmres_tolerance) {
+      ++k;
+      break;
+    }
+  }
+  const Eigen::VectorXd y = H.topLeftCorner(k, k).triangularView<Eigen::Upper>().solve(g.head(k));
+  x += lu_.solve(V.leftCols(k) * y);
+  info.relative_residual = (b - A_ * x).norm() / bn;
+  return info.relative_residual <= 10.0 * opt.gmres_tolerance;
+}
+
+}  // namespace telltale::aero

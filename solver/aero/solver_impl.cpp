@@ -1,0 +1,257 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// One time step (method.md §3): assemble (if the geometry changed), solve with the wake
+// of the previous steps, evaluate surface velocities and forces, shed and convect.
+#include "aero/solver_impl.h"
+
+#include <cmath>
+#include <string>
+
+#include "core/validation.h"
+
+namespace telltale::aero {
+
+SolverImpl::SolverImpl(std::vector<LiftingSurface> in, std::shared_ptr<const wind::OnsetFlow> flow, Options o)
+    : opt(std::move(o)), onset(std::move(flow)) {
+  opt.validate().throw_if_any();
+  Validator v;
+  v.require(!in.empty(), "aero.sails: count = 0, violated constraint: at least one sail");
+  v.require(onset != nullptr, "aero.onset: null, violated constraint: an onset flow");
+  v.throw_if_any();
+  for (size_t s = 0; s < in.size(); ++s) {
+    names.push_back(in[s].name.empty() ? "sail" + std::to_string(s) : in[s].name);
+    sails.push_back(build_lattice(in[s].grid, opt, "aero.sails[" + std::to_string(s) + "] (" + names.back() + ")"));
+    wakes.push_back(start_wake(sails.back()));
+    transpiration_mps.emplace_back(size_t(sails.back().panels_i * sails.back().panels_j), 0.0);
+    source_zeta_mps.push_back(transpiration_mps.back());
+  }
+  layout = make_layout(sails);
+  gamma = Eigen::VectorXd::Zero(layout.unknowns);
+  gamma_prev = gamma;
+  guard.build(sails, opt.mirror, opt.wake_standoff_fraction);
+  resolve_references();
+}
+
+void SolverImpl::resolve_references() {
+  double area = 0.0, zA = 0.0, yA = 0.0, span = 0.0;
+  for (const SailLattice& L : sails) {
+    for (size_t p = 0; p < L.panel_area_m2.size(); ++p) {
+      area += L.panel_area_m2[p];
+      zA += L.panel_area_m2[p] * L.panel_centre[p].z();
+      yA += L.panel_area_m2[p] * L.panel_centre[p].y();
+    }
+    const int ni = L.panels_i + 1;
+    for (int j = 0; j < L.panels_j; ++j)  // luff length
+      span += (L.grid_vertex[size_t((j + 1) * ni)] - L.grid_vertex[size_t(j * ni)]).norm();
+  }
+  S_R_m2 = opt.reference_area_m2.value_or(area);
+  z_ref_m = opt.reference_height_m.value_or(zA / area);
+  y_ref_m = yA / area;
+  V_R_mps = opt.reference_speed_mps.value_or(onset->apparent_speed_mps(z_ref_m));
+  mean_chord_m = area / span;
+  Validator v;
+  v.positive("aero reference speed |V_A(z_ref = " + std::to_string(z_ref_m) + " m)|", V_R_mps, " m/s");
+  v.throw_if_any();
+  dt_s = opt.time_step_s.value_or(opt.wake_row_chords * mean_chord_m / V_R_mps);
+}
+
+LoadContext SolverImpl::load_context() const {
+  LoadContext c;
+  c.rho_kgm3 = opt.air_density_kgm3;
+  c.dt_s = dt_s;
+  c.V_R_mps = V_R_mps;
+  c.S_R_m2 = S_R_m2;
+  Vec3 u = onset->apparent_velocity_gff_mps(z_ref_m);
+  u.z() = 0.0;
+  c.wind_dir_gff = u.norm() > 0.0 ? Vec3(u.normalized()) : Vec3(Vec3::UnitX());
+  c.y_ref_m = y_ref_m;
+  c.onset = onset.get();
+  return c;
+}
+
+std::vector<Vec3> SolverImpl::onset_at(const std::vector<Vec3>& points) const {
+  std::vector<Vec3> v(points.size());
+  for (size_t k = 0; k < points.size(); ++k) v[k] = onset->apparent_velocity_gff_mps(points[k].z());
+  return v;
+}
+
+Eigen::VectorXd SolverImpl::right_hand_side(const SegmentSet& W, std::vector<Vec3>& v_colloc) const {
+  std::vector<Vec3> colloc;
+  for (const SailLattice& L : sails) colloc.insert(colloc.end(), L.collocation.begin(), L.collocation.end());
+  v_colloc = onset_at(colloc);
+  add_induced_velocity(W, opt.core_model, colloc, v_colloc, opt.threads);
+  add_source_velocity(sails, source_zeta_mps, opt, colloc, v_colloc);
+  // Neumann: (V_onset + V_wake + V_sources + A gamma) . n = V_N (paper eq. 1, V_N given).
+  Eigen::VectorXd b(layout.unknowns);
+  for (const auto& blk : layout.blocks) {
+    const SailLattice& L = sails[size_t(blk.component)];
+    for (int p = 0; p < blk.size; ++p)
+      b(blk.offset + p) = transpiration_mps[size_t(blk.component)][size_t(p)] -
+                          L.normal[size_t(p)].dot(v_colloc[size_t(blk.offset + p)]);
+  }
+  return b;
+}
+
+void SolverImpl::check_finite(const Eigen::VectorXd& g) const {
+  if (g.allFinite()) return;
+  throw DivergenceError(steps + 1, "ring_strength_m2ps",
+                        "aero: non-finite ring strength at step " + std::to_string(steps + 1) +
+                            " (singular influence matrix or non-finite onset flow)");
+}
+
+void SolverImpl::evaluate_loads(const SegmentSet& B, const SegmentSet& W, std::vector<Vec3>& v_colloc,
+                                StepResult& r) const {
+  std::vector<Vec3> colloc, mids;
+  std::vector<size_t> mid_first;
+  for (const SailLattice& L : sails) {
+    colloc.insert(colloc.end(), L.collocation.begin(), L.collocation.end());
+    mid_first.push_back(mids.size());
+    const auto m = segment_midpoints(L);
+    mids.insert(mids.end(), m.begin(), m.end());
+  }
+  add_induced_velocity(B, opt.core_model, colloc, v_colloc, opt.threads);  // V_m: all singularities
+  std::vector<Vec3> v_mid = onset_at(mids);
+  add_induced_velocity(B, opt.core_model, mids, v_mid, opt.threads);
+  add_induced_velocity(W, opt.core_model, mids, v_mid, opt.threads);
+  add_source_velocity(sails, source_zeta_mps, opt, mids, v_mid);
+  const LoadContext ctx = load_context();
+  Vec3 F = Vec3::Zero(), M = Vec3::Zero();
+  for (size_t s = 0; s < sails.size(); ++s) {
+    const auto& blk = layout.blocks[s];
+    const SailLattice& L = sails[s];
+    const std::vector<Vec3> vc(v_colloc.begin() + blk.offset, v_colloc.begin() + blk.offset + blk.size);
+    const std::vector<Vec3> vm(v_mid.begin() + long(mid_first[s]), v_mid.begin() + long(mid_first[s]) + L.rings.segment_count());
+    SailSnapshot snap;
+    snap.name = names[s];
+    fill_sail_snapshot(L, gamma.data() + blk.offset, gamma_prev.data() + blk.offset, vc, vm, ctx, snap);
+    r.sail_loads.push_back(make_loads(snap.force_gff_N, snap.moment_gff_Nm, ctx));
+    F += snap.force_gff_N;
+    M += snap.moment_gff_Nm;
+    r.sails.push_back(std::move(snap));
+  }
+  r.total = make_loads(F, M, ctx);
+  if (!F.allFinite() || !M.allFinite())
+    throw DivergenceError(steps, "force_gff_N", "aero: non-finite force at step " + std::to_string(steps));
+}
+
+double SolverImpl::advance_wakes(const SegmentSet& B, const SegmentSet& W) {
+  std::vector<Vec3> pts;
+  std::vector<size_t> first;
+  for (const Wake& w : wakes) {
+    first.push_back(pts.size());
+    const auto p = w.flat_points();
+    pts.insert(pts.end(), p.begin(), p.end());
+  }
+  std::vector<Vec3> v = onset_at(pts);
+  if (steps <= opt.freeze_wake_after_steps) {  // force-free: the local velocity
+    add_induced_velocity(B, opt.core_model, pts, v, opt.threads);
+    add_induced_velocity(W, opt.core_model, pts, v, opt.threads);
+    add_source_velocity(sails, source_zeta_mps, opt, pts, v);
+  }
+  double vmax = 0.0;
+  for (const Vec3& u : v) vmax = std::max(vmax, std::isfinite(u.norm()) ? u.norm() : HUGE_VAL);
+  if (!(vmax <= opt.divergence_speed_ratio * V_R_mps))
+    throw DivergenceError(steps, "wake_speed_mps",
+                          "aero: wake convection speed " + std::to_string(vmax) + " m/s exceeds " +
+                              std::to_string(opt.divergence_speed_ratio) + " x V_R at step " + std::to_string(steps));
+  for (size_t s = 0; s < wakes.size(); ++s) {
+    const SailLattice& L = sails[s];
+    const size_t end = s + 1 < wakes.size() ? first[s + 1] : pts.size();
+    const std::vector<Vec3> vs(v.begin() + long(first[s]), v.begin() + long(end));
+    std::vector<double> te(size_t(L.panels_j));
+    for (int j = 0; j < L.panels_j; ++j)  // unsteady Kutta (paper eq. 2): the leech value is shed
+      te[size_t(j)] = gamma(layout.blocks[s].offset + j * L.panels_i + L.panels_i - 1);
+    advance_wake(wakes[s], vs, dt_s, L.shed_line, te, opt.max_wake_rows, guard);
+  }
+  return vmax;
+}
+
+void SolverImpl::fill_wake_snapshots(StepResult& r) const {
+  for (size_t s = 0; s < wakes.size(); ++s) {
+    const Wake& w = wakes[s];
+    WakeSnapshot ws;
+    ws.sail_name = names[s];
+    ws.rows = static_cast<int>(w.rows.size());
+    ws.points_per_row = w.points_per_row;
+    ws.points_gff_m = w.flat_points();
+    for (const auto& row : w.strength) ws.ring_strength_m2ps.insert(ws.ring_strength_m2ps.end(), row.begin(), row.end());
+    r.wakes.push_back(std::move(ws));
+  }
+}
+
+StepResult SolverImpl::step() {
+  StepResult r;
+  if (matrix_dirty) {
+    linear.set_matrix(assemble_matrix(layout, sails, opt));
+    matrix_dirty = false;
+  }
+  const SegmentSet W = wake_segments(wakes, opt);
+  std::vector<Vec3> v_colloc;
+  const Eigen::VectorXd b = right_hand_side(W, v_colloc);
+  SolveInfo info;
+  const Eigen::VectorXd g = linear.solve(b, gamma, opt, info);
+  check_finite(g);
+  gamma_prev = gamma;
+  gamma = g;
+  ++steps;
+  r.step = steps;
+  r.time_s = (steps - 1) * dt_s;
+  r.wake_length_chords = r.time_s * V_R_mps / mean_chord_m;
+  r.linear_iterations = info.iterations;
+  r.matrix_refactorised = info.refactorised;
+  const SegmentSet B = bound_segments(layout, sails, gamma, opt);
+  evaluate_loads(B, W, v_colloc, r);
+  r.max_wake_speed_mps = advance_wakes(B, W);
+  fill_wake_snapshots(r);
+  const Vec3 F = r.total.force_gff_N;
+  r.relative_force_change = F.norm() > 0.0 ? (F - previous_force).norm() / F.norm() : 0.0;
+  previous_force = F;
+  return r;
+}
+
+void SolverImpl::set_geometry(const std::vector<StructuredGrid>& grids) {
+  Validator v;
+  v.require(grids.size() == sails.size(), "aero.set_geometry: grids = " + std::to_string(grids.size()) +
+                                              ", violated constraint: == sail count " + std::to_string(sails.size()));
+  v.throw_if_any();
+  std::vector<SailLattice> next;
+  for (size_t s = 0; s < grids.size(); ++s) {
+    const std::string field = "aero.set_geometry[" + std::to_string(s) + "] (" + names[s] + ")";
+    v.require(grids[s].ni == sails[s].panels_i + 1 && grids[s].nj == sails[s].panels_j + 1,
+              field + ": ni x nj = " + std::to_string(grids[s].ni) + " x " + std::to_string(grids[s].nj) +
+                  ", violated constraint: == " + std::to_string(sails[s].panels_i + 1) + " x " +
+                  std::to_string(sails[s].panels_j + 1));
+    v.throw_if_any();
+    next.push_back(build_lattice(grids[s], opt, field));
+  }
+  sails = std::move(next);
+  for (size_t s = 0; s < sails.size(); ++s) {  // the wake stays; its first row follows the leech
+    wakes[s].rows.front() = sails[s].shed_line;
+    set_wake_cores(sails[s], wakes[s]);
+  }
+  guard.build(sails, opt.mirror, opt.wake_standoff_fraction);
+  matrix_dirty = true;
+}
+
+void SolverImpl::set_onset_flow(std::shared_ptr<const wind::OnsetFlow> flow) {
+  Validator v;
+  v.require(flow != nullptr, "aero.set_onset_flow: null, violated constraint: an onset flow");
+  v.throw_if_any();
+  onset = std::move(flow);
+  resolve_references();
+}
+
+void SolverImpl::set_panel_values(int sail, std::vector<double> values, bool source) {
+  const std::string what = source ? "aero.set_source_strength" : "aero.set_transpiration";
+  Validator v;
+  v.in_range(what + ".sail", sail, 0, static_cast<double>(sails.size()) - 1);
+  v.throw_if_any();
+  const size_t n = size_t(sails[size_t(sail)].panels_i * sails[size_t(sail)].panels_j);
+  v.require(values.size() == n, what + ": size = " + std::to_string(values.size()) +
+                                    ", violated constraint: == panel count " + std::to_string(n));
+  for (size_t k = 0; k < values.size() && v.ok(); ++k)
+    v.require(std::isfinite(values[k]), what + "[" + std::to_string(k) + "] is not finite");
+  v.throw_if_any();
+  (source ? source_zeta_mps : transpiration_mps)[size_t(sail)] = std::move(values);
+}
+
+}  // namespace telltale::aero

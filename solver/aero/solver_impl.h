@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Internal state of UnsteadySolver (not installed; include only from solver/aero).
+#pragma once
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "aero/lattice.h"
+#include "aero/linear_solver.h"
+#include "aero/loads.h"
+#include "aero/solver.h"
+#include "aero/system.h"
+#include "aero/wake.h"
+
+namespace telltale::aero {
+
+class SolverImpl {
+ public:
+  SolverImpl(std::vector<LiftingSurface> sails, std::shared_ptr<const wind::OnsetFlow> onset, Options options);
+
+  StepResult step();
+  void set_geometry(const std::vector<StructuredGrid>& grids);
+  void set_onset_flow(std::shared_ptr<const wind::OnsetFlow> onset);
+  void set_panel_values(int sail, std::vector<double> values, bool source);
+
+  Options opt;
+  std::vector<std::string> names;
+  std::vector<SailLattice> sails;
+  SystemLayout layout;
+  std::shared_ptr<const wind::OnsetFlow> onset;
+  std::vector<Wake> wakes;
+  SurfaceGuard guard;
+  LinearSolver linear;
+  bool matrix_dirty = true;
+  Eigen::VectorXd gamma, gamma_prev;
+  std::vector<std::vector<double>> transpiration_mps, source_zeta_mps;
+  int steps = 0;
+  double dt_s = 0.0, S_R_m2 = 0.0, z_ref_m = 0.0, V_R_mps = 0.0, mean_chord_m = 0.0, y_ref_m = 0.0;
+  Vec3 previous_force = Vec3::Zero();
+
+ private:
+  void resolve_references();
+  LoadContext load_context() const;
+  std::vector<Vec3> onset_at(const std::vector<Vec3>& points) const;
+  Eigen::VectorXd right_hand_side(const SegmentSet& wake_segs, std::vector<Vec3>& v_colloc) const;
+  void check_finite(const Eigen::VectorXd& g) const;
+  void evaluate_loads(const SegmentSet& bound, const SegmentSet& wake_segs, std::vector<Vec3>& v_colloc,
+                      StepResult& r) const;
+  double advance_wakes(const SegmentSet& bound, const SegmentSet& wake_segs);
+  void fill_wake_snapshots(StepResult& r) const;
+};
+
+}  // namespace telltale::aero

@@ -1,0 +1,125 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "aero/system.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace telltale::aero {
+
+SystemLayout make_layout(const std::vector<SailLattice>& sails) {
+  SystemLayout L;
+  for (size_t s = 0; s < sails.size(); ++s) {
+    const int n = sails[s].panels_i * sails[s].panels_j;
+    L.blocks.push_back({SystemLayout::BlockKind::kSailRings, static_cast<int>(s), L.unknowns, n});
+    L.unknowns += n;
+  }
+  return L;
+}
+
+namespace {
+
+/// Unit-strength segments of every sail (+ images); first index of each sail's segments.
+SegmentSet unit_segments(const std::vector<SailLattice>& sails, const Options& opt, std::vector<int>& first) {
+  SegmentSet U;
+  first.clear();
+  for (const SailLattice& s : sails) {
+    first.push_back(U.size());
+    append_segments(s.rings, std::vector<double>(size_t(s.rings.segment_count()), 1.0), s.segment_core_m,
+                    opt.core_model, U);
+  }
+  return U;
+}
+
+}  // namespace
+
+Eigen::MatrixXd assemble_matrix(const SystemLayout& layout, const std::vector<SailLattice>& sails,
+                                const Options& opt) {
+  std::vector<int> first;
+  SegmentSet U = unit_segments(sails, opt, first);
+  const int nseg = U.size();
+  if (opt.mirror) U.append_mirror_images(nseg);
+  const int n = layout.unknowns;
+  Eigen::MatrixXd A(n, n);
+  // Rows: the Neumann condition of each sail block (all rows are sail rows today).
+  std::vector<std::pair<int, int>> rows;  // (sail, panel)
+  for (const auto& b : layout.blocks)
+    for (int p = 0; p < b.size; ++p) rows.emplace_back(b.component, p);
+  const int nt = opt.threads > 0 ? opt.threads : 0;
+#pragma omp parallel num_threads(nt) if (nt != 1)
+  {
+    std::vector<double> buf(static_cast<size_t>(U.size()));
+#pragma omp for schedule(static)
+    for (int row = 0; row < n; ++row) {
+      const auto [s, p] = rows[size_t(row)];
+      const SailLattice& L = sails[size_t(s)];
+      normal_influence_row(U, opt.core_model, L.collocation[size_t(p)], L.normal[size_t(p)], buf.data());
+      if (opt.mirror)
+        for (int k = 0; k < nseg; ++k) buf[size_t(k)] += buf[size_t(k + nseg)];
+      int seg[4];
+      double sign[4];
+      for (const auto& b : layout.blocks) {  // columns: ring strengths of each sail block
+        const SailLattice& C = sails[size_t(b.component)];
+        const double* sb = buf.data() + first[size_t(b.component)];
+        for (int r = 0; r < b.size; ++r) {
+          C.rings.ring_segments(r, seg, sign);
+          A(row, b.offset + r) = sign[0] * sb[seg[0]] + sign[1] * sb[seg[1]] + sign[2] * sb[seg[2]] + sign[3] * sb[seg[3]];
+        }
+      }
+    }
+  }
+  return A;
+}
+
+SegmentSet bound_segments(const SystemLayout& layout, const std::vector<SailLattice>& sails,
+                          const Eigen::VectorXd& gamma, const Options& opt) {
+  SegmentSet B;
+  for (const auto& b : layout.blocks) {
+    const SailLattice& L = sails[size_t(b.component)];
+    const std::vector<double> g(gamma.data() + b.offset, gamma.data() + b.offset + b.size);
+    append_segments(L.rings, L.rings.segment_strengths(g), L.segment_core_m, opt.core_model, B);
+  }
+  if (opt.mirror) B.append_mirror_images(B.size());
+  return B;
+}
+
+SegmentSet wake_segments(const std::vector<Wake>& wakes, const Options& opt) {
+  SegmentSet W;
+  for (const Wake& w : wakes) w.segments(opt.core_model, W);
+  if (opt.mirror) W.append_mirror_images(W.size());
+  return W;
+}
+
+void add_source_velocity(const std::vector<SailLattice>& sails, const std::vector<std::vector<double>>& zeta,
+                         const Options& opt, const std::vector<Vec3>& points, std::vector<Vec3>& velocity) {
+  std::vector<Vec3> c;
+  std::vector<double> strength, core2;
+  for (size_t s = 0; s < sails.size(); ++s) {
+    const auto& z = zeta[s];
+    if (std::none_of(z.begin(), z.end(), [](double v) { return v != 0.0; })) continue;
+    for (size_t p = 0; p < z.size(); ++p) {
+      const double core = sails[s].panel_size_m[p];
+      c.push_back(sails[s].panel_centre[p]);
+      strength.push_back(z[p] * sails[s].panel_area_m2[p]);
+      core2.push_back(core * core);
+      if (opt.mirror) {  // image source: same sign
+        c.push_back(Vec3(c.back().x(), c.back().y(), -c.back().z()));
+        strength.push_back(strength.back());
+        core2.push_back(core2.back());
+      }
+    }
+  }
+  if (c.empty()) return;
+  const int np = static_cast<int>(points.size());
+#pragma omp parallel for schedule(static) num_threads(opt.threads > 0 ? opt.threads : 0)
+  for (int i = 0; i < np; ++i) {
+    Vec3 v = Vec3::Zero();
+    for (size_t k = 0; k < c.size(); ++k) {
+      const Vec3 r = points[size_t(i)] - c[k];
+      const double d2 = r.squaredNorm() + core2[k];
+      v += strength[k] * r / (d2 * std::sqrt(d2));
+    }
+    velocity[size_t(i)] += v;
+  }
+}
+
+}  // namespace telltale::aero

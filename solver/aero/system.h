@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The linear system of one time step, assembled in blocks: one block of unknowns per
+// component (today: the ring strengths of each sail). Mast and hull (source + doublet,
+// internal Dirichlet condition, VSAERO) join later as further blocks with their own rows
+// and columns; the boundary-layer sources enter the right-hand side through
+// add_source_velocity() and the transpiration term.
+#pragma once
+#include <Eigen/Core>
+#include <vector>
+
+#include "aero/biot_savart.h"
+#include "aero/lattice.h"
+#include "aero/options.h"
+#include "aero/wake.h"
+
+namespace telltale::aero {
+
+struct SystemLayout {
+  enum class BlockKind { kSailRings };
+  struct Block {
+    BlockKind kind = BlockKind::kSailRings;
+    int component = 0;  ///< index of the sail (or body)
+    int offset = 0;     ///< first unknown (and row)
+    int size = 0;
+  };
+  std::vector<Block> blocks;
+  int unknowns = 0;
+};
+
+SystemLayout make_layout(const std::vector<SailLattice>& sails);
+
+/// Influence matrix A(p, q): normal velocity at collocation p per unit strength of ring q,
+/// mirror images included (Neumann rows for the sail blocks). OpenMP over rows.
+Eigen::MatrixXd assemble_matrix(const SystemLayout& layout, const std::vector<SailLattice>& sails,
+                                const Options& opt);
+
+/// Every unique bound segment with its net strength for ring strengths `gamma` (all
+/// unknowns), sail after sail, mirror images appended when opt.mirror.
+SegmentSet bound_segments(const SystemLayout& layout, const std::vector<SailLattice>& sails,
+                          const Eigen::VectorXd& gamma, const Options& opt);
+
+/// All wake segments (mirror images appended when opt.mirror).
+SegmentSet wake_segments(const std::vector<Wake>& wakes, const Options& opt);
+
+/// Velocity of the panel sources zeta (paper eq. 1: v = zeta dS r / |r|^3) lumped at the
+/// panel centres with a core of the panel size, mirror included; ADDED to velocity.
+/// Skips sails whose sources are all zero.
+void add_source_velocity(const std::vector<SailLattice>& sails, const std::vector<std::vector<double>>& zeta,
+                         const Options& opt, const std::vector<Vec3>& points, std::vector<Vec3>& velocity);
+
+}  // namespace telltale::aero

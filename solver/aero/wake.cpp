@@ -1,0 +1,142 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "aero/wake.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace telltale::aero {
+
+RingGrid Wake::ring_grid() const {
+  RingGrid g;
+  g.nvi = static_cast<int>(rows.size());
+  g.nvj = points_per_row;
+  g.vertex.resize(static_cast<size_t>(g.nvi * g.nvj));
+  for (int j = 0; j < g.nvj; ++j)
+    for (int k = 0; k < g.nvi; ++k) g.vertex[static_cast<size_t>(j * g.nvi + k)] = rows[size_t(k)][size_t(j)];
+  return g;
+}
+
+void Wake::segments(CoreModel model, SegmentSet& out) const {
+  if (rows.size() < 2) return;
+  const RingGrid g = ring_grid();
+  std::vector<double> gamma(static_cast<size_t>(g.ring_count()));
+  for (int j = 0; j < g.nvj - 1; ++j)
+    for (int k = 0; k < g.nvi - 1; ++k) gamma[static_cast<size_t>(j * (g.nvi - 1) + k)] = strength[size_t(k)][size_t(j)];
+  const std::vector<double> seg_gamma = g.segment_strengths(gamma);
+  std::vector<double> core(static_cast<size_t>(g.segment_count()));
+  const int nstrip = g.nvj - 1;
+  for (int j = 0; j < g.nvj; ++j) {  // chordwise (streamwise) segments on strip edges
+    const double c = std::min(strip_core_m[size_t(std::max(j - 1, 0))], strip_core_m[size_t(std::min(j, nstrip - 1))]);
+    for (int k = 0; k < g.nvi - 1; ++k) core[size_t(g.chord_segment(k, j))] = c;
+  }
+  for (int j = 0; j < nstrip; ++j)
+    for (int k = 0; k < g.nvi; ++k)
+      core[size_t(g.span_segment(k, j))] = k == 0 ? shed_segment_core_m[size_t(j)] : strip_core_m[size_t(j)];
+  append_segments(g, seg_gamma, core, model, out);
+}
+
+std::vector<Vec3> Wake::flat_points() const {
+  std::vector<Vec3> p;
+  p.reserve(rows.size() * static_cast<size_t>(points_per_row));
+  for (const auto& r : rows) p.insert(p.end(), r.begin(), r.end());
+  return p;
+}
+
+Wake start_wake(const SailLattice& sail) {
+  Wake w;
+  w.points_per_row = static_cast<int>(sail.shed_line.size());
+  w.rows.push_back(sail.shed_line);
+  w.previous_velocity.emplace_back();
+  set_wake_cores(sail, w);
+  return w;
+}
+
+void set_wake_cores(const SailLattice& sail, Wake& w) {
+  w.strip_core_m = sail.shed_core_m;
+  w.shed_segment_core_m.resize(size_t(sail.panels_j));
+  for (int j = 0; j < sail.panels_j; ++j)
+    w.shed_segment_core_m[size_t(j)] = sail.segment_core_m[size_t(sail.rings.span_segment(sail.panels_i, j))];
+}
+
+void SurfaceGuard::build(const std::vector<SailLattice>& sails, bool mirror_plane, double standoff_fraction) {
+  panels.clear();
+  mirror = mirror_plane;
+  for (const SailLattice& s : sails) {
+    const int ni = s.panels_i + 1;
+    for (int j = 0; j < s.panels_j; ++j) {
+      for (int i = 0; i < s.panels_i; ++i) {
+        const size_t p = static_cast<size_t>(j * s.panels_i + i);
+        Panel q;
+        q.c = s.panel_centre[p];
+        q.n = s.normal[p];
+        q.v[0] = s.grid_vertex[size_t(j * ni + i)];
+        q.v[1] = s.grid_vertex[size_t(j * ni + i + 1)];
+        q.v[2] = s.grid_vertex[size_t((j + 1) * ni + i + 1)];
+        q.v[3] = s.grid_vertex[size_t((j + 1) * ni + i)];
+        q.radius2 = 0.0;
+        for (const Vec3& v : q.v) q.radius2 = std::max(q.radius2, (v - q.c).squaredNorm());
+        q.standoff = standoff_fraction * s.panel_size_m[p];
+        panels.push_back(q);
+      }
+    }
+  }
+}
+
+bool SurfaceGuard::keep_outside(const Vec3& from, Vec3& to) const {
+  bool moved = false;
+  const Vec3 d = to - from;
+  const double reach2 = d.squaredNorm();
+  for (const Panel& q : panels) {
+    // Both ends far from the panel's bounding sphere: no crossing possible.
+    const double r = std::sqrt(q.radius2) + std::sqrt(reach2);
+    if ((from - q.c).squaredNorm() > r * r) continue;
+    const double d0 = q.n.dot(from - q.c), d1 = q.n.dot(to - q.c);
+    if (!(d0 * d1 < 0.0)) continue;  // no change of side of the panel plane
+    if (std::abs(d0) < 1e-9 * std::sqrt(q.radius2)) continue;  // starts on it: the shed line
+    const double t = d0 / (d0 - d1);
+    const Vec3 x = from + t * d;
+    bool inside = true;
+    for (int e = 0; e < 4 && inside; ++e) inside = (q.v[(e + 1) % 4] - q.v[e]).cross(x - q.v[e]).dot(q.n) >= 0.0;
+    if (!inside) continue;
+    // Back to the side it came from, at the standoff distance from the plane.
+    to += (std::copysign(q.standoff, d0) - d1) * q.n;
+    moved = true;
+  }
+  if (mirror && to.z() < 0.0) {  // the water plane: reflect back above it
+    to.z() = -to.z();
+    moved = true;
+  }
+  return moved;
+}
+
+int advance_wake(Wake& w, const std::vector<Vec3>& velocity, double dt, const std::vector<Vec3>& shed_line,
+                 const std::vector<double>& te_strength, int max_ring_rows, const SurfaceGuard& guard) {
+  int moved = 0;
+  size_t flat = 0;
+  for (size_t k = 0; k < w.rows.size(); ++k) {
+    auto& row = w.rows[k];
+    auto& prev = w.previous_velocity[k];
+    const bool ab2 = !prev.empty();
+    std::vector<Vec3> now(row.size());
+    for (size_t j = 0; j < row.size(); ++j, ++flat) {
+      now[j] = velocity[flat];
+      // Adams-Bashforth 2: x += dt (3/2 v_n - 1/2 v_{n-1}); Euler on a point's first move.
+      const Vec3 step = ab2 ? Vec3(dt * (1.5 * now[j] - 0.5 * prev[j])) : Vec3(dt * now[j]);
+      Vec3 to = row[j] + step;
+      if (guard.keep_outside(row[j], to)) ++moved;
+      row[j] = to;
+    }
+    prev = std::move(now);
+  }
+  w.rows.insert(w.rows.begin(), shed_line);
+  w.previous_velocity.insert(w.previous_velocity.begin(), std::vector<Vec3>());
+  w.strength.insert(w.strength.begin(), te_strength);
+  while (w.ring_rows() > max_ring_rows) {  // far-wake truncation
+    w.rows.pop_back();
+    w.previous_velocity.pop_back();
+    w.strength.pop_back();
+  }
+  return moved;
+}
+
+}  // namespace telltale::aero

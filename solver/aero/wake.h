@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Free vortex wakes: shedding with the unsteady Kutta condition (paper eq. 2), force-free
+// convection (2nd-order Adams-Bashforth), non-penetration of the sails, truncation.
+#pragma once
+#include <vector>
+
+#include "aero/lattice.h"
+#include "core/types.h"
+
+namespace telltale::aero {
+
+/// The wake of one sail: point rows (row 0 on the shed line) and ring rows between them.
+struct Wake {
+  int points_per_row = 0;
+  std::vector<std::vector<Vec3>> rows;             ///< rows[k][j]
+  std::vector<std::vector<Vec3>> previous_velocity;  ///< per point, for AB2; empty row = none
+  std::vector<std::vector<double>> strength;       ///< strength[k][j]: ring between rows k, k+1
+  std::vector<double> strip_core_m;                ///< core per spanwise strip
+  /// Core of the row-0 spanwise segments: that of the sail's trailing-edge segment they
+  /// coincide with, so that the two cancel exactly in steady flow (a mismatched core
+  /// leaves a spurious vortex of strength ~Gamma_TE half a panel from the last
+  /// collocation point: -10% lift at wake core 0.25 on an AR-40 wing).
+  std::vector<double> shed_segment_core_m;
+
+  int ring_rows() const { return static_cast<int>(strength.size()); }
+  /// As a ring grid (i = row, j = spanwise); rows() >= 2 required.
+  RingGrid ring_grid() const;
+  /// Segment strengths (RingGrid order) and cores.
+  void segments(CoreModel model, SegmentSet& out) const;
+  /// All points flattened row-major (for velocity evaluation).
+  std::vector<Vec3> flat_points() const;
+};
+
+/// A wake with no rings yet: one row on the shed line.
+Wake start_wake(const SailLattice& sail);
+/// The cores the wake takes from its sail (after a geometry change too).
+void set_wake_cores(const SailLattice& sail, Wake& wake);
+
+/// Surfaces the wake points must stay out of (the sail grids).
+struct SurfaceGuard {
+  struct Panel {
+    Vec3 c, n;         ///< centre, unit normal
+    Vec3 v[4];         ///< corners, counter-clockwise about n
+    double radius2;    ///< squared bounding radius about c
+    double standoff;   ///< distance to put a crossing point back at [m]
+  };
+  std::vector<Panel> panels;
+  bool mirror = false;
+
+  void build(const std::vector<SailLattice>& sails, bool mirror_plane, double standoff_fraction);
+  /// Moves `to` back to the side of `from` if the path from -> to crossed a panel, and
+  /// above Z = 0 with the mirror. Returns true if the point was moved.
+  bool keep_outside(const Vec3& from, Vec3& to) const;
+};
+
+/// One time step of a wake: convect every point by dt with `velocity` (flat, as
+/// flat_points()), AB2 where the previous velocity is known; then shed a new row on
+/// `shed_line` carrying the current trailing-edge strengths `te_strength` (the Kutta
+/// condition: the shed doublet keeps its leech value, paper eq. 2); drop rows beyond
+/// max_ring_rows. Returns how many points the guard moved.
+int advance_wake(Wake& wake, const std::vector<Vec3>& velocity, double dt, const std::vector<Vec3>& shed_line,
+                 const std::vector<double>& te_strength, int max_ring_rows, const SurfaceGuard& guard);
+
+}  // namespace telltale::aero
