@@ -1,4 +1,5 @@
 telltale_add_gtest(test_structure
   SOURCES
     a2_grid_density_test.cpp
+    a4_validation_membrane_test.cpp
   LIBS telltale::structure LABELS solver)
