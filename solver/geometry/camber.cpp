@@ -24,7 +24,7 @@ double lin_log(double u) {
   return u == 0.0 ? 0.0 : u * std::log(std::abs(u));
 }
 
-// Abbott & von Doenhoff eq. 4.26 constants g and h for a < 1.
+// Constants g and h of the a-series mean-line formula (Abbott & von Doenhoff ch. 4), a < 1.
 double a_series_g(double a) {
   return -1.0 / (1.0 - a) * (a * a * (0.5 * std::log(a) - 0.25) + 0.25);
 }
@@ -73,7 +73,7 @@ double NacaA08MeanLine::z_unit_cl(double x) {
 }
 
 double NacaA08MeanLine::slope_unit_cl(double x) {
-  // d/dx of eq. 4.26; ln x is singular at the luff, so evaluate at x >= 1e-9.
+  // d/dx of the a-series formula; ln x is singular at the luff, so evaluate at x >= 1e-9.
   x = std::clamp(x, 1e-9, 1.0);
   const double a = kA;
   const double bracket = (lin_log(1.0 - x) - lin_log(a - x)) / (1.0 - a);

@@ -34,7 +34,8 @@ class CamberLine {
   virtual CamberFamily family() const = 0;
 };
 
-/// NACA a-series mean line with a = 0.8 (Abbott & von Doenhoff 1959, eq. 4.26):
+/// NACA a-series mean line with a = 0.8 (Abbott & von Doenhoff, Theory of Wing
+/// Sections, 1959, ch. 4, the a-series mean-line formula):
 /// uniform loading back to x/c = a, then linear to zero at the leech. The design
 /// lift coefficient is chosen so that max z = camber ratio: per unit Cl_i the max
 /// camber is 0.067943 at x/c = 0.5153 (validation B1 quotes 0.06794 at 0.515).
@@ -43,7 +44,7 @@ class NacaA08MeanLine final : public CamberLine {
   explicit NacaA08MeanLine(double camber_ratio);
   double z(double x) const override;
   /// The slope is logarithmically infinite at x = 0; it is evaluated at
-  /// x >= 1e-9 there (about 1.9 Cl_i, i.e. the tangent at 1e-9 chord).
+  /// x >= 1e-9 there (about 1.85 Cl_i, the tangent at 1e-9 chord).
   double slope(double x) const override;
   double camber_ratio() const override { return camber_ratio_; }
   double draft_fraction() const override { return max_camber_location(); }
@@ -55,7 +56,7 @@ class NacaA08MeanLine final : public CamberLine {
   /// Max camber of the unit-Cl_i line, found numerically once (golden section).
   static double max_camber_per_unit_cl();
   static double max_camber_location();
-  /// The unit-Cl_i line itself (Abbott & von Doenhoff eq. 4.26 with Cl_i = 1).
+  /// The unit-Cl_i line itself (the a-series formula with Cl_i = 1).
   static double z_unit_cl(double x);
   static double slope_unit_cl(double x);
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/validation.h"
@@ -96,4 +97,44 @@ TEST(CamberFactory, RejectsOutOfRangeWithFieldName) {
   EXPECT_THROW((void)tg::make_camber_line(tg::CamberFamily::kNacaA08, NAN), telltale::ValidationError);
   EXPECT_EQ(tg::camber_family_from_string("circular_arc"), tg::CamberFamily::kCircularArc);
   EXPECT_THROW((void)tg::camber_family_from_string("naca"), telltale::ValidationError);
+}
+
+namespace {
+// Thin-aerofoil Fourier integrals of the camber slope, x = (1 - cos t) / 2:
+// I_n = (1/pi) int_0^pi z'(x(t)) cos(n t) dt. The a-series slope is k (R(x) - ln x),
+// k = Cl_i / (2 pi (a + 1)), R bounded: the log part is integrated exactly
+// (ln x(t) = 2 ln(2 sin(t/2)) - 2 ln 2 = -2 sum cos(m t)/m - 2 ln 2, so
+// int_0^pi ln x cos(n t) dt = -2 pi ln 2 for n = 0 and -pi/n for n >= 1), and the
+// bounded rest z' + k ln x by the midpoint rule (N = 20000: O(h^2 ln h) ~ 1e-8).
+double fourier(const tg::NacaA08MeanLine& c, int n) {
+  constexpr int kN = 20000;
+  const double pi = std::acos(-1.0), h = pi / kN;
+  const double k = c.ideal_cl() / (2 * pi * (tg::NacaA08MeanLine::kA + 1));
+  double sum = 0.0;
+  for (int m = 0; m < kN; ++m) {
+    const double t = (m + 0.5) * h;
+    // Below x = 1e-9 the class holds the slope at 1e-9; the bounded part is
+    // continuous there, so it is sampled at max(x, 1e-9) (change ~1e-8).
+    const double x = std::max(0.5 * (1 - std::cos(t)), 1e-9);
+    sum += (c.slope(x) + k * std::log(x)) * std::cos(n * t);
+  }
+  const double log_part = n == 0 ? -2 * pi * std::log(2.0) : -pi / n;
+  return (sum * h - k * log_part) / pi;
+}
+}  // namespace
+
+TEST(NacaA08, ThinAerofoilCoefficientsMatchValidationB1) {
+  // Unit design Cl: camber ratio = max camber per unit Cl_i.
+  const tg::NacaA08MeanLine line(tg::NacaA08MeanLine::max_camber_per_unit_cl());
+  ASSERT_NEAR(line.ideal_cl(), 1.0, 1e-15);
+  const double pi = std::acos(-1.0), deg = 180.0 / pi;
+  const double i0 = fourier(line, 0), i1 = fourier(line, 1), i2 = fourier(line, 2);
+  // Thin-aerofoil theory: A0 = alpha - I0, A_n = 2 I_n; Cl = pi (2 A0 + A1),
+  // Cm_c/4 = pi/4 (A2 - A1), alpha_L0 = I0 - I1. validation B1 gives 4-5 figures:
+  // each tolerance is half a unit of the last figure quoted.
+  EXPECT_NEAR(i0 * deg, 1.5396, 5e-5);                      // ideal alpha (A0 = 0)
+  EXPECT_NEAR((i0 - i1) * deg, -7.5793, 5e-5);              // zero-lift alpha
+  EXPECT_NEAR(2 * pi * (i1 - i0), 0.8312, 5e-5);            // Cl at alpha = 0
+  EXPECT_NEAR(pi / 4 * (2 * i2 - 2 * i1), -0.20185, 5e-6);  // Cm about c/4
+  EXPECT_NEAR(2 * pi * i1, 1.0, 1e-6);  // design Cl = pi A1 at the ideal alpha; quadrature 1e-8
 }
