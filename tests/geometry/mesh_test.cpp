@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/constants.h"
@@ -81,4 +82,22 @@ TEST(Projection, ClampsToTheEdges) {
   EXPECT_NEAR(r.u, 1.0, 1e-12);  // beyond the leech: closest point on the leech edge
   const auto h = tg::project(s, Vec3(0.5, 0.2, 20.0));
   EXPECT_NEAR(h.v, 1.0, 1e-12);  // far above the head
+}
+
+TEST(Mesh, ExampleRigSailsDoNotTouch) {
+  // A panel method needs the sails apart: the genoa's leech passes to leeward of the
+  // main (overlap). Smallest vertex-to-vertex gap on 40 x 40 grids, upright and heeled.
+  for (double heel : {0.0, 20.0}) {
+    tg::Rig rig = tg::masthead_sloop_rig();
+    rig.attitude.heel_deg = heel;
+    const auto s = rig.mould_surfaces();
+    const auto a = tg::mesh(s[0], 40, 40, tg::Spacing::kEqual, tg::Spacing::kEqual);
+    const auto b = tg::mesh(s[1], 40, 40, tg::Spacing::kEqual, tg::Spacing::kEqual);
+    double gap = 1e9;
+    for (const Vec3& p : a.points_gff_m)
+      for (const Vec3& q : b.points_gff_m) gap = std::min(gap, (p - q).norm());
+    // Regression guard: 0.32 m measured (60 x 60 grids); 0.25 m is more than one
+    // 30-panel chordwise spacing of either foot (main 0.16 m, genoa 0.22 m).
+    EXPECT_GT(gap, 0.25) << "heel " << heel;
+  }
 }
