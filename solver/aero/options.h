@@ -42,9 +42,11 @@ struct Options {
   bool mirror = true;  ///< reflection plane Z = 0 for every singularity (sails and wakes)
 
   /// Time step as wake-row length in mean chords: V_R dt = wake_row_chords * c_mean.
-  /// 0.25 is the default: the steady forces change < 1% between 0.125 and 0.5
-  /// (tests/aero impulsive_start_test) and 40 steps give 10 chords of wake.
-  double wake_row_chords = 0.25;
+  /// Default 1: on the paper's Test 2 sail the steady forces change by 0.3% between 0.5
+  /// and 2 (a 4x range; tests/aero), the forces are within 1% of converged after about
+  /// 5 steps (the paper: "converged in the first 10 steps"), and 40 steps leave 40
+  /// chords of wake behind a forward sail. Smaller steps resolve the start-up transient.
+  double wake_row_chords = 1.0;
   std::optional<double> time_step_s;  ///< overrides wake_row_chords when set [s]
   int max_steps = 60;                 ///< per run() call
 

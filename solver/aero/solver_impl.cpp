@@ -20,7 +20,6 @@ SolverImpl::SolverImpl(std::vector<LiftingSurface> in, std::shared_ptr<const win
   for (size_t s = 0; s < in.size(); ++s) {
     names.push_back(in[s].name.empty() ? "sail" + std::to_string(s) : in[s].name);
     sails.push_back(build_lattice(in[s].grid, opt, "aero.sails[" + std::to_string(s) + "] (" + names.back() + ")"));
-    wakes.push_back(start_wake(sails.back()));
     transpiration_mps.emplace_back(size_t(sails.back().panels_i * sails.back().panels_j), 0.0);
     source_zeta_mps.push_back(transpiration_mps.back());
   }
@@ -29,6 +28,18 @@ SolverImpl::SolverImpl(std::vector<LiftingSurface> in, std::shared_ptr<const win
   gamma_prev = gamma;
   guard.build(sails, opt.mirror, opt.wake_standoff_fraction);
   resolve_references();
+  for (const SailLattice& L : sails) wakes.push_back(start_wake(L, near_wake_row(L)));
+}
+
+std::vector<Vec3> SolverImpl::near_wake_row(const SailLattice& L) const {
+  // Prescribed first wake row: one step of the onset flow from the shed line (kept out
+  // of the other sails), fixed while geometry, onset flow and dt are, so the matrix is.
+  std::vector<Vec3> row(L.shed_line.size());
+  for (size_t j = 0; j < row.size(); ++j) {
+    row[j] = L.shed_line[j] + dt_s * onset->apparent_velocity_gff_mps(L.shed_line[j].z());
+    guard.keep_outside(L.shed_line[j], row[j]);
+  }
+  return row;
 }
 
 void SolverImpl::resolve_references() {
@@ -109,6 +120,7 @@ void SolverImpl::evaluate_loads(const SegmentSet& B, const SegmentSet& W, std::v
     mids.insert(mids.end(), m.begin(), m.end());
   }
   add_induced_velocity(B, opt.core_model, colloc, v_colloc, opt.threads);  // V_m: all singularities
+  add_induced_velocity(near_wake_segments(), opt.core_model, colloc, v_colloc, opt.threads);
   std::vector<Vec3> v_mid = onset_at(mids);
   add_induced_velocity(B, opt.core_model, mids, v_mid, opt.threads);
   add_induced_velocity(W, opt.core_model, mids, v_mid, opt.threads);
@@ -157,12 +169,19 @@ double SolverImpl::advance_wakes(const SegmentSet& B, const SegmentSet& W) {
     const SailLattice& L = sails[s];
     const size_t end = s + 1 < wakes.size() ? first[s + 1] : pts.size();
     const std::vector<Vec3> vs(v.begin() + long(first[s]), v.begin() + long(end));
-    std::vector<double> te(size_t(L.panels_j));
-    for (int j = 0; j < L.panels_j; ++j)  // unsteady Kutta (paper eq. 2): the leech value is shed
-      te[size_t(j)] = gamma(layout.blocks[s].offset + j * L.panels_i + L.panels_i - 1);
-    advance_wake(wakes[s], vs, dt_s, L.shed_line, te, opt.max_wake_rows, guard);
+    advance_wake(wakes[s], vs, dt_s, near_wake_row(L), opt.max_wake_rows, guard);
   }
   return vmax;
+}
+
+SegmentSet SolverImpl::near_wake_segments() const {
+  SegmentSet S;
+  for (const Wake& w : wakes) {  // ring row 0 only
+    const RingGrid g = w.ring_grid(0, 1);
+    append_segments(g, g.segment_strengths(w.strength[0]), w.segment_cores(g, 0), opt.core_model, S);
+  }
+  if (opt.mirror) S.append_mirror_images(S.size());
+  return S;
 }
 
 void SolverImpl::fill_wake_snapshots(StepResult& r) const {
@@ -181,17 +200,22 @@ void SolverImpl::fill_wake_snapshots(StepResult& r) const {
 StepResult SolverImpl::step() {
   StepResult r;
   if (matrix_dirty) {
-    linear.set_matrix(assemble_matrix(layout, sails, opt));
+    linear.set_matrix(assemble_matrix(layout, sails, wakes, opt));
     matrix_dirty = false;
   }
-  const SegmentSet W = wake_segments(wakes, opt);
   std::vector<Vec3> v_colloc;
-  const Eigen::VectorXd b = right_hand_side(W, v_colloc);
+  const Eigen::VectorXd b = right_hand_side(wake_segments(wakes, opt, 1), v_colloc);  // the known wake
   SolveInfo info;
   const Eigen::VectorXd g = linear.solve(b, gamma, opt, info);
   check_finite(g);
   gamma_prev = gamma;
   gamma = g;
+  for (size_t s = 0; s < sails.size(); ++s) {  // implicit Kutta: the near-wake ring = TE ring
+    const SailLattice& L = sails[s];
+    for (int j = 0; j < L.panels_j; ++j)
+      wakes[s].strength[0][size_t(j)] = gamma(layout.blocks[s].offset + j * L.panels_i + L.panels_i - 1);
+  }
+  const SegmentSet W = wake_segments(wakes, opt, 0);
   ++steps;
   r.step = steps;
   r.time_s = (steps - 1) * dt_s;
@@ -224,11 +248,12 @@ void SolverImpl::set_geometry(const std::vector<StructuredGrid>& grids) {
     next.push_back(build_lattice(grids[s], opt, field));
   }
   sails = std::move(next);
-  for (size_t s = 0; s < sails.size(); ++s) {  // the wake stays; its first row follows the leech
-    wakes[s].rows.front() = sails[s].shed_line;
+  guard.build(sails, opt.mirror, opt.wake_standoff_fraction);
+  for (size_t s = 0; s < sails.size(); ++s) {  // the wake stays; its first rows follow the leech
+    wakes[s].rows[0] = sails[s].shed_line;
+    wakes[s].rows[1] = near_wake_row(sails[s]);
     set_wake_cores(sails[s], wakes[s]);
   }
-  guard.build(sails, opt.mirror, opt.wake_standoff_fraction);
   matrix_dirty = true;
 }
 
@@ -238,6 +263,8 @@ void SolverImpl::set_onset_flow(std::shared_ptr<const wind::OnsetFlow> flow) {
   v.throw_if_any();
   onset = std::move(flow);
   resolve_references();
+  for (size_t s = 0; s < sails.size(); ++s) wakes[s].rows[1] = near_wake_row(sails[s]);
+  matrix_dirty = true;  // the near-wake row moved with the new flow / time step
 }
 
 void SolverImpl::set_panel_values(int sail, std::vector<double> values, bool source) {

@@ -43,6 +43,8 @@ class SolverImpl {
   void resolve_references();
   LoadContext load_context() const;
   std::vector<Vec3> onset_at(const std::vector<Vec3>& points) const;
+  std::vector<Vec3> near_wake_row(const SailLattice& L) const;
+  SegmentSet near_wake_segments() const;
   Eigen::VectorXd right_hand_side(const SegmentSet& wake_segs, std::vector<Vec3>& v_colloc) const;
   void check_finite(const Eigen::VectorXd& g) const;
   void evaluate_loads(const SegmentSet& bound, const SegmentSet& wake_segs, std::vector<Vec3>& v_colloc,

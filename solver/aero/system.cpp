@@ -19,23 +19,36 @@ SystemLayout make_layout(const std::vector<SailLattice>& sails) {
 namespace {
 
 /// Unit-strength segments of every sail (+ images); first index of each sail's segments.
-SegmentSet unit_segments(const std::vector<SailLattice>& sails, const Options& opt, std::vector<int>& first) {
+SegmentSet unit_segments(const std::vector<SailLattice>& sails, const std::vector<Wake>& wakes, const Options& opt,
+                         std::vector<int>& first, std::vector<int>& first_near, std::vector<RingGrid>& near) {
   SegmentSet U;
-  first.clear();
-  for (const SailLattice& s : sails) {
+  for (size_t s = 0; s < sails.size(); ++s) {
+    const SailLattice& L = sails[s];
     first.push_back(U.size());
-    append_segments(s.rings, std::vector<double>(size_t(s.rings.segment_count()), 1.0), s.segment_core_m,
+    append_segments(L.rings, std::vector<double>(size_t(L.rings.segment_count()), 1.0), L.segment_core_m,
                     opt.core_model, U);
+    near.push_back(wakes[s].ring_grid(0, 1));
+    first_near.push_back(U.size());
+    append_segments(near.back(), std::vector<double>(size_t(near.back().segment_count()), 1.0),
+                    wakes[s].segment_cores(near.back(), 0), opt.core_model, U);
   }
   return U;
+}
+
+double ring_sum(const RingGrid& g, int r, const double* s) {
+  int seg[4];
+  double sign[4];
+  g.ring_segments(r, seg, sign);
+  return sign[0] * s[seg[0]] + sign[1] * s[seg[1]] + sign[2] * s[seg[2]] + sign[3] * s[seg[3]];
 }
 
 }  // namespace
 
 Eigen::MatrixXd assemble_matrix(const SystemLayout& layout, const std::vector<SailLattice>& sails,
-                                const Options& opt) {
-  std::vector<int> first;
-  SegmentSet U = unit_segments(sails, opt, first);
+                                const std::vector<Wake>& wakes, const Options& opt) {
+  std::vector<int> first, first_near;
+  std::vector<RingGrid> near;
+  SegmentSet U = unit_segments(sails, wakes, opt, first, first_near, near);
   const int nseg = U.size();
   if (opt.mirror) U.append_mirror_images(nseg);
   const int n = layout.unknowns;
@@ -55,15 +68,14 @@ Eigen::MatrixXd assemble_matrix(const SystemLayout& layout, const std::vector<Sa
       normal_influence_row(U, opt.core_model, L.collocation[size_t(p)], L.normal[size_t(p)], buf.data());
       if (opt.mirror)
         for (int k = 0; k < nseg; ++k) buf[size_t(k)] += buf[size_t(k + nseg)];
-      int seg[4];
-      double sign[4];
       for (const auto& b : layout.blocks) {  // columns: ring strengths of each sail block
-        const SailLattice& C = sails[size_t(b.component)];
-        const double* sb = buf.data() + first[size_t(b.component)];
-        for (int r = 0; r < b.size; ++r) {
-          C.rings.ring_segments(r, seg, sign);
-          A(row, b.offset + r) = sign[0] * sb[seg[0]] + sign[1] * sb[seg[1]] + sign[2] * sb[seg[2]] + sign[3] * sb[seg[3]];
-        }
+        const auto c = size_t(b.component);
+        const SailLattice& C = sails[c];
+        const double* sb = buf.data() + first[c];
+        for (int r = 0; r < b.size; ++r) A(row, b.offset + r) = ring_sum(C.rings, r, sb);
+        const double* sn = buf.data() + first_near[c];
+        for (int j = 0; j < C.panels_j; ++j)  // near-wake ring j has the TE ring's strength
+          A(row, b.offset + j * C.panels_i + C.panels_i - 1) += ring_sum(near[c], j, sn);
       }
     }
   }
@@ -82,9 +94,9 @@ SegmentSet bound_segments(const SystemLayout& layout, const std::vector<SailLatt
   return B;
 }
 
-SegmentSet wake_segments(const std::vector<Wake>& wakes, const Options& opt) {
+SegmentSet wake_segments(const std::vector<Wake>& wakes, const Options& opt, int first_ring_row) {
   SegmentSet W;
-  for (const Wake& w : wakes) w.segments(opt.core_model, W);
+  for (const Wake& w : wakes) w.segments(opt.core_model, W, first_ring_row);
   if (opt.mirror) W.append_mirror_images(W.size());
   return W;
 }

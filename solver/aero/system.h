@@ -30,17 +30,20 @@ struct SystemLayout {
 SystemLayout make_layout(const std::vector<SailLattice>& sails);
 
 /// Influence matrix A(p, q): normal velocity at collocation p per unit strength of ring q,
-/// mirror images included (Neumann rows for the sail blocks). OpenMP over rows.
+/// mirror images included (Neumann rows for the sail blocks); the near-wake ring of each
+/// strip (wake ring row 0) is added to the column of its trailing-edge ring (implicit
+/// Kutta condition). OpenMP over rows.
 Eigen::MatrixXd assemble_matrix(const SystemLayout& layout, const std::vector<SailLattice>& sails,
-                                const Options& opt);
+                                const std::vector<Wake>& wakes, const Options& opt);
 
 /// Every unique bound segment with its net strength for ring strengths `gamma` (all
 /// unknowns), sail after sail, mirror images appended when opt.mirror.
 SegmentSet bound_segments(const SystemLayout& layout, const std::vector<SailLattice>& sails,
                           const Eigen::VectorXd& gamma, const Options& opt);
 
-/// All wake segments (mirror images appended when opt.mirror).
-SegmentSet wake_segments(const std::vector<Wake>& wakes, const Options& opt);
+/// Wake segments of the ring rows from first_ring_row on (1: the known part, for the
+/// right-hand side; 0: all), mirror images appended when opt.mirror.
+SegmentSet wake_segments(const std::vector<Wake>& wakes, const Options& opt, int first_ring_row);
 
 /// Velocity of the panel sources zeta (paper eq. 1: v = zeta dS r / |r|^3) lumped at the
 /// panel centres with a core of the panel size, mirror included; ADDED to velocity.

@@ -6,33 +6,38 @@
 
 namespace telltale::aero {
 
-RingGrid Wake::ring_grid() const {
+RingGrid Wake::ring_grid(int first_row, int last_row) const {
   RingGrid g;
-  g.nvi = static_cast<int>(rows.size());
+  g.nvi = last_row - first_row + 1;
   g.nvj = points_per_row;
   g.vertex.resize(static_cast<size_t>(g.nvi * g.nvj));
   for (int j = 0; j < g.nvj; ++j)
-    for (int k = 0; k < g.nvi; ++k) g.vertex[static_cast<size_t>(j * g.nvi + k)] = rows[size_t(k)][size_t(j)];
+    for (int k = 0; k < g.nvi; ++k) g.vertex[size_t(j * g.nvi + k)] = rows[size_t(first_row + k)][size_t(j)];
   return g;
 }
 
-void Wake::segments(CoreModel model, SegmentSet& out) const {
-  if (rows.size() < 2) return;
-  const RingGrid g = ring_grid();
-  std::vector<double> gamma(static_cast<size_t>(g.ring_count()));
-  for (int j = 0; j < g.nvj - 1; ++j)
-    for (int k = 0; k < g.nvi - 1; ++k) gamma[static_cast<size_t>(j * (g.nvi - 1) + k)] = strength[size_t(k)][size_t(j)];
-  const std::vector<double> seg_gamma = g.segment_strengths(gamma);
+std::vector<double> Wake::segment_cores(const RingGrid& g, int first_row) const {
   std::vector<double> core(static_cast<size_t>(g.segment_count()));
   const int nstrip = g.nvj - 1;
-  for (int j = 0; j < g.nvj; ++j) {  // chordwise (streamwise) segments on strip edges
+  for (int j = 0; j < g.nvj; ++j) {  // streamwise segments on strip edges
     const double c = std::min(strip_core_m[size_t(std::max(j - 1, 0))], strip_core_m[size_t(std::min(j, nstrip - 1))]);
     for (int k = 0; k < g.nvi - 1; ++k) core[size_t(g.chord_segment(k, j))] = c;
   }
   for (int j = 0; j < nstrip; ++j)
     for (int k = 0; k < g.nvi; ++k)
-      core[size_t(g.span_segment(k, j))] = k == 0 ? shed_segment_core_m[size_t(j)] : strip_core_m[size_t(j)];
-  append_segments(g, seg_gamma, core, model, out);
+      core[size_t(g.span_segment(k, j))] = first_row + k == 0 ? shed_segment_core_m[size_t(j)] : strip_core_m[size_t(j)];
+  return core;
+}
+
+void Wake::segments(CoreModel model, SegmentSet& out, int first_ring_row) const {
+  const int last = static_cast<int>(rows.size()) - 1;
+  if (last - first_ring_row < 1) return;
+  const RingGrid g = ring_grid(first_ring_row, last);
+  std::vector<double> gamma(static_cast<size_t>(g.ring_count()));
+  for (int j = 0; j < g.nvj - 1; ++j)
+    for (int k = 0; k < g.nvi - 1; ++k)
+      gamma[size_t(j * (g.nvi - 1) + k)] = strength[size_t(first_ring_row + k)][size_t(j)];
+  append_segments(g, g.segment_strengths(gamma), segment_cores(g, first_ring_row), model, out);
 }
 
 std::vector<Vec3> Wake::flat_points() const {
@@ -42,11 +47,12 @@ std::vector<Vec3> Wake::flat_points() const {
   return p;
 }
 
-Wake start_wake(const SailLattice& sail) {
+Wake start_wake(const SailLattice& sail, const std::vector<Vec3>& near_row) {
   Wake w;
   w.points_per_row = static_cast<int>(sail.shed_line.size());
-  w.rows.push_back(sail.shed_line);
-  w.previous_velocity.emplace_back();
+  w.rows = {sail.shed_line, near_row};
+  w.previous_velocity.resize(2);
+  w.strength.assign(1, std::vector<double>(size_t(sail.panels_j), 0.0));
   set_wake_cores(sail, w);
   return w;
 }
@@ -109,11 +115,11 @@ bool SurfaceGuard::keep_outside(const Vec3& from, Vec3& to) const {
   return moved;
 }
 
-int advance_wake(Wake& w, const std::vector<Vec3>& velocity, double dt, const std::vector<Vec3>& shed_line,
-                 const std::vector<double>& te_strength, int max_ring_rows, const SurfaceGuard& guard) {
+int advance_wake(Wake& w, const std::vector<Vec3>& velocity, double dt, const std::vector<Vec3>& near_row,
+                 int max_ring_rows, const SurfaceGuard& guard) {
   int moved = 0;
-  size_t flat = 0;
-  for (size_t k = 0; k < w.rows.size(); ++k) {
+  size_t flat = w.rows.front().size();  // row 0 (the shed line) stays on the leech
+  for (size_t k = 1; k < w.rows.size(); ++k) {
     auto& row = w.rows[k];
     auto& prev = w.previous_velocity[k];
     const bool ab2 = !prev.empty();
@@ -128,9 +134,9 @@ int advance_wake(Wake& w, const std::vector<Vec3>& velocity, double dt, const st
     }
     prev = std::move(now);
   }
-  w.rows.insert(w.rows.begin(), shed_line);
-  w.previous_velocity.insert(w.previous_velocity.begin(), std::vector<Vec3>());
-  w.strength.insert(w.strength.begin(), te_strength);
+  w.rows.insert(w.rows.begin() + 1, near_row);
+  w.previous_velocity.insert(w.previous_velocity.begin() + 1, std::vector<Vec3>());
+  w.strength.insert(w.strength.begin(), w.strength.front());  // next solve overwrites row 0
   while (w.ring_rows() > max_ring_rows) {  // far-wake truncation
     w.rows.pop_back();
     w.previous_velocity.pop_back();

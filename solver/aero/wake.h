@@ -10,6 +10,10 @@
 namespace telltale::aero {
 
 /// The wake of one sail: point rows (row 0 on the shed line) and ring rows between them.
+/// Row 1 is the prescribed near-wake row (shed line + V_A dt): ring row 0 between them
+/// carries the CURRENT trailing-edge strength and is part of the influence matrix
+/// (implicit unsteady Kutta condition, Katz & Plotkin §13.8), so that the vorticity shed
+/// in a step sits one V dt downstream, not on the trailing edge. Rows 2.. are free.
 struct Wake {
   int points_per_row = 0;
   std::vector<std::vector<Vec3>> rows;             ///< rows[k][j]
@@ -23,16 +27,18 @@ struct Wake {
   std::vector<double> shed_segment_core_m;
 
   int ring_rows() const { return static_cast<int>(strength.size()); }
-  /// As a ring grid (i = row, j = spanwise); rows() >= 2 required.
-  RingGrid ring_grid() const;
-  /// Segment strengths (RingGrid order) and cores.
-  void segments(CoreModel model, SegmentSet& out) const;
+  /// Point rows [first_row, last_row] as a ring grid (i = row, j = spanwise).
+  RingGrid ring_grid(int first_row, int last_row) const;
+  /// Core of every segment of ring_grid(first_row, ...).
+  std::vector<double> segment_cores(const RingGrid& g, int first_row) const;
+  /// Segments of the ring rows from first_ring_row on, with their strengths.
+  void segments(CoreModel model, SegmentSet& out, int first_ring_row = 0) const;
   /// All points flattened row-major (for velocity evaluation).
   std::vector<Vec3> flat_points() const;
 };
 
-/// A wake with no rings yet: one row on the shed line.
-Wake start_wake(const SailLattice& sail);
+/// A wake at the impulsive start: the shed line and the near-wake row, strength 0.
+Wake start_wake(const SailLattice& sail, const std::vector<Vec3>& near_row);
 /// The cores the wake takes from its sail (after a geometry change too).
 void set_wake_cores(const SailLattice& sail, Wake& wake);
 
@@ -53,12 +59,12 @@ struct SurfaceGuard {
   bool keep_outside(const Vec3& from, Vec3& to) const;
 };
 
-/// One time step of a wake: convect every point by dt with `velocity` (flat, as
-/// flat_points()), AB2 where the previous velocity is known; then shed a new row on
-/// `shed_line` carrying the current trailing-edge strengths `te_strength` (the Kutta
-/// condition: the shed doublet keeps its leech value, paper eq. 2); drop rows beyond
+/// One time step of a wake: convect rows 1.. by dt with `velocity` (flat, as
+/// flat_points()), AB2 where the previous velocity is known; row 1 thereby becomes a
+/// free row carrying the strength just solved (the shed doublet keeps its leech value,
+/// paper eq. 2), and a new prescribed `near_row` is inserted; drop rows beyond
 /// max_ring_rows. Returns how many points the guard moved.
-int advance_wake(Wake& wake, const std::vector<Vec3>& velocity, double dt, const std::vector<Vec3>& shed_line,
-                 const std::vector<double>& te_strength, int max_ring_rows, const SurfaceGuard& guard);
+int advance_wake(Wake& wake, const std::vector<Vec3>& velocity, double dt, const std::vector<Vec3>& near_row,
+                 int max_ring_rows, const SurfaceGuard& guard);
 
 }  // namespace telltale::aero
