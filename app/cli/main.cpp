@@ -1,16 +1,39 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// telltale-cli: the command-line front end.
+// telltale-cli: the command-line front end (run a project, verify the solver).
 #include <CLI/CLI.hpp>
 #include <iostream>
+
+#include "run_command.h"
 #include "telltale/version.h"
+#include "verify_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"Telltale: upwind sail aerodynamics and flying-shape prediction"};
   app.set_version_flag("--version", std::string("telltale-cli ") + telltale::kVersion);
   app.require_subcommand(0, 1);
+
+  telltale::cli::RunArgs run;
+  CLI::App* run_cmd = app.add_subcommand("run", "Run a project (aero, structure-only or coupled) and write its results");
+  run_cmd->add_option("project", run.project, "Project file (telltale-project JSON)")->required()->check(CLI::ExistingFile);
+  run_cmd->add_option("--out", run.out_dir, "Output directory (created; must be writable)")->required();
+  run_cmd->add_option("--steps", run.steps, "Step limit (overrides coupling.max_steps)")->check(CLI::Range(1, 100000));
+  run_cmd->add_option("--threads", run.threads, "OpenMP threads (default: all)")->check(CLI::Range(1, 1024));
+  run_cmd->add_flag("--quiet", run.quiet, "No progress display");
+  run_cmd->add_option("--sections", run.sections, "Luff fractions for sections.csv, e.g. 0.25,0.5,0.75")
+      ->delimiter(',')
+      ->check(CLI::Range(0.0, 1.0));
+
+  telltale::cli::VerifyArgs verify;
+  CLI::App* verify_cmd =
+      app.add_subcommand("verify", "Run the validation cases and print / write a table of reference vs computed values");
+  verify_cmd->add_option("--out", verify.out_dir, "Also write verification.md and verification.csv here");
+  verify_cmd->add_option("--examples", verify.examples_dir, "Directory holding the example projects")
+      ->check(CLI::ExistingDirectory);
+  verify_cmd->add_flag("--quick", verify.quick, "Skip the coupled Test 2 run (the slowest case)");
+
   CLI11_PARSE(app, argc, argv);
-  if (app.get_subcommands().empty()) {
-    std::cout << app.help();
-  }
+  if (run_cmd->parsed()) return telltale::cli::run_command(run);
+  if (verify_cmd->parsed()) return telltale::cli::verify_command(verify);
+  std::cout << app.help();
   return 0;
 }

@@ -113,14 +113,22 @@ void write_vtp(const std::filesystem::path& path, const PolyData& data, VtpEncod
   write_file_atomic(path, to_vtp(data, encoding));
 }
 
-void PvdSeries::add(double time, const std::string& vtp_file) {
-  entries_.push_back({time, vtp_file});
+void PvdSeries::add(double time, const std::string& vtp_file, int part) { add_step_parts(time, {{vtp_file, part}}); }
+
+void PvdSeries::add_step(double time, const std::vector<std::string>& files) {
+  std::vector<std::pair<std::string, int>> parts;
+  for (size_t k = 0; k < files.size(); ++k) parts.emplace_back(files[k], static_cast<int>(k));
+  add_step_parts(time, parts);
+}
+
+void PvdSeries::add_step_parts(double time, const std::vector<std::pair<std::string, int>>& parts) {
+  for (const auto& [f, p] : parts) entries_.push_back({time, f, p});
   std::ostringstream os;
   os << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
      << "  <Collection>\n";
   os << std::setprecision(10);
   for (const auto& e : entries_)
-    os << "    <DataSet timestep=\"" << e.time << "\" group=\"\" part=\"0\" file=\"" << e.file << "\"/>\n";
+    os << "    <DataSet timestep=\"" << e.time << "\" group=\"\" part=\"" << e.part << "\" file=\"" << e.file << "\"/>\n";
   os << "  </Collection>\n</VTKFile>\n";
   write_file_atomic(path_, os.str());
 }

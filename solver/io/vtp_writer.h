@@ -45,7 +45,9 @@ class PvdSeries {
  public:
   explicit PvdSeries(std::filesystem::path pvd_path) : path_(std::move(pvd_path)) {}
   /// Records `vtp_file` (relative to the .pvd's directory) at time `time` and rewrites the .pvd.
-  void add(double time, const std::string& vtp_file);
+  void add(double time, const std::string& vtp_file, int part = 0);
+  /// Records one time step made of several parts (part k = files[k]) and rewrites the .pvd once.
+  void add_step(double time, const std::vector<std::string>& files);
   const std::filesystem::path& path() const { return path_; }
   size_t size() const { return entries_.size(); }
 
@@ -53,7 +55,9 @@ class PvdSeries {
   struct Entry {
     double time;
     std::string file;
+    int part;
   };
+  void add_step_parts(double time, const std::vector<std::pair<std::string, int>>& parts);
   std::filesystem::path path_;
   std::vector<Entry> entries_;
 };

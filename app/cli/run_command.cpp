@@ -1,0 +1,110 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "run_command.h"
+
+#include <omp.h>
+
+#include <chrono>
+#include <csignal>
+#include <iostream>
+
+#include "coupling/runner.h"
+#include "io/atomic_file.h"
+#include "io/project.h"
+#include "io/run_output.h"
+#include "progress.h"
+
+namespace telltale::cli {
+namespace {
+
+// SIGINT asks the runner to stop at the end of the current step; the token's flag is a
+// lock-free atomic, so setting it is async-signal-safe.
+CancellationToken* g_token = nullptr;
+extern "C" void on_sigint(int) {
+  if (g_token) g_token->request_cancel();
+}
+
+struct SigintGuard {
+  explicit SigintGuard(CancellationToken& t) {
+    g_token = &t;
+    struct sigaction sa {};
+    sa.sa_handler = on_sigint;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_);
+  }
+  ~SigintGuard() {
+    sigaction(SIGINT, &old_, nullptr);
+    g_token = nullptr;
+  }
+  struct sigaction old_ {};
+};
+
+int exit_status(coupling::Termination t) {
+  switch (t) {
+    case coupling::Termination::kConverged:
+    case coupling::Termination::kStepLimit: return 0;
+    case coupling::Termination::kCancelled: return 130;
+    default: return 1;
+  }
+}
+
+}  // namespace
+
+int run_command(const RunArgs& args) {
+  io::LoadedProject loaded;
+  try {
+    loaded = io::load_project(args.project);
+  } catch (const std::exception& e) {
+    std::cerr << "telltale-cli: " << e.what() << "\n";
+    return 2;
+  }
+  for (const auto& w : loaded.warnings) std::cerr << "telltale-cli: warning: " << w << "\n";
+  io::Project& p = loaded.project;
+  if (args.steps > 0) {
+    p.analysis.coupling.max_steps = args.steps;
+    p.analysis.coupling.structure_iterations = args.steps;
+  }
+  if (args.threads > 0) {
+    p.analysis.aero.threads = args.threads;
+    omp_set_num_threads(args.threads);
+  }
+  if (!args.sections.empty()) p.outputs.section_heights = args.sections;
+  const int threads = args.threads > 0 ? args.threads : omp_get_max_threads();
+  try {
+    io::RunOutputWriter out(args.out_dir, p.outputs);  // an unwritable directory fails here, before the run
+    const auto t0 = std::chrono::steady_clock::now();
+    coupling::Runner runner(p.analysis);
+    CancellationToken token;
+    SigintGuard guard(token);
+    Progress progress(args.quiet);
+    const int max_steps = p.analysis.kind == coupling::AnalysisKind::kStructureOnly
+                              ? p.analysis.coupling.structure_iterations
+                              : p.analysis.coupling.max_steps;
+    const coupling::RunSummary summary = runner.run(
+        [&](const coupling::StepRecord& r, const coupling::Runner& rn) {
+          out.on_step(r, rn);
+          progress.step(r, max_steps);
+          return CallbackResult::kContinue;
+        },
+        &token);
+    progress.done();
+    io::RunContext ctx{args.project, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+                       threads};
+    out.finish(summary, runner, ctx);
+    const int status = exit_status(summary.termination);
+    if (status != 0) {
+      std::cerr << "telltale-cli: run " << coupling::to_string(summary.termination) << ": " << summary.message << "\n";
+    } else if (!args.quiet) {
+      std::cerr << "telltale-cli: " << summary.message << " (" << ctx.wall_time_s << " s); results in " << args.out_dir
+                << "\n";
+    }
+    return status;
+  } catch (const ValidationError& e) {
+    std::cerr << "telltale-cli: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "telltale-cli: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace telltale::cli

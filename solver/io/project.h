@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The project file: ONE JSON document ("telltale-project", integer version) holding
+// everything a user edits. The in-memory model is coupling::Case (the discipline spec
+// structs) plus what only a front end needs (outputs, notes). Format: docs/project-format.md.
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "coupling/case.h"
+
+namespace telltale::io {
+
+inline constexpr const char* kProjectFormatName = "telltale-project";
+inline constexpr int kProjectFormatVersion = 2;  ///< version 1 files are migrated on load
+
+/// Shape export formats.
+enum class ShapeFormat { kObj, kStl, kVtp, kStep, kIges };
+std::string to_string(ShapeFormat f);  ///< "obj", "stl", "vtp", "step", "iges"
+
+struct OutputRequest {
+  int write_every = 1;                      ///< a .vtp every N steps (and the last step)
+  bool binary_vtp = true;                   ///< base64 binary, else ascii
+  std::vector<ShapeFormat> shape_formats{ShapeFormat::kObj, ShapeFormat::kStl, ShapeFormat::kVtp,
+                                         ShapeFormat::kStep, ShapeFormat::kIges};
+  bool include_mould = true;                ///< also export the mould shape
+  std::vector<double> section_heights{0.25, 0.5, 0.75};  ///< luff fractions for sections.csv
+  std::vector<double> stripe_heights{0.25, 0.5, 0.75};   ///< luff fractions for stripes.csv
+};
+
+struct Project {
+  std::string notes;              ///< free text (assumptions of a validation case, ...)
+  coupling::Case analysis;        ///< the case description
+  OutputRequest outputs;
+};
+
+/// Result of loading: the project and the warnings (unknown keys, migration applied).
+struct LoadedProject {
+  Project project;
+  std::vector<std::string> warnings;
+  int file_version = kProjectFormatVersion;
+};
+
+/// Thrown when a project cannot be loaded: syntax (with line:column), wrong format or
+/// version, or invalid fields (every message names the JSON path, value and limit).
+class ProjectError : public std::runtime_error {
+ public:
+  ProjectError(const std::string& source, std::vector<std::string> problems);
+  const std::vector<std::string>& problems() const { return problems_; }
+
+ private:
+  std::vector<std::string> problems_;
+};
+
+/// Parses and validates. `source_name` is used in messages (the file name).
+LoadedProject project_from_json_text(const std::string& text, const std::string& source_name = "project");
+LoadedProject load_project(const std::filesystem::path& path);
+
+/// The canonical document: every field written, defaults included, so that a saved project
+/// reloads to an identical document.
+nlohmann::ordered_json project_to_json(const Project& project);
+/// Atomic save (temporary file in the same directory, fsync, rename).
+void save_project(const std::filesystem::path& path, const Project& project);
+
+/// Upgrades a document of an older version in place (appends what it did to `warnings`).
+/// Throws ProjectError for a newer version than this build reads.
+void migrate_project_json(nlohmann::json& doc, const std::string& source, std::vector<std::string>& warnings);
+
+}  // namespace telltale::io

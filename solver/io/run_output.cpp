@@ -1,0 +1,149 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "io/run_output.h"
+
+#include <cstdio>
+
+#include "geometry/stripes.h"
+#include "io/atomic_file.h"
+#include "io/cad_export.h"
+#include "io/mesh_export.h"
+#include "telltale/version.h"
+
+namespace telltale::io {
+namespace {
+
+using ojson = nlohmann::ordered_json;
+
+ojson vec(const Vec3& v) { return ojson::array({v.x(), v.y(), v.z()}); }
+
+ojson loads_json(const aero::Loads& l) {
+  ojson j = {{"force_gff_N", vec(l.force_gff_N)},
+             {"moment_gff_Nm", vec(l.moment_gff_Nm)},
+             {"thrust_N", l.thrust_N},
+             {"side_force_N", l.side_force_N},
+             {"lift_N", l.lift_N},
+             {"drag_N", l.drag_N},
+             {"heeling_moment_Nm", l.heeling_moment_Nm},
+             {"yawing_moment_Nm", l.yawing_moment_Nm},
+             {"CL", l.CL},
+             {"CD", l.CD}};
+  j["centre_of_effort_gff_m"] = l.centre_of_effort_gff_m.allFinite() ? vec(l.centre_of_effort_gff_m) : ojson(nullptr);
+  return j;
+}
+
+ojson stripe_json(const geometry::StripeSection& s) {
+  return {{"height_fraction", s.height_fraction}, {"chord_m", s.chord_m}, {"camber_percent", s.camber_percent},
+          {"draft_percent", s.draft_percent}, {"entry_angle_deg", s.entry_angle_deg},
+          {"exit_angle_deg", s.exit_angle_deg}, {"twist_deg", s.twist_deg}, {"chord_angle_deg", s.chord_angle_deg}};
+}
+
+std::string step_name(int step, const std::string& part) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "step_%05d_%s.vtp", step, part.c_str());
+  return buf;
+}
+
+}  // namespace
+
+RunOutputWriter::RunOutputWriter(std::filesystem::path out_dir, OutputRequest request)
+    : dir_(std::move(out_dir)), request_(std::move(request)), pvd_(dir_ / "series.pvd") {
+  ensure_writable_directory(dir_);
+  std::filesystem::create_directories(dir_ / "vtp");
+  history_ = history_table({});
+}
+
+void RunOutputWriter::write_step_vtp(const coupling::Snapshot& snap) {
+  const int step = snap.record.step;
+  std::vector<std::string> files;
+  for (const auto& [name, data] : snapshot_parts(snap)) {
+    const std::string f = "vtp/" + step_name(step, name);
+    write_vtp(dir_ / f, data, request_.binary_vtp ? VtpEncoding::kBase64Binary : VtpEncoding::kAscii);
+    files.push_back(f);
+  }
+  pvd_.add_step(step, files);  // after the .vtp files exist: the .pvd only lists complete files
+  last_vtp_step_ = step;
+}
+
+void RunOutputWriter::on_step(const coupling::StepRecord& record, const coupling::Runner& runner) {
+  history_.rows.push_back(history_table({record}).rows.front());
+  write_csv(dir_ / "history.csv", history_);
+  if (record.step % request_.write_every == 0) write_step_vtp(runner.snapshot());
+}
+
+ojson RunOutputWriter::finish(const coupling::RunSummary& summary, const coupling::Runner& runner,
+                              const RunContext& context) {
+  const coupling::Snapshot snap = runner.snapshot();
+  if (snap.record.step > 0 && snap.record.step != last_vtp_step_) write_step_vtp(snap);
+  std::vector<NamedGrid> flying, mould;
+  for (const auto& s : snap.sails) {
+    flying.push_back({s.name, s.flying_aero});
+    mould.push_back({s.name + "_mould", s.mould_aero});
+  }
+  for (const auto& [stem, grids] : {std::pair{std::string("flying_shape"), &flying}, std::pair{std::string("mould"), &mould}}) {
+    if (stem == "mould" && !request_.include_mould) continue;
+    for (ShapeFormat f : request_.shape_formats) {
+      const std::filesystem::path p = dir_ / (stem + "." + to_string(f));
+      switch (f) {
+        case ShapeFormat::kObj: write_obj(p, *grids); break;
+        case ShapeFormat::kStl: write_binary_stl(p, *grids); break;
+        case ShapeFormat::kVtp: {
+          PolyData d;
+          for (const auto& g : *grids) d.append_grid(g.grid);
+          write_vtp(p, d, request_.binary_vtp ? VtpEncoding::kBase64Binary : VtpEncoding::kAscii);
+          break;
+        }
+        case ShapeFormat::kStep:
+        case ShapeFormat::kIges:
+          export_cad(p, *grids, f == ShapeFormat::kStep ? CadFormat::kStep : CadFormat::kIges);
+          write_cad_names(dir_ / (stem + "." + to_string(f) + ".names.json"), *grids, p.filename().string());
+          break;
+      }
+    }
+  }
+  if (!request_.stripe_heights.empty()) write_csv(dir_ / "stripes.csv", stripes_table(snap, request_.stripe_heights));
+  if (!request_.section_heights.empty()) write_csv(dir_ / "sections.csv", sections_table(snap, request_.section_heights));
+  write_csv(dir_ / "history.csv", history_table(summary.history));
+  ojson doc = summary_json(summary, runner, snap, request_, context);
+  write_file_atomic(dir_ / "summary.json", doc.dump(2) + "\n");
+  return doc;
+}
+
+ojson summary_json(const coupling::RunSummary& summary, const coupling::Runner& runner, const coupling::Snapshot& snap,
+                   const OutputRequest& request, const RunContext& context) {
+  const coupling::Case& c = runner.current_case();
+  ojson doc = {{"format", "telltale-summary"}, {"version", 1}, {"telltale_version", kVersion},
+               {"project", context.project_file}, {"case", c.name}, {"analysis", coupling::to_string(c.kind)},
+               {"termination", coupling::to_string(summary.termination)}, {"message", summary.message},
+               {"steps", summary.steps}, {"relaxation_start_step", summary.relaxation_start_step},
+               {"converged_step", summary.converged_step}, {"convergence_criteria", summary.convergence_criteria},
+               {"wall_time_s", context.wall_time_s}, {"threads", context.threads}};
+  doc["units"] = {{"force", "N (GFF: X downwind, Y starboard, Z up)"}, {"moment", "N m about the GFF origin"},
+                  {"length", "m"}, {"angle", "deg"}};
+  if (const aero::UnsteadySolver* a = runner.aero_solver())
+    doc["reference"] = {{"area_m2", a->reference_area_m2()}, {"speed_mps", a->reference_speed_mps()},
+                        {"height_m", a->reference_height_m()}, {"time_step_s", a->time_step_s()}};
+  doc["final"] = loads_json(snap.record.total);
+  doc["final"]["max_deflection_m"] = snap.record.max_deflection_m;
+  doc["final"]["max_strain"] = snap.record.max_strain;
+  ojson sails = ojson::array();
+  for (size_t k = 0; k < snap.sails.size(); ++k) {
+    const auto& st = snap.sails[k];
+    ojson s = {{"name", st.name}};
+    if (k < snap.record.sails.size()) s["loads"] = loads_json(snap.record.sails[k]);
+    double dmax = 0, emax = 0;
+    for (double d : st.node_deflection_m) dmax = std::max(dmax, d);
+    for (double e : st.node_strain) emax = std::max(emax, e);
+    s["max_deflection_m"] = dmax;
+    s["max_strain"] = emax;
+    s["structure_termination"] = structure::to_string(st.structure.termination);
+    ojson stripes = {{"mould", ojson::array()}, {"flying", ojson::array()}};
+    for (const auto& x : geometry::analyse_stripes(st.mould_aero, request.stripe_heights)) stripes["mould"].push_back(stripe_json(x));
+    for (const auto& x : geometry::analyse_stripes(st.flying_aero, request.stripe_heights)) stripes["flying"].push_back(stripe_json(x));
+    s["stripes"] = stripes;
+    sails.push_back(s);
+  }
+  doc["sails"] = sails;
+  return doc;
+}
+
+}  // namespace telltale::io

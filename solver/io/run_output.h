@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Everything a run writes into its output directory (issue 5): history.csv, the ParaView
+// series (.pvd + one .vtp per written step), summary.json, the flying shape of each sail
+// (OBJ / STL / VTP / STEP / IGES), stripes.csv and sections.csv. Every file is written
+// atomically, so an interrupted run leaves complete files only.
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "coupling/runner.h"
+#include "io/csv_writer.h"
+#include "io/project.h"
+#include "io/vtp_writer.h"
+
+namespace telltale::io {
+
+/// Run facts the solver does not know (front-end side).
+struct RunContext {
+  std::string project_file;
+  double wall_time_s = 0.0;
+  int threads = 0;
+};
+
+class RunOutputWriter {
+ public:
+  /// Checks that `out_dir` is writable (creating it); throws IoError before any run starts.
+  RunOutputWriter(std::filesystem::path out_dir, OutputRequest request);
+
+  /// After each step: appends the history row (history.csv rewritten atomically) and,
+  /// every `write_every` steps, a .vtp of the snapshot added to the .pvd.
+  void on_step(const coupling::StepRecord& record, const coupling::Runner& runner);
+  /// At the end (also after a cancel or a failure): last .vtp, shapes, stripes, sections,
+  /// summary.json. Returns the summary document.
+  nlohmann::ordered_json finish(const coupling::RunSummary& summary, const coupling::Runner& runner,
+                                const RunContext& context);
+
+  const std::filesystem::path& directory() const { return dir_; }
+
+ private:
+  void write_step_vtp(const coupling::Snapshot& snap);
+  std::filesystem::path dir_;
+  OutputRequest request_;
+  CsvTable history_;
+  PvdSeries pvd_;
+  int last_vtp_step_ = -1;
+};
+
+/// The flying sails of a snapshot: aero panels with cp_windward, cp_leeward, delta_cp (cells)
+/// and deflection_m (points).
+PolyData snapshot_polydata(const coupling::Snapshot& snap);
+/// All parts of one written step, each its own .vtp (ParaView shows them as one dataset):
+/// "sails" (as above), "membrane" (structures nodes: delta_cp, pressure_Pa, deflection_m,
+/// strain, tension_N, displacement_m), "wakes" (quads, ring_strength_m2ps) and "cords"
+/// (lines: tension_N, strain, kind 0 u / 1 v / 2 diag+ / 3 diag-).
+std::vector<std::pair<std::string, PolyData>> snapshot_parts(const coupling::Snapshot& snap);
+
+/// history.csv header and one row per StepRecord.
+CsvTable history_table(const std::vector<coupling::StepRecord>& history);
+
+/// stripes.csv (mould and flying shape) and sections.csv rows.
+CsvTable stripes_table(const coupling::Snapshot& snap, const std::vector<double>& heights);
+CsvTable sections_table(const coupling::Snapshot& snap, const std::vector<double>& heights);
+
+/// summary.json as a document (termination, steps, relaxation start, forces in the GFF with
+/// units, coefficients, per-sail results, stripes, wall time, threads).
+nlohmann::ordered_json summary_json(const coupling::RunSummary& summary, const coupling::Runner& runner,
+                                    const coupling::Snapshot& snap, const OutputRequest& request,
+                                    const RunContext& context);
+
+}  // namespace telltale::io

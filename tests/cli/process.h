@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Runs telltale-cli as a child process with stdout/stderr captured in files.
+#pragma once
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "io/atomic_file.h"
+
+namespace telltale::cli::testing {
+
+struct Child {
+  pid_t pid = -1;
+  std::filesystem::path out, err;
+
+  /// Waits; returns the exit status, or 128 + signal if killed by one.
+  int wait() {
+    int st = 0;
+    ::waitpid(pid, &st, 0);
+    return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+  }
+  std::string stdout_text() const { return io::read_file(out); }
+  std::string stderr_text() const { return io::read_file(err); }
+};
+
+inline Child spawn(const std::vector<std::string>& args, const std::filesystem::path& log_dir) {
+  std::filesystem::create_directories(log_dir);
+  Child c{-1, log_dir / "stdout.txt", log_dir / "stderr.txt"};
+  std::vector<std::string> all{TELLTALE_CLI};
+  all.insert(all.end(), args.begin(), args.end());
+  c.pid = ::fork();
+  if (c.pid == 0) {
+    const int o = ::open(c.out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int e = ::open(c.err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(o, 1);
+    ::dup2(e, 2);
+    std::vector<char*> argv;
+    for (auto& a : all) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  return c;
+}
+
+inline int run(const std::vector<std::string>& args, const std::filesystem::path& log_dir, std::string* err = nullptr,
+               std::string* out = nullptr) {
+  Child c = spawn(args, log_dir);
+  const int status = c.wait();
+  if (err) *err = c.stderr_text();
+  if (out) *out = c.stdout_text();
+  return status;
+}
+
+}  // namespace telltale::cli::testing

@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "coupling/runner.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "coupling/metrics.h"
+#include "geometry/stripes.h"
+#include "test_cases.h"
+
+namespace telltale::coupling {
+namespace {
+
+using testing::example_project;
+using testing::small_test2;
+
+// validation A2 from resources/examples/test1-membrane.json (30 intervals).
+TEST(StructureOnly, Test1MembraneTakesTheSemicircle) {
+  Runner r(example_project("test1-membrane.json").analysis);
+  const RunSummary s = r.run();
+  ASSERT_EQ(s.termination, Termination::kConverged) << s.message;
+  const Snapshot snap = r.snapshot();
+  const CircleFit fit = fit_circle(geometry::cut_section(snap.sails[0].flying_aero, 0.5));
+  // Issue 5: radius within 0.2% of 0.5 (validation A2: exact semicircle target).
+  EXPECT_NEAR(fit.radius_m, 0.5, 0.002 * 0.5);
+  // A polygon of equal cords under P: the nodes lie on one circle (validation A2 note).
+  EXPECT_LT(fit.max_residual_m, 1e-3);
+  EXPECT_NEAR(snap.record.max_strain, M_PI / 2 - 1.0, 0.01);  // strain pi/2 - 1 = 0.5708, 30 chords: ~0.1% chord error
+  EXPECT_LE(s.steps, 30);  // the paper converged in 12; a Newton budget of 30 shows no stall
+}
+
+// A lifting sail must bulge to LEEWARD (+Y on port tack): the node pressure sign.
+TEST(Coupled, LiftingSailBulgesToLeeward) {
+  Runner r(small_test2(3, 5));
+  const RunSummary s = r.run();
+  ASSERT_NE(s.termination, Termination::kDiverged) << s.message;
+  ASSERT_EQ(s.steps, 5);
+  const Snapshot snap = r.snapshot();
+  double mean_dy = 0, mean_p = 0;
+  const auto& st = snap.sails[0];
+  for (size_t k = 0; k < st.structure.displacement_gff_m.size(); ++k) {
+    mean_dy += st.structure.displacement_gff_m[k].y();
+    mean_p += st.node_pressure_Pa[k];
+  }
+  EXPECT_GT(mean_dy, 0.0) << "the sail moved to windward";
+  EXPECT_LT(mean_p, 0.0) << "node pressure along the windward normal must be negative on a lifting sail";
+  EXPECT_EQ(s.history[1].phase, Phase::kAero);
+  EXPECT_EQ(s.history[2].phase, Phase::kCoupled);
+  EXPECT_EQ(s.history[1].max_deflection_m, 0.0);  // rigid before relaxation
+  EXPECT_GT(s.history[4].max_deflection_m, 0.0);
+  for (const auto& h : s.history) EXPECT_TRUE(h.total.force_gff_N.allFinite());
+}
+
+TEST(Coupled, CancelAndAbortStopAtAStepBoundary) {
+  CancellationToken token;
+  token.request_cancel();
+  Runner a(small_test2(3, 5));
+  EXPECT_EQ(a.run({}, &token).termination, Termination::kCancelled);
+  EXPECT_EQ(a.steps_taken(), 0);
+  Runner b(small_test2(3, 5));
+  const RunSummary s = b.run([](const StepRecord& r, const Runner&) {
+    return r.step == 2 ? CallbackResult::kAbort : CallbackResult::kContinue;
+  });
+  EXPECT_EQ(s.termination, Termination::kAborted);
+  EXPECT_EQ(s.steps, 2);
+}
+
+// "More cases": new sheeting and wind, continuing with the wake.
+TEST(Coupled, ApplyTrimContinuesFromTheCurrentState) {
+  Runner r(small_test2(3, 4));
+  r.run();
+  const size_t rows_before = static_cast<size_t>(r.snapshot().aero->wakes[0].rows);
+  Case c = r.current_case();
+  std::vector<SailTrim> trims{SailTrim{2.0, 0.0, 1.0}};
+  wind::WindSpec w = c.wind;
+  w.apparent_speed_mps = 12.0;
+  r.apply_trim(trims, c.attitude, w, 2);
+  EXPECT_EQ(r.summary().relaxation_start_step, 4 + 1 + 2);
+  const RunSummary s = r.run();
+  EXPECT_GT(s.steps, 4);
+  EXPECT_GE(static_cast<size_t>(r.snapshot().aero->wakes[0].rows), rows_before);  // the wake was kept
+  // More wind and more sheeting: the force grows (q up by 44%).
+  EXPECT_GT(s.history.back().total.force_gff_N.norm(), 1.2 * s.history[3].total.force_gff_N.norm());
+}
+
+TEST(Case, InvalidCaseNamesTheField) {
+  Case c = small_test2(3, 5);
+  c.coupling.damping = 2.0;
+  try {
+    Runner r(c);
+    FAIL();
+  } catch (const ValidationError& e) {
+    EXPECT_NE(std::string(e.what()).find("coupling.damping = 2"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace telltale::coupling

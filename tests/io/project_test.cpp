@@ -1,0 +1,152 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "io/project.h"
+
+#include <gtest/gtest.h>
+
+#include "io/atomic_file.h"
+#include "test_util.h"
+
+namespace telltale::io {
+namespace {
+
+std::filesystem::path example(const std::string& name) {
+  return std::filesystem::path(TELLTALE_SOURCE_DIR) / "resources" / "examples" / name;
+}
+
+std::string text_of(const std::filesystem::path& p) { return read_file(p); }
+
+// Loads `name`, applies `edit` to its JSON and returns the error text of loading it.
+std::string load_error(const std::string& name, const std::function<void(nlohmann::json&)>& edit) {
+  auto doc = nlohmann::json::parse(text_of(example(name)));
+  edit(doc);
+  try {
+    project_from_json_text(doc.dump(2), name);
+  } catch (const ProjectError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+class ExampleRoundTrip : public ::testing::TestWithParam<const char*> {};
+
+// Issue 5: "A saved project re-loads to an identical document".
+TEST_P(ExampleRoundTrip, SavedProjectReloadsToAnIdenticalDocument) {
+  const auto dir = testing::scratch_dir("rt");
+  const LoadedProject a = load_project(example(GetParam()));
+  EXPECT_TRUE(a.warnings.empty()) << a.warnings.front();
+  save_project(dir / "a.json", a.project);
+  const LoadedProject b = load_project(dir / "a.json");
+  EXPECT_TRUE(b.warnings.empty());
+  save_project(dir / "b.json", b.project);
+  EXPECT_EQ(text_of(dir / "a.json"), text_of(dir / "b.json"));
+  EXPECT_EQ(project_to_json(a.project), project_to_json(b.project));
+}
+
+INSTANTIATE_TEST_SUITE_P(Examples, ExampleRoundTrip,
+                         ::testing::Values("test1-membrane.json", "test2-trapezoid.json", "default-sloop.json"));
+
+TEST(Project, Test2ExampleHoldsThePaperInputs) {
+  // validation A3: foot 5 m, head 2 m, luff 10 m, f/c 0.125, beta 25 deg, sheeting 13.5 deg, step 40.
+  const Project p = load_project(example("test2-trapezoid.json")).project;
+  ASSERT_EQ(p.analysis.sails.size(), 1u);
+  const auto& s = p.analysis.sails[0];
+  EXPECT_DOUBLE_EQ(s.plan.foot_chord_m, 5.0);
+  EXPECT_DOUBLE_EQ(s.plan.head_chord_m, 2.0);
+  EXPECT_DOUBLE_EQ((s.plan.head_point_gff_m() - s.plan.tack_gff_m).norm(), 10.0);
+  EXPECT_DOUBLE_EQ(s.plan.stations[0].camber_ratio, 0.125);
+  EXPECT_DOUBLE_EQ(s.plan.sheeting_angle_deg, 13.5);
+  EXPECT_DOUBLE_EQ(p.analysis.wind.apparent_angle_deg, 25.0);
+  EXPECT_DOUBLE_EQ(p.analysis.wind.apparent_speed_mps, 10.0);
+  EXPECT_EQ(p.analysis.coupling.relaxation_start_step, 40);
+  EXPECT_DOUBLE_EQ(s.membrane.poisson_ratio, 0.3);
+  EXPECT_NE(p.notes.find("NOT stated in the paper"), std::string::npos);
+}
+
+TEST(Project, UnknownKeysAreReportedNotDropped) {
+  auto doc = nlohmann::json::parse(text_of(example("test2-trapezoid.json")));
+  doc["sails"][0]["plan"]["colour"] = "red";
+  doc["extras"] = {{"a", 1}};
+  const LoadedProject p = project_from_json_text(doc.dump(), "x.json");
+  ASSERT_EQ(p.warnings.size(), 2u);
+  EXPECT_NE(p.warnings[0].find("sails[0].plan.colour"), std::string::npos) << p.warnings[0];
+  EXPECT_NE(p.warnings[1].find("extras"), std::string::npos) << p.warnings[1];
+}
+
+TEST(Project, OutOfRangeFieldNamesPathValueAndLimit) {
+  const std::string e = load_error("test2-trapezoid.json", [](auto& d) { d["sails"][0]["plan"]["foot_chord_m"] = -1; });
+  EXPECT_NE(e.find("sails[0].plan.foot_chord_m = -1 m, violated constraint: 0.01 m <= sails[0].plan.foot_chord_m <= 100 m"),
+            std::string::npos) << e;
+  const std::string w = load_error("test2-trapezoid.json", [](auto& d) { d["wind"]["apparent_speed_mps"] = 500; });
+  EXPECT_NE(w.find("wind.apparent_speed_mps = 500 m/s"), std::string::npos) << w;
+  EXPECT_NE(w.find("<= 80 m/s"), std::string::npos) << w;
+  const std::string k = load_error("test2-trapezoid.json", [](auto& d) { d["coupling"]["max_steps"] = 0; });
+  EXPECT_NE(k.find("coupling.max_steps = 0, violated constraint: 1 <= coupling.max_steps <= 100000"), std::string::npos) << k;
+}
+
+TEST(Project, WrongTypesAndEnumsAreNamed) {
+  const std::string e = load_error("test2-trapezoid.json", [](auto& d) { d["sails"][0]["grids"]["aero_chord_panels"] = "thirty"; });
+  EXPECT_NE(e.find("sails[0].grids.aero_chord_panels: expected an integer, found string"), std::string::npos) << e;
+  const std::string f = load_error("test2-trapezoid.json", [](auto& d) { d["sails"][0]["structure"]["fixed_edges"][0] = "mast"; });
+  EXPECT_NE(f.find("sails[0].structure.fixed_edges[0]"), std::string::npos) << f;
+  const std::string g = load_error("test2-trapezoid.json", [](auto& d) { d["analysis"] = "dynamic"; });
+  EXPECT_NE(g.find("analysis = \"dynamic\", violated constraint: one of"), std::string::npos) << g;
+}
+
+TEST(Project, TruncatedFileGivesLineAndColumn) {
+  const std::string full = text_of(example("test2-trapezoid.json"));
+  try {
+    project_from_json_text(full.substr(0, full.size() / 2), "cut.json");
+    FAIL();
+  } catch (const ProjectError& e) {
+    EXPECT_NE(std::string(e.what()).find("cut.json:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("truncated"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Project, CorruptByteGivesItsLine) {
+  std::string text = text_of(example("test2-trapezoid.json"));
+  const size_t line5 = [&] {
+    size_t p = 0;
+    for (int k = 0; k < 4; ++k) p = text.find('\n', p) + 1;
+    return p;
+  }();
+  text.insert(line5 + 2, "@");  // line 5, column 3
+  try {
+    project_from_json_text(text, "bad.json");
+    FAIL();
+  } catch (const ProjectError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.json:5:"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Project, NewerVersionIsRefusedOlderIsMigrated) {
+  const std::string e = load_error("test2-trapezoid.json", [](auto& d) { d["version"] = kProjectFormatVersion + 1; });
+  EXPECT_NE(e.find("newer Telltale"), std::string::npos) << e;
+  const std::string f = load_error("test2-trapezoid.json", [](auto& d) { d["format"] = "something-else"; });
+  EXPECT_NE(f.find("format: expected \"telltale-project\""), std::string::npos) << f;
+
+  auto doc = nlohmann::json::parse(text_of(example("test2-trapezoid.json")));
+  doc["version"] = 1;
+  doc["wind"]["beta_deg"] = 30.0;
+  doc["wind"].erase("apparent_angle_deg");
+  doc["coupling"]["relax_at_step"] = 35;
+  doc["coupling"].erase("relaxation_start_step");
+  const LoadedProject p = project_from_json_text(doc.dump(), "old.json");
+  EXPECT_EQ(p.file_version, 1);
+  EXPECT_DOUBLE_EQ(p.project.analysis.wind.apparent_angle_deg, 30.0);
+  EXPECT_EQ(p.project.analysis.coupling.relaxation_start_step, 35);
+  EXPECT_EQ(p.warnings.size(), 2u);
+  EXPECT_EQ(project_to_json(p.project)["version"], kProjectFormatVersion);
+}
+
+TEST(Project, MissingFileNamesThePath) {
+  try {
+    load_project("/nonexistent/dir/p.json");
+    FAIL();
+  } catch (const ProjectError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/p.json"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace telltale::io
