@@ -2,4 +2,6 @@ telltale_add_gtest(test_structure
   SOURCES
     a2_grid_density_test.cpp
     a4_validation_membrane_test.cpp
+    string_d1_test.cpp
+    tension_only_test.cpp
   LIBS telltale::structure LABELS solver)
