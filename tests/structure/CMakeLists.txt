@@ -4,4 +4,6 @@ telltale_add_gtest(test_structure
     a4_validation_membrane_test.cpp
     string_d1_test.cpp
     tension_only_test.cpp
+    fibre_mapping_test.cpp
+    batten_test.cpp
   LIBS telltale::structure LABELS solver)
