@@ -170,16 +170,18 @@ SailLattice build_lattice(const StructuredGrid& g, const Options& opt, const std
   }
   // Core of a segment: the smaller of its neighbouring panels (method.md §3: a core
   // scaled to the panel size).
-  L.segment_core_m.assign(static_cast<size_t>(L.rings.segment_count()), 1e300);
+  L.segment_size_m.assign(static_cast<size_t>(L.rings.segment_count()), 1e300);
   int seg[4];
   double sign[4];
   for (int r = 0; r < np; ++r) {
     L.rings.ring_segments(r, seg, sign);
     for (int k = 0; k < 4; ++k) {
-      double& c = L.segment_core_m[static_cast<size_t>(seg[k])];
-      c = std::min(c, opt.bound_core_fraction * L.panel_size_m[static_cast<size_t>(r)]);
+      double& c = L.segment_size_m[static_cast<size_t>(seg[k])];
+      c = std::min(c, L.panel_size_m[static_cast<size_t>(r)]);
     }
   }
+  L.segment_core_m.resize(L.segment_size_m.size());
+  for (size_t k = 0; k < L.segment_size_m.size(); ++k) L.segment_core_m[k] = opt.bound_core_fraction * L.segment_size_m[k];
   L.shed_line.resize(static_cast<size_t>(g.nj));
   for (int j = 0; j < g.nj; ++j) L.shed_line[static_cast<size_t>(j)] = L.rings.at(g.ni - 1, j);
   L.shed_core_m.resize(static_cast<size_t>(L.panels_j));

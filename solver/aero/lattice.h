@@ -71,7 +71,8 @@ struct SailLattice {
   std::vector<double> panel_area_m2;   ///< grid panel area
   std::vector<double> ring_area_m2;    ///< ring (doublet panel) area
   std::vector<double> panel_size_m;    ///< smaller of the mean chordwise and spanwise sides
-  std::vector<double> segment_core_m;  ///< core radius of every unique ring segment
+  std::vector<double> segment_size_m;  ///< smallest neighbouring panel size of every unique segment
+  std::vector<double> segment_core_m;  ///< bound core radius: bound_core_fraction x segment_size_m
   std::vector<Vec3> shed_line;         ///< nj points: the last ring edge (where the wake starts)
   std::vector<double> shed_core_m;     ///< wake core radius per strip (panels_j)
   std::vector<Vec3> grid_vertex;       ///< the sail grid (for non-penetration)

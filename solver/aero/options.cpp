@@ -16,6 +16,8 @@ Validator Options::validate(const std::string& prefix) const {
   v.in_range(f("wake_standoff_fraction"), wake_standoff_fraction, 1e-4, 1.0);
   v.in_range(f("bound_core_fraction"), bound_core_fraction, 0.0, 0.5);
   v.in_range(f("wake_core_fraction"), wake_core_fraction, 0.0, 2.0);
+  v.in_range(f("convection_core_fraction"), convection_core_fraction, 0.0, 2.0);
+  v.in_range(f("wake_core_growth_per_chord"), wake_core_growth_per_chord, 0.0, 1.0);
   v.in_range(f("gmres_threshold_unknowns"), gmres_threshold_unknowns, 1, 1e7);
   v.in_range(f("gmres_tolerance"), gmres_tolerance, 1e-15, 1e-2);
   v.in_range(f("gmres_max_iterations"), gmres_max_iterations, 1, 10000);

@@ -65,6 +65,13 @@ struct Options {
   double bound_core_fraction = 0.05;
   /// Core radius of wake segments = fraction x the smaller side of the shedding leech panel.
   double wake_core_fraction = 0.25;
+  /// Core of the bound segments when convecting wake points (off-body velocities): the
+  /// substitute for the paper's distributed singularities near a sheet (method.md §3),
+  /// so a wake passing close to a sail sees the sheet, not its discrete vortices.
+  double convection_core_fraction = 0.5;
+  /// Wake cores grow by this fraction of the mean chord per chord travelled (diffusion of
+  /// the shed vorticity; regularises the rolled-up far wake, negligible near the sails).
+  double wake_core_growth_per_chord = 0.02;
 
   LinearSolverPolicy linear_solver = LinearSolverPolicy::kAuto;
   int gmres_threshold_unknowns = 2500;

@@ -28,7 +28,10 @@ SolverImpl::SolverImpl(std::vector<LiftingSurface> in, std::shared_ptr<const win
   gamma_prev = gamma;
   guard.build(sails, opt.mirror, opt.wake_standoff_fraction);
   resolve_references();
-  for (const SailLattice& L : sails) wakes.push_back(start_wake(L, near_wake_row(L)));
+  for (const SailLattice& L : sails) {
+    wakes.push_back(start_wake(L, near_wake_row(L)));
+    wakes.back().core_growth_m_per_row = opt.wake_core_growth_per_chord * V_R_mps * dt_s;
+  }
 }
 
 std::vector<Vec3> SolverImpl::near_wake_row(const SailLattice& L) const {
@@ -145,7 +148,7 @@ void SolverImpl::evaluate_loads(const SegmentSet& B, const SegmentSet& W, std::v
     throw DivergenceError(steps, "force_gff_N", "aero: non-finite force at step " + std::to_string(steps));
 }
 
-double SolverImpl::advance_wakes(const SegmentSet& B, const SegmentSet& W) {
+double SolverImpl::advance_wakes(const SegmentSet& W) {
   std::vector<Vec3> pts;
   std::vector<size_t> first;
   for (const Wake& w : wakes) {
@@ -155,6 +158,7 @@ double SolverImpl::advance_wakes(const SegmentSet& B, const SegmentSet& W) {
   }
   std::vector<Vec3> v = onset_at(pts);
   if (steps <= opt.freeze_wake_after_steps) {  // force-free: the local velocity
+    const SegmentSet B = bound_segments(layout, sails, gamma, opt, opt.convection_core_fraction);
     add_induced_velocity(B, opt.core_model, pts, v, opt.threads);
     add_induced_velocity(W, opt.core_model, pts, v, opt.threads);
     add_source_velocity(sails, source_zeta_mps, opt, pts, v);
@@ -224,7 +228,7 @@ StepResult SolverImpl::step() {
   r.matrix_refactorised = info.refactorised;
   const SegmentSet B = bound_segments(layout, sails, gamma, opt);
   evaluate_loads(B, W, v_colloc, r);
-  r.max_wake_speed_mps = advance_wakes(B, W);
+  r.max_wake_speed_mps = advance_wakes(W);
   fill_wake_snapshots(r);
   const Vec3 F = r.total.force_gff_N;
   r.relative_force_change = F.norm() > 0.0 ? (F - previous_force).norm() / F.norm() : 0.0;
@@ -254,7 +258,7 @@ void SolverImpl::set_geometry(const std::vector<StructuredGrid>& grids) {
     wakes[s].rows[1] = near_wake_row(sails[s]);
     set_wake_cores(sails[s], wakes[s]);
   }
-  matrix_dirty = true;
+  matrix_dirty = true;  // (core growth per row unchanged: same dt)
 }
 
 void SolverImpl::set_onset_flow(std::shared_ptr<const wind::OnsetFlow> flow) {
@@ -263,7 +267,10 @@ void SolverImpl::set_onset_flow(std::shared_ptr<const wind::OnsetFlow> flow) {
   v.throw_if_any();
   onset = std::move(flow);
   resolve_references();
-  for (size_t s = 0; s < sails.size(); ++s) wakes[s].rows[1] = near_wake_row(sails[s]);
+  for (size_t s = 0; s < sails.size(); ++s) {
+    wakes[s].rows[1] = near_wake_row(sails[s]);
+    wakes[s].core_growth_m_per_row = opt.wake_core_growth_per_chord * V_R_mps * dt_s;
+  }
   matrix_dirty = true;  // the near-wake row moved with the new flow / time step
 }
 

@@ -49,7 +49,7 @@ class SolverImpl {
   void check_finite(const Eigen::VectorXd& g) const;
   void evaluate_loads(const SegmentSet& bound, const SegmentSet& wake_segs, std::vector<Vec3>& v_colloc,
                       StepResult& r) const;
-  double advance_wakes(const SegmentSet& bound, const SegmentSet& wake_segs);
+  double advance_wakes(const SegmentSet& wake_segs);
   void fill_wake_snapshots(StepResult& r) const;
 };
 

@@ -83,12 +83,15 @@ Eigen::MatrixXd assemble_matrix(const SystemLayout& layout, const std::vector<Sa
 }
 
 SegmentSet bound_segments(const SystemLayout& layout, const std::vector<SailLattice>& sails,
-                          const Eigen::VectorXd& gamma, const Options& opt) {
+                          const Eigen::VectorXd& gamma, const Options& opt, double core_fraction) {
   SegmentSet B;
   for (const auto& b : layout.blocks) {
     const SailLattice& L = sails[size_t(b.component)];
     const std::vector<double> g(gamma.data() + b.offset, gamma.data() + b.offset + b.size);
-    append_segments(L.rings, L.rings.segment_strengths(g), L.segment_core_m, opt.core_model, B);
+    std::vector<double> core = L.segment_core_m;
+    if (core_fraction >= 0.0)
+      for (size_t k = 0; k < core.size(); ++k) core[k] = core_fraction * L.segment_size_m[k];
+    append_segments(L.rings, L.rings.segment_strengths(g), core, opt.core_model, B);
   }
   if (opt.mirror) B.append_mirror_images(B.size());
   return B;

@@ -38,8 +38,10 @@ Eigen::MatrixXd assemble_matrix(const SystemLayout& layout, const std::vector<Sa
 
 /// Every unique bound segment with its net strength for ring strengths `gamma` (all
 /// unknowns), sail after sail, mirror images appended when opt.mirror.
+/// core_fraction < 0: the lattice's bound cores; else cores = fraction x segment size
+/// (the larger off-body core used to convect the wake).
 SegmentSet bound_segments(const SystemLayout& layout, const std::vector<SailLattice>& sails,
-                          const Eigen::VectorXd& gamma, const Options& opt);
+                          const Eigen::VectorXd& gamma, const Options& opt, double core_fraction = -1.0);
 
 /// Wake segments of the ring rows from first_ring_row on (1: the known part, for the
 /// right-hand side; 0: all), mirror images appended when opt.mirror.

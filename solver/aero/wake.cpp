@@ -21,11 +21,15 @@ std::vector<double> Wake::segment_cores(const RingGrid& g, int first_row) const 
   const int nstrip = g.nvj - 1;
   for (int j = 0; j < g.nvj; ++j) {  // streamwise segments on strip edges
     const double c = std::min(strip_core_m[size_t(std::max(j - 1, 0))], strip_core_m[size_t(std::min(j, nstrip - 1))]);
-    for (int k = 0; k < g.nvi - 1; ++k) core[size_t(g.chord_segment(k, j))] = c;
+    for (int k = 0; k < g.nvi - 1; ++k)
+      core[size_t(g.chord_segment(k, j))] = c + core_growth_m_per_row * (first_row + k + 0.5);
   }
   for (int j = 0; j < nstrip; ++j)
-    for (int k = 0; k < g.nvi; ++k)
-      core[size_t(g.span_segment(k, j))] = first_row + k == 0 ? shed_segment_core_m[size_t(j)] : strip_core_m[size_t(j)];
+    for (int k = 0; k < g.nvi; ++k) {
+      const int row = first_row + k;
+      core[size_t(g.span_segment(k, j))] =
+          row == 0 ? shed_segment_core_m[size_t(j)] : strip_core_m[size_t(j)] + core_growth_m_per_row * row;
+    }
   return core;
 }
 

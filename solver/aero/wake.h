@@ -25,6 +25,9 @@ struct Wake {
   /// leaves a spurious vortex of strength ~Gamma_TE half a panel from the last
   /// collocation point: -10% lift at wake core 0.25 on an AR-40 wing).
   std::vector<double> shed_segment_core_m;
+  /// Core growth per point row downstream [m / row]: the far wake's cores widen with age
+  /// (a diffusing vortex), so a rolled-up far wake stays regular.
+  double core_growth_m_per_row = 0.0;
 
   int ring_rows() const { return static_cast<int>(strength.size()); }
   /// Point rows [first_row, last_row] as a ring grid (i = row, j = spanwise).
