@@ -2,6 +2,7 @@
 // Membrane: the state holder and the two entry points (solve_equilibrium, relax_step).
 #include "structure/membrane.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -86,14 +87,25 @@ Validator check_loads(const NodeLoads& l, int n) {
   return v;
 }
 
-// Why Newton stopped without converging: past the eq. 10 peak means no equilibrium exists.
+// Fraction of the eq. 10 peak tension AE/(4 PR) (at strain 1/(2 PR)) reached at `strain`.
+double peak_fraction(double pr, double strain) {
+  if (pr <= 0.0 || strain <= 0.0) return 0.0;
+  if (strain >= 1.0 / (2.0 * pr)) return 1.0;
+  return 4.0 * pr * (1.0 - pr * strain) * strain;
+}
+
+// Why Newton stopped without converging: a cord at (or near) the eq. 10 peak means the load
+// is too high for the strength (no equilibrium, or one too close to the peak to reach).
 Termination classify_failure(const Model& m, double max_strain, std::string& msg) {
   const double pr = m.spec.poisson_ratio;
-  if (pr > 0.0 && max_strain >= 0.95 / (2.0 * pr)) {
+  const double frac = peak_fraction(pr, max_strain);
+  // Working sails stay below ~10% of the peak; 90% means the load is near the limit.
+  if (frac >= 0.9) {
     std::ostringstream os;
-    os << "no equilibrium: cord strain " << max_strain << " reached the eq. 10 peak strain 1/(2 PR) = "
-       << 1.0 / (2.0 * pr) << ", where tension is at its maximum AE/(4 PR) = " << m.max_strength_N / (4.0 * pr)
-       << " N for the strongest cord: the load is too high for the strength";
+    os << "no equilibrium: a cord reached strain " << max_strain << ", " << 100.0 * frac
+       << "% of the eq. 10 peak tension AE/(4 PR) at strain 1/(2 PR) = " << 1.0 / (2.0 * pr)
+       << " (strongest cord: peak " << m.max_strength_N / (4.0 * pr)
+       << " N): the load is too high for the strength";
     msg = os.str();
     return Termination::kStrengthExceeded;
   }
@@ -114,6 +126,7 @@ Result Membrane::solve_equilibrium(const NodeLoads& loads, const SolveOptions& o
   const double dtol = opt.displacement_tolerance_rel * model_->size_m;
   int it = 0;
   bool last_singular = false;
+  double max_strain_seen = 0.0;
   std::string singular_message;
   for (int ls = 1; ls <= opt.load_steps; ++ls) {
     const double lf = static_cast<double>(ls) / opt.load_steps;
@@ -143,6 +156,7 @@ Result Membrane::solve_equilibrium(const NodeLoads& loads, const SolveOptions& o
       }
       res.history.push_back({it + 1, lf, u.residual_before_N, u.max_update_m, u.step_scale});
       last_singular = u.singular;
+      max_strain_seen = std::max(max_strain_seen, u.max_strain);
       if (u.singular) singular_message = u.message;
       last_update = u.max_update_m;
       last_scale = u.step_scale;
@@ -168,10 +182,11 @@ Result Membrane::solve_equilibrium(const NodeLoads& loads, const SolveOptions& o
   }
   if (res.termination == Termination::kMaxIterations) {
     const NewtonUpdate e = evaluate(*model_, x, loads, 1.0);
-    res.termination = classify_failure(*model_, e.max_strain, res.message);
+    res.termination = classify_failure(*model_, std::max(max_strain_seen, e.max_strain), res.message);
     if (res.message.empty())
-      res.message = "not converged in " + std::to_string(opt.max_iterations) +
-                    " iterations, residual " + std::to_string(e.residual_before_N) + " N";
+      res.message = "not converged in " + std::to_string(opt.max_iterations) + " iterations, residual " +
+                    std::to_string(e.residual_before_N) +
+                    " N (check the supports: a free edge or corner with no stiffness cannot balance the load)";
   }
   if (res.termination == Termination::kConverged)
     res.message = "converged in " + std::to_string(res.iterations) + " iterations";
@@ -206,10 +221,8 @@ StepReport Membrane::relax_step(const NodeLoads& loads, double damping, const So
   rep.max_update_m = u.max_update_m;
   rep.step_scale = u.step_scale;
   if (u.singular && u.status == Termination::kConverged) rep.message = u.message;  // warn, step applied
-  if (u.status == Termination::kConverged && u.max_strain >= 0.95 / (2.0 * model_->spec.poisson_ratio) &&
-      model_->spec.poisson_ratio > 0.0) {
+  if (u.status == Termination::kConverged && peak_fraction(model_->spec.poisson_ratio, u.max_strain) >= 0.9)
     rep.status = classify_failure(*model_, u.max_strain, rep.message);
-  }
   return rep;
 }
 

@@ -6,4 +6,5 @@ telltale_add_gtest(test_structure
     tension_only_test.cpp
     fibre_mapping_test.cpp
     batten_test.cpp
+    bad_input_test.cpp
   LIBS telltale::structure LABELS solver)

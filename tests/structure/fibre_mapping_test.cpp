@@ -75,7 +75,9 @@ TEST(FibreMapping, FibreAlongUGoesToTheTwoUCordsOfItsCells) {
     EXPECT_NEAR(cords[static_cast<size_t>(num.u_cord(i, 2))].strength_N, 250.0, 1e-9);
   }
   for (const auto& c : cords) {
-    if (c.kind != CordKind::kU) EXPECT_EQ(c.strength_N, 0.0);
+    if (c.kind != CordKind::kU) {
+      EXPECT_EQ(c.strength_N, 0.0);
+    }
   }
 }
 
@@ -131,7 +133,9 @@ TEST(FibreMapping, LayoutPresetsStayOnTheSailAndConserve) {
   Validator v;
   map_fibres(params_of(flat), cross_cut_layout(8, 100.0), cords, v);
   for (const auto& c : cords) {
-    if (c.kind != CordKind::kU) EXPECT_EQ(c.strength_N, 0.0);
+    if (c.kind != CordKind::kU) {
+      EXPECT_EQ(c.strength_N, 0.0);
+    }
   }
 }
 
