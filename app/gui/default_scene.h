@@ -1,0 +1,13 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// What the window shows before a project is open: the paper's Test 2 mould
+// (validation A3) on its aero grid, coloured by camber depth.
+#pragma once
+#include "viz/scene_content.h"
+
+namespace telltale::app {
+
+/// Test 2 mould meshed 30 x 10 (equal chordwise, full-cosine spanwise, method.md §2),
+/// node scalar: camber depth [m] from each row's chord line.
+viz::SceneContent test2_mould_scene();
+
+}  // namespace telltale::app

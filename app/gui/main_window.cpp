@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "app/gui/main_window.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QStatusBar>
+
+#include "app/gui/default_scene.h"
+#include "telltale/version.h"
+#include "viz/scene.h"
+#include "viz/vtk_view_widget.h"
+
+namespace telltale::app {
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+  setWindowTitle(QStringLiteral("Telltale"));
+  setObjectName(QStringLiteral("telltale.main"));
+  view_ = new viz::VtkViewWidget(this);
+  setCentralWidget(view_);
+  scene_ = std::make_unique<viz::Scene>(view_->renderer());
+  docks_ = add_placeholder_docks(this);
+  build_menus();
+  show_content(test2_mould_scene(), true);
+  statusBar()->showMessage(tr("Paper Test 2 mould (validation A3): 30 x 10 aero panels, coloured by camber depth."));
+  resize(1280, 800);
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::build_menus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(tr("&Open…"), QKeySequence::Open, this, &MainWindow::on_open);
+  QAction* save = file->addAction(tr("&Save"), QKeySequence::Save, this, [] {});
+  save->setEnabled(false);  // enabled once a project document exists (issue 6 document model)
+  save->setObjectName(QStringLiteral("action.save"));
+  file->addAction(tr("&Export screenshot…"), this, &MainWindow::on_export_screenshot);
+  file->addSeparator();
+  file->addAction(tr("&Quit"), QKeySequence::Quit, qApp, &QApplication::closeAllWindows);
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  int key = Qt::Key_1;
+  for (viz::ViewPreset preset : viz::kAllPresets) {
+    const QString name = QString::fromUtf8(viz::preset_name(preset).data(), static_cast<int>(viz::preset_name(preset).size()));
+    QAction* a = view->addAction(name, this, [this, preset] { apply_view(preset); });
+    a->setShortcut(QKeySequence(Qt::CTRL | static_cast<Qt::Key>(key++)));
+  }
+  view->addSeparator();
+  for (QDockWidget* dock : {docks_.project, docks_.properties, docks_.plots}) view->addAction(dock->toggleViewAction());
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&About Telltale"), this, &MainWindow::on_about);
+}
+
+void MainWindow::show_content(const viz::SceneContent& content, bool reset_view) {
+  scene_->set_content(content);
+  if (reset_view) scene_->apply_view(viz::ViewPreset::kReset);
+  view_->request_render();
+}
+
+void MainWindow::apply_view(viz::ViewPreset preset) {
+  scene_->apply_view(preset);
+  view_->request_render();
+  statusBar()->showMessage(tr("View: %1").arg(QString::fromUtf8(viz::preset_name(preset).data())), 3000);
+}
+
+bool MainWindow::open_project(const QString& path, QString* error) {
+  // The project file format comes with the coupling work (solver/io, issue 6's
+  // document model). Until it lands nothing is loaded and the document stays as is.
+  QString reason;
+  if (!QFileInfo::exists(path)) {
+    reason = tr("%1: no such file").arg(path);
+  } else {
+    reason = tr("%1: project files cannot be opened yet (the project model is not built); showing the Test 2 mould")
+                 .arg(QFileInfo(path).fileName());
+  }
+  statusBar()->showMessage(reason);
+  if (error != nullptr) *error = reason;
+  return false;
+}
+
+void MainWindow::on_open() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open project"), QString(),
+                                                    tr("Telltale projects (*.json);;All files (*)"));
+  if (path.isEmpty()) return;
+  QString error;
+  if (!open_project(path, &error)) QMessageBox::warning(this, tr("Open project"), error);
+}
+
+bool MainWindow::export_screenshot(const QString& png_path) {
+  const bool ok = view_->grabFramebuffer().save(png_path, "PNG");
+  statusBar()->showMessage(ok ? tr("Screenshot saved to %1").arg(png_path) : tr("Could not write %1").arg(png_path));
+  return ok;
+}
+
+void MainWindow::on_export_screenshot() {
+  const QString path = QFileDialog::getSaveFileName(this, tr("Export screenshot"), QStringLiteral("telltale.png"),
+                                                    tr("PNG images (*.png)"));
+  if (!path.isEmpty()) export_screenshot(path);
+}
+
+void MainWindow::on_about() {
+  QMessageBox::about(this, tr("About Telltale"),
+                     tr("<b>Telltale %1</b><p>Upwind sail performance and flying-shape prediction by the method of "
+                        "Maskew &amp; DeBord (2009).</p><p>Licence: GPL-3.0-or-later. Qt %2, VTK 9.</p>")
+                         .arg(QString::fromLatin1(telltale::kVersion), QString::fromLatin1(qVersion())));
+}
+
+}  // namespace telltale::app

@@ -1,0 +1,22 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Desktop application tests (label gui; they need Xvfb: scripts/test.sh runs ctest
+# under xvfb-run -a).
+find_package(Qt6 REQUIRED COMPONENTS Test)
+
+add_test(NAME app_links_no_qt5
+         COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:telltale> -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_qt5.cmake)
+set_tests_properties(app_links_no_qt5 PROPERTIES LABELS gui)
+
+telltale_add_gtest(test_app_smoke SOURCES smoke_test.cpp LIBS telltale::viz Qt6::Core LABELS gui)
+target_include_directories(test_app_smoke PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(test_app_smoke PRIVATE TELLTALE_GUI_BINARY="$<TARGET_FILE:telltale>")
+add_dependencies(test_app_smoke telltale)
+
+telltale_add_gtest(test_app_window SOURCES main_window_test.cpp LIBS telltale::gui Qt6::Test LABELS gui)
+target_include_directories(test_app_window PRIVATE ${PROJECT_SOURCE_DIR})
+
+# Editing side of issue 6 (app/gui/document, editors, plots): telltale_gui_panels.
+foreach(t document editors plots)
+  telltale_add_gtest(test_gui_${t} SOURCES ${t}_test.cpp LIBS telltale::gui_panels Qt6::Test LABELS gui)
+  target_include_directories(test_gui_${t} PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+endforeach()

@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Shared by the document_/editors_/plots_ GUI tests: one QApplication with Qt's test
+// mode for QStandardPaths and QSettings (nothing touches the user's files), and a
+// scratch directory per test.
+#pragma once
+#include <QApplication>
+#include <QDir>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <fstream>
+#include <string>
+
+#include "app/gui/document/default_project.h"
+#include "io/project.h"
+
+namespace telltale::gui::test {
+
+inline QApplication& qt_app() {
+  static int argc = 1;
+  static char name[] = "telltale-gui-test";
+  static char* argv[] = {name, nullptr};
+  static QApplication* app = [] {
+    QStandardPaths::setTestModeEnabled(true);
+    QApplication::setOrganizationName(QStringLiteral("TelltaleTest"));
+    QApplication::setApplicationName(QStringLiteral("telltale-gui-test"));
+    auto* a = new QApplication(argc, argv);  // lives until exit: Qt objects may outlive the tests
+    QSettings().clear();
+    return a;
+  }();
+  return *app;
+}
+
+/// Writes `text` to `path` as it is (for corrupt files).
+inline void write_text(const QString& path, const std::string& text) {
+  std::ofstream(path.toStdString(), std::ios::binary) << text;
+}
+
+/// A valid project file: the default project, saved by the io layer.
+inline QString write_default_project(const QTemporaryDir& dir, const QString& name = QStringLiteral("rig.json")) {
+  const QString path = dir.filePath(name);
+  io::save_project(path.toStdString(), default_project());
+  return path;
+}
+
+}  // namespace telltale::gui::test

@@ -1,0 +1,184 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Project tree, property editor and editors, driven as a user would (QTest keys and
+// mouse) on widgets shown under Xvfb.
+#include <gtest/gtest.h>
+
+#include <QDoubleSpinBox>
+#include <QMainWindow>
+#include <QSlider>
+#include <QTableWidget>
+#include <QTest>
+#include <QUndoStack>
+#include <cmath>
+
+#include "app/gui/document/document.h"
+#include "app/gui/editors/mould_editor.h"
+#include "app/gui/editors/panels.h"
+#include "app/gui/editors/project_tree.h"
+#include "app/gui/editors/property_editor.h"
+#include "app/gui/editors/sail_plan_editor.h"
+#include "app/gui/editors/trim_editor.h"
+#include "app/gui/editors/wind_editor.h"
+#include "document_test_support.h"
+
+namespace telltale::gui {
+namespace {
+
+using test::qt_app;
+
+/// Types `text` into a spin box as a user would, then Enter.
+void type_into(QDoubleSpinBox* spin, const QString& text) {
+  spin->setFocus();
+  spin->selectAll();
+  QTest::keyClicks(spin, text);
+  QTest::keyClick(spin, Qt::Key_Return);
+}
+
+TEST(EditorsTest, TheTreeListsTheProjectAndSelectingAnItemFillsThePropertyEditor) {
+  qt_app();
+  Document doc;
+  ProjectTree tree(&doc);
+  PropertyEditor props(&doc);
+  QObject::connect(&tree, &ProjectTree::item_selected, &props, &PropertyEditor::set_item);
+  QStringList top;
+  for (int i = 0; i < tree.topLevelItemCount(); ++i) top << tree.topLevelItem(i)->text(0);
+  EXPECT_EQ(top, (QStringList{"Rig", "Fibre layouts", "Battens", "Wind", "Trim", "Solver", "Results"}));
+  tree.select({ItemRef::Kind::kSail, 0});
+  EXPECT_EQ(props.item().kind, ItemRef::Kind::kSail);
+  auto* foot = qobject_cast<QDoubleSpinBox*>(props.editor_for(QStringLiteral("sails[0].plan.foot_chord_m")));
+  ASSERT_NE(foot, nullptr);
+  EXPECT_EQ(foot->suffix(), QStringLiteral(" m"));
+  EXPECT_DOUBLE_EQ(foot->value(), 5.0);  // paper Test 2 foot chord (validation A3)
+}
+
+TEST(EditorsTest, APropertyEditThroughTheKeyboardIsUndoable) {
+  qt_app();
+  Document doc;
+  PropertyEditor props(&doc);
+  props.set_item({ItemRef::Kind::kSail, 0});
+  props.show();
+  auto* sheet = qobject_cast<QDoubleSpinBox*>(props.editor_for(QStringLiteral("sails[0].plan.sheeting_angle_deg")));
+  ASSERT_NE(sheet, nullptr);
+  EXPECT_EQ(sheet->suffix(), QStringLiteral(" deg"));
+  type_into(sheet, QStringLiteral("15.5"));
+  EXPECT_DOUBLE_EQ(doc.project().analysis.sails[0].plan.sheeting_angle_deg, 15.5);
+  EXPECT_EQ(doc.undo_stack()->count(), 1);
+  doc.undo_stack()->undo();
+  EXPECT_DOUBLE_EQ(sheet->value(), 13.5);  // the editor follows the document
+  doc.undo_stack()->redo();
+  EXPECT_DOUBLE_EQ(sheet->value(), 15.5);
+}
+
+TEST(EditorsTest, AnOutOfRangeValueTypedInIsRefusedWithTheLimitShown) {
+  qt_app();
+  Document doc;
+  PropertyEditor props(&doc);
+  props.set_item({ItemRef::Kind::kSail, 0});
+  props.show();
+  auto* foot = qobject_cast<QDoubleSpinBox*>(props.editor_for(QStringLiteral("sails[0].plan.foot_chord_m")));
+  ASSERT_NE(foot, nullptr);
+  type_into(foot, QStringLiteral("-3"));
+  EXPECT_TRUE(props.message().contains(QStringLiteral("foot_chord_m"))) << props.message().toStdString();
+  EXPECT_TRUE(props.message().contains(QStringLiteral("0.01 m <= "))) << props.message().toStdString();  // sail.h limit
+  EXPECT_DOUBLE_EQ(foot->value(), 5.0);  // put back
+  EXPECT_DOUBLE_EQ(doc.project().analysis.sails[0].plan.foot_chord_m, 5.0);
+  EXPECT_EQ(doc.undo_stack()->count(), 0);
+}
+
+TEST(EditorsTest, SpeedsAreShownInTheChosenUnitAndStoredInSi) {
+  qt_app();
+  set_speed_unit_preference(SpeedUnit::kKnots);
+  Document doc;
+  PropertyEditor props(&doc);
+  props.set_item({ItemRef::Kind::kWind});
+  props.show();
+  auto* tws = qobject_cast<QDoubleSpinBox*>(props.editor_for(QStringLiteral("wind.true_wind_speed_mps")));
+  ASSERT_NE(tws, nullptr);
+  EXPECT_EQ(tws->suffix(), QStringLiteral(" kn"));
+  EXPECT_NEAR(tws->value(), 6.0 * 3600.0 / 1852.0, 1e-3);  // 6 m/s default; spin box shows 3 decimals
+  type_into(tws, QStringLiteral("10"));
+  EXPECT_NEAR(doc.project().analysis.wind.true_wind_speed_mps, 10.0 * 1852.0 / 3600.0, 1e-12);  // exact kn definition
+}
+
+TEST(EditorsTest, DraggingTheClewChangesTheFootChordInOneUndoStep) {
+  qt_app();
+  Document doc;
+  SailPlanEditor plan(&doc);
+  plan.resize(500, 500);
+  plan.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&plan));
+  const auto clew = plan.handle_position(0, SailPlanEditor::Handle::kClew);
+  const auto tack = plan.handle_position(0, SailPlanEditor::Handle::kTack);
+  ASSERT_TRUE(clew && tack);
+  const double px_per_m = (clew->x() - tack->x()) / 5.0;  // the foot chord is 5 m (validation A3)
+  const QPoint start = clew->toPoint();
+  QTest::mousePress(&plan, Qt::LeftButton, {}, start);
+  for (int dx = 4; dx <= 40; dx += 4) QTest::mouseMove(&plan, start + QPoint(dx, 0));
+  QTest::mouseRelease(&plan, Qt::LeftButton, {}, start + QPoint(40, 0));
+  // 40 px to the right; the handle was grabbed at its rounded pixel (0.5 px error).
+  EXPECT_NEAR(doc.project().analysis.sails[0].plan.foot_chord_m, 5.0 + 40.0 / px_per_m, 0.6 / px_per_m);
+  EXPECT_EQ(doc.undo_stack()->count(), 1);
+  doc.undo_stack()->undo();
+  EXPECT_DOUBLE_EQ(doc.project().analysis.sails[0].plan.foot_chord_m, 5.0);
+}
+
+TEST(EditorsTest, TheTrimSliderEditsTheSailsTrimAndMergesTheDrag) {
+  qt_app();
+  Document doc;
+  TrimEditor trim(&doc);
+  QSlider* sheeting = trim.slider(QStringLiteral("sheeting"));
+  ASSERT_NE(sheeting, nullptr);
+  for (int ticks = 5; ticks <= 30; ticks += 5) sheeting->setValue(ticks);  // 0.1 deg a tick
+  emit sheeting->sliderReleased();
+  EXPECT_NEAR(trim_of(doc.project(), 0).sheeting_delta_deg, 3.0, 1e-12);
+  EXPECT_EQ(doc.undo_stack()->count(), 1);
+  trim.slider(QStringLiteral("heel"))->setValue(150);
+  EXPECT_NEAR(doc.project().analysis.attitude.heel_deg, 15.0, 1e-12);
+  EXPECT_EQ(doc.undo_stack()->count(), 2);
+}
+
+TEST(EditorsTest, AMouldStationOutOfRangeIsRefused) {
+  qt_app();
+  Document doc;
+  MouldEditor mould(&doc);
+  QTableWidget* t = mould.table();
+  ASSERT_EQ(t->rowCount(), 3);  // paper Test 2: stations at 0, 0.5, 1
+  t->item(1, 1)->setText(QStringLiteral("0.15"));
+  EXPECT_DOUBLE_EQ(doc.project().analysis.sails[0].plan.stations[1].camber_ratio, 0.15);
+  t->item(1, 1)->setText(QStringLiteral("0.5"));  // camber.h: kMaxCamberRatio = 0.3
+  EXPECT_TRUE(mould.message().contains(QStringLiteral("camber_ratio"))) << mould.message().toStdString();
+  EXPECT_DOUBLE_EQ(doc.project().analysis.sails[0].plan.stations[1].camber_ratio, 0.15);
+  EXPECT_EQ(t->item(1, 1)->text().toDouble(), 0.15);
+}
+
+TEST(EditorsTest, TheWindPlotShowsTheApparentWindTwistingWithHeight) {
+  qt_app();
+  Document doc;
+  WindEditor wind(&doc);
+  const ApparentProfile& p = wind.profile();
+  ASSERT_GE(p.z_m.size(), 2u);
+  // wind.h: V_A = V_W(z) (cos g, sin g, 0) + V_B (1, 0, 0). With the 1/7 power law the
+  // true wind grows with height, so the apparent angle and speed grow too (twisted flow).
+  EXPECT_GT(p.awa_deg.back(), p.awa_deg.front());
+  EXPECT_GT(p.aws_mps.back(), p.aws_mps.front());
+  // At the reference height (10 m) V_W = 6 m/s, gamma = 40 deg, V_B = 3 m/s (defaults):
+  const double g = 40.0 * M_PI / 180.0;
+  const double beta_ref = std::atan2(6.0 * std::sin(g), 6.0 * std::cos(g) + 3.0) * 180.0 / M_PI;
+  const auto flow_at_10 = apparent_profile(doc.project().analysis.wind, 10.0, 2);  // samples 0.5 m and 10 m
+  EXPECT_NEAR(flow_at_10.awa_deg.back(), beta_ref, 1e-9);  // same formula, rounding only
+}
+
+TEST(EditorsTest, InstallPanelsAddsTheDocksAndAnEditMenu) {
+  qt_app();
+  QMainWindow window;
+  Document doc(&window);
+  const Panels p = install_panels(&window, &doc);
+  EXPECT_NE(p.tree, nullptr);
+  EXPECT_NE(p.plots, nullptr);
+  EXPECT_EQ(p.editors->count(), 4);
+  EXPECT_NE(window.findChild<QDockWidget*>(QStringLiteral("dock.project")), nullptr);
+  EXPECT_NE(window.findChild<QDockWidget*>(QStringLiteral("dock.plots")), nullptr);
+}
+
+}  // namespace
+}  // namespace telltale::gui

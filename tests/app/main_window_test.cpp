@@ -1,0 +1,128 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The main window in-process (under Xvfb): layout, first frame, presets, mouse
+// rotation through the bridge widget, and a refused project file.
+#include <gtest/gtest.h>
+
+#include <QDockWidget>
+#include <QMenuBar>
+#include <QMouseEvent>
+#include <QTest>
+
+#include "app/gui/main_window.h"
+#include "tests/app/qt_test_app.h"
+#include "viz/image.h"
+#include "viz/scene.h"
+#include "viz/vtk_view_widget.h"
+
+namespace telltale::app {
+namespace {
+
+viz::Image to_image(const QImage& frame) {
+  const QImage rgb = frame.convertToFormat(QImage::Format_RGB888);
+  viz::Image img{rgb.width(), rgb.height(), std::vector<std::uint8_t>(static_cast<size_t>(3 * rgb.width() * rgb.height()))};
+  for (int y = 0; y < rgb.height(); ++y) {
+    std::copy_n(rgb.constScanLine(y), 3 * rgb.width(), img.rgb.data() + static_cast<size_t>(3 * rgb.width() * y));
+  }
+  return img;
+}
+
+// Paints (waits for a frame after the request) and grabs the 3-D view.
+viz::Image painted_view(MainWindow& w) {
+  const long before = w.view()->frames_painted();
+  w.view()->request_render();
+  // No time limit of our own (common.md): qWaitFor's 5 s default is only a poll bound,
+  // repeated until the frame arrives or the ctest timeout ends the run.
+  while (!QTest::qWaitFor([&] { return w.view()->frames_painted() > before; })) {
+  }
+  return to_image(w.view()->grabFramebuffer());
+}
+
+class MainWindowTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    test::qt_app();
+    window_ = std::make_unique<MainWindow>();
+    window_->resize(1000, 700);
+    window_->show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
+  }
+  void TearDown() override { window_.reset(); }
+  std::unique_ptr<MainWindow> window_;
+};
+
+TEST_F(MainWindowTest, HasMenusDocksAndStatusBar) {
+  QStringList menus;
+  for (QAction* a : window_->menuBar()->actions()) menus << a->text().remove('&');
+  EXPECT_EQ(menus, (QStringList{"File", "View", "Help"}));
+  EXPECT_EQ(window_->docks().project->windowTitle(), "Project");
+  EXPECT_EQ(window_->docks().properties->windowTitle(), "Properties");
+  EXPECT_EQ(window_->docks().plots->windowTitle(), "Plots");
+  EXPECT_EQ(window_->dockWidgetArea(window_->docks().project), Qt::LeftDockWidgetArea);
+  EXPECT_EQ(window_->dockWidgetArea(window_->docks().plots), Qt::BottomDockWidgetArea);
+  EXPECT_EQ(window_->centralWidget(), window_->view());
+}
+
+TEST_F(MainWindowTest, FirstFrameShowsTheColouredSail) {
+  const viz::Image img = painted_view(*window_);
+  EXPECT_TRUE(window_->view()->gl_problem().isEmpty()) << window_->view()->gl_problem().toStdString();
+  EXPECT_GT(viz::luminance_stddev(img), 10.0);  // a blank view has ~0
+  ASSERT_EQ(window_->scene().content().sails.size(), 1U);
+  EXPECT_EQ(window_->scene().content().sails[0].grid.panel_count(), 300);  // Test 2 aero grid 30 x 10
+  // Viridis' yellow end (camber depth maximum): strong red+green, weak blue.
+  size_t yellow = 0;
+  for (size_t k = 0; k + 2 < img.rgb.size(); k += 3)
+    yellow += (img.rgb[k] > 180 && img.rgb[k + 1] > 170 && img.rgb[k + 2] < 110) ? 1 : 0;
+  EXPECT_GT(yellow, 50U) << "no yellow (maximum-camber) pixels in the view";
+}
+
+TEST_F(MainWindowTest, PresetsChangeTheView) {
+  window_->apply_view(viz::ViewPreset::kFromLeeward);
+  const viz::Image lee = painted_view(*window_);
+  window_->apply_view(viz::ViewPreset::kFromAbove);
+  const viz::Image above = painted_view(*window_);
+  window_->apply_view(viz::ViewPreset::kFromLeeward);
+  const viz::Image lee_again = painted_view(*window_);
+  // Same preset twice renders the same picture; another preset a clearly different
+  // one (0.9: far below the repeat's 1.0, far above the ~0.5 of unrelated views).
+  EXPECT_GT(viz::compare_images(lee, lee_again).mean_ssim, 0.99);
+  EXPECT_LT(viz::compare_images(lee, above).mean_ssim, 0.9);
+}
+
+void send_mouse(QWidget* w, QEvent::Type type, QPoint pos, Qt::MouseButton button, Qt::MouseButtons buttons) {
+  QMouseEvent e(type, QPointF(pos), w->mapToGlobal(QPointF(pos)), button, buttons, Qt::NoModifier);
+  QCoreApplication::sendEvent(w, &e);
+}
+
+TEST_F(MainWindowTest, LeftDragRotatesTheCamera) {
+  window_->apply_view(viz::ViewPreset::kReset);
+  const viz::Image before = painted_view(*window_);
+  QWidget* v = window_->view();
+  const QPoint c = v->rect().center();
+  send_mouse(v, QEvent::MouseButtonPress, c, Qt::LeftButton, Qt::LeftButton);
+  for (int k = 1; k <= 10; ++k) {
+    send_mouse(v, QEvent::MouseMove, c + QPoint(15 * k, 0), Qt::NoButton, Qt::LeftButton);
+  }
+  send_mouse(v, QEvent::MouseButtonRelease, c + QPoint(150, 0), Qt::LeftButton, Qt::NoButton);
+  const viz::Image after = painted_view(*window_);
+  EXPECT_LT(viz::compare_images(before, after).mean_ssim, 0.9) << "a 150 px drag did not change the view";
+}
+
+TEST_F(MainWindowTest, MissingProjectIsRefusedAndTheSceneKept) {
+  const auto before = window_->scene().content().sails.at(0).grid.points_gff_m;
+  QString error;
+  EXPECT_FALSE(window_->open_project(QStringLiteral("/nonexistent/boat.json"), &error));
+  EXPECT_TRUE(error.contains("/nonexistent/boat.json")) << error.toStdString();
+  EXPECT_EQ(window_->scene().content().sails.at(0).grid.points_gff_m, before);
+}
+
+TEST_F(MainWindowTest, ScreenshotExport) {
+  painted_view(*window_);
+  const QString path = QStringLiteral(TELLTALE_BINARY_DIR "/tests/app/export_screenshot.png");
+  ASSERT_TRUE(window_->export_screenshot(path));
+  const auto img = viz::read_png(path.toStdString());
+  ASSERT_TRUE(img.has_value());
+  EXPECT_EQ(img->width, static_cast<int>(window_->view()->width() * window_->view()->devicePixelRatioF()));
+}
+
+}  // namespace
+}  // namespace telltale::app

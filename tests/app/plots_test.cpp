@@ -1,0 +1,116 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The 2-D plots fed by a real (short) aero run of the default project, and their CSV
+// exports read back.
+#include <gtest/gtest.h>
+
+#include <QFile>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTextStream>
+#include <memory>
+
+#include "app/gui/plots/cp_plot.h"
+#include "app/gui/plots/force_history_plot.h"
+#include "app/gui/plots/plots_panel.h"
+#include "app/gui/plots/stripe_table_view.h"
+#include "coupling/runner.h"
+#include "document_test_support.h"
+
+namespace telltale::gui {
+namespace {
+
+using test::qt_app;
+
+struct ShortRun {
+  std::vector<coupling::StepRecord> history;
+  std::shared_ptr<const coupling::Snapshot> last;
+};
+
+/// Four aero steps of the default project (paper Test 2 sail, 30 x 10 panels).
+const ShortRun& short_run() {
+  static const ShortRun run = [] {
+    ShortRun r;
+    coupling::Runner runner(default_project().analysis);
+    for (int k = 0; k < 4; ++k) r.history.push_back(runner.advance());
+    r.last = std::make_shared<const coupling::Snapshot>(runner.snapshot());
+    return r;
+  }();
+  return run;
+}
+
+QStringList read_lines(const QString& path) {
+  QFile f(path);
+  EXPECT_TRUE(f.open(QIODevice::ReadOnly | QIODevice::Text));
+  QStringList lines = QTextStream(&f).readAll().split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+  return lines;
+}
+
+TEST(PlotsTest, ForceHistoryExportsOneRowPerStep) {
+  qt_app();
+  const ShortRun& run = short_run();
+  PlotsPanel panel;
+  panel.set_history(run.history);
+  EXPECT_EQ(panel.force_history()->point_count(), 4);
+  QTemporaryDir dir;
+  const QString path = dir.filePath(QStringLiteral("history.csv"));
+  QString error;
+  ASSERT_TRUE(panel.export_csv(0, path, &error)) << error.toStdString();
+  const QStringList lines = read_lines(path);
+  ASSERT_EQ(lines.size(), 5);  // header + 4 steps
+  EXPECT_TRUE(lines[0].startsWith(QStringLiteral("step,phase,thrust_N,side_force_N,heeling_moment_Nm")));
+  const QStringList last = lines[4].split(QLatin1Char(','));
+  EXPECT_EQ(last[0].toInt(), run.history.back().step);
+  // csv_writer.h: 10 significant digits
+  EXPECT_NEAR(last[3].toDouble(), run.history.back().total.side_force_N, 1e-9 * std::abs(run.history.back().total.side_force_N));
+}
+
+TEST(PlotsTest, CpPlotCutsTheStripNearestTheChosenHeight) {
+  qt_app();
+  const ShortRun& run = short_run();
+  CpPlot cp;
+  cp.set_snapshot(run.last);
+  cp.set_height_fraction(0.5);
+  const CpSection& s = cp.section();
+  ASSERT_GE(s.strip, 0);
+  EXPECT_EQ(s.x_over_c.size(), 30u);  // 30 chordwise panels (method.md §2 default)
+  EXPECT_NEAR(s.height_fraction, 0.5, 0.1);  // full-cosine span spacing of 10 strips: the nearest is within 0.1
+  for (size_t i = 1; i < s.x_over_c.size(); ++i) EXPECT_GT(s.x_over_c[i], s.x_over_c[i - 1]);
+  // A lifting sail: leeward suction below windward pressure at mid-chord (Cp_L < Cp_W).
+  EXPECT_LT(s.cp_leeward[15], s.cp_windward[15]);
+  QTemporaryDir dir;
+  const QString path = dir.filePath(QStringLiteral("cp.csv"));
+  ASSERT_TRUE(export_csv(cp.csv_table(), path));
+  const QStringList lines = read_lines(path);
+  ASSERT_EQ(lines.size(), 31);
+  EXPECT_EQ(lines[0], QStringLiteral("x_over_c,cp_windward,cp_leeward"));
+}
+
+TEST(PlotsTest, StripeTableShowsMouldAndFlyingShape) {
+  qt_app();
+  const ShortRun& run = short_run();
+  StripeTableView stripes;
+  stripes.set_snapshot(run.last);
+  const io::CsvTable t = stripes.csv_table();
+  ASSERT_EQ(t.rows.size(), 6u);  // mould and flying at 1/4, 1/2, 3/4
+  EXPECT_EQ(stripes.table_widget()->rowCount(), 6);
+  // Paper Test 2 mould: NACA a=0.8 at f/c 0.125 everywhere (validation A3); the stripe
+  // analysis of a 30-panel cut finds the camber to within the parabola refinement.
+  EXPECT_NEAR(std::get<double>(t.rows[1][3]), 12.5, 0.2);  // 0.2 %: discretisation of 31 points per cut
+  EXPECT_EQ(std::get<std::string>(t.rows[3][0]), "flying");
+  QTemporaryDir dir;
+  const QString path = dir.filePath(QStringLiteral("stripes.csv"));
+  ASSERT_TRUE(export_csv(t, path));
+  EXPECT_EQ(read_lines(path).size(), 7);
+}
+
+TEST(PlotsTest, ExportToAnUnwritablePlaceReportsTheReason) {
+  qt_app();
+  PlotsPanel panel;
+  panel.set_history(short_run().history);
+  QString error;
+  EXPECT_FALSE(panel.export_csv(0, QStringLiteral("/proc/telltale-no/history.csv"), &error));
+  EXPECT_FALSE(error.isEmpty());
+}
+
+}  // namespace
+}  // namespace telltale::gui

@@ -1,0 +1,92 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "viz/detail/sail_mesh.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkColorTransferFunction.h>
+#include <vtkDoubleArray.h>
+#include <vtkLookupTable.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+#include <array>
+
+namespace telltale::viz::detail {
+
+vtkSmartPointer<vtkPolyData> make_surface_polydata(const SurfaceLayer& layer) {
+  const StructuredGrid& g = layer.grid;
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(g.points_gff_m.size()));
+  for (std::size_t k = 0; k < g.points_gff_m.size(); ++k) {
+    const Vec3& p = g.points_gff_m[k];
+    points->SetPoint(static_cast<vtkIdType>(k), p.x(), p.y(), p.z());
+  }
+  auto quads = vtkSmartPointer<vtkCellArray>::New();
+  quads->AllocateExact(g.panel_count(), 4 * g.panel_count());
+  for (int j = 0; j + 1 < g.nj; ++j) {
+    for (int i = 0; i + 1 < g.ni; ++i) {
+      const vtkIdType a = j * g.ni + i;
+      const std::array<vtkIdType, 4> ids = {a, a + 1, a + 1 + g.ni, a + g.ni};
+      quads->InsertNextCell(4, ids.data());
+    }
+  }
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(points);
+  poly->SetPolys(quads);
+  if (!layer.scalar.values.empty()) {
+    auto values = vtkSmartPointer<vtkDoubleArray>::New();
+    values->SetName("scalar");
+    values->SetNumberOfValues(static_cast<vtkIdType>(layer.scalar.values.size()));
+    for (std::size_t k = 0; k < layer.scalar.values.size(); ++k) values->SetValue(static_cast<vtkIdType>(k), layer.scalar.values[k]);
+    if (layer.scalar.location == ScalarLocation::kNode) {
+      poly->GetPointData()->SetScalars(values);
+    } else {
+      poly->GetCellData()->SetScalars(values);
+    }
+  }
+  return poly;
+}
+
+namespace {
+
+struct ColourStop {
+  double t;
+  double r, g, b;
+};
+
+// Control points: rainbow as in pressure plots of panel codes; cool-warm (Moreland
+// 2009) for signed fields; viridis (matplotlib) for magnitudes.
+std::vector<ColourStop> stops_of(ColourMap map) {
+  switch (map) {
+    case ColourMap::kRainbow:
+      return {{0.0, 0.0, 0.0, 0.8}, {0.25, 0.0, 0.7, 1.0}, {0.5, 0.1, 0.85, 0.2}, {0.75, 1.0, 0.85, 0.0}, {1.0, 0.85, 0.0, 0.0}};
+    case ColourMap::kCoolWarm:
+      return {{0.0, 0.230, 0.299, 0.754}, {0.5, 0.865, 0.865, 0.865}, {1.0, 0.706, 0.016, 0.150}};
+    case ColourMap::kViridis:
+      return {{0.0, 0.267, 0.005, 0.329}, {0.25, 0.229, 0.322, 0.546}, {0.5, 0.128, 0.567, 0.551},
+              {0.75, 0.369, 0.789, 0.383}, {1.0, 0.993, 0.906, 0.144}};
+  }
+  return {{0.0, 0.0, 0.0, 0.0}, {1.0, 1.0, 1.0, 1.0}};
+}
+
+}  // namespace
+
+vtkSmartPointer<vtkLookupTable> make_lookup_table(ColourMap map, const ScalarRange& range) {
+  auto ctf = vtkSmartPointer<vtkColorTransferFunction>::New();
+  ctf->SetColorSpaceToRGB();
+  for (const ColourStop& s : stops_of(map)) ctf->AddRGBPoint(s.t, s.r, s.g, s.b);
+  constexpr int kEntries = 256;
+  auto lut = vtkSmartPointer<vtkLookupTable>::New();
+  lut->SetRange(range.min, range.max);
+  lut->SetNumberOfTableValues(kEntries);
+  for (int k = 0; k < kEntries; ++k) {
+    std::array<double, 3> rgb{};
+    ctf->GetColor(static_cast<double>(k) / (kEntries - 1), rgb.data());
+    lut->SetTableValue(k, rgb[0], rgb[1], rgb[2], 1.0);
+  }
+  return lut;  // no Build(): it would overwrite the table with its default hue ramp
+}
+
+}  // namespace telltale::viz::detail

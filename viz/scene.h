@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The rig scene on a VTK renderer: sails coloured by a scalar with a scalar bar,
+// wake sheets, the translucent water plane, and the view presets. Used by the GUI's
+// VtkViewWidget and by the offscreen renderer, so both draw the same pictures.
+#pragma once
+#include <memory>
+
+#include "viz/scene_content.h"
+#include "viz/view_presets.h"
+
+class vtkRenderer;
+
+namespace telltale::viz {
+
+class Scene {
+ public:
+  /// Adds its actors to `renderer` (not owned; must outlive the Scene).
+  explicit Scene(vtkRenderer* renderer);
+  ~Scene();
+  Scene(const Scene&) = delete;
+  Scene& operator=(const Scene&) = delete;
+
+  /// Replaces what is drawn. Throws ValidationError (naming field and size) on
+  /// inconsistent content; the previous content stays drawn then.
+  void set_content(const SceneContent& content);
+  const SceneContent& content() const;
+
+  /// Moves the camera to a preset, fitted to the sails (the water plane is ignored).
+  void apply_view(ViewPreset preset);
+  /// Bounds of the sails (or a unit box at the origin when there are none).
+  Bounds sail_bounds() const;
+  /// The colour range in use (fixed or from the data); empty without scalars.
+  std::optional<ScalarRange> colour_range() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace telltale::viz
