@@ -35,7 +35,7 @@ TEST(PanelToNodeTransfer, ConstantFieldIsExactAndOffSurfaceNodesProject) {
   for (double d : t.projection_distance_m()) EXPECT_NEAR(d, 0.05, 1e-12);
 }
 
-TEST(PanelToNodeTransfer, LinearFieldIsReproducedInsideToSecondOrder) {
+TEST(PanelToNodeTransfer, LinearFieldIsExactAtInteriorNodes) {
   const StructuredGrid aero = plate(31, 11);
   std::vector<Vec3> c, n;
   centres_of(aero, c, n);
@@ -44,13 +44,22 @@ TEST(PanelToNodeTransfer, LinearFieldIsReproducedInsideToSecondOrder) {
   const std::vector<Vec3> nodes = plate(11, 11).points_gff_m;
   const PanelToNodeTransfer t(c, n, nodes);
   const auto v = t.apply(f);
-  for (size_t k = 0; k < nodes.size(); ++k) {
-    const double exact = 2.0 * nodes[k].x() - nodes[k].z();
-    // Inverse-distance weights over the 4 surrounding centres reproduce a linear field
-    // exactly at a symmetric node; at an edge node the centres lie on one side, an error of
-    // at most the field change over half a panel (2 x 0.05 + 0.1 = 0.2).
-    EXPECT_NEAR(v[k], exact, 0.2) << k;
-  }
+  for (int j = 0; j < 11; ++j)
+    for (int i = 0; i < 11; ++i) {
+      const size_t k = static_cast<size_t>(j * 11 + i);
+      const double exact = 2.0 * nodes[k].x() - nodes[k].z();
+      if (i > 0 && i < 10 && j > 0 && j < 10) {
+        // Interior nodes sit on aero vertices: the 4 nearest centres are symmetric about
+        // the node, so the weighted mean of a linear field is exact (round-off only).
+        EXPECT_NEAR(v[k], exact, 1e-9) << i << "," << j;
+      } else {
+        // Edge and corner nodes: the 4 nearest centres all lie on the inner side, at most
+        // 0.25 m away in x and 0.3 m in z (corner (0, 2): centres (0.05|0.15|0.25, 1.9) and
+        // (0.05, 1.7)); a weighted mean of values is bounded by the extreme offsets:
+        // |df| <= 2 x 0.25 + 1 x 0.3 = 0.8. (The IDW transfer is only first order at edges.)
+        EXPECT_NEAR(v[k], exact, 0.8) << i << "," << j;
+      }
+    }
   EXPECT_NEAR(v[5 * 11 + 5], 2.0 * 1.5 - 1.0, 1e-9);  // centre node: symmetric neighbours
 }
 
