@@ -1,0 +1,88 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "app/gui/editors/panels.h"
+
+#include <QActionGroup>
+#include <QDockWidget>
+#include <QMainWindow>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QTabWidget>
+#include <QUndoStack>
+
+#include "app/gui/document/document.h"
+#include "app/gui/editors/property_editor.h"
+#include "app/gui/editors/project_tree.h"
+#include "app/gui/editors/mould_editor.h"
+#include "app/gui/editors/sail_plan_editor.h"
+#include "app/gui/editors/trim_editor.h"
+#include "app/gui/editors/wind_editor.h"
+#include "app/gui/plots/plots_panel.h"
+
+namespace telltale::gui {
+
+namespace {
+
+QDockWidget* dock(QMainWindow* w, const QString& object_name, const QString& title, Qt::DockWidgetArea area) {
+  if (auto* existing = w->findChild<QDockWidget*>(object_name)) return existing;
+  auto* d = new QDockWidget(title, w);
+  d->setObjectName(object_name);
+  w->addDockWidget(area, d);
+  return d;
+}
+
+void install_edit_menu(QMainWindow* w, Document* doc) {
+  QMenu* edit = w->menuBar()->addMenu(QObject::tr("&Edit"));
+  QAction* undo = doc->undo_stack()->createUndoAction(edit, QObject::tr("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = doc->undo_stack()->createRedoAction(edit, QObject::tr("&Redo"));
+  redo->setShortcut(QKeySequence::Redo);
+  edit->addAction(undo);
+  edit->addAction(redo);
+  edit->addSeparator();
+  QMenu* units = edit->addMenu(QObject::tr("Speed &unit"));
+  auto* group = new QActionGroup(units);
+  for (auto [unit, name] : {std::pair{SpeedUnit::kKnots, QObject::tr("Knots")},
+                            std::pair{SpeedUnit::kMetresPerSecond, QObject::tr("Metres per second")}}) {
+    QAction* a = units->addAction(name);
+    a->setCheckable(true);
+    a->setChecked(speed_unit_preference() == unit);
+    group->addAction(a);
+    QObject::connect(a, &QAction::triggered, doc, [doc, unit = unit] {
+      set_speed_unit_preference(unit);
+      emit doc->project_changed();  // every editor re-reads and re-labels
+    });
+  }
+}
+
+bool ask_recovery(QWidget* parent, const QString& file, const QString& copy) {
+  return QMessageBox::question(parent, QObject::tr("Recover unsaved changes?"),
+                               QObject::tr("An autosave copy newer than %1 was found (%2): Telltale probably stopped "
+                                           "before the changes were saved. Recover them?")
+                                   .arg(file, copy)) == QMessageBox::Yes;
+}
+
+}  // namespace
+
+Panels install_panels(QMainWindow* w, Document* doc) {
+  Panels p;
+  p.tree = new ProjectTree(doc);
+  p.properties = new PropertyEditor(doc);
+  QObject::connect(p.tree, &ProjectTree::item_selected, p.properties, &PropertyEditor::set_item);
+  dock(w, QStringLiteral("dock.project"), QObject::tr("Project"), Qt::LeftDockWidgetArea)->setWidget(p.tree);
+  dock(w, QStringLiteral("dock.properties"), QObject::tr("Properties"), Qt::RightDockWidgetArea)->setWidget(p.properties);
+  p.editors = new QTabWidget;
+  p.editors->setObjectName(QStringLiteral("editors.tabs"));
+  p.editors->addTab(new SailPlanEditor(doc), QObject::tr("Sail plan"));
+  p.editors->addTab(new MouldEditor(doc), QObject::tr("Mould"));
+  p.editors->addTab(new TrimEditor(doc), QObject::tr("Trim"));
+  p.editors->addTab(new WindEditor(doc), QObject::tr("Wind"));
+  p.editors_dock = dock(w, QStringLiteral("dock.editors"), QObject::tr("Editors"), Qt::RightDockWidgetArea);
+  p.editors_dock->setWidget(p.editors);
+  p.plots = new PlotsPanel;
+  dock(w, QStringLiteral("dock.plots"), QObject::tr("Plots"), Qt::BottomDockWidgetArea)->setWidget(p.plots);
+  install_edit_menu(w, doc);
+  doc->set_recovery_prompt([w](const QString& file, const QString& copy) { return ask_recovery(w, file, copy); });
+  return p;
+}
+
+}  // namespace telltale::gui

@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The editable fields of each project-tree item: label, project-file path (used in
+// messages and as the undo merge key), quantity (decides the unit shown) and SI
+// accessors. The property editor is generic over this table.
+#pragma once
+#include <QString>
+#include <QStringList>
+#include <functional>
+#include <vector>
+
+#include "app/gui/document/units.h"
+#include "app/gui/editors/item_ref.h"
+#include "io/project.h"
+
+namespace telltale::gui {
+
+struct Field {
+  QString label;
+  QString path;                 ///< e.g. "sails[0].plan.foot_chord_m"
+  Quantity quantity = Quantity::kRatio;
+  QStringList choices;          ///< non-empty: an enum shown as a combo box, value = index
+  std::function<double(const io::Project&)> get;
+  std::function<void(io::Project&, double)> set;
+};
+
+/// Fields of `item`; empty when the item has none (a group, the results) or does not
+/// exist in `project` any more.
+std::vector<Field> fields_for(const ItemRef& item, const io::Project& project);
+
+/// Trim of sail k, the trims list grown to the sail count first (an empty list = no change).
+coupling::SailTrim& trim_of(io::Project& project, int sail);
+const coupling::SailTrim& trim_of(const io::Project& project, int sail);
+
+}  // namespace telltale::gui

@@ -1,0 +1,87 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "app/gui/plots/force_history_plot.h"
+
+#include <QChart>
+#include <QChartView>
+#include <QLineSeries>
+#include <QValueAxis>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
+
+#include "app/gui/plots/plot_data.h"
+
+namespace telltale::gui {
+
+void padded_range(double lo, double hi, double& out_lo, double& out_hi) {
+  if (!(hi > lo)) {
+    const double half = std::max(1.0, std::abs(lo) * 0.1);
+    lo -= half;
+    hi += half;
+  }
+  const double pad = 0.05 * (hi - lo);
+  out_lo = lo - pad;
+  out_hi = hi + pad;
+}
+
+ForceHistoryPlot::ForceHistoryPlot(QWidget* parent) : QWidget(parent) {
+  setObjectName(QStringLiteral("plot.force_history"));
+  chart_ = new QChart;
+  chart_->setTitle(tr("Force history"));
+  thrust_ = new QLineSeries;
+  thrust_->setName(tr("Thrust [N]"));
+  side_ = new QLineSeries;
+  side_->setName(tr("Side force [N]"));
+  heel_ = new QLineSeries;
+  heel_->setName(tr("Heeling moment [N m]"));
+  for (QLineSeries* s : {thrust_, side_, heel_}) chart_->addSeries(s);
+  steps_ = new QValueAxis;
+  steps_->setTitleText(tr("Step"));
+  steps_->setLabelFormat(QStringLiteral("%d"));
+  force_ = new QValueAxis;
+  force_->setTitleText(tr("Force [N]"));
+  moment_ = new QValueAxis;
+  moment_->setTitleText(tr("Moment [N m]"));
+  chart_->addAxis(steps_, Qt::AlignBottom);
+  chart_->addAxis(force_, Qt::AlignLeft);
+  chart_->addAxis(moment_, Qt::AlignRight);
+  for (QLineSeries* s : {thrust_, side_, heel_}) s->attachAxis(steps_);
+  thrust_->attachAxis(force_);
+  side_->attachAxis(force_);
+  heel_->attachAxis(moment_);
+  auto* view = new QChartView(chart_);
+  view->setRenderHint(QPainter::Antialiasing);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(view);
+  set_history({});
+}
+
+void ForceHistoryPlot::set_history(const std::vector<coupling::StepRecord>& history) {
+  history_ = history;
+  QList<QPointF> t, s, h;
+  double f_lo = 0, f_hi = 0, m_lo = 0, m_hi = 0;
+  for (const auto& r : history_) {
+    t << QPointF(r.step, r.total.thrust_N);
+    s << QPointF(r.step, r.total.side_force_N);
+    h << QPointF(r.step, r.total.heeling_moment_Nm);
+    f_lo = std::min({f_lo, r.total.thrust_N, r.total.side_force_N});
+    f_hi = std::max({f_hi, r.total.thrust_N, r.total.side_force_N});
+    m_lo = std::min(m_lo, r.total.heeling_moment_Nm);
+    m_hi = std::max(m_hi, r.total.heeling_moment_Nm);
+  }
+  thrust_->replace(t);
+  side_->replace(s);
+  heel_->replace(h);
+  const double last = history_.empty() ? 10.0 : std::max(10.0, static_cast<double>(history_.back().step));
+  steps_->setRange(0, last);
+  double lo = 0, hi = 0;
+  padded_range(f_lo, f_hi, lo, hi);
+  force_->setRange(lo, hi);
+  padded_range(m_lo, m_hi, lo, hi);
+  moment_->setRange(lo, hi);
+}
+
+io::CsvTable ForceHistoryPlot::csv_table() const { return force_history_table(history_); }
+
+}  // namespace telltale::gui

@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The tables behind the 2-D plots, built from the runner's StepRecords and Snapshots
+// (coupling/runner.h) with no Qt: each plot draws one and exports it to CSV as it is.
+#pragma once
+#include <vector>
+
+#include "coupling/runner.h"
+#include "io/csv_writer.h"
+
+namespace telltale::gui {
+
+/// step, phase, thrust_N, side_force_N, heeling_moment_Nm, lift_N, drag_N, max_deflection_m.
+io::CsvTable force_history_table(const std::vector<coupling::StepRecord>& history);
+
+/// Cp along the chord of the aero strip of `sail` nearest the height fraction `h`
+/// (luff fraction of the strip centre on the aero grid).
+struct CpSection {
+  int strip = -1;                  ///< -1: no aero result for this sail
+  double height_fraction = 0.0;    ///< of the strip centre
+  std::vector<double> x_over_c;    ///< panel centres projected on the strip's chord
+  std::vector<double> cp_windward;
+  std::vector<double> cp_leeward;
+};
+CpSection cp_section(const coupling::Snapshot& snapshot, int sail, double h);
+/// x_over_c, cp_windward, cp_leeward (+ the same of `reference`, e.g. the mould, if given).
+io::CsvTable cp_table(const CpSection& section, const CpSection* reference = nullptr);
+
+/// One row per (shape, height): shape ("mould" / "flying"), height_fraction, chord_m,
+/// camber_percent, draft_percent, twist_deg, entry_deg, exit_deg, chord_angle_deg.
+io::CsvTable stripe_table(const coupling::SailState& sail, const std::vector<double>& heights);
+
+}  // namespace telltale::gui
