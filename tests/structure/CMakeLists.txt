@@ -7,4 +7,6 @@ telltale_add_gtest(test_structure
     fibre_mapping_test.cpp
     batten_test.cpp
     bad_input_test.cpp
+    solver_test.cpp
+    structures_grid_test.cpp
   LIBS telltale::structure LABELS solver)
