@@ -5,6 +5,8 @@
 // perpendicular distance. With |r1 x r2| = h |r0| the core is added in the same units.
 #include "aero/biot_savart.h"
 
+#include <omp.h>
+
 #include <cmath>
 
 #include "core/constants.h"
@@ -114,8 +116,8 @@ void normal_row(const SegmentSet& s, const Vec3& p, const Vec3& n, double* o) {
 template <CoreModel M>
 void add_all(const SegmentSet& s, const std::vector<Vec3>& points, std::vector<Vec3>& velocity, int threads) {
   const int np = static_cast<int>(points.size());
-  const int nt = threads > 0 ? threads : 0;
-#pragma omp parallel for schedule(dynamic, 16) num_threads(nt) if (nt != 1 && np > 32)
+  const int nt = team_size(threads);
+#pragma omp parallel for schedule(dynamic, 16) num_threads(nt) if (nt > 1 && np > 32)
   for (int i = 0; i < np; ++i) velocity[static_cast<size_t>(i)] += sum_at<M>(s, points[static_cast<size_t>(i)]);
 }
 
@@ -130,6 +132,8 @@ double core_term(double core_radius_m, double length_m, CoreModel model) {
 }
 
 }  // namespace
+
+int team_size(int threads) { return threads > 0 ? threads : omp_get_max_threads(); }
 
 void SegmentSet::clear() {
   for (auto* v : {&ax, &ay, &az, &bx, &by, &bz, &gamma, &core_term}) v->clear();

@@ -39,6 +39,9 @@ Vec3 induced_velocity(const SegmentSet& segments, CoreModel model, const Vec3& p
 void normal_influence_row(const SegmentSet& segments, CoreModel model, const Vec3& point, const Vec3& n,
                           double* out);
 
+/// OpenMP team size for an Options::threads value (0 = the OpenMP default).
+int team_size(int threads);
+
 /// Velocity of one segment with unit circulation (reference implementation for tests).
 Vec3 segment_velocity(const Vec3& a, const Vec3& b, const Vec3& p, double core_radius_m, CoreModel model);
 

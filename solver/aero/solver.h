@@ -69,6 +69,12 @@ struct Loads {
   double drag_N = 0.0;          ///< along the reference apparent wind
   double CL = 0.0;              ///< lift / (q_R S_R)
   double CD = 0.0;              ///< drag / (q_R S_R) (induced drag here: potential flow)
+  /// Induced drag in the Trefftz plane (wake straight along the reference wind), a check on
+  /// the near-field drag_N [N]; and its coefficient.
+  double induced_drag_trefftz_N = 0.0;
+  double CDi_trefftz = 0.0;
+  double lift_trefftz_N = 0.0;  ///< rho V_R sum Gamma ds in the same plane (steady flow)
+  double CL_trefftz = 0.0;
   double thrust_N = 0.0;        ///< -Fx (the course is -X)
   double side_force_N = 0.0;    ///< Fy
   double heeling_moment_Nm = 0.0;  ///< Mx about the X axis through the origin on the water

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "aero/trefftz.h"
 #include "core/validation.h"
 
 namespace telltale::aero {
@@ -144,6 +145,21 @@ void SolverImpl::evaluate_loads(const SegmentSet& B, const SegmentSet& W, std::v
     r.sails.push_back(std::move(snap));
   }
   r.total = make_loads(F, M, ctx);
+  std::vector<std::vector<double>> te;
+  for (const Wake& w : wakes) te.push_back(w.strength[0]);
+  const TrefftzLoads tz = trefftz_loads(sails, te, ctx.wind_dir_gff, ctx.V_R_mps, ctx.rho_kgm3, opt.mirror);
+  const double qS = ctx.q_Pa() * ctx.S_R_m2;
+  for (size_t s = 0; s < sails.size(); ++s) {
+    Loads& l = r.sail_loads[s];
+    l.induced_drag_trefftz_N = tz.induced_drag_N[s];
+    l.lift_trefftz_N = tz.lift_N[s];
+    l.CDi_trefftz = l.induced_drag_trefftz_N / qS;
+    l.CL_trefftz = l.lift_trefftz_N / qS;
+    r.total.induced_drag_trefftz_N += l.induced_drag_trefftz_N;
+    r.total.lift_trefftz_N += l.lift_trefftz_N;
+  }
+  r.total.CDi_trefftz = r.total.induced_drag_trefftz_N / qS;
+  r.total.CL_trefftz = r.total.lift_trefftz_N / qS;
   if (!F.allFinite() || !M.allFinite())
     throw DivergenceError(steps, "force_gff_N", "aero: non-finite force at step " + std::to_string(steps));
 }

@@ -57,8 +57,8 @@ Eigen::MatrixXd assemble_matrix(const SystemLayout& layout, const std::vector<Sa
   std::vector<std::pair<int, int>> rows;  // (sail, panel)
   for (const auto& b : layout.blocks)
     for (int p = 0; p < b.size; ++p) rows.emplace_back(b.component, p);
-  const int nt = opt.threads > 0 ? opt.threads : 0;
-#pragma omp parallel num_threads(nt) if (nt != 1)
+  const int nt = team_size(opt.threads);
+#pragma omp parallel num_threads(nt) if (nt > 1)
   {
     std::vector<double> buf(static_cast<size_t>(U.size()));
 #pragma omp for schedule(static)
@@ -125,7 +125,7 @@ void add_source_velocity(const std::vector<SailLattice>& sails, const std::vecto
   }
   if (c.empty()) return;
   const int np = static_cast<int>(points.size());
-#pragma omp parallel for schedule(static) num_threads(opt.threads > 0 ? opt.threads : 0)
+#pragma omp parallel for schedule(static) num_threads(team_size(opt.threads))
   for (int i = 0; i < np; ++i) {
     Vec3 v = Vec3::Zero();
     for (size_t k = 0; k < c.size(); ++k) {

@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Sail lattice benchmarks (issue 3): the paper's Test 2 sail (validation A3) meshed at
+// 30x10 = 300, 60x20 = 1,200 and 120x40 = 4,800 panels, 1 and 2 threads.
+//   BM_Run60:     a whole 60-step run from the impulsive start (wall time per run)
+//   BM_FirstStep: step 1 alone (influence assembly + LU factorisation)
+//   BM_LaterStep: mean of steps 11-15 (LU reused, 10-14 wake rows, free wake)
+// Counters: peak_rss_MB = getrusage ru_maxrss of the process so far.
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+
+#include <chrono>
+
+#include "aero/solver.h"
+#include "geometry/mesh.h"
+#include "geometry/sail.h"
+
+namespace {
+
+using namespace telltale;
+
+StructuredGrid grid_for(int panels) {
+  const int n_span = panels == 300 ? 10 : panels == 1200 ? 20 : 40;
+  return geometry::mesh(geometry::MouldSurface(geometry::paper_test2_sail()), panels / n_span, n_span);
+}
+
+aero::UnsteadySolver make_solver(int panels, int threads) {
+  static const wind::UniformApparentWind flow(25.0, 10.0);  // validation A3
+  aero::Options o;
+  o.threads = threads;
+  o.max_steps = 60;
+  o.force_tolerance = 1e-12;  // never "converged": always 60 steps
+  return aero::UnsteadySolver({{"main", grid_for(panels)}}, flow, o);
+}
+
+double peak_rss_MB() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;
+}
+
+void BM_Run60(benchmark::State& state) {
+  for (auto _ : state) {
+    state.PauseTiming();
+    aero::UnsteadySolver s = make_solver(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(s.run());
+  }
+  state.counters["peak_rss_MB"] = peak_rss_MB();
+}
+
+void BM_FirstStep(benchmark::State& state) {
+  for (auto _ : state) {
+    state.PauseTiming();
+    aero::UnsteadySolver s = make_solver(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(s.step());
+  }
+  state.counters["peak_rss_MB"] = peak_rss_MB();
+}
+
+void BM_LaterStep(benchmark::State& state) {
+  for (auto _ : state) {
+    aero::UnsteadySolver s = make_solver(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+    for (int k = 0; k < 10; ++k) s.step();
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < 5; ++k) benchmark::DoNotOptimize(s.step());
+    state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / 5.0);
+  }
+  state.counters["peak_rss_MB"] = peak_rss_MB();
+}
+
+void Args(benchmark::internal::Benchmark* b, bool big) {
+  for (int panels : {300, 1200, 4800}) {
+    if (panels == 4800 && !big) continue;
+    for (int threads : {1, 2}) b->Args({panels, threads});
+  }
+  b->Unit(benchmark::kMillisecond)->Iterations(1);
+}
+
+}  // namespace
+
+BENCHMARK(BM_FirstStep)->Apply([](benchmark::internal::Benchmark* b) { Args(b, true); });
+BENCHMARK(BM_LaterStep)->UseManualTime()->Apply([](benchmark::internal::Benchmark* b) { Args(b, true); });
+BENCHMARK(BM_Run60)->Apply([](benchmark::internal::Benchmark* b) { Args(b, true); });
+BENCHMARK_MAIN();
