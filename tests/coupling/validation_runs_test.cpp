@@ -19,7 +19,9 @@ using testing::example_project;
 TEST(Test2, RelaxationRaisesThrustAndSideForceAsThePaperReports) {
   Runner r(example_project("test2-trapezoid.json").analysis);
   const RunSummary s = r.run();
-  ASSERT_EQ(s.termination, Termination::kConverged) << s.message;
+  EXPECT_EQ(s.termination, Termination::kConverged) << s.message;
+  ASSERT_GE(s.steps, s.relaxation_start_step);
+  ASSERT_GE(static_cast<int>(s.history.size()), s.relaxation_start_step) << s.history.size();
   const RelaxationEffect e = relaxation_effect(s);
   std::printf("Test 2: thrust %.2f -> %.2f N (%+.2f%%), side %.2f -> %.2f N (%+.2f%%), converged %d steps after "
               "relaxation; max strain first relaxation step %.5f, peak %.5f, final %.5f (overshoot %.1f%%)\n",
