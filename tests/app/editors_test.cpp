@@ -3,6 +3,7 @@
 // mouse) on widgets shown under Xvfb.
 #include <gtest/gtest.h>
 
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QMainWindow>
 #include <QSlider>

@@ -26,7 +26,7 @@ void set_speed_unit_preference(SpeedUnit unit);
 /// Unit label shown beside a field ("m", "deg", "kn", "m/s", "N", ""), for the current preference.
 QString unit_label(Quantity q);
 /// SI value -> display value, and back (only speeds differ today).
-double to_display(Quantity q, double si_value);
+double to_display(Quantity q, double value_si);
 double from_display(Quantity q, double display_value);
 /// Decimals a spin box shows for the quantity.
 int display_decimals(Quantity q);
