@@ -61,7 +61,8 @@ struct WakeSnapshot {
   std::vector<double> ring_strength_m2ps;      ///< (rows-1) x (points_per_row-1), row-major
 };
 
-/// Integrated loads of one sail or of the whole rig.
+/// Integrated loads of one sail or of the whole rig. Coefficients always use the rig's
+/// reference area and speed (so per-sail coefficients add up to the total).
 struct Loads {
   Vec3 force_gff_N = Vec3::Zero();
   Vec3 moment_gff_Nm = Vec3::Zero();  ///< about the GFF origin
