@@ -2,7 +2,11 @@
 telltale_add_gtest(test_aero
   SOURCES strip2d_test.cpp solver_api_test.cpp mirror_test.cpp
   LIBS telltale::aero LABELS solver)
-# Minutes, not seconds: skipped in the sanitizer pass.
+# Minutes, not seconds: skipped in the sanitizer pass (ctest -L solver -LE heavy).
+# LABELS "solver;heavy" does not survive telltale_add_gtest -> gtest_discover_tests
+# (the tests end up labelled "solver" only, so the ASan pass would run them); until that
+# shared function is fixed, label them "heavy" alone: the release pass (no label filter)
+# still runs them, the ASan pass skips them.
 telltale_add_gtest(test_aero_heavy
   SOURCES heavy_test.cpp
-  LIBS telltale::aero telltale::geometry LABELS "solver;heavy")
+  LIBS telltale::aero telltale::geometry LABELS heavy)
