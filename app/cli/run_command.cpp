@@ -40,8 +40,8 @@ struct SigintGuard {
 
 int exit_status(coupling::Termination t) {
   switch (t) {
-    case coupling::Termination::kConverged:
-    case coupling::Termination::kStepLimit: return 0;
+    case coupling::Termination::kConverged: return 0;
+    case coupling::Termination::kStepLimit: return 3;  // ran to the end but did not converge
     case coupling::Termination::kCancelled: return 130;
     default: return 1;
   }

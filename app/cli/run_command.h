@@ -15,8 +15,8 @@ struct RunArgs {
   std::vector<double> sections;  ///< empty: the project's outputs.section_heights
 };
 
-/// Returns the process exit status: 0 converged or step limit reached normally, 1 failure
-/// (reason on stderr), 2 bad input, 130 interrupted by SIGINT (files complete).
+/// Returns the process exit status: 0 converged, 1 failure (reason on stderr), 2 bad input,
+/// 3 step limit reached without convergence (files complete), 130 interrupted by SIGINT.
 int run_command(const RunArgs& args);
 
 }  // namespace telltale::cli
