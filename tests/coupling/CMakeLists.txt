@@ -2,8 +2,12 @@ telltale_add_gtest(test_coupling
   SOURCES transfer_test.cpp metrics_test.cpp runner_test.cpp
   LIBS telltale::coupling telltale::io
   LABELS solver)
-# Full-length validation runs (Test 2, the default sloop): minutes, not seconds.
+# Full-length validation runs (Test 2, the default sloop): tens of seconds each.
+# LABELS "solver;heavy" does not survive telltale_add_gtest -> gtest_discover_tests (the
+# list is split into property arguments and the tests end up labelled "solver" only), so,
+# as tests/aero does, they are labelled "heavy" alone: the release pass runs them, the
+# ASan pass (-L solver -LE heavy) skips them.
 telltale_add_gtest(test_coupling_heavy
   SOURCES validation_runs_test.cpp
   LIBS telltale::coupling telltale::io
-  LABELS "solver;heavy")
+  LABELS heavy)
