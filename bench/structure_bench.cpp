@@ -61,7 +61,7 @@ void BM_Sail(benchmark::State& state) {
   s.grid_v = sg.v;
   const ts::NodeLoads loads = ts::NodeLoads::uniform(sg.grid, -60.0);
   ts::SolveOptions o;
-  o.max_iterations = 100;
+  o.max_iterations = 60;
   ts::Result r;
   for (auto _ : state) {
     ts::Membrane m(sg.grid, s);
@@ -87,6 +87,8 @@ void BM_RelaxStep(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_A4Membrane)->Args({10, 10})->Args({40, 32})->Args({80, 64})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Sail)->Args({10, 10})->Args({40, 32})->Args({80, 64})->Unit(benchmark::kMillisecond);
+// The sail converges slowly on fine grids (slack leech region, see the issue note): 80x64 is
+// left out to keep the run short.
+BENCHMARK(BM_Sail)->Args({10, 10})->Args({20, 16})->Args({40, 32})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RelaxStep)->Args({10, 10})->Args({40, 32})->Args({80, 64})->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

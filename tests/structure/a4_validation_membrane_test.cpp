@@ -67,6 +67,11 @@ Peak solve_a4(int nu, int nv, bool biased) {
     *off = den != 0.0 ? 0.5 * (a - c) / den : 0.0;
     return b - 0.25 * (a - c) * *off;
   };
+  if (bi == 0 || bi == nu || bj == 0 || bj == nv) {  // a sealed edge cannot hold the peak
+    p.deflection_m = w(bi, bj);
+    p.x_m = bi * kWidth / nu;
+    return p;
+  }
   double oi = 0.0, oj = 0.0;
   const double wi = vertex(w(bi - 1, bj), w(bi, bj), w(bi + 1, bj), &oi);
   const double wj = vertex(w(bi, bj - 1), w(bi, bj), w(bi, bj + 1), &oj);
