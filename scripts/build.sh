@@ -8,6 +8,9 @@ flavour=${1:-release}
 gen=()
 command -v ninja >/dev/null && gen=(-G Ninja)
 jobs=${TELLTALE_JOBS:-$(nproc)}
+# ccache: relative paths under the checkout and no cwd in the hash, so a fresh clone in
+# another folder (as CI makes) reuses the cache of an earlier build.
+export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=1
 case "$flavour" in
   release) cmake -S . -B build/release "${gen[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo ;;
   asan)    cmake -S . -B build/asan "${gen[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTELLTALE_SANITIZE=ON \
