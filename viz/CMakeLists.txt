@@ -19,7 +19,9 @@ add_library(telltale_viz STATIC
   sail_mesh.cpp detail/sail_mesh.h detail/vtk_view_impl.h vtk_view_events.cpp
   view_presets.h view_presets.cpp
   offscreen.h offscreen.cpp
-  image.h image.cpp)
+  image.h image.cpp
+  latest_mailbox.h
+  snapshot_scene.h snapshot_scene.cpp)
 add_library(telltale::viz ALIAS telltale_viz)
 set_target_properties(telltale_viz PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)
 target_include_directories(telltale_viz PUBLIC ${PROJECT_SOURCE_DIR})

@@ -2,22 +2,22 @@
 # telltale: the Qt 6 desktop application. The window code is a library so that the
 # GUI tests (tests/app) can build a MainWindow without starting the executable.
 # The editing side (document model, editors, plots): telltale_gui_panels.
-# (Conditional until that folder is committed, so a clone without it still builds.)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/document/CMakeLists.txt)
-  add_subdirectory(document)
-  add_subdirectory(editors)
-  add_subdirectory(plots)
-endif()
+add_subdirectory(document)
+add_subdirectory(editors)
+add_subdirectory(plots)
 
 add_library(telltale_gui STATIC
   main_window.h main_window.cpp
   default_scene.h default_scene.cpp
   first_frame_capture.h first_frame_capture.cpp
-  dock_placeholders.h dock_placeholders.cpp)
+  dock_placeholders.h dock_placeholders.cpp
+  main_window_run.cpp
+  run/run_controller.h run/run_controller.cpp
+  run/run_panel.h run/run_panel.cpp)
 add_library(telltale::gui ALIAS telltale_gui)
 set_target_properties(telltale_gui PROPERTIES AUTOMOC ON)
 target_include_directories(telltale_gui PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(telltale_gui PUBLIC telltale::viz)
+target_link_libraries(telltale_gui PUBLIC telltale::viz telltale::gui_panels)
 
 add_executable(telltale main.cpp telltale.qrc)
 set_target_properties(telltale PROPERTIES AUTORCC ON)

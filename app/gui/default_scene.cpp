@@ -21,4 +21,20 @@ viz::SceneContent test2_mould_scene() {
   return scene;
 }
 
+viz::SceneContent mould_scene(const coupling::Case& c) {
+  viz::SceneContent scene;
+  scene.colour_map = viz::ColourMap::kViridis;
+  for (std::size_t k = 0; k < c.sails.size(); ++k) {
+    const coupling::SailCase& s = c.sails[k];
+    const geometry::SailPlan plan = k < c.trims.size() ? coupling::trimmed_plan(s, c.trims[k]) : s.plan;
+    const geometry::MouldSurface mould(plan, c.attitude);
+    viz::SurfaceLayer layer;
+    layer.label = plan.name;
+    layer.grid = geometry::mesh(mould, s.aero_chord_panels, s.aero_span_panels, s.aero_chord_spacing, s.aero_span_spacing);
+    layer.scalar = {"Camber depth [m]", viz::ScalarLocation::kNode, viz::camber_depth_m(layer.grid)};
+    scene.sails.push_back(std::move(layer));
+  }
+  return scene;
+}
+
 }  // namespace telltale::app

@@ -11,6 +11,8 @@
 #include <QStatusBar>
 
 #include "app/gui/default_scene.h"
+#include "app/gui/document/document.h"
+#include "app/gui/run/run_controller.h"
 #include "telltale/version.h"
 #include "viz/scene.h"
 #include "viz/vtk_view_widget.h"
@@ -24,10 +26,30 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setCentralWidget(view_);
   scene_ = std::make_unique<viz::Scene>(view_->renderer());
   docks_ = add_placeholder_docks(this);
+  doc_ = new gui::Document(this);
+  panels_ = gui::install_panels(this, doc_);  // reuses the placeholder docks by object name
+  run_ = new RunController(this);
+  build_run_dock();
   build_menus();
-  show_content(test2_mould_scene(), true);
+  show_document_mould(true);
+  // Edits, undo and redo redraw the mould (a run's frames take over while it goes on).
+  connect(doc_, &gui::Document::project_changed, this, [this] {
+    if (!run_->running()) show_document_mould(false);
+  });
+  connect(doc_, &gui::Document::file_path_changed, this, [this] { setWindowTitle(doc_->display_name() + " - Telltale"); });
+  connect(doc_, &gui::Document::dirty_changed, this, [this] { setWindowTitle(doc_->display_name() + " - Telltale"); });
+  setWindowTitle(doc_->display_name() + " - Telltale");
   statusBar()->showMessage(tr("Paper Test 2 mould (validation A3): 30 x 10 aero panels, coloured by camber depth."));
-  resize(1280, 800);
+  resize(1280, 860);
+}
+
+void MainWindow::show_document_mould(bool reset_view) {
+  try {
+    show_content(mould_scene(doc_->project().analysis), reset_view);
+    showing_run_ = false;
+  } catch (const std::exception& e) {
+    statusBar()->showMessage(tr("Cannot draw the mould: %1").arg(QString::fromStdString(e.what())));
+  }
 }
 
 MainWindow::~MainWindow() = default;
@@ -35,8 +57,7 @@ MainWindow::~MainWindow() = default;
 void MainWindow::build_menus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   file->addAction(tr("&Open…"), QKeySequence::Open, this, &MainWindow::on_open);
-  QAction* save = file->addAction(tr("&Save"), QKeySequence::Save, this, [] {});
-  save->setEnabled(false);  // enabled once a project document exists (issue 6 document model)
+  QAction* save = file->addAction(tr("&Save"), QKeySequence::Save, this, &MainWindow::on_save);
   save->setObjectName(QStringLiteral("action.save"));
   file->addAction(tr("&Export screenshot…"), this, &MainWindow::on_export_screenshot);
   file->addSeparator();
@@ -52,8 +73,21 @@ void MainWindow::build_menus() {
   view->addSeparator();
   for (QDockWidget* dock : {docks_.project, docks_.properties, docks_.plots}) view->addAction(dock->toggleViewAction());
 
+  QMenu* run = menuBar()->addMenu(tr("&Run"));
+  run->addAction(tr("&Run"), QKeySequence(Qt::Key_F5), this, &MainWindow::start_run);
+  run->addAction(tr("&Cancel"), QKeySequence(Qt::Key_Escape), this, &MainWindow::cancel_run);
+
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About Telltale"), this, &MainWindow::on_about);
+
+  // install_panels added "Edit" first; the usual order is File, Edit, View, ...
+  for (QAction* a : menuBar()->actions()) {
+    if (a->text() == tr("&Edit")) {
+      menuBar()->removeAction(a);
+      menuBar()->insertAction(view->menuAction(), a);
+      break;
+    }
+  }
 }
 
 void MainWindow::show_content(const viz::SceneContent& content, bool reset_view) {
@@ -69,18 +103,32 @@ void MainWindow::apply_view(viz::ViewPreset preset) {
 }
 
 bool MainWindow::open_project(const QString& path, QString* error) {
-  // The project file format comes with the coupling work (solver/io, issue 6's
-  // document model). Until it lands nothing is loaded and the document stays as is.
   QString reason;
-  if (!QFileInfo::exists(path)) {
-    reason = tr("%1: no such file").arg(path);
-  } else {
-    reason = tr("%1: project files cannot be opened yet (the project model is not built); showing the Test 2 mould")
-                 .arg(QFileInfo(path).fileName());
+  if (run_->running()) {
+    reason = tr("Cancel the run before opening another project.");
+  } else if (doc_->open(path, &reason)) {  // false leaves the document untouched
+    show_document_mould(true);
+    statusBar()->showMessage(tr("Opened %1").arg(path));
+    return true;
   }
   statusBar()->showMessage(reason);
   if (error != nullptr) *error = reason;
   return false;
+}
+
+void MainWindow::on_save() {
+  QString error;
+  bool ok = false;
+  if (doc_->file_path().isEmpty()) {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save project"), QStringLiteral("project.json"),
+                                                      tr("Telltale projects (*.json)"));
+    if (path.isEmpty()) return;
+    ok = doc_->save_as(path, &error);
+  } else {
+    ok = doc_->save(&error);
+  }
+  if (!ok) QMessageBox::warning(this, tr("Save project"), error);
+  else statusBar()->showMessage(tr("Saved %1").arg(doc_->file_path()), 3000);
 }
 
 void MainWindow::on_open() {

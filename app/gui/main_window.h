@@ -1,20 +1,31 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The first main window: the 3-D view in the centre, File / View / Help menus, a
-// status bar, and the dock layout the editors will fill.
+// The main window: the 3-D view in the centre, the document's docks (project tree,
+// properties, editors, plots: telltale_gui_panels), the run strip, File / Edit / View /
+// Run / Help menus and a status bar.
 #pragma once
 #include <QMainWindow>
 #include <memory>
+#include <optional>
 
 #include "app/gui/dock_placeholders.h"
+#include "app/gui/editors/panels.h"
+#include "viz/scene_content.h"
 #include "viz/view_presets.h"
 
 namespace telltale::viz {
 class VtkViewWidget;
 class Scene;
-struct SceneContent;
 }  // namespace telltale::viz
 
+namespace telltale::gui {
+class Document;
+}
+
 namespace telltale::app {
+
+class RunController;
+class RunPanel;
+struct RunFrame;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -25,9 +36,12 @@ class MainWindow : public QMainWindow {
   viz::VtkViewWidget* view() const { return view_; }
   viz::Scene& scene() const { return *scene_; }
   const DockLayout& docks() const { return docks_; }
+  gui::Document* document() const { return doc_; }
+  RunController* run_controller() const { return run_; }
+  RunPanel* run_panel() const { return run_panel_; }
 
   /// Opens a project file. Returns false (and leaves the current document as it is)
-  /// with the reason shown in the status bar and in `error` when it cannot.
+  /// with the reason in the status bar and in `error` when it cannot.
   bool open_project(const QString& path, QString* error = nullptr);
   /// Shows new content in the 3-D view (keeps the camera unless `reset_view`).
   void show_content(const viz::SceneContent& content, bool reset_view);
@@ -35,16 +49,32 @@ class MainWindow : public QMainWindow {
  public slots:
   void apply_view(telltale::viz::ViewPreset preset);
   bool export_screenshot(const QString& png_path);
+  /// Runs the document's case in the background; false (message shown) if it cannot start.
+  bool start_run();
+  void cancel_run();
+  /// Shows kept step `index` (time slider).
+  void show_frame(int index);
 
  private:
   void build_menus();
+  void build_run_dock();
   void on_open();
+  void on_save();
   void on_export_screenshot();
   void on_about();
+  void show_document_mould(bool reset_view);
+  void on_frame_ready(const std::shared_ptr<const RunFrame>& frame);
+  void draw_frame(const RunFrame& frame);
 
   viz::VtkViewWidget* view_ = nullptr;
   std::unique_ptr<viz::Scene> scene_;
   DockLayout docks_;
+  gui::Document* doc_ = nullptr;
+  gui::Panels panels_;
+  RunController* run_ = nullptr;
+  RunPanel* run_panel_ = nullptr;
+  std::optional<viz::ScalarRange> run_range_;  ///< grows over a run so colours compare
+  bool showing_run_ = false;
 };
 
 }  // namespace telltale::app

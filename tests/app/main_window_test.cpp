@@ -53,7 +53,7 @@ class MainWindowTest : public ::testing::Test {
 TEST_F(MainWindowTest, HasMenusDocksAndStatusBar) {
   QStringList menus;
   for (QAction* a : window_->menuBar()->actions()) menus << a->text().remove('&');
-  EXPECT_EQ(menus, (QStringList{"File", "View", "Help"}));
+  EXPECT_EQ(menus, (QStringList{"File", "Edit", "View", "Run", "Help"}));
   EXPECT_EQ(window_->docks().project->windowTitle(), "Project");
   EXPECT_EQ(window_->docks().properties->windowTitle(), "Properties");
   EXPECT_EQ(window_->docks().plots->windowTitle(), "Plots");

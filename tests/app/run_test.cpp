@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// A run of the default project (Test 2 mould, aero) in the window under Xvfb: frames
+// reach the 3-D view while the GUI thread stays free, cancel stops the run, and the time
+// slider replays a kept step.
+#include <gtest/gtest.h>
+
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QTest>
+
+#include "app/gui/main_window.h"
+#include "app/gui/run/run_controller.h"
+#include "app/gui/run/run_panel.h"
+#include "tests/app/qt_test_app.h"
+#include "viz/scene.h"
+#include "viz/vtk_view_widget.h"
+
+namespace telltale::app {
+namespace {
+
+// No time limit of our own (common.md): qWaitFor's bound is only a poll interval.
+template <typename F>
+void wait_until(F condition) {
+  while (!QTest::qWaitFor(condition)) {
+  }
+}
+
+TEST(RunInWindow, FramesArriveCancelStopsSliderReplays) {
+  test::qt_app();
+  MainWindow w;
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  RunController* run = w.run_controller();
+  QSignalSpy finished(run, &RunController::finished);
+  const long frames_before = w.view()->frames_painted();
+
+  w.run_panel()->run_button()->click();
+  ASSERT_TRUE(run->running());
+  EXPECT_FALSE(w.run_panel()->run_button()->isEnabled());
+  wait_until([&] { return run->frame_count() >= 4; });
+  w.run_panel()->cancel_button()->click();
+  wait_until([&] { return finished.count() == 1; });
+
+  EXPECT_FALSE(run->running());
+  EXPECT_EQ(finished.at(0).at(0).value<coupling::Termination>(), coupling::Termination::kCancelled);
+  const int kept = run->frame_count();
+  // Cancel is honoured at the end of the step in progress: far fewer than max_steps.
+  EXPECT_GE(kept, 4);
+  EXPECT_LT(kept, run->max_steps());
+  EXPECT_GT(w.view()->frames_painted(), frames_before);  // frames were painted during the run
+  EXPECT_TRUE(w.run_panel()->run_button()->isEnabled());
+
+  // What is drawn is a run frame: ΔCp on the sail and a wake sheet.
+  wait_until([&] { return w.run_panel()->slider()->maximum() == kept - 1; });
+  ASSERT_FALSE(w.scene().content().sails.empty());
+  EXPECT_EQ(w.scene().content().sails[0].scalar.title, "Delta Cp [-]");
+  ASSERT_FALSE(w.scene().content().wakes.empty());
+  const int last_rows = w.scene().content().wakes[0].grid.nj;
+
+  // Slider back to step 2: the scene shows that step's shorter wake.
+  w.run_panel()->slider()->setValue(1);
+  EXPECT_FALSE(w.run_panel()->follow_latest());
+  ASSERT_FALSE(w.scene().content().wakes.empty());
+  const auto frame1 = run->frame(1);
+  ASSERT_TRUE(frame1 != nullptr);
+  EXPECT_EQ(w.scene().content().wakes[0].grid.nj, frame1->scene.wakes.at(0).grid.nj);
+  EXPECT_LT(w.scene().content().wakes[0].grid.nj, last_rows);
+  std::cout << kept << " steps kept; wake rows at step 2: " << frame1->scene.wakes[0].grid.nj << ", at the last "
+            << last_rows << "\n";
+}
+
+TEST(RunInWindow, InvalidCaseIsRefusedWithTheReason) {
+  test::qt_app();
+  RunController run;
+  coupling::Case c;  // no sails
+  QString error;
+  EXPECT_FALSE(run.start(c, &error));
+  EXPECT_FALSE(error.isEmpty());
+  EXPECT_FALSE(run.running());
+  std::cout << "refused: " << error.toStdString() << "\n";
+}
+
+}  // namespace
+}  // namespace telltale::app

@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "viz/snapshot_scene.h"
+
+namespace telltale::viz {
+
+std::string field_title(SailField field) {
+  switch (field) {
+    case SailField::kDeltaCp: return "Delta Cp [-]";  // ASCII: VTK's embedded fonts lack a Greek Delta
+    case SailField::kCpWindward: return "Cp windward [-]";
+    case SailField::kCpLeeward: return "Cp leeward [-]";
+  }
+  return "?";
+}
+
+namespace {
+
+const std::vector<double>& field_values(const aero::SailSnapshot& s, SailField field) {
+  switch (field) {
+    case SailField::kCpWindward: return s.cp_windward;
+    case SailField::kCpLeeward: return s.cp_leeward;
+    case SailField::kDeltaCp: break;
+  }
+  return s.delta_cp;
+}
+
+const aero::SailSnapshot* aero_sail(const coupling::Snapshot& snap, const std::string& name, std::size_t index) {
+  if (!snap.aero) return nullptr;
+  for (const auto& s : snap.aero->sails)
+    if (s.name == name) return &s;
+  return index < snap.aero->sails.size() ? &snap.aero->sails[index] : nullptr;
+}
+
+SurfaceLayer sail_layer(const coupling::SailState& state, const aero::SailSnapshot* aero, SailField field) {
+  SurfaceLayer layer;
+  layer.label = state.name;
+  layer.grid = state.flying_aero.ni >= 2 ? state.flying_aero : state.mould_aero;
+  if (aero == nullptr) return layer;
+  const auto& values = field_values(*aero, field);
+  // Only when the panel layout matches the grid drawn (it always should; never guess).
+  if (values.size() == expected_scalar_count(layer.grid, ScalarLocation::kPanel)) {
+    layer.scalar = {field_title(field), ScalarLocation::kPanel, values};
+  }
+  return layer;
+}
+
+// Wake rows r (0 at the shed line) by spanwise points j: as a grid, i = j (fastest), j = r.
+std::optional<SurfaceLayer> wake_layer(const aero::WakeSnapshot& w) {
+  if (w.rows < 2 || w.points_per_row < 2) return std::nullopt;
+  SurfaceLayer layer;
+  layer.label = w.sail_name + " wake";
+  layer.grid.ni = w.points_per_row;
+  layer.grid.nj = w.rows;
+  layer.grid.points_gff_m = w.points_gff_m;
+  if (w.ring_strength_m2ps.size() == expected_scalar_count(layer.grid, ScalarLocation::kPanel)) {
+    layer.scalar = {"Wake ring strength [m^2/s]", ScalarLocation::kPanel, w.ring_strength_m2ps};
+  }
+  return layer;
+}
+
+}  // namespace
+
+SceneContent scene_from_snapshot(const coupling::Snapshot& snapshot, const SnapshotStyle& style) {
+  SceneContent scene;
+  scene.colour_map = style.field == SailField::kDeltaCp ? ColourMap::kRainbow : ColourMap::kCoolWarm;
+  scene.sail_range = style.fixed_range;
+  for (std::size_t k = 0; k < snapshot.sails.size(); ++k) {
+    const auto& state = snapshot.sails[k];
+    scene.sails.push_back(sail_layer(state, aero_sail(snapshot, state.name, k), style.field));
+  }
+  if (style.show_wakes && snapshot.aero) {
+    for (const auto& w : snapshot.aero->wakes) {
+      if (auto layer = wake_layer(w)) scene.wakes.push_back(std::move(*layer));
+    }
+  }
+  return scene;
+}
+
+}  // namespace telltale::viz

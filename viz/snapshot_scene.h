@@ -1,0 +1,26 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// What the 3-D view draws of one solver step: each sail's flying aero grid coloured
+// by a per-panel field (ΔCp by default) and each wake sheet coloured by its ring
+// strength. Plain data (no VTK), so the worker thread can build it.
+#pragma once
+#include "coupling/runner.h"
+#include "viz/scene_content.h"
+
+namespace telltale::viz {
+
+enum class SailField { kDeltaCp, kCpWindward, kCpLeeward };
+
+struct SnapshotStyle {
+  SailField field = SailField::kDeltaCp;
+  bool show_wakes = true;
+  std::optional<ScalarRange> fixed_range;  ///< empty: each frame's data range
+};
+
+/// Sails (flying aero grid, or the mould grid when the step has no flying shape) and
+/// wakes of `snapshot`. A structure-only step (no aero results) draws the sails uncoloured.
+SceneContent scene_from_snapshot(const coupling::Snapshot& snapshot, const SnapshotStyle& style = {});
+
+/// Scalar bar title of a field, e.g. "Delta Cp [-]".
+std::string field_title(SailField field);
+
+}  // namespace telltale::viz
