@@ -8,7 +8,10 @@
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSlider>
+#include <QElapsedTimer>
 #include <QTest>
+#include <QTimer>
+#include <algorithm>
 
 #include "app/gui/main_window.h"
 #include "app/gui/run/run_controller.h"
@@ -69,6 +72,43 @@ TEST(RunInWindow, FramesArriveCancelStopsSliderReplays) {
   EXPECT_LT(w.scene().content().wakes[0].grid.nj, last_rows);
   std::cout << kept << " steps kept; wake rows at step 2: " << frame1->scene.wakes[0].grid.nj << ", at the last "
             << last_rows << "\n";
+}
+
+// Issue 6 asks for the GUI to stay responsive during a run (target: event-loop delay
+// under 50 ms at the 95th percentile). Measured here and printed, not asserted: a
+// wall-clock bound would make the test depend on the machine's load (common.md).
+TEST(RunInWindow, WholeDefaultRunWithEventLoopDelayMeasured) {
+  test::qt_app();
+  MainWindow w;
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  RunController* run = w.run_controller();
+  QSignalSpy finished(run, &RunController::finished);
+  std::vector<double> delays_ms;
+  QElapsedTimer clock;
+  QTimer probe;
+  constexpr int kPeriod_ms = 10;
+  probe.setTimerType(Qt::PreciseTimer);
+  QObject::connect(&probe, &QTimer::timeout, [&] {
+    const double elapsed = clock.nsecsElapsed() * 1e-6;
+    delays_ms.push_back(std::max(0.0, elapsed - kPeriod_ms));  // lateness of this tick
+    clock.restart();
+  });
+  ASSERT_TRUE(w.start_run());
+  clock.start();
+  probe.start(kPeriod_ms);
+  wait_until([&] { return finished.count() == 1; });
+  probe.stop();
+  const auto termination = finished.at(0).at(0).value<coupling::Termination>();
+  EXPECT_TRUE(termination == coupling::Termination::kConverged || termination == coupling::Termination::kStepLimit)
+      << finished.at(0).at(1).toString().toStdString();
+  EXPECT_EQ(run->frame_count(), run->records().size() > 0 ? static_cast<int>(run->records().size()) : -1);
+  ASSERT_GT(delays_ms.size(), 10U);
+  std::sort(delays_ms.begin(), delays_ms.end());
+  const auto pct = [&](double p) { return delays_ms[static_cast<size_t>(p * (delays_ms.size() - 1))]; };
+  std::cout << "run: " << run->frame_count() << " steps, " << finished.at(0).at(1).toString().toStdString()
+            << "\nevent-loop delay over " << delays_ms.size() << " ticks: median " << pct(0.5) << " ms, p95 "
+            << pct(0.95) << " ms, max " << delays_ms.back() << " ms\n";
 }
 
 TEST(RunInWindow, InvalidCaseIsRefusedWithTheReason) {
