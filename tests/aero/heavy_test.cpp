@@ -138,9 +138,11 @@ TEST(EllipticB2, LiftSlopeBelowLiftingLineAndSpanEfficiency) {
     EXPECT_LT(c3, ll[a]) << "lifting line is an upper bound";
     EXPECT_LT(std::abs(c3 - c2), std::abs(c2 - c1)) << "converging with the grid";
     EXPECT_LT(gap, previous_gap) << "approaches lifting line as AR grows";
-    if (ars[a] == 8.0) EXPECT_NEAR(gap, 0.045, 0.01) << "validation B2: about 4-5% less at AR 8";
-    // Both induced-drag estimates converge with the grid (see the disabled test below
-    // for the 2% target of validation B2, not met yet).
+    if (ars[a] == 8.0) {
+      EXPECT_NEAR(gap, 0.045, 0.01) << "validation B2: about 4-5% less at AR 8";
+    }
+    // Both induced-drag estimates converge with the grid (the 2% target of validation B2:
+    // the tests below; met in the Trefftz plane, not yet in the near field).
     EXPECT_GT(t1, t3);
     // The near-field (Kutta-Joukowski) drag converges to it from below (e from above) as
     // the leading edge is resolved: monotone in the grid.
@@ -151,16 +153,32 @@ TEST(EllipticB2, LiftSlopeBelowLiftingLineAndSpanEfficiency) {
   }
 }
 
-// Validation B2 asks for a span efficiency within 2% of 1. Measured (this lattice, 16x64
-// half wing, frozen planar wake): Trefftz e = 1.032 / 1.026 / 1.023 for AR 4 / 6 / 8,
-// near-field Kutta-Joukowski e = 1.059 / 1.041 / 1.032, both decreasing with the grid.
-// e > 1 is not physical for a planar wake: an open defect (issue 3), kept visible here.
-TEST(EllipticB2, DISABLED_SpanEfficiencyWithinTwoPercent) {
+// Validation B2 / issue 3: span efficiency from the induced drag within 2% of 1 (the
+// tolerance of issue 3), in the Trefftz plane. Measured (16x64 half wing, 4 deg):
+// e = 1.010 / 1.007 / 1.007 for AR 4 / 6 / 8. It was 1.032 / 1.026 / 1.023 while the
+// Trefftz velocity came from 1e4-span segments whose kernel floor (h >= 1e-6 |r0| = 1 cm)
+// dropped the trailers of the narrow cosine-spaced tip strips; now closed-form 2-D.
+// What remains above 1 is real for this geometry: the wake leaves the curved trailing
+// edge along the wind, so at 4 deg its tips sit 0.75 c0 sin(alpha) to leeward of
+// its root (a slightly non-planar wake); at 0.25 deg the same wing gives e = 0.983.
+TEST(EllipticB2, TrefftzSpanEfficiencyWithinTwoPercent) {
   for (double ar : {4.0, 6.0, 8.0}) {
     double e, t;
     elliptic_cl_alpha(ar, 16, 64, &e, &t);
-    EXPECT_NEAR(t, 1.0, 0.02) << "AR " << ar << " (Trefftz)";
-    EXPECT_NEAR(e, 1.0, 0.02) << "AR " << ar << " (near field)";
+    EXPECT_NEAR(t, 1.0, 0.02) << "AR " << ar << " (Trefftz), issue 3 / validation B2";
+  }
+}
+
+// The same 2% target for the near-field Kutta-Joukowski drag is not met: e = 1.059 /
+// 1.041 / 1.032 for AR 4 / 6 / 8 (16x64), independent of incidence (1.058 at 0.25 deg,
+// so not the wake shape) and converging slowly with the chordwise grid (AR 4: 1.086 with
+// 8, 1.059 with 16 chordwise panels): the leading-edge suction is under-resolved. Open
+// defect (issue 3), kept visible here.
+TEST(EllipticB2, DISABLED_NearFieldSpanEfficiencyWithinTwoPercent) {
+  for (double ar : {4.0, 6.0, 8.0}) {
+    double e, t;
+    elliptic_cl_alpha(ar, 16, 64, &e, &t);
+    EXPECT_NEAR(e, 1.0, 0.02) << "AR " << ar << " (near field), issue 3 / validation B2";
   }
 }
 
