@@ -52,6 +52,7 @@ int display_decimals(Quantity q) {
     case Quantity::kRatio: return 4;
     case Quantity::kForce_N:
     case Quantity::kStiffness: return 1;
+    case Quantity::kLength_m: return 4;  // 0.1 mm: a roughness length z0 is 2e-4 m
     default: return 3;
   }
 }

@@ -6,6 +6,7 @@
 #include <QMainWindow>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QScrollArea>
 #include <QTabWidget>
 #include <QUndoStack>
 
@@ -54,6 +55,16 @@ void install_edit_menu(QMainWindow* w, Document* doc) {
   }
 }
 
+/// Editors keep their natural size inside a scroll area, so a small screen never pushes
+/// the main window beyond it.
+QScrollArea* scrolled(QWidget* content) {
+  auto* area = new QScrollArea;
+  area->setWidgetResizable(true);
+  area->setFrameShape(QFrame::NoFrame);
+  area->setWidget(content);
+  return area;
+}
+
 bool ask_recovery(QWidget* parent, const QString& file, const QString& copy) {
   return QMessageBox::question(parent, QObject::tr("Recover unsaved changes?"),
                                QObject::tr("An autosave copy newer than %1 was found (%2): Telltale probably stopped "
@@ -69,13 +80,13 @@ Panels install_panels(QMainWindow* w, Document* doc) {
   p.properties = new PropertyEditor(doc);
   QObject::connect(p.tree, &ProjectTree::item_selected, p.properties, &PropertyEditor::set_item);
   dock(w, QStringLiteral("dock.project"), QObject::tr("Project"), Qt::LeftDockWidgetArea)->setWidget(p.tree);
-  dock(w, QStringLiteral("dock.properties"), QObject::tr("Properties"), Qt::RightDockWidgetArea)->setWidget(p.properties);
+  dock(w, QStringLiteral("dock.properties"), QObject::tr("Properties"), Qt::RightDockWidgetArea)->setWidget(scrolled(p.properties));
   p.editors = new QTabWidget;
   p.editors->setObjectName(QStringLiteral("editors.tabs"));
-  p.editors->addTab(new SailPlanEditor(doc), QObject::tr("Sail plan"));
-  p.editors->addTab(new MouldEditor(doc), QObject::tr("Mould"));
-  p.editors->addTab(new TrimEditor(doc), QObject::tr("Trim"));
-  p.editors->addTab(new WindEditor(doc), QObject::tr("Wind"));
+  p.editors->addTab(scrolled(new SailPlanEditor(doc)), QObject::tr("Sail plan"));
+  p.editors->addTab(scrolled(new MouldEditor(doc)), QObject::tr("Mould"));
+  p.editors->addTab(scrolled(new TrimEditor(doc)), QObject::tr("Trim"));
+  p.editors->addTab(scrolled(new WindEditor(doc)), QObject::tr("Wind"));
   p.editors_dock = dock(w, QStringLiteral("dock.editors"), QObject::tr("Editors"), Qt::RightDockWidgetArea);
   p.editors_dock->setWidget(p.editors);
   p.plots = new PlotsPanel;

@@ -100,7 +100,7 @@ SailPlanEditor::SailPlanEditor(Document* doc, QWidget* parent) : QWidget(parent)
 }
 
 SailPlanEditor::View SailPlanEditor::fit_view() const {
-  double x_lo = 0, x_hi = 1, z_lo = 0, z_hi = 1;
+  double x_lo = 0, x_hi = 1, z_hi = 1;
   for (const auto& s : doc_->project().analysis.sails) {
     const auto m = flat_mould(s.plan);
     if (!m) continue;
@@ -113,10 +113,11 @@ SailPlanEditor::View SailPlanEditor::fit_view() const {
       }
     }
   }
-  const double pad = 0.08 * std::max(x_hi - x_lo, z_hi - z_lo);
+  const double pad = 0.08 * std::max(x_hi - x_lo, z_hi);
   x_lo -= pad;
   x_hi += pad;
   z_hi += pad;
+  const double z_lo = -pad;  // show the water below Z = 0
   View v;
   const double w = std::max(1.0, width() - 2 * kMargin_px), h = std::max(1.0, height() - 2 * kMargin_px);
   v.scale = std::min(w / (x_hi - x_lo), h / (z_hi - z_lo));

@@ -113,6 +113,8 @@ void CpPlot::redraw() {
        mould_section_ ? mould_section_->cp_windward : std::vector<double>{});
   fill(mould_leeward_, mould_section_ ? mould_section_->x_over_c : std::vector<double>{},
        mould_section_ ? mould_section_->cp_leeward : std::vector<double>{});
+  mould_windward_->setVisible(mould_section_.has_value());  // no legend entry for an absent curve
+  mould_leeward_->setVisible(mould_section_.has_value());
   double lo = 0, hi = 0;
   for (const auto* v : {&section_.cp_windward, &section_.cp_leeward}) {
     for (double c : *v) {

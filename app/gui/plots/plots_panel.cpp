@@ -15,6 +15,7 @@ namespace telltale::gui {
 
 PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
   setObjectName(QStringLiteral("plots.panel"));
+  setMinimumHeight(240);  // a chart squeezed below this shows no curve
   tabs_ = new QTabWidget;
   history_ = new ForceHistoryPlot;
   cp_ = new CpPlot;

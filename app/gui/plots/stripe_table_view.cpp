@@ -29,7 +29,7 @@ StripeTableView::StripeTableView(QWidget* parent) : QWidget(parent) {
   view_ = new QTableWidget;
   view_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   view_->verticalHeader()->setVisible(false);
-  view_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  view_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   auto* controls = new QHBoxLayout;
   controls->addWidget(new QLabel(tr("Sail")));
   controls->addWidget(sail_);
