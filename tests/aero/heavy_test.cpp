@@ -172,8 +172,12 @@ TEST(EllipticB2, TrefftzSpanEfficiencyWithinTwoPercent) {
 // The same 2% target for the near-field Kutta-Joukowski drag is not met: e = 1.059 /
 // 1.041 / 1.032 for AR 4 / 6 / 8 (16x64), independent of incidence (1.058 at 0.25 deg,
 // so not the wake shape) and converging slowly with the chordwise grid (AR 4: 1.086 with
-// 8, 1.059 with 16 chordwise panels): the leading-edge suction is under-resolved. Open
-// defect (issue 3), kept visible here.
+// 8, 1.059 with 16, 1.044 with 32 chordwise panels). Strip by strip (AR 4, 16x64, 1 deg)
+// the KJ drag equals the strip's Trefftz share Gamma_j w_j ds_j / 2 within 1% inboard of
+// 0.7 b/2; the deficit is the outer 10% of the semi-span, where the strips of the rounded
+// elliptic tip (skewed panels whose "spanwise" edges run nearly streamwise, tip ring
+// strength ~8x the elliptic value) give little drag or even thrust. Open defect
+// (issue 3), kept visible here.
 TEST(EllipticB2, DISABLED_NearFieldSpanEfficiencyWithinTwoPercent) {
   for (double ar : {4.0, 6.0, 8.0}) {
     double e, t;
