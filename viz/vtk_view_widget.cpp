@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "viz/vtk_view_widget.h"
 
+#include <QElapsedTimer>
 #include <QOpenGLContext>
+#include <cstdio>
 #include <QOpenGLFunctions>
 #include <vtkCommand.h>
 
@@ -142,8 +144,12 @@ void VtkViewWidget::resizeGL(int, int) {
 void VtkViewWidget::paintGL() {
   auto& d = *impl_;
   if (!d.window->GetReadyForRendering()) return;
+  static const bool profile = qEnvironmentVariableIsSet("TELLTALE_PROFILE_FRAMES");
+  QElapsedTimer t;
+  t.start();
   // VTK reads the bound framebuffer at Start and blits into it at Frame.
   d.window->Render();
+  if (profile) std::fprintf(stderr, "paintGL: VTK render %.1f ms\n", t.nsecsElapsed() * 1e-6);
   // VTK leaves alpha < 1 where it blended; Qt would composite the widget translucent.
   QOpenGLFunctions* f = context()->functions();
   f->glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);

@@ -3,6 +3,7 @@
 // properties, editors, plots: telltale_gui_panels), the run strip, File / Edit / View /
 // Run / Help menus and a status bar.
 #pragma once
+#include <QElapsedTimer>
 #include <QMainWindow>
 #include <memory>
 #include <optional>
@@ -75,6 +76,7 @@ class MainWindow : public QMainWindow {
   RunPanel* run_panel_ = nullptr;
   std::optional<viz::ScalarRange> run_range_;  ///< grows over a run so colours compare
   bool showing_run_ = false;
+  QElapsedTimer history_plot_clock_;  ///< the force-history chart redraws at most every 0.5 s
 };
 
 }  // namespace telltale::app

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // MainWindow: the run strip and what a run shows (frames into the 3-D view and plots).
 #include <QDockWidget>
+#include <QElapsedTimer>
+#include <cstdio>
 #include <QMessageBox>
 #include <QStatusBar>
 #include <algorithm>
@@ -42,6 +44,7 @@ bool MainWindow::start_run() {
     return false;
   }
   run_range_.reset();
+  history_plot_clock_.invalidate();
   if (panels_.plots != nullptr) panels_.plots->clear();
   run_panel_->set_running(true, run_->max_steps());
   statusBar()->showMessage(tr("Running %1…").arg(doc_->display_name()));
@@ -75,12 +78,28 @@ void grow(std::optional<viz::ScalarRange>& range, const viz::SceneContent& scene
 }  // namespace
 
 void MainWindow::on_frame_ready(const std::shared_ptr<const RunFrame>& frame) {
+  // TELLTALE_PROFILE_FRAMES=1 prints where the GUI thread spends a frame (responsiveness work).
+  static const bool profile = qEnvironmentVariableIsSet("TELLTALE_PROFILE_FRAMES");
+  QElapsedTimer t;
+  t.start();
   const auto& record = frame->snapshot->record;
   grow(run_range_, frame->scene);
   run_panel_->set_progress(record.step, QString::fromStdString(coupling::to_string(record.phase)), run_->frame_count(),
                            forces_text(record));
-  if (panels_.plots != nullptr) panels_.plots->set_history(run_->records());
+  // The chart costs 25-75 ms a redraw on this machine (TELLTALE_PROFILE_FRAMES): throttle
+  // it so the event loop stays free; the finished() handler draws the complete history.
+  constexpr qint64 kHistoryPlotPeriod_ms = 500;
+  if (panels_.plots != nullptr &&
+      (!history_plot_clock_.isValid() || history_plot_clock_.elapsed() >= kHistoryPlotPeriod_ms)) {
+    panels_.plots->set_history(run_->records());
+    history_plot_clock_.restart();
+  }
+  const double plots_ms = t.nsecsElapsed() * 1e-6;
   if (run_panel_->follow_latest()) draw_frame(*frame);
+  if (profile) {
+    std::fprintf(stderr, "frame %d: progress+history plot %.1f ms, scene+Cp plot %.1f ms\n", record.step, plots_ms,
+                 t.nsecsElapsed() * 1e-6 - plots_ms);
+  }
 }
 
 void MainWindow::show_frame(int index) {
