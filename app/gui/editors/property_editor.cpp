@@ -3,6 +3,7 @@
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QEvent>
 #include <QFormLayout>
 #include <QLabel>
 #include <QPushButton>
@@ -14,7 +15,23 @@ namespace telltale::gui {
 
 namespace {
 
-constexpr double kSpinLimit = 1e9;  // the validators, not the spin box, decide what is allowed
+constexpr double kSpinLimit = 1e9;
+
+/// Swallows wheel events on editors without focus: scrolling the form must not change a
+/// value the mouse happens to pass over (seen under Xvfb: a scroll set the reference
+/// height to 0 m).
+class WheelGuard : public QObject {
+ public:
+  using QObject::QObject;
+  bool eventFilter(QObject* watched, QEvent* e) override {
+    auto* w = qobject_cast<QWidget*>(watched);
+    if (e->type() == QEvent::Wheel && w != nullptr && !w->hasFocus()) {
+      e->ignore();
+      return true;
+    }
+    return false;
+  }
+};  // the validators, not the spin box, decide what is allowed
 
 QString title_of(const ItemRef& item, const io::Project& p) {
   using K = ItemRef::Kind;
@@ -109,6 +126,8 @@ void PropertyEditor::rebuild() {
       connect(spin, &QDoubleSpinBox::editingFinished, doc_, &Document::end_merge);
       editor = spin;
     }
+    editor->setFocusPolicy(Qt::StrongFocus);
+    editor->installEventFilter(new WheelGuard(editor));
     editor->setObjectName(f.path);
     editor->setToolTip(f.path);
     editors_.push_back(editor);
