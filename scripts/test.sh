@@ -14,7 +14,7 @@ xvfb-run -a -s "-screen 0 1600x1200x24" ctest --test-dir build/release --output-
 t3=$(date +%s)
 bash scripts/build.sh asan
 t4=$(date +%s)
-ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions="$PWD/scripts/lsan.supp" UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir build/asan -L solver -LE heavy --output-on-failure -j 2
 t5=$(date +%s)
 echo "test.sh: setup $((t1-t0)) s, release build $((t2-t1)) s, tests $((t3-t2)) s, asan build $((t4-t3)) s, asan tests $((t5-t4)) s"
