@@ -38,6 +38,9 @@ TEST(RunInWindow, FramesArriveCancelStopsSliderReplays) {
   RunController* run = w.run_controller();
   QSignalSpy finished(run, &RunController::finished);
   const long frames_before = w.view()->frames_painted();
+  // On an idle machine the built-in aero case converges at step 23 within about a second,
+  // before the GUI thread gets to press Cancel: run the default sloop (coupled, ~80 steps).
+  ASSERT_TRUE(w.open_project(QStringLiteral(TELLTALE_SOURCE_DIR "/resources/examples/default-sloop.json")));
 
   w.run_panel()->run_button()->click();
   ASSERT_TRUE(run->running());
