@@ -1,3 +1,3 @@
 telltale_add_gtest(test_geometry
-  SOURCES camber_test.cpp sail_test.cpp mesh_test.cpp stripes_test.cpp
+  SOURCES camber_test.cpp sail_test.cpp mesh_test.cpp stripes_test.cpp section_theory_test.cpp
   LIBS telltale::geometry LABELS solver)
