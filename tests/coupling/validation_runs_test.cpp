@@ -9,6 +9,7 @@
 #include "coupling/runner.h"
 #include "geometry/stripes.h"
 #include "test_cases.h"
+#include "wind/wind.h"
 
 namespace telltale::coupling {
 namespace {
@@ -33,11 +34,12 @@ TEST(Test2, DISABLED_RelaxationRaisesThrustAndSideForceAsThePaperReports) {
   ASSERT_GE(s.steps, s.relaxation_start_step);
   ASSERT_GE(static_cast<int>(s.history.size()), s.relaxation_start_step) << s.history.size();
   const RelaxationEffect e = relaxation_effect(s);
-  std::printf("Test 2: thrust %.2f -> %.2f N (%+.2f%%), side %.2f -> %.2f N (%+.2f%%), converged %d steps after "
-              "relaxation; max strain first relaxation step %.5f, peak %.5f, final %.5f (overshoot %.1f%%)\n",
-              e.thrust_before_N, e.thrust_after_N, e.thrust_change_percent, e.side_before_N, e.side_after_N,
-              e.side_change_percent, e.steps_to_converge_after_relaxation, e.strain_first_relaxation_step,
-              e.strain_peak, e.strain_final, e.strain_overshoot_percent);
+  std::printf(
+      "Test 2: thrust %.2f -> %.2f N (%+.2f%%), side %.2f -> %.2f N (%+.2f%%), converged %d steps after "
+      "relaxation; max strain first relaxation step %.5f, peak %.5f, final %.5f (overshoot %.1f%%)\n",
+      e.thrust_before_N, e.thrust_after_N, e.thrust_change_percent, e.side_before_N, e.side_after_N,
+      e.side_change_percent, e.steps_to_converge_after_relaxation, e.strain_first_relaxation_step,
+      e.strain_peak, e.strain_final, e.strain_overshoot_percent);
   // validation A3 / issue 5: thrust up about 3% (1.5-4.5%), side force about 10% (6-14%).
   EXPECT_GE(e.thrust_change_percent, 1.5);
   EXPECT_LE(e.thrust_change_percent, 4.5);
@@ -50,8 +52,8 @@ TEST(Test2, DISABLED_RelaxationRaisesThrustAndSideForceAsThePaperReports) {
   const Snapshot snap = r.snapshot();
   const auto mould = geometry::analyse_stripe(snap.sails[0].mould_aero, 0.5);
   const auto flying = geometry::analyse_stripe(snap.sails[0].flying_aero, 0.5);
-  std::printf("Test 2 mid-height stripe: camber %.2f%% -> %.2f%%, draft %.1f%% -> %.1f%%\n", mould.camber_percent,
-              flying.camber_percent, mould.draft_percent, flying.draft_percent);
+  std::printf("Test 2 mid-height stripe: camber %.2f%% -> %.2f%%, draft %.1f%% -> %.1f%%\n",
+              mould.camber_percent, flying.camber_percent, mould.draft_percent, flying.draft_percent);
   EXPECT_GT(flying.camber_percent, mould.camber_percent);
   EXPECT_LT(flying.draft_percent, mould.draft_percent);
 }
@@ -66,10 +68,11 @@ TEST(Test2LeechHeld, ConvergesWithinFifteenStepsWithAStrainOvershoot) {
   const RunSummary s = r.run();
   ASSERT_EQ(s.termination, Termination::kConverged) << s.message;
   const RelaxationEffect e = relaxation_effect(s);
-  std::printf("Test 2, leech held: thrust %+.2f%%, side %+.2f%%, converged %d steps after relaxation; max strain "
-              "first relaxation step %.5f, final %.5f (overshoot %.1f%%)\n",
-              e.thrust_change_percent, e.side_change_percent, e.steps_to_converge_after_relaxation,
-              e.strain_first_relaxation_step, e.strain_final, e.strain_overshoot_percent);
+  std::printf(
+      "Test 2, leech held: thrust %+.2f%%, side %+.2f%%, converged %d steps after relaxation; max strain "
+      "first relaxation step %.5f, final %.5f (overshoot %.1f%%)\n",
+      e.thrust_change_percent, e.side_change_percent, e.steps_to_converge_after_relaxation,
+      e.strain_first_relaxation_step, e.strain_final, e.strain_overshoot_percent);
   // Issue 5: shape and forces converge within 15 steps after relaxation starts.
   EXPECT_GE(e.steps_to_converge_after_relaxation, 1);
   EXPECT_LE(e.steps_to_converge_after_relaxation, 15);
@@ -81,6 +84,26 @@ TEST(Test2LeechHeld, ConvergesWithinFifteenStepsWithAStrainOvershoot) {
   const auto flying = geometry::analyse_stripe(snap.sails[0].flying_aero, 0.5);
   EXPECT_GT(flying.camber_percent, mould.camber_percent);
   for (const auto& h : s.history) ASSERT_TRUE(h.total.force_gff_N.allFinite()) << "step " << h.step;
+
+  // The flying shape's camber grows (12.5 -> ~14 % at mid-height) yet the forces hardly
+  // change: the aft third flattens as the loading there falls to zero (T = p R), which
+  // offsets the extra camber forward. Linear section theory on the computed shapes must
+  // agree with the vortex lattice's lift change, or the coupling feeds the aerodynamics
+  // a shape other than the one it computed (docs/validation-a3.md).
+  const auto wind = wind::make_onset_flow(c.wind);
+  const StripTheoryChange strip =
+      strip_theory_lift_change(snap.sails[0].mould_aero, snap.sails[0].flying_aero,
+                               [&](double z) { return wind->apparent_velocity_gff_mps(z); });
+  const double lift_before = s.history[static_cast<size_t>(s.relaxation_start_step - 2)].total.lift_N;
+  const double lift_change = s.history.back().total.lift_N / lift_before - 1.0;
+  std::printf(
+      "Test 2, leech held: lift change %+.3f%% (lattice) against %+.3f%% (strip theory on the shapes)\n",
+      100.0 * lift_change, 100.0 * strip.lift_change_rel);
+  // 0.5 percentage points: strip theory leaves out the spanwise redistribution of the
+  // downwash, second order for a change this small (measured 0.05 points here and 0.1
+  // points on a +13 % change, docs/validation-a3.md); 0.5 points is a tenth of the
+  // width of the A3 side-force band the comparison is used to judge.
+  EXPECT_NEAR(lift_change, strip.lift_change_rel, 0.005);
 }
 
 // The default example: two sails, twisted flow, fibres and battens.
@@ -94,7 +117,8 @@ TEST(DefaultSloop, ConvergesWithoutNanAndTheGenoaWakePassesTheMain) {
       const Snapshot snap = run.snapshot();
       double main_leech_x = -1e9, genoa_wake_x = -1e9;
       for (int j = 0; j < snap.sails[0].flying_aero.nj; ++j)
-        main_leech_x = std::max(main_leech_x, snap.sails[0].flying_aero.at(snap.sails[0].flying_aero.ni - 1, j).x());
+        main_leech_x =
+            std::max(main_leech_x, snap.sails[0].flying_aero.at(snap.sails[0].flying_aero.ni - 1, j).x());
       for (const auto& p : snap.aero->wakes[1].points_gff_m) genoa_wake_x = std::max(genoa_wake_x, p.x());
       EXPECT_GT(genoa_wake_x, main_leech_x + 1.0);
       wake_checked = true;
