@@ -42,6 +42,19 @@ void fsync_directory(const std::filesystem::path& dir) {
   }
 }
 
+// Renames the finished temporary onto `path` (atomic on POSIX) and makes the rename durable;
+// on failure the temporary is removed and the target left as it was.
+void commit_temporary(const std::filesystem::path& tmp, const std::filesystem::path& path,
+                      const std::filesystem::path& dir) {
+  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int e = errno;
+    ::unlink(tmp.c_str());
+    errno = e;
+    throw IoError(errno_text("cannot rename the temporary file onto", path));
+  }
+  fsync_directory(dir);
+}
+
 }  // namespace
 
 void write_file_atomic(const std::filesystem::path& path, std::string_view content) {
@@ -61,13 +74,7 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
     errno = saved;
     throw IoError(errno_text("cannot write", path));
   }
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int e = errno;
-    ::unlink(tmp.c_str());
-    errno = e;
-    throw IoError(errno_text("cannot rename the temporary file onto", path));
-  }
-  fsync_directory(dir);
+  commit_temporary(tmp, path, dir);
 }
 
 std::string read_file(const std::filesystem::path& path) {
@@ -118,12 +125,6 @@ void write_via_temporary(const std::filesystem::path& path,
     ::fsync(fd);
     ::close(fd);
   }
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int e = errno;
-    ::unlink(tmp.c_str());
-    errno = e;
-    throw IoError(errno_text("cannot rename the temporary file onto", path));
-  }
-  fsync_directory(dir);
+  commit_temporary(tmp, path, dir);
 }
 }  // namespace telltale::io
