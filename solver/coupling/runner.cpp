@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "coupling/sail_model.h"
+#include "coupling/shape_carry.h"
 #include "wind/wind.h"
 
 namespace telltale::coupling {
@@ -211,15 +212,28 @@ RunSummary Runner::run(const StepCallback& callback, const CancellationToken* ca
 }
 
 void Runner::apply_trim(const std::vector<SailTrim>& trims, const geometry::RigAttitude& attitude,
-                        const wind::WindSpec& wind, int restart_relaxation_after) {
+                        const wind::WindSpec& wind, int restart_relaxation_after, TrimStart start) {
   Impl& m = *impl_;
   Case next = m.c;
   next.trims = trims;
   next.attitude = attitude;
   next.wind = wind;
   next.validate().throw_if_any();
+  // A failure below (a carried shape refused) leaves the runner as it was.
+  std::vector<SailModel> old = std::move(m.sails);
+  Case previous = m.c;
   m.c = std::move(next);
-  m.build_sails();  // membranes restart from the new mould
+  try {
+    m.build_sails();  // new moulds, membranes on them
+    if (start == TrimStart::kCarryShape)
+      for (size_t k = 0; k < m.sails.size(); ++k)
+        m.sails[k].set_flying_shape(carry_deflection(old[k].structures_grid().grid, old[k].membrane().current(),
+                                                     m.sails[k].structures_grid().grid));
+  } catch (...) {
+    m.c = std::move(previous);
+    m.sails = std::move(old);
+    throw;
+  }
   if (m.solver) {
     std::vector<StructuredGrid> grids;
     for (const auto& s : m.sails) grids.push_back(s.flying_aero());
@@ -227,7 +241,8 @@ void Runner::apply_trim(const std::vector<SailTrim>& trims, const geometry::RigA
     m.flow = wind::make_onset_flow(m.c.wind);
     m.solver->set_onset_flow(m.flow);
   }
-  if (m.c.kind == AnalysisKind::kCoupled) m.relax_start = m.step + 1 + std::max(0, restart_relaxation_after);
+  if (m.c.kind == AnalysisKind::kCoupled)
+    m.relax_start = std::max(m.c.coupling.relaxation_start_step, m.step + 1 + std::max(0, restart_relaxation_after));
   m.summary.relaxation_start_step = m.relax_start;
   m.summary.convergence_criteria = m.criteria();
   m.converged = false;

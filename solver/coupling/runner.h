@@ -89,10 +89,17 @@ class Runner {
   RunSummary run(const StepCallback& callback = {}, const CancellationToken* cancel = nullptr);
 
   /// "More cases" (paper Figure 6): new trim / wind / heel, continue from the current
-  /// state. The wake is kept; the membranes restart from the new mould (the new
-  /// relaxation starts `restart_relaxation_after` aero steps later). Resets convergence.
+  /// state. The wake is kept. With TrimStart::kCarryShape (default) each membrane keeps its
+  /// flying shape: the deflection from the old mould is carried into the new mould's local
+  /// frame (coupling/shape_carry.h; the new mould is the strain-free reference, so a camber
+  /// change takes the carried shape as its initial guess). With kFromMould the membranes
+  /// restart from the new mould. Relaxation resumes `restart_relaxation_after` aero steps
+  /// later (but not before the case's relaxation_start_step, which lets the wake develop
+  /// first). Resets convergence and gives a fresh step budget.
+  enum class TrimStart { kCarryShape, kFromMould };
   void apply_trim(const std::vector<SailTrim>& trims, const geometry::RigAttitude& attitude,
-                  const wind::WindSpec& wind, int restart_relaxation_after = 5);
+                  const wind::WindSpec& wind, int restart_relaxation_after = 1,
+                  TrimStart start = TrimStart::kCarryShape);
 
   Snapshot snapshot() const;
   const Case& current_case() const;

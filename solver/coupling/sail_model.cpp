@@ -95,6 +95,11 @@ structure::StepReport SailModel::relax(double damping, double& max_move_m) {
   return rep;
 }
 
+void SailModel::set_flying_shape(const std::vector<Vec3>& nodes) {
+  membrane_->set_positions(nodes);
+  rebuild_flying_aero();
+}
+
 std::vector<Vec3> SailModel::displacement_gff_m() const {
   const auto& now = membrane_->current().points_gff_m;
   const auto& m = sgrid_.grid.points_gff_m;

@@ -38,6 +38,11 @@ class SailModel {
   /// the new flying shape. Returns the report and the largest node move [m].
   structure::StepReport relax(double damping, double& max_move_m);
 
+  /// Puts the membrane in the shape `node_positions_gff_m` (one per structures node; the
+  /// mould stays the strain-free reference) and rebuilds the flying aero grid on it.
+  /// Throws ValidationError on a wrong size or a non-finite position.
+  void set_flying_shape(const std::vector<Vec3>& node_positions_gff_m);
+
   const structure::NodeLoads& loads() const { return loads_; }
   const std::vector<double>& node_delta_cp() const { return node_dcp_; }
   std::vector<Vec3> displacement_gff_m() const;

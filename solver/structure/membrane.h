@@ -234,6 +234,13 @@ class Membrane {
   Result state(const NodeLoads& loads) const;
   const StructuredGrid& mould() const;
   const StructuredGrid& current() const;
+  /// Sets the current shape (e.g. a flying shape carried over from a previous trim); the
+  /// mould stays the strain-free reference. One position per node (index j*ni + i), GFF m.
+  /// Fixed and prescribed nodes are put back on their supports whatever is given for them.
+  /// The membrane counts as started: the next solve adds no initial normal displacement.
+  /// Throws ValidationError (field, value, limit) on a wrong size or a non-finite
+  /// coordinate; the current shape is then unchanged.
+  void set_positions(const std::vector<Vec3>& positions_gff_m);
   /// Moves the prescribed ("bent mast") nodes to new displacements from the mould.
   void set_prescribed_displacements(const std::vector<PrescribedDisplacement>& prescribed);
   /// Back to the mould (the initial normal displacement is applied again at the next solve).
