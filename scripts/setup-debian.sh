@@ -11,7 +11,7 @@ PACKAGES=(
   libeigen3-dev libnanoflann-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   # geometry export (STEP / IGES)
   libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev
-  libocct-data-exchange-dev
+  libocct-data-exchange-dev libocct-ocaf-dev
   # GUI and visualisation (Qt 6; VTK without its Qt 5 module)
   qt6-base-dev libqt6opengl6-dev qt6-charts-dev libvtk9-dev libgl1-mesa-dri
   # tests and benchmarks

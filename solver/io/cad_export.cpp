@@ -15,7 +15,6 @@
 #include <Message_Messenger.hxx>
 #include <Message_PrinterOStream.hxx>
 #include <STEPControl_Reader.hxx>
-#include <STEPControl_Writer.hxx>
 #include <Standard_Failure.hxx>
 #include <TColgp_Array2OfPnt.hxx>
 #include <TopExp_Explorer.hxx>
@@ -27,6 +26,7 @@
 #include <limits>
 
 #include "io/atomic_file.h"
+#include "io/cad_step_names.h"
 
 namespace telltale::io {
 namespace {
@@ -82,18 +82,10 @@ TopoDS_Shape read_shape(const std::filesystem::path& path) {
 void export_cad(const std::filesystem::path& path, const std::vector<NamedGrid>& sails, CadFormat format) {
   silence_occt();
   try {
-    BRep_Builder b;
-    TopoDS_Compound compound;
-    b.MakeCompound(compound);
     std::vector<TopoDS_Face> faces;
     for (const auto& s : sails) faces.push_back(make_face(s));
-    for (const auto& f : faces) b.Add(compound, f);
     write_via_temporary(path, [&](const std::filesystem::path& tmp) {
-      if (format == CadFormat::kStep) {
-        STEPControl_Writer w;
-        if (w.Transfer(compound, STEPControl_AsIs) != IFSelect_RetDone) return false;
-        return w.Write(tmp.c_str()) == IFSelect_RetDone;
-      }
+      if (format == CadFormat::kStep) return detail::write_named_step(tmp, sails, faces);
       IGESControl_Controller::Init();
       IGESControl_Writer w("MM", 0);
       for (const auto& f : faces) w.AddShape(f);
