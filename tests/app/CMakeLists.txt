@@ -16,10 +16,14 @@ telltale_add_gtest(test_app_window SOURCES main_window_test.cpp LIBS telltale::g
 target_include_directories(test_app_window PRIVATE ${PROJECT_SOURCE_DIR})
 
 # Editing side of issue 6 (app/gui/document, editors, plots): telltale_gui_panels.
-foreach(t document editors plots)
+foreach(t document editors plots fibre_editor)
   telltale_add_gtest(test_gui_${t} SOURCES ${t}_test.cpp LIBS telltale::gui_panels Qt6::Test LABELS gui)
   target_include_directories(test_gui_${t} PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
 
 telltale_add_gtest(test_app_run SOURCES run_test.cpp LIBS telltale::gui Qt6::Test LABELS gui)
 target_include_directories(test_app_run PRIVATE ${PROJECT_SOURCE_DIR})
+
+# Image baselines of the 2-D views (tests/app/baselines), compared by viz/image.h's SSIM / RMS.
+telltale_add_gtest(test_gui_baseline_2d SOURCES baseline_2d_test.cpp LIBS telltale::gui_panels telltale::viz Qt6::Test LABELS gui)
+target_include_directories(test_gui_baseline_2d PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})

@@ -176,7 +176,7 @@ TEST(EditorsTest, InstallPanelsAddsTheDocksAndAnEditMenu) {
   const Panels p = install_panels(&window, &doc);
   EXPECT_NE(p.tree, nullptr);
   EXPECT_NE(p.plots, nullptr);
-  EXPECT_EQ(p.editors->count(), 4);
+  EXPECT_EQ(p.editors->count(), 5);  // sail plan, mould, trim, wind, fibres
   EXPECT_NE(window.findChild<QDockWidget*>(QStringLiteral("dock.project")), nullptr);
   EXPECT_NE(window.findChild<QDockWidget*>(QStringLiteral("dock.plots")), nullptr);
 }

@@ -10,4 +10,7 @@ target_sources(telltale_gui_panels PRIVATE
   mould_editor.h mould_editor.cpp
   trim_editor.h trim_editor.cpp
   wind_editor.h wind_editor.cpp
+  gradient_plot.h gradient_plot.cpp
+  fibre_canvas.h fibre_canvas.cpp
+  fibre_editor.h fibre_editor.cpp
   panels.h panels.cpp)

@@ -11,6 +11,7 @@
 #include <QUndoStack>
 
 #include "app/gui/document/document.h"
+#include "app/gui/editors/fibre_editor.h"
 #include "app/gui/editors/property_editor.h"
 #include "app/gui/editors/project_tree.h"
 #include "app/gui/editors/mould_editor.h"
@@ -87,6 +88,14 @@ Panels install_panels(QMainWindow* w, Document* doc) {
   p.editors->addTab(scrolled(new MouldEditor(doc)), QObject::tr("Mould"));
   p.editors->addTab(scrolled(new TrimEditor(doc)), QObject::tr("Trim"));
   p.editors->addTab(scrolled(new WindEditor(doc)), QObject::tr("Wind"));
+  p.fibres = new FibreEditor(doc);
+  QWidget* fibre_tab = scrolled(p.fibres);
+  p.editors->addTab(fibre_tab, QObject::tr("Fibres"));
+  QObject::connect(p.tree, &ProjectTree::item_selected, p.fibres, [p, fibre_tab](const ItemRef& item) {
+    if (item.kind != ItemRef::Kind::kFibreLayouts && item.kind != ItemRef::Kind::kFibreLayout) return;
+    p.fibres->set_item(item);
+    p.editors->setCurrentWidget(fibre_tab);
+  });
   p.editors_dock = dock(w, QStringLiteral("dock.editors"), QObject::tr("Editors"), Qt::RightDockWidgetArea);
   p.editors_dock->setWidget(p.editors);
   p.plots = new PlotsPanel;

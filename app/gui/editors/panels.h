@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The one entry point the main window calls: docks for the project tree, the property
-// editor, the editors (sail plan, mould, trim, wind) and the plots, plus an Edit menu
+// editor, the editors (sail plan, mould, trim, wind, fibres) and the plots, plus an Edit menu
 // (undo / redo, speed unit). Existing docks named "dock.project", "dock.properties" and
 // "dock.plots" (the main window's placeholders) are reused, others are created.
 //
@@ -18,6 +18,7 @@ class QTabWidget;
 namespace telltale::gui {
 
 class Document;
+class FibreEditor;
 class ProjectTree;
 class PropertyEditor;
 class PlotsPanel;
@@ -26,6 +27,7 @@ struct Panels {
   ProjectTree* tree = nullptr;
   PropertyEditor* properties = nullptr;
   QTabWidget* editors = nullptr;   ///< Sail plan, Mould, Trim, Wind, Fibres
+  FibreEditor* fibres = nullptr;   ///< shown when the tree selects a sail's fibre layouts
   PlotsPanel* plots = nullptr;
   QDockWidget* editors_dock = nullptr;
 };

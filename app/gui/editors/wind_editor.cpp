@@ -3,6 +3,8 @@
 
 #include <QChart>
 #include <QChartView>
+#include <QHBoxLayout>
+#include <QLabel>
 #include <QLineSeries>
 #include <QValueAxis>
 #include <QVBoxLayout>
@@ -12,6 +14,7 @@
 
 #include "app/gui/document/document.h"
 #include "app/gui/document/units.h"
+#include "app/gui/editors/gradient_plot.h"
 #include "app/gui/editors/property_editor.h"
 #include "geometry/sail.h"
 
@@ -73,9 +76,19 @@ WindEditor::WindEditor(Document* doc, QWidget* parent) : QWidget(parent), doc_(d
   auto* view = new QChartView(chart_);
   view->setRenderHint(QPainter::Antialiasing);
   view->setMinimumHeight(260);
+  gradient_ = new GradientPlot(doc_);
+  gradient_message_ = new QLabel;
+  gradient_message_->setObjectName(QStringLiteral("wind.gradient_message"));
+  gradient_message_->setWordWrap(true);
+  gradient_message_->setStyleSheet(QStringLiteral("color: #b00020"));
+  connect(gradient_, &GradientPlot::message_changed, gradient_message_, &QLabel::setText);
+  auto* plots = new QHBoxLayout;
+  plots->addWidget(gradient_, 1);
+  plots->addWidget(view, 1);
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(fields_);
-  layout->addWidget(view, 1);
+  layout->addLayout(plots, 1);
+  layout->addWidget(gradient_message_);
   connect(doc_, &Document::project_changed, this, &WindEditor::refresh);
   refresh();
 }

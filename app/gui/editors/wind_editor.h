@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Wind: the wind fields (true wind speed and angle, boat speed, reference height,
 // gradient) and a plot of the apparent wind angle and speed against height from
-// solver/wind (the twisted onset flow the sails will see).
+// solver/wind (the twisted onset flow the sails will see), beside the gradient curve
+// you can drag (gradient_plot.h).
 #pragma once
 #include <QWidget>
 #include <vector>
@@ -9,12 +10,14 @@
 #include "wind/wind.h"
 
 class QChart;
+class QLabel;
 class QLineSeries;
 class QValueAxis;
 
 namespace telltale::gui {
 
 class Document;
+class GradientPlot;
 class PropertyEditor;
 
 /// Apparent wind at heights `z_m`: angle from the course [deg] and speed [m/s].
@@ -30,6 +33,7 @@ class WindEditor : public QWidget {
  public:
   explicit WindEditor(Document* doc, QWidget* parent = nullptr);
   PropertyEditor* fields() const { return fields_; }
+  GradientPlot* gradient() const { return gradient_; }
   /// The curves as drawn (SI), for tests.
   const ApparentProfile& profile() const { return profile_; }
 
@@ -38,6 +42,8 @@ class WindEditor : public QWidget {
 
   Document* doc_;
   PropertyEditor* fields_ = nullptr;
+  GradientPlot* gradient_ = nullptr;
+  QLabel* gradient_message_ = nullptr;
   ApparentProfile profile_;
   QChart* chart_ = nullptr;
   QLineSeries* awa_ = nullptr;
