@@ -27,12 +27,19 @@ void report(benchmark::State& state, const ts::Result& r) {
   state.counters["nodes"] = static_cast<double>(r.positions.points_gff_m.size());
 }
 
+// Validation A4's membrane: two 1 mil Mylar films, every edge on the rigid base panel.
+ts::MembraneSpec a4_spec() {
+  ts::MembraneSpec s;
+  s.material = ts::BaseMaterial::isotropic_film(4.8e9, 25.4e-6, 2);
+  s.constraints.fixed_edges = {ts::SailEdge::kLuff, ts::SailEdge::kLeech, ts::SailEdge::kFoot,
+                               ts::SailEdge::kHead};
+  return s;
+}
+
 void BM_A4Membrane(benchmark::State& state) {
   const int nu = static_cast<int>(state.range(0)), nv = static_cast<int>(state.range(1));
   const StructuredGrid g = flat(nu, nv, 1.5, 1.2);
-  ts::MembraneSpec s;
-  s.material = ts::BaseMaterial::isotropic_film(4.8e9, 25.4e-6, 2);
-  s.constraints.fixed_edges = {ts::SailEdge::kLuff, ts::SailEdge::kLeech, ts::SailEdge::kFoot, ts::SailEdge::kHead};
+  const ts::MembraneSpec s = a4_spec();
   const ts::NodeLoads loads = ts::NodeLoads::uniform(g, 411.9);
   ts::Result r;
   for (auto _ : state) {
@@ -75,9 +82,7 @@ void BM_Sail(benchmark::State& state) {
 void BM_RelaxStep(benchmark::State& state) {
   const int nu = static_cast<int>(state.range(0)), nv = static_cast<int>(state.range(1));
   const StructuredGrid g = flat(nu, nv, 1.5, 1.2);
-  ts::MembraneSpec s;
-  s.material = ts::BaseMaterial::isotropic_film(4.8e9, 25.4e-6, 2);
-  s.constraints.fixed_edges = {ts::SailEdge::kLuff, ts::SailEdge::kLeech, ts::SailEdge::kFoot, ts::SailEdge::kHead};
+  const ts::MembraneSpec s = a4_spec();
   const ts::NodeLoads loads = ts::NodeLoads::uniform(g, 411.9);
   ts::Membrane m(g, s);
   m.solve_equilibrium(loads);

@@ -80,17 +80,24 @@ TEST(Solver, ReactionsBalanceTheAppliedLoad) {
   EXPECT_LT(r.residual_norm_N, 1e-6 * applied.norm());
 }
 
+// A unit strip of 1e3 N/m cords (no diagonals), luff fixed, every leech node moved 0.1 m
+// along +u: a uniform stretch of 0.1.
+MembraneSpec leech_pulled_strip(int nu, int nv) {
+  MembraneSpec s;
+  s.material = {1e3, 1e3, 0.0};
+  s.initial_normal_displacement_m = 0.0;
+  s.constraints.fixed_edges = {SailEdge::kLuff};
+  for (int j = 0; j <= nv; ++j) s.constraints.prescribed.push_back({{nu, j}, Vec3(0.1, 0.0, 0.0)});
+  return s;
+}
+
 TEST(Solver, BentMastPrescribedDisplacementStretchesTheMembrane) {
   // Unloaded strip, luff fixed, leech nodes moved 0.1 m along +x ("bent mast" option on the
   // leech line): uniform strain 0.1, T = AE (1 - PR eps) eps = 97 N per metre of width
   // (paper eq. 10), which is also the leech reaction per metre of width.
   const int nu = 8, nv = 4;
   const StructuredGrid g = testing::flat_mould(nu, nv, 1.0, 1.0);
-  MembraneSpec s;
-  s.material = {1e3, 1e3, 0.0};
-  s.initial_normal_displacement_m = 0.0;
-  s.constraints.fixed_edges = {SailEdge::kLuff};
-  for (int j = 0; j <= nv; ++j) s.constraints.prescribed.push_back({{nu, j}, Vec3(0.1, 0.0, 0.0)});
+  const MembraneSpec s = leech_pulled_strip(nu, nv);
   Membrane m(g, s);
   const Result r = m.solve_equilibrium(NodeLoads{});
   ASSERT_EQ(r.termination, Termination::kConverged) << r.message;
@@ -172,11 +179,7 @@ TEST(Solver, PrincipalStrainsOfAUniformStretch) {
   // cords stay at zero, so the principal strains are 0.1 along u and ~0 across.
   const int nu = 4, nv = 4;
   const StructuredGrid g = testing::flat_mould(nu, nv, 1.0, 1.0);
-  MembraneSpec s;
-  s.material = {1e3, 1e3, 0.0};
-  s.initial_normal_displacement_m = 0.0;
-  s.constraints.fixed_edges = {SailEdge::kLuff};
-  for (int j = 0; j <= nv; ++j) s.constraints.prescribed.push_back({{nu, j}, Vec3(0.1, 0.0, 0.0)});
+  const MembraneSpec s = leech_pulled_strip(nu, nv);
   Membrane m(g, s);
   const Result r = m.solve_equilibrium(NodeLoads{});
   ASSERT_EQ(r.termination, Termination::kConverged);
