@@ -6,3 +6,11 @@ telltale_add_gtest(test_viz_render SOURCES render_test.cpp LIBS telltale::viz LA
 target_include_directories(test_viz_render PRIVATE ${PROJECT_SOURCE_DIR})
 telltale_add_gtest(test_viz_stream SOURCES mailbox_test.cpp snapshot_scene_test.cpp LIBS telltale::viz LABELS gui)
 target_include_directories(test_viz_stream PRIVATE ${PROJECT_SOURCE_DIR})
+
+# The run's VTP files (written by hand in solver/io) read back by VTK itself (issue 5). IOXML is
+# listed here only: viz does not read files. No display needed; labelled with the folder.
+find_package(MPI COMPONENTS C)
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+telltale_add_gtest(test_viz_vtp_files SOURCES vtp_files_test.cpp
+                   LIBS telltale::io VTK::CommonCore VTK::CommonDataModel VTK::IOXML LABELS gui)
+vtk_module_autoinit(TARGETS test_viz_vtp_files MODULES VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
