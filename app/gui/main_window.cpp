@@ -14,6 +14,7 @@
 #include "app/gui/document/document.h"
 #include "app/gui/run/run_controller.h"
 #include "telltale/version.h"
+#include "viz/overlays.h"
 #include "viz/scene.h"
 #include "viz/vtk_view_widget.h"
 
@@ -25,6 +26,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   view_ = new viz::VtkViewWidget(this);
   setCentralWidget(view_);
   scene_ = std::make_unique<viz::Scene>(view_->renderer());
+  overlays_ = std::make_unique<viz::Overlays>(view_->renderer());
   docks_ = add_placeholder_docks(this);
   doc_ = new gui::Document(this);
   panels_ = gui::install_panels(this, doc_);  // reuses the placeholder docks by object name
@@ -45,6 +47,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
 void MainWindow::show_document_mould(bool reset_view) {
   try {
+    overlays_->clear();  // a run's overlays do not belong to the edited mould
     show_content(mould_scene(doc_->project().analysis), reset_view);
     showing_run_ = false;
   } catch (const std::exception& e) {
@@ -70,6 +73,7 @@ void MainWindow::build_menus() {
     QAction* a = view->addAction(name, this, [this, preset] { apply_view(preset); });
     a->setShortcut(QKeySequence(Qt::CTRL | static_cast<Qt::Key>(key++)));
   }
+  build_view_menu_overlays(view);
   view->addSeparator();
   for (QDockWidget* dock : {docks_.project, docks_.properties, docks_.plots}) view->addAction(dock->toggleViewAction());
 

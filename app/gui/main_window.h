@@ -13,9 +13,12 @@
 #include "viz/scene_content.h"
 #include "viz/view_presets.h"
 
+class QMenu;
+
 namespace telltale::viz {
 class VtkViewWidget;
 class Scene;
+class Overlays;
 }  // namespace telltale::viz
 
 namespace telltale::gui {
@@ -36,6 +39,7 @@ class MainWindow : public QMainWindow {
 
   viz::VtkViewWidget* view() const { return view_; }
   viz::Scene& scene() const { return *scene_; }
+  viz::Overlays& overlays() const { return *overlays_; }  ///< streamlines, ghost, cords, forces, section
   const DockLayout& docks() const { return docks_; }
   gui::Document* document() const { return doc_; }
   RunController* run_controller() const { return run_; }
@@ -58,6 +62,8 @@ class MainWindow : public QMainWindow {
 
  private:
   void build_menus();
+  void build_view_menu_overlays(QMenu* view);  ///< main_window_view.cpp
+  void show_overlays(const RunFrame& frame);    ///< main_window_view.cpp
   void build_run_dock();
   void on_open();
   void on_save();
@@ -69,6 +75,7 @@ class MainWindow : public QMainWindow {
 
   viz::VtkViewWidget* view_ = nullptr;
   std::unique_ptr<viz::Scene> scene_;
+  std::unique_ptr<viz::Overlays> overlays_;
   DockLayout docks_;
   gui::Document* doc_ = nullptr;
   gui::Panels panels_;

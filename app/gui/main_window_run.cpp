@@ -111,6 +111,7 @@ void MainWindow::draw_frame(const RunFrame& frame) {
   if (run_range_) scene.sail_range = run_range_;
   const bool first = !showing_run_;
   show_content(scene, false);
+  show_overlays(frame);
   showing_run_ = true;
   if (first) scene_->apply_view(viz::ViewPreset::kReset);  // the wakes extend the picture
   if (panels_.plots != nullptr) panels_.plots->set_snapshot(frame.snapshot);

@@ -14,3 +14,10 @@ find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 telltale_add_gtest(test_viz_vtp_files SOURCES vtp_files_test.cpp
                    LIBS telltale::io VTK::CommonCore VTK::CommonDataModel VTK::IOXML LABELS gui)
 vtk_module_autoinit(TARGETS test_viz_vtp_files MODULES VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+
+# 3-D view overlays (issue 6): streamlines, sections, centre of effort; from a real short run; renders.
+telltale_add_gtest(test_viz_overlays SOURCES streamlines_test.cpp overlay_content_test.cpp overlays_snapshot_test.cpp
+                   LIBS telltale::viz LABELS gui)
+target_include_directories(test_viz_overlays PRIVATE ${PROJECT_SOURCE_DIR})
+telltale_add_gtest(test_viz_overlays_render SOURCES overlays_render_test.cpp LIBS telltale::viz LABELS gui)
+target_include_directories(test_viz_overlays_render PRIVATE ${PROJECT_SOURCE_DIR})

@@ -4,6 +4,7 @@
 #include <QMetaObject>
 #include <QThread>
 
+#include "viz/overlays_from_snapshot.h"
 #include "viz/snapshot_scene.h"
 
 namespace telltale::app {
@@ -64,6 +65,7 @@ CallbackResult RunController::on_step(const coupling::Runner& runner) {
   auto frame = std::make_shared<RunFrame>();
   frame->snapshot = std::make_shared<const coupling::Snapshot>(runner.snapshot());
   frame->scene = viz::scene_from_snapshot(*frame->snapshot);
+  frame->overlays = viz::overlays_from_snapshot(*frame->snapshot);
   {
     std::lock_guard<std::mutex> lock(history_mutex_);
     frame->index = static_cast<int>(history_.size());

@@ -12,6 +12,7 @@
 #include "core/cancel.h"
 #include "coupling/runner.h"
 #include "viz/latest_mailbox.h"
+#include "viz/overlay_content.h"
 #include "viz/scene_content.h"
 
 class QThread;
@@ -23,6 +24,7 @@ struct RunFrame {
   int index = 0;  ///< position in the history (0-based)
   std::shared_ptr<const coupling::Snapshot> snapshot;
   viz::SceneContent scene;  ///< ΔCp on the sails, wakes by ring strength
+  viz::OverlayContent overlays;  ///< streamlines, mould ghost, cords, forces (viz/overlays_from_snapshot.h)
 };
 
 class RunController : public QObject {

@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// MainWindow: the 3-D view's overlay layers (View menu toggles, the section height) and
+// drawing a run frame's overlays (viz/overlays.h).
+#include <QAction>
+#include <QActionGroup>
+#include <QMenu>
+#include <QStatusBar>
+#include <functional>
+
+#include "app/gui/main_window.h"
+#include "app/gui/run/run_controller.h"
+#include "viz/overlays.h"
+#include "viz/vtk_view_widget.h"
+
+namespace telltale::app {
+
+namespace {
+
+using Flag = bool viz::OverlayVisibility::*;
+
+struct LayerAction {
+  const char* name;
+  const char* object_name;
+  Flag flag;
+};
+
+}  // namespace
+
+void MainWindow::build_view_menu_overlays(QMenu* view) {
+  view->addSeparator();
+  // Defaults (viz::OverlayVisibility): ghost, streamlines and forces on; cords and section off.
+  const LayerAction layers[] = {
+      {"Surface &streamlines", "action.view.streamlines", &viz::OverlayVisibility::streamlines},
+      {"&Mould ghost", "action.view.ghost", &viz::OverlayVisibility::ghost},
+      {"&Force arrows and centre of effort", "action.view.forces", &viz::OverlayVisibility::forces},
+      {"Cords by &tension", "action.view.cords", &viz::OverlayVisibility::cords},
+      {"Section &plane", "action.view.section", &viz::OverlayVisibility::section},
+  };
+  const viz::OverlayVisibility initial = overlays_->visibility();
+  for (const LayerAction& l : layers) {
+    QAction* a = view->addAction(tr(l.name));
+    a->setObjectName(QString::fromLatin1(l.object_name));
+    a->setCheckable(true);
+    a->setChecked(initial.*(l.flag));
+    const Flag flag = l.flag;
+    connect(a, &QAction::toggled, this, [this, flag](bool on) {
+      viz::OverlayVisibility v = overlays_->visibility();
+      v.*flag = on;
+      overlays_->set_visibility(v);
+      view_->request_render();
+    });
+  }
+  QMenu* height = view->addMenu(tr("Section &height"));
+  auto* group = new QActionGroup(height);
+  for (int percent : {10, 25, 50, 75, 90}) {
+    QAction* a = height->addAction(tr("%1% of the luff").arg(percent));
+    a->setObjectName(QStringLiteral("action.view.section_%1").arg(percent));
+    a->setCheckable(true);
+    a->setChecked(percent == 50);
+    group->addAction(a);
+    connect(a, &QAction::triggered, this, [this, percent] {
+      overlays_->set_section_fraction(percent / 100.0);
+      view_->request_render();
+      statusBar()->showMessage(tr("Section plane at %1% of each sail's luff").arg(percent), 3000);
+    });
+  }
+}
+
+void MainWindow::show_overlays(const RunFrame& frame) {
+  try {
+    overlays_->set_content(frame.overlays);
+  } catch (const std::exception& e) {  // inconsistent overlays: the sails stay drawn
+    statusBar()->showMessage(tr("Cannot draw the overlays: %1").arg(QString::fromStdString(e.what())));
+  }
+}
+
+}  // namespace telltale::app

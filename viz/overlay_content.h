@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// What the 3-D view draws over the sails, as plain data (no VTK), built on the run's
+// worker thread (viz/overlays_from_snapshot.h) and drawn by viz::Overlays: surface
+// streamlines on both faces, the mould as a ghost under the flying shape, the cords
+// coloured by tension, a force arrow from each sail's centre of effort, and the grids
+// a section plane cuts.
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/types.h"
+#include "core/validation.h"
+#include "viz/scene_content.h"
+
+namespace telltale::viz {
+
+/// Polylines with one scalar per point, flat so that drawing only copies arrays.
+struct PolylineSet {
+  std::vector<Vec3> points_gff_m;
+  std::vector<double> values;    ///< per point; empty for a uniformly coloured set
+  std::vector<int> line_starts;  ///< first point of each line; a line runs to the next start
+
+  /// Appends one line (`values` empty, or one per point).
+  void add(const std::vector<Vec3>& points, const std::vector<double>& point_values = {});
+  int line_count() const { return static_cast<int>(line_starts.size()); }
+  bool empty() const { return line_starts.empty(); }
+};
+
+struct ForceArrow {
+  std::string sail;
+  /// On the force's line of action (centre_of_effort), where that line crosses the sail.
+  Vec3 centre_of_effort_gff_m = Vec3::Zero();
+  Vec3 force_gff_N = Vec3::Zero();
+};
+
+struct SectionGrid {
+  std::string sail;
+  StructuredGrid grid;  ///< the grid drawn (flying shape, or the mould before relaxation)
+};
+
+struct OverlayContent {
+  std::vector<SurfaceLayer> ghosts;   ///< mould surfaces of the sails whose flying shape differs
+  PolylineSet streamlines_windward;   ///< values: tangential speed [m/s]
+  PolylineSet streamlines_leeward;
+  PolylineSet cords;                  ///< one two-point line per cord; values: tension [N]
+  std::optional<ScalarRange> cord_range;
+  std::vector<ForceArrow> forces;
+  double force_scale_m_per_N = 1e-3;  ///< arrow length per newton (1 m per kN)
+  double marker_radius_m = 0.1;       ///< centre-of-effort sphere
+  std::vector<SectionGrid> section_grids;
+};
+
+/// Sizes, finiteness, cord tensions >= 0, positive scales.
+Validator validate(const OverlayContent& content);
+
+/// The centre of effort of a sail whose forces add up to `force` with `moment` about the
+/// GFF origin. The forces' resultant acts along the central axis of that wrench (the line
+/// about whose points the moment is parallel to the force; through F x M / |F|^2). Of the
+/// points on that line this returns the one CLOSEST TO `reference` (the sail's area
+/// centroid): the line crosses the sail near there, so the marker sits on the sail. Empty
+/// when |force| is zero (no line of action).
+std::optional<Vec3> centre_of_effort(const Vec3& force, const Vec3& moment, const Vec3& reference);
+
+/// A round arrow scale [m per N]: 1, 2 or 5 x 10^k m per kN, the one whose largest arrow
+/// comes nearest (in ratio) to 0.35 x `sail_height_m` (readable next to the sail).
+/// 1 m per kN when there is no force.
+double fitted_force_scale_m_per_N(double largest_force_N, double sail_height_m);
+
+}  // namespace telltale::viz

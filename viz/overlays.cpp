@@ -1,0 +1,339 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "viz/overlays.h"
+
+#include <vtkActor.h>
+#include <vtkArrowSource.h>
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkIdTypeArray.h>
+#include <vtkLookupTable.h>
+#include <vtkMatrix4x4.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkSphereSource.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>  // cross()
+
+#include "viz/detail/sail_mesh.h"
+#include "viz/overlays_from_snapshot.h"
+#include "viz/section.h"
+
+namespace telltale::viz {
+
+namespace {
+
+constexpr double kGhostOpacity = 0.25;  // the mould reads as a ghost; the flying sail stays in front
+constexpr double kPlaneOpacity = 0.18;  // the section plane: faint, the cut curve carries the information
+
+vtkSmartPointer<vtkPolyData> lines_polydata(const PolylineSet& s) {
+  const auto n = static_cast<vtkIdType>(s.points_gff_m.size());
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  for (vtkIdType k = 0; k < n; ++k) points->SetPoint(k, s.points_gff_m[static_cast<std::size_t>(k)].data());
+  vtkNew<vtkIdTypeArray> offsets;
+  offsets->SetNumberOfValues(static_cast<vtkIdType>(s.line_starts.size()) + 1);
+  for (std::size_t k = 0; k < s.line_starts.size(); ++k) offsets->SetValue(static_cast<vtkIdType>(k), s.line_starts[k]);
+  offsets->SetValue(static_cast<vtkIdType>(s.line_starts.size()), n);
+  vtkNew<vtkIdTypeArray> connectivity;
+  connectivity->SetNumberOfValues(n);
+  for (vtkIdType k = 0; k < n; ++k) connectivity->SetValue(k, k);
+  vtkNew<vtkCellArray> lines;
+  lines->SetData(offsets, connectivity);
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(points);
+  poly->SetLines(lines);
+  if (!s.values.empty()) {
+    vtkNew<vtkDoubleArray> values;
+    values->SetName("scalar");
+    values->SetNumberOfValues(n);
+    for (vtkIdType k = 0; k < n; ++k) values->SetValue(k, s.values[static_cast<std::size_t>(k)]);
+    poly->GetPointData()->SetScalars(values);
+  }
+  return poly;
+}
+
+struct LineLayer {
+  vtkNew<vtkActor> actor;
+  vtkNew<vtkPolyDataMapper> mapper;
+
+  LineLayer(double r, double g, double b, float width) {
+    actor->SetMapper(mapper);
+    mapper->ScalarVisibilityOff();
+    actor->GetProperty()->SetColor(r, g, b);
+    actor->GetProperty()->SetLineWidth(width);
+    actor->GetProperty()->LightingOff();  // lines read the same from every side
+    actor->PickableOff();
+  }
+  void set(const PolylineSet& s) { mapper->SetInputData(lines_polydata(s)); }
+};
+
+// 4x4 taking the unit +X arrow of vtkArrowSource to `length` along `dir` from `origin`.
+void arrow_matrix(vtkMatrix4x4* m, const Vec3& origin, const Vec3& dir, double length) {
+  const Vec3 x = dir.normalized();
+  const Vec3 helper = std::abs(x.z()) < 0.9 ? Vec3::UnitZ() : Vec3::UnitX();
+  const Vec3 y = helper.cross(x).normalized();
+  const Vec3 z = x.cross(y);
+  m->Identity();
+  for (int r = 0; r < 3; ++r) {
+    m->SetElement(r, 0, length * x[r]);
+    m->SetElement(r, 1, length * y[r]);
+    m->SetElement(r, 2, length * z[r]);
+    m->SetElement(r, 3, origin[r]);
+  }
+}
+
+// `curve` (horizontal) moved `d` to its right-hand side in the horizontal plane (the
+// sail's normal at a horizontal cut, up to sign and the sail's slope).
+std::vector<Vec3> offset_in_plane(const std::vector<Vec3>& curve, double d) {
+  std::vector<Vec3> out(curve.size());
+  for (std::size_t k = 0; k < curve.size(); ++k) {
+    const Vec3 tangent = curve[std::min(k + 1, curve.size() - 1)] - curve[k > 0 ? k - 1 : 0];
+    Vec3 n = tangent.cross(Vec3::UnitZ());
+    n = n.norm() > 0.0 ? Vec3(n.normalized()) : Vec3::Zero();
+    out[k] = curve[k] + d * n;
+  }
+  return out;
+}
+
+}  // namespace
+
+struct Overlays::Impl {
+  vtkRenderer* renderer;
+  OverlayContent content;
+  OverlayVisibility vis;
+  double fraction = 0.5;
+  std::vector<vtkSmartPointer<vtkActor>> ghosts;
+  LineLayer windward{1.0, 1.0, 1.0, 1.5f};
+  LineLayer leeward{0.05, 0.05, 0.05, 1.5f};
+  LineLayer cords{0.0, 0.0, 0.0, 2.0f};
+  LineLayer cuts{0.75, 0.0, 0.55, 4.0f};  // magenta: apart from every colour map in use
+  vtkNew<vtkActor> plane;
+  vtkNew<vtkPolyDataMapper> plane_mapper;
+  vtkNew<vtkScalarBarActor> cord_bar;
+  vtkSmartPointer<vtkLookupTable> cord_lut;
+  vtkNew<vtkArrowSource> arrow_source;
+  vtkNew<vtkSphereSource> sphere_source;
+  std::vector<vtkSmartPointer<vtkActor>> arrows, balls;
+  vtkNew<vtkTextActor> legend;
+  std::vector<SailSection> sections;
+
+  explicit Impl(vtkRenderer* r) : renderer(r) {
+    plane->SetMapper(plane_mapper);
+    plane->GetProperty()->SetColor(0.75, 0.0, 0.55);
+    plane->GetProperty()->SetOpacity(kPlaneOpacity);
+    plane->GetProperty()->SetAmbient(0.6);
+    plane->PickableOff();
+    arrow_source->SetTipResolution(24);
+    arrow_source->SetShaftResolution(24);
+    sphere_source->SetThetaResolution(24);
+    sphere_source->SetPhiResolution(16);
+    cord_bar->SetOrientationToVertical();
+    cord_bar->SetPosition(0.01, 0.25);
+    cord_bar->SetWidth(0.2);
+    cord_bar->SetHeight(0.65);
+    cord_bar->SetBarRatio(0.25);
+    cord_bar->SetNumberOfLabels(5);
+    cord_bar->SetLabelFormat("%-#6.3g");
+    cord_bar->SetTitle("Cord tension [N]");
+    cord_bar->UnconstrainedFontSizeOn();
+    for (vtkTextProperty* t : {cord_bar->GetTitleTextProperty(), cord_bar->GetLabelTextProperty(), legend->GetTextProperty()}) {
+      t->SetColor(0.1, 0.1, 0.1);
+      t->ShadowOff();
+      t->ItalicOff();
+      t->SetFontFamilyToArial();
+      t->SetFontSize(12);
+    }
+    cord_bar->GetTitleTextProperty()->BoldOn();
+    cord_bar->GetTitleTextProperty()->SetFontSize(14);
+    legend->SetDisplayPosition(8, 8);
+    legend->GetTextProperty()->SetBackgroundColor(1.0, 1.0, 1.0);  // readable over a sail
+    legend->GetTextProperty()->SetBackgroundOpacity(0.6);
+    for (vtkActor* a : {windward.actor.Get(), leeward.actor.Get(), cords.actor.Get(), cuts.actor.Get(), plane.Get()})
+      renderer->AddActor(a);
+    renderer->AddActor2D(cord_bar);
+    renderer->AddActor2D(legend);
+  }
+
+  ~Impl() {
+    for (auto& a : ghosts) renderer->RemoveActor(a);
+    for (auto& a : arrows) renderer->RemoveActor(a);
+    for (auto& a : balls) renderer->RemoveActor(a);
+    for (vtkActor* a : {windward.actor.Get(), leeward.actor.Get(), cords.actor.Get(), cuts.actor.Get(), plane.Get()})
+      renderer->RemoveActor(a);
+    renderer->RemoveActor2D(cord_bar);
+    renderer->RemoveActor2D(legend);
+  }
+
+  // Keeps `actors` at `count` entries (reusing the existing ones), each added to the renderer.
+  void resize_actors(std::vector<vtkSmartPointer<vtkActor>>& actors, std::size_t count) {
+    while (actors.size() > count) {
+      renderer->RemoveActor(actors.back());
+      actors.pop_back();
+    }
+    while (actors.size() < count) {
+      actors.push_back(vtkSmartPointer<vtkActor>::New());
+      actors.back()->SetMapper(vtkSmartPointer<vtkPolyDataMapper>::New());
+      actors.back()->PickableOff();
+      renderer->AddActor(actors.back());
+    }
+  }
+
+  void update_ghosts() {
+    resize_actors(ghosts, content.ghosts.size());
+    for (std::size_t k = 0; k < ghosts.size(); ++k) {
+      auto* mapper = static_cast<vtkPolyDataMapper*>(ghosts[k]->GetMapper());
+      mapper->SetInputData(detail::make_surface_polydata(content.ghosts[k]));
+      mapper->ScalarVisibilityOff();
+      auto* p = ghosts[k]->GetProperty();
+      p->SetColor(0.55, 0.6, 0.68);
+      p->SetOpacity(kGhostOpacity);
+      p->EdgeVisibilityOn();  // the mould's panel lines show the shape the sail moved from
+      p->SetEdgeColor(0.35, 0.38, 0.45);
+    }
+  }
+
+  void update_cords() {
+    cords.set(content.cords);
+    const ScalarRange range = content.cord_range.value_or(ScalarRange{0.0, 1.0});
+    cord_lut = detail::make_lookup_table(ColourMap::kViridis, {range.min, std::max(range.max, range.min + 1e-9)});
+    cords.mapper->SetLookupTable(cord_lut);
+    cords.mapper->UseLookupTableScalarRangeOn();
+    cords.mapper->SetScalarVisibility(content.cords.values.empty() ? 0 : 1);
+    cord_bar->SetLookupTable(cord_lut);
+  }
+
+  void update_forces() {
+    resize_actors(arrows, content.forces.size());
+    resize_actors(balls, content.forces.size());
+    sphere_source->SetRadius(content.marker_radius_m);
+    for (std::size_t k = 0; k < content.forces.size(); ++k) {
+      const ForceArrow& f = content.forces[k];
+      static_cast<vtkPolyDataMapper*>(arrows[k]->GetMapper())->SetInputConnection(arrow_source->GetOutputPort());
+      vtkNew<vtkMatrix4x4> m;
+      arrow_matrix(m, f.centre_of_effort_gff_m, f.force_gff_N, std::max(1e-6, f.force_gff_N.norm() * content.force_scale_m_per_N));
+      arrows[k]->SetUserMatrix(m);
+      arrows[k]->GetProperty()->SetColor(0.8, 0.1, 0.1);
+      static_cast<vtkPolyDataMapper*>(balls[k]->GetMapper())->SetInputConnection(sphere_source->GetOutputPort());
+      balls[k]->SetPosition(f.centre_of_effort_gff_m.x(), f.centre_of_effort_gff_m.y(), f.centre_of_effort_gff_m.z());
+      balls[k]->GetProperty()->SetColor(1.0, 0.85, 0.0);
+    }
+  }
+
+  void update_sections() {
+    sections.clear();
+    PolylineSet curves;
+    vtkNew<vtkPoints> corners;
+    vtkNew<vtkCellArray> quads;
+    for (const SectionGrid& g : content.section_grids) {
+      SailSection s = cut_at_luff_fraction(g.grid, fraction);
+      if (s.curves.empty()) continue;
+      // On both faces, off the surface (the cut lies on the panels' edges: drawn on them
+      // it would flicker in and out of the depth buffer).
+      const double d = std::max(0.01, 0.003 * luff_length_m(g.grid));
+      for (const auto& c : s.curves) {
+        for (double side : {d, -d}) curves.add(offset_in_plane(c, side));
+      }
+      const vtkIdType first = corners->GetNumberOfPoints();
+      for (const Vec3& p : s.plane_corners) corners->InsertNextPoint(p.data());
+      const vtkIdType ids[4] = {first, first + 1, first + 2, first + 3};
+      quads->InsertNextCell(4, ids);
+      sections.push_back(std::move(s));
+    }
+    cuts.set(curves);
+    vtkNew<vtkPolyData> poly;
+    poly->SetPoints(corners);
+    poly->SetPolys(quads);
+    plane_mapper->SetInputData(poly);
+  }
+
+  void update_legend() {
+    const std::string text = legend_text();
+    legend->SetInput(text.c_str());
+    legend->SetVisibility(text.empty() ? 0 : 1);
+  }
+
+  std::string legend_text() const {
+    std::string out;
+    char line[160];
+    if (vis.streamlines && !(content.streamlines_windward.empty() && content.streamlines_leeward.empty()))
+      out += "Surface streamlines: white windward, black leeward\n";
+    if (vis.ghost && !content.ghosts.empty()) out += "Mould: translucent ghost\n";
+    if (vis.forces && !content.forces.empty()) {
+      std::snprintf(line, sizeof line, "Force arrows: %.3g m per kN, yellow ball = centre of effort\n",
+                    content.force_scale_m_per_N * 1e3);
+      out += line;
+      for (const auto& f : content.forces) {
+        std::snprintf(line, sizeof line, "  %s: %.2f kN, CE at Z = %.2f m\n", f.sail.c_str(), f.force_gff_N.norm() * 1e-3,
+                      f.centre_of_effort_gff_m.z());
+        out += line;
+      }
+    }
+    if (vis.section && !sections.empty()) {
+      std::snprintf(line, sizeof line, "Section at %.0f%% of the luff (magenta)\n", fraction * 100.0);
+      out += line;
+    }
+    if (!out.empty()) out.pop_back();
+    return out;
+  }
+
+  void apply_visibility() {
+    for (auto& a : ghosts) a->SetVisibility(vis.ghost ? 1 : 0);
+    windward.actor->SetVisibility(vis.streamlines ? 1 : 0);
+    leeward.actor->SetVisibility(vis.streamlines ? 1 : 0);
+    cords.actor->SetVisibility(vis.cords ? 1 : 0);
+    cord_bar->SetVisibility(vis.cords && !content.cords.empty() ? 1 : 0);
+    for (auto& a : arrows) a->SetVisibility(vis.forces ? 1 : 0);
+    for (auto& a : balls) a->SetVisibility(vis.forces ? 1 : 0);
+    cuts.actor->SetVisibility(vis.section ? 1 : 0);
+    plane->SetVisibility(vis.section ? 1 : 0);
+    update_legend();
+  }
+};
+
+Overlays::Overlays(vtkRenderer* renderer) : impl_(std::make_unique<Impl>(renderer)) { impl_->apply_visibility(); }
+Overlays::~Overlays() = default;
+
+void Overlays::set_content(const OverlayContent& content) {
+  validate(content).throw_if_any();
+  impl_->content = content;
+  impl_->update_ghosts();
+  impl_->windward.set(content.streamlines_windward);
+  impl_->leeward.set(content.streamlines_leeward);
+  impl_->update_cords();
+  impl_->update_forces();
+  impl_->update_sections();
+  impl_->apply_visibility();
+}
+
+const OverlayContent& Overlays::content() const { return impl_->content; }
+void Overlays::clear() { set_content(OverlayContent{}); }
+
+void Overlays::set_visibility(const OverlayVisibility& v) {
+  impl_->vis = v;
+  impl_->apply_visibility();
+}
+OverlayVisibility Overlays::visibility() const { return impl_->vis; }
+
+void Overlays::set_section_fraction(double fraction) {
+  impl_->fraction = std::clamp(fraction, 0.0, 1.0);
+  impl_->update_sections();
+  impl_->apply_visibility();
+}
+double Overlays::section_fraction() const { return impl_->fraction; }
+std::string Overlays::legend_text() const { return impl_->legend_text(); }
+
+}  // namespace telltale::viz

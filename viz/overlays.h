@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Draws an OverlayContent on the renderer of a viz::Scene: streamlines (white on the
+// windward face, black on the leeward), the mould as a translucent ghost, cords coloured
+// by tension with their own scalar bar, force arrows with centre-of-effort spheres and a
+// legend, and the section plane with each sail's cut. The actors stay; set_content only
+// replaces their data, so a frame costs array copies, not pipeline rebuilds.
+#pragma once
+#include <memory>
+
+#include "viz/overlay_content.h"
+
+class vtkRenderer;
+
+namespace telltale::viz {
+
+struct OverlayVisibility {
+  bool ghost = true;
+  bool streamlines = true;
+  bool forces = true;
+  bool cords = false;
+  bool section = false;
+};
+
+class Overlays {
+ public:
+  /// Adds its actors to `renderer` (not owned; must outlive the Overlays).
+  explicit Overlays(vtkRenderer* renderer);
+  ~Overlays();
+  Overlays(const Overlays&) = delete;
+  Overlays& operator=(const Overlays&) = delete;
+
+  /// Replaces what is drawn. Throws ValidationError on inconsistent content (the previous
+  /// content stays drawn then).
+  void set_content(const OverlayContent& content);
+  const OverlayContent& content() const;
+  void clear();
+
+  void set_visibility(const OverlayVisibility& visibility);
+  OverlayVisibility visibility() const;
+
+  /// Height of the section plane as a fraction of each sail's luff (0..1; clamped).
+  void set_section_fraction(double fraction);
+  double section_fraction() const;
+
+  /// The legend text drawn in the lower left (force scale, forces, line colours).
+  std::string legend_text() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace telltale::viz

@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The overlays of one solver step (viz/overlay_content.h), built on the run's worker
+// thread: the streamline tracing happens here, so the GUI thread only copies arrays.
+#pragma once
+#include "coupling/runner.h"
+#include "viz/overlay_content.h"
+#include "viz/streamlines.h"
+
+namespace telltale::viz {
+
+struct OverlayOptions {
+  int seed_rows = 9;                 ///< streamlines per face per sail, seeded along the luff
+  double ghost_min_deflection_m = 1e-3;  ///< the mould is drawn as a ghost once the flying shape moved this far
+};
+
+/// Streamlines need aero results on the grid drawn (flying, or the mould before the
+/// flying shape exists); the ghost needs a flying shape; cords need the structure's
+/// cords; forces need aero results. What a step lacks is left empty.
+OverlayContent overlays_from_snapshot(const coupling::Snapshot& snapshot, const OverlayOptions& options = {});
+
+/// Length of the luff (i = 0 column) of a grid [m].
+double luff_length_m(const StructuredGrid& grid);
+
+}  // namespace telltale::viz
