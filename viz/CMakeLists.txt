@@ -16,6 +16,7 @@ add_library(telltale_viz STATIC
   vtk_view_widget.h vtk_view_widget.cpp
   scene.h scene.cpp
   scene_content.h scene_content.cpp
+  colour_range.h colour_range.cpp
   sail_mesh.cpp detail/sail_mesh.h detail/vtk_view_impl.h vtk_view_events.cpp
   view_presets.h view_presets.cpp
   offscreen.h offscreen.cpp

@@ -10,6 +10,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
 #include <array>
 
 namespace telltale::viz::detail {
@@ -49,6 +50,30 @@ vtkSmartPointer<vtkPolyData> make_surface_polydata(const SurfaceLayer& layer) {
   return poly;
 }
 
+LayerTopology topology_of(const SurfaceLayer& layer) {
+  return {layer.grid.ni, layer.grid.nj, !layer.scalar.values.empty(), layer.scalar.location};
+}
+
+void update_surface_polydata(vtkPolyData* poly, const SurfaceLayer& layer) {
+  auto* points = vtkDoubleArray::SafeDownCast(poly->GetPoints()->GetData());
+  const auto& src = layer.grid.points_gff_m;
+  double* dst = points->WritePointer(0, 3 * static_cast<vtkIdType>(src.size()));
+  for (const Vec3& p : src) {
+    *dst++ = p.x();
+    *dst++ = p.y();
+    *dst++ = p.z();
+  }
+  points->Modified();
+  poly->GetPoints()->Modified();
+  if (layer.scalar.values.empty()) return;
+  vtkDataArray* scalars = layer.scalar.location == ScalarLocation::kNode ? poly->GetPointData()->GetScalars()
+                                                                         : poly->GetCellData()->GetScalars();
+  auto* values = vtkDoubleArray::SafeDownCast(scalars);
+  std::copy(layer.scalar.values.begin(), layer.scalar.values.end(),
+            values->WritePointer(0, static_cast<vtkIdType>(layer.scalar.values.size())));
+  values->Modified();
+}
+
 namespace {
 
 struct ColourStop {
@@ -73,19 +98,23 @@ std::vector<ColourStop> stops_of(ColourMap map) {
 
 }  // namespace
 
-vtkSmartPointer<vtkLookupTable> make_lookup_table(ColourMap map, const ScalarRange& range) {
+void fill_lookup_table(vtkLookupTable* lut, ColourMap map) {
   auto ctf = vtkSmartPointer<vtkColorTransferFunction>::New();
   ctf->SetColorSpaceToRGB();
   for (const ColourStop& s : stops_of(map)) ctf->AddRGBPoint(s.t, s.r, s.g, s.b);
   constexpr int kEntries = 256;
-  auto lut = vtkSmartPointer<vtkLookupTable>::New();
-  lut->SetRange(range.min, range.max);
   lut->SetNumberOfTableValues(kEntries);
   for (int k = 0; k < kEntries; ++k) {
     std::array<double, 3> rgb{};
     ctf->GetColor(static_cast<double>(k) / (kEntries - 1), rgb.data());
     lut->SetTableValue(k, rgb[0], rgb[1], rgb[2], 1.0);
   }
+}
+
+vtkSmartPointer<vtkLookupTable> make_lookup_table(ColourMap map, const ScalarRange& range) {
+  auto lut = vtkSmartPointer<vtkLookupTable>::New();
+  lut->SetRange(range.min, range.max);
+  fill_lookup_table(lut, map);
   return lut;  // no Build(): it would overwrite the table with its default hue ramp
 }
 

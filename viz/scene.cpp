@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "viz/detail/sail_mesh.h"
@@ -30,31 +31,60 @@ constexpr double kSailGrey[3] = {0.92, 0.92, 0.88};  // undyed sailcloth when th
 constexpr double kWaterBlue[3] = {0.10, 0.38, 0.72};
 constexpr double kWaterOpacity = 0.45;  // translucent: the foot gap above Z = 0 stays readable
 
-vtkSmartPointer<vtkActor> surface_actor(const SurfaceLayer& layer, vtkLookupTable* lut, double opacity) {
+// One sail or wake sheet: its pipeline is kept while the layer's topology stays the same
+// (a run's frames), so a new frame only overwrites points and scalars in place.
+struct LayerView {
+  detail::LayerTopology topology;
+  vtkSmartPointer<vtkPolyData> poly;
   vtkNew<vtkPolyDataNormals> normals;  // smooth shading across panels, no splitting at creases
-  normals->SetInputData(detail::make_surface_polydata(layer));
-  normals->SplittingOff();
-  normals->ConsistencyOn();
   vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(normals->GetOutputPort());
-  auto actor = vtkSmartPointer<vtkActor>::New();
-  actor->SetMapper(mapper);
-  if (layer.scalar.values.empty() || lut == nullptr) {
-    mapper->ScalarVisibilityOff();
-    actor->GetProperty()->SetColor(kSailGrey[0], kSailGrey[1], kSailGrey[2]);
-  } else {
+  vtkNew<vtkActor> actor;
+
+  explicit LayerView(double opacity) {
+    normals->SplittingOff();
+    normals->ConsistencyOn();
+    mapper->SetInputConnection(normals->GetOutputPort());
+    actor->SetMapper(mapper);
+    auto* prop = actor->GetProperty();
+    prop->EdgeVisibilityOn();  // panel edges: the reader sees the grid the solver used
+    prop->SetEdgeColor(0.3, 0.3, 0.3);  // not black: edge-on views stay readable
+    prop->SetOpacity(opacity);
+    prop->SetSpecular(0.15);
+  }
+
+  void show(const SurfaceLayer& layer, vtkLookupTable* lut) {
+    const auto topo = detail::topology_of(layer);
+    if (poly != nullptr && topo == topology) {
+      detail::update_surface_polydata(poly, layer);
+    } else {
+      poly = detail::make_surface_polydata(layer);
+      normals->SetInputData(poly);
+      topology = topo;
+    }
+    if (!topo.scalar || lut == nullptr) {
+      mapper->ScalarVisibilityOff();
+      actor->GetProperty()->SetColor(kSailGrey[0], kSailGrey[1], kSailGrey[2]);
+      return;
+    }
+    mapper->ScalarVisibilityOn();
+    actor->GetProperty()->SetColor(1.0, 1.0, 1.0);
     mapper->SetLookupTable(lut);
     mapper->UseLookupTableScalarRangeOn();
     mapper->InterpolateScalarsBeforeMappingOn();  // sharp contour bands, not smeared vertex colours
-    mapper->SetScalarMode(layer.scalar.location == ScalarLocation::kNode ? VTK_SCALAR_MODE_USE_POINT_DATA
-                                                                         : VTK_SCALAR_MODE_USE_CELL_DATA);
+    mapper->SetScalarMode(topo.location == ScalarLocation::kNode ? VTK_SCALAR_MODE_USE_POINT_DATA
+                                                                 : VTK_SCALAR_MODE_USE_CELL_DATA);
   }
-  auto* prop = actor->GetProperty();
-  prop->EdgeVisibilityOn();  // panel edges: the reader sees the grid the solver used
-  prop->SetEdgeColor(0.3, 0.3, 0.3);  // not black: edge-on views stay readable
-  prop->SetOpacity(opacity);
-  prop->SetSpecular(0.15);
-  return actor;
+};
+
+// Sets the table's range (and colours, which a range change would otherwise let VTK
+// rebuild as its default hue ramp) only when they change: an unchanged table keeps the
+// scalar bar's layout and the mappers' colour textures.
+void set_lut(vtkLookupTable* lut, std::optional<ColourMap>& current_map, ColourMap map, const ScalarRange& r) {
+  const double* now = lut->GetRange();
+  if (current_map == map && now[0] == r.min && now[1] == r.max) return;
+  lut->SetRange(r.min, r.max);
+  detail::fill_lookup_table(lut, map);
+  current_map = map;
 }
 
 }  // namespace
@@ -62,11 +92,12 @@ vtkSmartPointer<vtkActor> surface_actor(const SurfaceLayer& layer, vtkLookupTabl
 struct Scene::Impl {
   vtkRenderer* renderer;
   SceneContent content;
-  std::vector<vtkSmartPointer<vtkActor>> actors;  // sails then wakes
+  std::vector<std::unique_ptr<LayerView>> sails, wakes;
   vtkNew<vtkActor> water;
   vtkNew<vtkPlaneSource> water_plane;
   vtkNew<vtkScalarBarActor> scalar_bar;
-  vtkSmartPointer<vtkLookupTable> lut;
+  vtkNew<vtkLookupTable> sail_lut, wake_lut;
+  std::optional<ColourMap> sail_map, wake_map;
   std::optional<ScalarRange> range;
 
   explicit Impl(vtkRenderer* r) : renderer(r) {
@@ -81,6 +112,7 @@ struct Scene::Impl {
     water->GetProperty()->SetSpecular(0.0);
     water->PickableOff();
     style_scalar_bar();
+    scalar_bar->SetLookupTable(sail_lut);
     renderer->AddActor(water);
     renderer->AddActor2D(scalar_bar);
     renderer->GradientBackgroundOn();
@@ -108,28 +140,41 @@ struct Scene::Impl {
     scalar_bar->GetLabelTextProperty()->SetFontSize(12);
   }
 
-  void rebuild_actors() {
-    for (auto& a : actors) renderer->RemoveActor(a);
-    actors.clear();
+  // Keeps one LayerView per layer: views are added or removed only when the number of
+  // layers changes, and each view rebuilds its polydata only when its topology does.
+  void show_layers(std::vector<std::unique_ptr<LayerView>>& views, const std::vector<SurfaceLayer>& layers,
+                   vtkLookupTable* lut, double opacity) {
+    while (views.size() > layers.size()) {
+      renderer->RemoveActor(views.back()->actor);
+      views.pop_back();
+    }
+    while (views.size() < layers.size()) {
+      views.push_back(std::make_unique<LayerView>(opacity));
+      renderer->AddActor(views.back()->actor);
+    }
+    for (std::size_t k = 0; k < layers.size(); ++k) views[k]->show(layers[k], lut);
+  }
+
+  void update_actors() {
     range = content.sail_range ? content.sail_range : data_range(content.sails);
-    lut = range ? detail::make_lookup_table(content.colour_map, *range) : nullptr;
-    for (const auto& s : content.sails) actors.push_back(surface_actor(s, lut, 1.0));
+    if (range) set_lut(sail_lut, sail_map, content.colour_map, *range);
+    show_layers(sails, content.sails, range ? sail_lut.Get() : nullptr, 1.0);
     // Wakes: translucent so the sails behind them stay readable; coloured by their own range.
     const auto wake_range = data_range(content.wakes);
-    auto wake_lut = wake_range ? detail::make_lookup_table(ColourMap::kCoolWarm, *wake_range) : nullptr;
-    for (const auto& w : content.wakes) actors.push_back(surface_actor(w, wake_lut, 0.55));
-    for (auto& a : actors) renderer->AddActor(a);
+    if (wake_range) set_lut(wake_lut, wake_map, ColourMap::kCoolWarm, *wake_range);
+    show_layers(wakes, content.wakes, wake_range ? wake_lut.Get() : nullptr, 0.55);
     update_scalar_bar();
   }
 
   void update_scalar_bar() {
-    const bool show = content.show_scalar_bar && lut != nullptr;
+    const bool show = content.show_scalar_bar && range.has_value();
     scalar_bar->SetVisibility(show ? 1 : 0);
     if (!show) return;
-    scalar_bar->SetLookupTable(lut);
     const auto it = std::find_if(content.sails.begin(), content.sails.end(),
                                  [](const SurfaceLayer& s) { return !s.scalar.values.empty(); });
-    scalar_bar->SetTitle(it != content.sails.end() ? it->scalar.title.c_str() : "");
+    std::string title = it != content.sails.end() ? it->scalar.title : "";
+    if (!content.range_note.empty()) title += "\n" + content.range_note;
+    scalar_bar->SetTitle(title.c_str());  // no relayout when the title is unchanged
   }
 
   Bounds sail_bounds() const {
@@ -173,7 +218,8 @@ struct Scene::Impl {
 
 Scene::Scene(vtkRenderer* renderer) : impl_(std::make_unique<Impl>(renderer)) { impl_->update_water(); }
 Scene::~Scene() {
-  for (auto& a : impl_->actors) impl_->renderer->RemoveActor(a);
+  for (const auto* views : {&impl_->sails, &impl_->wakes})
+    for (const auto& v : *views) impl_->renderer->RemoveActor(v->actor);
   impl_->renderer->RemoveActor(impl_->water);
   impl_->renderer->RemoveActor2D(impl_->scalar_bar);
 }
@@ -181,7 +227,7 @@ Scene::~Scene() {
 void Scene::set_content(const SceneContent& content) {
   validate(content).throw_if_any();
   impl_->content = content;
-  impl_->rebuild_actors();
+  impl_->update_actors();
   impl_->update_water();
 }
 

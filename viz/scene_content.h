@@ -41,6 +41,7 @@ struct SceneContent {
   bool show_scalar_bar = true;
   ColourMap colour_map = ColourMap::kRainbow;
   std::optional<ScalarRange> sail_range;  ///< fixed colour range; otherwise the data range
+  std::string range_note;                 ///< scalar bar's second title line, e.g. "clipped 2-98 %"
 };
 
 /// Sizes and finiteness: every grid at least 2 x 2, every scalar the right length.

@@ -10,10 +10,14 @@
 
 #include "app/gui/dock_placeholders.h"
 #include "app/gui/editors/panels.h"
+#include "viz/colour_range.h"
 #include "viz/scene_content.h"
 #include "viz/view_presets.h"
 
 class QMenu;
+
+class QMenu;
+class QTimer;
 
 namespace telltale::viz {
 class VtkViewWidget;
@@ -23,6 +27,10 @@ class Overlays;
 
 namespace telltale::gui {
 class Document;
+}
+
+namespace telltale::coupling {
+struct Snapshot;
 }
 
 namespace telltale::app {
@@ -71,7 +79,11 @@ class MainWindow : public QMainWindow {
   void on_about();
   void show_document_mould(bool reset_view);
   void on_frame_ready(const std::shared_ptr<const RunFrame>& frame);
-  void draw_frame(const RunFrame& frame);
+  /// Draws a frame now; the plots only if `force_plots` or 0.4 s passed since they last redrew.
+  void draw_frame(const RunFrame& frame, bool force_plots = true);
+  void draw_pending_frame();  ///< the newest frame not drawn yet (draws are paced, main_window_run.cpp)
+  void build_colour_menu(QMenu* view);  ///< View > Colour scale (main_window_colour.cpp)
+  void redraw_shown_frame();
 
   viz::VtkViewWidget* view_ = nullptr;
   std::unique_ptr<viz::Scene> scene_;
@@ -81,9 +93,14 @@ class MainWindow : public QMainWindow {
   gui::Panels panels_;
   RunController* run_ = nullptr;
   RunPanel* run_panel_ = nullptr;
-  std::optional<viz::ScalarRange> run_range_;  ///< grows over a run so colours compare
+  viz::RunColourRange colour_range_;  ///< clipped (default), growing over a run, or fixed
   bool showing_run_ = false;
   QElapsedTimer history_plot_clock_;  ///< the force-history chart redraws at most every 0.5 s
+  // Pacing (issue 6): at most one 3-D draw every 0.2 s and one Cp/stripe redraw every 0.4 s.
+  std::shared_ptr<const RunFrame> pending_frame_, shown_frame_;
+  std::shared_ptr<const coupling::Snapshot> unplotted_;  ///< drawn in 3-D, not yet in the plots
+  QTimer* draw_timer_ = nullptr;
+  QElapsedTimer scene_clock_, plot_clock_;
 };
 
 }  // namespace telltale::app

@@ -5,7 +5,9 @@
 #include <cstdio>
 #include <QMessageBox>
 #include <QStatusBar>
+#include <QTimer>
 #include <algorithm>
+#include <utility>
 
 #include "app/gui/document/document.h"
 #include "app/gui/main_window.h"
@@ -27,7 +29,12 @@ void MainWindow::build_run_dock() {
   connect(run_panel_, &RunPanel::cancel_requested, this, &MainWindow::cancel_run);
   connect(run_panel_, &RunPanel::frame_selected, this, &MainWindow::show_frame);
   connect(run_, &RunController::frame_ready, this, &MainWindow::on_frame_ready);
+  draw_timer_ = new QTimer(this);
+  draw_timer_->setSingleShot(true);
+  connect(draw_timer_, &QTimer::timeout, this, &MainWindow::draw_pending_frame);
   connect(run_, &RunController::finished, this, [this](coupling::Termination t, const QString& message) {
+    draw_pending_frame();  // the last step, and the plots of the frame shown
+    if (unplotted_ && panels_.plots != nullptr) panels_.plots->set_snapshot(std::exchange(unplotted_, nullptr));
     run_panel_->set_running(false, run_->max_steps());
     const QString text = tr("Run ended (%1): %2").arg(QString::fromStdString(coupling::to_string(t)), message);
     run_panel_->set_message(text);
@@ -43,8 +50,13 @@ bool MainWindow::start_run() {
     statusBar()->showMessage(tr("Cannot run: %1").arg(error));
     return false;
   }
-  run_range_.reset();
+  colour_range_.reset();
   history_plot_clock_.invalidate();
+  draw_timer_->stop();
+  pending_frame_.reset();
+  unplotted_.reset();
+  scene_clock_.invalidate();
+  plot_clock_.invalidate();
   if (panels_.plots != nullptr) panels_.plots->clear();
   run_panel_->set_running(true, run_->max_steps());
   statusBar()->showMessage(tr("Running %1…").arg(doc_->display_name()));
@@ -66,55 +78,91 @@ QString forces_text(const coupling::StepRecord& r) {
       .arg(r.total.heeling_moment_Nm, 0, 'f', 0);
 }
 
-// Grows `range` to cover the sails' data (a fixed scale while the run develops).
-void grow(std::optional<viz::ScalarRange>& range, const viz::SceneContent& scene) {
-  const auto r = viz::data_range(scene.sails);
-  if (!r) return;
-  if (!range) range = r;
-  range->min = std::min(range->min, r->min);
-  range->max = std::max(range->max, r->max);
-}
+// Pacing of a run's pictures on the GUI thread (issue 6; TELLTALE_PROFILE_FRAMES=1 prints
+// the costs): a VTK render takes 40-95 ms and a Qt Charts redraw 25-77 ms on llvmpipe, so
+// the 3-D view draws at most 5 frames a second (the newest wins) and the plots redraw
+// every 0.4 s (the force history every 0.5 s); the end of a run draws the last of each.
+constexpr qint64 kScenePeriod_ms = 200;
+constexpr qint64 kPlotPeriod_ms = 400;
+constexpr qint64 kHistoryPlotPeriod_ms = 500;
+
+bool due(const QElapsedTimer& clock, qint64 period_ms) { return !clock.isValid() || clock.elapsed() >= period_ms; }
 
 }  // namespace
 
 void MainWindow::on_frame_ready(const std::shared_ptr<const RunFrame>& frame) {
-  // TELLTALE_PROFILE_FRAMES=1 prints where the GUI thread spends a frame (responsiveness work).
   static const bool profile = qEnvironmentVariableIsSet("TELLTALE_PROFILE_FRAMES");
   QElapsedTimer t;
   t.start();
   const auto& record = frame->snapshot->record;
-  grow(run_range_, frame->scene);
+  colour_range_.observe(frame->scene);
   run_panel_->set_progress(record.step, QString::fromStdString(coupling::to_string(record.phase)), run_->frame_count(),
                            forces_text(record));
-  // The chart costs 25-75 ms a redraw on this machine (TELLTALE_PROFILE_FRAMES): throttle
-  // it so the event loop stays free; the finished() handler draws the complete history.
-  constexpr qint64 kHistoryPlotPeriod_ms = 500;
-  if (panels_.plots != nullptr &&
-      (!history_plot_clock_.isValid() || history_plot_clock_.elapsed() >= kHistoryPlotPeriod_ms)) {
+  const bool history = panels_.plots != nullptr && due(history_plot_clock_, kHistoryPlotPeriod_ms);
+  if (history) {
     panels_.plots->set_history(run_->records());
     history_plot_clock_.restart();
   }
-  const double plots_ms = t.nsecsElapsed() * 1e-6;
-  if (run_panel_->follow_latest()) draw_frame(*frame);
+  if (run_panel_->follow_latest()) {
+    pending_frame_ = frame;
+    // One draw per period: a frame arriving sooner waits for the timer (and may be replaced).
+    if (!draw_timer_->isActive()) {
+      const qint64 since = scene_clock_.isValid() ? scene_clock_.elapsed() : kScenePeriod_ms;
+      draw_timer_->start(static_cast<int>(std::max<qint64>(0, kScenePeriod_ms - since)));
+    }
+  }
   if (profile) {
-    std::fprintf(stderr, "frame %d: progress+history plot %.1f ms, scene+Cp plot %.1f ms\n", record.step, plots_ms,
-                 t.nsecsElapsed() * 1e-6 - plots_ms);
+    std::fprintf(stderr, "frame %d: progress%s %.1f ms\n", record.step, history ? "+history plot" : "",
+                 t.nsecsElapsed() * 1e-6);
+  }
+}
+
+void MainWindow::draw_pending_frame() {
+  draw_timer_->stop();
+  if (auto frame = std::exchange(pending_frame_, nullptr)) {
+    shown_frame_ = frame;
+    draw_frame(*frame, false);
   }
 }
 
 void MainWindow::show_frame(int index) {
-  if (auto frame = run_->frame(index)) draw_frame(*frame);
+  draw_timer_->stop();
+  pending_frame_.reset();
+  if (auto frame = run_->frame(index)) {
+    shown_frame_ = frame;
+    draw_frame(*frame);
+  }
 }
 
-void MainWindow::draw_frame(const RunFrame& frame) {
+void MainWindow::redraw_shown_frame() {
+  if (showing_run_ && shown_frame_) draw_frame(*shown_frame_, false);
+}
+
+void MainWindow::draw_frame(const RunFrame& frame, bool force_plots) {
+  static const bool profile = qEnvironmentVariableIsSet("TELLTALE_PROFILE_FRAMES");
+  QElapsedTimer t;
+  t.start();
   viz::SceneContent scene = frame.scene;
-  if (run_range_) scene.sail_range = run_range_;
+  colour_range_.apply(scene);
   const bool first = !showing_run_;
   show_content(scene, false);
-  show_overlays(frame);
   showing_run_ = true;
+  scene_clock_.restart();
   if (first) scene_->apply_view(viz::ViewPreset::kReset);  // the wakes extend the picture
-  if (panels_.plots != nullptr) panels_.plots->set_snapshot(frame.snapshot);
+  const double scene_ms = t.nsecsElapsed() * 1e-6;
+  if (panels_.plots != nullptr) {
+    if (force_plots || due(plot_clock_, kPlotPeriod_ms)) {
+      panels_.plots->set_snapshot(frame.snapshot);
+      plot_clock_.restart();
+      unplotted_.reset();
+    } else {
+      unplotted_ = frame.snapshot;
+    }
+  }
+  if (profile) {
+    std::fprintf(stderr, "draw step %d: scene %.1f ms, Cp plot + stripes %.1f ms\n", frame.snapshot->record.step,
+                 scene_ms, t.nsecsElapsed() * 1e-6 - scene_ms);
+  }
 }
 
 }  // namespace telltale::app

@@ -12,11 +12,14 @@
 #include <QTest>
 #include <QTimer>
 #include <algorithm>
+#include <optional>
 
 #include "app/gui/main_window.h"
 #include "app/gui/run/run_controller.h"
 #include "app/gui/run/run_panel.h"
+#include "tests/app/event_profile.h"
 #include "tests/app/qt_test_app.h"
+#include "viz/colour_range.h"
 #include "viz/scene.h"
 #include "viz/vtk_view_widget.h"
 
@@ -78,13 +81,15 @@ TEST(RunInWindow, FramesArriveCancelStopsSliderReplays) {
 }
 
 // Issue 6 asks for the GUI to stay responsive during a run (target: event-loop delay
-// under 50 ms at the 95th percentile). Measured here and printed, not asserted: a
-// wall-clock bound would make the test depend on the machine's load (common.md).
+// under 50 ms at the 95th percentile). Measured here over the default example's whole
+// run (the sloop, ~80 coupled steps) and printed, not asserted: a wall-clock bound would
+// make the test depend on the machine's load (common.md).
 TEST(RunInWindow, WholeDefaultRunWithEventLoopDelayMeasured) {
   test::qt_app();
   MainWindow w;
   w.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  ASSERT_TRUE(w.open_project(QStringLiteral(TELLTALE_SOURCE_DIR "/resources/examples/default-sloop.json")));
   RunController* run = w.run_controller();
   QSignalSpy finished(run, &RunController::finished);
   std::vector<double> delays_ms;
@@ -97,24 +102,45 @@ TEST(RunInWindow, WholeDefaultRunWithEventLoopDelayMeasured) {
     delays_ms.push_back(std::max(0.0, elapsed - kPeriod_ms));  // lateness of this tick
     clock.restart();
   });
+  const long painted_before = w.view()->frames_painted();
+  std::optional<telltale::test::EventProfile> events;  // TELLTALE_PROFILE_EVENTS=1: where the GUI thread's time goes
+  if (qEnvironmentVariableIsSet("TELLTALE_PROFILE_EVENTS")) events.emplace();
   ASSERT_TRUE(w.start_run());
+  QElapsedTimer run_clock;
+  run_clock.start();
   clock.start();
   probe.start(kPeriod_ms);
   wait_until([&] { return finished.count() == 1; });
   probe.stop();
+  const double run_s = run_clock.nsecsElapsed() * 1e-9;
+  if (events) events->print();
   const auto termination = finished.at(0).at(0).value<coupling::Termination>();
   EXPECT_TRUE(termination == coupling::Termination::kConverged || termination == coupling::Termination::kStepLimit)
       << finished.at(0).at(1).toString().toStdString();
   EXPECT_EQ(run->frame_count(), run->records().size() > 0 ? static_cast<int>(run->records().size()) : -1);
+  // The colour scale by default: the 2nd-98th percentiles of the step shown, said on the bar.
+  const auto& content = w.scene().content();
+  ASSERT_FALSE(content.sails.empty());
+  EXPECT_EQ(content.range_note, "clipped 2-98 %");
+  const auto want = viz::percentile_range(content.sails, 2.0, 98.0);
+  ASSERT_TRUE(want.has_value() && w.scene().colour_range().has_value());
+  EXPECT_EQ(w.scene().colour_range()->min, want->min);
+  EXPECT_EQ(w.scene().colour_range()->max, want->max);
+  EXPECT_GT(want->min, viz::data_range(content.sails)->min);  // the luff suction peak is clipped
+  // The last step is what the view shows once the run has ended.
+  EXPECT_EQ(content.sails[0].scalar.values, run->frame(run->frame_count() - 1)->scene.sails[0].scalar.values);
   if (delays_ms.size() < 2) {  // the run ended before the probe ticked twice: nothing to report
     std::cout << "event-loop delay: fewer than 2 probe ticks during the run\n";
     return;
   }
   std::sort(delays_ms.begin(), delays_ms.end());
   const auto pct = [&](double p) { return delays_ms[static_cast<size_t>(p * (delays_ms.size() - 1))]; };
-  std::cout << "run: " << run->frame_count() << " steps, " << finished.at(0).at(1).toString().toStdString()
-            << "\nevent-loop delay over " << delays_ms.size() << " ticks: median " << pct(0.5) << " ms, p95 "
-            << pct(0.95) << " ms, max " << delays_ms.back() << " ms\n";
+  const auto late = std::count_if(delays_ms.begin(), delays_ms.end(), [](double d) { return d > 50.0; });
+  std::cout << "run: " << run->frame_count() << " steps in " << run_s << " s, "
+            << finished.at(0).at(1).toString().toStdString() << "\n3-D view painted "
+            << w.view()->frames_painted() - painted_before << " times\nevent-loop delay over " << delays_ms.size()
+            << " ticks of " << kPeriod_ms << " ms: median " << pct(0.5) << " ms, p95 " << pct(0.95) << " ms, max "
+            << delays_ms.back() << " ms; " << late << " ticks later than 50 ms\n";
 }
 
 TEST(RunInWindow, InvalidCaseIsRefusedWithTheReason) {

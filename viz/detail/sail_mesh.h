@@ -14,7 +14,22 @@ namespace telltale::viz::detail {
 /// cell data as its location says, named "scalar".
 vtkSmartPointer<vtkPolyData> make_surface_polydata(const SurfaceLayer& layer);
 
+/// What must match for update_surface_polydata: grid size, scalar presence and location.
+struct LayerTopology {
+  int ni = 0, nj = 0;
+  bool scalar = false;
+  ScalarLocation location = ScalarLocation::kNode;
+  bool operator==(const LayerTopology&) const = default;
+};
+LayerTopology topology_of(const SurfaceLayer& layer);
+
+/// Overwrites the points and scalar values of `poly` (made by make_surface_polydata for
+/// a layer of the same topology) in place: no new cells, arrays or pipeline objects.
+void update_surface_polydata(vtkPolyData* poly, const SurfaceLayer& layer);
+
 /// A 256-entry lookup table for the map over [range.min, range.max].
 vtkSmartPointer<vtkLookupTable> make_lookup_table(ColourMap map, const ScalarRange& range);
+/// Writes the map's 256 colours into `lut` (its range is left as it is).
+void fill_lookup_table(vtkLookupTable* lut, ColourMap map);
 
 }  // namespace telltale::viz::detail

@@ -1,0 +1,96 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// MainWindow: View > Colour scale, the sails' colour range during a run: clipped to the
+// 2nd-98th percentiles of the shown step (default), growing over the run, or fixed.
+#include <QActionGroup>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QLabel>
+#include <QMenu>
+#include <QStatusBar>
+
+#include "app/gui/main_window.h"
+
+namespace telltale::app {
+
+namespace {
+
+// Asks for a fixed range; false when cancelled. The dialog refuses min >= max.
+bool ask_fixed_range(QWidget* parent, viz::ScalarRange& range) {
+  QDialog dialog(parent);
+  dialog.setWindowTitle(QObject::tr("Fixed colour range"));
+  auto* lo = new QDoubleSpinBox;
+  auto* hi = new QDoubleSpinBox;
+  for (QDoubleSpinBox* box : {lo, hi}) {
+    box->setRange(-1000.0, 1000.0);  // |Cp| beyond a few hundred is no sail flow
+    box->setDecimals(3);
+    box->setSingleStep(0.1);
+  }
+  lo->setObjectName(QStringLiteral("colour.fixed.min"));
+  hi->setObjectName(QStringLiteral("colour.fixed.max"));
+  lo->setValue(range.min);
+  hi->setValue(range.max);
+  auto* problem = new QLabel;
+  problem->setStyleSheet(QStringLiteral("color: #b00020"));
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
+  auto* form = new QFormLayout(&dialog);
+  form->addRow(QObject::tr("Minimum (first colour)"), lo);
+  form->addRow(QObject::tr("Maximum (last colour)"), hi);
+  form->addRow(problem);
+  form->addRow(buttons);
+  QObject::connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+  QObject::connect(buttons, &QDialogButtonBox::accepted, &dialog, [&] {
+    if (lo->value() < hi->value()) {
+      dialog.accept();
+      return;
+    }
+    problem->setText(QObject::tr("minimum = %1, maximum = %2: the minimum must be below the maximum")
+                         .arg(lo->value())
+                         .arg(hi->value()));
+  });
+  if (dialog.exec() != QDialog::Accepted) return false;
+  range = {lo->value(), hi->value()};
+  return true;
+}
+
+}  // namespace
+
+void MainWindow::build_colour_menu(QMenu* view) {
+  QMenu* menu = view->addMenu(tr("&Colour scale"));
+  menu->setObjectName(QStringLiteral("menu.colour_scale"));
+  auto* group = new QActionGroup(menu);
+  const viz::RangeSettings defaults;
+  auto add = [&](const QString& text, const char* name, viz::RangeMode mode) {
+    QAction* a = menu->addAction(text);
+    a->setObjectName(QString::fromLatin1(name));
+    a->setCheckable(true);
+    a->setChecked(mode == defaults.mode);
+    group->addAction(a);
+    return a;
+  };
+  QAction* clipped = add(tr("Clipped to the %1-%2 %% percentiles").arg(defaults.low_pct).arg(defaults.high_pct),
+                         "action.colour.clipped", viz::RangeMode::kClipped);
+  QAction* growing = add(tr("Growing over the run"), "action.colour.growing", viz::RangeMode::kGrowing);
+  QAction* fixed = add(tr("Fixed range…"), "action.colour.fixed", viz::RangeMode::kFixed);
+  auto set_mode = [this](viz::RangeMode mode) {
+    viz::RangeSettings s = colour_range_.settings();
+    s.mode = mode;
+    colour_range_.set_settings(s);
+    redraw_shown_frame();
+    statusBar()->showMessage(tr("Colour scale: %1").arg(QString::fromStdString(viz::range_note(s))), 3000);
+  };
+  connect(clipped, &QAction::triggered, this, [set_mode] { set_mode(viz::RangeMode::kClipped); });
+  connect(growing, &QAction::triggered, this, [set_mode] { set_mode(viz::RangeMode::kGrowing); });
+  connect(fixed, &QAction::triggered, this, [this, set_mode, clipped, growing] {
+    viz::RangeSettings s = colour_range_.settings();
+    if (!ask_fixed_range(this, s.fixed)) {  // cancelled: the previous choice stays ticked
+      (s.mode == viz::RangeMode::kGrowing ? growing : clipped)->setChecked(s.mode != viz::RangeMode::kFixed);
+      return;
+    }
+    colour_range_.set_settings(s);
+    set_mode(viz::RangeMode::kFixed);
+  });
+}
+
+}  // namespace telltale::app
