@@ -16,32 +16,11 @@
 #include <optional>
 #include <vector>
 
-#include "coupling/case.h"
-
-namespace telltale::geometry {
-class MouldSurface;
-}
+#include "app/gui/editors/fibre_plan.h"
 
 namespace telltale::gui {
 
 class Document;
-using Vec2 = structure::Vec2;
-
-/// The fibres of a preset, expanded exactly as the solver does (coupling/sail_model.cpp).
-std::vector<structure::Fibre> expand_layout(const coupling::FibreLayout& layout);
-
-/// (u, v) <-> flat plan (x aft, z up) [m] of a sail.
-class Planform {
- public:
-  /// std::nullopt when the plan cannot be built (an invalid plan).
-  static std::optional<Planform> of(const geometry::SailPlan& plan);
-  QPointF xz(const Vec2& uv) const;
-  /// The (u, v) whose flat-plan point is nearest `xz` (Newton on the map, clamped to [0,1]^2).
-  Vec2 uv(const QPointF& xz) const;
-
- private:
-  std::shared_ptr<const geometry::MouldSurface> mould_;
-};
 
 class FibreCanvas : public QWidget {
   Q_OBJECT

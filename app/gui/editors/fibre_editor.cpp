@@ -70,9 +70,9 @@ FibreEditor::FibreEditor(Document* doc, QWidget* parent) : QWidget(parent), doc_
   auto* column = new QWidget;
   column->setLayout(side);
   column->setMaximumWidth(340);
-  auto* layout = new QHBoxLayout(this);
-  layout->addWidget(column);
-  layout->addWidget(canvas_, 1);
+  layout_ = new QBoxLayout(QBoxLayout::LeftToRight, this);
+  layout_->addWidget(column);
+  layout_->addWidget(canvas_, 1);
 
   connect(sails_, &QComboBox::currentIndexChanged, this, [this](int k) {
     if (updating_ || k < 0) return;
@@ -128,6 +128,13 @@ int FibreEditor::free_count() const {
 }
 
 QString FibreEditor::message() const { return message_->text(); }
+
+void FibreEditor::resizeEvent(QResizeEvent* e) {
+  // Side by side when there is room, the plan under the list in a narrow dock.
+  constexpr int kSideBySide_px = 760;
+  layout_->setDirection(width() >= kSideBySide_px ? QBoxLayout::LeftToRight : QBoxLayout::TopToBottom);
+  QWidget::resizeEvent(e);
+}
 
 bool FibreEditor::edit(const QString& text, const std::function<void(io::Project&)>& change, const QString& key) {
   QString error;

@@ -11,6 +11,7 @@
 #include "app/gui/editors/item_ref.h"
 #include "io/project.h"
 
+class QBoxLayout;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
@@ -41,6 +42,9 @@ class FibreEditor : public QWidget {
   /// The last refusal of a button or the free-fibre strength (empty if accepted).
   QString message() const;
 
+ protected:
+  void resizeEvent(QResizeEvent* e) override;
+
  private:
   void refresh();
   void show_selection();
@@ -59,6 +63,7 @@ class FibreEditor : public QWidget {
   QDoubleSpinBox* free_strength_ = nullptr;
   QLabel* message_ = nullptr;
   FibreCanvas* canvas_ = nullptr;
+  QBoxLayout* layout_ = nullptr;
   bool updating_ = false;
 };
 
