@@ -227,8 +227,8 @@ void Runner::apply_trim(const std::vector<SailTrim>& trims, const geometry::RigA
     m.build_sails();  // new moulds, membranes on them
     if (start == TrimStart::kCarryShape)
       for (size_t k = 0; k < m.sails.size(); ++k)
-        m.sails[k].set_flying_shape(carry_deflection(old[k].structures_grid().grid, old[k].membrane().current(),
-                                                     m.sails[k].structures_grid().grid));
+        m.sails[k].set_flying_shape(carry_deflection(
+            old[k].structures_grid().grid, old[k].membrane().current(), m.sails[k].structures_grid().grid));
   } catch (...) {
     m.c = std::move(previous);
     m.sails = std::move(old);
@@ -242,7 +242,8 @@ void Runner::apply_trim(const std::vector<SailTrim>& trims, const geometry::RigA
     m.solver->set_onset_flow(m.flow);
   }
   if (m.c.kind == AnalysisKind::kCoupled)
-    m.relax_start = std::max(m.c.coupling.relaxation_start_step, m.step + 1 + std::max(0, restart_relaxation_after));
+    m.relax_start =
+        std::max(m.c.coupling.relaxation_start_step, m.step + 1 + std::max(0, restart_relaxation_after));
   m.summary.relaxation_start_step = m.relax_start;
   m.summary.convergence_criteria = m.criteria();
   m.converged = false;

@@ -35,15 +35,17 @@ std::vector<Vec3> carry_deflection(const StructuredGrid& old_mould, const Struct
   if (!same(old_mould) || !same(old_current) || !same(new_mould) || new_mould.ni < 2 || new_mould.nj < 2)
     throw std::invalid_argument("carry_deflection: grids of " + std::to_string(old_mould.ni) + " x " +
                                 std::to_string(old_mould.nj) + ", " + std::to_string(old_current.ni) + " x " +
-                                std::to_string(old_current.nj) + " and " + std::to_string(new_mould.ni) + " x " +
-                                std::to_string(new_mould.nj) + " nodes: they must be equal and at least 2 x 2");
+                                std::to_string(old_current.nj) + " and " + std::to_string(new_mould.ni) +
+                                " x " + std::to_string(new_mould.nj) +
+                                " nodes: they must be equal and at least 2 x 2");
   std::vector<Vec3> out(new_mould.points_gff_m.size());
   for (int j = 0; j < new_mould.nj; ++j)
     for (int i = 0; i < new_mould.ni; ++i) {
       const Vec3 d = old_current.at(i, j) - old_mould.at(i, j);
       Eigen::Matrix3d f_old, f_new;
       const bool ok = local_frame(old_mould, i, j, f_old) && local_frame(new_mould, i, j, f_new);
-      out[static_cast<size_t>(j * new_mould.ni + i)] = new_mould.at(i, j) + (ok ? Vec3(f_new * (f_old.transpose() * d)) : d);
+      out[static_cast<size_t>(j * new_mould.ni + i)] =
+          new_mould.at(i, j) + (ok ? Vec3(f_new * (f_old.transpose() * d)) : d);
     }
   return out;
 }

@@ -100,6 +100,8 @@ void export_cad(const std::filesystem::path& path, const std::vector<NamedGrid>&
 void write_cad_names(const std::filesystem::path& path, const std::vector<NamedGrid>& sails,
                      const std::string& cad_file_name) {
   auto xyz = [](const Vec3& p) { return nlohmann::json::array({p.x(), p.y(), p.z()}); };
+  const std::string ext = std::filesystem::path(cad_file_name).extension().string();
+  const bool step = ext == ".step" || ext == ".stp" || ext == ".STEP" || ext == ".STP";
   nlohmann::json doc = {{"format", "telltale-cad-names"}, {"version", 1}, {"cad_file", cad_file_name},
                         {"units", "m (GFF); the CAD file itself is in mm"}, {"faces", nlohmann::json::array()}};
   for (size_t k = 0; k < sails.size(); ++k) {
@@ -110,6 +112,12 @@ void write_cad_names(const std::filesystem::path& path, const std::vector<NamedG
                                        {"head", "v = v_max"}}},
                             {"corners", {{"tack", xyz(g.at(0, 0))}, {"clew", xyz(g.at(g.ni - 1, 0))},
                                          {"head", xyz(g.at(0, g.nj - 1))}, {"peak", xyz(g.at(g.ni - 1, g.nj - 1))}}}});
+    if (step) {  // the entity names export_cad wrote into the STEP file (cad_export.h)
+      nlohmann::json& n = doc["faces"].back()["step_names"];
+      n["face"] = sails[k].name;
+      for (const char* e : {"luff", "leech", "foot", "head"}) n["edges"][e] = sails[k].name + ".edge." + e;
+      for (const char* c : {"tack", "clew", "head", "peak"}) n["corners"][c] = sails[k].name + ".corner." + c;
+    }
   }
   write_file_atomic(path, doc.dump(2) + "\n");
 }

@@ -23,6 +23,7 @@ void export_cad(const std::filesystem::path& path, const std::vector<NamedGrid>&
 /// STEP: the names below are also written into the file (read_step_names). IGES: no names.
 /// JSON side file naming each face's edges and corners: luff (u = 0), leech (u = 1),
 /// foot (v = 0), head (v = 1); tack, clew, head and peak corners with GFF coordinates [m].
+/// For a STEP file (.step / .stp) each face also lists "step_names": the entity names below.
 void write_cad_names(const std::filesystem::path& path, const std::vector<NamedGrid>& sails,
                      const std::string& cad_file_name);
 
@@ -32,10 +33,10 @@ void write_cad_names(const std::filesystem::path& path, const std::vector<NamedG
 /// (names of the EDGE_CURVE / VERTEX_POINT entities).
 enum class CadShapeKind { kFace, kEdge, kVertex, kOther };
 struct CadNamedShape {
-  std::string part;                  ///< name of the top-level shape (the sail)
-  std::string name;                  ///< the entity's own name (= part for the sail's face)
+  std::string part;  ///< name of the top-level shape (the sail)
+  std::string name;  ///< the entity's own name (= part for the sail's face)
   CadShapeKind kind = CadShapeKind::kOther;
-  Vec3 point_gff_m = Vec3::Zero();   ///< vertex: its point; edge: its mid point; face: S(u_mid, v_mid)
+  Vec3 point_gff_m = Vec3::Zero();        ///< vertex: its point; edge: its mid point; face: S(u_mid, v_mid)
   double max_deviation_m = std::nan("");  ///< face: largest distance [m] of the check points, NaN if none
 };
 

@@ -3,11 +3,11 @@
 // PRODUCT name) with sub-shape labels for the four edges and the four corners, written by
 // STEPCAFControl_Writer with "write.stepcaf.subshapes.name" on (the names become the names
 // of the EDGE_CURVE and VERTEX_POINT entities) and read back by STEPCAFControl_Reader.
+#include <BRepAdaptor_Curve.hxx>
 #include <BRepTools.hxx>
 #include <BRep_Tool.hxx>
-#include <BRepAdaptor_Curve.hxx>
-#include <GeomAPI_ProjectPointOnSurf.hxx>
 #include <Geom2d_Curve.hxx>
+#include <GeomAPI_ProjectPointOnSurf.hxx>
 #include <Geom_Surface.hxx>
 #include <IFSelect_ReturnStatus.hxx>
 #include <Interface_Static.hxx>
@@ -61,13 +61,15 @@ std::string name_of(const TDF_Label& l) {
   return TCollection_AsciiString(n->Get(), '?').ToCString();
 }
 
-Vec3 gff(const gp_Pnt& p) { return Vec3(p.X(), p.Y(), p.Z()) / kMmPerM; }
+Vec3 gff(const gp_Pnt& p) {
+  return Vec3(p.X(), p.Y(), p.Z()) / kMmPerM;
+}
 
 // Which side of the (u, v) parameter rectangle a point lies on: 0 u_min (luff),
 // 1 u_max (leech), 2 v_min (foot), 3 v_max (head).
 int nearest_side(double u, double v, double u0, double u1, double v0, double v1) {
-  const double d[4] = {std::abs(u - u0) / (u1 - u0), std::abs(u - u1) / (u1 - u0), std::abs(v - v0) / (v1 - v0),
-                       std::abs(v - v1) / (v1 - v0)};
+  const double d[4] = {std::abs(u - u0) / (u1 - u0), std::abs(u - u1) / (u1 - u0),
+                       std::abs(v - v0) / (v1 - v0), std::abs(v - v1) / (v1 - v0)};
   int best = 0;
   for (int k = 1; k < 4; ++k)
     if (d[k] < d[best]) best = k;
@@ -96,14 +98,16 @@ bool write_named_step(const std::filesystem::path& path, const std::vector<Named
       const Handle(Geom2d_Curve) pc = BRep_Tool::CurveOnSurface(e, face, f, l);
       if (pc.IsNull()) continue;
       const gp_Pnt2d mid = pc->Value(0.5 * (f + l));
-      set_name(st->AddSubShape(label, e), sail + ".edge." + kEdges[nearest_side(mid.X(), mid.Y(), u0, u1, v0, v1)]);
+      set_name(st->AddSubShape(label, e),
+               sail + ".edge." + kEdges[nearest_side(mid.X(), mid.Y(), u0, u1, v0, v1)]);
     }
     TopTools_IndexedMapOfShape vertices;
     TopExp::MapShapes(face, TopAbs_VERTEX, vertices);
     for (int n = 1; n <= vertices.Extent(); ++n) {
       const TopoDS_Vertex& v = TopoDS::Vertex(vertices(n));
       const gp_Pnt2d p = BRep_Tool::Parameters(v, face);
-      const bool leech = std::abs(p.X() - u1) < std::abs(p.X() - u0), top = std::abs(p.Y() - v1) < std::abs(p.Y() - v0);
+      const bool leech = std::abs(p.X() - u1) < std::abs(p.X() - u0),
+                 top = std::abs(p.Y() - v1) < std::abs(p.Y() - v0);
       const char* corner = top ? (leech ? "peak" : "head") : (leech ? "clew" : "tack");
       set_name(st->AddSubShape(label, v), sail + ".corner." + corner);
     }
@@ -124,7 +128,8 @@ std::vector<CadNamedShape> read_step_names(const std::filesystem::path& path,
     XdeDocument x;
     STEPCAFControl_Reader r;  // registers the read.stepcaf.* parameters
     if (!Interface_Static::SetIVal("read.stepcaf.subshapes.name", 1))
-      throw IoError("OpenCASCADE has no read.stepcaf.subshapes.name parameter: the STEP names cannot be read");
+      throw IoError(
+          "OpenCASCADE has no read.stepcaf.subshapes.name parameter: the STEP names cannot be read");
     r.SetNameMode(Standard_True);
     if (r.ReadFile(path.c_str()) != IFSelect_RetDone || !r.Transfer(x.doc))
       throw IoError("cannot read STEP file '" + path.string() + "' with STEPCAFControl_Reader");
@@ -155,9 +160,11 @@ std::vector<CadNamedShape> read_step_names(const std::filesystem::path& path,
           if (const auto it = check_points.find(n.name); it != check_points.end()) {
             n.max_deviation_m = 0.0;
             for (const Vec3& p : it->second) {
-              GeomAPI_ProjectPointOnSurf proj(gp_Pnt(p.x() * kMmPerM, p.y() * kMmPerM, p.z() * kMmPerM), surf);
-              n.max_deviation_m = proj.NbPoints() == 0 ? HUGE_VAL
-                                                        : std::max(n.max_deviation_m, proj.LowerDistance() / kMmPerM);
+              GeomAPI_ProjectPointOnSurf proj(gp_Pnt(p.x() * kMmPerM, p.y() * kMmPerM, p.z() * kMmPerM),
+                                              surf);
+              n.max_deviation_m = proj.NbPoints() == 0
+                                      ? HUGE_VAL
+                                      : std::max(n.max_deviation_m, proj.LowerDistance() / kMmPerM);
             }
           }
         }

@@ -61,13 +61,14 @@ void Membrane::set_positions(const std::vector<Vec3>& positions) {
   const size_t n = static_cast<size_t>(model_->node_count());
   Validator v;
   v.require(positions.size() == n, "set_positions: positions_gff_m has " + std::to_string(positions.size()) +
-                                       " entries, violated constraint: one per node = " + std::to_string(n) + " (" +
-                                       std::to_string(model_->mould.ni) + " x " + std::to_string(model_->mould.nj) + ")");
+                                       " entries, violated constraint: one per node = " + std::to_string(n) +
+                                       " (" + std::to_string(model_->mould.ni) + " x " +
+                                       std::to_string(model_->mould.nj) + ")");
   for (size_t k = 0; k < positions.size() && v.ok(); ++k)
     if (!positions[k].allFinite()) {
       std::ostringstream os;
-      os << "set_positions: positions_gff_m[" << k << "] = (" << positions[k].x() << ", " << positions[k].y() << ", "
-         << positions[k].z() << "), violated constraint: finite coordinates";
+      os << "set_positions: positions_gff_m[" << k << "] = (" << positions[k].x() << ", " << positions[k].y()
+         << ", " << positions[k].z() << "), violated constraint: finite coordinates";
       v.require(false, os.str());
     }
   v.throw_if_any();

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "../structure/structure_test_util.h"
 #include "coupling/runner.h"
 #include "coupling/shape_carry.h"
-#include "../structure/structure_test_util.h"
 #include "test_cases.h"
 
 namespace telltale::coupling {
@@ -54,14 +54,18 @@ TEST(ApplyTrim, ZeroChangeContinuesWithoutAJump) {
   const Snapshot s1 = r.snapshot();
   // Same mould, same frames: the carried shape is the old one to rounding.
   for (size_t k = 0; k < s0.sails[0].structure.positions.points_gff_m.size(); ++k)
-    ASSERT_LT((s1.sails[0].structure.positions.points_gff_m[k] - s0.sails[0].structure.positions.points_gff_m[k]).norm(),
-              1e-12) << "node " << k;
+    ASSERT_LT(
+        (s1.sails[0].structure.positions.points_gff_m[k] - s0.sails[0].structure.positions.points_gff_m[k])
+            .norm(),
+        1e-12)
+        << "node " << k;
   const StepRecord after = r.advance();
   ASSERT_EQ(after.phase, Phase::kCoupled);
-  const double df = (after.total.force_gff_N - before.total.force_gff_N).norm() / before.total.force_gff_N.norm();
-  std::printf("zero trim change: force change %.2e (tolerance %.0e), first shape change %.2e m (tolerance %.2e m)\n",
-              df, c.coupling.force_tolerance_rel, after.shape_change_m,
-              c.coupling.shape_tolerance_rel * 10.0);
+  const double df =
+      (after.total.force_gff_N - before.total.force_gff_N).norm() / before.total.force_gff_N.norm();
+  std::printf(
+      "zero trim change: force change %.2e (tolerance %.0e), first shape change %.2e m (tolerance %.2e m)\n",
+      df, c.coupling.force_tolerance_rel, after.shape_change_m, c.coupling.shape_tolerance_rel * 10.0);
   // The converged state is an equilibrium: continuing it must stay within the run's own criteria.
   EXPECT_LT(df, c.coupling.force_tolerance_rel);
   EXPECT_LT(after.shape_change_m, c.coupling.shape_tolerance_rel * 10.0);  // x luff length (10 m)
@@ -89,16 +93,18 @@ TEST(ApplyTrim, SheetingChangeCarriesTheFlyingShapeAndConvergesSooner) {
   EXPECT_EQ(max_of(restarted.snapshot().sails[0].node_deflection_m), 0.0);  // from the mould
   const int n_carried = steps_to_converge(carried);
   const int n_restarted = steps_to_converge(restarted);
-  std::printf("sheeting +%.0f deg: converged %d steps after the trim with the carried shape, %d from the mould; "
-              "max deflection %.4f m before, %.4f m right after the trim\n",
-              kDelta, n_carried, n_restarted, d0, d1);
+  std::printf(
+      "sheeting +%.0f deg: converged %d steps after the trim with the carried shape, %d from the mould; "
+      "max deflection %.4f m before, %.4f m right after the trim\n",
+      kDelta, n_carried, n_restarted, d0, d1);
   EXPECT_LT(n_carried, n_restarted);
   // A larger sheeting angle eases the sail (the leech moves to leeward, 2 deg less incidence):
   // the converged force drops, whichever way the membrane started.
   const double f_before = before.record.total.force_gff_N.norm();
   const double f_carried = carried.summary().history.back().total.force_gff_N.norm();
   const double f_restarted = restarted.summary().history.back().total.force_gff_N.norm();
-  std::printf("force %.1f N before, %.1f N after (carried), %.1f N (from the mould)\n", f_before, f_carried, f_restarted);
+  std::printf("force %.1f N before, %.1f N after (carried), %.1f N (from the mould)\n", f_before, f_carried,
+              f_restarted);
   EXPECT_LT(f_carried, f_before);
   // The same equilibrium both ways: the criteria bound the per-step change (1e-3), and the
   // remaining drift of a converging tail is a few of those steps, hence 5e-3.
@@ -115,7 +121,8 @@ TEST(ApplyTrim, CamberChangeKeepsTheLocalDeflection) {
   // deflection (from the new, flatter mould) keeps its size node by node: local frames are
   // orthonormal.
   for (size_t k = 0; k < before.sails[0].node_deflection_m.size(); ++k)
-    ASSERT_NEAR(after.sails[0].node_deflection_m[k], before.sails[0].node_deflection_m[k], 1e-9) << "node " << k;
+    ASSERT_NEAR(after.sails[0].node_deflection_m[k], before.sails[0].node_deflection_m[k], 1e-9)
+        << "node " << k;
   const RunSummary s = r.run();
   EXPECT_EQ(s.termination, Termination::kConverged) << s.message;
 }
@@ -150,7 +157,9 @@ TEST(SetPositions, WrongSizeOrNonFiniteIsRefusedAndLeavesTheShape) {
   HeldSquare h;
   structure::Membrane m(h.mould, h.spec);
   std::string e = error_of(m, std::vector<Vec3>(3, Vec3::Zero()));
-  EXPECT_NE(e.find("positions_gff_m has 3 entries, violated constraint: one per node = 49 (7 x 7)"), std::string::npos) << e;
+  EXPECT_NE(e.find("positions_gff_m has 3 entries, violated constraint: one per node = 49 (7 x 7)"),
+            std::string::npos)
+      << e;
   std::vector<Vec3> x = h.mould.points_gff_m;
   x[10].y() = std::nan("");
   e = error_of(m, x);

@@ -2,6 +2,7 @@
 // The luff, leech, foot, head and corners named in the STEP file itself (issue 5), read back
 // with OpenCASCADE's XDE reader together with the surface.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cstdio>
@@ -9,6 +10,7 @@
 
 #include "geometry/mesh.h"
 #include "geometry/sail.h"
+#include "io/atomic_file.h"
 #include "io/cad_export.h"
 #include "test_util.h"
 
@@ -57,7 +59,8 @@ TEST(StepNames, EdgesCornersAndSurfaceSurviveTheRoundTrip) {
     EXPECT_LT(face->max_deviation_m, kTol);  // every grid point on the re-read surface
     std::printf("%s: largest distance of the check points to the re-read face %.2e m\n", sail.c_str(),
                 face->max_deviation_m);
-    const Vec3 tack = g.at(0, 0), clew = g.at(g.ni - 1, 0), head = g.at(0, g.nj - 1), peak = g.at(g.ni - 1, g.nj - 1);
+    const Vec3 tack = g.at(0, 0), clew = g.at(g.ni - 1, 0), head = g.at(0, g.nj - 1),
+               peak = g.at(g.ni - 1, g.nj - 1);
     const std::map<std::string, Vec3> corners{{"tack", tack}, {"clew", clew}, {"head", head}, {"peak", peak}};
     for (const auto& [corner, p] : corners) {
       const CadNamedShape* v = find(named, sail + ".corner." + corner);
@@ -82,6 +85,19 @@ TEST(StepNames, EdgesCornersAndSurfaceSurviveTheRoundTrip) {
   }
   // One face and its 4 edges and 4 corners per sail, nothing else named.
   EXPECT_EQ(named.size(), 2u * 9u);
+  // The JSON side file (kept for tools that do not read STEP names) lists the same names.
+  write_cad_names(dir / "sails.step.names.json", {{"main", main}, {"jib", jib}}, "sails.step");
+  const auto side = nlohmann::json::parse(read_file(dir / "sails.step.names.json"));
+  for (const auto& f : side["faces"]) {
+    EXPECT_NE(find(named, f["step_names"]["face"].get<std::string>()), nullptr);
+    for (const auto& [key, name] : f["step_names"]["edges"].items())
+      EXPECT_NE(find(named, name.get<std::string>()), nullptr) << key;
+    for (const auto& [key, name] : f["step_names"]["corners"].items())
+      EXPECT_NE(find(named, name.get<std::string>()), nullptr) << key;
+  }
+  write_cad_names(dir / "sails.igs.names.json", {{"main", main}}, "sails.igs");  // IGES: no names in the file
+  EXPECT_FALSE(
+      nlohmann::json::parse(read_file(dir / "sails.igs.names.json"))["faces"][0].contains("step_names"));
 }
 
 }  // namespace

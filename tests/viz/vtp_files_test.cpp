@@ -67,21 +67,25 @@ void expect_same(const PolyData& d, vtkPolyData* v, double rel_tol, const std::s
   for (size_t k = 0; k < d.points.size(); ++k) {
     double p[3];
     v->GetPoint(static_cast<vtkIdType>(k), p);
-    ASSERT_TRUE(near(p[0], d.points[k].x()) && near(p[1], d.points[k].y()) && near(p[2], d.points[k].z())) << "point " << k;
+    ASSERT_TRUE(near(p[0], d.points[k].x()) && near(p[1], d.points[k].y()) && near(p[2], d.points[k].z()))
+        << "point " << k;
   }
   // Connectivity of every cell, lines first then polygons (VTK's PolyData cell order).
-  auto check_cells = [&](vtkCellArray* cells, const std::vector<std::vector<int>>& expected, const char* kind) {
+  auto check_cells = [&](vtkCellArray* cells, const std::vector<std::vector<int>>& expected,
+                         const char* kind) {
     ASSERT_EQ(cells->GetNumberOfCells(), static_cast<vtkIdType>(expected.size())) << kind;
     vtkNew<vtkIdList> ids;
     for (size_t c = 0; c < expected.size(); ++c) {
       cells->GetCellAtId(static_cast<vtkIdType>(c), ids);
       ASSERT_EQ(ids->GetNumberOfIds(), static_cast<vtkIdType>(expected[c].size())) << kind << " " << c;
-      for (size_t n = 0; n < expected[c].size(); ++n) ASSERT_EQ(ids->GetId(static_cast<vtkIdType>(n)), expected[c][n]);
+      for (size_t n = 0; n < expected[c].size(); ++n)
+        ASSERT_EQ(ids->GetId(static_cast<vtkIdType>(n)), expected[c][n]);
     }
   };
   check_cells(v->GetLines(), d.lines, "line");
   check_cells(v->GetPolys(), d.polys, "polygon");
-  auto check_arrays = [&](vtkFieldData* fd, const std::vector<DataArray>& arrays, vtkIdType tuples, const char* where) {
+  auto check_arrays = [&](vtkFieldData* fd, const std::vector<DataArray>& arrays, vtkIdType tuples,
+                          const char* where) {
     ASSERT_EQ(fd->GetNumberOfArrays(), static_cast<int>(arrays.size())) << where;
     for (const auto& a : arrays) {
       vtkDataArray* va = fd->GetArray(a.name.c_str());
@@ -109,10 +113,11 @@ class RunFiles : public ::testing::Test {
     req.shape_formats = {ShapeFormat::kVtp};
     RunOutputWriter w(*dir_, req);
     runner_ = new coupling::Runner(coupling::testing::small_test2(2, 3));
-    const coupling::RunSummary s = runner_->run([&w](const coupling::StepRecord& rec, const coupling::Runner& r) {
-      w.on_step(rec, r);
-      return CallbackResult::kContinue;
-    });
+    const coupling::RunSummary s =
+        runner_->run([&w](const coupling::StepRecord& rec, const coupling::Runner& r) {
+          w.on_step(rec, r);
+          return CallbackResult::kContinue;
+        });
     w.finish(s, *runner_, {});
   }
   static void TearDownTestSuite() {
@@ -132,7 +137,8 @@ TEST_F(RunFiles, VtkReadsEveryPartOfTheLastStepAsWritten) {
   for (const auto& [name, data] : snapshot_parts(snap)) {
     ASSERT_FALSE(data.points.empty()) << name;
     std::printf("%s: %zu points, %zu lines, %zu polygons, %zu point arrays, %zu cell arrays\n", name.c_str(),
-                data.points.size(), data.lines.size(), data.polys.size(), data.point_data.size(), data.cell_data.size());
+                data.points.size(), data.lines.size(), data.polys.size(), data.point_data.size(),
+                data.cell_data.size());
     expect_same(data, read(*dir_ / "vtp" / ("step_00003_" + name + ".vtp")), 0.0, name + " (binary)");
   }
   EXPECT_EQ(messages.text(), "");
@@ -156,7 +162,8 @@ TEST_F(RunFiles, PvdListsExistingFilesForEveryStepAndPart) {
   const std::string pvd = ss.str();
   const std::regex entry(R"re(<DataSet timestep="([0-9.]+)" group="" part="([0-9]+)" file="([^"]+)"/>)re");
   int count = 0;
-  for (auto it = std::sregex_iterator(pvd.begin(), pvd.end(), entry); it != std::sregex_iterator(); ++it, ++count) {
+  for (auto it = std::sregex_iterator(pvd.begin(), pvd.end(), entry); it != std::sregex_iterator();
+       ++it, ++count) {
     const fs::path file = *dir_ / (*it)[3].str();
     EXPECT_TRUE(fs::exists(file)) << file;
     vtkSmartPointer<vtkPolyData> v = read(file);
