@@ -100,6 +100,7 @@ VtkViewWidget::~VtkViewWidget() {
 vtkRenderer* VtkViewWidget::renderer() const { return impl_->renderer; }
 vtkRenderWindow* VtkViewWidget::render_window() const { return impl_->window; }
 long VtkViewWidget::frames_painted() const { return impl_->frames; }
+double VtkViewWidget::last_render_ms() const { return impl_->last_render_ms; }
 QString VtkViewWidget::gl_problem() const { return impl_->problem; }
 void VtkViewWidget::request_render() { update(); }
 
@@ -149,7 +150,8 @@ void VtkViewWidget::paintGL() {
   t.start();
   // VTK reads the bound framebuffer at Start and blits into it at Frame.
   d.window->Render();
-  if (profile) std::fprintf(stderr, "paintGL: VTK render %.1f ms\n", t.nsecsElapsed() * 1e-6);
+  d.last_render_ms = t.nsecsElapsed() * 1e-6;
+  if (profile) std::fprintf(stderr, "paintGL: VTK render %.1f ms\n", d.last_render_ms);
   // VTK leaves alpha < 1 where it blended; Qt would composite the widget translucent.
   QOpenGLFunctions* f = context()->functions();
   f->glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);

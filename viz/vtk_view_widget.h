@@ -31,6 +31,8 @@ class VtkViewWidget : public QOpenGLWidget {
   vtkRenderWindow* render_window() const;
   /// Number of frames painted so far (for tests and the smoke harness).
   long frames_painted() const;
+  /// Wall time [ms] of the last paint's VTK render (callers pace their redraws by it).
+  double last_render_ms() const;
   /// Empty when the context is usable; otherwise why not (e.g. GL version too old).
   QString gl_problem() const;
 

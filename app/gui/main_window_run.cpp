@@ -19,6 +19,22 @@
 
 namespace telltale::app {
 
+namespace {
+
+// Pacing of a run's pictures on the GUI thread (issue 6; TELLTALE_PROFILE_FRAMES=1 prints
+// the costs): a VTK render takes 40-95 ms and a Qt Charts redraw 25-77 ms on llvmpipe, and
+// every repaint flushes the whole GL-composited window. So a run's frames are presented
+// at most every 0.2-1 s (the newest wins), the Cp plot redraws at most every 0.4 s and the
+// force history every 0.5 s; the end of a run presents the last of each.
+constexpr qint64 kMinPeriod_ms = 200;
+constexpr qint64 kMaxPeriod_ms = 1000;
+constexpr qint64 kPlotPeriod_ms = 400;
+constexpr qint64 kHistoryPlotPeriod_ms = 500;
+
+bool due(const QElapsedTimer& clock, qint64 period_ms) { return !clock.isValid() || clock.elapsed() >= period_ms; }
+
+}  // namespace
+
 void MainWindow::build_run_dock() {
   run_panel_ = new RunPanel;
   auto* dock = new QDockWidget(tr("Run"), this);
@@ -55,8 +71,10 @@ bool MainWindow::start_run() {
   draw_timer_->stop();
   pending_frame_.reset();
   unplotted_.reset();
+  arrived_frame_.reset();
   scene_clock_.invalidate();
   plot_clock_.invalidate();
+  draw_period_ms_ = kMinPeriod_ms;
   if (panels_.plots != nullptr) panels_.plots->clear();
   run_panel_->set_running(true, run_->max_steps());
   statusBar()->showMessage(tr("Running %1…").arg(doc_->display_name()));
@@ -78,50 +96,54 @@ QString forces_text(const coupling::StepRecord& r) {
       .arg(r.total.heeling_moment_Nm, 0, 'f', 0);
 }
 
-// Pacing of a run's pictures on the GUI thread (issue 6; TELLTALE_PROFILE_FRAMES=1 prints
-// the costs): a VTK render takes 40-95 ms and a Qt Charts redraw 25-77 ms on llvmpipe, so
-// the 3-D view draws at most 5 frames a second (the newest wins) and the plots redraw
-// every 0.4 s (the force history every 0.5 s); the end of a run draws the last of each.
-constexpr qint64 kScenePeriod_ms = 200;
-constexpr qint64 kPlotPeriod_ms = 400;
-constexpr qint64 kHistoryPlotPeriod_ms = 500;
-
-bool due(const QElapsedTimer& clock, qint64 period_ms) { return !clock.isValid() || clock.elapsed() >= period_ms; }
-
 }  // namespace
 
 void MainWindow::on_frame_ready(const std::shared_ptr<const RunFrame>& frame) {
-  static const bool profile = qEnvironmentVariableIsSet("TELLTALE_PROFILE_FRAMES");
-  QElapsedTimer t;
-  t.start();
-  const auto& record = frame->snapshot->record;
-  colour_range_.observe(frame->scene);
-  run_panel_->set_progress(record.step, QString::fromStdString(coupling::to_string(record.phase)), run_->frame_count(),
-                           forces_text(record));
-  const bool history = panels_.plots != nullptr && due(history_plot_clock_, kHistoryPlotPeriod_ms);
-  if (history) {
-    panels_.plots->set_history(run_->records());
-    history_plot_clock_.restart();
-  }
-  if (run_panel_->follow_latest()) {
-    pending_frame_ = frame;
-    // One draw per period: a frame arriving sooner waits for the timer (and may be replaced).
-    if (!draw_timer_->isActive()) {
-      const qint64 since = scene_clock_.isValid() ? scene_clock_.elapsed() : kScenePeriod_ms;
-      draw_timer_->start(static_cast<int>(std::max<qint64>(0, kScenePeriod_ms - since)));
-    }
-  }
-  if (profile) {
-    std::fprintf(stderr, "frame %d: progress%s %.1f ms\n", record.step, history ? "+history plot" : "",
-                 t.nsecsElapsed() * 1e-6);
+  colour_range_.observe(frame->scene);  // every frame, drawn or not
+  arrived_frame_ = frame;
+  if (run_panel_->follow_latest()) pending_frame_ = frame;
+  // One presentation per period: a frame arriving sooner waits for the timer (and may be replaced).
+  if (!draw_timer_->isActive()) {
+    const qint64 since = scene_clock_.isValid() ? scene_clock_.elapsed() : draw_period_ms_;
+    draw_timer_->start(static_cast<int>(std::max<qint64>(0, draw_period_ms_ - since)));
   }
 }
 
+// Everything a run shows, in one event-loop turn so that the window (composited with the
+// GL view) is flushed once: progress, force history (if due), 3-D view, Cp plot (if due).
 void MainWindow::draw_pending_frame() {
+  static const bool profile = qEnvironmentVariableIsSet("TELLTALE_PROFILE_FRAMES");
   draw_timer_->stop();
+  QElapsedTimer t;
+  t.start();
+  bool history = false;
+  if (auto frame = std::exchange(arrived_frame_, nullptr)) {
+    const auto& record = frame->snapshot->record;
+    // QProgressBar::setValue repaints at once (a window flush of its own): defer it to the turn's flush.
+    run_panel_->setUpdatesEnabled(false);
+    run_panel_->set_progress(record.step, QString::fromStdString(coupling::to_string(record.phase)),
+                             run_->frame_count(), forces_text(record));
+    run_panel_->setUpdatesEnabled(true);
+    history = panels_.plots != nullptr && due(history_plot_clock_, kHistoryPlotPeriod_ms);
+    if (history) {
+      panels_.plots->set_history(run_->records());
+      history_plot_clock_.restart();
+    }
+  }
+  const double progress_ms = t.nsecsElapsed() * 1e-6;
   if (auto frame = std::exchange(pending_frame_, nullptr)) {
     shown_frame_ = frame;
     draw_frame(*frame, false);
+  }
+  scene_clock_.restart();
+  // Keep at least 4/5 of the GUI thread free for the user: the period is five times what a
+  // presentation costs here and in the last VTK render (200 ms - 1 s).
+  const double cost_ms = t.nsecsElapsed() * 1e-6 + view_->last_render_ms();
+  draw_period_ms_ = std::clamp<qint64>(static_cast<qint64>(5.0 * cost_ms), kMinPeriod_ms, kMaxPeriod_ms);
+  if (profile) {
+    std::fprintf(stderr, "present: progress%s %.1f ms, total %.1f ms, last VTK render %.1f ms, next in %lld ms\n",
+                 history ? "+history plot" : "", progress_ms, t.nsecsElapsed() * 1e-6, view_->last_render_ms(),
+                 static_cast<long long>(draw_period_ms_));
   }
 }
 

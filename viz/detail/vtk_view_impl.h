@@ -22,6 +22,7 @@ struct VtkViewWidget::Impl {
   vtkNew<vtkCallbackCommand> make_current_cb, is_current_cb, render_cb, exit_cb, support_cb;
   QMetaObject::Connection context_destroyed;
   long frames = 0;
+  double last_render_ms = 0.0;
   QString problem;
 };
 
