@@ -111,21 +111,36 @@ TEST(ApplyTrim, SheetingChangeCarriesTheFlyingShapeAndConvergesSooner) {
   EXPECT_NEAR(f_carried, f_restarted, 5.0 * c.coupling.force_tolerance_rel * f_restarted);
 }
 
-TEST(ApplyTrim, CamberChangeKeepsTheLocalDeflection) {
-  Runner r = converged_runner();
-  const Case c = r.current_case();
-  const Snapshot before = r.snapshot();
-  r.apply_trim({SailTrim{0.0, 0.0, 0.8}}, c.attitude, c.wind);
-  const Snapshot after = r.snapshot();
-  // The new mould is the strain-free reference; the carried shape is only the start, so the
-  // deflection (from the new, flatter mould) keeps its size node by node: local frames are
-  // orthonormal.
+// Twist (a turn growing up the luff) and camber (new strain-free lengths: the carried shape is
+// only the initial guess) carried the same way.
+struct TrimCase {
+  const char* what;
+  SailTrim trim;
+};
+class OtherTrims : public ::testing::TestWithParam<TrimCase> {};
+
+TEST_P(OtherTrims, KeepTheLocalDeflectionAndConvergeSooner) {
+  Runner carried = converged_runner();
+  Runner restarted = converged_runner();
+  const Case c = carried.current_case();
+  const Snapshot before = carried.snapshot();
+  carried.apply_trim({GetParam().trim}, c.attitude, c.wind);
+  restarted.apply_trim({GetParam().trim}, c.attitude, c.wind, 1, Runner::TrimStart::kFromMould);
+  const Snapshot after = carried.snapshot();
+  // Local frames are orthonormal: the size of every node's deflection is kept.
   for (size_t k = 0; k < before.sails[0].node_deflection_m.size(); ++k)
     ASSERT_NEAR(after.sails[0].node_deflection_m[k], before.sails[0].node_deflection_m[k], 1e-9)
         << "node " << k;
-  const RunSummary s = r.run();
-  EXPECT_EQ(s.termination, Termination::kConverged) << s.message;
+  const int n_carried = steps_to_converge(carried);
+  const int n_restarted = steps_to_converge(restarted);
+  std::printf("%s: converged %d steps after the trim with the carried shape, %d from the mould\n",
+              GetParam().what, n_carried, n_restarted);
+  EXPECT_LT(n_carried, n_restarted);
 }
+
+INSTANTIATE_TEST_SUITE_P(ApplyTrim, OtherTrims,
+                         ::testing::Values(TrimCase{"twist +3 deg at the head", SailTrim{0.0, 3.0, 1.0}},
+                                           TrimCase{"camber x 0.8", SailTrim{0.0, 0.0, 0.8}}));
 
 TEST(CarryDeflection, MismatchedGridsAreAnError) {
   const StructuredGrid a(3, 3), b(4, 3);
