@@ -12,8 +12,10 @@ add_library(telltale_gui STATIC
   first_frame_capture.h first_frame_capture.cpp
   dock_placeholders.h dock_placeholders.cpp
   main_window_run.cpp
-  main_window_colour.cpp
   main_window_view.cpp
+  main_window_run_control.cpp
+  main_window_export.cpp
+  main_window_colour.cpp
   run/run_controller.h run/run_controller.cpp
   run/run_panel.h run/run_panel.cpp)
 add_library(telltale::gui ALIAS telltale_gui)

@@ -62,7 +62,7 @@ void MainWindow::build_menus() {
   file->addAction(tr("&Open…"), QKeySequence::Open, this, &MainWindow::on_open);
   QAction* save = file->addAction(tr("&Save"), QKeySequence::Save, this, &MainWindow::on_save);
   save->setObjectName(QStringLiteral("action.save"));
-  file->addAction(tr("&Export screenshot…"), this, &MainWindow::on_export_screenshot);
+  build_export_menu(file);  // flying shape, screenshot, ParaView series (main_window_export.cpp)
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, qApp, &QApplication::closeAllWindows);
 

@@ -15,8 +15,6 @@
 #include "viz/view_presets.h"
 
 class QMenu;
-
-class QMenu;
 class QTimer;
 
 namespace telltale::viz {
@@ -65,6 +63,16 @@ class MainWindow : public QMainWindow {
   /// Runs the document's case in the background; false (message shown) if it cannot start.
   bool start_run();
   void cancel_run();
+  /// Pause / continue: the worker waits at the end of the current step (main_window_run_control.cpp).
+  void pause_run();
+  void continue_run();
+  /// "Apply trim & continue": the document's trims, attitude and wind on the current state.
+  bool apply_trim_and_continue();
+  /// Flying shape of the shown frame; the format from the suffix (.obj .stl .vtp .step/.stp
+  /// .iges/.igs). False with the file and the reason in `error` (main_window_export.cpp).
+  bool export_flying_shape(const QString& path, QString* error = nullptr);
+  /// ParaView series of every kept frame: `pvd_path` plus one .vtp per step and part beside it.
+  bool export_series(const QString& pvd_path, QString* error = nullptr);
   /// Shows kept step `index` (time slider).
   void show_frame(int index);
 
@@ -73,6 +81,8 @@ class MainWindow : public QMainWindow {
   void build_view_menu_overlays(QMenu* view);  ///< main_window_view.cpp
   void show_overlays(const RunFrame& frame);    ///< main_window_view.cpp
   void build_run_dock();
+  void connect_run_control();
+  void build_export_menu(QMenu* file);
   void on_open();
   void on_save();
   void on_export_screenshot();

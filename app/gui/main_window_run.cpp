@@ -57,6 +57,7 @@ void MainWindow::build_run_dock() {
     statusBar()->showMessage(text);
     if (panels_.plots != nullptr) panels_.plots->set_history(run_->records());
   });
+  connect_run_control();  // pause / continue, apply trim & continue (main_window_run_control.cpp)
 }
 
 bool MainWindow::start_run() {

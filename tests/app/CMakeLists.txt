@@ -27,3 +27,7 @@ target_include_directories(test_app_run PRIVATE ${PROJECT_SOURCE_DIR})
 # Image baselines of the 2-D views (tests/app/baselines), compared by viz/image.h's SSIM / RMS.
 telltale_add_gtest(test_gui_baseline_2d SOURCES baseline_2d_test.cpp LIBS telltale::gui_panels telltale::viz Qt6::Test LABELS gui)
 target_include_directories(test_gui_baseline_2d PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+
+# Pause / continue, apply trim & continue, File > Export (app/gui/run, main_window_export.cpp).
+telltale_add_gtest(test_app_run_control SOURCES run_control_test.cpp LIBS telltale::gui Qt6::Test LABELS gui)
+target_include_directories(test_app_run_control PRIVATE ${PROJECT_SOURCE_DIR})

@@ -14,7 +14,7 @@ RunController::RunController(QObject* parent) : QObject(parent) {
 }
 
 RunController::~RunController() {
-  cancel();
+  cancel();  // also wakes a paused worker
   if (thread_ != nullptr) thread_->wait();  // the runner stops within one step
 }
 
@@ -32,33 +32,161 @@ bool RunController::start(const coupling::Case& c, QString* error) {
     if (error != nullptr) *error = QString::fromStdString(e.what());
     return false;
   }
+  if (thread_ != nullptr) thread_->wait();  // no worker runs from here on: the members are ours
+  {
+    std::lock_guard<std::mutex> lock(history_mutex_);
+    history_.clear();
+    marks_.clear();
+  }
+  mailbox_.take();  // drop a frame of the previous run not yet shown
+  cancel_.reset();
+  max_steps_ = c.coupling.max_steps;
+  case_ = c;
+  case_index_ = 0;
+  runner_ = runner;
+  launch(std::move(runner), std::nullopt);
+  return true;
+}
+
+void RunController::launch(std::shared_ptr<coupling::Runner> runner, std::optional<TrimRequest> first) {
   if (thread_ != nullptr) {
     thread_->wait();
     delete thread_;
   }
   {
-    std::lock_guard<std::mutex> lock(history_mutex_);
-    history_.clear();
+    std::lock_guard<std::mutex> lock(control_mutex_);
+    accepting_ = true;
+    runner_usable_ = false;
+    pause_ = false;
+    request_.reset();
   }
-  mailbox_.take();  // drop a frame of the previous run not yet shown
-  cancel_.reset();
-  max_steps_ = c.coupling.max_steps;
-  thread_ = QThread::create([this, runner] { work(runner); });
+  const int generation = ++generation_;
+  thread_ = QThread::create([this, runner, first, generation] { work(runner, first, generation); });
   thread_->setObjectName(QStringLiteral("telltale-run"));
   thread_->start();
+}
+
+void RunController::cancel() {
+  cancel_.request_cancel();
+  { const std::lock_guard<std::mutex> lock(control_mutex_); }  // a waiting worker sees the flag after notify
+  wake_.notify_all();
+}
+
+void RunController::pause() {
+  std::lock_guard<std::mutex> lock(control_mutex_);
+  if (accepting_) pause_ = true;
+}
+
+void RunController::resume() {
+  {
+    std::lock_guard<std::mutex> lock(control_mutex_);
+    pause_ = false;
+  }
+  wake_.notify_all();
+}
+
+bool RunController::pause_requested() const {
+  std::lock_guard<std::mutex> lock(control_mutex_);
+  return pause_;
+}
+
+bool RunController::can_continue() const {
+  std::lock_guard<std::mutex> lock(control_mutex_);
+  return accepting_ || (runner_ != nullptr && runner_usable_);
+}
+
+void RunController::release_runner() {
+  if (running()) return;
+  runner_.reset();
+  std::lock_guard<std::mutex> lock(control_mutex_);
+  runner_usable_ = false;
+}
+
+bool RunController::apply_trim(const std::vector<coupling::SailTrim>& trims, const geometry::RigAttitude& attitude,
+                               const wind::WindSpec& wind, QString* error) {
+  auto fail = [error](const QString& why) {
+    if (error != nullptr) *error = why;
+    return false;
+  };
+  if (runner_ == nullptr) return fail(tr("No run to continue: press Run first."));
+  coupling::Case next = case_;
+  next.trims = trims;
+  next.attitude = attitude;
+  next.wind = wind;
+  const Validator v = next.validate();
+  if (!v.ok()) return fail(QString::fromStdString(v.message()));
+  TrimRequest request{trims, attitude, wind};
+  {
+    std::lock_guard<std::mutex> lock(control_mutex_);
+    if (accepting_) {  // the worker applies it at the end of the current step (latest request wins)
+      request_ = std::move(request);
+      pause_ = false;
+      case_ = std::move(next);
+      wake_.notify_all();
+      return true;
+    }
+    if (!runner_usable_) return fail(tr("The last run ended with a failure and cannot be continued; press Run."));
+  }
+  case_ = std::move(next);
+  cancel_.reset();
+  launch(runner_, std::move(request));
   return true;
 }
 
-void RunController::cancel() { cancel_.request_cancel(); }
+void RunController::post(std::function<void()> gui_call) {
+  QMetaObject::invokeMethod(this, std::move(gui_call), Qt::QueuedConnection);
+}
 
-void RunController::work(std::shared_ptr<coupling::Runner> runner) {
+void RunController::work(std::shared_ptr<coupling::Runner> runner, std::optional<TrimRequest> request, int generation) {
   // Worker thread: the runner, the snapshot copies and the scene building all live here.
-  const coupling::RunSummary summary = runner->run(
-      [this](const coupling::StepRecord&, const coupling::Runner& r) { return on_step(r); }, &cancel_);
-  const auto termination = summary.termination;
-  const QString message = QString::fromStdString(summary.message);
-  QMetaObject::invokeMethod(this, [this, termination, message] { emit finished(termination, message); },
-                            Qt::QueuedConnection);
+  coupling::Termination termination = coupling::Termination::kAborted;
+  QString message;
+  bool usable = true;
+  for (;;) {
+    if (request && !apply_on_worker(*runner, *request, &message)) {
+      usable = false;
+    } else {
+      const coupling::RunSummary summary = runner->run(
+          [this](const coupling::StepRecord&, const coupling::Runner& r) { return on_step(r); }, &cancel_);
+      termination = summary.termination;
+      message = QString::fromStdString(summary.message);
+      usable = termination != coupling::Termination::kDiverged &&
+               termination != coupling::Termination::kStructureFailed;
+    }
+    std::lock_guard<std::mutex> lock(control_mutex_);
+    request = std::move(request_);
+    request_.reset();
+    // A trim asked for while the last step ran (the run may have converged meanwhile) continues.
+    if (request && usable && termination != coupling::Termination::kCancelled) continue;
+    accepting_ = false;
+    pause_ = false;
+    runner_usable_ = usable;
+    break;
+  }
+  post([this, termination, message, generation] {
+    if (generation == generation_) emit finished(termination, message);  // else a newer worker continues
+  });
+}
+
+bool RunController::apply_on_worker(coupling::Runner& runner, const TrimRequest& request, QString* error) {
+  try {
+    runner.apply_trim(request.trims, request.attitude, request.wind);
+  } catch (const std::exception& e) {
+    *error = tr("The trim was not applied: %1").arg(QString::fromStdString(e.what()));
+    return false;
+  }
+  TrimMark mark;
+  mark.case_index = ++case_index_;
+  mark.after_step = runner.steps_taken();
+  {
+    std::lock_guard<std::mutex> lock(history_mutex_);
+    mark.first_frame = static_cast<int>(history_.size());
+    marks_.push_back(mark);
+  }
+  max_steps_ = runner.current_case().coupling.max_steps;  // apply_trim gives a fresh step budget
+  const int limit = max_steps_.load();
+  post([this, mark, limit] { emit trim_applied(mark, limit); });
+  return true;
 }
 
 CallbackResult RunController::on_step(const coupling::Runner& runner) {
@@ -66,6 +194,7 @@ CallbackResult RunController::on_step(const coupling::Runner& runner) {
   frame->snapshot = std::make_shared<const coupling::Snapshot>(runner.snapshot());
   frame->scene = viz::scene_from_snapshot(*frame->snapshot);
   frame->overlays = viz::overlays_from_snapshot(*frame->snapshot);
+  frame->case_index = case_index_;
   {
     std::lock_guard<std::mutex> lock(history_mutex_);
     frame->index = static_cast<int>(history_.size());
@@ -73,7 +202,17 @@ CallbackResult RunController::on_step(const coupling::Runner& runner) {
   }
   // One queued notification at most; the GUI takes whatever is newest when it runs.
   if (mailbox_.post(frame)) QMetaObject::invokeMethod(this, &RunController::deliver, Qt::QueuedConnection);
-  return CallbackResult::kContinue;
+
+  std::unique_lock<std::mutex> lock(control_mutex_);
+  auto released = [this] { return !pause_ || request_.has_value() || cancel_.cancel_requested(); };
+  if (!released()) {
+    const int step = frame->snapshot->record.step;
+    post([this, step] { emit paused(step); });
+    wake_.wait(lock, released);
+    post([this] { emit resumed(); });
+  }
+  // A pending trim ends this run() call; work() applies it and runs on (Runner is not thread-safe).
+  return request_.has_value() ? CallbackResult::kAbort : CallbackResult::kContinue;
 }
 
 void RunController::deliver() {
@@ -97,6 +236,11 @@ std::vector<coupling::StepRecord> RunController::records() const {
   out.reserve(history_.size());
   for (const auto& f : history_) out.push_back(f->snapshot->record);
   return out;
+}
+
+std::vector<TrimMark> RunController::trim_marks() const {
+  std::lock_guard<std::mutex> lock(history_mutex_);
+  return marks_;
 }
 
 }  // namespace telltale::app

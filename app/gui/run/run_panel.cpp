@@ -3,6 +3,7 @@
 
 #include <QCheckBox>
 #include <QGridLayout>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
@@ -15,34 +16,48 @@ RunPanel::RunPanel(QWidget* parent)
     : QWidget(parent),
       run_(new QPushButton(tr("&Run"))),
       cancel_(new QPushButton(tr("&Cancel"))),
+      pause_(new QPushButton(tr("&Pause"))),
+      apply_trim_(new QPushButton(tr("&Apply trim && continue"))),
       progress_(new QProgressBar),
       phase_(new QLabel(tr("idle"))),
       slider_(new QSlider(Qt::Horizontal)),
       slider_label_(new QLabel(tr("no steps"))),
       follow_(new QCheckBox(tr("Follow latest"))),
+      marks_(new QLabel),
       message_(new QLabel) {
   setObjectName(QStringLiteral("run.panel"));
   progress_->setFormat(tr("step %v / %m"));
   progress_->setRange(0, 1);
   progress_->setValue(0);
   cancel_->setEnabled(false);
+  pause_->setEnabled(false);
+  pause_->setObjectName(QStringLiteral("run.pause"));
+  apply_trim_->setEnabled(false);
+  apply_trim_->setObjectName(QStringLiteral("run.apply_trim"));
+  apply_trim_->setToolTip(tr("Applies the trim editor's sheeting, twist, camber, heel, leeway and the wind to the "
+                             "current state and continues the run (paper Figure 6, \"more cases\")."));
   slider_->setEnabled(false);
   slider_->setRange(0, 0);
   follow_->setChecked(true);
   message_->setWordWrap(true);
   auto* grid = new QGridLayout(this);
-  grid->addWidget(run_, 0, 0);
-  grid->addWidget(cancel_, 0, 1);
+  auto* buttons = new QHBoxLayout;
+  for (QPushButton* b : {run_, pause_, cancel_}) buttons->addWidget(b);
+  grid->addLayout(buttons, 0, 0, 1, 2);
   grid->addWidget(progress_, 0, 2);
-  grid->addWidget(phase_, 0, 3);
+  grid->addWidget(phase_, 0, 3, 1, 2);
   grid->addWidget(new QLabel(tr("Time:")), 1, 0);
   grid->addWidget(slider_, 1, 1, 1, 2);
   grid->addWidget(slider_label_, 1, 3);
   grid->addWidget(follow_, 1, 4);
-  grid->addWidget(message_, 2, 0, 1, 5);
+  grid->addWidget(apply_trim_, 2, 0, 1, 2);
+  grid->addWidget(marks_, 2, 2, 1, 3);
+  grid->addWidget(message_, 3, 0, 1, 5);
   grid->setColumnStretch(2, 1);
   connect(run_, &QPushButton::clicked, this, &RunPanel::run_requested);
   connect(cancel_, &QPushButton::clicked, this, &RunPanel::cancel_requested);
+  connect(pause_, &QPushButton::clicked, this, [this] { emit pause_toggled(pause_->text() == tr("&Pause")); });
+  connect(apply_trim_, &QPushButton::clicked, this, &RunPanel::apply_trim_requested);
   connect(slider_, &QSlider::valueChanged, this, [this](int v) {
     slider_label_->setText(tr("step %1 / %2").arg(v + 1).arg(slider_->maximum() + 1));
     follow_->setChecked(v == slider_->maximum());
@@ -53,7 +68,12 @@ RunPanel::RunPanel(QWidget* parent)
 void RunPanel::set_running(bool running, int max_steps) {
   run_->setEnabled(!running);
   cancel_->setEnabled(running);
+  pause_->setEnabled(running);
+  apply_trim_->setEnabled(running);
+  set_paused(false);
+  if (!running) phase_->setText(tr("ended at step %1").arg(progress_->value()));
   if (running) {
+    marks_->clear();
     progress_->setRange(0, max_steps);
     progress_->setValue(0);
     follow_->setChecked(true);
@@ -63,7 +83,7 @@ void RunPanel::set_running(bool running, int max_steps) {
 
 void RunPanel::set_progress(int step, const QString& phase, int frame_count, const QString& forces) {
   progress_->setValue(std::min(step, progress_->maximum()));
-  phase_->setText(phase);
+  if (!paused_) phase_->setText(phase);
   const bool follow = follow_->isChecked();
   {
     const QSignalBlocker block(slider_);  // range growth is not a user selection
@@ -74,6 +94,34 @@ void RunPanel::set_progress(int step, const QString& phase, int frame_count, con
   slider_label_->setText(tr("step %1 / %2").arg(slider_->value() + 1).arg(frame_count));
   message_->setText(forces);
 }
+
+void RunPanel::set_paused(bool paused, int step) {
+  paused_ = paused;
+  pause_->setText(paused ? tr("C&ontinue") : tr("&Pause"));
+  if (paused) phase_->setText(tr("paused at step %1").arg(step));
+  else if (run_->isEnabled() == false) phase_->setText(tr("running"));
+}
+
+void RunPanel::set_pause_pending() {
+  pause_->setText(tr("C&ontinue"));
+  phase_->setText(tr("pausing at the end of the step…"));
+}
+
+void RunPanel::set_can_continue(bool can) { apply_trim_->setEnabled(can); }
+
+void RunPanel::set_continued(int max_steps) {
+  run_->setEnabled(false);
+  cancel_->setEnabled(true);
+  pause_->setEnabled(true);
+  set_paused(false);
+  progress_->setMaximum(max_steps);
+  follow_->setChecked(true);  // the new case's steps are what the user wants to see
+  phase_->setText(tr("trim applied, continuing"));
+}
+
+void RunPanel::set_trim_marks(const QString& text) { marks_->setText(text); }
+QString RunPanel::phase_text() const { return phase_->text(); }
+QString RunPanel::trim_marks_text() const { return marks_->text(); }
 
 void RunPanel::set_message(const QString& text) { message_->setText(text); }
 int RunPanel::slider_index() const { return slider_->value(); }

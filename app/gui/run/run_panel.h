@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The run strip: Run / Cancel, a progress bar with the step and phase, and the time
-// slider over the kept steps ("follow" = show the newest step as it arrives).
+// The run strip: Run / Pause-Continue / Cancel / Apply trim & continue, a progress bar
+// with the step and phase ("paused at step N"), the time slider over the kept steps
+// ("follow" = show the newest step as it arrives) and where trims were applied.
 #pragma once
 #include <QWidget>
 
@@ -20,6 +21,16 @@ class RunPanel : public QWidget {
   void set_running(bool running, int max_steps);
   /// A new step arrived: progress to `step`, slider range to `frame_count` frames.
   void set_progress(int step, const QString& phase, int frame_count, const QString& forces);
+  /// Paused: the pause button reads "Continue" and the phase "paused at step N".
+  void set_paused(bool paused, int step = 0);
+  /// Pause was asked for; the worker stops at the end of the step in progress.
+  void set_pause_pending();
+  /// "Apply trim & continue" is possible (running, paused, or a run ended with its runner kept).
+  void set_can_continue(bool can);
+  /// A trim was applied: the run goes on up to `max_steps` (progress keeps its value).
+  void set_continued(int max_steps);
+  /// Where trims were applied ("trim 1 after step 12 (frames 13-)"), empty for none.
+  void set_trim_marks(const QString& text);
   void set_message(const QString& text);
   /// Index the slider shows; follow_latest() is true while it sits at the newest frame.
   int slider_index() const;
@@ -28,23 +39,34 @@ class RunPanel : public QWidget {
 
   QPushButton* run_button() const { return run_; }
   QPushButton* cancel_button() const { return cancel_; }
+  QPushButton* pause_button() const { return pause_; }
+  QPushButton* apply_trim_button() const { return apply_trim_; }
+  QString phase_text() const;
+  QString trim_marks_text() const;
   QSlider* slider() const { return slider_; }
   QProgressBar* progress() const { return progress_; }
 
  signals:
   void run_requested();
   void cancel_requested();
+  /// The pause button was pressed: `pause` true = pause, false = continue.
+  void pause_toggled(bool pause);
+  void apply_trim_requested();
   /// The user moved the time slider to frame `index`.
   void frame_selected(int index);
 
  private:
   QPushButton* run_;
   QPushButton* cancel_;
+  QPushButton* pause_;
+  QPushButton* apply_trim_;
+  bool paused_ = false;
   QProgressBar* progress_;
   QLabel* phase_;
   QSlider* slider_;
   QLabel* slider_label_;
   QCheckBox* follow_;
+  QLabel* marks_;
   QLabel* message_;
 };
 

@@ -1,0 +1,193 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// MainWindow: File > Export. The flying shape of the frame the time slider shows (OBJ,
+// binary STL, VTP, STEP, IGES, as the CLI's run output writes them), a screenshot PNG,
+// and the ParaView series of every kept frame (.pvd + one .vtp per step and part). Every
+// file goes through io's atomic writers, so a failure leaves no half-written file; the
+// reason is shown in a message box naming the file.
+#include <QAction>
+#include <QApplication>
+#include <QBuffer>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QImage>
+#include <QMenu>
+#include <QMessageBox>
+#include <QStatusBar>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+
+#include "app/gui/main_window.h"
+#include "app/gui/run/run_controller.h"
+#include "app/gui/run/run_panel.h"
+#include "io/atomic_file.h"
+#include "io/cad_export.h"
+#include "io/mesh_export.h"
+#include "io/project.h"
+#include "io/run_output.h"
+#include "io/vtp_writer.h"
+#include "viz/vtk_view_widget.h"
+
+namespace telltale::app {
+namespace {
+
+std::optional<io::ShapeFormat> format_from_suffix(const QString& path) {
+  const QString s = QFileInfo(path).suffix().toLower();
+  if (s == QLatin1String("obj")) return io::ShapeFormat::kObj;
+  if (s == QLatin1String("stl")) return io::ShapeFormat::kStl;
+  if (s == QLatin1String("vtp")) return io::ShapeFormat::kVtp;
+  if (s == QLatin1String("step") || s == QLatin1String("stp")) return io::ShapeFormat::kStep;
+  if (s == QLatin1String("iges") || s == QLatin1String("igs")) return io::ShapeFormat::kIges;
+  return std::nullopt;
+}
+
+// Same files as io::RunOutputWriter::finish writes for the CLI (flying_shape.<format>).
+void write_shape(const std::filesystem::path& p, const std::vector<io::NamedGrid>& grids, io::ShapeFormat f) {
+  switch (f) {
+    case io::ShapeFormat::kObj: io::write_obj(p, grids); break;
+    case io::ShapeFormat::kStl: io::write_binary_stl(p, grids); break;
+    case io::ShapeFormat::kVtp: {
+      io::PolyData d;
+      for (const auto& g : grids) d.append_grid(g.grid);
+      io::write_vtp(p, d, io::VtpEncoding::kBase64Binary);
+      break;
+    }
+    case io::ShapeFormat::kStep:
+    case io::ShapeFormat::kIges:
+      io::export_cad(p, grids, f == io::ShapeFormat::kStep ? io::CadFormat::kStep : io::CadFormat::kIges);
+      // The edge and corner names beside the CAD file (luff, leech, foot, head; tack, clew, ...).
+      io::write_cad_names(p.string() + ".names.json", grids, p.filename().string());
+      break;
+  }
+}
+
+// "STEP (*.step *.stp)" -> ".step"
+QString suffix_of_filter(const QString& filter) {
+  const int star = filter.indexOf(QLatin1String("*."));
+  if (star < 0) return {};
+  int end = star + 1;
+  while (end < filter.size() && filter[end] != QLatin1Char(' ') && filter[end] != QLatin1Char(')')) ++end;
+  return filter.mid(star + 1, end - star - 1);
+}
+
+std::filesystem::path fs_path(const QString& path) { return std::filesystem::path(path.toStdString()); }
+
+// PNG encoded in memory, then written atomically (no half-written image on a full disk).
+bool export_screenshot_atomic(const QImage& image, const QString& path, QString* error) {
+  QByteArray png;
+  QBuffer buffer(&png);
+  buffer.open(QIODevice::WriteOnly);
+  if (image.isNull() || !image.save(&buffer, "PNG")) {
+    *error = QObject::tr("Could not write %1: the view could not be captured as a PNG image").arg(path);
+    return false;
+  }
+  try {
+    io::write_file_atomic(fs_path(path), std::string_view(png.constData(), static_cast<size_t>(png.size())));
+  } catch (const std::exception& e) {
+    *error = QObject::tr("Could not write %1: %2").arg(path, QString::fromStdString(e.what()));
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool MainWindow::export_flying_shape(const QString& path, QString* error) {
+  auto fail = [&](const QString& why) {
+    const QString text = tr("Could not export the flying shape to %1: %2").arg(path, why);
+    statusBar()->showMessage(text);
+    if (error != nullptr) *error = text;
+    return false;
+  };
+  const auto format = format_from_suffix(path);
+  if (!format) return fail(tr("unknown format \"%1\" (use .obj, .stl, .vtp, .step/.stp or .iges/.igs)")
+                               .arg(QFileInfo(path).suffix()));
+  const auto frame = run_->frame(run_panel_->slider_index());
+  if (frame == nullptr) return fail(tr("no run step to export yet (press Run first)"));
+  std::vector<io::NamedGrid> grids;
+  for (const auto& s : frame->snapshot->sails) grids.push_back({s.name, s.flying_aero});
+  try {
+    write_shape(fs_path(path), grids, *format);
+  } catch (const std::exception& e) {
+    return fail(QString::fromStdString(e.what()));
+  }
+  statusBar()->showMessage(tr("Flying shape of step %1 exported to %2").arg(frame->snapshot->record.step).arg(path));
+  return true;
+}
+
+bool MainWindow::export_series(const QString& pvd_path, QString* error) {
+  auto fail = [&](const QString& why) {
+    const QString text = tr("Could not export the ParaView series to %1: %2").arg(pvd_path, why);
+    statusBar()->showMessage(text);
+    if (error != nullptr) *error = text;
+    return false;
+  };
+  const int count = run_->frame_count();
+  if (count == 0) return fail(tr("no run steps kept yet (press Run first)"));
+  const std::filesystem::path pvd = fs_path(pvd_path);
+  // The .vtp files go into "<stem>_vtp/" beside the .pvd, which lists them relatively.
+  const std::string sub = pvd.stem().string() + "_vtp";
+  try {
+    io::ensure_writable_directory(pvd.parent_path().empty() ? std::filesystem::path(".") : pvd.parent_path());
+    std::filesystem::create_directories(pvd.parent_path() / sub);
+    io::PvdSeries series(pvd);
+    for (int i = 0; i < count; ++i) {
+      const auto frame = run_->frame(i);
+      const coupling::Snapshot& snap = *frame->snapshot;
+      std::vector<std::string> files;
+      for (const auto& [part, data] : io::snapshot_parts(snap)) {
+        char name[64];
+        std::snprintf(name, sizeof name, "step_%05d_%s.vtp", snap.record.step, part.c_str());
+        const std::string file = sub + "/" + name;
+        io::write_vtp(pvd.parent_path() / file, data, io::VtpEncoding::kBase64Binary);
+        files.push_back(file);
+      }
+      series.add_step(snap.record.step, files);  // the .pvd lists complete .vtp files only
+    }
+  } catch (const std::exception& e) {
+    return fail(QString::fromStdString(e.what()));
+  }
+  statusBar()->showMessage(tr("ParaView series of %1 steps exported to %2").arg(count).arg(pvd_path));
+  return true;
+}
+
+void MainWindow::build_export_menu(QMenu* file) {
+  QMenu* menu = file->addMenu(tr("&Export"));
+  menu->setObjectName(QStringLiteral("menu.export"));
+  QAction* shape = menu->addAction(tr("&Flying shape…"), this, [this] {
+    QString filter;
+    QString path = QFileDialog::getSaveFileName(
+        this, tr("Export flying shape"), QStringLiteral("flying_shape.obj"),
+        tr("Wavefront OBJ (*.obj);;Binary STL (*.stl);;VTK PolyData (*.vtp);;STEP (*.step *.stp);;IGES (*.iges *.igs)"),
+        &filter);
+    if (path.isEmpty()) return;
+    if (QFileInfo(path).suffix().isEmpty()) path += suffix_of_filter(filter);
+    QString error;
+    if (!export_flying_shape(path, &error)) QMessageBox::warning(this, tr("Export flying shape"), error);
+  });
+  shape->setObjectName(QStringLiteral("action.export_flying_shape"));
+  QAction* shot = menu->addAction(tr("&Screenshot (PNG)…"), this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export screenshot"), QStringLiteral("telltale.png"),
+                                                      tr("PNG images (*.png)"));
+    if (path.isEmpty()) return;
+    QString error;
+    if (!export_screenshot_atomic(view_->grabFramebuffer(), path, &error))
+      QMessageBox::warning(this, tr("Export screenshot"), error);
+    else
+      statusBar()->showMessage(tr("Screenshot saved to %1").arg(path));
+  });
+  shot->setObjectName(QStringLiteral("action.export_screenshot"));
+  QAction* series = menu->addAction(tr("ParaView &series…"), this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export ParaView series"), QStringLiteral("series.pvd"),
+                                                      tr("ParaView collections (*.pvd)"));
+    if (path.isEmpty()) return;
+    QApplication::setOverrideCursor(Qt::WaitCursor);
+    QString error;
+    const bool ok = export_series(path, &error);
+    QApplication::restoreOverrideCursor();
+    if (!ok) QMessageBox::warning(this, tr("Export ParaView series"), error);
+  });
+  series->setObjectName(QStringLiteral("action.export_series"));
+}
+
+}  // namespace telltale::app

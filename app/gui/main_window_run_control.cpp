@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// MainWindow: pause / continue and "apply trim & continue" (paper Figure 6, "more
+// cases") on the run strip. The trim editor edits the document's trims, attitude and
+// wind; the button hands them to the worker, which applies them between two steps.
+#include <QStatusBar>
+
+#include "app/gui/document/document.h"
+#include "app/gui/main_window.h"
+#include "app/gui/run/run_controller.h"
+#include "app/gui/run/run_panel.h"
+
+namespace telltale::app {
+namespace {
+
+QString marks_text(const std::vector<TrimMark>& marks) {
+  QStringList parts;
+  for (const TrimMark& m : marks)  // the slider counts frames from 1
+    parts << QObject::tr("trim %1 applied after step %2 (slider %3 on)").arg(m.case_index).arg(m.after_step).arg(m.first_frame + 1);
+  return parts.join(QStringLiteral("; "));
+}
+
+}  // namespace
+
+void MainWindow::connect_run_control() {
+  connect(run_panel_, &RunPanel::pause_toggled, this, [this](bool pause) {
+    if (pause) pause_run();
+    else continue_run();
+  });
+  connect(run_panel_, &RunPanel::apply_trim_requested, this, &MainWindow::apply_trim_and_continue);
+  connect(run_, &RunController::paused, this, [this](int step) {
+    run_panel_->set_paused(true, step);
+    statusBar()->showMessage(tr("Paused at step %1: the time slider replays the kept steps; Continue, Cancel or "
+                                "Apply trim & continue.").arg(step));
+  });
+  connect(run_, &RunController::resumed, this, [this] {
+    if (run_->running()) run_panel_->set_paused(false);
+  });
+  connect(run_, &RunController::trim_applied, this, [this](const TrimMark& mark, int max_steps) {
+    run_panel_->set_continued(max_steps);
+    run_panel_->set_trim_marks(marks_text(run_->trim_marks()));
+    statusBar()->showMessage(tr("Trim %1 applied after step %2; continuing up to step %3.")
+                                 .arg(mark.case_index).arg(mark.after_step).arg(max_steps));
+  });
+  connect(run_, &RunController::finished, this, [this] { run_panel_->set_can_continue(run_->can_continue()); });
+  // Another project: the kept runner belongs to the old one and cannot be continued.
+  connect(doc_, &gui::Document::file_path_changed, this, [this] {
+    if (run_->running()) return;
+    run_->release_runner();
+    run_panel_->set_can_continue(false);
+  });
+}
+
+void MainWindow::pause_run() {
+  if (!run_->running()) return;
+  run_->pause();
+  run_panel_->set_pause_pending();
+  statusBar()->showMessage(tr("Pausing at the end of the current step…"));
+}
+
+void MainWindow::continue_run() {
+  run_->resume();
+  run_panel_->set_paused(false);
+  statusBar()->showMessage(tr("Continuing…"));
+}
+
+bool MainWindow::apply_trim_and_continue() {
+  const coupling::Case& a = doc_->project().analysis;
+  const bool was_running = run_->running();
+  QString error;
+  if (!run_->apply_trim(a.trims, a.attitude, a.wind, &error)) {
+    run_panel_->set_message(tr("Cannot apply the trim: %1").arg(error));
+    statusBar()->showMessage(tr("Cannot apply the trim: %1").arg(error));
+    return false;
+  }
+  run_panel_->set_continued(run_->max_steps());
+  statusBar()->showMessage(was_running ? tr("The trim is applied at the end of the step in progress…")
+                                       : tr("Continuing the ended run with the new trim…"));
+  return true;
+}
+
+}  // namespace telltale::app
