@@ -252,7 +252,19 @@ void FibreCanvas::drag_to(const QPointF& p) {
     case HandleKind::kBow: {
       const auto b = bow_frame(s->fibre_layouts[i]);
       if (!b) return;
-      const double bow = (q - b->mid).dot(b->side) / b->side.squaredNorm();  // B(1/2) = mid + bow side
+      // The handle B(1/2) = mid + bow side runs along a line in (u, v), a gentle curve on
+      // the plan: put it where that curve passes nearest the mouse on screen (Gauss-Newton
+      // on the plan map, started from the projection in (u, v)).
+      const QPointF target = to_world(p);
+      double bow = (q - b->mid).dot(b->side) / b->side.squaredNorm();
+      for (int it = 0; it < 6; ++it) {
+        constexpr double e = 1e-4;
+        const QPointF at = plan->xz(b->mid + bow * b->side), ahead = plan->xz(b->mid + (bow + e) * b->side);
+        const QPointF t = (ahead - at) / e, r = target - at;
+        const double tt = QPointF::dotProduct(t, t);
+        if (tt <= 0.0) break;
+        bow += QPointF::dotProduct(r, t) / tt;
+      }
       key = sail + QStringLiteral("fibre_layouts[%1].bow").arg(h.index);
       text = tr("Drag string bow");
       change = [k, i, bow](io::Project& pr) { pr.analysis.sails[k].fibre_layouts[i].bow = bow; };

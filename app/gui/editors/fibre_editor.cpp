@@ -130,9 +130,9 @@ int FibreEditor::free_count() const {
 QString FibreEditor::message() const { return message_->text(); }
 
 void FibreEditor::resizeEvent(QResizeEvent* e) {
-  // Side by side when there is room, the plan under the list in a narrow dock.
+  // Side by side when there is room; in a narrow dock the plan on top, the list under it.
   constexpr int kSideBySide_px = 760;
-  layout_->setDirection(width() >= kSideBySide_px ? QBoxLayout::LeftToRight : QBoxLayout::TopToBottom);
+  layout_->setDirection(width() >= kSideBySide_px ? QBoxLayout::LeftToRight : QBoxLayout::BottomToTop);
   QWidget::resizeEvent(e);
 }
 
