@@ -44,7 +44,7 @@ struct OverlayContent {
   PolylineSet streamlines_windward;   ///< values: tangential speed [m/s]
   PolylineSet streamlines_leeward;
   PolylineSet cords;                  ///< one two-point line per cord; values: tension [N]
-  std::optional<ScalarRange> cord_range;
+  std::optional<ScalarRange> cord_range;  ///< colour range (0 to the 98th percentile: leech tapes saturate)
   std::vector<ForceArrow> forces;
   double force_scale_m_per_N = 1e-3;  ///< arrow length per newton (1 m per kN)
   double marker_radius_m = 0.1;       ///< centre-of-effort sphere

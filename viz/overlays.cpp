@@ -119,7 +119,7 @@ struct Overlays::Impl {
   std::vector<vtkSmartPointer<vtkActor>> ghosts;
   LineLayer windward{1.0, 1.0, 1.0, 1.5f};
   LineLayer leeward{0.05, 0.05, 0.05, 1.5f};
-  LineLayer cords{0.0, 0.0, 0.0, 2.0f};
+  LineLayer cords{0.0, 0.0, 0.0, 1.5f};
   LineLayer cuts{0.75, 0.0, 0.55, 4.0f};  // magenta: apart from every colour map in use
   vtkNew<vtkActor> plane;
   vtkNew<vtkPolyDataMapper> plane_mapper;
@@ -142,13 +142,13 @@ struct Overlays::Impl {
     sphere_source->SetThetaResolution(24);
     sphere_source->SetPhiResolution(16);
     cord_bar->SetOrientationToVertical();
-    cord_bar->SetPosition(0.01, 0.25);
-    cord_bar->SetWidth(0.2);
+    cord_bar->SetPosition(0.02, 0.25);
+    cord_bar->SetWidth(0.22);
     cord_bar->SetHeight(0.65);
     cord_bar->SetBarRatio(0.25);
     cord_bar->SetNumberOfLabels(5);
     cord_bar->SetLabelFormat("%-#6.3g");
-    cord_bar->SetTitle("Cord tension [N]");
+    cord_bar->SetTitle("Cord tension [N]\n0-98 %");
     cord_bar->UnconstrainedFontSizeOn();
     for (vtkTextProperty* t : {cord_bar->GetTitleTextProperty(), cord_bar->GetLabelTextProperty(), legend->GetTextProperty()}) {
       t->SetColor(0.1, 0.1, 0.1);
@@ -199,10 +199,10 @@ struct Overlays::Impl {
       mapper->SetInputData(detail::make_surface_polydata(content.ghosts[k]));
       mapper->ScalarVisibilityOff();
       auto* p = ghosts[k]->GetProperty();
-      p->SetColor(0.55, 0.6, 0.68);
+      p->SetColor(0.9, 0.9, 0.95);  // pale: reads as a ghost against the sky, the water and the sails
       p->SetOpacity(kGhostOpacity);
       p->EdgeVisibilityOn();  // the mould's panel lines show the shape the sail moved from
-      p->SetEdgeColor(0.35, 0.38, 0.45);
+      p->SetEdgeColor(0.2, 0.2, 0.3);
     }
   }
 

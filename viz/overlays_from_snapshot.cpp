@@ -79,9 +79,16 @@ void add_cords(OverlayContent& out, const structure::Result& r) {
     if (c.node_a < 0 || c.node_b < 0 || static_cast<std::size_t>(std::max(c.node_a, c.node_b)) >= pts.size()) continue;
     const double t = std::max(0.0, c.tension_N);  // slack cords carry none (paper eq. 10)
     out.cords.add({pts[static_cast<std::size_t>(c.node_a)], pts[static_cast<std::size_t>(c.node_b)]}, {t, t});
-    if (!out.cord_range) out.cord_range = ScalarRange{0.0, t};
-    out.cord_range->max = std::max(out.cord_range->max, t);
   }
+}
+
+// 0 to the 98th percentile of the tensions: the few leech-tape cords carry ten times the
+// cloth's tension and would leave the rest of the sail one colour. Above it: the top colour.
+std::optional<ScalarRange> cord_colour_range(std::vector<double> t) {
+  if (t.empty()) return std::nullopt;
+  const auto k = static_cast<std::size_t>(0.98 * static_cast<double>(t.size() - 1));
+  std::nth_element(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(k), t.end());
+  return ScalarRange{0.0, std::max(t[k], 1e-9)};
 }
 
 }  // namespace
@@ -123,6 +130,7 @@ OverlayContent overlays_from_snapshot(const coupling::Snapshot& snap, const Over
       largest_N = std::max(largest_N, a->force_gff_N.norm());
     }
   }
+  out.cord_range = cord_colour_range(out.cords.values);
   out.force_scale_m_per_N = fitted_force_scale_m_per_N(largest_N, tallest_m);
   out.marker_radius_m = std::max(0.02, 0.015 * tallest_m);  // wider than the arrow's shaft (3% of its length)
   return out;

@@ -184,9 +184,15 @@ std::vector<Streamline> trace_streamlines(const StructuredGrid& grid, const std:
   std::vector<Streamline> lines;
   for (double fraction : options.seed_chord_fractions) {
     for (int k = 0; k < options.seed_rows; ++k) {
-      const Vec2 seed(std::clamp(fraction, 0.0, 1.0) * (grid.ni - 1), (k + 0.5) / options.seed_rows * (grid.nj - 1));
-      Streamline line = tracer.trace(seed);
-      if (line.points_gff_m.size() >= 2) lines.push_back(std::move(line));
+      const double t = (k + 0.5) / options.seed_rows * (grid.nj - 1);
+      for (double f = fraction; f <= std::max(fraction, options.reseed_limit) + 1e-12; f += options.reseed_step) {
+        Streamline line = tracer.trace(Vec2(std::clamp(f, 0.0, 1.0) * (grid.ni - 1), t));
+        if (line.points_gff_m.size() >= 2) {
+          lines.push_back(std::move(line));
+          break;
+        }
+        if (!(options.reseed_step > 0.0)) break;
+      }
     }
   }
   return lines;

@@ -15,6 +15,11 @@ namespace telltale::viz {
 struct StreamlineOptions {
   int seed_rows = 9;              ///< seeds along the luff at t = (k + 0.5) / seed_rows of the span
   std::vector<double> seed_chord_fractions = {0.0};  ///< s / (ni - 1) of each seed column (0: the luff)
+  /// A seed whose line has no length (the flow there runs forward off the luff, as on a
+  /// backwinded main's windward face) is moved aft by this fraction of the chord, up to
+  /// reseed_limit, until a line starts; 0 disables it.
+  double reseed_step = 0.1;
+  double reseed_limit = 0.5;
   double step_cells = 0.2;        ///< RK4 step length in parameter space [cells]
   int max_steps = 2000;           ///< per line: a closed recirculation cannot loop forever
   double offset_m = 0.0;          ///< drawn this far along the windward normal (negative: to leeward)

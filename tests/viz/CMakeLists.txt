@@ -7,6 +7,13 @@ target_include_directories(test_viz_render PRIVATE ${PROJECT_SOURCE_DIR})
 telltale_add_gtest(test_viz_stream SOURCES mailbox_test.cpp snapshot_scene_test.cpp LIBS telltale::viz LABELS gui)
 target_include_directories(test_viz_stream PRIVATE ${PROJECT_SOURCE_DIR})
 
+# 3-D view overlays (issue 6): streamlines, sections, centre of effort; from a real short run; renders.
+telltale_add_gtest(test_viz_overlays SOURCES streamlines_test.cpp overlay_content_test.cpp overlays_snapshot_test.cpp
+                   LIBS telltale::viz LABELS gui)
+target_include_directories(test_viz_overlays PRIVATE ${PROJECT_SOURCE_DIR})
+telltale_add_gtest(test_viz_overlays_render SOURCES overlays_render_test.cpp LIBS telltale::viz LABELS gui)
+target_include_directories(test_viz_overlays_render PRIVATE ${PROJECT_SOURCE_DIR})
+
 # The run's VTP files (written by hand in solver/io) read back by VTK itself (issue 5). IOXML is
 # listed here only: viz does not read files. No display needed; labelled with the folder.
 find_package(MPI COMPONENTS C)
@@ -14,10 +21,6 @@ find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 telltale_add_gtest(test_viz_vtp_files SOURCES vtp_files_test.cpp
                    LIBS telltale::io VTK::CommonCore VTK::CommonDataModel VTK::IOXML LABELS gui)
 vtk_module_autoinit(TARGETS test_viz_vtp_files MODULES VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
-
-# 3-D view overlays (issue 6): streamlines, sections, centre of effort; from a real short run; renders.
-telltale_add_gtest(test_viz_overlays SOURCES streamlines_test.cpp overlay_content_test.cpp overlays_snapshot_test.cpp
-                   LIBS telltale::viz LABELS gui)
-target_include_directories(test_viz_overlays PRIVATE ${PROJECT_SOURCE_DIR})
-telltale_add_gtest(test_viz_overlays_render SOURCES overlays_render_test.cpp LIBS telltale::viz LABELS gui)
-target_include_directories(test_viz_overlays_render PRIVATE ${PROJECT_SOURCE_DIR})
+find_package(Qt6 REQUIRED COMPONENTS Test)
+telltale_add_gtest(test_viz_overlays_gui SOURCES overlays_gui_test.cpp LIBS telltale::gui Qt6::Test LABELS gui)
+target_include_directories(test_viz_overlays_gui PRIVATE ${PROJECT_SOURCE_DIR})

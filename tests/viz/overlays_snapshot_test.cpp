@@ -86,6 +86,9 @@ TEST(OverlaysFromSnapshot, ShortCoupledRunOfTest2) {
   EXPECT_EQ(o.cords.line_count(), static_cast<int>(snap.sails[0].structure.cords.size()));
   ASSERT_TRUE(o.cord_range.has_value());
   EXPECT_GT(o.cord_range->max, 0.0);
+  EXPECT_LE(o.cord_range->max, *std::max_element(o.cords.values.begin(), o.cords.values.end()));
+  const auto above = std::count_if(o.cords.values.begin(), o.cords.values.end(), [&](double t) { return t > o.cord_range->max; });
+  EXPECT_LE(above, static_cast<long>(0.02 * o.cords.values.size()) + 2);  // both ends of a cord count
   std::cout << "cords " << o.cords.line_count() << ", largest tension " << o.cord_range->max << " N\n";
   ASSERT_EQ(o.section_grids.size(), 1u);
   EXPECT_EQ(o.section_grids[0].grid.points_gff_m, flying.points_gff_m);

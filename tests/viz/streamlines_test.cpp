@@ -118,9 +118,21 @@ TEST(Streamlines, OffsetGoesToTheFaceAsked) {
   }
 }
 
-TEST(Streamlines, ReversedOrStalledFlowGivesNoLines) {
+TEST(Streamlines, ReversedFlowIsReseededAftAndRunsForwardToTheLuff) {
   const StructuredGrid g = flat_plate();
-  EXPECT_TRUE(trace_streamlines(g, uniform(g, Vec3(-1.0, 0.0, 0.0)), {}).empty());  // leaves at the luff at once
+  StreamlineOptions no_reseed;
+  no_reseed.reseed_step = 0.0;
+  EXPECT_TRUE(trace_streamlines(g, uniform(g, Vec3(-1.0, 0.0, 0.0)), no_reseed).empty());  // leaves at the luff at once
+  const auto lines = trace_streamlines(g, uniform(g, Vec3(-1.0, 0.0, 0.0)), {});
+  ASSERT_EQ(lines.size(), 9u);
+  for (const auto& l : lines) {
+    EXPECT_NEAR(l.points_gff_m.front().x(), 0.5, 1e-9);  // the first reseed: 10% of the 5 m chord
+    EXPECT_NEAR(l.points_gff_m.back().x(), 0.0, 1e-9);   // out through the luff
+  }
+}
+
+TEST(Streamlines, StalledOrNormalFlowGivesNoLines) {
+  const StructuredGrid g = flat_plate();
   EXPECT_TRUE(trace_streamlines(g, uniform(g, Vec3::Zero()), {}).empty());
   EXPECT_TRUE(trace_streamlines(g, uniform(g, Vec3(0.0, 5.0, 0.0)), {}).empty());  // all normal: no tangential flow
 }

@@ -1,0 +1,148 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The overlays in the window (Xvfb): a run of the default sloop with the structural
+// relaxation brought forward to step 3 (so a flying shape exists after a few steps)
+// delivers overlays for both sails, and the View menu toggles each layer. Screenshots of
+// each layer go to tests/viz/renders/ in the build tree (and to $TELLTALE_SCREENSHOT_DIR).
+#include <gtest/gtest.h>
+
+#include <QAction>
+#include <QDir>
+#include <QFile>
+#include <QSignalSpy>
+#include <QTest>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "app/gui/main_window.h"
+#include "app/gui/run/run_controller.h"
+#include "tests/app/qt_test_app.h"
+#include "viz/overlays.h"
+#include "viz/scene.h"
+#include "viz/vtk_view_widget.h"
+
+namespace telltale::app {
+namespace {
+
+template <typename F>
+void wait_until(F condition) {  // no time limit of our own (common.md)
+  while (!QTest::qWaitFor(condition)) {
+  }
+}
+
+// The default sloop with relaxation from step 3 and 16 steps in all, written to the build tree.
+QString short_sloop() {
+  std::ifstream in(TELLTALE_SOURCE_DIR "/resources/examples/default-sloop.json");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  auto replace = [&](const std::string& a, const std::string& b) {
+    const auto at = text.find(a);
+    EXPECT_NE(at, std::string::npos) << a;
+    if (at != std::string::npos) text.replace(at, a.size(), b);
+  };
+  replace("\"relaxation_start_step\": 40", "\"relaxation_start_step\": 3");
+  replace("\"max_steps\": 120", "\"max_steps\": 16");
+  const std::string path = TELLTALE_BINARY_DIR "/tests/viz/short-sloop.json";
+  std::ofstream(path) << text;
+  return QString::fromStdString(path);
+}
+
+void screenshot(MainWindow& w, const QString& name) {
+  const long before = w.view()->frames_painted();
+  w.view()->request_render();
+  wait_until([&] { return w.view()->frames_painted() > before; });
+  QDir().mkpath(QStringLiteral(TELLTALE_BINARY_DIR "/tests/viz/renders"));
+  EXPECT_TRUE(w.export_screenshot(QStringLiteral(TELLTALE_BINARY_DIR "/tests/viz/renders/") + name + ".png"));
+  const QString extra = qEnvironmentVariable("TELLTALE_SCREENSHOT_DIR");
+  if (!extra.isEmpty()) w.export_screenshot(extra + "/view3d-" + name + ".png");
+}
+
+QAction* action(MainWindow& w, const char* name) {
+  auto* a = w.findChild<QAction*>(QString::fromLatin1(name));
+  EXPECT_NE(a, nullptr) << name;
+  return a;
+}
+
+TEST(OverlaysInWindow, RunDeliversOverlaysAndTheViewMenuTogglesThem) {
+  test::qt_app();
+  MainWindow w;
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  ASSERT_TRUE(w.open_project(short_sloop()));
+  QSignalSpy finished(w.run_controller(), &RunController::finished);
+  ASSERT_TRUE(w.start_run());
+  wait_until([&] { return finished.count() == 1; });
+  w.show_frame(w.run_controller()->frame_count() - 1);  // the last step, whatever the pacing drew
+
+  const viz::OverlayContent& o = w.overlays().content();
+  const auto last = w.run_controller()->frame(w.run_controller()->frame_count() - 1);
+  for (const auto& s : last->snapshot->sails) {
+    double d = 0.0;
+    for (std::size_t k = 0; k < s.flying_aero.points_gff_m.size(); ++k)
+      d = std::max(d, (s.flying_aero.points_gff_m[k] - s.mould_aero.points_gff_m[k]).norm());
+    std::cout << s.name << ": flying shape up to " << d << " m off the mould\n";
+  }
+  EXPECT_EQ(o.forces.size(), 2u);  // main and genoa
+  EXPECT_EQ(o.ghosts.size(), 2u);  // both moved off their moulds after 14 relaxation steps
+  // 9 luff seeds per face and sail; a seed in a collapsed head panel may give no line.
+  EXPECT_GE(o.streamlines_windward.line_count(), 16);
+  EXPECT_GE(o.streamlines_leeward.line_count(), 16);
+  std::cout << "streamlines: " << o.streamlines_windward.line_count() << " windward, "
+            << o.streamlines_leeward.line_count() << " leeward; legend:\n" << w.overlays().legend_text() << "\n";
+  EXPECT_FALSE(o.cords.empty());
+
+  // Defaults: ghost, streamlines and forces on; cords and section off (issue 6 brief).
+  QAction* streamlines = action(w, "action.view.streamlines");
+  QAction* ghost = action(w, "action.view.ghost");
+  QAction* forces = action(w, "action.view.forces");
+  QAction* cords = action(w, "action.view.cords");
+  QAction* section = action(w, "action.view.section");
+  ASSERT_TRUE(streamlines && ghost && forces && cords && section);
+  EXPECT_TRUE(streamlines->isChecked() && ghost->isChecked() && forces->isChecked());
+  EXPECT_FALSE(cords->isChecked() || section->isChecked());
+  w.apply_view(viz::ViewPreset::kReset);
+  screenshot(w, "default-layers");
+  w.apply_view(viz::ViewPreset::kFromLeeward);
+  screenshot(w, "default-layers-leeward");
+
+  streamlines->setChecked(false);
+  forces->setChecked(false);
+  EXPECT_FALSE(w.overlays().visibility().streamlines);
+  EXPECT_FALSE(w.overlays().visibility().forces);
+  EXPECT_TRUE(w.overlays().visibility().ghost);
+  // From above the wake sheets cover the sails: this picture leaves them out (a test-only
+  // redraw of the same frame's sails) so the mould's section shows beside the flying one.
+  viz::SceneContent dry = w.scene().content();
+  dry.wakes.clear();
+  w.show_content(dry, false);
+  w.apply_view(viz::ViewPreset::kFromAbove);
+  screenshot(w, "ghost-above");
+  w.apply_view(viz::ViewPreset::kFromLeeward);
+  screenshot(w, "ghost-leeward");
+
+  ghost->setChecked(false);
+  cords->setChecked(true);
+  EXPECT_TRUE(w.overlays().visibility().cords);
+  w.apply_view(viz::ViewPreset::kReset);
+  screenshot(w, "cords");
+
+  cords->setChecked(false);
+  section->setChecked(true);
+  action(w, "action.view.section_25")->trigger();
+  EXPECT_DOUBLE_EQ(w.overlays().section_fraction(), 0.25);
+  EXPECT_NE(w.overlays().legend_text().find("Section at 25% of the luff"), std::string::npos);
+  screenshot(w, "section-25");
+
+  streamlines->setChecked(true);
+  forces->setChecked(true);
+  w.apply_view(viz::ViewPreset::kFromAstern);
+  screenshot(w, "streamlines-forces-astern");
+
+  // Opening the project again draws its mould with no run overlays.
+  ASSERT_TRUE(w.open_project(short_sloop()));
+  EXPECT_TRUE(w.overlays().content().forces.empty());
+}
+
+}  // namespace
+}  // namespace telltale::app
