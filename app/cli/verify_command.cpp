@@ -191,6 +191,11 @@ int verify_command(const VerifyArgs& args) {
     }
   }
   std::cout << (all ? "all cases pass\n" : "SOME CASES FAIL\n");
+  // The failure's reason on stderr, as for every other failing command.
+  for (const auto& r : rows)
+    if (!r.pass)
+      std::cerr << "telltale-cli verify: FAIL " << r.case_name << ": computed " << fmt(r.computed)
+                << ", criterion " << r.criterion << " (" << r.source << ")\n";
   return all ? 0 : 1;
 }
 
