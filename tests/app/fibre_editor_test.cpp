@@ -4,6 +4,7 @@
 // restores it, out-of-range values are refused with the limit in the message.
 #include <gtest/gtest.h>
 
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QListWidget>
 #include <QMainWindow>
@@ -238,6 +239,25 @@ TEST(GradientPlotTest, DraggingALogLawCurveSetsTheRoughnessAndATablePointMoves) 
   drag(plot->viewport(), *point, *point + QPointF(20, 0));
   EXPECT_GT(doc.project().analysis.wind.gradient.table[1].second, 0.9);
   EXPECT_NEAR(doc.project().analysis.wind.gradient.table[1].first, 5.0, 0.2);  // horizontal drag: height kept to a pixel
+}
+
+TEST(GradientPlotTest, ChoosingATableGradientSeedsItFromTheCurveShown) {
+  qt_app();
+  Document doc;
+  WindEditor wind(&doc);
+  auto* kind = qobject_cast<QComboBox*>(wind.fields()->editor_for(QStringLiteral("wind.gradient.kind")));
+  ASSERT_NE(kind, nullptr);
+  kind->setCurrentIndex(kind->findText(QStringLiteral("table")));
+  const auto& g = doc.project().analysis.wind.gradient;
+  ASSERT_EQ(g.kind, wind::GradientKind::kTable) << wind.fields()->message().toStdString();  // an empty table would be refused
+  ASSERT_EQ(g.table.size(), 5u);
+  EXPECT_DOUBLE_EQ(g.table[3].first, 10.0);   // the reference height...
+  EXPECT_DOUBLE_EQ(g.table[3].second, 1.0);   // ...where every gradient is 1
+  EXPECT_NEAR(g.table[0].second, std::pow(0.1, 1.0 / 7.0), 1e-12);  // the 1/7 power law it replaces, at 1 m
+  EXPECT_EQ(doc.undo_stack()->count(), 1);
+  doc.undo_stack()->undo();
+  EXPECT_EQ(doc.project().analysis.wind.gradient.kind, wind::GradientKind::kPowerLaw);
+  EXPECT_TRUE(doc.project().analysis.wind.gradient.table.empty());
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/gui/editors/gradient_plot.h"
 
+#include <QLegend>
+#include <QLegendMarker>
 #include <QLineSeries>
 #include <QMouseEvent>
 #include <QScatterSeries>
@@ -51,7 +53,7 @@ GradientPlot::GradientPlot(Document* doc, QWidget* parent) : QChartView(parent),
   table_ = new QLineSeries;
   table_->setName(tr("Table"));
   points_ = new QScatterSeries;
-  points_->setName(tr("Table points"));
+  points_->setName(tr("Table points (drag)"));
   points_->setMarkerSize(10.0);
   factor_axis_ = new QValueAxis;
   factor_axis_->setTitleText(tr("Wind speed ratio V(z) / V_T"));
@@ -89,8 +91,10 @@ void GradientPlot::refresh() {
   style(power_, active == wind::GradientKind::kPowerLaw, QColor(30, 110, 200));
   style(log_, active == wind::GradientKind::kLogLaw, QColor(200, 90, 30));
   style(table_, true, QColor(40, 150, 70));
-  power_->setName(tr("Power law, exponent %1").arg(pw.power_exponent, 0, 'g', 3));
-  log_->setName(tr("Log law, z0 = %1 m").arg(lg.roughness_z0_m, 0, 'g', 3));
+  power_->setName(tr("Power a = %1").arg(pw.power_exponent, 0, 'g', 3));
+  log_->setName(tr("Log z0 = %1 m").arg(lg.roughness_z0_m, 0, 'g', 2));
+  for (QXYSeries* s : std::initializer_list<QXYSeries*>{table_, points_})
+    for (QLegendMarker* m : chart()->legend()->markers(s)) m->setVisible(active == wind::GradientKind::kTable);
   if (dragging_) return;  // the axes stay put under the mouse
   double f_hi = 1.2;
   for (QLineSeries* s : {power_, log_, table_})

@@ -102,6 +102,22 @@ std::vector<Field> batten_fields(int k, int b) {
   };
 }
 
+/// Switching to a table gradient with no table seeds it from the curve shown until now
+/// (five heights up to 1.5 H), so the table is valid and its points can be dragged.
+Field gradient_kind_field(Field f) {
+  const auto set_kind = f.set;
+  f.set = [set_kind](io::Project& p, double v) {
+    wind::WindGradient before = p.analysis.wind.gradient;
+    set_kind(p, v);
+    auto& g = p.analysis.wind.gradient;
+    if (g.kind != wind::GradientKind::kTable || !g.table.empty()) return;
+    if (before.kind == wind::GradientKind::kTable) before.kind = wind::GradientKind::kUniform;
+    const double H = p.analysis.wind.reference_height_m;
+    for (double r : {0.1, 0.3, 0.6, 1.0, 1.5}) g.table.emplace_back(r * H, before.factor(r * H, H));
+  };
+  return f;
+}
+
 std::vector<Field> wind_fields() {
   auto w = [](auto& p) -> auto& { return p.analysis.wind; };
   const QString s = QStringLiteral("wind.");
@@ -111,7 +127,7 @@ std::vector<Field> wind_fields() {
       field(QObject::tr("Reference height"), s + "reference_height_m", Quantity::kLength_m, [w](auto& p) -> auto& { return w(p).reference_height_m; }),
       field(QObject::tr("True wind angle"), s + "true_wind_angle_deg", Quantity::kAngle_deg, [w](auto& p) -> auto& { return w(p).true_wind_angle_deg; }),
       field(QObject::tr("Boat speed"), s + "boat_speed_mps", Quantity::kSpeed_mps, [w](auto& p) -> auto& { return w(p).boat_speed_mps; }),
-      enum_field(QObject::tr("Gradient"), s + "gradient.kind", io::detail::kGradient, [w](auto& p) -> auto& { return w(p).gradient.kind; }),
+      gradient_kind_field(enum_field(QObject::tr("Gradient"), s + "gradient.kind", io::detail::kGradient, [w](auto& p) -> auto& { return w(p).gradient.kind; })),
       field(QObject::tr("Power-law exponent"), s + "gradient.power_exponent", Quantity::kRatio, [w](auto& p) -> auto& { return w(p).gradient.power_exponent; }),
       field(QObject::tr("Roughness z0"), s + "gradient.roughness_z0_m", Quantity::kLength_m, [w](auto& p) -> auto& { return w(p).gradient.roughness_z0_m; }),
       field(QObject::tr("Apparent angle"), s + "apparent_angle_deg", Quantity::kAngle_deg, [w](auto& p) -> auto& { return w(p).apparent_angle_deg; }),

@@ -6,6 +6,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineSeries>
+#include <QUndoStack>
 #include <QValueAxis>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -82,6 +83,8 @@ WindEditor::WindEditor(Document* doc, QWidget* parent) : QWidget(parent), doc_(d
   gradient_message_->setWordWrap(true);
   gradient_message_->setStyleSheet(QStringLiteral("color: #b00020"));
   connect(gradient_, &GradientPlot::message_changed, gradient_message_, &QLabel::setText);
+  // An accepted edit, an undo or a redo: an older refusal no longer describes what is shown.
+  connect(doc_->undo_stack(), &QUndoStack::indexChanged, gradient_message_, &QLabel::clear);
   auto* plots = new QHBoxLayout;
   plots->addWidget(gradient_, 1);
   plots->addWidget(view, 1);
