@@ -27,6 +27,7 @@
 
 #include <Eigen/Geometry>  // cross()
 
+#include "viz/detail/overlays_vtk.h"
 #include "viz/detail/sail_mesh.h"
 #include "viz/overlays_from_snapshot.h"
 #include "viz/section.h"
@@ -38,76 +39,9 @@ namespace {
 constexpr double kGhostOpacity = 0.25;  // the mould reads as a ghost; the flying sail stays in front
 constexpr double kPlaneOpacity = 0.18;  // the section plane: faint, the cut curve carries the information
 
-vtkSmartPointer<vtkPolyData> lines_polydata(const PolylineSet& s) {
-  const auto n = static_cast<vtkIdType>(s.points_gff_m.size());
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(n);
-  for (vtkIdType k = 0; k < n; ++k) points->SetPoint(k, s.points_gff_m[static_cast<std::size_t>(k)].data());
-  vtkNew<vtkIdTypeArray> offsets;
-  offsets->SetNumberOfValues(static_cast<vtkIdType>(s.line_starts.size()) + 1);
-  for (std::size_t k = 0; k < s.line_starts.size(); ++k) offsets->SetValue(static_cast<vtkIdType>(k), s.line_starts[k]);
-  offsets->SetValue(static_cast<vtkIdType>(s.line_starts.size()), n);
-  vtkNew<vtkIdTypeArray> connectivity;
-  connectivity->SetNumberOfValues(n);
-  for (vtkIdType k = 0; k < n; ++k) connectivity->SetValue(k, k);
-  vtkNew<vtkCellArray> lines;
-  lines->SetData(offsets, connectivity);
-  auto poly = vtkSmartPointer<vtkPolyData>::New();
-  poly->SetPoints(points);
-  poly->SetLines(lines);
-  if (!s.values.empty()) {
-    vtkNew<vtkDoubleArray> values;
-    values->SetName("scalar");
-    values->SetNumberOfValues(n);
-    for (vtkIdType k = 0; k < n; ++k) values->SetValue(k, s.values[static_cast<std::size_t>(k)]);
-    poly->GetPointData()->SetScalars(values);
-  }
-  return poly;
-}
-
-struct LineLayer {
-  vtkNew<vtkActor> actor;
-  vtkNew<vtkPolyDataMapper> mapper;
-
-  LineLayer(double r, double g, double b, float width) {
-    actor->SetMapper(mapper);
-    mapper->ScalarVisibilityOff();
-    actor->GetProperty()->SetColor(r, g, b);
-    actor->GetProperty()->SetLineWidth(width);
-    actor->GetProperty()->LightingOff();  // lines read the same from every side
-    actor->PickableOff();
-  }
-  void set(const PolylineSet& s) { mapper->SetInputData(lines_polydata(s)); }
-};
-
-// 4x4 taking the unit +X arrow of vtkArrowSource to `length` along `dir` from `origin`.
-void arrow_matrix(vtkMatrix4x4* m, const Vec3& origin, const Vec3& dir, double length) {
-  const Vec3 x = dir.normalized();
-  const Vec3 helper = std::abs(x.z()) < 0.9 ? Vec3::UnitZ() : Vec3::UnitX();
-  const Vec3 y = helper.cross(x).normalized();
-  const Vec3 z = x.cross(y);
-  m->Identity();
-  for (int r = 0; r < 3; ++r) {
-    m->SetElement(r, 0, length * x[r]);
-    m->SetElement(r, 1, length * y[r]);
-    m->SetElement(r, 2, length * z[r]);
-    m->SetElement(r, 3, origin[r]);
-  }
-}
-
-// `curve` (horizontal) moved `d` to its right-hand side in the horizontal plane (the
-// sail's normal at a horizontal cut, up to sign and the sail's slope).
-std::vector<Vec3> offset_in_plane(const std::vector<Vec3>& curve, double d) {
-  std::vector<Vec3> out(curve.size());
-  for (std::size_t k = 0; k < curve.size(); ++k) {
-    const Vec3 tangent = curve[std::min(k + 1, curve.size() - 1)] - curve[k > 0 ? k - 1 : 0];
-    Vec3 n = tangent.cross(Vec3::UnitZ());
-    n = n.norm() > 0.0 ? Vec3(n.normalized()) : Vec3::Zero();
-    out[k] = curve[k] + d * n;
-  }
-  return out;
-}
+using detail::LineLayer;
+using detail::arrow_matrix;
+using detail::offset_in_plane;
 
 }  // namespace
 

@@ -7,6 +7,7 @@
 
 #include <QAction>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QSignalSpy>
 #include <QTest>
@@ -91,6 +92,15 @@ TEST(OverlaysInWindow, RunDeliversOverlaysAndTheViewMenuTogglesThem) {
   std::cout << "streamlines: " << o.streamlines_windward.line_count() << " windward, "
             << o.streamlines_leeward.line_count() << " leeward; legend:\n" << w.overlays().legend_text() << "\n";
   EXPECT_FALSE(o.cords.empty());
+
+  // What a frame's overlays cost the GUI thread (measured, not a limit: common.md).
+  QElapsedTimer clock;
+  clock.start();
+  constexpr int kRepeats = 20;
+  for (int k = 0; k < kRepeats; ++k) w.overlays().set_content(last->overlays);
+  std::cout << "Overlays::set_content: " << clock.nsecsElapsed() * 1e-6 / kRepeats << " ms a frame ("
+            << o.cords.line_count() << " cords, " << o.streamlines_windward.points_gff_m.size() +
+                   o.streamlines_leeward.points_gff_m.size() << " streamline points)\n";
 
   // Defaults: ghost, streamlines and forces on; cords and section off (issue 6 brief).
   QAction* streamlines = action(w, "action.view.streamlines");

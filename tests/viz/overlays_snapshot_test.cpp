@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <iostream>
 
 #include "tests/viz/short_run.h"
@@ -18,7 +19,10 @@ TEST(OverlaysFromSnapshot, ShortCoupledRunOfTest2) {
   const coupling::Snapshot& snap = test::short_coupled_run();
   ASSERT_TRUE(snap.aero.has_value());
   ASSERT_EQ(snap.sails.size(), 1u);
+  const auto t0 = std::chrono::steady_clock::now();
   const OverlayContent o = overlays_from_snapshot(snap);
+  std::cout << "overlays_from_snapshot (worker thread): "
+            << std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() << " ms\n";
   EXPECT_TRUE(validate(o).ok()) << validate(o).message();
   const StructuredGrid& flying = snap.sails[0].flying_aero;
 

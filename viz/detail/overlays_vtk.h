@@ -1,0 +1,38 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Private to viz/overlays.cpp: flat PolylineSet -> vtkPolyData, a line actor, and the
+// arrow and offset geometry.
+#pragma once
+#include <vtkActor.h>
+#include <vtkNew.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkSmartPointer.h>
+
+#include <vector>
+
+#include "viz/overlay_content.h"
+
+class vtkMatrix4x4;
+class vtkPolyData;
+
+namespace telltale::viz::detail {
+
+/// One polyline cell per line; the values (if any) as point scalars named "scalar".
+vtkSmartPointer<vtkPolyData> lines_polydata(const PolylineSet& s);
+
+/// An actor drawing a PolylineSet in one colour (or through a lookup table set on the mapper).
+struct LineLayer {
+  vtkNew<vtkActor> actor;
+  vtkNew<vtkPolyDataMapper> mapper;
+
+  LineLayer(double r, double g, double b, float width);
+  void set(const PolylineSet& s);
+};
+
+/// 4x4 taking the unit +X arrow of vtkArrowSource to `length` along `dir` from `origin`.
+void arrow_matrix(vtkMatrix4x4* m, const Vec3& origin, const Vec3& dir, double length);
+
+/// `curve` (horizontal) moved `d` to its right-hand side in the horizontal plane (the
+/// sail's normal at a horizontal cut, up to sign and the sail's slope).
+std::vector<Vec3> offset_in_plane(const std::vector<Vec3>& curve, double d);
+
+}  // namespace telltale::viz::detail
