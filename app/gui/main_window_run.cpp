@@ -169,6 +169,7 @@ void MainWindow::draw_frame(const RunFrame& frame, bool force_plots) {
   colour_range_.apply(scene);
   const bool first = !showing_run_;
   show_content(scene, false);
+  show_overlays(frame);
   showing_run_ = true;
   scene_clock_.restart();
   if (first) scene_->apply_view(viz::ViewPreset::kReset);  // the wakes extend the picture
