@@ -26,6 +26,8 @@ constexpr double kNearReference = 0.05;
 double top_height_m(const io::Project& p) {
   double top = 1.3 * p.analysis.wind.reference_height_m;  // the reference point always shows
   for (const auto& s : p.analysis.sails) top = std::max(top, 1.1 * s.plan.head_point_gff_m().z());
+  if (p.analysis.wind.gradient.kind == wind::GradientKind::kTable)
+    for (const auto& row : p.analysis.wind.gradient.table) top = std::max(top, 1.1 * row.first);  // every point shows
   return std::clamp(top, 1.0, 1000.0);
 }
 
