@@ -40,6 +40,8 @@ RunPanel::RunPanel(QWidget* parent)
   slider_->setRange(0, 0);
   follow_->setChecked(true);
   message_->setWordWrap(true);
+  marks_->setWordWrap(true);  // several trims must not widen the dock
+  marks_->setObjectName(QStringLiteral("run.trim_marks"));
   auto* grid = new QGridLayout(this);
   auto* buttons = new QHBoxLayout;
   for (QPushButton* b : {run_, pause_, cancel_}) buttons->addWidget(b);
