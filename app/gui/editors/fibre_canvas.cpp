@@ -17,6 +17,7 @@ namespace {
 constexpr double kMargin_px = 26.0;
 constexpr double kLegend_px = 92.0;  // right-hand strip for the colour legend
 constexpr double kGrab_px = 10.0;
+constexpr double kCaption_px = 46.0;  // below the plan: two lines of caption
 constexpr int kOutlineSamples = 24;
 constexpr int kSubdivisions = 6;  // a straight (u, v) segment is a curve on the plan
 
@@ -108,7 +109,7 @@ FibreCanvas::View FibreCanvas::fit_view(const Planform& plan) const {
   }
   View v;
   const double w = std::max(1.0, width() - kLegend_px - 2 * kMargin_px);
-  const double h = std::max(1.0, height() - 2.5 * kMargin_px);
+  const double h = std::max(1.0, height() - kMargin_px - kCaption_px);
   v.scale = std::min(w / std::max(1e-6, x_hi - x_lo), h / std::max(1e-6, z_hi - z_lo));
   v.x0_m = x_lo;
   v.z1_m = z_hi;
@@ -187,8 +188,8 @@ void FibreCanvas::paintEvent(QPaintEvent*) {
   }
   draw_legend(g, lo, hi);
   g.setPen(QColor(60, 60, 60));
-  g.drawText(QPointF(8, height() - 8), tr("Flat plan, x aft → (1 m = %1 px). Drag: bow ◆, fan corner ■, free-fibre points ●.")
-                                           .arg(view_.scale, 0, 'f', 1));
+  g.drawText(QRectF(8, height() - kCaption_px + 6, width() - 16, kCaption_px - 10), Qt::TextWordWrap | Qt::AlignBottom,
+             tr("Flat plan, x aft → (1 m = %1 px). Drag: bow ◆, fan corner ■, free-fibre points ●.").arg(view_.scale, 0, 'f', 1));
   if (!message_.isEmpty()) {
     g.setPen(QColor(176, 0, 32));
     g.drawText(QRectF(8, 4, width() - kLegend_px - 16, 40), Qt::TextWordWrap, message_);

@@ -179,8 +179,8 @@ void SailPlanEditor::paintEvent(QPaintEvent*) {
     }
   }
   g.setPen(QColor(60, 60, 60));
-  g.drawText(QPointF(8, height() - 8), tr("Side view, X aft → (1 m = %1 px). Drag tack, head, clew, head of leech, roach.")
-                                           .arg(view_.scale, 0, 'f', 1));
+  g.drawText(QRectF(8, height() - 44, width() - 16, 38), Qt::TextWordWrap | Qt::AlignBottom,
+             tr("Side view, X aft → (1 m = %1 px). Drag tack, head, clew, head of leech, roach.").arg(view_.scale, 0, 'f', 1));
   if (!message_.isEmpty()) {
     g.setPen(QColor(176, 0, 32));
     g.drawText(QRectF(8, 4, width() - 16, 40), Qt::TextWordWrap, message_);

@@ -52,7 +52,7 @@ void SectionView::paintEvent(QPaintEvent*) {
   g.setPen(QPen(QColor(210, 80, 30), 1.2));
   g.drawLine(at(d, 0), at(d, line->z(d)));
   g.setPen(QColor(50, 50, 50));
-  g.drawText(QPointF(margin, height() - 6),
+  g.drawText(QRectF(margin, height() - 44, width() - 2 * margin, 40), Qt::TextWordWrap | Qt::AlignBottom,
              tr("%1 at %2 of the luff: camber %3 %, draft %4 %, twist %5 deg (luff left, leech right, leeward down)")
                  .arg(QString::fromStdString(geometry::to_string(family_)))
                  .arg(height_, 0, 'f', 2)
