@@ -44,8 +44,12 @@ std::optional<io::ShapeFormat> format_from_suffix(const QString& path) {
 // Same files as io::RunOutputWriter::finish writes for the CLI (flying_shape.<format>).
 void write_shape(const std::filesystem::path& p, const std::vector<io::NamedGrid>& grids, io::ShapeFormat f) {
   switch (f) {
-    case io::ShapeFormat::kObj: io::write_obj(p, grids); break;
-    case io::ShapeFormat::kStl: io::write_binary_stl(p, grids); break;
+    case io::ShapeFormat::kObj:
+      io::write_obj(p, grids);
+      break;
+    case io::ShapeFormat::kStl:
+      io::write_binary_stl(p, grids);
+      break;
     case io::ShapeFormat::kVtp: {
       io::PolyData d;
       for (const auto& g : grids) d.append_grid(g.grid);
@@ -70,7 +74,9 @@ QString suffix_of_filter(const QString& filter) {
   return filter.mid(star + 1, end - star - 1);
 }
 
-std::filesystem::path fs_path(const QString& path) { return std::filesystem::path(path.toStdString()); }
+std::filesystem::path fs_path(const QString& path) {
+  return std::filesystem::path(path.toStdString());
+}
 
 // PNG encoded in memory, then written atomically (no half-written image on a full disk).
 bool export_screenshot_atomic(const QImage& image, const QString& path, QString* error) {
@@ -100,8 +106,9 @@ bool MainWindow::export_flying_shape(const QString& path, QString* error) {
     return false;
   };
   const auto format = format_from_suffix(path);
-  if (!format) return fail(tr("unknown format \"%1\" (use .obj, .stl, .vtp, .step/.stp or .iges/.igs)")
-                               .arg(QFileInfo(path).suffix()));
+  if (!format)
+    return fail(tr("unknown format \"%1\" (use .obj, .stl, .vtp, .step/.stp or .iges/.igs)")
+                    .arg(QFileInfo(path).suffix()));
   const auto frame = run_->frame(run_panel_->slider_index());
   if (frame == nullptr) return fail(tr("no run step to export yet (press Run first)"));
   std::vector<io::NamedGrid> grids;
@@ -111,7 +118,8 @@ bool MainWindow::export_flying_shape(const QString& path, QString* error) {
   } catch (const std::exception& e) {
     return fail(QString::fromStdString(e.what()));
   }
-  statusBar()->showMessage(tr("Flying shape of step %1 exported to %2").arg(frame->snapshot->record.step).arg(path));
+  statusBar()->showMessage(
+      tr("Flying shape of step %1 exported to %2").arg(frame->snapshot->record.step).arg(path));
   return true;
 }
 
@@ -156,10 +164,11 @@ void MainWindow::build_export_menu(QMenu* file) {
   menu->setObjectName(QStringLiteral("menu.export"));
   QAction* shape = menu->addAction(tr("&Flying shape…"), this, [this] {
     QString filter;
-    QString path = QFileDialog::getSaveFileName(
-        this, tr("Export flying shape"), QStringLiteral("flying_shape.obj"),
-        tr("Wavefront OBJ (*.obj);;Binary STL (*.stl);;VTK PolyData (*.vtp);;STEP (*.step *.stp);;IGES (*.iges *.igs)"),
-        &filter);
+    QString path =
+        QFileDialog::getSaveFileName(this, tr("Export flying shape"), QStringLiteral("flying_shape.obj"),
+                                     tr("Wavefront OBJ (*.obj);;Binary STL (*.stl);;VTK PolyData "
+                                        "(*.vtp);;STEP (*.step *.stp);;IGES (*.iges *.igs)"),
+                                     &filter);
     if (path.isEmpty()) return;
     if (QFileInfo(path).suffix().isEmpty()) path += suffix_of_filter(filter);
     QString error;
@@ -167,8 +176,8 @@ void MainWindow::build_export_menu(QMenu* file) {
   });
   shape->setObjectName(QStringLiteral("action.export_flying_shape"));
   QAction* shot = menu->addAction(tr("&Screenshot (PNG)…"), this, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export screenshot"), QStringLiteral("telltale.png"),
-                                                      tr("PNG images (*.png)"));
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export screenshot"), QStringLiteral("telltale.png"), tr("PNG images (*.png)"));
     if (path.isEmpty()) return;
     QString error;
     if (!export_screenshot_atomic(view_->grabFramebuffer(), path, &error))
@@ -178,8 +187,8 @@ void MainWindow::build_export_menu(QMenu* file) {
   });
   shot->setObjectName(QStringLiteral("action.export_screenshot"));
   QAction* series = menu->addAction(tr("ParaView &series…"), this, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export ParaView series"), QStringLiteral("series.pvd"),
-                                                      tr("ParaView collections (*.pvd)"));
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export ParaView series"), QStringLiteral("series.pvd"), tr("ParaView collections (*.pvd)"));
     if (path.isEmpty()) return;
     QApplication::setOverrideCursor(Qt::WaitCursor);
     QString error;

@@ -15,7 +15,10 @@ namespace {
 QString marks_text(const std::vector<TrimMark>& marks) {
   QStringList parts;
   for (const TrimMark& m : marks)  // the slider counts frames from 1
-    parts << QObject::tr("trim %1 applied after step %2 (slider %3 on)").arg(m.case_index).arg(m.after_step).arg(m.first_frame + 1);
+    parts << QObject::tr("trim %1 applied after step %2 (slider %3 on)")
+                 .arg(m.case_index)
+                 .arg(m.after_step)
+                 .arg(m.first_frame + 1);
   return parts.join(QStringLiteral("; "));
 }
 
@@ -23,14 +26,18 @@ QString marks_text(const std::vector<TrimMark>& marks) {
 
 void MainWindow::connect_run_control() {
   connect(run_panel_, &RunPanel::pause_toggled, this, [this](bool pause) {
-    if (pause) pause_run();
-    else continue_run();
+    if (pause)
+      pause_run();
+    else
+      continue_run();
   });
   connect(run_panel_, &RunPanel::apply_trim_requested, this, &MainWindow::apply_trim_and_continue);
   connect(run_, &RunController::paused, this, [this](int step) {
     run_panel_->set_paused(true, step);
-    statusBar()->showMessage(tr("Paused at step %1: the time slider replays the kept steps; Continue, Cancel or "
-                                "Apply trim & continue.").arg(step));
+    statusBar()->showMessage(
+        tr("Paused at step %1: the time slider replays the kept steps; Continue, Cancel or "
+           "Apply trim & continue.")
+            .arg(step));
   });
   connect(run_, &RunController::resumed, this, [this] {
     if (run_->running()) run_panel_->set_paused(false);
@@ -39,9 +46,12 @@ void MainWindow::connect_run_control() {
     run_panel_->set_continued(max_steps);
     run_panel_->set_trim_marks(marks_text(run_->trim_marks()));
     statusBar()->showMessage(tr("Trim %1 applied after step %2; continuing up to step %3.")
-                                 .arg(mark.case_index).arg(mark.after_step).arg(max_steps));
+                                 .arg(mark.case_index)
+                                 .arg(mark.after_step)
+                                 .arg(max_steps));
   });
-  connect(run_, &RunController::finished, this, [this] { run_panel_->set_can_continue(run_->can_continue()); });
+  connect(run_, &RunController::finished, this,
+          [this] { run_panel_->set_can_continue(run_->can_continue()); });
   // Another project: the kept runner belongs to the old one and cannot be continued.
   connect(doc_, &gui::Document::file_path_changed, this, [this] {
     if (run_->running()) return;

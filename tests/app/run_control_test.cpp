@@ -103,7 +103,9 @@ TEST(RunControl, PauseHoldsContinueResumesCancelWhilePausedEnds) {
 }
 
 double mid_chord_angle(const RunFrame& f, int sail) {
-  return geometry::analyse_stripes(f.snapshot->sails.at(static_cast<size_t>(sail)).mould_aero, {0.5}).at(0).chord_angle_deg;
+  return geometry::analyse_stripes(f.snapshot->sails.at(static_cast<size_t>(sail)).mould_aero, {0.5})
+      .at(0)
+      .chord_angle_deg;
 }
 
 TEST(RunControl, ApplyTrimAndContinueAppendsTheNewSheetingsSteps) {
@@ -157,7 +159,8 @@ TEST(RunControl, ApplyTrimAndContinueAppendsTheNewSheetingsSteps) {
   std::cout << "trim after step " << step << ": main chord angle at half height turned " << turn
             << " deg; main force " << f0.norm() << " N -> " << f1.norm() << " N (relative change " << change
             << ", step-to-step before " << last_old->snapshot->record.force_change_rel << "); lift "
-            << last_old->snapshot->record.sails[0].lift_N << " -> " << later->snapshot->record.sails[0].lift_N << " N\n";
+            << last_old->snapshot->record.sails[0].lift_N << " -> " << later->snapshot->record.sails[0].lift_N
+            << " N\n";
 }
 
 std::string slurp(const QString& path) {
@@ -189,7 +192,8 @@ TEST(RunControl, ExportWritesEveryFormatAndTheyReadBack) {
   ASSERT_TRUE(dir.isValid());
   for (const char* ext : {"obj", "stl", "vtp", "step", "iges"}) {
     QString error;
-    EXPECT_TRUE(r.w.export_flying_shape(dir.filePath(QStringLiteral("shape.") + ext), &error)) << error.toStdString();
+    EXPECT_TRUE(r.w.export_flying_shape(dir.filePath(QStringLiteral("shape.") + ext), &error))
+        << error.toStdString();
   }
   // OBJ: every vertex is a grid point of the shown frame (10 significant digits: < 1e-6 m).
   std::istringstream obj(slurp(dir.filePath("shape.obj")));
@@ -219,7 +223,8 @@ TEST(RunControl, ExportWritesEveryFormatAndTheyReadBack) {
       const std::vector<Vec3> sail(points.begin() + first, points.begin() + first + sizes[k]);
       const double dev = io::max_deviation_from_cad_m(p, static_cast<int>(k), sail);
       EXPECT_LT(dev, 1e-3) << ext << " face " << k;
-      std::cout << ext << " face " << k << ": largest distance of the " << sizes[k] << " grid points " << dev << " m\n";
+      std::cout << ext << " face " << k << ": largest distance of the " << sizes[k] << " grid points " << dev
+                << " m\n";
       first += static_cast<size_t>(sizes[k]);
     }
     EXPECT_TRUE(QFile::exists(QString::fromStdString(p.string() + ".names.json")));

@@ -14,11 +14,13 @@ RunController::RunController(QObject* parent) : QObject(parent) {
 }
 
 RunController::~RunController() {
-  cancel();  // also wakes a paused worker
+  cancel();                                 // also wakes a paused worker
   if (thread_ != nullptr) thread_->wait();  // the runner stops within one step
 }
 
-bool RunController::running() const { return thread_ != nullptr && thread_->isRunning(); }
+bool RunController::running() const {
+  return thread_ != nullptr && thread_->isRunning();
+}
 
 bool RunController::start(const coupling::Case& c, QString* error) {
   if (running()) {
@@ -102,8 +104,9 @@ void RunController::release_runner() {
   runner_usable_ = false;
 }
 
-bool RunController::apply_trim(const std::vector<coupling::SailTrim>& trims, const geometry::RigAttitude& attitude,
-                               const wind::WindSpec& wind, QString* error) {
+bool RunController::apply_trim(const std::vector<coupling::SailTrim>& trims,
+                               const geometry::RigAttitude& attitude, const wind::WindSpec& wind,
+                               QString* error) {
   auto fail = [error](const QString& why) {
     if (error != nullptr) *error = why;
     return false;
@@ -125,7 +128,8 @@ bool RunController::apply_trim(const std::vector<coupling::SailTrim>& trims, con
       wake_.notify_all();
       return true;
     }
-    if (!runner_usable_) return fail(tr("The last run ended with a failure and cannot be continued; press Run."));
+    if (!runner_usable_)
+      return fail(tr("The last run ended with a failure and cannot be continued; press Run."));
   }
   case_ = std::move(next);
   cancel_.reset();
@@ -137,7 +141,8 @@ void RunController::post(std::function<void()> gui_call) {
   QMetaObject::invokeMethod(this, std::move(gui_call), Qt::QueuedConnection);
 }
 
-void RunController::work(std::shared_ptr<coupling::Runner> runner, std::optional<TrimRequest> request, int generation) {
+void RunController::work(std::shared_ptr<coupling::Runner> runner, std::optional<TrimRequest> request,
+                         int generation) {
   // Worker thread: the runner, the snapshot copies and the scene building all live here.
   coupling::Termination termination = coupling::Termination::kAborted;
   QString message;

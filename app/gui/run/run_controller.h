@@ -30,10 +30,10 @@ namespace telltale::app {
 
 /// One step as kept and drawn: built on the worker thread, read-only afterwards.
 struct RunFrame {
-  int index = 0;  ///< position in the history (0-based)
+  int index = 0;       ///< position in the history (0-based)
   int case_index = 0;  ///< 0 for the case started by Run, +1 for every trim applied since
   std::shared_ptr<const coupling::Snapshot> snapshot;
-  viz::SceneContent scene;  ///< ΔCp on the sails, wakes by ring strength
+  viz::SceneContent scene;       ///< ΔCp on the sails, wakes by ring strength
   viz::OverlayContent overlays;  ///< streamlines, mould ghost, cords, forces (viz/overlays_from_snapshot.h)
 };
 
@@ -117,15 +117,15 @@ class RunController : public QObject {
   mutable std::mutex control_mutex_;
   std::condition_variable wake_;
   bool pause_ = false;
-  bool accepting_ = false;       ///< a worker is in its loop and will see `request_`
-  bool runner_usable_ = false;   ///< the kept runner can continue (set by the worker at its end)
+  bool accepting_ = false;      ///< a worker is in its loop and will see `request_`
+  bool runner_usable_ = false;  ///< the kept runner can continue (set by the worker at its end)
   std::optional<TrimRequest> request_;
 
   // GUI thread only.
   std::shared_ptr<coupling::Runner> runner_;  ///< kept after a run for "apply trim and continue"
-  coupling::Case case_;                        ///< the case last started or trimmed (for validation)
-  int generation_ = 0;                         ///< a finished() of an older worker is dropped
-  int case_index_ = 0;                         ///< worker only: the case being run
+  coupling::Case case_;                       ///< the case last started or trimmed (for validation)
+  int generation_ = 0;                        ///< a finished() of an older worker is dropped
+  int case_index_ = 0;                        ///< worker only: the case being run
 };
 
 }  // namespace telltale::app

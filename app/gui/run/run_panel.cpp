@@ -34,8 +34,9 @@ RunPanel::RunPanel(QWidget* parent)
   pause_->setObjectName(QStringLiteral("run.pause"));
   apply_trim_->setEnabled(false);
   apply_trim_->setObjectName(QStringLiteral("run.apply_trim"));
-  apply_trim_->setToolTip(tr("Applies the trim editor's sheeting, twist, camber, heel, leeway and the wind to the "
-                             "current state and continues the run (paper Figure 6, \"more cases\")."));
+  apply_trim_->setToolTip(
+      tr("Applies the trim editor's sheeting, twist, camber, heel, leeway and the wind to the "
+         "current state and continues the run (paper Figure 6, \"more cases\")."));
   slider_->setEnabled(false);
   slider_->setRange(0, 0);
   follow_->setChecked(true);
@@ -58,7 +59,8 @@ RunPanel::RunPanel(QWidget* parent)
   grid->setColumnStretch(2, 1);
   connect(run_, &QPushButton::clicked, this, &RunPanel::run_requested);
   connect(cancel_, &QPushButton::clicked, this, &RunPanel::cancel_requested);
-  connect(pause_, &QPushButton::clicked, this, [this] { emit pause_toggled(pause_->text() == tr("&Pause")); });
+  connect(pause_, &QPushButton::clicked, this,
+          [this] { emit pause_toggled(pause_->text() == tr("&Pause")); });
   connect(apply_trim_, &QPushButton::clicked, this, &RunPanel::apply_trim_requested);
   connect(slider_, &QSlider::valueChanged, this, [this](int v) {
     slider_label_->setText(tr("step %1 / %2").arg(v + 1).arg(slider_->maximum() + 1));
@@ -100,8 +102,10 @@ void RunPanel::set_progress(int step, const QString& phase, int frame_count, con
 void RunPanel::set_paused(bool paused, int step) {
   paused_ = paused;
   pause_->setText(paused ? tr("C&ontinue") : tr("&Pause"));
-  if (paused) phase_->setText(tr("paused at step %1").arg(step));
-  else if (run_->isEnabled() == false) phase_->setText(tr("running"));
+  if (paused)
+    phase_->setText(tr("paused at step %1").arg(step));
+  else if (run_->isEnabled() == false)
+    phase_->setText(tr("running"));
 }
 
 void RunPanel::set_pause_pending() {
@@ -109,7 +113,9 @@ void RunPanel::set_pause_pending() {
   phase_->setText(tr("pausing at the end of the step…"));
 }
 
-void RunPanel::set_can_continue(bool can) { apply_trim_->setEnabled(can); }
+void RunPanel::set_can_continue(bool can) {
+  apply_trim_->setEnabled(can);
+}
 
 void RunPanel::set_continued(int max_steps) {
   run_->setEnabled(false);
@@ -121,13 +127,27 @@ void RunPanel::set_continued(int max_steps) {
   phase_->setText(tr("trim applied, continuing"));
 }
 
-void RunPanel::set_trim_marks(const QString& text) { marks_->setText(text); }
-QString RunPanel::phase_text() const { return phase_->text(); }
-QString RunPanel::trim_marks_text() const { return marks_->text(); }
+void RunPanel::set_trim_marks(const QString& text) {
+  marks_->setText(text);
+}
+QString RunPanel::phase_text() const {
+  return phase_->text();
+}
+QString RunPanel::trim_marks_text() const {
+  return marks_->text();
+}
 
-void RunPanel::set_message(const QString& text) { message_->setText(text); }
-int RunPanel::slider_index() const { return slider_->value(); }
-bool RunPanel::follow_latest() const { return follow_->isChecked(); }
-void RunPanel::set_slider_index(int index) { slider_->setValue(index); }
+void RunPanel::set_message(const QString& text) {
+  message_->setText(text);
+}
+int RunPanel::slider_index() const {
+  return slider_->value();
+}
+bool RunPanel::follow_latest() const {
+  return follow_->isChecked();
+}
+void RunPanel::set_slider_index(int index) {
+  slider_->setValue(index);
+}
 
 }  // namespace telltale::app
