@@ -19,7 +19,9 @@ constexpr double kLegend_px = 92.0;  // right-hand strip for the colour legend
 constexpr double kGrab_px = 10.0;
 constexpr double kCaption_px = 46.0;  // below the plan: two lines of caption
 constexpr int kOutlineSamples = 24;
-constexpr int kSubdivisions = 6;  // a straight (u, v) segment is a curve on the plan
+// A straight (u, v) segment is a curve on the plan: one chord every 0.1 in (u, v) follows
+// it to well under a pixel, and a string fibre's 16 short segments need none.
+constexpr double kSubdivision_uv = 0.1;
 
 const coupling::SailCase* sail_of(const io::Project& p, int k) {
   const auto& s = p.analysis.sails;
@@ -160,11 +162,11 @@ void FibreCanvas::paintEvent(QPaintEvent*) {
     if (f.points_uv.size() < 2) return;
     QPainterPath path;
     path.moveTo(at(f.points_uv.front()));
-    for (size_t k = 1; k < f.points_uv.size(); ++k)
-      for (int i = 1; i <= kSubdivisions; ++i) {
-        const double t = static_cast<double>(i) / kSubdivisions;
-        path.lineTo(at((1 - t) * f.points_uv[k - 1] + t * f.points_uv[k]));
-      }
+    for (size_t k = 1; k < f.points_uv.size(); ++k) {
+      const Vec2 a = f.points_uv[k - 1], b = f.points_uv[k];
+      const int pieces = std::max(1, static_cast<int>(std::ceil((b - a).norm() / kSubdivision_uv)));
+      for (int i = 1; i <= pieces; ++i) path.lineTo(at(a + (b - a) * (static_cast<double>(i) / pieces)));
+    }
     g.setPen(QPen(strength_colour(hi > lo ? (f.strength_N - lo) / (hi - lo) : 0.5), width));
     g.setBrush(Qt::NoBrush);
     g.drawPath(path);
