@@ -7,9 +7,12 @@ namespace telltale::coupling {
 
 std::string to_string(AnalysisKind k) {
   switch (k) {
-    case AnalysisKind::kAero: return "aero";
-    case AnalysisKind::kStructureOnly: return "structure";
-    case AnalysisKind::kCoupled: return "coupled";
+    case AnalysisKind::kAero:
+      return "aero";
+    case AnalysisKind::kStructureOnly:
+      return "structure";
+    case AnalysisKind::kCoupled:
+      return "coupled";
   }
   return "coupled";
 }
@@ -17,15 +20,20 @@ std::string to_string(AnalysisKind k) {
 AnalysisKind analysis_kind_from_string(const std::string& s) {
   for (AnalysisKind k : {AnalysisKind::kAero, AnalysisKind::kStructureOnly, AnalysisKind::kCoupled})
     if (to_string(k) == s) return k;
-  throw ValidationError({"analysis = \"" + s + "\", violated constraint: one of \"aero\", \"structure\", \"coupled\""});
+  throw ValidationError(
+      {"analysis = \"" + s + "\", violated constraint: one of \"aero\", \"structure\", \"coupled\""});
 }
 
 std::string to_string(FibreLayoutKind k) {
   switch (k) {
-    case FibreLayoutKind::kCrossCut: return "cross_cut";
-    case FibreLayoutKind::kRadial: return "radial";
-    case FibreLayoutKind::kString: return "string";
-    case FibreLayoutKind::kTriRadial: return "tri_radial";
+    case FibreLayoutKind::kCrossCut:
+      return "cross_cut";
+    case FibreLayoutKind::kRadial:
+      return "radial";
+    case FibreLayoutKind::kString:
+      return "string";
+    case FibreLayoutKind::kTriRadial:
+      return "tri_radial";
   }
   return "tri_radial";
 }
@@ -64,7 +72,9 @@ double PrescribedPressure::at(double u, double v) const {
       return;
     }
     x = std::clamp(x, t.front(), t.back());
-    k = std::clamp<size_t>(static_cast<size_t>(std::upper_bound(t.begin(), t.end(), x) - t.begin()), 1, t.size() - 1) - 1;
+    k = std::clamp<size_t>(static_cast<size_t>(std::upper_bound(t.begin(), t.end(), x) - t.begin()), 1,
+                           t.size() - 1) -
+        1;
     w = (x - t[k]) / (t[k + 1] - t[k]);
   };
   size_t iu = 0, iv = 0;
@@ -74,7 +84,8 @@ double PrescribedPressure::at(double u, double v) const {
   const auto val = [&](size_t a, size_t b) {
     return table_Pa[std::min(b, table_v.size() - 1)][std::min(a, table_u.size() - 1)];
   };
-  return (1 - wv) * ((1 - wu) * val(iu, iv) + wu * val(iu + 1, iv)) + wv * ((1 - wu) * val(iu, iv + 1) + wu * val(iu + 1, iv + 1));
+  return (1 - wv) * ((1 - wu) * val(iu, iv) + wu * val(iu + 1, iv)) +
+         wv * ((1 - wu) * val(iu, iv + 1) + wu * val(iu + 1, iv + 1));
 }
 
 Validator PrescribedPressure::validate(const std::string& p) const {
@@ -84,15 +95,17 @@ Validator PrescribedPressure::validate(const std::string& p) const {
     return v;
   }
   v.require(!table_u.empty() && !table_v.empty(), p + "table: u and v must not be empty");
-  for (size_t k = 1; k < table_u.size(); ++k) v.require(table_u[k] > table_u[k - 1], p + "table.u must increase");
-  for (size_t k = 1; k < table_v.size(); ++k) v.require(table_v[k] > table_v[k - 1], p + "table.v must increase");
+  for (size_t k = 1; k < table_u.size(); ++k)
+    v.require(table_u[k] > table_u[k - 1], p + "table.u must increase");
+  for (size_t k = 1; k < table_v.size(); ++k)
+    v.require(table_v[k] > table_v[k - 1], p + "table.v must increase");
   v.require(table_Pa.size() == table_v.size(), p + "table.pressure_Pa must have one row per v value");
   for (size_t r = 0; r < table_Pa.size(); ++r) {
     v.require(table_Pa[r].size() == table_u.size(),
               p + "table.pressure_Pa[" + std::to_string(r) + "] must have one value per u value");
     for (size_t c = 0; c < table_Pa[r].size(); ++c)
-      v.in_range(p + "table.pressure_Pa[" + std::to_string(r) + "][" + std::to_string(c) + "]", table_Pa[r][c], -1e6,
-                 1e6, " Pa");
+      v.in_range(p + "table.pressure_Pa[" + std::to_string(r) + "][" + std::to_string(c) + "]",
+                 table_Pa[r][c], -1e6, 1e6, " Pa");
   }
   return v;
 }
@@ -112,9 +125,11 @@ Validator CouplingOptions::validate(const std::string& p) const {
 Validator Case::validate() const {
   Validator v;
   v.require(!sails.empty(), "sails: at least one sail is required");
-  v.require(sails.size() <= 8, "sails has " + std::to_string(sails.size()) + " entries, violated constraint: size <= 8");
+  v.require(sails.size() <= 8,
+            "sails has " + std::to_string(sails.size()) + " entries, violated constraint: size <= 8");
   for (size_t k = 0; k < sails.size(); ++k) v.merge(sails[k].validate("sails[" + std::to_string(k) + "]."));
-  v.require(trims.empty() || trims.size() == sails.size(), "trim.sails must have one entry per sail (or none)");
+  v.require(trims.empty() || trims.size() == sails.size(),
+            "trim.sails must have one entry per sail (or none)");
   for (size_t k = 0; k < trims.size(); ++k) {
     const std::string t = "trim.sails[" + std::to_string(k) + "].";
     v.in_range(t + "sheeting_delta_deg", trims[k].sheeting_delta_deg, -45.0, 45.0, " deg");
@@ -140,6 +155,20 @@ geometry::SailPlan trimmed_plan(const SailCase& sail, const SailTrim& trim) {
     s.twist_deg += trim.twist_delta_deg * s.height_fraction;  // linear in v: 0 at the foot
   }
   return p;
+}
+
+std::vector<structure::Fibre> expand_fibre_layout(const FibreLayout& l) {
+  switch (l.kind) {
+    case FibreLayoutKind::kCrossCut:
+      return structure::cross_cut_layout(l.count, l.strength_N_each);
+    case FibreLayoutKind::kRadial:
+      return structure::radial_layout(l.corner, l.count, l.strength_N_each);
+    case FibreLayoutKind::kString:
+      return structure::string_layout(l.corner, l.count, l.strength_N_each, l.bow);
+    case FibreLayoutKind::kTriRadial:
+      return structure::tri_radial_layout(l.count, l.strength_N_each);
+  }
+  return {};
 }
 
 }  // namespace telltale::coupling

@@ -24,14 +24,14 @@ enum class AnalysisKind {
   kStructureOnly,  ///< membrane under a prescribed pressure (uniform or tabulated)
   kCoupled,        ///< paper Figure 6: aero steps, then one damped structural update per step
 };
-std::string to_string(AnalysisKind k);                    ///< "aero", "structure", "coupled"
+std::string to_string(AnalysisKind k);                       ///< "aero", "structure", "coupled"
 AnalysisKind analysis_kind_from_string(const std::string&);  ///< throws ValidationError
 
 /// A batten placed by height instead of grid row (the row is known once the
 /// structures grid exists; the grid's region edges are put on the batten heights).
 struct BattenPlacement {
-  double height_fraction = 0.5;     ///< v along the luff, (0, 1)
-  double length_fraction = 0.3;     ///< from the leech forward, fraction of the chord, (0, 1]
+  double height_fraction = 0.5;  ///< v along the luff, (0, 1)
+  double length_fraction = 0.3;  ///< from the leech forward, fraction of the chord, (0, 1]
   double bending_stiffness_Nm2 = 50.0;
   double end_load_N = 0.0;
 };
@@ -46,6 +46,9 @@ struct FibreLayout {
   double strength_N_each = 1e4;
   double bow = 0.08;  ///< string only
 };
+/// The fibres a preset stands for (structure/layouts.h), in mould (u, v): what the
+/// membrane is built with and what the fibre-layout editor draws.
+std::vector<structure::Fibre> expand_fibre_layout(const FibreLayout& layout);
 
 /// One sail: plan and mould, grids, membrane.
 struct SailCase {
@@ -55,7 +58,7 @@ struct SailCase {
   geometry::Spacing aero_chord_spacing = geometry::Spacing::kEqual;
   geometry::Spacing aero_span_spacing = geometry::Spacing::kFullCosine;
   structure::StructuresGridSpec structure_grid;  ///< batten heights filled from `battens`
-  structure::MembraneSpec membrane;  ///< material, fibres (free-form), constraints, PR
+  structure::MembraneSpec membrane;              ///< material, fibres (free-form), constraints, PR
   std::vector<FibreLayout> fibre_layouts;
   std::vector<BattenPlacement> battens;
 
@@ -74,9 +77,9 @@ struct SailTrim {
 struct PrescribedPressure {
   bool tabulated = false;
   double uniform_Pa = 0.0;
-  std::vector<double> table_u;                   ///< increasing, in [0, 1]
-  std::vector<double> table_v;                   ///< increasing, in [0, 1]
-  std::vector<std::vector<double>> table_Pa;     ///< [v index][u index]
+  std::vector<double> table_u;                ///< increasing, in [0, 1]
+  std::vector<double> table_v;                ///< increasing, in [0, 1]
+  std::vector<std::vector<double>> table_Pa;  ///< [v index][u index]
   double at(double u, double v) const;
   Validator validate(const std::string& prefix) const;
 };
@@ -92,7 +95,7 @@ struct CouplingOptions {
   double force_tolerance_rel = 1e-3;
   double shape_tolerance_rel = 2e-4;
   int convergence_window = 3;
-  int structure_iterations = 60;   ///< structure-only: Newton iteration budget
+  int structure_iterations = 60;  ///< structure-only: Newton iteration budget
   Validator validate(const std::string& prefix = "coupling.") const;
 };
 
@@ -100,12 +103,12 @@ struct Case {
   std::string name = "case";
   AnalysisKind kind = AnalysisKind::kCoupled;
   std::vector<SailCase> sails;
-  geometry::RigAttitude attitude;   ///< heel, leeway
-  std::vector<SailTrim> trims;      ///< one per sail, or empty = no change
+  geometry::RigAttitude attitude;  ///< heel, leeway
+  std::vector<SailTrim> trims;     ///< one per sail, or empty = no change
   wind::WindSpec wind;
   aero::Options aero;
   CouplingOptions coupling;
-  PrescribedPressure pressure;      ///< structure-only cases
+  PrescribedPressure pressure;  ///< structure-only cases
 
   /// Every field checked; messages name the field (as its project-file path), value, limit.
   Validator validate() const;

@@ -7,26 +7,12 @@
 #include "coupling/transfer.h"
 
 namespace telltale::coupling {
-namespace {
-
-std::vector<structure::Fibre> expand(const FibreLayout& l) {
-  switch (l.kind) {
-    case FibreLayoutKind::kCrossCut: return structure::cross_cut_layout(l.count, l.strength_N_each);
-    case FibreLayoutKind::kRadial: return structure::radial_layout(l.corner, l.count, l.strength_N_each);
-    case FibreLayoutKind::kString: return structure::string_layout(l.corner, l.count, l.strength_N_each, l.bow);
-    case FibreLayoutKind::kTriRadial: return structure::tri_radial_layout(l.count, l.strength_N_each);
-  }
-  return {};
-}
-
-}  // namespace
-
 structure::MembraneSpec membrane_spec_on_grid(const SailCase& sail, const structure::StructuresGrid& g) {
   structure::MembraneSpec spec = sail.membrane;
   spec.grid_u = g.u;
   spec.grid_v = g.v;
   for (const auto& l : sail.fibre_layouts) {
-    auto f = expand(l);
+    auto f = expand_fibre_layout(l);
     spec.fibres.insert(spec.fibres.end(), f.begin(), f.end());
   }
   const int ni = g.grid.ni;
@@ -47,8 +33,8 @@ structure::MembraneSpec membrane_spec_on_grid(const SailCase& sail, const struct
 SailModel::SailModel(const SailCase& sail, const SailTrim& trim, const geometry::RigAttitude& attitude)
     : name_(sail.plan.name) {
   const geometry::MouldSurface mould(trimmed_plan(sail, trim), attitude);
-  aero_params_ = geometry::mesh_parameters(sail.aero_chord_panels, sail.aero_span_panels, sail.aero_chord_spacing,
-                                           sail.aero_span_spacing);
+  aero_params_ = geometry::mesh_parameters(sail.aero_chord_panels, sail.aero_span_panels,
+                                           sail.aero_chord_spacing, sail.aero_span_spacing);
   mould_aero_ = geometry::mesh(mould, sail.aero_chord_panels, sail.aero_span_panels, sail.aero_chord_spacing,
                                sail.aero_span_spacing);
   flying_aero_ = mould_aero_;
@@ -67,7 +53,8 @@ void SailModel::load_from_aero(const aero::SailSnapshot& a, double q_Pa) {
   const PanelToNodeTransfer t(a.panel_centre_gff_m, a.normal_gff, membrane_->current().points_gff_m);
   node_dcp_ = t.apply(a.delta_cp);
   for (size_t n = 0; n < node_dcp_.size(); ++n) {
-    if (!std::isfinite(node_dcp_[n])) throw CouplingError("sail '" + name_ + "': non-finite ΔCp moved to node " + std::to_string(n));
+    if (!std::isfinite(node_dcp_[n]))
+      throw CouplingError("sail '" + name_ + "': non-finite ΔCp moved to node " + std::to_string(n));
     loads_.pressure_Pa[n] = q_Pa * node_dcp_[n];
   }
   // C_F is zero until the boundary layer exists (method.md §4): no friction traction yet.
@@ -88,7 +75,8 @@ structure::StepReport SailModel::relax(double damping, double& max_move_m) {
   max_move_m = 0.0;
   const auto& now = membrane_->current().points_gff_m;
   for (size_t n = 0; n < now.size(); ++n) {
-    if (!now[n].allFinite()) throw CouplingError("sail '" + name_ + "': non-finite node position after the structural update");
+    if (!now[n].allFinite())
+      throw CouplingError("sail '" + name_ + "': non-finite node position after the structural update");
     max_move_m = std::max(max_move_m, (now[n] - before.points_gff_m[n]).norm());
   }
   rebuild_flying_aero();

@@ -11,14 +11,7 @@
 namespace telltale::gui {
 
 std::vector<structure::Fibre> expand_layout(const coupling::FibreLayout& l) {
-  using K = coupling::FibreLayoutKind;
-  switch (l.kind) {
-    case K::kCrossCut: return structure::cross_cut_layout(l.count, l.strength_N_each);
-    case K::kRadial: return structure::radial_layout(l.corner, l.count, l.strength_N_each);
-    case K::kString: return structure::string_layout(l.corner, l.count, l.strength_N_each, l.bow);
-    case K::kTriRadial: return structure::tri_radial_layout(l.count, l.strength_N_each);
-  }
-  return {};
+  return coupling::expand_fibre_layout(l);
 }
 
 std::optional<Planform> Planform::of(const geometry::SailPlan& plan) {
@@ -70,7 +63,9 @@ QColor strength_colour(double t) {
   t = std::clamp(t, 0.0, 1.0) * 4.0;
   const int k = std::min(3, static_cast<int>(t));
   const double w = t - k;
-  const auto mix = [&](int c) { return static_cast<int>(std::lround((1 - w) * kStops[k][c] + w * kStops[k + 1][c])); };
+  const auto mix = [&](int c) {
+    return static_cast<int>(std::lround((1 - w) * kStops[k][c] + w * kStops[k + 1][c]));
+  };
   return {mix(0), mix(1), mix(2)};
 }
 
