@@ -3,6 +3,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QCloseEvent>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -154,6 +155,32 @@ void MainWindow::on_export_screenshot() {
   const QString path = QFileDialog::getSaveFileName(this, tr("Export screenshot"), QStringLiteral("telltale.png"),
                                                     tr("PNG images (*.png)"));
   if (!path.isEmpty()) export_screenshot(path);
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (doc_->is_dirty()) {
+    QMessageBox box(QMessageBox::Warning, tr("Unsaved changes"),
+                    tr("%1 has unsaved changes.").arg(doc_->file_path().isEmpty() ? tr("The project")
+                                                                                   : doc_->file_path()),
+                    QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
+    box.setObjectName(QStringLiteral("dialog.unsaved"));
+    box.setInformativeText(tr("Save them before closing?"));
+    box.setDefaultButton(QMessageBox::Save);
+    const int answer = box.exec();
+    if (answer == QMessageBox::Cancel) {
+      event->ignore();
+      return;
+    }
+    if (answer == QMessageBox::Save) {
+      on_save();
+      if (doc_->is_dirty()) {  // the save failed or was cancelled: keep the window
+        event->ignore();
+        return;
+      }
+    }
+  }
+  if (run_->running()) run_->cancel();  // the controller's destructor waits for the worker
+  event->accept();
 }
 
 void MainWindow::on_about() {

@@ -76,6 +76,10 @@ class MainWindow : public QMainWindow {
   /// Shows kept step `index` (time slider).
   void show_frame(int index);
 
+ protected:
+  /// Unsaved edits: asks Save / Discard / Cancel (main_window.cpp); a run is cancelled first.
+  void closeEvent(QCloseEvent* event) override;
+
  private:
   void build_menus();
   void build_view_menu_overlays(QMenu* view);  ///< main_window_view.cpp

@@ -60,14 +60,20 @@ QString join_problems(const std::vector<std::string>& problems) {
 }  // namespace
 
 Document::Document(QObject* parent)
-    : QObject(parent), project_(default_project()), undo_(std::make_unique<QUndoStack>()),
+    : QObject(parent),
+      project_(default_project()),
+      undo_(std::make_unique<QUndoStack>()),
       autosaver_(std::make_unique<Autosaver>(this)) {
   connect(undo_.get(), &QUndoStack::cleanChanged, this, [this](bool clean) { emit dirty_changed(!clean); });
 }
 
 Document::~Document() {
   autosaver_->discard(autosave_path());
-  // The stack's commands point back here: delete them while *this is whole.
+  // The stack's commands point back here: delete them while *this is whole. Deleting a
+  // dirty stack emits cleanChanged; with undo_ already null, a listener asking
+  // display_name() would crash (quit with unsaved edits did), so silence it first.
+  undo_->disconnect(this);
+  undo_->blockSignals(true);
   undo_.reset();
 }
 
@@ -76,7 +82,9 @@ QString Document::display_name() const {
   return is_dirty() ? name + QLatin1Char('*') : name;
 }
 
-bool Document::is_dirty() const { return !undo_->isClean(); }
+bool Document::is_dirty() const {
+  return !undo_->isClean();
+}
 
 QString Document::autosave_path() const {
   if (!path_.isEmpty()) return path_ + QStringLiteral(".autosave");
@@ -176,7 +184,8 @@ bool Document::edit(const QString& text, const Mutator& mutate, const QString& m
     return false;
   }
   if (same_project(project_, after)) return true;  // nothing to record
-  const QString key = merge_key.isEmpty() ? QString() : merge_key + QLatin1Char('#') + QString::number(merge_generation_);
+  const QString key =
+      merge_key.isEmpty() ? QString() : merge_key + QLatin1Char('#') + QString::number(merge_generation_);
   undo_->push(new EditCommand(this, text, project_, std::move(after), key));
   return true;
 }
@@ -193,6 +202,8 @@ void Document::set_path(const QString& path) {
   emit file_path_changed(path_);
 }
 
-QStringList Document::recent_files() { return gui::recent_files(); }
+QStringList Document::recent_files() {
+  return gui::recent_files();
+}
 
 }  // namespace telltale::gui
