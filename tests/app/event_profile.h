@@ -2,7 +2,8 @@
 // Where the GUI thread's time goes, event by event (TELLTALE_PROFILE_EVENTS=1 in the run
 // test): the time from one event's delivery to the next is charged to the first
 // (receiver class, event type), idle waits in the event dispatcher excluded. Prints the
-// largest totals. A measuring aid only: nothing is asserted on it.
+// largest totals (TELLTALE_TRACE_EVENTS=1: every event of 1 ms or more, in order). A
+// measuring aid only: nothing is asserted on it.
 #pragma once
 #include <QAbstractEventDispatcher>
 #include <QCoreApplication>
@@ -20,6 +21,7 @@ namespace telltale::test {
 class EventProfile : public QObject {
  public:
   EventProfile() {
+    since_.start();
     QCoreApplication::instance()->installEventFilter(this);
     auto* d = QAbstractEventDispatcher::instance();
     connect(d, &QAbstractEventDispatcher::aboutToBlock, this, [this] { close(); });
@@ -54,6 +56,7 @@ class EventProfile : public QObject {
   void close() {
     if (!clock_.isValid()) return;
     const double ms = clock_.nsecsElapsed() * 1e-6;
+    if (trace_ && ms >= 1.0) std::fprintf(stderr, "%10.1f ms  %-48s %7.1f ms\n", since_.nsecsElapsed() * 1e-6, current_.c_str(), ms);
     Cost& c = costs_[current_];
     ++c.count;
     c.total_ms += ms;
@@ -62,7 +65,8 @@ class EventProfile : public QObject {
   }
   std::map<std::string, Cost> costs_;
   std::string current_;
-  QElapsedTimer clock_;
+  QElapsedTimer clock_, since_;
+  bool trace_ = qEnvironmentVariableIsSet("TELLTALE_TRACE_EVENTS");  // each event of 1 ms or more, in order
 };
 
 }  // namespace telltale::test

@@ -9,6 +9,8 @@
 #include <QSignalSpy>
 #include <QSlider>
 #include <QElapsedTimer>
+#include <QFile>
+#include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
 #include <algorithm>
@@ -89,7 +91,11 @@ TEST(RunInWindow, WholeDefaultRunWithEventLoopDelayMeasured) {
   MainWindow w;
   w.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
-  ASSERT_TRUE(w.open_project(QStringLiteral(TELLTALE_SOURCE_DIR "/resources/examples/default-sloop.json")));
+  // A copy: an autosave left beside the example by a killed app would stop the test with a dialog.
+  QTemporaryDir dir;
+  const QString copy = dir.filePath(QStringLiteral("default-sloop.json"));
+  ASSERT_TRUE(QFile::copy(QStringLiteral(TELLTALE_SOURCE_DIR "/resources/examples/default-sloop.json"), copy));
+  ASSERT_TRUE(w.open_project(copy));
   RunController* run = w.run_controller();
   QSignalSpy finished(run, &RunController::finished);
   std::vector<double> delays_ms;
