@@ -39,7 +39,7 @@ std::string range_note(const RangeSettings& s) {
       std::snprintf(text, sizeof text, "clipped %g-%g %%", s.low_pct, s.high_pct);
       return text;
     }
-    case RangeMode::kGrowing: return "growing over the run";
+    case RangeMode::kGrowing: return "whole-run range";  // fits the scalar bar's width
     case RangeMode::kFixed: return "fixed";
   }
   return {};

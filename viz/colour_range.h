@@ -29,7 +29,7 @@ struct RangeSettings {
   ScalarRange fixed{-3.0, 3.0};  ///< kFixed (validated by validate(SceneContent) when applied)
 };
 
-/// Scalar bar note of a mode, e.g. "clipped 2-98 %", "growing over the run", "fixed".
+/// Scalar bar note of a mode: "clipped 2-98 %", "whole-run range" (growing), "fixed".
 std::string range_note(const RangeSettings& settings);
 
 /// The colour range of a run's frames on the GUI side.

@@ -69,7 +69,7 @@ void MainWindow::build_colour_menu(QMenu* view) {
     group->addAction(a);
     return a;
   };
-  QAction* clipped = add(tr("Clipped to the %1-%2 %% percentiles").arg(defaults.low_pct).arg(defaults.high_pct),
+  QAction* clipped = add(tr("Clipped to the %1-%2 % percentiles").arg(defaults.low_pct).arg(defaults.high_pct),
                          "action.colour.clipped", viz::RangeMode::kClipped);
   QAction* growing = add(tr("Growing over the run"), "action.colour.growing", viz::RangeMode::kGrowing);
   QAction* fixed = add(tr("Fixed range…"), "action.colour.fixed", viz::RangeMode::kFixed);

@@ -100,7 +100,7 @@ TEST(RunColourRange, ClippedGrowingAndFixed) {
   range.apply(shown);
   EXPECT_EQ(shown.sail_range->min, -2.0);  // the union of both steps' ranges
   EXPECT_EQ(shown.sail_range->max, 1.0);
-  EXPECT_EQ(shown.range_note, "growing over the run");
+  EXPECT_EQ(shown.range_note, "whole-run range");
   range.reset();  // a new run forgets the old extremes: the shown step's own range
   range.apply(shown);
   EXPECT_EQ(shown.sail_range->max, 0.5);
