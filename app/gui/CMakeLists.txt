@@ -17,7 +17,8 @@ add_library(telltale_gui STATIC
   main_window_export.cpp
   main_window_colour.cpp
   run/run_controller.h run/run_controller.cpp
-  run/run_panel.h run/run_panel.cpp)
+  run/run_panel.h run/run_panel.cpp
+  run/series_export.h run/series_export.cpp)
 add_library(telltale::gui ALIAS telltale_gui)
 set_target_properties(telltale_gui PROPERTIES AUTOMOC ON)
 target_include_directories(telltale_gui PUBLIC ${PROJECT_SOURCE_DIR})

@@ -79,9 +79,7 @@ void MainWindow::build_menus() {
   build_colour_menu(view);
   for (QDockWidget* dock : {docks_.project, docks_.properties, docks_.plots}) view->addAction(dock->toggleViewAction());
 
-  QMenu* run = menuBar()->addMenu(tr("&Run"));
-  run->addAction(tr("&Run"), QKeySequence(Qt::Key_F5), this, &MainWindow::start_run);
-  run->addAction(tr("&Cancel"), QKeySequence(Qt::Key_Escape), this, &MainWindow::cancel_run);
+  build_run_menu(menuBar()->addMenu(tr("&Run")));  // the run strip's buttons (main_window_run_control.cpp)
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About Telltale"), this, &MainWindow::on_about);
@@ -143,12 +141,6 @@ void MainWindow::on_open() {
   if (path.isEmpty()) return;
   QString error;
   if (!open_project(path, &error)) QMessageBox::warning(this, tr("Open project"), error);
-}
-
-bool MainWindow::export_screenshot(const QString& png_path) {
-  const bool ok = view_->grabFramebuffer().save(png_path, "PNG");
-  statusBar()->showMessage(ok ? tr("Screenshot saved to %1").arg(png_path) : tr("Could not write %1").arg(png_path));
-  return ok;
 }
 
 void MainWindow::on_export_screenshot() {

@@ -7,6 +7,7 @@
 #include <QMainWindow>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "app/gui/dock_placeholders.h"
 #include "app/gui/editors/panels.h"
@@ -35,6 +36,7 @@ namespace telltale::app {
 
 class RunController;
 class RunPanel;
+class SeriesExport;
 struct RunFrame;
 
 class MainWindow : public QMainWindow {
@@ -59,7 +61,9 @@ class MainWindow : public QMainWindow {
 
  public slots:
   void apply_view(telltale::viz::ViewPreset preset);
-  bool export_screenshot(const QString& png_path);
+  /// The 3-D view as a PNG, written atomically (temporary + rename: no half-written image);
+  /// false with the file and the reason in the status bar and `error` (main_window_export.cpp).
+  bool export_screenshot(const QString& png_path, QString* error = nullptr);
   /// Runs the document's case in the background; false (message shown) if it cannot start.
   bool start_run();
   void cancel_run();
@@ -72,7 +76,13 @@ class MainWindow : public QMainWindow {
   /// .iges/.igs). False with the file and the reason in `error` (main_window_export.cpp).
   bool export_flying_shape(const QString& path, QString* error = nullptr);
   /// ParaView series of every kept frame: `pvd_path` plus one .vtp per step and part beside it.
+  /// Written on the calling thread (the menu uses start_series_export).
   bool export_series(const QString& pvd_path, QString* error = nullptr);
+  /// The same series written in the background with a progress dialog (Cancel) and the
+  /// status bar; an error opens a message box. False (nothing started) with the reason in
+  /// `error` when another export is going on, no step is kept or the folder is not writable.
+  bool start_series_export(const QString& pvd_path, QString* error = nullptr);
+  SeriesExport* series_export() const { return series_export_; }
   /// Shows kept step `index` (time slider).
   void show_frame(int index);
 
@@ -87,6 +97,9 @@ class MainWindow : public QMainWindow {
   void build_run_dock();
   void connect_run_control();
   void build_export_menu(QMenu* file);
+  std::vector<std::shared_ptr<const RunFrame>> kept_frames() const;  ///< main_window_export.cpp
+  /// Run / Pause-Continue / Cancel / Apply trim & continue, in step with the run strip.
+  void build_run_menu(QMenu* run);
   void on_open();
   void on_save();
   void on_export_screenshot();
@@ -107,6 +120,7 @@ class MainWindow : public QMainWindow {
   gui::Panels panels_;
   RunController* run_ = nullptr;
   RunPanel* run_panel_ = nullptr;
+  SeriesExport* series_export_ = nullptr;  ///< File > Export > ParaView series in the background
   viz::RunColourRange colour_range_;  ///< clipped (default), growing over a run, or fixed
   bool showing_run_ = false;
   QElapsedTimer history_plot_clock_;  ///< the force-history chart redraws at most every 0.5 s

@@ -12,14 +12,15 @@
 #include <QImage>
 #include <QMenu>
 #include <QMessageBox>
+#include <QProgressDialog>
 #include <QStatusBar>
-#include <cstdio>
 #include <filesystem>
 #include <optional>
 
 #include "app/gui/main_window.h"
 #include "app/gui/run/run_controller.h"
 #include "app/gui/run/run_panel.h"
+#include "app/gui/run/series_export.h"
 #include "io/atomic_file.h"
 #include "io/cad_export.h"
 #include "io/mesh_export.h"
@@ -98,6 +99,14 @@ bool export_screenshot_atomic(const QImage& image, const QString& path, QString*
 
 }  // namespace
 
+bool MainWindow::export_screenshot(const QString& png_path, QString* error) {
+  QString why;
+  const bool ok = export_screenshot_atomic(view_->grabFramebuffer(), png_path, &why);
+  statusBar()->showMessage(ok ? tr("Screenshot saved to %1").arg(png_path) : why);
+  if (!ok && error != nullptr) *error = why;
+  return ok;
+}
+
 bool MainWindow::export_flying_shape(const QString& path, QString* error) {
   auto fail = [&](const QString& why) {
     const QString text = tr("Could not export the flying shape to %1: %2").arg(path, why);
@@ -123,6 +132,13 @@ bool MainWindow::export_flying_shape(const QString& path, QString* error) {
   return true;
 }
 
+std::vector<std::shared_ptr<const RunFrame>> MainWindow::kept_frames() const {
+  std::vector<std::shared_ptr<const RunFrame>> frames;
+  const int count = run_->frame_count();  // the steps kept now; a run going on adds more later
+  for (int i = 0; i < count; ++i) frames.push_back(run_->frame(i));
+  return frames;
+}
+
 bool MainWindow::export_series(const QString& pvd_path, QString* error) {
   auto fail = [&](const QString& why) {
     const QString text = tr("Could not export the ParaView series to %1: %2").arg(pvd_path, why);
@@ -130,36 +146,73 @@ bool MainWindow::export_series(const QString& pvd_path, QString* error) {
     if (error != nullptr) *error = text;
     return false;
   };
-  const int count = run_->frame_count();
-  if (count == 0) return fail(tr("no run steps kept yet (press Run first)"));
-  const std::filesystem::path pvd = fs_path(pvd_path);
-  // The .vtp files go into "<stem>_vtp/" beside the .pvd, which lists them relatively.
-  const std::string sub = pvd.stem().string() + "_vtp";
+  const auto frames = kept_frames();
+  if (frames.empty()) return fail(tr("no run steps kept yet (press Run first)"));
   try {
-    io::ensure_writable_directory(pvd.parent_path().empty() ? std::filesystem::path(".") : pvd.parent_path());
-    std::filesystem::create_directories(pvd.parent_path() / sub);
-    io::PvdSeries series(pvd);
-    for (int i = 0; i < count; ++i) {
-      const auto frame = run_->frame(i);
-      const coupling::Snapshot& snap = *frame->snapshot;
-      std::vector<std::string> files;
-      for (const auto& [part, data] : io::snapshot_parts(snap)) {
-        char name[64];
-        std::snprintf(name, sizeof name, "step_%05d_%s.vtp", snap.record.step, part.c_str());
-        const std::string file = sub + "/" + name;
-        io::write_vtp(pvd.parent_path() / file, data, io::VtpEncoding::kBase64Binary);
-        files.push_back(file);
-      }
-      series.add_step(snap.record.step, files);  // the .pvd lists complete .vtp files only
-    }
+    prepare_series_folder(fs_path(pvd_path));
+    write_series(frames, fs_path(pvd_path));
   } catch (const std::exception& e) {
     return fail(QString::fromStdString(e.what()));
   }
-  statusBar()->showMessage(tr("ParaView series of %1 steps exported to %2").arg(count).arg(pvd_path));
+  statusBar()->showMessage(tr("ParaView series of %1 steps exported to %2").arg(frames.size()).arg(pvd_path));
+  return true;
+}
+
+bool MainWindow::start_series_export(const QString& pvd_path, QString* error) {
+  QString why;
+  auto frames = kept_frames();
+  const int total = static_cast<int>(frames.size());
+  if (!series_export_->start(std::move(frames), pvd_path, &why)) {
+    statusBar()->showMessage(why);
+    if (error != nullptr) *error = why;
+    return false;
+  }
+  auto* dialog = new QProgressDialog(tr("Writing the ParaView series to %1…").arg(pvd_path), tr("Cancel"), 0,
+                                     total, this);
+  dialog->setObjectName(QStringLiteral("dialog.export_series"));
+  dialog->setWindowTitle(tr("Export ParaView series"));
+  dialog->setWindowModality(Qt::NonModal);  // the window keeps working (a run may go on)
+  dialog->setAutoClose(false);
+  dialog->setAutoReset(false);
+  dialog->setMinimumDuration(500);
+  dialog->setValue(0);
+  connect(dialog, &QProgressDialog::canceled, this, [this] {
+    series_export_->cancel();
+    statusBar()->showMessage(tr("Cancelling the export after the step being written…"));
+  });
+  connect(series_export_, &SeriesExport::progress, dialog, [this, dialog, pvd_path](int done, int total) {
+    if (!dialog->wasCanceled()) dialog->setValue(done);  // setValue would show it again
+    statusBar()->showMessage(
+        tr("Exporting the ParaView series: step %1 of %2 to %3…").arg(done).arg(total).arg(pvd_path));
+  });
+  connect(series_export_, &SeriesExport::finished, dialog,
+          [this, dialog, pvd_path](bool ok, bool cancelled, int done, int total, const QString& message) {
+            QObject::disconnect(series_export_, nullptr, dialog, nullptr);  // this export's only
+            dialog->deleteLater();
+            QString text;
+            if (!ok) {
+              text = tr("Could not export the ParaView series to %1: %2").arg(pvd_path, message);
+              auto* box = new QMessageBox(QMessageBox::Warning, tr("Export ParaView series"), text,
+                                          QMessageBox::Ok, this);
+              box->setObjectName(QStringLiteral("dialog.export_error"));
+              box->setAttribute(Qt::WA_DeleteOnClose);
+              box->open();  // not exec(): the export ended, nothing waits for the answer
+            } else if (cancelled) {
+              text = tr("ParaView series export cancelled: %1 of %2 steps written; %3 lists those")
+                         .arg(done)
+                         .arg(total)
+                         .arg(pvd_path);
+            } else {
+              text = tr("ParaView series of %1 steps exported to %2").arg(total).arg(pvd_path);
+            }
+            statusBar()->showMessage(text);
+          });
+  statusBar()->showMessage(tr("Exporting the ParaView series to %1…").arg(pvd_path));
   return true;
 }
 
 void MainWindow::build_export_menu(QMenu* file) {
+  series_export_ = new SeriesExport(this);  // its destructor cancels and waits for a running export
   QMenu* menu = file->addMenu(tr("&Export"));
   menu->setObjectName(QStringLiteral("menu.export"));
   QAction* shape = menu->addAction(tr("&Flying shape…"), this, [this] {
@@ -180,21 +233,15 @@ void MainWindow::build_export_menu(QMenu* file) {
         this, tr("Export screenshot"), QStringLiteral("telltale.png"), tr("PNG images (*.png)"));
     if (path.isEmpty()) return;
     QString error;
-    if (!export_screenshot_atomic(view_->grabFramebuffer(), path, &error))
-      QMessageBox::warning(this, tr("Export screenshot"), error);
-    else
-      statusBar()->showMessage(tr("Screenshot saved to %1").arg(path));
+    if (!export_screenshot(path, &error)) QMessageBox::warning(this, tr("Export screenshot"), error);
   });
   shot->setObjectName(QStringLiteral("action.export_screenshot"));
   QAction* series = menu->addAction(tr("ParaView &series…"), this, [this] {
     const QString path = QFileDialog::getSaveFileName(
         this, tr("Export ParaView series"), QStringLiteral("series.pvd"), tr("ParaView collections (*.pvd)"));
     if (path.isEmpty()) return;
-    QApplication::setOverrideCursor(Qt::WaitCursor);
-    QString error;
-    const bool ok = export_series(path, &error);
-    QApplication::restoreOverrideCursor();
-    if (!ok) QMessageBox::warning(this, tr("Export ParaView series"), error);
+    QString error;  // written in the background; a second export while one runs is refused
+    if (!start_series_export(path, &error)) QMessageBox::warning(this, tr("Export ParaView series"), error);
   });
   series->setObjectName(QStringLiteral("action.export_series"));
 }

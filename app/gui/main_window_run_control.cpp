@@ -2,6 +2,9 @@
 // MainWindow: pause / continue and "apply trim & continue" (paper Figure 6, "more
 // cases") on the run strip. The trim editor edits the document's trims, attitude and
 // wind; the button hands them to the worker, which applies them between two steps.
+#include <QAction>
+#include <QMenu>
+#include <QPushButton>
 #include <QStatusBar>
 
 #include "app/gui/document/document.h"
@@ -58,6 +61,33 @@ void MainWindow::connect_run_control() {
     run_->release_runner();
     run_panel_->set_can_continue(false);
   });
+}
+
+void MainWindow::build_run_menu(QMenu* menu) {
+  // Each action clicks its run-strip button, so the menu does exactly what the strip does,
+  // and copies the button's enabled state and text whenever the strip changes them.
+  struct Item {
+    QPushButton* button;
+    QKeySequence key;
+    const char* name;
+  };
+  const Item items[] = {{run_panel_->run_button(), QKeySequence(Qt::Key_F5), "action.run"},
+                        {run_panel_->pause_button(), QKeySequence(Qt::Key_F6), "action.pause"},
+                        {run_panel_->cancel_button(), QKeySequence(Qt::Key_Escape), "action.cancel"},
+                        {run_panel_->apply_trim_button(), QKeySequence(Qt::Key_F7), "action.apply_trim"}};
+  for (const Item& item : items) {
+    QAction* a = menu->addAction(item.button->text(), item.button, &QPushButton::click);
+    a->setShortcut(item.key);
+    a->setObjectName(QLatin1String(item.name));
+    a->setToolTip(item.button->toolTip());
+    auto sync = [a, b = item.button] {
+      a->setEnabled(b->isEnabled());
+      a->setText(b->text());  // "&Pause" / "C&ontinue"
+    };
+    sync();
+    connect(run_panel_, &RunPanel::controls_changed, a, sync);
+  }
+  menu->insertSeparator(menu->actions().at(3));  // before "Apply trim & continue"
 }
 
 void MainWindow::pause_run() {

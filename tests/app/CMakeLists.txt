@@ -35,3 +35,7 @@ target_include_directories(test_app_run_control PRIVATE ${PROJECT_SOURCE_DIR})
 # Closing with unsaved edits (main_window.cpp closeEvent, ~Document).
 telltale_add_gtest(test_app_quit SOURCES quit_test.cpp LIBS telltale::gui Qt6::Test LABELS gui)
 target_include_directories(test_app_quit PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+
+# The Run menu's actions and the background File > Export (app/gui/run/series_export.*).
+telltale_add_gtest(test_app_menu_export SOURCES run_menu_test.cpp export_test.cpp LIBS telltale::gui Qt6::Test LABELS gui)
+target_include_directories(test_app_menu_export PRIVATE ${PROJECT_SOURCE_DIR})

@@ -83,6 +83,7 @@ void RunPanel::set_running(bool running, int max_steps) {
     follow_->setChecked(true);
     phase_->setText(tr("starting"));
   }
+  emit controls_changed();
 }
 
 void RunPanel::set_progress(int step, const QString& phase, int frame_count, const QString& forces) {
@@ -106,15 +107,18 @@ void RunPanel::set_paused(bool paused, int step) {
     phase_->setText(tr("paused at step %1").arg(step));
   else if (run_->isEnabled() == false)
     phase_->setText(tr("running"));
+  emit controls_changed();
 }
 
 void RunPanel::set_pause_pending() {
   pause_->setText(tr("C&ontinue"));
   phase_->setText(tr("pausing at the end of the step…"));
+  emit controls_changed();
 }
 
 void RunPanel::set_can_continue(bool can) {
   apply_trim_->setEnabled(can);
+  emit controls_changed();
 }
 
 void RunPanel::set_continued(int max_steps) {
@@ -125,6 +129,7 @@ void RunPanel::set_continued(int max_steps) {
   progress_->setMaximum(max_steps);
   follow_->setChecked(true);  // the new case's steps are what the user wants to see
   phase_->setText(tr("trim applied, continuing"));
+  emit controls_changed();
 }
 
 void RunPanel::set_trim_marks(const QString& text) {

@@ -52,6 +52,8 @@ class RunPanel : public QWidget {
   /// The pause button was pressed: `pause` true = pause, false = continue.
   void pause_toggled(bool pause);
   void apply_trim_requested();
+  /// A button was enabled or disabled or the pause button's text changed (the Run menu follows).
+  void controls_changed();
   /// The user moved the time slider to frame `index`.
   void frame_selected(int index);
 
