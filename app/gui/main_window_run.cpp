@@ -137,10 +137,11 @@ void MainWindow::draw_pending_frame() {
     draw_frame(*frame, false);
   }
   scene_clock_.restart();
-  // Keep at least 4/5 of the GUI thread free for the user: the period is five times what a
-  // presentation costs here and in the last VTK render (200 ms - 1 s).
-  const double cost_ms = t.nsecsElapsed() * 1e-6 + view_->last_render_ms();
-  draw_period_ms_ = std::clamp<qint64>(static_cast<qint64>(5.0 * cost_ms), kMinPeriod_ms, kMaxPeriod_ms);
+  // Keep about 3/4 of the GUI thread free for the user: the period is four times what a
+  // presentation costs (this handler, the last VTK render, and the window's flush, which
+  // TELLTALE_TRACE_EVENTS shows costing about as much as the render on llvmpipe), 0.2-1 s.
+  const double cost_ms = t.nsecsElapsed() * 1e-6 + 2.0 * view_->last_render_ms();
+  draw_period_ms_ = std::clamp<qint64>(static_cast<qint64>(4.0 * cost_ms), kMinPeriod_ms, kMaxPeriod_ms);
   if (profile) {
     std::fprintf(stderr, "present: progress%s %.1f ms, total %.1f ms, last VTK render %.1f ms, next in %lld ms\n",
                  history ? "+history plot" : "", progress_ms, t.nsecsElapsed() * 1e-6, view_->last_render_ms(),
