@@ -35,6 +35,14 @@ void wait_until(F condition) {
   }
 }
 
+// A copy of the default example in `dir`: an autosave left beside the example by a killed
+// app (another session's) would stop a test with its recovery dialog.
+QString sloop_copy(const QTemporaryDir& dir) {
+  const QString copy = dir.filePath(QStringLiteral("default-sloop.json"));
+  QFile::copy(QStringLiteral(TELLTALE_SOURCE_DIR "/resources/examples/default-sloop.json"), copy);
+  return copy;
+}
+
 TEST(RunInWindow, FramesArriveCancelStopsSliderReplays) {
   test::qt_app();
   MainWindow w;
@@ -45,7 +53,8 @@ TEST(RunInWindow, FramesArriveCancelStopsSliderReplays) {
   const long frames_before = w.view()->frames_painted();
   // On an idle machine the built-in aero case converges at step 23 within about a second,
   // before the GUI thread gets to press Cancel: run the default sloop (coupled, ~80 steps).
-  ASSERT_TRUE(w.open_project(QStringLiteral(TELLTALE_SOURCE_DIR "/resources/examples/default-sloop.json")));
+  QTemporaryDir dir;
+  ASSERT_TRUE(w.open_project(sloop_copy(dir)));
 
   w.run_panel()->run_button()->click();
   ASSERT_TRUE(run->running());
@@ -91,11 +100,8 @@ TEST(RunInWindow, WholeDefaultRunWithEventLoopDelayMeasured) {
   MainWindow w;
   w.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
-  // A copy: an autosave left beside the example by a killed app would stop the test with a dialog.
   QTemporaryDir dir;
-  const QString copy = dir.filePath(QStringLiteral("default-sloop.json"));
-  ASSERT_TRUE(QFile::copy(QStringLiteral(TELLTALE_SOURCE_DIR "/resources/examples/default-sloop.json"), copy));
-  ASSERT_TRUE(w.open_project(copy));
+  ASSERT_TRUE(w.open_project(sloop_copy(dir)));
   RunController* run = w.run_controller();
   QSignalSpy finished(run, &RunController::finished);
   std::vector<double> delays_ms;
