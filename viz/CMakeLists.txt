@@ -19,7 +19,7 @@ add_library(telltale_viz STATIC
   colour_range.h colour_range.cpp
   sail_mesh.cpp detail/sail_mesh.h detail/vtk_view_impl.h vtk_view_events.cpp
   view_presets.h view_presets.cpp
-  offscreen.h offscreen.cpp
+  offscreen.h offscreen.cpp offscreen_sequence.h offscreen_sequence.cpp
   image.h image.cpp
   latest_mailbox.h
   snapshot_scene.h snapshot_scene.cpp
