@@ -236,7 +236,7 @@ void MainWindow::build_export_menu(QMenu* file) {
     if (!export_screenshot(path, &error)) QMessageBox::warning(this, tr("Export screenshot"), error);
   });
   shot->setObjectName(QStringLiteral("action.export_screenshot"));
-  QAction* series = menu->addAction(tr("ParaView &series…"), this, [this] {
+  QAction* series = menu->addAction(tr("&ParaView series…"), this, [this] {
     const QString path = QFileDialog::getSaveFileName(
         this, tr("Export ParaView series"), QStringLiteral("series.pvd"), tr("ParaView collections (*.pvd)"));
     if (path.isEmpty()) return;
