@@ -26,36 +26,17 @@
 #include "app/gui/run/run_panel.h"
 #include "geometry/stripes.h"
 #include "io/cad_export.h"
-#include "tests/app/qt_test_app.h"
+#include "tests/app/running_window.h"
 #include "viz/scene.h"
 
 namespace telltale::app {
 namespace {
 
-// No time limit of our own (common.md): qWaitFor's bound is only a poll interval.
-template <typename F>
-void wait_until(F condition) {
-  while (!QTest::qWaitFor(condition)) {
-  }
-}
+using test::wait_until;
 
-// The default sloop (coupled, ~80 steps): long enough to pause, trim and cancel in.
-struct RunningWindow {
-  QApplication& app = test::qt_app();  // before any widget
-  MainWindow w;
-  RunController* run = nullptr;
-  RunPanel* panel = nullptr;
-  RunningWindow() {
-    w.show();
-    EXPECT_TRUE(QTest::qWaitForWindowExposed(&w));
-    EXPECT_TRUE(w.open_project(QStringLiteral(TELLTALE_SOURCE_DIR "/resources/examples/default-sloop.json")));
-    run = w.run_controller();
-    panel = w.run_panel();
-  }
-  // A dirty Document crashes in its destructor (~QUndoStack emits cleanChanged while the
-  // stack is half gone and MainWindow's title slot reads it): leave the stack clean.
-  ~RunningWindow() { w.document()->undo_stack()->clear(); }
-  /// Presses Pause and waits until the worker waits; returns the step it paused at.
+// The default sloop with a helper that presses Pause and waits until the worker waits.
+struct RunningWindow : test::RunningWindow {
+  /// Returns the step it paused at.
   int pause() {
     QSignalSpy paused(run, &RunController::paused);
     EXPECT_EQ(panel->pause_button()->text(), QStringLiteral("&Pause"));
