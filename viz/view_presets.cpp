@@ -11,10 +11,16 @@ namespace {
 Vec3 view_direction(ViewPreset preset, double leeward_sign_y) {
   const double side = leeward_sign_y < 0.0 ? -1.0 : 1.0;
   switch (preset) {
-    case ViewPreset::kFromLeeward: return Vec3(0.0, side, 0.0);
-    case ViewPreset::kFromAstern: return Vec3(1.0, 0.0, 0.0);  // the bow points to -X, astern is +X
-    case ViewPreset::kFromAbove: return Vec3(0.0, 0.0, 1.0);
-    case ViewPreset::kReset: break;
+    case ViewPreset::kFromLeeward:
+      return Vec3(0.0, side, 0.0);
+    case ViewPreset::kFromAstern:
+      return Vec3(1.0, 0.0, 0.0);  // the bow points to -X, astern is +X
+    case ViewPreset::kFromAbove:
+      return Vec3(0.0, 0.0, 1.0);
+    case ViewPreset::kFromWindward:
+      return Vec3(0.0, -side, 0.0);
+    case ViewPreset::kReset:
+      break;
   }
   // The home view: from leeward, a little aft and above, so the camber shows.
   return Vec3(0.3, side, 0.3).normalized();
@@ -35,10 +41,16 @@ CameraPose camera_pose(ViewPreset preset, const Bounds& bounds, double leeward_s
 
 std::string_view preset_name(ViewPreset preset) {
   switch (preset) {
-    case ViewPreset::kFromLeeward: return "From leeward";
-    case ViewPreset::kFromAstern: return "From astern";
-    case ViewPreset::kFromAbove: return "From above";
-    case ViewPreset::kReset: return "Reset view";
+    case ViewPreset::kFromLeeward:
+      return "From leeward";
+    case ViewPreset::kFromAstern:
+      return "From astern";
+    case ViewPreset::kFromAbove:
+      return "From above";
+    case ViewPreset::kFromWindward:
+      return "From windward";
+    case ViewPreset::kReset:
+      return "Reset view";
   }
   return "?";
 }

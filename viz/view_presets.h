@@ -9,7 +9,7 @@
 
 namespace telltale::viz {
 
-enum class ViewPreset { kFromLeeward, kFromAstern, kFromAbove, kReset };
+enum class ViewPreset { kFromLeeward, kFromAstern, kFromAbove, kFromWindward, kReset };
 
 /// Axis-aligned bounds [m] of what the camera frames.
 struct Bounds {
@@ -32,7 +32,9 @@ CameraPose camera_pose(ViewPreset preset, const Bounds& bounds, double leeward_s
 /// Menu text, e.g. "From leeward".
 std::string_view preset_name(ViewPreset preset);
 
-inline constexpr std::array<ViewPreset, 4> kAllPresets = {ViewPreset::kFromLeeward, ViewPreset::kFromAstern,
-                                                          ViewPreset::kFromAbove, ViewPreset::kReset};
+/// Menu order (Ctrl+1..5); windward shows the white windward streamlines.
+inline constexpr std::array<ViewPreset, 5> kAllPresets = {ViewPreset::kFromLeeward, ViewPreset::kFromAstern,
+                                                          ViewPreset::kFromAbove, ViewPreset::kFromWindward,
+                                                          ViewPreset::kReset};
 
 }  // namespace telltale::viz

@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // MainWindow: the run strip and what a run shows (frames into the 3-D view and plots).
+#include <QAction>
 #include <QDockWidget>
 #include <QElapsedTimer>
-#include <cstdio>
 #include <QMessageBox>
 #include <QStatusBar>
 #include <QTimer>
 #include <algorithm>
+#include <cstdio>
 #include <utility>
 
 #include "app/gui/document/document.h"
@@ -31,7 +32,9 @@ constexpr qint64 kMaxPeriod_ms = 1000;
 constexpr qint64 kPlotPeriod_ms = 400;
 constexpr qint64 kHistoryPlotPeriod_ms = 500;
 
-bool due(const QElapsedTimer& clock, qint64 period_ms) { return !clock.isValid() || clock.elapsed() >= period_ms; }
+bool due(const QElapsedTimer& clock, qint64 period_ms) {
+  return !clock.isValid() || clock.elapsed() >= period_ms;
+}
 
 }  // namespace
 
@@ -50,9 +53,11 @@ void MainWindow::build_run_dock() {
   connect(draw_timer_, &QTimer::timeout, this, &MainWindow::draw_pending_frame);
   connect(run_, &RunController::finished, this, [this](coupling::Termination t, const QString& message) {
     draw_pending_frame();  // the last step, and the plots of the frame shown
-    if (unplotted_ && panels_.plots != nullptr) panels_.plots->set_snapshot(std::exchange(unplotted_, nullptr));
+    if (unplotted_ && panels_.plots != nullptr)
+      panels_.plots->set_snapshot(std::exchange(unplotted_, nullptr));
     run_panel_->set_running(false, run_->max_steps());
-    const QString text = tr("Run ended (%1): %2").arg(QString::fromStdString(coupling::to_string(t)), message);
+    const QString text =
+        tr("Run ended (%1): %2").arg(QString::fromStdString(coupling::to_string(t)), message);
     run_panel_->set_message(text);
     statusBar()->showMessage(text);
     if (panels_.plots != nullptr) panels_.plots->set_history(run_->records());
@@ -143,9 +148,10 @@ void MainWindow::draw_pending_frame() {
   const double cost_ms = t.nsecsElapsed() * 1e-6 + 2.0 * view_->last_render_ms();
   draw_period_ms_ = std::clamp<qint64>(static_cast<qint64>(4.0 * cost_ms), kMinPeriod_ms, kMaxPeriod_ms);
   if (profile) {
-    std::fprintf(stderr, "present: progress%s %.1f ms, total %.1f ms, last VTK render %.1f ms, next in %lld ms\n",
-                 history ? "+history plot" : "", progress_ms, t.nsecsElapsed() * 1e-6, view_->last_render_ms(),
-                 static_cast<long long>(draw_period_ms_));
+    std::fprintf(stderr,
+                 "present: progress%s %.1f ms, total %.1f ms, last VTK render %.1f ms, next in %lld ms\n",
+                 history ? "+history plot" : "", progress_ms, t.nsecsElapsed() * 1e-6,
+                 view_->last_render_ms(), static_cast<long long>(draw_period_ms_));
   }
 }
 
@@ -168,6 +174,9 @@ void MainWindow::draw_frame(const RunFrame& frame, bool force_plots) {
   t.start();
   viz::SceneContent scene = frame.scene;
   colour_range_.apply(scene);
+  if (const auto* wakes = findChild<QAction*>(QStringLiteral("action.view.wakes"));
+      wakes && !wakes->isChecked())
+    scene.wakes.clear();  // View > Wake sheets (main_window_view.cpp)
   const bool first = !showing_run_;
   show_content(scene, false);
   show_overlays(frame);
@@ -185,8 +194,8 @@ void MainWindow::draw_frame(const RunFrame& frame, bool force_plots) {
     }
   }
   if (profile) {
-    std::fprintf(stderr, "draw step %d: scene %.1f ms, Cp plot + stripes %.1f ms\n", frame.snapshot->record.step,
-                 scene_ms, t.nsecsElapsed() * 1e-6 - scene_ms);
+    std::fprintf(stderr, "draw step %d: scene %.1f ms, Cp plot + stripes %.1f ms\n",
+                 frame.snapshot->record.step, scene_ms, t.nsecsElapsed() * 1e-6 - scene_ms);
   }
 }
 

@@ -50,6 +50,13 @@ void MainWindow::build_view_menu_overlays(QMenu* view) {
       view_->request_render();
     });
   }
+  // The wake sheets belong to the scene, not the overlays: draw_frame drops them when off
+  // (from above and astern they hide the ghost and the windward streamlines).
+  QAction* wakes = view->addAction(tr("&Wake sheets"));
+  wakes->setObjectName(QStringLiteral("action.view.wakes"));
+  wakes->setCheckable(true);
+  wakes->setChecked(true);
+  connect(wakes, &QAction::toggled, this, [this] { redraw_shown_frame(); });
   QMenu* height = view->addMenu(tr("Section &height"));
   auto* group = new QActionGroup(height);
   for (int percent : {10, 25, 50, 75, 90}) {

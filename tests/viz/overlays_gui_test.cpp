@@ -90,7 +90,8 @@ TEST(OverlaysInWindow, RunDeliversOverlaysAndTheViewMenuTogglesThem) {
   EXPECT_GE(o.streamlines_windward.line_count(), 16);
   EXPECT_GE(o.streamlines_leeward.line_count(), 16);
   std::cout << "streamlines: " << o.streamlines_windward.line_count() << " windward, "
-            << o.streamlines_leeward.line_count() << " leeward; legend:\n" << w.overlays().legend_text() << "\n";
+            << o.streamlines_leeward.line_count() << " leeward; legend:\n"
+            << w.overlays().legend_text() << "\n";
   EXPECT_FALSE(o.cords.empty());
 
   // What a frame's overlays cost the GUI thread (measured, not a limit: common.md).
@@ -99,8 +100,9 @@ TEST(OverlaysInWindow, RunDeliversOverlaysAndTheViewMenuTogglesThem) {
   constexpr int kRepeats = 20;
   for (int k = 0; k < kRepeats; ++k) w.overlays().set_content(last->overlays);
   std::cout << "Overlays::set_content: " << clock.nsecsElapsed() * 1e-6 / kRepeats << " ms a frame ("
-            << o.cords.line_count() << " cords, " << o.streamlines_windward.points_gff_m.size() +
-                   o.streamlines_leeward.points_gff_m.size() << " streamline points)\n";
+            << o.cords.line_count() << " cords, "
+            << o.streamlines_windward.points_gff_m.size() + o.streamlines_leeward.points_gff_m.size()
+            << " streamline points)\n";
 
   // Defaults: ghost, streamlines and forces on; cords and section off (issue 6 brief).
   QAction* streamlines = action(w, "action.view.streamlines");
@@ -121,11 +123,16 @@ TEST(OverlaysInWindow, RunDeliversOverlaysAndTheViewMenuTogglesThem) {
   EXPECT_FALSE(w.overlays().visibility().streamlines);
   EXPECT_FALSE(w.overlays().visibility().forces);
   EXPECT_TRUE(w.overlays().visibility().ghost);
-  // From above the wake sheets cover the sails: this picture leaves them out (a test-only
-  // redraw of the same frame's sails) so the mould's section shows beside the flying one.
-  viz::SceneContent dry = w.scene().content();
-  dry.wakes.clear();
-  w.show_content(dry, false);
+  // From above the wake sheets cover the sails: View > Wake sheets leaves them out, so the
+  // mould's section shows beside the flying one; the sails stay as they were.
+  QAction* wakes = action(w, "action.view.wakes");
+  ASSERT_TRUE(wakes != nullptr && wakes->isChecked());
+  const std::size_t wake_count = w.scene().content().wakes.size(),
+                    sail_count = w.scene().content().sails.size();
+  EXPECT_EQ(wake_count, 2u);
+  wakes->setChecked(false);
+  EXPECT_TRUE(w.scene().content().wakes.empty());
+  EXPECT_EQ(w.scene().content().sails.size(), sail_count);
   w.apply_view(viz::ViewPreset::kFromAbove);
   screenshot(w, "ghost-above");
   w.apply_view(viz::ViewPreset::kFromLeeward);
@@ -148,6 +155,10 @@ TEST(OverlaysInWindow, RunDeliversOverlaysAndTheViewMenuTogglesThem) {
   forces->setChecked(true);
   w.apply_view(viz::ViewPreset::kFromAstern);
   screenshot(w, "streamlines-forces-astern");
+  w.apply_view(viz::ViewPreset::kFromWindward);  // the white windward streamlines face the camera
+  screenshot(w, "streamlines-windward");
+  wakes->setChecked(true);
+  EXPECT_EQ(w.scene().content().wakes.size(), wake_count);
 
   // Opening the project again draws its mould with no run overlays.
   ASSERT_TRUE(w.open_project(short_sloop()));

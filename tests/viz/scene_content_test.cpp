@@ -28,18 +28,20 @@ TEST(CamberDepth, ParabolaPeaksAtCamberRatioTimesChord) {
 
 TEST(LeewardSide, FromTheCamberBulge) {
   StructuredGrid g = test::fixture_sail();
-  EXPECT_EQ(leeward_sign_y(g), 1.0);  // the fixture bulges to +Y (port tack)
+  EXPECT_EQ(leeward_sign_y(g), 1.0);              // the fixture bulges to +Y (port tack)
   for (Vec3& p : g.points_gff_m) p.y() = -p.y();  // starboard tack mirror image
   EXPECT_EQ(leeward_sign_y(g), -1.0);
 }
 
 TEST(SceneValidation, NamesTheFieldAndTheSizes) {
   SceneContent scene;
-  SurfaceLayer sail{"main", test::fixture_sail(), {"dCp [-]", ScalarLocation::kPanel, std::vector<double>(7, 0.0)}};
+  SurfaceLayer sail{
+      "main", test::fixture_sail(), {"dCp [-]", ScalarLocation::kPanel, std::vector<double>(7, 0.0)}};
   scene.sails.push_back(sail);
   const Validator v = validate(scene);
   ASSERT_FALSE(v.ok());
-  EXPECT_NE(v.message().find("sails[0].scalar.values has 7 values, expected 300"), std::string::npos) << v.message();
+  EXPECT_NE(v.message().find("sails[0].scalar.values has 7 values, expected 300"), std::string::npos)
+      << v.message();
 
   scene.sails[0].scalar.values.assign(300, 0.1);
   scene.sails[0].scalar.values[42] = std::nan("");
@@ -64,6 +66,13 @@ TEST(ViewPresets, LookFromTheNamedSide) {
   const auto above = camera_pose(ViewPreset::kFromAbove, b, 1.0);
   EXPECT_GT(above.position_gff_m.z(), c.z());
   EXPECT_EQ(above.view_up, Vec3(-1, 0, 0));  // bow at the top of the screen
+  // Windward is opposite leeward, whichever tack.
+  for (double sign : {1.0, -1.0}) {
+    const auto wind = camera_pose(ViewPreset::kFromWindward, b, sign);
+    const auto leeward = camera_pose(ViewPreset::kFromLeeward, b, sign);
+    EXPECT_NEAR((wind.position_gff_m - c).dot(leeward.position_gff_m - c),
+                -(wind.position_gff_m - c).squaredNorm(), 1e-9);
+  }
   for (ViewPreset p : kAllPresets) {
     const auto pose = camera_pose(p, b, 1.0);
     EXPECT_EQ(pose.focal_point_gff_m, c);
@@ -75,7 +84,9 @@ Image gradient(int w, int h, int shift) {
   Image img{w, h, std::vector<std::uint8_t>(static_cast<size_t>(3 * w * h))};
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
-      for (int c = 0; c < 3; ++c) img.rgb[static_cast<size_t>(3 * (y * w + x) + c)] = static_cast<std::uint8_t>((x + shift) * 4 + y + c);
+      for (int c = 0; c < 3; ++c)
+        img.rgb[static_cast<size_t>(3 * (y * w + x) + c)] =
+            static_cast<std::uint8_t>((x + shift) * 4 + y + c);
   return img;
 }
 
