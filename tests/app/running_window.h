@@ -4,8 +4,10 @@
 #pragma once
 #include <gtest/gtest.h>
 
+#include <QFile>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
 
@@ -26,13 +28,19 @@ void wait_until(F condition) {
 
 struct RunningWindow {
   QApplication& app = qt_app();  // before any widget
+  // A copy of the example: an autosave left beside the example by a killed app (another
+  // session's), or written by a test's trim edit, would stop a test with its recovery dialog.
+  QTemporaryDir project_dir;
   MainWindow w;
   RunController* run = nullptr;
   RunPanel* panel = nullptr;
   RunningWindow() {
     w.show();
     EXPECT_TRUE(QTest::qWaitForWindowExposed(&w));
-    EXPECT_TRUE(w.open_project(QStringLiteral(TELLTALE_SOURCE_DIR "/resources/examples/default-sloop.json")));
+    const QString copy = project_dir.filePath(QStringLiteral("default-sloop.json"));
+    EXPECT_TRUE(
+        QFile::copy(QStringLiteral(TELLTALE_SOURCE_DIR "/resources/examples/default-sloop.json"), copy));
+    EXPECT_TRUE(w.open_project(copy));
     run = w.run_controller();
     panel = w.run_panel();
   }
