@@ -5,25 +5,54 @@ namespace telltale::viz {
 
 std::string field_title(SailField field) {
   switch (field) {
-    case SailField::kDeltaCp: return "Delta Cp [-]";  // ASCII: VTK's embedded fonts lack a Greek Delta
-    case SailField::kCpWindward: return "Cp windward [-]";
-    case SailField::kCpLeeward: return "Cp leeward [-]";
+    case SailField::kDeltaCp:
+      return "Delta Cp [-]";  // ASCII: VTK's embedded fonts lack a Greek Delta
+    case SailField::kCpWindward:
+      return "Cp windward [-]";
+    case SailField::kCpLeeward:
+      return "Cp leeward [-]";
+    case SailField::kStrain:
+      return "Strain [-]";  // the largest of the node's cords
+    case SailField::kTension:
+      return "Tension [N]";  // the largest of the node's cords
+    case SailField::kDeflection:
+      return "Deflection [m]";  // from the mould
   }
   return "?";
 }
 
 namespace {
 
+bool structural(SailField field) {
+  return field == SailField::kStrain || field == SailField::kTension || field == SailField::kDeflection;
+}
+
 const std::vector<double>& field_values(const aero::SailSnapshot& s, SailField field) {
   switch (field) {
-    case SailField::kCpWindward: return s.cp_windward;
-    case SailField::kCpLeeward: return s.cp_leeward;
-    case SailField::kDeltaCp: break;
+    case SailField::kCpWindward:
+      return s.cp_windward;
+    case SailField::kCpLeeward:
+      return s.cp_leeward;
+    default:
+      break;
   }
   return s.delta_cp;
 }
 
-const aero::SailSnapshot* aero_sail(const coupling::Snapshot& snap, const std::string& name, std::size_t index) {
+const std::vector<double>& node_values(const coupling::SailState& s, SailField field) {
+  switch (field) {
+    case SailField::kTension:
+      return s.node_tension_N;
+    case SailField::kDeflection:
+      return s.node_deflection_m;
+    default:
+      break;
+  }
+  return s.node_strain;
+}
+
+const aero::SailSnapshot* aero_sail(const coupling::Snapshot& snap, const std::string& name,
+                                    std::size_t index) {
   if (!snap.aero) return nullptr;
   for (const auto& s : snap.aero->sails)
     if (s.name == name) return &s;
@@ -34,6 +63,16 @@ SurfaceLayer sail_layer(const coupling::SailState& state, const aero::SailSnapsh
   SurfaceLayer layer;
   layer.label = state.name;
   layer.grid = state.flying_aero.ni >= 2 ? state.flying_aero : state.mould_aero;
+  if (structural(field)) {
+    // The deflected structures grid with its node values, when this step has a membrane.
+    const StructuredGrid& g = state.structure.positions;
+    const auto& values = node_values(state, field);
+    if (g.ni >= 2 && g.nj >= 2 && values.size() == expected_scalar_count(g, ScalarLocation::kNode)) {
+      layer.grid = g;
+      layer.scalar = {field_title(field), ScalarLocation::kNode, values};
+    }
+    return layer;
+  }
   if (aero == nullptr) return layer;
   const auto& values = field_values(*aero, field);
   // Only when the panel layout matches the grid drawn (it always should; never guess).
@@ -61,7 +100,9 @@ std::optional<SurfaceLayer> wake_layer(const aero::WakeSnapshot& w) {
 
 SceneContent scene_from_snapshot(const coupling::Snapshot& snapshot, const SnapshotStyle& style) {
   SceneContent scene;
-  scene.colour_map = style.field == SailField::kDeltaCp ? ColourMap::kRainbow : ColourMap::kCoolWarm;
+  scene.colour_map = style.field == SailField::kDeltaCp ? ColourMap::kRainbow
+                     : structural(style.field)          ? ColourMap::kViridis
+                                                        : ColourMap::kCoolWarm;
   scene.sail_range = style.fixed_range;
   for (std::size_t k = 0; k < snapshot.sails.size(); ++k) {
     const auto& state = snapshot.sails[k];

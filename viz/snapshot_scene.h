@@ -8,7 +8,13 @@
 
 namespace telltale::viz {
 
-enum class SailField { kDeltaCp, kCpWindward, kCpLeeward };
+/// What the sails are coloured by. The pressure fields live on the aero panels of the
+/// flying grid; the structural ones on the nodes of the deflected structures grid (a
+/// step without a membrane draws the sails uncoloured for those).
+enum class SailField { kDeltaCp, kCpWindward, kCpLeeward, kStrain, kTension, kDeflection };
+inline constexpr SailField kAllSailFields[] = {SailField::kDeltaCp,   SailField::kCpWindward,
+                                               SailField::kCpLeeward, SailField::kStrain,
+                                               SailField::kTension,   SailField::kDeflection};
 
 struct SnapshotStyle {
   SailField field = SailField::kDeltaCp;

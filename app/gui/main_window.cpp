@@ -76,6 +76,7 @@ void MainWindow::build_menus() {
   }
   build_view_menu_overlays(view);
   view->addSeparator();
+  build_field_menu(view);
   build_colour_menu(view);
   for (QDockWidget* dock : {docks_.project, docks_.properties, docks_.plots}) view->addAction(dock->toggleViewAction());
 

@@ -19,6 +19,7 @@ class QMenu;
 class QTimer;
 
 namespace telltale::viz {
+enum class SailField;  // viz/snapshot_scene.h
 class VtkViewWidget;
 class Scene;
 class Overlays;
@@ -93,6 +94,8 @@ class MainWindow : public QMainWindow {
  private:
   void build_menus();
   void build_view_menu_overlays(QMenu* view);  ///< main_window_view.cpp
+  void build_field_menu(QMenu* view);          ///< main_window_colour.cpp: View > Colour sails by
+  viz::SailField sail_field() const;           ///< the field chosen there (ΔCp by default)
   void show_overlays(const RunFrame& frame);    ///< main_window_view.cpp
   void build_run_dock();
   void connect_run_control();

@@ -11,6 +11,7 @@
 #include <QStatusBar>
 
 #include "app/gui/main_window.h"
+#include "viz/snapshot_scene.h"
 
 namespace telltale::app {
 
@@ -56,6 +57,35 @@ bool ask_fixed_range(QWidget* parent, viz::ScalarRange& range) {
 
 }  // namespace
 
+void MainWindow::build_field_menu(QMenu* view) {
+  QMenu* menu = view->addMenu(tr("Colour sails &by"));
+  menu->setObjectName(QStringLiteral("menu.sail_field"));
+  auto* group = new QActionGroup(menu);
+  group->setObjectName(QStringLiteral("group.sail_field"));
+  const char* names[] = {"action.field.delta_cp", "action.field.cp_windward", "action.field.cp_leeward",
+                         "action.field.strain",   "action.field.tension",     "action.field.deflection"};
+  int k = 0;
+  for (viz::SailField field : viz::kAllSailFields) {
+    QAction* a = menu->addAction(QString::fromStdString(viz::field_title(field)));
+    a->setObjectName(QString::fromLatin1(names[k++]));
+    a->setCheckable(true);
+    a->setChecked(field == viz::SailField::kDeltaCp);
+    a->setData(static_cast<int>(field));
+    group->addAction(a);
+    connect(a, &QAction::triggered, this, [this, field] {
+      redraw_shown_frame();
+      statusBar()->showMessage(
+          tr("Sails coloured by %1").arg(QString::fromStdString(viz::field_title(field))), 3000);
+    });
+  }
+}
+
+viz::SailField MainWindow::sail_field() const {
+  const auto* group = findChild<QActionGroup*>(QStringLiteral("group.sail_field"));
+  if (group == nullptr || group->checkedAction() == nullptr) return viz::SailField::kDeltaCp;
+  return static_cast<viz::SailField>(group->checkedAction()->data().toInt());
+}
+
 void MainWindow::build_colour_menu(QMenu* view) {
   QMenu* menu = view->addMenu(tr("&Colour scale"));
   menu->setObjectName(QStringLiteral("menu.colour_scale"));
@@ -69,8 +99,9 @@ void MainWindow::build_colour_menu(QMenu* view) {
     group->addAction(a);
     return a;
   };
-  QAction* clipped = add(tr("Clipped to the %1-%2 % percentiles").arg(defaults.low_pct).arg(defaults.high_pct),
-                         "action.colour.clipped", viz::RangeMode::kClipped);
+  QAction* clipped =
+      add(tr("Clipped to the %1-%2 % percentiles").arg(defaults.low_pct).arg(defaults.high_pct),
+          "action.colour.clipped", viz::RangeMode::kClipped);
   QAction* growing = add(tr("Growing over the run"), "action.colour.growing", viz::RangeMode::kGrowing);
   QAction* fixed = add(tr("Fixed range…"), "action.colour.fixed", viz::RangeMode::kFixed);
   auto set_mode = [this](viz::RangeMode mode) {

@@ -16,6 +16,7 @@
 #include "app/gui/run/run_controller.h"
 #include "app/gui/run/run_panel.h"
 #include "viz/scene.h"
+#include "viz/snapshot_scene.h"
 #include "viz/vtk_view_widget.h"
 
 namespace telltale::app {
@@ -172,8 +173,26 @@ void MainWindow::draw_frame(const RunFrame& frame, bool force_plots) {
   static const bool profile = qEnvironmentVariableIsSet("TELLTALE_PROFILE_FRAMES");
   QElapsedTimer t;
   t.start();
+  // The worker drew ΔCp; another field (View > Colour sails by) is rebuilt from the step.
+  const viz::SailField field = sail_field();
   viz::SceneContent scene = frame.scene;
-  colour_range_.apply(scene);
+  if (field != viz::SailField::kDeltaCp) {
+    viz::SnapshotStyle style;
+    style.field = field;
+    scene = viz::scene_from_snapshot(*frame.snapshot, style);
+  }
+  if (field != viz::SailField::kDeltaCp && colour_range_.settings().mode == viz::RangeMode::kGrowing) {
+    // The whole-run range is grown from ΔCp; another field takes this step's own range.
+    viz::RunColourRange own;
+    viz::RangeSettings s = colour_range_.settings();
+    s.mode = viz::RangeMode::kClipped;
+    s.low_pct = 0.0;
+    s.high_pct = 100.0;
+    own.set_settings(s);
+    own.apply(scene);
+  } else {
+    colour_range_.apply(scene);
+  }
   if (const auto* wakes = findChild<QAction*>(QStringLiteral("action.view.wakes"));
       wakes && !wakes->isChecked())
     scene.wakes.clear();  // View > Wake sheets (main_window_view.cpp)

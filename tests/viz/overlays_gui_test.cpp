@@ -20,6 +20,7 @@
 #include "tests/app/qt_test_app.h"
 #include "viz/overlays.h"
 #include "viz/scene.h"
+#include "viz/snapshot_scene.h"
 #include "viz/vtk_view_widget.h"
 
 namespace telltale::app {
@@ -157,6 +158,23 @@ TEST(OverlaysInWindow, RunDeliversOverlaysAndTheViewMenuTogglesThem) {
   screenshot(w, "streamlines-forces-astern");
   w.apply_view(viz::ViewPreset::kFromWindward);  // the white windward streamlines face the camera
   screenshot(w, "streamlines-windward");
+
+  // View > Colour sails by: the structural fields are drawn on the deflected structures grid.
+  QAction* tension = action(w, "action.field.tension");
+  ASSERT_TRUE(tension != nullptr);
+  tension->trigger();
+  const auto& shown = w.scene().content().sails;
+  ASSERT_EQ(shown.size(), last->snapshot->sails.size());
+  EXPECT_EQ(shown[0].scalar.title, viz::field_title(viz::SailField::kTension));
+  EXPECT_EQ(shown[0].grid.points_gff_m, last->snapshot->sails[0].structure.positions.points_gff_m);
+  EXPECT_EQ(shown[0].scalar.values, last->snapshot->sails[0].node_tension_N);
+  w.apply_view(viz::ViewPreset::kFromLeeward);
+  screenshot(w, "field-tension");
+  action(w, "action.field.cp_leeward")->trigger();
+  EXPECT_EQ(w.scene().content().sails[0].scalar.title, viz::field_title(viz::SailField::kCpLeeward));
+  EXPECT_EQ(w.scene().content().sails[0].scalar.values, last->snapshot->aero->sails[0].cp_leeward);
+  action(w, "action.field.delta_cp")->trigger();
+  EXPECT_EQ(w.scene().content().sails[0].scalar.values, last->snapshot->aero->sails[0].delta_cp);
   wakes->setChecked(true);
   EXPECT_EQ(w.scene().content().wakes.size(), wake_count);
 

@@ -73,5 +73,46 @@ TEST(SnapshotScene, FieldsWakesAndEmptyCases) {
   EXPECT_TRUE(scene_from_snapshot(snap).sails[0].scalar.values.empty());
 }
 
+TEST(SnapshotScene, StructuralFieldsOnTheDeflectedStructuresGrid) {
+  auto snap = fake_snapshot(3);
+  // A 4 x 3 membrane: positions and one value per node.
+  StructuredGrid g;
+  g.ni = 4;
+  g.nj = 3;
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 4; ++i) g.points_gff_m.emplace_back(i, 0.2, 1.0 + j);
+  auto& st = snap.sails[0];
+  st.structure.positions = g;
+  for (int k = 0; k < 12; ++k) {
+    st.node_strain.push_back(1e-3 * k);
+    st.node_tension_N.push_back(10.0 * k);
+    st.node_deflection_m.push_back(0.01 * k);
+  }
+  const std::pair<SailField, const std::vector<double>*> cases[] = {
+      {SailField::kStrain, &st.node_strain},
+      {SailField::kTension, &st.node_tension_N},
+      {SailField::kDeflection, &st.node_deflection_m}};
+  for (const auto& [field, values] : cases) {
+    SnapshotStyle style;
+    style.field = field;
+    const SceneContent scene = scene_from_snapshot(snap, style);
+    EXPECT_EQ(scene.sails[0].grid.points_gff_m, g.points_gff_m) << field_title(field);
+    EXPECT_EQ(scene.sails[0].scalar.location, ScalarLocation::kNode);
+    EXPECT_EQ(scene.sails[0].scalar.values, *values);
+    EXPECT_EQ(scene.sails[0].scalar.title, field_title(field));
+    EXPECT_EQ(scene.colour_map, ColourMap::kViridis);
+    EXPECT_TRUE(validate(scene).ok()) << validate(scene).message();
+  }
+  // An aero-only step has no membrane: the flying grid, uncoloured, never a wrong field.
+  auto rigid = fake_snapshot(3);
+  SnapshotStyle style;
+  style.field = SailField::kTension;
+  const SceneContent scene = scene_from_snapshot(rigid, style);
+  EXPECT_EQ(scene.sails[0].grid.points_gff_m, rigid.sails[0].flying_aero.points_gff_m);
+  EXPECT_TRUE(scene.sails[0].scalar.values.empty());
+  // Every field has a title with its unit.
+  for (SailField f : kAllSailFields) EXPECT_NE(field_title(f).find('['), std::string::npos);
+}
+
 }  // namespace
 }  // namespace telltale::viz
