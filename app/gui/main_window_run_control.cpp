@@ -9,6 +9,8 @@
 
 #include "app/gui/document/document.h"
 #include "app/gui/main_window.h"
+#include "app/gui/plots/force_history_plot.h"
+#include "app/gui/plots/plots_panel.h"
 #include "app/gui/run/run_controller.h"
 #include "app/gui/run/run_panel.h"
 
@@ -48,6 +50,11 @@ void MainWindow::connect_run_control() {
   connect(run_, &RunController::trim_applied, this, [this](const TrimMark& mark, int max_steps) {
     run_panel_->set_continued(max_steps);
     run_panel_->set_trim_marks(marks_text(run_->trim_marks()));
+    if (panels_.plots != nullptr) {  // a dashed line in the force history where the trim was applied
+      std::vector<int> steps;
+      for (const TrimMark& m : run_->trim_marks()) steps.push_back(m.after_step);
+      panels_.plots->force_history()->set_trim_steps(steps);
+    }
     statusBar()->showMessage(tr("Trim %1 applied after step %2; continuing up to step %3.")
                                  .arg(mark.case_index)
                                  .arg(mark.after_step)

@@ -8,6 +8,7 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QMessageBox>
+#include <QPointer>
 #include <QProgressDialog>
 #include <QRegularExpression>
 #include <QTemporaryDir>
@@ -143,12 +144,17 @@ TEST(Export, CancelKeepsOnlyCompleteStepsAndAWriteErrorNamesTheFile) {
   // Cancel (the progress dialog's button) once the first step is written.
   QSignalSpy progress(exporter, &SeriesExport::progress);
   ASSERT_TRUE(r.w.start_series_export(dir.filePath("cut.pvd"), &error)) << error.toStdString();
+  // The dialog is deleted when the export ends, which on an idle machine may come in the
+  // same event-loop turn as the first progress report.
+  const QPointer<QProgressDialog> dialog =
+      r.w.findChild<QProgressDialog*>(QStringLiteral("dialog.export_series"));
+  ASSERT_FALSE(dialog.isNull());
   wait_until([&] { return progress.count() >= 1 || finished.count() == 1; });
-  auto* dialog = r.w.findChild<QProgressDialog*>(QStringLiteral("dialog.export_series"));
-  ASSERT_NE(dialog, nullptr);
-  auto* cancel = dialog->findChild<QPushButton*>();
-  ASSERT_NE(cancel, nullptr);
-  cancel->click();
+  if (!dialog.isNull() && finished.count() == 0) {
+    auto* cancel = dialog->findChild<QPushButton*>();
+    ASSERT_NE(cancel, nullptr);
+    cancel->click();
+  }
   wait_until([&] { return finished.count() == 1; });
   const int done = finished.at(0).at(2).toInt();
   EXPECT_TRUE(finished.at(0).at(0).toBool());

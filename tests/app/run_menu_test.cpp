@@ -3,9 +3,14 @@
 // continue, Cancel) and every action is enabled, disabled and named in step with its
 // run-strip button at each stage.
 #include <QAction>
+#include <QChart>
+#include <QChartView>
+#include <QLineSeries>
 #include <QSlider>
+#include <QValueAxis>
 #include <iostream>
 
+#include "app/gui/plots/force_history_plot.h"
 #include "tests/app/running_window.h"
 
 namespace telltale::app {
@@ -92,13 +97,38 @@ TEST(RunMenu, DrivesPauseContinueTrimAndCancelInStepWithTheStrip) {
 
   m.cancel->trigger();
   wait_until([&] { return finished.count() == 1; });
+  const int kept = r.run->frame_count();
   EXPECT_EQ(finished.at(0).at(0).value<coupling::Termination>(), coupling::Termination::kCancelled);
   expect_in_step(m, *r.panel, "ended");
   EXPECT_TRUE(m.run->isEnabled());
   EXPECT_FALSE(m.pause->isEnabled() || m.cancel->isEnabled());
   EXPECT_TRUE(m.apply_trim->isEnabled());  // the runner is kept: the menu can continue it
+
+  // The force history marks the trim: a dashed vertical line half-way between the last step
+  // of the old trim and the first of the new one, over the whole force axis.
+  auto* plot = r.w.findChild<gui::ForceHistoryPlot*>(QStringLiteral("plot.force_history"));
+  ASSERT_NE(plot, nullptr);
+  EXPECT_EQ(plot->trim_steps(), std::vector<int>{marks[0].after_step});
+  QChart* chart = plot->findChild<QChartView*>()->chart();
+  int lines = 0;
+  for (QAbstractSeries* s : chart->series()) {
+    if (s->name() != QStringLiteral("Trim applied")) continue;
+    ++lines;
+    const auto points = static_cast<QLineSeries*>(s)->points();
+    ASSERT_EQ(points.size(), 2);
+    EXPECT_EQ(points[0].x(), marks[0].after_step + 0.5);
+    EXPECT_EQ(points[1].x(), marks[0].after_step + 0.5);
+    const auto* force = static_cast<QValueAxis*>(chart->axes(Qt::Vertical, s).at(0));
+    EXPECT_EQ(points[0].y(), force->min());
+    EXPECT_EQ(points[1].y(), force->max());
+  }
+  EXPECT_EQ(lines, 1);
+  m.run->trigger();  // a new run from the start has no trim yet: the mark goes
+  EXPECT_TRUE(plot->trim_steps().empty());
+  m.cancel->trigger();
+  wait_until([&] { return finished.count() == 2; });
   std::cout << "menu: paused at step " << step << " (" << held << " frames held 1 s), trim after step "
-            << marks[0].after_step << ", cancelled with " << r.run->frame_count() << " frames\n";
+            << marks[0].after_step << ", cancelled with " << kept << " frames\n";
 }
 
 }  // namespace

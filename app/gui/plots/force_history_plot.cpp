@@ -3,9 +3,12 @@
 
 #include <QChart>
 #include <QChartView>
+#include <QLegend>
+#include <QLegendMarker>
 #include <QLineSeries>
-#include <QValueAxis>
+#include <QPen>
 #include <QVBoxLayout>
+#include <QValueAxis>
 #include <algorithm>
 #include <cmath>
 
@@ -81,6 +84,36 @@ void ForceHistoryPlot::set_history(const std::vector<coupling::StepRecord>& hist
   force_->setRange(lo, hi);
   padded_range(m_lo, m_hi, lo, hi);
   moment_->setRange(lo, hi);
+  if (history_.empty()) trim_steps_.clear();  // a new run
+  draw_trim_marks();
+}
+
+void ForceHistoryPlot::set_trim_steps(const std::vector<int>& after_steps) {
+  trim_steps_ = after_steps;
+  draw_trim_marks();
+}
+
+void ForceHistoryPlot::draw_trim_marks() {
+  while (trim_lines_.size() > trim_steps_.size()) {
+    chart_->removeSeries(trim_lines_.back());
+    delete trim_lines_.back();
+    trim_lines_.pop_back();
+  }
+  while (trim_lines_.size() < trim_steps_.size()) {
+    auto* line = new QLineSeries;
+    line->setName(tr("Trim applied"));
+    line->setPen(QPen(QColor(90, 90, 90), 1.5, Qt::DashLine));
+    chart_->addSeries(line);
+    line->attachAxis(steps_);
+    line->attachAxis(force_);
+    if (!trim_lines_.empty())  // one legend entry for all marks
+      for (QLegendMarker* m : chart_->legend()->markers(line)) m->setVisible(false);
+    trim_lines_.push_back(line);
+  }
+  for (size_t k = 0; k < trim_steps_.size(); ++k) {
+    const double x = trim_steps_[k] + 0.5;  // between the last step of the old trim and the first of the new
+    trim_lines_[k]->replace(QList<QPointF>{{x, force_->min()}, {x, force_->max()}});
+  }
 }
 
 io::CsvTable ForceHistoryPlot::csv_table() const { return force_history_table(history_); }

@@ -22,9 +22,16 @@ class ForceHistoryPlot : public QWidget, public CsvSource {
   void set_history(const std::vector<coupling::StepRecord>& history);
   io::CsvTable csv_table() const override;
   int point_count() const { return static_cast<int>(history_.size()); }
+  /// Steps after which a trim was applied ("apply trim & continue"): a dashed vertical line
+  /// half-way to the next step, over the force axis. An empty history (a new run) drops them.
+  void set_trim_steps(const std::vector<int>& after_steps);
+  const std::vector<int>& trim_steps() const { return trim_steps_; }
 
  private:
+  void draw_trim_marks();
   std::vector<coupling::StepRecord> history_;
+  std::vector<int> trim_steps_;
+  std::vector<QLineSeries*> trim_lines_;  ///< one two-point series per mark
   QChart* chart_ = nullptr;
   QLineSeries* thrust_ = nullptr;
   QLineSeries* side_ = nullptr;
