@@ -144,12 +144,6 @@ void MainWindow::on_open() {
   if (!open_project(path, &error)) QMessageBox::warning(this, tr("Open project"), error);
 }
 
-void MainWindow::on_export_screenshot() {
-  const QString path = QFileDialog::getSaveFileName(this, tr("Export screenshot"), QStringLiteral("telltale.png"),
-                                                    tr("PNG images (*.png)"));
-  if (!path.isEmpty()) export_screenshot(path);
-}
-
 void MainWindow::closeEvent(QCloseEvent* event) {
   if (doc_->is_dirty()) {
     QMessageBox box(QMessageBox::Warning, tr("Unsaved changes"),

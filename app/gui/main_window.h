@@ -105,7 +105,6 @@ class MainWindow : public QMainWindow {
   void build_run_menu(QMenu* run);
   void on_open();
   void on_save();
-  void on_export_screenshot();
   void on_about();
   void show_document_mould(bool reset_view);
   void on_frame_ready(const std::shared_ptr<const RunFrame>& frame);

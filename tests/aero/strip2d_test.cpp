@@ -73,7 +73,9 @@ TEST(StripA1, UnshiftedLayoutHasFirstOrderLiftDeficit) {
     // Within 5% of the first-order estimate (its next term is O(1/n^2)).
     EXPECT_NEAR(deficit, -4.0 * M_PI * 0.1 / n, 0.05 * 4.0 * M_PI * 0.1 / n) << "n = " << n;
     // Halves as n doubles (first order): ratio 2 within 5%.
-    if (n > 20) EXPECT_NEAR(previous / deficit, 2.0, 0.1) << "n = " << n;
+    if (n > 20) {
+      EXPECT_NEAR(previous / deficit, 2.0, 0.1) << "n = " << n;
+    }
     previous = deficit;
   }
 }
@@ -95,7 +97,9 @@ TEST(StripB1, NacaA08AtIdealAngle) {
     const double x = r.collocation_x_over_c[k];
     // Flat from the second panel to 0.75c (away from the leading-edge panel and the
     // slope singularity at 0.8c): 3% of the plateau, the discrete lattice's ripple.
-    if (x > 0.05 && x < 0.75) EXPECT_NEAR(r.loading_cp[k], plateau, 0.03 * plateau) << "x/c " << x;
+    if (x > 0.05 && x < 0.75) {
+      EXPECT_NEAR(r.loading_cp[k], plateau, 0.03 * plateau) << "x/c " << x;
+    }
   }
 }
 

@@ -117,7 +117,6 @@ TEST(Cli, UnwritableOutputDirectoryFailsBeforeTheRun) {
   const fs::path d = scratch("ro");
   io::write_file_atomic(d / "a_file", "x");
   std::string err;
-  const auto t0 = std::chrono::steady_clock::now();
   const int status = run({"run", example("test2-trapezoid.json"), "--out", (d / "a_file" / "out").string()}, d, &err);
   EXPECT_NE(status, 0);
   EXPECT_NE(err.find("a_file/out"), std::string::npos) << err;

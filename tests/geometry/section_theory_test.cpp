@@ -63,7 +63,9 @@ TEST(ThinAerofoil, EqualPanelGridRowsConvergeToTheTabulatedValue) {
       pts.push_back(Vec3(static_cast<double>(k) / n, line.z(static_cast<double>(k) / n), 0.0));
     const double err = std::abs(tg::thin_aerofoil_zero_lift_angle_deg(pts) / exact - 1.0);
     EXPECT_LT(err, previous) << n << " panels";
-    if (n == 30) EXPECT_LT(err, 0.015);  // the figure docs/validation-a3.md quotes (1 %)
+    if (n == 30) {
+      EXPECT_LT(err, 0.015);  // the figure docs/validation-a3.md quotes (1 %)
+    }
     previous = err;
   }
 }
