@@ -10,7 +10,9 @@ bash scripts/setup-debian.sh
 t1=$(date +%s)
 bash scripts/build.sh release
 t2=$(date +%s)
-xvfb-run -a -s "-screen 0 1600x1200x24" ctest --test-dir build/release --output-on-failure -j 2
+# -noreset: Xvfb would otherwise reset whenever its last client disconnects, and a test
+# process connecting during that reset aborts in VTK ("bad X server connection").
+xvfb-run -a -s "-screen 0 1600x1200x24 -noreset" ctest --test-dir build/release --output-on-failure -j 2
 t3=$(date +%s)
 bash scripts/build.sh asan
 t4=$(date +%s)

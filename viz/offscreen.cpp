@@ -11,6 +11,9 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include <string>
+
+#include "viz/detail/offscreen_window.h"
 #include "viz/scene.h"
 
 namespace telltale::viz {
@@ -25,9 +28,12 @@ Image to_image(vtkImageData* data) {
   const auto* src = static_cast<const std::uint8_t*>(data->GetScalarPointer());
   for (int y = 0; y < img.height; ++y) {  // VTK is bottom-up, Image top-down
     for (int x = 0; x < img.width; ++x) {
-      const std::uint8_t* s = src + static_cast<std::size_t>(comps) * (static_cast<std::size_t>(y) * img.width + x);
+      const std::uint8_t* s =
+          src + static_cast<std::size_t>(comps) * (static_cast<std::size_t>(y) * img.width + x);
       std::uint8_t* d = img.rgb.data() + 3 * (static_cast<std::size_t>(img.height - 1 - y) * img.width + x);
-      d[0] = s[0]; d[1] = s[1]; d[2] = s[2];
+      d[0] = s[0];
+      d[1] = s[1];
+      d[2] = s[2];
     }
   }
   return img;
@@ -35,38 +41,53 @@ Image to_image(vtkImageData* data) {
 
 }  // namespace
 
-Image render_offscreen(const SceneContent& content, const OffscreenOptions& options) {
-  Validator v;
+namespace detail {
+
+void check_options(Validator& v, const OffscreenOptions& options) {
   v.in_range("width_px", options.width_px, 16, 8192, " px");
   v.in_range("height_px", options.height_px, 16, 8192, " px");
   v.in_range("azimuth_deg", options.azimuth_deg, -360, 360, " deg");
-  v.merge(validate(content));
-  v.throw_if_any();
-  // Without a display Debian's VTK aborts the process ("bad X server connection").
+}
+
+OffscreenWindow::OffscreenWindow(const char* who, int width_px, int height_px) {
   const char* display = std::getenv("DISPLAY");
-  if (display == nullptr || *display == '\0') {
-    throw std::runtime_error("render_offscreen: no X display (DISPLAY unset); run under xvfb-run -a");
-  }
-  vtkNew<vtkRenderer> renderer;
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);  // deterministic edges for the baselines
-  window->SetSize(options.width_px, options.height_px);
-  window->AddRenderer(renderer);
-  Scene scene(renderer);
-  scene.set_content(content);
-  scene.apply_view(options.view);
-  if (options.azimuth_deg != 0.0) {
-    renderer->GetActiveCamera()->Azimuth(options.azimuth_deg);
-    renderer->ResetCameraClippingRange();
-  }
-  window->Render();
+  if (display == nullptr || *display == '\0')
+    throw std::runtime_error(std::string(who) + ": no X display (DISPLAY unset); run under xvfb-run -a");
+  window_->SetOffScreenRendering(1);
+  window_->SetMultiSamples(0);  // deterministic edges for the baselines
+  window_->SetSize(width_px, height_px);
+  window_->AddRenderer(renderer_);
+}
+
+void OffscreenWindow::turn(double azimuth_deg) {
+  if (azimuth_deg == 0.0) return;
+  renderer_->GetActiveCamera()->Azimuth(azimuth_deg);
+  renderer_->ResetCameraClippingRange();
+}
+
+Image OffscreenWindow::grab() {
+  window_->Render();
   vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
+  grab->SetInput(window_);
   grab->SetInputBufferTypeToRGB();
   grab->ReadFrontBufferOff();
   grab->Update();
   return to_image(grab->GetOutput());
+}
+
+}  // namespace detail
+
+Image render_offscreen(const SceneContent& content, const OffscreenOptions& options) {
+  Validator v;
+  detail::check_options(v, options);
+  v.merge(validate(content));
+  v.throw_if_any();
+  detail::OffscreenWindow window("render_offscreen", options.width_px, options.height_px);
+  Scene scene(window.renderer());
+  scene.set_content(content);
+  scene.apply_view(options.view);
+  window.turn(options.azimuth_deg);
+  return window.grab();
 }
 
 }  // namespace telltale::viz
