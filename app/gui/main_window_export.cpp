@@ -22,11 +22,8 @@
 #include "app/gui/run/run_panel.h"
 #include "app/gui/run/series_export.h"
 #include "io/atomic_file.h"
-#include "io/cad_export.h"
-#include "io/mesh_export.h"
 #include "io/project.h"
 #include "io/run_output.h"
-#include "io/vtp_writer.h"
 #include "viz/vtk_view_widget.h"
 
 namespace telltale::app {
@@ -40,30 +37,6 @@ std::optional<io::ShapeFormat> format_from_suffix(const QString& path) {
   if (s == QLatin1String("step") || s == QLatin1String("stp")) return io::ShapeFormat::kStep;
   if (s == QLatin1String("iges") || s == QLatin1String("igs")) return io::ShapeFormat::kIges;
   return std::nullopt;
-}
-
-// Same files as io::RunOutputWriter::finish writes for the CLI (flying_shape.<format>).
-void write_shape(const std::filesystem::path& p, const std::vector<io::NamedGrid>& grids, io::ShapeFormat f) {
-  switch (f) {
-    case io::ShapeFormat::kObj:
-      io::write_obj(p, grids);
-      break;
-    case io::ShapeFormat::kStl:
-      io::write_binary_stl(p, grids);
-      break;
-    case io::ShapeFormat::kVtp: {
-      io::PolyData d;
-      for (const auto& g : grids) d.append_grid(g.grid);
-      io::write_vtp(p, d, io::VtpEncoding::kBase64Binary);
-      break;
-    }
-    case io::ShapeFormat::kStep:
-    case io::ShapeFormat::kIges:
-      io::export_cad(p, grids, f == io::ShapeFormat::kStep ? io::CadFormat::kStep : io::CadFormat::kIges);
-      // The edge and corner names beside the CAD file (luff, leech, foot, head; tack, clew, ...).
-      io::write_cad_names(p.string() + ".names.json", grids, p.filename().string());
-      break;
-  }
 }
 
 // "STEP (*.step *.stp)" -> ".step"
@@ -123,7 +96,7 @@ bool MainWindow::export_flying_shape(const QString& path, QString* error) {
   std::vector<io::NamedGrid> grids;
   for (const auto& s : frame->snapshot->sails) grids.push_back({s.name, s.flying_aero});
   try {
-    write_shape(fs_path(path), grids, *format);
+    io::write_shape_file(fs_path(path), grids, *format);  // as the CLI writes flying_shape.<format>
   } catch (const std::exception& e) {
     return fail(QString::fromStdString(e.what()));
   }

@@ -14,7 +14,9 @@ namespace {
 
 using ojson = nlohmann::ordered_json;
 
-ojson vec(const Vec3& v) { return ojson::array({v.x(), v.y(), v.z()}); }
+ojson vec(const Vec3& v) {
+  return ojson::array({v.x(), v.y(), v.z()});
+}
 
 ojson loads_json(const aero::Loads& l) {
   ojson j = {{"force_gff_N", vec(l.force_gff_N)},
@@ -27,14 +29,20 @@ ojson loads_json(const aero::Loads& l) {
              {"yawing_moment_Nm", l.yawing_moment_Nm},
              {"CL", l.CL},
              {"CD", l.CD}};
-  j["centre_of_effort_gff_m"] = l.centre_of_effort_gff_m.allFinite() ? vec(l.centre_of_effort_gff_m) : ojson(nullptr);
+  j["centre_of_effort_gff_m"] =
+      l.centre_of_effort_gff_m.allFinite() ? vec(l.centre_of_effort_gff_m) : ojson(nullptr);
   return j;
 }
 
 ojson stripe_json(const geometry::StripeSection& s) {
-  return {{"height_fraction", s.height_fraction}, {"chord_m", s.chord_m}, {"camber_percent", s.camber_percent},
-          {"draft_percent", s.draft_percent}, {"entry_angle_deg", s.entry_angle_deg},
-          {"exit_angle_deg", s.exit_angle_deg}, {"twist_deg", s.twist_deg}, {"chord_angle_deg", s.chord_angle_deg}};
+  return {{"height_fraction", s.height_fraction},
+          {"chord_m", s.chord_m},
+          {"camber_percent", s.camber_percent},
+          {"draft_percent", s.draft_percent},
+          {"entry_angle_deg", s.entry_angle_deg},
+          {"exit_angle_deg", s.exit_angle_deg},
+          {"twist_deg", s.twist_deg},
+          {"chord_angle_deg", s.chord_angle_deg}};
 }
 
 std::string step_name(int step, const std::string& part) {
@@ -70,6 +78,29 @@ void RunOutputWriter::on_step(const coupling::StepRecord& record, const coupling
   if (record.step % request_.write_every == 0) write_step_vtp(runner.snapshot());
 }
 
+void write_shape_file(const std::filesystem::path& p, const std::vector<NamedGrid>& grids, ShapeFormat f,
+                      VtpEncoding vtp_encoding) {
+  switch (f) {
+    case ShapeFormat::kObj:
+      write_obj(p, grids);
+      break;
+    case ShapeFormat::kStl:
+      write_binary_stl(p, grids);
+      break;
+    case ShapeFormat::kVtp: {
+      PolyData d;
+      for (const auto& g : grids) d.append_grid(g.grid);
+      write_vtp(p, d, vtp_encoding);
+      break;
+    }
+    case ShapeFormat::kStep:
+    case ShapeFormat::kIges:
+      export_cad(p, grids, f == ShapeFormat::kStep ? CadFormat::kStep : CadFormat::kIges);
+      write_cad_names(p.string() + ".names.json", grids, p.filename().string());
+      break;
+  }
+}
+
 ojson RunOutputWriter::finish(const coupling::RunSummary& summary, const coupling::Runner& runner,
                               const RunContext& context) {
   const coupling::Snapshot snap = runner.snapshot();
@@ -79,49 +110,50 @@ ojson RunOutputWriter::finish(const coupling::RunSummary& summary, const couplin
     flying.push_back({s.name, s.flying_aero});
     mould.push_back({s.name + "_mould", s.mould_aero});
   }
-  for (const auto& [stem, grids] : {std::pair{std::string("flying_shape"), &flying}, std::pair{std::string("mould"), &mould}}) {
+  for (const auto& [stem, grids] :
+       {std::pair{std::string("flying_shape"), &flying}, std::pair{std::string("mould"), &mould}}) {
     if (stem == "mould" && !request_.include_mould) continue;
     for (ShapeFormat f : request_.shape_formats) {
-      const std::filesystem::path p = dir_ / (stem + "." + to_string(f));
-      switch (f) {
-        case ShapeFormat::kObj: write_obj(p, *grids); break;
-        case ShapeFormat::kStl: write_binary_stl(p, *grids); break;
-        case ShapeFormat::kVtp: {
-          PolyData d;
-          for (const auto& g : *grids) d.append_grid(g.grid);
-          write_vtp(p, d, request_.binary_vtp ? VtpEncoding::kBase64Binary : VtpEncoding::kAscii);
-          break;
-        }
-        case ShapeFormat::kStep:
-        case ShapeFormat::kIges:
-          export_cad(p, *grids, f == ShapeFormat::kStep ? CadFormat::kStep : CadFormat::kIges);
-          write_cad_names(dir_ / (stem + "." + to_string(f) + ".names.json"), *grids, p.filename().string());
-          break;
-      }
+      write_shape_file(dir_ / (stem + "." + to_string(f)), *grids, f,
+                       request_.binary_vtp ? VtpEncoding::kBase64Binary : VtpEncoding::kAscii);
     }
   }
-  if (!request_.stripe_heights.empty()) write_csv(dir_ / "stripes.csv", stripes_table(snap, request_.stripe_heights));
-  if (!request_.section_heights.empty()) write_csv(dir_ / "sections.csv", sections_table(snap, request_.section_heights));
+  if (!request_.stripe_heights.empty())
+    write_csv(dir_ / "stripes.csv", stripes_table(snap, request_.stripe_heights));
+  if (!request_.section_heights.empty())
+    write_csv(dir_ / "sections.csv", sections_table(snap, request_.section_heights));
   write_csv(dir_ / "history.csv", history_table(summary.history));
   ojson doc = summary_json(summary, runner, snap, request_, context);
   write_file_atomic(dir_ / "summary.json", doc.dump(2) + "\n");
   return doc;
 }
 
-ojson summary_json(const coupling::RunSummary& summary, const coupling::Runner& runner, const coupling::Snapshot& snap,
-                   const OutputRequest& request, const RunContext& context) {
+ojson summary_json(const coupling::RunSummary& summary, const coupling::Runner& runner,
+                   const coupling::Snapshot& snap, const OutputRequest& request, const RunContext& context) {
   const coupling::Case& c = runner.current_case();
-  ojson doc = {{"format", "telltale-summary"}, {"version", 1}, {"telltale_version", kVersion},
-               {"project", context.project_file}, {"case", c.name}, {"analysis", coupling::to_string(c.kind)},
-               {"termination", coupling::to_string(summary.termination)}, {"message", summary.message},
-               {"steps", summary.steps}, {"relaxation_start_step", summary.relaxation_start_step},
-               {"converged_step", summary.converged_step}, {"convergence_criteria", summary.convergence_criteria},
-               {"wall_time_s", context.wall_time_s}, {"threads", context.threads}};
-  doc["units"] = {{"force", "N (GFF: X downwind, Y starboard, Z up)"}, {"moment", "N m about the GFF origin"},
-                  {"length", "m"}, {"angle", "deg"}};
+  ojson doc = {{"format", "telltale-summary"},
+               {"version", 1},
+               {"telltale_version", kVersion},
+               {"project", context.project_file},
+               {"case", c.name},
+               {"analysis", coupling::to_string(c.kind)},
+               {"termination", coupling::to_string(summary.termination)},
+               {"message", summary.message},
+               {"steps", summary.steps},
+               {"relaxation_start_step", summary.relaxation_start_step},
+               {"converged_step", summary.converged_step},
+               {"convergence_criteria", summary.convergence_criteria},
+               {"wall_time_s", context.wall_time_s},
+               {"threads", context.threads}};
+  doc["units"] = {{"force", "N (GFF: X downwind, Y starboard, Z up)"},
+                  {"moment", "N m about the GFF origin"},
+                  {"length", "m"},
+                  {"angle", "deg"}};
   if (const aero::UnsteadySolver* a = runner.aero_solver())
-    doc["reference"] = {{"area_m2", a->reference_area_m2()}, {"speed_mps", a->reference_speed_mps()},
-                        {"height_m", a->reference_height_m()}, {"time_step_s", a->time_step_s()}};
+    doc["reference"] = {{"area_m2", a->reference_area_m2()},
+                        {"speed_mps", a->reference_speed_mps()},
+                        {"height_m", a->reference_height_m()},
+                        {"time_step_s", a->time_step_s()}};
   doc["final"] = loads_json(snap.record.total);
   doc["final"]["max_deflection_m"] = snap.record.max_deflection_m;
   doc["final"]["max_strain"] = snap.record.max_strain;
@@ -137,8 +169,10 @@ ojson summary_json(const coupling::RunSummary& summary, const coupling::Runner& 
     s["max_strain"] = emax;
     s["structure_termination"] = structure::to_string(st.structure.termination);
     ojson stripes = {{"mould", ojson::array()}, {"flying", ojson::array()}};
-    for (const auto& x : geometry::analyse_stripes(st.mould_aero, request.stripe_heights)) stripes["mould"].push_back(stripe_json(x));
-    for (const auto& x : geometry::analyse_stripes(st.flying_aero, request.stripe_heights)) stripes["flying"].push_back(stripe_json(x));
+    for (const auto& x : geometry::analyse_stripes(st.mould_aero, request.stripe_heights))
+      stripes["mould"].push_back(stripe_json(x));
+    for (const auto& x : geometry::analyse_stripes(st.flying_aero, request.stripe_heights))
+      stripes["flying"].push_back(stripe_json(x));
     s["stripes"] = stripes;
     sails.push_back(s);
   }

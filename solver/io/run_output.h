@@ -12,6 +12,7 @@
 
 #include "coupling/runner.h"
 #include "io/csv_writer.h"
+#include "io/mesh_export.h"
 #include "io/project.h"
 #include "io/vtp_writer.h"
 
@@ -47,6 +48,11 @@ class RunOutputWriter {
   PvdSeries pvd_;
   int last_vtp_step_ = -1;
 };
+
+/// One shape file of `format` at `path` (OBJ, binary STL, VTP, STEP, IGES); STEP and IGES
+/// also get the `<path>.names.json` side file of edge and corner names.
+void write_shape_file(const std::filesystem::path& path, const std::vector<NamedGrid>& grids,
+                      ShapeFormat format, VtpEncoding vtp_encoding = VtpEncoding::kBase64Binary);
 
 /// The flying sails of a snapshot: aero panels with cp_windward, cp_leeward, delta_cp (cells)
 /// and deflection_m (points).
