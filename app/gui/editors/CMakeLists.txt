@@ -12,6 +12,6 @@ target_sources(telltale_gui_panels PRIVATE
   wind_editor.h wind_editor.cpp
   gradient_plot.h gradient_plot.cpp
   fibre_plan.h fibre_plan.cpp
-  fibre_canvas.h fibre_canvas.cpp
+  fibre_canvas.h fibre_canvas.cpp side_view.h
   fibre_editor.h fibre_editor.cpp
   panels.h panels.cpp)

@@ -57,6 +57,7 @@ structure::SailCorner nearest_corner(const Vec2& q) {
 
 FibreCanvas::FibreCanvas(Document* doc, QWidget* parent) : QWidget(parent), doc_(doc) {
   setObjectName(QStringLiteral("fibre.canvas"));
+  view_.margin_px = kMargin_px;  // until the first fit
   setMinimumSize(300, 260);
   connect(doc_, &Document::project_changed, this, qOverload<>(&QWidget::update));
 }
@@ -77,7 +78,8 @@ std::vector<FibreCanvas::Handle> FibreCanvas::handles() const {
   if (s == nullptr) return out;
   if (selected_ >= 0 && selected_ < static_cast<int>(s->fibre_layouts.size())) {
     const auto& l = s->fibre_layouts[static_cast<size_t>(selected_)];
-    if (const auto b = bow_frame(l)) out.push_back({HandleKind::kBow, selected_, -1, b->mid + l.bow * b->side});
+    if (const auto b = bow_frame(l))
+      out.push_back({HandleKind::kBow, selected_, -1, b->mid + l.bow * b->side});
     if (l.kind == coupling::FibreLayoutKind::kRadial || l.kind == coupling::FibreLayoutKind::kString)
       out.push_back({HandleKind::kCorner, selected_, -1, structure::corner_uv(l.corner)});
   }
@@ -91,7 +93,8 @@ std::vector<FibreCanvas::Handle> FibreCanvas::handles() const {
 std::pair<double, double> FibreCanvas::strength_range() const {
   double lo = 1e300, hi = -1e300;
   if (const coupling::SailCase* s = sail_of(doc_->project(), sail_)) {
-    for (const auto& l : s->fibre_layouts) lo = std::min(lo, l.strength_N_each), hi = std::max(hi, l.strength_N_each);
+    for (const auto& l : s->fibre_layouts)
+      lo = std::min(lo, l.strength_N_each), hi = std::max(hi, l.strength_N_each);
     for (const auto& f : s->membrane.fibres) lo = std::min(lo, f.strength_N), hi = std::max(hi, f.strength_N);
   }
   if (lo > hi) return {0.0, 1.0};
@@ -109,21 +112,16 @@ FibreCanvas::View FibreCanvas::fit_view(const Planform& plan) const {
       z_lo = std::min(z_lo, p.y()), z_hi = std::max(z_hi, p.y());
     }
   }
-  View v;
-  const double w = std::max(1.0, width() - kLegend_px - 2 * kMargin_px);
-  const double h = std::max(1.0, height() - kMargin_px - kCaption_px);
-  v.scale = std::min(w / std::max(1e-6, x_hi - x_lo), h / std::max(1e-6, z_hi - z_lo));
-  v.x0_m = x_lo;
-  v.z1_m = z_hi;
-  return v;
+  return SideView::fit(x_lo, x_hi, z_lo, z_hi, width() - kLegend_px - 2 * kMargin_px,
+                       height() - kMargin_px - kCaption_px, kMargin_px);
 }
 
 QPointF FibreCanvas::to_widget(const QPointF& xz) const {
-  return {kMargin_px + (xz.x() - view_.x0_m) * view_.scale, kMargin_px + (view_.z1_m - xz.y()) * view_.scale};
+  return view_.to_widget(xz.x(), xz.y());
 }
 
 QPointF FibreCanvas::to_world(const QPointF& p) const {
-  return {view_.x0_m + (p.x() - kMargin_px) / view_.scale, view_.z1_m - (p.y() - kMargin_px) / view_.scale};
+  return view_.to_world(p);
 }
 
 std::optional<QPointF> FibreCanvas::widget_position(const Vec2& uv) const {
@@ -149,10 +147,14 @@ void FibreCanvas::paintEvent(QPaintEvent*) {
   const auto at = [&](const Vec2& uv) { return to_widget(plan->xz(uv)); };
   QPainterPath outline;
   outline.moveTo(at({0, 0}));
-  for (int i = 1; i <= kOutlineSamples; ++i) outline.lineTo(at({static_cast<double>(i) / kOutlineSamples, 0}));
-  for (int i = 1; i <= kOutlineSamples; ++i) outline.lineTo(at({1, static_cast<double>(i) / kOutlineSamples}));
-  for (int i = kOutlineSamples - 1; i >= 0; --i) outline.lineTo(at({static_cast<double>(i) / kOutlineSamples, 1}));
-  for (int i = kOutlineSamples - 1; i >= 0; --i) outline.lineTo(at({0, static_cast<double>(i) / kOutlineSamples}));
+  for (int i = 1; i <= kOutlineSamples; ++i)
+    outline.lineTo(at({static_cast<double>(i) / kOutlineSamples, 0}));
+  for (int i = 1; i <= kOutlineSamples; ++i)
+    outline.lineTo(at({1, static_cast<double>(i) / kOutlineSamples}));
+  for (int i = kOutlineSamples - 1; i >= 0; --i)
+    outline.lineTo(at({static_cast<double>(i) / kOutlineSamples, 1}));
+  for (int i = kOutlineSamples - 1; i >= 0; --i)
+    outline.lineTo(at({0, static_cast<double>(i) / kOutlineSamples}));
   g.setPen(QPen(QColor(40, 40, 60), 1.5));
   g.setBrush(Qt::white);
   g.drawPath(outline);
@@ -172,7 +174,8 @@ void FibreCanvas::paintEvent(QPaintEvent*) {
     g.drawPath(path);
   };
   for (size_t l = 0; l < s->fibre_layouts.size(); ++l)
-    for (const auto& f : expand_layout(s->fibre_layouts[l])) draw_fibre(f, static_cast<int>(l) == selected_ ? 2.2 : 1.2);
+    for (const auto& f : expand_layout(s->fibre_layouts[l]))
+      draw_fibre(f, static_cast<int>(l) == selected_ ? 2.2 : 1.2);
   for (const auto& f : s->membrane.fibres) draw_fibre(f, 2.6);
 
   for (const Handle& h : handles()) {
@@ -181,7 +184,8 @@ void FibreCanvas::paintEvent(QPaintEvent*) {
     g.setPen(QPen(Qt::white, 1.0));
     g.setBrush(active ? QColor(230, 90, 30) : QColor(30, 110, 200));
     if (h.kind == HandleKind::kBow) {
-      g.drawPolygon(QPolygonF({p + QPointF(0, -7), p + QPointF(7, 0), p + QPointF(0, 7), p + QPointF(-7, 0)}));
+      g.drawPolygon(
+          QPolygonF({p + QPointF(0, -7), p + QPointF(7, 0), p + QPointF(0, 7), p + QPointF(-7, 0)}));
     } else if (h.kind == HandleKind::kCorner) {
       g.drawRect(QRectF(p - QPointF(6, 6), QSizeF(12, 12)));
     } else {
@@ -190,8 +194,10 @@ void FibreCanvas::paintEvent(QPaintEvent*) {
   }
   draw_legend(g, lo, hi);
   g.setPen(QColor(60, 60, 60));
-  g.drawText(QRectF(8, height() - kCaption_px + 6, width() - 16, kCaption_px - 10), Qt::TextWordWrap | Qt::AlignBottom,
-             tr("Flat plan, x aft → (1 m = %1 px). Drag: bow ◆, fan corner ■, free-fibre points ●.").arg(view_.scale, 0, 'f', 1));
+  g.drawText(QRectF(8, height() - kCaption_px + 6, width() - 16, kCaption_px - 10),
+             Qt::TextWordWrap | Qt::AlignBottom,
+             tr("Flat plan, x aft → (1 m = %1 px). Drag: bow ◆, fan corner ■, free-fibre points ●.")
+                 .arg(view_.scale, 0, 'f', 1));
   if (!message_.isEmpty()) {
     g.setPen(QColor(176, 0, 32));
     g.drawText(QRectF(8, 4, width() - kLegend_px - 16, 40), Qt::TextWordWrap, message_);
@@ -199,7 +205,8 @@ void FibreCanvas::paintEvent(QPaintEvent*) {
 }
 
 void FibreCanvas::draw_legend(QPainter& g, double lo, double hi) const {
-  const QRectF bar(width() - kLegend_px + 12, kMargin_px + 22, 14, std::max(40.0, height() - 3.5 * kMargin_px - 22));
+  const QRectF bar(width() - kLegend_px + 12, kMargin_px + 22, 14,
+                   std::max(40.0, height() - 3.5 * kMargin_px - 22));
   QLinearGradient grad(bar.bottomLeft(), bar.topLeft());
   for (int k = 0; k <= 8; ++k) grad.setColorAt(k / 8.0, strength_colour(hi > lo ? k / 8.0 : 0.5));
   g.setPen(QPen(QColor(60, 60, 60), 1.0));

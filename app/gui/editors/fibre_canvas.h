@@ -12,9 +12,11 @@
 // validators refuse (|bow| > 0.5, say) is not applied and the message says why.
 #pragma once
 #include <QWidget>
+
 #include <memory>
 #include <optional>
 #include <vector>
+#include "app/gui/editors/side_view.h"
 
 #include "app/gui/editors/fibre_plan.h"
 
@@ -55,11 +57,7 @@ class FibreCanvas : public QWidget {
   void mouseReleaseEvent(QMouseEvent*) override;
 
  private:
-  struct View {
-    double scale = 1.0;  ///< pixels per metre
-    double x0_m = 0.0;
-    double z1_m = 0.0;
-  };
+  using View = SideView;
   View fit_view(const Planform& plan) const;
   QPointF to_widget(const QPointF& xz) const;
   QPointF to_world(const QPointF& p) const;

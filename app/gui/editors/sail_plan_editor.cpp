@@ -35,32 +35,43 @@ std::optional<geometry::MouldSurface> flat_mould(const geometry::SailPlan& plan)
 Vec3 handle_point(const geometry::MouldSurface& m, SailPlanEditor::Handle h) {
   using H = SailPlanEditor::Handle;
   switch (h) {
-    case H::kTack: return m.point(0, 0);
-    case H::kHead: return m.point(0, 1);
-    case H::kClew: return m.point(1, 0);
-    case H::kHeadLeech: return m.point(1, 1);
-    case H::kRoach: return m.point(1, 0.5);  // the roach offset peaks at mid-leech (4 v (1-v), sin(pi v))
+    case H::kTack:
+      return m.point(0, 0);
+    case H::kHead:
+      return m.point(0, 1);
+    case H::kClew:
+      return m.point(1, 0);
+    case H::kHeadLeech:
+      return m.point(1, 1);
+    case H::kRoach:
+      return m.point(1, 0.5);  // the roach offset peaks at mid-leech (4 v (1-v), sin(pi v))
   }
   return m.point(0, 0);
 }
 
-constexpr SailPlanEditor::Handle kHandles[] = {SailPlanEditor::Handle::kTack, SailPlanEditor::Handle::kHead,
-                                              SailPlanEditor::Handle::kClew, SailPlanEditor::Handle::kHeadLeech,
-                                              SailPlanEditor::Handle::kRoach};
+constexpr SailPlanEditor::Handle kHandles[] = {
+    SailPlanEditor::Handle::kTack, SailPlanEditor::Handle::kHead, SailPlanEditor::Handle::kClew,
+    SailPlanEditor::Handle::kHeadLeech, SailPlanEditor::Handle::kRoach};
 
 const char* handle_name(SailPlanEditor::Handle h) {
   switch (h) {
-    case SailPlanEditor::Handle::kTack: return "tack";
-    case SailPlanEditor::Handle::kHead: return "head";
-    case SailPlanEditor::Handle::kClew: return "clew";
-    case SailPlanEditor::Handle::kHeadLeech: return "head_chord";
-    case SailPlanEditor::Handle::kRoach: return "roach";
+    case SailPlanEditor::Handle::kTack:
+      return "tack";
+    case SailPlanEditor::Handle::kHead:
+      return "head";
+    case SailPlanEditor::Handle::kClew:
+      return "clew";
+    case SailPlanEditor::Handle::kHeadLeech:
+      return "head_chord";
+    case SailPlanEditor::Handle::kRoach:
+      return "roach";
   }
   return "";
 }
 
 /// Moves one handle of `plan` to world point q (Y ignored).
-void move_handle(geometry::SailPlan& plan, SailPlanEditor::Handle h, const Vec3& q, const geometry::MouldSurface& m) {
+void move_handle(geometry::SailPlan& plan, SailPlanEditor::Handle h, const Vec3& q,
+                 const geometry::MouldSurface& m) {
   using H = SailPlanEditor::Handle;
   switch (h) {
     case H::kTack: {
@@ -78,8 +89,12 @@ void move_handle(geometry::SailPlan& plan, SailPlanEditor::Handle h, const Vec3&
         plan.luff_rake_deg = std::atan2(dx, dz) * 180.0 / M_PI;
       }
       break;
-    case H::kClew: plan.foot_chord_m = q.x() - m.point(0, 0).x(); break;
-    case H::kHeadLeech: plan.head_chord_m = q.x() - m.point(0, 1).x(); break;
+    case H::kClew:
+      plan.foot_chord_m = q.x() - m.point(0, 0).x();
+      break;
+    case H::kHeadLeech:
+      plan.head_chord_m = q.x() - m.point(0, 1).x();
+      break;
     case H::kRoach: {
       // Signed distance from the straight clew-to-head-leech line, + aft (sail.h roach_m).
       const Vec3 c = m.point(1, 0), hl = m.point(1, 1);
@@ -94,6 +109,7 @@ void move_handle(geometry::SailPlan& plan, SailPlanEditor::Handle h, const Vec3&
 
 SailPlanEditor::SailPlanEditor(Document* doc, QWidget* parent) : QWidget(parent), doc_(doc) {
   setObjectName(QStringLiteral("editor.sail_plan"));
+  view_.margin_px = kMargin_px;  // until the first fit
   setMouseTracking(false);
   setMinimumSize(240, 240);
   connect(doc_, &Document::project_changed, this, qOverload<>(&QWidget::update));
@@ -118,20 +134,17 @@ SailPlanEditor::View SailPlanEditor::fit_view() const {
   x_hi += pad;
   z_hi += pad;
   const double z_lo = -pad;  // show the water below Z = 0
-  View v;
-  const double w = std::max(1.0, width() - 2 * kMargin_px), h = std::max(1.0, height() - 2 * kMargin_px);
-  v.scale = std::min(w / (x_hi - x_lo), h / (z_hi - z_lo));
-  v.x0_m = x_lo;
-  v.z1_m = z_hi;
-  return v;
+  return SideView::fit(x_lo, x_hi, z_lo, z_hi, width() - 2 * kMargin_px, height() - 2 * kMargin_px,
+                       kMargin_px);
 }
 
 QPointF SailPlanEditor::to_widget(double x_m, double z_m) const {
-  return {kMargin_px + (x_m - view_.x0_m) * view_.scale, kMargin_px + (view_.z1_m - z_m) * view_.scale};
+  return view_.to_widget(x_m, z_m);
 }
 
 Vec3 SailPlanEditor::to_world(const QPointF& p) const {
-  return {view_.x0_m + (p.x() - kMargin_px) / view_.scale, 0.0, view_.z1_m - (p.y() - kMargin_px) / view_.scale};
+  const QPointF xz = view_.to_world(p);
+  return {xz.x(), 0.0, xz.y()};
 }
 
 std::optional<QPointF> SailPlanEditor::handle_position(int sail, Handle h) const {
@@ -157,12 +170,19 @@ void SailPlanEditor::paintEvent(QPaintEvent*) {
     const auto m = flat_mould(sails[k].plan);
     if (!m) continue;
     QPainterPath outline;
-    const auto at = [&](double u, double v) { const Vec3 p = m->point(u, v); return to_widget(p.x(), p.z()); };
+    const auto at = [&](double u, double v) {
+      const Vec3 p = m->point(u, v);
+      return to_widget(p.x(), p.z());
+    };
     outline.moveTo(at(0, 0));
-    for (int i = 1; i <= kOutlineSamples; ++i) outline.lineTo(at(static_cast<double>(i) / kOutlineSamples, 0));
-    for (int i = 1; i <= kOutlineSamples; ++i) outline.lineTo(at(1, static_cast<double>(i) / kOutlineSamples));
-    for (int i = kOutlineSamples - 1; i >= 0; --i) outline.lineTo(at(static_cast<double>(i) / kOutlineSamples, 1));
-    for (int i = kOutlineSamples - 1; i >= 0; --i) outline.lineTo(at(0, static_cast<double>(i) / kOutlineSamples));
+    for (int i = 1; i <= kOutlineSamples; ++i)
+      outline.lineTo(at(static_cast<double>(i) / kOutlineSamples, 0));
+    for (int i = 1; i <= kOutlineSamples; ++i)
+      outline.lineTo(at(1, static_cast<double>(i) / kOutlineSamples));
+    for (int i = kOutlineSamples - 1; i >= 0; --i)
+      outline.lineTo(at(static_cast<double>(i) / kOutlineSamples, 1));
+    for (int i = kOutlineSamples - 1; i >= 0; --i)
+      outline.lineTo(at(0, static_cast<double>(i) / kOutlineSamples));
     g.setPen(QPen(QColor(40, 40, 60), 1.5));
     g.setBrush(QColor(255, 255, 255, 220));
     g.drawPath(outline);
@@ -180,7 +200,8 @@ void SailPlanEditor::paintEvent(QPaintEvent*) {
   }
   g.setPen(QColor(60, 60, 60));
   g.drawText(QRectF(8, height() - 44, width() - 16, 38), Qt::TextWordWrap | Qt::AlignBottom,
-             tr("Side view, X aft → (1 m = %1 px). Drag tack, head, clew, head of leech, roach.").arg(view_.scale, 0, 'f', 1));
+             tr("Side view, X aft → (1 m = %1 px). Drag tack, head, clew, head of leech, roach.")
+                 .arg(view_.scale, 0, 'f', 1));
   if (!message_.isEmpty()) {
     g.setPen(QColor(176, 0, 32));
     g.drawText(QRectF(8, 4, width() - 16, 40), Qt::TextWordWrap, message_);
@@ -229,9 +250,10 @@ void SailPlanEditor::drag_to(const QPointF& p) {
   const Vec3 q = to_world(p);
   const QString key = QStringLiteral("drag:sails[%1].%2").arg(k).arg(QString::fromLatin1(handle_name(h)));
   QString error;
-  const bool ok = doc_->edit(tr("Drag %1").arg(QString::fromLatin1(handle_name(h))),
-                             [&](io::Project& pr) { move_handle(pr.analysis.sails[static_cast<size_t>(k)].plan, h, q, *m); },
-                             key, &error);
+  const bool ok = doc_->edit(
+      tr("Drag %1").arg(QString::fromLatin1(handle_name(h))),
+      [&](io::Project& pr) { move_handle(pr.analysis.sails[static_cast<size_t>(k)].plan, h, q, *m); }, key,
+      &error);
   message_ = ok ? QString() : tr("Refused: %1").arg(error);
   update();
 }

@@ -5,7 +5,9 @@
 // clew, head of the leech, roach (mid-leech). A drag is one undo step.
 #pragma once
 #include <QWidget>
+
 #include <optional>
+#include "app/gui/editors/side_view.h"
 
 #include "core/types.h"
 
@@ -33,11 +35,7 @@ class SailPlanEditor : public QWidget {
   void mouseReleaseEvent(QMouseEvent*) override;
 
  private:
-  struct View {
-    double scale = 1.0;  ///< pixels per metre
-    double x0_m = 0.0;   ///< world X at widget x = margin
-    double z1_m = 0.0;   ///< world Z at widget y = margin
-  };
+  using View = SideView;
   View fit_view() const;
   QPointF to_widget(double x_m, double z_m) const;
   Vec3 to_world(const QPointF& p) const;  // Y = 0
