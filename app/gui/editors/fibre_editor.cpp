@@ -73,7 +73,13 @@ FibreEditor::FibreEditor(Document* doc, QWidget* parent) : QWidget(parent), doc_
   layout_ = new QBoxLayout(QBoxLayout::LeftToRight, this);
   layout_->addWidget(column);
   layout_->addWidget(canvas_, 1);
+  connect_controls(add_preset, add_free);
+  connect(doc_, &Document::project_changed, this, &FibreEditor::refresh);
+  refresh();
+}
 
+// Sail choice, list selection, add / remove and the free fibre's strength: each an edit.
+void FibreEditor::connect_controls(QPushButton* add_preset, QPushButton* add_free) {
   connect(sails_, &QComboBox::currentIndexChanged, this, [this](int k) {
     if (updating_ || k < 0) return;
     sail_ = k;
@@ -86,12 +92,15 @@ FibreEditor::FibreEditor(Document* doc, QWidget* parent) : QWidget(parent), doc_
   connect(add_preset, &QPushButton::clicked, this, [this] {
     const int at = layout_count();
     const size_t k = static_cast<size_t>(sail_);
-    if (edit(tr("Add fibre preset"), [k](io::Project& p) { p.analysis.sails[k].fibre_layouts.push_back({}); })) select_row(at);
+    if (edit(tr("Add fibre preset"),
+             [k](io::Project& p) { p.analysis.sails[k].fibre_layouts.push_back({}); }))
+      select_row(at);
   });
   connect(add_free, &QPushButton::clicked, this, [this] {
     const int at = layout_count() + free_count();
     const size_t k = static_cast<size_t>(sail_);
-    if (edit(tr("Add free fibre"), [k](io::Project& p) { p.analysis.sails[k].membrane.fibres.push_back(new_free_fibre()); }))
+    if (edit(tr("Add free fibre"),
+             [k](io::Project& p) { p.analysis.sails[k].membrane.fibres.push_back(new_free_fibre()); }))
       select_row(at);
   });
   connect(remove_, &QPushButton::clicked, this, [this] {
@@ -109,25 +118,31 @@ FibreEditor::FibreEditor(Document* doc, QWidget* parent) : QWidget(parent), doc_
   connect(free_strength_, &QDoubleSpinBox::valueChanged, this, [this](double v) {
     if (updating_) return;
     const size_t k = static_cast<size_t>(sail_), f = static_cast<size_t>(row_ - layout_count());
-    edit(tr("Set free fibre strength"), [k, f, v](io::Project& p) { p.analysis.sails[k].membrane.fibres[f].strength_N = v; },
-         QStringLiteral("sails[%1].membrane.fibres[%2].strength_N").arg(sail_).arg(f));
+    edit(
+        tr("Set free fibre strength"),
+        [k, f, v](io::Project& p) { p.analysis.sails[k].membrane.fibres[f].strength_N = v; },
+        QStringLiteral("sails[%1].membrane.fibres[%2].strength_N").arg(sail_).arg(f));
     doc_->end_merge();
   });
-  connect(doc_, &Document::project_changed, this, &FibreEditor::refresh);
-  refresh();
 }
 
 int FibreEditor::layout_count() const {
   const auto& s = doc_->project().analysis.sails;
-  return sail_ < static_cast<int>(s.size()) ? static_cast<int>(s[static_cast<size_t>(sail_)].fibre_layouts.size()) : 0;
+  return sail_ < static_cast<int>(s.size())
+             ? static_cast<int>(s[static_cast<size_t>(sail_)].fibre_layouts.size())
+             : 0;
 }
 
 int FibreEditor::free_count() const {
   const auto& s = doc_->project().analysis.sails;
-  return sail_ < static_cast<int>(s.size()) ? static_cast<int>(s[static_cast<size_t>(sail_)].membrane.fibres.size()) : 0;
+  return sail_ < static_cast<int>(s.size())
+             ? static_cast<int>(s[static_cast<size_t>(sail_)].membrane.fibres.size())
+             : 0;
 }
 
-QString FibreEditor::message() const { return message_->text(); }
+QString FibreEditor::message() const {
+  return message_->text();
+}
 
 void FibreEditor::resizeEvent(QResizeEvent* e) {
   // Side by side when there is room; in a narrow dock the plan on top, the list under it.
@@ -136,7 +151,8 @@ void FibreEditor::resizeEvent(QResizeEvent* e) {
   QWidget::resizeEvent(e);
 }
 
-bool FibreEditor::edit(const QString& text, const std::function<void(io::Project&)>& change, const QString& key) {
+bool FibreEditor::edit(const QString& text, const std::function<void(io::Project&)>& change,
+                       const QString& key) {
   QString error;
   const bool ok = doc_->edit(text, change, key, &error);
   message_->setText(ok ? QString() : tr("Refused: %1").arg(error));
@@ -149,7 +165,8 @@ void FibreEditor::set_item(const ItemRef& item) {
   if (item.kind != K::kFibreLayouts && item.kind != K::kFibreLayout && item.kind != K::kSail) return;
   if (item.sail < 0 || item.sail >= static_cast<int>(doc_->project().analysis.sails.size())) return;
   sail_ = item.sail;
-  row_ = item.kind == K::kFibreLayout ? item.index : std::min(row_, std::max(0, layout_count() + free_count() - 1));
+  row_ = item.kind == K::kFibreLayout ? item.index
+                                      : std::min(row_, std::max(0, layout_count() + free_count() - 1));
   refresh();
 }
 
@@ -177,11 +194,16 @@ void FibreEditor::refresh() {
     const auto& s = sails[static_cast<size_t>(sail_)];
     for (size_t l = 0; l < s.fibre_layouts.size(); ++l) {
       const auto& fl = s.fibre_layouts[l];
-      list_->addItem(tr("%1. %2, %3 x %4 N").arg(l + 1).arg(QString::fromStdString(coupling::to_string(fl.kind)))
-                         .arg(fl.count).arg(fl.strength_N_each, 0, 'g', 3));
+      list_->addItem(tr("%1. %2, %3 x %4 N")
+                         .arg(l + 1)
+                         .arg(QString::fromStdString(coupling::to_string(fl.kind)))
+                         .arg(fl.count)
+                         .arg(fl.strength_N_each, 0, 'g', 3));
     }
     for (size_t f = 0; f < s.membrane.fibres.size(); ++f)
-      list_->addItem(tr("Free fibre %1, %2 points, %3 N").arg(f + 1).arg(s.membrane.fibres[f].points_uv.size())
+      list_->addItem(tr("Free fibre %1, %2 points, %3 N")
+                         .arg(f + 1)
+                         .arg(s.membrane.fibres[f].points_uv.size())
                          .arg(s.membrane.fibres[f].strength_N, 0, 'g', 3));
   }
   updating_ = false;
@@ -200,7 +222,10 @@ void FibreEditor::show_selection() {
   const bool free = row_ >= nl && row_ < nl + nf;
   free_box_->setVisible(free);
   if (free)
-    free_strength_->setValue(doc_->project().analysis.sails[static_cast<size_t>(sail_)].membrane.fibres[static_cast<size_t>(row_ - nl)].strength_N);
+    free_strength_->setValue(doc_->project()
+                                 .analysis.sails[static_cast<size_t>(sail_)]
+                                 .membrane.fibres[static_cast<size_t>(row_ - nl)]
+                                 .strength_N);
   canvas_->set_sail(sail_);
   canvas_->set_selected_layout(row_ < nl ? row_ : -1);
   updating_ = false;

@@ -47,6 +47,7 @@ class FibreEditor : public QWidget {
 
  private:
   void refresh();
+  void connect_controls(QPushButton* add_preset, QPushButton* add_free);
   void show_selection();
   bool edit(const QString& text, const std::function<void(io::Project&)>& change, const QString& key = {});
   int layout_count() const;
