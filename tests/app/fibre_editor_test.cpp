@@ -84,6 +84,9 @@ TEST(FibreEditorTest, DraggingAFreeFibrePointMovesItUnderTheMouseAndUndoRestores
   const QPointF to = *from + QPointF(-35, 25);
   drag(&e.canvas(), *from, to);
   const Vec2 moved = e.doc.project().analysis.sails[0].membrane.fibres[0].points_uv[1];
+  // A 43 px drag at the plan's tens of px per metre moves the point by metres, a good
+  // fraction of the 5 m foot in u: 0.02 only says the point followed the mouse; the lines
+  // below check where it landed.
   EXPECT_GT((moved - middle).norm(), 0.02);
   const auto now = e.canvas().widget_position(moved);
   ASSERT_TRUE(now);
@@ -114,6 +117,8 @@ TEST(FibreEditorTest, DraggingTheStringBowOutwardsIncreasesItAndTooFarIsRefused)
   ASSERT_TRUE(from && mid);
   drag(&e.canvas(), *from, *from + (*from - *mid));
   const double bent = e.doc.project().analysis.sails[0].fibre_layouts[0].bow;
+  // Twice the handle's offset from the chord midpoint is twice the bow of 0.08 where the bow
+  // maps linearly to the offset; the +-25 % band is for the string's curvature at the handle.
   EXPECT_GT(bent, 1.5 * 0.08);
   EXPECT_LT(bent, 2.5 * 0.08);
   EXPECT_EQ(e.doc.undo_stack()->count(), 1);
@@ -122,7 +127,8 @@ TEST(FibreEditorTest, DraggingTheStringBowOutwardsIncreasesItAndTooFarIsRefused)
   const auto from2 = e.canvas().widget_position(bow2->uv);
   const auto tack = e.canvas().widget_position(Vec2(0.0, 0.0));
   drag(&e.canvas(), *from2, *tack);
-  EXPECT_TRUE(e.canvas().message().contains(QStringLiteral("fibre_layouts[0].bow"))) << e.canvas().message().toStdString();
+  EXPECT_TRUE(e.canvas().message().contains(QStringLiteral("fibre_layouts[0].bow")))
+      << e.canvas().message().toStdString();
   EXPECT_TRUE(e.canvas().message().contains(QStringLiteral("<= 0.5"))) << e.canvas().message().toStdString();
   EXPECT_LE(std::abs(e.doc.project().analysis.sails[0].fibre_layouts[0].bow), 0.5);
   while (e.doc.undo_stack()->canUndo()) e.doc.undo_stack()->undo();
@@ -148,27 +154,32 @@ TEST(FibreEditorTest, OutOfRangeCountAndStrengthAreRefusedWithTheLimit) {
   qt_app();
   ShownEditor e;
   e.editor.select_row(0);
-  auto* count = qobject_cast<QDoubleSpinBox*>(e.editor.fields()->editor_for(QStringLiteral("sails[0].fibre_layouts[0].count")));
-  auto* strength =
-      qobject_cast<QDoubleSpinBox*>(e.editor.fields()->editor_for(QStringLiteral("sails[0].fibre_layouts[0].strength_N_each")));
+  auto* count = qobject_cast<QDoubleSpinBox*>(
+      e.editor.fields()->editor_for(QStringLiteral("sails[0].fibre_layouts[0].count")));
+  auto* strength = qobject_cast<QDoubleSpinBox*>(
+      e.editor.fields()->editor_for(QStringLiteral("sails[0].fibre_layouts[0].strength_N_each")));
   ASSERT_NE(count, nullptr);
   ASSERT_NE(strength, nullptr);
   EXPECT_EQ(strength->suffix(), QStringLiteral(" N"));
   type_into(count, QStringLiteral("5000"));
-  EXPECT_TRUE(e.editor.fields()->message().contains(QStringLiteral("count <= 2000"))) << e.editor.fields()->message().toStdString();
+  EXPECT_TRUE(e.editor.fields()->message().contains(QStringLiteral("count <= 2000")))
+      << e.editor.fields()->message().toStdString();
   EXPECT_EQ(e.doc.project().analysis.sails[0].fibre_layouts[0].count, 10);
   type_into(strength, QStringLiteral("-5"));
-  EXPECT_TRUE(e.editor.fields()->message().contains(QStringLiteral("0 N <= "))) << e.editor.fields()->message().toStdString();
+  EXPECT_TRUE(e.editor.fields()->message().contains(QStringLiteral("0 N <= ")))
+      << e.editor.fields()->message().toStdString();
   EXPECT_DOUBLE_EQ(e.doc.project().analysis.sails[0].fibre_layouts[0].strength_N_each, 1e4);
   e.editor.select_row(1);  // the free fibre: its strength is checked against the file's limit
   type_into(e.editor.free_strength(), QStringLiteral("-100"));
-  EXPECT_TRUE(e.editor.message().contains(QStringLiteral("membrane.fibres[0].strength_N"))) << e.editor.message().toStdString();
+  EXPECT_TRUE(e.editor.message().contains(QStringLiteral("membrane.fibres[0].strength_N")))
+      << e.editor.message().toStdString();
   EXPECT_TRUE(e.editor.message().contains(QStringLiteral("0 N <= "))) << e.editor.message().toStdString();
   EXPECT_DOUBLE_EQ(e.doc.project().analysis.sails[0].membrane.fibres[0].strength_N, 2e4);
   EXPECT_DOUBLE_EQ(e.editor.free_strength()->value(), 2e4);  // put back
   EXPECT_EQ(e.doc.undo_stack()->count(), 0);
   e.editor.select_row(0);  // the form is rebuilt for the preset
-  count = qobject_cast<QDoubleSpinBox*>(e.editor.fields()->editor_for(QStringLiteral("sails[0].fibre_layouts[0].count")));
+  count = qobject_cast<QDoubleSpinBox*>(
+      e.editor.fields()->editor_for(QStringLiteral("sails[0].fibre_layouts[0].count")));
   ASSERT_NE(count, nullptr);
   type_into(count, QStringLiteral("24"));
   EXPECT_EQ(e.doc.project().analysis.sails[0].fibre_layouts[0].count, 24);
@@ -206,9 +217,11 @@ TEST(GradientPlotTest, DraggingThePowerLawCurveSetsTheExponentThroughThePointAnd
   const double a = std::log(f1) / std::log(z / H);
   const double px_per_m = std::abs(plot->curve_point(z - 0.5)->y() - plot->curve_point(z + 0.5)->y());
   const double dz = 0.5 / px_per_m;
-  const double tol = 0.5 / ppf / (f1 * std::abs(std::log(z / H))) + std::abs(std::log(f1)) * dz / (z * std::pow(std::log(z / H), 2));
+  const double tol = 0.5 / ppf / (f1 * std::abs(std::log(z / H))) +
+                     std::abs(std::log(f1)) * dz / (z * std::pow(std::log(z / H), 2));
   EXPECT_NEAR(doc.project().analysis.wind.gradient.power_exponent, a, tol);
-  EXPECT_LT(doc.project().analysis.wind.gradient.power_exponent, 1.0 / 7.0);  // more wind low down: flatter profile
+  EXPECT_LT(doc.project().analysis.wind.gradient.power_exponent,
+            1.0 / 7.0);  // more wind low down: flatter profile
   EXPECT_EQ(doc.undo_stack()->count(), 1);
   doc.undo_stack()->undo();
   EXPECT_DOUBLE_EQ(doc.project().analysis.wind.gradient.power_exponent, 1.0 / 7.0);
@@ -217,7 +230,8 @@ TEST(GradientPlotTest, DraggingThePowerLawCurveSetsTheExponentThroughThePointAnd
 TEST(GradientPlotTest, DraggingALogLawCurveSetsTheRoughnessAndATablePointMoves) {
   qt_app();
   Document doc;
-  doc.edit(QStringLiteral("log"), [](io::Project& p) { p.analysis.wind.gradient.kind = wind::GradientKind::kLogLaw; });
+  doc.edit(QStringLiteral("log"),
+           [](io::Project& p) { p.analysis.wind.gradient.kind = wind::GradientKind::kLogLaw; });
   WindEditor wind(&doc);
   wind.resize(900, 700);
   wind.show();
@@ -237,8 +251,10 @@ TEST(GradientPlotTest, DraggingALogLawCurveSetsTheRoughnessAndATablePointMoves) 
   const auto point = plot->curve_point(5.0);
   ASSERT_TRUE(point);
   drag(plot->viewport(), *point, *point + QPointF(20, 0));
-  EXPECT_GT(doc.project().analysis.wind.gradient.table[1].second, 0.9);
-  EXPECT_NEAR(doc.project().analysis.wind.gradient.table[1].first, 5.0, 0.2);  // horizontal drag: height kept to a pixel
+  EXPECT_GT(doc.project().analysis.wind.gradient.table[1].second,
+            0.9);  // its value before: dragged right, it grows
+  EXPECT_NEAR(doc.project().analysis.wind.gradient.table[1].first, 5.0,
+              0.2);  // horizontal drag: height kept to a pixel
 }
 
 TEST(GradientPlotTest, ChoosingATableGradientSeedsItFromTheCurveShown) {
@@ -249,10 +265,11 @@ TEST(GradientPlotTest, ChoosingATableGradientSeedsItFromTheCurveShown) {
   ASSERT_NE(kind, nullptr);
   kind->setCurrentIndex(kind->findText(QStringLiteral("table")));
   const auto& g = doc.project().analysis.wind.gradient;
-  ASSERT_EQ(g.kind, wind::GradientKind::kTable) << wind.fields()->message().toStdString();  // an empty table would be refused
+  ASSERT_EQ(g.kind, wind::GradientKind::kTable)
+      << wind.fields()->message().toStdString();  // an empty table would be refused
   ASSERT_EQ(g.table.size(), 5u);
-  EXPECT_DOUBLE_EQ(g.table[3].first, 10.0);   // the reference height...
-  EXPECT_DOUBLE_EQ(g.table[3].second, 1.0);   // ...where every gradient is 1
+  EXPECT_DOUBLE_EQ(g.table[3].first, 10.0);                         // the reference height...
+  EXPECT_DOUBLE_EQ(g.table[3].second, 1.0);                         // ...where every gradient is 1
   EXPECT_NEAR(g.table[0].second, std::pow(0.1, 1.0 / 7.0), 1e-12);  // the 1/7 power law it replaces, at 1 m
   EXPECT_EQ(doc.undo_stack()->count(), 1);
   doc.undo_stack()->undo();

@@ -22,7 +22,8 @@ TEST(OverlaysFromSnapshot, ShortCoupledRunOfTest2) {
   const auto t0 = std::chrono::steady_clock::now();
   const OverlayContent o = overlays_from_snapshot(snap);
   std::cout << "overlays_from_snapshot (worker thread): "
-            << std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() << " ms\n";
+            << std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count()
+            << " ms\n";
   EXPECT_TRUE(validate(o).ok()) << validate(o).message();
   const StructuredGrid& flying = snap.sails[0].flying_aero;
 
@@ -42,17 +43,22 @@ TEST(OverlaysFromSnapshot, ShortCoupledRunOfTest2) {
   }
   for (const PolylineSet* s : {&o.streamlines_windward, &o.streamlines_leeward}) {
     for (int k = 0; k < s->line_count(); ++k) {
-      const Vec3 first = s->points_gff_m[static_cast<std::size_t>(s->line_starts[static_cast<std::size_t>(k)])];
-      const std::size_t end = k + 1 < s->line_count() ? static_cast<std::size_t>(s->line_starts[static_cast<std::size_t>(k + 1)])
-                                                      : s->points_gff_m.size();
+      const Vec3 first =
+          s->points_gff_m[static_cast<std::size_t>(s->line_starts[static_cast<std::size_t>(k)])];
+      const std::size_t end = k + 1 < s->line_count()
+                                  ? static_cast<std::size_t>(s->line_starts[static_cast<std::size_t>(k + 1)])
+                                  : s->points_gff_m.size();
       const Vec3 last = s->points_gff_m[end - 1];
+      // 0.3 m is 0.15 of the shortest (2 m head) chord of the Test 2 sail: any line that
+      // runs aft over the sail covers more.
       EXPECT_GT(last.x(), first.x() + 0.3) << "line " << k << " does not run aft";
       // The tip flows of a finite wing: on the windward (pressure) face the flow spills
       // out towards the foot and the head, on the leeward (suction) face it turns in
       // from them, so the lowest and highest lines move apart / together in Z.
       const bool windward = s == &o.streamlines_windward;
       if (k == 0) EXPECT_EQ(last.z() < first.z(), windward) << "lowest line, windward " << windward;
-      if (k == s->line_count() - 1) EXPECT_EQ(last.z() > first.z(), windward) << "highest line, windward " << windward;
+      if (k == s->line_count() - 1)
+        EXPECT_EQ(last.z() > first.z(), windward) << "highest line, windward " << windward;
       // Within the sail's height, plus the 3 cm offset and a panel's sagitta.
       EXPECT_GE(last.z(), zmin - 0.05);
       EXPECT_LE(last.z(), zmax + 0.05);
@@ -91,7 +97,8 @@ TEST(OverlaysFromSnapshot, ShortCoupledRunOfTest2) {
   ASSERT_TRUE(o.cord_range.has_value());
   EXPECT_GT(o.cord_range->max, 0.0);
   EXPECT_LE(o.cord_range->max, *std::max_element(o.cords.values.begin(), o.cords.values.end()));
-  const auto above = std::count_if(o.cords.values.begin(), o.cords.values.end(), [&](double t) { return t > o.cord_range->max; });
+  const auto above = std::count_if(o.cords.values.begin(), o.cords.values.end(),
+                                   [&](double t) { return t > o.cord_range->max; });
   EXPECT_LE(above, static_cast<long>(0.02 * o.cords.values.size()) + 2);  // both ends of a cord count
   std::cout << "cords " << o.cords.line_count() << ", largest tension " << o.cord_range->max << " N\n";
   ASSERT_EQ(o.section_grids.size(), 1u);
