@@ -64,7 +64,8 @@ void BM_LaterStep(benchmark::State& state) {
     for (int k = 0; k < 10; ++k) s.step();
     const auto t0 = std::chrono::steady_clock::now();
     for (int k = 0; k < 5; ++k) benchmark::DoNotOptimize(s.step());
-    state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / 5.0);
+    state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() /
+                           5.0);
   }
   state.counters["peak_rss_MB"] = peak_rss_MB();
 }

@@ -58,8 +58,8 @@ BENCHMARK(BM_FlyingAeroGrid);
 
 // One coupled step of the Test 2 case (aero solve + transfer + damped update + rebuild).
 void BM_Test2CoupledStep(benchmark::State& state) {
-  auto p = telltale::io::load_project(std::filesystem::path(__FILE__).parent_path().parent_path() / "resources" / "examples" /
-                                      "test2-trapezoid.json");
+  auto p = telltale::io::load_project(std::filesystem::path(__FILE__).parent_path().parent_path() /
+                                      "resources" / "examples" / "test2-trapezoid.json");
   auto c = p.project.analysis;
   c.coupling.relaxation_start_step = 2;
   c.coupling.max_steps = 100000;

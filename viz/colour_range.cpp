@@ -22,7 +22,8 @@ std::optional<double> percentile(std::vector<double> values, double p) {
 std::optional<ScalarRange> percentile_range(const std::vector<SurfaceLayer>& layers, double low_pct,
                                             double high_pct) {
   std::vector<double> all;
-  for (const auto& layer : layers) all.insert(all.end(), layer.scalar.values.begin(), layer.scalar.values.end());
+  for (const auto& layer : layers)
+    all.insert(all.end(), layer.scalar.values.begin(), layer.scalar.values.end());
   if (all.empty()) return std::nullopt;
   ScalarRange r{*percentile(all, low_pct), *percentile(std::move(all), high_pct)};
   if (!(r.min < r.max)) {
@@ -39,8 +40,10 @@ std::string range_note(const RangeSettings& s) {
       std::snprintf(text, sizeof text, "clipped %g-%g %%", s.low_pct, s.high_pct);
       return text;
     }
-    case RangeMode::kGrowing: return "whole-run range";  // fits the scalar bar's width
-    case RangeMode::kFixed: return "fixed";
+    case RangeMode::kGrowing:
+      return "whole-run range";  // fits the scalar bar's width
+    case RangeMode::kFixed:
+      return "fixed";
   }
   return {};
 }
@@ -58,8 +61,12 @@ void RunColourRange::apply(SceneContent& scene) const {
     case RangeMode::kClipped:
       scene.sail_range = percentile_range(scene.sails, settings_.low_pct, settings_.high_pct);
       break;
-    case RangeMode::kGrowing: scene.sail_range = grown_ ? grown_ : data_range(scene.sails); break;
-    case RangeMode::kFixed: scene.sail_range = settings_.fixed; break;
+    case RangeMode::kGrowing:
+      scene.sail_range = grown_ ? grown_ : data_range(scene.sails);
+      break;
+    case RangeMode::kFixed:
+      scene.sail_range = settings_.fixed;
+      break;
   }
   scene.range_note = scene.sail_range ? range_note(settings_) : std::string{};
 }

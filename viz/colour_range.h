@@ -24,8 +24,8 @@ enum class RangeMode { kClipped, kGrowing, kFixed };
 
 struct RangeSettings {
   RangeMode mode = RangeMode::kClipped;
-  double low_pct = 2.0;   ///< kClipped: values below this percentile take the first colour
-  double high_pct = 98.0;  ///< kClipped: values above take the last colour
+  double low_pct = 2.0;          ///< kClipped: values below this percentile take the first colour
+  double high_pct = 98.0;        ///< kClipped: values above take the last colour
   ScalarRange fixed{-3.0, 3.0};  ///< kFixed (validated by validate(SceneContent) when applied)
 };
 

@@ -5,8 +5,8 @@
 #include <vtkNew.h>
 #include <vtkPNGReader.h>
 #include <vtkPNGWriter.h>
-#include <vtkUnsignedCharArray.h>
 #include <vtkPointData.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <cmath>
 #include <filesystem>
@@ -14,7 +14,8 @@
 namespace telltale::viz {
 
 bool write_png(const Image& image, const std::string& path) {
-  if (image.empty() || image.rgb.size() != static_cast<std::size_t>(3 * image.width * image.height)) return false;
+  if (image.empty() || image.rgb.size() != static_cast<std::size_t>(3 * image.width * image.height))
+    return false;
   vtkNew<vtkImageData> data;
   data->SetDimensions(image.width, image.height, 1);
   data->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
@@ -45,7 +46,8 @@ std::optional<Image> read_png(const std::string& path) {
   const auto* src = static_cast<const std::uint8_t*>(data->GetScalarPointer());
   for (int y = 0; y < img.height; ++y) {
     for (int x = 0; x < img.width; ++x) {
-      const std::uint8_t* s = src + static_cast<std::size_t>(comps) * (static_cast<std::size_t>(y) * img.width + x);
+      const std::uint8_t* s =
+          src + static_cast<std::size_t>(comps) * (static_cast<std::size_t>(y) * img.width + x);
       std::uint8_t* d = img.rgb.data() + 3 * (static_cast<std::size_t>(img.height - 1 - y) * img.width + x);
       for (int c = 0; c < 3; ++c) d[c] = s[comps >= 3 ? c : 0];
     }
@@ -64,19 +66,28 @@ std::vector<double> luminance(const Image& img) {
 }
 
 // SSIM of one window (Wang et al. 2004, eq. 13) with the usual K1 = 0.01, K2 = 0.03.
-double window_ssim(const std::vector<double>& a, const std::vector<double>& b, int width, int x0, int y0, int n) {
+double window_ssim(const std::vector<double>& a, const std::vector<double>& b, int width, int x0, int y0,
+                   int n) {
   constexpr double kC1 = (0.01 * 255) * (0.01 * 255);
   constexpr double kC2 = (0.03 * 255) * (0.03 * 255);
   double ma = 0, mb = 0, vaa = 0, vbb = 0, vab = 0;
   for (int y = y0; y < y0 + n; ++y) {
     for (int x = x0; x < x0 + n; ++x) {
-      const double pa = a[static_cast<std::size_t>(y * width + x)], pb = b[static_cast<std::size_t>(y * width + x)];
-      ma += pa; mb += pb; vaa += pa * pa; vbb += pb * pb; vab += pa * pb;
+      const double pa = a[static_cast<std::size_t>(y * width + x)],
+                   pb = b[static_cast<std::size_t>(y * width + x)];
+      ma += pa;
+      mb += pb;
+      vaa += pa * pa;
+      vbb += pb * pb;
+      vab += pa * pb;
     }
   }
   const double count = n * n;
-  ma /= count; mb /= count;
-  vaa = vaa / count - ma * ma; vbb = vbb / count - mb * mb; vab = vab / count - ma * mb;
+  ma /= count;
+  mb /= count;
+  vaa = vaa / count - ma * ma;
+  vbb = vbb / count - mb * mb;
+  vab = vab / count - ma * mb;
   return ((2 * ma * mb + kC1) * (2 * vab + kC2)) / ((ma * ma + mb * mb + kC1) * (vaa + vbb + kC2));
 }
 

@@ -24,7 +24,7 @@ std::optional<Image> read_png(const std::string& path);
 
 struct ImageComparison {
   bool same_size = false;
-  double mean_ssim = 0.0;     ///< 1 = identical; on 8x8 luminance windows, stride 4
+  double mean_ssim = 0.0;       ///< 1 = identical; on 8x8 luminance windows, stride 4
   double rms_difference = 0.0;  ///< over all channels, on the 0..255 scale
 };
 

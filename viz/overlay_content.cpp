@@ -22,12 +22,14 @@ void validate_lines(Validator& v, const std::string& name, const PolylineSet& s)
                 std::to_string(s.points_gff_m.size()) + " (one per point)");
   bool ordered = true;
   for (std::size_t k = 0; k < s.line_starts.size(); ++k) {
-    const int end = k + 1 < s.line_starts.size() ? s.line_starts[k + 1] : static_cast<int>(s.points_gff_m.size());
+    const int end =
+        k + 1 < s.line_starts.size() ? s.line_starts[k + 1] : static_cast<int>(s.points_gff_m.size());
     ordered = ordered && s.line_starts[k] >= 0 && end - s.line_starts[k] >= 2;
   }
   v.require(ordered, name + ".line_starts: every line needs at least 2 points, in order");
-  v.require(std::all_of(s.points_gff_m.begin(), s.points_gff_m.end(), [](const Vec3& p) { return p.allFinite(); }),
-            name + " has a non-finite point");
+  v.require(
+      std::all_of(s.points_gff_m.begin(), s.points_gff_m.end(), [](const Vec3& p) { return p.allFinite(); }),
+      name + " has a non-finite point");
   v.require(std::all_of(s.values.begin(), s.values.end(), [](double x) { return std::isfinite(x); }),
             name + " has a non-finite value");
 }
@@ -52,9 +54,10 @@ Validator validate(const OverlayContent& c) {
   v.require(c.marker_radius_m > 0.0 && std::isfinite(c.marker_radius_m),
             "marker_radius_m = " + std::to_string(c.marker_radius_m) + ", violated constraint: > 0");
   for (const auto& s : c.section_grids) {
-    v.require(s.grid.ni >= 2 && s.grid.nj >= 2 && s.grid.points_gff_m.size() == static_cast<std::size_t>(s.grid.ni * s.grid.nj),
-              "section_grids['" + s.sail + "'] = " + std::to_string(s.grid.ni) + " x " + std::to_string(s.grid.nj) +
-                  ", violated constraint: ni, nj >= 2 with ni*nj points");
+    v.require(s.grid.ni >= 2 && s.grid.nj >= 2 &&
+                  s.grid.points_gff_m.size() == static_cast<std::size_t>(s.grid.ni * s.grid.nj),
+              "section_grids['" + s.sail + "'] = " + std::to_string(s.grid.ni) + " x " +
+                  std::to_string(s.grid.nj) + ", violated constraint: ni, nj >= 2 with ni*nj points");
   }
   return v;
 }
@@ -73,7 +76,8 @@ double fitted_force_scale_m_per_N(double largest_force_N, double sail_height_m) 
   const double decade = std::pow(10.0, std::floor(std::log10(target_m_per_kN)));
   double best = decade;
   for (double m : {1.0, 2.0, 5.0, 10.0}) {
-    if (std::abs(std::log(m * decade / target_m_per_kN)) < std::abs(std::log(best / target_m_per_kN))) best = m * decade;
+    if (std::abs(std::log(m * decade / target_m_per_kN)) < std::abs(std::log(best / target_m_per_kN)))
+      best = m * decade;
   }
   return best * 1e-3;
 }

@@ -40,10 +40,10 @@ struct SectionGrid {
 };
 
 struct OverlayContent {
-  std::vector<SurfaceLayer> ghosts;   ///< mould surfaces of the sails whose flying shape differs
-  PolylineSet streamlines_windward;   ///< values: tangential speed [m/s]
+  std::vector<SurfaceLayer> ghosts;  ///< mould surfaces of the sails whose flying shape differs
+  PolylineSet streamlines_windward;  ///< values: tangential speed [m/s]
   PolylineSet streamlines_leeward;
-  PolylineSet cords;                  ///< one two-point line per cord; values: tension [N]
+  PolylineSet cords;                      ///< one two-point line per cord; values: tension [N]
   std::optional<ScalarRange> cord_range;  ///< colour range (0 to the 98th percentile: leech tapes saturate)
   std::vector<ForceArrow> forces;
   double force_scale_m_per_N = 1e-3;  ///< arrow length per newton (1 m per kN)

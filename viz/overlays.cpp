@@ -39,8 +39,8 @@ namespace {
 constexpr double kGhostOpacity = 0.25;  // the mould reads as a ghost; the flying sail stays in front
 constexpr double kPlaneOpacity = 0.18;  // the section plane: faint, the cut curve carries the information
 
-using detail::LineLayer;
 using detail::arrow_matrix;
+using detail::LineLayer;
 using detail::offset_in_plane;
 
 }  // namespace
@@ -84,7 +84,8 @@ struct Overlays::Impl {
     cord_bar->SetLabelFormat("%-#6.3g");
     cord_bar->SetTitle("Cord tension [N]\n0-98 %");
     cord_bar->UnconstrainedFontSizeOn();
-    for (vtkTextProperty* t : {cord_bar->GetTitleTextProperty(), cord_bar->GetLabelTextProperty(), legend->GetTextProperty()}) {
+    for (vtkTextProperty* t :
+         {cord_bar->GetTitleTextProperty(), cord_bar->GetLabelTextProperty(), legend->GetTextProperty()}) {
       t->SetColor(0.1, 0.1, 0.1);
       t->ShadowOff();
       t->ItalicOff();
@@ -96,7 +97,8 @@ struct Overlays::Impl {
     legend->SetDisplayPosition(8, 8);
     legend->GetTextProperty()->SetBackgroundColor(1.0, 1.0, 1.0);  // readable over a sail
     legend->GetTextProperty()->SetBackgroundOpacity(0.6);
-    for (vtkActor* a : {windward.actor.Get(), leeward.actor.Get(), cords.actor.Get(), cuts.actor.Get(), plane.Get()})
+    for (vtkActor* a :
+         {windward.actor.Get(), leeward.actor.Get(), cords.actor.Get(), cuts.actor.Get(), plane.Get()})
       renderer->AddActor(a);
     renderer->AddActor2D(cord_bar);
     renderer->AddActor2D(legend);
@@ -106,7 +108,8 @@ struct Overlays::Impl {
     for (auto& a : ghosts) renderer->RemoveActor(a);
     for (auto& a : arrows) renderer->RemoveActor(a);
     for (auto& a : balls) renderer->RemoveActor(a);
-    for (vtkActor* a : {windward.actor.Get(), leeward.actor.Get(), cords.actor.Get(), cuts.actor.Get(), plane.Get()})
+    for (vtkActor* a :
+         {windward.actor.Get(), leeward.actor.Get(), cords.actor.Get(), cuts.actor.Get(), plane.Get()})
       renderer->RemoveActor(a);
     renderer->RemoveActor2D(cord_bar);
     renderer->RemoveActor2D(legend);
@@ -143,7 +146,8 @@ struct Overlays::Impl {
   void update_cords() {
     cords.set(content.cords);
     const ScalarRange range = content.cord_range.value_or(ScalarRange{0.0, 1.0});
-    cord_lut = detail::make_lookup_table(ColourMap::kViridis, {range.min, std::max(range.max, range.min + 1e-9)});
+    cord_lut =
+        detail::make_lookup_table(ColourMap::kViridis, {range.min, std::max(range.max, range.min + 1e-9)});
     cords.mapper->SetLookupTable(cord_lut);
     cords.mapper->UseLookupTableScalarRangeOn();
     cords.mapper->SetScalarVisibility(content.cords.values.empty() ? 0 : 1);
@@ -156,13 +160,17 @@ struct Overlays::Impl {
     sphere_source->SetRadius(content.marker_radius_m);
     for (std::size_t k = 0; k < content.forces.size(); ++k) {
       const ForceArrow& f = content.forces[k];
-      static_cast<vtkPolyDataMapper*>(arrows[k]->GetMapper())->SetInputConnection(arrow_source->GetOutputPort());
+      static_cast<vtkPolyDataMapper*>(arrows[k]->GetMapper())
+          ->SetInputConnection(arrow_source->GetOutputPort());
       vtkNew<vtkMatrix4x4> m;
-      arrow_matrix(m, f.centre_of_effort_gff_m, f.force_gff_N, std::max(1e-6, f.force_gff_N.norm() * content.force_scale_m_per_N));
+      arrow_matrix(m, f.centre_of_effort_gff_m, f.force_gff_N,
+                   std::max(1e-6, f.force_gff_N.norm() * content.force_scale_m_per_N));
       arrows[k]->SetUserMatrix(m);
       arrows[k]->GetProperty()->SetColor(0.8, 0.1, 0.1);
-      static_cast<vtkPolyDataMapper*>(balls[k]->GetMapper())->SetInputConnection(sphere_source->GetOutputPort());
-      balls[k]->SetPosition(f.centre_of_effort_gff_m.x(), f.centre_of_effort_gff_m.y(), f.centre_of_effort_gff_m.z());
+      static_cast<vtkPolyDataMapper*>(balls[k]->GetMapper())
+          ->SetInputConnection(sphere_source->GetOutputPort());
+      balls[k]->SetPosition(f.centre_of_effort_gff_m.x(), f.centre_of_effort_gff_m.y(),
+                            f.centre_of_effort_gff_m.z());
       balls[k]->GetProperty()->SetColor(1.0, 0.85, 0.0);
     }
   }
@@ -211,8 +219,8 @@ struct Overlays::Impl {
                     content.force_scale_m_per_N * 1e3);
       out += line;
       for (const auto& f : content.forces) {
-        std::snprintf(line, sizeof line, "  %s: %.2f kN, CE at Z = %.2f m\n", f.sail.c_str(), f.force_gff_N.norm() * 1e-3,
-                      f.centre_of_effort_gff_m.z());
+        std::snprintf(line, sizeof line, "  %s: %.2f kN, CE at Z = %.2f m\n", f.sail.c_str(),
+                      f.force_gff_N.norm() * 1e-3, f.centre_of_effort_gff_m.z());
         out += line;
       }
     }
@@ -238,7 +246,9 @@ struct Overlays::Impl {
   }
 };
 
-Overlays::Overlays(vtkRenderer* renderer) : impl_(std::make_unique<Impl>(renderer)) { impl_->apply_visibility(); }
+Overlays::Overlays(vtkRenderer* renderer) : impl_(std::make_unique<Impl>(renderer)) {
+  impl_->apply_visibility();
+}
 Overlays::~Overlays() = default;
 
 void Overlays::set_content(const OverlayContent& content) {
@@ -253,21 +263,31 @@ void Overlays::set_content(const OverlayContent& content) {
   impl_->apply_visibility();
 }
 
-const OverlayContent& Overlays::content() const { return impl_->content; }
-void Overlays::clear() { set_content(OverlayContent{}); }
+const OverlayContent& Overlays::content() const {
+  return impl_->content;
+}
+void Overlays::clear() {
+  set_content(OverlayContent{});
+}
 
 void Overlays::set_visibility(const OverlayVisibility& v) {
   impl_->vis = v;
   impl_->apply_visibility();
 }
-OverlayVisibility Overlays::visibility() const { return impl_->vis; }
+OverlayVisibility Overlays::visibility() const {
+  return impl_->vis;
+}
 
 void Overlays::set_section_fraction(double fraction) {
   impl_->fraction = std::clamp(fraction, 0.0, 1.0);
   impl_->update_sections();
   impl_->apply_visibility();
 }
-double Overlays::section_fraction() const { return impl_->fraction; }
-std::string Overlays::legend_text() const { return impl_->legend_text(); }
+double Overlays::section_fraction() const {
+  return impl_->fraction;
+}
+std::string Overlays::legend_text() const {
+  return impl_->legend_text();
+}
 
 }  // namespace telltale::viz

@@ -11,7 +11,8 @@ namespace telltale::viz {
 
 namespace {
 
-const aero::SailSnapshot* aero_sail(const coupling::Snapshot& snap, const std::string& name, std::size_t index) {
+const aero::SailSnapshot* aero_sail(const coupling::Snapshot& snap, const std::string& name,
+                                    std::size_t index) {
   if (!snap.aero) return nullptr;
   for (const auto& s : snap.aero->sails)
     if (s.name == name) return &s;
@@ -21,13 +22,14 @@ const aero::SailSnapshot* aero_sail(const coupling::Snapshot& snap, const std::s
 double max_distance_m(const StructuredGrid& a, const StructuredGrid& b) {
   if (a.points_gff_m.size() != b.points_gff_m.size()) return 0.0;
   double d = 0.0;
-  for (std::size_t k = 0; k < a.points_gff_m.size(); ++k) d = std::max(d, (a.points_gff_m[k] - b.points_gff_m[k]).norm());
+  for (std::size_t k = 0; k < a.points_gff_m.size(); ++k)
+    d = std::max(d, (a.points_gff_m[k] - b.points_gff_m[k]).norm());
   return d;
 }
 
 // Lines on one face, `offset_m` off the surface along the windward normal (negative: leeward).
-void add_streamlines(PolylineSet& out, const StructuredGrid& grid, const std::vector<Vec3>& velocity, int seed_rows,
-                     double offset_m) {
+void add_streamlines(PolylineSet& out, const StructuredGrid& grid, const std::vector<Vec3>& velocity,
+                     int seed_rows, double offset_m) {
   if (velocity.size() != static_cast<std::size_t>(grid.panel_count())) return;  // never guess a layout
   StreamlineOptions o;
   o.seed_rows = seed_rows;
@@ -76,7 +78,8 @@ std::optional<Vec3> pierce_point(const StructuredGrid& g, const Vec3& p, const V
 void add_cords(OverlayContent& out, const structure::Result& r) {
   const auto& pts = r.positions.points_gff_m;
   for (const auto& c : r.cords) {
-    if (c.node_a < 0 || c.node_b < 0 || static_cast<std::size_t>(std::max(c.node_a, c.node_b)) >= pts.size()) continue;
+    if (c.node_a < 0 || c.node_b < 0 || static_cast<std::size_t>(std::max(c.node_a, c.node_b)) >= pts.size())
+      continue;
     const double t = std::max(0.0, c.tension_N);  // slack cords carry none (paper eq. 10)
     out.cords.add({pts[static_cast<std::size_t>(c.node_a)], pts[static_cast<std::size_t>(c.node_b)]}, {t, t});
   }
@@ -119,7 +122,8 @@ OverlayContent overlays_from_snapshot(const coupling::Snapshot& snap, const Over
     // Off the surface by 0.3% of the luff (3 cm on a 10 m luff): clear of the depth
     // buffer's resolution at a full-rig view, invisible as a gap.
     const double offset_m = std::max(0.01, 0.003 * luff_m);
-    add_streamlines(out.streamlines_windward, grid, a->windward_velocity_gff_mps, options.seed_rows, offset_m);
+    add_streamlines(out.streamlines_windward, grid, a->windward_velocity_gff_mps, options.seed_rows,
+                    offset_m);
     add_streamlines(out.streamlines_leeward, grid, a->leeward_velocity_gff_mps, options.seed_rows, -offset_m);
     if (auto ce = centre_of_effort(a->force_gff_N, a->moment_gff_Nm, area_centroid(*a))) {
       // Drawn where the line of action crosses the sail (a cambered sail's centroid lies

@@ -9,8 +9,9 @@
 namespace telltale::viz {
 
 struct OverlayOptions {
-  int seed_rows = 9;                 ///< streamlines per face per sail, seeded along the luff
-  double ghost_min_deflection_m = 1e-3;  ///< the mould is drawn as a ghost once the flying shape moved this far
+  int seed_rows = 9;  ///< streamlines per face per sail, seeded along the luff
+  double ghost_min_deflection_m =
+      1e-3;  ///< the mould is drawn as a ghost once the flying shape moved this far
 };
 
 /// Streamlines need aero results on the grid drawn (flying, or the mould before the

@@ -8,7 +8,7 @@
 namespace telltale::viz {
 
 /// Like render_offscreen, with `overlays` drawn over `content` as `visibility` says.
-Image render_offscreen(const SceneContent& content, const OverlayContent& overlays, const OverlayVisibility& visibility,
-                       const OffscreenOptions& options);
+Image render_offscreen(const SceneContent& content, const OverlayContent& overlays,
+                       const OverlayVisibility& visibility, const OffscreenOptions& options);
 
 }  // namespace telltale::viz

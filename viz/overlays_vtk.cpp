@@ -24,7 +24,8 @@ vtkSmartPointer<vtkPolyData> lines_polydata(const PolylineSet& s) {
   for (vtkIdType k = 0; k < n; ++k) points->SetPoint(k, s.points_gff_m[static_cast<std::size_t>(k)].data());
   vtkNew<vtkIdTypeArray> offsets;
   offsets->SetNumberOfValues(static_cast<vtkIdType>(s.line_starts.size()) + 1);
-  for (std::size_t k = 0; k < s.line_starts.size(); ++k) offsets->SetValue(static_cast<vtkIdType>(k), s.line_starts[k]);
+  for (std::size_t k = 0; k < s.line_starts.size(); ++k)
+    offsets->SetValue(static_cast<vtkIdType>(k), s.line_starts[k]);
   offsets->SetValue(static_cast<vtkIdType>(s.line_starts.size()), n);
   vtkNew<vtkIdTypeArray> connectivity;
   connectivity->SetNumberOfValues(n);
@@ -53,7 +54,9 @@ LineLayer::LineLayer(double r, double g, double b, float width) {
   actor->PickableOff();
 }
 
-void LineLayer::set(const PolylineSet& s) { mapper->SetInputData(lines_polydata(s)); }
+void LineLayer::set(const PolylineSet& s) {
+  mapper->SetInputData(lines_polydata(s));
+}
 
 void arrow_matrix(vtkMatrix4x4* m, const Vec3& origin, const Vec3& dir, double length) {
   const Vec3 x = dir.normalized();

@@ -40,7 +40,8 @@ vtkSmartPointer<vtkPolyData> make_surface_polydata(const SurfaceLayer& layer) {
     auto values = vtkSmartPointer<vtkDoubleArray>::New();
     values->SetName("scalar");
     values->SetNumberOfValues(static_cast<vtkIdType>(layer.scalar.values.size()));
-    for (std::size_t k = 0; k < layer.scalar.values.size(); ++k) values->SetValue(static_cast<vtkIdType>(k), layer.scalar.values[k]);
+    for (std::size_t k = 0; k < layer.scalar.values.size(); ++k)
+      values->SetValue(static_cast<vtkIdType>(k), layer.scalar.values[k]);
     if (layer.scalar.location == ScalarLocation::kNode) {
       poly->GetPointData()->SetScalars(values);
     } else {
@@ -86,12 +87,19 @@ struct ColourStop {
 std::vector<ColourStop> stops_of(ColourMap map) {
   switch (map) {
     case ColourMap::kRainbow:
-      return {{0.0, 0.0, 0.0, 0.8}, {0.25, 0.0, 0.7, 1.0}, {0.5, 0.1, 0.85, 0.2}, {0.75, 1.0, 0.85, 0.0}, {1.0, 0.85, 0.0, 0.0}};
+      return {{0.0, 0.0, 0.0, 0.8},
+              {0.25, 0.0, 0.7, 1.0},
+              {0.5, 0.1, 0.85, 0.2},
+              {0.75, 1.0, 0.85, 0.0},
+              {1.0, 0.85, 0.0, 0.0}};
     case ColourMap::kCoolWarm:
       return {{0.0, 0.230, 0.299, 0.754}, {0.5, 0.865, 0.865, 0.865}, {1.0, 0.706, 0.016, 0.150}};
     case ColourMap::kViridis:
-      return {{0.0, 0.267, 0.005, 0.329}, {0.25, 0.229, 0.322, 0.546}, {0.5, 0.128, 0.567, 0.551},
-              {0.75, 0.369, 0.789, 0.383}, {1.0, 0.993, 0.906, 0.144}};
+      return {{0.0, 0.267, 0.005, 0.329},
+              {0.25, 0.229, 0.322, 0.546},
+              {0.5, 0.128, 0.567, 0.551},
+              {0.75, 0.369, 0.789, 0.383},
+              {1.0, 0.993, 0.906, 0.144}};
   }
   return {{0.0, 0.0, 0.0, 0.0}, {1.0, 1.0, 1.0, 1.0}};
 }

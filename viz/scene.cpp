@@ -46,7 +46,7 @@ struct LayerView {
     mapper->SetInputConnection(normals->GetOutputPort());
     actor->SetMapper(mapper);
     auto* prop = actor->GetProperty();
-    prop->EdgeVisibilityOn();  // panel edges: the reader sees the grid the solver used
+    prop->EdgeVisibilityOn();           // panel edges: the reader sees the grid the solver used
     prop->SetEdgeColor(0.3, 0.3, 0.3);  // not black: edge-on views stay readable
     prop->SetOpacity(opacity);
     prop->SetSpecular(0.15);
@@ -79,7 +79,8 @@ struct LayerView {
 // Sets the table's range (and colours, which a range change would otherwise let VTK
 // rebuild as its default hue ramp) only when they change: an unchanged table keeps the
 // scalar bar's layout and the mappers' colour textures.
-void set_lut(vtkLookupTable* lut, std::optional<ColourMap>& current_map, ColourMap map, const ScalarRange& r) {
+void set_lut(vtkLookupTable* lut, std::optional<ColourMap>& current_map, ColourMap map,
+             const ScalarRange& r) {
   const double* now = lut->GetRange();
   if (current_map == map && now[0] == r.min && now[1] == r.max) return;
   lut->SetRange(r.min, r.max);
@@ -216,7 +217,9 @@ struct Scene::Impl {
   }
 };
 
-Scene::Scene(vtkRenderer* renderer) : impl_(std::make_unique<Impl>(renderer)) { impl_->update_water(); }
+Scene::Scene(vtkRenderer* renderer) : impl_(std::make_unique<Impl>(renderer)) {
+  impl_->update_water();
+}
 Scene::~Scene() {
   for (const auto* views : {&impl_->sails, &impl_->wakes})
     for (const auto& v : *views) impl_->renderer->RemoveActor(v->actor);
@@ -231,9 +234,15 @@ void Scene::set_content(const SceneContent& content) {
   impl_->update_water();
 }
 
-const SceneContent& Scene::content() const { return impl_->content; }
-Bounds Scene::sail_bounds() const { return impl_->sail_bounds(); }
-std::optional<ScalarRange> Scene::colour_range() const { return impl_->range; }
+const SceneContent& Scene::content() const {
+  return impl_->content;
+}
+Bounds Scene::sail_bounds() const {
+  return impl_->sail_bounds();
+}
+std::optional<ScalarRange> Scene::colour_range() const {
+  return impl_->range;
+}
 
 void Scene::apply_view(ViewPreset preset) {
   const Bounds b = sail_bounds();

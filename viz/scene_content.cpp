@@ -20,17 +20,19 @@ void validate_layer(Validator& v, const std::string& name, const SurfaceLayer& l
   const auto& g = layer.grid;
   v.require(g.ni >= 2 && g.nj >= 2, name + ".grid = " + std::to_string(g.ni) + " x " + std::to_string(g.nj) +
                                         ", violated constraint: ni >= 2 and nj >= 2");
-  v.require(g.points_gff_m.size() == static_cast<std::size_t>(std::max(0, g.ni * g.nj)),
-            name + ".grid.points_gff_m has " + std::to_string(g.points_gff_m.size()) + " points, expected ni*nj");
-  const bool finite_points = std::all_of(g.points_gff_m.begin(), g.points_gff_m.end(),
-                                         [](const Vec3& p) { return p.allFinite(); });
+  v.require(
+      g.points_gff_m.size() == static_cast<std::size_t>(std::max(0, g.ni * g.nj)),
+      name + ".grid.points_gff_m has " + std::to_string(g.points_gff_m.size()) + " points, expected ni*nj");
+  const bool finite_points =
+      std::all_of(g.points_gff_m.begin(), g.points_gff_m.end(), [](const Vec3& p) { return p.allFinite(); });
   v.require(finite_points, name + ".grid has a non-finite point");
   const auto& s = layer.scalar;
   if (s.values.empty()) return;
   const std::size_t want = expected_scalar_count(g, s.location);
   v.require(s.values.size() == want, name + ".scalar.values has " + std::to_string(s.values.size()) +
                                          " values, expected " + std::to_string(want));
-  const bool finite = std::all_of(s.values.begin(), s.values.end(), [](double x) { return std::isfinite(x); });
+  const bool finite =
+      std::all_of(s.values.begin(), s.values.end(), [](double x) { return std::isfinite(x); });
   v.require(finite, name + ".scalar '" + s.title + "' has a non-finite value");
 }
 
@@ -38,13 +40,15 @@ void validate_layer(Validator& v, const std::string& name, const SurfaceLayer& l
 
 Validator validate(const SceneContent& scene) {
   Validator v;
-  for (std::size_t k = 0; k < scene.sails.size(); ++k) validate_layer(v, "sails[" + std::to_string(k) + "]", scene.sails[k]);
-  for (std::size_t k = 0; k < scene.wakes.size(); ++k) validate_layer(v, "wakes[" + std::to_string(k) + "]", scene.wakes[k]);
+  for (std::size_t k = 0; k < scene.sails.size(); ++k)
+    validate_layer(v, "sails[" + std::to_string(k) + "]", scene.sails[k]);
+  for (std::size_t k = 0; k < scene.wakes.size(); ++k)
+    validate_layer(v, "wakes[" + std::to_string(k) + "]", scene.wakes[k]);
   if (scene.sail_range) {
     v.require(std::isfinite(scene.sail_range->min) && std::isfinite(scene.sail_range->max) &&
                   scene.sail_range->min < scene.sail_range->max,
-              "sail_range = [" + std::to_string(scene.sail_range->min) + ", " + std::to_string(scene.sail_range->max) +
-                  "], violated constraint: finite and min < max");
+              "sail_range = [" + std::to_string(scene.sail_range->min) + ", " +
+                  std::to_string(scene.sail_range->max) + "], violated constraint: finite and min < max");
   }
   return v;
 }
@@ -66,7 +70,8 @@ std::vector<double> camber_depth_m(const StructuredGrid& grid) {
   for (int j = 0; j < grid.nj; ++j) {
     const Vec3& luff = grid.at(0, j);
     const Vec3& leech = grid.at(grid.ni - 1, j);
-    for (int i = 0; i < grid.ni; ++i) depth[static_cast<std::size_t>(j * grid.ni + i)] = distance_to_line(grid.at(i, j), luff, leech);
+    for (int i = 0; i < grid.ni; ++i)
+      depth[static_cast<std::size_t>(j * grid.ni + i)] = distance_to_line(grid.at(i, j), luff, leech);
   }
   return depth;
 }

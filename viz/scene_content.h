@@ -36,8 +36,8 @@ struct ScalarRange {
 
 struct SceneContent {
   std::vector<SurfaceLayer> sails;
-  std::vector<SurfaceLayer> wakes;       ///< wake sheets (scalar e.g. doublet strength)
-  bool show_water = true;                ///< the calm water plane Z = 0 (translucent)
+  std::vector<SurfaceLayer> wakes;  ///< wake sheets (scalar e.g. doublet strength)
+  bool show_water = true;           ///< the calm water plane Z = 0 (translucent)
   bool show_scalar_bar = true;
   ColourMap colour_map = ColourMap::kRainbow;
   std::optional<ScalarRange> sail_range;  ///< fixed colour range; otherwise the data range

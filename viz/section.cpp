@@ -11,13 +11,15 @@ namespace telltale::viz {
 
 namespace {
 
-constexpr double kPlaneMargin = 0.15;  // of the cut's chord, each side: the plane reads as a plane, not a line
+constexpr double kPlaneMargin =
+    0.15;  // of the cut's chord, each side: the plane reads as a plane, not a line
 
 }  // namespace
 
 SailSection cut_at_luff_fraction(const StructuredGrid& g, double fraction) {
   if (!(fraction >= 0.0 && fraction <= 1.0)) {
-    throw std::invalid_argument("section fraction = " + std::to_string(fraction) + ", violated constraint: 0 <= fraction <= 1");
+    throw std::invalid_argument("section fraction = " + std::to_string(fraction) +
+                                ", violated constraint: 0 <= fraction <= 1");
   }
   if (g.ni < 2 || g.nj < 2 || g.points_gff_m.size() != static_cast<std::size_t>(g.ni * g.nj)) {
     throw std::invalid_argument("section grid " + std::to_string(g.ni) + " x " + std::to_string(g.nj) +
@@ -48,8 +50,9 @@ SailSection cut_at_luff_fraction(const StructuredGrid& g, double fraction) {
     }
   }
   if (!run.empty()) cut.curves.push_back(std::move(run));
-  cut.curves.erase(std::remove_if(cut.curves.begin(), cut.curves.end(), [](const auto& c) { return c.size() < 2; }),
-                   cut.curves.end());
+  cut.curves.erase(
+      std::remove_if(cut.curves.begin(), cut.curves.end(), [](const auto& c) { return c.size() < 2; }),
+      cut.curves.end());
   if (cut.curves.empty()) return cut;
   Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
   for (const auto& c : cut.curves) {
@@ -61,7 +64,8 @@ SailSection cut_at_luff_fraction(const StructuredGrid& g, double fraction) {
   const double m = kPlaneMargin * std::max(section_chord_m(cut), 1e-3);
   lo -= Eigen::Vector2d(m, m);
   hi += Eigen::Vector2d(m, m);
-  cut.plane_corners = {Vec3(lo.x(), lo.y(), zc), Vec3(hi.x(), lo.y(), zc), Vec3(hi.x(), hi.y(), zc), Vec3(lo.x(), hi.y(), zc)};
+  cut.plane_corners = {Vec3(lo.x(), lo.y(), zc), Vec3(hi.x(), lo.y(), zc), Vec3(hi.x(), hi.y(), zc),
+                       Vec3(lo.x(), hi.y(), zc)};
   return cut;
 }
 

@@ -11,8 +11,8 @@
 namespace telltale::viz {
 
 struct SailSection {
-  double fraction = 0.5;   ///< of the luff height, tack (0) to head (1)
-  double height_m = 0.0;   ///< Z of the cutting plane (GFF)
+  double fraction = 0.5;  ///< of the luff height, tack (0) to head (1)
+  double height_m = 0.0;  ///< Z of the cutting plane (GFF)
   /// The cut, luff to leech: each chordwise grid line i = const that crosses the plane
   /// gives one point (linear along j between the nodes either side). Columns that do
   /// not reach the plane (a foot rising to the clew) split the cut into several runs.

@@ -96,7 +96,9 @@ struct Tracer {
     return w / n;
   }
 
-  bool inside(const Vec2& x) const { return x.x() >= 0.0 && x.x() <= g.ni - 1.0 && x.y() >= 0.0 && x.y() <= g.nj - 1.0; }
+  bool inside(const Vec2& x) const {
+    return x.x() >= 0.0 && x.x() <= g.ni - 1.0 && x.y() >= 0.0 && x.y() <= g.nj - 1.0;
+  }
 
   // Largest lambda in [0, 1] with a + lambda (b - a) inside the parameter rectangle.
   double exit_fraction(const Vec2& a, const Vec2& b) const {
@@ -113,7 +115,8 @@ struct Tracer {
   void add_point(Streamline& line, const Vec2& x) const {
     line.s.push_back(x.x());
     line.t.push_back(x.y());
-    line.points_gff_m.push_back(surface_point(g, x.x(), x.y()) + o.offset_m * surface_normal(g, x.x(), x.y()));
+    line.points_gff_m.push_back(surface_point(g, x.x(), x.y()) +
+                                o.offset_m * surface_normal(g, x.x(), x.y()));
     line.speed_mps.push_back(f.interpolate(f.speed, x.x(), x.y()));
   }
 
@@ -159,7 +162,8 @@ Vec3 surface_normal(const StructuredGrid& g, double s, double t) {
   const Vec3& p10 = g.at(c.i0 + 1, c.j0);
   const Vec3& p01 = g.at(c.i0, c.j0 + 1);
   const Vec3& p11 = g.at(c.i0 + 1, c.j0 + 1);
-  Vec3 n = ((1 - c.ft) * (p10 - p00) + c.ft * (p11 - p01)).cross((1 - c.fs) * (p01 - p00) + c.fs * (p11 - p10));
+  Vec3 n =
+      ((1 - c.ft) * (p10 - p00) + c.ft * (p11 - p01)).cross((1 - c.fs) * (p01 - p00) + c.fs * (p11 - p10));
   if (n.norm() <= 1e-12) n = (p11 - p00).cross(p01 - p10);  // a collapsed edge: the diagonals
   const double len = n.norm();
   return len > 0.0 ? Vec3(n / len) : Vec3::Zero();
@@ -168,12 +172,13 @@ Vec3 surface_normal(const StructuredGrid& g, double s, double t) {
 std::vector<Streamline> trace_streamlines(const StructuredGrid& grid, const std::vector<Vec3>& velocity,
                                           const StreamlineOptions& options) {
   if (grid.ni < 2 || grid.nj < 2 || grid.points_gff_m.size() != static_cast<std::size_t>(grid.ni * grid.nj)) {
-    throw std::invalid_argument("trace_streamlines: grid " + std::to_string(grid.ni) + " x " + std::to_string(grid.nj) +
-                                " with " + std::to_string(grid.points_gff_m.size()) + " points, need ni, nj >= 2");
+    throw std::invalid_argument("trace_streamlines: grid " + std::to_string(grid.ni) + " x " +
+                                std::to_string(grid.nj) + " with " +
+                                std::to_string(grid.points_gff_m.size()) + " points, need ni, nj >= 2");
   }
   if (velocity.size() != static_cast<std::size_t>(grid.panel_count())) {
-    throw std::invalid_argument("trace_streamlines: " + std::to_string(velocity.size()) + " panel velocities, expected " +
-                                std::to_string(grid.panel_count()));
+    throw std::invalid_argument("trace_streamlines: " + std::to_string(velocity.size()) +
+                                " panel velocities, expected " + std::to_string(grid.panel_count()));
   }
   if (!(options.step_cells > 0.0) || options.seed_rows < 1) {
     throw std::invalid_argument("trace_streamlines: step_cells = " + std::to_string(options.step_cells) +
@@ -185,7 +190,8 @@ std::vector<Streamline> trace_streamlines(const StructuredGrid& grid, const std:
   for (double fraction : options.seed_chord_fractions) {
     for (int k = 0; k < options.seed_rows; ++k) {
       const double t = (k + 0.5) / options.seed_rows * (grid.nj - 1);
-      for (double f = fraction; f <= std::max(fraction, options.reseed_limit) + 1e-12; f += options.reseed_step) {
+      for (double f = fraction; f <= std::max(fraction, options.reseed_limit) + 1e-12;
+           f += options.reseed_step) {
         Streamline line = tracer.trace(Vec2(std::clamp(f, 0.0, 1.0) * (grid.ni - 1), t));
         if (line.points_gff_m.size() >= 2) {
           lines.push_back(std::move(line));

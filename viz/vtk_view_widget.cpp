@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "viz/vtk_view_widget.h"
 
+#include <vtkCommand.h>
 #include <QElapsedTimer>
 #include <QOpenGLContext>
-#include <cstdio>
 #include <QOpenGLFunctions>
-#include <vtkCommand.h>
+#include <cstdio>
 
 #include "viz/detail/vtk_view_impl.h"
 
@@ -27,11 +27,15 @@ QSurfaceFormat vtk_surface_format() {
   return fmt;
 }
 
-void install_vtk_surface_format() { QSurfaceFormat::setDefaultFormat(vtk_surface_format()); }
+void install_vtk_surface_format() {
+  QSurfaceFormat::setDefaultFormat(vtk_surface_format());
+}
 
 namespace {
 
-VtkViewWidget* widget_of(void* client) { return static_cast<VtkViewWidget*>(client); }
+VtkViewWidget* widget_of(void* client) {
+  return static_cast<VtkViewWidget*>(client);
+}
 
 bool widget_context_is_current(VtkViewWidget* w) {
   return w->context() != nullptr && QOpenGLContext::currentContext() == w->context();
@@ -55,7 +59,9 @@ void on_supports_query(vtkObject*, unsigned long, void*, void* call_data) {
 
 // The interactor never renders itself: its renders become update() so that every
 // render happens inside paintGL with the widget's framebuffer bound.
-void on_interactor_render(vtkObject*, unsigned long, void* client, void*) { widget_of(client)->update(); }
+void on_interactor_render(vtkObject*, unsigned long, void* client, void*) {
+  widget_of(client)->update();
+}
 
 void on_exit(vtkObject*, unsigned long, void*, void*) {}  // swallow 'q' / 'e': never quit the app
 
@@ -97,12 +103,24 @@ VtkViewWidget::~VtkViewWidget() {
   if (context() != nullptr) release_context();
 }
 
-vtkRenderer* VtkViewWidget::renderer() const { return impl_->renderer; }
-vtkRenderWindow* VtkViewWidget::render_window() const { return impl_->window; }
-long VtkViewWidget::frames_painted() const { return impl_->frames; }
-double VtkViewWidget::last_render_ms() const { return impl_->last_render_ms; }
-QString VtkViewWidget::gl_problem() const { return impl_->problem; }
-void VtkViewWidget::request_render() { update(); }
+vtkRenderer* VtkViewWidget::renderer() const {
+  return impl_->renderer;
+}
+vtkRenderWindow* VtkViewWidget::render_window() const {
+  return impl_->window;
+}
+long VtkViewWidget::frames_painted() const {
+  return impl_->frames;
+}
+double VtkViewWidget::last_render_ms() const {
+  return impl_->last_render_ms;
+}
+QString VtkViewWidget::gl_problem() const {
+  return impl_->problem;
+}
+void VtkViewWidget::request_render() {
+  update();
+}
 
 void VtkViewWidget::initializeGL() {
   auto& d = *impl_;
@@ -110,7 +128,8 @@ void VtkViewWidget::initializeGL() {
   // check failed, so check the version Qt actually gave us.
   const auto version = context()->format().version();
   if (version < qMakePair(3, 2)) {
-    d.problem = QStringLiteral("OpenGL %1.%2 context; VTK needs 3.2 core").arg(version.first).arg(version.second);
+    d.problem =
+        QStringLiteral("OpenGL %1.%2 context; VTK needs 3.2 core").arg(version.first).arg(version.second);
     qWarning("telltale: %s", qPrintable(d.problem));
     return;
   }

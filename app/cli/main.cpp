@@ -13,10 +13,14 @@ int main(int argc, char** argv) {
   app.require_subcommand(0, 1);
 
   telltale::cli::RunArgs run;
-  CLI::App* run_cmd = app.add_subcommand("run", "Run a project (aero, structure-only or coupled) and write its results");
-  run_cmd->add_option("project", run.project, "Project file (telltale-project JSON)")->required()->check(CLI::ExistingFile);
+  CLI::App* run_cmd =
+      app.add_subcommand("run", "Run a project (aero, structure-only or coupled) and write its results");
+  run_cmd->add_option("project", run.project, "Project file (telltale-project JSON)")
+      ->required()
+      ->check(CLI::ExistingFile);
   run_cmd->add_option("--out", run.out_dir, "Output directory (created; must be writable)")->required();
-  run_cmd->add_option("--steps", run.steps, "Step limit (overrides coupling.max_steps)")->check(CLI::Range(1, 100000));
+  run_cmd->add_option("--steps", run.steps, "Step limit (overrides coupling.max_steps)")
+      ->check(CLI::Range(1, 100000));
   run_cmd->add_option("--threads", run.threads, "OpenMP threads (default: all)")->check(CLI::Range(1, 1024));
   run_cmd->add_flag("--quiet", run.quiet, "No progress display");
   run_cmd->add_option("--sections", run.sections, "Luff fractions for sections.csv, e.g. 0.25,0.5,0.75")
@@ -24,8 +28,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 1.0));
 
   telltale::cli::VerifyArgs verify;
-  CLI::App* verify_cmd =
-      app.add_subcommand("verify", "Run the validation cases and print / write a table of reference vs computed values");
+  CLI::App* verify_cmd = app.add_subcommand(
+      "verify", "Run the validation cases and print / write a table of reference vs computed values");
   verify_cmd->add_option("--out", verify.out_dir, "Also write verification.md and verification.csv here");
   verify_cmd->add_option("--examples", verify.examples_dir, "Directory holding the example projects")
       ->check(CLI::ExistingDirectory);

@@ -18,8 +18,9 @@ void Progress::step(const coupling::StepRecord& r, int max_steps) {
                  r.max_strain);
     open_line_ = true;
   } else if (r.step % 10 == 0 || r.step == 1) {
-    std::fprintf(stderr, "step %d/%d %s thrust %.3f N side %.3f N max deflection %.5f m max strain %.5f\n", r.step,
-                 max_steps, coupling::to_string(r.phase).c_str(), -F.x(), F.y(), r.max_deflection_m, r.max_strain);
+    std::fprintf(stderr, "step %d/%d %s thrust %.3f N side %.3f N max deflection %.5f m max strain %.5f\n",
+                 r.step, max_steps, coupling::to_string(r.phase).c_str(), -F.x(), F.y(), r.max_deflection_m,
+                 r.max_strain);
   }
   std::fflush(stderr);
 }

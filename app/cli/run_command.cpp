@@ -40,10 +40,14 @@ struct SigintGuard {
 
 int exit_status(coupling::Termination t) {
   switch (t) {
-    case coupling::Termination::kConverged: return 0;
-    case coupling::Termination::kStepLimit: return 3;  // ran to the end but did not converge
-    case coupling::Termination::kCancelled: return 130;
-    default: return 1;
+    case coupling::Termination::kConverged:
+      return 0;
+    case coupling::Termination::kStepLimit:
+      return 3;  // ran to the end but did not converge
+    case coupling::Termination::kCancelled:
+      return 130;
+    default:
+      return 1;
   }
 }
 
@@ -87,15 +91,16 @@ int run_command(const RunArgs& args) {
         },
         &token);
     progress.done();
-    io::RunContext ctx{args.project, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
-                       threads};
+    io::RunContext ctx{args.project,
+                       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), threads};
     out.finish(summary, runner, ctx);
     const int status = exit_status(summary.termination);
     if (status != 0) {
-      std::cerr << "telltale-cli: run " << coupling::to_string(summary.termination) << ": " << summary.message << "\n";
-    } else if (!args.quiet) {
-      std::cerr << "telltale-cli: " << summary.message << " (" << ctx.wall_time_s << " s); results in " << args.out_dir
+      std::cerr << "telltale-cli: run " << coupling::to_string(summary.termination) << ": " << summary.message
                 << "\n";
+    } else if (!args.quiet) {
+      std::cerr << "telltale-cli: " << summary.message << " (" << ctx.wall_time_s << " s); results in "
+                << args.out_dir << "\n";
     }
     return status;
   } catch (const ValidationError& e) {

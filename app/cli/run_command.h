@@ -9,8 +9,8 @@ namespace telltale::cli {
 struct RunArgs {
   std::string project;
   std::string out_dir;
-  int steps = 0;      ///< 0: the project's coupling.max_steps
-  int threads = 0;    ///< 0: the OpenMP default
+  int steps = 0;    ///< 0: the project's coupling.max_steps
+  int threads = 0;  ///< 0: the OpenMP default
   bool quiet = false;
   std::vector<double> sections;  ///< empty: the project's outputs.section_heights
 };

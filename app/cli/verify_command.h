@@ -15,12 +15,12 @@ struct VerifyArgs {
 
 struct VerifyRow {
   std::string case_name;
-  std::string source;     ///< validation.md heading
+  std::string source;  ///< validation.md heading
   double reference = 0.0;
   double computed = 0.0;
-  double error = 0.0;     ///< computed - reference, or relative, as `error_kind` says
-  std::string error_kind; ///< "rel" or "abs"
-  std::string criterion;  ///< what "pass" means
+  double error = 0.0;      ///< computed - reference, or relative, as `error_kind` says
+  std::string error_kind;  ///< "rel" or "abs"
+  std::string criterion;   ///< what "pass" means
   bool pass = false;
 };
 

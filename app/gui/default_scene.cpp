@@ -30,7 +30,8 @@ viz::SceneContent mould_scene(const coupling::Case& c) {
     const geometry::MouldSurface mould(plan, c.attitude);
     viz::SurfaceLayer layer;
     layer.label = plan.name;
-    layer.grid = geometry::mesh(mould, s.aero_chord_panels, s.aero_span_panels, s.aero_chord_spacing, s.aero_span_spacing);
+    layer.grid = geometry::mesh(mould, s.aero_chord_panels, s.aero_span_panels, s.aero_chord_spacing,
+                                s.aero_span_spacing);
     layer.scalar = {"Camber depth [m]", viz::ScalarLocation::kNode, viz::camber_depth_m(layer.grid)};
     scene.sails.push_back(std::move(layer));
   }

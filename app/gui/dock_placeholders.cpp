@@ -43,7 +43,8 @@ QTreeWidget* project_tree() {
 
 DockLayout add_placeholder_docks(QMainWindow* w) {
   DockLayout d;
-  d.project = make_dock(w, QObject::tr("Project"), QStringLiteral("dock.project"), project_tree(), Qt::LeftDockWidgetArea);
+  d.project = make_dock(w, QObject::tr("Project"), QStringLiteral("dock.project"), project_tree(),
+                        Qt::LeftDockWidgetArea);
   d.properties = make_dock(w, QObject::tr("Properties"), QStringLiteral("dock.properties"),
                            placeholder(QObject::tr("Select an item in the project tree to edit it.")),
                            Qt::RightDockWidgetArea);

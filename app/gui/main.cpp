@@ -23,7 +23,8 @@ int main(int argc, char** argv) {
   cli.addVersionOption();
   cli.addPositionalArgument(QStringLiteral("project"), QStringLiteral("Project file to open (optional)."));
   const QCommandLineOption screenshot(QStringLiteral("screenshot"),
-                                      QStringLiteral("Save the 3-D view's first frame as a PNG."), QStringLiteral("png"));
+                                      QStringLiteral("Save the 3-D view's first frame as a PNG."),
+                                      QStringLiteral("png"));
   const QCommandLineOption quit_after(QStringLiteral("quit-after-first-frame"),
                                       QStringLiteral("Quit once the first frame is painted (and saved)."));
   cli.addOption(screenshot);

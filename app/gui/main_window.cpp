@@ -39,10 +39,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(doc_, &gui::Document::project_changed, this, [this] {
     if (!run_->running()) show_document_mould(false);
   });
-  connect(doc_, &gui::Document::file_path_changed, this, [this] { setWindowTitle(doc_->display_name() + " - Telltale"); });
-  connect(doc_, &gui::Document::dirty_changed, this, [this] { setWindowTitle(doc_->display_name() + " - Telltale"); });
+  connect(doc_, &gui::Document::file_path_changed, this,
+          [this] { setWindowTitle(doc_->display_name() + " - Telltale"); });
+  connect(doc_, &gui::Document::dirty_changed, this,
+          [this] { setWindowTitle(doc_->display_name() + " - Telltale"); });
   setWindowTitle(doc_->display_name() + " - Telltale");
-  statusBar()->showMessage(tr("Paper Test 2 mould (validation A3): 30 x 10 aero panels, coloured by camber depth."));
+  statusBar()->showMessage(
+      tr("Paper Test 2 mould (validation A3): 30 x 10 aero panels, coloured by camber depth."));
   resize(1280, 860);
 }
 
@@ -70,7 +73,8 @@ void MainWindow::build_menus() {
   QMenu* view = menuBar()->addMenu(tr("&View"));
   int key = Qt::Key_1;
   for (viz::ViewPreset preset : viz::kAllPresets) {
-    const QString name = QString::fromUtf8(viz::preset_name(preset).data(), static_cast<int>(viz::preset_name(preset).size()));
+    const QString name =
+        QString::fromUtf8(viz::preset_name(preset).data(), static_cast<int>(viz::preset_name(preset).size()));
     QAction* a = view->addAction(name, this, [this, preset] { apply_view(preset); });
     a->setShortcut(QKeySequence(Qt::CTRL | static_cast<Qt::Key>(key++)));
   }
@@ -78,7 +82,8 @@ void MainWindow::build_menus() {
   view->addSeparator();
   build_field_menu(view);
   build_colour_menu(view);
-  for (QDockWidget* dock : {docks_.project, docks_.properties, docks_.plots}) view->addAction(dock->toggleViewAction());
+  for (QDockWidget* dock : {docks_.project, docks_.properties, docks_.plots})
+    view->addAction(dock->toggleViewAction());
 
   build_run_menu(menuBar()->addMenu(tr("&Run")));  // the run strip's buttons (main_window_run_control.cpp)
 
@@ -125,15 +130,17 @@ void MainWindow::on_save() {
   QString error;
   bool ok = false;
   if (doc_->file_path().isEmpty()) {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Save project"), QStringLiteral("project.json"),
-                                                      tr("Telltale projects (*.json)"));
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Save project"), QStringLiteral("project.json"), tr("Telltale projects (*.json)"));
     if (path.isEmpty()) return;
     ok = doc_->save_as(path, &error);
   } else {
     ok = doc_->save(&error);
   }
-  if (!ok) QMessageBox::warning(this, tr("Save project"), error);
-  else statusBar()->showMessage(tr("Saved %1").arg(doc_->file_path()), 3000);
+  if (!ok)
+    QMessageBox::warning(this, tr("Save project"), error);
+  else
+    statusBar()->showMessage(tr("Saved %1").arg(doc_->file_path()), 3000);
 }
 
 void MainWindow::on_open() {
@@ -147,8 +154,8 @@ void MainWindow::on_open() {
 void MainWindow::closeEvent(QCloseEvent* event) {
   if (doc_->is_dirty()) {
     QMessageBox box(QMessageBox::Warning, tr("Unsaved changes"),
-                    tr("%1 has unsaved changes.").arg(doc_->file_path().isEmpty() ? tr("The project")
-                                                                                   : doc_->file_path()),
+                    tr("%1 has unsaved changes.")
+                        .arg(doc_->file_path().isEmpty() ? tr("The project") : doc_->file_path()),
                     QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
     box.setObjectName(QStringLiteral("dialog.unsaved"));
     box.setInformativeText(tr("Save them before closing?"));
@@ -171,10 +178,11 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 }
 
 void MainWindow::on_about() {
-  QMessageBox::about(this, tr("About Telltale"),
-                     tr("<b>Telltale %1</b><p>Upwind sail performance and flying-shape prediction by the method of "
-                        "Maskew &amp; DeBord (2009).</p><p>Licence: GPL-3.0-or-later. Qt %2, VTK 9.</p>")
-                         .arg(QString::fromLatin1(telltale::kVersion), QString::fromLatin1(qVersion())));
+  QMessageBox::about(
+      this, tr("About Telltale"),
+      tr("<b>Telltale %1</b><p>Upwind sail performance and flying-shape prediction by the method of "
+         "Maskew &amp; DeBord (2009).</p><p>Licence: GPL-3.0-or-later. Qt %2, VTK 9.</p>")
+          .arg(QString::fromLatin1(telltale::kVersion), QString::fromLatin1(qVersion())));
 }
 
 }  // namespace telltale::app

@@ -96,7 +96,7 @@ class MainWindow : public QMainWindow {
   void build_view_menu_overlays(QMenu* view);  ///< main_window_view.cpp
   void build_field_menu(QMenu* view);          ///< main_window_colour.cpp: View > Colour sails by
   viz::SailField sail_field() const;           ///< the field chosen there (ΔCp by default)
-  void show_overlays(const RunFrame& frame);    ///< main_window_view.cpp
+  void show_overlays(const RunFrame& frame);   ///< main_window_view.cpp
   void build_run_dock();
   void connect_run_control();
   void build_export_menu(QMenu* file);
@@ -123,7 +123,7 @@ class MainWindow : public QMainWindow {
   RunController* run_ = nullptr;
   RunPanel* run_panel_ = nullptr;
   SeriesExport* series_export_ = nullptr;  ///< File > Export > ParaView series in the background
-  viz::RunColourRange colour_range_;  ///< clipped (default), growing over a run, or fixed
+  viz::RunColourRange colour_range_;       ///< clipped (default), growing over a run, or fixed
   bool showing_run_ = false;
   QElapsedTimer history_plot_clock_;  ///< the force-history chart redraws at most every 0.5 s
   // Pacing (issue 6): at most one 3-D draw every 0.2 s and one Cp/stripe redraw every 0.4 s.

@@ -15,13 +15,14 @@ namespace telltale::aero {
 namespace {
 
 constexpr double kInv4Pi = 1.0 / (4.0 * constants::kPi);
-constexpr double kTinyLength2 = 1e-30;  // m^2: keeps r / |r| finite at a segment end
+constexpr double kTinyLength2 = 1e-30;      // m^2: keeps r / |r| finite at a segment end
 constexpr double kMinRelDistance2 = 1e-12;  // h >= 1e-6 |r0|: the self term at a midpoint is 0
 
 /// Unit-circulation velocity of segment (a, b) at p, times 4 pi (accumulated by callers).
 template <CoreModel M>
-__attribute__((always_inline)) inline void kernel(double px, double py, double pz, double ax, double ay, double az, double bx, double by,
-                   double bz, double core, double& vx, double& vy, double& vz) {
+__attribute__((always_inline)) inline void kernel(double px, double py, double pz, double ax, double ay,
+                                                  double az, double bx, double by, double bz, double core,
+                                                  double& vx, double& vy, double& vz) {
   const double r1x = px - ax, r1y = py - ay, r1z = pz - az;
   const double r2x = px - bx, r2y = py - by, r2z = pz - bz;
   const double r0x = bx - ax, r0y = by - ay, r0z = bz - az;
@@ -69,7 +70,8 @@ __attribute__((always_inline)) inline Vec3 sum_at_impl(const SegmentSet& s, cons
 }
 
 template <CoreModel M>
-__attribute__((always_inline)) inline void normal_row_impl(const SegmentSet& s, const Vec3& p, const Vec3& nrm, double* out) {
+__attribute__((always_inline)) inline void normal_row_impl(const SegmentSet& s, const Vec3& p,
+                                                           const Vec3& nrm, double* out) {
   const int n = s.size();
   const double *ax = s.ax.data(), *ay = s.ay.data(), *az = s.az.data();
   const double *bx = s.bx.data(), *by = s.by.data(), *bz = s.bz.data();
@@ -86,9 +88,15 @@ __attribute__((always_inline)) inline void normal_row_impl(const SegmentSet& s, 
 
 // Runtime ISA dispatch (GCC ifunc): AVX-512 / AVX2 where the CPU has them, SSE2 otherwise.
 #define TELLTALE_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-TELLTALE_CLONES Vec3 sum_at_v1(const SegmentSet& s, const Vec3& p) { return sum_at_impl<CoreModel::kVatistas1>(s, p); }
-TELLTALE_CLONES Vec3 sum_at_v2(const SegmentSet& s, const Vec3& p) { return sum_at_impl<CoreModel::kVatistas2>(s, p); }
-TELLTALE_CLONES Vec3 sum_at_s(const SegmentSet& s, const Vec3& p) { return sum_at_impl<CoreModel::kSingular>(s, p); }
+TELLTALE_CLONES Vec3 sum_at_v1(const SegmentSet& s, const Vec3& p) {
+  return sum_at_impl<CoreModel::kVatistas1>(s, p);
+}
+TELLTALE_CLONES Vec3 sum_at_v2(const SegmentSet& s, const Vec3& p) {
+  return sum_at_impl<CoreModel::kVatistas2>(s, p);
+}
+TELLTALE_CLONES Vec3 sum_at_s(const SegmentSet& s, const Vec3& p) {
+  return sum_at_impl<CoreModel::kSingular>(s, p);
+}
 TELLTALE_CLONES void normal_row_v1(const SegmentSet& s, const Vec3& p, const Vec3& n, double* o) {
   normal_row_impl<CoreModel::kVatistas1>(s, p, n, o);
 }
@@ -101,16 +109,22 @@ TELLTALE_CLONES void normal_row_s(const SegmentSet& s, const Vec3& p, const Vec3
 
 template <CoreModel M>
 Vec3 sum_at(const SegmentSet& s, const Vec3& p) {
-  if constexpr (M == CoreModel::kVatistas1) return sum_at_v1(s, p);
-  else if constexpr (M == CoreModel::kVatistas2) return sum_at_v2(s, p);
-  else return sum_at_s(s, p);
+  if constexpr (M == CoreModel::kVatistas1)
+    return sum_at_v1(s, p);
+  else if constexpr (M == CoreModel::kVatistas2)
+    return sum_at_v2(s, p);
+  else
+    return sum_at_s(s, p);
 }
 
 template <CoreModel M>
 void normal_row(const SegmentSet& s, const Vec3& p, const Vec3& n, double* o) {
-  if constexpr (M == CoreModel::kVatistas1) normal_row_v1(s, p, n, o);
-  else if constexpr (M == CoreModel::kVatistas2) normal_row_v2(s, p, n, o);
-  else normal_row_s(s, p, n, o);
+  if constexpr (M == CoreModel::kVatistas1)
+    normal_row_v1(s, p, n, o);
+  else if constexpr (M == CoreModel::kVatistas2)
+    normal_row_v2(s, p, n, o);
+  else
+    normal_row_s(s, p, n, o);
 }
 
 template <CoreModel M>
@@ -118,22 +132,28 @@ void add_all(const SegmentSet& s, const std::vector<Vec3>& points, std::vector<V
   const int np = static_cast<int>(points.size());
   const int nt = team_size(threads);
 #pragma omp parallel for schedule(dynamic, 16) num_threads(nt) if (nt > 1 && np > 32)
-  for (int i = 0; i < np; ++i) velocity[static_cast<size_t>(i)] += sum_at<M>(s, points[static_cast<size_t>(i)]);
+  for (int i = 0; i < np; ++i)
+    velocity[static_cast<size_t>(i)] += sum_at<M>(s, points[static_cast<size_t>(i)]);
 }
 
 double core_term(double core_radius_m, double length_m, CoreModel model) {
   const double d2 = core_radius_m * core_radius_m * length_m * length_m;
   switch (model) {
-    case CoreModel::kVatistas1: return d2;
-    case CoreModel::kVatistas2: return d2 * d2;
-    case CoreModel::kSingular: return 0.0;
+    case CoreModel::kVatistas1:
+      return d2;
+    case CoreModel::kVatistas2:
+      return d2 * d2;
+    case CoreModel::kSingular:
+      return 0.0;
   }
   return 0.0;
 }
 
 }  // namespace
 
-int team_size(int threads) { return threads > 0 ? threads : omp_get_max_threads(); }
+int team_size(int threads) {
+  return threads > 0 ? threads : omp_get_max_threads();
+}
 
 void SegmentSet::clear() {
   for (auto* v : {&ax, &ay, &az, &bx, &by, &bz, &gamma, &core_term}) v->clear();
@@ -173,26 +193,41 @@ void add_induced_velocity(const SegmentSet& s, CoreModel model, const std::vecto
                           std::vector<Vec3>& velocity, int threads) {
   if (s.size() == 0) return;
   switch (model) {
-    case CoreModel::kVatistas1: add_all<CoreModel::kVatistas1>(s, points, velocity, threads); break;
-    case CoreModel::kVatistas2: add_all<CoreModel::kVatistas2>(s, points, velocity, threads); break;
-    case CoreModel::kSingular: add_all<CoreModel::kSingular>(s, points, velocity, threads); break;
+    case CoreModel::kVatistas1:
+      add_all<CoreModel::kVatistas1>(s, points, velocity, threads);
+      break;
+    case CoreModel::kVatistas2:
+      add_all<CoreModel::kVatistas2>(s, points, velocity, threads);
+      break;
+    case CoreModel::kSingular:
+      add_all<CoreModel::kSingular>(s, points, velocity, threads);
+      break;
   }
 }
 
 Vec3 induced_velocity(const SegmentSet& s, CoreModel model, const Vec3& p) {
   switch (model) {
-    case CoreModel::kVatistas1: return sum_at<CoreModel::kVatistas1>(s, p);
-    case CoreModel::kVatistas2: return sum_at<CoreModel::kVatistas2>(s, p);
-    case CoreModel::kSingular: return sum_at<CoreModel::kSingular>(s, p);
+    case CoreModel::kVatistas1:
+      return sum_at<CoreModel::kVatistas1>(s, p);
+    case CoreModel::kVatistas2:
+      return sum_at<CoreModel::kVatistas2>(s, p);
+    case CoreModel::kSingular:
+      return sum_at<CoreModel::kSingular>(s, p);
   }
   return Vec3::Zero();
 }
 
 void normal_influence_row(const SegmentSet& s, CoreModel model, const Vec3& p, const Vec3& n, double* out) {
   switch (model) {
-    case CoreModel::kVatistas1: normal_row<CoreModel::kVatistas1>(s, p, n, out); break;
-    case CoreModel::kVatistas2: normal_row<CoreModel::kVatistas2>(s, p, n, out); break;
-    case CoreModel::kSingular: normal_row<CoreModel::kSingular>(s, p, n, out); break;
+    case CoreModel::kVatistas1:
+      normal_row<CoreModel::kVatistas1>(s, p, n, out);
+      break;
+    case CoreModel::kVatistas2:
+      normal_row<CoreModel::kVatistas2>(s, p, n, out);
+      break;
+    case CoreModel::kSingular:
+      normal_row<CoreModel::kSingular>(s, p, n, out);
+      break;
   }
 }
 

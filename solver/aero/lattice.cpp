@@ -46,7 +46,8 @@ Vec3 line_tangent(const std::vector<Vec3>& line, double s) {
 
 std::vector<Vec3> ring_edges(const std::vector<Vec3>& line, const LayoutRule& rule) {
   std::vector<Vec3> e(line.size());
-  for (size_t k = 0; k < line.size(); ++k) e[k] = line_point(line, static_cast<double>(k) + rule.edge_fraction);
+  for (size_t k = 0; k < line.size(); ++k)
+    e[k] = line_point(line, static_cast<double>(k) + rule.edge_fraction);
   return e;
 }
 
@@ -107,8 +108,8 @@ void validate_grid(const StructuredGrid& g, const std::string& name) {
                 ", violated constraint: size == ni * nj = " + std::to_string(g.ni * g.nj));
   v.throw_if_any();
   for (size_t k = 0; k < g.points_gff_m.size(); ++k)
-    v.require(g.points_gff_m[k].allFinite(),
-              name + ".grid.points_gff_m[" + std::to_string(k) + "] is not finite, violated constraint: finite");
+    v.require(g.points_gff_m[k].allFinite(), name + ".grid.points_gff_m[" + std::to_string(k) +
+                                                 "] is not finite, violated constraint: finite");
   v.throw_if_any();
 }
 
@@ -160,8 +161,8 @@ SailLattice build_lattice(const StructuredGrid& g, const Options& opt, const std
       L.collocation[p] = 0.5 * (pa + pb);
       L.normal[p] = (0.5 * (line_tangent(la, sc) + line_tangent(lb, sc))).cross(pb - pa).normalized();
       L.panel_centre[p] = 0.25 * (p00 + p10 + p11 + p01);
-      L.ring_area_m2[p] = quad_area(L.rings.at(i, j), L.rings.at(i + 1, j), L.rings.at(i + 1, j + 1),
-                                    L.rings.at(i, j + 1));
+      L.ring_area_m2[p] =
+          quad_area(L.rings.at(i, j), L.rings.at(i + 1, j), L.rings.at(i + 1, j + 1), L.rings.at(i, j + 1));
       const double chord_side = 0.5 * ((p10 - p00).norm() + (p11 - p01).norm());
       const double span_side = 0.5 * ((p01 - p00).norm() + (p11 - p10).norm());
       L.panel_size_m[p] = std::min(chord_side, span_side);
@@ -181,7 +182,8 @@ SailLattice build_lattice(const StructuredGrid& g, const Options& opt, const std
     }
   }
   L.segment_core_m.resize(L.segment_size_m.size());
-  for (size_t k = 0; k < L.segment_size_m.size(); ++k) L.segment_core_m[k] = opt.bound_core_fraction * L.segment_size_m[k];
+  for (size_t k = 0; k < L.segment_size_m.size(); ++k)
+    L.segment_core_m[k] = opt.bound_core_fraction * L.segment_size_m[k];
   L.shed_line.resize(static_cast<size_t>(g.nj));
   for (int j = 0; j < g.nj; ++j) L.shed_line[static_cast<size_t>(j)] = L.rings.at(g.ni - 1, j);
   L.shed_core_m.resize(static_cast<size_t>(L.panels_j));

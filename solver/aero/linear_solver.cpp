@@ -22,9 +22,10 @@ Eigen::VectorXd LinearSolver::solve(const Eigen::VectorXd& b, const Eigen::Vecto
                                     SolveInfo& info) {
   info = SolveInfo{};
   if (!lu_current_) {
-    const bool try_gmres = lu_valid_ && x0.size() == b.size() &&
-                           (opt.linear_solver == LinearSolverPolicy::kGmresOnly ||
-                            (opt.linear_solver == LinearSolverPolicy::kAuto && A_.rows() > opt.gmres_threshold_unknowns));
+    const bool try_gmres =
+        lu_valid_ && x0.size() == b.size() &&
+        (opt.linear_solver == LinearSolverPolicy::kGmresOnly ||
+         (opt.linear_solver == LinearSolverPolicy::kAuto && A_.rows() > opt.gmres_threshold_unknowns));
     if (try_gmres) {
       Eigen::VectorXd x = x0;
       if (gmres(b, x, opt, info)) return x;
@@ -41,7 +42,8 @@ Eigen::VectorXd LinearSolver::solve(const Eigen::VectorXd& b, const Eigen::Vecto
 // Right-preconditioned GMRES (Saad, Iterative Methods for Sparse Linear Systems, alg. 9.5)
 // with M^-1 = the LU of a previous geometry: for small shape changes a handful of
 // iterations. Returns false if the tolerance was not reached.
-bool LinearSolver::gmres(const Eigen::VectorXd& b, Eigen::VectorXd& x, const Options& opt, SolveInfo& info) const {
+bool LinearSolver::gmres(const Eigen::VectorXd& b, Eigen::VectorXd& x, const Options& opt,
+                         SolveInfo& info) const {
   const int m = opt.gmres_max_iterations;
   const double bn = b.norm();
   if (bn == 0.0) {

@@ -11,7 +11,7 @@
 namespace telltale::aero {
 
 struct SolveInfo {
-  int iterations = 0;        ///< GMRES iterations (0: direct)
+  int iterations = 0;  ///< GMRES iterations (0: direct)
   bool refactorised = false;
   double relative_residual = 0.0;
 };
@@ -22,7 +22,8 @@ class LinearSolver {
   void set_matrix(Eigen::MatrixXd A);
   bool has_matrix() const { return A_.size() > 0; }
   /// Solves A x = b; x0 is the warm start for GMRES.
-  Eigen::VectorXd solve(const Eigen::VectorXd& b, const Eigen::VectorXd& x0, const Options& opt, SolveInfo& info);
+  Eigen::VectorXd solve(const Eigen::VectorXd& b, const Eigen::VectorXd& x0, const Options& opt,
+                        SolveInfo& info);
 
  private:
   void factorise(int threads);

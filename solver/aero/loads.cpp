@@ -35,8 +35,8 @@ std::vector<Vec3> segment_forces(const SailLattice& L, const std::vector<double>
 }  // namespace
 
 void fill_sail_snapshot(const SailLattice& L, const double* gamma, const double* gamma_prev,
-                        const std::vector<Vec3>& v_colloc, const std::vector<Vec3>& v_mid, const LoadContext& ctx,
-                        SailSnapshot& out) {
+                        const std::vector<Vec3>& v_colloc, const std::vector<Vec3>& v_mid,
+                        const LoadContext& ctx, SailSnapshot& out) {
   const int np = L.panels_i * L.panels_j;
   const std::vector<double> g(gamma, gamma + np);
   std::vector<double> seg_gamma = L.rings.segment_strengths(g);

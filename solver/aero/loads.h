@@ -25,8 +25,8 @@ struct LoadContext {
 /// v_colloc: total velocity at the collocation points; v_mid: at the segment midpoints
 /// (RingGrid segment order).
 void fill_sail_snapshot(const SailLattice& L, const double* gamma, const double* gamma_prev,
-                        const std::vector<Vec3>& v_colloc, const std::vector<Vec3>& v_mid, const LoadContext& ctx,
-                        SailSnapshot& out);
+                        const std::vector<Vec3>& v_colloc, const std::vector<Vec3>& v_mid,
+                        const LoadContext& ctx, SailSnapshot& out);
 
 /// Segment midpoints of a sail lattice (RingGrid segment order).
 std::vector<Vec3> segment_midpoints(const SailLattice& L);

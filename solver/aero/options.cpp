@@ -31,7 +31,8 @@ Validator Options::validate(const std::string& prefix) const {
   if (reference_speed_mps) v.positive(f("reference_speed_mps"), *reference_speed_mps, " m/s");
   v.in_range(f("air_density_kgm3"), air_density_kgm3, 0.01, 100.0, " kg/m^3");
   v.require(layout == LatticeLayout::kQuarterChordShift || layout == LatticeLayout::kUnshifted,
-            f("layout") + " = " + std::to_string(static_cast<int>(layout)) + ", violated constraint: a LatticeLayout value");
+            f("layout") + " = " + std::to_string(static_cast<int>(layout)) +
+                ", violated constraint: a LatticeLayout value");
   return v;
 }
 

@@ -7,28 +7,37 @@ namespace telltale::aero {
 
 std::string to_string(TerminationType t) {
   switch (t) {
-    case TerminationType::kConverged: return "converged";
-    case TerminationType::kStepLimit: return "step_limit";
-    case TerminationType::kCancelled: return "cancelled";
-    case TerminationType::kAborted: return "aborted";
-    case TerminationType::kDiverged: return "diverged";
+    case TerminationType::kConverged:
+      return "converged";
+    case TerminationType::kStepLimit:
+      return "step_limit";
+    case TerminationType::kCancelled:
+      return "cancelled";
+    case TerminationType::kAborted:
+      return "aborted";
+    case TerminationType::kDiverged:
+      return "diverged";
   }
   return "unknown";
 }
 
-UnsteadySolver::UnsteadySolver(std::vector<LiftingSurface> sails, const wind::OnsetFlow& onset, Options options)
-    : UnsteadySolver(std::move(sails), std::shared_ptr<const wind::OnsetFlow>(&onset, [](const wind::OnsetFlow*) {}),
+UnsteadySolver::UnsteadySolver(std::vector<LiftingSurface> sails, const wind::OnsetFlow& onset,
+                               Options options)
+    : UnsteadySolver(std::move(sails),
+                     std::shared_ptr<const wind::OnsetFlow>(&onset, [](const wind::OnsetFlow*) {}),
                      std::move(options)) {}
 
-UnsteadySolver::UnsteadySolver(std::vector<LiftingSurface> sails, std::shared_ptr<const wind::OnsetFlow> onset,
-                               Options options)
+UnsteadySolver::UnsteadySolver(std::vector<LiftingSurface> sails,
+                               std::shared_ptr<const wind::OnsetFlow> onset, Options options)
     : impl_(std::make_unique<SolverImpl>(std::move(sails), std::move(onset), std::move(options))) {}
 
 UnsteadySolver::~UnsteadySolver() = default;
 UnsteadySolver::UnsteadySolver(UnsteadySolver&&) noexcept = default;
 UnsteadySolver& UnsteadySolver::operator=(UnsteadySolver&&) noexcept = default;
 
-StepResult UnsteadySolver::step() { return impl_->step(); }
+StepResult UnsteadySolver::step() {
+  return impl_->step();
+}
 
 RunSummary UnsteadySolver::run(const StepCallback& callback, const CancellationToken* cancel) {
   RunSummary sum;
@@ -68,20 +77,42 @@ RunSummary UnsteadySolver::run(const StepCallback& callback, const CancellationT
   return sum;
 }
 
-void UnsteadySolver::set_geometry(const std::vector<StructuredGrid>& grids) { impl_->set_geometry(grids); }
+void UnsteadySolver::set_geometry(const std::vector<StructuredGrid>& grids) {
+  impl_->set_geometry(grids);
+}
 void UnsteadySolver::set_onset_flow(std::shared_ptr<const wind::OnsetFlow> onset) {
   impl_->set_onset_flow(std::move(onset));
 }
-void UnsteadySolver::set_transpiration(int sail, std::vector<double> v) { impl_->set_panel_values(sail, std::move(v), false); }
-void UnsteadySolver::set_source_strength(int sail, std::vector<double> z) { impl_->set_panel_values(sail, std::move(z), true); }
+void UnsteadySolver::set_transpiration(int sail, std::vector<double> v) {
+  impl_->set_panel_values(sail, std::move(v), false);
+}
+void UnsteadySolver::set_source_strength(int sail, std::vector<double> z) {
+  impl_->set_panel_values(sail, std::move(z), true);
+}
 
-const Options& UnsteadySolver::options() const { return impl_->opt; }
-double UnsteadySolver::reference_area_m2() const { return impl_->S_R_m2; }
-double UnsteadySolver::reference_speed_mps() const { return impl_->V_R_mps; }
-double UnsteadySolver::reference_height_m() const { return impl_->z_ref_m; }
-double UnsteadySolver::time_step_s() const { return impl_->dt_s; }
-double UnsteadySolver::mean_chord_m() const { return impl_->mean_chord_m; }
-int UnsteadySolver::steps_taken() const { return impl_->steps; }
-int UnsteadySolver::unknown_count() const { return impl_->layout.unknowns; }
+const Options& UnsteadySolver::options() const {
+  return impl_->opt;
+}
+double UnsteadySolver::reference_area_m2() const {
+  return impl_->S_R_m2;
+}
+double UnsteadySolver::reference_speed_mps() const {
+  return impl_->V_R_mps;
+}
+double UnsteadySolver::reference_height_m() const {
+  return impl_->z_ref_m;
+}
+double UnsteadySolver::time_step_s() const {
+  return impl_->dt_s;
+}
+double UnsteadySolver::mean_chord_m() const {
+  return impl_->mean_chord_m;
+}
+int UnsteadySolver::steps_taken() const {
+  return impl_->steps;
+}
+int UnsteadySolver::unknown_count() const {
+  return impl_->layout.unknowns;
+}
 
 }  // namespace telltale::aero

@@ -33,32 +33,32 @@ struct LiftingSurface {
 /// Per-panel results of one sail, panel index p = j * (ni-1) + i (i-fastest, as the grid).
 struct SailSnapshot {
   std::string name;
-  int panels_i = 0;                           ///< chordwise panel count (ni-1)
-  int panels_j = 0;                           ///< spanwise panel count (nj-1)
-  std::vector<double> ring_strength_m2ps;     ///< Gamma of each ring (= doublet mu) [m^2/s]
-  std::vector<Vec3> panel_centre_gff_m;       ///< bilinear centre of the grid panel
-  std::vector<Vec3> collocation_gff_m;        ///< where the Neumann condition holds
-  std::vector<Vec3> normal_gff;               ///< unit normal, to windward
+  int panels_i = 0;                        ///< chordwise panel count (ni-1)
+  int panels_j = 0;                        ///< spanwise panel count (nj-1)
+  std::vector<double> ring_strength_m2ps;  ///< Gamma of each ring (= doublet mu) [m^2/s]
+  std::vector<Vec3> panel_centre_gff_m;    ///< bilinear centre of the grid panel
+  std::vector<Vec3> collocation_gff_m;     ///< where the Neumann condition holds
+  std::vector<Vec3> normal_gff;            ///< unit normal, to windward
   std::vector<double> panel_area_m2;
-  std::vector<Vec3> mean_velocity_gff_mps;    ///< V_m at the collocation point
+  std::vector<Vec3> mean_velocity_gff_mps;      ///< V_m at the collocation point
   std::vector<Vec3> windward_velocity_gff_mps;  ///< V_W = V_m + gamma/2
   std::vector<Vec3> leeward_velocity_gff_mps;   ///< V_L = V_m - gamma/2
-  std::vector<double> cp_windward;            ///< 1 - (V_W/V_R)^2 - H(z)
-  std::vector<double> cp_leeward;             ///< 1 - (V_L/V_R)^2 - H(z)
-  std::vector<double> delta_cp;               ///< Cp_L - Cp_W = (V_W^2 - V_L^2)/V_R^2 (method.md §3)
-  std::vector<Vec3> panel_force_gff_N;        ///< Kutta-Joukowski share + unsteady term per panel
-  std::vector<Vec3> strip_force_gff_N;        ///< force of each spanwise strip j (panels_j entries)
+  std::vector<double> cp_windward;              ///< 1 - (V_W/V_R)^2 - H(z)
+  std::vector<double> cp_leeward;               ///< 1 - (V_L/V_R)^2 - H(z)
+  std::vector<double> delta_cp;                 ///< Cp_L - Cp_W = (V_W^2 - V_L^2)/V_R^2 (method.md §3)
+  std::vector<Vec3> panel_force_gff_N;          ///< Kutta-Joukowski share + unsteady term per panel
+  std::vector<Vec3> strip_force_gff_N;          ///< force of each spanwise strip j (panels_j entries)
   Vec3 force_gff_N = Vec3::Zero();
-  Vec3 moment_gff_Nm = Vec3::Zero();          ///< about the GFF origin
+  Vec3 moment_gff_Nm = Vec3::Zero();  ///< about the GFF origin
 };
 
 /// Wake of one sail for drawing: (rows x points_per_row) points, row 0 at the shed line.
 struct WakeSnapshot {
   std::string sail_name;
-  int rows = 0;                                ///< point rows (ring rows + 1), 0 if no wake yet
-  int points_per_row = 0;                      ///< nj of the sail
-  std::vector<Vec3> points_gff_m;              ///< row-major: row r, point j at r * points_per_row + j
-  std::vector<double> ring_strength_m2ps;      ///< (rows-1) x (points_per_row-1), row-major
+  int rows = 0;                            ///< point rows (ring rows + 1), 0 if no wake yet
+  int points_per_row = 0;                  ///< nj of the sail
+  std::vector<Vec3> points_gff_m;          ///< row-major: row r, point j at r * points_per_row + j
+  std::vector<double> ring_strength_m2ps;  ///< (rows-1) x (points_per_row-1), row-major
 };
 
 /// Integrated loads of one sail or of the whole rig. Coefficients always use the rig's
@@ -66,18 +66,18 @@ struct WakeSnapshot {
 struct Loads {
   Vec3 force_gff_N = Vec3::Zero();
   Vec3 moment_gff_Nm = Vec3::Zero();  ///< about the GFF origin
-  double lift_N = 0.0;          ///< horizontal, normal to the reference apparent wind
-  double drag_N = 0.0;          ///< along the reference apparent wind
-  double CL = 0.0;              ///< lift / (q_R S_R)
-  double CD = 0.0;              ///< drag / (q_R S_R) (induced drag here: potential flow)
+  double lift_N = 0.0;                ///< horizontal, normal to the reference apparent wind
+  double drag_N = 0.0;                ///< along the reference apparent wind
+  double CL = 0.0;                    ///< lift / (q_R S_R)
+  double CD = 0.0;                    ///< drag / (q_R S_R) (induced drag here: potential flow)
   /// Induced drag in the Trefftz plane (wake straight along the reference wind), a check on
   /// the near-field drag_N [N]; and its coefficient.
   double induced_drag_trefftz_N = 0.0;
   double CDi_trefftz = 0.0;
   double lift_trefftz_N = 0.0;  ///< rho V_R sum Gamma ds in the same plane (steady flow)
   double CL_trefftz = 0.0;
-  double thrust_N = 0.0;        ///< -Fx (the course is -X)
-  double side_force_N = 0.0;    ///< Fy
+  double thrust_N = 0.0;           ///< -Fx (the course is -X)
+  double side_force_N = 0.0;       ///< Fy
   double heeling_moment_Nm = 0.0;  ///< Mx about the X axis through the origin on the water
   double yawing_moment_Nm = 0.0;   ///< Mz
   /// Point of the central axis of the force system in the plane Y = mean sail Y
@@ -87,15 +87,15 @@ struct Loads {
 
 /// Everything one time step produced (streamed to the GUI, read by the coupling).
 struct StepResult {
-  int step = 0;                 ///< 1 for the first solved step
+  int step = 0;  ///< 1 for the first solved step
   double time_s = 0.0;
   double wake_length_chords = 0.0;  ///< V_R * time / mean chord
   std::vector<SailSnapshot> sails;
   std::vector<WakeSnapshot> wakes;
-  std::vector<Loads> sail_loads;    ///< per sail, same order as the input
+  std::vector<Loads> sail_loads;  ///< per sail, same order as the input
   Loads total;
   double relative_force_change = 0.0;  ///< |F_n - F_{n-1}| / |F_n| (total)
-  int linear_iterations = 0;        ///< 0 for a direct (LU) solve
+  int linear_iterations = 0;           ///< 0 for a direct (LU) solve
   bool matrix_refactorised = false;
   double max_wake_speed_mps = 0.0;  ///< largest convection speed this step
 };
@@ -105,10 +105,10 @@ std::string to_string(TerminationType t);
 
 struct RunSummary {
   TerminationType termination = TerminationType::kStepLimit;
-  std::string message;          ///< human-readable reason, names the quantity if diverged
-  int steps = 0;                ///< steps taken in this run() call
-  int diverged_step = -1;       ///< step at which a non-finite / runaway quantity appeared
-  std::string diverged_quantity;  ///< e.g. "ring_strength_m2ps", "wake_speed_mps"
+  std::string message;             ///< human-readable reason, names the quantity if diverged
+  int steps = 0;                   ///< steps taken in this run() call
+  int diverged_step = -1;          ///< step at which a non-finite / runaway quantity appeared
+  std::string diverged_quantity;   ///< e.g. "ring_strength_m2ps", "wake_speed_mps"
   std::optional<StepResult> last;  ///< the final step's results (if any step ran)
 };
 
@@ -146,7 +146,9 @@ class UnsteadySolver {
   /// Step until converged, options.max_steps taken (in this call), the callback aborts or
   /// the token is cancelled. Never throws on divergence: reports kDiverged.
   RunSummary run(const StepCallback& callback = {}, const CancellationToken* cancel = nullptr);
-  RunSummary run(const StepCallback& callback, const CancellationToken& cancel) { return run(callback, &cancel); }
+  RunSummary run(const StepCallback& callback, const CancellationToken& cancel) {
+    return run(callback, &cancel);
+  }
 
   /// Replace the sail grids (same count and dimensions); the wake is KEPT and new rows
   /// shed from the new leech; the influence matrix is rebuilt (GMRES / refactor per options).

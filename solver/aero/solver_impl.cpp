@@ -20,7 +20,8 @@ SolverImpl::SolverImpl(std::vector<LiftingSurface> in, std::shared_ptr<const win
   v.throw_if_any();
   for (size_t s = 0; s < in.size(); ++s) {
     names.push_back(in[s].name.empty() ? "sail" + std::to_string(s) : in[s].name);
-    sails.push_back(build_lattice(in[s].grid, opt, "aero.sails[" + std::to_string(s) + "] (" + names.back() + ")"));
+    sails.push_back(
+        build_lattice(in[s].grid, opt, "aero.sails[" + std::to_string(s) + "] (" + names.back() + ")"));
     transpiration_mps.emplace_back(size_t(sails.back().panels_i * sails.back().panels_j), 0.0);
     source_zeta_mps.push_back(transpiration_mps.back());
   }
@@ -135,7 +136,8 @@ void SolverImpl::evaluate_loads(const SegmentSet& B, const SegmentSet& W, std::v
     const auto& blk = layout.blocks[s];
     const SailLattice& L = sails[s];
     const std::vector<Vec3> vc(v_colloc.begin() + blk.offset, v_colloc.begin() + blk.offset + blk.size);
-    const std::vector<Vec3> vm(v_mid.begin() + long(mid_first[s]), v_mid.begin() + long(mid_first[s]) + L.rings.segment_count());
+    const std::vector<Vec3> vm(v_mid.begin() + long(mid_first[s]),
+                               v_mid.begin() + long(mid_first[s]) + L.rings.segment_count());
     SailSnapshot snap;
     snap.name = names[s];
     fill_sail_snapshot(L, gamma.data() + blk.offset, gamma_prev.data() + blk.offset, vc, vm, ctx, snap);
@@ -184,7 +186,8 @@ double SolverImpl::advance_wakes(const SegmentSet& W) {
   if (!(vmax <= opt.divergence_speed_ratio * V_R_mps))
     throw DivergenceError(steps, "wake_speed_mps",
                           "aero: wake convection speed " + std::to_string(vmax) + " m/s exceeds " +
-                              std::to_string(opt.divergence_speed_ratio) + " x V_R at step " + std::to_string(steps));
+                              std::to_string(opt.divergence_speed_ratio) + " x V_R at step " +
+                              std::to_string(steps));
   for (size_t s = 0; s < wakes.size(); ++s) {
     const SailLattice& L = sails[s];
     const size_t end = s + 1 < wakes.size() ? first[s + 1] : pts.size();
@@ -212,7 +215,8 @@ void SolverImpl::fill_wake_snapshots(StepResult& r) const {
     ws.rows = static_cast<int>(w.rows.size());
     ws.points_per_row = w.points_per_row;
     ws.points_gff_m = w.flat_points();
-    for (const auto& row : w.strength) ws.ring_strength_m2ps.insert(ws.ring_strength_m2ps.end(), row.begin(), row.end());
+    for (const auto& row : w.strength)
+      ws.ring_strength_m2ps.insert(ws.ring_strength_m2ps.end(), row.begin(), row.end());
     r.wakes.push_back(std::move(ws));
   }
 }
@@ -255,7 +259,8 @@ StepResult SolverImpl::step() {
 void SolverImpl::set_geometry(const std::vector<StructuredGrid>& grids) {
   Validator v;
   v.require(grids.size() == sails.size(), "aero.set_geometry: grids = " + std::to_string(grids.size()) +
-                                              ", violated constraint: == sail count " + std::to_string(sails.size()));
+                                              ", violated constraint: == sail count " +
+                                              std::to_string(sails.size()));
   v.throw_if_any();
   std::vector<SailLattice> next;
   for (size_t s = 0; s < grids.size(); ++s) {

@@ -17,7 +17,8 @@ namespace telltale::aero {
 
 class SolverImpl {
  public:
-  SolverImpl(std::vector<LiftingSurface> sails, std::shared_ptr<const wind::OnsetFlow> onset, Options options);
+  SolverImpl(std::vector<LiftingSurface> sails, std::shared_ptr<const wind::OnsetFlow> onset,
+             Options options);
 
   StepResult step();
   void set_geometry(const std::vector<StructuredGrid>& grids);

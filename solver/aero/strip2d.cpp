@@ -22,14 +22,16 @@ Vec2 vortex_velocity(const Vec2& p, const Vec2& q) {
   return Vec2(-r.y(), r.x()) / (2.0 * constants::kPi * r2);
 }
 
-Vec2 xy(const Vec3& v) { return Vec2(v.x(), v.y()); }
+Vec2 xy(const Vec3& v) {
+  return Vec2(v.x(), v.y());
+}
 
 }  // namespace
 
 Strip2dResult solve_strip_2d(const std::vector<Vec2>& line, double alpha_deg, LatticeLayout layout) {
   Validator v;
-  v.require(line.size() >= 2, "camber_line: size = " + std::to_string(line.size()) +
-                                  ", violated constraint: size >= 2");
+  v.require(line.size() >= 2,
+            "camber_line: size = " + std::to_string(line.size()) + ", violated constraint: size >= 2");
   v.throw_if_any();
   const Vec2 chord_vec = line.back() - line.front();
   const double c = chord_vec.norm();
@@ -58,7 +60,8 @@ Strip2dResult solve_strip_2d(const std::vector<Vec2>& line, double alpha_deg, La
   Eigen::MatrixXd A(n, n);
   Eigen::VectorXd b(n);
   for (int i = 0; i < n; ++i) {
-    for (int k = 0; k < n; ++k) A(i, k) = vortex_velocity(col[size_t(i)], vort[size_t(k)]).dot(nrm[size_t(i)]);
+    for (int k = 0; k < n; ++k)
+      A(i, k) = vortex_velocity(col[size_t(i)], vort[size_t(k)]).dot(nrm[size_t(i)]);
     b(i) = -U.dot(nrm[size_t(i)]);
   }
   const Eigen::VectorXd g = A.partialPivLu().solve(b);
@@ -90,7 +93,7 @@ Strip2dResult solve_strip_2d(const std::vector<Vec2>& line, double alpha_deg, La
     for (int k = 0; k < n; ++k) V += g(k) * vortex_velocity(col[size_t(i)], vort[size_t(k)]);
     const Vec2 t = (line[size_t(i) + 1] - line[size_t(i)]);
     const double ds = t.norm();
-    const double g_next = i + 1 < n ? g(i + 1) : 0.0;  // the steady wake cancels edge n
+    const double g_next = i + 1 < n ? g(i + 1) : 0.0;       // the steady wake cancels edge n
     const double sheet_cw = -(g(i) + g_next) / (2.0 * ds);  // clockwise sheet strength
     const double vt = V.dot(t / ds);
     res.collocation_x_over_c.push_back((col[size_t(i)] - le).dot(chord_vec) / (c * c));

@@ -14,11 +14,11 @@
 namespace telltale::aero {
 
 struct Strip2dResult {
-  double Cl = 0.0;     ///< lift / (q c), normal to the onset flow
-  double Cd = 0.0;     ///< drag / (q c), along the onset flow (0 in potential flow)
-  double Cm_le = 0.0;  ///< moment about the leading edge / (q c^2), positive nose-up
-  std::vector<double> vortex_x_over_c;      ///< chordwise position of each vortex
-  std::vector<double> vortex_strength;      ///< Gamma_k / (U c), counter-clockwise positive
+  double Cl = 0.0;                      ///< lift / (q c), normal to the onset flow
+  double Cd = 0.0;                      ///< drag / (q c), along the onset flow (0 in potential flow)
+  double Cm_le = 0.0;                   ///< moment about the leading edge / (q c^2), positive nose-up
+  std::vector<double> vortex_x_over_c;  ///< chordwise position of each vortex
+  std::vector<double> vortex_strength;  ///< Gamma_k / (U c), counter-clockwise positive
   std::vector<double> collocation_x_over_c;
   /// Loading Cp_lower - Cp_upper at each collocation point (positive where it lifts).
   std::vector<double> loading_cp;

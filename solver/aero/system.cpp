@@ -19,8 +19,9 @@ SystemLayout make_layout(const std::vector<SailLattice>& sails) {
 namespace {
 
 /// Unit-strength segments of every sail (+ images); first index of each sail's segments.
-SegmentSet unit_segments(const std::vector<SailLattice>& sails, const std::vector<Wake>& wakes, const Options& opt,
-                         std::vector<int>& first, std::vector<int>& first_near, std::vector<RingGrid>& near) {
+SegmentSet unit_segments(const std::vector<SailLattice>& sails, const std::vector<Wake>& wakes,
+                         const Options& opt, std::vector<int>& first, std::vector<int>& first_near,
+                         std::vector<RingGrid>& near) {
   SegmentSet U;
   for (size_t s = 0; s < sails.size(); ++s) {
     const SailLattice& L = sails[s];

@@ -49,7 +49,8 @@ TrefftzLoads trefftz_loads(const std::vector<SailLattice>& sails, const std::vec
   }
   if (mirror) {
     const size_t n = T.size();
-    for (size_t k = 0; k < n; ++k) T.push_back({Vec3(T[k].point.x(), T[k].point.y(), -T[k].point.z()), -T[k].gamma});
+    for (size_t k = 0; k < n; ++k)
+      T.push_back({Vec3(T[k].point.x(), T[k].point.y(), -T[k].point.z()), -T[k].gamma});
   }
   TrefftzLoads out;
   out.induced_drag_N.assign(sails.size(), 0.0);

@@ -20,7 +20,8 @@ std::vector<double> Wake::segment_cores(const RingGrid& g, int first_row) const 
   std::vector<double> core(static_cast<size_t>(g.segment_count()));
   const int nstrip = g.nvj - 1;
   for (int j = 0; j < g.nvj; ++j) {  // streamwise segments on strip edges
-    const double c = std::min(strip_core_m[size_t(std::max(j - 1, 0))], strip_core_m[size_t(std::min(j, nstrip - 1))]);
+    const double c =
+        std::min(strip_core_m[size_t(std::max(j - 1, 0))], strip_core_m[size_t(std::min(j, nstrip - 1))]);
     for (int k = 0; k < g.nvi - 1; ++k)
       core[size_t(g.chord_segment(k, j))] = c + core_growth_m_per_row * (first_row + k + 0.5);
   }
@@ -101,12 +102,13 @@ bool SurfaceGuard::keep_outside(const Vec3& from, Vec3& to) const {
     const double r = std::sqrt(q.radius2) + std::sqrt(reach2);
     if ((from - q.c).squaredNorm() > r * r) continue;
     const double d0 = q.n.dot(from - q.c), d1 = q.n.dot(to - q.c);
-    if (!(d0 * d1 < 0.0)) continue;  // no change of side of the panel plane
+    if (!(d0 * d1 < 0.0)) continue;                            // no change of side of the panel plane
     if (std::abs(d0) < 1e-9 * std::sqrt(q.radius2)) continue;  // starts on it: the shed line
     const double t = d0 / (d0 - d1);
     const Vec3 x = from + t * d;
     bool inside = true;
-    for (int e = 0; e < 4 && inside; ++e) inside = (q.v[(e + 1) % 4] - q.v[e]).cross(x - q.v[e]).dot(q.n) >= 0.0;
+    for (int e = 0; e < 4 && inside; ++e)
+      inside = (q.v[(e + 1) % 4] - q.v[e]).cross(x - q.v[e]).dot(q.n) >= 0.0;
     if (!inside) continue;
     // Back to the side it came from, at the standoff distance from the plane.
     to += (std::copysign(q.standoff, d0) - d1) * q.n;
@@ -141,7 +143,7 @@ int advance_wake(Wake& w, const std::vector<Vec3>& velocity, double dt, const st
   w.rows.insert(w.rows.begin() + 1, near_row);
   w.previous_velocity.insert(w.previous_velocity.begin() + 1, std::vector<Vec3>());
   w.strength.insert(w.strength.begin(), w.strength.front());  // next solve overwrites row 0
-  while (w.ring_rows() > max_ring_rows) {  // far-wake truncation
+  while (w.ring_rows() > max_ring_rows) {                     // far-wake truncation
     w.rows.pop_back();
     w.previous_velocity.pop_back();
     w.strength.pop_back();

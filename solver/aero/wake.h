@@ -16,10 +16,10 @@ namespace telltale::aero {
 /// in a step sits one V dt downstream, not on the trailing edge. Rows 2.. are free.
 struct Wake {
   int points_per_row = 0;
-  std::vector<std::vector<Vec3>> rows;             ///< rows[k][j]
+  std::vector<std::vector<Vec3>> rows;               ///< rows[k][j]
   std::vector<std::vector<Vec3>> previous_velocity;  ///< per point, for AB2; empty row = none
-  std::vector<std::vector<double>> strength;       ///< strength[k][j]: ring between rows k, k+1
-  std::vector<double> strip_core_m;                ///< core per spanwise strip
+  std::vector<std::vector<double>> strength;         ///< strength[k][j]: ring between rows k, k+1
+  std::vector<double> strip_core_m;                  ///< core per spanwise strip
   /// Core of the row-0 spanwise segments: that of the sail's trailing-edge segment they
   /// coincide with, so that the two cancel exactly in steady flow (a mismatched core
   /// leaves a spurious vortex of strength ~Gamma_TE half a panel from the last
@@ -48,10 +48,10 @@ void set_wake_cores(const SailLattice& sail, Wake& wake);
 /// Surfaces the wake points must stay out of (the sail grids).
 struct SurfaceGuard {
   struct Panel {
-    Vec3 c, n;         ///< centre, unit normal
-    Vec3 v[4];         ///< corners, counter-clockwise about n
-    double radius2;    ///< squared bounding radius about c
-    double standoff;   ///< distance to put a crossing point back at [m]
+    Vec3 c, n;        ///< centre, unit normal
+    Vec3 v[4];        ///< corners, counter-clockwise about n
+    double radius2;   ///< squared bounding radius about c
+    double standoff;  ///< distance to put a crossing point back at [m]
   };
   std::vector<Panel> panels;
   bool mirror = false;

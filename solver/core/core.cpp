@@ -2,5 +2,7 @@
 #include "core/types.h"
 #include "telltale/version.h"
 namespace telltale {
-const char* version() { return kVersion; }
+const char* version() {
+  return kVersion;
+}
 }  // namespace telltale

@@ -19,7 +19,8 @@ struct StructuredGrid {
   std::vector<Vec3> points_gff_m;
 
   StructuredGrid() = default;
-  StructuredGrid(int ni_, int nj_) : ni(ni_), nj(nj_), points_gff_m(static_cast<size_t>(ni_ * nj_), Vec3::Zero()) {}
+  StructuredGrid(int ni_, int nj_)
+      : ni(ni_), nj(nj_), points_gff_m(static_cast<size_t>(ni_ * nj_), Vec3::Zero()) {}
 
   Vec3& at(int i, int j) {
     assert(i >= 0 && i < ni && j >= 0 && j < nj);

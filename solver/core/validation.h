@@ -47,7 +47,9 @@ class Validator {
   void require(bool ok, const std::string& message) {
     if (!ok) problems_.push_back(message);
   }
-  void merge(const Validator& other) { problems_.insert(problems_.end(), other.problems_.begin(), other.problems_.end()); }
+  void merge(const Validator& other) {
+    problems_.insert(problems_.end(), other.problems_.begin(), other.problems_.end());
+  }
   bool ok() const { return problems_.empty(); }
   const std::vector<std::string>& problems() const { return problems_; }
   std::string message() const { return ok() ? std::string() : ValidationError(problems_).what(); }

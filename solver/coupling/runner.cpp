@@ -14,21 +14,30 @@ namespace telltale::coupling {
 
 std::string to_string(Phase p) {
   switch (p) {
-    case Phase::kAero: return "aero";
-    case Phase::kCoupled: return "coupled";
-    case Phase::kStructure: return "structure";
+    case Phase::kAero:
+      return "aero";
+    case Phase::kCoupled:
+      return "coupled";
+    case Phase::kStructure:
+      return "structure";
   }
   return "aero";
 }
 
 std::string to_string(Termination t) {
   switch (t) {
-    case Termination::kConverged: return "converged";
-    case Termination::kStepLimit: return "step_limit";
-    case Termination::kCancelled: return "cancelled";
-    case Termination::kAborted: return "aborted";
-    case Termination::kDiverged: return "diverged";
-    case Termination::kStructureFailed: return "structure_failed";
+    case Termination::kConverged:
+      return "converged";
+    case Termination::kStepLimit:
+      return "step_limit";
+    case Termination::kCancelled:
+      return "cancelled";
+    case Termination::kAborted:
+      return "aborted";
+    case Termination::kDiverged:
+      return "diverged";
+    case Termination::kStructureFailed:
+      return "structure_failed";
   }
   return "step_limit";
 }
@@ -148,16 +157,21 @@ struct Runner::Impl {
     bool ok = false;
     const double shape_tol = c.coupling.shape_tolerance_rel * min_luff();
     switch (c.kind) {
-      case AnalysisKind::kStructureOnly: ok = r.shape_change_m < shape_tol; break;
-      case AnalysisKind::kAero: ok = r.force_change_rel < c.aero.force_tolerance && step >= c.aero.min_steps; break;
+      case AnalysisKind::kStructureOnly:
+        ok = r.shape_change_m < shape_tol;
+        break;
+      case AnalysisKind::kAero:
+        ok = r.force_change_rel < c.aero.force_tolerance && step >= c.aero.min_steps;
+        break;
       case AnalysisKind::kCoupled:
-        ok = step >= relax_start && r.force_change_rel < c.coupling.force_tolerance_rel && r.shape_change_m < shape_tol;
+        ok = step >= relax_start && r.force_change_rel < c.coupling.force_tolerance_rel &&
+             r.shape_change_m < shape_tol;
         break;
     }
     converged_run = ok ? converged_run + 1 : 0;
-    const int window = c.kind == AnalysisKind::kAero ? c.aero.convergence_window
+    const int window = c.kind == AnalysisKind::kAero            ? c.aero.convergence_window
                        : c.kind == AnalysisKind::kStructureOnly ? 1
-                                                                 : c.coupling.convergence_window;
+                                                                : c.coupling.convergence_window;
     if (converged_run >= window && !converged) {
       converged = true;
       summary.converged_step = step;
@@ -188,15 +202,19 @@ StepRecord Runner::advance() {
 
 RunSummary Runner::run(const StepCallback& callback, const CancellationToken* cancel) {
   Impl& m = *impl_;
-  const int limit = m.c.kind == AnalysisKind::kStructureOnly ? m.c.coupling.structure_iterations : m.c.coupling.max_steps;
+  const int limit =
+      m.c.kind == AnalysisKind::kStructureOnly ? m.c.coupling.structure_iterations : m.c.coupling.max_steps;
   auto finish = [&](Termination t, const std::string& msg) {
     m.summary.termination = t;
     m.summary.message = msg;
     return m.summary;
   };
   while (!m.converged) {
-    if (m.step >= limit) return finish(Termination::kStepLimit, "step limit " + std::to_string(limit) + " reached before convergence");
-    if (cancel && cancel->cancel_requested()) return finish(Termination::kCancelled, "cancelled after step " + std::to_string(m.step));
+    if (m.step >= limit)
+      return finish(Termination::kStepLimit,
+                    "step limit " + std::to_string(limit) + " reached before convergence");
+    if (cancel && cancel->cancel_requested())
+      return finish(Termination::kCancelled, "cancelled after step " + std::to_string(m.step));
     try {
       const StepRecord r = advance();
       if (callback && callback(r, *this) == CallbackResult::kAbort)
@@ -207,8 +225,8 @@ RunSummary Runner::run(const StepCallback& callback, const CancellationToken* ca
       return finish(Termination::kStructureFailed, e.what());
     }
   }
-  return finish(Termination::kConverged, "converged at step " + std::to_string(m.summary.converged_step) + ": " +
-                                             m.summary.convergence_criteria);
+  return finish(Termination::kConverged, "converged at step " + std::to_string(m.summary.converged_step) +
+                                             ": " + m.summary.convergence_criteria);
 }
 
 void Runner::apply_trim(const std::vector<SailTrim>& trims, const geometry::RigAttitude& attitude,
@@ -273,18 +291,30 @@ Snapshot Runner::snapshot() const {
     st.node_tension_N.assign(n, 0.0);
     for (const auto& cd : st.structure.cords)
       for (int node : {cd.node_a, cd.node_b}) {
-        st.node_strain[static_cast<size_t>(node)] = std::max(st.node_strain[static_cast<size_t>(node)], cd.strain);
-        st.node_tension_N[static_cast<size_t>(node)] = std::max(st.node_tension_N[static_cast<size_t>(node)], cd.tension_N);
+        st.node_strain[static_cast<size_t>(node)] =
+            std::max(st.node_strain[static_cast<size_t>(node)], cd.strain);
+        st.node_tension_N[static_cast<size_t>(node)] =
+            std::max(st.node_tension_N[static_cast<size_t>(node)], cd.tension_N);
       }
     s.sails.push_back(std::move(st));
   }
   return s;
 }
 
-const Case& Runner::current_case() const { return impl_->c; }
-int Runner::steps_taken() const { return impl_->step; }
-const RunSummary& Runner::summary() const { return impl_->summary; }
-const aero::UnsteadySolver* Runner::aero_solver() const { return impl_->solver.get(); }
-bool Runner::converged() const { return impl_->converged; }
+const Case& Runner::current_case() const {
+  return impl_->c;
+}
+int Runner::steps_taken() const {
+  return impl_->step;
+}
+const RunSummary& Runner::summary() const {
+  return impl_->summary;
+}
+const aero::UnsteadySolver* Runner::aero_solver() const {
+  return impl_->solver.get();
+}
+bool Runner::converged() const {
+  return impl_->converged;
+}
 
 }  // namespace telltale::coupling

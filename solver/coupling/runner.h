@@ -29,27 +29,27 @@ std::string to_string(Phase p);  ///< "aero", "coupled", "structure"
 struct StepRecord {
   int step = 0;
   Phase phase = Phase::kAero;
-  aero::Loads total;                    ///< rig loads, GFF (zero for structure-only)
+  aero::Loads total;  ///< rig loads, GFF (zero for structure-only)
   std::vector<aero::Loads> sails;
-  double max_deflection_m = 0.0;        ///< largest |x - x_mould| over all structures nodes
-  double max_strain = 0.0;              ///< largest cord strain (eq. 10 eps)
-  double force_change_rel = 0.0;        ///< |F_n - F_{n-1}| / |F_n|
-  double shape_change_m = 0.0;          ///< largest node move in this step's structural update
-  std::string structure_status;         ///< structure::to_string of the update, empty if none
+  double max_deflection_m = 0.0;  ///< largest |x - x_mould| over all structures nodes
+  double max_strain = 0.0;        ///< largest cord strain (eq. 10 eps)
+  double force_change_rel = 0.0;  ///< |F_n - F_{n-1}| / |F_n|
+  double shape_change_m = 0.0;    ///< largest node move in this step's structural update
+  std::string structure_status;   ///< structure::to_string of the update, empty if none
 };
 
 /// Per-sail state for output and drawing.
 struct SailState {
   std::string name;
-  StructuredGrid mould_aero;            ///< aero grid on the (trimmed) mould
-  StructuredGrid flying_aero;           ///< aero grid on the current flying shape
+  StructuredGrid mould_aero;   ///< aero grid on the (trimmed) mould
+  StructuredGrid flying_aero;  ///< aero grid on the current flying shape
   StructuredGrid mould_structure;
-  structure::Result structure;          ///< positions, cords (strain, tension), reactions
-  std::vector<double> node_delta_cp;    ///< ΔCp moved to each structures node
-  std::vector<double> node_pressure_Pa; ///< along the current +normal (windward)
+  structure::Result structure;           ///< positions, cords (strain, tension), reactions
+  std::vector<double> node_delta_cp;     ///< ΔCp moved to each structures node
+  std::vector<double> node_pressure_Pa;  ///< along the current +normal (windward)
   std::vector<double> node_deflection_m;
-  std::vector<double> node_strain;      ///< largest strain of the cords at each node
-  std::vector<double> node_tension_N;   ///< largest tension of the cords at each node
+  std::vector<double> node_strain;     ///< largest strain of the cords at each node
+  std::vector<double> node_tension_N;  ///< largest tension of the cords at each node
 };
 
 struct Snapshot {
@@ -64,11 +64,11 @@ std::string to_string(Termination t);
 struct RunSummary {
   Termination termination = Termination::kStepLimit;
   std::string message;
-  int steps = 0;                         ///< steps taken so far (all run() calls)
-  int relaxation_start_step = 0;         ///< 0 when the case has no structural relaxation
-  int converged_step = -1;               ///< step at which the criteria were met, -1 if not
-  std::string convergence_criteria;      ///< the criteria in words, with their values
-  std::vector<StepRecord> history;       ///< all steps (all run() calls)
+  int steps = 0;                     ///< steps taken so far (all run() calls)
+  int relaxation_start_step = 0;     ///< 0 when the case has no structural relaxation
+  int converged_step = -1;           ///< step at which the criteria were met, -1 if not
+  std::string convergence_criteria;  ///< the criteria in words, with their values
+  std::vector<StepRecord> history;   ///< all steps (all run() calls)
 };
 
 /// Called after every step; return kAbort to stop at the end of this step.

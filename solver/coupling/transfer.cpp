@@ -19,15 +19,16 @@ struct PointCloud {
   }
 };
 
-using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointCloud>, PointCloud, 3,
-                                                   uint32_t>;
+using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointCloud>,
+                                                   PointCloud, 3, uint32_t>;
 
 }  // namespace
 
 PanelToNodeTransfer::PanelToNodeTransfer(const std::vector<Vec3>& centres, const std::vector<Vec3>& normals,
                                          const std::vector<Vec3>& nodes, int neighbours) {
   if (centres.empty() || centres.size() != normals.size())
-    throw std::invalid_argument("PanelToNodeTransfer: panel centres and normals must be non-empty and equal in size");
+    throw std::invalid_argument(
+        "PanelToNodeTransfer: panel centres and normals must be non-empty and equal in size");
   PointCloud cloud{&centres};
   KdTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
   tree.buildIndex();
@@ -87,7 +88,8 @@ std::vector<Vec3> PanelToNodeTransfer::apply(const std::vector<Vec3>& v) const {
 std::vector<double> natural_cubic_spline(const std::vector<double>& x, const std::vector<double>& y,
                                          const std::vector<double>& xs) {
   const size_t n = x.size();
-  if (n != y.size() || n == 0) throw std::invalid_argument("natural_cubic_spline: x and y sizes differ or are empty");
+  if (n != y.size() || n == 0)
+    throw std::invalid_argument("natural_cubic_spline: x and y sizes differ or are empty");
   std::vector<double> out(xs.size());
   if (n == 1) {
     std::fill(out.begin(), out.end(), y[0]);
@@ -136,7 +138,8 @@ StructuredGrid interpolate_flying_aero_grid(const StructuredGrid& mould_aero, co
     // Then along v for every aero column.
     for (int ia = 0; ia < mould_aero.ni; ++ia) {
       std::vector<double> y(static_cast<size_t>(snj));
-      for (int j = 0; j < snj; ++j) y[static_cast<size_t>(j)] = rows[static_cast<size_t>(j)][static_cast<size_t>(ia)];
+      for (int j = 0; j < snj; ++j)
+        y[static_cast<size_t>(j)] = rows[static_cast<size_t>(j)][static_cast<size_t>(ia)];
       const std::vector<double> col = natural_cubic_spline(sv, y, av);
       for (int ja = 0; ja < mould_aero.nj; ++ja) out.at(ia, ja)[c] += col[static_cast<size_t>(ja)];
     }

@@ -39,8 +39,10 @@ class PanelToNodeTransfer {
 /// the structures displacement field interpolated at (u_a, v_a) with a natural cubic spline
 /// in u then in v (C2, so the flying camber line has no kinks at structures nodes, which
 /// would show up as ΔCp spikes). x_aero = S(u_a, v_a) + D(u_a, v_a).
-StructuredGrid interpolate_flying_aero_grid(const StructuredGrid& mould_aero, const std::vector<double>& aero_u,
-                                            const std::vector<double>& aero_v, const std::vector<double>& struct_u,
+StructuredGrid interpolate_flying_aero_grid(const StructuredGrid& mould_aero,
+                                            const std::vector<double>& aero_u,
+                                            const std::vector<double>& aero_v,
+                                            const std::vector<double>& struct_u,
                                             const std::vector<double>& struct_v,
                                             const std::vector<Vec3>& struct_displacement_gff_m);
 

@@ -67,12 +67,14 @@ TopoDS_Shape read_shape(const std::filesystem::path& path) {
   const bool iges = ext == ".igs" || ext == ".iges" || ext == ".IGS" || ext == ".IGES";
   if (iges) {
     IGESControl_Reader r;
-    if (r.ReadFile(path.c_str()) != IFSelect_RetDone) throw IoError("cannot read IGES file '" + path.string() + "'");
+    if (r.ReadFile(path.c_str()) != IFSelect_RetDone)
+      throw IoError("cannot read IGES file '" + path.string() + "'");
     r.TransferRoots();
     return r.OneShape();
   }
   STEPControl_Reader r;
-  if (r.ReadFile(path.c_str()) != IFSelect_RetDone) throw IoError("cannot read STEP file '" + path.string() + "'");
+  if (r.ReadFile(path.c_str()) != IFSelect_RetDone)
+    throw IoError("cannot read STEP file '" + path.string() + "'");
   r.TransferRoots();
   return r.OneShape();
 }
@@ -102,16 +104,23 @@ void write_cad_names(const std::filesystem::path& path, const std::vector<NamedG
   auto xyz = [](const Vec3& p) { return nlohmann::json::array({p.x(), p.y(), p.z()}); };
   const std::string ext = std::filesystem::path(cad_file_name).extension().string();
   const bool step = ext == ".step" || ext == ".stp" || ext == ".STEP" || ext == ".STP";
-  nlohmann::json doc = {{"format", "telltale-cad-names"}, {"version", 1}, {"cad_file", cad_file_name},
-                        {"units", "m (GFF); the CAD file itself is in mm"}, {"faces", nlohmann::json::array()}};
+  nlohmann::json doc = {{"format", "telltale-cad-names"},
+                        {"version", 1},
+                        {"cad_file", cad_file_name},
+                        {"units", "m (GFF); the CAD file itself is in mm"},
+                        {"faces", nlohmann::json::array()}};
   for (size_t k = 0; k < sails.size(); ++k) {
     const auto& g = sails[k].grid;
-    doc["faces"].push_back({{"index", k},
-                            {"name", sails[k].name},
-                            {"edges", {{"luff", "u = u_min"}, {"leech", "u = u_max"}, {"foot", "v = v_min"},
-                                       {"head", "v = v_max"}}},
-                            {"corners", {{"tack", xyz(g.at(0, 0))}, {"clew", xyz(g.at(g.ni - 1, 0))},
-                                         {"head", xyz(g.at(0, g.nj - 1))}, {"peak", xyz(g.at(g.ni - 1, g.nj - 1))}}}});
+    doc["faces"].push_back(
+        {{"index", k},
+         {"name", sails[k].name},
+         {"edges",
+          {{"luff", "u = u_min"}, {"leech", "u = u_max"}, {"foot", "v = v_min"}, {"head", "v = v_max"}}},
+         {"corners",
+          {{"tack", xyz(g.at(0, 0))},
+           {"clew", xyz(g.at(g.ni - 1, 0))},
+           {"head", xyz(g.at(0, g.nj - 1))},
+           {"peak", xyz(g.at(g.ni - 1, g.nj - 1))}}}});
     if (step) {  // the entity names export_cad wrote into the STEP file (cad_export.h)
       nlohmann::json& n = doc["faces"].back()["step_names"];
       n["face"] = sails[k].name;
@@ -122,7 +131,8 @@ void write_cad_names(const std::filesystem::path& path, const std::vector<NamedG
   write_file_atomic(path, doc.dump(2) + "\n");
 }
 
-double max_deviation_from_cad_m(const std::filesystem::path& path, int face_index, const std::vector<Vec3>& pts) {
+double max_deviation_from_cad_m(const std::filesystem::path& path, int face_index,
+                                const std::vector<Vec3>& pts) {
   const TopoDS_Shape shape = read_shape(path);
   int k = 0;
   for (TopExp_Explorer ex(shape, TopAbs_FACE); ex.More(); ex.Next(), ++k) {

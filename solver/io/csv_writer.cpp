@@ -22,7 +22,8 @@ std::string cell_text(const CsvCell& c, size_t row, size_t col) {
   if (const auto* i = std::get_if<long long>(&c)) return std::to_string(*i);
   const double x = std::get<double>(c);
   if (!std::isfinite(x))
-    throw IoError("CSV row " + std::to_string(row + 1) + " column " + std::to_string(col + 1) + " is not finite");
+    throw IoError("CSV row " + std::to_string(row + 1) + " column " + std::to_string(col + 1) +
+                  " is not finite");
   std::ostringstream os;
   os << std::setprecision(10) << x;
   return os.str();
@@ -44,6 +45,8 @@ std::string to_csv(const CsvTable& t) {
   return os.str();
 }
 
-void write_csv(const std::filesystem::path& path, const CsvTable& table) { write_file_atomic(path, to_csv(table)); }
+void write_csv(const std::filesystem::path& path, const CsvTable& table) {
+  write_file_atomic(path, to_csv(table));
+}
 
 }  // namespace telltale::io

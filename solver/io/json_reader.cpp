@@ -57,19 +57,28 @@ JsonReader::JsonReader(const nlohmann::json& node, std::string path, std::shared
 JsonReader::~JsonReader() {
   if (!diag_ || !node_) return;
   for (auto it = node_->begin(); it != node_->end(); ++it)
-    if (!used_.count(it.key())) diag_->warnings.push_back("unknown key '" + child_path(it.key()) + "' ignored");
+    if (!used_.count(it.key()))
+      diag_->warnings.push_back("unknown key '" + child_path(it.key()) + "' ignored");
   diag_.reset();
 }
 
-std::string JsonReader::child_path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+std::string JsonReader::child_path(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
 
-bool JsonReader::has(const std::string& key) const { return node_->contains(key); }
+bool JsonReader::has(const std::string& key) const {
+  return node_->contains(key);
+}
 
-void JsonReader::error(const std::string& m) const { diag_->errors.push_back(m); }
+void JsonReader::error(const std::string& m) const {
+  diag_->errors.push_back(m);
+}
 void JsonReader::error_at(const std::string& key, const std::string& m) const {
   diag_->errors.push_back(child_path(key) + ": " + m);
 }
-void JsonReader::skip(const std::string& key) { used_.insert(key); }
+void JsonReader::skip(const std::string& key) {
+  used_.insert(key);
+}
 
 const nlohmann::json* JsonReader::lookup(const std::string& key, bool required) {
   used_.insert(key);
@@ -86,14 +95,15 @@ double JsonReader::number(const std::string& key, double lo, double hi, const st
   const nlohmann::json* v = lookup(key, !fallback);
   if (!v) return fallback.value_or(lo);
   if (!v->is_number()) {
-    error_at(key, "expected a number" + (unit.empty() ? "" : " [" + unit + "]") + ", found " + v->type_name());
+    error_at(key,
+             "expected a number" + (unit.empty() ? "" : " [" + unit + "]") + ", found " + v->type_name());
     return fallback.value_or(lo);
   }
   const double x = v->get<double>();
   if (!(x >= lo && x <= hi)) {
     const std::string u = unit.empty() ? "" : " " + unit;
-    error(child_path(key) + " = " + fmt(x) + u + ", violated constraint: " + fmt(lo) + u + " <= " + child_path(key) +
-          " <= " + fmt(hi) + u);
+    error(child_path(key) + " = " + fmt(x) + u + ", violated constraint: " + fmt(lo) + u +
+          " <= " + child_path(key) + " <= " + fmt(hi) + u);
     return fallback.value_or(lo);
   }
   return x;
@@ -103,7 +113,8 @@ int JsonReader::integer(const std::string& key, int lo, int hi, std::optional<in
   const nlohmann::json* v = lookup(key, !fallback);
   if (!v) return fallback.value_or(lo);
   if (!v->is_number_integer()) {
-    error_at(key, std::string("expected an integer, found ") + (v->is_number() ? "a fractional number" : v->type_name()));
+    error_at(key, std::string("expected an integer, found ") +
+                      (v->is_number() ? "a fractional number" : v->type_name()));
     return fallback.value_or(lo);
   }
   const long long x = v->get<long long>();
@@ -149,7 +160,8 @@ std::string JsonReader::choice(const std::string& key, const std::vector<std::st
 }
 
 std::vector<double> JsonReader::numbers(const std::string& key, double lo, double hi, const std::string& unit,
-                                        size_t min_size, size_t max_size, std::optional<std::vector<double>> fallback) {
+                                        size_t min_size, size_t max_size,
+                                        std::optional<std::vector<double>> fallback) {
   const nlohmann::json* v = lookup(key, !fallback);
   if (!v) return fallback.value_or(std::vector<double>{});
   if (!v->is_array()) {
@@ -169,7 +181,8 @@ std::vector<double> JsonReader::numbers(const std::string& key, double lo, doubl
     }
     const double x = (*v)[k].get<double>();
     if (!(x >= lo && x <= hi))
-      error(p + " = " + fmt(x) + u + ", violated constraint: " + fmt(lo) + u + " <= " + p + " <= " + fmt(hi) + u);
+      error(p + " = " + fmt(x) + u + ", violated constraint: " + fmt(lo) + u + " <= " + p + " <= " + fmt(hi) +
+            u);
     out.push_back(x);
   }
   return out;
@@ -181,7 +194,8 @@ JsonReader JsonReader::object(const std::string& key, bool required) {
   return JsonReader(*v, child_path(key), diag_);
 }
 
-std::vector<JsonReader> JsonReader::objects(const std::string& key, size_t min_size, size_t max_size, bool required) {
+std::vector<JsonReader> JsonReader::objects(const std::string& key, size_t min_size, size_t max_size,
+                                            bool required) {
   std::vector<JsonReader> out;
   const nlohmann::json* v = lookup(key, required);
   if (!v) return out;

@@ -43,11 +43,13 @@ class JsonReader {
                      std::optional<std::string> fallback = std::nullopt);
   /// Array of numbers, each in [lo, hi], with size in [min_size, max_size].
   std::vector<double> numbers(const std::string& key, double lo, double hi, const std::string& unit,
-                              size_t min_size, size_t max_size, std::optional<std::vector<double>> fallback = std::nullopt);
+                              size_t min_size, size_t max_size,
+                              std::optional<std::vector<double>> fallback = std::nullopt);
   /// Child object (an empty object when absent and optional).
   JsonReader object(const std::string& key, bool required = false);
   /// Child objects of an array; a missing array gives none (or an error when required).
-  std::vector<JsonReader> objects(const std::string& key, size_t min_size, size_t max_size, bool required = false);
+  std::vector<JsonReader> objects(const std::string& key, size_t min_size, size_t max_size,
+                                  bool required = false);
   /// Marks a key as read without interpreting it (e.g. free-text "notes").
   void skip(const std::string& key);
 

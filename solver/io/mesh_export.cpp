@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "io/mesh_export.h"
 
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <cstring>
-#include <Eigen/Geometry>
 #include <iomanip>
 #include <sstream>
 

@@ -21,18 +21,18 @@ enum class ShapeFormat { kObj, kStl, kVtp, kStep, kIges };
 std::string to_string(ShapeFormat f);  ///< "obj", "stl", "vtp", "step", "iges"
 
 struct OutputRequest {
-  int write_every = 1;                      ///< a .vtp every N steps (and the last step)
-  bool binary_vtp = true;                   ///< base64 binary, else ascii
+  int write_every = 1;     ///< a .vtp every N steps (and the last step)
+  bool binary_vtp = true;  ///< base64 binary, else ascii
   std::vector<ShapeFormat> shape_formats{ShapeFormat::kObj, ShapeFormat::kStl, ShapeFormat::kVtp,
                                          ShapeFormat::kStep, ShapeFormat::kIges};
-  bool include_mould = true;                ///< also export the mould shape
+  bool include_mould = true;                             ///< also export the mould shape
   std::vector<double> section_heights{0.25, 0.5, 0.75};  ///< luff fractions for sections.csv
   std::vector<double> stripe_heights{0.25, 0.5, 0.75};   ///< luff fractions for stripes.csv
 };
 
 struct Project {
-  std::string notes;              ///< free text (assumptions of a validation case, ...)
-  coupling::Case analysis;        ///< the case description
+  std::string notes;        ///< free text (assumptions of a validation case, ...)
+  coupling::Case analysis;  ///< the case description
   OutputRequest outputs;
 };
 

@@ -40,13 +40,15 @@ E value_of(const EnumNames<E>& names, const std::string& s) {
   return names.front().first;
 }
 
-inline const EnumNames<geometry::LuffInput> kLuffInput{{geometry::LuffInput::kHeadPoint, "head_point"},
-                                                       {geometry::LuffInput::kLengthAndRake, "length_and_rake"}};
+inline const EnumNames<geometry::LuffInput> kLuffInput{
+    {geometry::LuffInput::kHeadPoint, "head_point"},
+    {geometry::LuffInput::kLengthAndRake, "length_and_rake"}};
 inline const EnumNames<geometry::RoachShape> kRoachShape{{geometry::RoachShape::kParabolic, "parabolic"},
                                                          {geometry::RoachShape::kSine, "sine"}};
-inline const EnumNames<geometry::CamberFamily> kCamberFamily{{geometry::CamberFamily::kNacaA08, "naca_a08"},
-                                                             {geometry::CamberFamily::kCircularArc, "circular_arc"},
-                                                             {geometry::CamberFamily::kParabolic, "parabolic"}};
+inline const EnumNames<geometry::CamberFamily> kCamberFamily{
+    {geometry::CamberFamily::kNacaA08, "naca_a08"},
+    {geometry::CamberFamily::kCircularArc, "circular_arc"},
+    {geometry::CamberFamily::kParabolic, "parabolic"}};
 inline const EnumNames<geometry::Spacing> kSpacing{{geometry::Spacing::kEqual, "equal"},
                                                    {geometry::Spacing::kFullCosine, "full_cosine"},
                                                    {geometry::Spacing::kHalfCosine, "half_cosine"}};
@@ -57,21 +59,24 @@ inline const EnumNames<structure::SailEdge> kSailEdge{{structure::SailEdge::kLuf
 inline const EnumNames<structure::SailCorner> kSailCorner{{structure::SailCorner::kTack, "tack"},
                                                           {structure::SailCorner::kClew, "clew"},
                                                           {structure::SailCorner::kHead, "head"}};
-inline const EnumNames<coupling::FibreLayoutKind> kFibreLayout{{coupling::FibreLayoutKind::kCrossCut, "cross_cut"},
-                                                               {coupling::FibreLayoutKind::kRadial, "radial"},
-                                                               {coupling::FibreLayoutKind::kString, "string"},
-                                                               {coupling::FibreLayoutKind::kTriRadial, "tri_radial"}};
-inline const EnumNames<coupling::AnalysisKind> kAnalysis{{coupling::AnalysisKind::kCoupled, "coupled"},
-                                                         {coupling::AnalysisKind::kAero, "aero"},
-                                                         {coupling::AnalysisKind::kStructureOnly, "structure"}};
+inline const EnumNames<coupling::FibreLayoutKind> kFibreLayout{
+    {coupling::FibreLayoutKind::kCrossCut, "cross_cut"},
+    {coupling::FibreLayoutKind::kRadial, "radial"},
+    {coupling::FibreLayoutKind::kString, "string"},
+    {coupling::FibreLayoutKind::kTriRadial, "tri_radial"}};
+inline const EnumNames<coupling::AnalysisKind> kAnalysis{
+    {coupling::AnalysisKind::kCoupled, "coupled"},
+    {coupling::AnalysisKind::kAero, "aero"},
+    {coupling::AnalysisKind::kStructureOnly, "structure"}};
 inline const EnumNames<wind::WindMode> kWindMode{{wind::WindMode::kTrueWind, "true_wind"},
                                                  {wind::WindMode::kApparentDirect, "apparent"}};
 inline const EnumNames<wind::GradientKind> kGradient{{wind::GradientKind::kPowerLaw, "power_law"},
                                                      {wind::GradientKind::kUniform, "uniform"},
                                                      {wind::GradientKind::kLogLaw, "log_law"},
                                                      {wind::GradientKind::kTable, "table"}};
-inline const EnumNames<aero::LatticeLayout> kLayout{{aero::LatticeLayout::kQuarterChordShift, "quarter_chord_shift"},
-                                                    {aero::LatticeLayout::kUnshifted, "unshifted"}};
+inline const EnumNames<aero::LatticeLayout> kLayout{
+    {aero::LatticeLayout::kQuarterChordShift, "quarter_chord_shift"},
+    {aero::LatticeLayout::kUnshifted, "unshifted"}};
 inline const EnumNames<aero::CoreModel> kCore{{aero::CoreModel::kVatistas2, "vatistas2"},
                                               {aero::CoreModel::kVatistas1, "vatistas1"},
                                               {aero::CoreModel::kSingular, "singular"}};

@@ -7,7 +7,8 @@ namespace telltale::io::detail {
 namespace {
 
 Vec3 read_vec3(JsonReader& r, const std::string& key, const Vec3& fallback, double lim = 1000.0) {
-  const auto v = r.numbers(key, -lim, lim, "m", 3, 3, std::vector<double>{fallback.x(), fallback.y(), fallback.z()});
+  const auto v =
+      r.numbers(key, -lim, lim, "m", 3, 3, std::vector<double>{fallback.x(), fallback.y(), fallback.z()});
   return v.size() == 3 ? Vec3(v[0], v[1], v[2]) : fallback;
 }
 
@@ -32,8 +33,8 @@ geometry::SailPlan read_plan(JsonReader r, const std::string& name) {
     geometry::MouldStation m;
     m.height_fraction = s.number("height_fraction", 0.0, 1.0, "", m.height_fraction);
     m.camber_ratio = s.number("camber_ratio", 0.0, geometry::kMaxCamberRatio, "", m.camber_ratio);
-    m.draft_fraction = s.number("draft_fraction", geometry::kMinDraftFraction, geometry::kMaxDraftFraction, "",
-                                m.draft_fraction);
+    m.draft_fraction = s.number("draft_fraction", geometry::kMinDraftFraction, geometry::kMaxDraftFraction,
+                                "", m.draft_fraction);
     m.twist_deg = s.number("twist_deg", -90.0, 90.0, "deg", m.twist_deg);
     p.stations.push_back(m);
   }
@@ -83,7 +84,8 @@ void read_constraints(JsonReader& r, structure::Constraints& c) {
     const auto& arr = r.node().at("fixed_nodes");
     r.skip("fixed_nodes");
     for (size_t k = 0; arr.is_array() && k < arr.size(); ++k)
-      c.fixed_nodes.push_back(read_node(r, r.child_path("fixed_nodes") + "[" + std::to_string(k) + "]", arr[k]));
+      c.fixed_nodes.push_back(
+          read_node(r, r.child_path("fixed_nodes") + "[" + std::to_string(k) + "]", arr[k]));
   }
   for (auto& s : r.objects("springs", 0, 1000)) {
     structure::SpringSupport sp;
@@ -109,7 +111,8 @@ void read_structure(JsonReader r, coupling::SailCase& s) {
     m.material.strength_diagonal_N_per_m = mat.number("strength_diagonal_N_per_m", 0.0, 1e9, "N/m", 0.0);
   }
   m.poisson_ratio = r.number("poisson_ratio", 0.0, 0.49, "", m.poisson_ratio);
-  m.initial_normal_displacement_m = r.number("initial_normal_displacement_m", 0.0, 1.0, "m", m.initial_normal_displacement_m);
+  m.initial_normal_displacement_m =
+      r.number("initial_normal_displacement_m", 0.0, 1.0, "m", m.initial_normal_displacement_m);
   m.areal_mass_kg_m2 = r.number("areal_mass_kg_m2", 0.0, 10.0, "kg/m^2", m.areal_mass_kg_m2);
   read_constraints(r, m.constraints);
   for (auto& e : r.objects("edge_reinforcements", 0, 4)) {

@@ -9,7 +9,8 @@ namespace telltale::io::detail {
 
 /// An enum by its project-file name; `required` makes a missing key an error.
 template <typename E>
-E read_enum(JsonReader& r, const std::string& key, const EnumNames<E>& names, E fallback, bool required = false) {
+E read_enum(JsonReader& r, const std::string& key, const EnumNames<E>& names, E fallback,
+            bool required = false) {
   if (required && !r.has(key)) {
     r.text(key);  // reports "required key is missing"
     return fallback;

@@ -34,7 +34,8 @@ void read_wind(JsonReader r, wind::WindSpec& w) {
   for (size_t k = 0; k + 1 < t.size(); k += 2) w.gradient.table.emplace_back(t[k], t[k + 1]);
 }
 
-std::optional<double> optional_number(JsonReader& r, const std::string& key, double lo, double hi, const std::string& unit) {
+std::optional<double> optional_number(JsonReader& r, const std::string& key, double lo, double hi,
+                                      const std::string& unit) {
   if (!r.has(key) || r.node().at(key).is_null()) {
     r.skip(key);
     return std::nullopt;

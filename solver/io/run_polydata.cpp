@@ -7,7 +7,8 @@ namespace telltale::io {
 namespace {
 
 void sails_piece(const coupling::Snapshot& s, PolyData& d) {
-  DataArray cpw{"cp_windward", 1, {}}, cpl{"cp_leeward", 1, {}}, dcp{"delta_cp", 1, {}}, idx{"sail_index", 1, {}};
+  DataArray cpw{"cp_windward", 1, {}}, cpl{"cp_leeward", 1, {}}, dcp{"delta_cp", 1, {}},
+      idx{"sail_index", 1, {}};
   DataArray defl{"deflection_m", 1, {}};
   for (size_t k = 0; k < s.sails.size(); ++k) {
     const auto& st = s.sails[k];
@@ -63,7 +64,8 @@ void cords_piece(const coupling::Snapshot& s, PolyData& d) {
   DataArray t{"tension_N", 1, {}}, e{"strain", 1, {}}, kind{"kind", 1, {}};
   for (const auto& st : s.sails) {
     const int base = static_cast<int>(d.points.size());
-    d.points.insert(d.points.end(), st.structure.positions.points_gff_m.begin(), st.structure.positions.points_gff_m.end());
+    d.points.insert(d.points.end(), st.structure.positions.points_gff_m.begin(),
+                    st.structure.positions.points_gff_m.end());
     for (const auto& c : st.structure.cords) {
       d.lines.push_back({base + c.node_a, base + c.node_b});
       t.values.push_back(c.tension_N);

@@ -7,27 +7,40 @@ namespace telltale::io {
 
 CsvTable history_table(const std::vector<coupling::StepRecord>& history) {
   CsvTable t;
-  t.header = {"step", "phase", "Fx_N", "Fy_N", "Fz_N", "Mx_Nm", "My_Nm", "Mz_Nm", "CL", "CD",
-              "max_deflection_m", "max_strain", "force_change_rel", "shape_change_m"};
+  t.header = {"step",
+              "phase",
+              "Fx_N",
+              "Fy_N",
+              "Fz_N",
+              "Mx_Nm",
+              "My_Nm",
+              "Mz_Nm",
+              "CL",
+              "CD",
+              "max_deflection_m",
+              "max_strain",
+              "force_change_rel",
+              "shape_change_m"};
   for (const auto& r : history) {
     const auto& F = r.total.force_gff_N;
     const auto& M = r.total.moment_gff_Nm;
-    t.rows.push_back({static_cast<long long>(r.step), coupling::to_string(r.phase), F.x(), F.y(), F.z(), M.x(), M.y(),
-                      M.z(), r.total.CL, r.total.CD, r.max_deflection_m, r.max_strain, r.force_change_rel,
-                      r.shape_change_m});
+    t.rows.push_back({static_cast<long long>(r.step), coupling::to_string(r.phase), F.x(), F.y(), F.z(),
+                      M.x(), M.y(), M.z(), r.total.CL, r.total.CD, r.max_deflection_m, r.max_strain,
+                      r.force_change_rel, r.shape_change_m});
   }
   return t;
 }
 
 CsvTable stripes_table(const coupling::Snapshot& snap, const std::vector<double>& heights) {
   CsvTable t;
-  t.header = {"sail", "shape", "height_fraction", "chord_m", "camber_percent", "draft_percent", "entry_angle_deg",
-              "exit_angle_deg", "twist_deg", "chord_angle_deg"};
+  t.header = {"sail",          "shape",           "height_fraction", "chord_m",   "camber_percent",
+              "draft_percent", "entry_angle_deg", "exit_angle_deg",  "twist_deg", "chord_angle_deg"};
   for (const auto& s : snap.sails)
     for (const auto& [shape, grid] : {std::pair{"mould", &s.mould_aero}, std::pair{"flying", &s.flying_aero}})
       for (const auto& st : geometry::analyse_stripes(*grid, heights))
         t.rows.push_back({s.name, std::string(shape), st.height_fraction, st.chord_m, st.camber_percent,
-                          st.draft_percent, st.entry_angle_deg, st.exit_angle_deg, st.twist_deg, st.chord_angle_deg});
+                          st.draft_percent, st.entry_angle_deg, st.exit_angle_deg, st.twist_deg,
+                          st.chord_angle_deg});
   return t;
 }
 

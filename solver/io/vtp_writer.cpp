@@ -37,13 +37,16 @@ void write_array(std::ostringstream& os, const std::string& type, const std::str
 
 void check_array(const DataArray& a, size_t tuples, const char* where) {
   if (a.components < 1 || a.values.size() != tuples * static_cast<size_t>(a.components))
-    throw IoError(std::string("VTP ") + where + " array '" + a.name + "' has " + std::to_string(a.values.size()) +
-                  " values, expected " + std::to_string(tuples) + " x " + std::to_string(a.components));
+    throw IoError(std::string("VTP ") + where + " array '" + a.name + "' has " +
+                  std::to_string(a.values.size()) + " values, expected " + std::to_string(tuples) + " x " +
+                  std::to_string(a.components));
   for (double x : a.values)
-    if (!std::isfinite(x)) throw IoError(std::string("VTP ") + where + " array '" + a.name + "' holds a non-finite value");
+    if (!std::isfinite(x))
+      throw IoError(std::string("VTP ") + where + " array '" + a.name + "' holds a non-finite value");
 }
 
-void write_cells(std::ostringstream& os, const char* tag, const std::vector<std::vector<int>>& cells, VtpEncoding enc) {
+void write_cells(std::ostringstream& os, const char* tag, const std::vector<std::vector<int>>& cells,
+                 VtpEncoding enc) {
   std::vector<int32_t> conn, offs;
   for (const auto& c : cells) {
     conn.insert(conn.end(), c.begin(), c.end());
@@ -55,7 +58,8 @@ void write_cells(std::ostringstream& os, const char* tag, const std::vector<std:
   os << "      </" << tag << ">\n";
 }
 
-void write_fields(std::ostringstream& os, const char* tag, const std::vector<DataArray>& arrays, VtpEncoding enc) {
+void write_fields(std::ostringstream& os, const char* tag, const std::vector<DataArray>& arrays,
+                  VtpEncoding enc) {
   if (arrays.empty()) return;
   os << "      <" << tag << ">\n";
   for (const auto& a : arrays) write_array(os, "Float64", a.name, a.components, a.values, enc);
@@ -96,8 +100,8 @@ std::string to_vtp(const PolyData& d, VtpEncoding enc) {
   std::ostringstream os;
   os << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\""
      << " header_type=\"UInt32\">\n  <PolyData>\n    <Piece NumberOfPoints=\"" << d.points.size()
-     << "\" NumberOfVerts=\"0\" NumberOfLines=\"" << d.lines.size() << "\" NumberOfStrips=\"0\" NumberOfPolys=\""
-     << d.polys.size() << "\">\n";
+     << "\" NumberOfVerts=\"0\" NumberOfLines=\"" << d.lines.size()
+     << "\" NumberOfStrips=\"0\" NumberOfPolys=\"" << d.polys.size() << "\">\n";
   write_fields(os, "PointData", d.point_data, enc);
   write_fields(os, "CellData", d.cell_data, enc);
   os << "      <Points>\n";
@@ -113,7 +117,9 @@ void write_vtp(const std::filesystem::path& path, const PolyData& data, VtpEncod
   write_file_atomic(path, to_vtp(data, encoding));
 }
 
-void PvdSeries::add(double time, const std::string& vtp_file, int part) { add_step_parts(time, {{vtp_file, part}}); }
+void PvdSeries::add(double time, const std::string& vtp_file, int part) {
+  add_step_parts(time, {{vtp_file, part}});
+}
 
 void PvdSeries::add_step(double time, const std::vector<std::string>& files) {
   std::vector<std::pair<std::string, int>> parts;
@@ -128,7 +134,8 @@ void PvdSeries::add_step_parts(double time, const std::vector<std::pair<std::str
      << "  <Collection>\n";
   os << std::setprecision(10);
   for (const auto& e : entries_)
-    os << "    <DataSet timestep=\"" << e.time << "\" group=\"\" part=\"" << e.part << "\" file=\"" << e.file << "\"/>\n";
+    os << "    <DataSet timestep=\"" << e.time << "\" group=\"\" part=\"" << e.part << "\" file=\"" << e.file
+       << "\"/>\n";
   os << "  </Collection>\n</VTKFile>\n";
   write_file_atomic(path_, os.str());
 }

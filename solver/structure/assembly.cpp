@@ -47,7 +47,8 @@ class Adder {
   Assembly& a_;
 };
 
-void add_cords(const Model& m, const std::vector<Vec3>& x, const AssemblyOptions& o, Adder& add, double& max_strain) {
+void add_cords(const Model& m, const std::vector<Vec3>& x, const AssemblyOptions& o, Adder& add,
+               double& max_strain) {
   const double pr = m.spec.poisson_ratio;
   for (const Cord& c : m.cords) {
     if (c.rest_length_m <= 0.0 || c.strength_N <= 0.0) continue;
@@ -77,8 +78,8 @@ void add_cords(const Model& m, const std::vector<Vec3>& x, const AssemblyOptions
 // Follower pressure (method.md §5, Figure 7): F_k = p_k A_k n_k with A_k the quarter-cell
 // tributary area and n_k the unit mean of the adjacent cell area vectors. For a string this is
 // P x (sum of the two half-cords) along the bisector, for which T = P R holds exactly.
-void add_pressure(const Model& m, const std::vector<Vec3>& x, const NodeLoads& loads, const AssemblyOptions& o,
-                  Adder& add) {
+void add_pressure(const Model& m, const std::vector<Vec3>& x, const NodeLoads& loads,
+                  const AssemblyOptions& o, Adder& add) {
   const auto& g = m.mould;
   const int n = m.node_count();
   const bool has_p = !loads.pressure_Pa.empty(), has_f = !loads.friction_traction_gff_Pa.empty();
@@ -103,8 +104,11 @@ void add_pressure(const Model& m, const std::vector<Vec3>& x, const NodeLoads& l
     const double sn = s[static_cast<size_t>(k)].norm();
     const Vec3 nk = sn > 0 ? Vec3(s[static_cast<size_t>(k)] / sn) : Vec3::Zero();
     Vec3 f = Vec3::Zero();
-    if (has_p) f += o.load_factor * loads.pressure_Pa[static_cast<size_t>(k)] * area[static_cast<size_t>(k)] * nk;
-    if (has_f) f += o.load_factor * area[static_cast<size_t>(k)] * loads.friction_traction_gff_Pa[static_cast<size_t>(k)];
+    if (has_p)
+      f += o.load_factor * loads.pressure_Pa[static_cast<size_t>(k)] * area[static_cast<size_t>(k)] * nk;
+    if (has_f)
+      f += o.load_factor * area[static_cast<size_t>(k)] *
+           loads.friction_traction_gff_Pa[static_cast<size_t>(k)];
     add.external(k, f);
   }
   if (!o.tangent || !o.follower_stiffness || !has_p) return;
@@ -127,7 +131,8 @@ void add_pressure(const Model& m, const std::vector<Vec3>& x, const NodeLoads& l
         const Vec3 nk = s[static_cast<size_t>(k)] / sn;
         const Mat3 mk = 0.25 * (nk * (a / an).transpose() +
                                 area[static_cast<size_t>(k)] / sn * (Mat3::Identity() - nk * nk.transpose()));
-        for (int q = 0; q < 4; ++q) add.stiff(k, c[static_cast<size_t>(q)], -pk * mk * da[static_cast<size_t>(q)]);
+        for (int q = 0; q < 4; ++q)
+          add.stiff(k, c[static_cast<size_t>(q)], -pk * mk * da[static_cast<size_t>(q)]);
       }
     }
 }
@@ -145,8 +150,9 @@ void add_battens(const Model& m, const std::vector<Vec3>& x, const AssemblyOptio
       add.force(t.nodes[static_cast<size_t>(p)], -t.weights[static_cast<size_t>(p)] * pc);
       if (!o.tangent) continue;
       for (int q = 0; q < 3; ++q)
-        add.stiff(t.nodes[static_cast<size_t>(p)], t.nodes[static_cast<size_t>(q)],
-                  t.ei_span * t.weights[static_cast<size_t>(p)] * t.weights[static_cast<size_t>(q)] * t.p_perp);
+        add.stiff(
+            t.nodes[static_cast<size_t>(p)], t.nodes[static_cast<size_t>(q)],
+            t.ei_span * t.weights[static_cast<size_t>(p)] * t.weights[static_cast<size_t>(q)] * t.p_perp);
     }
   }
   for (const auto& s : m.batten_struts) {
@@ -160,7 +166,8 @@ void add_battens(const Model& m, const std::vector<Vec3>& x, const AssemblyOptio
   }
 }
 
-void add_springs_and_weight(const Model& m, const std::vector<Vec3>& x, const AssemblyOptions& o, Adder& add) {
+void add_springs_and_weight(const Model& m, const std::vector<Vec3>& x, const AssemblyOptions& o,
+                            Adder& add) {
   for (const auto& s : m.springs) {
     add.force(s.node, -s.stiffness_N_per_m * (x[static_cast<size_t>(s.node)] - s.anchor_gff_m));
     if (o.tangent) add.stiff(s.node, s.node, s.stiffness_N_per_m * Mat3::Identity());

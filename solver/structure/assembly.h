@@ -19,8 +19,8 @@ struct AssemblyOptions {
 };
 
 struct Assembly {
-  Eigen::VectorXd force_N;      ///< 3 x nodes: external + internal force at every node
-  Eigen::VectorXd external_N;   ///< 3 x nodes: applied loads only (for scaling)
+  Eigen::VectorXd force_N;                       ///< 3 x nodes: external + internal force at every node
+  Eigen::VectorXd external_N;                    ///< 3 x nodes: applied loads only (for scaling)
   std::vector<Eigen::Triplet<double>> triplets;  ///< K = -dF/dx on free dofs (3 x free index)
   double max_strain = 0.0;
 };

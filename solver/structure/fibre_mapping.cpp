@@ -88,8 +88,10 @@ double distribute_piece(const StructuredGrid& g, int i, int j, double s, double 
 
 // Local cell coordinates of a (u,v) point in cell (i,j).
 Vec2 local_coords(const MouldParams& mp, int i, int j, const Vec2& uv) {
-  return {(uv.x() - mp.u[static_cast<size_t>(i)]) / (mp.u[static_cast<size_t>(i + 1)] - mp.u[static_cast<size_t>(i)]),
-          (uv.y() - mp.v[static_cast<size_t>(j)]) / (mp.v[static_cast<size_t>(j + 1)] - mp.v[static_cast<size_t>(j)])};
+  return {(uv.x() - mp.u[static_cast<size_t>(i)]) /
+              (mp.u[static_cast<size_t>(i + 1)] - mp.u[static_cast<size_t>(i)]),
+          (uv.y() - mp.v[static_cast<size_t>(j)]) /
+              (mp.v[static_cast<size_t>(j + 1)] - mp.v[static_cast<size_t>(j)])};
 }
 
 Vec3 mould_point(const MouldParams& mp, const Vec2& uv, int i, int j) {
@@ -124,7 +126,8 @@ std::pair<double, double> map_segment(const MouldParams& mp, const Vec2& a, cons
   return {ae_N * fibre_len, given};
 }
 
-bool fibre_to_uv(const MouldParams& mp, const Fibre& f, size_t index, std::vector<Vec2>& uv, Validator& problems) {
+bool fibre_to_uv(const MouldParams& mp, const Fibre& f, size_t index, std::vector<Vec2>& uv,
+                 Validator& problems) {
   const double tol = 1e-9;
   const StructuredGrid& g = *mp.mould;
   const double size = (g.points_gff_m.front() - g.points_gff_m.back()).norm();
@@ -139,7 +142,8 @@ bool fibre_to_uv(const MouldParams& mp, const Fibre& f, size_t index, std::vecto
       if (!(dist <= 0.01 * size)) {
         std::ostringstream os;
         os << "fibres[" << index << "].points_gff_m[" << k << "] is " << dist
-           << " m from the mould, violated constraint: distance <= " << 0.01 * size << " m (fibre off the sail)";
+           << " m from the mould, violated constraint: distance <= " << 0.01 * size
+           << " m (fibre off the sail)";
         problems.require(false, os.str());
         return false;
       }
@@ -182,23 +186,26 @@ double project_to_mould(const MouldParams& mp, const Vec3& p, Vec2& uv) {
       const double d = (c.at(s, r) - p).norm();
       if (d < best) {
         best = d;
-        uv = {mp.u[static_cast<size_t>(i)] + s * (mp.u[static_cast<size_t>(i + 1)] - mp.u[static_cast<size_t>(i)]),
-              mp.v[static_cast<size_t>(j)] + r * (mp.v[static_cast<size_t>(j + 1)] - mp.v[static_cast<size_t>(j)])};
+        uv = {mp.u[static_cast<size_t>(i)] +
+                  s * (mp.u[static_cast<size_t>(i + 1)] - mp.u[static_cast<size_t>(i)]),
+              mp.v[static_cast<size_t>(j)] +
+                  r * (mp.v[static_cast<size_t>(j + 1)] - mp.v[static_cast<size_t>(j)])};
       }
     }
   }
   return best;
 }
 
-FibreMappingTotals map_fibres(const MouldParams& mp, const std::vector<Fibre>& fibres, std::vector<Cord>& cords,
-                              Validator& problems) {
+FibreMappingTotals map_fibres(const MouldParams& mp, const std::vector<Fibre>& fibres,
+                              std::vector<Cord>& cords, Validator& problems) {
   FibreMappingTotals tot;
   for (size_t f = 0; f < fibres.size(); ++f) {
     const Fibre& fib = fibres[f];
     const std::string name = "fibres[" + std::to_string(f) + "]";
     problems.positive(name + ".strength_N", fib.strength_N, " N");
     const size_t npts = fib.points_uv.empty() ? fib.points_gff_m.size() : fib.points_uv.size();
-    problems.require(npts >= 2, name + " has " + std::to_string(npts) + " points, violated constraint: points >= 2");
+    problems.require(npts >= 2,
+                     name + " has " + std::to_string(npts) + " points, violated constraint: points >= 2");
     if (!(fib.strength_N > 0.0) || npts < 2) continue;
     std::vector<Vec2> uv;
     if (!fibre_to_uv(mp, fib, f, uv, problems)) continue;

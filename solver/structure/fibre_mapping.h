@@ -32,7 +32,7 @@ double project_to_mould(const MouldParams& mp, const Vec3& p_gff_m, Vec2& uv);
 
 /// Adds every fibre's strength to `cords`. Problems (fibre off the sail, non-positive strength,
 /// fewer than two points) go to `problems`; such fibres are skipped.
-FibreMappingTotals map_fibres(const MouldParams& mp, const std::vector<Fibre>& fibres, std::vector<Cord>& cords,
-                              Validator& problems);
+FibreMappingTotals map_fibres(const MouldParams& mp, const std::vector<Fibre>& fibres,
+                              std::vector<Cord>& cords, Validator& problems);
 
 }  // namespace telltale::structure

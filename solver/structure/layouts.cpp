@@ -25,9 +25,12 @@ std::vector<Vec2> far_edge_points(SailCorner c, int count) {
 
 Vec2 corner_uv(SailCorner c) {
   switch (c) {
-    case SailCorner::kTack: return {0.0, 0.0};
-    case SailCorner::kClew: return {1.0, 0.0};
-    case SailCorner::kHead: return {0.0, 1.0};
+    case SailCorner::kTack:
+      return {0.0, 0.0};
+    case SailCorner::kClew:
+      return {1.0, 0.0};
+    case SailCorner::kHead:
+      return {0.0, 1.0};
   }
   return {0.0, 0.0};
 }
@@ -43,11 +46,13 @@ std::vector<Fibre> cross_cut_layout(int count, double strength_N_each) {
 
 std::vector<Fibre> radial_layout(SailCorner corner, int count, double strength_N_each) {
   std::vector<Fibre> f;
-  for (const Vec2& e : far_edge_points(corner, count)) f.push_back({{corner_uv(corner), e}, {}, strength_N_each});
+  for (const Vec2& e : far_edge_points(corner, count))
+    f.push_back({{corner_uv(corner), e}, {}, strength_N_each});
   return f;
 }
 
-std::vector<Fibre> string_layout(SailCorner corner, int count, double strength_N_each, double bow, int segments) {
+std::vector<Fibre> string_layout(SailCorner corner, int count, double strength_N_each, double bow,
+                                 int segments) {
   std::vector<Fibre> f;
   const Vec2 o = corner_uv(corner);
   const Vec2 centre(0.5, 0.5);

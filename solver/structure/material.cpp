@@ -5,7 +5,8 @@
 
 namespace telltale::structure {
 
-BaseMaterial BaseMaterial::film(double e_md, double e_td, double e_bias, double t, int layers, bool md_along_u) {
+BaseMaterial BaseMaterial::film(double e_md, double e_td, double e_bias, double t, int layers,
+                                bool md_along_u) {
   const double n = static_cast<double>(layers) * t;
   BaseMaterial m;
   m.strength_u_N_per_m = (md_along_u ? e_md : e_td) * n;

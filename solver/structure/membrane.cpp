@@ -14,13 +14,20 @@ namespace telltale::structure {
 
 const char* to_string(Termination t) {
   switch (t) {
-    case Termination::kConverged: return "converged";
-    case Termination::kMaxIterations: return "maximum iterations";
-    case Termination::kStrengthExceeded: return "strength exceeded (no equilibrium)";
-    case Termination::kMechanism: return "mechanism (singular)";
-    case Termination::kDiverged: return "diverged";
-    case Termination::kNonFinite: return "non-finite";
-    case Termination::kCancelled: return "cancelled";
+    case Termination::kConverged:
+      return "converged";
+    case Termination::kMaxIterations:
+      return "maximum iterations";
+    case Termination::kStrengthExceeded:
+      return "strength exceeded (no equilibrium)";
+    case Termination::kMechanism:
+      return "mechanism (singular)";
+    case Termination::kDiverged:
+      return "diverged";
+    case Termination::kNonFinite:
+      return "non-finite";
+    case Termination::kCancelled:
+      return "cancelled";
   }
   return "unknown";
 }
@@ -48,9 +55,15 @@ Membrane::~Membrane() = default;
 Membrane::Membrane(Membrane&&) noexcept = default;
 Membrane& Membrane::operator=(Membrane&&) noexcept = default;
 
-const StructuredGrid& Membrane::mould() const { return model_->mould; }
-const StructuredGrid& Membrane::current() const { return current_; }
-const Model& Membrane::model() const { return *model_; }
+const StructuredGrid& Membrane::mould() const {
+  return model_->mould;
+}
+const StructuredGrid& Membrane::current() const {
+  return current_;
+}
+const Model& Membrane::model() const {
+  return *model_;
+}
 
 void Membrane::reset() {
   current_ = model_->mould;
@@ -83,7 +96,8 @@ void Membrane::set_prescribed_displacements(const std::vector<PrescribedDisplace
     if (p.node.i < 0 || p.node.i >= model_->mould.ni || p.node.j < 0 || p.node.j >= model_->mould.nj ||
         !model_->is_fixed(k) || !p.displacement_gff_m.allFinite())
       throw ValidationError({"set_prescribed_displacements: node (" + std::to_string(p.node.i) + ", " +
-                             std::to_string(p.node.j) + ") is not a fixed node or the displacement is not finite"});
+                             std::to_string(p.node.j) +
+                             ") is not a fixed node or the displacement is not finite"});
     model_->prescribed_disp_gff_m[static_cast<size_t>(k)] = p.displacement_gff_m;
   }
   place_fixed_nodes(*model_, current_.points_gff_m);
@@ -95,7 +109,8 @@ Validator check_loads(const NodeLoads& l, int n) {
   Validator v;
   auto size_ok = [&](const char* f, size_t s) {
     v.require(s == 0 || s == static_cast<size_t>(n), std::string(f) + " has " + std::to_string(s) +
-                                                         " entries, violated constraint: 0 or " + std::to_string(n));
+                                                         " entries, violated constraint: 0 or " +
+                                                         std::to_string(n));
   };
   size_ok("loads.pressure_Pa", l.pressure_Pa.size());
   size_ok("loads.friction_traction_gff_Pa", l.friction_traction_gff_Pa.size());
@@ -161,7 +176,8 @@ Result Membrane::solve_equilibrium(const NodeLoads& loads, const SolveOptions& o
       }
       const std::vector<Vec3> before = x;
       const NewtonUpdate u = newton_update(*model_, x, loads, opt, lf, 1.0);
-      const double ftol = opt.residual_tolerance_rel * std::max(u.external_scale_N, 1e-12 * model_->max_strength_N);
+      const double ftol =
+          opt.residual_tolerance_rel * std::max(u.external_scale_N, 1e-12 * model_->max_strength_N);
       if (u.status != Termination::kConverged) {
         x = before;
         res.termination = u.status;
@@ -204,9 +220,10 @@ Result Membrane::solve_equilibrium(const NodeLoads& loads, const SolveOptions& o
     const NewtonUpdate e = evaluate(*model_, x, loads, 1.0);
     res.termination = classify_failure(*model_, std::max(max_strain_seen, e.max_strain), res.message);
     if (res.message.empty())
-      res.message = "not converged in " + std::to_string(opt.max_iterations) + " iterations, residual " +
-                    std::to_string(e.residual_before_N) +
-                    " N (check the supports: a free edge or corner with no stiffness cannot balance the load)";
+      res.message =
+          "not converged in " + std::to_string(opt.max_iterations) + " iterations, residual " +
+          std::to_string(e.residual_before_N) +
+          " N (check the supports: a free edge or corner with no stiffness cannot balance the load)";
   }
   if (res.termination == Termination::kConverged)
     res.message = "converged in " + std::to_string(res.iterations) + " iterations";

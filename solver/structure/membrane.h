@@ -56,9 +56,9 @@ struct BaseMaterial {
 /// [0,1]^2 or in 3-D GFF points on the mould (projected onto it). Its strength A*E [N] is given
 /// to the nearest cords of every cell it crosses (fibre_mapping.h).
 struct Fibre {
-  std::vector<Vec2> points_uv;      ///< used if not empty
-  std::vector<Vec3> points_gff_m;   ///< used if points_uv is empty
-  double strength_N = 0.0;          ///< A * E of the fibre [N]
+  std::vector<Vec2> points_uv;     ///< used if not empty
+  std::vector<Vec3> points_gff_m;  ///< used if points_uv is empty
+  double strength_N = 0.0;         ///< A * E of the fibre [N]
 
   /// A*E [N] of a fibre of `denier` (g per 9000 m), Young's modulus [GPa], density [kg/m^3].
   static double strength_from_denier(double denier, double modulus_GPa, double density_kg_m3);
@@ -85,16 +85,16 @@ struct PrescribedDisplacement {
 struct SpringSupport {
   NodeIndex node;
   double stiffness_N_per_m = 0.0;
-  bool anchor_at_mould = true;          ///< anchor = the node's mould position
-  Vec3 anchor_gff_m = Vec3::Zero();     ///< used if !anchor_at_mould
+  bool anchor_at_mould = true;       ///< anchor = the node's mould position
+  Vec3 anchor_gff_m = Vec3::Zero();  ///< used if !anchor_at_mould
 };
 
 /// Boundary conditions. A loose foot = fix the luff (and tack), leave the foot free and hold
 /// the clew by a fixed node or a SpringSupport.
 struct Constraints {
-  std::vector<SailEdge> fixed_edges;                 ///< mast / forestay / boom lines
-  std::vector<NodeIndex> fixed_nodes;                ///< corners and other points
-  std::vector<PrescribedDisplacement> prescribed;    ///< fixed and displaced ("bent mast")
+  std::vector<SailEdge> fixed_edges;               ///< mast / forestay / boom lines
+  std::vector<NodeIndex> fixed_nodes;              ///< corners and other points
+  std::vector<PrescribedDisplacement> prescribed;  ///< fixed and displaced ("bent mast")
   std::vector<SpringSupport> springs;
 };
 
@@ -105,17 +105,17 @@ struct Batten {
   double bending_stiffness_Nm2 = 0.0;  ///< EI
   double end_load_N = 0.0;             ///< compression pushing the pocket ends apart
   int i_first = 0;
-  int i_last = -1;                     ///< -1: to the leech (ni-1)
+  int i_last = -1;  ///< -1: to the leech (ni-1)
 };
 
 struct MembraneSpec {
   BaseMaterial material;
-  double poisson_ratio = 0.3;                 ///< PR of paper eq. 10 (0.3-0.4), < 0.5
+  double poisson_ratio = 0.3;  ///< PR of paper eq. 10 (0.3-0.4), < 0.5
   std::vector<Fibre> fibres;
   std::vector<EdgeReinforcement> edge_reinforcements;
   Constraints constraints;
   std::vector<Batten> battens;
-  double areal_mass_kg_m2 = 0.0;              ///< membrane weight term (on the mould area)
+  double areal_mass_kg_m2 = 0.0;  ///< membrane weight term (on the mould area)
   Vec3 gravity_gff_ms2{0.0, 0.0, -constants::kGravity_ms2};
   /// Amplitude of the initial normal displacement [m] (paper: "a small normal displacement is
   /// applied to establish an initial strain"). Shape: the small-deflection shape of a uniformly
@@ -136,19 +136,19 @@ struct MembraneSpec {
 
 /// Node loads, one entry per grid node (index j*ni + i). Empty vectors mean zero.
 struct NodeLoads {
-  std::vector<double> pressure_Pa;                ///< along the CURRENT +normal (windward)
-  std::vector<Vec3> friction_traction_gff_Pa;     ///< tangential traction, on the current area
+  std::vector<double> pressure_Pa;             ///< along the CURRENT +normal (windward)
+  std::vector<Vec3> friction_traction_gff_Pa;  ///< tangential traction, on the current area
 
   static NodeLoads uniform(const StructuredGrid& grid, double pressure_Pa);
 };
 
 enum class Termination {
   kConverged,
-  kMaxIterations,      ///< budget exhausted, residual still above tolerance
-  kStrengthExceeded,   ///< no equilibrium: cords pass the eq. 10 peak AE/(4 PR) at 1/(2 PR)
-  kMechanism,          ///< singular tangent / unbounded update: a node or region is unsupported
-  kDiverged,           ///< residual grew without bound or line search failed repeatedly
-  kNonFinite,          ///< NaN/Inf met (loads or state); state restored to the last finite one
+  kMaxIterations,     ///< budget exhausted, residual still above tolerance
+  kStrengthExceeded,  ///< no equilibrium: cords pass the eq. 10 peak AE/(4 PR) at 1/(2 PR)
+  kMechanism,         ///< singular tangent / unbounded update: a node or region is unsupported
+  kDiverged,          ///< residual grew without bound or line search failed repeatedly
+  kNonFinite,         ///< NaN/Inf met (loads or state); state restored to the last finite one
   kCancelled,
 };
 const char* to_string(Termination t);
@@ -169,19 +169,19 @@ struct SolveOptions {
 struct IterationRecord {
   int iteration = 0;
   double load_factor = 1.0;
-  double residual_norm_N = 0.0;   ///< |R|_inf before the update
-  double max_update_m = 0.0;      ///< largest node displacement update applied
-  double step_scale = 1.0;        ///< damping / line-search factor applied to the Newton step
+  double residual_norm_N = 0.0;  ///< |R|_inf before the update
+  double max_update_m = 0.0;     ///< largest node displacement update applied
+  double step_scale = 1.0;       ///< damping / line-search factor applied to the Newton step
 };
 
 struct CordState {
   int node_a = 0;
   int node_b = 0;
   CordKind kind = CordKind::kU;
-  double strength_N = 0.0;       ///< AE of the cord
-  double rest_length_m = 0.0;    ///< mould length
-  double strain = 0.0;           ///< (l - l0) / l0, negative when compressed (slack)
-  double tension_N = 0.0;        ///< paper eq. 10, 0 when slack
+  double strength_N = 0.0;     ///< AE of the cord
+  double rest_length_m = 0.0;  ///< mould length
+  double strain = 0.0;         ///< (l - l0) / l0, negative when compressed (slack)
+  double tension_N = 0.0;      ///< paper eq. 10, 0 when slack
 };
 
 /// Principal strains of a cell from its cord strains (least-squares membrane strain fit).
@@ -196,11 +196,11 @@ struct Result {
   std::string message;
   int iterations = 0;
   std::vector<IterationRecord> history;
-  StructuredGrid positions;                  ///< current node positions (GFF m)
-  std::vector<Vec3> displacement_gff_m;      ///< from the mould, per node
+  StructuredGrid positions;              ///< current node positions (GFF m)
+  std::vector<Vec3> displacement_gff_m;  ///< from the mould, per node
   std::vector<CordState> cords;
-  std::vector<CellStrain> cell_strains;      ///< (ni-1)*(nj-1), i fastest
-  std::vector<Vec3> reactions_gff_N;         ///< per node; zero on free nodes
+  std::vector<CellStrain> cell_strains;  ///< (ni-1)*(nj-1), i fastest
+  std::vector<Vec3> reactions_gff_N;     ///< per node; zero on free nodes
   double residual_norm_N = 0.0;
 };
 

@@ -54,7 +54,8 @@ void Model::build_supports() {
   }
   for (const auto& s : c.springs) {
     const int k = s.node.j * mould.ni + s.node.i;
-    springs.push_back({k, s.stiffness_N_per_m, s.anchor_at_mould ? mould.points_gff_m[static_cast<size_t>(k)] : s.anchor_gff_m});
+    springs.push_back({k, s.stiffness_N_per_m,
+                       s.anchor_at_mould ? mould.points_gff_m[static_cast<size_t>(k)] : s.anchor_gff_m});
   }
   free_index.assign(static_cast<size_t>(n), -1);
   free_count = 0;
@@ -94,7 +95,8 @@ void Model::build_areas() {
   for (int j = 0; j + 1 < mould.nj; ++j)
     for (int i = 0; i + 1 < mould.ni; ++i) {
       const Vec3 a = cell_area_vector(mould, mould.points_gff_m, i, j);
-      for (int k : {j * mould.ni + i, j * mould.ni + i + 1, (j + 1) * mould.ni + i + 1, (j + 1) * mould.ni + i}) {
+      for (int k :
+           {j * mould.ni + i, j * mould.ni + i + 1, (j + 1) * mould.ni + i + 1, (j + 1) * mould.ni + i}) {
         mould_area_m2[static_cast<size_t>(k)] += 0.25 * a.norm();
         s[static_cast<size_t>(k)] += 0.25 * a;
       }

@@ -48,15 +48,15 @@ class Model {
   MouldParams params;
   std::vector<Cord> cords;
   FibreMappingTotals fibre_totals;
-  std::vector<int> free_index;             ///< node -> index among free nodes, -1 if fixed
+  std::vector<int> free_index;  ///< node -> index among free nodes, -1 if fixed
   int free_count = 0;
-  std::vector<Vec3> prescribed_disp_gff_m; ///< per node (zero unless prescribed)
+  std::vector<Vec3> prescribed_disp_gff_m;  ///< per node (zero unless prescribed)
   std::vector<NodeSpring> springs;
   std::vector<BattenTriple> batten_triples;
   std::vector<BattenStrut> batten_struts;
-  std::vector<double> mould_area_m2;       ///< tributary (quarter of each adjacent cell)
-  std::vector<Vec3> mould_normal;          ///< unit +normal per node
-  double size_m = 1.0;                     ///< grid bounding-box diagonal (length scale)
+  std::vector<double> mould_area_m2;  ///< tributary (quarter of each adjacent cell)
+  std::vector<Vec3> mould_normal;     ///< unit +normal per node
+  double size_m = 1.0;                ///< grid bounding-box diagonal (length scale)
   double max_strength_N = 0.0;
 
  private:

@@ -29,10 +29,12 @@ std::vector<Cord> build_cords(const StructuredGrid& g, const BaseMaterial& m) {
   std::vector<Cord> cords(static_cast<size_t>(num.count()));
   for (int j = 0; j < g.nj; ++j)
     for (int i = 0; i + 1 < g.ni; ++i)
-      cords[static_cast<size_t>(num.u_cord(i, j))] = make_cord(g, num.node(i, j), num.node(i + 1, j), CordKind::kU);
+      cords[static_cast<size_t>(num.u_cord(i, j))] =
+          make_cord(g, num.node(i, j), num.node(i + 1, j), CordKind::kU);
   for (int j = 0; j + 1 < g.nj; ++j)
     for (int i = 0; i < g.ni; ++i)
-      cords[static_cast<size_t>(num.v_cord(i, j))] = make_cord(g, num.node(i, j), num.node(i, j + 1), CordKind::kV);
+      cords[static_cast<size_t>(num.v_cord(i, j))] =
+          make_cord(g, num.node(i, j), num.node(i, j + 1), CordKind::kV);
   for (int j = 0; j + 1 < g.nj; ++j) {
     for (int i = 0; i + 1 < g.ni; ++i) {
       auto& dp = cords[static_cast<size_t>(num.diag_plus(i, j))];
@@ -63,10 +65,12 @@ void add_edge_reinforcements(const StructuredGrid& g, const std::vector<EdgeRein
   for (const auto& e : edges) {
     if (e.edge == SailEdge::kLuff || e.edge == SailEdge::kLeech) {
       const int i = e.edge == SailEdge::kLuff ? 0 : g.ni - 1;
-      for (int j = 0; j + 1 < g.nj; ++j) cords[static_cast<size_t>(num.v_cord(i, j))].strength_N += e.strength_N;
+      for (int j = 0; j + 1 < g.nj; ++j)
+        cords[static_cast<size_t>(num.v_cord(i, j))].strength_N += e.strength_N;
     } else {
       const int j = e.edge == SailEdge::kFoot ? 0 : g.nj - 1;
-      for (int i = 0; i + 1 < g.ni; ++i) cords[static_cast<size_t>(num.u_cord(i, j))].strength_N += e.strength_N;
+      for (int i = 0; i + 1 < g.ni; ++i)
+        cords[static_cast<size_t>(num.u_cord(i, j))].strength_N += e.strength_N;
     }
   }
 }

@@ -23,8 +23,8 @@ class CordNumbering {
  public:
   CordNumbering(int ni, int nj) : ni_(ni), nj_(nj) {}
   int count() const { return u_count() + v_count() + 2 * cells(); }
-  int u_cord(int i, int j) const { return j * (ni_ - 1) + i; }                ///< (i,j)-(i+1,j)
-  int v_cord(int i, int j) const { return u_count() + j * ni_ + i; }          ///< (i,j)-(i,j+1)
+  int u_cord(int i, int j) const { return j * (ni_ - 1) + i; }        ///< (i,j)-(i+1,j)
+  int v_cord(int i, int j) const { return u_count() + j * ni_ + i; }  ///< (i,j)-(i,j+1)
   int diag_plus(int i, int j) const { return u_count() + v_count() + cell(i, j); }
   int diag_minus(int i, int j) const { return u_count() + v_count() + cells() + cell(i, j); }
   int cell(int i, int j) const { return j * (ni_ - 1) + i; }

@@ -11,7 +11,9 @@ namespace {
 
 using SpMat = Eigen::SparseMatrix<double>;
 
-double inf_norm(const Eigen::VectorXd& v) { return v.size() ? v.cwiseAbs().maxCoeff() : 0.0; }
+double inf_norm(const Eigen::VectorXd& v) {
+  return v.size() ? v.cwiseAbs().maxCoeff() : 0.0;
+}
 
 double max_node_norm(const Eigen::VectorXd& v) {
   double m = 0.0;
@@ -116,8 +118,8 @@ NewtonUpdate evaluate(const Model& m, const std::vector<Vec3>& x, const NodeLoad
   return u;
 }
 
-NewtonUpdate newton_update(const Model& m, std::vector<Vec3>& x, const NodeLoads& loads, const SolveOptions& opt,
-                           double lf, double damping) {
+NewtonUpdate newton_update(const Model& m, std::vector<Vec3>& x, const NodeLoads& loads,
+                           const SolveOptions& opt, double lf, double damping) {
   NewtonUpdate u;
   Assembly a;
   AssemblyOptions o{true, opt.follower_stiffness, opt.slack_stiffness_fraction, lf};
@@ -187,7 +189,8 @@ NewtonUpdate newton_update(const Model& m, std::vector<Vec3>& x, const NodeLoads
 void place_fixed_nodes(const Model& m, std::vector<Vec3>& x) {
   for (int k = 0; k < m.node_count(); ++k)
     if (m.is_fixed(k))
-      x[static_cast<size_t>(k)] = m.mould.points_gff_m[static_cast<size_t>(k)] + m.prescribed_disp_gff_m[static_cast<size_t>(k)];
+      x[static_cast<size_t>(k)] =
+          m.mould.points_gff_m[static_cast<size_t>(k)] + m.prescribed_disp_gff_m[static_cast<size_t>(k)];
 }
 
 void apply_initial_shape(const Model& m, const NodeLoads& loads, std::vector<Vec3>& x) {
@@ -236,14 +239,16 @@ void apply_initial_shape(const Model& m, const NodeLoads& loads, std::vector<Vec
     Assembly as;
     assemble(m, x, loads, AssemblyOptions{false, false, 0.0, 1.0}, as);
     double w = 0.0;
-    for (int k = 0; k < m.node_count(); ++k) w += as.force_N.segment<3>(3 * k).dot(mode[static_cast<size_t>(k)]);
+    for (int k = 0; k < m.node_count(); ++k)
+      w += as.force_N.segment<3>(3 * k).dot(mode[static_cast<size_t>(k)]);
     return w;
   };
   double ext = 0.0;
   {
     Assembly as;
     assemble(m, x0, loads, AssemblyOptions{false, false, 0.0, 1.0}, as);
-    for (int k = 0; k < m.node_count(); ++k) ext += as.external_N.segment<3>(3 * k).dot(mode[static_cast<size_t>(k)]);
+    for (int k = 0; k < m.node_count(); ++k)
+      ext += as.external_N.segment<3>(3 * k).dot(mode[static_cast<size_t>(k)]);
   }
   const double sign = ext < 0.0 ? -1.0 : 1.0;
   for (auto& v : mode) v *= sign;

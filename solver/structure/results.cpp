@@ -10,8 +10,8 @@ namespace telltale::structure {
 
 CellStrain cell_strain(const Model& m, const std::vector<CordState>& cords, int i, int j) {
   const CordNumbering num(m.mould.ni, m.mould.nj);
-  const int ids[6] = {num.u_cord(i, j), num.u_cord(i, j + 1), num.v_cord(i, j),
-                      num.v_cord(i + 1, j), num.diag_plus(i, j), num.diag_minus(i, j)};
+  const int ids[6] = {num.u_cord(i, j),     num.u_cord(i, j + 1), num.v_cord(i, j),
+                      num.v_cord(i + 1, j), num.diag_plus(i, j),  num.diag_minus(i, j)};
   const auto& g = m.mould;
   const Vec3 du = g.at(i + 1, j) - g.at(i, j) + g.at(i + 1, j + 1) - g.at(i, j + 1);
   const Vec3 dv = g.at(i, j + 1) - g.at(i, j) + g.at(i + 1, j + 1) - g.at(i + 1, j);
@@ -22,8 +22,9 @@ CellStrain cell_strain(const Model& m, const std::vector<CordState>& cords, int 
   for (int id : ids) {
     const auto& c = cords[static_cast<size_t>(id)];
     if (c.rest_length_m <= 0.0) continue;
-    const Vec3 d = (g.points_gff_m[static_cast<size_t>(c.node_b)] - g.points_gff_m[static_cast<size_t>(c.node_a)]) /
-                   c.rest_length_m;
+    const Vec3 d =
+        (g.points_gff_m[static_cast<size_t>(c.node_b)] - g.points_gff_m[static_cast<size_t>(c.node_a)]) /
+        c.rest_length_m;
     const double cs = d.dot(e1), sn = d.dot(e2);
     const Eigen::Vector3d row(cs * cs, sn * sn, 2 * cs * sn);
     ata += row * row.transpose();
@@ -47,7 +48,8 @@ Result make_state(const Model& m, const StructuredGrid& current, const NodeLoads
   const int n = m.node_count();
   r.displacement_gff_m.resize(static_cast<size_t>(n));
   for (int k = 0; k < n; ++k)
-    r.displacement_gff_m[static_cast<size_t>(k)] = x[static_cast<size_t>(k)] - m.mould.points_gff_m[static_cast<size_t>(k)];
+    r.displacement_gff_m[static_cast<size_t>(k)] =
+        x[static_cast<size_t>(k)] - m.mould.points_gff_m[static_cast<size_t>(k)];
   r.cords.reserve(m.cords.size());
   for (const Cord& c : m.cords) {
     CordState s{c.a, c.b, c.kind, c.strength_N, c.rest_length_m, 0.0, 0.0};

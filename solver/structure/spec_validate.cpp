@@ -11,7 +11,9 @@
 namespace telltale::structure {
 namespace {
 
-std::string idx(const std::string& field, size_t k) { return field + "[" + std::to_string(k) + "]"; }
+std::string idx(const std::string& field, size_t k) {
+  return field + "[" + std::to_string(k) + "]";
+}
 
 void non_negative(Validator& v, const std::string& field, double value, const std::string& unit) {
   v.in_range(field, value, 0.0, HUGE_VAL, unit);
@@ -19,23 +21,24 @@ void non_negative(Validator& v, const std::string& field, double value, const st
 
 void check_node(Validator& v, const std::string& field, const NodeIndex& n, const StructuredGrid& g) {
   std::ostringstream os;
-  os << field << " = (" << n.i << ", " << n.j << "), violated constraint: 0 <= i < " << g.ni << " and 0 <= j < "
-     << g.nj;
+  os << field << " = (" << n.i << ", " << n.j << "), violated constraint: 0 <= i < " << g.ni
+     << " and 0 <= j < " << g.nj;
   v.require(n.i >= 0 && n.i < g.ni && n.j >= 0 && n.j < g.nj, os.str());
 }
 
 void check_params(Validator& v, const std::string& field, const std::vector<double>& p, int n) {
   if (p.empty()) return;
-  v.require(static_cast<int>(p.size()) == n, field + " has " + std::to_string(p.size()) +
-                                                 " entries, violated constraint: size == " + std::to_string(n));
+  v.require(static_cast<int>(p.size()) == n,
+            field + " has " + std::to_string(p.size()) +
+                " entries, violated constraint: size == " + std::to_string(n));
   bool ok = p.size() >= 2 && std::abs(p.front()) < 1e-12 && std::abs(p.back() - 1.0) < 1e-12;
   for (size_t k = 0; k + 1 < p.size(); ++k) ok = ok && p[k + 1] > p[k];
   v.require(ok, field + " violated constraint: strictly increasing from 0 to 1");
 }
 
 void check_mould(Validator& v, const StructuredGrid& g) {
-  v.require(g.ni >= 2 && g.nj >= 2, "mould.ni x mould.nj = " + std::to_string(g.ni) + " x " + std::to_string(g.nj) +
-                                        ", violated constraint: ni >= 2 and nj >= 2");
+  v.require(g.ni >= 2 && g.nj >= 2, "mould.ni x mould.nj = " + std::to_string(g.ni) + " x " +
+                                        std::to_string(g.nj) + ", violated constraint: ni >= 2 and nj >= 2");
   if (!(g.ni >= 2 && g.nj >= 2) || g.points_gff_m.size() != static_cast<size_t>(g.ni * g.nj)) {
     v.require(false, "mould.points_gff_m has " + std::to_string(g.points_gff_m.size()) +
                          " points, violated constraint: ni * nj points");
@@ -54,8 +57,8 @@ void check_mould(Validator& v, const StructuredGrid& g) {
       const double a = cell_area_vector(g, g.points_gff_m, i, j).norm();
       if (!(a > min_area)) {
         std::ostringstream os;
-        os << "mould cell (" << i << ", " << j << ") area = " << a << " m^2, violated constraint: area > " << min_area
-           << " m^2 (zero-area cell)";
+        os << "mould cell (" << i << ", " << j << ") area = " << a << " m^2, violated constraint: area > "
+           << min_area << " m^2 (zero-area cell)";
         v.require(false, os.str());
       }
     }
@@ -63,7 +66,8 @@ void check_mould(Validator& v, const StructuredGrid& g) {
 }
 
 void check_constraints(Validator& v, const Constraints& c, const StructuredGrid& g) {
-  for (size_t k = 0; k < c.fixed_nodes.size(); ++k) check_node(v, idx("constraints.fixed_nodes", k), c.fixed_nodes[k], g);
+  for (size_t k = 0; k < c.fixed_nodes.size(); ++k)
+    check_node(v, idx("constraints.fixed_nodes", k), c.fixed_nodes[k], g);
   for (size_t k = 0; k < c.prescribed.size(); ++k) {
     check_node(v, idx("constraints.prescribed", k) + ".node", c.prescribed[k].node, g);
     v.require(c.prescribed[k].displacement_gff_m.allFinite(),
@@ -73,9 +77,10 @@ void check_constraints(Validator& v, const Constraints& c, const StructuredGrid&
     check_node(v, idx("constraints.springs", k) + ".node", c.springs[k].node, g);
     v.positive(idx("constraints.springs", k) + ".stiffness_N_per_m", c.springs[k].stiffness_N_per_m, " N/m");
   }
-  v.require(!c.fixed_edges.empty() || !c.fixed_nodes.empty() || !c.prescribed.empty() || !c.springs.empty(),
-            "constraints: no fixed edge, fixed node, prescribed node or spring, violated constraint: at least one "
-            "support (the sail is unconstrained: a rigid-body mechanism)");
+  v.require(
+      !c.fixed_edges.empty() || !c.fixed_nodes.empty() || !c.prescribed.empty() || !c.springs.empty(),
+      "constraints: no fixed edge, fixed node, prescribed node or spring, violated constraint: at least one "
+      "support (the sail is unconstrained: a rigid-body mechanism)");
 }
 
 void check_battens(Validator& v, const std::vector<Batten>& battens, const StructuredGrid& g) {
@@ -88,7 +93,8 @@ void check_battens(Validator& v, const std::vector<Batten>& battens, const Struc
     const int last = b.i_last < 0 ? g.ni - 1 : b.i_last;
     v.require(b.i_first >= 0 && last < g.ni && last - b.i_first >= 2,
               f + ".i_first..i_last = " + std::to_string(b.i_first) + ".." + std::to_string(last) +
-                  ", violated constraint: 0 <= i_first, i_last < " + std::to_string(g.ni) + ", at least 3 nodes");
+                  ", violated constraint: 0 <= i_first, i_last < " + std::to_string(g.ni) +
+                  ", at least 3 nodes");
   }
 }
 

@@ -15,18 +15,18 @@ namespace telltale::structure {
 using MouldSurfaceFn = std::function<Vec3(double u, double v)>;
 
 struct StructuresGridSpec {
-  int intervals_u = 10;                 ///< chordwise intervals (ni = intervals_u + 1)
-  int intervals_v = 10;                 ///< spanwise intervals in total (nj = intervals_v + 1)
-  std::vector<double> batten_heights_v; ///< batten lines (mould v in (0,1)), strictly increasing
+  int intervals_u = 10;                  ///< chordwise intervals (ni = intervals_u + 1)
+  int intervals_v = 10;                  ///< spanwise intervals in total (nj = intervals_v + 1)
+  std::vector<double> batten_heights_v;  ///< batten lines (mould v in (0,1)), strictly increasing
 
   Validator validate() const;
 };
 
 struct StructuresGrid {
   StructuredGrid grid;
-  std::vector<double> u;           ///< parameter of each column i (size ni)
-  std::vector<double> v;           ///< parameter of each row j (size nj)
-  std::vector<int> batten_rows;    ///< row j of each batten height
+  std::vector<double> u;         ///< parameter of each column i (size ni)
+  std::vector<double> v;         ///< parameter of each row j (size nj)
+  std::vector<int> batten_rows;  ///< row j of each batten height
 };
 
 /// Builds the grid: u equally spaced; v in regions [0, b1], [b1, b2], ..., [bk, 1], each region

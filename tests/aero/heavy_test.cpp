@@ -65,9 +65,11 @@ TEST(PaperTest2, RigidSailConvergesWithinTenSteps) {
   const StepResult& last = h.steps.back();
   std::printf("A3 rigid Test 2: within 1%% of step 40 from step %d (%.1f chords of wake)\n", settled,
               h.steps[size_t(settled - 1)].wake_length_chords);
-  std::printf("A3 rigid Test 2 converged: thrust %.1f N, side force %.1f N, CL %.4f, CDi %.4f, heel %.0f N m, "
-              "CE z %.2f m\n", last.total.thrust_N, last.total.side_force_N, last.total.CL, last.total.CD,
-              last.total.heeling_moment_Nm, last.total.centre_of_effort_gff_m.z());
+  std::printf(
+      "A3 rigid Test 2 converged: thrust %.1f N, side force %.1f N, CL %.4f, CDi %.4f, heel %.0f N m, "
+      "CE z %.2f m\n",
+      last.total.thrust_N, last.total.side_force_N, last.total.CL, last.total.CD,
+      last.total.heeling_moment_Nm, last.total.centre_of_effort_gff_m.z());
   EXPECT_LE(settled, 10) << "paper: converged within the first 10 steps";
   EXPECT_LT(std::abs(h.steps[38].total.CL - last.total.CL), 1e-4 * last.total.CL) << "settled by step 40";
   EXPECT_GT(last.total.thrust_N, 0.0);
@@ -80,7 +82,8 @@ TEST(TwoSails, JibWakePassesTheMainWithoutBlowingUp) {
   Options o;
   o.max_steps = 80;
   o.wake_row_chords = 0.5;  // finer rows: the jib wake is resolved along the main
-  const History h = run_all({{"jib", test::overlapping_jib_grid()}, {"main", test::paper_test2_grid()}}, flow, o);
+  const History h =
+      run_all({{"jib", test::overlapping_jib_grid()}, {"main", test::paper_test2_grid()}}, flow, o);
   ASSERT_EQ(h.summary.termination, TerminationType::kStepLimit) << h.summary.message;
   double vmax = 0.0;
   for (const StepResult& r : h.steps) {
@@ -97,9 +100,10 @@ TEST(TwoSails, JibWakePassesTheMainWithoutBlowingUp) {
   }
   const Loads& j = h.steps.back().sail_loads[0];
   const Loads& m = h.steps.back().sail_loads[1];
-  std::printf("two sails, step 80: jib CL %.3f, main CL %.3f, total thrust %.0f N side %.0f N, max wake speed "
-              "%.1f m/s (V_A 10), jib wake reaches x = %.1f m\n", j.CL, m.CL, h.steps.back().total.thrust_N,
-              h.steps.back().total.side_force_N, vmax, x_far);
+  std::printf(
+      "two sails, step 80: jib CL %.3f, main CL %.3f, total thrust %.0f N side %.0f N, max wake speed "
+      "%.1f m/s (V_A 10), jib wake reaches x = %.1f m\n",
+      j.CL, m.CL, h.steps.back().total.thrust_N, h.steps.back().total.side_force_N, vmax, x_far);
   EXPECT_GT(x_far, 10.0);
   // Bounded: with the off-body and growing wake cores no wake point moves faster than
   // 3 V_A (the highest seen is ~1.5 V_A, in the rolled-up far wake).
@@ -114,8 +118,8 @@ double elliptic_cl_alpha(double ar, int nc, int ns, double* e, double* e_trefftz
   const wind::UniformApparentWind flow(0.0, 1.0);
   Options o;
   o.max_steps = 30;
-  o.wake_row_chords = 2.0;           // 60 mean chords: the starting vortex is > 7 spans away
-  o.freeze_wake_after_steps = 0;     // planar wake: lifting-surface theory's assumption
+  o.wake_row_chords = 2.0;        // 60 mean chords: the starting vortex is > 7 spans away
+  o.freeze_wake_after_steps = 0;  // planar wake: lifting-surface theory's assumption
   const History h = run_all({{"wing", test::elliptic_half_wing(nc, ns, ar, 4.0)}}, flow, o);
   const Loads& l = h.steps.back().total;
   *e = l.CL * l.CL / (M_PI * ar * l.CD);
@@ -129,12 +133,14 @@ TEST(EllipticB2, LiftSlopeBelowLiftingLineAndSpanEfficiency) {
   double previous_gap = 1.0;
   for (int a = 0; a < 3; ++a) {
     double e1, e2, e3, t1, t2, t3;
-    const double c1 = elliptic_cl_alpha(ars[a], 6, 24, &e1, &t1), c2 = elliptic_cl_alpha(ars[a], 12, 48, &e2, &t2),
+    const double c1 = elliptic_cl_alpha(ars[a], 6, 24, &e1, &t1),
+                 c2 = elliptic_cl_alpha(ars[a], 12, 48, &e2, &t2),
                  c3 = elliptic_cl_alpha(ars[a], 16, 64, &e3, &t3);
     const double gap = 1.0 - c3 / ll[a];
-    std::printf("B2 AR %.0f: CL_alpha %.4f / %.4f / %.4f (6x24, 12x48, 16x64; lifting line %.4f, %.1f%% below); "
-                "e Trefftz %.4f / %.4f / %.4f; e near-field KJ %.4f / %.4f / %.4f\n", ars[a], c1, c2, c3, ll[a],
-                100 * gap, t1, t2, t3, e1, e2, e3);
+    std::printf(
+        "B2 AR %.0f: CL_alpha %.4f / %.4f / %.4f (6x24, 12x48, 16x64; lifting line %.4f, %.1f%% below); "
+        "e Trefftz %.4f / %.4f / %.4f; e near-field KJ %.4f / %.4f / %.4f\n",
+        ars[a], c1, c2, c3, ll[a], 100 * gap, t1, t2, t3, e1, e2, e3);
     EXPECT_LT(c3, ll[a]) << "lifting line is an upper bound";
     EXPECT_LT(std::abs(c3 - c2), std::abs(c2 - c1)) << "converging with the grid";
     EXPECT_LT(gap, previous_gap) << "approaches lifting line as AR grows";
@@ -199,14 +205,16 @@ TEST(StripConsistency, HighAspectRatioRootStripApproachesTheStrip) {
   const SailSnapshot& s = h.steps.back().sails[0];
   const double width = (s.panel_centre_gff_m[size_t(s.panels_i)].z() - s.panel_centre_gff_m[0].z());
   (void)width;
-  const Strip2dResult strip = solve_strip_2d(test::section_line(20, [](double x) { return test::circular_arc_y(x, 0.1); }),
-                                             5.0, LatticeLayout::kQuarterChordShift);
+  const Strip2dResult strip =
+      solve_strip_2d(test::section_line(20, [](double x) { return test::circular_arc_y(x, 0.1); }), 5.0,
+                     LatticeLayout::kQuarterChordShift);
   // Root strip: KJ force per unit span / q c, from the strip's force and its width.
   const StructuredGrid g = test::rectangular_wing(20, 24, 1.0, 20.0, 5.0, 0.0, 0.1);
   const double dz = g.at(0, 1).z() - g.at(0, 0).z();
   const double cl_root = s.strip_force_gff_N[0].y() / (0.5 * 1.225 * 1.0 * 1.0 * dz);
-  std::printf("strip consistency: 3-D root strip Cl %.4f, 2-D strip %.4f (ratio %.4f; AR 40 wing on the mirror)\n",
-              cl_root, strip.Cl, cl_root / strip.Cl);
+  std::printf(
+      "strip consistency: 3-D root strip Cl %.4f, 2-D strip %.4f (ratio %.4f; AR 40 wing on the mirror)\n",
+      cl_root, strip.Cl, cl_root / strip.Cl);
   // Downwash at the root of an AR-80 (mirrored) rectangular wing: 2-4% lift loss.
   EXPECT_GT(cl_root / strip.Cl, 0.95);
   EXPECT_LT(cl_root / strip.Cl, 1.0);

@@ -41,12 +41,13 @@ TEST(MirrorB3, FootOnThePlaneEqualsTheDoubledWing) {
     EXPECT_NEAR(a.total.CL, b.total.CL, 1e-6 * std::abs(b.total.CL)) << "step " << a.step;
     EXPECT_NEAR(a.total.CD, b.total.CD, 1e-6 * std::abs(b.total.CD)) << "step " << a.step;
     if (k == 11) {
-      std::printf("B3 step 12: mirror CL %.8f CD %.8f, doubled wing CL %.8f CD %.8f\n", a.total.CL, a.total.CD,
-                  b.total.CL, b.total.CD);
+      std::printf("B3 step 12: mirror CL %.8f CD %.8f, doubled wing CL %.8f CD %.8f\n", a.total.CL,
+                  a.total.CD, b.total.CL, b.total.CD);
       const auto& sa = a.sails[0].strip_force_gff_N;
       const auto& sb = b.sails[0].strip_force_gff_N;
       for (size_t j = 0; j < sa.size(); ++j)  // span loading of the upper half of the doubled wing
-        EXPECT_NEAR(sa[j].y(), sb[j + sa.size()].y(), 1e-6 * std::abs(sb[j + sa.size()].y())) << "strip " << j;
+        EXPECT_NEAR(sa[j].y(), sb[j + sa.size()].y(), 1e-6 * std::abs(sb[j + sa.size()].y()))
+            << "strip " << j;
     }
   }
 }
@@ -86,16 +87,18 @@ std::vector<double> lift_history(double row_chords, int steps) {
 TEST(ImpulsiveStart, NoOvershootAfterTheAddedMassSpike) {
   const std::vector<double> cl = lift_history(1.0, 40);
   const double final_cl = cl.back();
-  std::printf("impulsive start: CL step 1 %.4f (spike), 2 %.4f, 5 %.4f, 10 %.4f, 40 %.4f\n", cl[0], cl[1], cl[4],
-              cl[9], final_cl);
+  std::printf("impulsive start: CL step 1 %.4f (spike), 2 %.4f, 5 %.4f, 10 %.4f, 40 %.4f\n", cl[0], cl[1],
+              cl[4], cl[9], final_cl);
   EXPECT_GT(cl[0], final_cl) << "dGamma/dt term: the first step carries the added-mass spike";
-  for (size_t k = 1; k < cl.size(); ++k) EXPECT_LT(cl[k], 1.01 * final_cl) << "step " << k + 1;  // issue 3: 1%
+  for (size_t k = 1; k < cl.size(); ++k)
+    EXPECT_LT(cl[k], 1.01 * final_cl) << "step " << k + 1;  // issue 3: 1%
   EXPECT_LT(std::abs(cl[38] - final_cl), 1e-4 * final_cl) << "settled";
 }
 
 TEST(ImpulsiveStart, SteadyLiftChangesLessThanOnePercentOverFourTimesTheTimeStep) {
   // 0.5, 1 (default) and 2 chords per step, each run 40 chords of wake.
-  const double a = lift_history(0.5, 80).back(), b = lift_history(1.0, 40).back(), c = lift_history(2.0, 20).back();
+  const double a = lift_history(0.5, 80).back(), b = lift_history(1.0, 40).back(),
+               c = lift_history(2.0, 20).back();
   std::printf("steady CL vs time step: 0.5 c %.5f, 1 c %.5f, 2 c %.5f\n", a, b, c);
   const double lo = std::min({a, b, c}), hi = std::max({a, b, c});
   EXPECT_LT((hi - lo) / b, 0.01);  // issue 3 acceptance: < 1% over a 4x range

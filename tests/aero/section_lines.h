@@ -20,18 +20,20 @@ inline double circular_arc_y(double x, double f) {
 inline double naca_a_y(double x, double a, double cli) {
   const auto xlnx = [](double t) { return t > 0.0 ? t * t * std::log(t) : 0.0; };
   const double g = -1.0 / (1.0 - a) * (a * a * (0.5 * std::log(a) - 0.25) + 0.25);
-  const double h = 1.0 / (1.0 - a) * (0.5 * (1.0 - a) * (1.0 - a) * std::log(1.0 - a) - 0.25 * (1.0 - a) * (1.0 - a)) + g;
+  const double h =
+      1.0 / (1.0 - a) * (0.5 * (1.0 - a) * (1.0 - a) * std::log(1.0 - a) - 0.25 * (1.0 - a) * (1.0 - a)) + g;
   const double am = std::abs(a - x), om = 1.0 - x;
-  const double bracket = 1.0 / (1.0 - a) *
-                             (0.5 * xlnx(am) - 0.5 * xlnx(om) + 0.25 * om * om - 0.25 * (a - x) * (a - x)) -
-                         (x > 0.0 ? x * std::log(x) : 0.0) + g - h * x;
+  const double bracket =
+      1.0 / (1.0 - a) * (0.5 * xlnx(am) - 0.5 * xlnx(om) + 0.25 * om * om - 0.25 * (a - x) * (a - x)) -
+      (x > 0.0 ? x * std::log(x) : 0.0) + g - h * x;
   return cli / (2.0 * M_PI * (a + 1.0)) * bracket;
 }
 
 /// Ideal angle of attack [rad] of the a-series mean line (Abbott & von Doenhoff eq. 4.27).
 inline double naca_a_ideal_alpha(double a, double cli) {
   const double g = -1.0 / (1.0 - a) * (a * a * (0.5 * std::log(a) - 0.25) + 0.25);
-  const double h = 1.0 / (1.0 - a) * (0.5 * (1.0 - a) * (1.0 - a) * std::log(1.0 - a) - 0.25 * (1.0 - a) * (1.0 - a)) + g;
+  const double h =
+      1.0 / (1.0 - a) * (0.5 * (1.0 - a) * (1.0 - a) * std::log(1.0 - a) - 0.25 * (1.0 - a) * (1.0 - a)) + g;
   return -cli * h / (2.0 * M_PI * (a + 1.0));  // h < 0: alpha_i > 0
 }
 

@@ -41,28 +41,40 @@ TEST(AeroApi, OptionsNameFieldValueAndLimit) {
   o.max_wake_rows = 0;
   const std::string m = o.validate().message();
   EXPECT_NE(m.find("aero.wake_row_chords = 0, violated constraint: 0.01 <= aero.wake_row_chords <= 5"),
-            std::string::npos) << m;
+            std::string::npos)
+      << m;
   EXPECT_NE(m.find("aero.max_wake_rows = 0"), std::string::npos) << m;
   EXPECT_TRUE(Options{}.validate().ok()) << Options{}.validate().message();
-  EXPECT_NE(validation_message([&] { UnsteadySolver({{"s", small_sail()}}, kWind, o); }).find("wake_row_chords"),
+  EXPECT_NE(validation_message([&] {
+              UnsteadySolver({{"s", small_sail()}}, kWind, o);
+            }).find("wake_row_chords"),
             std::string::npos);
 }
 
 TEST(AeroApi, BadGridsAndPanelValuesAreRejectedWithTheirField) {
   StructuredGrid thin(1, 5);
-  EXPECT_NE(validation_message([&] { UnsteadySolver({{"jib", thin}}, kWind, Options{}); }).find("(jib).grid: ni = 1"),
+  EXPECT_NE(validation_message([&] {
+              UnsteadySolver({{"jib", thin}}, kWind, Options{});
+            }).find("(jib).grid: ni = 1"),
             std::string::npos);
   StructuredGrid bad = small_sail();
   bad.at(3, 2).x() = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_NE(validation_message([&] { UnsteadySolver({{"main", bad}}, kWind, Options{}); }).find("is not finite"),
+  EXPECT_NE(validation_message([&] {
+              UnsteadySolver({{"main", bad}}, kWind, Options{});
+            }).find("is not finite"),
             std::string::npos);
   UnsteadySolver s({{"main", small_sail()}}, kWind, Options{});
-  EXPECT_NE(validation_message([&] { s.set_geometry({StructuredGrid(5, 5)}); }).find("violated constraint: == 9 x 7"),
+  EXPECT_NE(validation_message([&] {
+              s.set_geometry({StructuredGrid(5, 5)});
+            }).find("violated constraint: == 9 x 7"),
             std::string::npos);
-  EXPECT_NE(validation_message([&] { s.set_transpiration(0, std::vector<double>(3, 0.0)); }).find("== panel count 48"),
+  EXPECT_NE(validation_message([&] {
+              s.set_transpiration(0, std::vector<double>(3, 0.0));
+            }).find("== panel count 48"),
             std::string::npos);
-  EXPECT_NE(validation_message([&] { s.set_source_strength(2, {}); }).find("aero.set_source_strength.sail = 2"),
-            std::string::npos);
+  EXPECT_NE(
+      validation_message([&] { s.set_source_strength(2, {}); }).find("aero.set_source_strength.sail = 2"),
+      std::string::npos);
 }
 
 TEST(AeroApi, TerminationReasons) {
@@ -85,7 +97,8 @@ TEST(AeroApi, TerminationReasons) {
   }
   {
     UnsteadySolver s({{"main", small_sail()}}, kWind, o);
-    const RunSummary r = s.run([](const StepResult& x) { return x.step == 3 ? CallbackResult::kAbort : CallbackResult::kContinue; });
+    const RunSummary r = s.run(
+        [](const StepResult& x) { return x.step == 3 ? CallbackResult::kAbort : CallbackResult::kContinue; });
     EXPECT_EQ(r.termination, TerminationType::kAborted);
     EXPECT_EQ(r.steps, 3);
   }
@@ -103,12 +116,16 @@ TEST(AeroApi, TerminationReasons) {
 
 class NanWind final : public wind::OnsetFlow {
  public:
-  Vec3 apparent_velocity_gff_mps(double) const override { return Vec3::Constant(std::numeric_limits<double>::quiet_NaN()); }
+  Vec3 apparent_velocity_gff_mps(double) const override {
+    return Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+  }
 };
 
 TEST(AeroApi, NonFiniteOnsetIsReportedNotPropagated) {
   NanWind nan;
-  EXPECT_NE(validation_message([&] { UnsteadySolver({{"main", small_sail()}}, nan, Options{}); }).find("reference speed"),
+  EXPECT_NE(validation_message([&] {
+              UnsteadySolver({{"main", small_sail()}}, nan, Options{});
+            }).find("reference speed"),
             std::string::npos);
   Options o;
   o.reference_speed_mps = 10.0;

@@ -27,8 +27,8 @@ struct ArcCase {
 TEST(StripA1, CircularArcTenPercentAtFiveDegreesShiftedLattice) {
   for (int n : {20, 30, 40}) {
     const Strip2dResult r = solve_strip_2d(arc(n, 0.1), 5.0, LatticeLayout::kQuarterChordShift);
-    std::printf("A1 f/c 0.1 alpha 5 n %d: Cl %.5f (exact 1.79947), Cm_LE %.5f (exact -0.76777), Cd %.1e\n", n, r.Cl,
-                r.Cm_le, r.Cd);
+    std::printf("A1 f/c 0.1 alpha 5 n %d: Cl %.5f (exact 1.79947), Cm_LE %.5f (exact -0.76777), Cd %.1e\n", n,
+                r.Cl, r.Cm_le, r.Cd);
     EXPECT_NEAR(r.Cl, 1.79947, 1e-3 * 1.79947) << "n = " << n;
     EXPECT_NEAR(r.Cm_le, -0.76777, 5e-3 * 0.76777) << "n = " << n;
     // Kutta-Joukowski with the velocity of all other vortices: the mutual forces cancel
@@ -38,8 +38,10 @@ TEST(StripA1, CircularArcTenPercentAtFiveDegreesShiftedLattice) {
 }
 
 TEST(StripA1, OtherIncidencesAndCamber) {
-  const ArcCase cases[] = {{0.1, 0.0, 1.25664, -0.62832}, {0.1, 2.0, 1.47515, -0.68491},
-                           {0.1, 8.0, 2.11886, -0.84738}, {0.1, 10.0, 2.32861, -0.89821},
+  const ArcCase cases[] = {{0.1, 0.0, 1.25664, -0.62832},
+                           {0.1, 2.0, 1.47515, -0.68491},
+                           {0.1, 8.0, 2.11886, -0.84738},
+                           {0.1, 10.0, 2.32861, -0.89821},
                            {0.05, 5.0, 1.17354, -0.45071}};
   for (const ArcCase& c : cases) {
     const Strip2dResult r = solve_strip_2d(arc(30, c.f), c.alpha_deg, LatticeLayout::kQuarterChordShift);
@@ -69,7 +71,8 @@ TEST(StripA1, UnshiftedLayoutHasFirstOrderLiftDeficit) {
   for (int n : {20, 40, 80}) {
     const Strip2dResult r = solve_strip_2d(arc(n, 0.1), 5.0, LatticeLayout::kUnshifted);
     const double deficit = r.Cl - 1.79947;
-    std::printf("unshifted n %d: Cl %.5f, deficit %.5f (-4 pi f / n = %.5f)\n", n, r.Cl, deficit, -4 * M_PI * 0.1 / n);
+    std::printf("unshifted n %d: Cl %.5f, deficit %.5f (-4 pi f / n = %.5f)\n", n, r.Cl, deficit,
+                -4 * M_PI * 0.1 / n);
     // Within 5% of the first-order estimate (its next term is O(1/n^2)).
     EXPECT_NEAR(deficit, -4.0 * M_PI * 0.1 / n, 0.05 * 4.0 * M_PI * 0.1 / n) << "n = " << n;
     // Halves as n doubles (first order): ratio 2 within 5%.
@@ -86,8 +89,8 @@ TEST(StripB1, NacaA08AtIdealAngle) {
   const double cli = 1.0, a = 0.8;
   EXPECT_NEAR(test::naca_a_ideal_alpha(a, cli) * 180.0 / M_PI, 1.5396, 1e-4);  // validation B1
   const auto line = test::section_line(40, [&](double x) { return test::naca_a_y(x, a, cli); });
-  const Strip2dResult r =
-      solve_strip_2d(line, test::naca_a_ideal_alpha(a, cli) * 180.0 / M_PI, LatticeLayout::kQuarterChordShift);
+  const Strip2dResult r = solve_strip_2d(line, test::naca_a_ideal_alpha(a, cli) * 180.0 / M_PI,
+                                         LatticeLayout::kQuarterChordShift);
   std::printf("B1 a=0.8 at ideal alpha: Cl %.4f (design %.3f)\n", r.Cl, cli);
   // Thin-aerofoil theory is linear; the lattice applies the exact (curved) boundary
   // condition and samples the log-singular slope at x = a: 1% covers both at n = 40.

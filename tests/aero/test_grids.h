@@ -16,14 +16,16 @@ namespace telltale::aero::test {
 inline constexpr double kDeg = M_PI / 180.0;
 
 /// Full-cosine spanwise values t_k = (1 - cos(pi k / n)) / 2 (method.md §2 aero grid).
-inline double full_cosine(int k, int n) { return 0.5 * (1.0 - std::cos(M_PI * k / n)); }
+inline double full_cosine(int k, int n) {
+  return 0.5 * (1.0 - std::cos(M_PI * k / n));
+}
 
 struct SailShape {
   int n_chord = 30, n_span = 10;
   double z_foot_m = 0.0, span_m = 10.0;
-  double theta_deg = 0.0;                         ///< chord direction from +X
-  Vec3 tack_gff_m = Vec3::Zero();                 ///< luff at the foot
-  std::function<double(double)> chord_m;          ///< chord(v), v in [0, 1] foot -> head
+  double theta_deg = 0.0;                 ///< chord direction from +X
+  Vec3 tack_gff_m = Vec3::Zero();         ///< luff at the foot
+  std::function<double(double)> chord_m;  ///< chord(v), v in [0, 1] foot -> head
   std::function<double(double)> le_offset_m = [](double) { return 0.0; };  ///< along d
   std::function<double(double)> camber = [](double) { return 0.0; };       ///< y/c(x/c)
   bool cosine_span = true;
@@ -110,7 +112,7 @@ inline StructuredGrid overlapping_jib_grid(int n_chord = 20, int n_span = 8) {
   s.span_m = 8.0;
   s.theta_deg = 14.0;
   s.chord_m = [](double v) { return 5.8 - 5.0 * v; };  // clew 1.1 m aft of the main's tack
-  s.le_offset_m = [](double v) { return 3.5 * v; };      // raked forestay
+  s.le_offset_m = [](double v) { return 3.5 * v; };    // raked forestay
   s.camber = [](double x) { return naca_a_y(x, 0.8, 1.2); };
   return make_sail(s);
 }

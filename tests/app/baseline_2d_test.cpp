@@ -103,7 +103,8 @@ TEST(Baseline2d, FibreEditor) {
   string.count = 8;
   string.strength_N_each = 4e4;
   s.fibre_layouts.push_back(string);
-  s.membrane.fibres.push_back({{structure::Vec2(0.1, 0.15), structure::Vec2(0.5, 0.5), structure::Vec2(0.9, 0.55)}, {}, 2.5e4});
+  s.membrane.fibres.push_back(
+      {{structure::Vec2(0.1, 0.15), structure::Vec2(0.5, 0.5), structure::Vec2(0.9, 0.55)}, {}, 2.5e4});
   doc.reset(p);
   FibreEditor w(&doc);
   w.select_row(1);
@@ -119,7 +120,8 @@ TEST(Baseline2d, ForceHistoryPlot) {
     r.step = k;
     r.total.thrust_N = 120.0 * (1.0 - std::exp(-k / 5.0));
     r.total.side_force_N = 340.0 * (1.0 - std::exp(-k / 4.0));
-    r.total.heeling_moment_Nm = 1500.0 * (1.0 - std::exp(-k / 8.0));  // slower: its curve is not hidden under the side force's
+    r.total.heeling_moment_Nm =
+        1500.0 * (1.0 - std::exp(-k / 8.0));  // slower: its curve is not hidden under the side force's
     history.push_back(r);
   }
   ForceHistoryPlot w;

@@ -18,11 +18,14 @@ namespace {
 
 using test::qt_app;
 
-double sheeting(const Document& d) { return d.project().analysis.sails[0].plan.sheeting_angle_deg; }
+double sheeting(const Document& d) {
+  return d.project().analysis.sails[0].plan.sheeting_angle_deg;
+}
 
 bool set_sheeting(Document& d, double deg, const QString& key = {}, QString* error = nullptr) {
-  return d.edit(QStringLiteral("Sheeting"), [deg](io::Project& p) { p.analysis.sails[0].plan.sheeting_angle_deg = deg; },
-                key, error);
+  return d.edit(
+      QStringLiteral("Sheeting"),
+      [deg](io::Project& p) { p.analysis.sails[0].plan.sheeting_angle_deg = deg; }, key, error);
 }
 
 TEST(DocumentTest, OpensAProjectFileAndListsItInRecentFiles) {
@@ -36,7 +39,8 @@ TEST(DocumentTest, OpensAProjectFileAndListsItInRecentFiles) {
   QSignalSpy changed(&doc, &Document::project_changed);
   QString error;
   ASSERT_TRUE(doc.open(path, &error)) << error.toStdString();
-  EXPECT_DOUBLE_EQ(doc.project().analysis.sails[0].plan.foot_chord_m, 6.25);  // exact: written and read as text
+  EXPECT_DOUBLE_EQ(doc.project().analysis.sails[0].plan.foot_chord_m,
+                   6.25);  // exact: written and read as text
   EXPECT_FALSE(doc.is_dirty());
   EXPECT_EQ(doc.file_path(), QFileInfo(path).absoluteFilePath());
   EXPECT_EQ(changed.count(), 1);
@@ -87,7 +91,9 @@ TEST(DocumentTest, SavingKeepsTheUndoHistory) {
   doc.undo_stack()->undo();  // past the save
   EXPECT_TRUE(doc.is_dirty());
   EXPECT_DOUBLE_EQ(sheeting(doc), 13.5);
-  EXPECT_DOUBLE_EQ(io::load_project(doc.file_path().toStdString()).project.analysis.sails[0].plan.sheeting_angle_deg, 20.0);
+  EXPECT_DOUBLE_EQ(
+      io::load_project(doc.file_path().toStdString()).project.analysis.sails[0].plan.sheeting_angle_deg,
+      20.0);
 }
 
 TEST(DocumentTest, AnOutOfRangeValueIsRefusedWithTheLimit) {
@@ -117,7 +123,8 @@ TEST(DocumentTest, ACorruptFileLeavesTheCurrentDocumentUntouched) {
   test::write_text(truncated, "{\n  \"format\": \"telltale-project\",\n  \"version\": 2,\n  \"sails\": [\n");
   QString error;
   EXPECT_FALSE(doc.open(truncated, &error));
-  EXPECT_TRUE(error.contains(QStringLiteral("truncated.json:5:"))) << error.toStdString();  // line 5: end of file
+  EXPECT_TRUE(error.contains(QStringLiteral("truncated.json:5:")))
+      << error.toStdString();  // line 5: end of file
 
   auto json = io::project_to_json(default_project());
   json["sails"][0]["plan"]["foot_chord_m"] = -2.0;
@@ -152,7 +159,8 @@ QString crash_with_unsaved_sheeting(const QTemporaryDir& dir, double deg) {
   EXPECT_TRUE(QFile::rename(copy + QStringLiteral(".kept"), copy));
   QFile file(path);
   EXPECT_TRUE(file.open(QIODevice::ReadWrite));
-  EXPECT_TRUE(file.setFileTime(QDateTime::currentDateTime().addSecs(-120), QFileDevice::FileModificationTime));
+  EXPECT_TRUE(
+      file.setFileTime(QDateTime::currentDateTime().addSecs(-120), QFileDevice::FileModificationTime));
   return path;
 }
 
@@ -196,7 +204,8 @@ TEST(DocumentTest, NoPromptWhenTheFileIsNewerThanTheAutosave) {
   const QString path = crash_with_unsaved_sheeting(dir, 19.0);
   QFile copy(path + QStringLiteral(".autosave"));
   ASSERT_TRUE(copy.open(QIODevice::ReadWrite));
-  ASSERT_TRUE(copy.setFileTime(QDateTime::currentDateTime().addSecs(-600), QFileDevice::FileModificationTime));
+  ASSERT_TRUE(
+      copy.setFileTime(QDateTime::currentDateTime().addSecs(-600), QFileDevice::FileModificationTime));
   Document doc;
   int asked = 0;
   doc.set_recovery_prompt([&](const QString&, const QString&) { return ++asked, true; });
@@ -218,8 +227,9 @@ TEST(DocumentTest, AutosaveOnlyWritesUnsavedChanges) {
   doc.autosaver().save_now();
   ASSERT_TRUE(doc.autosaver().wait(10000));
   ASSERT_TRUE(written.wait(5000) || written.count() == 1);
-  EXPECT_DOUBLE_EQ(io::load_project(doc.autosave_path().toStdString()).project.analysis.sails[0].plan.sheeting_angle_deg,
-                   15.0);
+  EXPECT_DOUBLE_EQ(
+      io::load_project(doc.autosave_path().toStdString()).project.analysis.sails[0].plan.sheeting_angle_deg,
+      15.0);
   ASSERT_TRUE(doc.save());
   EXPECT_FALSE(QFile::exists(doc.autosave_path()));  // a save makes the copy obsolete
 }

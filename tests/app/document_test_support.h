@@ -37,7 +37,8 @@ inline void write_text(const QString& path, const std::string& text) {
 }
 
 /// A valid project file: the default project, saved by the io layer.
-inline QString write_default_project(const QTemporaryDir& dir, const QString& name = QStringLiteral("rig.json")) {
+inline QString write_default_project(const QTemporaryDir& dir,
+                                     const QString& name = QStringLiteral("rig.json")) {
   const QString path = dir.filePath(name);
   io::save_project(path.toStdString(), default_project());
   return path;

@@ -58,7 +58,8 @@ TEST(EditorsTest, APropertyEditThroughTheKeyboardIsUndoable) {
   PropertyEditor props(&doc);
   props.set_item({ItemRef::Kind::kSail, 0});
   props.show();
-  auto* sheet = qobject_cast<QDoubleSpinBox*>(props.editor_for(QStringLiteral("sails[0].plan.sheeting_angle_deg")));
+  auto* sheet =
+      qobject_cast<QDoubleSpinBox*>(props.editor_for(QStringLiteral("sails[0].plan.sheeting_angle_deg")));
   ASSERT_NE(sheet, nullptr);
   EXPECT_EQ(sheet->suffix(), QStringLiteral(" deg"));
   type_into(sheet, QStringLiteral("15.5"));
@@ -80,7 +81,8 @@ TEST(EditorsTest, AnOutOfRangeValueTypedInIsRefusedWithTheLimitShown) {
   ASSERT_NE(foot, nullptr);
   type_into(foot, QStringLiteral("-3"));
   EXPECT_TRUE(props.message().contains(QStringLiteral("foot_chord_m"))) << props.message().toStdString();
-  EXPECT_TRUE(props.message().contains(QStringLiteral("0.01 m <= "))) << props.message().toStdString();  // sail.h limit
+  EXPECT_TRUE(props.message().contains(QStringLiteral("0.01 m <= ")))
+      << props.message().toStdString();  // sail.h limit
   EXPECT_DOUBLE_EQ(foot->value(), 5.0);  // put back
   EXPECT_DOUBLE_EQ(doc.project().analysis.sails[0].plan.foot_chord_m, 5.0);
   EXPECT_EQ(doc.undo_stack()->count(), 0);
@@ -98,7 +100,8 @@ TEST(EditorsTest, SpeedsAreShownInTheChosenUnitAndStoredInSi) {
   EXPECT_EQ(tws->suffix(), QStringLiteral(" kn"));
   EXPECT_NEAR(tws->value(), 6.0 * 3600.0 / 1852.0, 1e-3);  // 6 m/s default; spin box shows 3 decimals
   type_into(tws, QStringLiteral("10"));
-  EXPECT_NEAR(doc.project().analysis.wind.true_wind_speed_mps, 10.0 * 1852.0 / 3600.0, 1e-12);  // exact kn definition
+  EXPECT_NEAR(doc.project().analysis.wind.true_wind_speed_mps, 10.0 * 1852.0 / 3600.0,
+              1e-12);  // exact kn definition
 }
 
 TEST(EditorsTest, DraggingTheClewChangesTheFootChordInOneUndoStep) {

@@ -31,11 +31,12 @@ class EventProfile : public QObject {
 
   void print(int rows = 12) const {
     std::vector<std::pair<std::string, Cost>> v(costs_.begin(), costs_.end());
-    std::sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.second.total_ms > b.second.total_ms; });
+    std::sort(v.begin(), v.end(),
+              [](const auto& a, const auto& b) { return a.second.total_ms > b.second.total_ms; });
     std::fprintf(stderr, "GUI thread by event (receiver, type): count, total ms, max ms\n");
     for (int k = 0; k < rows && k < static_cast<int>(v.size()); ++k) {
-      std::fprintf(stderr, "  %-48s %6d %9.1f %8.1f\n", v[k].first.c_str(), v[k].second.count, v[k].second.total_ms,
-                   v[k].second.max_ms);
+      std::fprintf(stderr, "  %-48s %6d %9.1f %8.1f\n", v[k].first.c_str(), v[k].second.count,
+                   v[k].second.total_ms, v[k].second.max_ms);
     }
   }
 
@@ -56,7 +57,8 @@ class EventProfile : public QObject {
   void close() {
     if (!clock_.isValid()) return;
     const double ms = clock_.nsecsElapsed() * 1e-6;
-    if (trace_ && ms >= 1.0) std::fprintf(stderr, "%10.1f ms  %-48s %7.1f ms\n", since_.nsecsElapsed() * 1e-6, current_.c_str(), ms);
+    if (trace_ && ms >= 1.0)
+      std::fprintf(stderr, "%10.1f ms  %-48s %7.1f ms\n", since_.nsecsElapsed() * 1e-6, current_.c_str(), ms);
     Cost& c = costs_[current_];
     ++c.count;
     c.total_ms += ms;

@@ -19,9 +19,11 @@ namespace {
 
 viz::Image to_image(const QImage& frame) {
   const QImage rgb = frame.convertToFormat(QImage::Format_RGB888);
-  viz::Image img{rgb.width(), rgb.height(), std::vector<std::uint8_t>(static_cast<size_t>(3 * rgb.width() * rgb.height()))};
+  viz::Image img{rgb.width(), rgb.height(),
+                 std::vector<std::uint8_t>(static_cast<size_t>(3 * rgb.width() * rgb.height()))};
   for (int y = 0; y < rgb.height(); ++y) {
-    std::copy_n(rgb.constScanLine(y), 3 * rgb.width(), img.rgb.data() + static_cast<size_t>(3 * rgb.width() * y));
+    std::copy_n(rgb.constScanLine(y), 3 * rgb.width(),
+                img.rgb.data() + static_cast<size_t>(3 * rgb.width() * y));
   }
   return img;
 }

@@ -61,7 +61,8 @@ TEST(PlotsTest, ForceHistoryExportsOneRowPerStep) {
   const QStringList last = lines[4].split(QLatin1Char(','));
   EXPECT_EQ(last[0].toInt(), run.history.back().step);
   // csv_writer.h: 10 significant digits
-  EXPECT_NEAR(last[3].toDouble(), run.history.back().total.side_force_N, 1e-9 * std::abs(run.history.back().total.side_force_N));
+  EXPECT_NEAR(last[3].toDouble(), run.history.back().total.side_force_N,
+              1e-9 * std::abs(run.history.back().total.side_force_N));
 }
 
 TEST(PlotsTest, CpPlotCutsTheStripNearestTheChosenHeight) {
@@ -73,7 +74,8 @@ TEST(PlotsTest, CpPlotCutsTheStripNearestTheChosenHeight) {
   const CpSection& s = cp.section();
   ASSERT_GE(s.strip, 0);
   EXPECT_EQ(s.x_over_c.size(), 30u);  // 30 chordwise panels (method.md §2 default)
-  EXPECT_NEAR(s.height_fraction, 0.5, 0.1);  // full-cosine span spacing of 10 strips: the nearest is within 0.1
+  EXPECT_NEAR(s.height_fraction, 0.5,
+              0.1);  // full-cosine span spacing of 10 strips: the nearest is within 0.1
   for (size_t i = 1; i < s.x_over_c.size(); ++i) EXPECT_GT(s.x_over_c[i], s.x_over_c[i - 1]);
   // A lifting sail: leeward suction below windward pressure at mid-chord (Cp_L < Cp_W).
   EXPECT_LT(s.cp_leeward[15], s.cp_windward[15]);

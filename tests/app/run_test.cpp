@@ -4,12 +4,12 @@
 // slider replays a kept step.
 #include <gtest/gtest.h>
 
+#include <QElapsedTimer>
+#include <QFile>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSlider>
-#include <QElapsedTimer>
-#include <QFile>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
@@ -87,8 +87,8 @@ TEST(RunInWindow, FramesArriveCancelStopsSliderReplays) {
   ASSERT_TRUE(frame1 != nullptr);
   EXPECT_EQ(w.scene().content().wakes[0].grid.nj, frame1->scene.wakes.at(0).grid.nj);
   EXPECT_LT(w.scene().content().wakes[0].grid.nj, last_rows);
-  std::cout << kept << " steps kept; wake rows at step 2: " << frame1->scene.wakes[0].grid.nj << ", at the last "
-            << last_rows << "\n";
+  std::cout << kept << " steps kept; wake rows at step 2: " << frame1->scene.wakes[0].grid.nj
+            << ", at the last " << last_rows << "\n";
 }
 
 // Issue 6 asks for the GUI to stay responsive during a run (target: event-loop delay
@@ -115,7 +115,8 @@ TEST(RunInWindow, WholeDefaultRunWithEventLoopDelayMeasured) {
     clock.restart();
   });
   const long painted_before = w.view()->frames_painted();
-  std::optional<telltale::test::EventProfile> events;  // TELLTALE_PROFILE_EVENTS=1: where the GUI thread's time goes
+  std::optional<telltale::test::EventProfile>
+      events;  // TELLTALE_PROFILE_EVENTS=1: where the GUI thread's time goes
   if (qEnvironmentVariableIsSet("TELLTALE_PROFILE_EVENTS")) events.emplace();
   ASSERT_TRUE(w.start_run());
   QElapsedTimer run_clock;
@@ -127,7 +128,8 @@ TEST(RunInWindow, WholeDefaultRunWithEventLoopDelayMeasured) {
   const double run_s = run_clock.nsecsElapsed() * 1e-9;
   if (events) events->print();
   const auto termination = finished.at(0).at(0).value<coupling::Termination>();
-  EXPECT_TRUE(termination == coupling::Termination::kConverged || termination == coupling::Termination::kStepLimit)
+  EXPECT_TRUE(termination == coupling::Termination::kConverged ||
+              termination == coupling::Termination::kStepLimit)
       << finished.at(0).at(1).toString().toStdString();
   EXPECT_EQ(run->frame_count(), run->records().size() > 0 ? static_cast<int>(run->records().size()) : -1);
   // The colour scale by default: the 2nd-98th percentiles of the step shown, said on the bar.
@@ -150,9 +152,9 @@ TEST(RunInWindow, WholeDefaultRunWithEventLoopDelayMeasured) {
   const auto late = std::count_if(delays_ms.begin(), delays_ms.end(), [](double d) { return d > 50.0; });
   std::cout << "run: " << run->frame_count() << " steps in " << run_s << " s, "
             << finished.at(0).at(1).toString().toStdString() << "\n3-D view painted "
-            << w.view()->frames_painted() - painted_before << " times\nevent-loop delay over " << delays_ms.size()
-            << " ticks of " << kPeriod_ms << " ms: median " << pct(0.5) << " ms, p95 " << pct(0.95) << " ms, max "
-            << delays_ms.back() << " ms; " << late << " ticks later than 50 ms\n";
+            << w.view()->frames_painted() - painted_before << " times\nevent-loop delay over "
+            << delays_ms.size() << " ticks of " << kPeriod_ms << " ms: median " << pct(0.5) << " ms, p95 "
+            << pct(0.95) << " ms, max " << delays_ms.back() << " ms; " << late << " ticks later than 50 ms\n";
 }
 
 TEST(RunInWindow, InvalidCaseIsRefusedWithTheReason) {

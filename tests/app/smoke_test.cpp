@@ -12,13 +12,15 @@
 namespace {
 
 TEST(AppSmoke, FirstFrameIsNotBlank) {
-  const std::filesystem::path png = std::filesystem::path(TELLTALE_BINARY_DIR) / "tests" / "app" / "smoke_first_frame.png";
+  const std::filesystem::path png =
+      std::filesystem::path(TELLTALE_BINARY_DIR) / "tests" / "app" / "smoke_first_frame.png";
   std::filesystem::create_directories(png.parent_path());
   std::filesystem::remove(png);
   QProcess app;
   app.setProcessChannelMode(QProcess::ForwardedChannels);
   app.start(QString::fromUtf8(TELLTALE_GUI_BINARY),
-            {QStringLiteral("--screenshot"), QString::fromStdString(png.string()), QStringLiteral("--quit-after-first-frame")});
+            {QStringLiteral("--screenshot"), QString::fromStdString(png.string()),
+             QStringLiteral("--quit-after-first-frame")});
   ASSERT_TRUE(app.waitForStarted()) << "could not start " << TELLTALE_GUI_BINARY;
   // -1: no test-side time limit (common.md); the app's own watchdog exits with 2 on a hang.
   ASSERT_TRUE(app.waitForFinished(-1));

@@ -20,7 +20,8 @@ using testing::run;
 
 fs::path scratch(const std::string& name) {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path d = fs::path(TELLTALE_BINARY_DIR) / "test-scratch" / "cli" / (std::string(info->name()) + "." + name);
+  const fs::path d =
+      fs::path(TELLTALE_BINARY_DIR) / "test-scratch" / "cli" / (std::string(info->name()) + "." + name);
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -56,13 +57,14 @@ TEST(Cli, HelpAndVersion) {
 TEST(Cli, Test1MembraneSectionIsASemicircleOfRadiusHalf) {
   const fs::path d = scratch("a2");
   std::string err;
-  ASSERT_EQ(run({"run", example("test1-membrane.json"), "--out", (d / "out").string(), "--sections", "0.5", "--quiet"},
+  ASSERT_EQ(run({"run", example("test1-membrane.json"), "--out", (d / "out").string(), "--sections", "0.5",
+                 "--quiet"},
                 d, &err),
             0)
       << err;
-  for (const char* f : {"summary.json", "history.csv", "sections.csv", "stripes.csv", "series.pvd", "flying_shape.obj",
-                        "flying_shape.stl", "flying_shape.vtp", "flying_shape.step", "flying_shape.iges",
-                        "flying_shape.step.names.json"})
+  for (const char* f : {"summary.json", "history.csv", "sections.csv", "stripes.csv", "series.pvd",
+                        "flying_shape.obj", "flying_shape.stl", "flying_shape.vtp", "flying_shape.step",
+                        "flying_shape.iges", "flying_shape.step.names.json"})
     EXPECT_TRUE(fs::exists(d / "out" / f)) << f;
   const auto rows = read_csv(d / "out" / "sections.csv");
   ASSERT_GT(rows.size(), 4u);
@@ -77,7 +79,8 @@ TEST(Cli, Test1MembraneSectionIsASemicircleOfRadiusHalf) {
     sy += pts.back().second;
     ++n;
   }
-  // Centre: midpoint of the fixed edges in x, found on the symmetry line; fit R by least squares in (xc, yc, R).
+  // Centre: midpoint of the fixed edges in x, found on the symmetry line; fit R by least squares in (xc, yc,
+  // R).
   double xc = sx / n, yc = sy / n, R = 0.5;
   for (int it = 0; it < 50; ++it) {  // Gauss-Newton on |p - c| - R
     double JtJ[3][3] = {}, Jtr[3] = {};
@@ -91,7 +94,8 @@ TEST(Cli, Test1MembraneSectionIsASemicircleOfRadiusHalf) {
     }
     // Solve the 3 x 3 normal equations by Cramer's rule.
     auto det = [](double m[3][3]) {
-      return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+      return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+             m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
              m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
     };
     const double D = det(JtJ);
@@ -117,7 +121,8 @@ TEST(Cli, UnwritableOutputDirectoryFailsBeforeTheRun) {
   const fs::path d = scratch("ro");
   io::write_file_atomic(d / "a_file", "x");
   std::string err;
-  const int status = run({"run", example("test2-trapezoid.json"), "--out", (d / "a_file" / "out").string()}, d, &err);
+  const int status =
+      run({"run", example("test2-trapezoid.json"), "--out", (d / "a_file" / "out").string()}, d, &err);
   EXPECT_NE(status, 0);
   EXPECT_NE(err.find("a_file/out"), std::string::npos) << err;
   EXPECT_EQ(err.find("step "), std::string::npos) << "a step ran before the failure: " << err;
@@ -142,17 +147,21 @@ TEST(Cli, OutOfRangeFieldIsNamedWithItsLimit) {
   io::write_file_atomic(d / "p.json", doc.dump(2));
   std::string err;
   EXPECT_EQ(run({"run", (d / "p.json").string(), "--out", (d / "out").string()}, d, &err), 2);
-  EXPECT_NE(err.find("sails[0].structure.poisson_ratio = 0.7, violated constraint: 0 <= sails[0].structure.poisson_ratio <= 0.49"),
-            std::string::npos) << err;
+  EXPECT_NE(err.find("sails[0].structure.poisson_ratio = 0.7, violated constraint: 0 <= "
+                     "sails[0].structure.poisson_ratio <= 0.49"),
+            std::string::npos)
+      << err;
 }
 
 // SIGINT: the run stops at the end of the current step; every file it wrote is complete.
 TEST(Cli, SigintLeavesCompleteFiles) {
   const fs::path d = scratch("int");
   const fs::path out = d / "out";
-  testing::Child c = testing::spawn({"run", example("test2-trapezoid.json"), "--out", out.string(), "--steps", "500"}, d);
+  testing::Child c =
+      testing::spawn({"run", example("test2-trapezoid.json"), "--out", out.string(), "--steps", "500"}, d);
   // Wait for a few written steps (the .pvd appears after the first complete .vtp set).
-  for (int k = 0; k < 6000 && !fs::exists(out / "series.pvd"); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  for (int k = 0; k < 6000 && !fs::exists(out / "series.pvd"); ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   ::kill(c.pid, SIGINT);
   EXPECT_EQ(c.wait(), 130) << c.stderr_text();
@@ -162,12 +171,14 @@ TEST(Cli, SigintLeavesCompleteFiles) {
   const int steps = summary["steps"].get<int>();
   EXPECT_GT(steps, 0);
   EXPECT_LT(steps, 500);
-  EXPECT_EQ(read_csv(out / "history.csv").size(), static_cast<size_t>(steps) + 1);  // header + one row per step
+  EXPECT_EQ(read_csv(out / "history.csv").size(),
+            static_cast<size_t>(steps) + 1);  // header + one row per step
   const std::string pvd = io::read_file(out / "series.pvd");
   EXPECT_NE(pvd.find("</VTKFile>"), std::string::npos);
   const std::regex file_re("file=\"([^\"]+)\"");
   int listed = 0;
-  for (auto it = std::sregex_iterator(pvd.begin(), pvd.end(), file_re); it != std::sregex_iterator(); ++it, ++listed) {
+  for (auto it = std::sregex_iterator(pvd.begin(), pvd.end(), file_re); it != std::sregex_iterator();
+       ++it, ++listed) {
     const std::string vtp = io::read_file(out / (*it)[1].str());
     EXPECT_NE(vtp.find("</VTKFile>"), std::string::npos) << (*it)[1].str() << " is incomplete";
   }

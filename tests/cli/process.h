@@ -48,8 +48,8 @@ inline Child spawn(const std::vector<std::string>& args, const std::filesystem::
   return c;
 }
 
-inline int run(const std::vector<std::string>& args, const std::filesystem::path& log_dir, std::string* err = nullptr,
-               std::string* out = nullptr) {
+inline int run(const std::vector<std::string>& args, const std::filesystem::path& log_dir,
+               std::string* err = nullptr, std::string* out = nullptr) {
   Child c = spawn(args, log_dir);
   const int status = c.wait();
   if (err) *err = c.stderr_text();

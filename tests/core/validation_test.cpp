@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "core/validation.h"
 #include <gtest/gtest.h>
 #include "core/types.h"
-#include "core/validation.h"
 
 using telltale::Validator;
 

@@ -22,7 +22,9 @@ TEST(FitCircle, RecoversATiltedArc) {
   EXPECT_LT(f.max_residual_m, 1e-12);
 }
 
-TEST(FitCircle, TooFewPointsIsAnError) { EXPECT_THROW(fit_circle({Vec3::Zero(), Vec3::UnitX()}), std::invalid_argument); }
+TEST(FitCircle, TooFewPointsIsAnError) {
+  EXPECT_THROW(fit_circle({Vec3::Zero(), Vec3::UnitX()}), std::invalid_argument);
+}
 
 RunSummary synthetic_history() {
   RunSummary s;
@@ -44,7 +46,7 @@ TEST(RelaxationEffect, ComparesTheLastRigidStepWithTheFinalStep) {
   EXPECT_EQ(e.reference_step, 3);
   EXPECT_NEAR(e.thrust_change_percent, 3.0, 1e-12);
   EXPECT_NEAR(e.side_change_percent, 10.0, 1e-12);
-  EXPECT_EQ(e.steps_to_converge_after_relaxation, 4);  // steps 4..7
+  EXPECT_EQ(e.steps_to_converge_after_relaxation, 4);     // steps 4..7
   EXPECT_NEAR(e.strain_overshoot_percent, 100.0, 1e-12);  // peak 0.02 against final 0.01
 }
 

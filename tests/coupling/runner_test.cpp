@@ -26,7 +26,8 @@ TEST(StructureOnly, Test1MembraneTakesTheSemicircle) {
   EXPECT_NEAR(fit.radius_m, 0.5, 0.002 * 0.5);
   // A polygon of equal cords under P: the nodes lie on one circle (validation A2 note).
   EXPECT_LT(fit.max_residual_m, 1e-3);
-  EXPECT_NEAR(snap.record.max_strain, M_PI / 2 - 1.0, 0.01);  // strain pi/2 - 1 = 0.5708, 30 chords: ~0.1% chord error
+  EXPECT_NEAR(snap.record.max_strain, M_PI / 2 - 1.0,
+              0.01);       // strain pi/2 - 1 = 0.5708, 30 chords: ~0.1% chord error
   EXPECT_LE(s.steps, 30);  // the paper converged in 12; a Newton budget of 30 shows no stall
 }
 

@@ -10,7 +10,8 @@
 namespace telltale::coupling::testing {
 
 inline io::Project example_project(const std::string& name) {
-  return io::load_project(std::filesystem::path(TELLTALE_SOURCE_DIR) / "resources" / "examples" / name).project;
+  return io::load_project(std::filesystem::path(TELLTALE_SOURCE_DIR) / "resources" / "examples" / name)
+      .project;
 }
 
 /// The Test 2 sail on coarser grids and a short schedule, for fast behaviour tests.

@@ -31,7 +31,8 @@ TEST(PanelToNodeTransfer, ConstantFieldIsExactAndOffSurfaceNodesProject) {
   std::vector<Vec3> nodes = plate(11, 11).points_gff_m;
   for (auto& p : nodes) p.y() += 0.05;  // 5 cm off the surface: the normal projection removes it
   const PanelToNodeTransfer t(c, n, nodes);
-  for (double v : t.apply(std::vector<double>(c.size(), -1.25))) EXPECT_NEAR(v, -1.25, 1e-12);  // weights sum to 1
+  for (double v : t.apply(std::vector<double>(c.size(), -1.25)))
+    EXPECT_NEAR(v, -1.25, 1e-12);  // weights sum to 1
   for (double d : t.projection_distance_m()) EXPECT_NEAR(d, 0.05, 1e-12);
 }
 
@@ -121,7 +122,8 @@ TEST(FlyingAeroGrid, ArcDisplacementIsFollowedBetweenStructuresNodes) {
   double worst = 0;
   for (int j = 0; j < 11; ++j)
     for (int i = 0; i < 31; ++i)
-      worst = std::max(worst, std::abs(f.at(i, j).y() - 0.3 * std::sin(M_PI * au[i]) * std::sin(M_PI * av[j])));
+      worst =
+          std::max(worst, std::abs(f.at(i, j).y() - 0.3 * std::sin(M_PI * au[i]) * std::sin(M_PI * av[j])));
   // Cubic spline error ~ h^4 f''''/384 = 0.1^4 * 0.3 pi^4 / 384 ~ 8e-6 m per direction.
   EXPECT_LT(worst, 5e-5);
 }

@@ -42,7 +42,8 @@ TEST(JsonReader, RangeErrorNamesPathValueAndLimit) {
     wind.number("speed_mps", 0.0, 60.0, "m/s");
   }
   ASSERT_EQ(diag->errors.size(), 1u);
-  EXPECT_EQ(diag->errors[0], "wind.speed_mps = 120 m/s, violated constraint: 0 m/s <= wind.speed_mps <= 60 m/s");
+  EXPECT_EQ(diag->errors[0],
+            "wind.speed_mps = 120 m/s, violated constraint: 0 m/s <= wind.speed_mps <= 60 m/s");
 }
 
 TEST(JsonReader, UnknownKeysAreReportedWithTheirPath) {

@@ -13,7 +13,9 @@ std::filesystem::path example(const std::string& name) {
   return std::filesystem::path(TELLTALE_SOURCE_DIR) / "resources" / "examples" / name;
 }
 
-std::string text_of(const std::filesystem::path& p) { return read_file(p); }
+std::string text_of(const std::filesystem::path& p) {
+  return read_file(p);
+}
 
 // Loads `name`, applies `edit` to its JSON and returns the error text of loading it.
 std::string load_error(const std::string& name, const std::function<void(nlohmann::json&)>& edit) {
@@ -43,7 +45,8 @@ TEST_P(ExampleRoundTrip, SavedProjectReloadsToAnIdenticalDocument) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, ExampleRoundTrip,
-                         ::testing::Values("test1-membrane.json", "test2-trapezoid.json", "default-sloop.json"));
+                         ::testing::Values("test1-membrane.json", "test2-trapezoid.json",
+                                           "default-sloop.json"));
 
 TEST(Project, Test2ExampleHoldsThePaperInputs) {
   // validation A3: foot 5 m, head 2 m, luff 10 m, f/c 0.125, beta 25 deg, sheeting 13.5 deg, step 40.
@@ -73,20 +76,29 @@ TEST(Project, UnknownKeysAreReportedNotDropped) {
 }
 
 TEST(Project, OutOfRangeFieldNamesPathValueAndLimit) {
-  const std::string e = load_error("test2-trapezoid.json", [](auto& d) { d["sails"][0]["plan"]["foot_chord_m"] = -1; });
-  EXPECT_NE(e.find("sails[0].plan.foot_chord_m = -1 m, violated constraint: 0.01 m <= sails[0].plan.foot_chord_m <= 100 m"),
-            std::string::npos) << e;
-  const std::string w = load_error("test2-trapezoid.json", [](auto& d) { d["wind"]["apparent_speed_mps"] = 500; });
+  const std::string e =
+      load_error("test2-trapezoid.json", [](auto& d) { d["sails"][0]["plan"]["foot_chord_m"] = -1; });
+  EXPECT_NE(e.find("sails[0].plan.foot_chord_m = -1 m, violated constraint: 0.01 m <= "
+                   "sails[0].plan.foot_chord_m <= 100 m"),
+            std::string::npos)
+      << e;
+  const std::string w =
+      load_error("test2-trapezoid.json", [](auto& d) { d["wind"]["apparent_speed_mps"] = 500; });
   EXPECT_NE(w.find("wind.apparent_speed_mps = 500 m/s"), std::string::npos) << w;
   EXPECT_NE(w.find("<= 80 m/s"), std::string::npos) << w;
   const std::string k = load_error("test2-trapezoid.json", [](auto& d) { d["coupling"]["max_steps"] = 0; });
-  EXPECT_NE(k.find("coupling.max_steps = 0, violated constraint: 1 <= coupling.max_steps <= 100000"), std::string::npos) << k;
+  EXPECT_NE(k.find("coupling.max_steps = 0, violated constraint: 1 <= coupling.max_steps <= 100000"),
+            std::string::npos)
+      << k;
 }
 
 TEST(Project, WrongTypesAndEnumsAreNamed) {
-  const std::string e = load_error("test2-trapezoid.json", [](auto& d) { d["sails"][0]["grids"]["aero_chord_panels"] = "thirty"; });
-  EXPECT_NE(e.find("sails[0].grids.aero_chord_panels: expected an integer, found string"), std::string::npos) << e;
-  const std::string f = load_error("test2-trapezoid.json", [](auto& d) { d["sails"][0]["structure"]["fixed_edges"][0] = "mast"; });
+  const std::string e = load_error("test2-trapezoid.json",
+                                   [](auto& d) { d["sails"][0]["grids"]["aero_chord_panels"] = "thirty"; });
+  EXPECT_NE(e.find("sails[0].grids.aero_chord_panels: expected an integer, found string"), std::string::npos)
+      << e;
+  const std::string f = load_error("test2-trapezoid.json",
+                                   [](auto& d) { d["sails"][0]["structure"]["fixed_edges"][0] = "mast"; });
   EXPECT_NE(f.find("sails[0].structure.fixed_edges[0]"), std::string::npos) << f;
   const std::string g = load_error("test2-trapezoid.json", [](auto& d) { d["analysis"] = "dynamic"; });
   EXPECT_NE(g.find("analysis = \"dynamic\", violated constraint: one of"), std::string::npos) << g;
@@ -120,7 +132,8 @@ TEST(Project, CorruptByteGivesItsLine) {
 }
 
 TEST(Project, NewerVersionIsRefusedOlderIsMigrated) {
-  const std::string e = load_error("test2-trapezoid.json", [](auto& d) { d["version"] = kProjectFormatVersion + 1; });
+  const std::string e =
+      load_error("test2-trapezoid.json", [](auto& d) { d["version"] = kProjectFormatVersion + 1; });
   EXPECT_NE(e.find("newer Telltale"), std::string::npos) << e;
   const std::string f = load_error("test2-trapezoid.json", [](auto& d) { d["format"] = "something-else"; });
   EXPECT_NE(f.find("format: expected \"telltale-project\""), std::string::npos) << f;

@@ -54,7 +54,8 @@ TEST(Vtp, BinaryPayloadStartsWithTheByteCount) {
   d.append_grid(plate(2, 2));
   const std::string s = to_vtp(d, VtpEncoding::kBase64Binary);
   // Points: 4 x 3 doubles = 96 bytes; UInt32 header 96 = 0x60 -> base64 "YAAAA".
-  EXPECT_NE(s.find("Name=\"Points\" NumberOfComponents=\"3\" format=\"binary\">\n          YAAAA"), std::string::npos)
+  EXPECT_NE(s.find("Name=\"Points\" NumberOfComponents=\"3\" format=\"binary\">\n          YAAAA"),
+            std::string::npos)
       << s;
 }
 

@@ -70,7 +70,8 @@ TEST(ValidationA2, CoarseGridsNoWorseThanThePaper) {
     const A2Run r = run_a2(c.n);
     ASSERT_EQ(r.termination, Termination::kConverged) << c.n;
     EXPECT_LE(std::abs(r.radius - kExactR), std::abs(c.paper_r - kExactR)) << c.n << " R " << r.radius;
-    EXPECT_LE(std::abs(r.tension_per_width - kExactT), std::abs(c.paper_t - kExactT)) << c.n << " T " << r.tension_per_width;
+    EXPECT_LE(std::abs(r.tension_per_width - kExactT), std::abs(c.paper_t - kExactT))
+        << c.n << " T " << r.tension_per_width;
     EXPECT_LE(r.iterations, 20) << c.n;  // validation A2
   }
 }

@@ -28,7 +28,9 @@ std::string error_of(const StructuredGrid& g, const MembraneSpec& s) {
   return {};
 }
 
-bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
 
 TEST(BadInput, NegativeStrengthNamesFieldValueAndLimit) {
   MembraneSpec s = good_spec();

@@ -35,8 +35,8 @@ TEST(Batten, StifferBattenReducesDeflectionMore) {
   ASSERT_EQ(t0, Termination::kConverged);
   ASSERT_EQ(t1, Termination::kConverged);
   ASSERT_EQ(t2, Termination::kConverged);
-  std::printf("batten row peak deflection: none %.2f mm, EI 5: %.2f mm, EI 50: %.2f mm\n", 1e3 * none, 1e3 * soft,
-              1e3 * stiff);
+  std::printf("batten row peak deflection: none %.2f mm, EI 5: %.2f mm, EI 50: %.2f mm\n", 1e3 * none,
+              1e3 * soft, 1e3 * stiff);
   EXPECT_LT(soft, none);
   EXPECT_LT(stiff, soft);
 }

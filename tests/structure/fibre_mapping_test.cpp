@@ -103,8 +103,8 @@ TEST(FibreMapping, FibreGivenIn3dMatchesTheSameFibreInUV) {
     const int i = static_cast<int>(q.x() * 6 + 1e-9), j = static_cast<int>(q.y() * 5 + 1e-9);
     const double s = q.x() * 6 - i, r = q.y() * 5 - j;
     const int i1 = std::min(i + 1, 6), j1 = std::min(j + 1, 5);
-    f3.points_gff_m.push_back((1 - s) * (1 - r) * g.at(i, j) + s * (1 - r) * g.at(i1, j) + s * r * g.at(i1, j1) +
-                              (1 - s) * r * g.at(i, j1));
+    f3.points_gff_m.push_back((1 - s) * (1 - r) * g.at(i, j) + s * (1 - r) * g.at(i1, j) +
+                              s * r * g.at(i1, j1) + (1 - s) * r * g.at(i, j1));
     EXPECT_LT(project_to_mould(mp, f3.points_gff_m.back(), back), 1e-9);
     EXPECT_NEAR((back - q).norm(), 0.0, 1e-6);  // the projection finds the same (u, v)
   }
@@ -113,14 +113,16 @@ TEST(FibreMapping, FibreGivenIn3dMatchesTheSameFibreInUV) {
   map_fibres(mp, {{uv, {}, 500.0}}, a, v);
   map_fibres(mp, {f3}, b, v);
   ASSERT_TRUE(v.ok()) << v.message();
-  for (size_t k = 0; k < a.size(); ++k) EXPECT_NEAR(a[k].strength_N, b[k].strength_N, 1e-4);  // projection 1e-6
+  for (size_t k = 0; k < a.size(); ++k)
+    EXPECT_NEAR(a[k].strength_N, b[k].strength_N, 1e-4);  // projection 1e-6
 }
 
 TEST(FibreMapping, LayoutPresetsStayOnTheSailAndConserve) {
   const StructuredGrid g = cambered_mould(10, 8);
   const MouldParams mp = params_of(g);
-  for (const auto& layout : {cross_cut_layout(20, 100.0), tri_radial_layout(15, 100.0),
-                             string_layout(SailCorner::kHead, 15, 100.0), string_layout(SailCorner::kTack, 15, 100.0)}) {
+  for (const auto& layout :
+       {cross_cut_layout(20, 100.0), tri_radial_layout(15, 100.0),
+        string_layout(SailCorner::kHead, 15, 100.0), string_layout(SailCorner::kTack, 15, 100.0)}) {
     std::vector<Cord> cords = build_cords(g, BaseMaterial{});
     Validator v;
     const auto t = map_fibres(mp, layout, cords, v);
@@ -148,8 +150,8 @@ TEST(FibreMapping, BaseMaterialStrengthPerWidthTimesTributaryWidth) {
   EXPECT_NEAR(cords[static_cast<size_t>(num.u_cord(1, 1))].strength_N, 500.0, 1e-9);
   EXPECT_NEAR(cords[static_cast<size_t>(num.u_cord(1, 0))].strength_N, 250.0, 1e-9);
   EXPECT_NEAR(cords[static_cast<size_t>(num.v_cord(2, 0))].strength_N, 2000.0 * 0.25, 1e-9);
-  EXPECT_NEAR(cords[static_cast<size_t>(num.diag_plus(0, 0))].strength_N, 3000.0 * 0.125 / std::hypot(0.25, 0.5),
-              1e-9);
+  EXPECT_NEAR(cords[static_cast<size_t>(num.diag_plus(0, 0))].strength_N,
+              3000.0 * 0.125 / std::hypot(0.25, 0.5), 1e-9);
   // denier: 1600 g / 9000 m of PEN (1360 kg/m^3), 25 GPa: A = 1.307e-7 m^2, AE = 3268 N
   EXPECT_NEAR(Fibre::strength_from_denier(1600.0, 25.0, 1360.0), 1600.0 / 9e6 / 1360.0 * 25e9, 1e-9);
 }

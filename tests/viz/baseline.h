@@ -29,10 +29,12 @@ inline void expect_matches_baseline(const Image& render, const std::string& name
   std::filesystem::create_directories(render_dir());
   const auto out = render_dir() / (name + ".png");
   ASSERT_TRUE(write_png(render, out.string())) << "could not write " << out;
-  const auto baseline_path = std::filesystem::path(TELLTALE_SOURCE_DIR) / "tests" / "viz" / "baselines" / (name + ".png");
+  const auto baseline_path =
+      std::filesystem::path(TELLTALE_SOURCE_DIR) / "tests" / "viz" / "baselines" / (name + ".png");
   const auto baseline = read_png(baseline_path.string());
-  ASSERT_TRUE(baseline.has_value()) << "no baseline " << baseline_path << ". This render was written to " << out
-                                    << ": look at it and, if it is right, copy it to " << baseline_path;
+  ASSERT_TRUE(baseline.has_value()) << "no baseline " << baseline_path << ". This render was written to "
+                                    << out << ": look at it and, if it is right, copy it to "
+                                    << baseline_path;
   const ImageComparison cmp = compare_images(render, *baseline);
   ASSERT_TRUE(cmp.same_size) << name << ": render " << render.width << "x" << render.height << ", baseline "
                              << baseline->width << "x" << baseline->height;

@@ -24,7 +24,7 @@ SurfaceLayer panel_layer(std::vector<double> values) {
 
 TEST(Percentile, LinearBetweenOrderStatistics) {
   std::vector<double> v(100);
-  std::iota(v.begin(), v.end(), 1.0);  // 1, 2, ..., 100
+  std::iota(v.begin(), v.end(), 1.0);                 // 1, 2, ..., 100
   std::shuffle(v.begin(), v.end(), std::mt19937(7));  // order must not matter
   // Position p/100 * (n - 1): p = 2 -> 1.98, between the 2nd and 3rd values (2 and 3):
   // 2 + 0.98 = 2.98; p = 98 -> 97.02: 98.02 (numpy.percentile(range(1, 101), [2, 98])).

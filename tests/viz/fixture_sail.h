@@ -14,7 +14,9 @@ namespace telltale::viz::test {
 inline constexpr double kCamberRatio = 0.125;
 inline constexpr double kSheeting_deg = 13.5;
 
-inline double chord_m(double v) { return 5.0 - 3.0 * v; }
+inline double chord_m(double v) {
+  return 5.0 - 3.0 * v;
+}
 
 /// (ni x nj) nodes: equal chordwise, full-cosine spanwise (method.md §2).
 inline StructuredGrid fixture_sail(int ni = 31, int nj = 11) {

@@ -19,7 +19,7 @@ TEST(LatestMailbox, OneNotificationUntilTaken) {
   EXPECT_FALSE(box.post(3));
   EXPECT_EQ(box.take(), 3);
   EXPECT_EQ(box.take(), std::nullopt);  // already taken
-  EXPECT_TRUE(box.post(4));            // take() cleared the pending flag
+  EXPECT_TRUE(box.post(4));             // take() cleared the pending flag
   EXPECT_EQ(box.posted(), 4);
 }
 

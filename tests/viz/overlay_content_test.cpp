@@ -89,7 +89,8 @@ TEST(Section, AFootRisingToTheClewLeavesTheLowColumnsOut) {
   // (Z = 1.5 m) the aft columns start above the plane, so the cut stops short of the leech.
   StructuredGrid g = test::fixture_sail();
   for (int j = 0; j < g.nj; ++j)
-    for (int i = 0; i < g.ni; ++i) g.at(i, j).z() += 2.0 * i / (g.ni - 1) * (1.0 - static_cast<double>(j) / (g.nj - 1));
+    for (int i = 0; i < g.ni; ++i)
+      g.at(i, j).z() += 2.0 * i / (g.ni - 1) * (1.0 - static_cast<double>(j) / (g.nj - 1));
   const SailSection s = cut_at_luff_fraction(g, 0.05);
   ASSERT_EQ(s.curves.size(), 1u);
   EXPECT_LT(s.curves[0].size(), static_cast<std::size_t>(g.ni));

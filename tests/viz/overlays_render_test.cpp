@@ -28,11 +28,13 @@ SceneContent scene() {
 TEST(OverlaysRender, DefaultLayersFromLeeward) {
   require_display();
   const OverlayContent o = overlays_from_snapshot(test::short_coupled_run());
-  const Image img = render_offscreen(scene(), o, OverlayVisibility{}, {640, 480, ViewPreset::kFromLeeward, 0.0});
+  const Image img =
+      render_offscreen(scene(), o, OverlayVisibility{}, {640, 480, ViewPreset::kFromLeeward, 0.0});
   test::expect_matches_baseline(img, "overlays_default_leeward");
   // The layers change the picture: without them it is a different image.
   OverlayVisibility none{false, false, false, false, false};
-  const auto cmp = compare_images(img, render_offscreen(scene(), o, none, {640, 480, ViewPreset::kFromLeeward, 0.0}));
+  const auto cmp =
+      compare_images(img, render_offscreen(scene(), o, none, {640, 480, ViewPreset::kFromLeeward, 0.0}));
   std::cout << "default layers vs none: SSIM " << cmp.mean_ssim << ", RMS " << cmp.rms_difference << "\n";
   EXPECT_TRUE(cmp.mean_ssim < test::kMinSsim || cmp.rms_difference > test::kMaxRms);
 }

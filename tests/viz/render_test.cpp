@@ -92,7 +92,8 @@ TEST(RenderBaseline, ThresholdsSeparateSmallChanges) {
   SceneContent recoloured = camber_scene();
   recoloured.colour_map = ColourMap::kRainbow;
   const auto recolour = compare_images(a, render_offscreen(recoloured, home));
-  std::cout << "rainbow instead of viridis: SSIM " << recolour.mean_ssim << ", RMS " << recolour.rms_difference << "\n";
+  std::cout << "rainbow instead of viridis: SSIM " << recolour.mean_ssim << ", RMS "
+            << recolour.rms_difference << "\n";
   EXPECT_TRUE(recolour.mean_ssim < test::kMinSsim || recolour.rms_difference > test::kMaxRms);
 
   SceneContent dry = camber_scene();
@@ -110,7 +111,8 @@ TEST(RenderOffscreen, RefusesBadSizeAndContent) {
     render_offscreen(bad, {});
     FAIL() << "expected ValidationError";
   } catch (const ValidationError& e) {
-    EXPECT_NE(std::string(e.what()).find("sails[0].scalar.values has 340 values, expected 341"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("sails[0].scalar.values has 340 values, expected 341"),
+              std::string::npos)
         << e.what();
   }
 }

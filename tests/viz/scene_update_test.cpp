@@ -23,12 +23,14 @@ SceneContent frame(double scale, double shift_y_m, int rows) {
   const int pi = sail.grid.panels_i(), pj = sail.grid.panels_j();
   sail.scalar = {"Delta Cp [-]", ScalarLocation::kPanel, {}};
   for (int j = 0; j < pj; ++j)
-    for (int i = 0; i < pi; ++i) sail.scalar.values.push_back(scale * (1.0 - (i + 0.5) / pi) * (1.0 - 0.5 * j / pj));
+    for (int i = 0; i < pi; ++i)
+      sail.scalar.values.push_back(scale * (1.0 - (i + 0.5) / pi) * (1.0 - 0.5 * j / pj));
   SurfaceLayer wake;
   wake.label = "fixture wake";
   wake.grid = StructuredGrid(sail.grid.nj, rows);
   for (int r = 0; r < rows; ++r)
-    for (int j = 0; j < sail.grid.nj; ++j) wake.grid.at(j, r) = sail.grid.at(sail.grid.ni - 1, j) + Vec3(1.5 * r, 0.0, 0.0);
+    for (int j = 0; j < sail.grid.nj; ++j)
+      wake.grid.at(j, r) = sail.grid.at(sail.grid.ni - 1, j) + Vec3(1.5 * r, 0.0, 0.0);
   for (int k = 0; k < wake.grid.panel_count(); ++k) wake.scalar.values.push_back(scale * (k % 7));
   wake.scalar.title = "Wake ring strength [m^2/s]";
   wake.scalar.location = ScalarLocation::kPanel;

@@ -10,11 +10,13 @@ namespace telltale::viz::test {
 
 inline const coupling::Snapshot& short_coupled_run() {
   static const coupling::Snapshot snap = [] {
-    coupling::Case c = io::load_project(TELLTALE_SOURCE_DIR "/resources/examples/test2-trapezoid.json").project.analysis;
+    coupling::Case c =
+        io::load_project(TELLTALE_SOURCE_DIR "/resources/examples/test2-trapezoid.json").project.analysis;
     c.coupling.relaxation_start_step = 3;
     c.coupling.max_steps = 5;
     coupling::Runner runner(c);
-    runner.run([](const coupling::StepRecord&, const coupling::Runner&) { return CallbackResult::kContinue; });
+    runner.run(
+        [](const coupling::StepRecord&, const coupling::Runner&) { return CallbackResult::kContinue; });
     return runner.snapshot();
   }();
   return snap;

@@ -74,7 +74,8 @@ TEST(Streamlines, FollowTheCurvedSurfaceOfACylinder) {
   const double r = 4.0, dtheta = 0.5 * constants::kPi / (ni - 1);
   StructuredGrid g(ni, nj);
   for (int j = 0; j < nj; ++j)
-    for (int i = 0; i < ni; ++i) g.at(i, j) = Vec3(r * std::cos(i * dtheta), r * std::sin(i * dtheta), 2.0 * j);
+    for (int i = 0; i < ni; ++i)
+      g.at(i, j) = Vec3(r * std::cos(i * dtheta), r * std::sin(i * dtheta), 2.0 * j);
   std::vector<Vec3> v;
   for (int j = 0; j + 1 < nj; ++j)
     for (int i = 0; i + 1 < ni; ++i) {
@@ -122,7 +123,8 @@ TEST(Streamlines, ReversedFlowIsReseededAftAndRunsForwardToTheLuff) {
   const StructuredGrid g = flat_plate();
   StreamlineOptions no_reseed;
   no_reseed.reseed_step = 0.0;
-  EXPECT_TRUE(trace_streamlines(g, uniform(g, Vec3(-1.0, 0.0, 0.0)), no_reseed).empty());  // leaves at the luff at once
+  EXPECT_TRUE(trace_streamlines(g, uniform(g, Vec3(-1.0, 0.0, 0.0)), no_reseed)
+                  .empty());  // leaves at the luff at once
   const auto lines = trace_streamlines(g, uniform(g, Vec3(-1.0, 0.0, 0.0)), {});
   ASSERT_EQ(lines.size(), 9u);
   for (const auto& l : lines) {
@@ -134,7 +136,8 @@ TEST(Streamlines, ReversedFlowIsReseededAftAndRunsForwardToTheLuff) {
 TEST(Streamlines, StalledOrNormalFlowGivesNoLines) {
   const StructuredGrid g = flat_plate();
   EXPECT_TRUE(trace_streamlines(g, uniform(g, Vec3::Zero()), {}).empty());
-  EXPECT_TRUE(trace_streamlines(g, uniform(g, Vec3(0.0, 5.0, 0.0)), {}).empty());  // all normal: no tangential flow
+  EXPECT_TRUE(
+      trace_streamlines(g, uniform(g, Vec3(0.0, 5.0, 0.0)), {}).empty());  // all normal: no tangential flow
 }
 
 TEST(Streamlines, RefusesAVelocityCountThatDoesNotMatchTheGrid) {
@@ -145,7 +148,8 @@ TEST(Streamlines, RefusesAVelocityCountThatDoesNotMatchTheGrid) {
     trace_streamlines(g, v, {});
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("249 panel velocities, expected 250"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("249 panel velocities, expected 250"), std::string::npos)
+        << e.what();
   }
 }
 

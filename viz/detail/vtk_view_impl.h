@@ -1,14 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Private: the VTK objects behind VtkViewWidget (shared by its two source files).
 #pragma once
-#include <QMetaObject>
-#include <QString>
 #include <vtkCallbackCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkGenericRenderWindowInteractor.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkNew.h>
 #include <vtkRenderer.h>
+#include <QMetaObject>
+#include <QString>
 
 #include "viz/vtk_view_widget.h"
 

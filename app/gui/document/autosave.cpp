@@ -18,7 +18,9 @@ Autosaver::Autosaver(Document* doc) : QObject(doc), doc_(doc) {
   set_interval_ms(kDefaultInterval_ms);
 }
 
-Autosaver::~Autosaver() { pool_.waitForDone(); }
+Autosaver::~Autosaver() {
+  pool_.waitForDone();
+}
 
 void Autosaver::set_interval_ms(int ms) {
   if (ms <= 0) {
@@ -42,16 +44,21 @@ void Autosaver::save_now() {
     } catch (const std::exception& e) {
       error = QString::fromStdString(e.what());
     }
-    QMetaObject::invokeMethod(this, [this, path, error] {
-      if (error.isEmpty())
-        emit written(path);
-      else
-        emit failed(error);
-    }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        this,
+        [this, path, error] {
+          if (error.isEmpty())
+            emit written(path);
+          else
+            emit failed(error);
+        },
+        Qt::QueuedConnection);
   });
 }
 
-bool Autosaver::wait(int timeout_ms) { return pool_.waitForDone(timeout_ms); }
+bool Autosaver::wait(int timeout_ms) {
+  return pool_.waitForDone(timeout_ms);
+}
 
 void Autosaver::discard(const QString& path) {
   pool_.waitForDone();  // a write in flight would re-create the file

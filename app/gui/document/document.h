@@ -57,7 +57,8 @@ class Document : public QObject {
   /// edit_refused and sets `error` to the validator's message (field, value, limit).
   /// Consecutive edits with the same non-empty `merge_key` merge into one undo step
   /// (a slider drag) until end_merge().
-  bool edit(const QString& text, const Mutator& mutate, const QString& merge_key = {}, QString* error = nullptr);
+  bool edit(const QString& text, const Mutator& mutate, const QString& merge_key = {},
+            QString* error = nullptr);
   /// Ends the current merge run (call on slider / handle release).
   void end_merge() { ++merge_generation_; }
 

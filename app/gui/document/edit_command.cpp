@@ -7,11 +7,18 @@ namespace telltale::gui {
 
 EditCommand::EditCommand(Document* doc, const QString& text, io::Project before, io::Project after,
                          QString merge_key)
-    : QUndoCommand(text), doc_(doc), before_(std::move(before)), after_(std::move(after)),
+    : QUndoCommand(text),
+      doc_(doc),
+      before_(std::move(before)),
+      after_(std::move(after)),
       merge_key_(std::move(merge_key)) {}
 
-void EditCommand::undo() { doc_->set_project_from_command(before_); }
-void EditCommand::redo() { doc_->set_project_from_command(after_); }
+void EditCommand::undo() {
+  doc_->set_project_from_command(before_);
+}
+void EditCommand::redo() {
+  doc_->set_project_from_command(after_);
+}
 
 bool EditCommand::mergeWith(const QUndoCommand* other) {
   const auto* o = dynamic_cast<const EditCommand*>(other);
@@ -22,6 +29,8 @@ bool EditCommand::mergeWith(const QUndoCommand* other) {
   return true;
 }
 
-bool same_project(const io::Project& a, const io::Project& b) { return io::project_to_json(a) == io::project_to_json(b); }
+bool same_project(const io::Project& a, const io::Project& b) {
+  return io::project_to_json(a) == io::project_to_json(b);
+}
 
 }  // namespace telltale::gui

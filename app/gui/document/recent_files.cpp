@@ -10,7 +10,9 @@ namespace {
 const QString kKey = QStringLiteral("recent/files");
 }
 
-QStringList recent_files() { return QSettings().value(kKey).toStringList(); }
+QStringList recent_files() {
+  return QSettings().value(kKey).toStringList();
+}
 
 void add_recent_file(const QString& path) {
   const QString abs = QFileInfo(path).absoluteFilePath();

@@ -12,7 +12,8 @@ const char* kSpeedKey = "units/speed";
 }
 
 SpeedUnit speed_unit_preference() {
-  return QSettings().value(QString::fromLatin1(kSpeedKey), QStringLiteral("kn")).toString() == QStringLiteral("m/s")
+  return QSettings().value(QString::fromLatin1(kSpeedKey), QStringLiteral("kn")).toString() ==
+                 QStringLiteral("m/s")
              ? SpeedUnit::kMetresPerSecond
              : SpeedUnit::kKnots;
 }
@@ -24,36 +25,48 @@ void set_speed_unit_preference(SpeedUnit unit) {
 
 QString unit_label(Quantity q) {
   switch (q) {
-    case Quantity::kLength_m: return QStringLiteral("m");
-    case Quantity::kAngle_deg: return QStringLiteral("deg");
+    case Quantity::kLength_m:
+      return QStringLiteral("m");
+    case Quantity::kAngle_deg:
+      return QStringLiteral("deg");
     case Quantity::kSpeed_mps:
       return speed_unit_preference() == SpeedUnit::kKnots ? QStringLiteral("kn") : QStringLiteral("m/s");
-    case Quantity::kForce_N: return QStringLiteral("N");
-    case Quantity::kStiffness: return QStringLiteral("N m²");
+    case Quantity::kForce_N:
+      return QStringLiteral("N");
+    case Quantity::kStiffness:
+      return QStringLiteral("N m²");
     case Quantity::kRatio:
-    case Quantity::kCount: return QString();
+    case Quantity::kCount:
+      return QString();
   }
   return QString();
 }
 
 double to_display(Quantity q, double si) {
-  if (q == Quantity::kSpeed_mps && speed_unit_preference() == SpeedUnit::kKnots) return wind::mps_to_knots(si);
+  if (q == Quantity::kSpeed_mps && speed_unit_preference() == SpeedUnit::kKnots)
+    return wind::mps_to_knots(si);
   return si;
 }
 
 double from_display(Quantity q, double shown) {
-  if (q == Quantity::kSpeed_mps && speed_unit_preference() == SpeedUnit::kKnots) return wind::knots_to_mps(shown);
+  if (q == Quantity::kSpeed_mps && speed_unit_preference() == SpeedUnit::kKnots)
+    return wind::knots_to_mps(shown);
   return shown;
 }
 
 int display_decimals(Quantity q) {
   switch (q) {
-    case Quantity::kCount: return 0;
-    case Quantity::kRatio: return 4;
+    case Quantity::kCount:
+      return 0;
+    case Quantity::kRatio:
+      return 4;
     case Quantity::kForce_N:
-    case Quantity::kStiffness: return 1;
-    case Quantity::kLength_m: return 4;  // 0.1 mm: a roughness length z0 is 2e-4 m
-    default: return 3;
+    case Quantity::kStiffness:
+      return 1;
+    case Quantity::kLength_m:
+      return 4;  // 0.1 mm: a roughness length z0 is 2e-4 m
+    default:
+      return 3;
   }
 }
 

@@ -11,10 +11,10 @@ enum class Quantity {
   kLength_m,
   kAngle_deg,
   kSpeed_mps,
-  kRatio,     ///< dimensionless (camber ratio, fractions, exponents)
-  kCount,     ///< integer
+  kRatio,  ///< dimensionless (camber ratio, fractions, exponents)
+  kCount,  ///< integer
   kForce_N,
-  kStiffness, ///< EI [N m^2]
+  kStiffness,  ///< EI [N m^2]
 };
 
 enum class SpeedUnit { kKnots, kMetresPerSecond };

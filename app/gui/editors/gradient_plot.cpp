@@ -27,7 +27,8 @@ double top_height_m(const io::Project& p) {
   double top = 1.3 * p.analysis.wind.reference_height_m;  // the reference point always shows
   for (const auto& s : p.analysis.sails) top = std::max(top, 1.1 * s.plan.head_point_gff_m().z());
   if (p.analysis.wind.gradient.kind == wind::GradientKind::kTable)
-    for (const auto& row : p.analysis.wind.gradient.table) top = std::max(top, 1.1 * row.first);  // every point shows
+    for (const auto& row : p.analysis.wind.gradient.table)
+      top = std::max(top, 1.1 * row.first);  // every point shows
   return std::clamp(top, 1.0, 1000.0);
 }
 
@@ -96,7 +97,8 @@ void GradientPlot::refresh() {
   power_->setName(tr("Power a = %1").arg(pw.power_exponent, 0, 'g', 3));
   log_->setName(tr("Log z0 = %1 m").arg(lg.roughness_z0_m, 0, 'g', 2));
   for (QXYSeries* s : std::initializer_list<QXYSeries*>{table_, points_})
-    for (QLegendMarker* m : chart()->legend()->markers(s)) m->setVisible(active == wind::GradientKind::kTable);
+    for (QLegendMarker* m : chart()->legend()->markers(s))
+      m->setVisible(active == wind::GradientKind::kTable);
   if (dragging_) return;  // the axes stay put under the mouse
   double f_hi = 1.2;
   for (QLineSeries* s : {power_, log_, table_})
@@ -122,9 +124,9 @@ std::optional<QPointF> GradientPlot::curve_point(double z_m) const {
   if (w.gradient.kind == wind::GradientKind::kUniform) return std::nullopt;
   if (w.gradient.kind == wind::GradientKind::kTable) {
     if (w.gradient.table.empty()) return std::nullopt;
-    const auto near = std::min_element(w.gradient.table.begin(), w.gradient.table.end(), [z_m](auto& a, auto& b) {
-      return std::abs(a.first - z_m) < std::abs(b.first - z_m);
-    });
+    const auto near = std::min_element(
+        w.gradient.table.begin(), w.gradient.table.end(),
+        [z_m](auto& a, auto& b) { return std::abs(a.first - z_m) < std::abs(b.first - z_m); });
     return to_viewport({near->second, near->first});
   }
   return to_viewport({w.gradient.factor(z_m, w.reference_height_m), z_m});

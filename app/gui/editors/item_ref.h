@@ -6,7 +6,19 @@
 namespace telltale::gui {
 
 struct ItemRef {
-  enum class Kind { kNone, kRig, kSail, kFibreLayouts, kFibreLayout, kBattens, kBatten, kWind, kTrim, kSolver, kResults };
+  enum class Kind {
+    kNone,
+    kRig,
+    kSail,
+    kFibreLayouts,
+    kFibreLayout,
+    kBattens,
+    kBatten,
+    kWind,
+    kTrim,
+    kSolver,
+    kResults
+  };
   Kind kind = Kind::kNone;
   int sail = -1;   ///< sail index for sail-level items
   int index = -1;  ///< fibre layout or batten index

@@ -65,8 +65,12 @@ MouldEditor::MouldEditor(Document* doc, QWidget* parent) : QWidget(parent), doc_
   refresh();
 }
 
-int MouldEditor::current_sail() const { return std::max(0, sail_->currentIndex()); }
-QString MouldEditor::message() const { return message_->text(); }
+int MouldEditor::current_sail() const {
+  return std::max(0, sail_->currentIndex());
+}
+QString MouldEditor::message() const {
+  return message_->text();
+}
 
 void MouldEditor::refresh() {
   if (updating_) return;
@@ -97,7 +101,8 @@ void MouldEditor::refresh() {
   const int row = std::clamp(table_->currentRow(), 0, std::max(0, table_->rowCount() - 1));
   if (!plan.stations.empty()) {
     const auto& st = plan.stations[static_cast<size_t>(row)];
-    section_->set_section(plan.camber_family, st.camber_ratio, st.draft_fraction, st.twist_deg, st.height_fraction);
+    section_->set_section(plan.camber_family, st.camber_ratio, st.draft_fraction, st.twist_deg,
+                          st.height_fraction);
   }
   updating_ = false;
 }
@@ -108,9 +113,14 @@ void MouldEditor::on_cell_changed(int row, int column) {
   const double v = table_->item(row, column)->text().toDouble(&number);
   const int k = current_sail();
   QString error = tr("not a number: \"%1\"").arg(table_->item(row, column)->text());
-  const bool ok = number && doc_->edit(tr("Edit mould station %1").arg(row + 1), [&](io::Project& p) {
-    p.analysis.sails[static_cast<size_t>(k)].plan.stations[static_cast<size_t>(row)].*kColumns[column].member = v;
-  }, {}, &error);
+  const bool ok =
+      number && doc_->edit(
+                    tr("Edit mould station %1").arg(row + 1),
+                    [&](io::Project& p) {
+                      p.analysis.sails[static_cast<size_t>(k)].plan.stations[static_cast<size_t>(row)].*
+                          kColumns[column].member = v;
+                    },
+                    {}, &error);
   message_->setText(ok ? QString() : tr("Refused: %1").arg(error));
   if (!ok) refresh();
 }
@@ -120,24 +130,29 @@ void MouldEditor::add_station() {
   if (doc_->project().analysis.sails.empty()) return;
   QString error;
   // A new station halfway between the two highest-apart neighbours keeps the heights sorted.
-  const bool ok = doc_->edit(tr("Add mould station"), [k](io::Project& p) {
-    auto& st = p.analysis.sails[static_cast<size_t>(k)].plan.stations;
-    if (st.size() < 2) {  // one station: add the other end of the luff
-      geometry::MouldStation other = st.front();
-      other.height_fraction = st.front().height_fraction < 0.5 ? 1.0 : 0.0;
-      st.insert(other.height_fraction > st.front().height_fraction ? st.end() : st.begin(), other);
-      return;
-    }
-    size_t gap = 0;
-    for (size_t i = 1; i + 1 < st.size(); ++i)
-      if (st[i + 1].height_fraction - st[i].height_fraction > st[gap + 1].height_fraction - st[gap].height_fraction) gap = i;
-    geometry::MouldStation mid = st[gap];
-    mid.height_fraction = 0.5 * (st[gap].height_fraction + st[gap + 1].height_fraction);
-    mid.camber_ratio = 0.5 * (st[gap].camber_ratio + st[gap + 1].camber_ratio);
-    mid.draft_fraction = 0.5 * (st[gap].draft_fraction + st[gap + 1].draft_fraction);
-    mid.twist_deg = 0.5 * (st[gap].twist_deg + st[gap + 1].twist_deg);
-    st.insert(st.begin() + static_cast<long>(gap) + 1, mid);
-  }, {}, &error);
+  const bool ok = doc_->edit(
+      tr("Add mould station"),
+      [k](io::Project& p) {
+        auto& st = p.analysis.sails[static_cast<size_t>(k)].plan.stations;
+        if (st.size() < 2) {  // one station: add the other end of the luff
+          geometry::MouldStation other = st.front();
+          other.height_fraction = st.front().height_fraction < 0.5 ? 1.0 : 0.0;
+          st.insert(other.height_fraction > st.front().height_fraction ? st.end() : st.begin(), other);
+          return;
+        }
+        size_t gap = 0;
+        for (size_t i = 1; i + 1 < st.size(); ++i)
+          if (st[i + 1].height_fraction - st[i].height_fraction >
+              st[gap + 1].height_fraction - st[gap].height_fraction)
+            gap = i;
+        geometry::MouldStation mid = st[gap];
+        mid.height_fraction = 0.5 * (st[gap].height_fraction + st[gap + 1].height_fraction);
+        mid.camber_ratio = 0.5 * (st[gap].camber_ratio + st[gap + 1].camber_ratio);
+        mid.draft_fraction = 0.5 * (st[gap].draft_fraction + st[gap + 1].draft_fraction);
+        mid.twist_deg = 0.5 * (st[gap].twist_deg + st[gap + 1].twist_deg);
+        st.insert(st.begin() + static_cast<long>(gap) + 1, mid);
+      },
+      {}, &error);
   message_->setText(ok ? QString() : tr("Refused: %1").arg(error));
 }
 
@@ -146,10 +161,13 @@ void MouldEditor::remove_station() {
   const int row = table_->currentRow();
   if (doc_->project().analysis.sails.empty() || row < 0) return;
   QString error;
-  const bool ok = doc_->edit(tr("Remove mould station"), [k, row](io::Project& p) {
-    auto& st = p.analysis.sails[static_cast<size_t>(k)].plan.stations;
-    st.erase(st.begin() + row);
-  }, {}, &error);
+  const bool ok = doc_->edit(
+      tr("Remove mould station"),
+      [k, row](io::Project& p) {
+        auto& st = p.analysis.sails[static_cast<size_t>(k)].plan.stations;
+        st.erase(st.begin() + row);
+      },
+      {}, &error);
   message_->setText(ok ? QString() : tr("Refused: %1").arg(error));
 }
 

@@ -12,9 +12,9 @@
 
 #include "app/gui/document/document.h"
 #include "app/gui/editors/fibre_editor.h"
-#include "app/gui/editors/property_editor.h"
-#include "app/gui/editors/project_tree.h"
 #include "app/gui/editors/mould_editor.h"
+#include "app/gui/editors/project_tree.h"
+#include "app/gui/editors/property_editor.h"
 #include "app/gui/editors/sail_plan_editor.h"
 #include "app/gui/editors/trim_editor.h"
 #include "app/gui/editors/wind_editor.h"
@@ -67,10 +67,11 @@ QScrollArea* scrolled(QWidget* content) {
 }
 
 bool ask_recovery(QWidget* parent, const QString& file, const QString& copy) {
-  return QMessageBox::question(parent, QObject::tr("Recover unsaved changes?"),
-                               QObject::tr("An autosave copy newer than %1 was found (%2): Telltale probably stopped "
-                                           "before the changes were saved. Recover them?")
-                                   .arg(file, copy)) == QMessageBox::Yes;
+  return QMessageBox::question(
+             parent, QObject::tr("Recover unsaved changes?"),
+             QObject::tr("An autosave copy newer than %1 was found (%2): Telltale probably stopped "
+                         "before the changes were saved. Recover them?")
+                 .arg(file, copy)) == QMessageBox::Yes;
 }
 
 }  // namespace
@@ -81,7 +82,8 @@ Panels install_panels(QMainWindow* w, Document* doc) {
   p.properties = new PropertyEditor(doc);
   QObject::connect(p.tree, &ProjectTree::item_selected, p.properties, &PropertyEditor::set_item);
   dock(w, QStringLiteral("dock.project"), QObject::tr("Project"), Qt::LeftDockWidgetArea)->setWidget(p.tree);
-  dock(w, QStringLiteral("dock.properties"), QObject::tr("Properties"), Qt::RightDockWidgetArea)->setWidget(scrolled(p.properties));
+  dock(w, QStringLiteral("dock.properties"), QObject::tr("Properties"), Qt::RightDockWidgetArea)
+      ->setWidget(scrolled(p.properties));
   p.editors = new QTabWidget;
   p.editors->setObjectName(QStringLiteral("editors.tabs"));
   p.editors->addTab(scrolled(new SailPlanEditor(doc)), QObject::tr("Sail plan"));
@@ -101,7 +103,8 @@ Panels install_panels(QMainWindow* w, Document* doc) {
   p.plots = new PlotsPanel;
   dock(w, QStringLiteral("dock.plots"), QObject::tr("Plots"), Qt::BottomDockWidgetArea)->setWidget(p.plots);
   install_edit_menu(w, doc);
-  doc->set_recovery_prompt([w](const QString& file, const QString& copy) { return ask_recovery(w, file, copy); });
+  doc->set_recovery_prompt(
+      [w](const QString& file, const QString& copy) { return ask_recovery(w, file, copy); });
   return p;
 }
 

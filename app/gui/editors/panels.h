@@ -26,8 +26,8 @@ class PlotsPanel;
 struct Panels {
   ProjectTree* tree = nullptr;
   PropertyEditor* properties = nullptr;
-  QTabWidget* editors = nullptr;   ///< Sail plan, Mould, Trim, Wind, Fibres
-  FibreEditor* fibres = nullptr;   ///< shown when the tree selects a sail's fibre layouts
+  QTabWidget* editors = nullptr;  ///< Sail plan, Mould, Trim, Wind, Fibres
+  FibreEditor* fibres = nullptr;  ///< shown when the tree selects a sail's fibre layouts
   PlotsPanel* plots = nullptr;
   QDockWidget* editors_dock = nullptr;
 };

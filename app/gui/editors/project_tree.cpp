@@ -24,7 +24,8 @@ QString structure_key(const io::Project& p) {
   for (const auto& s : p.analysis.sails) {
     key += QString::fromStdString(s.plan.name) + QLatin1Char('|');
     for (const auto& l : s.fibre_layouts) key += layout_name(l) + QLatin1Char('|');
-    for (size_t b = 0; b < s.battens.size(); ++b) key += batten_name(static_cast<int>(b), s.battens[b]) + QLatin1Char('|');
+    for (size_t b = 0; b < s.battens.size(); ++b)
+      key += batten_name(static_cast<int>(b), s.battens[b]) + QLatin1Char('|');
     key += QLatin1Char(';');
   }
   return key;
@@ -43,7 +44,8 @@ ProjectTree::ProjectTree(Document* doc, QWidget* parent) : QTreeWidget(parent), 
 }
 
 QTreeWidgetItem* ProjectTree::add(QTreeWidgetItem* parent, const QString& text, const ItemRef& ref) {
-  auto* item = parent != nullptr ? new QTreeWidgetItem(parent, QStringList{text}) : new QTreeWidgetItem(this, QStringList{text});
+  auto* item = parent != nullptr ? new QTreeWidgetItem(parent, QStringList{text})
+                                 : new QTreeWidgetItem(this, QStringList{text});
   item->setData(0, Qt::UserRole, QVariant::fromValue(ref));
   return item;
 }

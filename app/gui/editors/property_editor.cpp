@@ -41,17 +41,28 @@ QString title_of(const ItemRef& item, const io::Project& p) {
                : QString();
   };
   switch (item.kind) {
-    case K::kRig: return QObject::tr("Rig");
-    case K::kSail: return QObject::tr("Sail: %1").arg(sail_name());
-    case K::kFibreLayouts: return QObject::tr("Fibre layouts of %1").arg(sail_name());
-    case K::kFibreLayout: return QObject::tr("Fibre layout %1 of %2").arg(item.index + 1).arg(sail_name());
-    case K::kBattens: return QObject::tr("Battens of %1").arg(sail_name());
-    case K::kBatten: return QObject::tr("Batten %1 of %2").arg(item.index + 1).arg(sail_name());
-    case K::kWind: return QObject::tr("Wind");
-    case K::kTrim: return QObject::tr("Trim of %1").arg(sail_name());
-    case K::kSolver: return QObject::tr("Solver");
-    case K::kResults: return QObject::tr("Results (shown in the plots while a run goes on)");
-    case K::kNone: break;
+    case K::kRig:
+      return QObject::tr("Rig");
+    case K::kSail:
+      return QObject::tr("Sail: %1").arg(sail_name());
+    case K::kFibreLayouts:
+      return QObject::tr("Fibre layouts of %1").arg(sail_name());
+    case K::kFibreLayout:
+      return QObject::tr("Fibre layout %1 of %2").arg(item.index + 1).arg(sail_name());
+    case K::kBattens:
+      return QObject::tr("Battens of %1").arg(sail_name());
+    case K::kBatten:
+      return QObject::tr("Batten %1 of %2").arg(item.index + 1).arg(sail_name());
+    case K::kWind:
+      return QObject::tr("Wind");
+    case K::kTrim:
+      return QObject::tr("Trim of %1").arg(sail_name());
+    case K::kSolver:
+      return QObject::tr("Solver");
+    case K::kResults:
+      return QObject::tr("Results (shown in the plots while a run goes on)");
+    case K::kNone:
+      break;
   }
   return QObject::tr("Select an item in the project tree to edit it.");
 }
@@ -90,7 +101,9 @@ void PropertyEditor::set_item(const ItemRef& item) {
   rebuild();
 }
 
-QString PropertyEditor::message() const { return message_->text(); }
+QString PropertyEditor::message() const {
+  return message_->text();
+}
 
 QWidget* PropertyEditor::editor_for(const QString& path) const {
   for (size_t k = 0; k < fields_.size(); ++k)
@@ -155,7 +168,8 @@ void PropertyEditor::commit(size_t k, double shown, bool end_of_edit) {
   const Field f = fields_[k];  // a copy: the edit may rebuild the form
   const double si = f.choices.isEmpty() ? from_display(f.quantity, shown) : shown;
   QString error;
-  const bool ok = doc_->edit(tr("Set %1").arg(f.label), [&f, si](io::Project& p) { f.set(p, si); }, f.path, &error);
+  const bool ok = doc_->edit(
+      tr("Set %1").arg(f.label), [&f, si](io::Project& p) { f.set(p, si); }, f.path, &error);
   message_->setText(ok ? QString() : tr("Refused: %1").arg(error));
   if (!ok) refresh_values();  // put the accepted value back
   if (end_of_edit) doc_->end_merge();
@@ -186,9 +200,11 @@ void PropertyEditor::add_collection_buttons() {
   }
   const int i = item_.index;
   if (item_.kind == K::kFibreLayout)
-    button(tr("Remove layout"), [sail, i](io::Project& p) { sail(p).fibre_layouts.erase(sail(p).fibre_layouts.begin() + i); });
+    button(tr("Remove layout"),
+           [sail, i](io::Project& p) { sail(p).fibre_layouts.erase(sail(p).fibre_layouts.begin() + i); });
   if (item_.kind == K::kBatten)
-    button(tr("Remove batten"), [sail, i](io::Project& p) { sail(p).battens.erase(sail(p).battens.begin() + i); });
+    button(tr("Remove batten"),
+           [sail, i](io::Project& p) { sail(p).battens.erase(sail(p).battens.begin() + i); });
 }
 
 }  // namespace telltale::gui

@@ -47,58 +47,119 @@ Field enum_field(QString label, QString path, const io::detail::EnumNames<E>& na
     return 0.0;
   };
   f.set = [ref, &names](io::Project& p, double v) {
-    const auto k = static_cast<size_t>(std::clamp<long>(std::lround(v), 0, static_cast<long>(names.size()) - 1));
+    const auto k =
+        static_cast<size_t>(std::clamp<long>(std::lround(v), 0, static_cast<long>(names.size()) - 1));
     ref(p) = names[k].first;
   };
   return f;
 }
 
-QString sail_path(int k) { return QStringLiteral("sails[%1].").arg(k); }
+QString sail_path(int k) {
+  return QStringLiteral("sails[%1].").arg(k);
+}
 
 std::vector<Field> sail_fields(int k) {
   const QString s = sail_path(k) + QStringLiteral("plan.");
-  auto plan = [k](auto& p) -> auto& { return p.analysis.sails[static_cast<size_t>(k)].plan; };
-  auto sc = [k](auto& p) -> auto& { return p.analysis.sails[static_cast<size_t>(k)]; };
+  auto plan = [k](auto& p) -> auto& {
+    return p.analysis.sails[static_cast<size_t>(k)].plan;
+  };
+  auto sc = [k](auto& p) -> auto& {
+    return p.analysis.sails[static_cast<size_t>(k)];
+  };
   return {
-      field(QObject::tr("Tack x"), s + "tack_gff_m.x", Quantity::kLength_m, [plan](auto& p) -> auto& { return plan(p).tack_gff_m.x(); }),
-      field(QObject::tr("Tack z"), s + "tack_gff_m.z", Quantity::kLength_m, [plan](auto& p) -> auto& { return plan(p).tack_gff_m.z(); }),
-      enum_field(QObject::tr("Luff input"), s + "luff_input", io::detail::kLuffInput, [plan](auto& p) -> auto& { return plan(p).luff_input; }),
-      field(QObject::tr("Head x"), s + "head_gff_m.x", Quantity::kLength_m, [plan](auto& p) -> auto& { return plan(p).head_gff_m.x(); }),
-      field(QObject::tr("Head z"), s + "head_gff_m.z", Quantity::kLength_m, [plan](auto& p) -> auto& { return plan(p).head_gff_m.z(); }),
-      field(QObject::tr("Luff length"), s + "luff_length_m", Quantity::kLength_m, [plan](auto& p) -> auto& { return plan(p).luff_length_m; }),
-      field(QObject::tr("Luff rake"), s + "luff_rake_deg", Quantity::kAngle_deg, [plan](auto& p) -> auto& { return plan(p).luff_rake_deg; }),
-      field(QObject::tr("Luff curve"), s + "luff_curve_m", Quantity::kLength_m, [plan](auto& p) -> auto& { return plan(p).luff_curve_m; }),
-      field(QObject::tr("Foot chord"), s + "foot_chord_m", Quantity::kLength_m, [plan](auto& p) -> auto& { return plan(p).foot_chord_m; }),
-      field(QObject::tr("Head chord"), s + "head_chord_m", Quantity::kLength_m, [plan](auto& p) -> auto& { return plan(p).head_chord_m; }),
-      field(QObject::tr("Roach"), s + "roach_m", Quantity::kLength_m, [plan](auto& p) -> auto& { return plan(p).roach_m; }),
-      enum_field(QObject::tr("Roach shape"), s + "roach_shape", io::detail::kRoachShape, [plan](auto& p) -> auto& { return plan(p).roach_shape; }),
-      field(QObject::tr("Sheeting angle"), s + "sheeting_angle_deg", Quantity::kAngle_deg, [plan](auto& p) -> auto& { return plan(p).sheeting_angle_deg; }),
-      enum_field(QObject::tr("Camber family"), s + "camber_family", io::detail::kCamberFamily, [plan](auto& p) -> auto& { return plan(p).camber_family; }),
-      field(QObject::tr("Aero chord panels"), sail_path(k) + "grids.aero_chord_panels", Quantity::kCount, [sc](auto& p) -> auto& { return sc(p).aero_chord_panels; }),
-      field(QObject::tr("Aero span panels"), sail_path(k) + "grids.aero_span_panels", Quantity::kCount, [sc](auto& p) -> auto& { return sc(p).aero_span_panels; }),
+      field(
+          QObject::tr("Tack x"), s + "tack_gff_m.x",
+          Quantity::kLength_m, [plan](auto& p) -> auto& { return plan(p).tack_gff_m.x(); }),
+      field(
+          QObject::tr("Tack z"), s + "tack_gff_m.z",
+          Quantity::kLength_m, [plan](auto& p) -> auto& { return plan(p).tack_gff_m.z(); }),
+      enum_field(
+          QObject::tr("Luff input"), s + "luff_input",
+          io::detail::kLuffInput, [plan](auto& p) -> auto& { return plan(p).luff_input; }),
+      field(
+          QObject::tr("Head x"), s + "head_gff_m.x",
+          Quantity::kLength_m, [plan](auto& p) -> auto& { return plan(p).head_gff_m.x(); }),
+      field(
+          QObject::tr("Head z"), s + "head_gff_m.z",
+          Quantity::kLength_m, [plan](auto& p) -> auto& { return plan(p).head_gff_m.z(); }),
+      field(
+          QObject::tr("Luff length"), s + "luff_length_m",
+          Quantity::kLength_m, [plan](auto& p) -> auto& { return plan(p).luff_length_m; }),
+      field(
+          QObject::tr("Luff rake"), s + "luff_rake_deg",
+          Quantity::kAngle_deg, [plan](auto& p) -> auto& { return plan(p).luff_rake_deg; }),
+      field(
+          QObject::tr("Luff curve"), s + "luff_curve_m",
+          Quantity::kLength_m, [plan](auto& p) -> auto& { return plan(p).luff_curve_m; }),
+      field(
+          QObject::tr("Foot chord"), s + "foot_chord_m",
+          Quantity::kLength_m, [plan](auto& p) -> auto& { return plan(p).foot_chord_m; }),
+      field(
+          QObject::tr("Head chord"), s + "head_chord_m",
+          Quantity::kLength_m, [plan](auto& p) -> auto& { return plan(p).head_chord_m; }),
+      field(
+          QObject::tr("Roach"), s + "roach_m",
+          Quantity::kLength_m, [plan](auto& p) -> auto& { return plan(p).roach_m; }),
+      enum_field(
+          QObject::tr("Roach shape"), s + "roach_shape",
+          io::detail::kRoachShape, [plan](auto& p) -> auto& { return plan(p).roach_shape; }),
+      field(
+          QObject::tr("Sheeting angle"), s + "sheeting_angle_deg",
+          Quantity::kAngle_deg, [plan](auto& p) -> auto& { return plan(p).sheeting_angle_deg; }),
+      enum_field(
+          QObject::tr("Camber family"), s + "camber_family",
+          io::detail::kCamberFamily, [plan](auto& p) -> auto& { return plan(p).camber_family; }),
+      field(
+          QObject::tr("Aero chord panels"), sail_path(k) + "grids.aero_chord_panels",
+          Quantity::kCount, [sc](auto& p) -> auto& { return sc(p).aero_chord_panels; }),
+      field(
+          QObject::tr("Aero span panels"), sail_path(k) + "grids.aero_span_panels",
+          Quantity::kCount, [sc](auto& p) -> auto& { return sc(p).aero_span_panels; }),
   };
 }
 
 std::vector<Field> layout_fields(int k, int l) {
   const QString s = sail_path(k) + QStringLiteral("fibre_layouts[%1].").arg(l);
-  auto lay = [k, l](auto& p) -> auto& { return p.analysis.sails[static_cast<size_t>(k)].fibre_layouts[static_cast<size_t>(l)]; };
+  auto lay = [ k, l ](auto& p) -> auto& {
+    return p.analysis.sails[static_cast<size_t>(k)].fibre_layouts[static_cast<size_t>(l)];
+  };
   return {
-      enum_field(QObject::tr("Preset"), s + "kind", io::detail::kFibreLayout, [lay](auto& p) -> auto& { return lay(p).kind; }),
-      enum_field(QObject::tr("Corner"), s + "corner", io::detail::kSailCorner, [lay](auto& p) -> auto& { return lay(p).corner; }),
-      field(QObject::tr("Fibre count"), s + "count", Quantity::kCount, [lay](auto& p) -> auto& { return lay(p).count; }),
-      field(QObject::tr("Strength each (AE)"), s + "strength_N_each", Quantity::kForce_N, [lay](auto& p) -> auto& { return lay(p).strength_N_each; }),
-      field(QObject::tr("Bow (string)"), s + "bow", Quantity::kRatio, [lay](auto& p) -> auto& { return lay(p).bow; }),
+      enum_field(
+          QObject::tr("Preset"), s + "kind",
+          io::detail::kFibreLayout, [lay](auto& p) -> auto& { return lay(p).kind; }),
+      enum_field(
+          QObject::tr("Corner"), s + "corner",
+          io::detail::kSailCorner, [lay](auto& p) -> auto& { return lay(p).corner; }),
+      field(
+          QObject::tr("Fibre count"), s + "count",
+          Quantity::kCount, [lay](auto& p) -> auto& { return lay(p).count; }),
+      field(
+          QObject::tr("Strength each (AE)"), s + "strength_N_each",
+          Quantity::kForce_N, [lay](auto& p) -> auto& { return lay(p).strength_N_each; }),
+      field(
+          QObject::tr("Bow (string)"), s + "bow",
+          Quantity::kRatio, [lay](auto& p) -> auto& { return lay(p).bow; }),
   };
 }
 
 std::vector<Field> batten_fields(int k, int b) {
   const QString s = sail_path(k) + QStringLiteral("battens[%1].").arg(b);
-  auto bat = [k, b](auto& p) -> auto& { return p.analysis.sails[static_cast<size_t>(k)].battens[static_cast<size_t>(b)]; };
+  auto bat = [ k, b ](auto& p) -> auto& {
+    return p.analysis.sails[static_cast<size_t>(k)].battens[static_cast<size_t>(b)];
+  };
   return {
-      field(QObject::tr("Height (luff fraction)"), s + "height_fraction", Quantity::kRatio, [bat](auto& p) -> auto& { return bat(p).height_fraction; }),
-      field(QObject::tr("Length (chord fraction)"), s + "length_fraction", Quantity::kRatio, [bat](auto& p) -> auto& { return bat(p).length_fraction; }),
-      field(QObject::tr("Bending stiffness EI"), s + "bending_stiffness_Nm2", Quantity::kStiffness, [bat](auto& p) -> auto& { return bat(p).bending_stiffness_Nm2; }),
-      field(QObject::tr("End load"), s + "end_load_N", Quantity::kForce_N, [bat](auto& p) -> auto& { return bat(p).end_load_N; }),
+      field(
+          QObject::tr("Height (luff fraction)"), s + "height_fraction",
+          Quantity::kRatio, [bat](auto& p) -> auto& { return bat(p).height_fraction; }),
+      field(
+          QObject::tr("Length (chord fraction)"), s + "length_fraction",
+          Quantity::kRatio, [bat](auto& p) -> auto& { return bat(p).length_fraction; }),
+      field(
+          QObject::tr("Bending stiffness EI"), s + "bending_stiffness_Nm2",
+          Quantity::kStiffness, [bat](auto& p) -> auto& { return bat(p).bending_stiffness_Nm2; }),
+      field(
+          QObject::tr("End load"), s + "end_load_N",
+          Quantity::kForce_N, [bat](auto& p) -> auto& { return bat(p).end_load_N; }),
   };
 }
 
@@ -119,19 +180,41 @@ Field gradient_kind_field(Field f) {
 }
 
 std::vector<Field> wind_fields() {
-  auto w = [](auto& p) -> auto& { return p.analysis.wind; };
+  auto w = [](auto& p) -> auto& {
+    return p.analysis.wind;
+  };
   const QString s = QStringLiteral("wind.");
   return {
-      enum_field(QObject::tr("Mode"), s + "mode", io::detail::kWindMode, [w](auto& p) -> auto& { return w(p).mode; }),
-      field(QObject::tr("True wind speed"), s + "true_wind_speed_mps", Quantity::kSpeed_mps, [w](auto& p) -> auto& { return w(p).true_wind_speed_mps; }),
-      field(QObject::tr("Reference height"), s + "reference_height_m", Quantity::kLength_m, [w](auto& p) -> auto& { return w(p).reference_height_m; }),
-      field(QObject::tr("True wind angle"), s + "true_wind_angle_deg", Quantity::kAngle_deg, [w](auto& p) -> auto& { return w(p).true_wind_angle_deg; }),
-      field(QObject::tr("Boat speed"), s + "boat_speed_mps", Quantity::kSpeed_mps, [w](auto& p) -> auto& { return w(p).boat_speed_mps; }),
-      gradient_kind_field(enum_field(QObject::tr("Gradient"), s + "gradient.kind", io::detail::kGradient, [w](auto& p) -> auto& { return w(p).gradient.kind; })),
-      field(QObject::tr("Power-law exponent"), s + "gradient.power_exponent", Quantity::kRatio, [w](auto& p) -> auto& { return w(p).gradient.power_exponent; }),
-      field(QObject::tr("Roughness z0"), s + "gradient.roughness_z0_m", Quantity::kLength_m, [w](auto& p) -> auto& { return w(p).gradient.roughness_z0_m; }),
-      field(QObject::tr("Apparent angle"), s + "apparent_angle_deg", Quantity::kAngle_deg, [w](auto& p) -> auto& { return w(p).apparent_angle_deg; }),
-      field(QObject::tr("Apparent speed"), s + "apparent_speed_mps", Quantity::kSpeed_mps, [w](auto& p) -> auto& { return w(p).apparent_speed_mps; }),
+      enum_field(
+          QObject::tr("Mode"), s + "mode",
+          io::detail::kWindMode, [w](auto& p) -> auto& { return w(p).mode; }),
+      field(
+          QObject::tr("True wind speed"), s + "true_wind_speed_mps",
+          Quantity::kSpeed_mps, [w](auto& p) -> auto& { return w(p).true_wind_speed_mps; }),
+      field(
+          QObject::tr("Reference height"), s + "reference_height_m",
+          Quantity::kLength_m, [w](auto& p) -> auto& { return w(p).reference_height_m; }),
+      field(
+          QObject::tr("True wind angle"), s + "true_wind_angle_deg",
+          Quantity::kAngle_deg, [w](auto& p) -> auto& { return w(p).true_wind_angle_deg; }),
+      field(
+          QObject::tr("Boat speed"), s + "boat_speed_mps",
+          Quantity::kSpeed_mps, [w](auto& p) -> auto& { return w(p).boat_speed_mps; }),
+      gradient_kind_field(enum_field(
+          QObject::tr("Gradient"), s + "gradient.kind",
+          io::detail::kGradient, [w](auto& p) -> auto& { return w(p).gradient.kind; })),
+      field(
+          QObject::tr("Power-law exponent"), s + "gradient.power_exponent",
+          Quantity::kRatio, [w](auto& p) -> auto& { return w(p).gradient.power_exponent; }),
+      field(
+          QObject::tr("Roughness z0"), s + "gradient.roughness_z0_m",
+          Quantity::kLength_m, [w](auto& p) -> auto& { return w(p).gradient.roughness_z0_m; }),
+      field(
+          QObject::tr("Apparent angle"), s + "apparent_angle_deg",
+          Quantity::kAngle_deg, [w](auto& p) -> auto& { return w(p).apparent_angle_deg; }),
+      field(
+          QObject::tr("Apparent speed"), s + "apparent_speed_mps",
+          Quantity::kSpeed_mps, [w](auto& p) -> auto& { return w(p).apparent_speed_mps; }),
   };
 }
 
@@ -143,34 +226,69 @@ std::vector<Field> trim_fields(int k) {
     f.set = [k, m](io::Project& p, double v) { trim_of(p, k).*m = v; };
     return f;
   };
-  auto att = [](auto& p) -> auto& { return p.analysis.attitude; };
+  auto att = [](auto& p) -> auto& {
+    return p.analysis.attitude;
+  };
   return {
-      num(QObject::tr("Sheeting change"), s + "sheeting_delta_deg", Quantity::kAngle_deg, &coupling::SailTrim::sheeting_delta_deg),
-      num(QObject::tr("Twist change"), s + "twist_delta_deg", Quantity::kAngle_deg, &coupling::SailTrim::twist_delta_deg),
-      num(QObject::tr("Camber scale"), s + "camber_scale", Quantity::kRatio, &coupling::SailTrim::camber_scale),
-      field(QObject::tr("Heel"), QStringLiteral("trim.heel_deg"), Quantity::kAngle_deg, [att](auto& p) -> auto& { return att(p).heel_deg; }),
-      field(QObject::tr("Leeway"), QStringLiteral("trim.leeway_deg"), Quantity::kAngle_deg, [att](auto& p) -> auto& { return att(p).leeway_deg; }),
+      num(QObject::tr("Sheeting change"), s + "sheeting_delta_deg", Quantity::kAngle_deg,
+          &coupling::SailTrim::sheeting_delta_deg),
+      num(QObject::tr("Twist change"), s + "twist_delta_deg", Quantity::kAngle_deg,
+          &coupling::SailTrim::twist_delta_deg),
+      num(QObject::tr("Camber scale"), s + "camber_scale", Quantity::kRatio,
+          &coupling::SailTrim::camber_scale),
+      field(
+          QObject::tr("Heel"), QStringLiteral("trim.heel_deg"),
+          Quantity::kAngle_deg, [att](auto& p) -> auto& { return att(p).heel_deg; }),
+      field(
+          QObject::tr("Leeway"), QStringLiteral("trim.leeway_deg"),
+          Quantity::kAngle_deg, [att](auto& p) -> auto& { return att(p).leeway_deg; }),
   };
 }
 
 std::vector<Field> solver_fields() {
-  auto a = [](auto& p) -> auto& { return p.analysis.aero; };
-  auto c = [](auto& p) -> auto& { return p.analysis.coupling; };
+  auto a = [](auto& p) -> auto& {
+    return p.analysis.aero;
+  };
+  auto c = [](auto& p) -> auto& {
+    return p.analysis.coupling;
+  };
   return {
-      enum_field(QObject::tr("Analysis"), QStringLiteral("analysis"), io::detail::kAnalysis, [](auto& p) -> auto& { return p.analysis.kind; }),
-      field(QObject::tr("Wake row length (chords)"), QStringLiteral("aero.wake_row_chords"), Quantity::kRatio, [a](auto& p) -> auto& { return a(p).wake_row_chords; }),
-      field(QObject::tr("Aero steps per run"), QStringLiteral("aero.max_steps"), Quantity::kCount, [a](auto& p) -> auto& { return a(p).max_steps; }),
-      field(QObject::tr("Max wake rows"), QStringLiteral("aero.max_wake_rows"), Quantity::kCount, [a](auto& p) -> auto& { return a(p).max_wake_rows; }),
-      field(QObject::tr("Aero force tolerance"), QStringLiteral("aero.force_tolerance"), Quantity::kRatio, [a](auto& p) -> auto& { return a(p).force_tolerance; }),
-      field(QObject::tr("Relaxation start step"), QStringLiteral("coupling.relaxation_start_step"), Quantity::kCount, [c](auto& p) -> auto& { return c(p).relaxation_start_step; }),
-      field(QObject::tr("Coupled steps"), QStringLiteral("coupling.max_steps"), Quantity::kCount, [c](auto& p) -> auto& { return c(p).max_steps; }),
-      field(QObject::tr("Structural damping"), QStringLiteral("coupling.damping"), Quantity::kRatio, [c](auto& p) -> auto& { return c(p).damping; }),
-      field(QObject::tr("Force tolerance"), QStringLiteral("coupling.force_tolerance_rel"), Quantity::kRatio, [c](auto& p) -> auto& { return c(p).force_tolerance_rel; }),
-      field(QObject::tr("Shape tolerance"), QStringLiteral("coupling.shape_tolerance_rel"), Quantity::kRatio, [c](auto& p) -> auto& { return c(p).shape_tolerance_rel; }),
+      enum_field(
+          QObject::tr("Analysis"), QStringLiteral("analysis"), io::detail::kAnalysis,
+          [](auto& p) -> auto& { return p.analysis.kind; }),
+      field(
+          QObject::tr("Wake row length (chords)"), QStringLiteral("aero.wake_row_chords"),
+          Quantity::kRatio, [a](auto& p) -> auto& { return a(p).wake_row_chords; }),
+      field(
+          QObject::tr("Aero steps per run"), QStringLiteral("aero.max_steps"),
+          Quantity::kCount, [a](auto& p) -> auto& { return a(p).max_steps; }),
+      field(
+          QObject::tr("Max wake rows"), QStringLiteral("aero.max_wake_rows"),
+          Quantity::kCount, [a](auto& p) -> auto& { return a(p).max_wake_rows; }),
+      field(
+          QObject::tr("Aero force tolerance"), QStringLiteral("aero.force_tolerance"),
+          Quantity::kRatio, [a](auto& p) -> auto& { return a(p).force_tolerance; }),
+      field(
+          QObject::tr("Relaxation start step"), QStringLiteral("coupling.relaxation_start_step"),
+          Quantity::kCount, [c](auto& p) -> auto& { return c(p).relaxation_start_step; }),
+      field(
+          QObject::tr("Coupled steps"), QStringLiteral("coupling.max_steps"),
+          Quantity::kCount, [c](auto& p) -> auto& { return c(p).max_steps; }),
+      field(
+          QObject::tr("Structural damping"), QStringLiteral("coupling.damping"),
+          Quantity::kRatio, [c](auto& p) -> auto& { return c(p).damping; }),
+      field(
+          QObject::tr("Force tolerance"), QStringLiteral("coupling.force_tolerance_rel"),
+          Quantity::kRatio, [c](auto& p) -> auto& { return c(p).force_tolerance_rel; }),
+      field(
+          QObject::tr("Shape tolerance"), QStringLiteral("coupling.shape_tolerance_rel"),
+          Quantity::kRatio, [c](auto& p) -> auto& { return c(p).shape_tolerance_rel; }),
   };
 }
 
-bool sail_exists(const io::Project& p, int k) { return k >= 0 && k < static_cast<int>(p.analysis.sails.size()); }
+bool sail_exists(const io::Project& p, int k) {
+  return k >= 0 && k < static_cast<int>(p.analysis.sails.size());
+}
 
 }  // namespace
 
@@ -189,11 +307,14 @@ const coupling::SailTrim& trim_of(const io::Project& project, int sail) {
 std::vector<Field> fields_for(const ItemRef& item, const io::Project& p) {
   using K = ItemRef::Kind;
   switch (item.kind) {
-    case K::kSail: return sail_exists(p, item.sail) ? sail_fields(item.sail) : std::vector<Field>{};
-    case K::kTrim: return sail_exists(p, item.sail) ? trim_fields(item.sail) : std::vector<Field>{};
+    case K::kSail:
+      return sail_exists(p, item.sail) ? sail_fields(item.sail) : std::vector<Field>{};
+    case K::kTrim:
+      return sail_exists(p, item.sail) ? trim_fields(item.sail) : std::vector<Field>{};
     case K::kFibreLayout:
       if (sail_exists(p, item.sail) && item.index >= 0 &&
-          item.index < static_cast<int>(p.analysis.sails[static_cast<size_t>(item.sail)].fibre_layouts.size()))
+          item.index <
+              static_cast<int>(p.analysis.sails[static_cast<size_t>(item.sail)].fibre_layouts.size()))
         return layout_fields(item.sail, item.index);
       return {};
     case K::kBatten:
@@ -201,14 +322,23 @@ std::vector<Field> fields_for(const ItemRef& item, const io::Project& p) {
           item.index < static_cast<int>(p.analysis.sails[static_cast<size_t>(item.sail)].battens.size()))
         return batten_fields(item.sail, item.index);
       return {};
-    case K::kWind: return wind_fields();
-    case K::kSolver: return solver_fields();
+    case K::kWind:
+      return wind_fields();
+    case K::kSolver:
+      return solver_fields();
     case K::kRig: {
-      auto att = [](auto& pr) -> auto& { return pr.analysis.attitude; };
-      return {field(QObject::tr("Heel"), QStringLiteral("trim.heel_deg"), Quantity::kAngle_deg, [att](auto& pr) -> auto& { return att(pr).heel_deg; }),
-              field(QObject::tr("Leeway"), QStringLiteral("trim.leeway_deg"), Quantity::kAngle_deg, [att](auto& pr) -> auto& { return att(pr).leeway_deg; })};
+      auto att = [](auto& pr) -> auto& {
+        return pr.analysis.attitude;
+      };
+      return {field(
+                  QObject::tr("Heel"), QStringLiteral("trim.heel_deg"),
+                  Quantity::kAngle_deg, [att](auto& pr) -> auto& { return att(pr).heel_deg; }),
+              field(
+                  QObject::tr("Leeway"), QStringLiteral("trim.leeway_deg"),
+                  Quantity::kAngle_deg, [att](auto& pr) -> auto& { return att(pr).leeway_deg; })};
     }
-    default: return {};
+    default:
+      return {};
   }
 }
 

@@ -16,9 +16,9 @@ namespace telltale::gui {
 
 struct Field {
   QString label;
-  QString path;                 ///< e.g. "sails[0].plan.foot_chord_m"
+  QString path;  ///< e.g. "sails[0].plan.foot_chord_m"
   Quantity quantity = Quantity::kRatio;
-  QStringList choices;          ///< non-empty: an enum shown as a combo box, value = index
+  QStringList choices;  ///< non-empty: an enum shown as a combo box, value = index
   std::function<double(const io::Project&)> get;
   std::function<void(io::Project&, double)> set;
 };

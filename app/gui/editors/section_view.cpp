@@ -36,7 +36,8 @@ void SectionView::paintEvent(QPaintEvent*) {
   }
   // True scale on the chord: x/c across, z/c (to leeward) downwards, as seen from above.
   const double margin = 24.0;
-  const double scale = std::min(width() - 2 * margin, (height() - 2 * margin) / std::max(0.15, camber_ * 1.3));
+  const double scale =
+      std::min(width() - 2 * margin, (height() - 2 * margin) / std::max(0.15, camber_ * 1.3));
   const auto at = [&](double x, double z) { return QPointF(margin + x * scale, margin + z * scale); };
   g.setPen(QPen(QColor(150, 150, 150), 1.0, Qt::DashLine));
   g.drawLine(at(0, 0), at(1, 0));  // chord
@@ -52,13 +53,14 @@ void SectionView::paintEvent(QPaintEvent*) {
   g.setPen(QPen(QColor(210, 80, 30), 1.2));
   g.drawLine(at(d, 0), at(d, line->z(d)));
   g.setPen(QColor(50, 50, 50));
-  g.drawText(QRectF(margin, height() - 44, width() - 2 * margin, 40), Qt::TextWordWrap | Qt::AlignBottom,
-             tr("%1 at %2 of the luff: camber %3 %, draft %4 %, twist %5 deg (luff left, leech right, leeward down)")
-                 .arg(QString::fromStdString(geometry::to_string(family_)))
-                 .arg(height_, 0, 'f', 2)
-                 .arg(100.0 * line->camber_ratio(), 0, 'f', 1)
-                 .arg(100.0 * d, 0, 'f', 1)
-                 .arg(twist_deg_, 0, 'f', 1));
+  g.drawText(
+      QRectF(margin, height() - 44, width() - 2 * margin, 40), Qt::TextWordWrap | Qt::AlignBottom,
+      tr("%1 at %2 of the luff: camber %3 %, draft %4 %, twist %5 deg (luff left, leech right, leeward down)")
+          .arg(QString::fromStdString(geometry::to_string(family_)))
+          .arg(height_, 0, 'f', 2)
+          .arg(100.0 * line->camber_ratio(), 0, 'f', 1)
+          .arg(100.0 * d, 0, 'f', 1)
+          .arg(twist_deg_, 0, 'f', 1));
 }
 
 }  // namespace telltale::gui

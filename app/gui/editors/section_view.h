@@ -12,8 +12,8 @@ class SectionView : public QWidget {
   Q_OBJECT
  public:
   explicit SectionView(QWidget* parent = nullptr);
-  void set_section(geometry::CamberFamily family, double camber_ratio, double draft_fraction, double twist_deg,
-                   double height_fraction);
+  void set_section(geometry::CamberFamily family, double camber_ratio, double draft_fraction,
+                   double twist_deg, double height_fraction);
   QSize sizeHint() const override { return {420, 160}; }
 
  protected:

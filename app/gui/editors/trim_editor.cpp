@@ -27,21 +27,26 @@ TrimEditor::TrimEditor(Document* doc, QWidget* parent) : QWidget(parent), doc_(d
   layout->addWidget(message_);
   layout->addStretch(1);
   // Ranges are what a trimmer reaches for; the validators still have the last word.
-  add_row(QStringLiteral("sheeting"), tr("Sheeting change"), tr("deg"), -15, 15, 0.1,
-          [](const io::Project& p, int k) { return trim_of(p, k).sheeting_delta_deg; },
-          [](io::Project& p, int k, double v) { trim_of(p, k).sheeting_delta_deg = v; });
-  add_row(QStringLiteral("twist"), tr("Twist change"), tr("deg"), -15, 15, 0.1,
-          [](const io::Project& p, int k) { return trim_of(p, k).twist_delta_deg; },
-          [](io::Project& p, int k, double v) { trim_of(p, k).twist_delta_deg = v; });
-  add_row(QStringLiteral("camber"), tr("Camber scale"), QString(), 0.5, 1.5, 0.01,
-          [](const io::Project& p, int k) { return trim_of(p, k).camber_scale; },
-          [](io::Project& p, int k, double v) { trim_of(p, k).camber_scale = v; });
-  add_row(QStringLiteral("heel"), tr("Heel"), tr("deg"), 0, 45, 0.1,
-          [](const io::Project& p, int) { return p.analysis.attitude.heel_deg; },
-          [](io::Project& p, int, double v) { p.analysis.attitude.heel_deg = v; });
-  add_row(QStringLiteral("leeway"), tr("Leeway"), tr("deg"), 0, 10, 0.1,
-          [](const io::Project& p, int) { return p.analysis.attitude.leeway_deg; },
-          [](io::Project& p, int, double v) { p.analysis.attitude.leeway_deg = v; });
+  add_row(
+      QStringLiteral("sheeting"), tr("Sheeting change"), tr("deg"), -15, 15, 0.1,
+      [](const io::Project& p, int k) { return trim_of(p, k).sheeting_delta_deg; },
+      [](io::Project& p, int k, double v) { trim_of(p, k).sheeting_delta_deg = v; });
+  add_row(
+      QStringLiteral("twist"), tr("Twist change"), tr("deg"), -15, 15, 0.1,
+      [](const io::Project& p, int k) { return trim_of(p, k).twist_delta_deg; },
+      [](io::Project& p, int k, double v) { trim_of(p, k).twist_delta_deg = v; });
+  add_row(
+      QStringLiteral("camber"), tr("Camber scale"), QString(), 0.5, 1.5, 0.01,
+      [](const io::Project& p, int k) { return trim_of(p, k).camber_scale; },
+      [](io::Project& p, int k, double v) { trim_of(p, k).camber_scale = v; });
+  add_row(
+      QStringLiteral("heel"), tr("Heel"), tr("deg"), 0, 45, 0.1,
+      [](const io::Project& p, int) { return p.analysis.attitude.heel_deg; },
+      [](io::Project& p, int, double v) { p.analysis.attitude.heel_deg = v; });
+  add_row(
+      QStringLiteral("leeway"), tr("Leeway"), tr("deg"), 0, 10, 0.1,
+      [](const io::Project& p, int) { return p.analysis.attitude.leeway_deg; },
+      [](io::Project& p, int, double v) { p.analysis.attitude.leeway_deg = v; });
   for (int r = 0; r < static_cast<int>(rows_.size()); ++r) {
     const Row& row = rows_[static_cast<size_t>(r)];
     grid->addWidget(new QLabel(row.slider->toolTip()), r, 0);
@@ -66,9 +71,8 @@ void TrimEditor::add_row(const QString& name, const QString& label, const QStrin
   row.spin->setKeyboardTracking(false);
   if (!unit.isEmpty()) row.spin->setSuffix(QLatin1Char(' ') + unit);
   const size_t index = rows_.size();
-  connect(row.slider, &QSlider::valueChanged, this, [this, index](int ticks) {
-    commit(rows_[index], ticks * rows_[index].step);
-  });
+  connect(row.slider, &QSlider::valueChanged, this,
+          [this, index](int ticks) { commit(rows_[index], ticks * rows_[index].step); });
   connect(row.slider, &QSlider::sliderReleased, doc_, &Document::end_merge);
   connect(row.spin, &QDoubleSpinBox::valueChanged, this, [this, index](double v) {
     commit(rows_[index], v);
@@ -83,15 +87,20 @@ QSlider* TrimEditor::slider(const QString& name) const {
   return nullptr;
 }
 
-int TrimEditor::current_sail() const { return std::max(0, sail_->currentIndex()); }
-QString TrimEditor::message() const { return message_->text(); }
+int TrimEditor::current_sail() const {
+  return std::max(0, sail_->currentIndex());
+}
+QString TrimEditor::message() const {
+  return message_->text();
+}
 
 void TrimEditor::commit(const Row& row, double value) {
   if (updating_ || doc_->project().analysis.sails.empty()) return;
   const int k = current_sail();
   QString error;
-  const bool ok = doc_->edit(tr("Trim %1").arg(row.slider->toolTip()),
-                             [&](io::Project& p) { row.set(p, k, value); }, QStringLiteral("trim[%1].%2").arg(k).arg(row.name), &error);
+  const bool ok = doc_->edit(
+      tr("Trim %1").arg(row.slider->toolTip()), [&](io::Project& p) { row.set(p, k, value); },
+      QStringLiteral("trim[%1].%2").arg(k).arg(row.name), &error);
   message_->setText(ok ? QString() : tr("Refused: %1").arg(error));
   if (!ok) refresh();
 }

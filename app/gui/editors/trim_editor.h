@@ -36,8 +36,9 @@ class TrimEditor : public QWidget {
     std::function<double(const io::Project&, int sail)> get;
     std::function<void(io::Project&, int sail, double)> set;
   };
-  void add_row(const QString& name, const QString& label, const QString& unit, double lo, double hi, double step,
-               std::function<double(const io::Project&, int)> get, std::function<void(io::Project&, int, double)> set);
+  void add_row(const QString& name, const QString& label, const QString& unit, double lo, double hi,
+               double step, std::function<double(const io::Project&, int)> get,
+               std::function<void(io::Project&, int, double)> set);
   void commit(const Row& row, double value);
   void refresh();
 

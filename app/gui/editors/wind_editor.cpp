@@ -7,8 +7,8 @@
 #include <QLabel>
 #include <QLineSeries>
 #include <QUndoStack>
-#include <QValueAxis>
 #include <QVBoxLayout>
+#include <QValueAxis>
 #include <algorithm>
 #include <cmath>
 #include <exception>

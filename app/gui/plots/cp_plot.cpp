@@ -8,8 +8,8 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineSeries>
-#include <QValueAxis>
 #include <QVBoxLayout>
+#include <QValueAxis>
 #include <algorithm>
 
 #include "app/gui/plots/force_history_plot.h"
@@ -94,7 +94,9 @@ void CpPlot::set_snapshot(std::shared_ptr<const coupling::Snapshot> snapshot) {
   redraw();
 }
 
-void CpPlot::set_height_fraction(double h) { height_->setValue(h); }
+void CpPlot::set_height_fraction(double h) {
+  height_->setValue(h);
+}
 
 void CpPlot::clear() {
   snapshot_.reset();
@@ -133,6 +135,8 @@ void CpPlot::redraw() {
                                              .arg(snapshot_->record.step));
 }
 
-io::CsvTable CpPlot::csv_table() const { return cp_table(section_, mould_section_ ? &*mould_section_ : nullptr); }
+io::CsvTable CpPlot::csv_table() const {
+  return cp_table(section_, mould_section_ ? &*mould_section_ : nullptr);
+}
 
 }  // namespace telltale::gui

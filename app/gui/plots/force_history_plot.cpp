@@ -116,6 +116,8 @@ void ForceHistoryPlot::draw_trim_marks() {
   }
 }
 
-io::CsvTable ForceHistoryPlot::csv_table() const { return force_history_table(history_); }
+io::CsvTable ForceHistoryPlot::csv_table() const {
+  return force_history_table(history_);
+}
 
 }  // namespace telltale::gui

@@ -10,10 +10,12 @@ namespace telltale::gui {
 
 io::CsvTable force_history_table(const std::vector<coupling::StepRecord>& history) {
   io::CsvTable t;
-  t.header = {"step", "phase", "thrust_N", "side_force_N", "heeling_moment_Nm", "lift_N", "drag_N", "max_deflection_m"};
+  t.header = {"step",   "phase",  "thrust_N",        "side_force_N", "heeling_moment_Nm",
+              "lift_N", "drag_N", "max_deflection_m"};
   for (const auto& r : history) {
-    t.rows.push_back({static_cast<long long>(r.step), coupling::to_string(r.phase), r.total.thrust_N, r.total.side_force_N,
-                      r.total.heeling_moment_Nm, r.total.lift_N, r.total.drag_N, r.max_deflection_m});
+    t.rows.push_back({static_cast<long long>(r.step), coupling::to_string(r.phase), r.total.thrust_N,
+                      r.total.side_force_N, r.total.heeling_moment_Nm, r.total.lift_N, r.total.drag_N,
+                      r.max_deflection_m});
   }
   return t;
 }
@@ -27,7 +29,8 @@ std::vector<double> strip_heights(const StructuredGrid& grid) {
   if (nj < 2) return out;
   const double z0 = grid.at(0, 0).z();
   const double z1 = grid.at(0, nj - 1).z();
-  for (int j = 0; j + 1 < nj; ++j) out.push_back((0.5 * (grid.at(0, j).z() + grid.at(0, j + 1).z()) - z0) / (z1 - z0));
+  for (int j = 0; j + 1 < nj; ++j)
+    out.push_back((0.5 * (grid.at(0, j).z() + grid.at(0, j + 1).z()) - z0) / (z1 - z0));
   return out;
 }
 
@@ -68,7 +71,8 @@ io::CsvTable cp_table(const CpSection& s, const CpSection* ref) {
   io::CsvTable t;
   t.header = {"x_over_c", "cp_windward", "cp_leeward"};
   const bool with_ref = ref != nullptr && ref->x_over_c.size() == s.x_over_c.size();
-  if (with_ref) t.header.insert(t.header.end(), {"reference_x_over_c", "reference_cp_windward", "reference_cp_leeward"});
+  if (with_ref)
+    t.header.insert(t.header.end(), {"reference_x_over_c", "reference_cp_windward", "reference_cp_leeward"});
   for (size_t i = 0; i < s.x_over_c.size(); ++i) {
     std::vector<io::CsvCell> row{s.x_over_c[i], s.cp_windward[i], s.cp_leeward[i]};
     if (with_ref) row.insert(row.end(), {ref->x_over_c[i], ref->cp_windward[i], ref->cp_leeward[i]});
@@ -79,13 +83,13 @@ io::CsvTable cp_table(const CpSection& s, const CpSection* ref) {
 
 io::CsvTable stripe_table(const coupling::SailState& sail, const std::vector<double>& heights) {
   io::CsvTable t;
-  t.header = {"shape", "height_fraction", "chord_m", "camber_percent", "draft_percent",
-              "twist_deg", "entry_deg", "exit_deg", "chord_angle_deg"};
+  t.header = {"shape",     "height_fraction", "chord_m",  "camber_percent", "draft_percent",
+              "twist_deg", "entry_deg",       "exit_deg", "chord_angle_deg"};
   const auto add = [&](const char* shape, const StructuredGrid& grid) {
     if (grid.ni < 3 || grid.nj < 2) return;
     for (const auto& s : geometry::analyse_stripes(grid, heights)) {
-      t.rows.push_back({std::string(shape), s.height_fraction, s.chord_m, s.camber_percent, s.draft_percent, s.twist_deg,
-                        s.entry_angle_deg, s.exit_angle_deg, s.chord_angle_deg});
+      t.rows.push_back({std::string(shape), s.height_fraction, s.chord_m, s.camber_percent, s.draft_percent,
+                        s.twist_deg, s.entry_angle_deg, s.exit_angle_deg, s.chord_angle_deg});
     }
   };
   add("mould", sail.mould_aero);

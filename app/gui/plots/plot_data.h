@@ -15,9 +15,9 @@ io::CsvTable force_history_table(const std::vector<coupling::StepRecord>& histor
 /// Cp along the chord of the aero strip of `sail` nearest the height fraction `h`
 /// (luff fraction of the strip centre on the aero grid).
 struct CpSection {
-  int strip = -1;                  ///< -1: no aero result for this sail
-  double height_fraction = 0.0;    ///< of the strip centre
-  std::vector<double> x_over_c;    ///< panel centres projected on the strip's chord
+  int strip = -1;                ///< -1: no aero result for this sail
+  double height_fraction = 0.0;  ///< of the strip centre
+  std::vector<double> x_over_c;  ///< panel centres projected on the strip's chord
   std::vector<double> cp_windward;
   std::vector<double> cp_leeward;
 };

@@ -33,10 +33,14 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
 
 CsvSource* PlotsPanel::source(int index) const {
   switch (index) {
-    case 0: return history_;
-    case 1: return cp_;
-    case 2: return stripes_;
-    default: return nullptr;
+    case 0:
+      return history_;
+    case 1:
+      return cp_;
+    case 2:
+      return stripes_;
+    default:
+      return nullptr;
   }
 }
 
@@ -50,7 +54,8 @@ bool PlotsPanel::export_csv(int index, const QString& path, QString* error) cons
 }
 
 void PlotsPanel::on_export() {
-  const QString name = tabs_->tabText(tabs_->currentIndex()).toLower().replace(QLatin1Char(' '), QLatin1Char('_'));
+  const QString name =
+      tabs_->tabText(tabs_->currentIndex()).toLower().replace(QLatin1Char(' '), QLatin1Char('_'));
   const QString path = QFileDialog::getSaveFileName(this, tr("Export CSV"), name + QStringLiteral(".csv"),
                                                     tr("CSV tables (*.csv)"));
   if (path.isEmpty()) return;
@@ -58,7 +63,9 @@ void PlotsPanel::on_export() {
   if (!export_csv(-1, path, &error)) QMessageBox::warning(this, tr("Export CSV"), error);
 }
 
-void PlotsPanel::set_history(const std::vector<coupling::StepRecord>& history) { history_->set_history(history); }
+void PlotsPanel::set_history(const std::vector<coupling::StepRecord>& history) {
+  history_->set_history(history);
+}
 
 void PlotsPanel::set_snapshot(std::shared_ptr<const coupling::Snapshot> snapshot) {
   cp_->set_snapshot(snapshot);

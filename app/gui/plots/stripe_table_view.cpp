@@ -76,7 +76,8 @@ void StripeTableView::refresh() {
   view_->setRowCount(static_cast<int>(table_.rows.size()));
   for (int r = 0; r < view_->rowCount(); ++r)
     for (int c = 0; c < view_->columnCount(); ++c)
-      view_->setItem(r, c, new QTableWidgetItem(cell_text(table_.rows[static_cast<size_t>(r)][static_cast<size_t>(c)])));
+      view_->setItem(
+          r, c, new QTableWidgetItem(cell_text(table_.rows[static_cast<size_t>(r)][static_cast<size_t>(c)])));
 }
 
 }  // namespace telltale::gui
