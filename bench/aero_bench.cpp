@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Sail lattice benchmarks (issue 3): the paper's Test 2 sail (validation A3) meshed at
+// Sail lattice benchmarks: the paper's Test 2 sail (validation A3) meshed at
 // 30x10 = 300, 60x20 = 1,200 and 120x40 = 4,800 panels, 1 and 2 threads.
 //   BM_Run60:     a whole 60-step run from the impulsive start (wall time per run)
 //   BM_FirstStep: step 1 alone (influence assembly + LU factorisation)

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Structure solver benchmarks (issue 4): solve time and Newton iterations for 10x10, 40x32
+// Structure solver benchmarks: solve time and Newton iterations for 10x10, 40x32
 // and 80x64 grids, on two cases: the validation-A4 membrane (sealed on all edges, two Mylar
 // films, 412 Pa) and a cambered trapezoidal sail (luff, foot and head fixed, leech tape,
 // validation A3 strengths, 60 Pa to leeward).

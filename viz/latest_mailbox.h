@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// "Latest wins" hand-off from a worker thread to the GUI (qt6-vtk.md, streaming): the
+// "Latest wins" hand-off from a worker thread to the GUI (docs/qt6-vtk.md, streaming): the
 // worker overwrites the newest value under a mutex and asks for ONE notification only
 // when none is pending; the GUI takes the newest. A busy GUI skips stale frames instead
 // of queueing them (measured: 9.8 ms mean latency against 30-66 ms for a queued signal

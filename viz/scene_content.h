@@ -55,7 +55,7 @@ std::size_t expected_scalar_count(const StructuredGrid& grid, ScalarLocation loc
 std::vector<double> camber_depth_m(const StructuredGrid& grid);
 
 /// +1 or -1: the sign of GFF Y on the convex (leeward) side of the sail, found from
-/// the camber bulge; +1 (starboard, port tack per method.md §1) when flat.
+/// the camber bulge; +1 (starboard, port tack per docs/theory.md §1) when flat.
 double leeward_sign_y(const StructuredGrid& grid);
 
 /// Data range over the sails' scalars (min == max widened by 1e-9 so a colour map exists).

@@ -23,7 +23,7 @@ QSurfaceFormat vtk_surface_format() {
   fmt.setAlphaBufferSize(8);
   fmt.setDepthBufferSize(24);
   fmt.setStencilBufferSize(8);
-  fmt.setSamples(0);  // MSAA is far too slow on llvmpipe (qt6-vtk.md)
+  fmt.setSamples(0);  // MSAA is far too slow on llvmpipe (docs/qt6-vtk.md)
   return fmt;
 }
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The Qt 6 bridge: a QOpenGLWidget hosting a vtkGenericOpenGLRenderWindow with a
 // forwarded trackball-camera interactor. Debian's QVTKOpenGLNativeWidget links Qt 5,
-// so this replaces it (see docs qt6-vtk.md for the traps this class avoids).
+// so this replaces it (see docs/qt6-vtk.md for the traps this class avoids).
 #pragma once
 #include <QOpenGLWidget>
 #include <QSurfaceFormat>

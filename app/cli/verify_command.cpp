@@ -53,7 +53,7 @@ std::vector<Eigen::Vector2d> line_of(const geometry::CamberLine& c, int n) {
 void potential_flow(std::vector<VerifyRow>& rows) {
   const geometry::CircularArcCamber arc(0.1);
   const auto a1 = aero::solve_strip_2d(line_of(arc, 30), 5.0, aero::LatticeLayout::kQuarterChordShift);
-  // Tolerance 0.1%: the shifted lattice is second order, 1.79944 at n = 30 (method.md §3).
+  // Tolerance 0.1%: the shifted lattice is second order, 1.79944 at n = 30 (docs/theory.md §3).
   rows.push_back(rel_row("2-D circular arc f/c 0.1, alpha 5 deg: Cl", "validation A1", 1.79947, a1.Cl, 1e-3));
   rows.push_back(
       rel_row("2-D circular arc f/c 0.1, alpha 5 deg: Cm_LE", "validation A1", -0.76777, a1.Cm_le, 5e-3));
@@ -85,7 +85,7 @@ void membrane(const std::string& dir, std::vector<VerifyRow>& rows) {
   const auto sum = r.run();
   const auto snap = r.snapshot();
   const auto fit = coupling::fit_circle(geometry::cut_section(snap.sails[0].flying_aero, 0.5));
-  // Issue 5: radius within 0.2% of 0.5.
+  // Radius within 0.2% of 0.5: the exact semicircle target (docs/validation.md A2).
   rows.push_back(rel_row("Test 1 membrane, 30 intervals: section radius at 0.5 [m]", "validation A2", 0.5,
                          fit.radius_m, 2e-3));
   double t_max = 0;

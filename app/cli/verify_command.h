@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `telltale-cli verify`: the validation cases of docs validation.md, run through the
+// `telltale-cli verify`: the validation cases of docs/validation.md, run through the
 // discipline libraries, as a table (case, source, reference, computed, error, pass/fail).
 #pragma once
 #include <string>
@@ -15,7 +15,7 @@ struct VerifyArgs {
 
 struct VerifyRow {
   std::string case_name;
-  std::string source;  ///< validation.md heading
+  std::string source;  ///< docs/validation.md heading
   double reference = 0.0;
   double computed = 0.0;
   double error = 0.0;      ///< computed - reference, or relative, as `error_kind` says

@@ -7,7 +7,7 @@
 
 namespace telltale::app {
 
-/// Test 2 mould meshed 30 x 10 (equal chordwise, full-cosine spanwise, method.md §2),
+/// Test 2 mould meshed 30 x 10 (equal chordwise, full-cosine spanwise, docs/theory.md §2),
 /// node scalar: camber depth [m] from each row's chord line.
 viz::SceneContent test2_mould_scene();
 

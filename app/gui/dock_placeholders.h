@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The empty dock layout the editors will fill (issue 6): Project tree (left),
+// The empty dock layout the editors will fill : Project tree (left),
 // Properties (right), Plots (bottom).
 #pragma once
 class QMainWindow;

@@ -10,7 +10,7 @@
 #include "viz/vtk_view_widget.h"
 
 int main(int argc, char** argv) {
-  telltale::viz::install_vtk_surface_format();  // must precede QApplication (qt6-vtk.md)
+  telltale::viz::install_vtk_surface_format();  // must precede QApplication (docs/qt6-vtk.md)
   QApplication app(argc, argv);
   QApplication::setApplicationName(QStringLiteral("Telltale"));
   QApplication::setApplicationVersion(QString::fromLatin1(telltale::kVersion));
@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
 
   telltale::app::MainWindow window;
   if (!cli.positionalArguments().isEmpty()) window.open_project(cli.positionalArguments().front());
-  // Connect before show(): the first paint can happen inside show() (qt6-vtk.md).
+  // Connect before show(): the first paint can happen inside show() (docs/qt6-vtk.md).
   std::unique_ptr<telltale::app::FirstFrameCapture> capture;
   if (cli.isSet(screenshot) || cli.isSet(quit_after)) {
     constexpr int kWatchdog_ms = 120000;  // a first llvmpipe frame takes 0.6-1.7 s; this only catches hangs

@@ -126,7 +126,8 @@ class MainWindow : public QMainWindow {
   viz::RunColourRange colour_range_;       ///< clipped (default), growing over a run, or fixed
   bool showing_run_ = false;
   QElapsedTimer history_plot_clock_;  ///< the force-history chart redraws at most every 0.5 s
-  // Pacing (issue 6): at most one 3-D draw every 0.2 s and one Cp/stripe redraw every 0.4 s.
+  // Pacing (the GUI stays responsive during a run): at most one 3-D draw every 0.2 s and one Cp/stripe redraw
+  // every 0.4 s.
   std::shared_ptr<const RunFrame> pending_frame_, shown_frame_, arrived_frame_;
   qint64 draw_period_ms_ = 200;  ///< adapts to what a draw costs (main_window_run.cpp)
   std::shared_ptr<const coupling::Snapshot> unplotted_;  ///< drawn in 3-D, not yet in the plots

@@ -23,11 +23,11 @@ namespace telltale::app {
 
 namespace {
 
-// Pacing of a run's pictures on the GUI thread (issue 6; TELLTALE_PROFILE_FRAMES=1 prints
-// the costs): a VTK render takes 40-95 ms and a Qt Charts redraw 25-77 ms on llvmpipe, and
-// every repaint flushes the whole GL-composited window. So a run's frames are presented
-// at most every 0.2-1 s (the newest wins), the Cp plot redraws at most every 0.4 s and the
-// force history every 0.5 s; the end of a run presents the last of each.
+// Pacing of a run's pictures on the GUI thread (the GUI stays responsive during a run;
+// TELLTALE_PROFILE_FRAMES=1 prints the costs): a VTK render takes 40-95 ms and a Qt Charts redraw 25-77 ms on
+// llvmpipe, and every repaint flushes the whole GL-composited window. So a run's frames are presented at most
+// every 0.2-1 s (the newest wins), the Cp plot redraws at most every 0.4 s and the force history every 0.5 s;
+// the end of a run presents the last of each.
 constexpr qint64 kMinPeriod_ms = 200;
 constexpr qint64 kMaxPeriod_ms = 1000;
 constexpr qint64 kPlotPeriod_ms = 400;

@@ -1,4 +1,4 @@
-# Sail aerodynamics: the time-stepping vortex-ring lattice (method.md §3).
+# Sail aerodynamics: the time-stepping vortex-ring lattice (docs/theory.md §3).
 telltale_solver_library(aero
   SOURCES options.cpp biot_savart.cpp lattice.cpp strip2d.cpp wake.cpp linear_solver.cpp
           system.cpp loads.cpp trefftz.cpp solver_impl.cpp solver.cpp

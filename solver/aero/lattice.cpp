@@ -10,7 +10,7 @@
 namespace telltale::aero {
 
 LayoutRule layout_rule(LatticeLayout layout) {
-  // method.md §3: the standard 1/4-3/4 shift is second order on cambered lines; the
+  // docs/theory.md §3: the standard 1/4-3/4 shift is second order on cambered lines; the
   // paper's unshifted layout samples the slope a quarter panel early.
   if (layout == LatticeLayout::kUnshifted) return LayoutRule{0.0, 0.5};
   return LayoutRule{0.25, 0.75};
@@ -169,7 +169,7 @@ SailLattice build_lattice(const StructuredGrid& g, const Options& opt, const std
       L.area_m2 += L.panel_area_m2[p];
     }
   }
-  // Core of a segment: the smaller of its neighbouring panels (method.md §3: a core
+  // Core of a segment: the smaller of its neighbouring panels (docs/theory.md §3: a core
   // scaled to the panel size).
   L.segment_size_m.assign(static_cast<size_t>(L.rings.segment_count()), 1e300);
   int seg[4];

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The vortex-ring lattice of a sail and the ring grids of the wakes (method.md §3).
+// The vortex-ring lattice of a sail and the ring grids of the wakes (docs/theory.md §3).
 #pragma once
 #include <vector>
 
@@ -25,7 +25,7 @@ LayoutRule layout_rule(LatticeLayout layout);
 /// panel's own two and the next, or the previous at the last panel). Second order, so
 /// that the collocation point and normal follow the camber line, not the panel chord:
 /// sampling the slope on the chord of a curved panel is the same quarter-panel error as
-/// the unshifted layout (method.md §3).
+/// the unshifted layout (docs/theory.md §3).
 Vec3 line_point(const std::vector<Vec3>& line, double s);
 Vec3 line_tangent(const std::vector<Vec3>& line, double s);
 

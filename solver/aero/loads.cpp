@@ -79,7 +79,7 @@ void fill_sail_snapshot(const SailLattice& L, const double* gamma, const double*
     const Vec3 jump = (omega_area / L.ring_area_m2[p]).cross(L.normal[p]);
     out.windward_velocity_gff_mps[p] = v_colloc[p] + 0.5 * jump;
     out.leeward_velocity_gff_mps[p] = v_colloc[p] - 0.5 * jump;
-    // Cp = 1 - (V/V_R)^2 - H(z), H = 1 - |V_A(z)|^2 / V_R^2 (paper eq. 3 and method.md §1).
+    // Cp = 1 - (V/V_R)^2 - H(z), H = 1 - |V_A(z)|^2 / V_R^2 (paper eq. 3 and docs/theory.md §1).
     const double VA2 = ctx.onset->apparent_velocity_gff_mps(L.collocation[p].z()).squaredNorm();
     out.cp_windward[p] = (VA2 - out.windward_velocity_gff_mps[p].squaredNorm()) / VR2;
     out.cp_leeward[p] = (VA2 - out.leeward_velocity_gff_mps[p].squaredNorm()) / VR2;

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Surface velocities, pressures and forces of a sail (method.md §3; paper eqs. 3-8).
+// Surface velocities, pressures and forces of a sail (docs/theory.md §3; paper eqs. 3-8).
 #pragma once
 #include <vector>
 
@@ -31,7 +31,7 @@ void fill_sail_snapshot(const SailLattice& L, const double* gamma, const double*
 /// Segment midpoints of a sail lattice (RingGrid segment order).
 std::vector<Vec3> segment_midpoints(const SailLattice& L);
 
-/// Coefficients and axes of a force / moment pair (method.md §1 reference quantities).
+/// Coefficients and axes of a force / moment pair (docs/theory.md §1 reference quantities).
 Loads make_loads(const Vec3& force_gff_N, const Vec3& moment_gff_Nm, const LoadContext& ctx);
 
 }  // namespace telltale::aero

@@ -9,7 +9,7 @@
 
 namespace telltale::aero {
 
-/// Where the ring edges and collocation points sit on each panel (method.md §3).
+/// Where the ring edges and collocation points sit on each panel (docs/theory.md §3).
 enum class LatticeLayout {
   /// Standard VLM: leading ring segment 1/4 into each panel, collocation at 3/4, the
   /// last ring reaching 1/4 panel past the leech (where the wake starts). Default:
@@ -66,7 +66,7 @@ struct Options {
   /// Core radius of wake segments = fraction x the smaller side of the shedding leech panel.
   double wake_core_fraction = 0.25;
   /// Core of the bound segments when convecting wake points (off-body velocities): the
-  /// substitute for the paper's distributed singularities near a sheet (method.md §3),
+  /// substitute for the paper's distributed singularities near a sheet (docs/theory.md §3),
   /// so a wake passing close to a sail sees the sheet, not its discrete vortices.
   double convection_core_fraction = 0.5;
   /// Wake cores grow by this fraction of the mean chord per chord travelled (diffusion of
@@ -88,7 +88,7 @@ struct Options {
   /// Diverged when a wake point moves faster than this multiple of V_R.
   double divergence_speed_ratio = 50.0;
 
-  /// Reference quantities (method.md §1). Unset = default: S_R = total sail area,
+  /// Reference quantities (docs/theory.md §1). Unset = default: S_R = total sail area,
   /// z_ref = area centroid height of the sails, V_R = |V_A(z_ref)|.
   std::optional<double> reference_area_m2;
   std::optional<double> reference_height_m;

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The time-stepping quadrilateral vortex-ring lattice of the sails (paper sections
-// "The Flow Problem and Assumptions" to "Force and Moment Evaluation"; method.md §1, §3).
+// "The Flow Problem and Assumptions" to "Force and Moment Evaluation"; docs/theory.md §1, §3).
 // Frame: the GFF (X downwind, Y starboard, Z up; the water is the mirror plane Z = 0).
 //
 // Usage:
@@ -45,7 +45,7 @@ struct SailSnapshot {
   std::vector<Vec3> leeward_velocity_gff_mps;   ///< V_L = V_m - gamma/2
   std::vector<double> cp_windward;              ///< 1 - (V_W/V_R)^2 - H(z)
   std::vector<double> cp_leeward;               ///< 1 - (V_L/V_R)^2 - H(z)
-  std::vector<double> delta_cp;                 ///< Cp_L - Cp_W = (V_W^2 - V_L^2)/V_R^2 (method.md §3)
+  std::vector<double> delta_cp;                 ///< Cp_L - Cp_W = (V_W^2 - V_L^2)/V_R^2 (docs/theory.md §3)
   std::vector<Vec3> panel_force_gff_N;          ///< Kutta-Joukowski share + unsteady term per panel
   std::vector<Vec3> strip_force_gff_N;          ///< force of each spanwise strip j (panels_j entries)
   Vec3 force_gff_N = Vec3::Zero();
@@ -163,7 +163,7 @@ class UnsteadySolver {
   void set_source_strength(int sail, std::vector<double> zeta_mps);
 
   const Options& options() const;
-  /// Reference quantities actually used (resolved defaults, method.md §1).
+  /// Reference quantities actually used (resolved defaults, docs/theory.md §1).
   double reference_area_m2() const;
   double reference_speed_mps() const;
   double reference_height_m() const;

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// One time step (method.md §3): assemble (if the geometry changed), solve with the wake
+// One time step (docs/theory.md §3): assemble (if the geometry changed), solve with the wake
 // of the previous steps, evaluate surface velocities and forces, shed and convect.
 #include "aero/solver_impl.h"
 

@@ -2,7 +2,7 @@
 // The case description: everything one analysis needs, built from the discipline spec
 // structs (geometry::SailPlan, structure::MembraneSpec, wind::WindSpec, aero::Options)
 // rather than copies of them. The project file (io/project.h) maps JSON onto this; the
-// structure-only cases of the structures issue run through the same description.
+// structure-only cases of the structure-only analyses run through the same description.
 #pragma once
 #include <optional>
 #include <string>
@@ -53,7 +53,7 @@ std::vector<structure::Fibre> expand_fibre_layout(const FibreLayout& layout);
 /// One sail: plan and mould, grids, membrane.
 struct SailCase {
   geometry::SailPlan plan;
-  int aero_chord_panels = 30;  ///< method.md §2: 30-40 equal chordwise panels
+  int aero_chord_panels = 30;  ///< docs/theory.md §2: 30-40 equal chordwise panels
   int aero_span_panels = 10;
   geometry::Spacing aero_chord_spacing = geometry::Spacing::kEqual;
   geometry::Spacing aero_span_spacing = geometry::Spacing::kFullCosine;
@@ -84,7 +84,7 @@ struct PrescribedPressure {
   Validator validate(const std::string& prefix) const;
 };
 
-/// Coupled-loop settings (method.md §6). Convergence: for `convergence_window`
+/// Coupled-loop settings (docs/theory.md §6). Convergence: for `convergence_window`
 /// consecutive steps after relaxation started, the total-force change
 /// |F_n - F_{n-1}| / |F_n| < force_tolerance_rel AND the largest node move of the step
 /// < shape_tolerance_rel x the sail's luff length.

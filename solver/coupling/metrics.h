@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Quantities the validation cases are judged by (validation.md A2, A3), computed from a
+// Quantities the validation cases are judged by (docs/validation.md A2, A3), computed from a
 // run's history and shapes; shared by the tests and `telltale-cli verify`.
 #pragma once
 #include <functional>

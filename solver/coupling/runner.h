@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The coupled aero-structures time loop of paper Figure 6 (method.md §6), plus the
+// The coupled aero-structures time loop of paper Figure 6 (docs/theory.md §6), plus the
 // aero-only and structure-only analyses of the same Case. Usage (CLI or a GUI worker):
 //
 //   coupling::Runner r(the_case);                       // throws ValidationError

@@ -57,7 +57,7 @@ void SailModel::load_from_aero(const aero::SailSnapshot& a, double q_Pa) {
       throw CouplingError("sail '" + name_ + "': non-finite ΔCp moved to node " + std::to_string(n));
     loads_.pressure_Pa[n] = q_Pa * node_dcp_[n];
   }
-  // C_F is zero until the boundary layer exists (method.md §4): no friction traction yet.
+  // C_F is zero until the boundary layer exists (docs/theory.md §4): no friction traction yet.
   loads_.friction_traction_gff_Pa.clear();
 }
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Data transfer between the aero and structures grids (paper "COUPLED PROGRAM",
-// method.md §6): each structures node is projected normally onto the aero surface and
+// docs/theory.md §6): each structures node is projected normally onto the aero surface and
 // takes an inverse-squared-distance weighted mean of the neighbouring aero points'
 // values; the new aero grid is interpolated in the deformed structures grid.
 #pragma once

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Camber-line families behind one interface (method.md §2). Every line is per unit
+// Camber-line families behind one interface (docs/theory.md §2). Every line is per unit
 // chord: x = x/c in [0, 1] from luff to leech, z = z/c the offset from the chord to
 // LEEWARD, scaled so that max z = camber ratio f/c.
 #pragma once

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Structured grids on a mould surface (method.md §2: aero grid equal chordwise,
+// Structured grids on a mould surface (docs/theory.md §2: aero grid equal chordwise,
 // full-cosine up the span).
 #pragma once
 #include <vector>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Sail plan, rig and mould surface (method.md §2). Frame: the GFF (X downwind/aft,
+// Sail plan, rig and mould surface (docs/theory.md §2). Frame: the GFF (X downwind/aft,
 // Y starboard, Z up, water Z = 0). The course is along -X, so a luff lies at smaller X
 // than its leech. Sails are built for PORT tack: wind from port, leeward is +Y, so the
 // sheeting angle and the camber both move the sail towards +Y (starboard tack is the

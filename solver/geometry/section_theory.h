@@ -19,7 +19,7 @@ namespace telltale::geometry {
 /// the side of the section's largest offset, so a normally cambered section gives a
 /// negative angle whichever tack it is on. Parabolic arc 4 f x (1 - x): -2 f [rad]
 /// exactly in the limit of many points; NACA a=0.8 mean line: -7.5793 deg per unit
-/// design Cl (validation.md B1).
+/// design Cl (docs/validation.md B1).
 /// Throws ValidationError for fewer than 3 points, a non-finite point, a zero chord,
 /// or points that go backwards along the chord.
 double thin_aerofoil_zero_lift_angle_deg(const std::vector<Vec3>& section_gff_m);

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Sail-shape analysis ("draft stripes", issue 5): for a sail given as a StructuredGrid
-// (mould or flying shape), cut the section at a height fraction and report what
-// sailmakers and sail-photo tools report: chord, camber %, draft %, entry and exit
-// angles, twist relative to the foot, chord angle to the centreline.
+// Sail-shape analysis ("draft stripes", the sailmaker's shape description): for a sail given as a
+// StructuredGrid (mould or flying shape), cut the section at a height fraction and report what sailmakers and
+// sail-photo tools report: chord, camber %, draft %, entry and exit angles, twist relative to the foot, chord
+// angle to the centreline.
 #pragma once
 #include <vector>
 
@@ -47,7 +47,7 @@ std::vector<Vec3> cut_section(const StructuredGrid& sail, double height_fraction
 /// chord frame (exact for a parabola, O(h^2) otherwise).
 StripeSection analyse_stripe(const StructuredGrid& sail, double height_fraction);
 
-/// analyse_stripe at each height (default: issue 5's 1/4, 1/2, 3/4).
+/// analyse_stripe at each height (default: 1/4, 1/2, 3/4, the usual stripe heights).
 std::vector<StripeSection> analyse_stripes(const StructuredGrid& sail,
                                            const std::vector<double>& height_fractions = {0.25, 0.5, 0.75});
 

@@ -48,7 +48,7 @@ std::vector<CadNamedShape> read_step_names(const std::filesystem::path& path,
 
 /// Reads a STEP or IGES file back with OpenCASCADE and returns, for face `face_index`,
 /// the largest distance [m] from any of `points_gff_m` to that face's surface.
-/// Used by the round-trip test (issue 5: "the same surface to 1 mm").
+/// Used by the round-trip test (the same surface to 1 mm, a sailmaker's cutting tolerance).
 double max_deviation_from_cad_m(const std::filesystem::path& path, int face_index,
                                 const std::vector<Vec3>& points_gff_m);
 

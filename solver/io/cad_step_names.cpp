@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Names in the STEP file (issue 5): an XDE document holds one labelled shape per sail (its
-// PRODUCT name) with sub-shape labels for the four edges and the four corners, written by
-// STEPCAFControl_Writer with "write.stepcaf.subshapes.name" on (the names become the names
-// of the EDGE_CURVE and VERTEX_POINT entities) and read back by STEPCAFControl_Reader.
+// Names in the STEP file (so CAD finds the luff, leech, foot and head by name): an XDE document holds one
+// labelled shape per sail (its PRODUCT name) with sub-shape labels for the four edges and the four corners,
+// written by STEPCAFControl_Writer with "write.stepcaf.subshapes.name" on (the names become the names of the
+// EDGE_CURVE and VERTEX_POINT entities) and read back by STEPCAFControl_Reader.
 #include <BRepAdaptor_Curve.hxx>
 #include <BRepTools.hxx>
 #include <BRep_Tool.hxx>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Everything a run writes into its output directory (issue 5): history.csv, the ParaView
+// Everything a run writes into its output directory: history.csv, the ParaView
 // series (.pvd + one .vtp per written step), summary.json, the flying shape of each sail
 // (OBJ / STL / VTP / STEP / IGES), stripes.csv and sections.csv. Every file is written
 // atomically, so an interrupted run leaves complete files only.

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // VTK XML PolyData (.vtp) and ParaView collection (.pvd) written by hand: the solver
-// does not link VTK (style.md: heavy dependencies stay out of the solver).
+// does not link VTK (CONTRIBUTING.md: heavy dependencies stay out of the solver).
 #pragma once
 #include <filesystem>
 #include <string>

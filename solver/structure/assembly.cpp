@@ -75,7 +75,7 @@ void add_cords(const Model& m, const std::vector<Vec3>& x, const AssemblyOptions
   }
 }
 
-// Follower pressure (method.md §5, Figure 7): F_k = p_k A_k n_k with A_k the quarter-cell
+// Follower pressure (docs/theory.md §5, Figure 7): F_k = p_k A_k n_k with A_k the quarter-cell
 // tributary area and n_k the unit mean of the adjacent cell area vectors. For a string this is
 // P x (sum of the two half-cords) along the bisector, for which T = P R holds exactly.
 void add_pressure(const Model& m, const std::vector<Vec3>& x, const NodeLoads& loads,

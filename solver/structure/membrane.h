@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The sail structural model of Maskew & DeBord 2009 ("STRUCTURAL ANALYSIS", method.md §5):
+// The sail structural model of Maskew & DeBord 2009 ("STRUCTURAL ANALYSIS", docs/theory.md §5):
 // a network of straight, tension-only cords between the nodes of a structures grid laid on
 // the sail's mould surface, loaded by node pressures, solved to equilibrium by damped Newton.
 //

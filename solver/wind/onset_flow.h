@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The onset flow the sails see: the apparent wind at every height (method.md §1).
+// The onset flow the sails see: the apparent wind at every height (docs/theory.md §1).
 #pragma once
 #include <cmath>
 #include "core/constants.h"

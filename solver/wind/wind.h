@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Wind specification -> onset flow (method.md §1). GFF: X downwind, Y starboard, Z up.
+// Wind specification -> onset flow (docs/theory.md §1). GFF: X downwind, Y starboard, Z up.
 // True wind direction: the wind blows along (cos gamma, sin gamma, 0), gamma measured
 // from the course (-X is the course, so gamma = 0 is a head wind blowing along +X) and
 // positive on port tack (blowing towards +Y). The boat moves along -X at V_B, so the
@@ -43,7 +43,7 @@ GradientKind gradient_kind_from_string(const std::string& name);  ///< throws Va
 
 struct WindGradient {
   GradientKind kind = GradientKind::kPowerLaw;
-  double power_exponent = 1.0 / 7.0;  ///< method.md §1 default
+  double power_exponent = 1.0 / 7.0;  ///< docs/theory.md §1 default
   double roughness_z0_m = 2e-4;       ///< open sea (WMO / Wieringa 1992: ~0.0002 m)
   /// (height z [m], factor) pairs, z strictly increasing: V_W(z) = V_T * factor(z).
   std::vector<std::pair<double, double>> table;
@@ -84,10 +84,10 @@ class TrueWindOnsetFlow final : public OnsetFlow {
 /// ValidationError when the spec is invalid.
 std::unique_ptr<OnsetFlow> make_onset_flow(const WindSpec& spec);
 
-/// Reference speed V_R = |V_A(z_ref)| (method.md §1 default: z_ref = centre-of-effort height).
+/// Reference speed V_R = |V_A(z_ref)| (docs/theory.md §1 default: z_ref = centre-of-effort height).
 double reference_speed_mps(const OnsetFlow& flow, double z_ref_m);
 
-/// Total-head adjustment H(z) = 1 - |V_A(z)|^2 / V_R^2 (method.md §1), so that
+/// Total-head adjustment H(z) = 1 - |V_A(z)|^2 / V_R^2 (docs/theory.md §1), so that
 /// Cp = 1 - (V/V_R)^2 - H(z) is 0 in the undisturbed flow. Throws ValidationError if
 /// V_R is not positive and finite.
 double total_head_H(const OnsetFlow& flow, double z_m, double V_R_mps);

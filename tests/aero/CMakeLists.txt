@@ -1,4 +1,4 @@
-# Aerodynamics tests (validation.md A1, A3, B1-B3; issue 3).
+# Aerodynamics tests (docs/validation.md A1, A3, B1-B3).
 telltale_add_gtest(test_aero
   SOURCES strip2d_test.cpp solver_api_test.cpp mirror_test.cpp
   LIBS telltale::aero LABELS solver)

@@ -76,7 +76,7 @@ TEST(PaperTest2, RigidSailConvergesWithinTenSteps) {
   EXPECT_GT(last.total.side_force_N, last.total.thrust_N);
 }
 
-// Issue 3: a jib whose leech overlaps the main, 80 steps; the jib's wake passes the main.
+// A jib whose leech overlaps the main, 80 steps; the jib's wake passes the main.
 TEST(TwoSails, JibWakePassesTheMainWithoutBlowingUp) {
   const wind::UniformApparentWind flow(25.0, 10.0);
   Options o;
@@ -159,19 +159,18 @@ TEST(EllipticB2, LiftSlopeBelowLiftingLineAndSpanEfficiency) {
   }
 }
 
-// Validation B2 / issue 3: span efficiency from the induced drag within 2% of 1 (the
-// tolerance of issue 3), in the Trefftz plane. Measured (16x64 half wing, 4 deg):
-// e = 1.010 / 1.007 / 1.007 for AR 4 / 6 / 8. It was 1.032 / 1.026 / 1.023 while the
-// Trefftz velocity came from 1e4-span segments whose kernel floor (h >= 1e-6 |r0| = 1 cm)
-// dropped the trailers of the narrow cosine-spaced tip strips; now closed-form 2-D.
-// What remains above 1 is real for this geometry: the wake leaves the curved trailing
-// edge along the wind, so at 4 deg its tips sit 0.75 c0 sin(alpha) to leeward of
-// its root (a slightly non-planar wake); at 0.25 deg the same wing gives e = 0.983.
+// Validation B2: span efficiency from the induced drag within 2% of 1 (the
+// lattice's converged span efficiency is 0.99-1.0 at these grids), in the Trefftz plane. Measured (16x64 half
+// wing, 4 deg): e = 1.010 / 1.007 / 1.007 for AR 4 / 6 / 8. It was 1.032 / 1.026 / 1.023 while the Trefftz
+// velocity came from 1e4-span segments whose kernel floor (h >= 1e-6 |r0| = 1 cm) dropped the trailers of the
+// narrow cosine-spaced tip strips; now closed-form 2-D. What remains above 1 is real for this geometry: the
+// wake leaves the curved trailing edge along the wind, so at 4 deg its tips sit 0.75 c0 sin(alpha) to leeward
+// of its root (a slightly non-planar wake); at 0.25 deg the same wing gives e = 0.983.
 TEST(EllipticB2, TrefftzSpanEfficiencyWithinTwoPercent) {
   for (double ar : {4.0, 6.0, 8.0}) {
     double e, t;
     elliptic_cl_alpha(ar, 16, 64, &e, &t);
-    EXPECT_NEAR(t, 1.0, 0.02) << "AR " << ar << " (Trefftz), issue 3 / validation B2";
+    EXPECT_NEAR(t, 1.0, 0.02) << "AR " << ar << " (Trefftz), validation B2";
   }
 }
 
@@ -183,12 +182,12 @@ TEST(EllipticB2, TrefftzSpanEfficiencyWithinTwoPercent) {
 // 0.7 b/2; the deficit is the outer 10% of the semi-span, where the strips of the rounded
 // elliptic tip (skewed panels whose "spanwise" edges run nearly streamwise, tip ring
 // strength ~8x the elliptic value) give little drag or even thrust. Open defect
-// (issue 3), kept visible here.
+// (the requirement that the near-field drag agrees), kept visible here.
 TEST(EllipticB2, DISABLED_NearFieldSpanEfficiencyWithinTwoPercent) {
   for (double ar : {4.0, 6.0, 8.0}) {
     double e, t;
     elliptic_cl_alpha(ar, 16, 64, &e, &t);
-    EXPECT_NEAR(e, 1.0, 0.02) << "AR " << ar << " (near field), issue 3 / validation B2";
+    EXPECT_NEAR(e, 1.0, 0.02) << "AR " << ar << " (near field), validation B2";
   }
 }
 

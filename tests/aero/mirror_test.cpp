@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Validation B3 (reflection plane identity) and the impulsive start (issue 3).
+// Validation B3 (reflection plane identity) and the impulsive start.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -91,7 +91,8 @@ TEST(ImpulsiveStart, NoOvershootAfterTheAddedMassSpike) {
               cl[4], cl[9], final_cl);
   EXPECT_GT(cl[0], final_cl) << "dGamma/dt term: the first step carries the added-mass spike";
   for (size_t k = 1; k < cl.size(); ++k)
-    EXPECT_LT(cl[k], 1.01 * final_cl) << "step " << k + 1;  // issue 3: 1%
+    EXPECT_LT(cl[k], 1.01 * final_cl)
+        << "step " << k + 1;  // the impulsive start overshoots the final CL by under 1%
   EXPECT_LT(std::abs(cl[38] - final_cl), 1e-4 * final_cl) << "settled";
 }
 
@@ -101,7 +102,7 @@ TEST(ImpulsiveStart, SteadyLiftChangesLessThanOnePercentOverFourTimesTheTimeStep
                c = lift_history(2.0, 20).back();
   std::printf("steady CL vs time step: 0.5 c %.5f, 1 c %.5f, 2 c %.5f\n", a, b, c);
   const double lo = std::min({a, b, c}), hi = std::max({a, b, c});
-  EXPECT_LT((hi - lo) / b, 0.01);  // issue 3 acceptance: < 1% over a 4x range
+  EXPECT_LT((hi - lo) / b, 0.01);  // the time step must not matter: < 1% over a 4x range
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Validation A1 and B1 (validation.md) with the 2-D strip mode of the lattice
+// Validation A1 and B1 (docs/validation.md) with the 2-D strip mode of the lattice
 // (aero/strip2d.h: the infinitely long strip, the same LayoutRule as the 3-D lattice).
 #include "aero/strip2d.h"
 
@@ -22,8 +22,8 @@ struct ArcCase {
 };
 
 // Validation A1: exact values for the circular arc. The standard 1/4-3/4 lattice is
-// second order in 1/n: 0.1% on Cl and 0.5% on Cm_LE are the acceptance limits;
-// the errors obtained are ~0.005% and ~0.1% at n = 20.
+// second order in 1/n: 0.1% on Cl and 0.5% on Cm_LE are the acceptance limits (second-order error at n =
+// 20-40); the errors obtained are ~0.005% and ~0.1% at n = 20.
 TEST(StripA1, CircularArcTenPercentAtFiveDegreesShiftedLattice) {
   for (int n : {20, 30, 40}) {
     const Strip2dResult r = solve_strip_2d(arc(n, 0.1), 5.0, LatticeLayout::kQuarterChordShift);
@@ -64,7 +64,7 @@ TEST(StripA1, FlatPlateLiftMomentAndZeroDrag) {
   }
 }
 
-// method.md §3: the unshifted layout samples the slope a quarter panel early, an
+// docs/theory.md §3: the unshifted layout samples the slope a quarter panel early, an
 // incidence error ~2f/n, so its lift deficit is ~ -4 pi f / n: first order in 1/n.
 TEST(StripA1, UnshiftedLayoutHasFirstOrderLiftDeficit) {
   double previous = 0.0;

@@ -15,7 +15,7 @@ namespace telltale::aero::test {
 
 inline constexpr double kDeg = M_PI / 180.0;
 
-/// Full-cosine spanwise values t_k = (1 - cos(pi k / n)) / 2 (method.md §2 aero grid).
+/// Full-cosine spanwise values t_k = (1 - cos(pi k / n)) / 2 (docs/theory.md §2 aero grid).
 inline double full_cosine(int k, int n) {
   return 0.5 * (1.0 - std::cos(M_PI * k / n));
 }

@@ -15,7 +15,7 @@ add_dependencies(test_app_smoke telltale)
 telltale_add_gtest(test_app_window SOURCES main_window_test.cpp LIBS telltale::gui Qt6::Test LABELS gui)
 target_include_directories(test_app_window PRIVATE ${PROJECT_SOURCE_DIR})
 
-# Editing side of issue 6 (app/gui/document, editors, plots): telltale_gui_panels.
+# Editing side of the desktop application (app/gui/document, editors, plots): telltale_gui_panels.
 foreach(t document editors plots fibre_editor)
   telltale_add_gtest(test_gui_${t} SOURCES ${t}_test.cpp LIBS telltale::gui_panels Qt6::Test LABELS gui)
   target_include_directories(test_gui_${t} PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The document model (issue 6): open, undoable edits with merging, dirty state across
+// The document model: open, undoable edits with merging, dirty state across
 // saves, refusal of out-of-range values with the limit, corrupt files, autosave and
 // the recovery prompt after a crash.
 #include <gtest/gtest.h>

@@ -209,7 +209,7 @@ TEST(GradientPlotTest, DraggingThePowerLawCurveSetsTheExponentThroughThePointAnd
   const auto from = plot->curve_point(z);
   ASSERT_TRUE(from);
   const double ppf = plot->pixels_per_factor();
-  const double f0 = std::pow(z / H, 1.0 / 7.0);  // method.md §1 default exponent 1/7
+  const double f0 = std::pow(z / H, 1.0 / 7.0);  // docs/theory.md §1 default exponent 1/7
   drag(plot->viewport(), *from, *from + QPointF(30, 0));
   // Through (f0 + 30 px, z): a = ln f / ln(z/H). The press was at a rounded pixel: up to
   // 0.5 px in f and in z; bound the exponent's error by both.

@@ -73,7 +73,7 @@ TEST(PlotsTest, CpPlotCutsTheStripNearestTheChosenHeight) {
   cp.set_height_fraction(0.5);
   const CpSection& s = cp.section();
   ASSERT_GE(s.strip, 0);
-  EXPECT_EQ(s.x_over_c.size(), 30u);  // 30 chordwise panels (method.md §2 default)
+  EXPECT_EQ(s.x_over_c.size(), 30u);  // 30 chordwise panels (docs/theory.md §2 default)
   EXPECT_NEAR(s.height_fraction, 0.5,
               0.1);  // full-cosine span spacing of 10 strips: the nearest is within 0.1
   for (size_t i = 1; i < s.x_over_c.size(); ++i) EXPECT_GT(s.x_over_c[i], s.x_over_c[i - 1]);

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The run strip's controls in the window under Xvfb (issue 6): pause holds the step count
+// The run strip's controls in the window under Xvfb: pause holds the step count
 // and continue resumes it, the time slider replays while paused, a cancel while paused
 // ends the run, "apply trim & continue" appends the new case's steps with the trim
 // editor's sheeting, and File > Export writes every flying-shape format and the
@@ -194,7 +194,7 @@ TEST(RunControl, ExportWritesEveryFormatAndTheyReadBack) {
   EXPECT_EQ(slurp(dir.filePath("shape.stl")).size(), 84 + 50 * 2 * quads);
   EXPECT_NE(slurp(dir.filePath("shape.vtp")).find("NumberOfPoints=\"" + std::to_string(points.size()) + "\""),
             std::string::npos);
-  // STEP and IGES: one B-spline face per sail through every grid point; issue 5 asks for
+  // STEP and IGES: one B-spline face per sail through every grid point; the CAD round trip asks for
   // the same surface to 1 mm.
   for (const char* ext : {"step", "iges"}) {
     const std::filesystem::path p = dir.filePath(QStringLiteral("shape.") + ext).toStdString();

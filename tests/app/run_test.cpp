@@ -91,7 +91,7 @@ TEST(RunInWindow, FramesArriveCancelStopsSliderReplays) {
             << ", at the last " << last_rows << "\n";
 }
 
-// Issue 6 asks for the GUI to stay responsive during a run (target: event-loop delay
+// The GUI must to stay responsive during a run (target: event-loop delay
 // under 50 ms at the 95th percentile). Measured here over the default example's whole
 // run (the sloop, ~80 coupled steps) and printed, not asserted: a wall-clock bound would
 // make the test depend on the machine's load (common.md).

@@ -110,7 +110,7 @@ TEST(Cli, Test1MembraneSectionIsASemicircleOfRadiusHalf) {
     yc += step[1];
     R += step[2];
   }
-  // Issue 5 / validation A2: radius within 0.2% of 0.5.
+  // Validation A2: radius within 0.2% of 0.5.
   EXPECT_NEAR(R, 0.5, 0.002 * 0.5);
   const auto summary = nlohmann::json::parse(io::read_file(d / "out" / "summary.json"));
   EXPECT_EQ(summary["termination"], "converged");

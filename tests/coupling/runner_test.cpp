@@ -22,7 +22,7 @@ TEST(StructureOnly, Test1MembraneTakesTheSemicircle) {
   ASSERT_EQ(s.termination, Termination::kConverged) << s.message;
   const Snapshot snap = r.snapshot();
   const CircleFit fit = fit_circle(geometry::cut_section(snap.sails[0].flying_aero, 0.5));
-  // Issue 5: radius within 0.2% of 0.5 (validation A2: exact semicircle target).
+  // Radius within 0.2% of 0.5 (validation A2: exact semicircle target).
   EXPECT_NEAR(fit.radius_m, 0.5, 0.002 * 0.5);
   // A polygon of equal cords under P: the nodes lie on one circle (validation A2 note).
   EXPECT_LT(fit.max_residual_m, 1e-3);

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// "More cases" (issue 5): apply_trim carries the flying shape into the new mould.
+// "More cases": apply_trim carries the flying shape into the new mould.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>

@@ -17,7 +17,7 @@ namespace {
 using testing::example_project;
 
 // validation A3 (paper Test 2) from resources/examples/test2-trapezoid.json.
-// DISABLED: with the inputs issue 5 prescribes (head and leech free, v-cords and diagonals
+// DISABLED: with the inputs docs/validation.md A3 prescribes (head and leech free, v-cords and diagonals
 // 1e4 N per metre) this lands far outside the paper: thrust -82 %, side force -80 % against
 // step 39, not converged by step 80. Cause: a straight free leech can only resist the
 // chordwise tension T_u (~350 N/m here) by curving in its own plane, T_v * kappa = T_u,
@@ -25,7 +25,7 @@ using testing::example_project;
 // ~L^2 kappa / 8 ~ 2 m (structure alone under -100 Pa: 2.39 m) and the sail swings open
 // about the luff. Reading v = 1e4 N per cord (2.9e4 N/m): thrust -85 %; head fixed too:
 // -36 %; leech fixed too: +0.15 %. The paper's +3 % / +10 % is not reachable with this
-// cord model and these boundary conditions; the inputs need a decision (see the issue note).
+// cord model and these boundary conditions; the inputs need a decision (see docs/validation-a3.md).
 // Run it with --gtest_also_run_disabled_tests to see the numbers.
 TEST(Test2, DISABLED_RelaxationRaisesThrustAndSideForceAsThePaperReports) {
   Runner r(example_project("test2-trapezoid.json").analysis);
@@ -40,12 +40,12 @@ TEST(Test2, DISABLED_RelaxationRaisesThrustAndSideForceAsThePaperReports) {
       e.thrust_before_N, e.thrust_after_N, e.thrust_change_percent, e.side_before_N, e.side_after_N,
       e.side_change_percent, e.steps_to_converge_after_relaxation, e.strain_first_relaxation_step,
       e.strain_peak, e.strain_final, e.strain_overshoot_percent);
-  // validation A3 / issue 5: thrust up about 3% (1.5-4.5%), side force about 10% (6-14%).
+  // validation A3: thrust up about 3% (1.5-4.5%), side force about 10% (6-14%).
   EXPECT_GE(e.thrust_change_percent, 1.5);
   EXPECT_LE(e.thrust_change_percent, 4.5);
   EXPECT_GE(e.side_change_percent, 6.0);
   EXPECT_LE(e.side_change_percent, 14.0);
-  // Issue 5: shape and forces converge within 15 steps after relaxation starts.
+  // The paper: shape and forces converge within 15 steps after relaxation starts.
   EXPECT_GE(e.steps_to_converge_after_relaxation, 1);
   EXPECT_LE(e.steps_to_converge_after_relaxation, 15);
   // The mid-height stripe: camber grows and the draft moves forward (paper Figure 10).
@@ -73,7 +73,7 @@ TEST(Test2LeechHeld, ConvergesWithinFifteenStepsWithAStrainOvershoot) {
       "first relaxation step %.5f, final %.5f (overshoot %.1f%%)\n",
       e.thrust_change_percent, e.side_change_percent, e.steps_to_converge_after_relaxation,
       e.strain_first_relaxation_step, e.strain_final, e.strain_overshoot_percent);
-  // Issue 5: shape and forces converge within 15 steps after relaxation starts.
+  // The paper: shape and forces converge within 15 steps after relaxation starts.
   EXPECT_GE(e.steps_to_converge_after_relaxation, 1);
   EXPECT_LE(e.steps_to_converge_after_relaxation, 15);
   // Paper Figure 13: the strain after the first relaxation step overshoots the final one.

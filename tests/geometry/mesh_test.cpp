@@ -17,7 +17,7 @@ TEST(Mesh, DefaultGridIs31By11WithFullCosineSpan) {
   const auto g = tg::mesh(s);
   ASSERT_EQ(g.ni, 31);
   ASSERT_EQ(g.nj, 11);
-  for (int j = 0; j < g.nj; ++j)  // method.md §2: full cosine up the span; vertical luff from z = 1
+  for (int j = 0; j < g.nj; ++j)  // docs/theory.md §2: full cosine up the span; vertical luff from z = 1
     EXPECT_NEAR(g.at(0, j).z(), 1.0 + 10.0 * 0.5 * (1 - std::cos(kPi * j / 10.0)), 1e-12);
   // Equal chordwise: the chord-line projection of vertex i is i/30 of the chord.
   const Vec3 along = (g.at(30, 0) - g.at(0, 0)).normalized();

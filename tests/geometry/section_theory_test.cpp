@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Thin-aerofoil zero-lift angle of a section against the closed forms (validation.md B1).
+// Thin-aerofoil zero-lift angle of a section against the closed forms (docs/validation.md B1).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -41,7 +41,7 @@ TEST(ThinAerofoil, ParabolicArcZeroLiftAngleIsMinusTwoF) {
 }
 
 TEST(ThinAerofoil, NacaA08MeanLineMatchesTheTabulatedZeroLiftAngle) {
-  // validation.md B1: alpha_L0 = -7.5793 deg per unit design Cl, quoted to 5 digits.
+  // docs/validation.md B1: alpha_L0 = -7.5793 deg per unit design Cl, quoted to 5 digits.
   // The log-singular slope at the luff converges slowest; 4000 cosine points give
   // 5e-6 relative, inside the 1e-4 rounding of the quoted value.
   const tg::NacaA08MeanLine line(0.125);

@@ -48,7 +48,7 @@ TEST_P(CadRoundTrip, ReReadSurfaceMatchesTheGridToOneMillimetre) {
   const CadFormat fmt = std::string(GetParam()) == "step" ? CadFormat::kStep : CadFormat::kIges;
   export_cad(file, {{"main", g}, {"jib", cambered_sail(11, 6)}}, fmt);
   ASSERT_EQ(cad_face_count(file), 2);
-  // Issue 5: "re-reading an exported STEP gives the same surface to 1 mm".
+  // Requirement: "re-reading an exported STEP gives the same surface to 1 mm".
   EXPECT_LT(max_deviation_from_cad_m(file, 0, g.points_gff_m), 1e-3);
   // Between the grid points the cubic interpolant of a smooth arc surface is far
   // closer than 1 mm on this 31 x 11 grid (cell 0.17 m x 1 m).

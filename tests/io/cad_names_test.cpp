@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The luff, leech, foot, head and corners named in the STEP file itself (issue 5), read back
+// The luff, leech, foot, head and corners named in the STEP file itself, read back
 // with OpenCASCADE's XDE reader together with the surface.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -48,7 +48,7 @@ TEST(StepNames, EdgesCornersAndSurfaceSurviveTheRoundTrip) {
   const StructuredGrid fine = test2_mould(60, 20);
   main_check.insert(main_check.end(), fine.points_gff_m.begin(), fine.points_gff_m.end());
   const auto named = read_step_names(dir / "sails.step", {{"main", main_check}, {"jib", jib.points_gff_m}});
-  // Issue 5: 1 mm, the tolerance the CAD round trip is held to (sailmakers cut to ~1 mm).
+  // 1 mm, the tolerance the CAD round trip is held to (sailmakers cut to ~1 mm).
   constexpr double kTol = 1e-3;
   for (const std::string sail : {"main", "jib"}) {
     SCOPED_TRACE(sail);

@@ -31,7 +31,7 @@ std::string load_error(const std::string& name, const std::function<void(nlohman
 
 class ExampleRoundTrip : public ::testing::TestWithParam<const char*> {};
 
-// Issue 5: "A saved project re-loads to an identical document".
+// Requirement: "A saved project re-loads to an identical document".
 TEST_P(ExampleRoundTrip, SavedProjectReloadsToAnIdenticalDocument) {
   const auto dir = testing::scratch_dir("rt");
   const LoadedProject a = load_project(example(GetParam()));

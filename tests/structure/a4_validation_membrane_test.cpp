@@ -93,7 +93,7 @@ TEST(ValidationA4, FibresRightOfCentreMovePeakLeftAndGridsAgree) {
   // validation A4: "peak deflection lies left of centre" (centre x = 0.75 m)
   EXPECT_LT(coarse.x_m, 0.5 * kWidth);
   EXPECT_LT(fine.x_m, 0.5 * kWidth);
-  // validation A4: grids 12x10 to 40x32 "give the same shape"; issue 4 asks within 2%
+  // validation A4: grids 12x10 to 40x32 "give the same shape"; we hold that to 2%
   EXPECT_NEAR(coarse.deflection_m, fine.deflection_m, 0.02 * fine.deflection_m);
   // validation A4: "converged in under 15 steps"
   EXPECT_LT(coarse.iterations, 15);

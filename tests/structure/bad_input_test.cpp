@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Bad input gets a clear message (field, value, limit), never NaN or a hang (issue 4).
+// Bad input gets a clear message (field, value, limit), never NaN or a hang.
 #include <gtest/gtest.h>
 
 #include <cmath>

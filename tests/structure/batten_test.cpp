@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Battens (paper: a beam with end load per batten, from its displacement from the initial
-// shape; its loads join the node equilibrium). Issue 4: a batten reduces the deflection along
+// shape; its loads join the node equilibrium). Requirement: a batten reduces the deflection along
 // its line, a stiffer batten more.
 #include <gtest/gtest.h>
 

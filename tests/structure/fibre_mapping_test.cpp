@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Fibre -> cord strength mapping (paper: a fibre's strength goes to the nearest cords of each
-// cell it crosses by orientation; issue 4: the total along the fibre is conserved).
+// cell it crosses by orientation; requirement: the total along the fibre is conserved).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -7,14 +7,14 @@ target_include_directories(test_viz_render PRIVATE ${PROJECT_SOURCE_DIR})
 telltale_add_gtest(test_viz_stream SOURCES mailbox_test.cpp snapshot_scene_test.cpp LIBS telltale::viz LABELS gui)
 target_include_directories(test_viz_stream PRIVATE ${PROJECT_SOURCE_DIR})
 
-# 3-D view overlays (issue 6): streamlines, sections, centre of effort; from a real short run; renders.
+# 3-D view overlays: streamlines, sections, centre of effort; from a real short run; renders.
 telltale_add_gtest(test_viz_overlays SOURCES streamlines_test.cpp overlay_content_test.cpp overlays_snapshot_test.cpp
                    LIBS telltale::viz LABELS gui)
 target_include_directories(test_viz_overlays PRIVATE ${PROJECT_SOURCE_DIR})
 telltale_add_gtest(test_viz_overlays_render SOURCES overlays_render_test.cpp LIBS telltale::viz LABELS gui)
 target_include_directories(test_viz_overlays_render PRIVATE ${PROJECT_SOURCE_DIR})
 
-# The run's VTP files (written by hand in solver/io) read back by VTK itself (issue 5). IOXML is
+# The run's VTP files (written by hand in solver/io) read back by VTK itself. IOXML is
 # listed here only: viz does not read files. No display needed; labelled with the folder.
 find_package(MPI COMPONENTS C)
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)

@@ -18,7 +18,7 @@ inline double chord_m(double v) {
   return 5.0 - 3.0 * v;
 }
 
-/// (ni x nj) nodes: equal chordwise, full-cosine spanwise (method.md §2).
+/// (ni x nj) nodes: equal chordwise, full-cosine spanwise (docs/theory.md §2).
 inline StructuredGrid fixture_sail(int ni = 31, int nj = 11) {
   StructuredGrid g(ni, nj);
   const double d = kSheeting_deg * constants::kDegToRad;

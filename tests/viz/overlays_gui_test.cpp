@@ -105,7 +105,7 @@ TEST(OverlaysInWindow, RunDeliversOverlaysAndTheViewMenuTogglesThem) {
             << o.streamlines_windward.points_gff_m.size() + o.streamlines_leeward.points_gff_m.size()
             << " streamline points)\n";
 
-  // Defaults: ghost, streamlines and forces on; cords and section off (issue 6 brief).
+  // Defaults: ghost, streamlines and forces on; cords and section off.
   QAction* streamlines = action(w, "action.view.streamlines");
   QAction* ghost = action(w, "action.view.ghost");
   QAction* forces = action(w, "action.view.forces");

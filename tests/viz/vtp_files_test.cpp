@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The VTP files io writes by hand (no VTK in the solver) opened by VTK itself (issue 5):
+// The VTP files io writes by hand (no VTK in the solver) opened by VTK itself:
 // a short coupled run's sails, membrane, wakes and cords, binary and ascii, and the .pvd.
 #include <gtest/gtest.h>
 #include <vtkCellArray.h>

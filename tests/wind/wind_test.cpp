@@ -22,7 +22,7 @@ tw::WindSpec true_wind(double vt, double gamma, double vb) {
 }  // namespace
 
 TEST(Wind, ZeroBoatSpeedGivesBetaEqualGamma) {
-  // method.md §1 with V_B = 0: V_A = V_W, so beta = gamma at every height.
+  // docs/theory.md §1 with V_B = 0: V_A = V_W, so beta = gamma at every height.
   const auto f = tw::make_onset_flow(true_wind(6, 35, 0));
   for (double z : {0.5, 5.0, 10.0, 30.0}) EXPECT_NEAR(f->apparent_angle_deg(z), 35.0, 1e-12);
 }
@@ -43,7 +43,7 @@ TEST(Wind, TwistedFlowBetaGrowsWithHeight) {
     EXPECT_GT(f->apparent_angle_deg(z), prev) << "z = " << z;
     prev = f->apparent_angle_deg(z);
   }
-  // At H_W: tan beta = V_T sin g / (V_T cos g + V_B) (vector sum, method.md §1).
+  // At H_W: tan beta = V_T sin g / (V_T cos g + V_B) (vector sum, docs/theory.md §1).
   const double beta = std::atan2(6 * std::sin(40 * kDeg), 6 * std::cos(40 * kDeg) + 3) / kDeg;
   EXPECT_NEAR(f->apparent_angle_deg(10), beta, 1e-12);
   EXPECT_NEAR(beta, 26.92, 0.005);  // by hand: atan(3.8567 / (4.5963 + 3)) = 26.92 deg, 4 figures
@@ -73,7 +73,7 @@ TEST(Wind, TotalHeadMakesUndisturbedCpZeroAtEveryHeight) {
   const double vr = tw::reference_speed_mps(*f, 8.0);  // e.g. centre-of-effort height
   for (double z : {0.2, 4.0, 8.0, 16.0}) {
     const double va = f->apparent_speed_mps(z);
-    // method.md §1: Cp = 1 - (V/V_R)^2 - H(z) with V = V_A(z) in undisturbed flow.
+    // docs/theory.md §1: Cp = 1 - (V/V_R)^2 - H(z) with V = V_A(z) in undisturbed flow.
     EXPECT_NEAR(1 - va * va / (vr * vr) - tw::total_head_H(*f, z, vr), 0.0, 1e-14);
   }
   EXPECT_NEAR(tw::total_head_H(*f, 8.0, vr), 0.0, 1e-14);

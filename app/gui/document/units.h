@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Display units at the edge of the GUI (style.md: SI inside, user units only at the
+// Display units at the edge of the GUI (CONTRIBUTING.md: SI inside, user units only at the
 // edges). Speeds are shown in knots or m/s by a preference kept in QSettings.
 #pragma once
 #include <QString>

@@ -54,7 +54,7 @@ CpPlot::CpPlot(QWidget* parent) : QWidget(parent) {
 
   chart_ = new QChart;
   chart_->setTitle(tr("Pressure coefficient along the chord"));
-  chart_->setAnimationOptions(QChart::NoAnimation);  // a run redraws it every 0.4 s (issue 6)
+  chart_->setAnimationOptions(QChart::NoAnimation);  // a run redraws it every 0.4 s
   windward_ = series(tr("Cp windward"), QColor(0x1f, 0x77, 0xb4), Qt::SolidLine);
   leeward_ = series(tr("Cp leeward"), QColor(0xd6, 0x27, 0x28), Qt::SolidLine);
   mould_windward_ = series(tr("windward, mould"), QColor(0x1f, 0x77, 0xb4), Qt::DashLine);

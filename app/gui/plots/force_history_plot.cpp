@@ -31,7 +31,7 @@ ForceHistoryPlot::ForceHistoryPlot(QWidget* parent) : QWidget(parent) {
   setObjectName(QStringLiteral("plot.force_history"));
   chart_ = new QChart;
   chart_->setTitle(tr("Force history"));
-  chart_->setAnimationOptions(QChart::NoAnimation);  // a run redraws it every 0.5 s (issue 6)
+  chart_->setAnimationOptions(QChart::NoAnimation);  // a run redraws it every 0.5 s
   thrust_ = new QLineSeries;
   thrust_->setName(tr("Thrust [N]"));
   side_ = new QLineSeries;

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The stripe table (issue 5's draft stripes): camber, draft, twist, entry and exit of
+// The stripe table (the sailmaker's draft stripes): camber, draft, twist, entry and exit of
 // the mould and of the flying shape at the chosen heights (geometry/stripes.h).
 #pragma once
 #include <QWidget>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Runs a coupling::Runner on a worker thread. Every step is kept (for the time slider
 // and the plots); the GUI is told about the newest one through a latest-wins mailbox,
-// so a busy GUI skips stale frames instead of queueing them (qt6-vtk.md).
+// so a busy GUI skips stale frames instead of queueing them (docs/qt6-vtk.md).
 //
 // Pause / continue: the worker waits on a condition variable at the end of the step in
 // progress. "Apply trim and continue" (paper Figure 6, "more cases"): the request is
