@@ -4,8 +4,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <Eigen/Geometry>  // cross()
-
 namespace telltale::viz {
 
 void PolylineSet::add(const std::vector<Vec3>& points, const std::vector<double>& point_values) {
@@ -60,14 +58,6 @@ Validator validate(const OverlayContent& c) {
                   std::to_string(s.grid.nj) + ", violated constraint: ni, nj >= 2 with ni*nj points");
   }
   return v;
-}
-
-std::optional<Vec3> centre_of_effort(const Vec3& force, const Vec3& moment, const Vec3& reference) {
-  const double f2 = force.squaredNorm();
-  if (!(f2 > 0.0)) return std::nullopt;
-  const Vec3 on_axis = force.cross(moment) / f2;  // the axis point nearest the origin
-  const Vec3 dir = force / std::sqrt(f2);
-  return on_axis + dir.dot(reference - on_axis) * dir;
 }
 
 double fitted_force_scale_m_per_N(double largest_force_N, double sail_height_m) {

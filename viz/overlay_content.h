@@ -29,7 +29,7 @@ struct PolylineSet {
 
 struct ForceArrow {
   std::string sail;
-  /// On the force's line of action (centre_of_effort), where that line crosses the sail.
+  /// The solver's centre of effort of the sail (geometry/centre_of_effort.h; summary.json's).
   Vec3 centre_of_effort_gff_m = Vec3::Zero();
   Vec3 force_gff_N = Vec3::Zero();
 };
@@ -53,14 +53,6 @@ struct OverlayContent {
 
 /// Sizes, finiteness, cord tensions >= 0, positive scales.
 Validator validate(const OverlayContent& content);
-
-/// The centre of effort of a sail whose forces add up to `force` with `moment` about the
-/// GFF origin. The forces' resultant acts along the central axis of that wrench (the line
-/// about whose points the moment is parallel to the force; through F x M / |F|^2). Of the
-/// points on that line this returns the one CLOSEST TO `reference` (the sail's area
-/// centroid): the line crosses the sail near there, so the marker sits on the sail. Empty
-/// when |force| is zero (no line of action).
-std::optional<Vec3> centre_of_effort(const Vec3& force, const Vec3& moment, const Vec3& reference);
 
 /// A round arrow scale [m per N]: 1, 2 or 5 x 10^k m per kN, the one whose largest arrow
 /// comes nearest (in ratio) to 0.35 x `sail_height_m` (readable next to the sail).

@@ -63,7 +63,7 @@ struct Overlays::Impl {
   vtkNew<vtkSphereSource> sphere_source;
   std::vector<vtkSmartPointer<vtkActor>> arrows, balls;
   vtkNew<vtkTextActor> legend;
-  std::vector<SailSection> sections;
+  std::vector<SectionDrawing> sections;
 
   explicit Impl(vtkRenderer* r) : renderer(r) {
     plane->SetMapper(plane_mapper);
@@ -181,14 +181,12 @@ struct Overlays::Impl {
     vtkNew<vtkPoints> corners;
     vtkNew<vtkCellArray> quads;
     for (const SectionGrid& g : content.section_grids) {
-      SailSection s = cut_at_luff_fraction(g.grid, fraction);
-      if (s.curves.empty()) continue;
-      // On both faces, off the surface (the cut lies on the panels' edges: drawn on them
-      // it would flicker in and out of the depth buffer).
+      SectionDrawing s = section_drawing(g.grid, fraction);
+      if (s.curve_gff_m.size() < 2) continue;
+      // On both faces, off the surface (the cut lies on the panels: drawn on them it
+      // would flicker in and out of the depth buffer).
       const double d = std::max(0.01, 0.003 * luff_length_m(g.grid));
-      for (const auto& c : s.curves) {
-        for (double side : {d, -d}) curves.add(offset_in_plane(c, side));
-      }
+      for (double side : {d, -d}) curves.add(offset_in_plane(s.curve_gff_m, s.plane_normal, side));
       const vtkIdType first = corners->GetNumberOfPoints();
       for (const Vec3& p : s.plane_corners) corners->InsertNextPoint(p.data());
       const vtkIdType ids[4] = {first, first + 1, first + 2, first + 3};

@@ -2,10 +2,6 @@
 #include "viz/overlays_from_snapshot.h"
 
 #include <algorithm>
-#include <cmath>
-#include <optional>
-
-#include <Eigen/Geometry>  // cross()
 
 namespace telltale::viz {
 
@@ -27,52 +23,14 @@ double max_distance_m(const StructuredGrid& a, const StructuredGrid& b) {
   return d;
 }
 
-// Lines on one face, `offset_m` off the surface along the windward normal (negative: leeward).
-void add_streamlines(PolylineSet& out, const StructuredGrid& grid, const std::vector<Vec3>& velocity,
-                     int seed_rows, double offset_m) {
+// Lines on one face, `offset_m` off it (along the face's outward normal).
+void add_streamlines(PolylineSet& out, const StructuredGrid& grid, geometry::Face face,
+                     const std::vector<Vec3>& velocity, int seed_rows, double offset_m) {
   if (velocity.size() != static_cast<std::size_t>(grid.panel_count())) return;  // never guess a layout
   StreamlineOptions o;
   o.seed_rows = seed_rows;
   o.offset_m = offset_m;
-  for (const Streamline& s : trace_streamlines(grid, velocity, o)) out.add(s.points_gff_m, s.speed_mps);
-}
-
-Vec3 area_centroid(const aero::SailSnapshot& a) {
-  Vec3 sum = Vec3::Zero();
-  double area = 0.0;
-  for (std::size_t p = 0; p < a.panel_centre_gff_m.size() && p < a.panel_area_m2.size(); ++p) {
-    sum += a.panel_area_m2[p] * a.panel_centre_gff_m[p];
-    area += a.panel_area_m2[p];
-  }
-  return area > 0.0 ? Vec3(sum / area) : Vec3::Zero();
-}
-
-// Where the line through `p` along `dir` crosses the grid's surface (each panel as two
-// triangles, Moller-Trumbore), the crossing nearest `p`; empty when the line misses the sail.
-std::optional<Vec3> pierce_point(const StructuredGrid& g, const Vec3& p, const Vec3& dir) {
-  std::optional<Vec3> best;
-  double best_t = 0.0;
-  auto triangle = [&](const Vec3& a, const Vec3& b, const Vec3& c) {
-    const Vec3 e1 = b - a, e2 = c - a, h = dir.cross(e2);
-    const double det = e1.dot(h);
-    if (std::abs(det) < 1e-14 * e1.norm() * e2.norm() * dir.norm()) return;  // parallel to the triangle
-    const Vec3 s = p - a;
-    const double u = s.dot(h) / det;
-    const Vec3 q = s.cross(e1);
-    const double v = dir.dot(q) / det;
-    if (u < 0.0 || v < 0.0 || u + v > 1.0) return;
-    const double t = e2.dot(q) / det;
-    if (!best || std::abs(t) < std::abs(best_t)) {
-      best = p + t * dir;
-      best_t = t;
-    }
-  };
-  for (int j = 0; j + 1 < g.nj; ++j)
-    for (int i = 0; i + 1 < g.ni; ++i) {
-      triangle(g.at(i, j), g.at(i + 1, j), g.at(i + 1, j + 1));
-      triangle(g.at(i, j), g.at(i + 1, j + 1), g.at(i, j + 1));
-    }
-  return best;
+  for (const Streamline& s : face_streamlines(grid, face, velocity, o)) out.add(s.points_gff_m, s.speed_mps);
 }
 
 void add_cords(OverlayContent& out, const structure::Result& r) {
@@ -122,16 +80,16 @@ OverlayContent overlays_from_snapshot(const coupling::Snapshot& snap, const Over
     // Off the surface by 0.3% of the luff (3 cm on a 10 m luff): clear of the depth
     // buffer's resolution at a full-rig view, invisible as a gap.
     const double offset_m = std::max(0.01, 0.003 * luff_m);
-    add_streamlines(out.streamlines_windward, grid, a->windward_velocity_gff_mps, options.seed_rows,
-                    offset_m);
-    add_streamlines(out.streamlines_leeward, grid, a->leeward_velocity_gff_mps, options.seed_rows, -offset_m);
-    if (auto ce = centre_of_effort(a->force_gff_N, a->moment_gff_Nm, area_centroid(*a))) {
-      // Drawn where the line of action crosses the sail (a cambered sail's centroid lies
-      // inside the camber, so the nearest point would hide the marker from leeward);
-      // the point nearest the centroid when the line misses the sail.
-      const Vec3 marker = pierce_point(grid, *ce, a->force_gff_N).value_or(*ce);
-      out.forces.push_back({st.name, marker, a->force_gff_N});
-      largest_N = std::max(largest_N, a->force_gff_N.norm());
+    add_streamlines(out.streamlines_windward, grid, geometry::Face::kWindward, a->windward_velocity_gff_mps,
+                    options.seed_rows, offset_m);
+    add_streamlines(out.streamlines_leeward, grid, geometry::Face::kLeeward, a->leeward_velocity_gff_mps,
+                    options.seed_rows, offset_m);
+    // The solver's centre of effort (geometry/centre_of_effort.h), the one summary.json
+    // reports for this sail: drawn, never recomputed.
+    if (k < snap.record.sails.size() && snap.record.sails[k].centre_of_effort_gff_m.allFinite()) {
+      const aero::Loads& l = snap.record.sails[k];
+      out.forces.push_back({st.name, l.centre_of_effort_gff_m, l.force_gff_N});
+      largest_N = std::max(largest_N, l.force_gff_N.norm());
     }
   }
   out.cord_range = cord_colour_range(out.cords.values);

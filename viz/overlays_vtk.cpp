@@ -72,11 +72,11 @@ void arrow_matrix(vtkMatrix4x4* m, const Vec3& origin, const Vec3& dir, double l
   }
 }
 
-std::vector<Vec3> offset_in_plane(const std::vector<Vec3>& curve, double d) {
+std::vector<Vec3> offset_in_plane(const std::vector<Vec3>& curve, const Vec3& plane_normal, double d) {
   std::vector<Vec3> out(curve.size());
   for (std::size_t k = 0; k < curve.size(); ++k) {
     const Vec3 tangent = curve[std::min(k + 1, curve.size() - 1)] - curve[k > 0 ? k - 1 : 0];
-    Vec3 n = tangent.cross(Vec3::UnitZ());
+    Vec3 n = tangent.cross(plane_normal);
     n = n.norm() > 0.0 ? Vec3(n.normalized()) : Vec3::Zero();
     out[k] = curve[k] + d * n;
   }

@@ -4,8 +4,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <Eigen/Geometry>  // cross()
-
 namespace telltale::viz {
 
 std::size_t expected_scalar_count(const StructuredGrid& grid, ScalarLocation location) {
@@ -51,29 +49,6 @@ Validator validate(const SceneContent& scene) {
                   std::to_string(scene.sail_range->max) + "], violated constraint: finite and min < max");
   }
   return v;
-}
-
-namespace {
-
-// Distance from P to the line through L and T (T != L); 0 for a degenerate chord.
-double distance_to_line(const Vec3& p, const Vec3& l, const Vec3& t) {
-  const Vec3 chord = t - l;
-  const double len = chord.norm();
-  if (len <= 0.0) return 0.0;
-  return (p - l).cross(chord).norm() / len;
-}
-
-}  // namespace
-
-std::vector<double> camber_depth_m(const StructuredGrid& grid) {
-  std::vector<double> depth(static_cast<std::size_t>(std::max(0, grid.ni * grid.nj)), 0.0);
-  for (int j = 0; j < grid.nj; ++j) {
-    const Vec3& luff = grid.at(0, j);
-    const Vec3& leech = grid.at(grid.ni - 1, j);
-    for (int i = 0; i < grid.ni; ++i)
-      depth[static_cast<std::size_t>(j * grid.ni + i)] = distance_to_line(grid.at(i, j), luff, leech);
-  }
-  return depth;
 }
 
 double leeward_sign_y(const StructuredGrid& grid) {

@@ -50,10 +50,6 @@ Validator validate(const SceneContent& scene);
 /// Expected number of values of a field on a grid.
 std::size_t expected_scalar_count(const StructuredGrid& grid, ScalarLocation location);
 
-/// Per node: distance [m] from the straight chord line (luff point to leech point) of
-/// the node's row j. The "camber height" display field of a mould or flying shape.
-std::vector<double> camber_depth_m(const StructuredGrid& grid);
-
 /// +1 or -1: the sign of GFF Y on the convex (leeward) side of the sail, found from
 /// the camber bulge; +1 (starboard, port tack per docs/theory.md §1) when flat.
 double leeward_sign_y(const StructuredGrid& grid);

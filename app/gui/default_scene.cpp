@@ -3,6 +3,7 @@
 
 #include "geometry/mesh.h"
 #include "geometry/sail.h"
+#include "geometry/section.h"  // camber_depth_m
 
 namespace telltale::app {
 
@@ -14,7 +15,7 @@ viz::SceneContent test2_mould_scene() {
   sail.grid = geometry::mesh(mould, 30, 10);  // the paper's Test 2 aero grid
   sail.scalar.title = "Camber depth [m]";
   sail.scalar.location = viz::ScalarLocation::kNode;
-  sail.scalar.values = viz::camber_depth_m(sail.grid);
+  sail.scalar.values = geometry::camber_depth_m(sail.grid);
   viz::SceneContent scene;
   scene.sails.push_back(std::move(sail));
   scene.colour_map = viz::ColourMap::kViridis;  // a magnitude: sequential map
@@ -32,7 +33,7 @@ viz::SceneContent mould_scene(const coupling::Case& c) {
     layer.label = plan.name;
     layer.grid = geometry::mesh(mould, s.aero_chord_panels, s.aero_span_panels, s.aero_chord_spacing,
                                 s.aero_span_spacing);
-    layer.scalar = {"Camber depth [m]", viz::ScalarLocation::kNode, viz::camber_depth_m(layer.grid)};
+    layer.scalar = {"Camber depth [m]", viz::ScalarLocation::kNode, geometry::camber_depth_m(layer.grid)};
     scene.sails.push_back(std::move(layer));
   }
   return scene;

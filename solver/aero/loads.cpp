@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "aero/loads.h"
 
-#include <cmath>
-#include <limits>
+#include "geometry/centre_of_effort.h"
 
 namespace telltale::aero {
 
@@ -117,13 +116,7 @@ Loads make_loads(const Vec3& F, const Vec3& M, const LoadContext& ctx) {
   l.side_force_N = F.y();
   l.heeling_moment_Nm = M.x();
   l.yawing_moment_Nm = M.z();
-  const double F2 = F.squaredNorm();
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  l.centre_of_effort_gff_m = Vec3(nan, nan, nan);
-  if (F2 > 0.0 && std::abs(F.y()) > 1e-9 * std::sqrt(F2)) {
-    const Vec3 r0 = F.cross(M) / F2;  // central axis point nearest the origin
-    l.centre_of_effort_gff_m = r0 + (ctx.y_ref_m - r0.y()) / F.y() * F;
-  }
+  l.centre_of_effort_gff_m = geometry::centre_of_effort_gff_m(F, M, ctx.y_ref_m);
   return l;
 }
 

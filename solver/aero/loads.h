@@ -15,7 +15,7 @@ struct LoadContext {
   double V_R_mps = 1.0;
   double S_R_m2 = 1.0;
   Vec3 wind_dir_gff = Vec3::UnitX();  ///< horizontal unit vector of V_A(z_ref)
-  double y_ref_m = 0.0;               ///< plane of the centre of effort
+  double y_ref_m = 0.0;               ///< plane of the centre of effort (geometry/centre_of_effort.h)
   const wind::OnsetFlow* onset = nullptr;
   double q_Pa() const { return 0.5 * rho_kgm3 * V_R_mps * V_R_mps; }
 };

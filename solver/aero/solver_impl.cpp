@@ -8,6 +8,7 @@
 
 #include "aero/trefftz.h"
 #include "core/validation.h"
+#include "geometry/centre_of_effort.h"
 
 namespace telltale::aero {
 
@@ -48,20 +49,23 @@ std::vector<Vec3> SolverImpl::near_wake_row(const SailLattice& L) const {
 }
 
 void SolverImpl::resolve_references() {
-  double area = 0.0, zA = 0.0, yA = 0.0, span = 0.0;
+  double area = 0.0, zA = 0.0, span = 0.0;
+  std::vector<double> areas;
+  std::vector<Vec3> centres;
   for (const SailLattice& L : sails) {
     for (size_t p = 0; p < L.panel_area_m2.size(); ++p) {
       area += L.panel_area_m2[p];
       zA += L.panel_area_m2[p] * L.panel_centre[p].z();
-      yA += L.panel_area_m2[p] * L.panel_centre[p].y();
     }
+    areas.insert(areas.end(), L.panel_area_m2.begin(), L.panel_area_m2.end());
+    centres.insert(centres.end(), L.panel_centre.begin(), L.panel_centre.end());
     const int ni = L.panels_i + 1;
     for (int j = 0; j < L.panels_j; ++j)  // luff length
       span += (L.grid_vertex[size_t((j + 1) * ni)] - L.grid_vertex[size_t(j * ni)]).norm();
   }
   S_R_m2 = opt.reference_area_m2.value_or(area);
   z_ref_m = opt.reference_height_m.value_or(zA / area);
-  y_ref_m = yA / area;
+  y_ref_m = geometry::centre_of_effort_plane_y_m(areas, centres);
   V_R_mps = opt.reference_speed_mps.value_or(onset->apparent_speed_mps(z_ref_m));
   mean_chord_m = area / span;
   Validator v;

@@ -3,68 +3,25 @@
 
 #include <algorithm>
 #include <cmath>
-#include <string>
+#include <utility>
 
 #include "core/constants.h"
-#include "core/validation.h"
+#include "geometry/section.h"
 
 namespace telltale::geometry {
 namespace {
 
 constexpr double kDeg = constants::kDegToRad;
 
-void validate_input(const StructuredGrid& g, double h) {
-  Validator v;
-  v.in_range("height_fraction", h, 0.0, 1.0);
-  v.require(g.ni >= 3 && g.nj >= 2 && g.points_gff_m.size() == static_cast<size_t>(g.ni) * g.nj,
-            "grid = " + std::to_string(g.ni) + " x " + std::to_string(g.nj) +
-                ", violated constraint: ni >= 3, nj >= 2, points = ni * nj");
-  for (size_t k = 0; v.ok() && k < g.points_gff_m.size(); ++k)
-    v.require(g.points_gff_m[k].allFinite(),
-              "grid vertex " + std::to_string(k % g.ni) + "," + std::to_string(k / g.ni) + " is not finite");
-  v.throw_if_any();
-}
-
-// Fractional j-line (j - 1 + t, t in [0,1]) at fraction h of the luff column's arc length.
-struct GridLine {
-  int j;
-  double t;
-};
-GridLine luff_line_at(const StructuredGrid& g, double h) {
-  std::vector<double> s(static_cast<size_t>(g.nj), 0.0);
-  for (int j = 1; j < g.nj; ++j) s[j] = s[j - 1] + (g.at(0, j) - g.at(0, j - 1)).norm();
-  const double target = h * s.back();
-  int j = 1;
-  while (j < g.nj - 1 && s[j] < target) ++j;
-  const double seg = s[j] - s[j - 1];
-  return {j, seg > 0.0 ? std::clamp((target - s[j - 1]) / seg, 0.0, 1.0) : 0.0};
-}
-
-// A section in its chord frame: s along the chord from the luff, d the signed offset
-// along the direction of the largest offset.
+// The section in its chord frame (section.h): s along the chord from the luff, d the
+// signed offset along the direction of the largest offset.
 struct ChordFrame {
   std::vector<double> s, d;
 };
 
 ChordFrame chord_frame(const std::vector<Vec3>& p) {
-  const Vec3 e1 = (p.back() - p.front()).normalized();
-  Vec3 e2 = Vec3::Zero();
-  double best = -1.0;
-  for (const Vec3& q : p) {
-    const Vec3 r = q - p.front();
-    const Vec3 perp = r - r.dot(e1) * e1;
-    if (perp.norm() > best) {
-      best = perp.norm();
-      e2 = perp;
-    }
-  }
-  if (best > 0.0) e2.normalize();
-  ChordFrame f;
-  for (const Vec3& q : p) {
-    f.s.push_back((q - p.front()).dot(e1));
-    f.d.push_back((q - p.front()).dot(e2));
-  }
-  return f;
+  SectionFrame f = section_frame(p);
+  return {std::move(f.chordwise_m), std::move(f.offset_m)};
 }
 
 // Coefficients of d = a + b s + c s^2 through three points (Newton divided differences).
@@ -106,15 +63,6 @@ double horizontal_angle_deg(const Vec3& chord) {
 }
 
 }  // namespace
-
-std::vector<Vec3> cut_section(const StructuredGrid& sail, double h) {
-  validate_input(sail, h);
-  std::vector<Vec3> p;
-  p.reserve(static_cast<size_t>(sail.ni));
-  const GridLine l = luff_line_at(sail, h);
-  for (int i = 0; i < sail.ni; ++i) p.push_back((1.0 - l.t) * sail.at(i, l.j - 1) + l.t * sail.at(i, l.j));
-  return p;
-}
 
 StripeSection analyse_stripe(const StructuredGrid& sail, double h) {
   StripeSection out;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/types.h"
+#include "geometry/section.h"  // cut_section: the section analysed
 
 namespace telltale::geometry {
 
@@ -29,18 +30,8 @@ struct StripeSection {
   StripeStatus status = StripeStatus::kOk;
 };
 
-/// The cut at height fraction h: h is measured as arc length along the luff column
-/// (i = 0), which gives a fractional grid line j + t; the cut is that same fractional
-/// line on every column (linear between the two j-lines). The j-lines of a mould mesh
-/// are lines of constant v, and a flying shape deforms them with the cloth, so the cut
-/// is the material line that starts at fraction h up the luff: the way a draft stripe
-/// printed on the sail behaves. On a mould mesh the cut is the chord line at v = h
-/// exactly when h falls on a j-line, and to O(dv^2) between j-lines.
-/// Throws ValidationError if h is outside [0, 1], the grid is smaller than 3 x 2, or a
-/// vertex is not finite.
-std::vector<Vec3> cut_section(const StructuredGrid& sail, double height_fraction);
-
-/// Analyses the cut at h (see cut_section). Camber and draft: the largest distance from
+/// Analyses the cut at h (geometry/section.h cut_section, the one definition of a
+/// section; camber depth and chord frame from section_frame). Camber and draft: the largest distance from
 /// the chord line among the cut points, refined by the parabola through that point and
 /// its two neighbours (exact for a parabolic section, O(h^2) otherwise). Entry / exit:
 /// slope at the end of the parabola through the first / last three points in the

@@ -9,6 +9,7 @@
 
 #include "tests/viz/short_run.h"
 #include "viz/overlays_from_snapshot.h"
+#include "viz/section.h"
 
 #include <Eigen/Geometry>
 
@@ -81,10 +82,11 @@ TEST(OverlaysFromSnapshot, ShortCoupledRunOfTest2) {
   const Vec3 ce = o.forces[0].centre_of_effort_gff_m;
   const Vec3 residual = a.moment_gff_Nm - ce.cross(a.force_gff_N);  // parallel to F on the axis
   EXPECT_LT(residual.cross(a.force_gff_N.normalized()).norm(), 1e-9 * a.moment_gff_Nm.norm());
-  // On the sail: the marker is where the line of action crosses the flying surface.
+  // Near the sail: in the plane of its mean Y, inside the camber, so within a panel
+  // (about 0.17 m x 1 m) of a grid node.
   double nearest_node_m = 1e9;
   for (const Vec3& p : flying.points_gff_m) nearest_node_m = std::min(nearest_node_m, (p - ce).norm());
-  EXPECT_LT(nearest_node_m, 0.6);  // within a panel (about 0.14 m x 1 m) of a grid node
+  EXPECT_LT(nearest_node_m, 0.6);
   EXPECT_GT(ce.z(), zmin);
   EXPECT_LT(ce.z(), zmax);
   // Below half the luff: the trapezoid carries more area and load low down.
@@ -103,6 +105,27 @@ TEST(OverlaysFromSnapshot, ShortCoupledRunOfTest2) {
   std::cout << "cords " << o.cords.line_count() << ", largest tension " << o.cord_range->max << " N\n";
   ASSERT_EQ(o.section_grids.size(), 1u);
   EXPECT_EQ(o.section_grids[0].grid.points_gff_m, flying.points_gff_m);
+}
+
+// The GUI and the run's files show one centre of effort and one section: the drawn
+// marker is summary.json's centre of effort of the sail, and the drawn section at 50 %
+// is the sections.csv curve at 50 % (both exact: the same numbers, not recomputed).
+TEST(OverlaysFromSnapshot, DrawsSummaryJsonsCentreOfEffortAndTheSectionsCsvCurve) {
+  const coupling::Snapshot& snap = test::short_coupled_run();
+  const OverlayContent o = overlays_from_snapshot(snap);
+  ASSERT_EQ(o.forces.size(), 1u);
+  const auto& json_ce = test::short_run().summary.at("sails").at(0).at("loads").at("centre_of_effort_gff_m");
+  ASSERT_TRUE(json_ce.is_array());
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(o.forces[0].centre_of_effort_gff_m[k], json_ce.at(k).get<double>());
+
+  ASSERT_EQ(o.section_grids.size(), 1u);
+  const SectionDrawing drawn = section_drawing(o.section_grids[0].grid, 0.5);
+  const io::CsvTable csv = io::sections_table(snap, {0.5});
+  ASSERT_EQ(csv.rows.size(), drawn.curve_gff_m.size());
+  for (std::size_t k = 0; k < csv.rows.size(); ++k)
+    for (int c = 0; c < 3; ++c)
+      EXPECT_EQ(drawn.curve_gff_m[k][c], std::get<double>(csv.rows[k][static_cast<std::size_t>(3 + c)]))
+          << "point " << k;
 }
 
 TEST(OverlaysFromSnapshot, BeforeAnyStepThereIsNothingButTheSectionGrid) {

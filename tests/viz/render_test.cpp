@@ -5,6 +5,7 @@
 
 #include <cstdlib>
 
+#include "geometry/section.h"
 #include "tests/viz/baseline.h"
 #include "tests/viz/fixture_sail.h"
 #include "viz/offscreen.h"
@@ -16,7 +17,7 @@ SceneContent camber_scene() {
   SurfaceLayer sail;
   sail.label = "fixture";
   sail.grid = test::fixture_sail();
-  sail.scalar = {"Camber depth [m]", ScalarLocation::kNode, camber_depth_m(sail.grid)};
+  sail.scalar = {"Camber depth [m]", ScalarLocation::kNode, geometry::camber_depth_m(sail.grid)};
   SceneContent scene;
   scene.sails.push_back(sail);
   scene.colour_map = ColourMap::kViridis;

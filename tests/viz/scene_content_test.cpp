@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The data side of the viz library: display fields, validation, camera presets, and
+// The data side of the viz library: leeward side, validation, camera presets, and
 // the image comparison the baseline tests rely on. No display needed.
 #include <gtest/gtest.h>
 
@@ -10,21 +10,6 @@
 
 namespace telltale::viz {
 namespace {
-
-TEST(CamberDepth, ParabolaPeaksAtCamberRatioTimesChord) {
-  const StructuredGrid g = test::fixture_sail();
-  const auto depth = camber_depth_m(g);
-  ASSERT_EQ(depth.size(), static_cast<size_t>(g.ni * g.nj));
-  for (int j = 0; j < g.nj; ++j) {
-    const double v = 0.5 * (1.0 - std::cos(constants::kPi * j / (g.nj - 1)));
-    const double c = test::chord_m(v);
-    // Derivation: the fixture's camber is 4 f c u (1 - u) perpendicular to a straight
-    // chord, so at u = 0.5 the depth is exactly f c; 1e-12 m is rounding only.
-    EXPECT_NEAR(depth[static_cast<size_t>(j * g.ni + 15)], test::kCamberRatio * c, 1e-12) << "row " << j;
-    EXPECT_NEAR(depth[static_cast<size_t>(j * g.ni + 0)], 0.0, 1e-12);
-    EXPECT_NEAR(depth[static_cast<size_t>(j * g.ni + g.ni - 1)], 0.0, 1e-12);
-  }
-}
 
 TEST(LeewardSide, FromTheCamberBulge) {
   StructuredGrid g = test::fixture_sail();

@@ -31,8 +31,8 @@ struct LineLayer {
 /// 4x4 taking the unit +X arrow of vtkArrowSource to `length` along `dir` from `origin`.
 void arrow_matrix(vtkMatrix4x4* m, const Vec3& origin, const Vec3& dir, double length);
 
-/// `curve` (horizontal) moved `d` to its right-hand side in the horizontal plane (the
-/// sail's normal at a horizontal cut, up to sign and the sail's slope).
-std::vector<Vec3> offset_in_plane(const std::vector<Vec3>& curve, double d);
+/// `curve` (in the plane of normal `plane_normal`) moved `d` to its right-hand side in
+/// that plane (the sail's normal at a section, up to sign and the sail's slope).
+std::vector<Vec3> offset_in_plane(const std::vector<Vec3>& curve, const Vec3& plane_normal, double d);
 
 }  // namespace telltale::viz::detail
