@@ -57,9 +57,12 @@ TEST(OverlaysFromSnapshot, ShortCoupledRunOfTest2) {
       // out towards the foot and the head, on the leeward (suction) face it turns in
       // from them, so the lowest and highest lines move apart / together in Z.
       const bool windward = s == &o.streamlines_windward;
-      if (k == 0) EXPECT_EQ(last.z() < first.z(), windward) << "lowest line, windward " << windward;
-      if (k == s->line_count() - 1)
+      if (k == 0) {
+        EXPECT_EQ(last.z() < first.z(), windward) << "lowest line, windward " << windward;
+      }
+      if (k == s->line_count() - 1) {
         EXPECT_EQ(last.z() > first.z(), windward) << "highest line, windward " << windward;
+      }
       // Within the sail's height, plus the 3 cm offset and a panel's sagitta.
       EXPECT_GE(last.z(), zmin - 0.05);
       EXPECT_LE(last.z(), zmax + 0.05);
