@@ -27,7 +27,6 @@ aero::UnsteadySolver make_solver(int panels, int threads) {
   static const wind::UniformApparentWind flow(25.0, 10.0);  // validation A3
   aero::Options o;
   o.threads = threads;
-  o.max_steps = 60;
   o.force_tolerance = 1e-12;  // never "converged": always 60 steps
   return aero::UnsteadySolver({{"main", grid_for(panels)}}, flow, o);
 }
@@ -43,7 +42,7 @@ void BM_Run60(benchmark::State& state) {
     state.PauseTiming();
     aero::UnsteadySolver s = make_solver(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
     state.ResumeTiming();
-    benchmark::DoNotOptimize(s.run());
+    benchmark::DoNotOptimize(s.run(60));
   }
   state.counters["peak_rss_MB"] = peak_rss_MB();
 }

@@ -23,7 +23,7 @@ StructuredGrid flat(int nu, int nv, double w, double h) {
 
 void report(benchmark::State& state, const ts::Result& r) {
   state.counters["iterations"] = r.iterations;
-  state.counters["converged"] = r.termination == ts::Termination::kConverged ? 1 : 0;
+  state.counters["converged"] = r.termination == ts::SolveStatus::kConverged ? 1 : 0;
   state.counters["nodes"] = static_cast<double>(r.positions.points_gff_m.size());
 }
 

@@ -38,13 +38,13 @@ struct SigintGuard {
   struct sigaction old_ {};
 };
 
-int exit_status(coupling::Termination t) {
+int exit_status(Termination t) {
   switch (t) {
-    case coupling::Termination::kConverged:
+    case Termination::kConverged:
       return 0;
-    case coupling::Termination::kStepLimit:
+    case Termination::kStepLimit:
       return 3;  // ran to the end but did not converge
-    case coupling::Termination::kCancelled:
+    case Termination::kCancelled:
       return 130;
     default:
       return 1;
@@ -80,13 +80,10 @@ int run_command(const RunArgs& args) {
     CancellationToken token;
     SigintGuard guard(token);
     Progress progress(args.quiet);
-    const int max_steps = p.analysis.kind == coupling::AnalysisKind::kStructureOnly
-                              ? p.analysis.coupling.structure_iterations
-                              : p.analysis.coupling.max_steps;
     const coupling::RunSummary summary = runner.run(
         [&](const coupling::StepRecord& r, const coupling::Runner& rn) {
           out.on_step(r, rn);
-          progress.step(r, max_steps);
+          progress.step(r, rn.max_steps());  // the Runner's budget
           return CallbackResult::kContinue;
         },
         &token);
@@ -96,8 +93,7 @@ int run_command(const RunArgs& args) {
     out.finish(summary, runner, ctx);
     const int status = exit_status(summary.termination);
     if (status != 0) {
-      std::cerr << "telltale-cli: run " << coupling::to_string(summary.termination) << ": " << summary.message
-                << "\n";
+      std::cerr << "telltale-cli: run " << to_string(summary.termination) << ": " << summary.message << "\n";
     } else if (!args.quiet) {
       std::cerr << "telltale-cli: " << summary.message << " (" << ctx.wall_time_s << " s); results in "
                 << args.out_dir << "\n";

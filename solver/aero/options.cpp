@@ -10,7 +10,6 @@ Validator Options::validate(const std::string& prefix) const {
   const auto f = [&](const char* name) { return prefix + name; };
   v.in_range(f("wake_row_chords"), wake_row_chords, 0.01, 5.0);
   if (time_step_s) v.positive(f("time_step_s"), *time_step_s, " s");
-  v.in_range(f("max_steps"), max_steps, 1, 1e6);
   v.in_range(f("freeze_wake_after_steps"), freeze_wake_after_steps, 0, 1e9);
   v.in_range(f("max_wake_rows"), max_wake_rows, 1, 1e5);
   v.in_range(f("wake_standoff_fraction"), wake_standoff_fraction, 1e-4, 1.0);

@@ -48,7 +48,6 @@ struct Options {
   /// chords of wake behind a forward sail. Smaller steps resolve the start-up transient.
   double wake_row_chords = 1.0;
   std::optional<double> time_step_s;  ///< overrides wake_row_chords when set [s]
-  int max_steps = 60;                 ///< per run() call
 
   /// Wake: free (force-free, convected with the local velocity) until this many steps,
   /// then frozen (points move with the onset flow only). Default: never frozen.

@@ -3,23 +3,49 @@
 
 #include "aero/solver_impl.h"
 
+#include <sstream>
+
 namespace telltale::aero {
 
-std::string to_string(TerminationType t) {
-  switch (t) {
-    case TerminationType::kConverged:
-      return "converged";
-    case TerminationType::kStepLimit:
-      return "step_limit";
-    case TerminationType::kCancelled:
-      return "cancelled";
-    case TerminationType::kAborted:
-      return "aborted";
-    case TerminationType::kDiverged:
-      return "diverged";
-  }
-  return "unknown";
+bool force_settled(const Options& o, double relative_force_change, int step) {
+  return relative_force_change < o.force_tolerance && step >= o.min_steps;
 }
+
+std::string convergence_criteria(const Options& o) {
+  std::ostringstream os;
+  os << "|F_n - F_n-1| / |F_n| < " << o.force_tolerance << " for " << o.convergence_window
+     << " consecutive steps (at least " << o.min_steps << " steps)";
+  return os.str();
+}
+
+namespace {
+
+// A direct aero run: the solver's steps under the aero-only rule (force_settled).
+class AeroRun final : public Steppable {
+ public:
+  AeroRun(SolverImpl& s, const StepCallback& cb, RunSummary& sum)
+      : s_(s), cb_(cb), sum_(sum), window_(s.opt.convergence_window) {}
+  int steps_taken() const override { return s_.steps; }
+  bool converged() const override { return converged_; }
+  CallbackResult step() override {
+    const StepResult r = s_.step();
+    sum_.steps = s_.steps;
+    if (window_.update(force_settled(s_.opt, r.relative_force_change, r.step)) && !converged_) {
+      converged_ = true;
+      sum_.converged_step = r.step;
+    }
+    return cb_ ? cb_(r) : CallbackResult::kContinue;
+  }
+
+ private:
+  SolverImpl& s_;
+  const StepCallback& cb_;
+  RunSummary& sum_;
+  ConvergenceWindow window_;
+  bool converged_ = false;
+};
+
+}  // namespace
 
 UnsteadySolver::UnsteadySolver(std::vector<LiftingSurface> sails, const wind::OnsetFlow& onset,
                                Options options)
@@ -39,41 +65,12 @@ StepResult UnsteadySolver::step() {
   return impl_->step();
 }
 
-RunSummary UnsteadySolver::run(const StepCallback& callback, const CancellationToken* cancel) {
+RunSummary UnsteadySolver::run(int max_steps, const StepCallback& callback, const CancellationToken* cancel) {
   RunSummary sum;
-  const Options& o = impl_->opt;
-  int quiet = 0;  // consecutive steps below the force tolerance
-  for (int k = 0; k < o.max_steps; ++k) {
-    if (cancel != nullptr && cancel->cancel_requested()) {
-      sum.termination = TerminationType::kCancelled;
-      sum.message = "cancelled before step " + std::to_string(impl_->steps + 1);
-      return sum;
-    }
-    try {
-      sum.last = impl_->step();
-    } catch (const DivergenceError& e) {
-      sum.termination = TerminationType::kDiverged;
-      sum.diverged_step = e.step();
-      sum.diverged_quantity = e.quantity();
-      sum.message = e.what();
-      return sum;
-    }
-    ++sum.steps;
-    if (callback && callback(*sum.last) == CallbackResult::kAbort) {
-      sum.termination = TerminationType::kAborted;
-      sum.message = "aborted by the callback after step " + std::to_string(impl_->steps);
-      return sum;
-    }
-    quiet = sum.last->relative_force_change < o.force_tolerance ? quiet + 1 : 0;
-    if (impl_->steps >= o.min_steps && quiet >= o.convergence_window) {
-      sum.termination = TerminationType::kConverged;
-      sum.message = "force change below " + std::to_string(o.force_tolerance) + " for " +
-                    std::to_string(o.convergence_window) + " steps at step " + std::to_string(impl_->steps);
-      return sum;
-    }
-  }
-  sum.termination = TerminationType::kStepLimit;
-  sum.message = "step limit " + std::to_string(o.max_steps) + " reached";
+  sum.steps = impl_->steps;
+  sum.convergence_criteria = convergence_criteria(impl_->opt);
+  AeroRun a(*impl_, callback, sum);
+  run_steps(a, impl_->steps + max_steps, cancel, sum);
   return sum;
 }
 

@@ -5,8 +5,9 @@
 //
 // Usage:
 //   aero::UnsteadySolver s({{"main", grid}}, flow, aero::Options{});
-//   aero::RunSummary sum = s.run([](const aero::StepResult& r) { ...; return kContinue; }, token);
-// or advance by hand with s.step(). The coupling loop calls set_geometry() between steps.
+//   RunSummary sum = s.run(60, [](const aero::StepResult& r) { ...; return kContinue; }, token);
+// or advance by hand with s.step(). The coupling loop (coupling::Runner) steps it itself and
+// calls set_geometry() between steps; the run vocabulary is core/run.h.
 #pragma once
 #include <functional>
 #include <memory>
@@ -18,6 +19,7 @@
 
 #include "aero/options.h"
 #include "core/cancel.h"
+#include "core/run.h"
 #include "core/types.h"
 #include "wind/onset_flow.h"
 
@@ -98,34 +100,19 @@ struct StepResult {
   int linear_iterations = 0;           ///< 0 for a direct (LU) solve
   bool matrix_refactorised = false;
   double max_wake_speed_mps = 0.0;  ///< largest convection speed this step
+
+  /// q_R = rho V_R^2 / 2 [Pa], the reference dynamic pressure of this step's coefficients:
+  /// the one the coupling turns ΔCp into node pressure with (docs/theory.md §1, §6).
+  double reference_dynamic_pressure_Pa = 0.0;
 };
 
-enum class TerminationType { kConverged, kStepLimit, kCancelled, kAborted, kDiverged };
-std::string to_string(TerminationType t);
+using StepCallback = telltale::StepCallback<StepResult>;
 
-struct RunSummary {
-  TerminationType termination = TerminationType::kStepLimit;
-  std::string message;             ///< human-readable reason, names the quantity if diverged
-  int steps = 0;                   ///< steps taken in this run() call
-  int diverged_step = -1;          ///< step at which a non-finite / runaway quantity appeared
-  std::string diverged_quantity;   ///< e.g. "ring_strength_m2ps", "wake_speed_mps"
-  std::optional<StepResult> last;  ///< the final step's results (if any step ran)
-};
-
-using StepCallback = std::function<CallbackResult(const StepResult&)>;
-
-/// Thrown by step() when the solution blows up (also reported by run() as kDiverged).
-class DivergenceError : public std::runtime_error {
- public:
-  DivergenceError(int step, std::string quantity, const std::string& what)
-      : std::runtime_error(what), step_(step), quantity_(std::move(quantity)) {}
-  int step() const { return step_; }
-  const std::string& quantity() const { return quantity_; }
-
- private:
-  int step_;
-  std::string quantity_;
-};
+/// The aero-only convergence rule (direct runs and coupling::Runner's aero-only analysis):
+/// step `step` counts when |F_n - F_{n-1}| / |F_n| < force_tolerance and step >= min_steps;
+/// converged after convergence_window such steps in a row.
+bool force_settled(const Options& o, double relative_force_change, int step);
+std::string convergence_criteria(const Options& o);  ///< that rule in words, with its values
 
 class SolverImpl;
 
@@ -141,13 +128,15 @@ class UnsteadySolver {
   UnsteadySolver(UnsteadySolver&&) noexcept;
   UnsteadySolver& operator=(UnsteadySolver&&) noexcept;
 
-  /// Advance one time step (solve, forces, shed and convect the wake). Throws DivergenceError.
+  /// Advance one time step (solve, forces, shed and convect the wake). Throws
+  /// DivergenceError (core/run.h) naming the step and the quantity.
   StepResult step();
-  /// Step until converged, options.max_steps taken (in this call), the callback aborts or
-  /// the token is cancelled. Never throws on divergence: reports kDiverged.
-  RunSummary run(const StepCallback& callback = {}, const CancellationToken* cancel = nullptr);
-  RunSummary run(const StepCallback& callback, const CancellationToken& cancel) {
-    return run(callback, &cancel);
+  /// Step until converged (force_settled), `max_steps` taken in this call, the callback
+  /// aborts or the token is cancelled (run_steps of core/run.h). Never throws on
+  /// divergence: reports kDiverged with RunSummary::divergence.
+  RunSummary run(int max_steps, const StepCallback& callback = {}, const CancellationToken* cancel = nullptr);
+  RunSummary run(int max_steps, const StepCallback& callback, const CancellationToken& cancel) {
+    return run(max_steps, callback, &cancel);
   }
 
   /// Replace the sail grids (same count and dimensions); the wake is KEPT and new rows

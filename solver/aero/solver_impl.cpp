@@ -109,7 +109,7 @@ Eigen::VectorXd SolverImpl::right_hand_side(const SegmentSet& W, std::vector<Vec
 
 void SolverImpl::check_finite(const Eigen::VectorXd& g) const {
   if (g.allFinite()) return;
-  throw DivergenceError(steps + 1, "ring_strength_m2ps",
+  throw DivergenceError(steps + 1, DivergedQuantity::kRingStrength,
                         "aero: non-finite ring strength at step " + std::to_string(steps + 1) +
                             " (singular influence matrix or non-finite onset flow)");
 }
@@ -163,7 +163,8 @@ void SolverImpl::evaluate_loads(const SegmentSet& B, const SegmentSet& W, std::v
   r.total.CDi_trefftz = r.total.induced_drag_trefftz_N / qS;
   r.total.CL_trefftz = r.total.lift_trefftz_N / qS;
   if (!F.allFinite() || !M.allFinite())
-    throw DivergenceError(steps, "force_gff_N", "aero: non-finite force at step " + std::to_string(steps));
+    throw DivergenceError(steps, DivergedQuantity::kForce,
+                          "aero: non-finite force at step " + std::to_string(steps));
 }
 
 double SolverImpl::advance_wakes(const SegmentSet& W) {
@@ -184,7 +185,7 @@ double SolverImpl::advance_wakes(const SegmentSet& W) {
   double vmax = 0.0;
   for (const Vec3& u : v) vmax = std::max(vmax, std::isfinite(u.norm()) ? u.norm() : HUGE_VAL);
   if (!(vmax <= opt.divergence_speed_ratio * V_R_mps))
-    throw DivergenceError(steps, "wake_speed_mps",
+    throw DivergenceError(steps, DivergedQuantity::kWakeSpeed,
                           "aero: wake convection speed " + std::to_string(vmax) + " m/s exceeds " +
                               std::to_string(opt.divergence_speed_ratio) + " x V_R at step " +
                               std::to_string(steps));
@@ -248,6 +249,7 @@ StepResult SolverImpl::step() {
   r.matrix_refactorised = info.refactorised;
   const SegmentSet B = bound_segments(layout, sails, gamma, opt);
   evaluate_loads(B, W, v_colloc, r);
+  r.reference_dynamic_pressure_Pa = load_context().q_Pa();  // the q of every coefficient above
   r.max_wake_speed_mps = advance_wakes(W);
   fill_wake_snapshots(r);
   const Vec3 F = r.total.force_gff_N;

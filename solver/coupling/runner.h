@@ -3,8 +3,13 @@
 // aero-only and structure-only analyses of the same Case. Usage (CLI or a GUI worker):
 //
 //   coupling::Runner r(the_case);                       // throws ValidationError
+//   progress.set_range(0, r.max_steps());                // the step budget: ask the Runner
 //   coupling::RunSummary s = r.run(on_step, &token);     // or: while (...) r.advance();
 //   r.apply_trim(...); r.run(on_step, &token);           // "more cases", from the current state
+//
+// A run is a list of stages (coupling/stage.h: aero, structure; room for a boundary layer
+// and bodies) stepped in order, judged by the analysis kind's ConvergencePolicy and driven
+// by run_steps (core/run.h: Termination, RunSummary, StepCallback).
 //
 // Not thread-safe: one thread drives a Runner; the callback runs on that thread and
 // may copy snapshot() to hand it to another (the GUI) thread.
@@ -17,6 +22,7 @@
 
 #include "aero/solver.h"
 #include "core/cancel.h"
+#include "core/run.h"
 #include "coupling/case.h"
 #include "structure/membrane.h"
 
@@ -58,21 +64,19 @@ struct Snapshot {
   std::vector<SailState> sails;
 };
 
-enum class Termination { kConverged, kStepLimit, kCancelled, kAborted, kDiverged, kStructureFailed };
-std::string to_string(Termination t);
+// The run vocabulary of core/run.h, also as coupling::Termination and coupling::to_string.
+using telltale::Termination;
+using telltale::to_string;
 
-struct RunSummary {
-  Termination termination = Termination::kStepLimit;
-  std::string message;
-  int steps = 0;                     ///< steps taken so far (all run() calls)
-  int relaxation_start_step = 0;     ///< 0 when the case has no structural relaxation
-  int converged_step = -1;           ///< step at which the criteria were met, -1 if not
-  std::string convergence_criteria;  ///< the criteria in words, with their values
-  std::vector<StepRecord> history;   ///< all steps (all run() calls)
+/// The run summary of core/run.h with the coupled loop's rows.
+struct RunSummary : telltale::RunSummary {
+  int relaxation_start_step = 0;    ///< 0 when the case has no structural relaxation
+  std::vector<StepRecord> history;  ///< all steps (all run() calls)
 };
 
-/// Called after every step; return kAbort to stop at the end of this step.
-using StepCallback = std::function<CallbackResult(const StepRecord& record, const class Runner& runner)>;
+class Runner;
+/// Called after every step with its row and the runner; return kAbort to stop there.
+using StepCallback = telltale::StepCallback<StepRecord, Runner>;
 
 class Runner {
  public:
@@ -83,10 +87,15 @@ class Runner {
 
   /// One time step (aero solve, forces, wake; a structural update once relaxation started).
   /// Structure-only: the whole Newton solve, recorded as one row per iteration.
-  /// Throws aero::DivergenceError or CouplingError; run() reports them instead.
+  /// Throws DivergenceError or CouplingError (core/run.h RunError); run() reports them.
   StepRecord advance();
-  /// Steps until converged, the step limit, the callback's kAbort or the token's cancel.
+  /// Steps until converged, max_steps(), the callback's kAbort or the token's cancel.
   RunSummary run(const StepCallback& callback = {}, const CancellationToken* cancel = nullptr);
+  /// The step budget: run() stops when steps_taken() reaches it (counted over all run()
+  /// calls). The analysis kind's policy sets it (coupling.max_steps, or
+  /// coupling.structure_iterations for structure-only); apply_trim() moves it to
+  /// steps_taken() + that budget. Front ends show progress against it.
+  int max_steps() const;
 
   /// "More cases" (paper Figure 6): new trim / wind / heel, continue from the current
   /// state. The wake is kept. With TrimStart::kCarryShape (default) each membrane keeps its
@@ -95,7 +104,7 @@ class Runner {
   /// change takes the carried shape as its initial guess). With kFromMould the membranes
   /// restart from the new mould. Relaxation resumes `restart_relaxation_after` aero steps
   /// later (but not before the case's relaxation_start_step, which lets the wake develop
-  /// first). Resets convergence and gives a fresh step budget.
+  /// first). Resets convergence and gives a fresh step budget (max_steps()).
   enum class TrimStart { kCarryShape, kFromMould };
   void apply_trim(const std::vector<SailTrim>& trims, const geometry::RigAttitude& attitude,
                   const wind::WindSpec& wind, int restart_relaxation_after = 1,
@@ -114,10 +123,11 @@ class Runner {
   std::unique_ptr<Impl> impl_;
 };
 
-/// Thrown when the structural update fails (no equilibrium, mechanism, NaN).
-class CouplingError : public std::runtime_error {
+/// Thrown when the structural update fails (no equilibrium, mechanism, NaN); run()
+/// reports it as Termination::kStructureFailed.
+class CouplingError : public RunError {
  public:
-  using std::runtime_error::runtime_error;
+  explicit CouplingError(const std::string& what) : RunError(Termination::kStructureFailed, what) {}
 };
 
 }  // namespace telltale::coupling

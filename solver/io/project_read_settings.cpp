@@ -48,7 +48,6 @@ void read_aero(JsonReader r, aero::Options& o) {
   o.mirror = r.boolean("mirror", o.mirror);
   o.wake_row_chords = r.number("wake_row_chords", 0.01, 5.0, "chords", o.wake_row_chords);
   o.time_step_s = optional_number(r, "time_step_s", 1e-6, 100.0, "s");
-  o.max_steps = r.integer("max_steps", 1, 100000, o.max_steps);
   o.freeze_wake_after_steps = r.integer("freeze_wake_after_steps", 0, 1000000, o.freeze_wake_after_steps);
   o.max_wake_rows = r.integer("max_wake_rows", 1, 100000, o.max_wake_rows);
   o.wake_standoff_fraction = r.number("wake_standoff_fraction", 0.0, 1.0, "", o.wake_standoff_fraction);

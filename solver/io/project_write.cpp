@@ -128,7 +128,6 @@ json aero_json(const aero::Options& o) {
           {"mirror", o.mirror},
           {"wake_row_chords", o.wake_row_chords},
           {"time_step_s", opt(o.time_step_s)},
-          {"max_steps", o.max_steps},
           {"freeze_wake_after_steps", o.freeze_wake_after_steps},
           {"max_wake_rows", o.max_wake_rows},
           {"wake_standoff_fraction", o.wake_standoff_fraction},

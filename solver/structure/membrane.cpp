@@ -12,21 +12,21 @@
 
 namespace telltale::structure {
 
-const char* to_string(Termination t) {
+const char* to_string(SolveStatus t) {
   switch (t) {
-    case Termination::kConverged:
+    case SolveStatus::kConverged:
       return "converged";
-    case Termination::kMaxIterations:
+    case SolveStatus::kMaxIterations:
       return "maximum iterations";
-    case Termination::kStrengthExceeded:
+    case SolveStatus::kStrengthExceeded:
       return "strength exceeded (no equilibrium)";
-    case Termination::kMechanism:
+    case SolveStatus::kMechanism:
       return "mechanism (singular)";
-    case Termination::kDiverged:
+    case SolveStatus::kDiverged:
       return "diverged";
-    case Termination::kNonFinite:
+    case SolveStatus::kNonFinite:
       return "non-finite";
-    case Termination::kCancelled:
+    case SolveStatus::kCancelled:
       return "cancelled";
   }
   return "unknown";
@@ -131,7 +131,7 @@ double peak_fraction(double pr, double strain) {
 
 // Why Newton stopped without converging: a cord at (or near) the eq. 10 peak means the load
 // is too high for the strength (no equilibrium, or one too close to the peak to reach).
-Termination classify_failure(const Model& m, double max_strain, std::string& msg) {
+SolveStatus classify_failure(const Model& m, double max_strain, std::string& msg) {
   const double pr = m.spec.poisson_ratio;
   const double frac = peak_fraction(pr, max_strain);
   // Working sails stay below ~10% of the peak; 90% means the load is near the limit.
@@ -142,9 +142,9 @@ Termination classify_failure(const Model& m, double max_strain, std::string& msg
        << " (strongest cord: peak " << m.max_strength_N / (4.0 * pr)
        << " N): the load is too high for the strength";
     msg = os.str();
-    return Termination::kStrengthExceeded;
+    return SolveStatus::kStrengthExceeded;
   }
-  return Termination::kMaxIterations;
+  return SolveStatus::kMaxIterations;
 }
 
 }  // namespace
@@ -157,7 +157,7 @@ Result Membrane::solve_equilibrium(const NodeLoads& loads, const SolveOptions& o
   started_ = true;
   place_fixed_nodes(*model_, x);
   Result res;
-  res.termination = Termination::kMaxIterations;
+  res.termination = SolveStatus::kMaxIterations;
   const double dtol = opt.displacement_tolerance_rel * model_->size_m;
   int it = 0;
   bool last_singular = false;
@@ -165,12 +165,12 @@ Result Membrane::solve_equilibrium(const NodeLoads& loads, const SolveOptions& o
   std::string singular_message;
   for (int ls = 1; ls <= opt.load_steps; ++ls) {
     const double lf = static_cast<double>(ls) / opt.load_steps;
-    res.termination = Termination::kMaxIterations;
+    res.termination = SolveStatus::kMaxIterations;
     double last_update = HUGE_VAL, last_scale = 0.0;
     last_singular = false;
     for (; it < opt.max_iterations; ++it) {
       if (opt.cancel && opt.cancel->cancel_requested()) {
-        res.termination = Termination::kCancelled;
+        res.termination = SolveStatus::kCancelled;
         res.message = "cancelled by the caller";
         break;
       }
@@ -178,7 +178,7 @@ Result Membrane::solve_equilibrium(const NodeLoads& loads, const SolveOptions& o
       const NewtonUpdate u = newton_update(*model_, x, loads, opt, lf, 1.0);
       const double ftol =
           opt.residual_tolerance_rel * std::max(u.external_scale_N, 1e-12 * model_->max_strength_N);
-      if (u.status != Termination::kConverged) {
+      if (u.status != SolveStatus::kConverged) {
         x = before;
         res.termination = u.status;
         res.message = u.message;
@@ -187,7 +187,7 @@ Result Membrane::solve_equilibrium(const NodeLoads& loads, const SolveOptions& o
       const bool converged_before = u.residual_before_N <= ftol || (last_update <= dtol && last_scale == 1.0);
       if (converged_before) {  // nothing to do: undo a needless update
         x = before;
-        res.termination = Termination::kConverged;
+        res.termination = SolveStatus::kConverged;
         break;
       }
       res.history.push_back({it + 1, lf, u.residual_before_N, u.max_update_m, u.step_scale});
@@ -198,25 +198,25 @@ Result Membrane::solve_equilibrium(const NodeLoads& loads, const SolveOptions& o
       last_scale = u.step_scale;
       if (u.residual_after_N <= ftol) {
         ++it;
-        res.termination = Termination::kConverged;
+        res.termination = SolveStatus::kConverged;
         break;
       }
       // Divergence: the residual has grown a millionfold over the load scale.
       if (u.residual_after_N > 1e6 * std::max(u.external_scale_N, u.residual_before_N)) {
         ++it;
-        res.termination = Termination::kDiverged;
+        res.termination = SolveStatus::kDiverged;
         res.message = "residual grew without bound";
         break;
       }
     }
-    if (res.termination != Termination::kConverged) break;
+    if (res.termination != SolveStatus::kConverged) break;
   }
   res.iterations = it;
-  if (res.termination == Termination::kMaxIterations && last_singular) {
-    res.termination = Termination::kMechanism;
+  if (res.termination == SolveStatus::kMaxIterations && last_singular) {
+    res.termination = SolveStatus::kMechanism;
     res.message = singular_message + "; not converged in " + std::to_string(it) + " iterations";
   }
-  if (res.termination == Termination::kMaxIterations) {
+  if (res.termination == SolveStatus::kMaxIterations) {
     const NewtonUpdate e = evaluate(*model_, x, loads, 1.0);
     res.termination = classify_failure(*model_, std::max(max_strain_seen, e.max_strain), res.message);
     if (res.message.empty())
@@ -225,10 +225,10 @@ Result Membrane::solve_equilibrium(const NodeLoads& loads, const SolveOptions& o
           std::to_string(e.residual_before_N) +
           " N (check the supports: a free edge or corner with no stiffness cannot balance the load)";
   }
-  if (res.termination == Termination::kConverged)
+  if (res.termination == SolveStatus::kConverged)
     res.message = "converged in " + std::to_string(res.iterations) + " iterations";
   auto history = std::move(res.history);
-  const Termination term = res.termination;
+  const SolveStatus term = res.termination;
   const std::string msg = res.message;
   res = state(loads);
   res.history = std::move(history);
@@ -250,15 +250,15 @@ StepReport Membrane::relax_step(const NodeLoads& loads, double damping, const So
   place_fixed_nodes(*model_, x);
   const std::vector<Vec3> before = x;
   const NewtonUpdate u = newton_update(*model_, x, loads, opt, 1.0, damping);
-  if (u.status != Termination::kConverged) x = before;
+  if (u.status != SolveStatus::kConverged) x = before;
   rep.status = u.status;
   rep.message = u.message;
   rep.residual_before_N = u.residual_before_N;
   rep.residual_after_N = u.residual_after_N;
   rep.max_update_m = u.max_update_m;
   rep.step_scale = u.step_scale;
-  if (u.singular && u.status == Termination::kConverged) rep.message = u.message;  // warn, step applied
-  if (u.status == Termination::kConverged && peak_fraction(model_->spec.poisson_ratio, u.max_strain) >= 0.9)
+  if (u.singular && u.status == SolveStatus::kConverged) rep.message = u.message;  // warn, step applied
+  if (u.status == SolveStatus::kConverged && peak_fraction(model_->spec.poisson_ratio, u.max_strain) >= 0.9)
     rep.status = classify_failure(*model_, u.max_strain, rep.message);
   return rep;
 }

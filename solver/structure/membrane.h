@@ -142,7 +142,11 @@ struct NodeLoads {
   static NodeLoads uniform(const StructuredGrid& grid, double pressure_Pa);
 };
 
-enum class Termination {
+/// How one equilibrium solve (solve_equilibrium) or one Newton update (relax_step) ended.
+/// Not a run termination (core/run.h Termination): it says why the Newton iteration
+/// stopped; a run that relaxes a membrane step by step reads it per update (coupling
+/// ends with kStructureFailed unless the update was applied: kConverged or kMaxIterations).
+enum class SolveStatus {
   kConverged,
   kMaxIterations,     ///< budget exhausted, residual still above tolerance
   kStrengthExceeded,  ///< no equilibrium: cords pass the eq. 10 peak AE/(4 PR) at 1/(2 PR)
@@ -151,7 +155,7 @@ enum class Termination {
   kNonFinite,         ///< NaN/Inf met (loads or state); state restored to the last finite one
   kCancelled,
 };
-const char* to_string(Termination t);
+const char* to_string(SolveStatus t);
 
 struct SolveOptions {
   int max_iterations = 50;
@@ -192,7 +196,7 @@ struct CellStrain {
 };
 
 struct Result {
-  Termination termination = Termination::kMaxIterations;
+  SolveStatus termination = SolveStatus::kMaxIterations;
   std::string message;
   int iterations = 0;
   std::vector<IterationRecord> history;
@@ -205,7 +209,7 @@ struct Result {
 };
 
 struct StepReport {
-  Termination status = Termination::kConverged;  ///< kConverged = the update was applied
+  SolveStatus status = SolveStatus::kConverged;  ///< kConverged = the update was applied
   std::string message;
   double residual_before_N = 0.0;
   double residual_after_N = 0.0;

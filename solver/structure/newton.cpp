@@ -114,7 +114,7 @@ NewtonUpdate evaluate(const Model& m, const std::vector<Vec3>& x, const NodeLoad
   u.residual_after_N = u.residual_before_N;
   u.external_scale_N = max_node_norm(a.external_N);
   u.max_strain = a.max_strain;
-  if (!std::isfinite(u.residual_before_N)) u.status = Termination::kNonFinite;
+  if (!std::isfinite(u.residual_before_N)) u.status = SolveStatus::kNonFinite;
   return u;
 }
 
@@ -129,7 +129,7 @@ NewtonUpdate newton_update(const Model& m, std::vector<Vec3>& x, const NodeLoads
   u.external_scale_N = max_node_norm(a.external_N);
   u.max_strain = a.max_strain;
   if (!std::isfinite(u.residual_before_N) || !a.external_N.allFinite()) {
-    u.status = Termination::kNonFinite;
+    u.status = SolveStatus::kNonFinite;
     u.message = "non-finite node force (check the loads: NaN or Inf pressure/traction)";
     return u;
   }
@@ -174,7 +174,7 @@ NewtonUpdate newton_update(const Model& m, std::vector<Vec3>& x, const NodeLoads
     if (t.descent && t.scale >= 0.25 * damping && step <= limit) break;  // a good, unclipped step
   }
   if (!std::isfinite(best.residual)) {
-    u.status = u.singular ? Termination::kMechanism : Termination::kNonFinite;
+    u.status = u.singular ? SolveStatus::kMechanism : SolveStatus::kNonFinite;
     if (!u.singular) u.message = "non-finite residual after the update; state kept at the last finite shape";
     return u;
   }

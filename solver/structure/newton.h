@@ -9,7 +9,7 @@
 namespace telltale::structure {
 
 struct NewtonUpdate {
-  Termination status = Termination::kConverged;  ///< kConverged: update applied
+  SolveStatus status = SolveStatus::kConverged;  ///< kConverged: update applied
   std::string message;
   double residual_before_N = 0.0;  ///< |R|_inf
   double residual_after_N = 0.0;

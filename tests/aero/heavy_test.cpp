@@ -20,11 +20,11 @@ struct History {
   RunSummary summary;
 };
 
-History run_all(std::vector<LiftingSurface> sails, const wind::OnsetFlow& flow, Options o) {
+History run_all(std::vector<LiftingSurface> sails, const wind::OnsetFlow& flow, Options o, int steps) {
   o.force_tolerance = 1e-12;  // run every step
   UnsteadySolver s(std::move(sails), flow, o);
   History h;
-  h.summary = s.run([&](const StepResult& r) {
+  h.summary = s.run(steps, [&](const StepResult& r) {
     h.steps.push_back(r);
     return CallbackResult::kContinue;
   });
@@ -58,9 +58,9 @@ TEST(PaperTest2, RigidSailConvergesWithinTenSteps) {
   std::printf("A3 grid: geometry module vs test construction, max point distance %.2e m\n", gap);
   const wind::UniformApparentWind flow(25.0, 10.0);  // validation A3: beta 25 deg, 10 m/s
   Options o;
-  o.max_steps = 40;  // the paper's aero-only steps before relaxation
-  const History h = run_all({{"main", grid}}, flow, o);
-  ASSERT_EQ(h.summary.termination, TerminationType::kStepLimit) << h.summary.message;
+  const int steps = 40;  // the paper's aero-only steps before relaxation
+  const History h = run_all({{"main", grid}}, flow, o, steps);
+  ASSERT_EQ(h.summary.termination, Termination::kStepLimit) << h.summary.message;
   const int settled = settled_step(h, 0.01);
   const StepResult& last = h.steps.back();
   std::printf("A3 rigid Test 2: within 1%% of step 40 from step %d (%.1f chords of wake)\n", settled,
@@ -80,11 +80,11 @@ TEST(PaperTest2, RigidSailConvergesWithinTenSteps) {
 TEST(TwoSails, JibWakePassesTheMainWithoutBlowingUp) {
   const wind::UniformApparentWind flow(25.0, 10.0);
   Options o;
-  o.max_steps = 80;
+  const int steps = 80;
   o.wake_row_chords = 0.5;  // finer rows: the jib wake is resolved along the main
   const History h =
-      run_all({{"jib", test::overlapping_jib_grid()}, {"main", test::paper_test2_grid()}}, flow, o);
-  ASSERT_EQ(h.summary.termination, TerminationType::kStepLimit) << h.summary.message;
+      run_all({{"jib", test::overlapping_jib_grid()}, {"main", test::paper_test2_grid()}}, flow, o, steps);
+  ASSERT_EQ(h.summary.termination, Termination::kStepLimit) << h.summary.message;
   double vmax = 0.0;
   for (const StepResult& r : h.steps) {
     ASSERT_TRUE(r.total.force_gff_N.allFinite()) << "step " << r.step;
@@ -117,10 +117,10 @@ TEST(TwoSails, JibWakePassesTheMainWithoutBlowingUp) {
 double elliptic_cl_alpha(double ar, int nc, int ns, double* e, double* e_trefftz) {
   const wind::UniformApparentWind flow(0.0, 1.0);
   Options o;
-  o.max_steps = 30;
+  const int steps = 30;
   o.wake_row_chords = 2.0;        // 60 mean chords: the starting vortex is > 7 spans away
   o.freeze_wake_after_steps = 0;  // planar wake: lifting-surface theory's assumption
-  const History h = run_all({{"wing", test::elliptic_half_wing(nc, ns, ar, 4.0)}}, flow, o);
+  const History h = run_all({{"wing", test::elliptic_half_wing(nc, ns, ar, 4.0)}}, flow, o, steps);
   const Loads& l = h.steps.back().total;
   *e = l.CL * l.CL / (M_PI * ar * l.CD);
   *e_trefftz = l.CL_trefftz * l.CL_trefftz / (M_PI * ar * l.CDi_trefftz);  // one consistent pair
@@ -197,10 +197,11 @@ TEST(EllipticB2, DISABLED_NearFieldSpanEfficiencyWithinTwoPercent) {
 TEST(StripConsistency, HighAspectRatioRootStripApproachesTheStrip) {
   const wind::UniformApparentWind flow(0.0, 1.0);
   Options o;
-  o.max_steps = 40;
+  const int steps = 40;
   o.wake_row_chords = 4.0;
   o.freeze_wake_after_steps = 0;
-  const History h = run_all({{"wing", test::rectangular_wing(20, 24, 1.0, 20.0, 5.0, 0.0, 0.1)}}, flow, o);
+  const History h =
+      run_all({{"wing", test::rectangular_wing(20, 24, 1.0, 20.0, 5.0, 0.0, 0.1)}}, flow, o, steps);
   const SailSnapshot& s = h.steps.back().sails[0];
   const double width = (s.panel_centre_gff_m[size_t(s.panels_i)].z() - s.panel_centre_gff_m[0].z());
   (void)width;

@@ -55,9 +55,13 @@ TEST(MirrorB3, FootOnThePlaneEqualsTheDoubledWing) {
 double steady_CL(bool mirror, double gap_m) {
   Options o;
   o.mirror = mirror;
-  o.max_steps = 30;
   UnsteadySolver s({{"sail", test::rectangular_wing(8, 6, 1.0, 2.0, 6.0, gap_m, 0.05)}}, kWind, o);
-  return s.run().last->total.CL;
+  double cl = 0.0;
+  s.run(30, [&](const StepResult& r) {
+    cl = r.total.CL;
+    return CallbackResult::kContinue;
+  });
+  return cl;
 }
 
 TEST(MirrorB3, MirrorAndFootGapChangeLiftTheRightWay) {
@@ -72,12 +76,11 @@ TEST(MirrorB3, MirrorAndFootGapChangeLiftTheRightWay) {
 std::vector<double> lift_history(double row_chords, int steps) {
   Options o;
   o.wake_row_chords = row_chords;
-  o.max_steps = steps;
   o.force_tolerance = 1e-12;  // run all steps
   const wind::UniformApparentWind wind(25.0, 10.0);
   UnsteadySolver s({{"main", test::paper_test2_grid(16, 6)}}, wind, o);
   std::vector<double> cl;
-  s.run([&](const StepResult& r) {
+  s.run(steps, [&](const StepResult& r) {
     cl.push_back(r.total.CL);
     return CallbackResult::kContinue;
   });

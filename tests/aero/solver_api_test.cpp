@@ -79,37 +79,43 @@ TEST(AeroApi, BadGridsAndPanelValuesAreRejectedWithTheirField) {
 
 TEST(AeroApi, TerminationReasons) {
   Options o;
-  o.max_steps = 40;
   o.force_tolerance = 1e-3;
   {
     UnsteadySolver s({{"main", small_sail()}}, kWind, o);
-    const RunSummary r = s.run();
-    EXPECT_EQ(r.termination, TerminationType::kConverged) << r.message;
-    EXPECT_LT(r.last->relative_force_change, 1e-3);
+    double last_change = 1.0;
+    const RunSummary r = s.run(40, [&](const StepResult& x) {
+      last_change = x.relative_force_change;
+      return CallbackResult::kContinue;
+    });
+    EXPECT_EQ(r.termination, Termination::kConverged) << r.message;
+    EXPECT_LT(last_change, 1e-3);
+    EXPECT_EQ(r.converged_step, r.steps);  // the run ends at the step that met the criteria
   }
   {
     UnsteadySolver s({{"main", small_sail()}}, kWind, o);
     CancellationToken token;
     token.request_cancel();
-    const RunSummary r = s.run({}, token);
-    EXPECT_EQ(r.termination, TerminationType::kCancelled);
+    const RunSummary r = s.run(40, {}, token);
+    EXPECT_EQ(r.termination, Termination::kCancelled);
     EXPECT_EQ(r.steps, 0);
   }
   {
     UnsteadySolver s({{"main", small_sail()}}, kWind, o);
-    const RunSummary r = s.run(
-        [](const StepResult& x) { return x.step == 3 ? CallbackResult::kAbort : CallbackResult::kContinue; });
-    EXPECT_EQ(r.termination, TerminationType::kAborted);
+    const RunSummary r = s.run(40, [](const StepResult& x) {
+      return x.step == 3 ? CallbackResult::kAbort : CallbackResult::kContinue;
+    });
+    EXPECT_EQ(r.termination, Termination::kAborted);
     EXPECT_EQ(r.steps, 3);
   }
   {
     Options d = o;
     d.reference_speed_mps = 0.1;  // wake moves at ~8 m/s = 80 V_R > divergence limit 50 V_R
     UnsteadySolver s({{"main", small_sail()}}, kWind, d);
-    const RunSummary r = s.run();
-    EXPECT_EQ(r.termination, TerminationType::kDiverged);
-    EXPECT_EQ(r.diverged_quantity, "wake_speed_mps");
-    EXPECT_EQ(r.diverged_step, 1);
+    const RunSummary r = s.run(40);
+    EXPECT_EQ(r.termination, Termination::kDiverged);
+    EXPECT_EQ(r.divergence.quantity, DivergedQuantity::kWakeSpeed);
+    EXPECT_EQ(to_string(r.divergence.quantity), "wake_speed_mps");
+    EXPECT_EQ(r.divergence.step, 1);
     EXPECT_NE(r.message.find("wake convection speed"), std::string::npos) << r.message;
   }
 }
@@ -130,9 +136,10 @@ TEST(AeroApi, NonFiniteOnsetIsReportedNotPropagated) {
   Options o;
   o.reference_speed_mps = 10.0;
   UnsteadySolver s({{"main", small_sail()}}, nan, o);
-  const RunSummary r = s.run();
-  EXPECT_EQ(r.termination, TerminationType::kDiverged);
-  EXPECT_EQ(r.diverged_quantity, "ring_strength_m2ps");
+  const RunSummary r = s.run(60);
+  EXPECT_EQ(r.termination, Termination::kDiverged);
+  EXPECT_EQ(r.divergence.quantity, DivergedQuantity::kRingStrength);
+  EXPECT_EQ(r.divergence.step, 1);  // the first solve meets the NaN onset
 }
 
 TEST(AeroApi, SetGeometryKeepsTheWakeAndGmresMatchesLu) {

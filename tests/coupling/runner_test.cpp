@@ -7,6 +7,7 @@
 
 #include "coupling/metrics.h"
 #include "geometry/stripes.h"
+#include "io/run_output.h"
 #include "test_cases.h"
 
 namespace telltale::coupling {
@@ -83,6 +84,49 @@ TEST(Coupled, ApplyTrimContinuesFromTheCurrentState) {
   EXPECT_GE(static_cast<size_t>(r.snapshot().aero->wakes[0].rows), rows_before);  // the wake was kept
   // More wind and more sheeting: the force grows (q up by 44%).
   EXPECT_GT(s.history.back().total.force_gff_N.norm(), 1.2 * s.history[3].total.force_gff_N.norm());
+}
+
+// The step budget is the Runner's: structure_iterations for structure-only, max_steps
+// otherwise, and a fresh budget from the current step after every apply_trim (not
+// compounded over several trims).
+TEST(Budget, TheRunnerOwnsTheStepBudget) {
+  Case structure = example_project("test1-membrane.json").analysis;
+  structure.coupling.structure_iterations = 7;
+  structure.coupling.max_steps = 50;
+  Runner s(structure);
+  EXPECT_EQ(s.max_steps(), 7);
+  structure.coupling.shape_tolerance_rel = 1e-30;  // never met: the budget ends the run
+  Runner limited(structure);
+  const RunSummary ls = limited.run();
+  EXPECT_EQ(ls.termination, Termination::kStepLimit) << ls.message;
+  EXPECT_EQ(ls.steps, 7);
+
+  Runner r(small_test2(3, 4));
+  EXPECT_EQ(r.max_steps(), 4);
+  r.run();
+  const Case c = r.current_case();
+  r.apply_trim({SailTrim{}}, c.attitude, c.wind);
+  EXPECT_EQ(r.max_steps(), 4 + 4);
+  r.run();
+  const int taken = r.steps_taken();
+  r.apply_trim({SailTrim{}}, c.attitude, c.wind);
+  EXPECT_EQ(r.max_steps(), taken + 4);
+  EXPECT_EQ(r.current_case().coupling.max_steps, 4);  // the case keeps the project's value
+}
+
+// A divergence is reported as data (step, quantity), and summary.json writes it as fields.
+TEST(Divergence, StepAndQuantityAreDataInTheSummary) {
+  Case c = small_test2(3, 5);
+  c.aero.reference_speed_mps = 0.1;  // wake moves at ~80 V_R > the divergence limit 50 V_R
+  Runner r(c);
+  const RunSummary s = r.run();
+  ASSERT_EQ(s.termination, Termination::kDiverged) << s.message;
+  EXPECT_EQ(s.divergence.step, 1);
+  EXPECT_EQ(s.divergence.quantity, DivergedQuantity::kWakeSpeed);
+  const auto doc = io::summary_json(s, r, r.snapshot(), io::OutputRequest{}, io::RunContext{});
+  EXPECT_EQ(doc.at("termination"), "diverged");
+  EXPECT_EQ(doc.at("diverged_step"), 1);
+  EXPECT_EQ(doc.at("diverged_quantity"), "wake_speed_mps");
 }
 
 TEST(Case, InvalidCaseNamesTheField) {

@@ -187,7 +187,7 @@ TEST(SetPositions, AnEquilibriumSetBackNeedsNoIterationAndSupportsStayPut) {
   HeldSquare h;
   structure::Membrane solved(h.mould, h.spec);
   const structure::Result r = solved.solve_equilibrium(h.loads);
-  ASSERT_EQ(r.termination, structure::Termination::kConverged) << r.message;
+  ASSERT_EQ(r.termination, structure::SolveStatus::kConverged) << r.message;
   std::vector<Vec3> x = r.positions.points_gff_m;
   x[0] += Vec3(0.1, 0.1, 0.1);  // a corner (fixed): must go back on its support
   structure::Membrane m(h.mould, h.spec);
@@ -197,7 +197,7 @@ TEST(SetPositions, AnEquilibriumSetBackNeedsNoIterationAndSupportsStayPut) {
   EXPECT_EQ(m.mould().points_gff_m[24], h.mould.points_gff_m[24]);        // the mould is unchanged
   // Started from an equilibrium (and no initial normal displacement added): Newton is done at once.
   const structure::Result again = m.solve_equilibrium(h.loads);
-  EXPECT_EQ(again.termination, structure::Termination::kConverged) << again.message;
+  EXPECT_EQ(again.termination, structure::SolveStatus::kConverged) << again.message;
   EXPECT_LE(again.iterations, 1);
   EXPECT_LT((again.positions.points_gff_m[24] - r.positions.points_gff_m[24]).norm(), 1e-9);
 }

@@ -26,7 +26,7 @@ struct A2Run {
   double radius = 0.0;
   double tension_per_width = 0.0;
   int iterations = 0;
-  Termination termination = Termination::kMaxIterations;
+  SolveStatus termination = SolveStatus::kMaxIterations;
 };
 
 // Span 4 chords, 8 spanwise intervals, short edges free. Diagonal cords carry no strength:
@@ -52,7 +52,7 @@ A2Run run_a2(int intervals) {
 
 TEST(ValidationA2, ThirtyIntervalsWithinTenthOfAPercentOfTheSemicircle) {
   const A2Run r = run_a2(30);
-  ASSERT_EQ(r.termination, Termination::kConverged);
+  ASSERT_EQ(r.termination, SolveStatus::kConverged);
   // validation A2: "at 30 chordwise intervals within 0.1% of exact"
   EXPECT_NEAR(r.radius, kExactR, 1e-3 * kExactR);
   EXPECT_NEAR(r.tension_per_width, kExactT, 1e-3 * kExactT);
@@ -68,7 +68,7 @@ TEST(ValidationA2, CoarseGridsNoWorseThanThePaper) {
   } cases[] = {{5, 0.4920, 450.9}, {15, 0.4990, 471.9}};
   for (const auto& c : cases) {
     const A2Run r = run_a2(c.n);
-    ASSERT_EQ(r.termination, Termination::kConverged) << c.n;
+    ASSERT_EQ(r.termination, SolveStatus::kConverged) << c.n;
     EXPECT_LE(std::abs(r.radius - kExactR), std::abs(c.paper_r - kExactR)) << c.n << " R " << r.radius;
     EXPECT_LE(std::abs(r.tension_per_width - kExactT), std::abs(c.paper_t - kExactT))
         << c.n << " T " << r.tension_per_width;

@@ -42,7 +42,7 @@ struct Peak {
   double deflection_m = 0.0;
   double x_m = 0.0;
   int iterations = 0;
-  Termination termination = Termination::kMaxIterations;
+  SolveStatus termination = SolveStatus::kMaxIterations;
 };
 
 // Peak of |w| over the nodes, refined by a parabola through the peak node and its two
@@ -83,8 +83,8 @@ Peak solve_a4(int nu, int nv, bool biased) {
 TEST(ValidationA4, FibresRightOfCentreMovePeakLeftAndGridsAgree) {
   const Peak coarse = solve_a4(12, 10, true);
   const Peak fine = solve_a4(40, 32, true);
-  ASSERT_EQ(coarse.termination, Termination::kConverged);
-  ASSERT_EQ(fine.termination, Termination::kConverged);
+  ASSERT_EQ(coarse.termination, SolveStatus::kConverged);
+  ASSERT_EQ(fine.termination, SolveStatus::kConverged);
   RecordProperty("peak_12x10_mm", std::to_string(1e3 * coarse.deflection_m));
   RecordProperty("peak_40x32_mm", std::to_string(1e3 * fine.deflection_m));
   std::printf("A4 peak: 12x10 %.3f mm at x %.3f m (%d it); 40x32 %.3f mm at x %.3f m (%d it)\n",
@@ -104,7 +104,7 @@ TEST(ValidationA4, EvenFibresKeepThePeakCentred) {
   // Control for the test above: the same membrane with the fibres spread evenly is symmetric,
   // so its peak sits at the centre (to the parabolic refinement, well under a cell).
   const Peak even = solve_a4(12, 10, false);
-  ASSERT_EQ(even.termination, Termination::kConverged);
+  ASSERT_EQ(even.termination, SolveStatus::kConverged);
   EXPECT_NEAR(even.x_m, 0.5 * kWidth, 0.01 * kWidth);
 }
 

@@ -108,7 +108,7 @@ TEST(BadInput, LoadBeyondTheStrengthReportsNoEquilibrium) {
   s.material = {1e3, 1e3, 0.0};
   Membrane m(g, s);
   const Result r = m.solve_equilibrium(NodeLoads::uniform(g, 3.0 * 946.12));
-  EXPECT_EQ(r.termination, Termination::kStrengthExceeded) << to_string(r.termination) << ": " << r.message;
+  EXPECT_EQ(r.termination, SolveStatus::kStrengthExceeded) << to_string(r.termination) << ": " << r.message;
   EXPECT_TRUE(has(r.message, "load is too high for the strength")) << r.message;
   for (const auto& p : r.positions.points_gff_m) EXPECT_TRUE(p.allFinite());
 }
@@ -124,7 +124,7 @@ TEST(BadInput, PartlyUnsupportedSailEndsWithAReason) {
   SolveOptions o;
   o.max_iterations = 30;
   const Result r = m.solve_equilibrium(NodeLoads::uniform(g, 100.0), o);
-  EXPECT_NE(r.termination, Termination::kConverged);
+  EXPECT_NE(r.termination, SolveStatus::kConverged);
   EXPECT_FALSE(r.message.empty());
   EXPECT_LE(r.iterations, 30);
   for (const auto& p : r.positions.points_gff_m) EXPECT_TRUE(p.allFinite());

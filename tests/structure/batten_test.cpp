@@ -12,7 +12,7 @@ namespace {
 
 // Square 1 m membrane, luff and leech fixed, foot and head free, uniform 200 Pa; batten on
 // the middle row, pinned at its ends on the luff and leech.
-double deflection_on_batten(double ei, double end_load, Termination* term = nullptr) {
+double deflection_on_batten(double ei, double end_load, SolveStatus* term = nullptr) {
   const int n = 12;
   const StructuredGrid mould = testing::flat_mould(n, n, 1.0, 1.0);
   MembraneSpec spec;
@@ -28,13 +28,13 @@ double deflection_on_batten(double ei, double end_load, Termination* term = null
 }
 
 TEST(Batten, StifferBattenReducesDeflectionMore) {
-  Termination t0, t1, t2;
+  SolveStatus t0, t1, t2;
   const double none = deflection_on_batten(0.0, 0.0, &t0);
   const double soft = deflection_on_batten(5.0, 0.0, &t1);
   const double stiff = deflection_on_batten(50.0, 0.0, &t2);
-  ASSERT_EQ(t0, Termination::kConverged);
-  ASSERT_EQ(t1, Termination::kConverged);
-  ASSERT_EQ(t2, Termination::kConverged);
+  ASSERT_EQ(t0, SolveStatus::kConverged);
+  ASSERT_EQ(t1, SolveStatus::kConverged);
+  ASSERT_EQ(t2, SolveStatus::kConverged);
   std::printf("batten row peak deflection: none %.2f mm, EI 5: %.2f mm, EI 50: %.2f mm\n", 1e3 * none,
               1e3 * soft, 1e3 * stiff);
   EXPECT_LT(soft, none);
@@ -44,10 +44,10 @@ TEST(Batten, StifferBattenReducesDeflectionMore) {
 TEST(Batten, EndLoadIncreasesTheBattenCurvature) {
   // A compressed beam is less stiff laterally (P-delta): with the same EI, an end load lets
   // the row bulge more.
-  Termination t;
+  SolveStatus t;
   const double no_load = deflection_on_batten(50.0, 0.0);
   const double loaded = deflection_on_batten(50.0, 40.0, &t);
-  ASSERT_EQ(t, Termination::kConverged);
+  ASSERT_EQ(t, SolveStatus::kConverged);
   EXPECT_GT(loaded, no_load);
 }
 

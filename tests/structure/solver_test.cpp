@@ -66,7 +66,7 @@ TEST(Solver, ReactionsBalanceTheAppliedLoad) {
   Membrane m(g, s);
   const NodeLoads loads = NodeLoads::uniform(g, 400.0);
   const Result r = m.solve_equilibrium(loads);
-  ASSERT_EQ(r.termination, Termination::kConverged);
+  ASSERT_EQ(r.termination, SolveStatus::kConverged);
   Assembly a;
   assemble(m.model(), r.positions.points_gff_m, loads, AssemblyOptions{false, false, 0.0, 1.0}, a);
   Vec3 sum = Vec3::Zero(), applied = Vec3::Zero();
@@ -100,7 +100,7 @@ TEST(Solver, BentMastPrescribedDisplacementStretchesTheMembrane) {
   const MembraneSpec s = leech_pulled_strip(nu, nv);
   Membrane m(g, s);
   const Result r = m.solve_equilibrium(NodeLoads{});
-  ASSERT_EQ(r.termination, Termination::kConverged) << r.message;
+  ASSERT_EQ(r.termination, SolveStatus::kConverged) << r.message;
   EXPECT_NEAR(testing::row_tension_per_width(r, g, 2, 0.25), 97.0, 1e-6);  // Newton tolerance
   double leech_fx = 0.0;
   for (int j = 0; j <= nv; ++j) leech_fx += r.reactions_gff_N[static_cast<size_t>(j * (nu + 1) + nu)].x();
@@ -128,7 +128,7 @@ TEST(Solver, SheetedClewIsASpring) {
   SolveOptions o;
   o.max_iterations = 100;
   const Result r = m.solve_equilibrium(NodeLoads::uniform(g, 50.0), o);
-  ASSERT_EQ(r.termination, Termination::kConverged) << r.message;
+  ASSERT_EQ(r.termination, SolveStatus::kConverged) << r.message;
   const Vec3 clew_disp = r.displacement_gff_m[static_cast<size_t>(nu)];
   EXPECT_GT(clew_disp.norm(), 1e-4);  // the sheet gives
   EXPECT_TRUE(clew_disp.allFinite());
@@ -144,11 +144,11 @@ TEST(Solver, RelaxStepsReachTheSameEquilibrium) {
   const NodeLoads loads = NodeLoads::uniform(g, 400.0);
   Membrane direct(g, s), stepped(g, s);
   const Result ref = direct.solve_equilibrium(loads);
-  ASSERT_EQ(ref.termination, Termination::kConverged);
+  ASSERT_EQ(ref.termination, SolveStatus::kConverged);
   StepReport rep;
   for (int step = 0; step < 40; ++step) {
     rep = stepped.relax_step(loads, 0.7);
-    ASSERT_EQ(rep.status, Termination::kConverged) << rep.message;
+    ASSERT_EQ(rep.status, SolveStatus::kConverged) << rep.message;
   }
   // damping 0.7 contracts the error by 0.3 a step: after 40 steps far below 1e-9 m
   for (size_t k = 0; k < g.points_gff_m.size(); ++k)
@@ -166,7 +166,7 @@ TEST(Solver, WeightSagsAnUnpressurisedMembrane) {
   s.constraints.fixed_edges = {SailEdge::kLuff, SailEdge::kLeech, SailEdge::kFoot, SailEdge::kHead};
   Membrane m(g, s);
   const Result r = m.solve_equilibrium(NodeLoads{});
-  ASSERT_EQ(r.termination, Termination::kConverged) << r.message;
+  ASSERT_EQ(r.termination, SolveStatus::kConverged) << r.message;
   EXPECT_LT(r.positions.at(4, 4).z(), 0.0);
   Vec3 sum = Vec3::Zero();
   for (const auto& f : r.reactions_gff_N) sum += f;
@@ -182,7 +182,7 @@ TEST(Solver, PrincipalStrainsOfAUniformStretch) {
   const MembraneSpec s = leech_pulled_strip(nu, nv);
   Membrane m(g, s);
   const Result r = m.solve_equilibrium(NodeLoads{});
-  ASSERT_EQ(r.termination, Termination::kConverged);
+  ASSERT_EQ(r.termination, SolveStatus::kConverged);
   ASSERT_EQ(r.cell_strains.size(), 16u);
   // Diagonals stretch by sqrt(1.1^2 + 1)/sqrt(2) - 1 = 0.0512; the least-squares fit of the
   // six cords is exact for a homogeneous strain only to first order: 0.5% of 0.1.

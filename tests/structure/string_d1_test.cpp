@@ -13,7 +13,7 @@ namespace {
 
 struct StringRun {
   double radius = 0.0, tension_per_width = 0.0, sag = 0.0;
-  Termination termination = Termination::kMaxIterations;
+  SolveStatus termination = SolveStatus::kMaxIterations;
 };
 
 // Unit chord, long edges fixed, 20 chordwise intervals, no diagonal strength (as in A2): every
@@ -39,7 +39,7 @@ StringRun run_string(double strength_N_per_m, double pressure_Pa) {
 TEST(ValidationD1, ArcTensionEqualsPressureTimesRadius) {
   const double p = 100.0;
   const StringRun s = run_string(1e4, p);
-  ASSERT_EQ(s.termination, Termination::kConverged);
+  ASSERT_EQ(s.termination, SolveStatus::kConverged);
   // validation D1: T = p R. For the node loading used (p x half-cords along the bisector) it
   // holds exactly on the discrete polygon (validation A2 note), so only the Newton tolerance
   // (1e-7 of the node load) and the circle fit's round-off remain: 1e-5 relative.
@@ -53,8 +53,8 @@ TEST(ValidationD1, ArcTensionEqualsPressureTimesRadius) {
 TEST(ValidationD1, HalvingTheStrengthIncreasesTheSag) {
   const StringRun strong = run_string(1e4, 100.0);
   const StringRun weak = run_string(5e3, 100.0);
-  ASSERT_EQ(strong.termination, Termination::kConverged);
-  ASSERT_EQ(weak.termination, Termination::kConverged);
+  ASSERT_EQ(strong.termination, SolveStatus::kConverged);
+  ASSERT_EQ(weak.termination, SolveStatus::kConverged);
   EXPECT_GT(weak.sag, strong.sag);
   // Shallow-string theory (T = S eps, eps = 8/3 (sag/L)^2, T = p L^2 / (8 sag)) gives
   // sag ~ S^(-1/3): ratio 2^(1/3) = 1.26. Eq. 10's Poisson term and the finite sag (~8% of

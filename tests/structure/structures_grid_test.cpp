@@ -58,7 +58,7 @@ TEST(StructuresGrid, BattenedSailSolves) {
                      .cross(trapezoid_sail(0.5, 0.51) - trapezoid_sail(0.5, 0.49));
   ASSERT_LT(n.y(), 0.0);
   const Result r = m.solve_equilibrium(NodeLoads::uniform(sg.grid, -60.0));
-  ASSERT_EQ(r.termination, Termination::kConverged) << r.message;
+  ASSERT_EQ(r.termination, SolveStatus::kConverged) << r.message;
   EXPECT_GT(r.displacement_gff_m[static_cast<size_t>(5 * 11 + 5)].y(), 0.0);  // pushed to leeward
 }
 

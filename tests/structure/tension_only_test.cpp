@@ -34,7 +34,7 @@ TEST(TensionOnly, CompressedMembraneCarriesNothing) {
   for (int j = 0; j <= 4; ++j) spec.constraints.prescribed.push_back({{8, j}, Vec3(-0.1, 0.0, 0.0)});
   Membrane m(mould, spec);
   const Result r = m.solve_equilibrium(NodeLoads{});
-  EXPECT_EQ(r.termination, Termination::kConverged) << r.message;
+  EXPECT_EQ(r.termination, SolveStatus::kConverged) << r.message;
   int compressed = 0;
   for (const auto& c : r.cords) {
     EXPECT_GE(c.tension_N, 0.0);
@@ -66,7 +66,7 @@ TEST(TensionOnly, MembraneWithASlackRegionConverges) {
   SolveOptions opt;
   opt.max_iterations = 200;
   const Result r = m.solve_equilibrium(loads, opt);
-  ASSERT_EQ(r.termination, Termination::kConverged) << r.message;
+  ASSERT_EQ(r.termination, SolveStatus::kConverged) << r.message;
   int slack = 0, taut = 0;
   for (const auto& c : r.cords) {
     ASSERT_TRUE(std::isfinite(c.strain));

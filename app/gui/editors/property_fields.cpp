@@ -260,9 +260,6 @@ std::vector<Field> solver_fields() {
           QObject::tr("Wake row length (chords)"), QStringLiteral("aero.wake_row_chords"),
           Quantity::kRatio, [a](auto& p) -> auto& { return a(p).wake_row_chords; }),
       field(
-          QObject::tr("Aero steps per run"), QStringLiteral("aero.max_steps"),
-          Quantity::kCount, [a](auto& p) -> auto& { return a(p).max_steps; }),
-      field(
           QObject::tr("Max wake rows"), QStringLiteral("aero.max_wake_rows"),
           Quantity::kCount, [a](auto& p) -> auto& { return a(p).max_wake_rows; }),
       field(

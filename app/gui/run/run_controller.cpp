@@ -42,7 +42,7 @@ bool RunController::start(const coupling::Case& c, QString* error) {
   }
   mailbox_.take();  // drop a frame of the previous run not yet shown
   cancel_.reset();
-  max_steps_ = c.coupling.max_steps;
+  max_steps_ = runner->max_steps();  // the Runner's budget (structure_iterations for structure-only)
   case_ = c;
   case_index_ = 0;
   runner_ = runner;
@@ -188,7 +188,7 @@ bool RunController::apply_on_worker(coupling::Runner& runner, const TrimRequest&
     mark.first_frame = static_cast<int>(history_.size());
     marks_.push_back(mark);
   }
-  max_steps_ = runner.current_case().coupling.max_steps;  // apply_trim gives a fresh step budget
+  max_steps_ = runner.max_steps();  // apply_trim gave a fresh step budget
   const int limit = max_steps_.load();
   post([this, mark, limit] { emit trim_applied(mark, limit); });
   return true;

@@ -74,6 +74,7 @@ class RunController : public QObject {
   /// Drops the runner kept after a run (another project was opened). No effect while running.
   void release_runner();
   bool running() const;
+  /// The step budget of the run (coupling::Runner::max_steps, updated by apply_trim).
   int max_steps() const { return max_steps_.load(); }
 
   int frame_count() const;
