@@ -91,15 +91,16 @@ TEST(Coupled, ApplyTrimContinuesFromTheCurrentState) {
 // compounded over several trims).
 TEST(Budget, TheRunnerOwnsTheStepBudget) {
   Case structure = example_project("test1-membrane.json").analysis;
-  structure.coupling.structure_iterations = 7;
+  structure.coupling.structure_iterations = 3;
   structure.coupling.max_steps = 50;
-  Runner s(structure);
-  EXPECT_EQ(s.max_steps(), 7);
-  structure.coupling.shape_tolerance_rel = 1e-30;  // never met: the budget ends the run
+  // The semicircle is far from the flat mould: 3 Newton updates cannot bring the update
+  // below 1e-9 x luff (the paper needed 12 at 1e-7), so the budget ends the run.
+  structure.coupling.shape_tolerance_rel = 1e-9;
   Runner limited(structure);
+  EXPECT_EQ(limited.max_steps(), 3);
   const RunSummary ls = limited.run();
   EXPECT_EQ(ls.termination, Termination::kStepLimit) << ls.message;
-  EXPECT_EQ(ls.steps, 7);
+  EXPECT_EQ(ls.steps, 3);
 
   Runner r(small_test2(3, 4));
   EXPECT_EQ(r.max_steps(), 4);
