@@ -10,6 +10,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QStatusBar>
+#include <QTimer>
 
 #include "app/gui/default_scene.h"
 #include "app/gui/document/document.h"
@@ -44,6 +45,19 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(doc_, &gui::Document::dirty_changed, this,
           [this] { setWindowTitle(doc_->display_name() + " - Telltale"); });
   setWindowTitle(doc_->display_name() + " - Telltale");
+  // The loader's warnings (unknown keys, migrations, recovery): a non-modal box and the
+  // status bar, so that a key the file format dropped is never dropped silently.
+  connect(doc_, &gui::Document::load_warnings, this, [this](const QStringList& warnings) {
+    auto* box = new QMessageBox(QMessageBox::Warning, tr("Opened with warnings"), warnings.join('\n'),
+                                QMessageBox::Ok, this);
+    box->setObjectName(QStringLiteral("load.warnings"));
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->setModal(false);
+    box->show();
+    QTimer::singleShot(0, this, [this, n = warnings.size(), first = warnings.front()] {
+      statusBar()->showMessage(tr("Opened with %1 warning(s): %2").arg(n).arg(first));
+    });  // after open_project's own "Opened" message
+  });
   statusBar()->showMessage(
       tr("Paper Test 2 mould (validation A3): 30 x 10 aero panels, coloured by camber depth."));
   resize(1280, 860);

@@ -1,6 +1,6 @@
 # Sail aerodynamics: the time-stepping vortex-ring lattice (docs/theory.md §3).
 telltale_solver_library(aero
-  SOURCES options.cpp biot_savart.cpp lattice.cpp strip2d.cpp wake.cpp linear_solver.cpp
+  SOURCES options.cpp options_table.cpp biot_savart.cpp lattice.cpp strip2d.cpp wake.cpp linear_solver.cpp
           system.cpp loads.cpp trefftz.cpp solver_impl.cpp solver.cpp
   DEPS telltale::core telltale::wind)
 # The Biot-Savart kernels are the hot path: let the SIMD loops vectorise (no errno from

@@ -48,7 +48,6 @@ struct Options {
   /// chords of wake behind a forward sail. Smaller steps resolve the start-up transient.
   double wake_row_chords = 1.0;
   std::optional<double> time_step_s;  ///< overrides wake_row_chords when set [s]
-  int max_steps = 60;                 ///< per run() call
 
   /// Wake: free (force-free, convected with the local velocity) until this many steps,
   /// then frozen (points move with the onset flow only). Default: never frozen.
@@ -95,7 +94,8 @@ struct Options {
   std::optional<double> reference_speed_mps;
   double air_density_kgm3 = constants::kRhoAir_kgm3;
 
-  /// Every field checked; messages name field, value and limit.
+  /// Every field checked against options_table() (aero/options_table.h); messages name
+  /// field, value and limit.
   Validator validate(const std::string& prefix = "aero.") const;
 };
 

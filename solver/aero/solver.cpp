@@ -40,10 +40,11 @@ StepResult UnsteadySolver::step() {
 }
 
 RunSummary UnsteadySolver::run(const StepCallback& callback, const CancellationToken* cancel) {
+  constexpr int kMaxSteps = 60;  // steps per run() call
   RunSummary sum;
   const Options& o = impl_->opt;
   int quiet = 0;  // consecutive steps below the force tolerance
-  for (int k = 0; k < o.max_steps; ++k) {
+  for (int k = 0; k < kMaxSteps; ++k) {
     if (cancel != nullptr && cancel->cancel_requested()) {
       sum.termination = TerminationType::kCancelled;
       sum.message = "cancelled before step " + std::to_string(impl_->steps + 1);
@@ -73,7 +74,7 @@ RunSummary UnsteadySolver::run(const StepCallback& callback, const CancellationT
     }
   }
   sum.termination = TerminationType::kStepLimit;
-  sum.message = "step limit " + std::to_string(o.max_steps) + " reached";
+  sum.message = "step limit " + std::to_string(kMaxSteps) + " reached";
   return sum;
 }
 

@@ -1,4 +1,4 @@
 # The coupled aero-structures loop (paper Figure 6, docs/theory.md §6) and the case description.
 telltale_solver_library(coupling
-  SOURCES case.cpp transfer.cpp sail_model.cpp shape_carry.cpp runner.cpp metrics.cpp
+  SOURCES case.cpp case_table.cpp transfer.cpp sail_model.cpp shape_carry.cpp runner.cpp metrics.cpp
   DEPS telltale::core telltale::geometry telltale::wind telltale::aero telltale::structure)

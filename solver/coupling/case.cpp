@@ -3,63 +3,38 @@
 
 #include <algorithm>
 
+#include "coupling/case_table.h"
+#include "structure/membrane_table.h"
+
 namespace telltale::coupling {
 
 std::string to_string(AnalysisKind k) {
-  switch (k) {
-    case AnalysisKind::kAero:
-      return "aero";
-    case AnalysisKind::kStructureOnly:
-      return "structure";
-    case AnalysisKind::kCoupled:
-      return "coupled";
-  }
-  return "coupled";
+  return opt::name_of(kAnalysisKindNames, k);
 }
 
 AnalysisKind analysis_kind_from_string(const std::string& s) {
-  for (AnalysisKind k : {AnalysisKind::kAero, AnalysisKind::kStructureOnly, AnalysisKind::kCoupled})
-    if (to_string(k) == s) return k;
+  if (const auto k = opt::value_of(kAnalysisKindNames, s)) return *k;
   throw ValidationError(
       {"analysis = \"" + s + "\", violated constraint: one of \"aero\", \"structure\", \"coupled\""});
 }
 
 std::string to_string(FibreLayoutKind k) {
-  switch (k) {
-    case FibreLayoutKind::kCrossCut:
-      return "cross_cut";
-    case FibreLayoutKind::kRadial:
-      return "radial";
-    case FibreLayoutKind::kString:
-      return "string";
-    case FibreLayoutKind::kTriRadial:
-      return "tri_radial";
-  }
-  return "tri_radial";
+  return opt::name_of(kFibreLayoutKindNames, k);
 }
 
 Validator SailCase::validate(const std::string& p) const {
   Validator v = plan.validate(p + "plan.");
-  v.in_range(p + "grids.aero_chord_panels", aero_chord_panels, 2, 200);
-  v.in_range(p + "grids.aero_span_panels", aero_span_panels, 1, 200);
-  v.in_range(p + "grids.structure_chord_intervals", structure_grid.intervals_u, 1, 200);
-  v.in_range(p + "grids.structure_span_intervals", structure_grid.intervals_v, 1, 200);
-  for (size_t k = 0; k < battens.size(); ++k) {
-    const std::string b = p + "battens[" + std::to_string(k) + "].";
-    v.in_range(b + "height_fraction", battens[k].height_fraction, 0.01, 0.99);
-    v.in_range(b + "length_fraction", battens[k].length_fraction, 0.01, 1.0);
-    v.in_range(b + "bending_stiffness_Nm2", battens[k].bending_stiffness_Nm2, 0.0, 1e6, " N m^2");
-    v.in_range(b + "end_load_N", battens[k].end_load_N, 0.0, 1e5, " N");
-  }
+  opt::check_fields(sail_grids_table(), *this, p + "grids.", v);
+  opt::check_fields(structure::material_table(), membrane.material, p + "structure.material.", v);
+  opt::check_fields(structure::membrane_table(), membrane, p + "structure.", v);
+  for (size_t k = 0; k < battens.size(); ++k)
+    opt::check_fields(batten_table(), battens[k], p + "structure.battens[" + std::to_string(k) + "].", v);
   for (size_t k = 1; k < battens.size(); ++k)
     v.require(battens[k].height_fraction > battens[k - 1].height_fraction,
               p + "battens: height_fraction must increase from one batten to the next");
-  for (size_t k = 0; k < fibre_layouts.size(); ++k) {
-    const std::string f = p + "fibre_layouts[" + std::to_string(k) + "].";
-    v.in_range(f + "count", fibre_layouts[k].count, 1, 2000);
-    v.in_range(f + "strength_N_each", fibre_layouts[k].strength_N_each, 0.0, 1e9, " N");
-    v.in_range(f + "bow", fibre_layouts[k].bow, -0.5, 0.5);
-  }
+  for (size_t k = 0; k < fibre_layouts.size(); ++k)
+    opt::check_fields(fibre_layout_table(), fibre_layouts[k],
+                      p + "structure.fibre_layouts[" + std::to_string(k) + "].", v);
   return v;
 }
 
@@ -112,13 +87,7 @@ Validator PrescribedPressure::validate(const std::string& p) const {
 
 Validator CouplingOptions::validate(const std::string& p) const {
   Validator v;
-  v.in_range(p + "relaxation_start_step", relaxation_start_step, 1, 100000);
-  v.in_range(p + "max_steps", max_steps, 1, 100000);
-  v.in_range(p + "damping", damping, 0.01, 1.0);
-  v.in_range(p + "force_tolerance_rel", force_tolerance_rel, 1e-9, 0.5);
-  v.in_range(p + "shape_tolerance_rel", shape_tolerance_rel, 1e-9, 0.5);
-  v.in_range(p + "convergence_window", convergence_window, 1, 1000);
-  v.in_range(p + "structure_iterations", structure_iterations, 1, 10000);
+  opt::check_fields(coupling_table(), *this, p, v);
   return v;
 }
 
@@ -130,12 +99,8 @@ Validator Case::validate() const {
   for (size_t k = 0; k < sails.size(); ++k) v.merge(sails[k].validate("sails[" + std::to_string(k) + "]."));
   v.require(trims.empty() || trims.size() == sails.size(),
             "trim.sails must have one entry per sail (or none)");
-  for (size_t k = 0; k < trims.size(); ++k) {
-    const std::string t = "trim.sails[" + std::to_string(k) + "].";
-    v.in_range(t + "sheeting_delta_deg", trims[k].sheeting_delta_deg, -45.0, 45.0, " deg");
-    v.in_range(t + "twist_delta_deg", trims[k].twist_delta_deg, -45.0, 45.0, " deg");
-    v.in_range(t + "camber_scale", trims[k].camber_scale, 0.0, 3.0);
-  }
+  for (size_t k = 0; k < trims.size(); ++k)
+    opt::check_fields(sail_trim_table(), trims[k], "trim.sails[" + std::to_string(k) + "].", v);
   v.merge(attitude.validate("trim."));
   if (kind != AnalysisKind::kStructureOnly) {
     v.merge(wind.validate("wind."));

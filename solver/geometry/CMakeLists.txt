@@ -1,4 +1,4 @@
 # Sail geometry: camber lines, sail plan, mould surface, meshing, shape analysis.
 telltale_solver_library(geometry
-  SOURCES camber.cpp interp.cpp sail.cpp mould.cpp project.cpp mesh.cpp rig_examples.cpp stripes.cpp section_theory.cpp
+  SOURCES camber.cpp interp.cpp sail.cpp sail_table.cpp mould.cpp project.cpp mesh.cpp rig_examples.cpp stripes.cpp section_theory.cpp
   DEPS telltale::core)

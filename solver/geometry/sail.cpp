@@ -7,12 +7,12 @@
 
 #include "core/constants.h"
 #include "geometry/sail.h"
+#include "geometry/sail_table.h"
 
 namespace telltale::geometry {
 namespace {
 
 constexpr double kDeg = constants::kDegToRad;
-constexpr int kMaxStations = 12;
 constexpr double kMaxLength_m = 200.0;  // a J-class main's luff is ~50 m: generous
 
 bool finite(const Vec3& p) {
@@ -27,16 +27,13 @@ std::string fmt(double x) {
 
 void validate_stations(const SailPlan& s, const std::string& pre, Validator& v) {
   const int n = static_cast<int>(s.stations.size());
-  v.require(n >= 1 && n <= kMaxStations,
+  v.require(n >= 1 && n <= kMaxMouldStations,
             pre + "stations.size() = " + std::to_string(n) +
-                ", violated constraint: 1 <= stations.size() <= " + std::to_string(kMaxStations));
+                ", violated constraint: 1 <= stations.size() <= " + std::to_string(kMaxMouldStations));
   for (int k = 0; k < n; ++k) {
     const MouldStation& st = s.stations[static_cast<size_t>(k)];
     const std::string f = pre + "stations[" + std::to_string(k) + "].";
-    v.in_range(f + "height_fraction", st.height_fraction, 0.0, 1.0);
-    v.in_range(f + "camber_ratio", st.camber_ratio, 0.0, kMaxCamberRatio);
-    v.in_range(f + "draft_fraction", st.draft_fraction, kMinDraftFraction, kMaxDraftFraction);
-    v.in_range(f + "twist_deg", st.twist_deg, -60.0, 60.0, " deg");
+    opt::check_fields(mould_station_table(), st, f, v);
     if (k > 0) {
       const double prev = s.stations[static_cast<size_t>(k - 1)].height_fraction;
       v.require(st.height_fraction > prev, f + "height_fraction = " + fmt(st.height_fraction) +
@@ -49,12 +46,8 @@ void validate_stations(const SailPlan& s, const std::string& pre, Validator& v) 
 void validate_luff(const SailPlan& s, const std::string& pre, Validator& v) {
   v.require(finite(s.tack_gff_m), pre + "tack_gff_m: violated constraint: finite coordinates");
   v.in_range(pre + "tack_gff_m.z", s.tack_gff_m.z(), 0.0, kMaxLength_m, " m");
-  if (s.luff_input == LuffInput::kLengthAndRake) {
-    v.in_range(pre + "luff_length_m", s.luff_length_m, 0.1, kMaxLength_m, " m");
-    v.in_range(pre + "luff_rake_deg", s.luff_rake_deg, -45.0, 45.0, " deg");
-  } else {
+  if (s.luff_input == LuffInput::kHeadPoint)
     v.require(finite(s.head_gff_m), pre + "head_gff_m: violated constraint: finite coordinates");
-  }
   const Vec3 luff = s.head_point_gff_m() - s.tack_gff_m;
   const double len = luff.norm();
   if (!std::isfinite(len) || len < 0.1) {
@@ -68,12 +61,10 @@ void validate_luff(const SailPlan& s, const std::string& pre, Validator& v) {
   v.in_range(pre + "luff_curve_m", s.luff_curve_m, -0.1 * len, 0.1 * len, " m");
 }
 
+// The ranges of single fields are in sail_table.cpp; these rules relate fields.
 void validate_planform(const SailPlan& s, const std::string& pre, Validator& v) {
-  v.in_range(pre + "foot_chord_m", s.foot_chord_m, 0.01, kMaxLength_m, " m");
-  v.in_range(pre + "head_chord_m", s.head_chord_m, 0.001, kMaxLength_m, " m");
   const double len = (s.head_point_gff_m() - s.tack_gff_m).norm();
   if (std::isfinite(len)) v.in_range(pre + "roach_m", s.roach_m, -0.05 * len, 0.3 * len, " m");
-  v.in_range(pre + "sheeting_angle_deg", s.sheeting_angle_deg, -45.0, 90.0, " deg");
 }
 
 }  // namespace
@@ -87,6 +78,7 @@ Vec3 SailPlan::head_point_gff_m() const {
 Validator SailPlan::validate(const std::string& prefix) const {
   Validator v;
   v.require(!name.empty(), prefix + "name = \"\", violated constraint: non-empty");
+  opt::check_fields(sail_plan_table(), *this, prefix, v);
   validate_luff(*this, prefix, v);
   validate_planform(*this, prefix, v);
   validate_stations(*this, prefix, v);
@@ -95,8 +87,7 @@ Validator SailPlan::validate(const std::string& prefix) const {
 
 Validator RigAttitude::validate(const std::string& prefix) const {
   Validator v;
-  v.in_range(prefix + "heel_deg", heel_deg, -60.0, 60.0, " deg");
-  v.in_range(prefix + "leeway_deg", leeway_deg, -20.0, 20.0, " deg");
+  opt::check_fields(rig_attitude_table(), *this, prefix, v);
   return v;
 }
 

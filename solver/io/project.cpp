@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "io/project.h"
 
+#include "coupling/case_table.h"
 #include "io/atomic_file.h"
 #include "io/json_reader.h"
 #include "io/project_read.h"
@@ -34,10 +35,48 @@ void migrate_1_to_2(nlohmann::json& doc, std::vector<std::string>& warnings) {
   doc["version"] = 2;
 }
 
+// Version 2 had "aero.max_steps", which no run read (the step budget is the runner's:
+// coupling.max_steps); a value the user set would silently do nothing, so say so.
+void migrate_2_to_3(nlohmann::json& doc, std::vector<std::string>& warnings) {
+  auto aero = doc.find("aero");
+  if (aero != doc.end() && aero->is_object() && aero->contains("max_steps")) {
+    warnings.push_back("removed version 2 key 'aero.max_steps' = " + (*aero)["max_steps"].dump() +
+                       ": it had no effect; the step limit is 'coupling.max_steps'");
+    aero->erase("max_steps");
+  }
+  doc["version"] = 3;
+}
+
 }  // namespace
 
+Validator validate_project(const Project& p) {
+  Validator v = p.analysis.validate();
+  for (size_t k = 0; k < p.analysis.sails.size(); ++k) {
+    const auto& fibres = p.analysis.sails[k].membrane.fibres;
+    for (size_t f = 0; f < fibres.size(); ++f) {
+      const std::string at = "sails[" + std::to_string(k) + "].structure.fibres[" + std::to_string(f) + "].";
+      v.in_range(at + "strength_N", fibres[f].strength_N, 0.0, 1e9, " N");
+      if (fibres[f].points_gff_m.empty())
+        v.in_range(at + "points_uv.size()", static_cast<double>(fibres[f].points_uv.size()), 2, 1000);
+      for (size_t q = 0; q < fibres[f].points_uv.size(); ++q) {
+        const std::string pt = at + "points_uv[" + std::to_string(q) + "].";
+        v.in_range(pt + "u", fibres[f].points_uv[q].x(), 0.0, 1.0);
+        v.in_range(pt + "v", fibres[f].points_uv[q].y(), 0.0, 1.0);
+      }
+    }
+  }
+  opt::check_fields(output_table(), p.outputs, "outputs.", v);
+  for (const auto* list : {&p.outputs.section_heights, &p.outputs.stripe_heights})
+    for (size_t k = 0; k < list->size(); ++k)
+      v.in_range(std::string(list == &p.outputs.section_heights ? "outputs.section_heights["
+                                                                : "outputs.stripe_heights[") +
+                     std::to_string(k) + "]",
+                 (*list)[k], 0.0, 1.0);
+  return v;
+}
+
 std::string to_string(ShapeFormat f) {
-  return detail::name_of(detail::kShapeFormat, f);
+  return opt::name_of(kShapeFormatNames, f);
 }
 
 ProjectError::ProjectError(const std::string& source, std::vector<std::string> problems)
@@ -63,6 +102,7 @@ void migrate_project_json(nlohmann::json& doc, const std::string& source,
     throw ProjectError(source,
                        {"version = " + std::to_string(version) + ", violated constraint: version >= 1"});
   if (version == 1) migrate_1_to_2(doc, warnings);
+  if (version <= 2) migrate_2_to_3(doc, warnings);
 }
 
 LoadedProject project_from_json_text(const std::string& text, const std::string& source) {
@@ -85,14 +125,13 @@ LoadedProject project_from_json_text(const std::string& text, const std::string&
     Project& p = out.project;
     p.analysis.name = root.text("name", "case");
     p.notes = root.text("notes", "");
-    p.analysis.kind =
-        detail::read_enum(root, "analysis", detail::kAnalysis, coupling::AnalysisKind::kCoupled);
+    read_fields(root, coupling::case_table(), p.analysis);
     for (auto& s : root.objects("sails", 1, 8, true))
       p.analysis.sails.push_back(detail::read_sail(std::move(s)));
     detail::read_settings(root, p);
   }
   if (diag->errors.empty()) {
-    const Validator v = out.project.analysis.validate();
+    const Validator v = validate_project(out.project);
     diag->errors.insert(diag->errors.end(), v.problems().begin(), v.problems().end());
   }
   if (!diag->errors.empty()) throw ProjectError(source, diag->errors);

@@ -9,16 +9,18 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/option_table.h"
 #include "coupling/case.h"
 
 namespace telltale::io {
 
 inline constexpr const char* kProjectFormatName = "telltale-project";
-inline constexpr int kProjectFormatVersion = 2;  ///< version 1 files are migrated on load
+inline constexpr int kProjectFormatVersion = 3;  ///< versions 1 and 2 are migrated on load
 
 /// Shape export formats.
 enum class ShapeFormat { kObj, kStl, kVtp, kStep, kIges };
 std::string to_string(ShapeFormat f);  ///< "obj", "stl", "vtp", "step", "iges"
+extern const opt::EnumNames<ShapeFormat> kShapeFormatNames;
 
 struct OutputRequest {
   int write_every = 1;     ///< a .vtp every N steps (and the last step)
@@ -29,6 +31,9 @@ struct OutputRequest {
   std::vector<double> section_heights{0.25, 0.5, 0.75};  ///< luff fractions for sections.csv
   std::vector<double> stripe_heights{0.25, 0.5, 0.75};   ///< luff fractions for stripes.csv
 };
+
+/// The scalar fields of OutputRequest (the format and height lists are read by hand).
+const opt::Table<OutputRequest>& output_table();
 
 struct Project {
   std::string notes;        ///< free text (assumptions of a validation case, ...)
@@ -53,6 +58,10 @@ class ProjectError : public std::runtime_error {
  private:
   std::vector<std::string> problems_;
 };
+
+/// Case::validate plus what only the project file holds: the outputs and the free-form
+/// fibres' limits. What it accepts, save + load accepts (tests/io/option_table_test.cpp).
+Validator validate_project(const Project& project);
 
 /// Parses and validates. `source_name` is used in messages (the file name).
 LoadedProject project_from_json_text(const std::string& text, const std::string& source_name = "project");

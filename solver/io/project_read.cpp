@@ -3,6 +3,10 @@
 // with its JSON path; the discipline validators then check the cross-field rules.
 #include "io/project_read.h"
 
+#include "coupling/case_table.h"
+#include "geometry/sail_table.h"
+#include "structure/membrane_table.h"
+
 namespace telltale::io::detail {
 namespace {
 
@@ -15,39 +19,19 @@ Vec3 read_vec3(JsonReader& r, const std::string& key, const Vec3& fallback, doub
 geometry::SailPlan read_plan(JsonReader r, const std::string& name) {
   geometry::SailPlan p;
   p.name = name;
-  p.tack_gff_m = read_vec3(r, "tack_gff_m", p.tack_gff_m);
-  p.luff_input = read_enum(r, "luff_input", kLuffInput, p.luff_input);
-  p.head_gff_m = read_vec3(r, "head_gff_m", p.head_gff_m);
-  p.luff_length_m = r.number("luff_length_m", 0.1, 200.0, "m", p.luff_length_m);
-  p.luff_rake_deg = r.number("luff_rake_deg", -45.0, 45.0, "deg", p.luff_rake_deg);
-  p.luff_curve_m = r.number("luff_curve_m", -5.0, 5.0, "m", p.luff_curve_m);
-  p.foot_chord_m = r.number("foot_chord_m", 0.01, 100.0, "m", p.foot_chord_m);
-  p.head_chord_m = r.number("head_chord_m", 0.0, 100.0, "m", p.head_chord_m);
-  p.roach_m = r.number("roach_m", -10.0, 10.0, "m", p.roach_m);
-  p.roach_shape = read_enum(r, "roach_shape", kRoachShape, p.roach_shape);
-  p.sheeting_angle_deg = r.number("sheeting_angle_deg", -60.0, 60.0, "deg", p.sheeting_angle_deg);
-  p.camber_family = read_enum(r, "camber_family", kCamberFamily, p.camber_family);
-  auto stations = r.objects("stations", 1, 50);
+  read_fields(r, geometry::sail_plan_table(), p);
+  auto stations = r.objects("stations", 1, geometry::kMaxMouldStations);
   if (!stations.empty()) p.stations.clear();
   for (auto& s : stations) {
     geometry::MouldStation m;
-    m.height_fraction = s.number("height_fraction", 0.0, 1.0, "", m.height_fraction);
-    m.camber_ratio = s.number("camber_ratio", 0.0, geometry::kMaxCamberRatio, "", m.camber_ratio);
-    m.draft_fraction = s.number("draft_fraction", geometry::kMinDraftFraction, geometry::kMaxDraftFraction,
-                                "", m.draft_fraction);
-    m.twist_deg = s.number("twist_deg", -90.0, 90.0, "deg", m.twist_deg);
+    read_fields(s, geometry::mould_station_table(), m);
     p.stations.push_back(m);
   }
   return p;
 }
 
 void read_grids(JsonReader r, coupling::SailCase& s) {
-  s.aero_chord_panels = r.integer("aero_chord_panels", 2, 200, s.aero_chord_panels);
-  s.aero_span_panels = r.integer("aero_span_panels", 1, 200, s.aero_span_panels);
-  s.aero_chord_spacing = read_enum(r, "aero_chord_spacing", kSpacing, s.aero_chord_spacing);
-  s.aero_span_spacing = read_enum(r, "aero_span_spacing", kSpacing, s.aero_span_spacing);
-  s.structure_grid.intervals_u = r.integer("structure_chord_intervals", 1, 200, s.structure_grid.intervals_u);
-  s.structure_grid.intervals_v = r.integer("structure_span_intervals", 1, 200, s.structure_grid.intervals_v);
+  read_fields(r, coupling::sail_grids_table(), s);
 }
 
 structure::NodeIndex read_node(JsonReader& parent, const std::string& path, const nlohmann::json& v) {
@@ -65,21 +49,7 @@ structure::NodeIndex read_node(JsonReader& parent, const std::string& path, cons
 }
 
 void read_constraints(JsonReader& r, structure::Constraints& c) {
-  if (r.has("fixed_edges")) {
-    const auto& arr = r.node().at("fixed_edges");
-    r.skip("fixed_edges");
-    if (!arr.is_array()) r.error_at("fixed_edges", "expected an array of edge names");
-    for (size_t k = 0; arr.is_array() && k < arr.size(); ++k) {
-      const std::string path = r.child_path("fixed_edges") + "[" + std::to_string(k) + "]";
-      bool ok = false;
-      for (const auto& [e, n] : kSailEdge)
-        if (arr[k].is_string() && arr[k].get<std::string>() == n) {
-          c.fixed_edges.push_back(e);
-          ok = true;
-        }
-      if (!ok) r.error(path + ": expected one of \"luff\", \"leech\", \"foot\", \"head\"");
-    }
-  }
+  read_enum_list(r, "fixed_edges", structure::kSailEdgeNames, c.fixed_edges);
   if (r.has("fixed_nodes")) {
     const auto& arr = r.node().at("fixed_nodes");
     r.skip("fixed_nodes");
@@ -106,28 +76,20 @@ void read_structure(JsonReader r, coupling::SailCase& s) {
   structure::MembraneSpec& m = s.membrane;
   {
     auto mat = r.object("material");
-    m.material.strength_u_N_per_m = mat.number("strength_u_N_per_m", 0.0, 1e9, "N/m", 0.0);
-    m.material.strength_v_N_per_m = mat.number("strength_v_N_per_m", 0.0, 1e9, "N/m", 0.0);
-    m.material.strength_diagonal_N_per_m = mat.number("strength_diagonal_N_per_m", 0.0, 1e9, "N/m", 0.0);
+    read_fields(mat, structure::material_table(), m.material);
   }
-  m.poisson_ratio = r.number("poisson_ratio", 0.0, 0.49, "", m.poisson_ratio);
-  m.initial_normal_displacement_m =
-      r.number("initial_normal_displacement_m", 0.0, 1.0, "m", m.initial_normal_displacement_m);
-  m.areal_mass_kg_m2 = r.number("areal_mass_kg_m2", 0.0, 10.0, "kg/m^2", m.areal_mass_kg_m2);
+  read_fields(r, structure::membrane_table(), m);
   read_constraints(r, m.constraints);
   for (auto& e : r.objects("edge_reinforcements", 0, 4)) {
     structure::EdgeReinforcement er;
-    er.edge = read_enum(e, "edge", kSailEdge, er.edge, true);
+    er.edge = read_enum(e, "edge", structure::kSailEdgeNames, er.edge, true);
     er.strength_N = e.number("strength_N", 0.0, 1e9, "N");
     m.edge_reinforcements.push_back(er);
   }
   for (auto& f : r.objects("fibre_layouts", 0, 100)) {
     coupling::FibreLayout l;
-    l.kind = read_enum(f, "kind", kFibreLayout, l.kind, true);
-    l.corner = read_enum(f, "corner", kSailCorner, l.corner);
-    l.count = f.integer("count", 1, 2000, l.count);
-    l.strength_N_each = f.number("strength_N_each", 0.0, 1e9, "N", l.strength_N_each);
-    l.bow = f.number("bow", -0.5, 0.5, "", l.bow);
+    if (!f.has("kind")) f.error_at("kind", "required key is missing");
+    read_fields(f, coupling::fibre_layout_table(), l);
     s.fibre_layouts.push_back(l);
   }
   for (auto& f : r.objects("fibres", 0, 10000)) {
@@ -140,10 +102,8 @@ void read_structure(JsonReader r, coupling::SailCase& s) {
   }
   for (auto& b : r.objects("battens", 0, 20)) {
     coupling::BattenPlacement bp;
-    bp.height_fraction = b.number("height_fraction", 0.01, 0.99, "");
-    bp.length_fraction = b.number("length_fraction", 0.01, 1.0, "", bp.length_fraction);
-    bp.bending_stiffness_Nm2 = b.number("bending_stiffness_Nm2", 0.0, 1e6, "N m^2", bp.bending_stiffness_Nm2);
-    bp.end_load_N = b.number("end_load_N", 0.0, 1e5, "N", bp.end_load_N);
+    if (!b.has("height_fraction")) b.error_at("height_fraction", "required key is missing");
+    read_fields(b, coupling::batten_table(), bp);
     s.battens.push_back(bp);
   }
 }

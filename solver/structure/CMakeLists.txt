@@ -4,6 +4,7 @@ telltale_solver_library(structure
     fibre_mapping.cpp
     layouts.cpp
     material.cpp
+    membrane_table.cpp
     membrane.cpp
     model.cpp
     network.cpp

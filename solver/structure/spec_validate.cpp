@@ -6,6 +6,7 @@
 
 #include "structure/fibre_mapping.h"
 #include "structure/membrane.h"
+#include "structure/membrane_table.h"
 #include "structure/network.h"
 
 namespace telltale::structure {
@@ -104,15 +105,11 @@ Validator MembraneSpec::validate(const StructuredGrid& mould) const {
   Validator v;
   check_mould(v, mould);
   if (!v.ok()) return v;
-  non_negative(v, "material.strength_u_N_per_m", material.strength_u_N_per_m, " N/m");
-  non_negative(v, "material.strength_v_N_per_m", material.strength_v_N_per_m, " N/m");
-  non_negative(v, "material.strength_diagonal_N_per_m", material.strength_diagonal_N_per_m, " N/m");
-  v.in_range("poisson_ratio", poisson_ratio, 0.0, 0.5);
+  opt::check_fields(material_table(), material, "material.", v);
+  opt::check_fields(membrane_table(), *this, "", v);
   for (size_t k = 0; k < edge_reinforcements.size(); ++k)
     non_negative(v, idx("edge_reinforcements", k) + ".strength_N", edge_reinforcements[k].strength_N, " N");
-  non_negative(v, "areal_mass_kg_m2", areal_mass_kg_m2, " kg/m^2");
   v.require(gravity_gff_ms2.allFinite(), "gravity_gff_ms2 is not finite");
-  non_negative(v, "initial_normal_displacement_m", initial_normal_displacement_m, " m");
   check_params(v, "grid_u", grid_u, mould.ni);
   check_params(v, "grid_v", grid_v, mould.nj);
   check_constraints(v, constraints, mould);

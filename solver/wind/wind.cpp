@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/constants.h"
+#include "wind/wind_table.h"
 
 namespace telltale::wind {
 namespace {
@@ -38,23 +39,11 @@ void validate_table(const std::vector<std::pair<double, double>>& t, const std::
 }  // namespace
 
 std::string to_string(GradientKind kind) {
-  switch (kind) {
-    case GradientKind::kUniform:
-      return "uniform";
-    case GradientKind::kPowerLaw:
-      return "power_law";
-    case GradientKind::kLogLaw:
-      return "log_law";
-    case GradientKind::kTable:
-      return "table";
-  }
-  return "unknown";
+  return opt::name_of(kGradientKindNames, kind);
 }
 
 GradientKind gradient_kind_from_string(const std::string& name) {
-  for (auto k :
-       {GradientKind::kUniform, GradientKind::kPowerLaw, GradientKind::kLogLaw, GradientKind::kTable})
-    if (to_string(k) == name) return k;
+  if (const auto k = opt::value_of(kGradientKindNames, name)) return *k;
   throw ValidationError(
       {"gradient.kind = \"" + name + "\", violated constraint: one of uniform, power_law, log_law, table"});
 }
@@ -77,27 +66,22 @@ double WindGradient::factor(double z_m, double h_w) const {
 
 Validator WindGradient::validate(const std::string& pre) const {
   Validator v;
-  if (kind == GradientKind::kPowerLaw) v.in_range(pre + "power_exponent", power_exponent, 0.0, 1.0);
-  if (kind == GradientKind::kLogLaw) v.in_range(pre + "roughness_z0_m", roughness_z0_m, 1e-6, 1.0, " m");
+  opt::check_fields(gradient_table(), *this, pre, v);
   if (kind == GradientKind::kTable) validate_table(table, pre, v);
   return v;
 }
 
 Validator WindSpec::validate(const std::string& pre) const {
   Validator v;
-  if (mode == WindMode::kApparentDirect) {
-    v.in_range(pre + "apparent_angle_deg", apparent_angle_deg, -180.0, 180.0, " deg");
-    v.in_range(pre + "apparent_speed_mps", apparent_speed_mps, 0.01, 100.0, " m/s");
-    return v;
-  }
-  v.in_range(pre + "true_wind_speed_mps", true_wind_speed_mps, 0.0, 100.0, " m/s");
-  v.in_range(pre + "reference_height_m", reference_height_m, 0.1, 1000.0, " m");
-  v.in_range(pre + "true_wind_angle_deg", true_wind_angle_deg, -180.0, 180.0, " deg");
-  v.in_range(pre + "boat_speed_mps", boat_speed_mps, 0.0, 50.0, " m/s");
+  // Every field's range (wind_table.cpp), whichever the mode, so that what validates
+  // also loads; the rules between fields below apply to the mode that uses them.
+  opt::check_fields(wind_table(), *this, pre, v);
+  opt::check_fields(gradient_table(), gradient, pre + "gradient.", v);
+  if (mode == WindMode::kApparentDirect) return v;
   v.require(!(true_wind_speed_mps == 0.0 && boat_speed_mps == 0.0),
             pre + "true_wind_speed_mps = 0 and " + pre +
                 "boat_speed_mps = 0, violated constraint: at least one > 0 (no apparent wind)");
-  v.merge(gradient.validate(pre + "gradient."));
+  if (gradient.kind == GradientKind::kTable) validate_table(gradient.table, pre + "gradient.", v);
   if (gradient.kind == GradientKind::kLogLaw && std::isfinite(gradient.roughness_z0_m))
     v.require(reference_height_m > gradient.roughness_z0_m,
               pre + "reference_height_m = " + std::to_string(reference_height_m) +

@@ -186,3 +186,74 @@ TEST(EditorsTest, InstallPanelsAddsTheDocksAndAnEditMenu) {
 
 }  // namespace
 }  // namespace telltale::gui
+
+namespace telltale::gui {
+namespace {
+
+// Requirement: what a property field accepts, the saved file reopens with. The sheeting
+// angle once was accepted up to 90 deg by the GUI (validate) and refused beyond 60 deg by
+// the reader: 70 deg was saved into a file that did not open again.
+TEST(PropertyFieldsTest, EveryValueAFieldAcceptsSavesAndReopens) {
+  qt_app();
+  QTemporaryDir dir;
+  const QString path = dir.filePath(QStringLiteral("limits.json"));
+  Document doc;
+  doc.edit(QStringLiteral("add"), [](io::Project& p) {
+    p.analysis.sails[0].fibre_layouts.push_back({});
+    p.analysis.sails[0].battens.push_back({});
+  });
+  using K = ItemRef::Kind;
+  int accepted = 0, refused = 0;
+  for (const ItemRef item :
+       {ItemRef{K::kSail, 0}, ItemRef{K::kTrim, 0}, ItemRef{K::kWind}, ItemRef{K::kSolver}, ItemRef{K::kRig},
+        ItemRef{K::kFibreLayout, 0, 0}, ItemRef{K::kBatten, 0, 0}}) {
+    for (const Field& f : fields_for(item, doc.project())) {
+      EXPECT_TRUE(f.tooltip.contains(f.path)) << f.tooltip.toStdString();
+      const double margin = f.choices.isEmpty() ? 0.01 * (f.hi - f.lo) : 0.0;
+      for (double x : {f.lo, f.hi, f.hi + margin, f.lo - margin}) {
+        const io::Project before = doc.project();
+        QString error;
+        if (!doc.edit(
+                QStringLiteral("probe"), [&](io::Project& p) { f.set(p, x); }, {}, &error)) {
+          ++refused;
+          continue;
+        }
+        ++accepted;
+        ASSERT_TRUE(doc.save_as(path, &error)) << error.toStdString();
+        Document reopened;
+        EXPECT_TRUE(reopened.open(path, &error))
+            << f.path.toStdString() << " = " << x
+            << " was accepted but does not reopen: " << error.toStdString();
+        doc.reset(before);
+      }
+    }
+  }
+  EXPECT_GT(accepted, 50);  // the limits themselves are accepted
+  EXPECT_GT(refused, 30);   // beyond them they are refused
+}
+
+TEST(PropertyFieldsTest, ASheetingAngleOf70DegIsRefusedWithTheTablesLimit) {
+  qt_app();
+  Document doc;
+  for (const Field& f : fields_for({ItemRef::Kind::kSail, 0}, doc.project())) {
+    if (f.path != QStringLiteral("sails[0].plan.sheeting_angle_deg")) continue;
+    EXPECT_DOUBLE_EQ(f.hi, 60.0);
+    EXPECT_TRUE(f.tooltip.contains(QStringLiteral("-45 .. 60 deg"))) << f.tooltip.toStdString();
+    QString error;
+    EXPECT_FALSE(doc.edit(
+        QStringLiteral("sheet"), [&](io::Project& p) { f.set(p, 70.0); }, {}, &error));
+    EXPECT_TRUE(error.contains(QStringLiteral("<= 60 deg"))) << error.toStdString();
+    return;
+  }
+  FAIL() << "no sheeting-angle field";
+}
+
+TEST(PropertyFieldsTest, TheSolverNoLongerOffersAeroMaxSteps) {
+  qt_app();
+  Document doc;
+  for (const Field& f : fields_for({ItemRef::Kind::kSolver}, doc.project()))
+    EXPECT_NE(f.path, QStringLiteral("aero.max_steps"));
+}
+
+}  // namespace
+}  // namespace telltale::gui

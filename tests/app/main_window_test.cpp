@@ -4,8 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <QDockWidget>
+#include <QFile>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QMouseEvent>
+#include <QStatusBar>
+#include <QTemporaryDir>
 #include <QTest>
 
 #include "app/gui/main_window.h"
@@ -115,6 +119,35 @@ TEST_F(MainWindowTest, MissingProjectIsRefusedAndTheSceneKept) {
   EXPECT_FALSE(window_->open_project(QStringLiteral("/nonexistent/boat.json"), &error));
   EXPECT_TRUE(error.contains("/nonexistent/boat.json")) << error.toStdString();
   EXPECT_EQ(window_->scene().content().sails.at(0).grid.points_gff_m, before);
+}
+
+// Requirement: the loader's warnings are shown, not dropped: a version-2 file with the
+// removed "aero.max_steps" and an unknown key opens with both in a non-modal box and
+// the status bar.
+TEST_F(MainWindowTest, OpeningAVersion2FileShowsTheLoadersWarnings) {
+  QTemporaryDir dir;
+  const QString path = dir.filePath(QStringLiteral("v2.json"));
+  {
+    QFile f(QStringLiteral(TELLTALE_SOURCE_DIR "/resources/examples/test2-trapezoid.json"));
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    QString text = QString::fromUtf8(f.readAll());
+    text.replace(QStringLiteral("\"coupling\": {"),
+                 QStringLiteral("\"aero\": {\"max_steps\": 80, \"colour\": \"red\"},\n  \"coupling\": {"));
+    QFile out(path);
+    ASSERT_TRUE(out.open(QIODevice::WriteOnly));
+    out.write(text.toUtf8());
+  }
+  QString error;
+  ASSERT_TRUE(window_->open_project(path, &error)) << error.toStdString();
+  auto* box = window_->findChild<QMessageBox*>(QStringLiteral("load.warnings"));
+  ASSERT_NE(box, nullptr);
+  EXPECT_FALSE(box->isModal());
+  EXPECT_TRUE(box->text().contains(QStringLiteral("aero.max_steps"))) << box->text().toStdString();
+  EXPECT_TRUE(box->text().contains(QStringLiteral("aero.colour"))) << box->text().toStdString();
+  // The status message is posted after open_project's own "Opened ...".
+  EXPECT_TRUE(QTest::qWaitFor([&] { return window_->statusBar()->currentMessage().contains("warning"); }));
+  EXPECT_TRUE(window_->statusBar()->currentMessage().contains(QStringLiteral("2 warning")))
+      << window_->statusBar()->currentMessage().toStdString();
 }
 
 TEST_F(MainWindowTest, ScreenshotExport) {

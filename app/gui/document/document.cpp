@@ -17,27 +17,7 @@ namespace telltale::gui {
 
 namespace {
 
-/// Case::validate plus the project file's limits on free-form fibres (io/project_read.cpp:
-/// strength 0..1e9 N, (u, v) in [0, 1], >= 2 points), which the case validator does not check
-/// and a save would otherwise write into a file the reader refuses.
-Validator validate_project(const io::Project& p) {
-  Validator v = p.analysis.validate();
-  for (size_t k = 0; k < p.analysis.sails.size(); ++k) {
-    const auto& fibres = p.analysis.sails[k].membrane.fibres;
-    for (size_t f = 0; f < fibres.size(); ++f) {
-      const std::string at = "sails[" + std::to_string(k) + "].membrane.fibres[" + std::to_string(f) + "].";
-      v.in_range(at + "strength_N", fibres[f].strength_N, 0.0, 1e9, " N");
-      if (fibres[f].points_gff_m.empty())
-        v.in_range(at + "points_uv.size()", static_cast<double>(fibres[f].points_uv.size()), 2, 1000);
-      for (size_t q = 0; q < fibres[f].points_uv.size(); ++q) {
-        const std::string pt = at + "points_uv[" + std::to_string(q) + "].";
-        v.in_range(pt + "u", fibres[f].points_uv[q].x(), 0.0, 1.0);
-        v.in_range(pt + "v", fibres[f].points_uv[q].y(), 0.0, 1.0);
-      }
-    }
-  }
-  return v;
-}
+using io::validate_project;
 
 /// Problems of `after` that `before` did not already have: an edit is refused for what
 /// it breaks, not for an older problem elsewhere (a migrated file, say).

@@ -132,7 +132,7 @@ void PropertyEditor::rebuild() {
       auto* spin = new QDoubleSpinBox;
       spin->setRange(-kSpinLimit, kSpinLimit);
       spin->setDecimals(display_decimals(f.quantity));
-      const QString unit = unit_label(f.quantity);
+      const QString unit = unit_label(f.quantity).isEmpty() ? f.unit : unit_label(f.quantity);
       if (!unit.isEmpty()) spin->setSuffix(QLatin1Char(' ') + unit);
       spin->setKeyboardTracking(false);  // one edit per Enter / focus change / arrow step
       connect(spin, &QDoubleSpinBox::valueChanged, this, [this, k](double v) { commit(k, v, false); });
@@ -142,7 +142,7 @@ void PropertyEditor::rebuild() {
     editor->setFocusPolicy(Qt::StrongFocus);
     editor->installEventFilter(new WheelGuard(editor));
     editor->setObjectName(f.path);
-    editor->setToolTip(f.path);
+    editor->setToolTip(f.tooltip);
     editors_.push_back(editor);
     form_->addRow(f.label, editor);
   }

@@ -4,52 +4,72 @@
 #include <QObject>
 #include <algorithm>
 #include <cmath>
-#include <type_traits>
 
-#include "io/project_enums.h"
+#include "aero/options_table.h"
+#include "coupling/case_table.h"
+#include "geometry/sail_table.h"
+#include "io/project_fields.h"
+#include "wind/wind_table.h"
 
 namespace telltale::gui {
 
 namespace {
 
-/// A field from a generic accessor `ref(project) -> member&` that works on const and
-/// non-const projects alike; integers are rounded, enums are indices into `choices`.
-template <typename Ref>
-Field field(QString label, QString path, Quantity q, Ref ref, QStringList choices = {}) {
-  Field f{std::move(label), std::move(path), q, std::move(choices), {}, {}};
-  f.get = [ref](const io::Project& p) { return static_cast<double>(ref(p)); };
-  f.set = [ref](io::Project& p, double v) {
-    using T = std::remove_reference_t<decltype(ref(p))>;
-    if constexpr (std::is_floating_point_v<T>)
-      ref(p) = v;
-    else if constexpr (std::is_enum_v<T>)
-      ref(p) = static_cast<T>(static_cast<int>(std::lround(v)));
-    else
-      ref(p) = static_cast<T>(std::lround(v));
-  };
+template <typename S>
+Quantity quantity_of(const opt::Field<S>& e) {
+  if (e.is_integral()) return Quantity::kCount;
+  if (e.unit == "m") return Quantity::kLength_m;
+  if (e.unit == "deg") return Quantity::kAngle_deg;
+  if (e.unit == "m/s") return Quantity::kSpeed_mps;
+  if (e.unit == "N") return Quantity::kForce_N;
+  if (e.unit == "N m^2") return Quantity::kStiffness;
+  return Quantity::kRatio;
+}
+
+template <typename S>
+Field describe(const opt::Field<S>& e, const QString& path) {
+  Field f;
+  f.label = QObject::tr(e.label.c_str());
+  f.path = path;
+  f.quantity = quantity_of(e);
+  for (const auto& c : e.choices) f.choices << QString::fromStdString(c);
+  f.unit = QString::fromStdString(e.unit);
+  f.lo = e.lo;
+  f.hi = e.hi;
+  const QString u = f.unit.isEmpty() ? QString() : QLatin1Char(' ') + f.unit;
+  f.tooltip = QStringLiteral("%1\n%2").arg(QString::fromStdString(e.help), path);
+  if (e.choices.empty())
+    f.tooltip += QStringLiteral(": %1%3 .. %2%3")
+                     .arg(QString::fromStdString(io::doc_number(e.lo)),
+                          QString::fromStdString(io::doc_number(e.hi)), u);
   return f;
 }
 
-template <typename E>
-QStringList choice_names(const io::detail::EnumNames<E>& names) {
-  QStringList out;
-  for (const auto& n : io::detail::names_only(names)) out << QString::fromStdString(n);
-  return out;
+/// The field `key` of `table` on the struct `ref(project)` (a generic lambda serving const
+/// and non-const projects alike).
+template <typename S, typename Ref>
+Field field(const opt::Table<S>& table, const std::string& key, const QString& prefix, Ref ref) {
+  const opt::Field<S>* e = opt::find(table, key);
+  Q_ASSERT(e != nullptr);
+  Field f = describe(*e, prefix + QString::fromStdString(key));
+  f.get = [e, ref](const io::Project& p) { return e->get(ref(p)).value_or(0.0); };
+  f.set = [e, ref](io::Project& p, double v) { e->set(ref(p), v); };
+  return f;
 }
 
-/// Enum field whose combo index is the position in the io spelling table.
-template <typename E, typename Ref>
-Field enum_field(QString label, QString path, const io::detail::EnumNames<E>& names, Ref ref) {
-  Field f{std::move(label), std::move(path), Quantity::kCount, choice_names(names), {}, {}};
-  f.get = [ref, &names](const io::Project& p) {
-    for (size_t k = 0; k < names.size(); ++k)
-      if (names[k].first == ref(p)) return static_cast<double>(k);
-    return 0.0;
-  };
-  f.set = [ref, &names](io::Project& p, double v) {
-    const auto k =
-        static_cast<size_t>(std::clamp<long>(std::lround(v), 0, static_cast<long>(names.size()) - 1));
-    ref(p) = names[k].first;
+/// Component `c` (0 x, 1 y, 2 z) of a [x, y, z] field.
+template <typename S, typename Ref>
+Field component(const opt::Table<S>& table, const std::string& key, int c, const QString& label,
+                const QString& prefix, Ref ref) {
+  const opt::Field<S>* e = opt::find(table, key);
+  Q_ASSERT(e != nullptr);
+  Field f = describe(*e, prefix + QString::fromStdString(key) + QLatin1Char('.') + QLatin1Char("xyz"[c]));
+  f.label = label;
+  f.get = [e, ref, c](const io::Project& p) { return e->get_vec(ref(p))[c]; };
+  f.set = [e, ref, c](io::Project& p, double v) {
+    Vec3 x = e->get_vec(ref(p));
+    x[c] = v;
+    e->set_vec(ref(p), x);
   };
   return f;
 }
@@ -66,101 +86,50 @@ std::vector<Field> sail_fields(int k) {
   auto sc = [k](auto& p) -> auto& {
     return p.analysis.sails[static_cast<size_t>(k)];
   };
+  const auto& t = geometry::sail_plan_table();
+  const auto& g = coupling::sail_grids_table();
+  const QString grids = sail_path(k) + QStringLiteral("grids.");
   return {
-      field(
-          QObject::tr("Tack x"), s + "tack_gff_m.x",
-          Quantity::kLength_m, [plan](auto& p) -> auto& { return plan(p).tack_gff_m.x(); }),
-      field(
-          QObject::tr("Tack z"), s + "tack_gff_m.z",
-          Quantity::kLength_m, [plan](auto& p) -> auto& { return plan(p).tack_gff_m.z(); }),
-      enum_field(
-          QObject::tr("Luff input"), s + "luff_input",
-          io::detail::kLuffInput, [plan](auto& p) -> auto& { return plan(p).luff_input; }),
-      field(
-          QObject::tr("Head x"), s + "head_gff_m.x",
-          Quantity::kLength_m, [plan](auto& p) -> auto& { return plan(p).head_gff_m.x(); }),
-      field(
-          QObject::tr("Head z"), s + "head_gff_m.z",
-          Quantity::kLength_m, [plan](auto& p) -> auto& { return plan(p).head_gff_m.z(); }),
-      field(
-          QObject::tr("Luff length"), s + "luff_length_m",
-          Quantity::kLength_m, [plan](auto& p) -> auto& { return plan(p).luff_length_m; }),
-      field(
-          QObject::tr("Luff rake"), s + "luff_rake_deg",
-          Quantity::kAngle_deg, [plan](auto& p) -> auto& { return plan(p).luff_rake_deg; }),
-      field(
-          QObject::tr("Luff curve"), s + "luff_curve_m",
-          Quantity::kLength_m, [plan](auto& p) -> auto& { return plan(p).luff_curve_m; }),
-      field(
-          QObject::tr("Foot chord"), s + "foot_chord_m",
-          Quantity::kLength_m, [plan](auto& p) -> auto& { return plan(p).foot_chord_m; }),
-      field(
-          QObject::tr("Head chord"), s + "head_chord_m",
-          Quantity::kLength_m, [plan](auto& p) -> auto& { return plan(p).head_chord_m; }),
-      field(
-          QObject::tr("Roach"), s + "roach_m",
-          Quantity::kLength_m, [plan](auto& p) -> auto& { return plan(p).roach_m; }),
-      enum_field(
-          QObject::tr("Roach shape"), s + "roach_shape",
-          io::detail::kRoachShape, [plan](auto& p) -> auto& { return plan(p).roach_shape; }),
-      field(
-          QObject::tr("Sheeting angle"), s + "sheeting_angle_deg",
-          Quantity::kAngle_deg, [plan](auto& p) -> auto& { return plan(p).sheeting_angle_deg; }),
-      enum_field(
-          QObject::tr("Camber family"), s + "camber_family",
-          io::detail::kCamberFamily, [plan](auto& p) -> auto& { return plan(p).camber_family; }),
-      field(
-          QObject::tr("Aero chord panels"), sail_path(k) + "grids.aero_chord_panels",
-          Quantity::kCount, [sc](auto& p) -> auto& { return sc(p).aero_chord_panels; }),
-      field(
-          QObject::tr("Aero span panels"), sail_path(k) + "grids.aero_span_panels",
-          Quantity::kCount, [sc](auto& p) -> auto& { return sc(p).aero_span_panels; }),
+      component(t, "tack_gff_m", 0, QObject::tr("Tack x"), s, plan),
+      component(t, "tack_gff_m", 2, QObject::tr("Tack z"), s, plan),
+      field(t, "luff_input", s, plan),
+      component(t, "head_gff_m", 0, QObject::tr("Head x"), s, plan),
+      component(t, "head_gff_m", 2, QObject::tr("Head z"), s, plan),
+      field(t, "luff_length_m", s, plan),
+      field(t, "luff_rake_deg", s, plan),
+      field(t, "luff_curve_m", s, plan),
+      field(t, "foot_chord_m", s, plan),
+      field(t, "head_chord_m", s, plan),
+      field(t, "roach_m", s, plan),
+      field(t, "roach_shape", s, plan),
+      field(t, "sheeting_angle_deg", s, plan),
+      field(t, "camber_family", s, plan),
+      field(g, "aero_chord_panels", grids, sc),
+      field(g, "aero_span_panels", grids, sc),
   };
+}
+
+/// Every field of `table`, in table order.
+template <typename S, typename Ref>
+std::vector<Field> all_fields(const opt::Table<S>& table, const QString& prefix, Ref ref) {
+  std::vector<Field> out;
+  for (const auto& e : table) out.push_back(field(table, e.key, prefix, ref));
+  return out;
 }
 
 std::vector<Field> layout_fields(int k, int l) {
-  const QString s = sail_path(k) + QStringLiteral("fibre_layouts[%1].").arg(l);
   auto lay = [ k, l ](auto& p) -> auto& {
     return p.analysis.sails[static_cast<size_t>(k)].fibre_layouts[static_cast<size_t>(l)];
   };
-  return {
-      enum_field(
-          QObject::tr("Preset"), s + "kind",
-          io::detail::kFibreLayout, [lay](auto& p) -> auto& { return lay(p).kind; }),
-      enum_field(
-          QObject::tr("Corner"), s + "corner",
-          io::detail::kSailCorner, [lay](auto& p) -> auto& { return lay(p).corner; }),
-      field(
-          QObject::tr("Fibre count"), s + "count",
-          Quantity::kCount, [lay](auto& p) -> auto& { return lay(p).count; }),
-      field(
-          QObject::tr("Strength each (AE)"), s + "strength_N_each",
-          Quantity::kForce_N, [lay](auto& p) -> auto& { return lay(p).strength_N_each; }),
-      field(
-          QObject::tr("Bow (string)"), s + "bow",
-          Quantity::kRatio, [lay](auto& p) -> auto& { return lay(p).bow; }),
-  };
+  return all_fields(coupling::fibre_layout_table(),
+                    sail_path(k) + QStringLiteral("fibre_layouts[%1].").arg(l), lay);
 }
 
 std::vector<Field> batten_fields(int k, int b) {
-  const QString s = sail_path(k) + QStringLiteral("battens[%1].").arg(b);
   auto bat = [ k, b ](auto& p) -> auto& {
     return p.analysis.sails[static_cast<size_t>(k)].battens[static_cast<size_t>(b)];
   };
-  return {
-      field(
-          QObject::tr("Height (luff fraction)"), s + "height_fraction",
-          Quantity::kRatio, [bat](auto& p) -> auto& { return bat(p).height_fraction; }),
-      field(
-          QObject::tr("Length (chord fraction)"), s + "length_fraction",
-          Quantity::kRatio, [bat](auto& p) -> auto& { return bat(p).length_fraction; }),
-      field(
-          QObject::tr("Bending stiffness EI"), s + "bending_stiffness_Nm2",
-          Quantity::kStiffness, [bat](auto& p) -> auto& { return bat(p).bending_stiffness_Nm2; }),
-      field(
-          QObject::tr("End load"), s + "end_load_N",
-          Quantity::kForce_N, [bat](auto& p) -> auto& { return bat(p).end_load_N; }),
-  };
+  return all_fields(coupling::batten_table(), sail_path(k) + QStringLiteral("battens[%1].").arg(b), bat);
 }
 
 /// Switching to a table gradient with no table seeds it from the curve shown until now
@@ -183,66 +152,47 @@ std::vector<Field> wind_fields() {
   auto w = [](auto& p) -> auto& {
     return p.analysis.wind;
   };
+  auto g = [](auto& p) -> auto& {
+    return p.analysis.wind.gradient;
+  };
+  const auto& t = wind::wind_table();
+  const auto& gt = wind::gradient_table();
   const QString s = QStringLiteral("wind.");
+  const QString gs = QStringLiteral("wind.gradient.");
   return {
-      enum_field(
-          QObject::tr("Mode"), s + "mode",
-          io::detail::kWindMode, [w](auto& p) -> auto& { return w(p).mode; }),
-      field(
-          QObject::tr("True wind speed"), s + "true_wind_speed_mps",
-          Quantity::kSpeed_mps, [w](auto& p) -> auto& { return w(p).true_wind_speed_mps; }),
-      field(
-          QObject::tr("Reference height"), s + "reference_height_m",
-          Quantity::kLength_m, [w](auto& p) -> auto& { return w(p).reference_height_m; }),
-      field(
-          QObject::tr("True wind angle"), s + "true_wind_angle_deg",
-          Quantity::kAngle_deg, [w](auto& p) -> auto& { return w(p).true_wind_angle_deg; }),
-      field(
-          QObject::tr("Boat speed"), s + "boat_speed_mps",
-          Quantity::kSpeed_mps, [w](auto& p) -> auto& { return w(p).boat_speed_mps; }),
-      gradient_kind_field(enum_field(
-          QObject::tr("Gradient"), s + "gradient.kind",
-          io::detail::kGradient, [w](auto& p) -> auto& { return w(p).gradient.kind; })),
-      field(
-          QObject::tr("Power-law exponent"), s + "gradient.power_exponent",
-          Quantity::kRatio, [w](auto& p) -> auto& { return w(p).gradient.power_exponent; }),
-      field(
-          QObject::tr("Roughness z0"), s + "gradient.roughness_z0_m",
-          Quantity::kLength_m, [w](auto& p) -> auto& { return w(p).gradient.roughness_z0_m; }),
-      field(
-          QObject::tr("Apparent angle"), s + "apparent_angle_deg",
-          Quantity::kAngle_deg, [w](auto& p) -> auto& { return w(p).apparent_angle_deg; }),
-      field(
-          QObject::tr("Apparent speed"), s + "apparent_speed_mps",
-          Quantity::kSpeed_mps, [w](auto& p) -> auto& { return w(p).apparent_speed_mps; }),
+      field(t, "mode", s, w),
+      field(t, "true_wind_speed_mps", s, w),
+      field(t, "reference_height_m", s, w),
+      field(t, "true_wind_angle_deg", s, w),
+      field(t, "boat_speed_mps", s, w),
+      gradient_kind_field(field(gt, "kind", gs, g)),
+      field(gt, "power_exponent", gs, g),
+      field(gt, "roughness_z0_m", gs, g),
+      field(t, "apparent_angle_deg", s, w),
+      field(t, "apparent_speed_mps", s, w),
   };
 }
 
-std::vector<Field> trim_fields(int k) {
-  const QString s = QStringLiteral("trim.sails[%1].").arg(k);
-  auto num = [k](QString label, QString path, Quantity q, double coupling::SailTrim::*m) {
-    Field f{std::move(label), std::move(path), q, {}, {}, {}};
-    f.get = [k, m](const io::Project& p) { return trim_of(p, k).*m; };
-    f.set = [k, m](io::Project& p, double v) { trim_of(p, k).*m = v; };
-    return f;
-  };
+std::vector<Field> attitude_fields() {
   auto att = [](auto& p) -> auto& {
     return p.analysis.attitude;
   };
-  return {
-      num(QObject::tr("Sheeting change"), s + "sheeting_delta_deg", Quantity::kAngle_deg,
-          &coupling::SailTrim::sheeting_delta_deg),
-      num(QObject::tr("Twist change"), s + "twist_delta_deg", Quantity::kAngle_deg,
-          &coupling::SailTrim::twist_delta_deg),
-      num(QObject::tr("Camber scale"), s + "camber_scale", Quantity::kRatio,
-          &coupling::SailTrim::camber_scale),
-      field(
-          QObject::tr("Heel"), QStringLiteral("trim.heel_deg"),
-          Quantity::kAngle_deg, [att](auto& p) -> auto& { return att(p).heel_deg; }),
-      field(
-          QObject::tr("Leeway"), QStringLiteral("trim.leeway_deg"),
-          Quantity::kAngle_deg, [att](auto& p) -> auto& { return att(p).leeway_deg; }),
-  };
+  return all_fields(geometry::rig_attitude_table(), QStringLiteral("trim."), att);
+}
+
+std::vector<Field> trim_fields(int k) {
+  const auto& t = coupling::sail_trim_table();
+  const QString s = QStringLiteral("trim.sails[%1].").arg(k);
+  std::vector<Field> out;
+  for (const auto& e : t) {
+    Field f = describe(e, s + QString::fromStdString(e.key));
+    const auto* entry = &e;
+    f.get = [k, entry](const io::Project& p) { return entry->get(trim_of(p, k)).value_or(0.0); };
+    f.set = [k, entry](io::Project& p, double v) { entry->set(trim_of(p, k), v); };
+    out.push_back(f);
+  }
+  for (auto& f : attitude_fields()) out.push_back(f);
+  return out;
 }
 
 std::vector<Field> solver_fields() {
@@ -252,37 +202,23 @@ std::vector<Field> solver_fields() {
   auto c = [](auto& p) -> auto& {
     return p.analysis.coupling;
   };
+  auto analysis = [](auto& p) -> auto& {
+    return p.analysis;
+  };
+  const auto& at = aero::options_table();
+  const auto& ct = coupling::coupling_table();
+  const QString as = QStringLiteral("aero.");
+  const QString cs = QStringLiteral("coupling.");
   return {
-      enum_field(
-          QObject::tr("Analysis"), QStringLiteral("analysis"), io::detail::kAnalysis,
-          [](auto& p) -> auto& { return p.analysis.kind; }),
-      field(
-          QObject::tr("Wake row length (chords)"), QStringLiteral("aero.wake_row_chords"),
-          Quantity::kRatio, [a](auto& p) -> auto& { return a(p).wake_row_chords; }),
-      field(
-          QObject::tr("Aero steps per run"), QStringLiteral("aero.max_steps"),
-          Quantity::kCount, [a](auto& p) -> auto& { return a(p).max_steps; }),
-      field(
-          QObject::tr("Max wake rows"), QStringLiteral("aero.max_wake_rows"),
-          Quantity::kCount, [a](auto& p) -> auto& { return a(p).max_wake_rows; }),
-      field(
-          QObject::tr("Aero force tolerance"), QStringLiteral("aero.force_tolerance"),
-          Quantity::kRatio, [a](auto& p) -> auto& { return a(p).force_tolerance; }),
-      field(
-          QObject::tr("Relaxation start step"), QStringLiteral("coupling.relaxation_start_step"),
-          Quantity::kCount, [c](auto& p) -> auto& { return c(p).relaxation_start_step; }),
-      field(
-          QObject::tr("Coupled steps"), QStringLiteral("coupling.max_steps"),
-          Quantity::kCount, [c](auto& p) -> auto& { return c(p).max_steps; }),
-      field(
-          QObject::tr("Structural damping"), QStringLiteral("coupling.damping"),
-          Quantity::kRatio, [c](auto& p) -> auto& { return c(p).damping; }),
-      field(
-          QObject::tr("Force tolerance"), QStringLiteral("coupling.force_tolerance_rel"),
-          Quantity::kRatio, [c](auto& p) -> auto& { return c(p).force_tolerance_rel; }),
-      field(
-          QObject::tr("Shape tolerance"), QStringLiteral("coupling.shape_tolerance_rel"),
-          Quantity::kRatio, [c](auto& p) -> auto& { return c(p).shape_tolerance_rel; }),
+      field(coupling::case_table(), "analysis", QString(), analysis),
+      field(at, "wake_row_chords", as, a),
+      field(at, "max_wake_rows", as, a),
+      field(at, "force_tolerance", as, a),
+      field(ct, "relaxation_start_step", cs, c),
+      field(ct, "max_steps", cs, c),
+      field(ct, "damping", cs, c),
+      field(ct, "force_tolerance_rel", cs, c),
+      field(ct, "shape_tolerance_rel", cs, c),
   };
 }
 
@@ -326,17 +262,8 @@ std::vector<Field> fields_for(const ItemRef& item, const io::Project& p) {
       return wind_fields();
     case K::kSolver:
       return solver_fields();
-    case K::kRig: {
-      auto att = [](auto& pr) -> auto& {
-        return pr.analysis.attitude;
-      };
-      return {field(
-                  QObject::tr("Heel"), QStringLiteral("trim.heel_deg"),
-                  Quantity::kAngle_deg, [att](auto& pr) -> auto& { return att(pr).heel_deg; }),
-              field(
-                  QObject::tr("Leeway"), QStringLiteral("trim.leeway_deg"),
-                  Quantity::kAngle_deg, [att](auto& pr) -> auto& { return att(pr).leeway_deg; })};
-    }
+    case K::kRig:
+      return attitude_fields();
     default:
       return {};
   }

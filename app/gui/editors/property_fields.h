@@ -14,11 +14,18 @@
 
 namespace telltale::gui {
 
+/// One row of the property editor, made from a field-table entry (core/option_table.h):
+/// label, unit, range and help come from the table, so the GUI offers what the file
+/// format and the validators accept.
 struct Field {
   QString label;
   QString path;  ///< e.g. "sails[0].plan.foot_chord_m"
   Quantity quantity = Quantity::kRatio;
   QStringList choices;  ///< non-empty: an enum shown as a combo box, value = index
+  QString unit;         ///< the table's unit, shown when the quantity has no display unit
+  double lo = 0.0;      ///< SI limits of the table (the validators refuse values beyond)
+  double hi = 0.0;
+  QString tooltip;  ///< help, path, range and unit
   std::function<double(const io::Project&)> get;
   std::function<void(io::Project&, double)> set;
 };

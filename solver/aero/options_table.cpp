@@ -1,0 +1,96 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The one place where the limits of the aero options are written (docs/project-format.md
+// `aero` is checked against this table by tests/io).
+#include "aero/options_table.h"
+
+namespace telltale::aero {
+
+const opt::EnumNames<LatticeLayout> kLatticeLayoutNames{
+    {LatticeLayout::kQuarterChordShift, "quarter_chord_shift"}, {LatticeLayout::kUnshifted, "unshifted"}};
+const opt::EnumNames<CoreModel> kCoreModelNames{{CoreModel::kVatistas2, "vatistas2"},
+                                                {CoreModel::kVatistas1, "vatistas1"},
+                                                {CoreModel::kSingular, "singular"}};
+const opt::EnumNames<LinearSolverPolicy> kLinearSolverNames{{LinearSolverPolicy::kAuto, "auto"},
+                                                            {LinearSolverPolicy::kDirectOnly, "direct"},
+                                                            {LinearSolverPolicy::kGmresOnly, "gmres"}};
+
+namespace {
+
+#define TT_REF(member)   \
+  [](auto& o) -> auto& { \
+    return o.member;     \
+  }
+
+opt::Table<Options> make_table() {
+  using O = Options;
+  return {
+      opt::enumeration<O>("layout", "Lattice layout", kLatticeLayoutNames,
+                          "ring and collocation layout (\"unshifted\" is the paper's)", TT_REF(layout)),
+      opt::scalar<O>("mirror", "Water reflection plane", "", 0, 1,
+                     "reflection plane Z = 0 for every singularity", TT_REF(mirror)),
+      opt::scalar<O>("wake_row_chords", "Wake row length", "chords", 0.01, 5.0,
+                     "time step as wake-row length in mean chords", TT_REF(wake_row_chords)),
+      opt::scalar<O>("time_step_s", "Time step", "s", 1e-6, 100.0, "overrides wake_row_chords when set",
+                     TT_REF(time_step_s)),
+      opt::scalar<O>("freeze_wake_after_steps", "Freeze wake after", "steps", 0, 1000000,
+                     "wake free until this step, then convected with the onset flow only",
+                     TT_REF(freeze_wake_after_steps)),
+      opt::scalar<O>("max_wake_rows", "Max wake rows", "", 1, 100000, "older rows are dropped",
+                     TT_REF(max_wake_rows)),
+      opt::scalar<O>("wake_standoff_fraction", "Wake standoff", "", 1e-4, 1.0,
+                     "a wake point that crossed a panel is put back at this fraction of the panel size",
+                     TT_REF(wake_standoff_fraction)),
+      opt::enumeration<O>("core_model", "Vortex core model", kCoreModelNames,
+                          "velocity regularisation of a vortex segment", TT_REF(core_model)),
+      opt::scalar<O>("bound_core_fraction", "Bound core", "", 0.0, 0.5,
+                     "core radius of bound segments, fraction of the smaller panel side",
+                     TT_REF(bound_core_fraction)),
+      opt::scalar<O>("wake_core_fraction", "Wake core", "", 0.0, 2.0,
+                     "core radius of wake segments, fraction of the shedding panel's smaller side",
+                     TT_REF(wake_core_fraction)),
+      opt::scalar<O>("convection_core_fraction", "Convection core", "", 0.0, 2.0,
+                     "core of the bound segments when convecting wake points",
+                     TT_REF(convection_core_fraction)),
+      opt::scalar<O>("wake_core_growth_per_chord", "Wake core growth", "", 0.0, 1.0,
+                     "wake core growth per chord travelled, fraction of the mean chord",
+                     TT_REF(wake_core_growth_per_chord)),
+      opt::enumeration<O>("linear_solver", "Linear solver", kLinearSolverNames,
+                          "LU reused, refactored or GMRES after a geometry change", TT_REF(linear_solver)),
+      opt::scalar<O>("gmres_threshold_unknowns", "GMRES above", "unknowns", 1, 1e7,
+                     "auto: GMRES instead of a new LU above this many unknowns",
+                     TT_REF(gmres_threshold_unknowns)),
+      opt::scalar<O>("gmres_tolerance", "GMRES tolerance", "", 1e-15, 1e-2, "relative residual",
+                     TT_REF(gmres_tolerance)),
+      opt::scalar<O>("gmres_max_iterations", "GMRES iterations", "", 1, 10000, "GMRES iteration limit",
+                     TT_REF(gmres_max_iterations)),
+      opt::scalar<O>("threads", "Threads", "", 0, 1024, "OpenMP threads; 0 = the OpenMP default",
+                     TT_REF(threads)),
+      opt::scalar<O>("force_tolerance", "Aero force tolerance", "", 1e-12, 0.5,
+                     "aero-only convergence: relative force change per step", TT_REF(force_tolerance)),
+      opt::scalar<O>("convergence_window", "Aero convergence window", "steps", 1, 1000,
+                     "consecutive steps below force_tolerance", TT_REF(convergence_window)),
+      opt::scalar<O>("min_steps", "Aero minimum steps", "", 1, 100000, "steps before convergence is declared",
+                     TT_REF(min_steps)),
+      opt::scalar<O>("divergence_speed_ratio", "Divergence speed ratio", "", 2.0, 1e6,
+                     "diverged when a wake point moves faster than this multiple of V_R",
+                     TT_REF(divergence_speed_ratio)),
+      opt::scalar<O>("reference_area_m2", "Reference area", "m^2", 1e-6, 1e5, "S_R; null = total sail area",
+                     TT_REF(reference_area_m2)),
+      opt::scalar<O>("reference_height_m", "Reference height", "m", 0.0, 1000.0,
+                     "z_ref; null = area centroid height", TT_REF(reference_height_m)),
+      opt::scalar<O>("reference_speed_mps", "Reference speed", "m/s", 1e-3, 100.0,
+                     "V_R; null = abs(V_A) at the reference height", TT_REF(reference_speed_mps)),
+      opt::scalar<O>("air_density_kgm3", "Air density", "kg/m^3", 0.5, 2.0, "rho", TT_REF(air_density_kgm3)),
+  };
+}
+
+#undef TT_REF
+
+}  // namespace
+
+const opt::Table<Options>& options_table() {
+  static const opt::Table<Options> table = make_table();
+  return table;
+}
+
+}  // namespace telltale::aero

@@ -1,0 +1,16 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The field table of aero::Options (core/option_table.h) and the spelling of its enums.
+#pragma once
+#include "aero/options.h"
+#include "core/option_table.h"
+
+namespace telltale::aero {
+
+extern const opt::EnumNames<LatticeLayout> kLatticeLayoutNames;
+extern const opt::EnumNames<CoreModel> kCoreModelNames;
+extern const opt::EnumNames<LinearSolverPolicy> kLinearSolverNames;
+
+/// Every field of Options, in project-file order.
+const opt::Table<Options>& options_table();
+
+}  // namespace telltale::aero

@@ -1,0 +1,96 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The one place where the limits of the sail-plan fields are written. Rules between
+// fields (luff angle, luff curve and roach relative to the luff) stay in sail.cpp.
+#include "geometry/sail_table.h"
+
+namespace telltale::geometry {
+
+const opt::EnumNames<LuffInput> kLuffInputNames{{LuffInput::kHeadPoint, "head_point"},
+                                                {LuffInput::kLengthAndRake, "length_and_rake"}};
+const opt::EnumNames<RoachShape> kRoachShapeNames{{RoachShape::kParabolic, "parabolic"},
+                                                  {RoachShape::kSine, "sine"}};
+const opt::EnumNames<CamberFamily> kCamberFamilyNames{{CamberFamily::kNacaA08, "naca_a08"},
+                                                      {CamberFamily::kCircularArc, "circular_arc"},
+                                                      {CamberFamily::kParabolic, "parabolic"}};
+const opt::EnumNames<Spacing> kSpacingNames{
+    {Spacing::kEqual, "equal"}, {Spacing::kFullCosine, "full_cosine"}, {Spacing::kHalfCosine, "half_cosine"}};
+
+namespace {
+
+#define TT_REF(member)   \
+  [](auto& o) -> auto& { \
+    return o.member;     \
+  }
+
+// Lengths: a sail fits in a 200 m box (the largest rigs are ~100 m).
+constexpr double kMaxLength_m = 200.0;
+
+opt::Table<SailPlan> make_plan() {
+  using P = SailPlan;
+  return {
+      opt::vec3<P>("tack_gff_m", "Tack", "m", -1000.0, 1000.0, "tack point (z >= 0)", TT_REF(tack_gff_m)),
+      opt::enumeration<P>("luff_input", "Luff input", kLuffInputNames, "how the luff is given",
+                          TT_REF(luff_input)),
+      opt::vec3<P>("head_gff_m", "Head", "m", -1000.0, 1000.0, "head point (`head_point`)",
+                   TT_REF(head_gff_m)),
+      opt::scalar<P>("luff_length_m", "Luff length", "m", 0.1, kMaxLength_m,
+                     "luff length (`length_and_rake`)", TT_REF(luff_length_m)),
+      opt::scalar<P>("luff_rake_deg", "Luff rake", "deg", -45.0, 45.0,
+                     "luff rake, + moves the head aft (`length_and_rake`)", TT_REF(luff_rake_deg)),
+      opt::scalar<P>("luff_curve_m", "Luff curve", "m", -5.0, 5.0,
+                     "mast bend / luff round at mid-luff, + forward; within 10% of the luff",
+                     TT_REF(luff_curve_m)),
+      opt::scalar<P>("foot_chord_m", "Foot chord", "m", 0.01, 100.0, "foot chord", TT_REF(foot_chord_m)),
+      opt::scalar<P>("head_chord_m", "Head chord", "m", 0.001, 100.0, "head chord", TT_REF(head_chord_m)),
+      opt::scalar<P>("roach_m", "Roach", "m", -10.0, 10.0,
+                     "leech roach (negative = hollow); -5% .. 30% of the luff", TT_REF(roach_m)),
+      opt::enumeration<P>("roach_shape", "Roach shape", kRoachShapeNames, "roach distribution",
+                          TT_REF(roach_shape)),
+      opt::scalar<P>("sheeting_angle_deg", "Sheeting angle", "deg", -45.0, 60.0,
+                     "foot chord angle from the centreline, + to leeward", TT_REF(sheeting_angle_deg)),
+      opt::enumeration<P>("camber_family", "Camber family", kCamberFamilyNames, "camber line",
+                          TT_REF(camber_family)),
+  };
+}
+
+opt::Table<MouldStation> make_station() {
+  using M = MouldStation;
+  return {
+      opt::scalar<M>("height_fraction", "Height", "", 0.0, 1.0, "v along the luff, 0 foot .. 1 head",
+                     TT_REF(height_fraction)),
+      opt::scalar<M>("camber_ratio", "Camber", "", 0.0, kMaxCamberRatio, "max camber / chord",
+                     TT_REF(camber_ratio)),
+      opt::scalar<M>("draft_fraction", "Draft", "", kMinDraftFraction, kMaxDraftFraction,
+                     "x/c of max camber (parabolic family)", TT_REF(draft_fraction)),
+      opt::scalar<M>("twist_deg", "Twist", "deg", -60.0, 60.0, "chord angle relative to the foot chord",
+                     TT_REF(twist_deg)),
+  };
+}
+
+opt::Table<RigAttitude> make_attitude() {
+  using R = RigAttitude;
+  return {
+      opt::scalar<R>("heel_deg", "Heel", "deg", -60.0, 60.0, "heel about X through the origin, + to leeward",
+                     TT_REF(heel_deg)),
+      opt::scalar<R>("leeway_deg", "Leeway", "deg", -20.0, 20.0, "leeway about Z", TT_REF(leeway_deg)),
+  };
+}
+
+#undef TT_REF
+
+}  // namespace
+
+const opt::Table<SailPlan>& sail_plan_table() {
+  static const opt::Table<SailPlan> t = make_plan();
+  return t;
+}
+const opt::Table<MouldStation>& mould_station_table() {
+  static const opt::Table<MouldStation> t = make_station();
+  return t;
+}
+const opt::Table<RigAttitude>& rig_attitude_table() {
+  static const opt::Table<RigAttitude> t = make_attitude();
+  return t;
+}
+
+}  // namespace telltale::geometry
