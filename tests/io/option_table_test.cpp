@@ -222,7 +222,7 @@ TEST(OptionTables, ValidateAndLoadAgreeAtAndBeyondEveryLimit) {
       coupling::coupling_table(), [](auto& p) -> auto& { return p.analysis.coupling; }, "coupling");
   limits(
       output_table(), [](auto& p) -> auto& { return p.outputs; }, "outputs");
-  EXPECT_GT(checked, 300);  // ~80 numeric fields x 4 values: the probes ran
+  EXPECT_GE(checked, 4 * 70);  // 72 numeric fields x 4 values: the probes ran
 }
 
 TEST(OptionTables, ASheetingAngleOf70DegIsRefusedByValidateAndByTheLoader) {

@@ -77,7 +77,7 @@ TEST(BadInput, OtherFieldsNameThemselves) {
   s.constraints.fixed_nodes.push_back({9, 0});
   s.battens.push_back({2, -1.0, 0.0, 0, -1});
   const std::string e = error_of(testing::flat_mould(4, 4, 1, 1), s);
-  EXPECT_TRUE(has(e, "poisson_ratio = 0.7, violated constraint: 0 <= poisson_ratio <= 0.5")) << e;
+  EXPECT_TRUE(has(e, "poisson_ratio = 0.7, violated constraint: 0 <= poisson_ratio <= 0.49")) << e;
   EXPECT_TRUE(has(e, "constraints.fixed_nodes[0] = (9, 0)")) << e;
   EXPECT_TRUE(has(e, "battens[0].bending_stiffness_Nm2 = -1 N m^2")) << e;
   StructuresGridSpec gs;
