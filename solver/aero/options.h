@@ -94,7 +94,8 @@ struct Options {
   std::optional<double> reference_speed_mps;
   double air_density_kgm3 = constants::kRhoAir_kgm3;
 
-  /// Every field checked; messages name field, value and limit.
+  /// Every field checked against options_table() (aero/options_table.h); messages name
+  /// field, value and limit.
   Validator validate(const std::string& prefix = "aero.") const;
 };
 
