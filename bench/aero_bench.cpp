@@ -29,7 +29,9 @@ aero::UnsteadySolver make_solver(int panels, int threads) {
   o.threads = threads;
   o.max_steps = 60;
   o.force_tolerance = 1e-12;  // never "converged": always 60 steps
-  return aero::UnsteadySolver({{"main", grid_for(panels)}}, flow, o);
+  aero::Configuration config;
+  config.add_lifting_surface("main", grid_for(panels));
+  return aero::UnsteadySolver(std::move(config), flow, o);
 }
 
 double peak_rss_MB() {

@@ -52,7 +52,7 @@ void BM_FlyingAeroGrid(benchmark::State& state) {
   sv = su;
   const std::vector<Vec3> d(121, Vec3(0, 0.01, 0));
   for (auto _ : state)
-    benchmark::DoNotOptimize(telltale::coupling::interpolate_flying_aero_grid(mould, au, av, su, sv, d));
+    benchmark::DoNotOptimize(telltale::coupling::interpolate_flying_aero_grid(mould, {au, av}, {su, sv}, d));
 }
 BENCHMARK(BM_FlyingAeroGrid);
 

@@ -64,8 +64,7 @@ void BM_Sail(benchmark::State& state) {
   s.material = {1e5, 1e4, 1e4};
   s.edge_reinforcements = {{ts::SailEdge::kLeech, 2e4}};
   s.constraints.fixed_edges = {ts::SailEdge::kLuff, ts::SailEdge::kFoot, ts::SailEdge::kHead};
-  s.grid_u = sg.u;
-  s.grid_v = sg.v;
+  s.grid = sg.params;
   const ts::NodeLoads loads = ts::NodeLoads::uniform(sg.grid, -60.0);
   ts::SolveOptions o;
   o.max_iterations = 60;

@@ -11,12 +11,8 @@ namespace telltale::viz {
 
 namespace {
 
-const aero::SailSnapshot* aero_sail(const coupling::Snapshot& snap, const std::string& name,
-                                    std::size_t index) {
-  if (!snap.aero) return nullptr;
-  for (const auto& s : snap.aero->sails)
-    if (s.name == name) return &s;
-  return index < snap.aero->sails.size() ? &snap.aero->sails[index] : nullptr;
+const aero::SurfaceSnapshot* aero_sail(const coupling::Snapshot& snap, const coupling::SailState& state) {
+  return snap.aero ? snap.aero->surface(state.component) : nullptr;
 }
 
 double max_distance_m(const StructuredGrid& a, const StructuredGrid& b) {
@@ -37,7 +33,7 @@ void add_streamlines(PolylineSet& out, const StructuredGrid& grid, const std::ve
   for (const Streamline& s : trace_streamlines(grid, velocity, o)) out.add(s.points_gff_m, s.speed_mps);
 }
 
-Vec3 area_centroid(const aero::SailSnapshot& a) {
+Vec3 area_centroid(const aero::SurfaceSnapshot& a) {
   Vec3 sum = Vec3::Zero();
   double area = 0.0;
   for (std::size_t p = 0; p < a.panel_centre_gff_m.size() && p < a.panel_area_m2.size(); ++p) {
@@ -117,7 +113,7 @@ OverlayContent overlays_from_snapshot(const coupling::Snapshot& snap, const Over
       out.ghosts.push_back({st.name + " mould", st.mould_aero, {}});
     }
     add_cords(out, st.structure);
-    const aero::SailSnapshot* a = aero_sail(snap, st.name, k);
+    const aero::SurfaceSnapshot* a = aero_sail(snap, st);
     if (a == nullptr) continue;
     // Off the surface by 0.3% of the luff (3 cm on a 10 m luff): clear of the depth
     // buffer's resolution at a full-rig view, invisible as a gap.
@@ -125,13 +121,13 @@ OverlayContent overlays_from_snapshot(const coupling::Snapshot& snap, const Over
     add_streamlines(out.streamlines_windward, grid, a->windward_velocity_gff_mps, options.seed_rows,
                     offset_m);
     add_streamlines(out.streamlines_leeward, grid, a->leeward_velocity_gff_mps, options.seed_rows, -offset_m);
-    if (auto ce = centre_of_effort(a->force_gff_N, a->moment_gff_Nm, area_centroid(*a))) {
+    if (auto ce = centre_of_effort(a->loads.force_gff_N, a->loads.moment_gff_Nm, area_centroid(*a))) {
       // Drawn where the line of action crosses the sail (a cambered sail's centroid lies
       // inside the camber, so the nearest point would hide the marker from leeward);
       // the point nearest the centroid when the line misses the sail.
-      const Vec3 marker = pierce_point(grid, *ce, a->force_gff_N).value_or(*ce);
-      out.forces.push_back({st.name, marker, a->force_gff_N});
-      largest_N = std::max(largest_N, a->force_gff_N.norm());
+      const Vec3 marker = pierce_point(grid, *ce, a->loads.force_gff_N).value_or(*ce);
+      out.forces.push_back({st.name, marker, a->loads.force_gff_N});
+      largest_N = std::max(largest_N, a->loads.force_gff_N.norm());
     }
   }
   out.cord_range = cord_colour_range(out.cords.values);

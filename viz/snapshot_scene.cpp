@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "viz/snapshot_scene.h"
 
+#include <algorithm>
+
 namespace telltale::viz {
 
 std::string field_title(SailField field) {
@@ -27,7 +29,7 @@ bool structural(SailField field) {
   return field == SailField::kStrain || field == SailField::kTension || field == SailField::kDeflection;
 }
 
-const std::vector<double>& field_values(const aero::SailSnapshot& s, SailField field) {
+const std::vector<double>& field_values(const aero::SurfaceSnapshot& s, SailField field) {
   switch (field) {
     case SailField::kCpWindward:
       return s.cp_windward;
@@ -51,15 +53,12 @@ const std::vector<double>& node_values(const coupling::SailState& s, SailField f
   return s.node_strain;
 }
 
-const aero::SailSnapshot* aero_sail(const coupling::Snapshot& snap, const std::string& name,
-                                    std::size_t index) {
-  if (!snap.aero) return nullptr;
-  for (const auto& s : snap.aero->sails)
-    if (s.name == name) return &s;
-  return index < snap.aero->sails.size() ? &snap.aero->sails[index] : nullptr;
+const aero::SurfaceSnapshot* aero_sail(const coupling::Snapshot& snap, const coupling::SailState& state) {
+  return snap.aero ? snap.aero->surface(state.component) : nullptr;
 }
 
-SurfaceLayer sail_layer(const coupling::SailState& state, const aero::SailSnapshot* aero, SailField field) {
+SurfaceLayer sail_layer(const coupling::SailState& state, const aero::SurfaceSnapshot* aero,
+                        SailField field) {
   SurfaceLayer layer;
   layer.label = state.name;
   layer.grid = state.flying_aero.ni >= 2 ? state.flying_aero : state.mould_aero;
@@ -83,10 +82,10 @@ SurfaceLayer sail_layer(const coupling::SailState& state, const aero::SailSnapsh
 }
 
 // Wake rows r (0 at the shed line) by spanwise points j: as a grid, i = j (fastest), j = r.
-std::optional<SurfaceLayer> wake_layer(const aero::WakeSnapshot& w) {
+std::optional<SurfaceLayer> wake_layer(const aero::WakeSnapshot& w, const std::string& sail_name) {
   if (w.rows < 2 || w.points_per_row < 2) return std::nullopt;
   SurfaceLayer layer;
-  layer.label = w.sail_name + " wake";
+  layer.label = sail_name + " wake";
   layer.grid.ni = w.points_per_row;
   layer.grid.nj = w.rows;
   layer.grid.points_gff_m = w.points_gff_m;
@@ -106,11 +105,15 @@ SceneContent scene_from_snapshot(const coupling::Snapshot& snapshot, const Snaps
   scene.sail_range = style.fixed_range;
   for (std::size_t k = 0; k < snapshot.sails.size(); ++k) {
     const auto& state = snapshot.sails[k];
-    scene.sails.push_back(sail_layer(state, aero_sail(snapshot, state.name, k), style.field));
+    scene.sails.push_back(sail_layer(state, aero_sail(snapshot, state), style.field));
   }
   if (style.show_wakes && snapshot.aero) {
     for (const auto& w : snapshot.aero->wakes) {
-      if (auto layer = wake_layer(w)) scene.wakes.push_back(std::move(*layer));
+      const auto shed_by =
+          std::find_if(snapshot.sails.begin(), snapshot.sails.end(),
+                       [&](const coupling::SailState& s) { return s.component == w.component; });
+      if (auto layer = wake_layer(w, shed_by != snapshot.sails.end() ? shed_by->name : std::string()))
+        scene.wakes.push_back(std::move(*layer));
     }
   }
   return scene;

@@ -131,10 +131,10 @@ double quad_area(const Vec3& p00, const Vec3& p10, const Vec3& p11, const Vec3& 
 
 }  // namespace
 
-SailLattice build_lattice(const StructuredGrid& g, const Options& opt, const std::string& name) {
+SurfaceLattice build_lattice(const StructuredGrid& g, const Options& opt, const std::string& name) {
   validate_grid(g, name);
   const LayoutRule rule = layout_rule(opt.layout);
-  SailLattice L;
+  SurfaceLattice L;
   L.panels_i = g.ni - 1;
   L.panels_j = g.nj - 1;
   L.rings = make_rings(g, rule);

@@ -62,7 +62,7 @@ void append_segments(const RingGrid& grid, const std::vector<double>& segment_ga
                      const std::vector<double>& segment_core_m, CoreModel model, SegmentSet& out);
 
 /// The lattice of one sail built from its grid.
-struct SailLattice {
+struct SurfaceLattice {
   int panels_i = 0, panels_j = 0;
   RingGrid rings;                      ///< (panels_i+1) x (panels_j+1) ring vertices
   std::vector<Vec3> collocation;       ///< per panel
@@ -81,6 +81,6 @@ struct SailLattice {
 
 /// Throws ValidationError for a degenerate grid (fewer than 2 x 2 vertices, non-finite
 /// points, zero-area panels); `name` prefixes the messages.
-SailLattice build_lattice(const StructuredGrid& grid, const Options& options, const std::string& name);
+SurfaceLattice build_lattice(const StructuredGrid& grid, const Options& options, const std::string& name);
 
 }  // namespace telltale::aero

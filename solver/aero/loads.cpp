@@ -6,7 +6,7 @@
 
 namespace telltale::aero {
 
-std::vector<Vec3> segment_midpoints(const SailLattice& L) {
+std::vector<Vec3> segment_midpoints(const SurfaceLattice& L) {
   std::vector<Vec3> m(static_cast<size_t>(L.rings.segment_count()));
   Vec3 a, b;
   for (int s = 0; s < L.rings.segment_count(); ++s) {
@@ -20,7 +20,7 @@ namespace {
 
 /// Kutta-Joukowski on every bound segment: dF = rho Gamma V_m x l (paper eq. 8,
 /// discretised on the ring edges).
-std::vector<Vec3> segment_forces(const SailLattice& L, const std::vector<double>& seg_gamma,
+std::vector<Vec3> segment_forces(const SurfaceLattice& L, const std::vector<double>& seg_gamma,
                                  const std::vector<Vec3>& v_mid, double rho, Vec3& moment) {
   std::vector<Vec3> f(seg_gamma.size());
   Vec3 a, b;
@@ -34,9 +34,9 @@ std::vector<Vec3> segment_forces(const SailLattice& L, const std::vector<double>
 
 }  // namespace
 
-void fill_sail_snapshot(const SailLattice& L, const double* gamma, const double* gamma_prev,
-                        const std::vector<Vec3>& v_colloc, const std::vector<Vec3>& v_mid,
-                        const LoadContext& ctx, SailSnapshot& out) {
+void fill_surface_snapshot(const SurfaceLattice& L, const double* gamma, const double* gamma_prev,
+                           const std::vector<Vec3>& v_colloc, const std::vector<Vec3>& v_mid,
+                           const LoadContext& ctx, SurfaceSnapshot& out) {
   const int np = L.panels_i * L.panels_j;
   const std::vector<double> g(gamma, gamma + np);
   std::vector<double> seg_gamma = L.rings.segment_strengths(g);
@@ -54,8 +54,8 @@ void fill_sail_snapshot(const SailLattice& L, const double* gamma, const double*
   for (auto* v : {&out.windward_velocity_gff_mps, &out.leeward_velocity_gff_mps, &out.panel_force_gff_N})
     v->assign(size_t(np), Vec3::Zero());
   for (auto* v : {&out.cp_windward, &out.cp_leeward, &out.delta_cp}) v->assign(size_t(np), 0.0);
-  out.moment_gff_Nm.setZero();
-  const std::vector<Vec3> fseg = segment_forces(L, seg_gamma, v_mid, ctx.rho_kgm3, out.moment_gff_Nm);
+  out.loads.moment_gff_Nm.setZero();
+  const std::vector<Vec3> fseg = segment_forces(L, seg_gamma, v_mid, ctx.rho_kgm3, out.loads.moment_gff_Nm);
 
   std::vector<int> users(seg_gamma.size(), 0);  // rings sharing each segment
   int seg[4];
@@ -89,13 +89,13 @@ void fill_sail_snapshot(const SailLattice& L, const double* gamma, const double*
     const double dgdt = (gamma[r] - gamma_prev[r]) / ctx.dt_s;
     const Vec3 fu = -ctx.rho_kgm3 * dgdt * L.ring_area_m2[p] * L.normal[p];
     out.panel_force_gff_N[p] += fu;
-    out.moment_gff_Nm += L.panel_centre[p].cross(fu);
+    out.loads.moment_gff_Nm += L.panel_centre[p].cross(fu);
   }
   out.strip_force_gff_N.assign(size_t(L.panels_j), Vec3::Zero());
-  out.force_gff_N.setZero();
+  out.loads.force_gff_N.setZero();
   for (int r = 0; r < np; ++r) {
     out.strip_force_gff_N[size_t(r / L.panels_i)] += out.panel_force_gff_N[size_t(r)];
-    out.force_gff_N += out.panel_force_gff_N[size_t(r)];
+    out.loads.force_gff_N += out.panel_force_gff_N[size_t(r)];
   }
 }
 

@@ -20,16 +20,17 @@ struct LoadContext {
   double q_Pa() const { return 0.5 * rho_kgm3 * V_R_mps * V_R_mps; }
 };
 
-/// Fills the per-panel fields and the sail's force and moment.
+/// Fills the per-panel fields and the surface's force and moment (out.loads.force_gff_N,
+/// moment_gff_Nm; the rest of out.loads is make_loads' job).
 /// gamma / gamma_prev: this sail's ring strengths now and one step ago;
 /// v_colloc: total velocity at the collocation points; v_mid: at the segment midpoints
 /// (RingGrid segment order).
-void fill_sail_snapshot(const SailLattice& L, const double* gamma, const double* gamma_prev,
-                        const std::vector<Vec3>& v_colloc, const std::vector<Vec3>& v_mid,
-                        const LoadContext& ctx, SailSnapshot& out);
+void fill_surface_snapshot(const SurfaceLattice& L, const double* gamma, const double* gamma_prev,
+                           const std::vector<Vec3>& v_colloc, const std::vector<Vec3>& v_mid,
+                           const LoadContext& ctx, SurfaceSnapshot& out);
 
 /// Segment midpoints of a sail lattice (RingGrid segment order).
-std::vector<Vec3> segment_midpoints(const SailLattice& L);
+std::vector<Vec3> segment_midpoints(const SurfaceLattice& L);
 
 /// Coefficients and axes of a force / moment pair (docs/theory.md §1 reference quantities).
 Loads make_loads(const Vec3& force_gff_N, const Vec3& moment_gff_Nm, const LoadContext& ctx);

@@ -21,15 +21,26 @@ std::string to_string(TerminationType t) {
   return "unknown";
 }
 
-UnsteadySolver::UnsteadySolver(std::vector<LiftingSurface> sails, const wind::OnsetFlow& onset,
-                               Options options)
-    : UnsteadySolver(std::move(sails),
+const SurfaceSnapshot* StepResult::surface(ComponentId id) const {
+  for (const SurfaceSnapshot& s : surfaces)
+    if (s.component == id) return &s;
+  return nullptr;
+}
+
+const WakeSnapshot* StepResult::wake(ComponentId id, ShedEdge edge) const {
+  for (const WakeSnapshot& w : wakes)
+    if (w.component == id && w.edge == edge) return &w;
+  return nullptr;
+}
+
+UnsteadySolver::UnsteadySolver(Configuration configuration, const wind::OnsetFlow& onset, Options options)
+    : UnsteadySolver(std::move(configuration),
                      std::shared_ptr<const wind::OnsetFlow>(&onset, [](const wind::OnsetFlow*) {}),
                      std::move(options)) {}
 
-UnsteadySolver::UnsteadySolver(std::vector<LiftingSurface> sails,
-                               std::shared_ptr<const wind::OnsetFlow> onset, Options options)
-    : impl_(std::make_unique<SolverImpl>(std::move(sails), std::move(onset), std::move(options))) {}
+UnsteadySolver::UnsteadySolver(Configuration configuration, std::shared_ptr<const wind::OnsetFlow> onset,
+                               Options options)
+    : impl_(std::make_unique<SolverImpl>(std::move(configuration), std::move(onset), std::move(options))) {}
 
 UnsteadySolver::~UnsteadySolver() = default;
 UnsteadySolver::UnsteadySolver(UnsteadySolver&&) noexcept = default;
@@ -77,21 +88,24 @@ RunSummary UnsteadySolver::run(const StepCallback& callback, const CancellationT
   return sum;
 }
 
-void UnsteadySolver::set_geometry(const std::vector<StructuredGrid>& grids) {
-  impl_->set_geometry(grids);
+void UnsteadySolver::set_geometry(const Configuration& next) {
+  impl_->set_geometry(next);
 }
 void UnsteadySolver::set_onset_flow(std::shared_ptr<const wind::OnsetFlow> onset) {
   impl_->set_onset_flow(std::move(onset));
 }
-void UnsteadySolver::set_transpiration(int sail, std::vector<double> v) {
-  impl_->set_panel_values(sail, std::move(v), false);
+void UnsteadySolver::set_transpiration(ComponentId id, std::vector<double> v) {
+  impl_->set_panel_values(id, std::move(v), false);
 }
-void UnsteadySolver::set_source_strength(int sail, std::vector<double> z) {
-  impl_->set_panel_values(sail, std::move(z), true);
+void UnsteadySolver::set_source_strength(ComponentId id, std::vector<double> z) {
+  impl_->set_panel_values(id, std::move(z), true);
 }
 
 const Options& UnsteadySolver::options() const {
   return impl_->opt;
+}
+const Configuration& UnsteadySolver::configuration() const {
+  return impl_->config;
 }
 double UnsteadySolver::reference_area_m2() const {
   return impl_->S_R_m2;

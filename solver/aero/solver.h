@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The time-stepping quadrilateral vortex-ring lattice of the sails (paper sections
+// The time-stepping quadrilateral vortex-ring lattice of the lifting surfaces (paper sections
 // "The Flow Problem and Assumptions" to "Force and Moment Evaluation"; docs/theory.md §1, §3).
 // Frame: the GFF (X downwind, Y starboard, Z up; the water is the mirror plane Z = 0).
 //
 // Usage:
-//   aero::UnsteadySolver s({{"main", grid}}, flow, aero::Options{});
+//   aero::Configuration config;
+//   const aero::ComponentId main = config.add_lifting_surface("main", grid);
+//   aero::UnsteadySolver s(config, flow, aero::Options{});
 //   aero::RunSummary sum = s.run([](const aero::StepResult& r) { ...; return kContinue; }, token);
 // or advance by hand with s.step(). The coupling loop calls set_geometry() between steps.
 #pragma once
@@ -16,6 +18,7 @@
 #include <utility>
 #include <vector>
 
+#include "aero/configuration.h"
 #include "aero/options.h"
 #include "core/cancel.h"
 #include "core/types.h"
@@ -23,46 +26,8 @@
 
 namespace telltale::aero {
 
-/// One sail. Grid: i chordwise luff (0) -> leech (ni-1), j foot (0) -> head (nj-1),
-/// (dP/di x dP/dj) pointing to WINDWARD. The leech (i = ni-1) sheds the wake.
-struct LiftingSurface {
-  std::string name;
-  StructuredGrid grid;
-};
-
-/// Per-panel results of one sail, panel index p = j * (ni-1) + i (i-fastest, as the grid).
-struct SailSnapshot {
-  std::string name;
-  int panels_i = 0;                        ///< chordwise panel count (ni-1)
-  int panels_j = 0;                        ///< spanwise panel count (nj-1)
-  std::vector<double> ring_strength_m2ps;  ///< Gamma of each ring (= doublet mu) [m^2/s]
-  std::vector<Vec3> panel_centre_gff_m;    ///< bilinear centre of the grid panel
-  std::vector<Vec3> collocation_gff_m;     ///< where the Neumann condition holds
-  std::vector<Vec3> normal_gff;            ///< unit normal, to windward
-  std::vector<double> panel_area_m2;
-  std::vector<Vec3> mean_velocity_gff_mps;      ///< V_m at the collocation point
-  std::vector<Vec3> windward_velocity_gff_mps;  ///< V_W = V_m + gamma/2
-  std::vector<Vec3> leeward_velocity_gff_mps;   ///< V_L = V_m - gamma/2
-  std::vector<double> cp_windward;              ///< 1 - (V_W/V_R)^2 - H(z)
-  std::vector<double> cp_leeward;               ///< 1 - (V_L/V_R)^2 - H(z)
-  std::vector<double> delta_cp;                 ///< Cp_L - Cp_W = (V_W^2 - V_L^2)/V_R^2 (docs/theory.md §3)
-  std::vector<Vec3> panel_force_gff_N;          ///< Kutta-Joukowski share + unsteady term per panel
-  std::vector<Vec3> strip_force_gff_N;          ///< force of each spanwise strip j (panels_j entries)
-  Vec3 force_gff_N = Vec3::Zero();
-  Vec3 moment_gff_Nm = Vec3::Zero();  ///< about the GFF origin
-};
-
-/// Wake of one sail for drawing: (rows x points_per_row) points, row 0 at the shed line.
-struct WakeSnapshot {
-  std::string sail_name;
-  int rows = 0;                            ///< point rows (ring rows + 1), 0 if no wake yet
-  int points_per_row = 0;                  ///< nj of the sail
-  std::vector<Vec3> points_gff_m;          ///< row-major: row r, point j at r * points_per_row + j
-  std::vector<double> ring_strength_m2ps;  ///< (rows-1) x (points_per_row-1), row-major
-};
-
-/// Integrated loads of one sail or of the whole rig. Coefficients always use the rig's
-/// reference area and speed (so per-sail coefficients add up to the total).
+/// Integrated loads of one component or of the whole rig. Coefficients always use the rig's
+/// reference area and speed (so per-component coefficients add up to the total).
 struct Loads {
   Vec3 force_gff_N = Vec3::Zero();
   Vec3 moment_gff_Nm = Vec3::Zero();  ///< about the GFF origin
@@ -85,19 +50,55 @@ struct Loads {
   Vec3 centre_of_effort_gff_m = Vec3::Zero();
 };
 
+/// Per-panel results of one lifting surface, panel index p = j * (ni-1) + i (i-fastest, as
+/// the grid).
+struct SurfaceSnapshot {
+  ComponentId component;
+  int panels_i = 0;                        ///< chordwise panel count (ni-1)
+  int panels_j = 0;                        ///< spanwise panel count (nj-1)
+  std::vector<double> ring_strength_m2ps;  ///< Gamma of each ring (= doublet mu) [m^2/s]
+  std::vector<Vec3> panel_centre_gff_m;    ///< bilinear centre of the grid panel
+  std::vector<Vec3> collocation_gff_m;     ///< where the Neumann condition holds
+  std::vector<Vec3> normal_gff;            ///< unit normal, to windward
+  std::vector<double> panel_area_m2;
+  std::vector<Vec3> mean_velocity_gff_mps;      ///< V_m at the collocation point
+  std::vector<Vec3> windward_velocity_gff_mps;  ///< V_W = V_m + gamma/2
+  std::vector<Vec3> leeward_velocity_gff_mps;   ///< V_L = V_m - gamma/2
+  std::vector<double> cp_windward;              ///< 1 - (V_W/V_R)^2 - H(z)
+  std::vector<double> cp_leeward;               ///< 1 - (V_L/V_R)^2 - H(z)
+  std::vector<double> delta_cp;                 ///< Cp_L - Cp_W = (V_W^2 - V_L^2)/V_R^2 (docs/theory.md §3)
+  std::vector<Vec3> panel_force_gff_N;          ///< Kutta-Joukowski share + unsteady term per panel
+  std::vector<Vec3> strip_force_gff_N;          ///< force of each spanwise strip j (panels_j entries)
+  Loads loads;                                  ///< the integrated loads of this surface
+};
+
+/// One wake for drawing: (rows x points_per_row) points, row 0 at the shed line.
+struct WakeSnapshot {
+  ComponentId component;                    ///< the component that shed it
+  ShedEdge edge = ShedEdge::kTrailingEdge;  ///< the edge of that component it was shed from
+  int rows = 0;                             ///< point rows (ring rows + 1), 0 if no wake yet
+  int points_per_row = 0;                   ///< points along the shed edge (nj of a surface)
+  std::vector<Vec3> points_gff_m;           ///< row-major: row r, point j at r * points_per_row + j
+  std::vector<double> ring_strength_m2ps;   ///< (rows-1) x (points_per_row-1), row-major
+};
+
 /// Everything one time step produced (streamed to the GUI, read by the coupling).
 struct StepResult {
   int step = 0;  ///< 1 for the first solved step
   double time_s = 0.0;
-  double wake_length_chords = 0.0;  ///< V_R * time / mean chord
-  std::vector<SailSnapshot> sails;
-  std::vector<WakeSnapshot> wakes;
-  std::vector<Loads> sail_loads;  ///< per sail, same order as the input
+  double wake_length_chords = 0.0;        ///< V_R * time / mean chord
+  std::vector<SurfaceSnapshot> surfaces;  ///< one per lifting surface
+  std::vector<WakeSnapshot> wakes;        ///< one per shedding edge
   Loads total;
   double relative_force_change = 0.0;  ///< |F_n - F_{n-1}| / |F_n| (total)
   int linear_iterations = 0;           ///< 0 for a direct (LU) solve
   bool matrix_refactorised = false;
   double max_wake_speed_mps = 0.0;  ///< largest convection speed this step
+
+  /// The results of component `id`; nullptr if it is not a lifting surface of this step.
+  const SurfaceSnapshot* surface(ComponentId id) const;
+  /// The wake shed by `edge` of component `id`; nullptr if there is none.
+  const WakeSnapshot* wake(ComponentId id, ShedEdge edge = ShedEdge::kTrailingEdge) const;
 };
 
 enum class TerminationType { kConverged, kStepLimit, kCancelled, kAborted, kDiverged };
@@ -134,9 +135,8 @@ class SolverImpl;
 class UnsteadySolver {
  public:
   /// Non-owning: `onset` must outlive the solver.
-  UnsteadySolver(std::vector<LiftingSurface> sails, const wind::OnsetFlow& onset, Options options);
-  UnsteadySolver(std::vector<LiftingSurface> sails, std::shared_ptr<const wind::OnsetFlow> onset,
-                 Options options);
+  UnsteadySolver(Configuration configuration, const wind::OnsetFlow& onset, Options options);
+  UnsteadySolver(Configuration configuration, std::shared_ptr<const wind::OnsetFlow> onset, Options options);
   ~UnsteadySolver();
   UnsteadySolver(UnsteadySolver&&) noexcept;
   UnsteadySolver& operator=(UnsteadySolver&&) noexcept;
@@ -150,19 +150,22 @@ class UnsteadySolver {
     return run(callback, &cancel);
   }
 
-  /// Replace the sail grids (same count and dimensions); the wake is KEPT and new rows
-  /// shed from the new leech; the influence matrix is rebuilt (GMRES / refactor per options).
-  void set_geometry(const std::vector<StructuredGrid>& grids);
+  /// Replace the grids: `next` has the same components (ids, kinds, grid dimensions) as
+  /// configuration(), with new grids. The wakes are KEPT and new rows shed from the new
+  /// edges; the influence matrix is rebuilt (GMRES / refactor per options).
+  void set_geometry(const Configuration& next);
   /// New onset flow ("more cases"); continue from the current state.
   void set_onset_flow(std::shared_ptr<const wind::OnsetFlow> onset);
-  /// Prescribed normal velocity V_N per panel of sail `sail` (paper eq. 1; zero by default;
-  /// the boundary-layer normal-velocity term). Size = panel count.
-  void set_transpiration(int sail, std::vector<double> normal_velocity_mps);
-  /// Net source strength zeta per panel of sail `sail` (paper eq. 1; zero by default; the
-  /// boundary-layer displacement). Size = panel count.
-  void set_source_strength(int sail, std::vector<double> zeta_mps);
+  /// Prescribed normal velocity V_N per panel of component `id` (paper eq. 1; zero by
+  /// default; the boundary-layer normal-velocity term). Size = panel count.
+  void set_transpiration(ComponentId id, std::vector<double> normal_velocity_mps);
+  /// Net source strength zeta per panel of component `id` (paper eq. 1; zero by default;
+  /// the boundary-layer displacement). Size = panel count.
+  void set_source_strength(ComponentId id, std::vector<double> zeta_mps);
 
   const Options& options() const;
+  /// The components and their current grids.
+  const Configuration& configuration() const;
   /// Reference quantities actually used (resolved defaults, docs/theory.md §1).
   double reference_area_m2() const;
   double reference_speed_mps() const;

@@ -11,34 +11,33 @@
 
 namespace telltale::aero {
 
-SolverImpl::SolverImpl(std::vector<LiftingSurface> in, std::shared_ptr<const wind::OnsetFlow> flow, Options o)
-    : opt(std::move(o)), onset(std::move(flow)) {
+SolverImpl::SolverImpl(Configuration in, std::shared_ptr<const wind::OnsetFlow> flow, Options o)
+    : opt(std::move(o)), config(std::move(in)), onset(std::move(flow)) {
   opt.validate().throw_if_any();
   Validator v;
-  v.require(!in.empty(), "aero.sails: count = 0, violated constraint: at least one sail");
+  v.require(!config.components().empty(),
+            "aero.components: count = 0, violated constraint: at least one lifting surface");
   v.require(onset != nullptr, "aero.onset: null, violated constraint: an onset flow");
   v.throw_if_any();
-  for (size_t s = 0; s < in.size(); ++s) {
-    names.push_back(in[s].name.empty() ? "sail" + std::to_string(s) : in[s].name);
-    sails.push_back(
-        build_lattice(in[s].grid, opt, "aero.sails[" + std::to_string(s) + "] (" + names.back() + ")"));
-    transpiration_mps.emplace_back(size_t(sails.back().panels_i * sails.back().panels_j), 0.0);
+  for (const Component& c : config.components()) {
+    surfaces.push_back(build_lattice(c.grid, opt, config.field(c.id)));
+    transpiration_mps.emplace_back(size_t(surfaces.back().panels_i * surfaces.back().panels_j), 0.0);
     source_zeta_mps.push_back(transpiration_mps.back());
   }
-  layout = make_layout(sails);
+  layout = make_layout(surfaces);
   gamma = Eigen::VectorXd::Zero(layout.unknowns);
   gamma_prev = gamma;
-  guard.build(sails, opt.mirror, opt.wake_standoff_fraction);
+  guard.build(surfaces, opt.mirror, opt.wake_standoff_fraction);
   resolve_references();
-  for (const SailLattice& L : sails) {
+  for (const SurfaceLattice& L : surfaces) {
     wakes.push_back(start_wake(L, near_wake_row(L)));
     wakes.back().core_growth_m_per_row = opt.wake_core_growth_per_chord * V_R_mps * dt_s;
   }
 }
 
-std::vector<Vec3> SolverImpl::near_wake_row(const SailLattice& L) const {
+std::vector<Vec3> SolverImpl::near_wake_row(const SurfaceLattice& L) const {
   // Prescribed first wake row: one step of the onset flow from the shed line (kept out
-  // of the other sails), fixed while geometry, onset flow and dt are, so the matrix is.
+  // of the other surfaces), fixed while geometry, onset flow and dt are, so the matrix is.
   std::vector<Vec3> row(L.shed_line.size());
   for (size_t j = 0; j < row.size(); ++j) {
     row[j] = L.shed_line[j] + dt_s * onset->apparent_velocity_gff_mps(L.shed_line[j].z());
@@ -49,7 +48,7 @@ std::vector<Vec3> SolverImpl::near_wake_row(const SailLattice& L) const {
 
 void SolverImpl::resolve_references() {
   double area = 0.0, zA = 0.0, yA = 0.0, span = 0.0;
-  for (const SailLattice& L : sails) {
+  for (const SurfaceLattice& L : surfaces) {
     for (size_t p = 0; p < L.panel_area_m2.size(); ++p) {
       area += L.panel_area_m2[p];
       zA += L.panel_area_m2[p] * L.panel_centre[p].z();
@@ -92,14 +91,15 @@ std::vector<Vec3> SolverImpl::onset_at(const std::vector<Vec3>& points) const {
 
 Eigen::VectorXd SolverImpl::right_hand_side(const SegmentSet& W, std::vector<Vec3>& v_colloc) const {
   std::vector<Vec3> colloc;
-  for (const SailLattice& L : sails) colloc.insert(colloc.end(), L.collocation.begin(), L.collocation.end());
+  for (const SurfaceLattice& L : surfaces)
+    colloc.insert(colloc.end(), L.collocation.begin(), L.collocation.end());
   v_colloc = onset_at(colloc);
   add_induced_velocity(W, opt.core_model, colloc, v_colloc, opt.threads);
-  add_source_velocity(sails, source_zeta_mps, opt, colloc, v_colloc);
+  add_source_velocity(surfaces, source_zeta_mps, opt, colloc, v_colloc);
   // Neumann: (V_onset + V_wake + V_sources + A gamma) . n = V_N (paper eq. 1, V_N given).
   Eigen::VectorXd b(layout.unknowns);
   for (const auto& blk : layout.blocks) {
-    const SailLattice& L = sails[size_t(blk.component)];
+    const SurfaceLattice& L = surfaces[size_t(blk.component)];
     for (int p = 0; p < blk.size; ++p)
       b(blk.offset + p) = transpiration_mps[size_t(blk.component)][size_t(p)] -
                           L.normal[size_t(p)].dot(v_colloc[size_t(blk.offset + p)]);
@@ -118,7 +118,7 @@ void SolverImpl::evaluate_loads(const SegmentSet& B, const SegmentSet& W, std::v
                                 StepResult& r) const {
   std::vector<Vec3> colloc, mids;
   std::vector<size_t> mid_first;
-  for (const SailLattice& L : sails) {
+  for (const SurfaceLattice& L : surfaces) {
     colloc.insert(colloc.end(), L.collocation.begin(), L.collocation.end());
     mid_first.push_back(mids.size());
     const auto m = segment_midpoints(L);
@@ -129,30 +129,32 @@ void SolverImpl::evaluate_loads(const SegmentSet& B, const SegmentSet& W, std::v
   std::vector<Vec3> v_mid = onset_at(mids);
   add_induced_velocity(B, opt.core_model, mids, v_mid, opt.threads);
   add_induced_velocity(W, opt.core_model, mids, v_mid, opt.threads);
-  add_source_velocity(sails, source_zeta_mps, opt, mids, v_mid);
+  add_source_velocity(surfaces, source_zeta_mps, opt, mids, v_mid);
   const LoadContext ctx = load_context();
   Vec3 F = Vec3::Zero(), M = Vec3::Zero();
-  for (size_t s = 0; s < sails.size(); ++s) {
+  for (size_t s = 0; s < surfaces.size(); ++s) {
     const auto& blk = layout.blocks[s];
-    const SailLattice& L = sails[s];
+    const SurfaceLattice& L = surfaces[s];
     const std::vector<Vec3> vc(v_colloc.begin() + blk.offset, v_colloc.begin() + blk.offset + blk.size);
     const std::vector<Vec3> vm(v_mid.begin() + long(mid_first[s]),
                                v_mid.begin() + long(mid_first[s]) + L.rings.segment_count());
-    SailSnapshot snap;
-    snap.name = names[s];
-    fill_sail_snapshot(L, gamma.data() + blk.offset, gamma_prev.data() + blk.offset, vc, vm, ctx, snap);
-    r.sail_loads.push_back(make_loads(snap.force_gff_N, snap.moment_gff_Nm, ctx));
-    F += snap.force_gff_N;
-    M += snap.moment_gff_Nm;
-    r.sails.push_back(std::move(snap));
+    SurfaceSnapshot snap;
+    snap.component = config.components()[s].id;
+    fill_surface_snapshot(L, gamma.data() + blk.offset, gamma_prev.data() + blk.offset, vc, vm, ctx, snap);
+    const Vec3 f = snap.loads.force_gff_N, m = snap.loads.moment_gff_Nm;
+    snap.loads = make_loads(f, m, ctx);
+    F += f;
+    M += m;
+    r.surfaces.push_back(std::move(snap));
   }
   r.total = make_loads(F, M, ctx);
   std::vector<std::vector<double>> te;
   for (const Wake& w : wakes) te.push_back(w.strength[0]);
-  const TrefftzLoads tz = trefftz_loads(sails, te, ctx.wind_dir_gff, ctx.V_R_mps, ctx.rho_kgm3, opt.mirror);
+  const TrefftzLoads tz =
+      trefftz_loads(surfaces, te, ctx.wind_dir_gff, ctx.V_R_mps, ctx.rho_kgm3, opt.mirror);
   const double qS = ctx.q_Pa() * ctx.S_R_m2;
-  for (size_t s = 0; s < sails.size(); ++s) {
-    Loads& l = r.sail_loads[s];
+  for (size_t s = 0; s < surfaces.size(); ++s) {
+    Loads& l = r.surfaces[s].loads;
     l.induced_drag_trefftz_N = tz.induced_drag_N[s];
     l.lift_trefftz_N = tz.lift_N[s];
     l.CDi_trefftz = l.induced_drag_trefftz_N / qS;
@@ -176,10 +178,10 @@ double SolverImpl::advance_wakes(const SegmentSet& W) {
   }
   std::vector<Vec3> v = onset_at(pts);
   if (steps <= opt.freeze_wake_after_steps) {  // force-free: the local velocity
-    const SegmentSet B = bound_segments(layout, sails, gamma, opt, opt.convection_core_fraction);
+    const SegmentSet B = bound_segments(layout, surfaces, gamma, opt, opt.convection_core_fraction);
     add_induced_velocity(B, opt.core_model, pts, v, opt.threads);
     add_induced_velocity(W, opt.core_model, pts, v, opt.threads);
-    add_source_velocity(sails, source_zeta_mps, opt, pts, v);
+    add_source_velocity(surfaces, source_zeta_mps, opt, pts, v);
   }
   double vmax = 0.0;
   for (const Vec3& u : v) vmax = std::max(vmax, std::isfinite(u.norm()) ? u.norm() : HUGE_VAL);
@@ -189,7 +191,7 @@ double SolverImpl::advance_wakes(const SegmentSet& W) {
                               std::to_string(opt.divergence_speed_ratio) + " x V_R at step " +
                               std::to_string(steps));
   for (size_t s = 0; s < wakes.size(); ++s) {
-    const SailLattice& L = sails[s];
+    const SurfaceLattice& L = surfaces[s];
     const size_t end = s + 1 < wakes.size() ? first[s + 1] : pts.size();
     const std::vector<Vec3> vs(v.begin() + long(first[s]), v.begin() + long(end));
     advance_wake(wakes[s], vs, dt_s, near_wake_row(L), opt.max_wake_rows, guard);
@@ -211,7 +213,8 @@ void SolverImpl::fill_wake_snapshots(StepResult& r) const {
   for (size_t s = 0; s < wakes.size(); ++s) {
     const Wake& w = wakes[s];
     WakeSnapshot ws;
-    ws.sail_name = names[s];
+    ws.component = config.components()[s].id;
+    ws.edge = ShedEdge::kTrailingEdge;
     ws.rows = static_cast<int>(w.rows.size());
     ws.points_per_row = w.points_per_row;
     ws.points_gff_m = w.flat_points();
@@ -224,7 +227,7 @@ void SolverImpl::fill_wake_snapshots(StepResult& r) const {
 StepResult SolverImpl::step() {
   StepResult r;
   if (matrix_dirty) {
-    linear.set_matrix(assemble_matrix(layout, sails, wakes, opt));
+    linear.set_matrix(assemble_matrix(layout, surfaces, wakes, opt));
     matrix_dirty = false;
   }
   std::vector<Vec3> v_colloc;
@@ -234,8 +237,8 @@ StepResult SolverImpl::step() {
   check_finite(g);
   gamma_prev = gamma;
   gamma = g;
-  for (size_t s = 0; s < sails.size(); ++s) {  // implicit Kutta: the near-wake ring = TE ring
-    const SailLattice& L = sails[s];
+  for (size_t s = 0; s < surfaces.size(); ++s) {  // implicit Kutta: the near-wake ring = TE ring
+    const SurfaceLattice& L = surfaces[s];
     for (int j = 0; j < L.panels_j; ++j)
       wakes[s].strength[0][size_t(j)] = gamma(layout.blocks[s].offset + j * L.panels_i + L.panels_i - 1);
   }
@@ -246,7 +249,7 @@ StepResult SolverImpl::step() {
   r.wake_length_chords = r.time_s * V_R_mps / mean_chord_m;
   r.linear_iterations = info.iterations;
   r.matrix_refactorised = info.refactorised;
-  const SegmentSet B = bound_segments(layout, sails, gamma, opt);
+  const SegmentSet B = bound_segments(layout, surfaces, gamma, opt);
   evaluate_loads(B, W, v_colloc, r);
   r.max_wake_speed_mps = advance_wakes(W);
   fill_wake_snapshots(r);
@@ -256,28 +259,35 @@ StepResult SolverImpl::step() {
   return r;
 }
 
-void SolverImpl::set_geometry(const std::vector<StructuredGrid>& grids) {
+void SolverImpl::set_geometry(const Configuration& in) {
+  const auto& now = config.components();
+  const auto& in_c = in.components();
   Validator v;
-  v.require(grids.size() == sails.size(), "aero.set_geometry: grids = " + std::to_string(grids.size()) +
-                                              ", violated constraint: == sail count " +
-                                              std::to_string(sails.size()));
+  v.require(in_c.size() == now.size(), "aero.set_geometry: components = " + std::to_string(in_c.size()) +
+                                           ", violated constraint: == component count " +
+                                           std::to_string(now.size()));
   v.throw_if_any();
-  std::vector<SailLattice> next;
-  for (size_t s = 0; s < grids.size(); ++s) {
-    const std::string field = "aero.set_geometry[" + std::to_string(s) + "] (" + names[s] + ")";
-    v.require(grids[s].ni == sails[s].panels_i + 1 && grids[s].nj == sails[s].panels_j + 1,
-              field + ": ni x nj = " + std::to_string(grids[s].ni) + " x " + std::to_string(grids[s].nj) +
-                  ", violated constraint: == " + std::to_string(sails[s].panels_i + 1) + " x " +
-                  std::to_string(sails[s].panels_j + 1));
+  std::vector<SurfaceLattice> next;
+  for (size_t s = 0; s < in_c.size(); ++s) {
+    const std::string field = "aero.set_geometry: " + config.field(now[s].id);
+    const StructuredGrid& g = in_c[s].grid;
+    v.require(in_c[s].id == now[s].id && in_c[s].kind == now[s].kind,
+              field + ": id " + std::to_string(in_c[s].id.value()) +
+                  ", violated constraint: the same component (id and kind) as the solver's");
+    v.require(g.ni == surfaces[s].panels_i + 1 && g.nj == surfaces[s].panels_j + 1,
+              field + ": ni x nj = " + std::to_string(g.ni) + " x " + std::to_string(g.nj) +
+                  ", violated constraint: == " + std::to_string(surfaces[s].panels_i + 1) + " x " +
+                  std::to_string(surfaces[s].panels_j + 1));
     v.throw_if_any();
-    next.push_back(build_lattice(grids[s], opt, field));
+    next.push_back(build_lattice(g, opt, field));
   }
-  sails = std::move(next);
-  guard.build(sails, opt.mirror, opt.wake_standoff_fraction);
-  for (size_t s = 0; s < sails.size(); ++s) {  // the wake stays; its first rows follow the leech
-    wakes[s].rows[0] = sails[s].shed_line;
-    wakes[s].rows[1] = near_wake_row(sails[s]);
-    set_wake_cores(sails[s], wakes[s]);
+  config = in;
+  surfaces = std::move(next);
+  guard.build(surfaces, opt.mirror, opt.wake_standoff_fraction);
+  for (size_t s = 0; s < surfaces.size(); ++s) {  // the wake stays; its first rows follow the leech
+    wakes[s].rows[0] = surfaces[s].shed_line;
+    wakes[s].rows[1] = near_wake_row(surfaces[s]);
+    set_wake_cores(surfaces[s], wakes[s]);
   }
   matrix_dirty = true;  // (core growth per row unchanged: same dt)
 }
@@ -288,25 +298,28 @@ void SolverImpl::set_onset_flow(std::shared_ptr<const wind::OnsetFlow> flow) {
   v.throw_if_any();
   onset = std::move(flow);
   resolve_references();
-  for (size_t s = 0; s < sails.size(); ++s) {
-    wakes[s].rows[1] = near_wake_row(sails[s]);
+  for (size_t s = 0; s < surfaces.size(); ++s) {
+    wakes[s].rows[1] = near_wake_row(surfaces[s]);
     wakes[s].core_growth_m_per_row = opt.wake_core_growth_per_chord * V_R_mps * dt_s;
   }
   matrix_dirty = true;  // the near-wake row moved with the new flow / time step
 }
 
-void SolverImpl::set_panel_values(int sail, std::vector<double> values, bool source) {
+void SolverImpl::set_panel_values(ComponentId id, std::vector<double> values, bool source) {
   const std::string what = source ? "aero.set_source_strength" : "aero.set_transpiration";
   Validator v;
-  v.in_range(what + ".sail", sail, 0, static_cast<double>(sails.size()) - 1);
+  v.require(config.contains(id), what + ": component id = " + std::to_string(id.value()) +
+                                     ", violated constraint: 0 <= id < component count " +
+                                     std::to_string(config.components().size()));
   v.throw_if_any();
-  const size_t n = size_t(sails[size_t(sail)].panels_i * sails[size_t(sail)].panels_j);
+  const auto k = size_t(id.value());
+  const size_t n = size_t(surfaces[k].panels_i * surfaces[k].panels_j);
   v.require(values.size() == n, what + ": size = " + std::to_string(values.size()) +
                                     ", violated constraint: == panel count " + std::to_string(n));
-  for (size_t k = 0; k < values.size() && v.ok(); ++k)
-    v.require(std::isfinite(values[k]), what + "[" + std::to_string(k) + "] is not finite");
+  for (size_t q = 0; q < values.size() && v.ok(); ++q)
+    v.require(std::isfinite(values[q]), what + "[" + std::to_string(q) + "] is not finite");
   v.throw_if_any();
-  (source ? source_zeta_mps : transpiration_mps)[size_t(sail)] = std::move(values);
+  (source ? source_zeta_mps : transpiration_mps)[k] = std::move(values);
 }
 
 }  // namespace telltale::aero

@@ -17,17 +17,16 @@ namespace telltale::aero {
 
 class SolverImpl {
  public:
-  SolverImpl(std::vector<LiftingSurface> sails, std::shared_ptr<const wind::OnsetFlow> onset,
-             Options options);
+  SolverImpl(Configuration configuration, std::shared_ptr<const wind::OnsetFlow> onset, Options options);
 
   StepResult step();
-  void set_geometry(const std::vector<StructuredGrid>& grids);
+  void set_geometry(const Configuration& next);
   void set_onset_flow(std::shared_ptr<const wind::OnsetFlow> onset);
-  void set_panel_values(int sail, std::vector<double> values, bool source);
+  void set_panel_values(ComponentId id, std::vector<double> values, bool source);
 
   Options opt;
-  std::vector<std::string> names;
-  std::vector<SailLattice> sails;
+  Configuration config;
+  std::vector<SurfaceLattice> surfaces;  ///< surfaces[k]: the lattice of config.components()[k]
   SystemLayout layout;
   std::shared_ptr<const wind::OnsetFlow> onset;
   std::vector<Wake> wakes;
@@ -44,7 +43,7 @@ class SolverImpl {
   void resolve_references();
   LoadContext load_context() const;
   std::vector<Vec3> onset_at(const std::vector<Vec3>& points) const;
-  std::vector<Vec3> near_wake_row(const SailLattice& L) const;
+  std::vector<Vec3> near_wake_row(const SurfaceLattice& L) const;
   SegmentSet near_wake_segments() const;
   Eigen::VectorXd right_hand_side(const SegmentSet& wake_segs, std::vector<Vec3>& v_colloc) const;
   void check_finite(const Eigen::VectorXd& g) const;

@@ -6,11 +6,11 @@
 
 namespace telltale::aero {
 
-SystemLayout make_layout(const std::vector<SailLattice>& sails) {
+SystemLayout make_layout(const std::vector<SurfaceLattice>& surfaces) {
   SystemLayout L;
-  for (size_t s = 0; s < sails.size(); ++s) {
-    const int n = sails[s].panels_i * sails[s].panels_j;
-    L.blocks.push_back({SystemLayout::BlockKind::kSailRings, static_cast<int>(s), L.unknowns, n});
+  for (size_t s = 0; s < surfaces.size(); ++s) {
+    const int n = surfaces[s].panels_i * surfaces[s].panels_j;
+    L.blocks.push_back({SystemLayout::BlockKind::kSurfaceRings, static_cast<int>(s), L.unknowns, n});
     L.unknowns += n;
   }
   return L;
@@ -19,12 +19,12 @@ SystemLayout make_layout(const std::vector<SailLattice>& sails) {
 namespace {
 
 /// Unit-strength segments of every sail (+ images); first index of each sail's segments.
-SegmentSet unit_segments(const std::vector<SailLattice>& sails, const std::vector<Wake>& wakes,
+SegmentSet unit_segments(const std::vector<SurfaceLattice>& surfaces, const std::vector<Wake>& wakes,
                          const Options& opt, std::vector<int>& first, std::vector<int>& first_near,
                          std::vector<RingGrid>& near) {
   SegmentSet U;
-  for (size_t s = 0; s < sails.size(); ++s) {
-    const SailLattice& L = sails[s];
+  for (size_t s = 0; s < surfaces.size(); ++s) {
+    const SurfaceLattice& L = surfaces[s];
     first.push_back(U.size());
     append_segments(L.rings, std::vector<double>(size_t(L.rings.segment_count()), 1.0), L.segment_core_m,
                     opt.core_model, U);
@@ -45,11 +45,11 @@ double ring_sum(const RingGrid& g, int r, const double* s) {
 
 }  // namespace
 
-Eigen::MatrixXd assemble_matrix(const SystemLayout& layout, const std::vector<SailLattice>& sails,
+Eigen::MatrixXd assemble_matrix(const SystemLayout& layout, const std::vector<SurfaceLattice>& surfaces,
                                 const std::vector<Wake>& wakes, const Options& opt) {
   std::vector<int> first, first_near;
   std::vector<RingGrid> near;
-  SegmentSet U = unit_segments(sails, wakes, opt, first, first_near, near);
+  SegmentSet U = unit_segments(surfaces, wakes, opt, first, first_near, near);
   const int nseg = U.size();
   if (opt.mirror) U.append_mirror_images(nseg);
   const int n = layout.unknowns;
@@ -65,13 +65,13 @@ Eigen::MatrixXd assemble_matrix(const SystemLayout& layout, const std::vector<Sa
 #pragma omp for schedule(static)
     for (int row = 0; row < n; ++row) {
       const auto [s, p] = rows[size_t(row)];
-      const SailLattice& L = sails[size_t(s)];
+      const SurfaceLattice& L = surfaces[size_t(s)];
       normal_influence_row(U, opt.core_model, L.collocation[size_t(p)], L.normal[size_t(p)], buf.data());
       if (opt.mirror)
         for (int k = 0; k < nseg; ++k) buf[size_t(k)] += buf[size_t(k + nseg)];
       for (const auto& b : layout.blocks) {  // columns: ring strengths of each sail block
         const auto c = size_t(b.component);
-        const SailLattice& C = sails[c];
+        const SurfaceLattice& C = surfaces[c];
         const double* sb = buf.data() + first[c];
         for (int r = 0; r < b.size; ++r) A(row, b.offset + r) = ring_sum(C.rings, r, sb);
         const double* sn = buf.data() + first_near[c];
@@ -83,11 +83,11 @@ Eigen::MatrixXd assemble_matrix(const SystemLayout& layout, const std::vector<Sa
   return A;
 }
 
-SegmentSet bound_segments(const SystemLayout& layout, const std::vector<SailLattice>& sails,
+SegmentSet bound_segments(const SystemLayout& layout, const std::vector<SurfaceLattice>& surfaces,
                           const Eigen::VectorXd& gamma, const Options& opt, double core_fraction) {
   SegmentSet B;
   for (const auto& b : layout.blocks) {
-    const SailLattice& L = sails[size_t(b.component)];
+    const SurfaceLattice& L = surfaces[size_t(b.component)];
     const std::vector<double> g(gamma.data() + b.offset, gamma.data() + b.offset + b.size);
     std::vector<double> core = L.segment_core_m;
     if (core_fraction >= 0.0)
@@ -105,17 +105,18 @@ SegmentSet wake_segments(const std::vector<Wake>& wakes, const Options& opt, int
   return W;
 }
 
-void add_source_velocity(const std::vector<SailLattice>& sails, const std::vector<std::vector<double>>& zeta,
-                         const Options& opt, const std::vector<Vec3>& points, std::vector<Vec3>& velocity) {
+void add_source_velocity(const std::vector<SurfaceLattice>& surfaces,
+                         const std::vector<std::vector<double>>& zeta, const Options& opt,
+                         const std::vector<Vec3>& points, std::vector<Vec3>& velocity) {
   std::vector<Vec3> c;
   std::vector<double> strength, core2;
-  for (size_t s = 0; s < sails.size(); ++s) {
+  for (size_t s = 0; s < surfaces.size(); ++s) {
     const auto& z = zeta[s];
     if (std::none_of(z.begin(), z.end(), [](double v) { return v != 0.0; })) continue;
     for (size_t p = 0; p < z.size(); ++p) {
-      const double core = sails[s].panel_size_m[p];
-      c.push_back(sails[s].panel_centre[p]);
-      strength.push_back(z[p] * sails[s].panel_area_m2[p]);
+      const double core = surfaces[s].panel_size_m[p];
+      c.push_back(surfaces[s].panel_centre[p]);
+      strength.push_back(z[p] * surfaces[s].panel_area_m2[p]);
       core2.push_back(core * core);
       if (opt.mirror) {  // image source: same sign
         c.push_back(Vec3(c.back().x(), c.back().y(), -c.back().z()));

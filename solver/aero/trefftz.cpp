@@ -34,14 +34,15 @@ Vec3 trefftz_velocity(const std::vector<Trailer>& trailers, const Vec3& U, const
 
 }  // namespace
 
-TrefftzLoads trefftz_loads(const std::vector<SailLattice>& sails, const std::vector<std::vector<double>>& te,
-                           const Vec3& U, double speed, double rho, bool mirror) {
+TrefftzLoads trefftz_loads(const std::vector<SurfaceLattice>& surfaces,
+                           const std::vector<std::vector<double>>& te, const Vec3& U, double speed,
+                           double rho, bool mirror) {
   // Trailing vortices from the shed points along U, strengths as the wake's streamwise
   // segments (Gamma_j - Gamma_{j-1}); the mirror image in the water plane z = 0 has the
   // opposite strength (U horizontal: the image line is again along U).
   std::vector<Trailer> T;
-  for (size_t s = 0; s < sails.size(); ++s) {
-    const auto& P = sails[s].shed_line;
+  for (size_t s = 0; s < surfaces.size(); ++s) {
+    const auto& P = surfaces[s].shed_line;
     for (size_t k = 0; k < P.size(); ++k) {
       const double g = (k + 1 < P.size() ? te[s][k] : 0.0) - (k > 0 ? te[s][k - 1] : 0.0);
       T.push_back({P[k], g});
@@ -53,10 +54,10 @@ TrefftzLoads trefftz_loads(const std::vector<SailLattice>& sails, const std::vec
       T.push_back({Vec3(T[k].point.x(), T[k].point.y(), -T[k].point.z()), -T[k].gamma});
   }
   TrefftzLoads out;
-  out.induced_drag_N.assign(sails.size(), 0.0);
-  out.lift_N.assign(sails.size(), 0.0);
-  for (size_t s = 0; s < sails.size(); ++s) {
-    const SailLattice& L = sails[s];
+  out.induced_drag_N.assign(surfaces.size(), 0.0);
+  out.lift_N.assign(surfaces.size(), 0.0);
+  for (size_t s = 0; s < surfaces.size(); ++s) {
+    const SurfaceLattice& L = surfaces[s];
     for (int j = 0; j < L.panels_j; ++j) {
       const Vec3 a = L.shed_line[size_t(j)], b = L.shed_line[size_t(j + 1)];
       Vec3 ds = b - a;

@@ -17,7 +17,7 @@ namespace telltale::aero {
 struct TrefftzLoads {
   std::vector<double> induced_drag_N, lift_N;
 };
-TrefftzLoads trefftz_loads(const std::vector<SailLattice>& sails,
+TrefftzLoads trefftz_loads(const std::vector<SurfaceLattice>& surfaces,
                            const std::vector<std::vector<double>>& te_strength, const Vec3& wind_dir_gff,
                            double speed_mps, double rho_kgm3, bool mirror);
 

@@ -52,7 +52,7 @@ std::vector<Vec3> Wake::flat_points() const {
   return p;
 }
 
-Wake start_wake(const SailLattice& sail, const std::vector<Vec3>& near_row) {
+Wake start_wake(const SurfaceLattice& sail, const std::vector<Vec3>& near_row) {
   Wake w;
   w.points_per_row = static_cast<int>(sail.shed_line.size());
   w.rows = {sail.shed_line, near_row};
@@ -62,17 +62,18 @@ Wake start_wake(const SailLattice& sail, const std::vector<Vec3>& near_row) {
   return w;
 }
 
-void set_wake_cores(const SailLattice& sail, Wake& w) {
+void set_wake_cores(const SurfaceLattice& sail, Wake& w) {
   w.strip_core_m = sail.shed_core_m;
   w.shed_segment_core_m.resize(size_t(sail.panels_j));
   for (int j = 0; j < sail.panels_j; ++j)
     w.shed_segment_core_m[size_t(j)] = sail.segment_core_m[size_t(sail.rings.span_segment(sail.panels_i, j))];
 }
 
-void SurfaceGuard::build(const std::vector<SailLattice>& sails, bool mirror_plane, double standoff_fraction) {
+void SurfaceGuard::build(const std::vector<SurfaceLattice>& surfaces, bool mirror_plane,
+                         double standoff_fraction) {
   panels.clear();
   mirror = mirror_plane;
-  for (const SailLattice& s : sails) {
+  for (const SurfaceLattice& s : surfaces) {
     const int ni = s.panels_i + 1;
     for (int j = 0; j < s.panels_j; ++j) {
       for (int i = 0; i < s.panels_i; ++i) {

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Free vortex wakes: shedding with the unsteady Kutta condition (paper eq. 2), force-free
-// convection (2nd-order Adams-Bashforth), non-penetration of the sails, truncation.
+// convection (2nd-order Adams-Bashforth), non-penetration of the surfaces, truncation.
 #pragma once
 #include <vector>
 
@@ -41,9 +41,9 @@ struct Wake {
 };
 
 /// A wake at the impulsive start: the shed line and the near-wake row, strength 0.
-Wake start_wake(const SailLattice& sail, const std::vector<Vec3>& near_row);
+Wake start_wake(const SurfaceLattice& sail, const std::vector<Vec3>& near_row);
 /// The cores the wake takes from its sail (after a geometry change too).
-void set_wake_cores(const SailLattice& sail, Wake& wake);
+void set_wake_cores(const SurfaceLattice& sail, Wake& wake);
 
 /// Surfaces the wake points must stay out of (the sail grids).
 struct SurfaceGuard {
@@ -56,7 +56,7 @@ struct SurfaceGuard {
   std::vector<Panel> panels;
   bool mirror = false;
 
-  void build(const std::vector<SailLattice>& sails, bool mirror_plane, double standoff_fraction);
+  void build(const std::vector<SurfaceLattice>& surfaces, bool mirror_plane, double standoff_fraction);
   /// Moves `to` back to the side of `from` if the path from -> to crossed a panel, and
   /// above Z = 0 with the mirror. Returns true if the point was moved.
   bool keep_outside(const Vec3& from, Vec3& to) const;

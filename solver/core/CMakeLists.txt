@@ -1,1 +1,1 @@
-telltale_solver_library(core SOURCES core.cpp)
+telltale_solver_library(core SOURCES core.cpp grid_parameters.cpp)

@@ -55,8 +55,8 @@ struct SailCase {
   geometry::SailPlan plan;
   int aero_chord_panels = 30;  ///< docs/theory.md §2: 30-40 equal chordwise panels
   int aero_span_panels = 10;
-  geometry::Spacing aero_chord_spacing = geometry::Spacing::kEqual;
-  geometry::Spacing aero_span_spacing = geometry::Spacing::kFullCosine;
+  Spacing aero_chord_spacing = Spacing::kEqual;
+  Spacing aero_span_spacing = Spacing::kFullCosine;
   structure::StructuresGridSpec structure_grid;  ///< batten heights filled from `battens`
   structure::MembraneSpec membrane;              ///< material, fibres (free-form), constraints, PR
   std::vector<FibreLayout> fibre_layouts;

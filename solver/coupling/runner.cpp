@@ -62,9 +62,22 @@ struct Runner::Impl {
 
   void build_aero() {
     flow = wind::make_onset_flow(c.wind);
-    std::vector<aero::LiftingSurface> surfaces;
-    for (const auto& s : sails) surfaces.push_back({s.name(), s.flying_aero()});
-    solver = std::make_unique<aero::UnsteadySolver>(std::move(surfaces), flow, c.aero);
+    aero::Configuration config;
+    for (auto& s : sails) s.set_component(config.add_lifting_surface(s.name(), s.flying_aero()));
+    solver = std::make_unique<aero::UnsteadySolver>(std::move(config), flow, c.aero);
+  }
+
+  // The flying grids of all sails to the solver, each to its component.
+  void set_aero_geometry() {
+    aero::Configuration next = solver->configuration();
+    for (const auto& s : sails) next.set_grid(s.component(), s.flying_aero());
+    solver->set_geometry(next);
+  }
+
+  const aero::SurfaceSnapshot& surface_of(const SailModel& s) const {
+    const aero::SurfaceSnapshot* a = last_aero->surface(s.component());
+    if (a == nullptr) throw CouplingError("sail '" + s.name() + "': no aero results for its component");
+    return *a;
   }
 
   double q_Pa() const {
@@ -106,22 +119,20 @@ struct Runner::Impl {
     r.step = step;
     last_aero = solver->step();
     r.total = last_aero->total;
-    r.sails = last_aero->sail_loads;
+    for (const auto& s : sails) r.sails.push_back(surface_of(s).loads);
     r.force_change_rel = last_aero->relative_force_change;
     const bool relax = relax_start > 0 && step >= relax_start;
     r.phase = relax ? Phase::kCoupled : Phase::kAero;
     if (relax) {
-      std::vector<StructuredGrid> grids;
       for (size_t k = 0; k < sails.size(); ++k) {
-        sails[k].load_from_aero(last_aero->sails[k], q_Pa());
+        sails[k].load_from_aero(surface_of(sails[k]), q_Pa());
         double move = 0.0;
         const structure::StepReport rep = sails[k].relax(c.coupling.damping, move);
         check_structure(rep, sails[k].name());
         r.structure_status = structure::to_string(rep.status);
         r.shape_change_m = std::max(r.shape_change_m, move);
-        grids.push_back(sails[k].flying_aero());
       }
-      solver->set_geometry(grids);  // influence matrix rebuilt, wake kept
+      set_aero_geometry();  // influence matrix rebuilt, wake kept
     }
     fill_structure_stats(r);
     update_convergence(r);
@@ -243,6 +254,7 @@ void Runner::apply_trim(const std::vector<SailTrim>& trims, const geometry::RigA
   m.c = std::move(next);
   try {
     m.build_sails();  // new moulds, membranes on them
+    for (size_t k = 0; k < m.sails.size(); ++k) m.sails[k].set_component(old[k].component());
     if (start == TrimStart::kCarryShape)
       for (size_t k = 0; k < m.sails.size(); ++k)
         m.sails[k].set_flying_shape(carry_deflection(
@@ -253,9 +265,7 @@ void Runner::apply_trim(const std::vector<SailTrim>& trims, const geometry::RigA
     throw;
   }
   if (m.solver) {
-    std::vector<StructuredGrid> grids;
-    for (const auto& s : m.sails) grids.push_back(s.flying_aero());
-    m.solver->set_geometry(grids);  // the wake is kept
+    m.set_aero_geometry();  // the wake is kept
     m.flow = wind::make_onset_flow(m.c.wind);
     m.solver->set_onset_flow(m.flow);
   }
@@ -278,6 +288,7 @@ Snapshot Runner::snapshot() const {
   for (const auto& sm : m.sails) {
     SailState st;
     st.name = sm.name();
+    st.component = sm.component();
     st.mould_aero = sm.mould_aero();
     st.flying_aero = sm.flying_aero();
     st.mould_structure = sm.structures_grid().grid;

@@ -29,20 +29,21 @@ std::string to_string(Phase p);  ///< "aero", "coupled", "structure"
 struct StepRecord {
   int step = 0;
   Phase phase = Phase::kAero;
-  aero::Loads total;  ///< rig loads, GFF (zero for structure-only)
-  std::vector<aero::Loads> sails;
-  double max_deflection_m = 0.0;  ///< largest |x - x_mould| over all structures nodes
-  double max_strain = 0.0;        ///< largest cord strain (eq. 10 eps)
-  double force_change_rel = 0.0;  ///< |F_n - F_{n-1}| / |F_n|
-  double shape_change_m = 0.0;    ///< largest node move in this step's structural update
-  std::string structure_status;   ///< structure::to_string of the update, empty if none
+  aero::Loads total;               ///< rig loads, GFF (zero for structure-only)
+  std::vector<aero::Loads> sails;  ///< per sail of the case, in its order
+  double max_deflection_m = 0.0;   ///< largest |x - x_mould| over all structures nodes
+  double max_strain = 0.0;         ///< largest cord strain (eq. 10 eps)
+  double force_change_rel = 0.0;   ///< |F_n - F_{n-1}| / |F_n|
+  double shape_change_m = 0.0;     ///< largest node move in this step's structural update
+  std::string structure_status;    ///< structure::to_string of the update, empty if none
 };
 
 /// Per-sail state for output and drawing.
 struct SailState {
   std::string name;
-  StructuredGrid mould_aero;   ///< aero grid on the (trimmed) mould
-  StructuredGrid flying_aero;  ///< aero grid on the current flying shape
+  aero::ComponentId component;  ///< its results in Snapshot::aero (invalid for structure-only)
+  StructuredGrid mould_aero;    ///< aero grid on the (trimmed) mould
+  StructuredGrid flying_aero;   ///< aero grid on the current flying shape
   StructuredGrid mould_structure;
   structure::Result structure;           ///< positions, cords (strain, tension), reactions
   std::vector<double> node_delta_cp;     ///< ΔCp moved to each structures node

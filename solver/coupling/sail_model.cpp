@@ -9,8 +9,7 @@
 namespace telltale::coupling {
 structure::MembraneSpec membrane_spec_on_grid(const SailCase& sail, const structure::StructuresGrid& g) {
   structure::MembraneSpec spec = sail.membrane;
-  spec.grid_u = g.u;
-  spec.grid_v = g.v;
+  spec.grid = g.params;
   for (const auto& l : sail.fibre_layouts) {
     auto f = expand_fibre_layout(l);
     spec.fibres.insert(spec.fibres.end(), f.begin(), f.end());
@@ -49,7 +48,7 @@ SailModel::SailModel(const SailCase& sail, const SailTrim& trim, const geometry:
   node_dcp_.assign(n, 0.0);
 }
 
-void SailModel::load_from_aero(const aero::SailSnapshot& a, double q_Pa) {
+void SailModel::load_from_aero(const aero::SurfaceSnapshot& a, double q_Pa) {
   const PanelToNodeTransfer t(a.panel_centre_gff_m, a.normal_gff, membrane_->current().points_gff_m);
   node_dcp_ = t.apply(a.delta_cp);
   for (size_t n = 0; n < node_dcp_.size(); ++n) {
@@ -66,7 +65,7 @@ void SailModel::load_prescribed(const PrescribedPressure& p) {
   for (int j = 0; j < sgrid_.grid.nj; ++j)
     for (int i = 0; i < ni; ++i)
       loads_.pressure_Pa[static_cast<size_t>(j * ni + i)] =
-          p.at(sgrid_.u[static_cast<size_t>(i)], sgrid_.v[static_cast<size_t>(j)]);
+          p.at(sgrid_.params.u[static_cast<size_t>(i)], sgrid_.params.v[static_cast<size_t>(j)]);
 }
 
 structure::StepReport SailModel::relax(double damping, double& max_move_m) {
@@ -103,8 +102,7 @@ double SailModel::max_deflection_m() const {
 }
 
 void SailModel::rebuild_flying_aero() {
-  flying_aero_ = interpolate_flying_aero_grid(mould_aero_, aero_params_.u, aero_params_.v, sgrid_.u, sgrid_.v,
-                                              displacement_gff_m());
+  flying_aero_ = interpolate_flying_aero_grid(mould_aero_, aero_params_, sgrid_.params, displacement_gff_m());
 }
 
 }  // namespace telltale::coupling

@@ -19,6 +19,9 @@ class SailModel {
   SailModel(const SailCase& sail, const SailTrim& trim, const geometry::RigAttitude& attitude);
 
   const std::string& name() const { return name_; }
+  /// This sail's component in the aero Configuration (invalid until the runner adds it).
+  aero::ComponentId component() const { return component_; }
+  void set_component(aero::ComponentId id) { component_ = id; }
   const StructuredGrid& mould_aero() const { return mould_aero_; }
   const StructuredGrid& flying_aero() const { return flying_aero_; }
   const structure::StructuresGrid& structures_grid() const { return sgrid_; }
@@ -30,7 +33,7 @@ class SailModel {
   /// p = q ΔCp along the +normal. Sign: ΔCp = Cp_L - Cp_W (aero/solver.h) and the +normal
   /// of both grids points to windward, so the net pressure p_W - p_L pushes the sail to
   /// leeward (-normal) by q (Cp_W - Cp_L) = -q ΔCp, i.e. +q ΔCp along +normal.
-  void load_from_aero(const aero::SailSnapshot& aero, double q_Pa);
+  void load_from_aero(const aero::SurfaceSnapshot& aero, double q_Pa);
   /// Structure-only: the prescribed pressure at each node's mould (u, v).
   void load_prescribed(const PrescribedPressure& pressure);
 
@@ -52,7 +55,8 @@ class SailModel {
   void rebuild_flying_aero();
 
   std::string name_;
-  geometry::GridParameters aero_params_;
+  aero::ComponentId component_;
+  GridParameters aero_params_;
   StructuredGrid mould_aero_, flying_aero_;
   structure::StructuresGrid sgrid_;
   std::unique_ptr<structure::Membrane> membrane_;

@@ -119,9 +119,9 @@ std::vector<double> natural_cubic_spline(const std::vector<double>& x, const std
   return out;
 }
 
-StructuredGrid interpolate_flying_aero_grid(const StructuredGrid& mould_aero, const std::vector<double>& au,
-                                            const std::vector<double>& av, const std::vector<double>& su,
-                                            const std::vector<double>& sv, const std::vector<Vec3>& disp) {
+StructuredGrid interpolate_flying_aero_grid(const StructuredGrid& mould_aero, const GridParameters& aero,
+                                            const GridParameters& structure, const std::vector<Vec3>& disp) {
+  const std::vector<double>&au = aero.u, &av = aero.v, &su = structure.u, &sv = structure.v;
   const int sni = static_cast<int>(su.size()), snj = static_cast<int>(sv.size());
   if (static_cast<int>(au.size()) != mould_aero.ni || static_cast<int>(av.size()) != mould_aero.nj ||
       static_cast<size_t>(sni * snj) != disp.size())

@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/grid_parameters.h"
 #include "core/types.h"
 
 namespace telltale::coupling {
@@ -38,12 +39,10 @@ class PanelToNodeTransfer {
 /// Rebuilds the aero grid on the flying shape: aero vertex (u_a, v_a) of the mould moves by
 /// the structures displacement field interpolated at (u_a, v_a) with a natural cubic spline
 /// in u then in v (C2, so the flying camber line has no kinks at structures nodes, which
-/// would show up as ΔCp spikes). x_aero = S(u_a, v_a) + D(u_a, v_a).
-StructuredGrid interpolate_flying_aero_grid(const StructuredGrid& mould_aero,
-                                            const std::vector<double>& aero_u,
-                                            const std::vector<double>& aero_v,
-                                            const std::vector<double>& struct_u,
-                                            const std::vector<double>& struct_v,
+/// would show up as ΔCp spikes). x_aero = S(u_a, v_a) + D(u_a, v_a). `aero` are the (u, v)
+/// of the aero grid's columns and rows, `structure` those of the structures grid.
+StructuredGrid interpolate_flying_aero_grid(const StructuredGrid& mould_aero, const GridParameters& aero,
+                                            const GridParameters& structure,
                                             const std::vector<Vec3>& struct_displacement_gff_m);
 
 /// Natural cubic spline through (x_k, y_k), x strictly increasing, evaluated at xs.

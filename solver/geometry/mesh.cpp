@@ -4,7 +4,6 @@
 #include <cmath>
 #include <string>
 
-#include "core/constants.h"
 #include "core/validation.h"
 
 namespace telltale::geometry {
@@ -18,30 +17,6 @@ void check_count(Validator& v, const std::string& field, int n) {
 }
 
 }  // namespace
-
-std::vector<double> spacing_values(int n, Spacing spacing) {
-  Validator val;
-  check_count(val, "n_panels", n);
-  val.throw_if_any();
-  std::vector<double> t(static_cast<size_t>(n) + 1);
-  for (int k = 0; k <= n; ++k) {
-    const double s = static_cast<double>(k) / n;
-    switch (spacing) {
-      case Spacing::kEqual:
-        t[k] = s;
-        break;
-      case Spacing::kFullCosine:
-        t[k] = 0.5 * (1.0 - std::cos(constants::kPi * s));
-        break;
-      case Spacing::kHalfCosine:
-        t[k] = 1.0 - std::cos(0.5 * constants::kPi * s);
-        break;
-    }
-  }
-  t.front() = 0.0;  // exact ends whatever the round-off of cos
-  t.back() = 1.0;
-  return t;
-}
 
 GridParameters mesh_parameters(int n_chord_panels, int n_span_panels, Spacing chord, Spacing span) {
   Validator val;

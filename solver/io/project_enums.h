@@ -49,9 +49,8 @@ inline const EnumNames<geometry::CamberFamily> kCamberFamily{
     {geometry::CamberFamily::kNacaA08, "naca_a08"},
     {geometry::CamberFamily::kCircularArc, "circular_arc"},
     {geometry::CamberFamily::kParabolic, "parabolic"}};
-inline const EnumNames<geometry::Spacing> kSpacing{{geometry::Spacing::kEqual, "equal"},
-                                                   {geometry::Spacing::kFullCosine, "full_cosine"},
-                                                   {geometry::Spacing::kHalfCosine, "half_cosine"}};
+inline const EnumNames<Spacing> kSpacing{
+    {Spacing::kEqual, "equal"}, {Spacing::kFullCosine, "full_cosine"}, {Spacing::kHalfCosine, "half_cosine"}};
 inline const EnumNames<structure::SailEdge> kSailEdge{{structure::SailEdge::kLuff, "luff"},
                                                       {structure::SailEdge::kLeech, "leech"},
                                                       {structure::SailEdge::kFoot, "foot"},

@@ -16,7 +16,7 @@ void sails_piece(const coupling::Snapshot& s, PolyData& d) {
     for (size_t p = 0; p < st.flying_aero.points_gff_m.size(); ++p)
       defl.values.push_back((st.flying_aero.points_gff_m[p] - st.mould_aero.points_gff_m[p]).norm());
     const size_t panels = static_cast<size_t>(st.flying_aero.panel_count());
-    const aero::SailSnapshot* a = s.aero && k < s.aero->sails.size() ? &s.aero->sails[k] : nullptr;
+    const aero::SurfaceSnapshot* a = s.aero ? s.aero->surface(st.component) : nullptr;
     for (size_t p = 0; p < panels; ++p) {
       cpw.values.push_back(a ? a->cp_windward.at(p) : 0.0);
       cpl.values.push_back(a ? a->cp_leeward.at(p) : 0.0);

@@ -87,21 +87,21 @@ double distribute_piece(const StructuredGrid& g, int i, int j, double s, double 
 }
 
 // Local cell coordinates of a (u,v) point in cell (i,j).
-Vec2 local_coords(const MouldParams& mp, int i, int j, const Vec2& uv) {
+Vec2 local_coords(const GridParameters& mp, int i, int j, const Vec2& uv) {
   return {(uv.x() - mp.u[static_cast<size_t>(i)]) /
               (mp.u[static_cast<size_t>(i + 1)] - mp.u[static_cast<size_t>(i)]),
           (uv.y() - mp.v[static_cast<size_t>(j)]) /
               (mp.v[static_cast<size_t>(j + 1)] - mp.v[static_cast<size_t>(j)])};
 }
 
-Vec3 mould_point(const MouldParams& mp, const Vec2& uv, int i, int j) {
+Vec3 mould_point(const StructuredGrid& mould, const GridParameters& mp, const Vec2& uv, int i, int j) {
   const Vec2 sr = local_coords(mp, i, j, uv);
-  return cell_of(*mp.mould, i, j).at(sr.x(), sr.y());
+  return cell_of(mould, i, j).at(sr.x(), sr.y());
 }
 
 // One straight (u,v) segment: cut at every grid line it crosses, distribute each piece.
-std::pair<double, double> map_segment(const MouldParams& mp, const Vec2& a, const Vec2& b, double ae_N,
-                                      std::vector<Cord>& cords) {
+std::pair<double, double> map_segment(const StructuredGrid& mould, const GridParameters& mp, const Vec2& a,
+                                      const Vec2& b, double ae_N, std::vector<Cord>& cords) {
   std::vector<double> ts = {0.0, 1.0};
   auto cuts = [&](const std::vector<double>& knots, double x0, double x1) {
     if (x0 == x1) return;
@@ -118,18 +118,18 @@ std::pair<double, double> map_segment(const MouldParams& mp, const Vec2& a, cons
     if (ts[k + 1] - ts[k] < 1e-12) continue;
     const Vec2 q0 = a + ts[k] * (b - a), q1 = a + ts[k + 1] * (b - a), qm = 0.5 * (q0 + q1);
     const int i = interval_of(mp.u, qm.x()), j = interval_of(mp.v, qm.y());
-    const Vec3 d = mould_point(mp, q1, i, j) - mould_point(mp, q0, i, j);
+    const Vec3 d = mould_point(mould, mp, q1, i, j) - mould_point(mould, mp, q0, i, j);
     const Vec2 sr = local_coords(mp, i, j, qm);
     fibre_len += d.norm();
-    given += distribute_piece(*mp.mould, i, j, sr.x(), sr.y(), d, ae_N, cords);
+    given += distribute_piece(mould, i, j, sr.x(), sr.y(), d, ae_N, cords);
   }
   return {ae_N * fibre_len, given};
 }
 
-bool fibre_to_uv(const MouldParams& mp, const Fibre& f, size_t index, std::vector<Vec2>& uv,
-                 Validator& problems) {
+bool fibre_to_uv(const StructuredGrid& mould, const GridParameters& mp, const Fibre& f, size_t index,
+                 std::vector<Vec2>& uv, Validator& problems) {
   const double tol = 1e-9;
-  const StructuredGrid& g = *mp.mould;
+  const StructuredGrid& g = mould;
   const double size = (g.points_gff_m.front() - g.points_gff_m.back()).norm();
   if (!f.points_uv.empty()) {
     uv = f.points_uv;
@@ -137,7 +137,7 @@ bool fibre_to_uv(const MouldParams& mp, const Fibre& f, size_t index, std::vecto
     uv.clear();
     for (size_t k = 0; k < f.points_gff_m.size(); ++k) {
       Vec2 q;
-      const double dist = project_to_mould(mp, f.points_gff_m[k], q);
+      const double dist = project_to_mould(mould, mp, f.points_gff_m[k], q);
       // A point further from the mould than 1% of its size is not "on the sail".
       if (!(dist <= 0.01 * size)) {
         std::ostringstream os;
@@ -165,8 +165,8 @@ bool fibre_to_uv(const MouldParams& mp, const Fibre& f, size_t index, std::vecto
 
 }  // namespace
 
-double project_to_mould(const MouldParams& mp, const Vec3& p, Vec2& uv) {
-  const StructuredGrid& g = *mp.mould;
+double project_to_mould(const StructuredGrid& mould, const GridParameters& mp, const Vec3& p, Vec2& uv) {
+  const StructuredGrid& g = mould;
   double best = std::numeric_limits<double>::infinity();
   for (int j = 0; j + 1 < g.nj; ++j) {
     for (int i = 0; i + 1 < g.ni; ++i) {
@@ -196,8 +196,9 @@ double project_to_mould(const MouldParams& mp, const Vec3& p, Vec2& uv) {
   return best;
 }
 
-FibreMappingTotals map_fibres(const MouldParams& mp, const std::vector<Fibre>& fibres,
-                              std::vector<Cord>& cords, Validator& problems) {
+FibreMappingTotals map_fibres(const StructuredGrid& mould, const GridParameters& mp,
+                              const std::vector<Fibre>& fibres, std::vector<Cord>& cords,
+                              Validator& problems) {
   FibreMappingTotals tot;
   for (size_t f = 0; f < fibres.size(); ++f) {
     const Fibre& fib = fibres[f];
@@ -208,10 +209,10 @@ FibreMappingTotals map_fibres(const MouldParams& mp, const std::vector<Fibre>& f
                      name + " has " + std::to_string(npts) + " points, violated constraint: points >= 2");
     if (!(fib.strength_N > 0.0) || npts < 2) continue;
     std::vector<Vec2> uv;
-    if (!fibre_to_uv(mp, fib, f, uv, problems)) continue;
+    if (!fibre_to_uv(mould, mp, fib, f, uv, problems)) continue;
     for (size_t k = 0; k + 1 < uv.size(); ++k) {
       const Vec2 a = uv[k].cwiseMax(0.0).cwiseMin(1.0), b = uv[k + 1].cwiseMax(0.0).cwiseMin(1.0);
-      const auto [fl, given] = map_segment(mp, a, b, fib.strength_N, cords);
+      const auto [fl, given] = map_segment(mould, mp, a, b, fib.strength_N, cords);
       tot.fibre_strength_length_Nm += fl;
       tot.cord_strength_length_Nm += given;
     }

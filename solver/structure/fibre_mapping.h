@@ -9,6 +9,7 @@
 #pragma once
 #include <vector>
 
+#include "core/grid_parameters.h"
 #include "core/validation.h"
 #include "structure/network.h"
 
@@ -19,20 +20,16 @@ struct FibreMappingTotals {
   double cord_strength_length_Nm = 0.0;   ///< sum over cords of added AE_c x L_c
 };
 
-/// Mould grid with the parameters of its rows and columns (for (u,v) fibres).
-struct MouldParams {
-  const StructuredGrid* mould = nullptr;
-  std::vector<double> u;  ///< size ni, increasing 0..1
-  std::vector<double> v;  ///< size nj, increasing 0..1
-};
-
-/// Projects a GFF point onto the mould (closest point on the bilinear cells). Returns the
-/// distance [m]; `uv` receives the mould parameters.
-double project_to_mould(const MouldParams& mp, const Vec3& p_gff_m, Vec2& uv);
+/// Projects a GFF point onto the mould grid (closest point on the bilinear cells), whose
+/// columns and rows lie at `params` (sizes ni, nj). Returns the distance [m]; `uv` receives
+/// the mould parameters.
+double project_to_mould(const StructuredGrid& mould, const GridParameters& params, const Vec3& p_gff_m,
+                        Vec2& uv);
 
 /// Adds every fibre's strength to `cords`. Problems (fibre off the sail, non-positive strength,
 /// fewer than two points) go to `problems`; such fibres are skipped.
-FibreMappingTotals map_fibres(const MouldParams& mp, const std::vector<Fibre>& fibres,
-                              std::vector<Cord>& cords, Validator& problems);
+FibreMappingTotals map_fibres(const StructuredGrid& mould, const GridParameters& params,
+                              const std::vector<Fibre>& fibres, std::vector<Cord>& cords,
+                              Validator& problems);
 
 }  // namespace telltale::structure

@@ -15,6 +15,7 @@
 
 #include "core/cancel.h"
 #include "core/constants.h"
+#include "core/grid_parameters.h"
 #include "core/types.h"
 #include "core/validation.h"
 
@@ -125,11 +126,12 @@ struct MembraneSpec {
   /// Scale that shape (one-mode Ritz balance of load and cord work, amplitude >= the value
   /// above) before the first Newton update: a good start for large deflections (validation A2).
   bool fit_initial_amplitude = true;
-  /// Mould parameters of the grid rows/columns (size ni / nj, increasing from 0 to 1). Empty:
-  /// uniform. structures_grid.h fills them.
-  std::vector<double> grid_u;
-  std::vector<double> grid_v;
+  /// Mould parameters of the grid columns / rows (size ni / nj, increasing from 0 to 1).
+  /// Empty u or v: equally spaced. structures_grid.h fills them.
+  GridParameters grid;
 
+  /// `grid` on `mould`, an empty u or v replaced by equal spacing.
+  GridParameters grid_on(const StructuredGrid& mould) const;
   /// All problems with this spec on `mould` (field, value, limit), empty if fine.
   Validator validate(const StructuredGrid& mould) const;
 };

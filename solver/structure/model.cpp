@@ -5,24 +5,14 @@
 #include <algorithm>
 
 namespace telltale::structure {
-namespace {
-
-std::vector<double> uniform_params(int n) {
-  std::vector<double> p(static_cast<size_t>(n));
-  for (int k = 0; k < n; ++k) p[static_cast<size_t>(k)] = static_cast<double>(k) / (n - 1);
-  return p;
-}
-
-}  // namespace
 
 Model::Model(const StructuredGrid& mould_in, const MembraneSpec& spec_in) : mould(mould_in), spec(spec_in) {
   spec.validate(mould).throw_if_any();
-  params = {&mould, spec.grid_u.empty() ? uniform_params(mould.ni) : spec.grid_u,
-            spec.grid_v.empty() ? uniform_params(mould.nj) : spec.grid_v};
+  params = spec.grid_on(mould);
   cords = build_cords(mould, spec.material);
   add_edge_reinforcements(mould, spec.edge_reinforcements, cords);
   Validator fibre_problems;
-  fibre_totals = map_fibres(params, spec.fibres, cords, fibre_problems);
+  fibre_totals = map_fibres(mould, params, spec.fibres, cords, fibre_problems);
   fibre_problems.throw_if_any();
   for (const auto& c : cords) max_strength_N = std::max(max_strength_N, c.strength_N);
   Eigen::AlignedBox3d box;

@@ -45,7 +45,7 @@ class Model {
 
   StructuredGrid mould;
   MembraneSpec spec;
-  MouldParams params;
+  GridParameters params;  ///< mould (u, v) of the grid columns and rows
   std::vector<Cord> cords;
   FibreMappingTotals fibre_totals;
   std::vector<int> free_index;  ///< node -> index among free nodes, -1 if fixed

@@ -100,6 +100,13 @@ void check_battens(Validator& v, const std::vector<Batten>& battens, const Struc
 
 }  // namespace
 
+GridParameters MembraneSpec::grid_on(const StructuredGrid& mould) const {
+  GridParameters p = grid;
+  if (p.u.empty()) p.u = spacing_values(mould.ni - 1, Spacing::kEqual);
+  if (p.v.empty()) p.v = spacing_values(mould.nj - 1, Spacing::kEqual);
+  return p;
+}
+
 Validator MembraneSpec::validate(const StructuredGrid& mould) const {
   Validator v;
   check_mould(v, mould);
@@ -113,19 +120,14 @@ Validator MembraneSpec::validate(const StructuredGrid& mould) const {
   non_negative(v, "areal_mass_kg_m2", areal_mass_kg_m2, " kg/m^2");
   v.require(gravity_gff_ms2.allFinite(), "gravity_gff_ms2 is not finite");
   non_negative(v, "initial_normal_displacement_m", initial_normal_displacement_m, " m");
-  check_params(v, "grid_u", grid_u, mould.ni);
-  check_params(v, "grid_v", grid_v, mould.nj);
+  check_params(v, "grid.u", grid.u, mould.ni);
+  check_params(v, "grid.v", grid.v, mould.nj);
   check_constraints(v, constraints, mould);
   check_battens(v, battens, mould);
   if (!v.ok()) return v;
   // Fibres and the total strength need the cord network.
   std::vector<Cord> cords = build_cords(mould, material);
-  MouldParams mp{&mould, grid_u, grid_v};
-  if (mp.u.empty())
-    for (int i = 0; i < mould.ni; ++i) mp.u.push_back(static_cast<double>(i) / (mould.ni - 1));
-  if (mp.v.empty())
-    for (int j = 0; j < mould.nj; ++j) mp.v.push_back(static_cast<double>(j) / (mould.nj - 1));
-  map_fibres(mp, fibres, cords, v);
+  map_fibres(mould, grid_on(mould), fibres, cords, v);
   double total = 0.0;
   for (const auto& c : cords) total += c.strength_N;
   v.require(total > 0.0, "material and fibres give a total cord strength of 0 N, violated constraint: > 0 N");

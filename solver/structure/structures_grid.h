@@ -6,6 +6,7 @@
 #include <functional>
 #include <vector>
 
+#include "core/grid_parameters.h"
 #include "core/types.h"
 #include "core/validation.h"
 
@@ -24,13 +25,12 @@ struct StructuresGridSpec {
 
 struct StructuresGrid {
   StructuredGrid grid;
-  std::vector<double> u;         ///< parameter of each column i (size ni)
-  std::vector<double> v;         ///< parameter of each row j (size nj)
+  GridParameters params;         ///< mould (u, v) of each column i and row j
   std::vector<int> batten_rows;  ///< row j of each batten height
 };
 
-/// Builds the grid: u equally spaced; v in regions [0, b1], [b1, b2], ..., [bk, 1], each region
-/// getting intervals in proportion to its height (at least one) and equally spaced inside.
+/// Builds the grid: u equally spaced; v aligned on the battens (batten_aligned_values: regions
+/// [0, b1], [b1, b2], ..., [bk, 1], intervals in proportion to their heights).
 /// Throws ValidationError on a bad spec or a non-finite surface point.
 StructuresGrid build_structures_grid(const MouldSurfaceFn& surface, const StructuresGridSpec& spec);
 

@@ -20,9 +20,9 @@ struct History {
   RunSummary summary;
 };
 
-History run_all(std::vector<LiftingSurface> sails, const wind::OnsetFlow& flow, Options o) {
+History run_all(Configuration config, const wind::OnsetFlow& flow, Options o) {
   o.force_tolerance = 1e-12;  // run every step
-  UnsteadySolver s(std::move(sails), flow, o);
+  UnsteadySolver s(std::move(config), flow, o);
   History h;
   h.summary = s.run([&](const StepResult& r) {
     h.steps.push_back(r);
@@ -59,7 +59,7 @@ TEST(PaperTest2, RigidSailConvergesWithinTenSteps) {
   const wind::UniformApparentWind flow(25.0, 10.0);  // validation A3: beta 25 deg, 10 m/s
   Options o;
   o.max_steps = 40;  // the paper's aero-only steps before relaxation
-  const History h = run_all({{"main", grid}}, flow, o);
+  const History h = run_all(test::surfaces({{"main", grid}}), flow, o);
   ASSERT_EQ(h.summary.termination, TerminationType::kStepLimit) << h.summary.message;
   const int settled = settled_step(h, 0.01);
   const StepResult& last = h.steps.back();
@@ -82,8 +82,10 @@ TEST(TwoSails, JibWakePassesTheMainWithoutBlowingUp) {
   Options o;
   o.max_steps = 80;
   o.wake_row_chords = 0.5;  // finer rows: the jib wake is resolved along the main
-  const History h =
-      run_all({{"jib", test::overlapping_jib_grid()}, {"main", test::paper_test2_grid()}}, flow, o);
+  Configuration rig;
+  const ComponentId jib = rig.add_lifting_surface("jib", test::overlapping_jib_grid());
+  const ComponentId main = rig.add_lifting_surface("main", test::paper_test2_grid());
+  const History h = run_all(rig, flow, o);
   ASSERT_EQ(h.summary.termination, TerminationType::kStepLimit) << h.summary.message;
   double vmax = 0.0;
   for (const StepResult& r : h.steps) {
@@ -91,15 +93,15 @@ TEST(TwoSails, JibWakePassesTheMainWithoutBlowingUp) {
     vmax = std::max(vmax, r.max_wake_speed_mps);
   }
   // The jib's wake has reached past the main's leech (x > 3.5 m at the foot of the main).
-  const WakeSnapshot& jw = h.steps.back().wakes[0];
+  const WakeSnapshot& jw = *h.steps.back().wake(jib);
   double x_far = -1e9;
   for (const Vec3& p : jw.points_gff_m) {
     ASSERT_TRUE(p.allFinite());
     ASSERT_GE(p.z(), 0.0) << "mirror: wake above the water";
     x_far = std::max(x_far, p.x());
   }
-  const Loads& j = h.steps.back().sail_loads[0];
-  const Loads& m = h.steps.back().sail_loads[1];
+  const Loads& j = h.steps.back().surface(jib)->loads;
+  const Loads& m = h.steps.back().surface(main)->loads;
   std::printf(
       "two sails, step 80: jib CL %.3f, main CL %.3f, total thrust %.0f N side %.0f N, max wake speed "
       "%.1f m/s (V_A 10), jib wake reaches x = %.1f m\n",
@@ -120,7 +122,7 @@ double elliptic_cl_alpha(double ar, int nc, int ns, double* e, double* e_trefftz
   o.max_steps = 30;
   o.wake_row_chords = 2.0;        // 60 mean chords: the starting vortex is > 7 spans away
   o.freeze_wake_after_steps = 0;  // planar wake: lifting-surface theory's assumption
-  const History h = run_all({{"wing", test::elliptic_half_wing(nc, ns, ar, 4.0)}}, flow, o);
+  const History h = run_all(test::surfaces({{"wing", test::elliptic_half_wing(nc, ns, ar, 4.0)}}), flow, o);
   const Loads& l = h.steps.back().total;
   *e = l.CL * l.CL / (M_PI * ar * l.CD);
   *e_trefftz = l.CL_trefftz * l.CL_trefftz / (M_PI * ar * l.CDi_trefftz);  // one consistent pair
@@ -200,8 +202,9 @@ TEST(StripConsistency, HighAspectRatioRootStripApproachesTheStrip) {
   o.max_steps = 40;
   o.wake_row_chords = 4.0;
   o.freeze_wake_after_steps = 0;
-  const History h = run_all({{"wing", test::rectangular_wing(20, 24, 1.0, 20.0, 5.0, 0.0, 0.1)}}, flow, o);
-  const SailSnapshot& s = h.steps.back().sails[0];
+  const History h =
+      run_all(test::surfaces({{"wing", test::rectangular_wing(20, 24, 1.0, 20.0, 5.0, 0.0, 0.1)}}), flow, o);
+  const SurfaceSnapshot& s = h.steps.back().surfaces[0];
   const double width = (s.panel_centre_gff_m[size_t(s.panels_i)].z() - s.panel_centre_gff_m[0].z());
   (void)width;
   const Strip2dResult strip =

@@ -32,7 +32,8 @@ TEST(MirrorB3, FootOnThePlaneEqualsTheDoubledWing) {
   const StructuredGrid half = test::rectangular_wing(8, 6, 1.0, 2.0, 6.0, 0.0, 0.05);
   Options with, without;
   without.mirror = false;
-  UnsteadySolver m({{"sail", half}}, kWind, with), w({{"wing", doubled(half)}}, kWind, without);
+  UnsteadySolver m(test::surfaces({{"sail", half}}), kWind, with),
+      w(test::surfaces({{"wing", doubled(half)}}), kWind, without);
   ASSERT_NEAR(m.time_step_s(), w.time_step_s(), 1e-15);  // same mean chord and V_R
   for (int k = 0; k < 12; ++k) {
     const StepResult a = m.step(), b = w.step();
@@ -43,8 +44,8 @@ TEST(MirrorB3, FootOnThePlaneEqualsTheDoubledWing) {
     if (k == 11) {
       std::printf("B3 step 12: mirror CL %.8f CD %.8f, doubled wing CL %.8f CD %.8f\n", a.total.CL,
                   a.total.CD, b.total.CL, b.total.CD);
-      const auto& sa = a.sails[0].strip_force_gff_N;
-      const auto& sb = b.sails[0].strip_force_gff_N;
+      const auto& sa = a.surfaces[0].strip_force_gff_N;
+      const auto& sb = b.surfaces[0].strip_force_gff_N;
       for (size_t j = 0; j < sa.size(); ++j)  // span loading of the upper half of the doubled wing
         EXPECT_NEAR(sa[j].y(), sb[j + sa.size()].y(), 1e-6 * std::abs(sb[j + sa.size()].y()))
             << "strip " << j;
@@ -56,7 +57,8 @@ double steady_CL(bool mirror, double gap_m) {
   Options o;
   o.mirror = mirror;
   o.max_steps = 30;
-  UnsteadySolver s({{"sail", test::rectangular_wing(8, 6, 1.0, 2.0, 6.0, gap_m, 0.05)}}, kWind, o);
+  UnsteadySolver s(test::surfaces({{"sail", test::rectangular_wing(8, 6, 1.0, 2.0, 6.0, gap_m, 0.05)}}),
+                   kWind, o);
   return s.run().last->total.CL;
 }
 
@@ -75,7 +77,7 @@ std::vector<double> lift_history(double row_chords, int steps) {
   o.max_steps = steps;
   o.force_tolerance = 1e-12;  // run all steps
   const wind::UniformApparentWind wind(25.0, 10.0);
-  UnsteadySolver s({{"main", test::paper_test2_grid(16, 6)}}, wind, o);
+  UnsteadySolver s(test::surfaces({{"main", test::paper_test2_grid(16, 6)}}), wind, o);
   std::vector<double> cl;
   s.run([&](const StepResult& r) {
     cl.push_back(r.total.CL);

@@ -26,6 +26,13 @@ StructuredGrid small_sail(double theta_deg = 0.0) {
 
 const wind::UniformApparentWind kWind(10.0, 8.0);  // beta 10 deg: 10 deg incidence
 
+// The solver's configuration with the one surface's grid replaced.
+Configuration regridded(const UnsteadySolver& s, StructuredGrid grid) {
+  Configuration c = s.configuration();
+  c.set_grid(c.components()[0].id, std::move(grid));
+  return c;
+}
+
 std::string validation_message(const std::function<void()>& f) {
   try {
     f();
@@ -46,7 +53,7 @@ TEST(AeroApi, OptionsNameFieldValueAndLimit) {
   EXPECT_NE(m.find("aero.max_wake_rows = 0"), std::string::npos) << m;
   EXPECT_TRUE(Options{}.validate().ok()) << Options{}.validate().message();
   EXPECT_NE(validation_message([&] {
-              UnsteadySolver({{"s", small_sail()}}, kWind, o);
+              UnsteadySolver(test::surfaces({{"s", small_sail()}}), kWind, o);
             }).find("wake_row_chords"),
             std::string::npos);
 }
@@ -54,26 +61,38 @@ TEST(AeroApi, OptionsNameFieldValueAndLimit) {
 TEST(AeroApi, BadGridsAndPanelValuesAreRejectedWithTheirField) {
   StructuredGrid thin(1, 5);
   EXPECT_NE(validation_message([&] {
-              UnsteadySolver({{"jib", thin}}, kWind, Options{});
+              UnsteadySolver(test::surfaces({{"jib", thin}}), kWind, Options{});
             }).find("(jib).grid: ni = 1"),
             std::string::npos);
   StructuredGrid bad = small_sail();
   bad.at(3, 2).x() = std::numeric_limits<double>::quiet_NaN();
   EXPECT_NE(validation_message([&] {
-              UnsteadySolver({{"main", bad}}, kWind, Options{});
+              UnsteadySolver(test::surfaces({{"main", bad}}), kWind, Options{});
             }).find("is not finite"),
             std::string::npos);
-  UnsteadySolver s({{"main", small_sail()}}, kWind, Options{});
+  UnsteadySolver s(test::surfaces({{"main", small_sail()}}), kWind, Options{});
+  EXPECT_NE(
+      validation_message([&] {
+        s.set_geometry(regridded(s, StructuredGrid(5, 5)));
+      }).find("aero.set_geometry: aero.components[0] (main): ni x nj = 5 x 5, violated constraint: == 9 x 7"),
+      std::string::npos);
   EXPECT_NE(validation_message([&] {
-              s.set_geometry({StructuredGrid(5, 5)});
-            }).find("violated constraint: == 9 x 7"),
+              s.set_geometry(test::surfaces({{"main", small_sail()}, {"jib", small_sail()}}));
+            }).find("components = 2, violated constraint: == component count 1"),
             std::string::npos);
+  const ComponentId main = s.configuration().components()[0].id;
   EXPECT_NE(validation_message([&] {
-              s.set_transpiration(0, std::vector<double>(3, 0.0));
+              s.set_transpiration(main, std::vector<double>(3, 0.0));
             }).find("== panel count 48"),
             std::string::npos);
   EXPECT_NE(
-      validation_message([&] { s.set_source_strength(2, {}); }).find("aero.set_source_strength.sail = 2"),
+      validation_message([&] {
+        s.set_source_strength(ComponentId(2), {});
+      }).find("aero.set_source_strength: component id = 2, violated constraint: 0 <= id < component count 1"),
+      std::string::npos);
+  Configuration c = s.configuration();
+  EXPECT_NE(
+      validation_message([&] { c.set_grid(ComponentId(), small_sail()); }).find("aero.component id = -1"),
       std::string::npos);
 }
 
@@ -82,13 +101,13 @@ TEST(AeroApi, TerminationReasons) {
   o.max_steps = 40;
   o.force_tolerance = 1e-3;
   {
-    UnsteadySolver s({{"main", small_sail()}}, kWind, o);
+    UnsteadySolver s(test::surfaces({{"main", small_sail()}}), kWind, o);
     const RunSummary r = s.run();
     EXPECT_EQ(r.termination, TerminationType::kConverged) << r.message;
     EXPECT_LT(r.last->relative_force_change, 1e-3);
   }
   {
-    UnsteadySolver s({{"main", small_sail()}}, kWind, o);
+    UnsteadySolver s(test::surfaces({{"main", small_sail()}}), kWind, o);
     CancellationToken token;
     token.request_cancel();
     const RunSummary r = s.run({}, token);
@@ -96,7 +115,7 @@ TEST(AeroApi, TerminationReasons) {
     EXPECT_EQ(r.steps, 0);
   }
   {
-    UnsteadySolver s({{"main", small_sail()}}, kWind, o);
+    UnsteadySolver s(test::surfaces({{"main", small_sail()}}), kWind, o);
     const RunSummary r = s.run(
         [](const StepResult& x) { return x.step == 3 ? CallbackResult::kAbort : CallbackResult::kContinue; });
     EXPECT_EQ(r.termination, TerminationType::kAborted);
@@ -105,7 +124,7 @@ TEST(AeroApi, TerminationReasons) {
   {
     Options d = o;
     d.reference_speed_mps = 0.1;  // wake moves at ~8 m/s = 80 V_R > divergence limit 50 V_R
-    UnsteadySolver s({{"main", small_sail()}}, kWind, d);
+    UnsteadySolver s(test::surfaces({{"main", small_sail()}}), kWind, d);
     const RunSummary r = s.run();
     EXPECT_EQ(r.termination, TerminationType::kDiverged);
     EXPECT_EQ(r.diverged_quantity, "wake_speed_mps");
@@ -124,12 +143,12 @@ class NanWind final : public wind::OnsetFlow {
 TEST(AeroApi, NonFiniteOnsetIsReportedNotPropagated) {
   NanWind nan;
   EXPECT_NE(validation_message([&] {
-              UnsteadySolver({{"main", small_sail()}}, nan, Options{});
+              UnsteadySolver(test::surfaces({{"main", small_sail()}}), nan, Options{});
             }).find("reference speed"),
             std::string::npos);
   Options o;
   o.reference_speed_mps = 10.0;
-  UnsteadySolver s({{"main", small_sail()}}, nan, o);
+  UnsteadySolver s(test::surfaces({{"main", small_sail()}}), nan, o);
   const RunSummary r = s.run();
   EXPECT_EQ(r.termination, TerminationType::kDiverged);
   EXPECT_EQ(r.diverged_quantity, "ring_strength_m2ps");
@@ -139,7 +158,8 @@ TEST(AeroApi, SetGeometryKeepsTheWakeAndGmresMatchesLu) {
   Options direct, gmres;
   direct.linear_solver = LinearSolverPolicy::kDirectOnly;
   gmres.linear_solver = LinearSolverPolicy::kGmresOnly;
-  UnsteadySolver a({{"main", small_sail()}}, kWind, direct), b({{"main", small_sail()}}, kWind, gmres);
+  UnsteadySolver a(test::surfaces({{"main", small_sail()}}), kWind, direct),
+      b(test::surfaces({{"main", small_sail()}}), kWind, gmres);
   for (int k = 0; k < 8; ++k) {
     a.step();
     b.step();
@@ -147,8 +167,8 @@ TEST(AeroApi, SetGeometryKeepsTheWakeAndGmresMatchesLu) {
   const StepResult before = a.step();  // step 9
   const int rows_before = before.wakes[0].rows;
   b.step();
-  a.set_geometry({small_sail(1.0)});  // sheeted out by 1 deg
-  b.set_geometry({small_sail(1.0)});
+  a.set_geometry(regridded(a, small_sail(1.0)));  // sheeted out by 1 deg
+  b.set_geometry(regridded(b, small_sail(1.0)));
   const StepResult ra = a.step(), rb = b.step();
   EXPECT_EQ(ra.wakes[0].rows, rows_before + 1) << "the wake must be kept, one row shed";
   EXPECT_TRUE(ra.matrix_refactorised);
@@ -164,7 +184,8 @@ TEST(AeroApi, ThreadsGiveTheSameAnswer) {
   Options one, two;
   one.threads = 1;
   two.threads = 2;
-  UnsteadySolver a({{"main", small_sail()}}, kWind, one), b({{"main", small_sail()}}, kWind, two);
+  UnsteadySolver a(test::surfaces({{"main", small_sail()}}), kWind, one),
+      b(test::surfaces({{"main", small_sail()}}), kWind, two);
   StepResult ra, rb;
   for (int k = 0; k < 6; ++k) {
     ra = a.step();
@@ -175,10 +196,11 @@ TEST(AeroApi, ThreadsGiveTheSameAnswer) {
 }
 
 TEST(AeroApi, SnapshotIsConsistent) {
-  UnsteadySolver s({{"main", small_sail()}}, kWind, Options{});
+  UnsteadySolver s(test::surfaces({{"main", small_sail()}}), kWind, Options{});
   StepResult r;
   for (int k = 0; k < 10; ++k) r = s.step();
-  const SailSnapshot& p = r.sails[0];
+  ASSERT_EQ(r.surfaces.size(), 1U);
+  const SurfaceSnapshot& p = r.surfaces[0];
   Vec3 sum = Vec3::Zero();
   for (const Vec3& f : p.panel_force_gff_N) sum += f;
   EXPECT_LT((sum - r.total.force_gff_N).norm(), 1e-9 * r.total.force_gff_N.norm());
@@ -200,6 +222,33 @@ TEST(AeroApi, SnapshotIsConsistent) {
   EXPECT_GT(r.total.centre_of_effort_gff_m.z(), 0.5);
   EXPECT_LT(r.total.centre_of_effort_gff_m.z(), 4.5);
   EXPECT_EQ(r.wakes[0].rows, 12);  // shed line + near row + 10 convected rows
+}
+
+// Two surfaces: every result carries its component id, and is found by it whatever the order.
+TEST(AeroApi, ResultsAreMatchedByComponentId) {
+  StructuredGrid jib_grid = small_sail(-5.0);           // 5 deg sheeted in: 15 deg incidence
+  for (Vec3& p : jib_grid.points_gff_m) p.y() -= 40.0;  // 10 spans to port: little interaction
+  Configuration rig;
+  const ComponentId jib = rig.add_lifting_surface("jib", jib_grid);
+  const ComponentId main = rig.add_lifting_surface("main", small_sail());
+  EXPECT_NE(jib, main);
+  EXPECT_EQ(rig.component(main).name, "main");
+  UnsteadySolver s(rig, kWind, Options{});
+  StepResult r;
+  for (int k = 0; k < 3; ++k) r = s.step();
+  ASSERT_NE(r.surface(jib), nullptr);
+  ASSERT_NE(r.surface(main), nullptr);
+  EXPECT_EQ(r.surface(jib)->component, jib);
+  EXPECT_EQ(r.surface(main)->component, main);
+  EXPECT_EQ(r.surface(ComponentId(7)), nullptr);
+  ASSERT_NE(r.wake(jib, ShedEdge::kTrailingEdge), nullptr);
+  EXPECT_EQ(r.wake(main)->component, main);
+  EXPECT_EQ(r.wake(main)->points_per_row, 7);  // the 7 spanwise points of the trailing edge
+  // Per-surface forces add up to the total (the same step, the same reference quantities).
+  const Vec3 sum = r.surface(jib)->loads.force_gff_N + r.surface(main)->loads.force_gff_N;
+  EXPECT_LT((sum - r.total.force_gff_N).norm(), 1e-12 * r.total.force_gff_N.norm());
+  // The jib (15 deg incidence, the main 10 deg) lifts more: the two are not swapped.
+  EXPECT_GT(r.surface(jib)->loads.CL, r.surface(main)->loads.CL);
 }
 
 }  // namespace

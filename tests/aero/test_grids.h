@@ -2,18 +2,28 @@
 // Sail grids for the aero tests, built here (independent of the geometry module):
 // vertical "sails" with a straight luff, chord along d = (cos theta, sin theta, 0),
 // camber to leeward l = (-sin theta, cos theta, 0); i luff -> leech, j foot -> head, so
-// dP/di x dP/dj = d x z = -l points to windward as aero::LiftingSurface requires.
+// dP/di x dP/dj = d x z = -l points to windward as an aero lifting surface requires.
 #pragma once
 #include <cmath>
 #include <functional>
+#include <string>
+#include <utility>
 #include <vector>
 
+#include "aero/configuration.h"
 #include "core/types.h"
 #include "section_lines.h"
 
 namespace telltale::aero::test {
 
 inline constexpr double kDeg = M_PI / 180.0;
+
+/// A configuration of the named lifting surfaces, added in the order given.
+inline Configuration surfaces(const std::vector<std::pair<std::string, StructuredGrid>>& named) {
+  Configuration c;
+  for (const auto& [name, grid] : named) c.add_lifting_surface(name, grid);
+  return c;
+}
 
 /// Full-cosine spanwise values t_k = (1 - cos(pi k / n)) / 2 (docs/theory.md §2 aero grid).
 inline double full_cosine(int k, int n) {

@@ -102,7 +102,7 @@ TEST(FlyingAeroGrid, UniformDisplacementShiftsEveryAeroPoint) {
   for (int i = 0; i < 6; ++i) su.push_back(i / 5.0);
   for (int j = 0; j < 4; ++j) sv.push_back(j / 3.0);
   const std::vector<Vec3> d(24, Vec3(0.1, 0.2, -0.05));
-  const StructuredGrid f = interpolate_flying_aero_grid(mould, au, av, su, sv, d);
+  const StructuredGrid f = interpolate_flying_aero_grid(mould, {au, av}, {su, sv}, d);
   for (size_t k = 0; k < f.points_gff_m.size(); ++k)
     EXPECT_NEAR((f.points_gff_m[k] - mould.points_gff_m[k] - Vec3(0.1, 0.2, -0.05)).norm(), 0.0, 1e-12);
 }
@@ -118,7 +118,7 @@ TEST(FlyingAeroGrid, ArcDisplacementIsFollowedBetweenStructuresNodes) {
   std::vector<Vec3> d;
   for (double v : sv)
     for (double u : su) d.emplace_back(0, 0.3 * std::sin(M_PI * u) * std::sin(M_PI * v), 0);
-  const StructuredGrid f = interpolate_flying_aero_grid(mould, au, av, su, sv, d);
+  const StructuredGrid f = interpolate_flying_aero_grid(mould, {au, av}, {su, sv}, d);
   double worst = 0;
   for (int j = 0; j < 11; ++j)
     for (int i = 0; i < 31; ++i)

@@ -26,7 +26,7 @@ TEST(Mesh, DefaultGridIs31By11WithFullCosineSpan) {
 
 TEST(Mesh, OrientationPointsToWindward) {
   for (const auto& s : tg::masthead_sloop_rig().mould_surfaces()) {
-    const auto g = tg::mesh(s, 20, 8, tg::Spacing::kEqual, tg::Spacing::kHalfCosine);
+    const auto g = tg::mesh(s, 20, 8, telltale::Spacing::kEqual, telltale::Spacing::kHalfCosine);
     for (int j = 0; j + 1 < g.nj; ++j)
       for (int i = 0; i + 1 < g.ni; ++i) {
         const Vec3 n = (g.at(i + 1, j) - g.at(i, j)).cross(g.at(i, j + 1) - g.at(i, j));
@@ -37,7 +37,7 @@ TEST(Mesh, OrientationPointsToWindward) {
 }
 
 TEST(Mesh, SpacingValuesAndBadCounts) {
-  const auto t = tg::spacing_values(4, tg::Spacing::kHalfCosine);
+  const auto t = telltale::spacing_values(4, telltale::Spacing::kHalfCosine);
   EXPECT_DOUBLE_EQ(t.front(), 0.0);
   EXPECT_DOUBLE_EQ(t.back(), 1.0);
   EXPECT_NEAR(t[2], 1 - std::cos(kPi / 4), 1e-15);
@@ -91,8 +91,8 @@ TEST(Mesh, ExampleRigSailsDoNotTouch) {
     tg::Rig rig = tg::masthead_sloop_rig();
     rig.attitude.heel_deg = heel;
     const auto s = rig.mould_surfaces();
-    const auto a = tg::mesh(s[0], 40, 40, tg::Spacing::kEqual, tg::Spacing::kEqual);
-    const auto b = tg::mesh(s[1], 40, 40, tg::Spacing::kEqual, tg::Spacing::kEqual);
+    const auto a = tg::mesh(s[0], 40, 40, telltale::Spacing::kEqual, telltale::Spacing::kEqual);
+    const auto b = tg::mesh(s[1], 40, 40, telltale::Spacing::kEqual, telltale::Spacing::kEqual);
     double gap = 1e9;
     for (const Vec3& p : a.points_gff_m)
       for (const Vec3& q : b.points_gff_m) gap = std::min(gap, (p - q).norm());

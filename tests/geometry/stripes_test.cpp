@@ -21,8 +21,9 @@ tg::SailPlan uniform_sail(tg::CamberFamily fam, double f, double draft = 0.5) {
   p.stations = {{0.0, f, draft, 0.0}, {1.0, f, draft, 0.0}};
   return p;
 }
-telltale::StructuredGrid grid(const tg::SailPlan& p, int nc, int ns, tg::Spacing span = tg::Spacing::kEqual) {
-  return tg::mesh(tg::MouldSurface(p), nc, ns, tg::Spacing::kEqual, span);
+telltale::StructuredGrid grid(const tg::SailPlan& p, int nc, int ns,
+                              telltale::Spacing span = telltale::Spacing::kEqual) {
+  return tg::mesh(tg::MouldSurface(p), nc, ns, telltale::Spacing::kEqual, span);
 }
 }  // namespace
 
@@ -86,7 +87,7 @@ TEST(Stripes, TwistOfATwistedMouldIsRecovered) {
   p.stations = {
       {0.0, 0.1, 0.5, 0.0}, {0.4, 0.12, 0.45, 5.0}, {0.8, 0.11, 0.45, 11.0}, {1.0, 0.09, 0.5, 16.0}};
   const tg::MouldSurface m(p);
-  const auto g = tg::mesh(m, 30, 20, tg::Spacing::kEqual, tg::Spacing::kEqual);
+  const auto g = tg::mesh(m, 30, 20, telltale::Spacing::kEqual, telltale::Spacing::kEqual);
   for (double h : {0.25, 0.5, 0.75, 0.8}) {  // all on j-lines of the 20-panel equal grid
     const auto s = tg::analyse_stripe(g, h);
     EXPECT_NEAR(s.twist_deg, m.twist_deg(h), 1e-9) << "h = " << h;  // a grid line: exact

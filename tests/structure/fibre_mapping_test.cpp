@@ -26,13 +26,6 @@ StructuredGrid cambered_mould(int nu, int nv) {
   return g;
 }
 
-MouldParams params_of(const StructuredGrid& g) {
-  MouldParams mp{&g, {}, {}};
-  for (int i = 0; i < g.ni; ++i) mp.u.push_back(static_cast<double>(i) / (g.ni - 1));
-  for (int j = 0; j < g.nj; ++j) mp.v.push_back(static_cast<double>(j) / (g.nj - 1));
-  return mp;
-}
-
 double strength_length(const std::vector<Cord>& cords) {
   double s = 0.0;
   for (const auto& c : cords) s += c.strength_N * c.rest_length_m;
@@ -41,7 +34,7 @@ double strength_length(const std::vector<Cord>& cords) {
 
 TEST(FibreMapping, FreeFormFibresConserveStrengthLength) {
   const StructuredGrid g = cambered_mould(9, 7);
-  const MouldParams mp = params_of(g);
+  const GridParameters mp = GridParameters::equal(g.ni, g.nj);
   std::vector<Fibre> fibres = {
       {{Vec2(0.0, 0.1), Vec2(0.37, 0.52), Vec2(0.9, 0.61), Vec2(1.0, 1.0)}, {}, 1200.0},
       {{Vec2(0.05, 0.95), Vec2(0.95, 0.05)}, {}, 800.0},
@@ -51,7 +44,7 @@ TEST(FibreMapping, FreeFormFibresConserveStrengthLength) {
   fibres.insert(fibres.end(), strings.begin(), strings.end());
   std::vector<Cord> cords = build_cords(g, BaseMaterial{});
   Validator v;
-  const FibreMappingTotals t = map_fibres(mp, fibres, cords, v);
+  const FibreMappingTotals t = map_fibres(g, mp, fibres, cords, v);
   ASSERT_TRUE(v.ok()) << v.message();
   ASSERT_GT(t.fibre_strength_length_Nm, 0.0);
   // Conservation is exact by construction (angle weights and position weights each sum to
@@ -64,10 +57,10 @@ TEST(FibreMapping, FibreAlongUGoesToTheTwoUCordsOfItsCells) {
   // A straight fibre along u at a quarter of a cell height: 3/4 of its strength to the lower
   // u-cords, 1/4 to the upper ones, nothing to v or diagonal cords (flat square cells).
   const StructuredGrid g = testing::flat_mould(4, 4, 1.0, 1.0);
-  const MouldParams mp = params_of(g);
+  const GridParameters mp = GridParameters::equal(g.ni, g.nj);
   std::vector<Cord> cords = build_cords(g, BaseMaterial{});
   Validator v;
-  map_fibres(mp, {{{Vec2(0.0, 0.25 + 0.0625), Vec2(1.0, 0.25 + 0.0625)}, {}, 1000.0}}, cords, v);
+  map_fibres(g, mp, {{{Vec2(0.0, 0.25 + 0.0625), Vec2(1.0, 0.25 + 0.0625)}, {}, 1000.0}}, cords, v);
   ASSERT_TRUE(v.ok());
   const CordNumbering num(5, 5);
   for (int i = 0; i < 4; ++i) {
@@ -85,7 +78,8 @@ TEST(FibreMapping, FibreAtFortyFiveDegreesGoesToTheDiagonal) {
   const StructuredGrid g = testing::flat_mould(4, 4, 1.0, 1.0);
   std::vector<Cord> cords = build_cords(g, BaseMaterial{});
   Validator v;
-  map_fibres(params_of(g), {{{Vec2(0.0, 0.0), Vec2(1.0, 1.0)}, {}, 1000.0}}, cords, v);
+  map_fibres(g, GridParameters::equal(g.ni, g.nj), {{{Vec2(0.0, 0.0), Vec2(1.0, 1.0)}, {}, 1000.0}}, cords,
+             v);
   const CordNumbering num(5, 5);
   for (int k = 0; k < 4; ++k)  // the fibre runs along each diag+ cord: all of AE to it
     EXPECT_NEAR(cords[static_cast<size_t>(num.diag_plus(k, k))].strength_N, 1000.0, 1e-9);
@@ -93,7 +87,7 @@ TEST(FibreMapping, FibreAtFortyFiveDegreesGoesToTheDiagonal) {
 
 TEST(FibreMapping, FibreGivenIn3dMatchesTheSameFibreInUV) {
   const StructuredGrid g = cambered_mould(6, 5);
-  const MouldParams mp = params_of(g);
+  const GridParameters mp = GridParameters::equal(g.ni, g.nj);
   // Points on the mould: cell corners and mid-edge points, so the bilinear surface holds them.
   const std::vector<Vec2> uv = {Vec2(0.0, 0.2), Vec2(0.5, 0.6), Vec2(1.0, 0.8)};
   Fibre f3;
@@ -105,13 +99,13 @@ TEST(FibreMapping, FibreGivenIn3dMatchesTheSameFibreInUV) {
     const int i1 = std::min(i + 1, 6), j1 = std::min(j + 1, 5);
     f3.points_gff_m.push_back((1 - s) * (1 - r) * g.at(i, j) + s * (1 - r) * g.at(i1, j) +
                               s * r * g.at(i1, j1) + (1 - s) * r * g.at(i, j1));
-    EXPECT_LT(project_to_mould(mp, f3.points_gff_m.back(), back), 1e-9);
+    EXPECT_LT(project_to_mould(g, mp, f3.points_gff_m.back(), back), 1e-9);
     EXPECT_NEAR((back - q).norm(), 0.0, 1e-6);  // the projection finds the same (u, v)
   }
   std::vector<Cord> a = build_cords(g, BaseMaterial{}), b = a;
   Validator v;
-  map_fibres(mp, {{uv, {}, 500.0}}, a, v);
-  map_fibres(mp, {f3}, b, v);
+  map_fibres(g, mp, {{uv, {}, 500.0}}, a, v);
+  map_fibres(g, mp, {f3}, b, v);
   ASSERT_TRUE(v.ok()) << v.message();
   for (size_t k = 0; k < a.size(); ++k)
     EXPECT_NEAR(a[k].strength_N, b[k].strength_N, 1e-4);  // projection 1e-6
@@ -119,13 +113,13 @@ TEST(FibreMapping, FibreGivenIn3dMatchesTheSameFibreInUV) {
 
 TEST(FibreMapping, LayoutPresetsStayOnTheSailAndConserve) {
   const StructuredGrid g = cambered_mould(10, 8);
-  const MouldParams mp = params_of(g);
+  const GridParameters mp = GridParameters::equal(g.ni, g.nj);
   for (const auto& layout :
        {cross_cut_layout(20, 100.0), tri_radial_layout(15, 100.0),
         string_layout(SailCorner::kHead, 15, 100.0), string_layout(SailCorner::kTack, 15, 100.0)}) {
     std::vector<Cord> cords = build_cords(g, BaseMaterial{});
     Validator v;
-    const auto t = map_fibres(mp, layout, cords, v);
+    const auto t = map_fibres(g, mp, layout, cords, v);
     EXPECT_TRUE(v.ok()) << v.message();
     EXPECT_NEAR(strength_length(cords), t.fibre_strength_length_Nm, 1e-12 * t.fibre_strength_length_Nm);
   }
@@ -133,7 +127,7 @@ TEST(FibreMapping, LayoutPresetsStayOnTheSailAndConserve) {
   std::vector<Cord> cords = build_cords(testing::flat_mould(4, 4, 1.0, 1.0), BaseMaterial{});
   const StructuredGrid flat = testing::flat_mould(4, 4, 1.0, 1.0);
   Validator v;
-  map_fibres(params_of(flat), cross_cut_layout(8, 100.0), cords, v);
+  map_fibres(flat, GridParameters::equal(flat.ni, flat.nj), cross_cut_layout(8, 100.0), cords, v);
   for (const auto& c : cords) {
     if (c.kind != CordKind::kU) {
       EXPECT_EQ(c.strength_N, 0.0);

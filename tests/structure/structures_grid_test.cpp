@@ -26,12 +26,12 @@ TEST(StructuresGrid, BattenHeightsFallOnGridRows) {
   ASSERT_EQ(sg.grid.nj, 13);
   ASSERT_EQ(sg.batten_rows.size(), 3u);
   for (size_t b = 0; b < 3; ++b)  // exact: the region edges are the batten heights
-    EXPECT_DOUBLE_EQ(sg.v[static_cast<size_t>(sg.batten_rows[b])], spec.batten_heights_v[b]);
-  for (int i = 0; i < 11; ++i) EXPECT_DOUBLE_EQ(sg.u[static_cast<size_t>(i)], i / 10.0);
+    EXPECT_DOUBLE_EQ(sg.params.v[static_cast<size_t>(sg.batten_rows[b])], spec.batten_heights_v[b]);
+  for (int i = 0; i < 11; ++i) EXPECT_DOUBLE_EQ(sg.params.u[static_cast<size_t>(i)], i / 10.0);
   // Equal spacing inside each region: 0.25 / 3, 0.25 / 3, 0.3 / 4, 0.2 / 2 here.
-  EXPECT_NEAR(sg.v[1] - sg.v[0], 0.25 / 3, 1e-15);
-  EXPECT_NEAR(sg.v[12] - sg.v[11], 0.1, 1e-15);
-  EXPECT_EQ(sg.grid.at(3, 5), trapezoid_sail(0.3, sg.v[5]));
+  EXPECT_NEAR(sg.params.v[1] - sg.params.v[0], 0.25 / 3, 1e-15);
+  EXPECT_NEAR(sg.params.v[12] - sg.params.v[11], 0.1, 1e-15);
+  EXPECT_EQ(sg.grid.at(3, 5), trapezoid_sail(0.3, sg.params.v[5]));
 }
 
 TEST(StructuresGrid, BattenedSailSolves) {
@@ -48,8 +48,7 @@ TEST(StructuresGrid, BattenedSailSolves) {
   s.material = {1e5, 1e4, 1e4};  // validation A3 strengths per metre of material
   s.edge_reinforcements = {{SailEdge::kLeech, 2e4}};
   s.constraints.fixed_edges = {SailEdge::kLuff, SailEdge::kFoot, SailEdge::kHead};
-  s.grid_u = sg.u;
-  s.grid_v = sg.v;
+  s.grid = sg.params;
   for (int row : sg.batten_rows) s.battens.push_back({row, 200.0, 50.0, 0, -1});
   Membrane m(sg.grid, s);
   // The concave (windward) side is -y here; dP/du x dP/dv points to -y at mid-chord, so a

@@ -172,9 +172,9 @@ TEST(OverlaysInWindow, RunDeliversOverlaysAndTheViewMenuTogglesThem) {
   screenshot(w, "field-tension");
   action(w, "action.field.cp_leeward")->trigger();
   EXPECT_EQ(w.scene().content().sails[0].scalar.title, viz::field_title(viz::SailField::kCpLeeward));
-  EXPECT_EQ(w.scene().content().sails[0].scalar.values, last->snapshot->aero->sails[0].cp_leeward);
+  EXPECT_EQ(w.scene().content().sails[0].scalar.values, last->snapshot->aero->surfaces[0].cp_leeward);
   action(w, "action.field.delta_cp")->trigger();
-  EXPECT_EQ(w.scene().content().sails[0].scalar.values, last->snapshot->aero->sails[0].delta_cp);
+  EXPECT_EQ(w.scene().content().sails[0].scalar.values, last->snapshot->aero->surfaces[0].delta_cp);
   wakes->setChecked(true);
   EXPECT_EQ(w.scene().content().wakes.size(), wake_count);
 

@@ -76,7 +76,7 @@ TEST(OverlaysFromSnapshot, ShortCoupledRunOfTest2) {
 
   // Force arrow: the sail's total force from a CE on the force line, inside the sail's span.
   ASSERT_EQ(o.forces.size(), 1u);
-  const aero::SailSnapshot& a = snap.aero->sails[0];
+  const aero::Loads& a = snap.aero->surface(snap.sails[0].component)->loads;
   EXPECT_EQ(o.forces[0].force_gff_N, a.force_gff_N);
   const Vec3 ce = o.forces[0].centre_of_effort_gff_m;
   const Vec3 residual = a.moment_gff_Nm - ce.cross(a.force_gff_N);  // parallel to F on the axis

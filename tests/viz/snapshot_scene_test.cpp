@@ -13,21 +13,22 @@ coupling::Snapshot fake_snapshot(int wake_rows) {
   coupling::Snapshot snap;
   coupling::SailState sail;
   sail.name = "main";
+  sail.component = aero::ComponentId(0);
   sail.mould_aero = test::fixture_sail();
   sail.flying_aero = sail.mould_aero;
   for (Vec3& p : sail.flying_aero.points_gff_m) p.y() += 0.1;  // "deflected"
   snap.sails.push_back(sail);
   aero::StepResult aero;
-  aero::SailSnapshot s;
-  s.name = "main";
+  aero::SurfaceSnapshot s;
+  s.component = sail.component;
   s.panels_i = 30;
   s.panels_j = 10;
   for (int k = 0; k < 300; ++k) s.delta_cp.push_back(0.01 * k);
   s.cp_windward.assign(300, 0.5);
   s.cp_leeward.assign(300, -1.0);
-  aero.sails.push_back(s);
+  aero.surfaces.push_back(s);
   aero::WakeSnapshot w;
-  w.sail_name = "main";
+  w.component = sail.component;
   w.rows = wake_rows;
   w.points_per_row = 11;
   for (int r = 0; r < wake_rows; ++r)
@@ -44,7 +45,7 @@ TEST(SnapshotScene, DeltaCpOnTheFlyingGrid) {
   ASSERT_EQ(scene.sails.size(), 1U);
   EXPECT_EQ(scene.sails[0].grid.points_gff_m, snap.sails[0].flying_aero.points_gff_m);
   EXPECT_EQ(scene.sails[0].scalar.location, ScalarLocation::kPanel);
-  EXPECT_EQ(scene.sails[0].scalar.values, snap.aero->sails[0].delta_cp);
+  EXPECT_EQ(scene.sails[0].scalar.values, snap.aero->surfaces[0].delta_cp);
   EXPECT_EQ(scene.sails[0].scalar.title, "Delta Cp [-]");
   ASSERT_EQ(scene.wakes.size(), 1U);
   EXPECT_EQ(scene.wakes[0].grid.ni, 11);  // spanwise points
@@ -69,7 +70,7 @@ TEST(SnapshotScene, FieldsWakesAndEmptyCases) {
   EXPECT_TRUE(bare.sails[0].scalar.values.empty());
   // A field that does not match the grid is not drawn (never mis-assigned).
   snap = fake_snapshot(3);
-  snap.aero->sails[0].delta_cp.pop_back();
+  snap.aero->surfaces[0].delta_cp.pop_back();
   EXPECT_TRUE(scene_from_snapshot(snap).sails[0].scalar.values.empty());
 }
 

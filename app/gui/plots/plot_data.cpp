@@ -38,11 +38,12 @@ std::vector<double> strip_heights(const StructuredGrid& grid) {
 
 CpSection cp_section(const coupling::Snapshot& snapshot, int sail, double h) {
   CpSection s;
-  if (!snapshot.aero || sail < 0 || sail >= static_cast<int>(snapshot.aero->sails.size()) ||
-      sail >= static_cast<int>(snapshot.sails.size()))
-    return s;
-  const aero::SailSnapshot& a = snapshot.aero->sails[static_cast<size_t>(sail)];
-  const StructuredGrid& grid = snapshot.sails[static_cast<size_t>(sail)].flying_aero;
+  if (!snapshot.aero || sail < 0 || sail >= static_cast<int>(snapshot.sails.size())) return s;
+  const coupling::SailState& state = snapshot.sails[static_cast<size_t>(sail)];
+  const aero::SurfaceSnapshot* found = snapshot.aero->surface(state.component);
+  if (found == nullptr) return s;
+  const aero::SurfaceSnapshot& a = *found;
+  const StructuredGrid& grid = state.flying_aero;
   const std::vector<double> heights = strip_heights(grid);
   if (heights.empty() || a.panels_j != static_cast<int>(heights.size())) return s;
   double best = std::numeric_limits<double>::infinity();
