@@ -7,12 +7,8 @@ namespace telltale::viz {
 
 namespace {
 
-const aero::SailSnapshot* aero_sail(const coupling::Snapshot& snap, const std::string& name,
-                                    std::size_t index) {
-  if (!snap.aero) return nullptr;
-  for (const auto& s : snap.aero->sails)
-    if (s.name == name) return &s;
-  return index < snap.aero->sails.size() ? &snap.aero->sails[index] : nullptr;
+const aero::SurfaceSnapshot* aero_sail(const coupling::Snapshot& snap, const coupling::SailState& state) {
+  return snap.aero ? snap.aero->surface(state.component) : nullptr;
 }
 
 double max_distance_m(const StructuredGrid& a, const StructuredGrid& b) {
@@ -75,7 +71,7 @@ OverlayContent overlays_from_snapshot(const coupling::Snapshot& snap, const Over
       out.ghosts.push_back({st.name + " mould", st.mould_aero, {}});
     }
     add_cords(out, st.structure);
-    const aero::SailSnapshot* a = aero_sail(snap, st.name, k);
+    const aero::SurfaceSnapshot* a = aero_sail(snap, st);
     if (a == nullptr) continue;
     // Off the surface by 0.3% of the luff (3 cm on a 10 m luff): clear of the depth
     // buffer's resolution at a full-rig view, invisible as a gap.

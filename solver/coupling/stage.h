@@ -40,14 +40,14 @@ namespace telltale::coupling {
 /// What the stages of one case share across steps (owned by the Runner).
 struct RunState {
   Case c;
-  std::vector<SailModel> sails;                     ///< per sail: mould, grids, membrane, node loads
-  std::shared_ptr<const wind::OnsetFlow> flow;      ///< set by the aero stage
-  std::unique_ptr<aero::UnsteadySolver> solver;     ///< nullptr without an aero stage
-  std::optional<aero::StepResult> last_aero;        ///< the newest aero result (snapshots)
-  int step = 0;                                     ///< steps taken (all run() calls)
-  int relaxation_start_step = 0;                    ///< 0: no structural relaxation
-  void build_sails();                               ///< sails on the case's moulds and trims
-  std::vector<StructuredGrid> flying_aero() const;  ///< the sails' current aero grids
+  std::vector<SailModel> sails;                  ///< per sail: mould, grids, membrane, node loads
+  std::shared_ptr<const wind::OnsetFlow> flow;   ///< set by the aero stage
+  std::unique_ptr<aero::UnsteadySolver> solver;  ///< nullptr without an aero stage
+  std::optional<aero::StepResult> last_aero;     ///< the newest aero result (snapshots)
+  int step = 0;                                  ///< steps taken (all run() calls)
+  int relaxation_start_step = 0;                 ///< 0: no structural relaxation
+  void build_sails();                            ///< sails on the case's moulds and trims
+  void set_aero_geometry();                      ///< the sails' flying grids to their components
 };
 
 /// One step as the stages see it, filled in stage order.
@@ -89,6 +89,9 @@ class ConvergencePolicy {
 };
 
 std::unique_ptr<ConvergencePolicy> make_policy(AnalysisKind kind);
+
+/// The aero results of `sail`'s component in `r`; throws CouplingError if it has none.
+const aero::SurfaceSnapshot& surface_of(const aero::StepResult& r, const SailModel& sail);
 
 /// The stages (stages.cpp).
 std::unique_ptr<Stage> make_aero_stage(RunState& run);
