@@ -47,8 +47,11 @@ TEST(AeroApi, OptionsNameFieldValueAndLimit) {
   o.wake_row_chords = 0.0;
   o.max_wake_rows = 0;
   const std::string m = o.validate().message();
-  EXPECT_NE(m.find("aero.wake_row_chords = 0, violated constraint: 0.01 <= aero.wake_row_chords <= 5"),
-            std::string::npos)
+  // The option table gives every limit its unit.
+  EXPECT_NE(
+      m.find("aero.wake_row_chords = 0 chords, violated constraint: 0.01 chords <= aero.wake_row_chords "
+             "<= 5 chords"),
+      std::string::npos)
       << m;
   EXPECT_NE(m.find("aero.max_wake_rows = 0"), std::string::npos) << m;
   EXPECT_TRUE(Options{}.validate().ok()) << Options{}.validate().message();
