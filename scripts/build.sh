@@ -1,11 +1,15 @@
 #!/usr/bin/env bash
-# Configure and build one flavour: build.sh release|asan
+# Configure and build one flavour: build.sh release|asan|tsan
 # release: RelWithDebInfo, everything (GUI, CLI, tests, benchmarks) in build/release
 # asan:    solver + CLI + solver tests with ASan/UBSan in build/asan (no GUI)
+# tsan:    ThreadSanitizer in build/tsan, only the two test programs of the threads handing
+#          frames to the GUI: test_app_run_control (app/gui/run) and test_viz_stream
+#          (viz/latest_mailbox.h); scripts/test.sh runs them under Xvfb
 set -euo pipefail
 cd "$(dirname "$0")/.."
 flavour=${1:-release}
 gen=()
+targets=()  # all
 command -v ninja >/dev/null && gen=(-G Ninja)
 jobs=${TELLTALE_JOBS:-$(nproc)}
 # ccache: relative paths under the checkout and no cwd in the hash, so a fresh clone in
@@ -18,6 +22,14 @@ case "$flavour" in
   asan)    cmake -S . -B build/asan "${gen[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTELLTALE_SANITIZE=ON \
                  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
                  -DTELLTALE_BUILD_GUI=OFF -DTELLTALE_BUILD_BENCHMARKS=OFF ;;
-  *) echo "build.sh: unknown flavour '$flavour' (release|asan)" >&2; exit 2 ;;
+  # tsan at -O1 -g1 as asan. The flags go in CMAKE_*_FLAGS, so only Telltale's code is
+  # instrumented (Qt, VTK and libgomp are Debian's); scripts/tsan.supp says what that costs.
+  tsan)    cmake -S . -B build/tsan "${gen[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+                 "-DCMAKE_CXX_FLAGS=-fsanitize=thread" "-DCMAKE_C_FLAGS=-fsanitize=thread" \
+                 "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread" "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=thread" \
+                 "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
+                 -DTELLTALE_BUILD_BENCHMARKS=OFF
+           targets=(--target test_app_run_control test_viz_stream) ;;
+  *) echo "build.sh: unknown flavour '$flavour' (release|asan|tsan)" >&2; exit 2 ;;
 esac
-cmake --build "build/$flavour" -j "$jobs"
+cmake --build "build/$flavour" -j "$jobs" "${targets[@]}"

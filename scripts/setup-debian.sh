@@ -16,6 +16,8 @@ PACKAGES=(
   qt6-base-dev libqt6opengl6-dev qt6-charts-dev libvtk9-dev libgl1-mesa-dri
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth xdotool imagemagick
+  # rules scripts/test.sh checks: formatting (root .clang-format), lint (root .clang-tidy)
+  clang-format clang-tidy
 )
 
 missing=()

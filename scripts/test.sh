@@ -1,22 +1,41 @@
 #!/usr/bin/env bash
-# The README's test command: set up, build, and pass the whole suite.
-# 1) installs the Debian packages, 2) builds build/release and runs every test
-# (GUI and rendering tests under Xvfb), 3) builds the solver with ASan + UBSan
-# and runs the solver tests again under the sanitizers.
+# The README's test command: set up, check the rules, build, and pass the whole suite.
+# 1) installs the Debian packages, 2) checks the formatting of every C++ file
+# (clang-format, root .clang-format), 3) builds build/release, lints the files changed since
+# the last landing (scripts/tidy.sh, root .clang-tidy) and runs every test (GUI and
+# rendering tests under Xvfb), 4) builds the solver with ASan + UBSan and runs the solver
+# tests again under the sanitizers, 5) builds the run-control and mailbox tests with
+# ThreadSanitizer and runs them under Xvfb.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+xvfb=(xvfb-run -a -s "-screen 0 1600x1200x24 -noreset")
 t0=$(date +%s)
 bash scripts/setup-debian.sh
 t1=$(date +%s)
-bash scripts/build.sh release
+git ls-files -z '*.cpp' '*.h' | xargs -0 clang-format --dry-run --Werror
+echo "format: $(git ls-files '*.cpp' '*.h' | wc -l) files as .clang-format has them"
 t2=$(date +%s)
+bash scripts/build.sh release
+t3=$(date +%s)
+bash scripts/tidy.sh build/release
+t4=$(date +%s)
 # -noreset: Xvfb would otherwise reset whenever its last client disconnects, and a test
 # process connecting during that reset aborts in VTK ("bad X server connection").
-xvfb-run -a -s "-screen 0 1600x1200x24 -noreset" ctest --test-dir build/release --output-on-failure -j 2
-t3=$(date +%s)
+"${xvfb[@]}" ctest --test-dir build/release --output-on-failure -j 2
+t5=$(date +%s)
 bash scripts/build.sh asan
-t4=$(date +%s)
+t6=$(date +%s)
 ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions="$PWD/scripts/lsan.supp" UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir build/asan -L solver -LE heavy --output-on-failure -j 2
-t5=$(date +%s)
-echo "test.sh: setup $((t1-t0)) s, release build $((t2-t1)) s, tests $((t3-t2)) s, asan build $((t4-t3)) s, asan tests $((t5-t4)) s"
+t7=$(date +%s)
+bash scripts/build.sh tsan
+t8=$(date +%s)
+# OMP_NUM_THREADS=1: libgomp is not instrumented, so TSan cannot see its barriers and would
+# report every parallel loop; the threads under test are the run worker, the export thread
+# and the GUI (scripts/tsan.supp).
+OMP_NUM_THREADS=1 TSAN_OPTIONS="suppressions=$PWD/scripts/tsan.supp second_deadlock_stack=1" \
+  "${xvfb[@]}" ctest --test-dir build/tsan -R '^(LatestMailbox|RunControl)\.' --no-tests=error --output-on-failure -j 2
+t9=$(date +%s)
+echo "test.sh: setup $((t1-t0)) s, format $((t2-t1)) s, release build $((t3-t2)) s, tidy $((t4-t3)) s," \
+  "tests $((t5-t4)) s, asan build $((t6-t5)) s, asan tests $((t7-t6)) s, tsan build $((t8-t7)) s," \
+  "tsan tests $((t9-t8)) s"

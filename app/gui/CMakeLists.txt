@@ -10,7 +10,6 @@ add_library(telltale_gui STATIC
   main_window.h main_window.cpp
   default_scene.h default_scene.cpp
   first_frame_capture.h first_frame_capture.cpp
-  dock_placeholders.h dock_placeholders.cpp
   main_window_run.cpp
   main_window_view.cpp
   main_window_run_control.cpp

@@ -7,6 +7,7 @@
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QStatusBar>
@@ -28,9 +29,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setCentralWidget(view_);
   scene_ = std::make_unique<viz::Scene>(view_->renderer());
   overlays_ = std::make_unique<viz::Overlays>(view_->renderer());
-  docks_ = add_placeholder_docks(this);
   doc_ = new gui::Document(this);
-  panels_ = gui::install_panels(this, doc_);  // reuses the placeholder docks by object name
+  panels_ = gui::install_panels(this, doc_);  // the docks, and Edit in the menu bar
   run_ = new RunController(this);
   build_run_dock();
   build_menus();
@@ -62,7 +62,9 @@ void MainWindow::show_document_mould(bool reset_view) {
 MainWindow::~MainWindow() = default;
 
 void MainWindow::build_menus() {
-  QMenu* file = menuBar()->addMenu(tr("&File"));
+  // install_panels appended Edit; File goes before it: File, Edit, View, Run, Help.
+  auto* file = new QMenu(tr("&File"), this);
+  menuBar()->insertMenu(panels_.edit_menu->menuAction(), file);
   file->addAction(tr("&Open…"), QKeySequence::Open, this, &MainWindow::on_open);
   QAction* save = file->addAction(tr("&Save"), QKeySequence::Save, this, &MainWindow::on_save);
   save->setObjectName(QStringLiteral("action.save"));
@@ -82,22 +84,13 @@ void MainWindow::build_menus() {
   view->addSeparator();
   build_field_menu(view);
   build_colour_menu(view);
-  for (QDockWidget* dock : {docks_.project, docks_.properties, docks_.plots})
+  for (QDockWidget* dock : {panels_.tree_dock, panels_.properties_dock, panels_.plots_dock})
     view->addAction(dock->toggleViewAction());
 
   build_run_menu(menuBar()->addMenu(tr("&Run")));  // the run strip's buttons (main_window_run_control.cpp)
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About Telltale"), this, &MainWindow::on_about);
-
-  // install_panels added "Edit" first; the usual order is File, Edit, View, ...
-  for (QAction* a : menuBar()->actions()) {
-    if (a->text() == tr("&Edit")) {
-      menuBar()->removeAction(a);
-      menuBar()->insertAction(view->menuAction(), a);
-      break;
-    }
-  }
 }
 
 void MainWindow::show_content(const viz::SceneContent& content, bool reset_view) {

@@ -9,12 +9,13 @@
 #include <optional>
 #include <vector>
 
-#include "app/gui/dock_placeholders.h"
 #include "app/gui/editors/panels.h"
 #include "viz/colour_range.h"
 #include "viz/scene_content.h"
 #include "viz/view_presets.h"
 
+class QAction;
+class QActionGroup;
 class QMenu;
 class QTimer;
 
@@ -49,7 +50,7 @@ class MainWindow : public QMainWindow {
   viz::VtkViewWidget* view() const { return view_; }
   viz::Scene& scene() const { return *scene_; }
   viz::Overlays& overlays() const { return *overlays_; }  ///< streamlines, ghost, cords, forces, section
-  const DockLayout& docks() const { return docks_; }
+  const gui::Panels& panels() const { return panels_; }   ///< the docks, their widgets and the Edit menu
   gui::Document* document() const { return doc_; }
   RunController* run_controller() const { return run_; }
   RunPanel* run_panel() const { return run_panel_; }
@@ -117,13 +118,14 @@ class MainWindow : public QMainWindow {
   viz::VtkViewWidget* view_ = nullptr;
   std::unique_ptr<viz::Scene> scene_;
   std::unique_ptr<viz::Overlays> overlays_;
-  DockLayout docks_;
   gui::Document* doc_ = nullptr;
   gui::Panels panels_;
   RunController* run_ = nullptr;
   RunPanel* run_panel_ = nullptr;
-  SeriesExport* series_export_ = nullptr;  ///< File > Export > ParaView series in the background
-  viz::RunColourRange colour_range_;       ///< clipped (default), growing over a run, or fixed
+  SeriesExport* series_export_ = nullptr;     ///< File > Export > ParaView series in the background
+  QActionGroup* sail_field_group_ = nullptr;  ///< View > Colour sails by (main_window_colour.cpp)
+  QAction* wakes_action_ = nullptr;           ///< View > Wake sheets (main_window_view.cpp)
+  viz::RunColourRange colour_range_;          ///< clipped (default), growing over a run, or fixed
   bool showing_run_ = false;
   QElapsedTimer history_plot_clock_;  ///< the force-history chart redraws at most every 0.5 s
   // Pacing (the GUI stays responsive during a run): at most one 3-D draw every 0.2 s and one Cp/stripe redraw

@@ -62,6 +62,7 @@ void MainWindow::build_field_menu(QMenu* view) {
   menu->setObjectName(QStringLiteral("menu.sail_field"));
   auto* group = new QActionGroup(menu);
   group->setObjectName(QStringLiteral("group.sail_field"));
+  sail_field_group_ = group;
   const char* names[] = {"action.field.delta_cp", "action.field.cp_windward", "action.field.cp_leeward",
                          "action.field.strain",   "action.field.tension",     "action.field.deflection"};
   int k = 0;
@@ -81,9 +82,9 @@ void MainWindow::build_field_menu(QMenu* view) {
 }
 
 viz::SailField MainWindow::sail_field() const {
-  const auto* group = findChild<QActionGroup*>(QStringLiteral("group.sail_field"));
-  if (group == nullptr || group->checkedAction() == nullptr) return viz::SailField::kDeltaCp;
-  return static_cast<viz::SailField>(group->checkedAction()->data().toInt());
+  const QAction* checked = sail_field_group_ != nullptr ? sail_field_group_->checkedAction() : nullptr;
+  if (checked == nullptr) return viz::SailField::kDeltaCp;
+  return static_cast<viz::SailField>(checked->data().toInt());
 }
 
 void MainWindow::build_colour_menu(QMenu* view) {

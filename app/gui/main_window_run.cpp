@@ -193,8 +193,7 @@ void MainWindow::draw_frame(const RunFrame& frame, bool force_plots) {
   } else {
     colour_range_.apply(scene);
   }
-  if (const auto* wakes = findChild<QAction*>(QStringLiteral("action.view.wakes"));
-      wakes && !wakes->isChecked())
+  if (wakes_action_ != nullptr && !wakes_action_->isChecked())
     scene.wakes.clear();  // View > Wake sheets (main_window_view.cpp)
   const bool first = !showing_run_;
   show_content(scene, false);

@@ -56,6 +56,7 @@ void MainWindow::build_view_menu_overlays(QMenu* view) {
   wakes->setObjectName(QStringLiteral("action.view.wakes"));
   wakes->setCheckable(true);
   wakes->setChecked(true);
+  wakes_action_ = wakes;  // read by draw_frame (main_window_run.cpp)
   connect(wakes, &QAction::toggled, this, [this] { redraw_shown_frame(); });
   QMenu* height = view->addMenu(tr("Section &height"));
   auto* group = new QActionGroup(height);

@@ -12,6 +12,7 @@
 #include "app/gui/document/autosave.h"
 #include "app/gui/document/document.h"
 #include "document_test_support.h"
+#include "tests/common/qt_scratch.h"
 
 namespace telltale::gui {
 namespace {
@@ -30,7 +31,7 @@ bool set_sheeting(Document& d, double deg, const QString& key = {}, QString* err
 
 TEST(DocumentTest, OpensAProjectFileAndListsItInRecentFiles) {
   qt_app();
-  QTemporaryDir dir;
+  const QDir dir = tests::scratch_qdir("files");
   io::Project p = default_project();
   p.analysis.sails[0].plan.foot_chord_m = 6.25;
   const QString path = dir.filePath(QStringLiteral("open.json"));
@@ -80,7 +81,7 @@ TEST(DocumentTest, ASliderDragMergesIntoOneUndoStepUntilEndMerge) {
 
 TEST(DocumentTest, SavingKeepsTheUndoHistory) {
   qt_app();
-  QTemporaryDir dir;
+  const QDir dir = tests::scratch_qdir("files");
   Document doc;
   ASSERT_TRUE(doc.open(test::write_default_project(dir)));
   ASSERT_TRUE(set_sheeting(doc, 20.0));
@@ -113,7 +114,7 @@ TEST(DocumentTest, AnOutOfRangeValueIsRefusedWithTheLimit) {
 
 TEST(DocumentTest, ACorruptFileLeavesTheCurrentDocumentUntouched) {
   qt_app();
-  QTemporaryDir dir;
+  const QDir dir = tests::scratch_qdir("files");
   Document doc;
   ASSERT_TRUE(doc.open(test::write_default_project(dir)));
   ASSERT_TRUE(set_sheeting(doc, 17.0));
@@ -142,7 +143,7 @@ TEST(DocumentTest, ACorruptFileLeavesTheCurrentDocumentUntouched) {
 
 /// Leaves an autosave copy behind as a crash would: doc's orderly exit removes it, so it
 /// is copied away and put back, and the project file is made older than it.
-QString crash_with_unsaved_sheeting(const QTemporaryDir& dir, double deg) {
+QString crash_with_unsaved_sheeting(const QDir& dir, double deg) {
   const QString path = test::write_default_project(dir);
   QString copy;
   {
@@ -166,7 +167,7 @@ QString crash_with_unsaved_sheeting(const QTemporaryDir& dir, double deg) {
 
 TEST(DocumentTest, TheRecoveryPromptRestoresTheAutosaveAsAnUndoableEdit) {
   qt_app();
-  QTemporaryDir dir;
+  const QDir dir = tests::scratch_qdir("files");
   const QString path = crash_with_unsaved_sheeting(dir, 19.0);
   Document doc;
   QStringList asked;
@@ -186,7 +187,7 @@ TEST(DocumentTest, TheRecoveryPromptRestoresTheAutosaveAsAnUndoableEdit) {
 
 TEST(DocumentTest, DecliningRecoveryOpensTheFileAndDropsTheCopy) {
   qt_app();
-  QTemporaryDir dir;
+  const QDir dir = tests::scratch_qdir("files");
   const QString path = crash_with_unsaved_sheeting(dir, 19.0);
   Document doc;
   int asked = 0;
@@ -200,7 +201,7 @@ TEST(DocumentTest, DecliningRecoveryOpensTheFileAndDropsTheCopy) {
 
 TEST(DocumentTest, NoPromptWhenTheFileIsNewerThanTheAutosave) {
   qt_app();
-  QTemporaryDir dir;
+  const QDir dir = tests::scratch_qdir("files");
   const QString path = crash_with_unsaved_sheeting(dir, 19.0);
   QFile copy(path + QStringLiteral(".autosave"));
   ASSERT_TRUE(copy.open(QIODevice::ReadWrite));
@@ -216,7 +217,7 @@ TEST(DocumentTest, NoPromptWhenTheFileIsNewerThanTheAutosave) {
 
 TEST(DocumentTest, AutosaveOnlyWritesUnsavedChanges) {
   qt_app();
-  QTemporaryDir dir;
+  const QDir dir = tests::scratch_qdir("files");
   Document doc;
   ASSERT_TRUE(doc.open(test::write_default_project(dir)));
   doc.autosaver().save_now();  // clean: nothing to write

@@ -1,18 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Shared by the document_/editors_/plots_ GUI tests: one QApplication with Qt's test
-// mode for QStandardPaths and QSettings (nothing touches the user's files), and a
-// scratch directory per test.
+// Shared by the document_/editors_/plots_ GUI tests: one QApplication whose QSettings and
+// QStandardPaths folders are this process's own (tests/common/qt_scratch.h: nothing
+// touches the user's files or another test process's), and a default project file.
 #pragma once
 #include <QApplication>
 #include <QDir>
-#include <QSettings>
-#include <QStandardPaths>
-#include <QTemporaryDir>
 #include <fstream>
 #include <string>
 
 #include "app/gui/document/default_project.h"
 #include "io/project.h"
+#include "tests/common/qt_scratch.h"
 
 namespace telltale::gui::test {
 
@@ -21,11 +19,10 @@ inline QApplication& qt_app() {
   static char name[] = "telltale-gui-test";
   static char* argv[] = {name, nullptr};
   static QApplication* app = [] {
-    QStandardPaths::setTestModeEnabled(true);
+    tests::use_scratch_user_folders();  // Qt's test mode would share ~/.qttest between processes
     QApplication::setOrganizationName(QStringLiteral("TelltaleTest"));
     QApplication::setApplicationName(QStringLiteral("telltale-gui-test"));
     auto* a = new QApplication(argc, argv);  // lives until exit: Qt objects may outlive the tests
-    QSettings().clear();
     return a;
   }();
   return *app;
@@ -37,8 +34,7 @@ inline void write_text(const QString& path, const std::string& text) {
 }
 
 /// A valid project file: the default project, saved by the io layer.
-inline QString write_default_project(const QTemporaryDir& dir,
-                                     const QString& name = QStringLiteral("rig.json")) {
+inline QString write_default_project(const QDir& dir, const QString& name = QStringLiteral("rig.json")) {
   const QString path = dir.filePath(name);
   io::save_project(path.toStdString(), default_project());
   return path;

@@ -6,6 +6,8 @@
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QMainWindow>
+#include <QMenu>
+#include <QMenuBar>
 #include <QSlider>
 #include <QTableWidget>
 #include <QTest>
@@ -180,8 +182,12 @@ TEST(EditorsTest, InstallPanelsAddsTheDocksAndAnEditMenu) {
   EXPECT_NE(p.tree, nullptr);
   EXPECT_NE(p.plots, nullptr);
   EXPECT_EQ(p.editors->count(), 5);  // sail plan, mould, trim, wind, fibres
-  EXPECT_NE(window.findChild<QDockWidget*>(QStringLiteral("dock.project")), nullptr);
-  EXPECT_NE(window.findChild<QDockWidget*>(QStringLiteral("dock.plots")), nullptr);
+  EXPECT_NE(p.tree_dock, nullptr);
+  EXPECT_EQ(window.findChild<QDockWidget*>(QStringLiteral("dock.project")), p.tree_dock);  // saveState's name
+  EXPECT_EQ(window.findChild<QDockWidget*>(QStringLiteral("dock.plots")), p.plots_dock);
+  EXPECT_EQ(p.plots_dock->widget(), p.plots);
+  ASSERT_NE(p.edit_menu, nullptr);
+  EXPECT_EQ(window.menuBar()->actions().back(), p.edit_menu->menuAction());
 }
 
 }  // namespace

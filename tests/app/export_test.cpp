@@ -11,7 +11,6 @@
 #include <QPointer>
 #include <QProgressDialog>
 #include <QRegularExpression>
-#include <QTemporaryDir>
 #include <QTimer>
 #include <algorithm>
 #include <fstream>
@@ -21,6 +20,7 @@
 #include "app/gui/run/series_export.h"
 #include "io/run_output.h"
 #include "tests/app/running_window.h"
+#include "tests/common/qt_scratch.h"
 
 namespace telltale::app {
 namespace {
@@ -55,8 +55,8 @@ TEST(Export, SeriesInTheBackgroundKeepsTheEventLoopTurningAndWritesTheSameFiles)
   test::RunningWindow r;
   run_steps(r, 40);
   const int count = r.run->frame_count();
-  QTemporaryDir dir;
-  ASSERT_TRUE(dir.isValid());
+  const QDir dir = tests::scratch_qdir("files");
+  ASSERT_TRUE(dir.exists());
 
   // Reference: the same series written on the GUI thread (the window is frozen meanwhile).
   QElapsedTimer clock;
@@ -133,11 +133,12 @@ TEST(Export, SeriesInTheBackgroundKeepsTheEventLoopTurningAndWritesTheSameFiles)
 TEST(Export, CancelKeepsOnlyCompleteStepsAndAWriteErrorNamesTheFile) {
   test::RunningWindow r;
   QString error;
-  EXPECT_FALSE(r.w.start_series_export(QStringLiteral("/tmp/never.pvd"), &error));  // no run yet
+  const QDir dir = tests::scratch_qdir("files");
+  ASSERT_TRUE(dir.exists());
+  EXPECT_FALSE(r.w.start_series_export(dir.filePath("never.pvd"), &error));  // no run yet
   EXPECT_TRUE(error.contains(QStringLiteral("no run steps"))) << error.toStdString();
+  EXPECT_FALSE(QFile::exists(dir.filePath("never.pvd")));
   run_steps(r, 12);
-  QTemporaryDir dir;
-  ASSERT_TRUE(dir.isValid());
   SeriesExport* exporter = r.w.series_export();
   QSignalSpy finished(exporter, &SeriesExport::finished);
 
@@ -193,8 +194,8 @@ TEST(Export, CancelKeepsOnlyCompleteStepsAndAWriteErrorNamesTheFile) {
 
 TEST(Export, ScreenshotIsWrittenAtomically) {
   test::RunningWindow r;
-  QTemporaryDir dir;
-  ASSERT_TRUE(dir.isValid());
+  const QDir dir = tests::scratch_qdir("files");
+  ASSERT_TRUE(dir.exists());
   QTest::qWait(200);  // a painted view
   const QString png = dir.filePath(QStringLiteral("view.png"));
   QString error;

@@ -10,6 +10,7 @@
 
 #include "app/gui/main_window.h"
 #include "tests/app/qt_test_app.h"
+#include "tests/common/qt_scratch.h"
 #include "viz/image.h"
 #include "viz/scene.h"
 #include "viz/vtk_view_widget.h"
@@ -56,11 +57,11 @@ TEST_F(MainWindowTest, HasMenusDocksAndStatusBar) {
   QStringList menus;
   for (QAction* a : window_->menuBar()->actions()) menus << a->text().remove('&');
   EXPECT_EQ(menus, (QStringList{"File", "Edit", "View", "Run", "Help"}));
-  EXPECT_EQ(window_->docks().project->windowTitle(), "Project");
-  EXPECT_EQ(window_->docks().properties->windowTitle(), "Properties");
-  EXPECT_EQ(window_->docks().plots->windowTitle(), "Plots");
-  EXPECT_EQ(window_->dockWidgetArea(window_->docks().project), Qt::LeftDockWidgetArea);
-  EXPECT_EQ(window_->dockWidgetArea(window_->docks().plots), Qt::BottomDockWidgetArea);
+  EXPECT_EQ(window_->panels().tree_dock->windowTitle(), "Project");
+  EXPECT_EQ(window_->panels().properties_dock->windowTitle(), "Properties");
+  EXPECT_EQ(window_->panels().plots_dock->windowTitle(), "Plots");
+  EXPECT_EQ(window_->dockWidgetArea(window_->panels().tree_dock), Qt::LeftDockWidgetArea);
+  EXPECT_EQ(window_->dockWidgetArea(window_->panels().plots_dock), Qt::BottomDockWidgetArea);
   EXPECT_EQ(window_->centralWidget(), window_->view());
 }
 
@@ -119,7 +120,7 @@ TEST_F(MainWindowTest, MissingProjectIsRefusedAndTheSceneKept) {
 
 TEST_F(MainWindowTest, ScreenshotExport) {
   painted_view(*window_);
-  const QString path = QStringLiteral(TELLTALE_BINARY_DIR "/tests/app/export_screenshot.png");
+  const QString path = tests::scratch_qdir("files").filePath(QStringLiteral("export_screenshot.png"));
   ASSERT_TRUE(window_->export_screenshot(path));
   const auto img = viz::read_png(path.toStdString());
   ASSERT_TRUE(img.has_value());

@@ -5,7 +5,6 @@
 
 #include <QFile>
 #include <QTableWidget>
-#include <QTemporaryDir>
 #include <QTextStream>
 #include <memory>
 
@@ -15,6 +14,7 @@
 #include "app/gui/plots/stripe_table_view.h"
 #include "coupling/runner.h"
 #include "document_test_support.h"
+#include "tests/common/qt_scratch.h"
 
 namespace telltale::gui {
 namespace {
@@ -51,7 +51,7 @@ TEST(PlotsTest, ForceHistoryExportsOneRowPerStep) {
   PlotsPanel panel;
   panel.set_history(run.history);
   EXPECT_EQ(panel.force_history()->point_count(), 4);
-  QTemporaryDir dir;
+  const QDir dir = tests::scratch_qdir("files");
   const QString path = dir.filePath(QStringLiteral("history.csv"));
   QString error;
   ASSERT_TRUE(panel.export_csv(0, path, &error)) << error.toStdString();
@@ -79,7 +79,7 @@ TEST(PlotsTest, CpPlotCutsTheStripNearestTheChosenHeight) {
   for (size_t i = 1; i < s.x_over_c.size(); ++i) EXPECT_GT(s.x_over_c[i], s.x_over_c[i - 1]);
   // A lifting sail: leeward suction below windward pressure at mid-chord (Cp_L < Cp_W).
   EXPECT_LT(s.cp_leeward[15], s.cp_windward[15]);
-  QTemporaryDir dir;
+  const QDir dir = tests::scratch_qdir("files");
   const QString path = dir.filePath(QStringLiteral("cp.csv"));
   ASSERT_TRUE(export_csv(cp.csv_table(), path));
   const QStringList lines = read_lines(path);
@@ -99,7 +99,7 @@ TEST(PlotsTest, StripeTableShowsMouldAndFlyingShape) {
   // analysis of a 30-panel cut finds the camber to within the parabola refinement.
   EXPECT_NEAR(std::get<double>(t.rows[1][3]), 12.5, 0.2);  // 0.2 %: discretisation of 31 points per cut
   EXPECT_EQ(std::get<std::string>(t.rows[3][0]), "flying");
-  QTemporaryDir dir;
+  const QDir dir = tests::scratch_qdir("files");
   const QString path = dir.filePath(QStringLiteral("stripes.csv"));
   ASSERT_TRUE(export_csv(t, path));
   EXPECT_EQ(read_lines(path).size(), 7);

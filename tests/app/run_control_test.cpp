@@ -12,7 +12,6 @@
 #include <QRegularExpression>
 #include <QSignalSpy>
 #include <QSlider>
-#include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
 #include <cmath>
@@ -27,6 +26,7 @@
 #include "geometry/stripes.h"
 #include "io/cad_export.h"
 #include "tests/app/running_window.h"
+#include "tests/common/qt_scratch.h"
 #include "viz/scene.h"
 
 namespace telltale::app {
@@ -169,8 +169,8 @@ TEST(RunControl, ExportWritesEveryFormatAndTheyReadBack) {
     sizes.push_back(static_cast<int>(s.flying_aero.points_gff_m.size()));
     quads += static_cast<size_t>((s.flying_aero.ni - 1) * (s.flying_aero.nj - 1));
   }
-  QTemporaryDir dir;
-  ASSERT_TRUE(dir.isValid());
+  const QDir dir = tests::scratch_qdir("files");
+  ASSERT_TRUE(dir.exists());
   for (const char* ext : {"obj", "stl", "vtp", "step", "iges"}) {
     QString error;
     EXPECT_TRUE(r.w.export_flying_shape(dir.filePath(QStringLiteral("shape.") + ext), &error))

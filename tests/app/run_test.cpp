@@ -10,7 +10,6 @@
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSlider>
-#include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
 #include <algorithm>
@@ -21,6 +20,7 @@
 #include "app/gui/run/run_panel.h"
 #include "tests/app/event_profile.h"
 #include "tests/app/qt_test_app.h"
+#include "tests/common/qt_scratch.h"
 #include "viz/colour_range.h"
 #include "viz/scene.h"
 #include "viz/vtk_view_widget.h"
@@ -37,7 +37,7 @@ void wait_until(F condition) {
 
 // A copy of the default example in `dir`: an autosave left beside the example by a killed
 // app (another session's) would stop a test with its recovery dialog.
-QString sloop_copy(const QTemporaryDir& dir) {
+QString sloop_copy(const QDir& dir) {
   const QString copy = dir.filePath(QStringLiteral("default-sloop.json"));
   QFile::copy(QStringLiteral(TELLTALE_SOURCE_DIR "/resources/examples/default-sloop.json"), copy);
   return copy;
@@ -53,7 +53,7 @@ TEST(RunInWindow, FramesArriveCancelStopsSliderReplays) {
   const long frames_before = w.view()->frames_painted();
   // On an idle machine the built-in aero case converges at step 23 within about a second,
   // before the GUI thread gets to press Cancel: run the default sloop (coupled, ~80 steps).
-  QTemporaryDir dir;
+  const QDir dir = tests::scratch_qdir("files");
   ASSERT_TRUE(w.open_project(sloop_copy(dir)));
 
   w.run_panel()->run_button()->click();
@@ -100,7 +100,7 @@ TEST(RunInWindow, WholeDefaultRunWithEventLoopDelayMeasured) {
   MainWindow w;
   w.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
-  QTemporaryDir dir;
+  const QDir dir = tests::scratch_qdir("files");
   ASSERT_TRUE(w.open_project(sloop_copy(dir)));
   RunController* run = w.run_controller();
   QSignalSpy finished(run, &RunController::finished);

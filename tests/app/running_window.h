@@ -7,7 +7,6 @@
 #include <QFile>
 #include <QPushButton>
 #include <QSignalSpy>
-#include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
 
@@ -16,6 +15,7 @@
 #include "app/gui/run/run_controller.h"
 #include "app/gui/run/run_panel.h"
 #include "tests/app/qt_test_app.h"
+#include "tests/common/qt_scratch.h"
 
 namespace telltale::app::test {
 
@@ -30,7 +30,7 @@ struct RunningWindow {
   QApplication& app = qt_app();  // before any widget
   // A copy of the example: an autosave left beside the example by a killed app (another
   // session's), or written by a test's trim edit, would stop a test with its recovery dialog.
-  QTemporaryDir project_dir;
+  QDir project_dir = tests::scratch_qdir("project");
   MainWindow w;
   RunController* run = nullptr;
   RunPanel* panel = nullptr;

@@ -7,15 +7,14 @@
 #include <QStringList>
 #include <filesystem>
 
+#include "tests/common/qt_scratch.h"
 #include "viz/image.h"
 
 namespace {
 
 TEST(AppSmoke, FirstFrameIsNotBlank) {
-  const std::filesystem::path png =
-      std::filesystem::path(TELLTALE_BINARY_DIR) / "tests" / "app" / "smoke_first_frame.png";
-  std::filesystem::create_directories(png.parent_path());
-  std::filesystem::remove(png);
+  const std::filesystem::path png = telltale::tests::scratch_dir("files") / "smoke_first_frame.png";
+  telltale::tests::use_scratch_user_folders();  // the app's settings and autosave: this test's own
   QProcess app;
   app.setProcessChannelMode(QProcess::ForwardedChannels);
   app.start(QString::fromUtf8(TELLTALE_GUI_BINARY),
@@ -42,6 +41,7 @@ TEST(AppSmoke, FirstFrameIsNotBlank) {
 }
 
 TEST(AppSmoke, VersionOption) {
+  telltale::tests::use_scratch_user_folders();
   QProcess app;
   app.start(QString::fromUtf8(TELLTALE_GUI_BINARY), {QStringLiteral("--version")});
   ASSERT_TRUE(app.waitForFinished(-1));

@@ -11,6 +11,7 @@
 
 #include "io/atomic_file.h"
 #include "process.h"
+#include "tests/common/scratch.h"
 
 namespace telltale::cli {
 namespace {
@@ -18,14 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing::run;
 
-fs::path scratch(const std::string& name) {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path d =
-      fs::path(TELLTALE_BINARY_DIR) / "test-scratch" / "cli" / (std::string(info->name()) + "." + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+using tests::scratch_dir;
 
 std::string example(const std::string& name) {
   return (fs::path(TELLTALE_SOURCE_DIR) / "resources" / "examples" / name).string();
@@ -44,7 +38,7 @@ std::vector<std::vector<std::string>> read_csv(const fs::path& p) {
 }
 
 TEST(Cli, HelpAndVersion) {
-  const fs::path d = scratch("h");
+  const fs::path d = scratch_dir("h");
   std::string out;
   EXPECT_EQ(run({"--help"}, d, nullptr, &out), 0);
   EXPECT_NE(out.find("run"), std::string::npos);
@@ -55,7 +49,7 @@ TEST(Cli, HelpAndVersion) {
 
 // validation A2 from test1-membrane.json through the command line; --sections 0.5.
 TEST(Cli, Test1MembraneSectionIsASemicircleOfRadiusHalf) {
-  const fs::path d = scratch("a2");
+  const fs::path d = scratch_dir("a2");
   std::string err;
   ASSERT_EQ(run({"run", example("test1-membrane.json"), "--out", (d / "out").string(), "--sections", "0.5",
                  "--quiet"},
@@ -118,7 +112,7 @@ TEST(Cli, Test1MembraneSectionIsASemicircleOfRadiusHalf) {
 }
 
 TEST(Cli, UnwritableOutputDirectoryFailsBeforeTheRun) {
-  const fs::path d = scratch("ro");
+  const fs::path d = scratch_dir("ro");
   io::write_file_atomic(d / "a_file", "x");
   std::string err;
   const int status =
@@ -129,7 +123,7 @@ TEST(Cli, UnwritableOutputDirectoryFailsBeforeTheRun) {
 }
 
 TEST(Cli, CorruptProjectIsRefusedWithLineAndColumn) {
-  const fs::path d = scratch("bad");
+  const fs::path d = scratch_dir("bad");
   std::string text = io::read_file(example("test2-trapezoid.json"));
   text.resize(text.size() / 3);
   io::write_file_atomic(d / "cut.json", text);
@@ -141,7 +135,7 @@ TEST(Cli, CorruptProjectIsRefusedWithLineAndColumn) {
 }
 
 TEST(Cli, OutOfRangeFieldIsNamedWithItsLimit) {
-  const fs::path d = scratch("range");
+  const fs::path d = scratch_dir("range");
   auto doc = nlohmann::json::parse(io::read_file(example("test2-trapezoid.json")));
   doc["sails"][0]["structure"]["poisson_ratio"] = 0.7;
   io::write_file_atomic(d / "p.json", doc.dump(2));
@@ -155,7 +149,7 @@ TEST(Cli, OutOfRangeFieldIsNamedWithItsLimit) {
 
 // SIGINT: the run stops at the end of the current step; every file it wrote is complete.
 TEST(Cli, SigintLeavesCompleteFiles) {
-  const fs::path d = scratch("int");
+  const fs::path d = scratch_dir("int");
   const fs::path out = d / "out";
   testing::Child c =
       testing::spawn({"run", example("test2-trapezoid.json"), "--out", out.string(), "--steps", "500"}, d);

@@ -4,13 +4,13 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include "test_util.h"
+#include "tests/common/scratch.h"
 
 namespace telltale::io {
 namespace {
 
 TEST(AtomicFile, WritesAndReplacesWithoutLeavingTemporaries) {
-  const auto dir = testing::scratch_dir("w");
+  const auto dir = tests::scratch_dir("w");
   const auto f = dir / "a.txt";
   write_file_atomic(f, "first");
   write_file_atomic(f, "second, longer");
@@ -21,7 +21,7 @@ TEST(AtomicFile, WritesAndReplacesWithoutLeavingTemporaries) {
 }
 
 TEST(AtomicFile, MissingDirectoryFailsWithThePath) {
-  const auto dir = testing::scratch_dir("m");
+  const auto dir = tests::scratch_dir("m");
   try {
     write_file_atomic(dir / "no" / "such" / "x.txt", "x");
     FAIL() << "expected IoError";
@@ -32,7 +32,7 @@ TEST(AtomicFile, MissingDirectoryFailsWithThePath) {
 
 TEST(AtomicFile, UnwritableDirectoryIsDetectedUpFront) {
   if (::geteuid() == 0) GTEST_SKIP() << "root can write into a read-only directory";
-  const auto dir = testing::scratch_dir("ro");
+  const auto dir = tests::scratch_dir("ro");
   std::filesystem::permissions(dir, std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
   EXPECT_THROW(ensure_writable_directory(dir), IoError);
   EXPECT_THROW(ensure_writable_directory(dir / "sub"), IoError);
@@ -41,7 +41,7 @@ TEST(AtomicFile, UnwritableDirectoryIsDetectedUpFront) {
 }
 
 TEST(AtomicFile, RegularFileAsOutputDirectoryIsRefused) {
-  const auto dir = testing::scratch_dir("f");
+  const auto dir = tests::scratch_dir("f");
   write_file_atomic(dir / "file", "x");
   EXPECT_THROW(ensure_writable_directory(dir / "file"), IoError);
 }
@@ -53,7 +53,7 @@ namespace telltale::io {
 namespace {
 // Works as root too: a directory cannot be created below a regular file.
 TEST(AtomicFile, DirectoryBelowARegularFileIsRefused) {
-  const auto dir = testing::scratch_dir("p");
+  const auto dir = tests::scratch_dir("p");
   write_file_atomic(dir / "file", "x");
   try {
     ensure_writable_directory(dir / "file" / "out");

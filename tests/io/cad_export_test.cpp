@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "io/atomic_file.h"
-#include "test_util.h"
+#include "tests/common/scratch.h"
 
 namespace telltale::io {
 namespace {
@@ -42,7 +42,7 @@ std::vector<Vec3> mid_cells(int ni, int nj) {
 class CadRoundTrip : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(CadRoundTrip, ReReadSurfaceMatchesTheGridToOneMillimetre) {
-  const auto dir = testing::scratch_dir("cad");
+  const auto dir = tests::scratch_dir("cad");
   const auto file = dir / (std::string("sail.") + GetParam());
   const StructuredGrid g = cambered_sail(31, 11);
   const CadFormat fmt = std::string(GetParam()) == "step" ? CadFormat::kStep : CadFormat::kIges;
@@ -58,7 +58,7 @@ TEST_P(CadRoundTrip, ReReadSurfaceMatchesTheGridToOneMillimetre) {
 INSTANTIATE_TEST_SUITE_P(Formats, CadRoundTrip, ::testing::Values("step", "iges"));
 
 TEST(CadNames, SideFileNamesEdgesAndCorners) {
-  const auto dir = testing::scratch_dir("names");
+  const auto dir = tests::scratch_dir("names");
   const StructuredGrid g = cambered_sail(5, 4);
   write_cad_names(dir / "sail.json", {{"main", g}}, "sail.step");
   const auto doc = nlohmann::json::parse(read_file(dir / "sail.json"));
@@ -68,7 +68,7 @@ TEST(CadNames, SideFileNamesEdgesAndCorners) {
 }
 
 TEST(CadExport, NonFiniteGridIsRefused) {
-  const auto dir = testing::scratch_dir("nan");
+  const auto dir = tests::scratch_dir("nan");
   StructuredGrid g = cambered_sail(4, 4);
   g.at(1, 1).x() = std::nan("");
   EXPECT_THROW(export_cad(dir / "x.step", {{"main", g}}, CadFormat::kStep), IoError);

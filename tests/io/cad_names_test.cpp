@@ -12,7 +12,7 @@
 #include "geometry/sail.h"
 #include "io/atomic_file.h"
 #include "io/cad_export.h"
-#include "test_util.h"
+#include "tests/common/scratch.h"
 
 namespace telltale::io {
 namespace {
@@ -39,7 +39,7 @@ const CadNamedShape* find(const std::vector<CadNamedShape>& all, const std::stri
 }
 
 TEST(StepNames, EdgesCornersAndSurfaceSurviveTheRoundTrip) {
-  const auto dir = testing::scratch_dir("step");
+  const auto dir = tests::scratch_dir("step");
   const StructuredGrid main = test2_mould(30, 10), jib = test2_mould(8, 4);
   export_cad(dir / "sails.step", {{"main", main}, {"jib", jib}}, CadFormat::kStep);
   // The main is checked at its grid points and at the mould surface between them (a mesh of

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "io/atomic_file.h"
-#include "test_util.h"
+#include "tests/common/scratch.h"
 
 namespace telltale::io {
 namespace {
@@ -33,7 +33,7 @@ class ExampleRoundTrip : public ::testing::TestWithParam<const char*> {};
 
 // Requirement: "A saved project re-loads to an identical document".
 TEST_P(ExampleRoundTrip, SavedProjectReloadsToAnIdenticalDocument) {
-  const auto dir = testing::scratch_dir("rt");
+  const auto dir = tests::scratch_dir("rt");
   const LoadedProject a = load_project(example(GetParam()));
   EXPECT_TRUE(a.warnings.empty()) << a.warnings.front();
   save_project(dir / "a.json", a.project);

@@ -9,7 +9,7 @@
 #include "io/csv_writer.h"
 #include "io/mesh_export.h"
 #include "io/vtp_writer.h"
-#include "test_util.h"
+#include "tests/common/scratch.h"
 
 namespace telltale::io {
 namespace {
@@ -69,7 +69,7 @@ TEST(Vtp, WrongArraySizeAndNanAreRefused) {
 }
 
 TEST(Pvd, ListsEveryAddedStepInOrder) {
-  const auto dir = testing::scratch_dir("pvd");
+  const auto dir = tests::scratch_dir("pvd");
   PvdSeries series(dir / "run.pvd");
   series.add(1.0, "step_0001.vtp");
   series.add(2.0, "step_0002.vtp");

@@ -18,6 +18,7 @@
 #include "app/gui/main_window.h"
 #include "app/gui/run/run_controller.h"
 #include "tests/app/qt_test_app.h"
+#include "tests/common/scratch.h"
 #include "viz/overlays.h"
 #include "viz/scene.h"
 #include "viz/snapshot_scene.h"
@@ -32,7 +33,8 @@ void wait_until(F condition) {  // no time limit of our own (common.md)
   }
 }
 
-// The default sloop with relaxation from step 3 and 16 steps in all, written to the build tree.
+// The default sloop with relaxation from step 3 and 16 steps in all, written to this test's
+// scratch folder (an autosave beside a shared copy would stop another run with its dialog).
 QString short_sloop() {
   std::ifstream in(TELLTALE_SOURCE_DIR "/resources/examples/default-sloop.json");
   std::stringstream ss;
@@ -45,7 +47,7 @@ QString short_sloop() {
   };
   replace("\"relaxation_start_step\": 40", "\"relaxation_start_step\": 3");
   replace("\"max_steps\": 120", "\"max_steps\": 16");
-  const std::string path = TELLTALE_BINARY_DIR "/tests/viz/short-sloop.json";
+  const std::string path = (tests::scratch_dir("project") / "short-sloop.json").string();
   std::ofstream(path) << text;
   return QString::fromStdString(path);
 }
@@ -71,7 +73,8 @@ TEST(OverlaysInWindow, RunDeliversOverlaysAndTheViewMenuTogglesThem) {
   MainWindow w;
   w.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
-  ASSERT_TRUE(w.open_project(short_sloop()));
+  const QString project = short_sloop();
+  ASSERT_TRUE(w.open_project(project));
   QSignalSpy finished(w.run_controller(), &RunController::finished);
   ASSERT_TRUE(w.start_run());
   wait_until([&] { return finished.count() == 1; });
@@ -179,7 +182,7 @@ TEST(OverlaysInWindow, RunDeliversOverlaysAndTheViewMenuTogglesThem) {
   EXPECT_EQ(w.scene().content().wakes.size(), wake_count);
 
   // Opening the project again draws its mould with no run overlays.
-  ASSERT_TRUE(w.open_project(short_sloop()));
+  ASSERT_TRUE(w.open_project(project));
   EXPECT_TRUE(w.overlays().content().forces.empty());
 }
 

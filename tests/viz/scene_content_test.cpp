@@ -3,6 +3,7 @@
 // the image comparison the baseline tests rely on. No display needed.
 #include <gtest/gtest.h>
 
+#include "tests/common/scratch.h"
 #include "tests/viz/fixture_sail.h"
 #include "viz/image.h"
 #include "viz/scene_content.h"
@@ -107,7 +108,7 @@ TEST(ImageCompare, IdenticalIsOneAndDifferentIsLower) {
 
 TEST(ImagePng, RoundTrip) {
   const Image a = gradient(33, 17, 3);
-  const std::string path = std::string(TELLTALE_BINARY_DIR) + "/tests/viz/roundtrip.png";
+  const std::string path = (tests::scratch_dir("files") / "roundtrip.png").string();
   ASSERT_TRUE(write_png(a, path));
   const auto b = read_png(path);
   ASSERT_TRUE(b.has_value());

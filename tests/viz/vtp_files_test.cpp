@@ -23,18 +23,12 @@
 #include "coupling/runner.h"
 #include "io/atomic_file.h"
 #include "io/run_output.h"
+#include "tests/common/scratch.h"
 
 namespace telltale::io {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::path(TELLTALE_BINARY_DIR) / "test-scratch" / "viz" / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
 // VTK's own messages (errors and warnings of the XML reader) go to this window.
 struct VtkMessages {
@@ -107,7 +101,7 @@ void expect_same(const PolyData& d, vtkPolyData* v, double rel_tol, const std::s
 class RunFiles : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new fs::path(scratch("run"));
+    dir_ = new fs::path(tests::scratch_dir("run"));  // this process's: ctest -j runs each TEST apart
     OutputRequest req;
     req.binary_vtp = true;
     req.shape_formats = {ShapeFormat::kVtp};
@@ -146,7 +140,7 @@ TEST_F(RunFiles, VtkReadsEveryPartOfTheLastStepAsWritten) {
 
 TEST_F(RunFiles, AsciiEncodingReadsTheSameToItsTenDigits) {
   VtkMessages messages;
-  const fs::path d = scratch("ascii");
+  const fs::path d = tests::scratch_dir("ascii");
   for (const auto& [name, data] : snapshot_parts(runner_->snapshot())) {
     write_vtp(d / (name + ".vtp"), data, VtpEncoding::kAscii);
     expect_same(data, read(d / (name + ".vtp")), 1e-9, name + " (ascii)");  // setprecision(10)

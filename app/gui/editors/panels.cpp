@@ -25,14 +25,13 @@ namespace telltale::gui {
 namespace {
 
 QDockWidget* dock(QMainWindow* w, const QString& object_name, const QString& title, Qt::DockWidgetArea area) {
-  if (auto* existing = w->findChild<QDockWidget*>(object_name)) return existing;
   auto* d = new QDockWidget(title, w);
-  d->setObjectName(object_name);
+  d->setObjectName(object_name);  // for saveState / restoreState
   w->addDockWidget(area, d);
   return d;
 }
 
-void install_edit_menu(QMainWindow* w, Document* doc) {
+QMenu* install_edit_menu(QMainWindow* w, Document* doc) {
   QMenu* edit = w->menuBar()->addMenu(QObject::tr("&Edit"));
   QAction* undo = doc->undo_stack()->createUndoAction(edit, QObject::tr("&Undo"));
   undo->setShortcut(QKeySequence::Undo);
@@ -54,6 +53,7 @@ void install_edit_menu(QMainWindow* w, Document* doc) {
       emit doc->project_changed();  // every editor re-reads and re-labels
     });
   }
+  return edit;
 }
 
 /// Editors keep their natural size inside a scroll area, so a small screen never pushes
@@ -81,9 +81,11 @@ Panels install_panels(QMainWindow* w, Document* doc) {
   p.tree = new ProjectTree(doc);
   p.properties = new PropertyEditor(doc);
   QObject::connect(p.tree, &ProjectTree::item_selected, p.properties, &PropertyEditor::set_item);
-  dock(w, QStringLiteral("dock.project"), QObject::tr("Project"), Qt::LeftDockWidgetArea)->setWidget(p.tree);
-  dock(w, QStringLiteral("dock.properties"), QObject::tr("Properties"), Qt::RightDockWidgetArea)
-      ->setWidget(scrolled(p.properties));
+  p.tree_dock = dock(w, QStringLiteral("dock.project"), QObject::tr("Project"), Qt::LeftDockWidgetArea);
+  p.tree_dock->setWidget(p.tree);
+  p.properties_dock =
+      dock(w, QStringLiteral("dock.properties"), QObject::tr("Properties"), Qt::RightDockWidgetArea);
+  p.properties_dock->setWidget(scrolled(p.properties));
   p.editors = new QTabWidget;
   p.editors->setObjectName(QStringLiteral("editors.tabs"));
   p.editors->addTab(scrolled(new SailPlanEditor(doc)), QObject::tr("Sail plan"));
@@ -101,8 +103,9 @@ Panels install_panels(QMainWindow* w, Document* doc) {
   p.editors_dock = dock(w, QStringLiteral("dock.editors"), QObject::tr("Editors"), Qt::RightDockWidgetArea);
   p.editors_dock->setWidget(p.editors);
   p.plots = new PlotsPanel;
-  dock(w, QStringLiteral("dock.plots"), QObject::tr("Plots"), Qt::BottomDockWidgetArea)->setWidget(p.plots);
-  install_edit_menu(w, doc);
+  p.plots_dock = dock(w, QStringLiteral("dock.plots"), QObject::tr("Plots"), Qt::BottomDockWidgetArea);
+  p.plots_dock->setWidget(p.plots);
+  p.edit_menu = install_edit_menu(w, doc);
   doc->set_recovery_prompt(
       [w](const QString& file, const QString& copy) { return ask_recovery(w, file, copy); });
   return p;

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The one entry point the main window calls: docks for the project tree, the property
 // editor, the editors (sail plan, mould, trim, wind, fibres) and the plots, plus an Edit menu
-// (undo / redo, speed unit). Existing docks named "dock.project", "dock.properties" and
-// "dock.plots" (the main window's placeholders) are reused, others are created.
+// (undo / redo, speed unit) appended to the window's menu bar. Every dock and the menu are
+// returned in Panels: the caller places them by pointer, never by name or by text.
 //
 //   auto* doc = new telltale::gui::Document(window);
 //   telltale::gui::Panels panels = telltale::gui::install_panels(window, doc);
@@ -13,6 +13,7 @@
 
 class QMainWindow;
 class QDockWidget;
+class QMenu;
 class QTabWidget;
 
 namespace telltale::gui {
@@ -29,7 +30,11 @@ struct Panels {
   QTabWidget* editors = nullptr;  ///< Sail plan, Mould, Trim, Wind, Fibres
   FibreEditor* fibres = nullptr;  ///< shown when the tree selects a sail's fibre layouts
   PlotsPanel* plots = nullptr;
-  QDockWidget* editors_dock = nullptr;
+  QDockWidget* tree_dock = nullptr;        ///< "Project", left
+  QDockWidget* properties_dock = nullptr;  ///< "Properties", right
+  QDockWidget* editors_dock = nullptr;     ///< "Editors", right, below Properties
+  QDockWidget* plots_dock = nullptr;       ///< "Plots", bottom
+  QMenu* edit_menu = nullptr;              ///< Edit, last in the menu bar when installed
 };
 
 /// Installs the docks and the Edit menu; sets the document's recovery prompt (a
