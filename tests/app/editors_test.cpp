@@ -22,6 +22,7 @@
 #include "app/gui/editors/sail_plan_editor.h"
 #include "app/gui/editors/trim_editor.h"
 #include "app/gui/editors/wind_editor.h"
+#include "app/gui/plots/plots_panel.h"
 #include "document_test_support.h"
 
 namespace telltale::gui {
@@ -185,7 +186,7 @@ TEST(EditorsTest, InstallPanelsAddsTheDocksAndAnEditMenu) {
   EXPECT_NE(p.tree_dock, nullptr);
   EXPECT_EQ(window.findChild<QDockWidget*>(QStringLiteral("dock.project")), p.tree_dock);  // saveState's name
   EXPECT_EQ(window.findChild<QDockWidget*>(QStringLiteral("dock.plots")), p.plots_dock);
-  EXPECT_EQ(p.plots_dock->widget(), p.plots);
+  EXPECT_EQ(p.plots_dock->widget(), static_cast<QWidget*>(p.plots));
   ASSERT_NE(p.edit_menu, nullptr);
   EXPECT_EQ(window.menuBar()->actions().back(), p.edit_menu->menuAction());
 }
