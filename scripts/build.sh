@@ -23,7 +23,7 @@ case "$flavour" in
                  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
                  -DTELLTALE_BUILD_GUI=OFF -DTELLTALE_BUILD_BENCHMARKS=OFF ;;
   # tsan at -O1 -g1 as asan. The flags go in CMAKE_*_FLAGS, so only Telltale's code is
-  # instrumented (Qt, VTK and libgomp are Debian's); scripts/tsan.supp says what that costs.
+  # instrumented (Qt, VTK and libgomp are Debian's): their locks are invisible to TSan.
   tsan)    cmake -S . -B build/tsan "${gen[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
                  "-DCMAKE_CXX_FLAGS=-fsanitize=thread" "-DCMAKE_C_FLAGS=-fsanitize=thread" \
                  "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread" "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=thread" \
