@@ -8,7 +8,7 @@ PACKAGES=(
   # toolchain
   build-essential cmake ninja-build ccache pkg-config git dpkg-dev file
   # solver
-  libeigen3-dev libnanoflann-dev nlohmann-json3-dev libcli11-dev libfmt-dev
+  libeigen3-dev libnanoflann-dev nlohmann-json3-dev libcli11-dev libfmt-dev libnlopt-dev
   # geometry export (STEP / IGES)
   libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev
   libocct-data-exchange-dev libocct-ocaf-dev

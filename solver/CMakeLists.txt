@@ -27,3 +27,4 @@ add_library(telltale::solver ALIAS telltale_solver)
 target_link_libraries(telltale_solver INTERFACE
   telltale::core telltale::geometry telltale::wind telltale::aero
   telltale::structure telltale::coupling telltale::io)
+add_subdirectory(vpp)  # after the bundle: vpp adds itself to telltale::solver

@@ -1,0 +1,5 @@
+telltale_add_gtest(test_vpp
+  SOURCES dsyhs_test.cpp sails_test.cpp equilibrium_test.cpp polar_test.cpp trim_optimizer_test.cpp
+          boat_reader_test.cpp
+  LIBS telltale::vpp
+  LABELS solver)
