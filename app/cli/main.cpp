@@ -6,6 +6,7 @@
 #include "run_command.h"
 #include "telltale/version.h"
 #include "verify_command.h"
+#include "vpp_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"Telltale: upwind sail aerodynamics and flying-shape prediction"};
@@ -35,9 +36,18 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingDirectory);
   verify_cmd->add_flag("--quick", verify.quick, "Skip the coupled Test 2 run (the slowest case)");
 
+  telltale::cli::VppArgs vpp;
+  CLI::App* vpp_cmd = app.add_subcommand("vpp", "Compute a boat's polar (ORC 2013 sails, DSYHS hull) as CSV");
+  vpp_cmd->add_option("boat", vpp.boat, "Boat file (telltale-vpp-boat JSON)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  vpp_cmd->add_option("--out", vpp.out_dir, "Output directory (created; must be writable)")->required();
+  vpp_cmd->add_flag("--quiet", vpp.quiet, "No progress display");
+
   CLI11_PARSE(app, argc, argv);
   if (run_cmd->parsed()) return telltale::cli::run_command(run);
   if (verify_cmd->parsed()) return telltale::cli::verify_command(verify);
+  if (vpp_cmd->parsed()) return telltale::cli::vpp_command(vpp);
   std::cout << app.help();
   return 0;
 }

@@ -107,8 +107,12 @@ Equilibrium EquilibriumSolver::solve(double tws, double twa, const SailTrim& tri
     eq.resistance = hull_.at(v, heel.heel_rad, heel.sails.heeling_N);
     return heel.sails.drive_N - eq.resistance.total_N();
   };
+  // Scan the whole DSYHS speed range and keep the fastest stable root (drive - resistance
+  // falling through 0): at low Fn the induced-resistance floor can make a spurious slow
+  // root (a boat stuck at 1 kn in 20 kn of wind) below the real one.
   const double v_max = hull_.max_speed_mps();
   const double v_min = v_max * opt_.min_froude / HullResiduary::kFnMax;
+  const double dv = (v_max - v_min) / opt_.speed_scan_steps;
   double lo = v_min, f_lo = force_residual(lo);
   if (std::isnan(f_lo)) {
     eq.status = EquilibriumStatus::kOverpowered;
@@ -116,46 +120,49 @@ Equilibrium EquilibriumSolver::solve(double tws, double twa, const SailTrim& tri
                          heel.sails.heeling_moment_Nm, " N m");
     return eq;
   }
-  if (f_lo <= 0.0) {
-    eq.status = EquilibriumStatus::kNoDrive;
-    eq.reason = describe("drive below resistance at the lowest speed", lo, f_lo, " N");
-    return eq;
-  }
-  const double dv = (v_max - v_min) / opt_.speed_scan_steps;
+  bool bracketed = false;
+  double a = 0.0, b = 0.0, fa = 0.0, fb = 0.0;
   for (int k = 1; k <= opt_.speed_scan_steps; ++k) {
     const double hi = k == opt_.speed_scan_steps ? v_max : v_min + k * dv;
     const double f_hi = force_residual(hi);
-    if (std::isnan(f_hi)) {
-      eq.status = EquilibriumStatus::kOverpowered;
-      eq.reason = describe("heeling moment above the righting moment at every heel", hi,
-                           heel.sails.heeling_moment_Nm, " N m");
-      return eq;
-    }
-    if (f_hi <= 0.0) {
-      const RootResult r = brent_root(force_residual, lo, hi, f_lo, f_hi, kSpeedXtol_mps);
-      eq.boat_speed_mps = r.x;
-      eq.force_residual_N = force_residual(r.x);  // leaves heel, resistance at the root
-      eq.heel_rad = heel.heel_rad;
-      eq.sails = heel.sails;
-      eq.righting_moment_Nm = righting_.at_Nm(heel.heel_rad);
-      eq.moment_residual_Nm = heel.sails.heeling_moment_Nm - eq.righting_moment_Nm;
-      eq.leeway_rad = leeway_rad(heel.sails.heeling_N * std::cos(heel.heel_rad), r.x);
-      const bool ok = std::abs(eq.force_residual_N) <= opt_.force_tolerance_N &&
-                      std::abs(eq.moment_residual_Nm) <= opt_.moment_tolerance_Nm;
-      eq.status = ok ? EquilibriumStatus::kConverged : EquilibriumStatus::kNotConverged;
-      if (!ok) {
-        std::ostringstream os;
-        os << "residuals above tolerance: force " << eq.force_residual_N << " N, moment "
-           << eq.moment_residual_Nm << " N m";
-        eq.reason = os.str();
-      }
-      return eq;
+    if (std::isnan(f_hi)) break;  // over-powered from here up: the roots below stand
+    if (f_lo > 0.0 && f_hi <= 0.0) {
+      bracketed = true;
+      a = lo, b = hi, fa = f_lo, fb = f_hi;
     }
     lo = hi;
     f_lo = f_hi;
   }
-  eq.status = EquilibriumStatus::kTooFast;
-  eq.reason = describe("drive above resistance at Fn 0.75, the end of the DSYHS range", v_max, f_lo, " N");
+  if (!bracketed) {
+    const bool overpowered = lo < v_max;
+    eq.status = overpowered  ? EquilibriumStatus::kOverpowered
+                : f_lo > 0.0 ? EquilibriumStatus::kTooFast
+                             : EquilibriumStatus::kNoDrive;
+    eq.reason =
+        overpowered ? describe("heeling moment above the righting moment at every heel", lo + dv,
+                               heel.sails.heeling_moment_Nm, " N m")
+        : f_lo > 0.0
+            ? describe("drive above resistance at Fn 0.75, the end of the DSYHS range", v_max, f_lo, " N")
+            : describe("drive below resistance at every speed up to Fn 0.75", v_max, f_lo, " N");
+    return eq;
+  }
+  const RootResult r = brent_root(force_residual, a, b, fa, fb, kSpeedXtol_mps);
+  eq.boat_speed_mps = r.x;
+  eq.force_residual_N = force_residual(r.x);  // leaves heel, resistance at the root
+  eq.heel_rad = heel.heel_rad;
+  eq.sails = heel.sails;
+  eq.righting_moment_Nm = righting_.at_Nm(heel.heel_rad);
+  eq.moment_residual_Nm = heel.sails.heeling_moment_Nm - eq.righting_moment_Nm;
+  eq.leeway_rad = leeway_rad(heel.sails.heeling_N * std::cos(heel.heel_rad), r.x);
+  const bool ok = std::abs(eq.force_residual_N) <= opt_.force_tolerance_N &&
+                  std::abs(eq.moment_residual_Nm) <= opt_.moment_tolerance_Nm;
+  eq.status = ok ? EquilibriumStatus::kConverged : EquilibriumStatus::kNotConverged;
+  if (!ok) {
+    std::ostringstream os;
+    os << "residuals above tolerance: force " << eq.force_residual_N << " N, moment " << eq.moment_residual_Nm
+       << " N m";
+    eq.reason = os.str();
+  }
   return eq;
 }
 
