@@ -3,9 +3,11 @@
 // convention): unknowns boat speed V and heel phi with
 //   drive(V, phi) = resistance(V, phi, Fh)        (force along the course)
 //   heeling moment(V, phi) = righting moment(phi) (moment about the course)
-// solved by a bracketing solve on V (Brent) with an inner bracketing solve on phi at
-// each V. Leeway follows from the side-force balance of the keel and rudder (reported,
-// it does not feed back). A point without a solution carries its reason.
+// solved by a bracketing solve on V (a scan of the DSYHS range, then Brent in the fastest
+// interval where drive - resistance falls through zero) with an inner bracketing solve
+// on phi at each V (docs/vpp.md §4). Leeway follows from the side-force balance of the
+// keel and rudder (reported, it does not feed back). A point without a solution carries
+// its reason.
 #pragma once
 #include <string>
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "vpp/resistance.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -34,10 +35,12 @@ double Resistance::foil_friction_N(const Foil& foil, double v) const {
 }
 
 ResistanceBreakdown Resistance::at(double v, double heel_rad, double heeling_force_N) const {
-  const double fn = froude(v);
-  if (!(v > 0.0) || fn > HullResiduary::kFnMax)
-    throw std::out_of_range("Resistance: boat speed " + std::to_string(v) + " m/s (Fn " + std::to_string(fn) +
-                            "), valid 0 < Fn <= 0.75 (DSYHS 2008)");
+  // The top of the speed scan is max_speed_mps(): allow its rounding (1e-12) above 0.75.
+  const double fn_raw = froude(v);
+  if (!(v > 0.0) || fn_raw > HullResiduary::kFnMax * (1.0 + 1e-12))
+    throw std::out_of_range("Resistance: boat speed " + std::to_string(v) + " m/s (Fn " +
+                            std::to_string(fn_raw) + "), valid 0 < Fn <= 0.75 (DSYHS 2008)");
+  const double fn = std::min(fn_raw, HullResiduary::kFnMax);
   ResistanceBreakdown r;
   const double q = 0.5 * water_.rho_kgm3 * v * v;
   // DSYHS: Reynolds number of the canoe body on 0.7 Lwl (docs/vpp.md §2.3).
