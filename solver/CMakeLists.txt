@@ -21,9 +21,10 @@ add_subdirectory(aero)
 add_subdirectory(structure)
 add_subdirectory(coupling)
 add_subdirectory(io)
+add_subdirectory(bodies)
 
 add_library(telltale_solver INTERFACE)
 add_library(telltale::solver ALIAS telltale_solver)
 target_link_libraries(telltale_solver INTERFACE
   telltale::core telltale::geometry telltale::wind telltale::aero
-  telltale::structure telltale::coupling telltale::io)
+  telltale::structure telltale::coupling telltale::io telltale::bodies)

@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Thick-body benchmarks (docs/bodies.md): the sphere and the mast on the mirror, each at
+// three panel counts, 1 and 2 threads.
+//   BM_SphereAssemble / BM_MastAssemble: influence blocks + preconditioner (constructor)
+//   BM_SphereSolve / BM_MastSolve:       one solve (right-hand side, GMRES, surface velocity)
+// Counters: gmres = iterations of the solve, panels, peak_rss_MB = ru_maxrss so far.
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+
+#include "bodies/body_solver.h"
+#include "bodies/shapes.h"
+
+namespace {
+
+using namespace telltale;
+using namespace telltale::bodies;
+
+double peak_rss_MB() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;
+}
+
+// n_lat = 12, 24, 36: 288, 1152, 2592 panels
+BodyMesh sphere(int n_lat) {
+  return sphere_mesh(1.0, n_lat, 2 * n_lat);
+}
+
+// 16 x 20, 32 x 40, 48 x 60 round x up (plus the cap): 384, 1408, 3072 panels
+BodyMesh mast(int n_around) {
+  MastSpec s;
+  s.height_m = 4.0;
+  s.n_around = n_around;
+  s.n_height = n_around * 5 / 4;
+  return mast_mesh(s);
+}
+
+BodySolverOptions options(int threads, bool mirror) {
+  BodySolverOptions o;
+  o.threads = threads;
+  o.mirror_z0 = mirror;
+  return o;
+}
+
+void report(benchmark::State& state, const BodySolver& s, int iterations) {
+  state.counters["panels"] = s.mesh(0).panel_count();
+  state.counters["gmres"] = iterations;
+  state.counters["peak_rss_MB"] = peak_rss_MB();
+}
+
+template <bool kMast>
+void BM_Assemble(benchmark::State& state) {
+  const int n = int(state.range(0)), threads = int(state.range(1));
+  const BodyMesh m = kMast ? mast(n) : sphere(n);
+  for (auto _ : state) {
+    BodySolver s({m}, options(threads, kMast));
+    benchmark::DoNotOptimize(s.doublet_operator().size());
+    state.PauseTiming();
+    report(state, s, 0);
+    state.ResumeTiming();
+  }
+}
+
+template <bool kMast>
+void BM_Solve(benchmark::State& state) {
+  const int n = int(state.range(0)), threads = int(state.range(1));
+  const BodySolver s({kMast ? mast(n) : sphere(n)}, options(threads, kMast));
+  int iterations = 0;
+  for (auto _ : state) {
+    const BodySolution sol = s.solve(Vec3(1.0, 0.0, 0.0));
+    iterations = sol.gmres.iterations;
+    benchmark::DoNotOptimize(sol.bodies[0].cp.data());
+  }
+  report(state, s, iterations);
+}
+
+void SphereArgs(benchmark::internal::Benchmark* b) {
+  for (int n : {12, 24, 36})
+    for (int t : {1, 2}) b->Args({n, t});
+  b->Unit(benchmark::kMillisecond)->Iterations(1);
+}
+
+void MastArgs(benchmark::internal::Benchmark* b) {
+  for (int n : {16, 32, 48})
+    for (int t : {1, 2}) b->Args({n, t});
+  b->Unit(benchmark::kMillisecond)->Iterations(1);
+}
+
+}  // namespace
+
+BENCHMARK(BM_Assemble<false>)->Name("BM_SphereAssemble")->Apply(SphereArgs);
+BENCHMARK(BM_Solve<false>)->Name("BM_SphereSolve")->Apply(SphereArgs);
+BENCHMARK(BM_Assemble<true>)->Name("BM_MastAssemble")->Apply(MastArgs);
+BENCHMARK(BM_Solve<true>)->Name("BM_MastSolve")->Apply(MastArgs);
+BENCHMARK_MAIN();

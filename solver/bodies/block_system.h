@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// A dense linear system cut in blocks (docs/theory.md §3: the mixed Neumann/Dirichlet
+// system of sails and bodies, solved by GMRES). Today one block (body-body); the sails'
+// vortex rings join as more blocks (sail-sail, body-sail, sail-body) without changing
+// the solver. The preconditioner is block diagonal: each diagonal block brings its own
+// inverse (block-Jacobi groups for a body, a dense LU for a sail).
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/LU>
+
+#include "core/validation.h"
+
+namespace telltale::bodies {
+
+class BlockOperator {
+ public:
+  explicit BlockOperator(std::vector<int> block_sizes);
+  /// Sets block (row, col), of size sizes[row] x sizes[col]; a missing block is zero.
+  void set_block(int row, int col, Eigen::MatrixXd m);
+  const Eigen::MatrixXd* block(int row, int col) const;
+  int blocks() const { return int(sizes_.size()); }
+  int block_size(int b) const { return sizes_[size_t(b)]; }
+  int offset(int b) const { return offsets_[size_t(b)]; }
+  int size() const { return offsets_.back(); }
+  /// y = A x (OpenMP inside Eigen's products when enabled).
+  Eigen::VectorXd apply(const Eigen::VectorXd& x) const;
+
+ private:
+  std::vector<int> sizes_, offsets_;
+  std::vector<Eigen::MatrixXd> blocks_;  // row-major over (row, col); empty = zero
+};
+
+/// Block-diagonal preconditioner M^-1 of a BlockOperator.
+class BlockPreconditioner {
+ public:
+  /// For every diagonal block: LU of groups of `group` consecutive unknowns (block
+  /// Jacobi; group >= block size gives the full LU).
+  BlockPreconditioner(const BlockOperator& op, const std::vector<int>& group_per_block);
+  Eigen::VectorXd apply(const Eigen::VectorXd& r) const;
+
+ private:
+  struct Group {
+    int begin = 0;
+    Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+  };
+  std::vector<Group> groups_;
+  int size_ = 0;
+};
+
+struct GmresOptions {
+  int restart = 60;           ///< Krylov vectors per cycle
+  int max_iterations = 1000;  ///< total, over all cycles
+  double tolerance = 1e-10;   ///< on |b - A x| / |b|
+  void validate(Validator& v) const;
+};
+
+struct GmresSummary {
+  enum class Termination { kConverged, kIterationLimit, kBreakdown };
+  Termination termination = Termination::kIterationLimit;
+  int iterations = 0;
+  double relative_residual = 0.0;
+  std::string message;
+  bool converged() const { return termination == Termination::kConverged; }
+};
+
+/// Restarted right-preconditioned GMRES (Saad, "Iterative Methods for Sparse Linear
+/// Systems", 2nd ed., alg. 9.5 with restarts, modified Gram-Schmidt, Givens rotations).
+/// x holds the initial guess on entry.
+GmresSummary gmres(const BlockOperator& A, const BlockPreconditioner& M, const Eigen::VectorXd& b,
+                   Eigen::VectorXd& x, const GmresOptions& opt);
+
+}  // namespace telltale::bodies
