@@ -36,6 +36,11 @@ BodySolver::BodySolver(std::vector<BodyMesh> meshes, const BodySolverOptions& op
   v.require(!meshes_.empty(), "bodies: no mesh, violated constraint: at least one body");
   for (const auto& m : meshes_) {
     m.validate(v);
+    double z_min = 0.0;
+    for (const auto& x : m.vertices_gff_m) z_min = std::min(z_min, x.z());
+    v.require(!opt_.mirror_z0 || z_min >= -1e-9 * std::max(1.0, m.area_m2()),
+              "body '" + m.name + "': lowest z = " + std::to_string(z_min) +
+                  " m, violated constraint: z >= 0 with bodies.mirror_z0 (a body may not cross its image)");
     v.require(!m.mirror_z0 || opt_.mirror_z0, "body '" + m.name +
                                                   "': mirror_z0 = true, violated constraint: the solver's "
                                                   "bodies.mirror_z0 = true for a body open on Z = 0");

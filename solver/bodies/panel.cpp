@@ -17,14 +17,21 @@ Panel make_panel(const BodyMesh& mesh, const std::array<int, 4>& p) {
   const Vec3 a2 =
       out.corners == 3 ? Vec3((x[1] - x[0]).cross(x[2] - x[0])) : Vec3((x[2] - x[0]).cross(x[3] - x[1]));
   out.normal = a2.normalized();
-  // Area centroid of the two triangles (0,1,2), (0,2,3), each weighted by its area.
+  // Area centroid of the triangles of both diagonal splits, (0,1,2)+(0,2,3) and
+  // (1,2,3)+(1,3,0): independent of which corner comes first, so a mirror-symmetric mesh
+  // keeps symmetric centroids even where its quads are not planar.
   Vec3 c = Vec3::Zero();
   double w = 0.0;
-  for (int t = 0; t + 2 < out.corners; ++t) {
-    const double at = 0.5 * (x[size_t(t + 1)] - x[0]).cross(x[size_t(t + 2)] - x[0]).dot(out.normal);
-    c += at * (x[0] + x[size_t(t + 1)] + x[size_t(t + 2)]) / 3.0;
-    w += at;
-  }
+  const int splits = out.corners == 4 ? 2 : 1;
+  for (int s = 0; s < splits; ++s)
+    for (int t = 0; t + 2 < out.corners; ++t) {
+      const Vec3& a = x[size_t(s)];
+      const Vec3& b = x[size_t((s + t + 1) % out.corners)];
+      const Vec3& d = x[size_t((s + t + 2) % out.corners)];
+      const double at = 0.5 * (b - a).cross(d - a).dot(out.normal);
+      c += at * (a + b + d) / 3.0;
+      w += at;
+    }
   out.centroid_gff_m = c / w;
   out.e1 = (x[1] - x[0] - (x[1] - x[0]).dot(out.normal) * out.normal).normalized();
   out.e2 = out.normal.cross(out.e1);

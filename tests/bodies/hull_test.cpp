@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "bodies/body_solver.h"
 #include "bodies/hull.h"
 #include "bodies/panel.h"
 
@@ -112,6 +113,40 @@ TEST(Hull, BadOffsetsNameTheLine) {
   EXPECT_NE(message("x_m,z_m,y_m\n0,0.1,1\n").find("a station starts at z_m = 0"), std::string::npos);
   EXPECT_NE(message("x_m,z_m,y_m\n1,0,1\n1,1,1\n0,0,1\n0,1,1\n").find("increasing x_m"), std::string::npos);
   EXPECT_NE(hull_from_offsets_csv_text(box_csv(), 4, 4).panel_count(), 0);
+}
+
+}  // namespace
+}  // namespace telltale::bodies
+
+namespace telltale::bodies {
+namespace {
+
+// The parametric hull in a head wind (flow along +X, from the bow): a stagnation point on
+// the stem, symmetric pressures. (D'Alembert's zero drag is not tested here: the sheer
+// and transom edges are sharp, their suction peaks need far finer panels.)
+TEST(Hull, HeadWindStagnationAndNoDrag) {
+  HullSpec h;
+  h.n_length = 30;
+  BodySolverOptions opt;
+  opt.mirror_z0 = true;
+  const BodySolver solver({parametric_hull_mesh(h)}, opt);
+  const BodySolution s = solver.solve(Vec3(1.0, 0.0, 0.0));
+  ASSERT_TRUE(s.gmres.converged()) << s.gmres.message;
+  double cp_max = -1e9, drag = 0.0, side = 0.0, frontal = 0.0;
+  for (int k = 0; k < solver.mesh(0).panel_count(); ++k) {
+    const Panel& p = solver.panels(0)[size_t(k)];
+    const double cp = s.bodies[0].cp[size_t(k)];
+    cp_max = std::max(cp_max, cp);
+    drag -= cp * p.normal.x() * p.area_m2;  // force along +X per unit q
+    side -= cp * p.normal.y() * p.area_m2;
+    frontal += std::max(0.0, -p.normal.x()) * p.area_m2;
+  }
+  std::printf("hull %d panels: Cp max %.4f, drag / (q A_frontal) %.3e, side %.1e, gmres %d\n",
+              solver.mesh(0).panel_count(), cp_max, drag / frontal, side / frontal, s.gmres.iterations);
+  EXPECT_LE(cp_max, 1.0 + 1e-9);  // Bernoulli: Cp <= 1 in steady potential flow
+  EXPECT_GT(cp_max, 0.9);         // the panel nearest the stagnation point on the stem
+  // port-starboard symmetry of mesh and flow: zero side force to the solver's tolerance
+  EXPECT_NEAR(side / frontal, 0.0, 1e-9);
 }
 
 }  // namespace

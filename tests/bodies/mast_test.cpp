@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <utility>
 
 #include "bodies/body_solver.h"
 #include "bodies/shapes.h"
@@ -75,35 +76,74 @@ TEST(Mast, ImagesEqualTheDoubledBody) {
       1e-10);
 }
 
-TEST(Mast, TwoDimensionalLimitAtMidHeight) {
+// Max |Cp - (1 - 4 sin^2 theta)| over the ring of panels nearest mid-height, and the
+// GMRES iterations.
+std::pair<double, int> mid_height_error(int n_around, int* ring = nullptr) {
   MastSpec s;  // D = 0.2 m, 4 m: aspect ratio 20 (40 with its image)
   s.chord_m = s.thickness_m = 0.2;
   s.height_m = 4.0;
-  s.n_around = 32;
+  s.n_around = n_around;
   s.n_height = 40;
   BodySolverOptions opt;
   opt.mirror_z0 = true;
   const BodySolver solver({mast_mesh(s)}, opt);
   const BodySolution sol = solver.solve(kOnset);
-  ASSERT_TRUE(sol.gmres.converged()) << sol.gmres.message;
-  // the ring of panels nearest mid-height
+  EXPECT_TRUE(sol.gmres.converged()) << sol.gmres.message;
   double z_mid = 1e9;
   for (const auto& p : solver.panels(0))
     if (std::abs(p.normal.z()) < 1e-9 && std::abs(p.centroid_gff_m.z() - 2.0) < std::abs(z_mid - 2.0))
       z_mid = p.centroid_gff_m.z();
   double worst = 0.0;
-  int ring = 0;
+  int count = 0;
   for (int k = 0; k < solver.mesh(0).panel_count(); ++k) {
     const Panel& p = solver.panels(0)[size_t(k)];
     if (std::abs(p.centroid_gff_m.z() - z_mid) > 1e-9 || std::abs(p.normal.z()) > 1e-9) continue;
     const double sin_t = p.normal.y();  // theta from the upstream stagnation line
     worst = std::max(worst, std::abs(sol.bodies[0].cp[size_t(k)] - (1.0 - 4.0 * sin_t * sin_t)));
-    ++ring;
+    ++count;
   }
-  std::printf("mast AR 20, %d panels: mid-height (z = %.3f) max |Cp - (1 - 4 sin^2)| = %.3e gmres=%d\n",
-              solver.mesh(0).panel_count(), z_mid, worst, sol.gmres.iterations);
-  EXPECT_EQ(ring, 32);
-  EXPECT_LT(worst, 0.03);
+  if (ring) *ring = count;
+  std::printf(
+      "mast AR 20, %d round, %d panels: mid-height (z = %.3f) max |Cp - (1 - 4 sin^2)| = %.3e gmres=%d\n",
+      n_around, solver.mesh(0).panel_count(), z_mid, worst, sol.gmres.iterations);
+  return {worst, sol.gmres.iterations};
+}
+
+TEST(Mast, TwoDimensionalLimitAtMidHeight) {
+  int ring = 0;
+  const auto [coarse, it_coarse] = mid_height_error(24);
+  const auto [fine, it_fine] = mid_height_error(48, &ring);
+  EXPECT_EQ(ring, 48);
+  // Two errors add here (docs/bodies.md "Mast"): the inscribed polygon's, -2.4 (pi/n)^2
+  // at the suction peak (measured on AR 40 meshes, 32 and 64 round), and the finite
+  // length's, +5e-3 at mid-height of AR 20. So about -4e-2 and -5e-3 (observed -3.9e-2
+  // and -4.8e-3); the bounds allow 25% on the polygon's term.
+  EXPECT_LT(coarse, 5e-2);
+  EXPECT_LT(fine, 1e-2);
+  EXPECT_GT(coarse / fine, 4.0);                // at least second order in the section (observed 8)
+  EXPECT_LE(std::max(it_coarse, it_fine), 30);  // observed 21 and 24
+}
+
+TEST(Mast, BadSetupsAreRejected) {
+  auto message = [](std::vector<BodyMesh> meshes, const BodySolverOptions& o, Vec3 onset) {
+    try {
+      BodySolver(std::move(meshes), o).solve(onset);
+    } catch (const ValidationError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  BodySolverOptions mirror;
+  mirror.mirror_z0 = true;
+  const BodyMesh mast = mast_mesh(short_mast());
+  EXPECT_NE(message({mast}, BodySolverOptions{}, kOnset).find("bodies.mirror_z0 = true for a body open"),
+            std::string::npos);
+  EXPECT_NE(message({sphere_mesh(1.0, 6, 6)}, mirror, kOnset).find("may not cross its image"),
+            std::string::npos);
+  EXPECT_NE(message({mast}, mirror, Vec3(1.0, 0.0, 0.1)).find("bodies.onset.z = 0.1"), std::string::npos);
+  BodySolverOptions bad = mirror;
+  bad.gmres.tolerance = 0.0;
+  EXPECT_NE(message({mast}, bad, kOnset).find("gmres.tolerance = 0"), std::string::npos);
 }
 
 }  // namespace

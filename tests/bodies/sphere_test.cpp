@@ -53,13 +53,18 @@ TEST(Sphere, CpConvergesToTheExactValue) {
     std::printf("sphere N=%5d h=%.4f rms=%.3e max=%.3e order=%.2f gmres=%d\n", r.panels, r.h, r.rms, r.max,
                 order, r.iterations);
   }
-  // the finest mesh (1152 panels, 24 x 48)
-  EXPECT_LT(runs.back().rms, 0.01);
-  EXPECT_LT(runs.back().max, 0.03);
+  // Second order: rms = C h^2 with C = 0.37-0.40 and max = 0.45-0.52 h^2 on these four
+  // meshes (docs/bodies.md); the bounds 0.5 and 0.7 h^2 leave room for the next term only.
+  for (const auto& r : runs) {
+    EXPECT_LT(r.rms, 0.5 * r.h * r.h) << r.panels << " panels";
+    EXPECT_LT(r.max, 0.7 * r.h * r.h) << r.panels << " panels";
+  }
   const double order =
       std::log(runs.front().rms / runs.back().rms) / std::log(runs.front().h / runs.back().h);
-  EXPECT_GT(order, 1.7);  // second order expected (flat panels, central differences of mu)
-  for (const auto& r : runs) EXPECT_LE(r.iterations, 20);  // the Dirichlet operator is of the second kind
+  EXPECT_GT(order, 1.8);  // flat panels and central differences of mu: 2 (observed 2.0)
+  // The Dirichlet operator is of the second kind (-1/2 I + a compact part): a dozen
+  // iterations to 1e-10 whatever the panel count (observed 9-13).
+  for (const auto& r : runs) EXPECT_LE(r.iterations, 16);
 }
 
 TEST(Sphere, VelocityOffTheSurface) {
@@ -76,6 +81,8 @@ TEST(Sphere, VelocityOffTheSurface) {
       EXPECT_NEAR(solver.perturbation_potential(s, x), 0.5 * x.x() / (r * r * r), 5e-3);
     }
   std::printf("sphere 1152 panels: worst |dV| off the surface = %.3e U\n", worst);
+  // the surface Cp error there is 4e-3 rms (0.39 h^2), i.e. 2e-3 in |V|; off the surface
+  // the panel-scale errors decay, the global ones do not: 5e-3 U bounds both
   EXPECT_LT(worst, 5e-3);
 }
 

@@ -39,9 +39,13 @@ TEST(Spheroid, FinenessSixAxialFlow) {
   rms = std::sqrt(rms / area);
   std::printf("spheroid 6:1 N=%d: k1=%.5f rms=%.3e max=%.3e max(|x|<0.8a)=%.3e gmres=%d\n",
               solver.mesh(0).panel_count(), k1, rms, worst, worst_mid, s.gmres.iterations);
-  EXPECT_LT(rms, 0.01);
-  EXPECT_LT(worst_mid, 0.01);
-  EXPECT_LT(worst, 0.05);
+  // Observed: rms 1.3e-3, 3.7e-4 over |x| < 0.8 a, 3.9e-2 at worst, on the pole triangles
+  // where the stagnation point sits (nose radius b^2 / a = 0.083 m, as large as the first
+  // ring of panels). The bounds are about twice the observed values, for the next term.
+  EXPECT_LT(rms, 3e-3);
+  EXPECT_LT(worst_mid, 1e-3);
+  EXPECT_LT(worst, 0.08);
+  EXPECT_LE(s.gmres.iterations, 20);  // observed 15
 }
 
 }  // namespace
