@@ -1,0 +1,233 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "bodies/bubble.h"
+
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include <Eigen/Dense>
+
+namespace telltale::bodies {
+namespace {
+
+double legendre(int n, double x) {
+  double p0 = 1.0, p1 = x;
+  if (n == 0) return p0;
+  for (int k = 2; k <= n; ++k) {
+    const double p2 = ((2 * k - 1) * x * p1 - (k - 1) * p0) / k;
+    p0 = p1;
+    p1 = p2;
+  }
+  return p1;
+}
+
+// V_N per bubble panel of each mode (columns).
+Eigen::MatrixXd mode_matrix(const BubbleSpec& b) {
+  Eigen::MatrixXd phi(Eigen::Index(b.panels.size()), b.modes_u * b.modes_v);
+  for (size_t k = 0; k < b.panels.size(); ++k)
+    for (int i = 0; i < b.modes_u; ++i)
+      for (int j = 0; j < b.modes_v; ++j)
+        phi(Eigen::Index(k), i * b.modes_v + j) =
+            legendre(i, b.coordinates[k].x()) * legendre(j, b.coordinates[k].y());
+  return phi;
+}
+
+std::vector<std::vector<double>> normal_velocity(const BodySolver& s, const BubbleSpec& b,
+                                                 const Eigen::VectorXd& vn) {
+  std::vector<std::vector<double>> out(size_t(s.body_count()));
+  for (int i = 0; i < s.body_count(); ++i) out[size_t(i)].assign(size_t(s.mesh(i).panel_count()), 0.0);
+  for (size_t k = 0; k < b.panels.size(); ++k) out[size_t(b.body)][size_t(b.panels[k])] = vn(Eigen::Index(k));
+  return out;
+}
+
+// Tangential velocity components on the bubble panels, stacked (3 per panel).
+Eigen::VectorXd tangential(const BodySolver& s, const Vec3& onset, const BubbleSpec& b,
+                           const Eigen::VectorXd& vn) {
+  const BodySolution sol = s.solve(onset, normal_velocity(s, b, vn));
+  Eigen::VectorXd t(3 * Eigen::Index(b.panels.size()));
+  for (size_t k = 0; k < b.panels.size(); ++k) {
+    const size_t p = size_t(b.panels[k]);
+    t.segment<3>(3 * Eigen::Index(k)) =
+        sol.bodies[size_t(b.body)].velocity_gff_mps[p] - vn(Eigen::Index(k)) * s.panels(b.body)[p].normal;
+  }
+  return t;
+}
+
+struct Problem {
+  Eigen::MatrixXd phi;       // panels x modes
+  Eigen::VectorXd t0;        // tangential velocity at V_N = 0 (3 per panel)
+  Eigen::MatrixXd g;         // its change per unit of each mode (3 per panel x modes)
+  Eigen::VectorXd area;      // dS of the panels under the pressure condition, 0 in the closure zone
+  Eigen::VectorXd area_all;  // dS of every bubble panel (the net outflow)
+};
+
+// Residual f_k = |V_k|^2 - q^2 and its Jacobian for x = (modes, q).
+void evaluate(const Problem& p, const Eigen::VectorXd& x, Eigen::VectorXd& f, Eigen::MatrixXd& J) {
+  const Eigen::Index n = p.phi.rows(), m = p.phi.cols();
+  const Eigen::VectorXd c = x.head(m), vn = p.phi * c, t = p.t0 + p.g * c;
+  f.resize(n);
+  J.setZero(n, m + 1);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const Eigen::Vector3d tk = t.segment<3>(3 * k);
+    f(k) = tk.squaredNorm() + vn(k) * vn(k) - x(m) * x(m);
+    J.row(k).head(m) = 2.0 * tk.transpose() * p.g.middleRows(3 * k, 3) + 2.0 * vn(k) * p.phi.row(k);
+    J(k, m) = -2.0 * x(m);
+  }
+}
+
+double objective_at(const Problem& p, const Eigen::VectorXd& x) {
+  Eigen::VectorXd f;
+  Eigen::MatrixXd J;
+  evaluate(p, x, f, J);
+  return f.dot(p.area.asDiagonal() * f);
+}
+
+// The start: q = the mean wall speed and V_N = c P2(u) (zero net outflow), c from a few
+// trials. From V_N = 0 Gauss-Newton stalls at a poor minimum: where the wall flow
+// stagnates (the rear line) |V|^2 = |t|^2 + V_N^2 has no slope in V_N, while the
+// constant-pressure bubble needs its strongest outflow there.
+Eigen::VectorXd start(const Problem& p, const BubbleSpec& b, double u) {
+  const Eigen::Index n = p.phi.rows(), m = p.phi.cols();
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(m + 1);
+  for (Eigen::Index k = 0; k < n; ++k) x(m) += p.t0.segment<3>(3 * k).norm() * p.area(k) / p.area.sum();
+  if (b.modes_u < 3) return x;
+  Eigen::VectorXd best = x;
+  for (double c : {-2.0, -1.0, -0.5, 0.5, 1.0, 2.0}) {
+    Eigen::VectorXd trial = x;
+    trial(2 * b.modes_v) = c * u;  // the mode P2(u) P0(v)
+    if (objective_at(p, trial) < objective_at(p, best)) best = trial;
+  }
+  return best;
+}
+
+}  // namespace
+
+void BubbleSpec::validate(Validator& v, const BodySolver& s) const {
+  v.in_range("bubble.body", double(body), 0.0, double(s.body_count() - 1));
+  v.in_range("bubble.modes_u", double(modes_u), 1.0, 20.0);
+  v.in_range("bubble.modes_v", double(modes_v), 1.0, 20.0);
+  v.in_range("bubble.max_iterations", double(max_iterations), 1.0, 1000.0);
+  v.in_range("bubble.tolerance", tolerance, 1e-15, 1e-2);
+  v.in_range("bubble.recovery_u", recovery_u, 0.0, 0.9);
+  if (!v.ok()) return;
+  v.require(
+      int(panels.size()) > modes_u * modes_v,
+      "bubble.panels: " + std::to_string(panels.size()) +
+          " panels, violated constraint: more than modes_u x modes_v = " + std::to_string(modes_u * modes_v));
+  v.require(coordinates.size() == panels.size(), "bubble.coordinates: " + std::to_string(coordinates.size()) +
+                                                     " entries, violated constraint: one per panel (" +
+                                                     std::to_string(panels.size()) + ")");
+  std::set<int> seen;
+  for (int k : panels) {
+    v.require(k >= 0 && k < s.mesh(body).panel_count(), "bubble.panels: panel " + std::to_string(k) +
+                                                            ", violated constraint: 0 <= panel < " +
+                                                            std::to_string(s.mesh(body).panel_count()));
+    v.require(seen.insert(k).second, "bubble.panels: panel " + std::to_string(k) + " is listed twice");
+  }
+  for (const auto& c : coordinates)
+    v.require(c.cwiseAbs().maxCoeff() <= 1.0 + 1e-12, "bubble.coordinates: (" + std::to_string(c.x()) + ", " +
+                                                          std::to_string(c.y()) +
+                                                          "), violated constraint: within [-1, 1]^2");
+}
+
+BubbleSolution solve_with_bubble(const BodySolver& s, const Vec3& onset, const BubbleSpec& b) {
+  Validator v;
+  b.validate(v, s);
+  v.positive("bodies.onset speed", onset.norm(), " m/s");
+  v.throw_if_any();
+  Problem p;
+  p.phi = mode_matrix(b);
+  const Eigen::Index n = p.phi.rows(), m = p.phi.cols();
+  p.area.resize(n);
+  p.area_all.resize(n);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    p.area_all(k) = s.panels(b.body)[size_t(b.panels[size_t(k)])].area_m2;
+    p.area(k) = std::abs(b.coordinates[size_t(k)].x()) >= b.recovery_u ? p.area_all(k) : 0.0;
+  }
+  p.t0 = tangential(s, onset, b, Eigen::VectorXd::Zero(n));
+  p.g.resize(p.t0.size(), m);
+  for (Eigen::Index j = 0; j < m; ++j) p.g.col(j) = tangential(s, onset, b, p.phi.col(j)) - p.t0;
+  // net outflow a.c = 0 (linear in the modes), kept exactly by the KKT system
+  const Eigen::RowVectorXd a = p.area_all.transpose() * p.phi;
+  Eigen::VectorXd x = start(p, b, onset.norm());
+  BubbleSolution out;
+  Eigen::VectorXd f;
+  Eigen::MatrixXd J;
+  evaluate(p, x, f, J);
+  double objective = f.dot(p.area.asDiagonal() * f);
+  while (out.iterations < b.max_iterations) {
+    Eigen::MatrixXd K = Eigen::MatrixXd::Zero(m + 2, m + 2);
+    K.topLeftCorner(m + 1, m + 1) = J.transpose() * p.area.asDiagonal() * J;
+    K.block(0, m + 1, m, 1) = a.transpose();
+    K.block(m + 1, 0, 1, m) = a;
+    Eigen::VectorXd rhs(m + 2);
+    rhs.head(m + 1) = -J.transpose() * (p.area.asDiagonal() * f);
+    rhs(m + 1) = -a.dot(x.head(m));
+    const Eigen::VectorXd dx = K.fullPivLu().solve(rhs).head(m + 1);
+    double step = 1.0, trial = objective;
+    Eigen::VectorXd ft;
+    Eigen::MatrixXd Jt;
+    for (int tries = 0; tries < 30; ++tries, step *= 0.5) {  // backtracking
+      evaluate(p, x + step * dx, ft, Jt);
+      trial = ft.dot(p.area.asDiagonal() * ft);
+      if (trial <= objective) break;
+    }
+    ++out.iterations;
+    if (trial > objective) break;  // no descent: a minimum to round-off
+    x += step * dx;
+    f = ft;
+    J = Jt;
+    const double decrease = (objective - trial) / std::max(objective, 1e-300);
+    objective = trial;
+    if (decrease <= b.tolerance) {
+      out.termination = BubbleSolution::Termination::kConverged;
+      break;
+    }
+  }
+  if (out.termination != BubbleSolution::Termination::kConverged) {
+    std::ostringstream os;
+    os << "bubble: the objective still fell after " << out.iterations
+       << " Gauss-Newton steps, violated constraint: relative decrease <= " << b.tolerance;
+    out.message = os.str();
+  }
+  const Eigen::VectorXd vn = p.phi * x.head(m);
+  out.outflow_mps.assign(vn.data(), vn.data() + n);
+  out.flow = s.solve(onset, normal_velocity(s, b, vn));
+  const double u2 = onset.squaredNorm();
+  out.cp_bubble = 1.0 - x(m) * x(m) / u2;
+  double sum = 0.0;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const double d = out.flow.bodies[size_t(b.body)].cp[size_t(b.panels[size_t(k)])] - out.cp_bubble;
+    sum += d * d * p.area(k);
+  }
+  out.cp_rms_deviation = std::sqrt(sum / p.area.sum());
+  return out;
+}
+
+BubbleSpec mast_lee_bubble(const BodySolver& s, int body, const Vec3& onset, const Vec3& axis_point,
+                           double separation_rad, double z_top) {
+  BubbleSpec b;
+  b.body = body;
+  const Vec3 along = Vec3(onset.x(), onset.y(), 0.0).normalized();
+  const Vec3 across = Vec3::UnitZ().cross(along);
+  double z_min = 1e300, z_max = -1e300;
+  std::vector<double> angle, height;
+  for (int k = 0; k < s.mesh(body).panel_count(); ++k) {
+    const Panel& p = s.panels(body)[size_t(k)];
+    if (std::abs(p.normal.z()) > 1e-6 || p.centroid_gff_m.z() > z_top) continue;
+    const double theta = std::atan2(p.normal.dot(across), -p.normal.dot(along));  // 0 upstream
+    if (std::abs(theta) < separation_rad) continue;
+    b.panels.push_back(k);
+    // across the bubble: from one separation line (-1) through the rear (0) to the other
+    angle.push_back((theta > 0 ? M_PI - theta : -M_PI - theta) / (M_PI - separation_rad));
+    height.push_back(p.centroid_gff_m.z() - axis_point.z());
+    z_min = std::min(z_min, height.back());
+    z_max = std::max(z_max, height.back());
+  }
+  for (size_t k = 0; k < b.panels.size(); ++k)
+    b.coordinates.emplace_back(-angle[k],
+                               z_max > z_min ? 2.0 * (height[k] - z_min) / (z_max - z_min) - 1.0 : 0.0);
+  return b;
+}
+
+}  // namespace telltale::bodies

@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// A closed separation bubble by source outflow (docs/theory.md §3: "source outflow for
+// ... laminar bubbles (lee of mast): net-zero source/sink for a closed bubble; constant
+// static pressure over most of the bubble"; Wilkinson 1989). Over the bubble's panels the
+// normal velocity V_N is not zero but found so that the pressure is as nearly the same on
+// every bubble panel as a smooth outflow allows, with the bubble neither gaining nor
+// losing fluid: sum V_N dS = 0 exactly. The bubble pressure is an unknown too.
+//
+// V_N is a sum of smooth modes, Legendre P_i(u) P_j(v) in two surface coordinates of the
+// bubble (u across, v along, each in [-1, 1]). Panel-by-panel unknowns do not work: the
+// surface velocity (central differences of mu) does not see a checkerboard of V_N, and
+// an exactly constant pressure up to the bubble's edges needs singular outflow there;
+// the recovery zone that would resolve it is not modelled yet. So the condition is met in
+// the least-squares sense: minimise sum dS (|V|^2 - q_b^2)^2 over the modes and q_b,
+// subject to sum V_N dS = 0 (Gauss-Newton with the constraint by a Lagrange multiplier).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "bodies/body_solver.h"
+
+namespace telltale::bodies {
+
+struct BubbleSpec {
+  int body = 0;                              ///< which body of the solver
+  std::vector<int> panels;                   ///< the bubble's panels on that body
+  std::vector<Eigen::Vector2d> coordinates;  ///< (u, v) in [-1, 1]^2 per bubble panel
+  int modes_u = 9;                           ///< Legendre degrees 0..modes_u-1 across
+  int modes_v = 3;                           ///< and 0..modes_v-1 along
+  /// The closure (recovery) zone |u| < recovery_u: outflow, but no pressure condition
+  /// (docs/theory.md §3: "rapid recovery at its end"). The two sides of a mast's bubble
+  /// close on the rear line, u = 0.
+  double recovery_u = 0.3;
+  int max_iterations = 200;
+  double tolerance = 1e-8;  ///< on the relative decrease of the objective (Gauss-Newton on a
+                            ///< non-zero residual converges linearly)
+  void validate(Validator& v, const BodySolver& solver) const;
+};
+
+struct BubbleSolution {
+  enum class Termination { kConverged, kIterationLimit };
+  BodySolution flow;                ///< the flow with the outflow applied
+  std::vector<double> outflow_mps;  ///< V_N on each bubble panel (spec order)
+  double cp_bubble = 0.0;           ///< the bubble's Cp, 1 - q_b^2 / U^2
+  double cp_rms_deviation = 0.0;    ///< area-weighted RMS of Cp - cp_bubble, |u| >= recovery_u
+  int iterations = 0;
+  Termination termination = Termination::kIterationLimit;
+  std::string message;
+};
+
+/// The tangential surface velocity is linear in V_N, so one solve per mode gives its
+/// sensitivities and the Gauss-Newton steps need no further solve; one last solve gives
+/// the flow. Throws ValidationError on a bad spec.
+BubbleSolution solve_with_bubble(const BodySolver& solver, const Vec3& onset_gff_mps, const BubbleSpec& spec);
+
+/// The lee side of a vertical mast from a separation angle (from the upstream
+/// stagnation line, about the onset) round the back, below z_top: side panels only;
+/// u = the angle across the bubble, v = the height, both mapped to [-1, 1].
+BubbleSpec mast_lee_bubble(const BodySolver& solver, int body, const Vec3& onset_gff_mps,
+                           const Vec3& axis_point_gff_m, double separation_rad, double z_top_m);
+
+}  // namespace telltale::bodies
