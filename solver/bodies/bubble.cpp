@@ -130,11 +130,9 @@ void BubbleSpec::validate(Validator& v, const BodySolver& s) const {
                                                           "), violated constraint: within [-1, 1]^2");
 }
 
-BubbleSolution solve_with_bubble(const BodySolver& s, const Vec3& onset, const BubbleSpec& b) {
-  Validator v;
-  b.validate(v, s);
-  v.positive("bodies.onset speed", onset.norm(), " m/s");
-  v.throw_if_any();
+namespace {
+
+Problem make_problem(const BodySolver& s, const Vec3& onset, const BubbleSpec& b) {
   Problem p;
   p.phi = mode_matrix(b);
   const Eigen::Index n = p.phi.rows(), m = p.phi.cols();
@@ -147,44 +145,66 @@ BubbleSolution solve_with_bubble(const BodySolver& s, const Vec3& onset, const B
   p.t0 = tangential(s, onset, b, Eigen::VectorXd::Zero(n));
   p.g.resize(p.t0.size(), m);
   for (Eigen::Index j = 0; j < m; ++j) p.g.col(j) = tangential(s, onset, b, p.phi.col(j)) - p.t0;
-  // net outflow a.c = 0 (linear in the modes), kept exactly by the KKT system
+  return p;
+}
+
+// One Gauss-Newton step with the net-outflow constraint a.c = 0 (linear in the modes)
+// kept exactly by the KKT system.
+Eigen::VectorXd constrained_step(const Problem& p, const Eigen::VectorXd& x, const Eigen::VectorXd& f,
+                                 const Eigen::MatrixXd& J) {
+  const Eigen::Index m = p.phi.cols();
   const Eigen::RowVectorXd a = p.area_all.transpose() * p.phi;
-  Eigen::VectorXd x = start(p, b, onset.norm());
-  BubbleSolution out;
-  Eigen::VectorXd f;
-  Eigen::MatrixXd J;
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(m + 2, m + 2);
+  K.topLeftCorner(m + 1, m + 1) = J.transpose() * p.area.asDiagonal() * J;
+  K.block(0, m + 1, m, 1) = a.transpose();
+  K.block(m + 1, 0, 1, m) = a;
+  Eigen::VectorXd rhs(m + 2);
+  rhs.head(m + 1) = -J.transpose() * (p.area.asDiagonal() * f);
+  rhs(m + 1) = -a.dot(x.head(m));
+  return K.fullPivLu().solve(rhs).head(m + 1);
+}
+
+// Gauss-Newton with backtracking from x; returns the steps taken and whether the
+// relative decrease of the objective fell below the tolerance.
+bool gauss_newton(const Problem& p, const BubbleSpec& b, Eigen::VectorXd& x, int& iterations) {
+  Eigen::VectorXd f, ft;
+  Eigen::MatrixXd J, Jt;
   evaluate(p, x, f, J);
   double objective = f.dot(p.area.asDiagonal() * f);
-  while (out.iterations < b.max_iterations) {
-    Eigen::MatrixXd K = Eigen::MatrixXd::Zero(m + 2, m + 2);
-    K.topLeftCorner(m + 1, m + 1) = J.transpose() * p.area.asDiagonal() * J;
-    K.block(0, m + 1, m, 1) = a.transpose();
-    K.block(m + 1, 0, 1, m) = a;
-    Eigen::VectorXd rhs(m + 2);
-    rhs.head(m + 1) = -J.transpose() * (p.area.asDiagonal() * f);
-    rhs(m + 1) = -a.dot(x.head(m));
-    const Eigen::VectorXd dx = K.fullPivLu().solve(rhs).head(m + 1);
+  for (iterations = 0; iterations < b.max_iterations;) {
+    const Eigen::VectorXd dx = constrained_step(p, x, f, J);
     double step = 1.0, trial = objective;
-    Eigen::VectorXd ft;
-    Eigen::MatrixXd Jt;
-    for (int tries = 0; tries < 30; ++tries, step *= 0.5) {  // backtracking
+    for (int tries = 0; tries < 30; ++tries, step *= 0.5) {
       evaluate(p, x + step * dx, ft, Jt);
       trial = ft.dot(p.area.asDiagonal() * ft);
       if (trial <= objective) break;
     }
-    ++out.iterations;
-    if (trial > objective) break;  // no descent: a minimum to round-off
+    ++iterations;
+    if (trial > objective) return true;  // no descent left: a minimum to round-off
     x += step * dx;
     f = ft;
     J = Jt;
     const double decrease = (objective - trial) / std::max(objective, 1e-300);
     objective = trial;
-    if (decrease <= b.tolerance) {
-      out.termination = BubbleSolution::Termination::kConverged;
-      break;
-    }
+    if (decrease <= b.tolerance) return true;
   }
-  if (out.termination != BubbleSolution::Termination::kConverged) {
+  return false;
+}
+
+}  // namespace
+
+BubbleSolution solve_with_bubble(const BodySolver& s, const Vec3& onset, const BubbleSpec& b) {
+  Validator v;
+  b.validate(v, s);
+  v.positive("bodies.onset speed", onset.norm(), " m/s");
+  v.throw_if_any();
+  const Problem p = make_problem(s, onset, b);
+  const Eigen::Index n = p.phi.rows(), m = p.phi.cols();
+  Eigen::VectorXd x = start(p, b, onset.norm());
+  BubbleSolution out;
+  if (gauss_newton(p, b, x, out.iterations)) {
+    out.termination = BubbleSolution::Termination::kConverged;
+  } else {
     std::ostringstream os;
     os << "bubble: the objective still fell after " << out.iterations
        << " Gauss-Newton steps, violated constraint: relative decrease <= " << b.tolerance;
@@ -193,8 +213,7 @@ BubbleSolution solve_with_bubble(const BodySolver& s, const Vec3& onset, const B
   const Eigen::VectorXd vn = p.phi * x.head(m);
   out.outflow_mps.assign(vn.data(), vn.data() + n);
   out.flow = s.solve(onset, normal_velocity(s, b, vn));
-  const double u2 = onset.squaredNorm();
-  out.cp_bubble = 1.0 - x(m) * x(m) / u2;
+  out.cp_bubble = 1.0 - x(m) * x(m) / onset.squaredNorm();
   double sum = 0.0;
   for (Eigen::Index k = 0; k < n; ++k) {
     const double d = out.flow.bodies[size_t(b.body)].cp[size_t(b.panels[size_t(k)])] - out.cp_bubble;
