@@ -15,6 +15,7 @@
 
 #include "core/cancel.h"
 #include "core/constants.h"
+#include "core/grid_parameters.h"
 #include "core/types.h"
 #include "core/validation.h"
 
@@ -125,11 +126,12 @@ struct MembraneSpec {
   /// Scale that shape (one-mode Ritz balance of load and cord work, amplitude >= the value
   /// above) before the first Newton update: a good start for large deflections (validation A2).
   bool fit_initial_amplitude = true;
-  /// Mould parameters of the grid rows/columns (size ni / nj, increasing from 0 to 1). Empty:
-  /// uniform. structures_grid.h fills them.
-  std::vector<double> grid_u;
-  std::vector<double> grid_v;
+  /// Mould parameters of the grid columns / rows (size ni / nj, increasing from 0 to 1).
+  /// Empty u or v: equally spaced. structures_grid.h fills them.
+  GridParameters grid;
 
+  /// `grid` on `mould`, an empty u or v replaced by equal spacing.
+  GridParameters grid_on(const StructuredGrid& mould) const;
   /// All problems with this spec on `mould` (field, value, limit), empty if fine.
   Validator validate(const StructuredGrid& mould) const;
 };
@@ -142,7 +144,11 @@ struct NodeLoads {
   static NodeLoads uniform(const StructuredGrid& grid, double pressure_Pa);
 };
 
-enum class Termination {
+/// How one equilibrium solve (solve_equilibrium) or one Newton update (relax_step) ended.
+/// Not a run termination (core/run.h Termination): it says why the Newton iteration
+/// stopped; a run that relaxes a membrane step by step reads it per update (coupling
+/// ends with kStructureFailed unless the update was applied: kConverged or kMaxIterations).
+enum class SolveStatus {
   kConverged,
   kMaxIterations,     ///< budget exhausted, residual still above tolerance
   kStrengthExceeded,  ///< no equilibrium: cords pass the eq. 10 peak AE/(4 PR) at 1/(2 PR)
@@ -151,7 +157,7 @@ enum class Termination {
   kNonFinite,         ///< NaN/Inf met (loads or state); state restored to the last finite one
   kCancelled,
 };
-const char* to_string(Termination t);
+const char* to_string(SolveStatus t);
 
 struct SolveOptions {
   int max_iterations = 50;
@@ -192,7 +198,7 @@ struct CellStrain {
 };
 
 struct Result {
-  Termination termination = Termination::kMaxIterations;
+  SolveStatus termination = SolveStatus::kMaxIterations;
   std::string message;
   int iterations = 0;
   std::vector<IterationRecord> history;
@@ -205,7 +211,7 @@ struct Result {
 };
 
 struct StepReport {
-  Termination status = Termination::kConverged;  ///< kConverged = the update was applied
+  SolveStatus status = SolveStatus::kConverged;  ///< kConverged = the update was applied
   std::string message;
   double residual_before_N = 0.0;
   double residual_after_N = 0.0;

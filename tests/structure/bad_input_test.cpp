@@ -77,7 +77,7 @@ TEST(BadInput, OtherFieldsNameThemselves) {
   s.constraints.fixed_nodes.push_back({9, 0});
   s.battens.push_back({2, -1.0, 0.0, 0, -1});
   const std::string e = error_of(testing::flat_mould(4, 4, 1, 1), s);
-  EXPECT_TRUE(has(e, "poisson_ratio = 0.7, violated constraint: 0 <= poisson_ratio <= 0.5")) << e;
+  EXPECT_TRUE(has(e, "poisson_ratio = 0.7, violated constraint: 0 <= poisson_ratio <= 0.49")) << e;
   EXPECT_TRUE(has(e, "constraints.fixed_nodes[0] = (9, 0)")) << e;
   EXPECT_TRUE(has(e, "battens[0].bending_stiffness_Nm2 = -1 N m^2")) << e;
   StructuresGridSpec gs;
@@ -108,7 +108,7 @@ TEST(BadInput, LoadBeyondTheStrengthReportsNoEquilibrium) {
   s.material = {1e3, 1e3, 0.0};
   Membrane m(g, s);
   const Result r = m.solve_equilibrium(NodeLoads::uniform(g, 3.0 * 946.12));
-  EXPECT_EQ(r.termination, Termination::kStrengthExceeded) << to_string(r.termination) << ": " << r.message;
+  EXPECT_EQ(r.termination, SolveStatus::kStrengthExceeded) << to_string(r.termination) << ": " << r.message;
   EXPECT_TRUE(has(r.message, "load is too high for the strength")) << r.message;
   for (const auto& p : r.positions.points_gff_m) EXPECT_TRUE(p.allFinite());
 }
@@ -124,7 +124,7 @@ TEST(BadInput, PartlyUnsupportedSailEndsWithAReason) {
   SolveOptions o;
   o.max_iterations = 30;
   const Result r = m.solve_equilibrium(NodeLoads::uniform(g, 100.0), o);
-  EXPECT_NE(r.termination, Termination::kConverged);
+  EXPECT_NE(r.termination, SolveStatus::kConverged);
   EXPECT_FALSE(r.message.empty());
   EXPECT_LE(r.iterations, 30);
   for (const auto& p : r.positions.points_gff_m) EXPECT_TRUE(p.allFinite());
