@@ -7,3 +7,5 @@ foreach(b aero structure coupling viz bodies vpp boundary_layer)
     target_link_libraries(${b}_bench PRIVATE telltale::solver benchmark::benchmark)
   endif()
 endforeach()
+# The coupled-step benchmark times the transfer internals (solver/CMakeLists.txt).
+telltale_internal_headers(coupling_bench coupling)

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <filesystem>
 
+#include "coupling/detail/transfer.h"
 #include "coupling/runner.h"
-#include "coupling/transfer.h"
 #include "io/project.h"
 
 namespace {

@@ -3,7 +3,7 @@
 // with an algebraic core (Vatistas, Kozel & Mih 1991, n = 1 or 2): the 1/h^2 of the line
 // vortex becomes h / (h^2 + d^2) (n = 1) or h / sqrt(h^4 + d^4) (n = 2), h the
 // perpendicular distance. With |r1 x r2| = h |r0| the core is added in the same units.
-#include "aero/biot_savart.h"
+#include "aero/detail/biot_savart.h"
 
 #include <omp.h>
 

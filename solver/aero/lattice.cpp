@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "aero/lattice.h"
+#include "aero/detail/lattice.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "aero/linear_solver.h"
+#include "aero/detail/linear_solver.h"
 
 #include <cmath>
 #include <vector>

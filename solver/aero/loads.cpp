@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "aero/loads.h"
+#include "aero/detail/loads.h"
 
 #include "geometry/centre_of_effort.h"
 

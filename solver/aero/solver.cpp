@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "aero/solver.h"
 
-#include "aero/solver_impl.h"
+#include "aero/detail/solver_impl.h"
 
 #include <sstream>
 

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // One time step (docs/theory.md §3): assemble (if the geometry changed), solve with the wake
 // of the previous steps, evaluate surface velocities and forces, shed and convect.
-#include "aero/solver_impl.h"
+#include "aero/detail/solver_impl.h"
 
 #include <cmath>
 #include <string>
 
-#include "aero/trefftz.h"
+#include "aero/detail/trefftz.h"
 #include "core/validation.h"
 #include "geometry/centre_of_effort.h"
 

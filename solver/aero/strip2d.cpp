@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string>
 
-#include "aero/lattice.h"
+#include "aero/detail/lattice.h"
 #include "core/constants.h"
 #include "core/validation.h"
 

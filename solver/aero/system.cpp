@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "aero/system.h"
+#include "aero/detail/system.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "aero/trefftz.h"
+#include "aero/detail/trefftz.h"
 
 #include <cmath>
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "aero/wake.h"
+#include "aero/detail/wake.h"
 
 #include <algorithm>
 #include <cmath>

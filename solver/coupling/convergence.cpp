@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <sstream>
 
-#include "coupling/stage.h"
+#include "coupling/detail/stage.h"
 
 namespace telltale::coupling {
 namespace {

@@ -4,8 +4,8 @@
 // run() is run_steps (core/run.h) over these steps.
 #include <algorithm>
 
-#include "coupling/runner_impl.h"
-#include "coupling/shape_carry.h"
+#include "coupling/detail/runner_impl.h"
+#include "coupling/detail/shape_carry.h"
 
 namespace telltale::coupling {
 namespace {

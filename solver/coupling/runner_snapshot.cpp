@@ -2,7 +2,7 @@
 // The Runner's snapshot: the per-sail state for output and drawing.
 #include <algorithm>
 
-#include "coupling/runner_impl.h"
+#include "coupling/detail/runner_impl.h"
 
 namespace telltale::coupling {
 

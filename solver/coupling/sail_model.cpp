@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "coupling/sail_model.h"
+#include "coupling/detail/sail_model.h"
 
 #include <cmath>
 
+#include "coupling/detail/transfer.h"
 #include "coupling/runner.h"
-#include "coupling/transfer.h"
 
 namespace telltale::coupling {
 structure::MembraneSpec membrane_spec_on_grid(const SailCase& sail, const structure::StructuresGrid& g) {

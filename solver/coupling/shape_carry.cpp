@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "coupling/shape_carry.h"
+#include "coupling/detail/shape_carry.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>

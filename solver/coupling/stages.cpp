@@ -3,7 +3,7 @@
 // updates of paper Figure 6 (docs/theory.md §6).
 #include <algorithm>
 
-#include "coupling/stage.h"
+#include "coupling/detail/stage.h"
 #include "wind/wind.h"
 
 namespace telltale::coupling {

@@ -26,7 +26,7 @@
 #include <limits>
 
 #include "io/atomic_file.h"
-#include "io/cad_step_names.h"
+#include "io/detail/cad_step_names.h"
 
 namespace telltale::io {
 namespace {

@@ -33,7 +33,7 @@
 
 #include "io/atomic_file.h"
 #include "io/cad_export.h"
-#include "io/cad_step_names.h"
+#include "io/detail/cad_step_names.h"
 
 namespace telltale::io {
 namespace {

@@ -3,8 +3,8 @@
 
 #include "coupling/case_table.h"
 #include "io/atomic_file.h"
+#include "io/detail/project_read.h"
 #include "io/json_reader.h"
-#include "io/project_read.h"
 
 namespace telltale::io {
 namespace {

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // JSON -> coupling::Case, sails and structure part. Every number is range-checked here
 // with its JSON path; the discipline validators then check the cross-field rules.
-#include "io/project_read.h"
+#include "io/detail/project_read.h"
 
 #include "coupling/case_table.h"
 #include "geometry/sail_table.h"

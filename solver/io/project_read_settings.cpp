@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // JSON -> coupling::Case: trim, wind, aero and coupling settings, prescribed pressure, outputs.
-#include "io/project_read.h"
+#include "io/detail/project_read.h"
 
 #include "aero/options_table.h"
 #include "coupling/case_table.h"

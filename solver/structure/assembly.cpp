@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "structure/assembly.h"
+#include "structure/detail/assembly.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>

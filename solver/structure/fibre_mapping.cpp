@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "structure/fibre_mapping.h"
+#include "structure/detail/fibre_mapping.h"
 
 #include <Eigen/Dense>
 #include <algorithm>

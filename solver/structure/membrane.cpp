@@ -6,9 +6,9 @@
 #include <cmath>
 #include <sstream>
 
-#include "structure/model.h"
-#include "structure/newton.h"
-#include "structure/results.h"
+#include "structure/detail/model.h"
+#include "structure/detail/newton.h"
+#include "structure/detail/results.h"
 
 namespace telltale::structure {
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "structure/model.h"
+#include "structure/detail/model.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>

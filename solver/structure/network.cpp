@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "structure/network.h"
+#include "structure/detail/network.h"
 
 namespace telltale::structure {
 

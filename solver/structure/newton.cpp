@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "structure/newton.h"
+#include "structure/detail/newton.h"
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "structure/results.h"
+#include "structure/detail/results.h"
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
-#include "structure/assembly.h"
+#include "structure/detail/assembly.h"
 
 namespace telltale::structure {
 

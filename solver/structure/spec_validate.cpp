@@ -4,10 +4,10 @@
 #include <cmath>
 #include <sstream>
 
-#include "structure/fibre_mapping.h"
+#include "structure/detail/fibre_mapping.h"
+#include "structure/detail/network.h"
 #include "structure/membrane.h"
 #include "structure/membrane_table.h"
-#include "structure/network.h"
 
 namespace telltale::structure {
 namespace {

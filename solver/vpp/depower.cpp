@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "vpp/roots.h"
+#include "vpp/detail/roots.h"
 
 namespace telltale::vpp {
 namespace {

@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "core/constants.h"
-#include "vpp/roots.h"
+#include "vpp/detail/roots.h"
 
 namespace telltale::vpp {
 namespace {

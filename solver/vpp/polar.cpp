@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "core/constants.h"
-#include "vpp/roots.h"
+#include "vpp/detail/roots.h"
 #include "wind/wind.h"
 
 namespace telltale::vpp {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "vpp/roots.h"
+#include "vpp/detail/roots.h"
 
 #include <algorithm>
 #include <cmath>

@@ -11,3 +11,5 @@ telltale_add_gtest(test_coupling_heavy
   SOURCES validation_runs_test.cpp
   LIBS telltale::coupling telltale::io
   LABELS heavy)
+# The tests reach the internals of the library they test (solver/CMakeLists.txt).
+telltale_internal_headers(test_coupling coupling)

@@ -7,8 +7,8 @@
 #include <cstdio>
 
 #include "../structure/structure_test_util.h"
+#include "coupling/detail/shape_carry.h"
 #include "coupling/runner.h"
-#include "coupling/shape_carry.h"
 #include "test_cases.h"
 
 namespace telltale::coupling {

@@ -10,3 +10,5 @@ telltale_add_gtest(test_structure
     solver_test.cpp
     structures_grid_test.cpp
   LIBS telltale::structure LABELS solver)
+# The tests reach the internals of the library they test (solver/CMakeLists.txt).
+telltale_internal_headers(test_structure structure)

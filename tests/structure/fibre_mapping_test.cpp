@@ -5,10 +5,10 @@
 
 #include <cmath>
 
-#include "structure/fibre_mapping.h"
+#include "structure/detail/fibre_mapping.h"
+#include "structure/detail/model.h"
 #include "structure/layouts.h"
 #include "structure/membrane.h"
-#include "structure/model.h"
 #include "structure_test_util.h"
 
 namespace telltale::structure {

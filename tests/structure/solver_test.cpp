@@ -7,9 +7,9 @@
 #include <Eigen/SparseCore>
 #include <random>
 
-#include "structure/assembly.h"
+#include "structure/detail/assembly.h"
+#include "structure/detail/model.h"
 #include "structure/membrane.h"
-#include "structure/model.h"
 #include "structure_test_util.h"
 
 namespace telltale::structure {

@@ -2,7 +2,7 @@
 // Tension-only cords (paper eq. 10: T = AE (1 - PR eps) eps for eps > 0, 0 when slack).
 #include <gtest/gtest.h>
 
-#include "structure/assembly.h"
+#include "structure/detail/assembly.h"
 #include "structure/membrane.h"
 #include "structure_test_util.h"
 

@@ -3,3 +3,5 @@ telltale_add_gtest(test_vpp
           boat_reader_test.cpp
   LIBS telltale::vpp
   LABELS solver)
+# The tests reach the internals of the library they test (solver/CMakeLists.txt).
+telltale_internal_headers(test_vpp vpp)

@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "core/constants.h"
+#include "vpp/detail/roots.h"
 #include "vpp/orc_sails.h"
-#include "vpp/roots.h"
 #include "wind/wind.h"
 #include "yd40.h"
 

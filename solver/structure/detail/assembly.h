@@ -7,7 +7,7 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
-#include "structure/model.h"
+#include "structure/detail/model.h"
 
 namespace telltale::structure {
 

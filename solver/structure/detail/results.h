@@ -2,7 +2,7 @@
 // Internal: outputs of a membrane state (cord strains and tensions, principal cell strains,
 // reactions at the fixed nodes).
 #pragma once
-#include "structure/model.h"
+#include "structure/detail/model.h"
 
 namespace telltale::structure {
 

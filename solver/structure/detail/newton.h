@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "structure/assembly.h"
+#include "structure/detail/assembly.h"
 
 namespace telltale::structure {
 

@@ -4,7 +4,7 @@
 #pragma once
 #include <vector>
 
-#include "aero/lattice.h"
+#include "aero/detail/lattice.h"
 #include "core/types.h"
 
 namespace telltale::aero {

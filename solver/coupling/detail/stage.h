@@ -31,8 +31,8 @@
 
 #include "aero/solver.h"
 #include "coupling/case.h"
+#include "coupling/detail/sail_model.h"
 #include "coupling/runner.h"
-#include "coupling/sail_model.h"
 #include "wind/onset_flow.h"
 
 namespace telltale::coupling {

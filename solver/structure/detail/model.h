@@ -7,9 +7,9 @@
 
 #include <Eigen/Core>
 
-#include "structure/fibre_mapping.h"
+#include "structure/detail/fibre_mapping.h"
+#include "structure/detail/network.h"
 #include "structure/membrane.h"
-#include "structure/network.h"
 
 namespace telltale::structure {
 

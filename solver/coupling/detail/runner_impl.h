@@ -4,8 +4,8 @@
 #include <memory>
 #include <vector>
 
+#include "coupling/detail/stage.h"
 #include "coupling/runner.h"
-#include "coupling/stage.h"
 
 namespace telltale::coupling {
 

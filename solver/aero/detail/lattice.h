@@ -3,7 +3,7 @@
 #pragma once
 #include <vector>
 
-#include "aero/biot_savart.h"
+#include "aero/detail/biot_savart.h"
 #include "aero/options.h"
 #include "core/types.h"
 

@@ -8,10 +8,10 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "aero/biot_savart.h"
-#include "aero/lattice.h"
+#include "aero/detail/biot_savart.h"
+#include "aero/detail/lattice.h"
+#include "aero/detail/wake.h"
 #include "aero/options.h"
-#include "aero/wake.h"
 
 namespace telltale::aero {
 

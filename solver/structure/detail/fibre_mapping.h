@@ -11,7 +11,7 @@
 
 #include "core/grid_parameters.h"
 #include "core/validation.h"
-#include "structure/network.h"
+#include "structure/detail/network.h"
 
 namespace telltale::structure {
 

@@ -5,7 +5,7 @@
 #pragma once
 #include <vector>
 
-#include "aero/lattice.h"
+#include "aero/detail/lattice.h"
 #include "aero/options.h"
 
 namespace telltale::aero {

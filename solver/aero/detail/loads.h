@@ -3,7 +3,7 @@
 #pragma once
 #include <vector>
 
-#include "aero/lattice.h"
+#include "aero/detail/lattice.h"
 #include "aero/solver.h"
 #include "wind/onset_flow.h"
 

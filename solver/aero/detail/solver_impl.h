@@ -6,12 +6,12 @@
 #include <string>
 #include <vector>
 
-#include "aero/lattice.h"
-#include "aero/linear_solver.h"
-#include "aero/loads.h"
+#include "aero/detail/lattice.h"
+#include "aero/detail/linear_solver.h"
+#include "aero/detail/loads.h"
+#include "aero/detail/system.h"
+#include "aero/detail/wake.h"
 #include "aero/solver.h"
-#include "aero/system.h"
-#include "aero/wake.h"
 
 namespace telltale::aero {
 
