@@ -14,7 +14,7 @@ std::vector<Streamline> face_streamlines(const StructuredGrid& grid, geometry::F
   v.require(options.seed_rows >= 1,
             "seed_rows = " + std::to_string(options.seed_rows) + ", violated constraint: seed_rows >= 1");
   v.throw_if_any();
-  const geometry::GridParameters index_fractions;  // the GUI draws grids without their mesh's (u, v)
+  const GridParameters index_fractions;  // the GUI draws grids without their mesh's (u, v)
   std::vector<Streamline> lines;
   for (double fraction : options.seed_chord_fractions) {
     // One slot per luff row, in row order; a row is retraced from further aft while its

@@ -34,7 +34,7 @@ TEST(Streamlines, OffsetGoesToTheFaceAsked) {
   ASSERT_EQ(windward.size(), 9u);
   ASSERT_EQ(leeward.size(), 9u);
   ASSERT_EQ(on.size(), 9u);
-  const geometry::GridParameters index;
+  const GridParameters index;
   for (std::size_t k = 0; k < windward.size(); ++k) {
     ASSERT_EQ(windward[k].points_gff_m.size(), on[k].points_gff_m.size());  // same path
     ASSERT_EQ(leeward[k].points_gff_m.size(), on[k].points_gff_m.size());
