@@ -18,6 +18,7 @@ add_subdirectory(core)
 add_subdirectory(geometry)
 add_subdirectory(wind)
 add_subdirectory(aero)
+add_subdirectory(boundary_layer)
 add_subdirectory(structure)
 add_subdirectory(coupling)
 add_subdirectory(io)
@@ -25,5 +26,5 @@ add_subdirectory(io)
 add_library(telltale_solver INTERFACE)
 add_library(telltale::solver ALIAS telltale_solver)
 target_link_libraries(telltale_solver INTERFACE
-  telltale::core telltale::geometry telltale::wind telltale::aero
+  telltale::core telltale::geometry telltale::wind telltale::aero telltale::boundary_layer
   telltale::structure telltale::coupling telltale::io)

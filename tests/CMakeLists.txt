@@ -14,7 +14,7 @@ function(telltale_add_gtest name)
     PROPERTIES LABELS "${ARG_LABELS}" ${ARG_PROPERTIES})
 endfunction()
 
-foreach(dir core geometry wind aero structure coupling io cli viz app)
+foreach(dir core geometry wind aero boundary_layer structure coupling io cli viz app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     if(dir STREQUAL "viz" OR dir STREQUAL "app")
       if(TELLTALE_BUILD_GUI)

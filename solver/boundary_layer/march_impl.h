@@ -1,0 +1,27 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Internals of the march (march.cpp, march_input.cpp); not part of the API.
+#pragma once
+#include <span>
+
+#include "boundary_layer/march.h"
+#include "boundary_layer/step.h"
+
+namespace telltale::boundary_layer {
+
+/// Throws ValidationError naming the first bad field of the input or the options.
+void validate_input(std::span<const double> s_m, std::span<const double> ue_mps, const Options& o);
+
+/// The outcome of one sub-step.
+struct Solved {
+  LayerState layer;
+  bool inverse = false;
+  bool separated = false;  ///< the layer cannot follow the prescribed U_e, or Cf <= 0
+  bool converged = true;
+};
+
+/// Solves one sub-step a -> s2 with prescribed ue2: direct while H stays below the
+/// direct limits, otherwise inverse with H chosen as close to ue2 as the layer allows.
+/// reattaching: the turbulent part of a bubble, whose H falls at the allowed rate.
+Solved solve_substep(const LayerState& a, double s2_m, double ue2_mps, const Options& o, bool reattaching);
+
+}  // namespace telltale::boundary_layer

@@ -1,0 +1,38 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// One interval of the integral boundary-layer march (docs/theory.md §4): the momentum
+// integral, the kinetic-energy shape-parameter equation and (turbulent) the shear-stress
+// lag equation, differenced across the interval with the trapezoidal rule in logarithmic
+// variables (Drela & Giles 1987 §III), solved by Newton's method.
+#pragma once
+#include <optional>
+
+namespace telltale::boundary_layer {
+
+enum class Regime { kLaminar, kTurbulent };
+
+/// The boundary layer at one point of the march.
+struct LayerState {
+  double s_m = 0.0;
+  double ue_mps = 0.0;  ///< edge velocity the layer sees (the prescribed one in direct mode)
+  double theta_m = 0.0;
+  double h = 2.59;
+  double sqrt_ctau = 0.0;  ///< turbulent shear stress^(1/2) (lag equation)
+  double n_amp = 0.0;      ///< laminar amplification exponent N
+  Regime regime = Regime::kLaminar;
+};
+
+/// Skin friction of a state (closure of its regime).
+double skin_friction(const LayerState& x, double nu_m2s);
+
+/// Direct mode: U_e at s2 is given; solves theta, H (and sqrt_ctau). Empty when Newton
+/// does not converge (near the Goldstein singularity).
+std::optional<LayerState> step_direct(const LayerState& a, double s2_m, double ue2_mps, double nu_m2s);
+
+/// Inverse mode: H at s2 is given; solves theta, U_e (and sqrt_ctau).
+std::optional<LayerState> step_inverse(const LayerState& a, double s2_m, double h2, double nu_m2s);
+
+/// Advances the laminar amplification exponent across the interval (trapezoidal rule on
+/// the envelope rate, docs/validation.md C3); b's other fields are already solved.
+double advance_amplification(const LayerState& a, const LayerState& b, double nu_m2s);
+
+}  // namespace telltale::boundary_layer
