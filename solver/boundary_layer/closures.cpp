@@ -43,7 +43,7 @@ Closure turbulent_closure(double h_in, double re_theta_in, double theta_m, doubl
   const double re_theta = std::max(re_theta_in, 200.0);
   Closure c{};
   // Drela & Giles 1987 eq. (16): turbulent H*, its minimum at H0.
-  const double h0 = re_theta > 400.0 ? 3.0 + 400.0 / re_theta : 4.0;
+  const double h0 = turbulent_h0(re_theta);
   const double base = 1.505 + 4.0 / re_theta;
   if (h < h0) {
     c.h_star = base + (0.165 - 1.6 / std::sqrt(re_theta)) * std::pow(h0 - h, 1.6) / h;
@@ -65,6 +65,10 @@ Closure turbulent_closure(double h_in, double re_theta_in, double theta_m, doubl
   // Green's shear-layer thickness: delta = theta (3.15 + 1.72 / (H - 1)) + delta*.
   c.delta_m = theta_m * (3.15 + 1.72 / (h - 1.0) + h);
   return c;
+}
+
+double turbulent_h0(double re_theta) {
+  return re_theta > 400.0 ? 3.0 + 400.0 / re_theta : 4.0;
 }
 
 double log10_re_theta_critical(double h_in) {

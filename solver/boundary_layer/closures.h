@@ -26,6 +26,10 @@ Closure laminar_closure(double h, double re_theta);
 /// the outer-layer dissipation (Drela 1989).
 Closure turbulent_closure(double h, double re_theta, double theta_m, double sqrt_ctau);
 
+/// H0 of the turbulent H* fit, where H* has its minimum (the turbulent singular point of
+/// the direct march): 3 + 400 / Re_theta, at most 4 (Drela & Giles 1987).
+double turbulent_h0(double re_theta);
+
 /// e^N envelope (Drela & Giles 1987): dN/ds [1/m] for the local laminar profile.
 /// Zero below the critical Re_theta of the profile family.
 double amplification_rate_per_m(double h, double re_theta, double theta_m);

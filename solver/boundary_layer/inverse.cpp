@@ -11,15 +11,19 @@
 // none exists the layer has separated, and
 //  - laminar: H grows at the allowed rate (the separated shear layer of a bubble, at
 //    nearly constant pressure, until it transitions);
-//  - turbulent behind a laminar separation (the reattaching part of a bubble): H falls at
-//    the allowed rate to the direct limit, where the direct march takes over again, as in
-//    Drela's inverse march (a standalone march has no interaction law to do better);
-//  - turbulent separation: H takes the value nearest the prescribed U_e (it stays near H0,
-//    where the layer decelerates most, until the prescribed U_e lets it reattach).
+//  - turbulent behind a laminar separation (the reattaching part of a bubble): the lowest H
+//    that meets the prescribed U_e, else H falls at the allowed rate to the direct limit,
+//    where the direct march takes over again, as in Drela's inverse march (a standalone
+//    march has no interaction law to do better);
+//  - turbulent separation: H, at most H0, takes the value nearest the prescribed U_e (it
+//    stays near H0, where the layer decelerates most, until the prescribed U_e lets it
+//    reattach). Beyond H0 ue rises with H: that branch would run away from the prescribed
+//    U_e, so it is used only behind a laminar separation.
 #include <algorithm>
 #include <array>
 #include <cmath>
 
+#include "boundary_layer/closures.h"
 #include "boundary_layer/march_impl.h"
 
 namespace telltale::boundary_layer {
@@ -56,9 +60,10 @@ std::optional<LayerState> refine_root(const LayerState& a, double s2, double ue2
   return std::abs(lo.g) < std::abs(hi.g) ? lo.layer : hi.layer;
 }
 
-// Root of g in [h_lo, h_hi] nearest to the upstream H (continuity of the solution branch).
+// Root of g in [h_lo, h_hi] nearest to the upstream H (continuity of the solution branch),
+// or the lowest one.
 std::optional<LayerState> find_root(const LayerState& a, double s2, double ue2, double nu, double h_lo,
-                                    double h_hi, std::array<Sample, kSamples>& samples) {
+                                    double h_hi, std::array<Sample, kSamples>& samples, bool lowest) {
   for (int k = 0; k < kSamples; ++k)
     samples[k] = inverse_at(a, s2, h_lo + (h_hi - h_lo) * k / (kSamples - 1), ue2, nu);
   std::optional<LayerState> best;
@@ -66,7 +71,7 @@ std::optional<LayerState> find_root(const LayerState& a, double s2, double ue2, 
   for (int k = 0; k + 1 < kSamples; ++k) {
     const Sample &p = samples[k], &q = samples[k + 1];
     if (!p.layer || !q.layer || (p.g > 0.0) == (q.g > 0.0)) continue;
-    const double dist = std::min(std::abs(p.h - a.h), std::abs(q.h - a.h));
+    const double dist = lowest ? p.h : std::min(std::abs(p.h - a.h), std::abs(q.h - a.h));
     if (dist >= best_dist) continue;
     if (auto r = refine_root(a, s2, ue2, nu, p, q)) {
       best = r;
@@ -90,24 +95,32 @@ Solved solve_substep(const LayerState& a, double s2, double ue2, const Options& 
   const double dh = rate * (s2 - a.s_m) / a.theta_m;
   const double h_lo = std::max(1.1, a.h - dh);
   const double h_hi = std::min(o.max_h, a.h + dh);
-  if (!laminar && reattaching) {
-    if (auto r = step_inverse(a, s2, std::max(h_lo, direct_max), nu)) return {*r, true, true, true};
-  }
+  // The singular point of the direct problem bounds the attached branch.
+  const double h_singular = laminar ? kLaminarSingularH : turbulent_h0(a.ue_mps * a.theta_m / nu);
   std::array<Sample, kSamples> samples;
-  // A laminar root is sought on the attached branch only (H below the singular point).
-  const double root_hi = laminar ? std::min(h_hi, kLaminarSingularH) : h_hi;
+  if (reattaching && !laminar) {
+    // Behind a bubble's transition: the most attached H (lowest) that meets the
+    // prescribed U_e, else H falls at the allowed rate.
+    const double hi = std::max(h_lo + 1e-3, std::min(a.h, o.max_h));
+    if (auto r = find_root(a, s2, ue2, nu, h_lo, hi, samples, /*lowest=*/true))
+      return {*r, true, r->h > h_singular || skin_friction(*r, nu) <= 0.0, true};
+    const double h2 = std::max(h_lo, direct_max);
+    if (auto r = step_inverse(a, s2, h2, nu)) return {*r, true, h2 > direct_max, true};
+  }
+  const double root_hi = std::min(h_hi, h_singular);
   if (root_hi > h_lo) {
-    if (auto r = find_root(a, s2, ue2, nu, h_lo, root_hi, samples))
+    if (auto r = find_root(a, s2, ue2, nu, h_lo, root_hi, samples, /*lowest=*/false))
       return {*r, true, skin_friction(*r, nu) <= 0.0, true};
   }
   if (laminar) {
     if (auto r = step_inverse(a, s2, h_hi, nu)) return {*r, true, true, true};
-  } else {
-    if (root_hi <= h_lo) samples.fill({});  // no samples were taken
+  } else if (root_hi > h_lo) {
     const Sample* best = nullptr;
     for (const Sample& p : samples)
       if (p.layer && (!best || std::abs(p.g) < std::abs(best->g))) best = &p;
     if (best) return {*best->layer, true, true, true};
+  } else if (auto r = step_inverse(a, s2, std::max(h_lo, std::min(a.h, h_singular)), nu)) {
+    return {*r, true, true, true};
   }
   // No converged solution at all: carry the layer over unchanged (reported, never NaN).
   LayerState carried = a;

@@ -88,7 +88,9 @@ TEST(SeparationBubble, SharpLeadingEdgeBubbleReattaches) {
   bool seen_bubble = false;
   for (const Station& st : r.stations) {
     seen_bubble |= st.state == FlowState::kBubble;
-    if (st.s_m > *r.reattachment_s_m) EXPECT_EQ(st.state, FlowState::kTurbulent) << st.s_m;
+    if (st.s_m > *r.reattachment_s_m) {
+      EXPECT_EQ(st.state, FlowState::kTurbulent) << st.s_m;
+    }
   }
   EXPECT_TRUE(seen_bubble);
   EXPECT_EQ(r.stations.back().state, FlowState::kTurbulent);
