@@ -1,7 +1,7 @@
 # Benchmarks for the hot paths: one program per discipline, <discipline>_bench.cpp.
 # Run them by hand (they are not tests): build/bench/<name>_bench
 find_package(benchmark REQUIRED)
-foreach(b aero structure coupling viz)
+foreach(b aero boundary_layer structure coupling viz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${b}_bench.cpp)
     add_executable(${b}_bench ${b}_bench.cpp)
     target_link_libraries(${b}_bench PRIVATE telltale::solver benchmark::benchmark)

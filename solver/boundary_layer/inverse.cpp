@@ -12,9 +12,8 @@
 //  - laminar: H grows at the allowed rate (the separated shear layer of a bubble, at
 //    nearly constant pressure, until it transitions);
 //  - turbulent behind a laminar separation (the reattaching part of a bubble): the lowest H
-//    that meets the prescribed U_e, else H falls at the allowed rate to the direct limit,
-//    where the direct march takes over again, as in Drela's inverse march (a standalone
-//    march has no interaction law to do better);
+//    not above the upstream one that meets the prescribed U_e, else H falls at the allowed
+//    rate to the direct limit (Drela's inverse march), where the direct march resumes;
 //  - turbulent separation: H, at most H0, takes the value nearest the prescribed U_e (it
 //    stays near H0, where the layer decelerates most, until the prescribed U_e lets it
 //    reattach). Beyond H0 ue rises with H: that branch would run away from the prescribed
@@ -22,6 +21,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <span>
 
 #include "boundary_layer/closures.h"
 #include "boundary_layer/march_impl.h"
@@ -60,15 +60,13 @@ std::optional<LayerState> refine_root(const LayerState& a, double s2, double ue2
   return std::abs(lo.g) < std::abs(hi.g) ? lo.layer : hi.layer;
 }
 
-// Root of g in [h_lo, h_hi] nearest to the upstream H (continuity of the solution branch),
-// or the lowest one.
-std::optional<LayerState> find_root(const LayerState& a, double s2, double ue2, double nu, double h_lo,
-                                    double h_hi, std::array<Sample, kSamples>& samples, bool lowest) {
-  for (int k = 0; k < kSamples; ++k)
-    samples[k] = inverse_at(a, s2, h_lo + (h_hi - h_lo) * k / (kSamples - 1), ue2, nu);
+// The bracketed root nearest to the upstream H (continuity of the solution branch), or the
+// lowest one.
+std::optional<LayerState> best_root(const LayerState& a, double s2, double ue2, double nu,
+                                    std::span<const Sample> samples, bool lowest) {
   std::optional<LayerState> best;
   double best_dist = 1e300;
-  for (int k = 0; k + 1 < kSamples; ++k) {
+  for (std::size_t k = 0; k + 1 < samples.size(); ++k) {
     const Sample &p = samples[k], &q = samples[k + 1];
     if (!p.layer || !q.layer || (p.g > 0.0) == (q.g > 0.0)) continue;
     const double dist = lowest ? p.h : std::min(std::abs(p.h - a.h), std::abs(q.h - a.h));
@@ -78,6 +76,68 @@ std::optional<LayerState> find_root(const LayerState& a, double s2, double ue2, 
       best_dist = dist;
     }
   }
+  return best;
+}
+
+// Near the singular point g(H) has an extremum and two close roots, which the samples can
+// straddle: when no sample pair brackets a root, the extremum next to the sample of least
+// |g| is located by golden-section search and, if g changes sign there, becomes a sample.
+void add_extremum(const LayerState& a, double s2, double ue2, double nu,
+                  std::array<Sample, kSamples>& samples, Sample& extra) {
+  int k = -1;
+  for (int i = 0; i < kSamples; ++i)
+    if (samples[i].layer && (k < 0 || std::abs(samples[i].g) < std::abs(samples[k].g))) k = i;
+  if (k < 0) return;
+  const double sign = samples[k].g > 0.0 ? 1.0 : -1.0;  // minimise sign * g
+  double lo = samples[std::max(k - 1, 0)].h, hi = samples[std::min(k + 1, kSamples - 1)].h;
+  constexpr double kGolden = 0.6180339887498949;
+  for (int it = 0; it < 16; ++it) {
+    const double m1 = hi - kGolden * (hi - lo), m2 = lo + kGolden * (hi - lo);
+    const Sample p1 = inverse_at(a, s2, m1, ue2, nu), p2 = inverse_at(a, s2, m2, ue2, nu);
+    if (!p1.layer || !p2.layer) return;
+    if (sign * p1.g < sign * p2.g) {
+      hi = m2;
+    } else {
+      lo = m1;
+    }
+  }
+  Sample m = inverse_at(a, s2, 0.5 * (lo + hi), ue2, nu);
+  if (m.layer && sign * m.g < 0.0) extra = m;
+}
+
+// Root of g in [h_lo, h_hi] nearest to the upstream H (continuity of the solution branch),
+// or the lowest one.
+std::optional<LayerState> find_root(const LayerState& a, double s2, double ue2, double nu, double h_lo,
+                                    double h_hi, std::array<Sample, kSamples>& samples, bool lowest) {
+  for (int k = 0; k < kSamples; ++k)
+    samples[k] = inverse_at(a, s2, h_lo + (h_hi - h_lo) * k / (kSamples - 1), ue2, nu);
+  bool bracket = false;
+  for (int k = 0; k + 1 < kSamples; ++k)
+    bracket |= samples[k].layer && samples[k + 1].layer && (samples[k].g > 0.0) != (samples[k + 1].g > 0.0);
+  Sample extra;
+  if (!bracket) add_extremum(a, s2, ue2, nu, samples, extra);
+  if (extra.layer) {  // insert it in H order (replacing nothing: the last sample is kept apart)
+    std::array<Sample, kSamples + 1> all;
+    int j = 0;
+    bool placed = false;
+    for (int k = 0; k < kSamples; ++k) {
+      if (!placed && extra.h < samples[k].h) {
+        all[j++] = extra;
+        placed = true;
+      }
+      all[j++] = samples[k];
+    }
+    if (!placed) all[j++] = extra;
+    return best_root(a, s2, ue2, nu, std::span<const Sample>(all), lowest);
+  }
+  return best_root(a, s2, ue2, nu, std::span<const Sample>(samples), lowest);
+}
+
+// The sample whose U_e comes nearest the prescribed one.
+const Sample* nearest(const std::array<Sample, kSamples>& samples) {
+  const Sample* best = nullptr;
+  for (const Sample& p : samples)
+    if (p.layer && (!best || std::abs(p.g) < std::abs(best->g))) best = &p;
   return best;
 }
 
@@ -99,8 +159,9 @@ Solved solve_substep(const LayerState& a, double s2, double ue2, const Options& 
   const double h_singular = laminar ? kLaminarSingularH : turbulent_h0(a.ue_mps * a.theta_m / nu);
   std::array<Sample, kSamples> samples;
   if (reattaching && !laminar) {
-    // Behind a bubble's transition: the most attached H (lowest) that meets the
-    // prescribed U_e, else H falls at the allowed rate.
+    // Behind a bubble's transition: the lowest H (at most the upstream one) that meets the
+    // prescribed U_e, else H falls at the allowed rate to the direct limit (Drela's
+    // inverse march), where the direct march takes over again.
     const double hi = std::max(h_lo + 1e-3, std::min(a.h, o.max_h));
     if (auto r = find_root(a, s2, ue2, nu, h_lo, hi, samples, /*lowest=*/true))
       return {*r, true, r->h > h_singular || skin_friction(*r, nu) <= 0.0, true};
@@ -115,10 +176,7 @@ Solved solve_substep(const LayerState& a, double s2, double ue2, const Options& 
   if (laminar) {
     if (auto r = step_inverse(a, s2, h_hi, nu)) return {*r, true, true, true};
   } else if (root_hi > h_lo) {
-    const Sample* best = nullptr;
-    for (const Sample& p : samples)
-      if (p.layer && (!best || std::abs(p.g) < std::abs(best->g))) best = &p;
-    if (best) return {*best->layer, true, true, true};
+    if (const Sample* best = nearest(samples)) return {*best->layer, true, true, true};
   } else if (auto r = step_inverse(a, s2, std::max(h_lo, std::min(a.h, h_singular)), nu)) {
     return {*r, true, true, true};
   }

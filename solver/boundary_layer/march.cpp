@@ -104,21 +104,40 @@ class Marcher {
     return t;
   }
 
+  // The edge velocity the layer is asked to follow. Behind a stretch solved in inverse
+  // mode the layer's edge velocity differs from the prescribed one; the difference is
+  // relaxed over the length of that stretch (the distance over which a displacement bump
+  // of that length perturbs the outer flow, thin-aerofoil theory) instead of being imposed
+  // as a jump, which would throw the turbulent closures far outside their range.
+  double target_ue(double s) const {
+    const double relax = mismatch_ * std::exp(-(s - release_s_) / relax_length_);
+    return ue_at(s) * (1.0 + relax);
+  }
+  void note_mode(const Solved& b) {
+    if (b.inverse) {
+      if (!last_.inverse) inverse_start_s_ = x_.s_m;
+      mismatch_ = b.layer.ue_mps / ue_at(b.layer.s_m) - 1.0;
+      release_s_ = b.layer.s_m;
+      relax_length_ = std::max(b.layer.s_m - inverse_start_s_, 10.0 * b.layer.theta_m);
+    }
+  }
+
   void substep(double sb) {
     const LayerState a = x_;
-    Solved b = solve_substep(a, sb, ue_at(sb), o_, in_bubble_);
+    Solved b = solve_substep(a, sb, target_ue(sb), o_, in_bubble_);
     if (a.regime == Regime::kLaminar) {
       b.layer.n_amp = advance_amplification(a, b.layer, o_.nu_m2s);
       if (const auto t = transition_in(a, b.layer)) {
         if (t->first > a.s_m + 1e-9 * (sb - a.s_m)) {
-          Solved lam = solve_substep(a, t->first, ue_at(t->first), o_, false);
+          Solved lam = solve_substep(a, t->first, target_ue(t->first), o_, false);
           lam.layer.n_amp = advance_amplification(a, lam.layer, o_.nu_m2s);
           track(a, lam);
           x_ = lam.layer;
         }
         become_turbulent(t->second);
         const LayerState tr = x_;
-        b = sb > tr.s_m ? solve_substep(tr, sb, ue_at(sb), o_, in_bubble_) : Solved{tr, false, false, true};
+        b = sb > tr.s_m ? solve_substep(tr, sb, target_ue(sb), o_, in_bubble_)
+                        : Solved{tr, false, false, true};
         track(tr, b);
         x_ = b.layer;
         return;
@@ -131,6 +150,7 @@ class Marcher {
   // Separation / reattachment bookkeeping of one sub-step a -> b.
   void track(const LayerState& a, const Solved& b) {
     if (!b.converged) ++r_.unconverged_substeps;
+    note_mode(b);
     last_ = b;
     const double cf_a = skin_friction(a, o_.nu_m2s), cf_b = skin_friction(b.layer, o_.nu_m2s);
     const double s_cf0 =
@@ -190,6 +210,8 @@ class Marcher {
   Solved last_;
   bool in_bubble_ = false;
   std::optional<double> first_singular_;
+  // Edge-velocity mismatch left by the last inverse stretch (target_ue).
+  double mismatch_ = 0.0, release_s_ = 0.0, relax_length_ = 1.0, inverse_start_s_ = 0.0;
 };
 
 }  // namespace
