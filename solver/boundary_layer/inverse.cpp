@@ -45,16 +45,23 @@ Sample inverse_at(const LayerState& a, double s2, double h2, double ue2, double 
   return p;
 }
 
-// Bisection on a bracketing pair (the residual g is smooth in H on one branch).
+// Regula falsi (Illinois variant) on a bracketing pair: g is smooth in H on one branch.
 std::optional<LayerState> refine_root(const LayerState& a, double s2, double ue2, double nu, Sample lo,
                                       Sample hi) {
+  int side = 0;
   for (int it = 0; it < 40 && std::abs(hi.h - lo.h) > 1e-7; ++it) {
-    Sample mid = inverse_at(a, s2, 0.5 * (lo.h + hi.h), ue2, nu);
+    const double h = (lo.h * hi.g - hi.h * lo.g) / (hi.g - lo.g);
+    Sample mid = inverse_at(a, s2, h, ue2, nu);
     if (!mid.layer) return std::nullopt;
+    if (std::abs(mid.g) < 1e-10 * ue2) return mid.layer;
     if ((mid.g > 0.0) == (lo.g > 0.0)) {
       lo = mid;
+      if (side == -1) hi.g *= 0.5;  // Illinois: halve the stale end's weight
+      side = -1;
     } else {
       hi = mid;
+      if (side == 1) lo.g *= 0.5;
+      side = 1;
     }
   }
   return std::abs(lo.g) < std::abs(hi.g) ? lo.layer : hi.layer;

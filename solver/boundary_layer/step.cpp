@@ -17,8 +17,9 @@ Closure closure_of(const LayerState& x, double nu) {
 }
 
 // Residuals of the interval a -> b; closures averaged over the two ends (trapezoidal).
-Eigen::Vector3d residuals(const LayerState& a, const LayerState& b, double nu) {
-  const Closure ca = closure_of(a, nu), cb = closure_of(b, nu);
+// ca: the closure of a, fixed during the Newton iterations.
+Eigen::Vector3d residuals(const LayerState& a, const Closure& ca, const LayerState& b, double nu) {
+  const Closure cb = closure_of(b, nu);
   const double ds = b.s_m - a.s_m;
   const double theta = 0.5 * (a.theta_m + b.theta_m), h = 0.5 * (a.h + b.h);
   const double cf2 = 0.25 * (ca.cf + cb.cf);
@@ -58,6 +59,10 @@ void apply(LayerState& b, const Eigen::Vector3d& x, Mode mode) {
 
 std::optional<LayerState> solve(const LayerState& a, LayerState b, Mode mode, double nu) {
   const int n = b.regime == Regime::kLaminar ? 2 : 3;
+  // a's closure in b's regime (at a transition point a is laminar, b turbulent).
+  LayerState a_in_regime = a;
+  a_in_regime.regime = b.regime;
+  const Closure ca = closure_of(a_in_regime, nu);
   Eigen::Vector3d x(std::log(a.theta_m), mode == Mode::kDirect ? a.h : std::log(b.ue_mps),
                     std::log(std::max(a.sqrt_ctau, 1e-6)));
   // Initial guess: theta grows like a flat-plate layer across the interval.
@@ -66,7 +71,7 @@ std::optional<LayerState> solve(const LayerState& a, LayerState b, Mode mode, do
   const Eigen::Vector3d max_step(0.5, mode == Mode::kDirect ? 0.3 : 0.2, 0.5);
   for (int it = 0; it < 40; ++it) {
     apply(b, x, mode);
-    const Eigen::Vector3d r = residuals(a, b, nu);
+    const Eigen::Vector3d r = residuals(a, ca, b, nu);
     if (!r.allFinite()) return std::nullopt;
     if (r.head(n).lpNorm<Eigen::Infinity>() < 1e-11) return b;
     Eigen::Matrix3d j = Eigen::Matrix3d::Identity();
@@ -76,7 +81,7 @@ std::optional<LayerState> solve(const LayerState& a, LayerState b, Mode mode, do
       xp[k] += eps;
       LayerState bp = b;
       apply(bp, xp, mode);
-      j.col(k) = (residuals(a, bp, nu) - r) / eps;
+      j.col(k) = (residuals(a, ca, bp, nu) - r) / eps;
     }
     Eigen::Vector3d dx = Eigen::Vector3d::Zero();
     dx.head(n) = j.topLeftCorner(n, n).partialPivLu().solve(-r.head(n));
