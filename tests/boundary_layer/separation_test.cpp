@@ -116,6 +116,41 @@ TEST(SeparationTrailingEdge, TurbulentSeparationIsReportedWithoutNaN) {
   EXPECT_EQ(r.stations[30].state, FlowState::kTurbulent);
 }
 
+// docs/theory.md §4: whatever the edge velocity, the march reports the separated region and
+// finite values. A sweep over leading-edge suction (0 to ~11 deg off the ideal incidence),
+// recovery, Reynolds number (1e5 to 5e6) and start (sharp edge or stagnation point).
+TEST(SeparationSweep, EveryMarchCompletesWithFiniteValues) {
+  for (double a : {0.0, 0.03, 0.2})
+    for (double recovery : {0.0, 0.4})
+      for (double re_c : {1e5, 5e6})
+        for (bool stagnation : {false, true}) {
+          const double c = 1.0, u = re_c * test::kNu_m2s / c;
+          test::Line l;
+          for (int i = 0; i < 60; ++i) {
+            const double x = c * (1.0 - std::cos(0.5 * constants::kPi * i / 59));
+            double v = u * (1.0 + a * std::sqrt((c - x) / (x + 1e-3 * c)) - recovery * x / c);
+            if (stagnation) v *= std::min(1.0, x / (0.005 * c));  // ue ~ s near the attachment line
+            l.s_m.push_back(x);
+            l.ue_mps.push_back(i == 0 && stagnation ? 0.0 : v);
+          }
+          SCOPED_TRACE(testing::Message() << "a " << a << " recovery " << recovery << " Re_c " << re_c
+                                          << " stagnation " << stagnation);
+          const Result r = march(l.s_m, l.ue_mps);
+          expect_finite(r);
+          // The states and the reported locations agree: a separated station has a
+          // reported separation upstream of it; a burst bubble separates to the end.
+          for (const Station& st : r.stations) {
+            if (st.state != FlowState::kSeparated) continue;
+            const double first = std::min(r.turbulent_separation_s_m.value_or(1e300),
+                                          r.bubble_burst ? r.laminar_separation_s_m.value_or(1e300) : 1e300);
+            EXPECT_LE(first, st.s_m) << r.message;
+          }
+          if (r.bubble_burst) {
+            EXPECT_EQ(r.stations.back().state, FlowState::kSeparated) << r.message;
+          }
+        }
+}
+
 TEST(SeparationInput, BadInputNamesTheField) {
   std::vector<double> s{0.0, 0.1, 0.1}, ue{10.0, 10.0, 10.0};
   try {
