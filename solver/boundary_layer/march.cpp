@@ -157,6 +157,10 @@ class Marcher {
         cf_a > 0.0 && cf_b <= 0.0 ? a.s_m + (b.layer.s_m - a.s_m) * cf_a / (cf_a - cf_b) : b.layer.s_m;
     if (b.layer.regime == Regime::kLaminar) {
       if (b.separated) in_bubble_ = true;
+      if (in_bubble_ && !b.separated) {  // laminar reattachment (a short bubble at low Re)
+        in_bubble_ = false;
+        if (!r_.reattachment_s_m) r_.reattachment_s_m = b.layer.s_m;
+      }
       if (!r_.laminar_separation_s_m && cf_b <= 0.0) r_.laminar_separation_s_m = s_cf0;
       if (!first_singular_ && b.separated) first_singular_ = b.layer.s_m;
       return;

@@ -1,4 +1,4 @@
-# Boundary-layer tests (docs/validation.md C1-C4).
+# Boundary-layer tests (docs/validation.md C1-C4; the faces of the A3 sail).
 telltale_add_gtest(test_boundary_layer
-  SOURCES flat_plate_test.cpp separation_test.cpp start_test.cpp
-  LIBS telltale::boundary_layer LABELS solver)
+  SOURCES flat_plate_test.cpp separation_test.cpp start_test.cpp sail_faces_test.cpp
+  LIBS telltale::boundary_layer telltale::aero telltale::geometry telltale::wind LABELS solver)
