@@ -150,12 +150,13 @@ const Sample* nearest(const std::array<Sample, kSamples>& samples) {
 
 }  // namespace
 
-Solved solve_substep(const LayerState& a, double s2, double ue2, const Options& o, bool reattaching) {
+Solved solve_substep(const LayerState& a, double s2, double ue_direct, double ue2, const Options& o,
+                     bool reattaching) {
   const double nu = o.nu_m2s;
   const bool laminar = a.regime == Regime::kLaminar;
   const double direct_max = laminar ? o.laminar_direct_max_h : o.turbulent_direct_max_h;
   if (a.h <= direct_max + 0.2) {
-    if (auto d = step_direct(a, s2, ue2, nu); d && d->h <= direct_max)
+    if (auto d = step_direct(a, s2, ue_direct, nu); d && d->h <= direct_max)
       return {*d, false, skin_friction(*d, nu) <= 0.0, true};
   }
   const double rate = laminar ? o.laminar_inverse_dh_per_theta : o.turbulent_inverse_dh_per_theta;
@@ -190,7 +191,7 @@ Solved solve_substep(const LayerState& a, double s2, double ue2, const Options& 
   // No converged solution at all: carry the layer over unchanged (reported, never NaN).
   LayerState carried = a;
   carried.s_m = s2;
-  carried.ue_mps = ue2;
+  carried.ue_mps = ue_direct;
   return {carried, true, true, false};
 }
 

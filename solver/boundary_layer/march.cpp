@@ -104,11 +104,12 @@ class Marcher {
     return t;
   }
 
-  // The edge velocity the layer is asked to follow. Behind a stretch solved in inverse
-  // mode the layer's edge velocity differs from the prescribed one; the difference is
-  // relaxed over the length of that stretch (the distance over which a displacement bump
-  // of that length perturbs the outer flow, thin-aerofoil theory) instead of being imposed
-  // as a jump, which would throw the turbulent closures far outside their range.
+  // The edge velocity of a direct sub-step. Behind a stretch solved in inverse mode the
+  // layer's edge velocity differs from the prescribed one; the difference is relaxed over
+  // the length of that stretch (the distance over which a displacement bump of that length
+  // perturbs the outer flow, thin-aerofoil theory) instead of being imposed as a jump,
+  // which would throw the turbulent closures far outside their range. The inverse search
+  // always aims at the prescribed U_e.
   double target_ue(double s) const {
     const double relax = mismatch_ * std::exp(-(s - release_s_) / relax_length_);
     return ue_at(s) * (1.0 + relax);
@@ -124,19 +125,19 @@ class Marcher {
 
   void substep(double sb) {
     const LayerState a = x_;
-    Solved b = solve_substep(a, sb, target_ue(sb), o_, in_bubble_);
+    Solved b = solve_substep(a, sb, target_ue(sb), ue_at(sb), o_, in_bubble_);
     if (a.regime == Regime::kLaminar) {
       b.layer.n_amp = advance_amplification(a, b.layer, o_.nu_m2s);
       if (const auto t = transition_in(a, b.layer)) {
         if (t->first > a.s_m + 1e-9 * (sb - a.s_m)) {
-          Solved lam = solve_substep(a, t->first, target_ue(t->first), o_, false);
+          Solved lam = solve_substep(a, t->first, target_ue(t->first), ue_at(t->first), o_, false);
           lam.layer.n_amp = advance_amplification(a, lam.layer, o_.nu_m2s);
           track(a, lam);
           x_ = lam.layer;
         }
         become_turbulent(t->second);
         const LayerState tr = x_;
-        b = sb > tr.s_m ? solve_substep(tr, sb, target_ue(sb), o_, in_bubble_)
+        b = sb > tr.s_m ? solve_substep(tr, sb, target_ue(sb), ue_at(sb), o_, in_bubble_)
                         : Solved{tr, false, false, true};
         track(tr, b);
         x_ = b.layer;

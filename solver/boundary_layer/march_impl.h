@@ -19,9 +19,12 @@ struct Solved {
   bool converged = true;
 };
 
-/// Solves one sub-step a -> s2 with prescribed ue2: direct while H stays below the
-/// direct limits, otherwise inverse with H chosen as close to ue2 as the layer allows.
-/// reattaching: the turbulent part of a bubble, whose H falls at the allowed rate.
-Solved solve_substep(const LayerState& a, double s2_m, double ue2_mps, const Options& o, bool reattaching);
+/// Solves one sub-step a -> s2: direct with edge velocity ue_direct while H stays below
+/// the direct limits, otherwise inverse with H chosen so that the edge velocity comes as
+/// close to ue_prescribed as the layer allows. ue_direct is ue_prescribed except just
+/// behind an inverse stretch (march.cpp, target_ue). reattaching: the turbulent part of a
+/// bubble.
+Solved solve_substep(const LayerState& a, double s2_m, double ue_direct_mps, double ue_prescribed_mps,
+                     const Options& o, bool reattaching);
 
 }  // namespace telltale::boundary_layer
