@@ -8,6 +8,7 @@
 
 #include "aero/trefftz.h"
 #include "core/validation.h"
+#include "geometry/centre_of_effort.h"
 
 namespace telltale::aero {
 
@@ -48,20 +49,23 @@ std::vector<Vec3> SolverImpl::near_wake_row(const SailLattice& L) const {
 }
 
 void SolverImpl::resolve_references() {
-  double area = 0.0, zA = 0.0, yA = 0.0, span = 0.0;
+  double area = 0.0, zA = 0.0, span = 0.0;
+  std::vector<double> areas;
+  std::vector<Vec3> centres;
   for (const SailLattice& L : sails) {
     for (size_t p = 0; p < L.panel_area_m2.size(); ++p) {
       area += L.panel_area_m2[p];
       zA += L.panel_area_m2[p] * L.panel_centre[p].z();
-      yA += L.panel_area_m2[p] * L.panel_centre[p].y();
     }
+    areas.insert(areas.end(), L.panel_area_m2.begin(), L.panel_area_m2.end());
+    centres.insert(centres.end(), L.panel_centre.begin(), L.panel_centre.end());
     const int ni = L.panels_i + 1;
     for (int j = 0; j < L.panels_j; ++j)  // luff length
       span += (L.grid_vertex[size_t((j + 1) * ni)] - L.grid_vertex[size_t(j * ni)]).norm();
   }
   S_R_m2 = opt.reference_area_m2.value_or(area);
   z_ref_m = opt.reference_height_m.value_or(zA / area);
-  y_ref_m = yA / area;
+  y_ref_m = geometry::centre_of_effort_plane_y_m(areas, centres);
   V_R_mps = opt.reference_speed_mps.value_or(onset->apparent_speed_mps(z_ref_m));
   mean_chord_m = area / span;
   Validator v;
@@ -109,7 +113,7 @@ Eigen::VectorXd SolverImpl::right_hand_side(const SegmentSet& W, std::vector<Vec
 
 void SolverImpl::check_finite(const Eigen::VectorXd& g) const {
   if (g.allFinite()) return;
-  throw DivergenceError(steps + 1, "ring_strength_m2ps",
+  throw DivergenceError(steps + 1, DivergedQuantity::kRingStrength,
                         "aero: non-finite ring strength at step " + std::to_string(steps + 1) +
                             " (singular influence matrix or non-finite onset flow)");
 }
@@ -163,7 +167,8 @@ void SolverImpl::evaluate_loads(const SegmentSet& B, const SegmentSet& W, std::v
   r.total.CDi_trefftz = r.total.induced_drag_trefftz_N / qS;
   r.total.CL_trefftz = r.total.lift_trefftz_N / qS;
   if (!F.allFinite() || !M.allFinite())
-    throw DivergenceError(steps, "force_gff_N", "aero: non-finite force at step " + std::to_string(steps));
+    throw DivergenceError(steps, DivergedQuantity::kForce,
+                          "aero: non-finite force at step " + std::to_string(steps));
 }
 
 double SolverImpl::advance_wakes(const SegmentSet& W) {
@@ -184,7 +189,7 @@ double SolverImpl::advance_wakes(const SegmentSet& W) {
   double vmax = 0.0;
   for (const Vec3& u : v) vmax = std::max(vmax, std::isfinite(u.norm()) ? u.norm() : HUGE_VAL);
   if (!(vmax <= opt.divergence_speed_ratio * V_R_mps))
-    throw DivergenceError(steps, "wake_speed_mps",
+    throw DivergenceError(steps, DivergedQuantity::kWakeSpeed,
                           "aero: wake convection speed " + std::to_string(vmax) + " m/s exceeds " +
                               std::to_string(opt.divergence_speed_ratio) + " x V_R at step " +
                               std::to_string(steps));
@@ -248,6 +253,7 @@ StepResult SolverImpl::step() {
   r.matrix_refactorised = info.refactorised;
   const SegmentSet B = bound_segments(layout, sails, gamma, opt);
   evaluate_loads(B, W, v_colloc, r);
+  r.reference_dynamic_pressure_Pa = load_context().q_Pa();  // the q of every coefficient above
   r.max_wake_speed_mps = advance_wakes(W);
   fill_wake_snapshots(r);
   const Vec3 F = r.total.force_gff_N;
