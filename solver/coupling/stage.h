@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "aero/solver.h"
+#include "boundary_layer/sail_faces.h"
 #include "coupling/case.h"
 #include "coupling/runner.h"
 #include "coupling/sail_model.h"
@@ -46,6 +47,7 @@ struct RunState {
   std::optional<aero::StepResult> last_aero;        ///< the newest aero result (snapshots)
   int step = 0;                                     ///< steps taken (all run() calls)
   int relaxation_start_step = 0;                    ///< 0: no structural relaxation
+  std::vector<boundary_layer::SailLayers> layers;   ///< per sail, from the viscous stage
   void build_sails();                               ///< sails on the case's moulds and trims
   std::vector<StructuredGrid> flying_aero() const;  ///< the sails' current aero grids
 };
@@ -94,5 +96,8 @@ std::unique_ptr<ConvergencePolicy> make_policy(AnalysisKind kind);
 std::unique_ptr<Stage> make_aero_stage(RunState& run);
 std::unique_ptr<Stage> make_relaxation_stage();
 std::unique_ptr<Stage> make_prescribed_load_stage();
+/// The boundary layer on both faces of every sail (viscous_stage.cpp). Not yet listed by
+/// any policy: off, so no existing number changes.
+std::unique_ptr<Stage> make_viscous_stage(const boundary_layer::Options& options = {});
 
 }  // namespace telltale::coupling
