@@ -31,7 +31,7 @@ struct SailLayers {
 };
 
 /// Marches every strip of both faces. panel_centre_gff_m, windward/leeward velocities:
-/// panels_i x panels_j values each (aero::SailSnapshot's fields). Throws ValidationError
+/// panels_i x panels_j values each (aero::SurfaceSnapshot's fields). Throws ValidationError
 /// for mismatched sizes or invalid options.
 SailLayers march_sail_faces(int panels_i, int panels_j, std::span<const Vec3> panel_centre_gff_m,
                             std::span<const Vec3> windward_velocity_gff_mps,

@@ -107,6 +107,7 @@ void Runner::apply_trim(const std::vector<SailTrim>& trims, const geometry::RigA
   m.c = std::move(next);
   try {
     m.build_sails();  // new moulds, membranes on them
+    for (size_t k = 0; k < m.sails.size(); ++k) m.sails[k].set_component(old[k].component());
     if (start == TrimStart::kCarryShape)
       for (size_t k = 0; k < m.sails.size(); ++k)
         m.sails[k].set_flying_shape(carry_deflection(

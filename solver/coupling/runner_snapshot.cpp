@@ -26,6 +26,7 @@ Snapshot Runner::snapshot() const {
   for (const auto& sm : m.sails) {
     SailState st;
     st.name = sm.name();
+    st.component = sm.component();
     st.mould_aero = sm.mould_aero();
     st.flying_aero = sm.flying_aero();
     st.mould_structure = sm.structures_grid().grid;

@@ -14,10 +14,16 @@ void RunState::build_sails() {
     sails.emplace_back(c.sails[k], c.trims.empty() ? SailTrim{} : c.trims[k], c.attitude);
 }
 
-std::vector<StructuredGrid> RunState::flying_aero() const {
-  std::vector<StructuredGrid> grids;
-  for (const auto& s : sails) grids.push_back(s.flying_aero());
-  return grids;
+void RunState::set_aero_geometry() {
+  aero::Configuration next = solver->configuration();
+  for (const auto& s : sails) next.set_grid(s.component(), s.flying_aero());
+  solver->set_geometry(next);
+}
+
+const aero::SurfaceSnapshot& surface_of(const aero::StepResult& r, const SailModel& s) {
+  const aero::SurfaceSnapshot* a = r.surface(s.component());
+  if (a == nullptr) throw CouplingError("sail '" + s.name() + "': no aero results for its component");
+  return *a;
 }
 
 namespace {
@@ -45,20 +51,21 @@ class AeroStage final : public Stage {
  public:
   explicit AeroStage(RunState& run) {
     run.flow = wind::make_onset_flow(run.c.wind);
-    std::vector<aero::LiftingSurface> surfaces;
-    for (const auto& s : run.sails) surfaces.push_back({s.name(), s.flying_aero()});
-    run.solver = std::make_unique<aero::UnsteadySolver>(std::move(surfaces), run.flow, run.c.aero);
+    aero::Configuration config;
+    for (auto& s : run.sails) s.set_component(config.add_lifting_surface(s.name(), s.flying_aero()));
+    run.solver = std::make_unique<aero::UnsteadySolver>(std::move(config), run.flow, run.c.aero);
   }
   void step(StepContext& ctx) override {
     ctx.aero = ctx.run.solver->step();
     ctx.q_Pa = ctx.aero->reference_dynamic_pressure_Pa;
     ctx.record.total = ctx.aero->total;
-    ctx.record.sails = ctx.aero->sail_loads;
+    ctx.record.sails.clear();
+    for (const auto& s : ctx.run.sails) ctx.record.sails.push_back(surface_of(*ctx.aero, s).loads);
     ctx.record.force_change_rel = ctx.aero->relative_force_change;
     ctx.record.phase = Phase::kAero;
   }
   void retrim(RunState& run) override {
-    run.solver->set_geometry(run.flying_aero());  // the wake is kept
+    run.set_aero_geometry();  // the wake is kept
     run.flow = wind::make_onset_flow(run.c.wind);
     run.solver->set_onset_flow(run.flow);
   }
@@ -73,10 +80,10 @@ class RelaxationStage final : public Stage {
     if (run.relaxation_start_step <= 0 || run.step < run.relaxation_start_step) return;
     ctx.record.phase = Phase::kCoupled;
     for (size_t k = 0; k < run.sails.size(); ++k) {
-      run.sails[k].load_from_aero(ctx.aero->sails[k], ctx.q_Pa);
+      run.sails[k].load_from_aero(surface_of(*ctx.aero, run.sails[k]), ctx.q_Pa);
       relax_sail(run.sails[k], run.c.coupling.damping, ctx.record);
     }
-    run.solver->set_geometry(run.flying_aero());
+    run.set_aero_geometry();  // influence matrix rebuilt, wake kept
   }
 };
 

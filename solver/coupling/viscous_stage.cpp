@@ -17,10 +17,12 @@ class ViscousStage final : public Stage {
   void step(StepContext& ctx) override {
     if (!ctx.aero) return;  // structure-only: no face velocities
     ctx.run.layers.clear();
-    for (const aero::SailSnapshot& s : ctx.aero->sails)
+    for (const SailModel& sail : ctx.run.sails) {
+      const aero::SurfaceSnapshot& s = surface_of(*ctx.aero, sail);
       ctx.run.layers.push_back(boundary_layer::march_sail_faces(s.panels_i, s.panels_j, s.panel_centre_gff_m,
                                                                 s.windward_velocity_gff_mps,
                                                                 s.leeward_velocity_gff_mps, options_));
+    }
   }
 
  private:

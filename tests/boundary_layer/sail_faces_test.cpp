@@ -17,18 +17,19 @@
 namespace telltale::boundary_layer {
 namespace {
 
-aero::SailSnapshot test2_snapshot() {
+aero::SurfaceSnapshot test2_snapshot() {
   const StructuredGrid grid = geometry::mesh(geometry::MouldSurface(geometry::paper_test2_sail()), 30, 10);
   const wind::UniformApparentWind flow(25.0, 10.0);  // validation A3: beta 25 deg, 10 m/s
-  aero::Options o;
-  aero::UnsteadySolver solver({{"main", grid}}, flow, o);
+  aero::Configuration config;
+  const aero::ComponentId main = config.add_lifting_surface("main", grid);
+  aero::UnsteadySolver solver(std::move(config), flow, aero::Options{});
   aero::StepResult r = solver.step();
   for (int k = 1; k < 10; ++k) r = solver.step();
-  return r.sails.front();
+  return *r.surface(main);
 }
 
 TEST(SailFaces, Test2SailBothFacesWithoutNaN) {
-  const aero::SailSnapshot s = test2_snapshot();
+  const aero::SurfaceSnapshot s = test2_snapshot();
   const SailLayers l = march_sail_faces(s.panels_i, s.panels_j, s.panel_centre_gff_m,
                                         s.windward_velocity_gff_mps, s.leeward_velocity_gff_mps);
   EXPECT_EQ(l.degraded_strips, 0);

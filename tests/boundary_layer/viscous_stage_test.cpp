@@ -28,9 +28,10 @@ TEST(ViscousStage, Test2SailEveryPanelBothFacesFinite) {
     aero_stage->step(ctx);
     viscous->step(ctx);
   }
-  ASSERT_EQ(run.layers.size(), result->sails.size());
+  ASSERT_EQ(run.layers.size(), run.sails.size());
   const boundary_layer::SailLayers& l = run.layers.front();
-  EXPECT_EQ(l.panels_i * l.panels_j, static_cast<int>(result->sails.front().panel_area_m2.size()));
+  EXPECT_EQ(l.panels_i * l.panels_j,
+            static_cast<int>(surface_of(*result, run.sails.front()).panel_area_m2.size()));
   EXPECT_EQ(l.degraded_strips, 0);
   for (const boundary_layer::FaceLayer* f : {&l.windward, &l.leeward}) {
     for (std::size_t p = 0; p < f->cf.size(); ++p) {
