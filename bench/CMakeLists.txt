@@ -1,9 +1,11 @@
 # Benchmarks for the hot paths: one program per discipline, <discipline>_bench.cpp.
 # Run them by hand (they are not tests): build/bench/<name>_bench
 find_package(benchmark REQUIRED)
-foreach(b aero boundary_layer structure coupling viz)
+foreach(b aero structure coupling viz bodies vpp boundary_layer)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${b}_bench.cpp)
     add_executable(${b}_bench ${b}_bench.cpp)
     target_link_libraries(${b}_bench PRIVATE telltale::solver benchmark::benchmark)
   endif()
 endforeach()
+# The coupled-step benchmark times the transfer internals (solver/CMakeLists.txt).
+telltale_internal_headers(coupling_bench coupling)

@@ -8,7 +8,7 @@ PACKAGES=(
   # toolchain
   build-essential cmake ninja-build ccache pkg-config git dpkg-dev file
   # solver
-  libeigen3-dev libnanoflann-dev nlohmann-json3-dev libcli11-dev libfmt-dev
+  libeigen3-dev libnanoflann-dev nlohmann-json3-dev libcli11-dev libfmt-dev libnlopt-dev
   # geometry export (STEP / IGES)
   libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev
   libocct-data-exchange-dev libocct-ocaf-dev
@@ -16,6 +16,8 @@ PACKAGES=(
   qt6-base-dev libqt6opengl6-dev qt6-charts-dev libvtk9-dev libgl1-mesa-dri
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth xdotool imagemagick
+  # rules scripts/test.sh checks: formatting (root .clang-format), lint (root .clang-tidy)
+  clang-format clang-tidy
 )
 
 missing=()

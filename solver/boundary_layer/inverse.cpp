@@ -24,7 +24,7 @@
 #include <span>
 
 #include "boundary_layer/closures.h"
-#include "boundary_layer/march_impl.h"
+#include "boundary_layer/detail/march_impl.h"
 
 namespace telltale::boundary_layer {
 namespace {

@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "boundary_layer/closures.h"
-#include "boundary_layer/march_impl.h"
+#include "boundary_layer/detail/march_impl.h"
 #include "boundary_layer/start.h"
 
 namespace telltale::boundary_layer {

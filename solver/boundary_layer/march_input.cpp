@@ -4,8 +4,8 @@
 #include <sstream>
 #include <string>
 
+#include "boundary_layer/detail/march_impl.h"
 #include "boundary_layer/march.h"
-#include "boundary_layer/march_impl.h"
 
 namespace telltale::boundary_layer {
 

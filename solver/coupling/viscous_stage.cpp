@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The viscous stage (coupling/stage.h): after the aero stage, the boundary layer on both
+// The viscous stage (coupling/detail/stage.h): after the aero stage, the boundary layer on both
 // faces of every sail from this step's face velocities (docs/theory.md §4). A skeleton:
 // it fills RunState::layers (per panel Cf, delta*, theta, H, state per face) and feeds
 // nothing back yet; the friction loads and the displacement source are the next step.
 #include "boundary_layer/sail_faces.h"
-#include "coupling/stage.h"
+#include "coupling/detail/stage.h"
 
 namespace telltale::coupling {
 namespace {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The viscous stage (coupling/stage.h, make_viscous_stage) on the paper's Test 2 sail
+// The viscous stage (coupling/detail/stage.h, make_viscous_stage) on the paper's Test 2 sail
 // (docs/validation.md A3, resources/examples/test2-trapezoid.json): after the aero stage
 // it gives every panel of both faces a finite layer.
 #include <gtest/gtest.h>
@@ -7,7 +7,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "coupling/stage.h"
+#include "coupling/detail/stage.h"
 #include "io/project.h"
 
 namespace telltale::coupling {

@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Free vortex wakes: shedding with the unsteady Kutta condition (paper eq. 2), force-free
+// convection (2nd-order Adams-Bashforth), non-penetration of the surfaces, truncation.
+#pragma once
+#include <vector>
+
+#include "aero/detail/lattice.h"
+#include "core/types.h"
+
+namespace telltale::aero {
+
+/// The wake of one sail: point rows (row 0 on the shed line) and ring rows between them.
+/// Row 1 is the prescribed near-wake row (shed line + V_A dt): ring row 0 between them
+/// carries the CURRENT trailing-edge strength and is part of the influence matrix
+/// (implicit unsteady Kutta condition, Katz & Plotkin §13.8), so that the vorticity shed
+/// in a step sits one V dt downstream, not on the trailing edge. Rows 2.. are free.
+struct Wake {
+  int points_per_row = 0;
+  std::vector<std::vector<Vec3>> rows;               ///< rows[k][j]
+  std::vector<std::vector<Vec3>> previous_velocity;  ///< per point, for AB2; empty row = none
+  std::vector<std::vector<double>> strength;         ///< strength[k][j]: ring between rows k, k+1
+  std::vector<double> strip_core_m;                  ///< core per spanwise strip
+  /// Core of the row-0 spanwise segments: that of the sail's trailing-edge segment they
+  /// coincide with, so that the two cancel exactly in steady flow (a mismatched core
+  /// leaves a spurious vortex of strength ~Gamma_TE half a panel from the last
+  /// collocation point: -10% lift at wake core 0.25 on an AR-40 wing).
+  std::vector<double> shed_segment_core_m;
+  /// Core growth per point row downstream [m / row]: the far wake's cores widen with age
+  /// (a diffusing vortex), so a rolled-up far wake stays regular.
+  double core_growth_m_per_row = 0.0;
+
+  int ring_rows() const { return static_cast<int>(strength.size()); }
+  /// Point rows [first_row, last_row] as a ring grid (i = row, j = spanwise).
+  RingGrid ring_grid(int first_row, int last_row) const;
+  /// Core of every segment of ring_grid(first_row, ...).
+  std::vector<double> segment_cores(const RingGrid& g, int first_row) const;
+  /// Segments of the ring rows from first_ring_row on, with their strengths.
+  void segments(CoreModel model, SegmentSet& out, int first_ring_row = 0) const;
+  /// All points flattened row-major (for velocity evaluation).
+  std::vector<Vec3> flat_points() const;
+};
+
+/// A wake at the impulsive start: the shed line and the near-wake row, strength 0.
+Wake start_wake(const SurfaceLattice& sail, const std::vector<Vec3>& near_row);
+/// The cores the wake takes from its sail (after a geometry change too).
+void set_wake_cores(const SurfaceLattice& sail, Wake& wake);
+
+/// Surfaces the wake points must stay out of (the sail grids).
+struct SurfaceGuard {
+  struct Panel {
+    Vec3 c, n;        ///< centre, unit normal
+    Vec3 v[4];        ///< corners, counter-clockwise about n
+    double radius2;   ///< squared bounding radius about c
+    double standoff;  ///< distance to put a crossing point back at [m]
+  };
+  std::vector<Panel> panels;
+  bool mirror = false;
+
+  void build(const std::vector<SurfaceLattice>& surfaces, bool mirror_plane, double standoff_fraction);
+  /// Moves `to` back to the side of `from` if the path from -> to crossed a panel, and
+  /// above Z = 0 with the mirror. Returns true if the point was moved.
+  bool keep_outside(const Vec3& from, Vec3& to) const;
+};
+
+/// One time step of a wake: convect rows 1.. by dt with `velocity` (flat, as
+/// flat_points()), AB2 where the previous velocity is known; row 1 thereby becomes a
+/// free row carrying the strength just solved (the shed doublet keeps its leech value,
+/// paper eq. 2), and a new prescribed `near_row` is inserted; drop rows beyond
+/// max_ring_rows. Returns how many points the guard moved.
+int advance_wake(Wake& wake, const std::vector<Vec3>& velocity, double dt, const std::vector<Vec3>& near_row,
+                 int max_ring_rows, const SurfaceGuard& guard);
+
+}  // namespace telltale::aero
