@@ -50,6 +50,7 @@ add_subdirectory(core)
 add_subdirectory(geometry)
 add_subdirectory(wind)
 add_subdirectory(aero)
+add_subdirectory(boundary_layer)
 add_subdirectory(structure)
 add_subdirectory(coupling)
 add_subdirectory(io)
@@ -58,6 +59,6 @@ add_subdirectory(bodies)
 add_library(telltale_solver INTERFACE)
 add_library(telltale::solver ALIAS telltale_solver)
 target_link_libraries(telltale_solver INTERFACE
-  telltale::core telltale::geometry telltale::wind telltale::aero
+  telltale::core telltale::geometry telltale::wind telltale::aero telltale::boundary_layer
   telltale::structure telltale::coupling telltale::io telltale::bodies)
 add_subdirectory(vpp)  # after the bundle: vpp adds itself to telltale::solver

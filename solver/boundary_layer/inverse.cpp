@@ -1,0 +1,198 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Direct / inverse choice of one sub-step (docs/theory.md §4: the march continues through
+// separation instead of stopping at the Goldstein singularity).
+//
+// Direct mode prescribes U_e and solves for theta and H; it has no solution once the
+// prescribed deceleration exceeds what the layer can sustain (H* reaches its minimum:
+// H = 4 laminar, H0 = 3 + 400 / Re_theta turbulent). Inverse mode prescribes H and solves
+// for U_e. Here H at the end of the sub-step is searched, within the growth allowed per
+// momentum thickness, for the U_e closest to the prescribed one: where a root exists the
+// layer follows the prescribed U_e exactly (attached, but beyond the direct limit); where
+// none exists the layer has separated, and
+//  - laminar: H grows at the allowed rate (the separated shear layer of a bubble, at
+//    nearly constant pressure, until it transitions);
+//  - turbulent behind a laminar separation (the reattaching part of a bubble): the lowest H
+//    not above the upstream one that meets the prescribed U_e, else H falls at the allowed
+//    rate to the direct limit (Drela's inverse march), where the direct march resumes;
+//  - turbulent separation: H, at most H0, takes the value nearest the prescribed U_e (it
+//    stays near H0, where the layer decelerates most, until the prescribed U_e lets it
+//    reattach). Beyond H0 ue rises with H: that branch would run away from the prescribed
+//    U_e, so it is used only behind a laminar separation.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <span>
+
+#include "boundary_layer/closures.h"
+#include "boundary_layer/detail/march_impl.h"
+
+namespace telltale::boundary_layer {
+namespace {
+
+constexpr int kSamples = 12;
+constexpr double kLaminarSingularH = 4.0;  // minimum of the laminar H* (closures.cpp)
+
+struct Sample {
+  double h = 0.0, g = 0.0;  // g = ue(H) - ue_prescribed
+  std::optional<LayerState> layer;
+};
+
+Sample inverse_at(const LayerState& a, double s2, double h2, double ue2, double nu) {
+  Sample p;
+  p.h = h2;
+  p.layer = step_inverse(a, s2, h2, nu);
+  if (p.layer) p.g = p.layer->ue_mps - ue2;
+  return p;
+}
+
+// Regula falsi (Illinois variant) on a bracketing pair: g is smooth in H on one branch.
+std::optional<LayerState> refine_root(const LayerState& a, double s2, double ue2, double nu, Sample lo,
+                                      Sample hi) {
+  int side = 0;
+  for (int it = 0; it < 40 && std::abs(hi.h - lo.h) > 1e-7; ++it) {
+    const double h = (lo.h * hi.g - hi.h * lo.g) / (hi.g - lo.g);
+    Sample mid = inverse_at(a, s2, h, ue2, nu);
+    if (!mid.layer) return std::nullopt;
+    if (std::abs(mid.g) < 1e-10 * ue2) return mid.layer;
+    if ((mid.g > 0.0) == (lo.g > 0.0)) {
+      lo = mid;
+      if (side == -1) hi.g *= 0.5;  // Illinois: halve the stale end's weight
+      side = -1;
+    } else {
+      hi = mid;
+      if (side == 1) lo.g *= 0.5;
+      side = 1;
+    }
+  }
+  return std::abs(lo.g) < std::abs(hi.g) ? lo.layer : hi.layer;
+}
+
+// The bracketed root nearest to the upstream H (continuity of the solution branch), or the
+// lowest one.
+std::optional<LayerState> best_root(const LayerState& a, double s2, double ue2, double nu,
+                                    std::span<const Sample> samples, bool lowest) {
+  std::optional<LayerState> best;
+  double best_dist = 1e300;
+  for (std::size_t k = 0; k + 1 < samples.size(); ++k) {
+    const Sample &p = samples[k], &q = samples[k + 1];
+    if (!p.layer || !q.layer || (p.g > 0.0) == (q.g > 0.0)) continue;
+    const double dist = lowest ? p.h : std::min(std::abs(p.h - a.h), std::abs(q.h - a.h));
+    if (dist >= best_dist) continue;
+    if (auto r = refine_root(a, s2, ue2, nu, p, q)) {
+      best = r;
+      best_dist = dist;
+    }
+  }
+  return best;
+}
+
+// Near the singular point g(H) has an extremum and two close roots, which the samples can
+// straddle: when no sample pair brackets a root, the extremum next to the sample of least
+// |g| is located by golden-section search and, if g changes sign there, becomes a sample.
+void add_extremum(const LayerState& a, double s2, double ue2, double nu,
+                  std::array<Sample, kSamples>& samples, Sample& extra) {
+  int k = -1;
+  for (int i = 0; i < kSamples; ++i)
+    if (samples[i].layer && (k < 0 || std::abs(samples[i].g) < std::abs(samples[k].g))) k = i;
+  if (k < 0) return;
+  const double sign = samples[k].g > 0.0 ? 1.0 : -1.0;  // minimise sign * g
+  double lo = samples[std::max(k - 1, 0)].h, hi = samples[std::min(k + 1, kSamples - 1)].h;
+  constexpr double kGolden = 0.6180339887498949;
+  for (int it = 0; it < 16; ++it) {
+    const double m1 = hi - kGolden * (hi - lo), m2 = lo + kGolden * (hi - lo);
+    const Sample p1 = inverse_at(a, s2, m1, ue2, nu), p2 = inverse_at(a, s2, m2, ue2, nu);
+    if (!p1.layer || !p2.layer) return;
+    if (sign * p1.g < sign * p2.g) {
+      hi = m2;
+    } else {
+      lo = m1;
+    }
+  }
+  Sample m = inverse_at(a, s2, 0.5 * (lo + hi), ue2, nu);
+  if (m.layer && sign * m.g < 0.0) extra = m;
+}
+
+// Root of g in [h_lo, h_hi] nearest to the upstream H (continuity of the solution branch),
+// or the lowest one.
+std::optional<LayerState> find_root(const LayerState& a, double s2, double ue2, double nu, double h_lo,
+                                    double h_hi, std::array<Sample, kSamples>& samples, bool lowest) {
+  for (int k = 0; k < kSamples; ++k)
+    samples[k] = inverse_at(a, s2, h_lo + (h_hi - h_lo) * k / (kSamples - 1), ue2, nu);
+  bool bracket = false;
+  for (int k = 0; k + 1 < kSamples; ++k)
+    bracket |= samples[k].layer && samples[k + 1].layer && (samples[k].g > 0.0) != (samples[k + 1].g > 0.0);
+  Sample extra;
+  if (!bracket) add_extremum(a, s2, ue2, nu, samples, extra);
+  if (extra.layer) {  // insert it in H order (replacing nothing: the last sample is kept apart)
+    std::array<Sample, kSamples + 1> all;
+    int j = 0;
+    bool placed = false;
+    for (int k = 0; k < kSamples; ++k) {
+      if (!placed && extra.h < samples[k].h) {
+        all[j++] = extra;
+        placed = true;
+      }
+      all[j++] = samples[k];
+    }
+    if (!placed) all[j++] = extra;
+    return best_root(a, s2, ue2, nu, std::span<const Sample>(all), lowest);
+  }
+  return best_root(a, s2, ue2, nu, std::span<const Sample>(samples), lowest);
+}
+
+// The sample whose U_e comes nearest the prescribed one.
+const Sample* nearest(const std::array<Sample, kSamples>& samples) {
+  const Sample* best = nullptr;
+  for (const Sample& p : samples)
+    if (p.layer && (!best || std::abs(p.g) < std::abs(best->g))) best = &p;
+  return best;
+}
+
+}  // namespace
+
+Solved solve_substep(const LayerState& a, double s2, double ue_direct, double ue2, const Options& o,
+                     bool reattaching) {
+  const double nu = o.nu_m2s;
+  const bool laminar = a.regime == Regime::kLaminar;
+  const double direct_max = laminar ? o.laminar_direct_max_h : o.turbulent_direct_max_h;
+  if (a.h <= direct_max + 0.2) {
+    if (auto d = step_direct(a, s2, ue_direct, nu); d && d->h <= direct_max)
+      return {*d, false, skin_friction(*d, nu) <= 0.0, true};
+  }
+  const double rate = laminar ? o.laminar_inverse_dh_per_theta : o.turbulent_inverse_dh_per_theta;
+  const double dh = rate * (s2 - a.s_m) / a.theta_m;
+  const double h_lo = std::max(1.1, a.h - dh);
+  const double h_hi = std::min(o.max_h, a.h + dh);
+  // The singular point of the direct problem bounds the attached branch.
+  const double h_singular = laminar ? kLaminarSingularH : turbulent_h0(a.ue_mps * a.theta_m / nu);
+  std::array<Sample, kSamples> samples;
+  if (reattaching && !laminar) {
+    // Behind a bubble's transition: the lowest H (at most the upstream one) that meets the
+    // prescribed U_e, else H falls at the allowed rate to the direct limit (Drela's
+    // inverse march), where the direct march takes over again.
+    const double hi = std::max(h_lo + 1e-3, std::min(a.h, o.max_h));
+    if (auto r = find_root(a, s2, ue2, nu, h_lo, hi, samples, /*lowest=*/true))
+      return {*r, true, r->h > h_singular || skin_friction(*r, nu) <= 0.0, true};
+    const double h2 = std::max(h_lo, direct_max);
+    if (auto r = step_inverse(a, s2, h2, nu)) return {*r, true, h2 > direct_max, true};
+  }
+  const double root_hi = std::min(h_hi, h_singular);
+  if (root_hi > h_lo) {
+    if (auto r = find_root(a, s2, ue2, nu, h_lo, root_hi, samples, /*lowest=*/false))
+      return {*r, true, skin_friction(*r, nu) <= 0.0, true};
+  }
+  if (laminar) {
+    if (auto r = step_inverse(a, s2, h_hi, nu)) return {*r, true, true, true};
+  } else if (root_hi > h_lo) {
+    if (const Sample* best = nearest(samples)) return {*best->layer, true, true, true};
+  } else if (auto r = step_inverse(a, s2, std::max(h_lo, std::min(a.h, h_singular)), nu)) {
+    return {*r, true, true, true};
+  }
+  // No converged solution at all: carry the layer over unchanged (reported, never NaN).
+  LayerState carried = a;
+  carried.s_m = s2;
+  carried.ue_mps = ue_direct;
+  return {carried, true, true, false};
+}
+
+}  // namespace telltale::boundary_layer
