@@ -102,10 +102,10 @@ TEST(DocumentTest, AnOutOfRangeValueIsRefusedWithTheLimit) {
   Document doc;
   QSignalSpy refused(&doc, &Document::edit_refused);
   QString error;
-  // sail.h: -45 <= sheeting_angle_deg <= 90
+  // geometry/sail_table.cpp: -45 deg <= sheeting_angle_deg <= 60 deg (the one range of the field)
   EXPECT_FALSE(set_sheeting(doc, 120.0, {}, &error));
   EXPECT_TRUE(error.contains(QStringLiteral("sails[0].plan.sheeting_angle_deg"))) << error.toStdString();
-  EXPECT_TRUE(error.contains(QStringLiteral("<= 90"))) << error.toStdString();
+  EXPECT_TRUE(error.contains(QStringLiteral("<= 60 deg"))) << error.toStdString();
   EXPECT_EQ(refused.count(), 1);
   EXPECT_DOUBLE_EQ(sheeting(doc), 13.5);
   EXPECT_EQ(doc.undo_stack()->count(), 0);

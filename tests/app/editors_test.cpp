@@ -245,7 +245,7 @@ TEST(PropertyFieldsTest, ASheetingAngleOf70DegIsRefusedWithTheTablesLimit) {
   for (const Field& f : fields_for({ItemRef::Kind::kSail, 0}, doc.project())) {
     if (f.path != QStringLiteral("sails[0].plan.sheeting_angle_deg")) continue;
     EXPECT_DOUBLE_EQ(f.hi, 60.0);
-    EXPECT_TRUE(f.tooltip.contains(QStringLiteral("-45 .. 60 deg"))) << f.tooltip.toStdString();
+    EXPECT_TRUE(f.tooltip.contains(QStringLiteral("-45 deg .. 60 deg"))) << f.tooltip.toStdString();
     QString error;
     EXPECT_FALSE(doc.edit(
         QStringLiteral("sheet"), [&](io::Project& p) { f.set(p, 70.0); }, {}, &error));

@@ -171,7 +171,7 @@ TEST(FibreEditorTest, OutOfRangeCountAndStrengthAreRefusedWithTheLimit) {
   EXPECT_DOUBLE_EQ(e.doc.project().analysis.sails[0].fibre_layouts[0].strength_N_each, 1e4);
   e.editor.select_row(1);  // the free fibre: its strength is checked against the file's limit
   type_into(e.editor.free_strength(), QStringLiteral("-100"));
-  EXPECT_TRUE(e.editor.message().contains(QStringLiteral("membrane.fibres[0].strength_N")))
+  EXPECT_TRUE(e.editor.message().contains(QStringLiteral("sails[0].structure.fibres[0].strength_N")))
       << e.editor.message().toStdString();
   EXPECT_TRUE(e.editor.message().contains(QStringLiteral("0 N <= "))) << e.editor.message().toStdString();
   EXPECT_DOUBLE_EQ(e.doc.project().analysis.sails[0].membrane.fibres[0].strength_N, 2e4);
