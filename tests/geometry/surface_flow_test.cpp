@@ -8,23 +8,13 @@
 #include "core/constants.h"
 #include "core/validation.h"
 #include "geometry/surface_flow.h"
+#include "tests/common/flat_plate.h"
 
 namespace telltale::geometry {
 namespace {
 
-// A flat plate in the plane Y = 0: i along +X (chord `chord_m`), j along +Z (span
-// `span_m`), so dP/di x dP/dj = -Y is the windward normal. Cells are 20 x 100 cm at the
-// defaults: far from square, so a wrong parameter mapping would bend the lines.
-StructuredGrid flat_plate(int ni = 26, int nj = 11, double chord_m = 5.0, double span_m = 10.0) {
-  StructuredGrid g(ni, nj);
-  for (int j = 0; j < nj; ++j)
-    for (int i = 0; i < ni; ++i) g.at(i, j) = Vec3(chord_m * i / (ni - 1), 0.0, span_m * j / (nj - 1));
-  return g;
-}
-
-std::vector<Vec3> uniform(const StructuredGrid& g, const Vec3& v) {
-  return std::vector<Vec3>(static_cast<std::size_t>(g.panel_count()), v);
-}
+using telltale::test::flat_plate;
+using telltale::test::uniform;
 
 std::vector<FlowSeed> luff_seeds(int rows) {
   std::vector<FlowSeed> s;

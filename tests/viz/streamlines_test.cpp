@@ -4,22 +4,15 @@
 #include <gtest/gtest.h>
 
 #include "geometry/surface_flow.h"
+#include "tests/common/flat_plate.h"
 #include "tests/viz/fixture_sail.h"
 #include "viz/streamlines.h"
 
 namespace telltale::viz {
 namespace {
 
-StructuredGrid flat_plate(int ni = 26, int nj = 11, double chord_m = 5.0, double span_m = 10.0) {
-  StructuredGrid g(ni, nj);
-  for (int j = 0; j < nj; ++j)
-    for (int i = 0; i < ni; ++i) g.at(i, j) = Vec3(chord_m * i / (ni - 1), 0.0, span_m * j / (nj - 1));
-  return g;
-}
-
-std::vector<Vec3> uniform(const StructuredGrid& g, const Vec3& v) {
-  return std::vector<Vec3>(static_cast<std::size_t>(g.panel_count()), v);
-}
+using telltale::test::flat_plate;
+using telltale::test::uniform;
 
 using geometry::Face;
 
