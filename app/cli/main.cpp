@@ -44,7 +44,15 @@ int main(int argc, char** argv) {
   vpp_cmd->add_option("--out", vpp.out_dir, "Output directory (created; must be writable)")->required();
   vpp_cmd->add_flag("--quiet", vpp.quiet, "No progress display");
 
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version answer 0; every usage error (a missing project, --threads 0, a bad
+    // --sections) is invalid input: 2, as the README's exit-status table says, not CLI11's own
+    // 105, 106, ...
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
   if (run_cmd->parsed()) return telltale::cli::run_command(run);
   if (verify_cmd->parsed()) return telltale::cli::verify_command(verify);
   if (vpp_cmd->parsed()) return telltale::cli::vpp_command(vpp);

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <csignal>
 #include <iostream>
+#include <optional>
 
 #include "coupling/runner.h"
 #include "io/atomic_file.h"
@@ -73,10 +74,33 @@ int run_command(const RunArgs& args) {
   }
   if (!args.sections.empty()) p.outputs.section_heights = args.sections;
   const int threads = args.threads > 0 ? args.threads : omp_get_max_threads();
+  const auto t0 = std::chrono::steady_clock::now();
+  // The case is built before the output directory is touched: a refusal of the built case
+  // leaves no folder behind.
+  std::optional<coupling::Runner> built;
   try {
-    io::RunOutputWriter out(args.out_dir, p.outputs);  // an unwritable directory fails here, before the run
-    const auto t0 = std::chrono::steady_clock::now();
-    coupling::Runner runner(p.analysis);
+    built.emplace(p.analysis);
+  } catch (const ValidationError& e) {
+    // The checks that need the built case (the membrane on its grid, the sails above the
+    // water after the trim): each problem names its JSON path, as the loader's do.
+    std::cerr << "telltale-cli: cannot run project '" << args.project << "':";
+    for (const auto& m : e.problems()) std::cerr << "\n  " << m;
+    std::cerr << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "telltale-cli: " << e.what() << "\n";
+    return 1;
+  }
+  coupling::Runner& runner = *built;
+  std::optional<io::RunOutputWriter> writer;
+  try {
+    writer.emplace(args.out_dir, p.outputs);  // an unwritable directory fails here, before the run
+  } catch (const std::exception& e) {
+    std::cerr << "telltale-cli: " << e.what() << "\n";
+    return 2;  // the output directory is input too (README: exit status)
+  }
+  io::RunOutputWriter& out = *writer;
+  try {
     CancellationToken token;
     SigintGuard guard(token);
     Progress progress(args.quiet);
@@ -99,9 +123,6 @@ int run_command(const RunArgs& args) {
                 << args.out_dir << "\n";
     }
     return status;
-  } catch (const ValidationError& e) {
-    std::cerr << "telltale-cli: " << e.what() << "\n";
-    return 2;
   } catch (const std::exception& e) {
     std::cerr << "telltale-cli: " << e.what() << "\n";
     return 1;

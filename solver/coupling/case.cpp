@@ -22,8 +22,32 @@ std::string to_string(FibreLayoutKind k) {
   return opt::name_of(kFibreLayoutKindNames, k);
 }
 
+std::string sail_name_problem(const std::string& name) {
+  if (name.empty()) return "empty";
+  if (name.size() > kMaxSailNameBytes) return std::to_string(name.size()) + " bytes long";
+  for (const char ch : name) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c < 0x20 || c == 0x7f) return "contains a control character (code " + std::to_string(c) + ")";
+    if (c == '/' || c == '\\') return std::string("contains the path separator '") + ch + "'";
+  }
+  return {};
+}
+
 Validator SailCase::validate(const std::string& p) const {
   Validator v = plan.validate(p + "plan.");
+  if (const std::string why = sail_name_problem(plan.name); !why.empty()) {
+    std::string shown;
+    for (const char ch : plan.name.substr(0, kMaxSailNameBytes)) {
+      const auto c = static_cast<unsigned char>(ch);
+      shown += c < 0x20 || c == 0x7f
+                   ? "\\x" + std::string(1, "0123456789abcdef"[c >> 4]) + "0123456789abcdef"[c & 15]
+                   : std::string(1, ch);
+    }
+    v.require(false, p + "name = \"" + shown + "\": " + why + ", violated constraint: 1 to " +
+                         std::to_string(kMaxSailNameBytes) +
+                         " printable characters, no line break, tab, '/' or '\\' (the name goes into "
+                         "the result files)");
+  }
   opt::check_fields(sail_grids_table(), *this, p + "grids.", v);
   opt::check_fields(structure::material_table(), membrane.material, p + "structure.material.", v);
   opt::check_fields(structure::membrane_table(), membrane, p + "structure.", v);
@@ -97,6 +121,14 @@ Validator Case::validate() const {
   v.require(sails.size() <= 8,
             "sails has " + std::to_string(sails.size()) + " entries, violated constraint: size <= 8");
   for (size_t k = 0; k < sails.size(); ++k) v.merge(sails[k].validate("sails[" + std::to_string(k) + "]."));
+  for (size_t k = 0; k < sails.size(); ++k)
+    for (size_t m = 0; m < k; ++m)
+      if (sails[k].plan.name == sails[m].plan.name) {
+        v.require(false, "sails[" + std::to_string(k) + "].name = \"" + sails[k].plan.name +
+                             "\", violated constraint: unique (sails[" + std::to_string(m) +
+                             "] has the same name; the summary rows and shape files name each sail)");
+        break;
+      }
   v.require(trims.empty() || trims.size() == sails.size(),
             "trim.sails must have one entry per sail (or none)");
   for (size_t k = 0; k < trims.size(); ++k)

@@ -50,6 +50,13 @@ struct FibreLayout {
 /// membrane is built with and what the fibre-layout editor draws.
 std::vector<structure::Fibre> expand_fibre_layout(const FibreLayout& layout);
 
+/// The longest sail name [bytes].
+inline constexpr size_t kMaxSailNameBytes = 64;
+/// Why `name` cannot name a sail (empty when it can): a sail's name goes into the result
+/// files (OBJ groups, STEP products, summary rows), so it is 1 to kMaxSailNameBytes bytes
+/// with no control character (line break, tab) and no path separator ('/', '\\').
+std::string sail_name_problem(const std::string& name);
+
 /// One sail: plan and mould, grids, membrane.
 struct SailCase {
   geometry::SailPlan plan;

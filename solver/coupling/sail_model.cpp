@@ -1,12 +1,45 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "coupling/detail/sail_model.h"
 
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "coupling/detail/transfer.h"
 #include "coupling/runner.h"
 
 namespace telltale::coupling {
+namespace {
+
+// The membrane's messages name its own fields ("constraints.fixed_nodes[0]", "material.E");
+// in the project file they are under the sail's "structure" object, where the supports sit
+// directly ("structure.fixed_nodes[0]"): give them that path.
+std::vector<std::string> structure_paths(const std::string& sail_path,
+                                         const std::vector<std::string>& problems) {
+  std::vector<std::string> out;
+  for (std::string m : problems) {
+    if (m.rfind("constraints.", 0) == 0) m.erase(0, std::string("constraints.").size());
+    out.push_back(sail_path + ".structure." + m);
+  }
+  return out;
+}
+
+// After the trim (heel, leeway): the water plane Z = 0 is the lattice's reflection plane and
+// the sea; a sail that reaches below it has no physical flow (docs/theory.md §1).
+void check_above_water(const std::string& sail_path, const std::string& name, const StructuredGrid& g,
+                       const geometry::RigAttitude& a) {
+  double z_min = HUGE_VAL;
+  for (const Vec3& p : g.points_gff_m) z_min = std::min(z_min, p.z());
+  if (z_min >= 0.0) return;
+  std::ostringstream os;
+  os << sail_path << " ('" << name << "'): lowest point z = " << z_min
+     << " m at trim.heel_deg = " << a.heel_deg << " deg, trim.leeway_deg = " << a.leeway_deg
+     << " deg, violated constraint: every sail point on or above the water plane z = 0 m";
+  throw ValidationError({os.str()});
+}
+
+}  // namespace
+
 structure::MembraneSpec membrane_spec_on_grid(const SailCase& sail, const structure::StructuresGrid& g) {
   structure::MembraneSpec spec = sail.membrane;
   spec.grid = g.params;
@@ -29,7 +62,8 @@ structure::MembraneSpec membrane_spec_on_grid(const SailCase& sail, const struct
   return spec;
 }
 
-SailModel::SailModel(const SailCase& sail, const SailTrim& trim, const geometry::RigAttitude& attitude)
+SailModel::SailModel(const SailCase& sail, const SailTrim& trim, const geometry::RigAttitude& attitude,
+                     const std::string& path)
     : name_(sail.plan.name) {
   const geometry::MouldSurface mould(trimmed_plan(sail, trim), attitude);
   aero_params_ = geometry::mesh_parameters(sail.aero_chord_panels, sail.aero_span_panels,
@@ -41,7 +75,13 @@ SailModel::SailModel(const SailCase& sail, const SailTrim& trim, const geometry:
   gs.batten_heights_v.clear();
   for (const auto& b : sail.battens) gs.batten_heights_v.push_back(b.height_fraction);
   sgrid_ = structure::build_structures_grid([&mould](double u, double v) { return mould.point(u, v); }, gs);
-  membrane_ = std::make_unique<structure::Membrane>(sgrid_.grid, membrane_spec_on_grid(sail, sgrid_));
+  check_above_water(path, name_, mould_aero_, attitude);
+  check_above_water(path, name_, sgrid_.grid, attitude);
+  try {
+    membrane_ = std::make_unique<structure::Membrane>(sgrid_.grid, membrane_spec_on_grid(sail, sgrid_));
+  } catch (const ValidationError& e) {
+    throw ValidationError(structure_paths(path, e.problems()));
+  }
   luff_m_ = (mould.point(0.0, 1.0) - mould.point(0.0, 0.0)).norm();
   const size_t n = sgrid_.grid.points_gff_m.size();
   loads_.pressure_Pa.assign(n, 0.0);

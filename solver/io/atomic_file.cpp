@@ -86,6 +86,54 @@ std::string read_file(const std::filesystem::path& path) {
   return ss.str();
 }
 
+std::string read_input_file(const std::filesystem::path& path, std::uintmax_t max_bytes) {
+  // O_NONBLOCK: opening a FIFO for reading would otherwise wait for a writer.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) throw IoError(errno_text("cannot open", path));
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) {
+    const int e = errno;
+    ::close(fd);
+    errno = e;
+    throw IoError(errno_text("cannot read", path));
+  }
+  if (!S_ISREG(st.st_mode)) {
+    ::close(fd);
+    const char* kind = S_ISDIR(st.st_mode)    ? "a directory"
+                       : S_ISFIFO(st.st_mode) ? "a FIFO (named pipe)"
+                       : S_ISCHR(st.st_mode)  ? "a character device"
+                       : S_ISBLK(st.st_mode)  ? "a block device"
+                       : S_ISSOCK(st.st_mode) ? "a socket"
+                                              : "not a regular file";
+    throw IoError("cannot read '" + path.string() + "': it is " + kind +
+                  ", violated constraint: a regular file");
+  }
+  const auto size = static_cast<std::uintmax_t>(st.st_size);
+  if (size > max_bytes) {
+    ::close(fd);
+    throw IoError("cannot read '" + path.string() + "': its size is " + std::to_string(size) +
+                  " bytes, violated constraint: size <= " + std::to_string(max_bytes) + " bytes");
+  }
+  std::string out(static_cast<size_t>(size), '\0');
+  size_t got = 0;
+  // Read what fstat promised, and stop there: a file that grows meanwhile is cut at the limit.
+  while (got < out.size()) {
+    const ssize_t n = ::read(fd, out.data() + got, out.size() - got);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const int e = errno;
+      ::close(fd);
+      errno = e;
+      throw IoError(errno_text("cannot read", path));
+    }
+    if (n == 0) break;
+    got += static_cast<size_t>(n);
+  }
+  ::close(fd);
+  out.resize(got);
+  return out;
+}
+
 void ensure_writable_directory(const std::filesystem::path& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);

@@ -3,6 +3,7 @@
 // interrupted run (SIGINT, power loss) leaves either the old file or the complete new
 // one, never a truncated file.
 #pragma once
+#include <cstdint>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -23,6 +24,11 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
 
 /// Reads a whole file; throws IoError naming the path when it cannot be read.
 std::string read_file(const std::filesystem::path& path);
+
+/// Reads a whole input file a user gave: only a regular file (a FIFO, a device such as
+/// /dev/zero or a directory is refused at once, without blocking), of at most `max_bytes`
+/// (checked before reading). Throws IoError naming the path, the size and the limit.
+std::string read_input_file(const std::filesystem::path& path, std::uintmax_t max_bytes);
 
 /// Creates `dir` (and parents) if needed and proves it writable by creating and
 /// removing a probe file. Throws IoError with the reason. Front ends call this

@@ -19,8 +19,20 @@ struct Diagnostics {
   std::vector<std::string> warnings;  ///< e.g. unknown keys, migrations applied
 };
 
-/// Parses JSON text; a syntax error throws IoError "<source>:<line>:<column>: ...".
+/// Deepest nesting of arrays and objects a document may have (the project file needs 6).
+inline constexpr std::size_t kMaxJsonDepth = 64;
+
+/// Parses JSON text; a syntax error throws IoError "<source>:<line>:<column>: ...", and so
+/// do a number no double holds (1e400: with its JSON path), a key given twice in one object
+/// and nesting deeper than kMaxJsonDepth.
 nlohmann::json parse_json_text(const std::string& text, const std::string& source_name);
+
+/// An integer of any JSON size as long long (above its range: saturated, so that a range
+/// check refuses it; never wrapped); false for anything that is not an integer.
+bool integer_value(const nlohmann::json& v, long long& out);
+/// "string \"obj\"", "number 5", "a fractional number 2.5", "array [1,2]", "an object
+/// of 12 keys": the value found, for "expected ..., found ..." messages.
+std::string describe(const nlohmann::json& v);
 
 /// A view on one JSON object at `path`. Children share the Diagnostics.
 class JsonReader {

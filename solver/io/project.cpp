@@ -90,11 +90,12 @@ void migrate_project_json(nlohmann::json& doc, const std::string& source,
     throw ProjectError(source, {std::string("format: expected \"") + kProjectFormatName + "\", found " +
                                 (f == doc.end() ? std::string("no \"format\" key") : f->dump())});
   const auto v = doc.find("version");
-  if (v == doc.end() || !v->is_number_integer())
-    throw ProjectError(source, {"version: expected an integer format version"});
-  const int version = v->get<int>();
+  long long version = 0;
+  if (v == doc.end() || !integer_value(*v, version))
+    throw ProjectError(source, {"version: expected an integer format version, found " +
+                                (v == doc.end() ? std::string("no \"version\" key") : describe(*v))});
   if (version > kProjectFormatVersion)
-    throw ProjectError(source, {"version = " + std::to_string(version) +
+    throw ProjectError(source, {"version = " + v->dump() +
                                 ": this file was written by a newer Telltale; "
                                 "this build reads versions 1 to " +
                                 std::to_string(kProjectFormatVersion) + ". Upgrade Telltale to open it."});
@@ -113,10 +114,10 @@ LoadedProject project_from_json_text(const std::string& text, const std::string&
     throw ProjectError(source, {e.what()});
   }
   LoadedProject out;
-  out.file_version = doc.is_object() && doc.contains("version") && doc["version"].is_number_integer()
-                         ? doc["version"].get<int>()
-                         : 0;
-  migrate_project_json(doc, source, out.warnings);
+  long long version = 0;
+  if (doc.is_object() && doc.contains("version")) integer_value(doc["version"], version);
+  migrate_project_json(doc, source, out.warnings);  // refuses a version outside 1 .. current
+  out.file_version = static_cast<int>(version);
   auto diag = std::make_shared<Diagnostics>();
   {
     JsonReader root(doc, "", diag);
@@ -142,7 +143,7 @@ LoadedProject project_from_json_text(const std::string& text, const std::string&
 LoadedProject load_project(const std::filesystem::path& path) {
   std::string text;
   try {
-    text = read_file(path);
+    text = read_input_file(path, kMaxProjectFileBytes);
   } catch (const IoError& e) {
     throw ProjectError(path.string(), {e.what()});
   }

@@ -3,6 +3,7 @@
 // everything a user edits. The in-memory model is coupling::Case (the discipline spec
 // structs) plus what only a front end needs (outputs, notes). Format: docs/project-format.md.
 #pragma once
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -16,6 +17,10 @@ namespace telltale::io {
 
 inline constexpr const char* kProjectFormatName = "telltale-project";
 inline constexpr int kProjectFormatVersion = 3;  ///< versions 1 and 2 are migrated on load
+/// The largest project file read (checked before reading). The canonical examples are under
+/// 10 kB; 8 sails of 10 000 free fibres of 1 000 points each, the format's limits, would be
+/// about 1 GB: 64 MiB holds any hand- or GUI-made rig, and refuses a runaway file at once.
+inline constexpr std::uintmax_t kMaxProjectFileBytes = 64u << 20;
 
 /// Shape export formats.
 enum class ShapeFormat { kObj, kStl, kVtp, kStep, kIges };

@@ -3,6 +3,8 @@
 // with its JSON path; the discipline validators then check the cross-field rules.
 #include "io/detail/project_read.h"
 
+#include <algorithm>
+
 #include "coupling/case_table.h"
 #include "geometry/sail_table.h"
 #include "structure/membrane_table.h"
@@ -34,17 +36,27 @@ void read_grids(JsonReader r, coupling::SailCase& s) {
   read_fields(r, coupling::sail_grids_table(), s);
 }
 
+// The largest node index: the structures grid's largest interval count (ni = intervals + 1).
+int max_node_index() {
+  const auto* f = opt::find(coupling::sail_grids_table(), "structure_chord_intervals");
+  const auto* g = opt::find(coupling::sail_grids_table(), "structure_span_intervals");
+  return static_cast<int>(std::max(f->hi, g->hi));
+}
+
 structure::NodeIndex read_node(JsonReader& parent, const std::string& path, const nlohmann::json& v) {
   structure::NodeIndex n;
-  if (!v.is_array() || v.size() != 2 || !v[0].is_number_integer() || !v[1].is_number_integer()) {
-    parent.error(path + ": expected [i, j], two integers");
+  long long i = 0, j = 0;
+  if (!v.is_array() || v.size() != 2 || !integer_value(v[0], i) || !integer_value(v[1], j)) {
+    parent.error(path + ": expected [i, j], two integers, found " + describe(v));
     return n;
   }
-  n.i = v[0].get<int>();
-  n.j = v[1].get<int>();
-  if (n.i < 0 || n.j < 0 || n.i > 200 || n.j > 200)
-    parent.error(path + " = [" + std::to_string(n.i) + ", " + std::to_string(n.j) +
-                 "], violated constraint: 0 <= i, j <= 200");
+  const int hi = max_node_index();
+  if (i < 0 || j < 0 || i > hi || j > hi) {
+    parent.error(path + " = " + v.dump() + ", violated constraint: 0 <= i, j <= " + std::to_string(hi));
+    return n;
+  }
+  n.i = static_cast<int>(i);
+  n.j = static_cast<int>(j);
   return n;
 }
 
@@ -53,6 +65,8 @@ void read_constraints(JsonReader& r, structure::Constraints& c) {
   if (r.has("fixed_nodes")) {
     const auto& arr = r.node().at("fixed_nodes");
     r.skip("fixed_nodes");
+    if (!arr.is_array())
+      r.error_at("fixed_nodes", "expected an array of nodes [[i, j], ...], found " + describe(arr));
     for (size_t k = 0; arr.is_array() && k < arr.size(); ++k)
       c.fixed_nodes.push_back(
           read_node(r, r.child_path("fixed_nodes") + "[" + std::to_string(k) + "]", arr[k]));

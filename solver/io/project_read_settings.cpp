@@ -41,8 +41,20 @@ void read_pressure(JsonReader r, coupling::PrescribedPressure& p) {
     return;
   }
   for (size_t row = 0; row < it->size(); ++row) {
+    const std::string at = r.child_path("pressure_Pa") + "[" + std::to_string(row) + "]";
+    const nlohmann::json& line = (*it)[row];
+    if (!line.is_array()) {
+      r.error(at + ": expected an array of pressures [Pa], found " + describe(line));
+      continue;
+    }
     std::vector<double> vals;
-    for (const auto& x : (*it)[row]) vals.push_back(x.is_number() ? x.get<double>() : std::nan(""));
+    for (size_t c = 0; c < line.size(); ++c) {
+      if (!line[c].is_number()) {
+        r.error(at + "[" + std::to_string(c) + "]: expected a number [Pa], found " + describe(line[c]));
+        continue;
+      }
+      vals.push_back(line[c].get<double>());
+    }
     p.table_Pa.push_back(vals);
   }
 }

@@ -16,7 +16,10 @@ namespace telltale::coupling {
 
 class SailModel {
  public:
-  SailModel(const SailCase& sail, const SailTrim& trim, const geometry::RigAttitude& attitude);
+  /// `path` is the sail's JSON path ("sails[1]"): the membrane's refusals and the
+  /// water-plane check after the trim name it. Throws ValidationError.
+  SailModel(const SailCase& sail, const SailTrim& trim, const geometry::RigAttitude& attitude,
+            const std::string& path = "sail");
 
   const std::string& name() const { return name_; }
   /// This sail's component in the aero Configuration (invalid until the runner adds it).

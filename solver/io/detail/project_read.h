@@ -27,7 +27,7 @@ void read_enum_list(JsonReader& r, const std::string& key, const opt::EnumNames<
   const auto& arr = r.node().at(key);
   r.skip(key);
   out.clear();
-  if (!arr.is_array()) r.error_at(key, "expected an array of names");
+  if (!arr.is_array()) r.error_at(key, "expected an array of names, found " + describe(arr));
   for (size_t k = 0; arr.is_array() && k < arr.size(); ++k) {
     const auto v = arr[k].is_string() ? opt::value_of(names, arr[k].get<std::string>()) : std::nullopt;
     if (v) {
@@ -36,7 +36,8 @@ void read_enum_list(JsonReader& r, const std::string& key, const opt::EnumNames<
     }
     std::string list;
     for (const auto& n : opt::names_only(names)) list += (list.empty() ? "\"" : ", \"") + n + "\"";
-    r.error(r.child_path(key) + "[" + std::to_string(k) + "]: expected one of " + list);
+    r.error(r.child_path(key) + "[" + std::to_string(k) + "] = " + arr[k].dump() +
+            ", violated constraint: one of " + list);
   }
 }
 
