@@ -27,6 +27,10 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--sections", run.sections, "Luff fractions for sections.csv, e.g. 0.25,0.5,0.75")
       ->delimiter(',')
       ->check(CLI::Range(0.0, 1.0));
+  run_cmd
+      ->add_option("--memory-budget", run.memory_budget_gb,
+                   "Memory the run may use [GB] (default: the machine's available memory)")
+      ->check(CLI::Range(0.001, 1e6));
 
   telltale::cli::VerifyArgs verify;
   CLI::App* verify_cmd = app.add_subcommand(

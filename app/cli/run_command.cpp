@@ -2,12 +2,16 @@
 #include "run_command.h"
 
 #include <omp.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <iostream>
+#include <iterator>
 #include <optional>
 
+#include "coupling/memory.h"
 #include "coupling/runner.h"
 #include "io/atomic_file.h"
 #include "io/project.h"
@@ -17,26 +21,40 @@
 namespace telltale::cli {
 namespace {
 
-// SIGINT asks the runner to stop at the end of the current step; the token's flag is a
-// lock-free atomic, so setting it is async-signal-safe.
+// SIGINT, SIGTERM and SIGHUP ask the runner to stop (inside the current step: the token is
+// checked in every long loop), and the files are then finished; the token's flag is a
+// lock-free atomic, so setting it is async-signal-safe. A second signal stops at once: the
+// temporaries being written are removed and the files already written stay complete (they
+// were written to a temporary and renamed).
 CancellationToken* g_token = nullptr;
-extern "C" void on_sigint(int) {
+volatile std::sig_atomic_t g_signal = 0;  // the first signal received (0: none)
+constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP};
+
+extern "C" void on_stop_signal(int sig) {
+  if (g_signal != 0) {
+    io::remove_temporaries_now();
+    static const char msg[] = "\ntelltale-cli: second signal: stopped at once\n";
+    (void)!::write(STDERR_FILENO, msg, sizeof msg - 1);
+    ::_exit(128 + sig);
+  }
+  g_signal = sig;
   if (g_token) g_token->request_cancel();
 }
 
-struct SigintGuard {
-  explicit SigintGuard(CancellationToken& t) {
+struct SignalGuard {
+  explicit SignalGuard(CancellationToken& t) {
     g_token = &t;
+    g_signal = 0;
     struct sigaction sa {};
-    sa.sa_handler = on_sigint;
+    sa.sa_handler = on_stop_signal;
     sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, &old_);
+    for (size_t k = 0; k < std::size(kStopSignals); ++k) sigaction(kStopSignals[k], &sa, &old_[k]);
   }
-  ~SigintGuard() {
-    sigaction(SIGINT, &old_, nullptr);
+  ~SignalGuard() {
+    for (size_t k = 0; k < std::size(kStopSignals); ++k) sigaction(kStopSignals[k], &old_[k], nullptr);
     g_token = nullptr;
   }
-  struct sigaction old_ {};
+  struct sigaction old_[std::size(kStopSignals)]{};
 };
 
 int exit_status(Termination t) {
@@ -46,7 +64,7 @@ int exit_status(Termination t) {
     case Termination::kStepLimit:
       return 3;  // ran to the end but did not converge
     case Termination::kCancelled:
-      return 130;
+      return 128 + (g_signal != 0 ? static_cast<int>(g_signal) : SIGINT);  // 130 for Ctrl-C
     default:
       return 1;
   }
@@ -78,7 +96,9 @@ int run_command(const RunArgs& args) {
   // The case is built before the output directory is touched: a refusal of the built case
   // leaves no folder behind.
   std::optional<coupling::Runner> built;
+  const coupling::MemoryEstimate memory = coupling::estimate_memory(p.analysis);
   try {
+    coupling::check_memory(p.analysis, args.memory_budget_gb * 1e9);  // before the first allocation
     built.emplace(p.analysis);
   } catch (const ValidationError& e) {
     // The checks that need the built case (the membrane on its grid, the sails above the
@@ -102,7 +122,7 @@ int run_command(const RunArgs& args) {
   io::RunOutputWriter& out = *writer;
   try {
     CancellationToken token;
-    SigintGuard guard(token);
+    SignalGuard guard(token);
     Progress progress(args.quiet);
     const coupling::RunSummary summary = runner.run(
         [&](const coupling::StepRecord& r, const coupling::Runner& rn) {
@@ -114,6 +134,7 @@ int run_command(const RunArgs& args) {
     progress.done();
     io::RunContext ctx{args.project,
                        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), threads};
+    ctx.memory_estimate_B = memory.total_B();
     out.finish(summary, runner, ctx);
     const int status = exit_status(summary.termination);
     if (status != 0) {
@@ -121,6 +142,13 @@ int run_command(const RunArgs& args) {
     } else if (!args.quiet) {
       std::cerr << "telltale-cli: " << summary.message << " (" << ctx.wall_time_s << " s); results in "
                 << args.out_dir << "\n";
+    }
+    if (summary.termination == Termination::kCancelled) {
+      // A structure factorisation left by the cancel may still run on its worker thread:
+      // end here, the files written and flushed, without the static destructors it could race.
+      std::cerr.flush();
+      std::fflush(nullptr);
+      ::_exit(status);
     }
     return status;
   } catch (const std::exception& e) {

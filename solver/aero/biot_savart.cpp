@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "core/constants.h"
+#include "core/run.h"
 
 namespace telltale::aero {
 namespace {
@@ -131,9 +132,13 @@ template <CoreModel M>
 void add_all(const SegmentSet& s, const std::vector<Vec3>& points, std::vector<Vec3>& velocity, int threads) {
   const int np = static_cast<int>(points.size());
   const int nt = team_size(threads);
+  const CancellationToken* stop = active_cancel_token();  // the team does not share the thread_local
 #pragma omp parallel for schedule(dynamic, 16) num_threads(nt) if (nt > 1 && np > 32)
-  for (int i = 0; i < np; ++i)
+  for (int i = 0; i < np; ++i) {
+    if (stop != nullptr && stop->cancel_requested()) continue;  // the rest is dropped below
     velocity[static_cast<size_t>(i)] += sum_at<M>(s, points[static_cast<size_t>(i)]);
+  }
+  throw_if_cancelled("aero induced velocities (wake convection)");
 }
 
 double core_term(double core_radius_m, double length_m, CoreModel model) {

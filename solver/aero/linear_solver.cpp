@@ -4,6 +4,8 @@
 #include <cmath>
 #include <vector>
 
+#include "core/run.h"
+
 namespace telltale::aero {
 
 void LinearSolver::set_matrix(Eigen::MatrixXd A) {
@@ -64,6 +66,7 @@ bool LinearSolver::gmres(const Eigen::VectorXd& b, Eigen::VectorXd& x, const Opt
   g(0) = beta;
   int k = 0;
   for (; k < m; ++k) {
+    throw_if_cancelled("aero GMRES iterations");
     Eigen::VectorXd w = A_ * lu_.solve(V.col(k));
     for (int i = 0; i <= k; ++i) {  // modified Gram-Schmidt
       H(i, k) = w.dot(V.col(i));

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/run.h"
+
 namespace telltale::aero {
 
 SystemLayout make_layout(const std::vector<SurfaceLattice>& surfaces) {
@@ -59,11 +61,13 @@ Eigen::MatrixXd assemble_matrix(const SystemLayout& layout, const std::vector<Su
   for (const auto& b : layout.blocks)
     for (int p = 0; p < b.size; ++p) rows.emplace_back(b.component, p);
   const int nt = team_size(opt.threads);
+  const CancellationToken* stop = active_cancel_token();  // the team does not share the thread_local
 #pragma omp parallel num_threads(nt) if (nt > 1)
   {
     std::vector<double> buf(static_cast<size_t>(U.size()));
 #pragma omp for schedule(static)
     for (int row = 0; row < n; ++row) {
+      if (stop != nullptr && stop->cancel_requested()) continue;  // the matrix is dropped below
       const auto [s, p] = rows[size_t(row)];
       const SurfaceLattice& L = surfaces[size_t(s)];
       normal_influence_row(U, opt.core_model, L.collocation[size_t(p)], L.normal[size_t(p)], buf.data());
@@ -80,6 +84,7 @@ Eigen::MatrixXd assemble_matrix(const SystemLayout& layout, const std::vector<Su
       }
     }
   }
+  throw_if_cancelled("aero influence-matrix assembly");
   return A;
 }
 

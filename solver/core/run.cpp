@@ -41,6 +41,7 @@ void run_steps(Steppable& a, int step_limit, const CancellationToken* cancel, Ru
     s.message = msg;
   };
   s.divergence = {};
+  const ActiveCancelScope active(cancel);  // the loops inside a step see the token too
   while (!a.converged()) {
     if (a.steps_taken() >= step_limit)
       return finish(Termination::kStepLimit,
@@ -55,6 +56,11 @@ void run_steps(Steppable& a, int step_limit, const CancellationToken* cancel, Ru
       s.divergence = e.divergence();
       return finish(Termination::kDiverged, "diverged at step " + std::to_string(e.step()) + " (" +
                                                 to_string(e.quantity()) + "): " + e.what());
+    } catch (const CancelledError& e) {
+      // The step in progress is dropped: the results are those of the last complete step.
+      return finish(Termination::kCancelled, std::string(e.what()) + " of step " +
+                                                 std::to_string(a.steps_taken() + 1) + "; results of step " +
+                                                 std::to_string(a.steps_taken()));
     } catch (const RunError& e) {
       return finish(e.termination(), e.what());
     }

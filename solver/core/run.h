@@ -76,6 +76,24 @@ class DivergenceError : public RunError {
   Divergence divergence_;
 };
 
+/// Thrown inside a step when the run's token asks to stop (cancel_requested_now()); run_steps
+/// reports it as kCancelled. `where` names the loop that stopped ("structure Newton update").
+class CancelledError : public RunError {
+ public:
+  explicit CancelledError(const std::string& where)
+      : RunError(Termination::kCancelled, "cancelled during the " + where), where_(where) {}
+  const std::string& where() const { return where_; }
+
+ private:
+  std::string where_;
+};
+
+/// Throws CancelledError(where) when the active token asks to stop (serial code only: not
+/// from inside an OpenMP region).
+inline void throw_if_cancelled(const char* where) {
+  if (cancel_requested_now()) throw CancelledError(where);
+}
+
 /// What run_steps drives: an analysis that advances one step at a time.
 class Steppable {
  public:

@@ -56,7 +56,12 @@ StepRecord Runner::Impl::advance() {
   StepRecord r;
   r.step = run.step;
   StepContext ctx{run, r, run.last_aero};
-  for (auto& stage : stages) stage->step(ctx);
+  try {
+    for (auto& stage : stages) stage->step(ctx);
+  } catch (const CancelledError&) {
+    --run.step;  // the step in progress is dropped: the record is that of the last complete step
+    throw;
+  }
   fill_structure_stats(r);
   const bool met = policy->step_met(run.c, r, run.relaxation_start_step, shape_tolerance_m());
   if (window.update(met) && !converged) {

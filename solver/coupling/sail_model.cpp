@@ -38,7 +38,55 @@ void check_above_water(const std::string& sail_path, const std::string& name, co
   throw ValidationError({os.str()});
 }
 
+// At most 40 x 40 points of an aero grid (every k-th row and column, the edges kept).
+std::vector<Vec3> sample_points(const StructuredGrid& g) {
+  const int si = std::max(1, (g.ni + 38) / 39), sj = std::max(1, (g.nj + 38) / 39);
+  std::vector<Vec3> out;
+  for (int j = 0; j < g.nj; j += sj)
+    for (int i = 0; i < g.ni; i += si) out.push_back(g.at(i, j));
+  for (int j = 0; j < g.nj; j += sj) out.push_back(g.at(g.ni - 1, j));
+  for (int i = 0; i < g.ni; i += si) out.push_back(g.at(i, g.nj - 1));
+  return out;
+}
+
+// The mean edge length of a grid's cells [m].
+double mean_panel_size_m(const StructuredGrid& g) {
+  double sum = 0.0;
+  int n = 0;
+  for (int j = 0; j < g.nj; ++j)
+    for (int i = 0; i + 1 < g.ni; ++i, ++n) sum += (g.at(i + 1, j) - g.at(i, j)).norm();
+  for (int j = 0; j + 1 < g.nj; ++j)
+    for (int i = 0; i < g.ni; ++i, ++n) sum += (g.at(i, j + 1) - g.at(i, j)).norm();
+  return n > 0 ? sum / n : 0.0;
+}
+
 }  // namespace
+
+void check_sails_apart(const std::vector<SailModel>& sails) {
+  for (size_t a = 0; a < sails.size(); ++a)
+    for (size_t b = a + 1; b < sails.size(); ++b) {
+      const StructuredGrid& ga = sails[a].mould_aero();
+      const StructuredGrid& gb = sails[b].mould_aero();
+      const auto pa = sample_points(ga), pb = sample_points(gb);
+      // Coincident: every sampled point of one sail on the other's, to 1e-3 of a panel.
+      const double tol = 1e-3 * std::min(mean_panel_size_m(ga), mean_panel_size_m(gb));
+      size_t on = 0;
+      double d_max = 0.0;
+      for (const Vec3& p : pa) {
+        double d = HUGE_VAL;
+        for (const Vec3& q : pb) d = std::min(d, (p - q).norm());
+        on += d <= tol ? 1 : 0;
+        d_max = std::max(d_max, d);
+      }
+      if (on < pa.size()) continue;
+      std::ostringstream os;
+      os << "sails[" << b << "] ('" << sails[b].name() << "') lies on sails[" << a << "] ('"
+         << sails[a].name() << "'): every point within " << d_max
+         << " m of the other sail, violated constraint: sails apart (the "
+         << "lattice cannot separate coincident sails; their wakes would diverge)";
+      throw ValidationError({os.str()});
+    }
+}
 
 structure::MembraneSpec membrane_spec_on_grid(const SailCase& sail, const structure::StructuresGrid& g) {
   structure::MembraneSpec spec = sail.membrane;

@@ -13,6 +13,7 @@ void RunState::build_sails() {
   for (size_t k = 0; k < c.sails.size(); ++k)
     sails.emplace_back(c.sails[k], c.trims.empty() ? SailTrim{} : c.trims[k], c.attitude,
                        "sails[" + std::to_string(k) + "]");
+  check_sails_apart(sails);
 }
 
 void RunState::set_aero_geometry() {

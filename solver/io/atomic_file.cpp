@@ -3,8 +3,10 @@
 
 #include <fcntl.h>
 #include <sys/stat.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -13,6 +15,40 @@
 
 namespace telltale::io {
 namespace {
+
+// The temporary files being written now, for remove_temporaries_now(): fixed slots of
+// fixed-size paths, claimed and released with atomics, so that a signal handler can read
+// them without a lock or an allocation.
+constexpr int kTempSlots = 32;
+constexpr size_t kTempPathBytes = 4096;
+std::atomic<int> g_temp_state[kTempSlots];  // 0 free, 1 being filled, 2 holds a path
+char g_temp_path[kTempSlots][kTempPathBytes];
+
+// Registers `p` for the lifetime of the object (no slot free, or a path too long: not
+// registered; the file is still written safely, only not removed by a signal).
+class TempRegistration {
+ public:
+  explicit TempRegistration(const std::filesystem::path& p) {
+    const std::string& s = p.native();
+    if (s.size() >= kTempPathBytes) return;
+    for (int k = 0; k < kTempSlots; ++k) {
+      int expected = 0;
+      if (!g_temp_state[k].compare_exchange_strong(expected, 1)) continue;
+      std::memcpy(g_temp_path[k], s.c_str(), s.size() + 1);
+      g_temp_state[k].store(2);
+      slot_ = k;
+      return;
+    }
+  }
+  ~TempRegistration() {
+    if (slot_ >= 0) g_temp_state[slot_].store(0);
+  }
+  TempRegistration(const TempRegistration&) = delete;
+  TempRegistration& operator=(const TempRegistration&) = delete;
+
+ private:
+  int slot_ = -1;
+};
 
 std::string errno_text(const std::string& what, const std::filesystem::path& p) {
   return what + " '" + p.string() + "': " + std::strerror(errno);
@@ -65,6 +101,7 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
   const int fd = ::mkstemp(buf.data());
   if (fd < 0) throw IoError(errno_text("cannot create a temporary file in", dir));
   const std::filesystem::path tmp(buf.data());
+  const TempRegistration registered(tmp);
   const bool ok = write_all(fd, content) && ::fsync(fd) == 0;
   const int saved = errno;
   ::fchmod(fd, 0644);
@@ -75,6 +112,11 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
     throw IoError(errno_text("cannot write", path));
   }
   commit_temporary(tmp, path, dir);
+}
+
+void remove_temporaries_now() noexcept {
+  for (int k = 0; k < kTempSlots; ++k)
+    if (g_temp_state[k].load() == 2) ::unlink(g_temp_path[k]);
 }
 
 std::string read_file(const std::filesystem::path& path) {
@@ -150,6 +192,26 @@ void ensure_writable_directory(const std::filesystem::path& dir) {
 }  // namespace telltale::io
 
 namespace telltale::io {
+namespace {
+
+// Why a writer that only says "failed" (OpenCASCADE) failed: the directory, the free space,
+// or the last system error.
+std::string write_failure_reason(const std::filesystem::path& dir, int err) {
+  const char* d = dir.empty() ? "." : dir.c_str();
+  if (::access(d, W_OK) != 0) return std::string("the directory is not writable: ") + std::strerror(errno);
+  struct statvfs fs {};
+  if (::statvfs(d, &fs) == 0) {
+    const unsigned long long free_bytes =
+        static_cast<unsigned long long>(fs.f_bavail) * static_cast<unsigned long long>(fs.f_frsize);
+    if (free_bytes < (1ull << 20))
+      return "the file system is full (" + std::to_string(free_bytes) + " bytes free)";
+  }
+  if (err != 0) return std::string("the writer failed; last system error: ") + std::strerror(err);
+  return "the writer reported a failure without a system error";
+}
+
+}  // namespace
+
 void write_via_temporary(const std::filesystem::path& path,
                          const std::function<bool(const std::filesystem::path& tmp)>& write) {
   const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
@@ -157,16 +219,19 @@ void write_via_temporary(const std::filesystem::path& path,
   // half-written temp (there are none) would.
   const std::filesystem::path tmp =
       dir / ("." + path.stem().string() + ".tmp." + std::to_string(::getpid()) + path.extension().string());
+  const TempRegistration registered(tmp);
   bool ok = false;
   try {
+    errno = 0;  // what the writer leaves here is its failure's reason
     ok = write(tmp);
   } catch (...) {
     ::unlink(tmp.c_str());
     throw;
   }
   if (!ok) {
+    const int e = errno;
     ::unlink(tmp.c_str());
-    throw IoError("cannot write '" + path.string() + "'");
+    throw IoError("cannot write '" + path.string() + "': " + write_failure_reason(dir, e));
   }
   const int fd = ::open(tmp.c_str(), O_RDONLY);
   if (fd >= 0) {

@@ -22,6 +22,10 @@ class IoError : public std::runtime_error {
 /// fsync, rename over the target, fsync of the directory. Throws IoError.
 void write_file_atomic(const std::filesystem::path& path, std::string_view content);
 
+/// Removes the temporary files this process is writing at this moment (async-signal-safe:
+/// for a signal handler that ends the process at once, so that no `.tmp.` file is left).
+void remove_temporaries_now() noexcept;
+
 /// Reads a whole file; throws IoError naming the path when it cannot be read.
 std::string read_file(const std::filesystem::path& path);
 

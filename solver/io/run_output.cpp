@@ -2,6 +2,7 @@
 #include "io/run_output.h"
 
 #include <cstdio>
+#include <functional>
 
 #include "geometry/stripes.h"
 #include "io/atomic_file.h"
@@ -104,7 +105,18 @@ void write_shape_file(const std::filesystem::path& p, const std::vector<NamedGri
 ojson RunOutputWriter::finish(const coupling::RunSummary& summary, const coupling::Runner& runner,
                               const RunContext& context) {
   const coupling::Snapshot snap = runner.snapshot();
-  if (snap.record.step > 0 && snap.record.step != last_vtp_step_) write_step_vtp(snap);
+  // Every export is tried; a failure (a full disk while the IGES is written) is recorded and
+  // summary.json is still written, with the failures in it, before the first is rethrown.
+  ojson failures = ojson::array();
+  const auto attempt = [&](const std::string& file, const std::function<void()>& write) {
+    try {
+      write();
+    } catch (const std::exception& e) {
+      failures.push_back({{"file", file}, {"error", e.what()}});
+    }
+  };
+  if (snap.record.step > 0 && snap.record.step != last_vtp_step_)
+    attempt("series.pvd", [&] { write_step_vtp(snap); });
   std::vector<NamedGrid> flying, mould;
   for (const auto& s : snap.sails) {
     flying.push_back({s.name, s.flying_aero});
@@ -114,17 +126,27 @@ ojson RunOutputWriter::finish(const coupling::RunSummary& summary, const couplin
        {std::pair{std::string("flying_shape"), &flying}, std::pair{std::string("mould"), &mould}}) {
     if (stem == "mould" && !request_.include_mould) continue;
     for (ShapeFormat f : request_.shape_formats) {
-      write_shape_file(dir_ / (stem + "." + to_string(f)), *grids, f,
-                       request_.binary_vtp ? VtpEncoding::kBase64Binary : VtpEncoding::kAscii);
+      const std::string file = stem + "." + to_string(f);
+      attempt(file, [&, grids = grids] {
+        write_shape_file(dir_ / file, *grids, f,
+                         request_.binary_vtp ? VtpEncoding::kBase64Binary : VtpEncoding::kAscii);
+      });
     }
   }
   if (!request_.stripe_heights.empty())
-    write_csv(dir_ / "stripes.csv", stripes_table(snap, request_.stripe_heights));
+    attempt("stripes.csv",
+            [&] { write_csv(dir_ / "stripes.csv", stripes_table(snap, request_.stripe_heights)); });
   if (!request_.section_heights.empty())
-    write_csv(dir_ / "sections.csv", sections_table(snap, request_.section_heights));
-  write_csv(dir_ / "history.csv", history_table(summary.history));
+    attempt("sections.csv",
+            [&] { write_csv(dir_ / "sections.csv", sections_table(snap, request_.section_heights)); });
+  attempt("history.csv", [&] { write_csv(dir_ / "history.csv", history_table(summary.history)); });
   ojson doc = summary_json(summary, runner, snap, request_, context);
+  doc["export_failures"] = failures;
   write_file_atomic(dir_ / "summary.json", doc.dump(2) + "\n");
+  if (!failures.empty())
+    throw IoError("writing " + failures[0]["file"].get<std::string>() +
+                  " failed: " + failures[0]["error"].get<std::string>() + " (summary.json lists " +
+                  std::to_string(failures.size()) + " failed file(s))");
   return doc;
 }
 
@@ -146,7 +168,8 @@ ojson summary_json(const coupling::RunSummary& summary, const coupling::Runner& 
                {"diverged_step", summary.divergence.step},
                {"diverged_quantity", to_string(summary.divergence.quantity)},
                {"wall_time_s", context.wall_time_s},
-               {"threads", context.threads}};
+               {"threads", context.threads},
+               {"memory_estimate_bytes", context.memory_estimate_B}};
   doc["units"] = {{"force", "N (GFF: X downwind, Y starboard, Z up)"},
                   {"moment", "N m about the GFF origin"},
                   {"length", "m"},

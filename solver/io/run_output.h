@@ -23,6 +23,7 @@ struct RunContext {
   std::string project_file;
   double wall_time_s = 0.0;
   int threads = 0;
+  double memory_estimate_B = 0.0;  ///< coupling::estimate_memory (0: not estimated)
 };
 
 class RunOutputWriter {

@@ -1,10 +1,19 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "structure/detail/newton.h"
 
+#include <omp.h>
+
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
 #include <sstream>
+#include <thread>
+
+#include "core/run.h"
 
 namespace telltale::structure {
 namespace {
@@ -39,6 +48,50 @@ bool solve_tangent(const SpMat& k, const Eigen::VectorXd& r, bool symmetric, Eig
   return dx.allFinite();
 }
 
+// From this many unknowns (a 60 x 60 grid) one factorisation of the tangent takes seconds
+// (150 x 150: 68 000 unknowns, tens of seconds), and it cannot be interrupted.
+constexpr Eigen::Index kCancellableSolveUnknowns = 10000;
+
+// solve_tangent, stoppable by the run's token: during a run with a token, a large solve runs on
+// a worker thread that owns copies of its inputs, and the caller waits in 20 ms slices. When
+// the token asks to stop, the caller leaves the worker (detached: it finishes in the
+// background, or ends with the process; its result is dropped) and throws CancelledError.
+// The same computation as inline, with the caller's OpenMP thread count: the same numbers.
+bool solve_tangent_cancellable(const SpMat& k, const Eigen::VectorXd& r, bool symmetric,
+                               Eigen::VectorXd& dx) {
+  if (active_cancel_token() == nullptr || k.rows() < kCancellableSolveUnknowns)
+    return solve_tangent(k, r, symmetric, dx);
+  struct Job {
+    SpMat k;
+    Eigen::VectorXd r, dx;
+    bool symmetric = false, ok = false, done = false;
+    int threads = 1;
+    std::mutex mutex;
+    std::condition_variable cv;
+  };
+  auto job = std::make_shared<Job>();
+  job->k = k;
+  job->r = r;
+  job->symmetric = symmetric;
+  job->threads = omp_get_max_threads();
+  std::thread([job] {
+    omp_set_num_threads(job->threads);
+    Eigen::VectorXd out;
+    const bool ok = solve_tangent(job->k, job->r, job->symmetric, out);
+    const std::lock_guard<std::mutex> lock(job->mutex);
+    job->dx = std::move(out);
+    job->ok = ok;
+    job->done = true;
+    job->cv.notify_all();
+  }).detach();
+  std::unique_lock<std::mutex> lock(job->mutex);
+  while (!job->cv.wait_for(lock, std::chrono::milliseconds(20), [&] { return job->done; }))
+    if (cancel_requested_now())
+      throw CancelledError("structure's sparse factorisation (left to end on its own)");
+  dx = std::move(job->dx);
+  return job->ok;
+}
+
 void apply(const Model& m, std::vector<Vec3>& x, const Eigen::VectorXd& dx, double s) {
   for (int k = 0; k < m.node_count(); ++k) {
     const int f = m.free_index[static_cast<size_t>(k)];
@@ -54,6 +107,7 @@ double balance_amplitude(F&& work, double lo, double hi) {
   if (!(work(lo) > 0.0)) return lo;
   double a = lo, b = lo;
   while (b < hi) {
+    throw_if_cancelled("structure's initial shape");
     b = std::min(2.0 * b, hi);
     const double w = work(b);
     if (!std::isfinite(w)) return lo;
@@ -62,6 +116,7 @@ double balance_amplitude(F&& work, double lo, double hi) {
   }
   if (work(b) > 0.0) return lo;
   for (int it = 0; it < 50 && b - a > 1e-6 * b; ++it) {
+    throw_if_cancelled("structure's initial shape");
     const double c = 0.5 * (a + b);
     (work(c) > 0.0 ? a : b) = c;
   }
@@ -83,6 +138,7 @@ Trial backtrack(const Model& m, const std::vector<Vec3>& x, const NodeLoads& loa
   std::vector<Vec3> trial;
   double s = s0;
   for (int ls = 0; ls < 6; ++ls, s *= 0.5) {
+    throw_if_cancelled("structure Newton line search");
     trial = x;
     apply(m, trial, dx, s);
     Assembly at;
@@ -146,12 +202,13 @@ NewtonUpdate newton_update(const Model& m, std::vector<Vec3>& x, const NodeLoads
   Trial best;
   Eigen::VectorXd dx;
   for (int attempt = 0; attempt < 8; ++attempt) {
+    throw_if_cancelled("structure Newton update");
     const double mu = attempt == 0 ? 0.0 : dbar * std::pow(10.0, attempt - 7);
     SpMat km = k;
     if (mu > 0.0)
       for (int d = 0; d < km.rows(); ++d) km.coeffRef(d, d) += mu;
     Eigen::VectorXd step_dx;
-    if (!solve_tangent(km, r, symmetric, step_dx)) {
+    if (!solve_tangent_cancellable(km, r, symmetric, step_dx)) {
       if (attempt > 0) break;
       u.singular = true;
       u.message = "singular tangent stiffness: a node or region has no supporting cords (mechanism)";

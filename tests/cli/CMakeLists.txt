@@ -5,3 +5,11 @@ telltale_add_gtest(test_cli
   LABELS solver)
 target_compile_definitions(test_cli PRIVATE TELLTALE_CLI="$<TARGET_FILE:telltale-cli>")
 add_dependencies(test_cli telltale-cli)
+
+# Signals inside a long step (a 150 x 150 structures grid): heavy.
+telltale_add_gtest(test_cli_signals
+  SOURCES cli_signal_test.cpp
+  LIBS telltale::io
+  LABELS solver heavy)
+target_compile_definitions(test_cli_signals PRIVATE TELLTALE_CLI="$<TARGET_FILE:telltale-cli>")
+add_dependencies(test_cli_signals telltale-cli)

@@ -82,5 +82,56 @@ TEST(CliInput, RefusalOfTheBuiltCaseNamesTheJsonPath) {
   EXPECT_FALSE(fs::exists(d / "out"));
 }
 
+// An export that fails at the end (here the IGES target is a folder, as a full disk would
+// fail it) loses nothing: summary.json is written with the failure and its reason, exit 1.
+TEST(CliInput, ExportFailureStillWritesTheSummary) {
+  const fs::path d = scratch_dir("export");
+  fs::create_directories(d / "out" / "flying_shape.iges");
+  std::string err;
+  EXPECT_EQ(run({"run", example("test1-membrane.json"), "--out", (d / "out").string(), "--quiet"}, d, &err),
+            1);
+  EXPECT_HAS(err, "writing flying_shape.iges failed: ");
+  const auto summary = nlohmann::json::parse(io::read_file(d / "out" / "summary.json"));
+  EXPECT_EQ(summary["termination"], "converged");
+  ASSERT_EQ(summary["export_failures"].size(), 1u) << summary["export_failures"].dump();
+  EXPECT_EQ(summary["export_failures"][0]["file"], "flying_shape.iges");
+  EXPECT_HAS(summary["export_failures"][0]["error"].get<std::string>(), "Is a directory");
+  EXPECT_TRUE(fs::exists(d / "out" / "flying_shape.step"));  // the other exports were written
+  EXPECT_GT(summary["memory_estimate_bytes"].get<double>(), 0.0);
+  for (const auto& e : fs::recursive_directory_iterator(d / "out"))
+    EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
+}
+
+// A grid the loader accepts but the memory cannot hold is refused before anything is written,
+// with the estimate and the largest grid that fits.
+TEST(CliInput, GridBeyondTheMemoryIsRefusedBeforeAnyFile) {
+  const fs::path d = scratch_dir("memory");
+  auto doc = nlohmann::json::parse(io::read_file(example("test2-trapezoid.json")));
+  doc["sails"][0]["grids"]["aero_chord_panels"] = 200;
+  doc["sails"][0]["grids"]["aero_span_panels"] = 200;
+  io::write_file_atomic(d / "p.json", doc.dump(2));
+  std::string err;
+  EXPECT_EQ(
+      run({"run", (d / "p.json").string(), "--out", (d / "out").string(), "--memory-budget", "8"}, d, &err),
+      2);
+  // 40 000 panels: 8 x 40000^2 bytes = 12.8 GB for the matrix, as much for its LU.
+  EXPECT_HAS(err, "aero influence matrix 12.8 GB and its LU 12.8 GB for 40000 panels");
+  EXPECT_HAS(err, "violated constraint: estimate <= 8.0 GB (--memory-budget)");
+  // 2 x 8 k^4 bytes <= 8 GB less the wakes and structure (a few MB): k = 149 (150 needs 8.1 GB).
+  EXPECT_HAS(err, "the largest grid that fits: 149 x 149 aero panels per sail (1 sail)");
+  EXPECT_FALSE(fs::exists(d / "out"));
+  // Without a budget, the machine's available memory is the limit: the sloop's two sails
+  // at 200 x 200 need about 100 GB.
+  auto sloop = nlohmann::json::parse(io::read_file(example("default-sloop.json")));
+  for (auto& s : sloop["sails"]) {
+    s["grids"]["aero_chord_panels"] = 200;
+    s["grids"]["aero_span_panels"] = 200;
+  }
+  io::write_file_atomic(d / "sloop.json", sloop.dump(2));
+  EXPECT_EQ(run({"run", (d / "sloop.json").string(), "--out", (d / "out").string()}, d, &err), 2);
+  EXPECT_HAS(err, "(MemAvailable of this machine)");
+  EXPECT_FALSE(fs::exists(d / "out"));
+}
+
 }  // namespace
 }  // namespace telltale::cli

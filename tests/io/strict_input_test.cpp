@@ -209,5 +209,31 @@ TEST(StrictInput, SailHeeledBelowTheWaterPlaneIsRefused) {
   EXPECT_NO_THROW(coupling::Runner r(upright.project.analysis));
 }
 
+// Coincident sails (one copied onto the other) are named, not reported later as a runaway
+// wake convection speed.
+TEST(StrictInput, CoincidentSailsAreRefusedByName) {
+  const LoadedProject p = project_from_json_text(edited(
+                                                     [](auto& d) {
+                                                       d["sails"][1] = d["sails"][0];
+                                                       d["sails"][1]["name"] = "copy";
+                                                       if (d.contains("trim")) d["trim"].erase("sails");
+                                                     },
+                                                     "default-sloop.json"),
+                                                 "p.json");
+  try {
+    coupling::Runner r(p.project.analysis);
+    ADD_FAILURE() << "two coincident sails were accepted";
+  } catch (const ValidationError& e) {
+    ASSERT_EQ(e.problems().size(), 1u);
+    EXPECT_TRUE(
+        std::regex_search(e.problems()[0], std::regex("^sails\\[1\\] \\('copy'\\) lies on sails\\[0\\] "
+                                                      "\\('[^']+'\\): every point within 0 m")))
+        << e.problems()[0];
+  }
+  // The sloop as it is: two sails apart.
+  const LoadedProject sloop = project_from_json_text(example_text("default-sloop.json"), "p.json");
+  EXPECT_NO_THROW(coupling::Runner r(sloop.project.analysis));
+}
+
 }  // namespace
 }  // namespace telltale::io

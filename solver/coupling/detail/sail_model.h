@@ -68,6 +68,11 @@ class SailModel {
   double luff_m_ = 1.0;
 };
 
+/// After the trim: no two sails coincide (the same surface twice, e.g. a sail copied without
+/// moving it). The lattice cannot separate them: their rings cancel and the wake speed runs
+/// away. Throws ValidationError naming both sails (JSON paths) and their distance.
+void check_sails_apart(const std::vector<SailModel>& sails);
+
 /// The membrane spec of `sail` on its structures grid: grid parameters, expanded fibre
 /// layouts and battens placed on their rows.
 structure::MembraneSpec membrane_spec_on_grid(const SailCase& sail, const structure::StructuresGrid& grid);

@@ -1,0 +1,96 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "coupling/memory.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+namespace telltale::coupling {
+namespace {
+
+constexpr double kDouble = sizeof(double);
+
+// The dense parts of n unknowns: matrix, its LU, the GMRES basis.
+double dense_B(double n, int gmres_iterations) {
+  return 2.0 * kDouble * n * n + kDouble * n * (gmres_iterations + 1);
+}
+
+}  // namespace
+
+MemoryEstimate estimate_memory(const Case& c) {
+  MemoryEstimate e;
+  double wake_vertices = 0.0, nodes = 0.0, fill = 0.0;
+  for (const SailCase& s : c.sails) {
+    e.aero_unknowns += s.aero_chord_panels * s.aero_span_panels;
+    // One row of span + 1 wake vertices shed per step, each with about two segments of
+    // 12 doubles (ends, strength, core) in the Biot-Savart sets, and the mirror image.
+    wake_vertices += (s.aero_span_panels + 1.0) * (c.coupling.max_steps + 1.0);
+    const double ni = s.structure_grid.intervals_u + 1.0, nj = s.structure_grid.intervals_v + 1.0;
+    nodes += ni * nj;
+    // The sparse LU of the 3-dof tangent: a band of about 3 min(ni, nj) + 3 on each side of
+    // the diagonal for each of the 3 ni nj unknowns (a 2-D grid's fill), values and indices.
+    fill += 3.0 * ni * nj * 2.0 * (3.0 * std::min(ni, nj) + 3.0) * (kDouble + 4.0);
+  }
+  const double n = e.aero_unknowns;
+  e.influence_matrix_B = kDouble * n * n;
+  e.factorisation_B = kDouble * n * n;
+  e.gmres_B = kDouble * n * (c.aero.gmres_max_iterations + 1);
+  e.wakes_B = wake_vertices * 2.0 * 2.0 * 12.0 * kDouble;
+  // Nodes and about 4 cords each (a few dozen doubles), the tangent's triplets (81 per node).
+  e.structure_B = nodes * (4.0 * 24.0 + 81.0 * 16.0) + fill;
+  if (c.kind == AnalysisKind::kStructureOnly) {
+    e.aero_unknowns = 0;
+    e.influence_matrix_B = e.factorisation_B = e.gmres_B = e.wakes_B = 0.0;
+  }
+  return e;
+}
+
+double available_memory_bytes() {
+  std::ifstream in("/proc/meminfo");
+  for (std::string key; in >> key;) {
+    double kb = 0.0;
+    std::string unit;
+    in >> kb >> unit;
+    if (key == "MemAvailable:") return kb * 1024.0;
+  }
+  return 0.0;
+}
+
+std::string format_bytes(double b) {
+  char buf[32];
+  if (b >= 1e9)
+    std::snprintf(buf, sizeof buf, "%.1f GB", b / 1e9);
+  else
+    std::snprintf(buf, sizeof buf, "%.0f MB", std::ceil(b / 1e6));
+  return buf;
+}
+
+void check_memory(const Case& c, double budget_B) {
+  const bool from_machine = !(budget_B > 0.0);
+  const double limit = from_machine ? available_memory_bytes() : budget_B;
+  if (!(limit > 0.0)) return;  // unknown: nothing to check against
+  const MemoryEstimate e = estimate_memory(c);
+  if (e.total_B() <= limit) return;
+  // The largest k x k aero grid per sail that fits beside the other parts.
+  const double other = e.wakes_B + e.structure_B;
+  const double sails = std::max<size_t>(c.sails.size(), 1);
+  int k = 0;
+  if (c.kind != AnalysisKind::kStructureOnly)
+    while (k < 200 && other + dense_B(sails * (k + 1.0) * (k + 1.0), c.aero.gmres_max_iterations) <= limit)
+      ++k;
+  std::ostringstream os;
+  os << "memory: the case needs an estimated " << format_bytes(e.total_B()) << " (aero influence matrix "
+     << format_bytes(e.influence_matrix_B) << " and its LU " << format_bytes(e.factorisation_B) << " for "
+     << e.aero_unknowns << " panels, structure " << format_bytes(e.structure_B) << ", wakes "
+     << format_bytes(e.wakes_B) << "), violated constraint: estimate <= " << format_bytes(limit)
+     << (from_machine ? " (MemAvailable of this machine)" : " (--memory-budget)");
+  if (c.kind == AnalysisKind::kStructureOnly || k == 0)
+    os << "; no aero grid fits: reduce the structures grid";
+  else
+    os << "; the largest grid that fits: " << k << " x " << k << " aero panels per sail (" << c.sails.size()
+       << (c.sails.size() == 1 ? " sail)" : " sails)");
+  throw ValidationError({os.str()});
+}
+
+}  // namespace telltale::coupling
