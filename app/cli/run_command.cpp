@@ -14,6 +14,7 @@
 #include "coupling/memory.h"
 #include "coupling/runner.h"
 #include "io/atomic_file.h"
+#include "io/output_folder.h"
 #include "io/project.h"
 #include "io/run_output.h"
 #include "progress.h"
@@ -112,8 +113,10 @@ int run_command(const RunArgs& args) {
     return 1;
   }
   coupling::Runner& runner = *built;
+  std::optional<io::OutputFolder> folder;
   std::optional<io::RunOutputWriter> writer;
   try {
+    folder.emplace(args.out_dir);             // locked for the run; the last run's listed files removed
     writer.emplace(args.out_dir, p.outputs);  // an unwritable directory fails here, before the run
   } catch (const std::exception& e) {
     std::cerr << "telltale-cli: " << e.what() << "\n";
@@ -135,7 +138,14 @@ int run_command(const RunArgs& args) {
     io::RunContext ctx{args.project,
                        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), threads};
     ctx.memory_estimate_B = memory.total_B();
-    out.finish(summary, runner, ctx);
+    const auto manifest = [&] { folder->write_manifest(out.files()); };
+    try {
+      out.finish(summary, runner, ctx);
+    } catch (...) {
+      manifest();  // what was written, also after an export failure
+      throw;
+    }
+    manifest();
     const int status = exit_status(summary.termination);
     if (status != 0) {
       std::cerr << "telltale-cli: run " << to_string(summary.termination) << ": " << summary.message << "\n";

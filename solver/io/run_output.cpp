@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "io/run_output.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <functional>
 
@@ -61,6 +62,10 @@ RunOutputWriter::RunOutputWriter(std::filesystem::path out_dir, OutputRequest re
   history_ = history_table({});
 }
 
+void RunOutputWriter::wrote(const std::string& file) {
+  if (std::find(files_.begin(), files_.end(), file) == files_.end()) files_.push_back(file);
+}
+
 void RunOutputWriter::write_step_vtp(const coupling::Snapshot& snap) {
   const int step = snap.record.step;
   std::vector<std::string> files;
@@ -68,14 +73,17 @@ void RunOutputWriter::write_step_vtp(const coupling::Snapshot& snap) {
     const std::string f = "vtp/" + step_name(step, name);
     write_vtp(dir_ / f, data, request_.binary_vtp ? VtpEncoding::kBase64Binary : VtpEncoding::kAscii);
     files.push_back(f);
+    wrote(f);
   }
   pvd_.add_step(step, files);  // after the .vtp files exist: the .pvd only lists complete files
+  wrote("series.pvd");
   last_vtp_step_ = step;
 }
 
 void RunOutputWriter::on_step(const coupling::StepRecord& record, const coupling::Runner& runner) {
   history_.rows.push_back(history_table({record}).rows.front());
   write_csv(dir_ / "history.csv", history_);
+  wrote("history.csv");
   if (record.step % request_.write_every == 0) write_step_vtp(runner.snapshot());
 }
 
@@ -111,6 +119,10 @@ ojson RunOutputWriter::finish(const coupling::RunSummary& summary, const couplin
   const auto attempt = [&](const std::string& file, const std::function<void()>& write) {
     try {
       write();
+      wrote(file);
+      if (file.size() > 5 &&
+          (file.substr(file.size() - 5) == ".step" || file.substr(file.size() - 5) == ".iges"))
+        wrote(file + ".names.json");
     } catch (const std::exception& e) {
       failures.push_back({{"file", file}, {"error", e.what()}});
     }
@@ -143,6 +155,7 @@ ojson RunOutputWriter::finish(const coupling::RunSummary& summary, const couplin
   ojson doc = summary_json(summary, runner, snap, request_, context);
   doc["export_failures"] = failures;
   write_file_atomic(dir_ / "summary.json", doc.dump(2) + "\n");
+  wrote("summary.json");
   if (!failures.empty())
     throw IoError("writing " + failures[0]["file"].get<std::string>() +
                   " failed: " + failures[0]["error"].get<std::string>() + " (summary.json lists " +

@@ -40,6 +40,8 @@ class RunOutputWriter {
                                 const RunContext& context);
 
   const std::filesystem::path& directory() const { return dir_; }
+  /// Every file this writer wrote (relative to the directory), for the folder's manifest.
+  const std::vector<std::string>& files() const { return files_; }
 
  private:
   void write_step_vtp(const coupling::Snapshot& snap);
@@ -48,6 +50,8 @@ class RunOutputWriter {
   CsvTable history_;
   PvdSeries pvd_;
   int last_vtp_step_ = -1;
+  std::vector<std::string> files_;
+  void wrote(const std::string& file);
 };
 
 /// One shape file of `format` at `path` (OBJ, binary STL, VTP, STEP, IGES); STEP and IGES

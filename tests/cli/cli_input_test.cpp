@@ -2,10 +2,15 @@
 // The exit status of telltale-cli for bad input, as the README's table says: 2 for every
 // invalid input (the command line, the project, the output directory), CLI11's own usage
 // errors included; the message names what is wrong.
+#include <fcntl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+
+#include <algorithm>
 
 #include "io/atomic_file.h"
 #include "process.h"
@@ -131,6 +136,50 @@ TEST(CliInput, GridBeyondTheMemoryIsRefusedBeforeAnyFile) {
   EXPECT_EQ(run({"run", (d / "sloop.json").string(), "--out", (d / "out").string()}, d, &err), 2);
   EXPECT_HAS(err, "(MemAvailable of this machine)");
   EXPECT_FALSE(fs::exists(d / "out"));
+}
+
+// A run into a folder removes exactly what the last run's manifest lists and the
+// temporaries a killed run left; nothing else.
+TEST(CliInput, RerunRemovesOnlyTheLastManifestsFiles) {
+  const fs::path d = scratch_dir("manifest");
+  const fs::path out = d / "out";
+  fs::create_directories(out / "vtp");
+  io::write_file_atomic(out / "vtp" / "step_00050_sails.vtp", "stale");
+  io::write_file_atomic(out / "notes.txt", "the user's");
+  io::write_file_atomic(d / "outside.txt", "not the run's");
+  io::write_file_atomic(out / ".history.csv.tmp.Ab12Cd", "killed");
+  io::write_file_atomic(out / "manifest.json",
+                        R"({"files": ["vtp/step_00050_sails.vtp", "../outside.txt", "/etc/hostname"]})");
+  std::string err;
+  EXPECT_EQ(run({"run", example("test1-membrane.json"), "--out", out.string(), "--quiet"}, d, &err), 0)
+      << err;
+  EXPECT_FALSE(fs::exists(out / "vtp" / "step_00050_sails.vtp"));
+  EXPECT_FALSE(fs::exists(out / ".history.csv.tmp.Ab12Cd"));
+  EXPECT_TRUE(fs::exists(out / "notes.txt"));
+  EXPECT_TRUE(fs::exists(d / "outside.txt"));
+  const auto manifest = nlohmann::json::parse(io::read_file(out / "manifest.json"));
+  std::vector<std::string> files = manifest["files"];
+  for (const auto& f : files) EXPECT_TRUE(fs::exists(out / f)) << f;
+  for (const char* f :
+       {"summary.json", "history.csv", "series.pvd", "flying_shape.step", "flying_shape.step.names.json"})
+    EXPECT_NE(std::find(files.begin(), files.end(), f), files.end()) << f;
+}
+
+// Two runs never share a folder: the second is refused while the first holds the lock.
+TEST(CliInput, FolderInUseIsRefused) {
+  const fs::path d = scratch_dir("lock");
+  const fs::path out = d / "out";
+  fs::create_directories(out);
+  const int fd = ::open((out / ".telltale.lock").c_str(), O_RDWR | O_CREAT, 0644);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
+  std::string err;
+  EXPECT_EQ(run({"run", example("test1-membrane.json"), "--out", out.string(), "--quiet"}, d, &err), 2);
+  EXPECT_HAS(err, "is in use by another run");
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+  ::close(fd);
+  EXPECT_EQ(run({"run", example("test1-membrane.json"), "--out", out.string(), "--quiet"}, d, &err), 0)
+      << err;
 }
 
 }  // namespace
