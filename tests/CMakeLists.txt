@@ -19,7 +19,7 @@ function(telltale_add_gtest name)
     PROPERTIES LABELS "${ARG_LABELS}" ${ARG_PROPERTIES})
 endfunction()
 
-foreach(dir core geometry wind aero structure coupling io bodies vpp boundary_layer cli viz app)
+foreach(dir core geometry wind aero structure coupling io bodies vpp boundary_layer sweep cli viz app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     if(dir STREQUAL "viz" OR dir STREQUAL "app")
       if(TELLTALE_BUILD_GUI)

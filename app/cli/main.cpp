@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// telltale-cli: the command-line front end (run a project, verify the solver).
+// telltale-cli: the command-line front end (run a project, verify the solver, sweeps).
 #include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "run_command.h"
+#include "sweep_command.h"
 #include "telltale/version.h"
 #include "verify_command.h"
 #include "vpp_command.h"
@@ -44,10 +45,32 @@ int main(int argc, char** argv) {
   vpp_cmd->add_option("--out", vpp.out_dir, "Output directory (created; must be writable)")->required();
   vpp_cmd->add_flag("--quiet", vpp.quiet, "No progress display");
 
+  telltale::cli::SweepArgs sweep;
+  CLI::App* sweep_cmd = app.add_subcommand(
+      "sweep", "Run a sweep's cases (docs/sweep-format.md) on this machine, or as a Slurm job array");
+  sweep_cmd->add_option("sweep", sweep.sweep, "Sweep file (telltale-sweep JSON)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sweep_cmd->add_option("--out", sweep.out_dir, "Output directory: a folder per case, sweep.csv, sweep.json")
+      ->required();
+  sweep_cmd->add_option("--jobs", sweep.jobs, "Cases at once (default: the cores)")->check(CLI::Range(1, 1024));
+  sweep_cmd->add_option("--threads", sweep.threads, "Solver threads per case (default: 1 when jobs > 1)")
+      ->check(CLI::Range(1, 1024));
+  sweep_cmd->add_flag("--retry-failed", sweep.retry_failed, "Also rerun the cases that failed");
+  sweep_cmd->add_flag("--quiet", sweep.quiet, "No progress display");
+  sweep_cmd->add_flag("--slurm", sweep.slurm, "Write and submit a Slurm job array instead of running here");
+  sweep_cmd->add_flag("--dry-run", sweep.dry_run, "With --slurm: write the scripts, do not submit");
+  sweep_cmd->add_option("--telltale", sweep.telltale, "With --slurm: telltale-cli's path on the nodes");
+  sweep_cmd->add_option("--chunk", sweep.chunk, "Only the cases of this chunk (slurm.cases_per_task each)")
+      ->check(CLI::Range(0L, 100000000L));
+  sweep_cmd->add_flag("--no-gather", sweep.no_gather, "Do not write the table at the end");
+  sweep_cmd->add_flag("--gather-only", sweep.gather_only, "Only gather the table of what is complete");
+
   CLI11_PARSE(app, argc, argv);
   if (run_cmd->parsed()) return telltale::cli::run_command(run);
   if (verify_cmd->parsed()) return telltale::cli::verify_command(verify);
   if (vpp_cmd->parsed()) return telltale::cli::vpp_command(vpp);
+  if (sweep_cmd->parsed()) return telltale::cli::sweep_command(sweep);
   std::cout << app.help();
   return 0;
 }
