@@ -125,6 +125,7 @@ PoolResult run_cases(const SweepSpec& spec, const fs::path& out_dir, const PoolO
   };
   report();
   auto last_report = Clock::now();
+  bool ended = false;  // a case ended in the last pass: report once its successor runs
   while (!queue.empty() || !running.empty()) {
     const bool stopping = opt.stop && opt.stop->load();
     while (!stopping && !queue.empty() && static_cast<int>(running.size()) < jobs) {
@@ -146,7 +147,11 @@ PoolResult run_cases(const SweepSpec& spec, const fs::path& out_dir, const PoolO
       res.stopped = true;
       queue.clear();
     }
-    bool ended = false;
+    if (ended || Clock::now() - last_report >= std::chrono::seconds(1)) {
+      report();
+      last_report = Clock::now();
+    }
+    ended = false;
     for (size_t r = 0; r < running.size();) {
       int st = 0;
       const pid_t w = ::waitpid(running[r].pid, &st, WNOHANG);
@@ -166,10 +171,6 @@ PoolResult run_cases(const SweepSpec& spec, const fs::path& out_dir, const PoolO
       }
       running.erase(running.begin() + static_cast<long>(r));
       ended = true;
-    }
-    if (ended || Clock::now() - last_report >= std::chrono::seconds(1)) {
-      report();
-      last_report = Clock::now();
     }
     if (!ended) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
