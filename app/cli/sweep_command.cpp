@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "sweep_command.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -101,6 +103,18 @@ int sweep_command(const SweepArgs& args) {
       return 0;
     }
 
+    // One local sweep per output folder: a second one would empty the first one's running
+    // case folders. Slurm array tasks (--chunk) run disjoint chunks side by side and skip it.
+    if (args.chunk < 0) {
+      const fs::path lock = out / "sweep.lock";
+      const int fd = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+      if (fd < 0 || ::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+        std::cerr << "telltale-cli sweep: another sweep is running in " << out.string() << " (" << lock.string()
+                  << " is locked)\n";
+        return 2;
+      }
+      // The lock is held until the process exits (the descriptor stays open).
+    }
     sweep::PoolOptions opt;
     opt.telltale_cli = self_executable();
     opt.jobs = args.jobs > 0 ? args.jobs : sweep::default_jobs();

@@ -13,6 +13,7 @@
 #include "sweep/case_store.h"
 #include "sweep/slurm_script.h"
 #include "sweep/sweep_file.h"
+#include "sweep/sweep_table.h"
 #include "tests/common/scratch.h"
 
 namespace telltale::sweep {
@@ -281,6 +282,38 @@ TEST(SweepSlurm, ScriptsCarryTheLimitsAndOnlyTheIncompleteChunks) {
   EXPECT_NE(a.find("--chunk \"$SLURM_ARRAY_TASK_ID\""), std::string::npos);
   EXPECT_NE(io::read_file(p.gather_script).find("--gather-only"), std::string::npos);
   EXPECT_NE(io::read_file(p.submit_script).find("--dependency=afterany:\"$array\""), std::string::npos);
+}
+
+TEST(SweepTable, ReadsBackAndGroupsAFigureAgainstAnAxis) {
+  const fs::path out = scratch_dir("out");
+  // 3 AWA x 3 sheeting; thrust = AWA + sheeting / 10 made by hand; case 4 failed (no figure).
+  const SweepSpec s =
+      sweep_from_json(doc({{"outputs", {{"figures", {"final.thrust_N"}}}}}), TELLTALE_SOURCE_DIR);
+  for (size_t k = 0; k < s.case_count(); ++k) {
+    const auto v = s.case_values(k);
+    fake_run(prepare_case(s, out, k), v[0] + v[1] / 10);
+    if (k == 4) std::filesystem::remove(case_dir(out, k, s.case_count()) / "summary.json");
+    finish_case(s, out, k, k == 4 ? 1 : 0, 0, "");
+  }
+  write_table(s, out, gather(s, out));
+  const TableData t = read_table(out / "sweep.json");
+  EXPECT_EQ(t.axes, (std::vector<std::string>{"wind.apparent_angle_deg", "sails[0].plan.sheeting_angle_deg"}));
+  ASSERT_EQ(t.rows.size(), 9u);
+  EXPECT_EQ(t.rows[4].status, "failed");
+  EXPECT_FALSE(t.rows[4].figures[0]);
+  // Thrust against sheeting: one curve per AWA, three points each but the failed one.
+  const auto c = curves(t, 1, 0);
+  ASSERT_EQ(c.size(), 3u);
+  EXPECT_EQ(c[1].label, "wind.apparent_angle_deg = 25");
+  ASSERT_EQ(c[1].points.size(), 2u);
+  EXPECT_EQ(c[1].points[0], (std::pair<double, double>{10, 26}));
+  EXPECT_EQ(c[1].points[1], (std::pair<double, double>{11, 25 + 1.1}));
+  // Against AWA: one curve per sheeting angle.
+  const auto a = curves(t, 0, 0);
+  ASSERT_EQ(a.size(), 3u);
+  EXPECT_EQ(a[0].label, "sails[0].plan.sheeting_angle_deg = 10");
+  EXPECT_EQ(a[0].points.size(), 3u);
+  EXPECT_THROW(read_table(out / "sweep.csv"), io::IoError);
 }
 
 }  // namespace
