@@ -15,6 +15,7 @@
 
 #include "app/gui/default_scene.h"
 #include "app/gui/document/document.h"
+#include "app/gui/plots/sweep_plot.h"
 #include "app/gui/run/run_controller.h"
 #include "telltale/version.h"
 #include "viz/overlays.h"
@@ -83,6 +84,8 @@ void MainWindow::build_menus() {
   QAction* save = file->addAction(tr("&Save"), QKeySequence::Save, this, &MainWindow::on_save);
   save->setObjectName(QStringLiteral("action.save"));
   build_export_menu(file);  // flying shape, screenshot, ParaView series (main_window_export.cpp)
+  file->addAction(tr("Open s&weep table…"), this, [this] { gui::open_sweep_table(this); })
+      ->setObjectName(QStringLiteral("action.open_sweep_table"));
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, qApp, &QApplication::closeAllWindows);
 
