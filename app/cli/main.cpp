@@ -53,7 +53,8 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   sweep_cmd->add_option("--out", sweep.out_dir, "Output directory: a folder per case, sweep.csv, sweep.json")
       ->required();
-  sweep_cmd->add_option("--jobs", sweep.jobs, "Cases at once (default: the cores)")->check(CLI::Range(1, 1024));
+  sweep_cmd->add_option("--jobs", sweep.jobs, "Cases at once (default: the cores)")
+      ->check(CLI::Range(1, 1024));
   sweep_cmd->add_option("--threads", sweep.threads, "Solver threads per case (default: 1 when jobs > 1)")
       ->check(CLI::Range(1, 1024));
   sweep_cmd->add_flag("--retry-failed", sweep.retry_failed, "Also rerun the cases that failed");

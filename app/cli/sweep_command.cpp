@@ -109,8 +109,8 @@ int sweep_command(const SweepArgs& args) {
       const fs::path lock = out / "sweep.lock";
       const int fd = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
       if (fd < 0 || ::flock(fd, LOCK_EX | LOCK_NB) != 0) {
-        std::cerr << "telltale-cli sweep: another sweep is running in " << out.string() << " (" << lock.string()
-                  << " is locked)\n";
+        std::cerr << "telltale-cli sweep: another sweep is running in " << out.string() << " ("
+                  << lock.string() << " is locked)\n";
         return 2;
       }
       // The lock is held until the process exits (the descriptor stays open).
@@ -138,10 +138,11 @@ int sweep_command(const SweepArgs& args) {
       last_finished = p.finished;
       const double rate = p.elapsed_s > 0 ? 60.0 * static_cast<double>(p.finished) / p.elapsed_s : 0.0;
       char line[256];
-      std::snprintf(line, sizeof line,
-                    "sweep: %zu/%zu done (%zu skipped, %zu failed), %zu running, %.1f cases/min, elapsed %s, ETA %s",
-                    p.skipped + p.finished, p.total, p.skipped, p.failed, p.running, rate,
-                    duration(p.elapsed_s).c_str(), duration(p.eta_s).c_str());
+      std::snprintf(
+          line, sizeof line,
+          "sweep: %zu/%zu done (%zu skipped, %zu failed), %zu running, %.1f cases/min, elapsed %s, ETA %s",
+          p.skipped + p.finished, p.total, p.skipped, p.failed, p.running, rate,
+          duration(p.elapsed_s).c_str(), duration(p.eta_s).c_str());
       std::fprintf(stderr, tty ? "\r\033[K%s" : "%s\n", line);
       std::fflush(stderr);
     };
@@ -151,7 +152,8 @@ int sweep_command(const SweepArgs& args) {
     struct sigaction sa {};
     sa.sa_handler = on_stop;
     sigemptyset(&sa.sa_mask);
-    struct sigaction old_int {}, old_term {};
+    struct sigaction old_int {
+    }, old_term{};
     sigaction(SIGINT, &sa, &old_int);
     sigaction(SIGTERM, &sa, &old_term);
     const sweep::PoolResult res = sweep::run_cases(spec, out, opt);

@@ -39,8 +39,8 @@ std::string utc_now() {
 
 // fork + exec of `telltale-cli run`; the child's stdout and stderr go to the case's log.
 pid_t launch(const fs::path& exe, const fs::path& dir, int threads) {
-  std::vector<std::string> args{exe.string(), "run", (dir / "project.json").string(), "--out", dir.string(),
-                                "--threads", std::to_string(threads), "--quiet"};
+  std::vector<std::string> args{exe.string(), "run",       (dir / "project.json").string(), "--out",
+                                dir.string(), "--threads", std::to_string(threads),         "--quiet"};
   const std::string log = (dir / "log.txt").string();
   const std::string omp = std::to_string(threads);
   const pid_t parent = ::getpid();

@@ -25,10 +25,10 @@
 namespace telltale::sweep {
 
 struct PoolProgress {
-  size_t total = 0;      ///< cases selected
-  size_t skipped = 0;    ///< complete before this run started
-  size_t finished = 0;   ///< run to an outcome by this run (failures included)
-  size_t failed = 0;     ///< of `finished`
+  size_t total = 0;     ///< cases selected
+  size_t skipped = 0;   ///< complete before this run started
+  size_t finished = 0;  ///< run to an outcome by this run (failures included)
+  size_t failed = 0;    ///< of `finished`
   size_t running = 0;
   double elapsed_s = 0;  ///< since this run started
   double eta_s = -1;     ///< remaining time estimate (-1: not known yet)
@@ -41,8 +41,8 @@ struct PoolOptions {
   /// cores: more threads would only oversubscribe them, and one thread makes a case's
   /// figures independent of how the pool was sized), else the cores.
   int threads_per_case = 0;
-  bool retry_failed = false;     ///< also redo cases whose marker says "failed"
-  std::vector<size_t> selection;  ///< the cases to consider (empty: all)
+  bool retry_failed = false;                ///< also redo cases whose marker says "failed"
+  std::vector<size_t> selection;            ///< the cases to consider (empty: all)
   const std::atomic<bool>* stop = nullptr;  ///< when set: launch no more cases, wait for the running
   std::function<void(const PoolProgress&)> on_progress;  ///< about once a second and at each case end
 };

@@ -66,10 +66,16 @@ std::string signal_name(int sig) {
 
 ojson record_json(const SweepSpec& spec, const CaseRecord& r) {
   ojson inputs = ojson::object();
-  for (size_t a = 0; a < spec.axes.size() && a < r.inputs.size(); ++a) inputs[spec.axes[a].path] = r.inputs[a];
-  return {{"case", r.index},        {"status", to_string(r.status)}, {"inputs", inputs},
-          {"figures", r.figures},   {"reason", r.reason},           {"exit_status", r.exit_status},
-          {"wall_time_s", r.wall_time_s}, {"started", r.started}};
+  for (size_t a = 0; a < spec.axes.size() && a < r.inputs.size(); ++a)
+    inputs[spec.axes[a].path] = r.inputs[a];
+  return {{"case", r.index},
+          {"status", to_string(r.status)},
+          {"inputs", inputs},
+          {"figures", r.figures},
+          {"reason", r.reason},
+          {"exit_status", r.exit_status},
+          {"wall_time_s", r.wall_time_s},
+          {"started", r.started}};
 }
 
 std::string cell(const ojson& v) {

@@ -42,12 +42,12 @@ std::filesystem::path case_dir(const std::filesystem::path& out_dir, size_t inde
 struct CaseRecord {
   size_t index = 0;
   CaseStatus status = CaseStatus::kIncomplete;
-  std::vector<double> inputs;           ///< one per axis
-  nlohmann::ordered_json figures;       ///< path -> number, text or null
-  std::string reason;                   ///< failures: why; step limit: the run's message
-  int exit_status = 0;                  ///< telltale-cli run's exit status (128 + signal)
+  std::vector<double> inputs;      ///< one per axis
+  nlohmann::ordered_json figures;  ///< path -> number, text or null
+  std::string reason;              ///< failures: why; step limit: the run's message
+  int exit_status = 0;             ///< telltale-cli run's exit status (128 + signal)
   double wall_time_s = 0.0;
-  std::string started;                  ///< when this run of the case started (UTC, ISO 8601)
+  std::string started;  ///< when this run of the case started (UTC, ISO 8601)
 };
 
 /// The marker of case `index` if the case is complete with these inputs, else nullopt.
@@ -55,8 +55,7 @@ std::optional<CaseRecord> read_complete(const SweepSpec& spec, const std::filesy
                                         size_t index);
 
 /// Empties (creates) the case folder and writes its project.json. Returns the folder.
-std::filesystem::path prepare_case(const SweepSpec& spec, const std::filesystem::path& out_dir,
-                                   size_t index);
+std::filesystem::path prepare_case(const SweepSpec& spec, const std::filesystem::path& out_dir, size_t index);
 
 /// After the run of case `index` ended with `exit_status` (128 + signal if killed): the
 /// figures from summary.json, the reason from the log, the files not kept removed, and the

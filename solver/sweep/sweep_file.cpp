@@ -69,8 +69,8 @@ std::vector<double> read_range(io::JsonReader r) {
   if (has_step) {
     const double step = r.number("step", 1e-12, 1e12, "");
     if (to < from) {
-      r.error(r.path() + ".to = " + exact_number(to) + ", violated constraint: " + r.path() + ".from <= " +
-              r.path() + ".to");
+      r.error(r.path() + ".to = " + exact_number(to) + ", violated constraint: " + r.path() +
+              ".from <= " + r.path() + ".to");
       return {};
     }
     // The last value is `to` when it is a whole number of steps away (to 1e-9 of a step).
@@ -147,9 +147,9 @@ std::string exact_number(double x) {
 }
 
 const std::vector<std::string>& default_figures() {
-  static const std::vector<std::string> f{"steps",          "final.thrust_N",          "final.side_force_N",
-                                          "final.lift_N",   "final.drag_N",            "final.heeling_moment_Nm",
-                                          "final.CL",       "final.CD",                "final.max_deflection_m",
+  static const std::vector<std::string> f{"steps",           "final.thrust_N", "final.side_force_N",
+                                          "final.lift_N",    "final.drag_N",   "final.heeling_moment_Nm",
+                                          "final.CL",        "final.CD",       "final.max_deflection_m",
                                           "final.max_strain"};
   return f;
 }
@@ -235,8 +235,8 @@ SweepSpec sweep_from_json(const nlohmann::json& doc, const fs::path& base_dir, c
     root.skip("format");
     root.skip("version");
     const std::string project = root.text("project");
-    spec.combine = root.choice("combine", {"product", "list"}, "product") == "list" ? Combine::kList
-                                                                                    : Combine::kProduct;
+    spec.combine =
+        root.choice("combine", {"product", "list"}, "product") == "list" ? Combine::kList : Combine::kProduct;
     for (auto& a : root.objects("axes", 0, 64)) {
       Axis axis;
       axis.path = a.text("path");
@@ -358,8 +358,8 @@ SweepSpec sweep_from_json(const nlohmann::json& doc, const fs::path& base_dir, c
     else if (!node->is_number())
       problems.push_back(at + ": not a numeric field (it holds " + std::string(node->type_name()) + ")");
     for (size_t b = 0; b < a; ++b)
-      if (spec.axes[b].path == spec.axes[a].path) problems.push_back(at + ": the same field as axes[" +
-                                                                     std::to_string(b) + "]");
+      if (spec.axes[b].path == spec.axes[a].path)
+        problems.push_back(at + ": the same field as axes[" + std::to_string(b) + "]");
   }
   if (!problems.empty()) throw SweepError(source, problems);
   double count = 1;
@@ -397,7 +397,8 @@ SweepSpec sweep_from_json(const nlohmann::json& doc, const fs::path& base_dir, c
     std::vector<std::string> out;
     for (const auto& p : order) {
       const auto& ks = bad[p];
-      std::string which = "case " + std::to_string(ks.front()) + " (" + values_text(spec, spec.case_values(ks.front())) + ")";
+      std::string which =
+          "case " + std::to_string(ks.front()) + " (" + values_text(spec, spec.case_values(ks.front())) + ")";
       if (ks.size() > 1) which += " and " + std::to_string(ks.size() - 1) + " more";
       out.push_back(which + ": " + first_message[p]);
       if (out.size() == 20) {

@@ -43,13 +43,13 @@ enum class Combine { kProduct, kList };
 
 /// Limits of the Slurm job array (docs/sweep-format.md, "slurm").
 struct SlurmSettings {
-  int cases_per_task = 1;         ///< cases one array task runs (a chunk)
-  int max_running_tasks = 0;      ///< the --array throttle %N (0: no throttle)
+  int cases_per_task = 1;               ///< cases one array task runs (a chunk)
+  int max_running_tasks = 0;            ///< the --array throttle %N (0: no throttle)
   std::string time_limit = "01:00:00";  ///< --time of one array task
-  int memory_mb = 2000;           ///< --mem of one array task
-  int cpus_per_task = 1;          ///< --cpus-per-task; the task runs that many cases at once
-  std::string partition;          ///< --partition ("": the cluster's default)
-  std::string telltale;           ///< telltale-cli on the nodes ("": this executable's path)
+  int memory_mb = 2000;                 ///< --mem of one array task
+  int cpus_per_task = 1;                ///< --cpus-per-task; the task runs that many cases at once
+  std::string partition;                ///< --partition ("": the cluster's default)
+  std::string telltale;                 ///< telltale-cli on the nodes ("": this executable's path)
 };
 
 struct SweepSpec {

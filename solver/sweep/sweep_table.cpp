@@ -29,16 +29,19 @@ TableData read_table(const std::filesystem::path& path) {
   if (!doc.contains("cases") || !doc["cases"].is_array()) fail("cases: expected an array");
   for (const auto& c : doc["cases"]) {
     TableRow r;
-    if (!c.is_object() || !c.contains("inputs") || !c["inputs"].is_object()) fail("cases: expected objects with inputs");
+    if (!c.is_object() || !c.contains("inputs") || !c["inputs"].is_object())
+      fail("cases: expected objects with inputs");
     r.index = c.value("case", static_cast<size_t>(0));
     r.status = c.value("status", "");
     r.reason = c.value("reason", "");
     for (const auto& a : t.axes) {
       const auto it = c["inputs"].find(a);
-      if (it == c["inputs"].end() || !it->is_number()) fail("case " + std::to_string(r.index) + ": no input " + a);
+      if (it == c["inputs"].end() || !it->is_number())
+        fail("case " + std::to_string(r.index) + ": no input " + a);
       r.inputs.push_back(it->get<double>());
     }
-    const nlohmann::json figs = c.contains("figures") && c["figures"].is_object() ? c["figures"] : nlohmann::json::object();
+    const nlohmann::json figs =
+        c.contains("figures") && c["figures"].is_object() ? c["figures"] : nlohmann::json::object();
     for (const auto& f : t.figures) {
       const auto it = figs.find(f);
       r.figures.push_back(it != figs.end() && it->is_number() ? std::optional<double>(it->get<double>())

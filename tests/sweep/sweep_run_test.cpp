@@ -14,12 +14,14 @@
 #include <map>
 #include <regex>
 #include <set>
+#include <sstream>
 #include <string>
 #include <thread>
 
 #include <nlohmann/json.hpp>
 
 #include "io/atomic_file.h"
+#include "sweep/case_pool.h"
 #include "sweep/case_store.h"
 #include "sweep/sweep_file.h"
 #include "tests/cli/process.h"
@@ -38,16 +40,18 @@ fs::path write_sweep(const fs::path& dir, const json& extra = json::object()) {
   fs::create_directories(dir / "projects");
   fs::copy_file(fs::path(TELLTALE_SOURCE_DIR) / "resources" / "examples" / "test2-trapezoid.json",
                 dir / "projects" / "test2.json", fs::copy_options::overwrite_existing);
-  json d = {{"format", "telltale-sweep"},
-            {"version", 1},
-            {"project", "projects/test2.json"},
-            {"axes",
-             {{{"path", "coupling.max_steps"}, {"values", {12}}},
-              {{"path", "coupling.relaxation_start_step"}, {"values", {6}}},
-              {{"path", "wind.apparent_angle_deg"}, {"values", {20, 25, 30}}},
-              {{"path", "sails[0].plan.sheeting_angle_deg"}, {"range", {{"from", 10}, {"to", 16}, {"step", 2}}}}}},
-            {"outputs", {{"files", {"summary.json", "history.csv"}}}},
-            {"slurm", {{"cases_per_task", 3}, {"max_running_tasks", 2}, {"time_limit", "00:20:00"}, {"memory_mb", 500}}}};
+  json d = {
+      {"format", "telltale-sweep"},
+      {"version", 1},
+      {"project", "projects/test2.json"},
+      {"axes",
+       {{{"path", "coupling.max_steps"}, {"values", {12}}},
+        {{"path", "coupling.relaxation_start_step"}, {"values", {6}}},
+        {{"path", "wind.apparent_angle_deg"}, {"values", {20, 25, 30}}},
+        {{"path", "sails[0].plan.sheeting_angle_deg"}, {"range", {{"from", 10}, {"to", 16}, {"step", 2}}}}}},
+      {"outputs", {{"files", {"summary.json", "history.csv"}}}},
+      {"slurm",
+       {{"cases_per_task", 3}, {"max_running_tasks", 2}, {"time_limit", "00:20:00"}, {"memory_mb", 500}}}};
   d.merge_patch(extra);
   const fs::path f = dir / "sweep.json";
   io::write_file_atomic(f, d.dump(2));
@@ -57,26 +61,29 @@ fs::path write_sweep(const fs::path& dir, const json& extra = json::object()) {
 size_t markers(const fs::path& out) {
   size_t n = 0;
   std::error_code ec;
-  for (const auto& e : fs::directory_iterator(out / "cases", ec)) n += fs::exists(e.path() / kMarkerName) ? 1 : 0;
+  for (const auto& e : fs::directory_iterator(out / "cases", ec))
+    n += fs::exists(e.path() / kMarkerName) ? 1 : 0;
   return n;
 }
 
 TEST(SweepRun, ABadSweepIsRefusedBeforeTheFirstCase) {
   const fs::path d = scratch_dir("bad");
-  const fs::path f = write_sweep(
-      d, {{"axes",
-           {{{"path", "wind.apparent_angle_deg"}, {"values", {20, 25}}},
-            {{"path", "sails[0].plan.sheeting_angle_deg"}, {"range", {{"from", 40}, {"to", 80}, {"step", 20}}}}}}});
+  const fs::path f = write_sweep(d, {{"axes",
+                                      {{{"path", "wind.apparent_angle_deg"}, {"values", {20, 25}}},
+                                       {{"path", "sails[0].plan.sheeting_angle_deg"},
+                                        {"range", {{"from", 40}, {"to", 80}, {"step", 20}}}}}}});
   std::string err;
   EXPECT_EQ(cli::testing::run({"sweep", f.string(), "--out", (d / "out").string()}, d / "log", &err), 2);
-  EXPECT_NE(err.find("case 2 (wind.apparent_angle_deg = 20, sails[0].plan.sheeting_angle_deg = 80) and 1 more"),
-            std::string::npos)
+  EXPECT_NE(
+      err.find("case 2 (wind.apparent_angle_deg = 20, sails[0].plan.sheeting_angle_deg = 80) and 1 more"),
+      std::string::npos)
       << err;
   EXPECT_NE(err.find("-45 deg <= sails[0].plan.sheeting_angle_deg <= 60 deg"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(d / "out" / "cases"));  // nothing ran
   const fs::path g = write_sweep(d, {{"axes", {{{"path", "wind.no_such_field"}, {"values", {1}}}}}});
   EXPECT_EQ(cli::testing::run({"sweep", g.string(), "--out", (d / "out").string()}, d / "log", &err), 2);
-  EXPECT_NE(err.find("axes[0].path = \"wind.no_such_field\": no such field in the project"), std::string::npos)
+  EXPECT_NE(err.find("axes[0].path = \"wind.no_such_field\": no such field in the project"),
+            std::string::npos)
       << err;
 }
 
@@ -87,7 +94,8 @@ TEST(SweepRun, KilledHalfWayAndRerunLosesNothingAndRedoesOnlyTheUnfinished) {
   const fs::path d = scratch_dir("kill");
   const fs::path f = write_sweep(d);
   const fs::path out = d / "out";
-  cli::testing::Child c = cli::testing::spawn({"sweep", f.string(), "--out", out.string(), "--jobs", "2"}, d / "log1");
+  cli::testing::Child c =
+      cli::testing::spawn({"sweep", f.string(), "--out", out.string(), "--jobs", "2"}, d / "log1");
   while (markers(out) < 6) {  // half of the 12 cases
     ASSERT_EQ(::waitpid(c.pid, nullptr, WNOHANG), 0) << "the sweep ended before it was half done";
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -113,7 +121,8 @@ TEST(SweepRun, KilledHalfWayAndRerunLosesNothingAndRedoesOnlyTheUnfinished) {
   EXPECT_LE(interrupted, 2u);  // at most the cases that were running (--jobs 2)
 
   std::string err;
-  ASSERT_EQ(cli::testing::run({"sweep", f.string(), "--out", out.string(), "--jobs", "2"}, d / "log2", &err), 0)
+  ASSERT_EQ(cli::testing::run({"sweep", f.string(), "--out", out.string(), "--jobs", "2"}, d / "log2", &err),
+            0)
       << err;
   std::smatch m;
   ASSERT_TRUE(std::regex_search(err, m, std::regex("12/12 done \\((\\d+) skipped, 0 failed\\)"))) << err;
@@ -131,13 +140,77 @@ TEST(SweepRun, KilledHalfWayAndRerunLosesNothingAndRedoesOnlyTheUnfinished) {
   EXPECT_EQ(folders, 12u);
 
   // The same sweep never interrupted.
-  ASSERT_EQ(cli::testing::run({"sweep", f.string(), "--out", (d / "clean").string(), "--jobs", "2", "--quiet"},
-                              d / "log3", &err),
-            0)
+  ASSERT_EQ(
+      cli::testing::run({"sweep", f.string(), "--out", (d / "clean").string(), "--jobs", "2", "--quiet"},
+                        d / "log3", &err),
+      0)
       << err;
   EXPECT_EQ(io::read_file(out / "sweep.csv"), io::read_file(d / "clean" / "sweep.csv"));
   EXPECT_EQ(json::parse(io::read_file(out / "sweep.json"))["cases"],
             json::parse(io::read_file(d / "clean" / "sweep.json"))["cases"]);
+}
+
+// The pool with a stand-in for telltale-cli (a shell script), so that the test does not
+// depend on the solver or the machine's load: N at once and never more, the threads
+// argument, a crash recorded as a failure of its case alone, --retry-failed.
+TEST(SweepRun, ThePoolRunsJobsCasesAtOnceAndACrashFailsOnlyItsCase) {
+  const fs::path d = scratch_dir("pool");
+  const fs::path f = write_sweep(d);
+  const fs::path fake = d / "fake-telltale-cli";
+  // args: run PROJECT --out DIR --threads T --quiet. Records how many run at once (a file
+  // per running case in d/running; each waits a little for a second one so that the
+  // count does not depend on the load), crashes for AWA 25 unless d/heal exists.
+  io::write_file_atomic(
+      fake,
+      "#!/bin/sh\n"
+      "set -eu\n"
+      "dir=$4; threads=$6; run=" +
+          (d / "running").string() +
+          "\n"
+          "mkdir -p \"$run\"; touch \"$run/$$\"\n"
+          // wait (up to 5 s) for a second case, then record the count
+          "for i in $(seq 50); do [ $(ls \"$run\" | wc -l) -ge 2 ] && break; sleep 0.1; done\n"
+          "ls \"$run\" | wc -l >> " +
+          (d / "concurrency.txt").string() +
+          "\n"
+          "sleep 0.1\n"
+          "rm \"$run/$$\"\n"
+          "if grep -q '\"apparent_angle_deg\": 25' \"$2\" && [ ! -e " +
+          (d / "heal").string() +
+          " ]; then kill -SEGV $$; fi\n"
+          "printf '{\"steps\": %s, \"final\": {\"thrust_N\": 1.5}}' \"$threads\" > \"$dir/summary.json\"\n");
+  fs::permissions(fake, fs::perms::owner_all);
+  const SweepSpec spec = read_sweep(f);
+  PoolOptions opt;
+  opt.telltale_cli = fake;
+  opt.jobs = 2;
+  size_t max_running = 0;
+  opt.on_progress = [&](const PoolProgress& p) { max_running = std::max(max_running, p.running); };
+  const PoolResult r = run_cases(spec, d / "out", opt);
+  EXPECT_EQ(r.ran.size(), 12u);
+  EXPECT_EQ(r.progress.finished, 12u);
+  EXPECT_EQ(r.progress.failed, 4u);  // the four AWA 25 cases
+  EXPECT_EQ(max_running, 2u);
+  // Never more than --jobs at once, and 2 at once at some point.
+  size_t most = 0;
+  std::istringstream in(io::read_file(d / "concurrency.txt"));
+  for (size_t n; in >> n;) most = std::max(most, n);
+  EXPECT_EQ(most, 2u);
+  const Table t = gather(spec, d / "out");
+  for (const auto& row : t.rows) {
+    const bool crash = row.inputs[2] == 25.0;
+    EXPECT_EQ(row.status, crash ? CaseStatus::kFailed : CaseStatus::kConverged) << row.index;
+    if (crash) EXPECT_EQ(row.reason, "the run crashed (SIGSEGV)");
+    if (!crash) EXPECT_EQ(row.figures["steps"].get<int>(), 1);  // --threads 1 with 2 jobs
+  }
+  // A rerun skips all 12 (failed cases are complete); --retry-failed redoes the 4.
+  EXPECT_TRUE(run_cases(spec, d / "out", opt).ran.empty());
+  io::write_file_atomic(d / "heal", "");
+  opt.retry_failed = true;
+  const PoolResult again = run_cases(spec, d / "out", opt);
+  EXPECT_EQ(again.ran, (std::vector<size_t>{4, 5, 6, 7}));
+  EXPECT_EQ(again.progress.failed, 0u);
+  EXPECT_EQ(gather(spec, d / "out").failed, 0u);
 }
 
 // scripts/slurm-one-node.sh start / stop, run as a child; stop on every way out.
@@ -148,7 +221,8 @@ struct OneNodeCluster {
   explicit OneNodeCluster(fs::path d) : dir(std::move(d)) {
     const std::string script = (fs::path(TELLTALE_SOURCE_DIR) / "scripts" / "slurm-one-node.sh").string();
     const std::string log = (dir.parent_path() / "cluster-start.log").string();
-    const int st = std::system(("bash '" + script + "' start '" + dir.string() + "' >'" + log + "' 2>&1").c_str());
+    const int st =
+        std::system(("bash '" + script + "' start '" + dir.string() + "' >'" + log + "' 2>&1").c_str());
     const int code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
     started = code == 0;
     if (!started) why_not = io::read_file(log);
@@ -184,9 +258,10 @@ TEST(SweepRun, ASlurmJobArrayOnAOneNodeClusterGivesTheLocalTableToTheLastDigit) 
 
   const fs::path f = write_sweep(d);
   std::string err, out;
-  ASSERT_EQ(cli::testing::run({"sweep", f.string(), "--out", (d / "local").string(), "--jobs", "2", "--quiet"},
-                              d / "log-local", &err),
-            0)
+  ASSERT_EQ(
+      cli::testing::run({"sweep", f.string(), "--out", (d / "local").string(), "--jobs", "2", "--quiet"},
+                        d / "log-local", &err),
+      0)
       << err;
   ASSERT_EQ(cli::testing::run({"sweep", f.string(), "--out", (d / "cluster-out").string(), "--slurm"},
                               d / "log-submit", &err, &out),
@@ -199,11 +274,12 @@ TEST(SweepRun, ASlurmJobArrayOnAOneNodeClusterGivesTheLocalTableToTheLastDigit) 
   ASSERT_TRUE(std::regex_match(ids, std::regex("\\d+ \\d+"))) << out;
   for (std::string q = queued_jobs(ids); !q.empty(); q = queued_jobs(ids)) {
     ASSERT_EQ(q.find("held"), std::string::npos) << "a job cannot start:\n"
-                                                  << q << "logs in " << (cluster.dir / "log");
+                                                 << q << "logs in " << (cluster.dir / "log");
     std::this_thread::sleep_for(std::chrono::milliseconds(250));
   }
   const fs::path table = d / "cluster-out" / "sweep.csv";
-  ASSERT_TRUE(fs::exists(table)) << "the gather job wrote no table; logs in " << (d / "cluster-out" / "slurm" / "logs");
+  ASSERT_TRUE(fs::exists(table)) << "the gather job wrote no table; logs in "
+                                 << (d / "cluster-out" / "slurm" / "logs");
   EXPECT_EQ(io::read_file(table), io::read_file(d / "local" / "sweep.csv"));
   EXPECT_EQ(json::parse(io::read_file(d / "cluster-out" / "sweep.json"))["cases"],
             json::parse(io::read_file(d / "local" / "sweep.json"))["cases"]);

@@ -33,7 +33,8 @@ json doc(const json& extra = json::object()) {
             {"project", kTest2},
             {"axes",
              {{{"path", "wind.apparent_angle_deg"}, {"values", {20, 25, 30}}},
-              {{"path", "sails[0].plan.sheeting_angle_deg"}, {"range", {{"from", 10}, {"to", 11}, {"step", 0.5}}}}}}};
+              {{"path", "sails[0].plan.sheeting_angle_deg"},
+               {"range", {{"from", 10}, {"to", 11}, {"step", 0.5}}}}}}};
   d.merge_patch(extra);
   return d;
 }
@@ -67,13 +68,15 @@ TEST(SweepFile, RangeValuesAreComputedFromTheirIndexNotAccumulated) {
   // at k = 10 (0.1 * 10 rounds to 1), and the end point counts when it is a whole number
   // of steps away.
   const SweepSpec s = sweep_from_json(
-      doc({{"axes", {{{"path", "wind.apparent_angle_deg"}, {"range", {{"from", 0}, {"to", 1}, {"step", 0.1}}}}}}}),
+      doc({{"axes",
+            {{{"path", "wind.apparent_angle_deg"}, {"range", {{"from", 0}, {"to", 1}, {"step", 0.1}}}}}}}),
       TELLTALE_SOURCE_DIR);
   ASSERT_EQ(s.case_count(), 11u);
   EXPECT_EQ(s.case_values(10)[0], 1.0);
   EXPECT_EQ(s.case_values(3)[0], 3 * 0.1);
   const SweepSpec c = sweep_from_json(
-      doc({{"axes", {{{"path", "wind.apparent_angle_deg"}, {"range", {{"from", 20}, {"to", 30}, {"count", 5}}}}}}}),
+      doc({{"axes",
+            {{{"path", "wind.apparent_angle_deg"}, {"range", {{"from", 20}, {"to", 30}, {"count", 5}}}}}}}),
       TELLTALE_SOURCE_DIR);
   ASSERT_EQ(c.case_count(), 5u);
   EXPECT_EQ(c.case_values(1)[0], 22.5);
@@ -81,12 +84,11 @@ TEST(SweepFile, RangeValuesAreComputedFromTheirIndexNotAccumulated) {
 }
 
 TEST(SweepFile, ListCombinationsAndIntegerFields) {
-  const SweepSpec s = sweep_from_json(doc({{"combine", "list"},
-                                           {"axes",
-                                            {{{"path", "wind.apparent_angle_deg"}},
-                                             {{"path", "coupling.max_steps"}}}},
-                                           {"cases", {{20, 5}, {35, 7}}}}),
-                                      TELLTALE_SOURCE_DIR);
+  const SweepSpec s = sweep_from_json(
+      doc({{"combine", "list"},
+           {"axes", {{{"path", "wind.apparent_angle_deg"}}, {{"path", "coupling.max_steps"}}}},
+           {"cases", {{20, 5}, {35, 7}}}}),
+      TELLTALE_SOURCE_DIR);
   ASSERT_EQ(s.case_count(), 2u);
   EXPECT_EQ(s.case_values(1), (std::vector<double>{35, 7}));
   const json p = json::parse(s.case_project(1).dump());
@@ -98,11 +100,11 @@ TEST(SweepFile, UnknownKeysAndMalformedFieldsAreRefusedWithTheirPath) {
   EXPECT_NE(refusal(doc({{"colour", "red"}})).find("colour"), std::string::npos);
   EXPECT_NE(refusal(doc({{"format", "telltale-project"}})).find("format"), std::string::npos);
   EXPECT_NE(refusal(doc({{"version", 2}})).find("version = 2"), std::string::npos);
-  const std::string both =
-      refusal(doc({{"axes", {{{"path", "wind.apparent_angle_deg"}, {"values", {1}}, {"range", {{"from", 0}}}}}}}));
+  const std::string both = refusal(
+      doc({{"axes", {{{"path", "wind.apparent_angle_deg"}, {"values", {1}}, {"range", {{"from", 0}}}}}}}));
   EXPECT_NE(both.find("axes[0]: give exactly one of \"values\" and \"range\""), std::string::npos) << both;
-  const std::string step = refusal(
-      doc({{"axes", {{{"path", "wind.apparent_angle_deg"}, {"range", {{"from", 0}, {"to", 1}, {"step", 0}}}}}}}));
+  const std::string step = refusal(doc(
+      {{"axes", {{{"path", "wind.apparent_angle_deg"}, {"range", {{"from", 0}, {"to", 1}, {"step", 0}}}}}}}));
   EXPECT_NE(step.find("axes[0].range.step = 0"), std::string::npos) << step;
   EXPECT_NE(refusal(doc({{"slurm", {{"time_limit", "1h"}}}})).find("slurm.time_limit"), std::string::npos);
   EXPECT_NE(refusal(doc({{"slurm", {{"cases_per_task", 0}}}})).find("slurm.cases_per_task = 0"),
@@ -116,9 +118,11 @@ TEST(SweepFile, AnAxisMustNameANumericFieldOfTheProject) {
   EXPECT_NE(none.find("axes[0].path = \"wind.apparent_angel_deg\": no such field in the project"),
             std::string::npos)
       << none;
-  const std::string text = refusal(doc({{"axes", {{{"path", "sails[0].plan.camber_family"}, {"values", {1}}}}}}));
+  const std::string text =
+      refusal(doc({{"axes", {{{"path", "sails[0].plan.camber_family"}, {"values", {1}}}}}}));
   EXPECT_NE(text.find("not a numeric field (it holds string)"), std::string::npos) << text;
-  const std::string sail = refusal(doc({{"axes", {{{"path", "sails[1].plan.foot_chord_m"}, {"values", {1}}}}}}));
+  const std::string sail =
+      refusal(doc({{"axes", {{{"path", "sails[1].plan.foot_chord_m"}, {"values", {1}}}}}}));
   EXPECT_NE(sail.find("no such field"), std::string::npos) << sail;  // Test 2 has one sail
   const std::string bad = refusal(doc({{"axes", {{{"path", "wind..x"}, {"values", {1}}}}}}));
   EXPECT_NE(bad.find("not a JSON path"), std::string::npos) << bad;
@@ -139,7 +143,8 @@ TEST(SweepFile, ARangeThatMakesAnInvalidProjectIsRefusedUpFrontWithTheLimit) {
   EXPECT_NE(i.find("coupling.max_steps: expected an integer"), std::string::npos) << i;
   // A cross-field rule of the discipline validator, not only a field's own range: the luff
   // curve (field range -5 .. 5 m) must stay within 10% of the 10 m luff.
-  const std::string x = refusal(doc({{"axes", {{{"path", "sails[0].plan.luff_curve_m"}, {"values", {0.5, 4}}}}}}));
+  const std::string x =
+      refusal(doc({{"axes", {{{"path", "sails[0].plan.luff_curve_m"}, {"values", {0.5, 4}}}}}}));
   EXPECT_NE(x.find("case 1 (sails[0].plan.luff_curve_m = 4): "), std::string::npos) << x;
   EXPECT_EQ(x.find("case 0 "), std::string::npos) << x;
 }
@@ -167,16 +172,17 @@ TEST(SweepFile, ExactNumberReadsBackToTheSameDouble) {
 
 // A finished case folder made by hand: a summary.json, a log, a file not kept.
 void fake_run(const fs::path& dir, double thrust) {
-  io::write_file_atomic(dir / "summary.json",
-                        json{{"steps", 12}, {"message", "step limit"}, {"final", {{"thrust_N", thrust}}}}.dump());
+  io::write_file_atomic(
+      dir / "summary.json",
+      json{{"steps", 12}, {"message", "step limit"}, {"final", {{"thrust_N", thrust}}}}.dump());
   io::write_file_atomic(dir / "log.txt", "telltale-cli: warning: x\ntelltale-cli: the lattice diverged\n");
   io::write_file_atomic(dir / "flying_shape.obj", "o sail\n");
 }
 
 TEST(SweepCases, AMarkerCompletesACaseOnlyForItsOwnInputs) {
   const fs::path out = scratch_dir("out");
-  const SweepSpec s = sweep_from_json(doc({{"outputs", {{"figures", {"final.thrust_N", "steps", "final.nope"}}}}}),
-                                      TELLTALE_SOURCE_DIR);
+  const SweepSpec s = sweep_from_json(
+      doc({{"outputs", {{"figures", {"final.thrust_N", "steps", "final.nope"}}}}}), TELLTALE_SOURCE_DIR);
   EXPECT_FALSE(read_complete(s, out, 4));
   const fs::path dir = prepare_case(s, out, 4);
   EXPECT_EQ(dir, out / "cases" / "case-00004");
@@ -196,7 +202,8 @@ TEST(SweepCases, AMarkerCompletesACaseOnlyForItsOwnInputs) {
   EXPECT_EQ(back->inputs, s.case_values(4));
   // The same folder under a sweep whose case 4 has other values is not complete.
   const SweepSpec other = sweep_from_json(
-      doc({{"axes", {{{"path", "wind.apparent_angle_deg"}, {"values", {21, 22, 23, 24, 26}}}}}}), TELLTALE_SOURCE_DIR);
+      doc({{"axes", {{{"path", "wind.apparent_angle_deg"}, {"values", {21, 22, 23, 24, 26}}}}}}),
+      TELLTALE_SOURCE_DIR);
   EXPECT_FALSE(read_complete(other, out, 4));
   // A corrupt marker (a torn write cannot happen: it is renamed in; a hand edit can).
   io::write_file_atomic(dir / kMarkerName, "{\"format\": ");
@@ -235,8 +242,7 @@ TEST(SweepCases, FailuresKeepTheirReasonAndInterruptionsStayIncomplete) {
   const std::string head =
       "case,status,wind.apparent_angle_deg,sails[0].plan.sheeting_angle_deg,steps,final.thrust_N,reason\n";
   EXPECT_EQ(csv.substr(0, head.size()), head);
-  EXPECT_NE(csv.find("\n0,failed,20,10,12,1,telltale-cli: the lattice diverged\n"), std::string::npos)
-      << csv;
+  EXPECT_NE(csv.find("\n0,failed,20,10,12,1,telltale-cli: the lattice diverged\n"), std::string::npos) << csv;
   EXPECT_NE(csv.find("\n3,incomplete,25,10,"), std::string::npos) << csv;
   const json j = json::parse(io::read_file(out / "sweep.json"));
   EXPECT_EQ(j["counts"]["failed"].get<int>(), 2);
@@ -274,10 +280,12 @@ TEST(SweepSlurm, ScriptsCarryTheLimitsAndOnlyTheIncompleteChunks) {
   const std::string a = io::read_file(p.array_script);
   for (const std::string& line : std::vector<std::string>{
            "#SBATCH --array=0,2%2\n", "#SBATCH --time=00:20:00\n", "#SBATCH --mem=1500M\n",
-        "#SBATCH --partition=short\n", "#SBATCH --cpus-per-task=1\n",
-        "#SBATCH --output=" + (fs::absolute(out) / "slurm/logs/task-%A_%a.out").lexically_normal().string() + "\n",
-        "#SBATCH --error=" + (fs::absolute(out) / "slurm/logs/task-%A_%a.err").lexically_normal().string() + "\n",
-        std::string("exec '/shared/bin/telltale-cli' sweep '") + fs::absolute(sweep_file).string() + "'"})
+           "#SBATCH --partition=short\n", "#SBATCH --cpus-per-task=1\n",
+           "#SBATCH --output=" +
+               (fs::absolute(out) / "slurm/logs/task-%A_%a.out").lexically_normal().string() + "\n",
+           "#SBATCH --error=" +
+               (fs::absolute(out) / "slurm/logs/task-%A_%a.err").lexically_normal().string() + "\n",
+           std::string("exec '/shared/bin/telltale-cli' sweep '") + fs::absolute(sweep_file).string() + "'"})
     EXPECT_NE(a.find(line), std::string::npos) << line << "\nin\n" << a;
   EXPECT_NE(a.find("--chunk \"$SLURM_ARRAY_TASK_ID\""), std::string::npos);
   EXPECT_NE(io::read_file(p.gather_script).find("--gather-only"), std::string::npos);
@@ -297,7 +305,8 @@ TEST(SweepTable, ReadsBackAndGroupsAFigureAgainstAnAxis) {
   }
   write_table(s, out, gather(s, out));
   const TableData t = read_table(out / "sweep.json");
-  EXPECT_EQ(t.axes, (std::vector<std::string>{"wind.apparent_angle_deg", "sails[0].plan.sheeting_angle_deg"}));
+  EXPECT_EQ(t.axes,
+            (std::vector<std::string>{"wind.apparent_angle_deg", "sails[0].plan.sheeting_angle_deg"}));
   ASSERT_EQ(t.rows.size(), 9u);
   EXPECT_EQ(t.rows[4].status, "failed");
   EXPECT_FALSE(t.rows[4].figures[0]);

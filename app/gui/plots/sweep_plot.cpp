@@ -142,11 +142,12 @@ void SweepPlot::redraw() {
   y->setRange(lo, hi);
   size_t without = 0;
   for (const auto& r : table_.rows) without += r.figures[static_cast<size_t>(figure)] ? 0 : 1;
-  note_->setText(tr("%1 of %2 cases plotted; %3 without this figure (failed or incomplete: see their reason in "
-                    "sweep.csv).")
-                     .arg(points)
-                     .arg(table_.rows.size())
-                     .arg(without));
+  note_->setText(
+      tr("%1 of %2 cases plotted; %3 without this figure (failed or incomplete: see their reason in "
+         "sweep.csv).")
+          .arg(points)
+          .arg(table_.rows.size())
+          .arg(without));
 }
 
 io::CsvTable SweepPlot::csv_table() const {
