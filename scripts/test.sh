@@ -4,8 +4,8 @@
 # (clang-format, root .clang-format), 3) builds build/release, lints the files changed since
 # the last landing (scripts/tidy.sh, root .clang-tidy) and runs every test (GUI and
 # rendering tests under Xvfb), 4) builds the solver with ASan + UBSan and runs the solver
-# tests again under the sanitizers, 5) with TELLTALE_TSAN=1, builds the run-control and
-# mailbox tests with ThreadSanitizer and runs them under Xvfb.
+# tests again under the sanitizers, 5) builds the run-control and mailbox tests with
+# ThreadSanitizer and runs them under Xvfb (TELLTALE_TSAN=0 skips this).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 xvfb=(xvfb-run -a -s "-screen 0 1600x1200x24 -noreset")
@@ -29,15 +29,14 @@ ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions="$PWD/scripts/lsan.supp" U
   ctest --test-dir build/asan -L solver -LE heavy --output-on-failure -j 2
 t7=$(date +%s)
 t8=$t7
-# The TSan pass runs with TELLTALE_TSAN=1 until it has passed once on this tree (it has not
-# been run to the end yet: Qt's own locks are invisible to TSan, see scripts/build.sh).
-if [ "${TELLTALE_TSAN:-0}" = 1 ]; then
+# The TSan pass: TELLTALE_TSAN=0 skips it (for a quick local run; CI runs it).
+if [ "${TELLTALE_TSAN:-1}" = 1 ]; then
   bash scripts/build.sh tsan
   t8=$(date +%s)
   # OMP_NUM_THREADS=1: libgomp is not instrumented, so TSan cannot see its barriers and would
   # report every parallel loop; the threads under test are the run worker, the export thread
-  # and the GUI.
-  OMP_NUM_THREADS=1 TSAN_OPTIONS="second_deadlock_stack=1" \
+  # and the GUI. scripts/tsan.supp: the uninstrumented Qt, Mesa and GLib (why, in the file).
+  OMP_NUM_THREADS=1 TSAN_OPTIONS="second_deadlock_stack=1 suppressions=$PWD/scripts/tsan.supp" \
     "${xvfb[@]}" ctest --test-dir build/tsan -R '^(LatestMailbox|RunControl)\.' --no-tests=error --output-on-failure -j 2
 fi
 t9=$(date +%s)

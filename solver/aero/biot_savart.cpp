@@ -87,7 +87,14 @@ __attribute__((always_inline)) inline void normal_row_impl(const SegmentSet& s, 
 }
 
 // Runtime ISA dispatch (GCC ifunc): AVX-512 / AVX2 where the CPU has them, SSE2 otherwise.
+// Not under ThreadSanitizer: the ifunc resolver runs while the dynamic loader relocates, before
+// TSan's runtime is up, and its instrumented code crashes there (the TSan build of
+// scripts/build.sh segfaulted at start-up); the portable version is as correct.
+#if defined(__SANITIZE_THREAD__)
+#define TELLTALE_CLONES
+#else
 #define TELLTALE_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
 TELLTALE_CLONES Vec3 sum_at_v1(const SegmentSet& s, const Vec3& p) {
   return sum_at_impl<CoreModel::kVatistas1>(s, p);
 }

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/gui/run/run_controller.h"
 
+#include <pthread.h>
 #include <QMetaObject>
-#include <QThread>
 
 #include "viz/overlays_from_snapshot.h"
 #include "viz/snapshot_scene.h"
@@ -51,10 +51,7 @@ bool RunController::start(const coupling::Case& c, QString* error) {
 }
 
 void RunController::launch(std::shared_ptr<coupling::Runner> runner, std::optional<TrimRequest> first) {
-  if (thread_ != nullptr) {
-    thread_->wait();
-    delete thread_;
-  }
+  thread_.reset();  // joins the previous worker
   {
     std::lock_guard<std::mutex> lock(control_mutex_);
     accepting_ = true;
@@ -63,9 +60,18 @@ void RunController::launch(std::shared_ptr<coupling::Runner> runner, std::option
     request_.reset();
   }
   const int generation = ++generation_;
-  thread_ = QThread::create([this, runner, first, generation] { work(runner, first, generation); });
-  thread_->setObjectName(QStringLiteral("telltale-run"));
-  thread_->start();
+  thread_ = std::make_unique<Worker>([this, runner, first, generation] { work(runner, first, generation); });
+}
+
+RunController::Worker::Worker(std::function<void()> body)
+    : thread_([this, body = std::move(body)] {
+        pthread_setname_np(pthread_self(), "telltale-run");
+        body();
+        running_ = false;
+      }) {}
+
+void RunController::Worker::wait() {
+  if (thread_.joinable() && thread_.get_id() != std::this_thread::get_id()) thread_.join();
 }
 
 void RunController::cancel() {
@@ -138,7 +144,20 @@ bool RunController::apply_trim(const std::vector<coupling::SailTrim>& trims,
 }
 
 void RunController::post(std::function<void()> gui_call) {
-  QMetaObject::invokeMethod(this, std::move(gui_call), Qt::QueuedConnection);
+  {
+    const std::lock_guard<std::mutex> lock(posted_mutex_);
+    posted_.push_back(std::move(gui_call));
+  }
+  QMetaObject::invokeMethod(this, "run_posted", Qt::QueuedConnection);
+}
+
+void RunController::run_posted() {
+  std::deque<std::function<void()>> calls;
+  {
+    const std::lock_guard<std::mutex> lock(posted_mutex_);
+    calls.swap(posted_);
+  }
+  for (auto& call : calls) call();  // an earlier wake-up may have run them all: then none
 }
 
 void RunController::work(std::shared_ptr<coupling::Runner> runner, std::optional<TrimRequest> request,
@@ -206,7 +225,7 @@ CallbackResult RunController::on_step(const coupling::Runner& runner) {
     history_.push_back(frame);
   }
   // One queued notification at most; the GUI takes whatever is newest when it runs.
-  if (mailbox_.post(frame)) QMetaObject::invokeMethod(this, &RunController::deliver, Qt::QueuedConnection);
+  if (mailbox_.post(frame)) QMetaObject::invokeMethod(this, "deliver", Qt::QueuedConnection);
 
   std::unique_lock<std::mutex> lock(control_mutex_);
   auto released = [this] { return !pause_ || request_.has_value() || cancel_.cancel_requested(); };

@@ -8,14 +8,23 @@
 // posted to the worker, which ends Runner::run() at the end of the step (on_step answers
 // kAbort), calls Runner::apply_trim and runs on; after a run ended, the kept runner gets a
 // new worker. Only the worker thread ever touches the Runner (it is not thread-safe).
+//
+// Every hand-off between the threads goes through C++ synchronisation that ThreadSanitizer
+// sees (docs/qt6-vtk.md): the worker is a std::thread, and the calls it posts to the GUI
+// thread wait in a mutex-guarded queue; Qt's queued event only wakes the GUI thread, by
+// method name, and carries nothing. Qt's own locks (futexes inside Debian's uninstrumented
+// libQt6Core) would hide the order from TSan, and every such hand-off would read as a race.
 #pragma once
 #include <QObject>
 #include <QString>
 #include <atomic>
 #include <condition_variable>
+#include <deque>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <thread>
 #include <vector>
 
 #include "core/cancel.h"
@@ -23,8 +32,6 @@
 #include "viz/latest_mailbox.h"
 #include "viz/overlay_content.h"
 #include "viz/scene_content.h"
-
-class QThread;
 
 namespace telltale::app {
 
@@ -99,14 +106,33 @@ class RunController : public QObject {
     geometry::RigAttitude attitude;
     wind::WindSpec wind;
   };
-  void deliver();
+  /// The worker thread of one launch: joined by wait(), running until work() returns.
+  class Worker {
+   public:
+    explicit Worker(std::function<void()> body);
+    ~Worker() { wait(); }
+    Worker(const Worker&) = delete;
+    Worker& operator=(const Worker&) = delete;
+    void wait();
+    bool isRunning() const { return running_.load(); }
+
+   private:
+    std::atomic<bool> running_{true};
+    std::thread thread_;
+  };
+
+  Q_INVOKABLE void deliver();
+  /// GUI thread: runs the calls post() queued, in order.
+  Q_INVOKABLE void run_posted();
   void launch(std::shared_ptr<coupling::Runner> runner, std::optional<TrimRequest> first);
   void work(std::shared_ptr<coupling::Runner> runner, std::optional<TrimRequest> request, int generation);
   bool apply_on_worker(coupling::Runner& runner, const TrimRequest& request, QString* error);
   CallbackResult on_step(const coupling::Runner& runner);
   void post(std::function<void()> gui_call);
 
-  QThread* thread_ = nullptr;
+  std::unique_ptr<Worker> thread_;
+  std::mutex posted_mutex_;
+  std::deque<std::function<void()>> posted_;  ///< guarded by posted_mutex_
   CancellationToken cancel_;
   viz::LatestMailbox<std::shared_ptr<const RunFrame>> mailbox_;
   mutable std::mutex history_mutex_;
