@@ -11,6 +11,7 @@ add_library(telltale_gui STATIC
   default_scene.h default_scene.cpp
   first_frame_capture.h first_frame_capture.cpp
   main_window_run.cpp
+  main_window_project.cpp
   main_window_view.cpp
   main_window_run_control.cpp
   main_window_export.cpp

@@ -3,6 +3,7 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QIcon>
+#include <QTimer>
 
 #include "app/gui/first_frame_capture.h"
 #include "app/gui/main_window.h"
@@ -32,7 +33,12 @@ int main(int argc, char** argv) {
   cli.process(app);
 
   telltale::app::MainWindow window;
-  if (!cli.positionalArguments().isEmpty()) window.open_project(cli.positionalArguments().front());
+  // A file that cannot be read: a dialog and stderr, never the built-in project in its place
+  // unannounced (its autosave copy, when newer, is offered first: gui::Document::open).
+  if (!cli.positionalArguments().isEmpty())
+    window.open_from_command_line(cli.positionalArguments().front());
+  else  // the untitled project's autosave left by a crash, asked over the shown window
+    QTimer::singleShot(0, &window, [&window] { window.offer_startup_recovery(); });
   // Connect before show(): the first paint can happen inside show() (docs/qt6-vtk.md).
   std::unique_ptr<telltale::app::FirstFrameCapture> capture;
   if (cli.isSet(screenshot) || cli.isSet(quit_after)) {

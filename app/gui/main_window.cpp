@@ -7,6 +7,7 @@
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -35,10 +36,19 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   run_ = new RunController(this);
   build_run_dock();
   build_menus();
+  stale_banner_ = new QLabel(view_);  // a child of the GL view: drawn over the picture
+  stale_banner_->setObjectName(QStringLiteral("banner.stale"));
+  stale_banner_->setStyleSheet(
+      QStringLiteral("QLabel { background: rgba(255, 214, 102, 230); color: black; padding: 4px 8px; "
+                     "border-radius: 3px; }"));
+  stale_banner_->move(8, 8);
+  stale_banner_->hide();
   show_document_mould(true);
-  // Edits, undo and redo redraw the mould (a run's frames take over while it goes on).
+  // Edits, undo and redo redraw the mould; a run's result, while one is shown, stays with
+  // a "stale" banner when the project no longer is the one it was computed for.
   connect(doc_, &gui::Document::project_changed, this, [this] {
-    if (!run_->running()) show_document_mould(false);
+    if (!showing_run_ && !run_->running()) show_document_mould(false);
+    update_stale_banner();
   });
   connect(doc_, &gui::Document::file_path_changed, this,
           [this] { setWindowTitle(doc_->display_name() + " - Telltale"); });
@@ -79,12 +89,7 @@ void MainWindow::build_menus() {
   // install_panels appended Edit; File goes before it: File, Edit, View, Run, Help.
   auto* file = new QMenu(tr("&File"), this);
   menuBar()->insertMenu(panels_.edit_menu->menuAction(), file);
-  file->addAction(tr("&Open…"), QKeySequence::Open, this, &MainWindow::on_open);
-  QAction* save = file->addAction(tr("&Save"), QKeySequence::Save, this, &MainWindow::on_save);
-  save->setObjectName(QStringLiteral("action.save"));
-  build_export_menu(file);  // flying shape, screenshot, ParaView series (main_window_export.cpp)
-  file->addSeparator();
-  file->addAction(tr("&Quit"), QKeySequence::Quit, qApp, &QApplication::closeAllWindows);
+  build_file_menu(file);  // New, Open, Open recent, Save, Save as, Export, Quit (main_window_project.cpp)
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   int key = Qt::Key_1;
@@ -117,71 +122,6 @@ void MainWindow::apply_view(viz::ViewPreset preset) {
   scene_->apply_view(preset);
   view_->request_render();
   statusBar()->showMessage(tr("View: %1").arg(QString::fromUtf8(viz::preset_name(preset).data())), 3000);
-}
-
-bool MainWindow::open_project(const QString& path, QString* error) {
-  QString reason;
-  if (run_->running()) {
-    reason = tr("Cancel the run before opening another project.");
-  } else if (doc_->open(path, &reason)) {  // false leaves the document untouched
-    show_document_mould(true);
-    statusBar()->showMessage(tr("Opened %1").arg(path));
-    return true;
-  }
-  statusBar()->showMessage(reason);
-  if (error != nullptr) *error = reason;
-  return false;
-}
-
-void MainWindow::on_save() {
-  QString error;
-  bool ok = false;
-  if (doc_->file_path().isEmpty()) {
-    const QString path = QFileDialog::getSaveFileName(
-        this, tr("Save project"), QStringLiteral("project.json"), tr("Telltale projects (*.json)"));
-    if (path.isEmpty()) return;
-    ok = doc_->save_as(path, &error);
-  } else {
-    ok = doc_->save(&error);
-  }
-  if (!ok)
-    QMessageBox::warning(this, tr("Save project"), error);
-  else
-    statusBar()->showMessage(tr("Saved %1").arg(doc_->file_path()), 3000);
-}
-
-void MainWindow::on_open() {
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open project"), QString(),
-                                                    tr("Telltale projects (*.json);;All files (*)"));
-  if (path.isEmpty()) return;
-  QString error;
-  if (!open_project(path, &error)) QMessageBox::warning(this, tr("Open project"), error);
-}
-
-void MainWindow::closeEvent(QCloseEvent* event) {
-  if (doc_->is_dirty()) {
-    QMessageBox box(QMessageBox::Warning, tr("Unsaved changes"),
-                    tr("%1 has unsaved changes.")
-                        .arg(doc_->file_path().isEmpty() ? tr("The project") : doc_->file_path()),
-                    QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
-    box.setObjectName(QStringLiteral("dialog.unsaved"));
-    box.setInformativeText(tr("Save them before closing?"));
-    box.setDefaultButton(QMessageBox::Save);
-    const int answer = box.exec();
-    if (answer == QMessageBox::Cancel) {
-      event->ignore();
-      return;
-    }
-    if (answer == QMessageBox::Save) {
-      on_save();
-      if (doc_->is_dirty()) {  // the save failed or was cancelled: keep the window
-        event->ignore();
-        return;
-      }
-    }
-  }
-  if (run_->running()) run_->cancel();  // the controller's destructor waits for the worker
-  event->accept();
 }
 
 void MainWindow::on_about() {

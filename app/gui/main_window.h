@@ -10,12 +10,15 @@
 #include <vector>
 
 #include "app/gui/editors/panels.h"
+#include "coupling/runner.h"
+#include "io/project.h"
 #include "viz/colour_range.h"
 #include "viz/scene_content.h"
 #include "viz/view_presets.h"
 
 class QAction;
 class QActionGroup;
+class QLabel;
 class QMenu;
 class QTimer;
 
@@ -28,10 +31,6 @@ class Overlays;
 
 namespace telltale::gui {
 class Document;
-}
-
-namespace telltale::coupling {
-struct Snapshot;
 }
 
 namespace telltale::app {
@@ -55,9 +54,20 @@ class MainWindow : public QMainWindow {
   RunController* run_controller() const { return run_; }
   RunPanel* run_panel() const { return run_panel_; }
 
-  /// Opens a project file. Returns false (and leaves the current document as it is)
-  /// with the reason in the status bar and in `error` when it cannot.
+  /// Opens a project file (main_window_project.cpp) without asking: a run going on is
+  /// ended and the old run's frames, slider and plots are cleared. Returns false (and
+  /// leaves the current document and run as they are) with "Could not open <file>: <the
+  /// loader's reason>" in the status bar and in `error` when it cannot.
   bool open_project(const QString& path, QString* error = nullptr);
+  /// The project named on the command line: on failure a dialog ("dialog.open_error") and
+  /// the same message on stderr; the window title says the file was not opened.
+  bool open_from_command_line(const QString& path);
+  /// At start-up without a file: offers the untitled project's autosave left by a crash.
+  void offer_startup_recovery();
+  /// File > New: asks about unsaved edits and a run going on, then the default project.
+  void new_project();
+  /// The banner over the 3-D view that says the shown result is not the edited project's.
+  bool result_is_stale() const;
   /// Shows new content in the 3-D view (keeps the camera unless `reset_view`).
   void show_content(const viz::SceneContent& content, bool reset_view);
 
@@ -94,6 +104,17 @@ class MainWindow : public QMainWindow {
 
  private:
   void build_menus();
+  void build_file_menu(QMenu* file);  ///< main_window_project.cpp
+  void fill_recent_menu();
+  /// Unsaved edits: Save / Discard / Cancel; true to go on with `action` ("close", ...).
+  bool ask_to_save_changes(const QString& action);
+  /// A run going on (ends it? OK / Cancel), then ask_to_save_changes.
+  bool ask_to_leave_project(const QString& action);
+  void end_and_clear_run();
+  void show_open_error(const QString& path, const QString& error);
+  void update_stale_banner();  ///< main_window_run.cpp
+  /// Esc in the 3-D view or the run dock: asks, then cancels (main_window_run_control.cpp).
+  void ask_and_cancel_run();
   void build_view_menu_overlays(QMenu* view);  ///< main_window_view.cpp
   void build_field_menu(QMenu* view);          ///< main_window_colour.cpp: View > Colour sails by
   viz::SailField sail_field() const;           ///< the field chosen there (ΔCp by default)
@@ -102,10 +123,13 @@ class MainWindow : public QMainWindow {
   void connect_run_control();
   void build_export_menu(QMenu* file);
   std::vector<std::shared_ptr<const RunFrame>> kept_frames() const;  ///< main_window_export.cpp
+  /// "step 42, converged", "step 12, not converged (the run is going on)", ... for exports.
+  QString frame_note(const RunFrame& frame) const;
   /// Run / Pause-Continue / Cancel / Apply trim & continue, in step with the run strip.
   void build_run_menu(QMenu* run);
   void on_open();
   void on_save();
+  void on_save_as();
   void on_about();
   void show_document_mould(bool reset_view);
   void on_frame_ready(const std::shared_ptr<const RunFrame>& frame);
@@ -127,6 +151,10 @@ class MainWindow : public QMainWindow {
   QAction* wakes_action_ = nullptr;           ///< View > Wake sheets (main_window_view.cpp)
   viz::RunColourRange colour_range_;          ///< clipped (default), growing over a run, or fixed
   bool showing_run_ = false;
+  QMenu* recent_menu_ = nullptr;    ///< File > Open recent (main_window_project.cpp)
+  QLabel* stale_banner_ = nullptr;  ///< over the 3-D view: the shown result is not the edited project's
+  std::optional<io::Project> run_project_;  ///< the project the shown run was started (or trimmed) from
+  std::optional<coupling::Termination> run_termination_;  ///< how the shown run ended (none: going on)
   QElapsedTimer history_plot_clock_;  ///< the force-history chart redraws at most every 0.5 s
   // Pacing (the GUI stays responsive during a run): at most one 3-D draw every 0.2 s and one Cp/stripe redraw
   // every 0.4 s.

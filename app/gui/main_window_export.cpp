@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "app/gui/document/document.h"
 #include "app/gui/main_window.h"
 #include "app/gui/run/run_controller.h"
 #include "app/gui/run/run_panel.h"
@@ -101,8 +102,21 @@ bool MainWindow::export_flying_shape(const QString& path, QString* error) {
     return fail(QString::fromStdString(e.what()));
   }
   statusBar()->showMessage(
-      tr("Flying shape of step %1 exported to %2").arg(frame->snapshot->record.step).arg(path));
+      tr("Flying shape of %1, %2, exported to %3").arg(doc_->display_name(), frame_note(*frame), path));
   return true;
+}
+
+QString MainWindow::frame_note(const RunFrame& frame) const {
+  const int step = frame.snapshot->record.step;
+  const bool last = frame.index == run_->frame_count() - 1;
+  if (!run_termination_) return tr("step %1, not converged (the run is going on)").arg(step);
+  if (last && *run_termination_ == coupling::Termination::kConverged)
+    return tr("step %1, converged").arg(step);
+  if (last)
+    return tr("step %1, not converged (the run ended: %2)")
+        .arg(step)
+        .arg(QString::fromStdString(coupling::to_string(*run_termination_)));
+  return tr("step %1 of %2, not the final step").arg(step).arg(run_->frame_count());
 }
 
 std::vector<std::shared_ptr<const RunFrame>> MainWindow::kept_frames() const {

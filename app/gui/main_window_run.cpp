@@ -3,16 +3,21 @@
 #include <QAction>
 #include <QDockWidget>
 #include <QElapsedTimer>
+#include <QLabel>
 #include <QMessageBox>
+#include <QShortcut>
 #include <QStatusBar>
 #include <QTimer>
 #include <algorithm>
 #include <cstdio>
+#include <initializer_list>
 #include <utility>
 
 #include "app/gui/document/document.h"
+#include "app/gui/document/edit_command.h"
 #include "app/gui/main_window.h"
 #include "app/gui/plots/plots_panel.h"
+#include "app/gui/plots/results_panel.h"
 #include "app/gui/run/run_controller.h"
 #include "app/gui/run/run_panel.h"
 #include "viz/scene.h"
@@ -45,6 +50,14 @@ void MainWindow::build_run_dock() {
   dock->setObjectName(QStringLiteral("dock.run"));
   dock->setWidget(run_panel_);
   addDockWidget(Qt::BottomDockWidgetArea, dock);
+  // Esc cancels a run only from the 3-D view or the run dock, and asks first: an Esc in a
+  // field of the editors (leaving a spin box) must never end a run.
+  for (QWidget* w : std::initializer_list<QWidget*>{view_, dock}) {
+    auto* esc = new QShortcut(QKeySequence(Qt::Key_Escape), w);
+    esc->setContext(Qt::WidgetWithChildrenShortcut);
+    esc->setObjectName(QStringLiteral("shortcut.cancel_run"));
+    connect(esc, &QShortcut::activated, this, &MainWindow::ask_and_cancel_run);
+  }
   connect(run_panel_, &RunPanel::run_requested, this, &MainWindow::start_run);
   connect(run_panel_, &RunPanel::cancel_requested, this, &MainWindow::cancel_run);
   connect(run_panel_, &RunPanel::frame_selected, this, &MainWindow::show_frame);
@@ -57,6 +70,9 @@ void MainWindow::build_run_dock() {
     if (unplotted_ && panels_.plots != nullptr)
       panels_.plots->set_snapshot(std::exchange(unplotted_, nullptr));
     run_panel_->set_running(false, run_->max_steps());
+    run_termination_ = t;
+    if (shown_frame_ && panels_.plots != nullptr)
+      panels_.plots->results()->set_status(frame_note(*shown_frame_));
     const QString text =
         tr("Run ended (%1): %2").arg(QString::fromStdString(coupling::to_string(t)), message);
     run_panel_->set_message(text);
@@ -73,6 +89,9 @@ bool MainWindow::start_run() {
     statusBar()->showMessage(tr("Cannot run: %1").arg(error));
     return false;
   }
+  run_project_ = doc_->project();  // what the result is of (the stale banner compares with it)
+  run_termination_.reset();
+  update_stale_banner();
   colour_range_.reset();
   history_plot_clock_.invalidate();
   draw_timer_->stop();
@@ -86,6 +105,34 @@ bool MainWindow::start_run() {
   run_panel_->set_running(true, run_->max_steps());
   statusBar()->showMessage(tr("Running %1…").arg(doc_->display_name()));
   return true;
+}
+
+bool MainWindow::result_is_stale() const {
+  return showing_run_ && run_project_.has_value() && !gui::same_project(*run_project_, doc_->project());
+}
+
+void MainWindow::update_stale_banner() {
+  if (stale_banner_ == nullptr) return;
+  if (!result_is_stale()) {
+    stale_banner_->hide();
+    return;
+  }
+  stale_banner_->setText(
+      tr("Stale: the project was edited after this result was computed. Run again "
+         "(F5), or Apply trim & continue (F7), to update it."));
+  stale_banner_->adjustSize();
+  stale_banner_->show();
+  stale_banner_->raise();
+}
+
+void MainWindow::ask_and_cancel_run() {
+  if (!run_->running()) return;
+  QMessageBox box(QMessageBox::Question, tr("Cancel the run?"),
+                  tr("Cancel the run of %1 at the end of the current step?").arg(doc_->display_name()),
+                  QMessageBox::Yes | QMessageBox::No, this);
+  box.setObjectName(QStringLiteral("dialog.cancel_run"));
+  box.setDefaultButton(QMessageBox::No);
+  if (box.exec() == QMessageBox::Yes) cancel_run();
 }
 
 void MainWindow::cancel_run() {
@@ -199,11 +246,13 @@ void MainWindow::draw_frame(const RunFrame& frame, bool force_plots) {
   show_content(scene, false);
   show_overlays(frame);
   showing_run_ = true;
+  if (first) update_stale_banner();
   scene_clock_.restart();
   if (first) scene_->apply_view(viz::ViewPreset::kReset);  // the wakes extend the picture
   const double scene_ms = t.nsecsElapsed() * 1e-6;
   if (panels_.plots != nullptr) {
     if (force_plots || due(plot_clock_, kPlotPeriod_ms)) {
+      panels_.plots->results()->set_status(frame_note(frame));
       panels_.plots->set_snapshot(frame.snapshot);
       plot_clock_.restart();
       unplotted_.reset();

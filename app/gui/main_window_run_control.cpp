@@ -80,7 +80,8 @@ void MainWindow::build_run_menu(QMenu* menu) {
   };
   const Item items[] = {{run_panel_->run_button(), QKeySequence(Qt::Key_F5), "action.run"},
                         {run_panel_->pause_button(), QKeySequence(Qt::Key_F6), "action.pause"},
-                        {run_panel_->cancel_button(), QKeySequence(Qt::Key_Escape), "action.cancel"},
+                        // Esc: only from the 3-D view and the run dock, and asked (build_run_dock)
+                        {run_panel_->cancel_button(), QKeySequence(), "action.cancel"},
                         {run_panel_->apply_trim_button(), QKeySequence(Qt::Key_F7), "action.apply_trim"}};
   for (const Item& item : items) {
     QAction* a = menu->addAction(item.button->text(), item.button, &QPushButton::click);
@@ -120,6 +121,13 @@ bool MainWindow::apply_trim_and_continue() {
     return false;
   }
   run_panel_->set_continued(run_->max_steps());
+  run_termination_.reset();
+  if (run_project_) {  // the shown result now follows the edited trims, attitude and wind
+    run_project_->analysis.trims = a.trims;
+    run_project_->analysis.attitude = a.attitude;
+    run_project_->analysis.wind = a.wind;
+  }
+  update_stale_banner();
   statusBar()->showMessage(was_running ? tr("The trim is applied at the end of the step in progress…")
                                        : tr("Continuing the ended run with the new trim…"));
   return true;

@@ -43,3 +43,14 @@ target_include_directories(test_app_quit PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_C
 # The Run menu's actions and the background File > Export (app/gui/run/series_export.*).
 telltale_add_gtest(test_app_menu_export SOURCES run_menu_test.cpp export_test.cpp LIBS telltale::gui Qt6::Test LABELS gui)
 target_include_directories(test_app_menu_export PRIVATE ${PROJECT_SOURCE_DIR})
+
+# New / Open / Recent / Save as, clearing the run, Esc and the stale banner, kill -9 recovery
+# (app/gui/main_window_project.cpp, app/gui/document).
+telltale_add_gtest(test_app_project_life SOURCES project_life_test.cpp LIBS telltale::gui Qt6::Test LABELS gui)
+target_include_directories(test_app_project_life PRIVATE ${PROJECT_SOURCE_DIR})
+
+# The results panel against the CLI's summary.json and history.csv (app/gui/plots/results_*).
+telltale_add_gtest(test_app_results SOURCES results_test.cpp LIBS telltale::gui Qt6::Test LABELS gui)
+target_include_directories(test_app_results PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(test_app_results PRIVATE TELLTALE_CLI_BINARY="$<TARGET_FILE:telltale-cli>")
+add_dependencies(test_app_results telltale-cli)

@@ -49,7 +49,7 @@ TEST(RunMenu, DrivesPauseContinueTrimAndCancelInStepWithTheStrip) {
   ASSERT_TRUE(m.run && m.pause && m.cancel && m.apply_trim);
   EXPECT_EQ(m.run->shortcut(), QKeySequence(Qt::Key_F5));
   EXPECT_EQ(m.pause->shortcut(), QKeySequence(Qt::Key_F6));
-  EXPECT_EQ(m.cancel->shortcut(), QKeySequence(Qt::Key_Escape));
+  EXPECT_TRUE(m.cancel->shortcut().isEmpty());  // Esc only from the view and the run dock (project_life_test)
   EXPECT_EQ(m.apply_trim->shortcut(), QKeySequence(Qt::Key_F7));
   expect_in_step(m, *r.panel, "idle");
   EXPECT_TRUE(m.run->isEnabled());

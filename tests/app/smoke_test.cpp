@@ -40,6 +40,21 @@ TEST(AppSmoke, FirstFrameIsNotBlank) {
   std::cout << "first frame " << img->width << "x" << img->height << ", luminance spread " << spread << "\n";
 }
 
+// A project on the command line that cannot be read: the reason on stderr (and a dialog,
+// tests/app/project_life_test.cpp), not the built-in project shown in its place silently.
+TEST(AppSmoke, AMissingProjectIsReportedOnStderr) {
+  telltale::tests::use_scratch_user_folders();
+  const std::string missing = (telltale::tests::scratch_dir("files") / "no-such-boat.json").string();
+  QProcess app;
+  app.start(QString::fromUtf8(TELLTALE_GUI_BINARY),
+            {QString::fromStdString(missing), QStringLiteral("--quit-after-first-frame")});
+  ASSERT_TRUE(app.waitForStarted());
+  ASSERT_TRUE(app.waitForFinished(-1));
+  const QByteArray err = app.readAllStandardError();
+  EXPECT_TRUE(err.contains(QByteArray("Could not open ") + QByteArray::fromStdString(missing)))
+      << err.toStdString();
+}
+
 TEST(AppSmoke, VersionOption) {
   telltale::tests::use_scratch_user_folders();
   QProcess app;

@@ -36,6 +36,7 @@ void Autosaver::save_now() {
   // Serialise here (GUI thread, the project is not shared), write there.
   auto text = std::make_shared<std::string>(io::project_to_json(doc_->project()).dump(2) + "\n");
   const QString path = doc_->autosave_path();
+  own_.insert(path);
   pool_.start([this, text, path] {
     QString error;
     try {
@@ -63,6 +64,11 @@ bool Autosaver::wait(int timeout_ms) {
 void Autosaver::discard(const QString& path) {
   pool_.waitForDone();  // a write in flight would re-create the file
   QFile::remove(path);
+  own_.remove(path);
+}
+
+void Autosaver::discard_own(const QString& path) {
+  if (own_.contains(path)) discard(path);
 }
 
 }  // namespace telltale::gui

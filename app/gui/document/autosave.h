@@ -5,6 +5,7 @@
 // separate file (Document::autosave_path) and is removed on save and on orderly exit.
 #pragma once
 #include <QObject>
+#include <QSet>
 #include <QString>
 #include <QThreadPool>
 #include <QTimer>
@@ -30,6 +31,12 @@ class Autosaver : public QObject {
   bool wait(int timeout_ms);
   /// Removes the autosave copy at `path` (after a save, at exit, when declined).
   void discard(const QString& path);
+  /// Removes the copy at `path` only if this session wrote it or adopted it (adopt): a copy
+  /// left by a crash that was not offered yet (another file's, the untitled one) stays.
+  void discard_own(const QString& path);
+  /// The copy at `path` is this session's from now on (it was offered: recovered).
+  void adopt(const QString& path) { own_.insert(path); }
+  bool owns(const QString& path) const { return own_.contains(path); }
   /// Marks the current project as needing a copy.
   void mark_changed() { pending_ = true; }
 
@@ -42,6 +49,7 @@ class Autosaver : public QObject {
   QTimer timer_;
   QThreadPool pool_;  // one thread: writes stay in order
   bool pending_ = false;
+  QSet<QString> own_;  ///< copies written (or adopted) by this session
 };
 
 }  // namespace telltale::gui

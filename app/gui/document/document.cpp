@@ -48,7 +48,7 @@ Document::Document(QObject* parent)
 }
 
 Document::~Document() {
-  autosaver_->discard(autosave_path());
+  autosaver_->discard_own(autosave_path());  // a crash copy not offered yet stays for the next start
   // The stack's commands point back here: delete them while *this is whole. Deleting a
   // dirty stack emits cleanChanged; with undo_ already null, a listener asking
   // display_name() would crash (quit with unsaved edits did), so silence it first.
@@ -68,8 +68,63 @@ bool Document::is_dirty() const {
 
 QString Document::autosave_path() const {
   if (!path_.isEmpty()) return path_ + QStringLiteral(".autosave");
+  return untitled_autosave_path();
+}
+
+QString Document::untitled_autosave_path() {
   const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
   return QDir(dir).filePath(QStringLiteral("untitled.json.autosave"));
+}
+
+void Document::adopt_recovered(const io::Project& project, const QString& path, const QString& copy) {
+  autosaver_->discard_own(autosave_path());  // the old document's copy
+  undo_->clear();
+  project_ = project;
+  set_path(path);
+  undo_->resetClean();  // dirty with no undo step: nothing on disk to go back to
+  autosaver_->adopt(copy);
+  autosaver_->mark_changed();
+  emit project_changed();
+  emit dirty_changed(is_dirty());
+}
+
+bool Document::recover_untitled() {
+  const QString copy = untitled_autosave_path();
+  if (!QFileInfo::exists(copy) || autosaver_->owns(copy) || !recovery_prompt_) return false;
+  if (!recovery_prompt_(QString(), copy)) {
+    autosaver_->discard(copy);  // declined
+    return false;
+  }
+  try {
+    const io::Project recovered = io::load_project(copy.toStdString()).project;
+    adopt_recovered(recovered, QString(), copy);
+    emit load_warnings({tr("Recovered the unsaved untitled project from %1").arg(copy)});
+    return true;
+  } catch (const std::exception& e) {
+    emit load_warnings(
+        {tr("The autosave copy %1 could not be read: %2").arg(copy, QString::fromStdString(e.what()))});
+    return false;
+  }
+}
+
+bool Document::recover_unreadable(const QString& path, const QString& load_error) {
+  const QFileInfo file(path);
+  const QFileInfo copy(path + QStringLiteral(".autosave"));
+  // The file cannot be read (missing, damaged since, refused): its autosave copy, whatever
+  // the times, is the only readable version of the work; it is offered.
+  if (!copy.exists()) return false;
+  if (!recovery_prompt_ || !recovery_prompt_(file.absoluteFilePath(), copy.absoluteFilePath())) return false;
+  try {
+    const io::Project recovered = io::load_project(copy.absoluteFilePath().toStdString()).project;
+    adopt_recovered(recovered, file.absoluteFilePath(), copy.absoluteFilePath());
+    add_recent_file(path_);
+    emit load_warnings({tr("%1 could not be read (%2); the autosave copy %3 was recovered instead. Save to "
+                           "replace the file.")
+                            .arg(file.fileName(), load_error, copy.fileName())});
+    return true;
+  } catch (const std::exception&) {
+    return false;  // the file's own error is the one to show
+  }
 }
 
 bool Document::open(const QString& path, QString* error) {
@@ -77,8 +132,10 @@ bool Document::open(const QString& path, QString* error) {
   try {
     loaded = io::load_project(path.toStdString());
   } catch (const std::exception& e) {
+    const QString why = QString::fromStdString(e.what());
+    if (recover_unreadable(path, why)) return true;
     // Nothing is touched: the project, path and history stay as they were.
-    if (error != nullptr) *error = QString::fromStdString(e.what());
+    if (error != nullptr) *error = why;
     return false;
   }
   QStringList warnings;
@@ -86,7 +143,7 @@ bool Document::open(const QString& path, QString* error) {
   io::Project recovered = loaded.project;
   const bool recover = offer_recovery(path, recovered, warnings);
 
-  autosaver_->discard(autosave_path());  // the old document's copy
+  autosaver_->discard_own(autosave_path());  // the old document's copy
   undo_->clear();
   project_ = loaded.project;
   set_path(QFileInfo(path).absoluteFilePath());
@@ -113,6 +170,7 @@ bool Document::offer_recovery(const QString& path, io::Project& project, QString
   }
   try {
     project = io::load_project(copy.absoluteFilePath().toStdString()).project;
+    autosaver_->adopt(copy.absoluteFilePath());
     warnings << tr("Recovered the autosave copy %1").arg(copy.fileName());
     return true;
   } catch (const std::exception& e) {
@@ -137,15 +195,16 @@ bool Document::save_as(const QString& path, QString* error) {
     if (error != nullptr) *error = QString::fromStdString(e.what());
     return false;
   }
-  autosaver_->discard(autosave_path());
+  autosaver_->discard_own(autosave_path());
   set_path(QFileInfo(path).absoluteFilePath());
-  undo_->setClean();  // the history stays: undo past a save is allowed
+  autosaver_->discard_own(autosave_path());  // a copy this session wrote for the new name
+  undo_->setClean();                         // the history stays: undo past a save is allowed
   add_recent_file(path_);
   return true;
 }
 
 void Document::reset(const io::Project& project) {
-  autosaver_->discard(autosave_path());
+  autosaver_->discard_own(autosave_path());
   undo_->clear();
   project_ = project;
   set_path(QString());

@@ -45,12 +45,19 @@ class Document : public QObject {
   bool is_dirty() const;
 
   /// Loads and validates `path`. On failure returns false, `error` holds the io layer's
-  /// message (JSON path or line:column, value, limit) and nothing changes.
+  /// message (JSON path or line:column, value, limit) and nothing changes, unless an
+  /// autosave copy newer than the file (or the file is gone) exists: it is offered, and
+  /// recovered it becomes the document (dirty, under the file's name; load_warnings says so).
   bool open(const QString& path, QString* error = nullptr);
   bool save(QString* error = nullptr);
   bool save_as(const QString& path, QString* error = nullptr);
   /// A new, untitled document (history cleared).
   void reset(const io::Project& project);
+  /// At start-up: the untitled document's autosave left by a crash is offered (the prompt
+  /// gets an empty project path). True when it was recovered (dirty, untitled); declined,
+  /// the copy is removed. A copy not offered is never removed by this session.
+  bool recover_untitled();
+  static QString untitled_autosave_path();
 
   /// Applies `mutate` to a copy, validates the copy (coupling::Case::validate) and pushes
   /// an undo command if it is valid; otherwise refuses: returns false, emits
@@ -63,7 +70,7 @@ class Document : public QObject {
   void end_merge() { ++merge_generation_; }
 
   void set_recovery_prompt(RecoveryPrompt prompt) { recovery_prompt_ = std::move(prompt); }
-  /// `<file>.autosave` beside a saved file; AppDataLocation/untitled.json.autosave otherwise.
+  /// `<file>.autosave` beside a saved file; untitled_autosave_path() otherwise.
   QString autosave_path() const;
   Autosaver& autosaver() const { return *autosaver_; }
 
@@ -83,6 +90,9 @@ class Document : public QObject {
   void set_project_from_command(const io::Project& p);
   void set_path(const QString& path);
   bool offer_recovery(const QString& path, io::Project& project, QStringList& warnings);
+  /// `path` failed to load with `load_error`: offers its newer autosave copy.
+  bool recover_unreadable(const QString& path, const QString& load_error);
+  void adopt_recovered(const io::Project& project, const QString& path, const QString& copy);
 
   io::Project project_;
   QString path_;

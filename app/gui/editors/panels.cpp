@@ -67,11 +67,19 @@ QScrollArea* scrolled(QWidget* content) {
 }
 
 bool ask_recovery(QWidget* parent, const QString& file, const QString& copy) {
-  return QMessageBox::question(
-             parent, QObject::tr("Recover unsaved changes?"),
-             QObject::tr("An autosave copy newer than %1 was found (%2): Telltale probably stopped "
-                         "before the changes were saved. Recover them?")
-                 .arg(file, copy)) == QMessageBox::Yes;
+  const QString text = file.isEmpty()
+                           ? QObject::tr(
+                                 "Unsaved changes to an untitled project were found (%1): Telltale probably "
+                                 "stopped before they were saved. Recover them?")
+                                 .arg(copy)
+                           : QObject::tr(
+                                 "An autosave copy newer than %1 was found (%2): Telltale probably stopped "
+                                 "before the changes were saved. Recover them?")
+                                 .arg(file, copy);
+  QMessageBox box(QMessageBox::Question, QObject::tr("Recover unsaved changes?"), text,
+                  QMessageBox::Yes | QMessageBox::No, parent);
+  box.setObjectName(QStringLiteral("dialog.recover"));
+  return box.exec() == QMessageBox::Yes;
 }
 
 }  // namespace

@@ -6,4 +6,6 @@ target_sources(telltale_gui_panels PRIVATE
   force_history_plot.h force_history_plot.cpp
   cp_plot.h cp_plot.cpp
   stripe_table_view.h stripe_table_view.cpp
+  results_data.h results_data.cpp
+  results_panel.h results_panel.cpp
   plots_panel.h plots_panel.cpp)

@@ -9,6 +9,7 @@
 #include "app/gui/plots/cp_plot.h"
 #include "app/gui/plots/force_history_plot.h"
 #include "app/gui/plots/plot_csv.h"
+#include "app/gui/plots/results_panel.h"
 #include "app/gui/plots/stripe_table_view.h"
 
 namespace telltale::gui {
@@ -23,6 +24,8 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
   tabs_->addTab(history_, tr("Force history"));
   tabs_->addTab(cp_, tr("Cp"));
   tabs_->addTab(stripes_, tr("Stripes"));
+  results_ = new ResultsPanel;
+  tabs_->addTab(results_, tr("Results"));
   auto* export_button = new QPushButton(tr("Export CSV…"));
   tabs_->setCornerWidget(export_button, Qt::TopRightCorner);
   connect(export_button, &QPushButton::clicked, this, &PlotsPanel::on_export);
@@ -39,6 +42,8 @@ CsvSource* PlotsPanel::source(int index) const {
       return cp_;
     case 2:
       return stripes_;
+    case 3:
+      return results_;
     default:
       return nullptr;
   }
@@ -65,10 +70,12 @@ void PlotsPanel::on_export() {
 
 void PlotsPanel::set_history(const std::vector<coupling::StepRecord>& history) {
   history_->set_history(history);
+  results_->set_history(history);
 }
 
 void PlotsPanel::set_snapshot(std::shared_ptr<const coupling::Snapshot> snapshot) {
   cp_->set_snapshot(snapshot);
+  results_->set_snapshot(snapshot);
   stripes_->set_snapshot(std::move(snapshot));
 }
 
@@ -76,6 +83,9 @@ void PlotsPanel::clear() {
   history_->set_history({});
   cp_->clear();
   stripes_->set_snapshot(nullptr);
+  results_->set_history({});
+  results_->set_snapshot(nullptr);
+  results_->set_status({});
 }
 
 }  // namespace telltale::gui

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The docked 2-D views: force history, Cp along the chord, stripe table; each with
+// The docked 2-D views: force history, Cp along the chord, stripe table, results (numbers
+// and convergence); each with
 // "Export CSV…". Fed on the GUI thread by whoever runs the case (the main window).
 #pragma once
 #include <QTabWidget>
@@ -14,6 +15,7 @@ class ForceHistoryPlot;
 class CpPlot;
 class StripeTableView;
 class CsvSource;
+class ResultsPanel;
 
 class PlotsPanel : public QWidget {
   Q_OBJECT
@@ -23,6 +25,7 @@ class PlotsPanel : public QWidget {
   ForceHistoryPlot* force_history() const { return history_; }
   CpPlot* cp() const { return cp_; }
   StripeTableView* stripes() const { return stripes_; }
+  ResultsPanel* results() const { return results_; }  ///< the "Results" tab (results_panel.h)
   QTabWidget* tabs() const { return tabs_; }
   /// The table of the tab shown (or of tab `index`), written to `path`.
   bool export_csv(int index, const QString& path, QString* error = nullptr) const;
@@ -41,6 +44,7 @@ class PlotsPanel : public QWidget {
   ForceHistoryPlot* history_ = nullptr;
   CpPlot* cp_ = nullptr;
   StripeTableView* stripes_ = nullptr;
+  ResultsPanel* results_ = nullptr;
 };
 
 }  // namespace telltale::gui

@@ -104,6 +104,25 @@ void RunController::release_runner() {
   runner_usable_ = false;
 }
 
+void RunController::clear() {
+  cancel();
+  if (thread_ != nullptr) thread_->wait();
+  ++generation_;  // the ended worker's queued finished() is dropped
+  {
+    std::lock_guard<std::mutex> lock(history_mutex_);
+    history_.clear();
+    marks_.clear();
+  }
+  mailbox_.take();
+  runner_.reset();
+  max_steps_ = 0;
+  std::lock_guard<std::mutex> lock(control_mutex_);
+  runner_usable_ = false;
+  accepting_ = false;
+  pause_ = false;
+  request_.reset();
+}
+
 bool RunController::apply_trim(const std::vector<coupling::SailTrim>& trims,
                                const geometry::RigAttitude& attitude, const wind::WindSpec& wind,
                                QString* error) {

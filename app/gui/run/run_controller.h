@@ -73,6 +73,9 @@ class RunController : public QObject {
   bool can_continue() const;
   /// Drops the runner kept after a run (another project was opened). No effect while running.
   void release_runner();
+  /// Ends the run (cancels it and waits for the worker, at most the step in progress) and
+  /// forgets it: no frames, no trim marks, no kept runner; a finished() of it is not emitted.
+  void clear();
   bool running() const;
   /// The step budget of the run (coupling::Runner::max_steps, updated by apply_trim).
   int max_steps() const { return max_steps_.load(); }

@@ -86,6 +86,24 @@ void RunPanel::set_running(bool running, int max_steps) {
   emit controls_changed();
 }
 
+void RunPanel::reset() {
+  set_running(false, 0);
+  apply_trim_->setEnabled(false);
+  {
+    const QSignalBlocker block(slider_);
+    slider_->setRange(0, 0);
+    slider_->setValue(0);
+  }
+  slider_->setEnabled(false);
+  slider_label_->setText(tr("no steps"));
+  progress_->setRange(0, 1);
+  progress_->setValue(0);
+  phase_->clear();
+  marks_->clear();
+  message_->clear();
+  emit controls_changed();
+}
+
 void RunPanel::set_progress(int step, const QString& phase, int frame_count, const QString& forces) {
   progress_->setValue(std::min(step, progress_->maximum()));
   if (!paused_) phase_->setText(phase);

@@ -19,6 +19,8 @@ class RunPanel : public QWidget {
   explicit RunPanel(QWidget* parent = nullptr);
 
   void set_running(bool running, int max_steps);
+  /// No run: another project was opened (buttons idle, no steps on the slider, no messages).
+  void reset();
   /// A new step arrived: progress to `step`, slider range to `frame_count` frames.
   void set_progress(int step, const QString& phase, int frame_count, const QString& forces);
   /// Paused: the pause button reads "Continue" and the phase "paused at step N".
