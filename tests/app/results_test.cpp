@@ -135,7 +135,7 @@ TEST(ResultsPanel, EqualsTheCliSummaryAtTheFinalStepAndHistoryAtASliderStep) {
             {QStringLiteral("run"), project, QStringLiteral("--out"), out, QStringLiteral("--quiet")});
   ASSERT_TRUE(cli.waitForStarted());
   ASSERT_TRUE(cli.waitForFinished(-1));
-  ASSERT_EQ(cli.exitCode(), 0);
+  ASSERT_EQ(cli.exitCode(), 3);  // README: 3 = ran to the step limit without converging (12 steps)
   const nlohmann::json summary = read_json(out + QStringLiteral("/summary.json"));
   const auto history = read_history(out + QStringLiteral("/history.csv"));
 
