@@ -120,6 +120,8 @@ void MainWindow::update_stale_banner() {
   stale_banner_->setText(
       tr("Stale: the project was edited after this result was computed. Run again "
          "(F5), or Apply trim & continue (F7), to update it."));
+  stale_banner_->setWordWrap(true);
+  stale_banner_->setFixedWidth(std::max(200, view_->width() - 16));  // never wider than the view
   stale_banner_->adjustSize();
   stale_banner_->show();
   stale_banner_->raise();

@@ -62,6 +62,7 @@ ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent) {
   }
   auto* chart_view = new QChartView(chart_);
   chart_view->setRenderHint(QPainter::Antialiasing);
+  chart_view->setMinimumWidth(340);  // narrower, the log axis labels and the legend are cut
 
   auto* left = new QWidget;
   auto* top = new QHBoxLayout;
@@ -106,8 +107,10 @@ void ResultsPanel::fill() {
     return;
   }
   const ResultsTable& t = *table_data_;
-  header_->setText(status_.isEmpty() ? tr("Step %1").arg(t.step)
-                                     : tr("Step %1 (%2)").arg(t.step).arg(status_));
+  // The status names the step itself ("step 12, converged"): shown as a sentence.
+  QString head = status_.isEmpty() ? tr("step %1").arg(t.step) : status_;
+  head[0] = head[0].toUpper();
+  header_->setText(head);
   QStringList columns{tr("Unit")};
   for (const auto& c : t.columns) columns << QString::fromStdString(c == "total" ? "Total" : c);
   QStringList rows;

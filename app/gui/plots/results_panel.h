@@ -31,7 +31,7 @@ class ResultsPanel : public QWidget, public CsvSource {
   void set_snapshot(const std::shared_ptr<const coupling::Snapshot>& snapshot);
   /// Every step so far: the convergence plot.
   void set_history(const std::vector<coupling::StepRecord>& history);
-  /// "converged", "going on", ... after the step number in the header.
+  /// The header: "step 12, converged", "step 8 of 12, not the final step" (MainWindow::frame_note).
   void set_status(const QString& status);
   io::CsvTable csv_table() const override;
 
