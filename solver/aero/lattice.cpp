@@ -125,11 +125,71 @@ RingGrid make_rings(const StructuredGrid& g, const LayoutRule& rule) {
   return r;
 }
 
+/// Weights of the point and of the tangent (d/dj) at the middle j + 1/2 of the spacing
+/// parameter of strip j, from the grid lines first..first+count-1 (Lagrange in the line index:
+/// a cubic through j-1..j+2 inside, the quadratic through the three nearest lines at an end
+/// strip, linear for a single strip). A grid spaced by a smooth law (full or half cosine,
+/// docs/theory.md §2) has its lines at equal steps of that law's parameter, so the index
+/// midpoint is the parameter midpoint, where the classical lattice codes put the control
+/// point (docs/theory.md §3); on equal spacing it is the strip's geometric middle.
+struct SpanStencil {
+  int first = 0, count = 2;
+  double w[4] = {0.5, 0.5, 0.0, 0.0};
+  double dw[4] = {-1.0, 1.0, 0.0, 0.0};
+};
+
+SpanStencil span_stencil(int strips, int j) {
+  SpanStencil s;
+  if (strips == 1) {
+    s.first = j;
+  } else if (strips == 2 || j == 0 || j == strips - 1) {
+    s.count = 3;
+    if (j == 0) {  // nodes 0, 1, 2 at t = 0.5
+      s.first = 0;
+      s.w[0] = 0.375, s.w[1] = 0.75, s.w[2] = -0.125;
+      s.dw[0] = -1.0, s.dw[1] = 1.0, s.dw[2] = 0.0;
+    } else {  // nodes j-1, j, j+1 at t = 1.5
+      s.first = j - 1;
+      s.w[0] = -0.125, s.w[1] = 0.75, s.w[2] = 0.375;
+      s.dw[0] = 0.0, s.dw[1] = -1.0, s.dw[2] = 1.0;
+    }
+  } else {  // nodes j-1 .. j+2 at the middle
+    s.first = j - 1;
+    s.count = 4;
+    const double w[4] = {-1.0 / 16, 9.0 / 16, 9.0 / 16, -1.0 / 16};
+    const double dw[4] = {1.0 / 24, -27.0 / 24, 27.0 / 24, -1.0 / 24};
+    for (int k = 0; k < 4; ++k) s.w[k] = w[k], s.dw[k] = dw[k];
+  }
+  return s;
+}
+
+bool on_plane(const std::vector<Vec3>& line) {
+  double size = 0.0;
+  for (const Vec3& p : line) size = std::max(size, (p - line.front()).norm());
+  for (const Vec3& p : line)
+    if (std::abs(p.z()) > 1e-9 * std::max(size, 1.0)) return false;
+  return true;
+}
+
+std::vector<Vec3> reflected(std::vector<Vec3> line) {
+  for (Vec3& p : line) p.z() = -p.z();
+  return line;
+}
+
 double quad_area(const Vec3& p00, const Vec3& p10, const Vec3& p11, const Vec3& p01) {
   return 0.5 * (p11 - p00).cross(p01 - p10).norm();
 }
 
 }  // namespace
+
+double planform_area_m2(const SurfaceLattice& L) {
+  const int ni = L.panels_i + 1;
+  double a = 0.0;
+  for (int j = 0; j < L.panels_j; ++j)
+    a += quad_area(L.grid_vertex[size_t(j * ni)], L.grid_vertex[size_t(j * ni + ni - 1)],
+                   L.grid_vertex[size_t((j + 1) * ni + ni - 1)], L.grid_vertex[size_t((j + 1) * ni)]);
+  return a;
+}
 
 SurfaceLattice build_lattice(const StructuredGrid& g, const Options& opt, const std::string& name) {
   validate_grid(g, name);
@@ -145,6 +205,14 @@ SurfaceLattice build_lattice(const StructuredGrid& g, const Options& opt, const 
   std::vector<std::vector<Vec3>> lines(size_t(g.nj), std::vector<Vec3>(size_t(g.ni)));
   for (int j = 0; j < g.nj; ++j)
     for (int i = 0; i < g.ni; ++i) lines[size_t(j)][size_t(i)] = g.at(i, j);
+  // An end line on the reflection plane continues into its image: the reflected next line
+  // is the stencil's ghost line there, so a sail standing on the water gets the collocation
+  // points of the whole (doubled) wing (validation B3).
+  const int ghost_lo = opt.mirror && on_plane(lines.front()) ? 1 : 0;
+  const int ghost_hi = opt.mirror && on_plane(lines.back()) && g.nj > 2 ? 1 : 0;
+  if (ghost_lo) lines.insert(lines.begin(), reflected(lines[1]));
+  if (ghost_hi) lines.push_back(reflected(lines[lines.size() - 2]));
+  const int ext_strips = L.panels_j + ghost_lo + ghost_hi;
   for (int j = 0; j < L.panels_j; ++j) {
     for (int i = 0; i < L.panels_i; ++i) {
       const size_t p = static_cast<size_t>(j * L.panels_i + i);
@@ -153,13 +221,21 @@ SurfaceLattice build_lattice(const StructuredGrid& g, const Options& opt, const 
       if (!(L.panel_area_m2[p] > 0.0))
         throw ValidationError({name + ".grid: panel (" + std::to_string(i) + ", " + std::to_string(j) +
                                ") has zero area, violated constraint: area > 0"});
-      // Collocation point and normal on the (quadratic) surface at the layout's fraction;
+      // Collocation point and normal on the (quadratic) surface at the layout's chordwise
+      // fraction and the middle of the spanwise spacing parameter (span_stencil);
       // (chordwise x spanwise tangent) points to windward like dP/di x dP/dj.
       const double sc = i + rule.collocation_fraction;
-      const auto &la = lines[size_t(j)], &lb = lines[size_t(j + 1)];
-      const Vec3 pa = line_point(la, sc), pb = line_point(lb, sc);
-      L.collocation[p] = 0.5 * (pa + pb);
-      L.normal[p] = (0.5 * (line_tangent(la, sc) + line_tangent(lb, sc))).cross(pb - pa).normalized();
+      const SpanStencil st = span_stencil(ext_strips, j + ghost_lo);
+      Vec3 point = Vec3::Zero(), t_chord = Vec3::Zero(), t_span = Vec3::Zero();
+      for (int k = 0; k < st.count; ++k) {
+        const auto& line = lines[size_t(st.first + k)];
+        const Vec3 q = line_point(line, sc);
+        point += st.w[k] * q;
+        t_span += st.dw[k] * q;
+        t_chord += st.w[k] * line_tangent(line, sc);
+      }
+      L.collocation[p] = point;
+      L.normal[p] = t_chord.cross(t_span).normalized();
       L.panel_centre[p] = 0.25 * (p00 + p10 + p11 + p01);
       L.ring_area_m2[p] =
           quad_area(L.rings.at(i, j), L.rings.at(i + 1, j), L.rings.at(i + 1, j + 1), L.rings.at(i, j + 1));

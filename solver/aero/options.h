@@ -37,7 +37,36 @@ enum class LinearSolverPolicy {
   kGmresOnly,   ///< GMRES after every geometry change (preconditioned by the first LU)
 };
 
+/// How the flow is solved (docs/theory.md §3).
+enum class AeroMode {
+  /// The paper's method: time steps from an impulsive start, a free wake shed and
+  /// convected every step. The default, and the only mode for unsteady flying shapes.
+  kTimeStepping,
+  /// One solve with a fixed wake leaving each trailing edge along the local onset flow
+  /// (as AVL and flow5 do), optionally relaxed (steady_wake_relaxations): steady forces
+  /// and induced drag in one factorisation, for quick studies and sweeps.
+  kSteady,
+};
+
+/// The default reference area S_R (docs/theory.md §1).
+enum class ReferenceArea {
+  /// The sail-plan area: the straight chords from luff to leech at every grid line, the
+  /// area a sailmaker or a rating rule measures (from girths / chord widths) and that
+  /// published sail coefficients use. Equal to the curved area on a flat wing.
+  kPlanform,
+  kCurved,  ///< the curved (mould) surface area, a few % larger on a cambered sail
+};
+
 struct Options {
+  AeroMode mode = AeroMode::kTimeStepping;
+  /// Steady mode: wake relaxations after the first (straight-wake) solve. Each one moves
+  /// the wake points along the local velocity and costs one more factorisation.
+  int steady_wake_relaxations = 0;
+  /// Steady mode: point rows of each trailing line after the shed line, spaced
+  /// geometrically from one near-wake row (as in time stepping) to the wake length
+  /// (steady_wake_length_m()); only a relaxed wake needs more than one.
+  int steady_wake_rows = 24;
+
   LatticeLayout layout = LatticeLayout::kQuarterChordShift;
   bool mirror = true;  ///< reflection plane Z = 0 for every singularity (sails and wakes)
 
@@ -52,8 +81,10 @@ struct Options {
   /// Wake: free (force-free, convected with the local velocity) until this many steps,
   /// then frozen (points move with the onset flow only). Default: never frozen.
   int freeze_wake_after_steps = 1000000;
-  /// Far-wake truncation: the oldest rows beyond this count are dropped.
-  int max_wake_rows = 160;
+  /// Far-wake truncation: the oldest rows beyond this count are dropped. 0 = tied to the
+  /// force tolerance (wake_rows_for_tolerance(), at least 160): dropping rows acts like a
+  /// starting vortex at the wake's end, which leaves c b / (4 L^2) of the lift.
+  int max_wake_rows = 0;
   /// Convection: 2nd-order Adams-Bashforth (Euler for a point's first move).
   /// Non-penetration: a point that crossed a sail panel is put back on its side at
   /// this fraction of the panel size from the surface.
@@ -79,16 +110,20 @@ struct Options {
 
   int threads = 0;  ///< OpenMP threads; 0 = the OpenMP default
 
-  /// Converged when |F_n - F_{n-1}| / |F_n| < force_tolerance for convergence_window
-  /// consecutive steps, and at least min_steps have run.
+  /// Converged when the estimated remaining force change is below force_tolerance for
+  /// convergence_window consecutive steps, and at least min_steps have run: the lift
+  /// approaches its steady value as the starting vortex recedes, like 1 / n^2 after n
+  /// steps, so what is left is (n / 2) |F_n - F_{n-1}| / |F_n| (force_settled).
   double force_tolerance = 1e-4;
   int convergence_window = 3;
   int min_steps = 5;
   /// Diverged when a wake point moves faster than this multiple of V_R.
   double divergence_speed_ratio = 50.0;
 
-  /// Reference quantities (docs/theory.md §1). Unset = default: S_R = total sail area,
-  /// z_ref = area centroid height of the sails, V_R = |V_A(z_ref)|.
+  /// Reference quantities (docs/theory.md §1). Unset = default: S_R = the sails' total
+  /// area of kind reference_area, z_ref = area centroid height of the sails (curved
+  /// panels), V_R = |V_A(z_ref)|.
+  ReferenceArea reference_area = ReferenceArea::kPlanform;
   std::optional<double> reference_area_m2;
   std::optional<double> reference_height_m;
   std::optional<double> reference_speed_mps;

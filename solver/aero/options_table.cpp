@@ -7,6 +7,10 @@ namespace telltale::aero {
 
 const opt::EnumNames<LatticeLayout> kLatticeLayoutNames{
     {LatticeLayout::kQuarterChordShift, "quarter_chord_shift"}, {LatticeLayout::kUnshifted, "unshifted"}};
+const opt::EnumNames<AeroMode> kAeroModeNames{{AeroMode::kTimeStepping, "time_stepping"},
+                                              {AeroMode::kSteady, "steady"}};
+const opt::EnumNames<ReferenceArea> kReferenceAreaNames{{ReferenceArea::kPlanform, "planform"},
+                                                        {ReferenceArea::kCurved, "curved"}};
 const opt::EnumNames<CoreModel> kCoreModelNames{{CoreModel::kVatistas2, "vatistas2"},
                                                 {CoreModel::kVatistas1, "vatistas1"},
                                                 {CoreModel::kSingular, "singular"}};
@@ -24,6 +28,15 @@ namespace {
 opt::Table<Options> make_table() {
   using O = Options;
   return {
+      opt::enumeration<O>("mode", "Aero mode", kAeroModeNames,
+                          "time_stepping (the paper's free wake) or steady (one solve, fixed wake)",
+                          TT_REF(mode)),
+      opt::scalar<O>("steady_wake_relaxations", "Steady wake relaxations", "", 0, 20,
+                     "steady mode: wake relaxations after the straight-wake solve (one factorisation each)",
+                     TT_REF(steady_wake_relaxations)),
+      opt::scalar<O>("steady_wake_rows", "Steady wake rows", "", 1, 1000,
+                     "steady mode: point rows per trailing line, geometric spacing",
+                     TT_REF(steady_wake_rows)),
       opt::enumeration<O>("layout", "Lattice layout", kLatticeLayoutNames,
                           "ring and collocation layout (\"unshifted\" is the paper's)", TT_REF(layout)),
       opt::scalar<O>("mirror", "Water reflection plane", "", 0, 1,
@@ -35,8 +48,8 @@ opt::Table<Options> make_table() {
       opt::scalar<O>("freeze_wake_after_steps", "Freeze wake after", "steps", 0, 1000000,
                      "wake free until this step, then convected with the onset flow only",
                      TT_REF(freeze_wake_after_steps)),
-      opt::scalar<O>("max_wake_rows", "Max wake rows", "", 1, 100000, "older rows are dropped",
-                     TT_REF(max_wake_rows)),
+      opt::scalar<O>("max_wake_rows", "Max wake rows", "", 0, 100000,
+                     "older rows are dropped; 0 = tied to force_tolerance", TT_REF(max_wake_rows)),
       opt::scalar<O>("wake_standoff_fraction", "Wake standoff", "", 1e-4, 1.0,
                      "a wake point that crossed a panel is put back at this fraction of the panel size",
                      TT_REF(wake_standoff_fraction)),
@@ -66,7 +79,8 @@ opt::Table<Options> make_table() {
       opt::scalar<O>("threads", "Threads", "", 0, 1024, "OpenMP threads; 0 = the OpenMP default",
                      TT_REF(threads)),
       opt::scalar<O>("force_tolerance", "Aero force tolerance", "", 1e-12, 0.5,
-                     "aero-only convergence: relative force change per step", TT_REF(force_tolerance)),
+                     "aero-only convergence: estimated remaining relative force change",
+                     TT_REF(force_tolerance)),
       opt::scalar<O>("convergence_window", "Aero convergence window", "steps", 1, 1000,
                      "consecutive steps below force_tolerance", TT_REF(convergence_window)),
       opt::scalar<O>("min_steps", "Aero minimum steps", "", 1, 100000, "steps before convergence is declared",
@@ -74,8 +88,11 @@ opt::Table<Options> make_table() {
       opt::scalar<O>("divergence_speed_ratio", "Divergence speed ratio", "", 2.0, 1e6,
                      "diverged when a wake point moves faster than this multiple of V_R",
                      TT_REF(divergence_speed_ratio)),
-      opt::scalar<O>("reference_area_m2", "Reference area", "m^2", 1e-6, 1e5, "S_R; null = total sail area",
-                     TT_REF(reference_area_m2)),
+      opt::enumeration<O>("reference_area", "Reference area kind", kReferenceAreaNames,
+                          "default S_R: planform (sail-plan chords, as sail coefficients) or curved",
+                          TT_REF(reference_area)),
+      opt::scalar<O>("reference_area_m2", "Reference area", "m^2", 1e-6, 1e5,
+                     "S_R; null = total sail area of the kind above", TT_REF(reference_area_m2)),
       opt::scalar<O>("reference_height_m", "Reference height", "m", 0.0, 1000.0,
                      "z_ref; null = area centroid height", TT_REF(reference_height_m)),
       opt::scalar<O>("reference_speed_mps", "Reference speed", "m/s", 1e-3, 100.0,

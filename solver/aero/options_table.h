@@ -7,6 +7,8 @@
 namespace telltale::aero {
 
 extern const opt::EnumNames<LatticeLayout> kLatticeLayoutNames;
+extern const opt::EnumNames<AeroMode> kAeroModeNames;
+extern const opt::EnumNames<ReferenceArea> kReferenceAreaNames;
 extern const opt::EnumNames<CoreModel> kCoreModelNames;
 extern const opt::EnumNames<LinearSolverPolicy> kLinearSolverNames;
 

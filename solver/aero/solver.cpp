@@ -2,18 +2,39 @@
 #include "aero/solver.h"
 
 #include "aero/detail/solver_impl.h"
+#include "aero/detail/steady_wake.h"
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace telltale::aero {
 
 bool force_settled(const Options& o, double relative_force_change, int step) {
-  return relative_force_change < o.force_tolerance && step >= o.min_steps;
+  if (o.mode == AeroMode::kSteady) return step >= 1 + o.steady_wake_relaxations;
+  // What is left of an algebraic 1/n^2 approach after the change d_n of step n: n d_n / 2.
+  return relative_force_change * std::max(1.0, 0.5 * step) < o.force_tolerance && step >= o.min_steps;
+}
+
+int wake_rows_for_tolerance(const Options& o, double mean_chord_m, double span_m, double row_m) {
+  if (o.max_wake_rows > 0) return o.max_wake_rows;
+  // c b / (4 L^2) < tol / 2: L = sqrt(c b / (2 tol)) behind the sails.
+  const double L = std::sqrt(mean_chord_m * span_m / (2.0 * o.force_tolerance));
+  return static_cast<int>(std::clamp(std::ceil(L / row_m), 160.0, 100000.0));
+}
+
+int settle_window(const Options& o) {
+  return o.mode == AeroMode::kSteady ? 1 : o.convergence_window;
 }
 
 std::string convergence_criteria(const Options& o) {
   std::ostringstream os;
-  os << "|F_n - F_n-1| / |F_n| < " << o.force_tolerance << " for " << o.convergence_window
+  if (o.mode == AeroMode::kSteady) {
+    os << "steady mode: one solve with a fixed wake of " << steady_wake_length_chords(o.force_tolerance)
+       << " mean chords, " << o.steady_wake_relaxations << " wake relaxation(s)";
+    return os.str();
+  }
+  os << "(n / 2) |F_n - F_n-1| / |F_n| < " << o.force_tolerance << " for " << o.convergence_window
      << " consecutive steps (at least " << o.min_steps << " steps)";
   return os.str();
 }
@@ -24,7 +45,7 @@ namespace {
 class AeroRun final : public Steppable {
  public:
   AeroRun(SolverImpl& s, const StepCallback& cb, RunSummary& sum)
-      : s_(s), cb_(cb), sum_(sum), window_(s.opt.convergence_window) {}
+      : s_(s), cb_(cb), sum_(sum), window_(settle_window(s.opt)) {}
   int steps_taken() const override { return s_.steps; }
   bool converged() const override { return converged_; }
   CallbackResult step() override {
@@ -106,6 +127,10 @@ const Configuration& UnsteadySolver::configuration() const {
 }
 double UnsteadySolver::reference_area_m2() const {
   return impl_->S_R_m2;
+}
+std::string UnsteadySolver::reference_area_basis() const {
+  if (impl_->opt.reference_area_m2) return "given";
+  return impl_->opt.reference_area == ReferenceArea::kPlanform ? "planform" : "curved";
 }
 double UnsteadySolver::reference_speed_mps() const {
   return impl_->V_R_mps;

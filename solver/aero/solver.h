@@ -112,7 +112,15 @@ using StepCallback = telltale::StepCallback<StepResult>;
 /// The aero-only convergence rule (direct runs and coupling::Runner's aero-only analysis):
 /// step `step` counts when |F_n - F_{n-1}| / |F_n| < force_tolerance and step >= min_steps;
 /// converged after convergence_window such steps in a row.
+/// step `step` counts when (n / 2) |F_n - F_{n-1}| / |F_n| < force_tolerance (the
+/// remaining change of a 1/n^2 approach) and step >= min_steps.
+/// In the steady mode a step counts once its wake relaxations are done, window 1.
 bool force_settled(const Options& o, double relative_force_change, int step);
+int settle_window(const Options& o);  ///< consecutive settled steps needed
+/// Options::max_wake_rows, or for 0 the rows (of row_m) that keep the truncated wake's
+/// effect c b / (4 L^2) under force_tolerance / 2 (b: the span with its mirror image), at
+/// least 160.
+int wake_rows_for_tolerance(const Options& o, double mean_chord_m, double span_m, double row_m);
 std::string convergence_criteria(const Options& o);  ///< that rule in words, with its values
 
 class SolverImpl;
@@ -157,6 +165,9 @@ class UnsteadySolver {
   const Configuration& configuration() const;
   /// Reference quantities actually used (resolved defaults, docs/theory.md §1).
   double reference_area_m2() const;
+  /// Which area reference_area_m2() is: "given" (Options::reference_area_m2), "planform"
+  /// or "curved" (Options::reference_area).
+  std::string reference_area_basis() const;
   double reference_speed_mps() const;
   double reference_height_m() const;
   double time_step_s() const;

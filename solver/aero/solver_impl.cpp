@@ -48,7 +48,7 @@ std::vector<Vec3> SolverImpl::near_wake_row(const SurfaceLattice& L) const {
 }
 
 void SolverImpl::resolve_references() {
-  double area = 0.0, zA = 0.0, span = 0.0;
+  double area = 0.0, zA = 0.0, span = 0.0, planform = 0.0;
   std::vector<double> areas;
   std::vector<Vec3> centres;
   for (const SurfaceLattice& L : surfaces) {
@@ -61,8 +61,9 @@ void SolverImpl::resolve_references() {
     const int ni = L.panels_i + 1;
     for (int j = 0; j < L.panels_j; ++j)  // luff length
       span += (L.grid_vertex[size_t((j + 1) * ni)] - L.grid_vertex[size_t(j * ni)]).norm();
+    planform += planform_area_m2(L);
   }
-  S_R_m2 = opt.reference_area_m2.value_or(area);
+  S_R_m2 = opt.reference_area_m2.value_or(opt.reference_area == ReferenceArea::kPlanform ? planform : area);
   z_ref_m = opt.reference_height_m.value_or(zA / area);
   y_ref_m = geometry::centre_of_effort_plane_y_m(areas, centres);
   V_R_mps = opt.reference_speed_mps.value_or(onset->apparent_speed_mps(z_ref_m));
@@ -71,6 +72,7 @@ void SolverImpl::resolve_references() {
   v.positive("aero reference speed |V_A(z_ref = " + std::to_string(z_ref_m) + " m)|", V_R_mps, " m/s");
   v.throw_if_any();
   dt_s = opt.time_step_s.value_or(opt.wake_row_chords * mean_chord_m / V_R_mps);
+  wake_rows_limit = wake_rows_for_tolerance(opt, mean_chord_m, (opt.mirror ? 2.0 : 1.0) * span, V_R_mps * dt_s);
 }
 
 LoadContext SolverImpl::load_context() const {
@@ -181,13 +183,8 @@ double SolverImpl::advance_wakes(const SegmentSet& W) {
     const auto p = w.flat_points();
     pts.insert(pts.end(), p.begin(), p.end());
   }
-  std::vector<Vec3> v = onset_at(pts);
-  if (steps <= opt.freeze_wake_after_steps) {  // force-free: the local velocity
-    const SegmentSet B = bound_segments(layout, surfaces, gamma, opt, opt.convection_core_fraction);
-    add_induced_velocity(B, opt.core_model, pts, v, opt.threads);
-    add_induced_velocity(W, opt.core_model, pts, v, opt.threads);
-    add_source_velocity(surfaces, source_zeta_mps, opt, pts, v);
-  }
+  std::vector<Vec3> v = steps <= opt.freeze_wake_after_steps ? off_body_velocity(W, pts)  // force-free
+                                                             : onset_at(pts);
   double vmax = 0.0;
   for (const Vec3& u : v) vmax = std::max(vmax, std::isfinite(u.norm()) ? u.norm() : HUGE_VAL);
   if (!(vmax <= opt.divergence_speed_ratio * V_R_mps))
@@ -199,16 +196,29 @@ double SolverImpl::advance_wakes(const SegmentSet& W) {
     const SurfaceLattice& L = surfaces[s];
     const size_t end = s + 1 < wakes.size() ? first[s + 1] : pts.size();
     const std::vector<Vec3> vs(v.begin() + long(first[s]), v.begin() + long(end));
-    advance_wake(wakes[s], vs, dt_s, near_wake_row(L), opt.max_wake_rows, guard);
+    advance_wake(wakes[s], vs, dt_s, near_wake_row(L), wake_rows_limit, guard);
   }
   return vmax;
 }
 
+std::vector<Vec3> SolverImpl::off_body_velocity(const SegmentSet& W, const std::vector<Vec3>& pts) const {
+  std::vector<Vec3> v = onset_at(pts);
+  const SegmentSet B = bound_segments(layout, surfaces, gamma, opt, opt.convection_core_fraction);
+  add_induced_velocity(B, opt.core_model, pts, v, opt.threads);
+  add_induced_velocity(W, opt.core_model, pts, v, opt.threads);
+  add_source_velocity(surfaces, source_zeta_mps, opt, pts, v);
+  return v;
+}
+
 SegmentSet SolverImpl::near_wake_segments() const {
   SegmentSet S;
-  for (const Wake& w : wakes) {  // ring row 0 only
-    const RingGrid g = w.ring_grid(0, 1);
-    append_segments(g, g.segment_strengths(w.strength[0]), w.segment_cores(g, 0), opt.core_model, S);
+  for (const Wake& w : wakes) {  // the matrix rows (ring row 0 in time stepping)
+    const int mr = w.matrix_rows;
+    const RingGrid g = w.ring_grid(0, mr);
+    std::vector<double> ring(size_t(g.ring_count()));
+    for (int j = 0; j < g.nvj - 1; ++j)
+      for (int k = 0; k < mr; ++k) ring[size_t(j * mr + k)] = w.strength[size_t(k)][size_t(j)];
+    append_segments(g, g.segment_strengths(ring), w.segment_cores(g, 0), opt.core_model, S);
   }
   if (opt.mirror) S.append_mirror_images(S.size());
   return S;
@@ -230,6 +240,7 @@ void SolverImpl::fill_wake_snapshots(StepResult& r) const {
 }
 
 StepResult SolverImpl::step() {
+  if (opt.mode == AeroMode::kSteady) return steady_step();
   StepResult r;
   if (matrix_dirty) {
     linear.set_matrix(assemble_matrix(layout, surfaces, wakes, opt));

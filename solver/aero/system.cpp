@@ -28,7 +28,7 @@ SegmentSet unit_segments(const std::vector<SurfaceLattice>& surfaces, const std:
     first.push_back(U.size());
     append_segments(L.rings, std::vector<double>(size_t(L.rings.segment_count()), 1.0), L.segment_core_m,
                     opt.core_model, U);
-    near.push_back(wakes[s].ring_grid(0, 1));
+    near.push_back(wakes[s].ring_grid(0, wakes[s].matrix_rows));
     first_near.push_back(U.size());
     append_segments(near.back(), std::vector<double>(size_t(near.back().segment_count()), 1.0),
                     wakes[s].segment_cores(near.back(), 0), opt.core_model, U);
@@ -75,8 +75,10 @@ Eigen::MatrixXd assemble_matrix(const SystemLayout& layout, const std::vector<Su
         const double* sb = buf.data() + first[c];
         for (int r = 0; r < b.size; ++r) A(row, b.offset + r) = ring_sum(C.rings, r, sb);
         const double* sn = buf.data() + first_near[c];
-        for (int j = 0; j < C.panels_j; ++j)  // near-wake ring j has the TE ring's strength
-          A(row, b.offset + j * C.panels_i + C.panels_i - 1) += ring_sum(near[c], j, sn);
+        const int mr = near[c].nvi - 1;       // matrix rows of the wake (1 in time stepping)
+        for (int j = 0; j < C.panels_j; ++j)  // near-wake rings of strip j have the TE ring's strength
+          for (int k = 0; k < mr; ++k)
+            A(row, b.offset + j * C.panels_i + C.panels_i - 1) += ring_sum(near[c], j * mr + k, sn);
       }
     }
   }

@@ -21,7 +21,7 @@ class AeroPolicy final : public ConvergencePolicy {
   bool step_met(const Case& c, const StepRecord& r, int, double) const override {
     return aero::force_settled(c.aero, r.force_change_rel, r.step);
   }
-  int window(const Case& c) const override { return c.aero.convergence_window; }
+  int window(const Case& c) const override { return aero::settle_window(c.aero); }
   std::string criteria(const Case& c, int) const override { return aero::convergence_criteria(c.aero); }
 };
 

@@ -28,7 +28,9 @@ ojson loads_json(const aero::Loads& l) {
              {"heeling_moment_Nm", l.heeling_moment_Nm},
              {"yawing_moment_Nm", l.yawing_moment_Nm},
              {"CL", l.CL},
-             {"CD", l.CD}};
+             {"CD", l.CD},
+             {"induced_drag_trefftz_N", l.induced_drag_trefftz_N},
+             {"CDi_trefftz", l.CDi_trefftz}};
   j["centre_of_effort_gff_m"] =
       l.centre_of_effort_gff_m.allFinite() ? vec(l.centre_of_effort_gff_m) : ojson(nullptr);
   return j;
@@ -153,6 +155,7 @@ ojson summary_json(const coupling::RunSummary& summary, const coupling::Runner& 
                   {"angle", "deg"}};
   if (const aero::UnsteadySolver* a = runner.aero_solver())
     doc["reference"] = {{"area_m2", a->reference_area_m2()},
+                        {"area_basis", a->reference_area_basis()},
                         {"speed_mps", a->reference_speed_mps()},
                         {"height_m", a->reference_height_m()},
                         {"time_step_s", a->time_step_s()}};

@@ -45,7 +45,7 @@ std::string validation_message(const std::function<void()>& f) {
 TEST(AeroApi, OptionsNameFieldValueAndLimit) {
   Options o;
   o.wake_row_chords = 0.0;
-  o.max_wake_rows = 0;
+  o.max_wake_rows = -1;  // 0 is "tied to the force tolerance"
   const std::string m = o.validate().message();
   // The option table gives every limit its unit.
   EXPECT_NE(
@@ -53,7 +53,7 @@ TEST(AeroApi, OptionsNameFieldValueAndLimit) {
              "<= 5 chords"),
       std::string::npos)
       << m;
-  EXPECT_NE(m.find("aero.max_wake_rows = 0"), std::string::npos) << m;
+  EXPECT_NE(m.find("aero.max_wake_rows = -1"), std::string::npos) << m;
   EXPECT_TRUE(Options{}.validate().ok()) << Options{}.validate().message();
   EXPECT_NE(validation_message([&] {
               UnsteadySolver(test::surfaces({{"s", small_sail()}}), kWind, o);

@@ -79,6 +79,11 @@ struct SurfaceLattice {
   double area_m2 = 0.0;
 };
 
+/// Sail-plan (planform) area: the ruled surface of the straight chords from luff (i = 0)
+/// to leech at every grid line, the area of the sail measured flat by its chord widths
+/// (ReferenceArea::kPlanform).
+double planform_area_m2(const SurfaceLattice& L);
+
 /// Throws ValidationError for a degenerate grid (fewer than 2 x 2 vertices, non-finite
 /// points, zero-area panels); `name` prefixes the messages.
 SurfaceLattice build_lattice(const StructuredGrid& grid, const Options& options, const std::string& name);

@@ -38,6 +38,8 @@ class SolverImpl {
   int steps = 0;
   double dt_s = 0.0, S_R_m2 = 0.0, z_ref_m = 0.0, V_R_mps = 0.0, mean_chord_m = 0.0, y_ref_m = 0.0;
   Vec3 previous_force = Vec3::Zero();
+  int wake_rows_limit = 160;         ///< resolved Options::max_wake_rows
+  int steady_relaxations_done = 0;  ///< steady mode: wake relaxations since the straight wake
 
  private:
   void resolve_references();
@@ -50,6 +52,13 @@ class SolverImpl {
   void evaluate_loads(const SegmentSet& bound, const SegmentSet& wake_segs, std::vector<Vec3>& v_colloc,
                       StepResult& r) const;
   double advance_wakes(const SegmentSet& wake_segs);
+  /// Velocity at off-body points (wake points): onset, bound segments with the convection
+  /// core, the wake segments `wake_segs` and the sources.
+  std::vector<Vec3> off_body_velocity(const SegmentSet& wake_segs, const std::vector<Vec3>& points) const;
+  // Steady mode (aero/steady.cpp).
+  StepResult steady_step();
+  void build_steady_wakes();
+  void relax_steady_wakes();
   void fill_wake_snapshots(StepResult& r) const;
 };
 

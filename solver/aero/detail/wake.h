@@ -28,6 +28,10 @@ struct Wake {
   /// Core growth per point row downstream [m / row]: the far wake's cores widen with age
   /// (a diffusing vortex), so a rolled-up far wake stays regular.
   double core_growth_m_per_row = 0.0;
+  /// Ring rows tied to the trailing-edge strength of their strip and so part of the
+  /// influence matrix: 1 in time stepping (the near-wake row), every row of the fixed
+  /// wake in the steady mode.
+  int matrix_rows = 1;
 
   int ring_rows() const { return static_cast<int>(strength.size()); }
   /// Point rows [first_row, last_row] as a ring grid (i = row, j = spanwise).
