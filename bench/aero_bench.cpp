@@ -4,11 +4,16 @@
 //   BM_Run60:     a whole 60-step run from the impulsive start (wall time per run)
 //   BM_FirstStep: step 1 alone (influence assembly + LU factorisation)
 //   BM_LaterStep: mean of steps 11-15 (LU reused, 10-14 wake rows, free wake)
+//   BM_FlatWingAR8: the flat rectangular wing of aspect ratio 8, 32 chordwise x 80 spanwise
+//     uniform panels (2,560 rings), 5 deg, no mirror, run until CL is converged to 1e-4
+//     (force_tolerance 1e-4), in the steady mode (arg 0) and time stepping (arg 1);
+//     counters: CL, steps, cpu_s (process CPU, all threads).
 // Counters: peak_rss_MB = getrusage ru_maxrss of the process so far.
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
 #include <chrono>
+#include <cmath>
 
 #include "aero/solver.h"
 #include "geometry/mesh.h"
@@ -71,6 +76,51 @@ void BM_LaterStep(benchmark::State& state) {
   state.counters["peak_rss_MB"] = peak_rss_MB();
 }
 
+double process_cpu_s() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+/// Chord 1 m along (cos a, -sin a, 0), span 8 m up from z = 10 m, uniform panels; wind +X.
+StructuredGrid flat_wing_ar8(int n_chord, int n_span) {
+  const double a = 5.0 * M_PI / 180.0;
+  const Vec3 d(std::cos(a), -std::sin(a), 0.0);
+  StructuredGrid g(n_chord + 1, n_span + 1);
+  for (int j = 0; j <= n_span; ++j)
+    for (int i = 0; i <= n_chord; ++i)
+      g.at(i, j) = Vec3(0.0, 0.0, 10.0 + 8.0 * j / n_span) + (static_cast<double>(i) / n_chord) * d;
+  return g;
+}
+
+void BM_FlatWingAR8(benchmark::State& state) {
+  static const wind::UniformApparentWind flow(0.0, 1.0);
+  double cl = 0.0, cpu = 0.0;
+  int steps = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    aero::Options o;
+    o.mirror = false;
+    o.threads = static_cast<int>(state.range(1));
+    o.mode = state.range(0) == 0 ? aero::AeroMode::kSteady : aero::AeroMode::kTimeStepping;
+    aero::Configuration config;
+    config.add_lifting_surface("wing", flat_wing_ar8(32, 80));
+    aero::UnsteadySolver s(std::move(config), flow, o);
+    state.ResumeTiming();
+    const double c0 = process_cpu_s();
+    const RunSummary r = s.run(1000, [&](const aero::StepResult& x) {
+      cl = x.total.CL;
+      return CallbackResult::kContinue;
+    });
+    cpu = process_cpu_s() - c0;
+    steps = r.steps;
+  }
+  state.counters["CL"] = cl;
+  state.counters["steps"] = steps;
+  state.counters["cpu_s"] = cpu;
+}
+
 void Args(benchmark::internal::Benchmark* b, bool big) {
   for (int panels : {300, 1200, 4800}) {
     if (panels == 4800 && !big) continue;
@@ -84,4 +134,11 @@ void Args(benchmark::internal::Benchmark* b, bool big) {
 BENCHMARK(BM_FirstStep)->Apply([](benchmark::internal::Benchmark* b) { Args(b, true); });
 BENCHMARK(BM_LaterStep)->UseManualTime()->Apply([](benchmark::internal::Benchmark* b) { Args(b, true); });
 BENCHMARK(BM_Run60)->Apply([](benchmark::internal::Benchmark* b) { Args(b, true); });
+BENCHMARK(BM_FlatWingAR8)
+    ->Args({0, 1})
+    ->Args({0, 2})
+    ->Args({1, 1})
+    ->Args({1, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 BENCHMARK_MAIN();

@@ -29,7 +29,8 @@ structure::MembraneSpec membrane_spec_on_grid(const SailCase& sail, const struct
   return spec;
 }
 
-SailModel::SailModel(const SailCase& sail, const SailTrim& trim, const geometry::RigAttitude& attitude)
+SailModel::SailModel(const SailCase& sail, const SailTrim& trim, const geometry::RigAttitude& attitude,
+                     bool rigid)
     : name_(sail.plan.name) {
   const geometry::MouldSurface mould(trimmed_plan(sail, trim), attitude);
   aero_params_ = geometry::mesh_parameters(sail.aero_chord_panels, sail.aero_span_panels,
@@ -41,7 +42,11 @@ SailModel::SailModel(const SailCase& sail, const SailTrim& trim, const geometry:
   gs.batten_heights_v.clear();
   for (const auto& b : sail.battens) gs.batten_heights_v.push_back(b.height_fraction);
   sgrid_ = structure::build_structures_grid([&mould](double u, double v) { return mould.point(u, v); }, gs);
-  membrane_ = std::make_unique<structure::Membrane>(sgrid_.grid, membrane_spec_on_grid(sail, sgrid_));
+  structure::MembraneSpec spec = membrane_spec_on_grid(sail, sgrid_);
+  auto& c = spec.constraints;
+  if (rigid && c.fixed_edges.empty() && c.fixed_nodes.empty() && c.prescribed.empty() && c.springs.empty())
+    c.fixed_edges.push_back(structure::SailEdge::kLuff);  // only carries the structures grid
+  membrane_ = std::make_unique<structure::Membrane>(sgrid_.grid, spec);
   luff_m_ = (mould.point(0.0, 1.0) - mould.point(0.0, 0.0)).norm();
   const size_t n = sgrid_.grid.points_gff_m.size();
   loads_.pressure_Pa.assign(n, 0.0);

@@ -11,7 +11,8 @@ namespace telltale::coupling {
 void RunState::build_sails() {
   sails.clear();
   for (size_t k = 0; k < c.sails.size(); ++k)
-    sails.emplace_back(c.sails[k], c.trims.empty() ? SailTrim{} : c.trims[k], c.attitude);
+    sails.emplace_back(c.sails[k], c.trims.empty() ? SailTrim{} : c.trims[k], c.attitude,
+                       c.kind == AnalysisKind::kAero);
 }
 
 void RunState::set_aero_geometry() {

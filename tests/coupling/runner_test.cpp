@@ -54,6 +54,34 @@ TEST(Coupled, LiftingSailBulgesToLeeward) {
   for (const auto& h : s.history) EXPECT_TRUE(h.total.force_gff_N.allFinite());
 }
 
+// An aero-only (rigid mould) run needs no structure: a sail given without supports,
+// fibres or material runs, and gives the forces of the same sail with its structure.
+TEST(AeroOnly, ASailWithoutAStructureRuns) {
+  Case with = small_test2(3, 40);
+  with.kind = AnalysisKind::kAero;
+  Case without = with;
+  without.sails[0].membrane = structure::MembraneSpec{};
+  without.sails[0].fibre_layouts.clear();
+  without.sails[0].battens.clear();
+  Runner a(with), b(without);
+  const RunSummary sa = a.run(), sb = b.run();
+  ASSERT_EQ(sb.termination, Termination::kConverged) << sb.message;
+  ASSERT_EQ(sa.steps, sb.steps);
+  EXPECT_EQ(a.snapshot().record.total.CL, b.snapshot().record.total.CL) << "the structure plays no part";
+}
+
+// The steady mode through the Runner: converged after its one solve.
+TEST(AeroOnly, SteadyModeConvergesInOneStep) {
+  Case c = small_test2(3, 40);
+  c.kind = AnalysisKind::kAero;
+  c.aero.mode = aero::AeroMode::kSteady;
+  Runner r(c);
+  const RunSummary s = r.run();
+  EXPECT_EQ(s.termination, Termination::kConverged) << s.message;
+  EXPECT_EQ(s.steps, 1);
+  EXPECT_GT(r.snapshot().record.total.CL, 0.5);
+}
+
 TEST(Coupled, CancelAndAbortStopAtAStepBoundary) {
   CancellationToken token;
   token.request_cancel();

@@ -16,7 +16,10 @@ namespace telltale::coupling {
 
 class SailModel {
  public:
-  SailModel(const SailCase& sail, const SailTrim& trim, const geometry::RigAttitude& attitude);
+  /// rigid: a rigid-mould (aero-only) run, which never solves the membrane; a sail without
+  /// any support (no structure given) then gets its luff as one, so that it needs no structure.
+  SailModel(const SailCase& sail, const SailTrim& trim, const geometry::RigAttitude& attitude,
+            bool rigid = false);
 
   const std::string& name() const { return name_; }
   /// This sail's component in the aero Configuration (invalid until the runner adds it).
