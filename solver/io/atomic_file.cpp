@@ -45,19 +45,19 @@ void fsync_directory(const std::filesystem::path& dir) {
 // Renames the finished temporary onto `path` (atomic on POSIX) and makes the rename durable;
 // on failure the temporary is removed and the target left as it was.
 void commit_temporary(const std::filesystem::path& tmp, const std::filesystem::path& path,
-                      const std::filesystem::path& dir) {
+                      const std::filesystem::path& dir, bool sync_directory = true) {
   if (::rename(tmp.c_str(), path.c_str()) != 0) {
     const int e = errno;
     ::unlink(tmp.c_str());
     errno = e;
     throw IoError(errno_text("cannot rename the temporary file onto", path));
   }
-  fsync_directory(dir);
+  if (sync_directory) fsync_directory(dir);
 }
 
 }  // namespace
 
-void write_file_atomic(const std::filesystem::path& path, std::string_view content) {
+void write_file_atomic(const std::filesystem::path& path, std::string_view content, Sync sync) {
   const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
   std::string tmpl = (dir / ("." + path.filename().string() + ".tmp.XXXXXX")).string();
   std::vector<char> buf(tmpl.begin(), tmpl.end());
@@ -74,7 +74,19 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
     errno = saved;
     throw IoError(errno_text("cannot write", path));
   }
-  commit_temporary(tmp, path, dir);
+  commit_temporary(tmp, path, dir, sync == Sync::kDurable);
+}
+
+void append_file(const std::filesystem::path& path, std::string_view content) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT, 0644);
+  if (fd < 0) throw IoError(errno_text("cannot open for appending", path));
+  const bool ok = write_all(fd, content) && ::fdatasync(fd) == 0;
+  const int saved = errno;
+  ::close(fd);
+  if (!ok) {
+    errno = saved;
+    throw IoError(errno_text("cannot append to", path));
+  }
 }
 
 std::string read_file(const std::filesystem::path& path) {

@@ -17,9 +17,22 @@ class IoError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// How write_file_atomic makes the new file last. kDurable: fsync of the file, rename, fsync
+/// of the directory (the rename itself survives a power loss). kAtomic: fsync of the file
+/// and the rename only: every reader, and the disk after a crash, still sees the old or the
+/// whole new file; the rename becomes durable with the directory's next sync. For the files
+/// a run rewrites every step (one fsync per file per step); the run's last write is durable.
+enum class Sync { kDurable, kAtomic };
+
 /// Writes `content` to `path` atomically: a temporary file in the same directory,
-/// fsync, rename over the target, fsync of the directory. Throws IoError.
-void write_file_atomic(const std::filesystem::path& path, std::string_view content);
+/// fsync, rename over the target (and fsync of the directory). Throws IoError.
+void write_file_atomic(const std::filesystem::path& path, std::string_view content,
+                       Sync sync = Sync::kDurable);
+
+/// Appends `content` (whole lines) to `path` in one write, then one fdatasync: a file that
+/// grows by a row per step (history.csv) without being rewritten. Only a power loss in the
+/// middle of the write can leave a last line without its newline. Throws IoError.
+void append_file(const std::filesystem::path& path, std::string_view content);
 
 /// Reads a whole file; throws IoError naming the path when it cannot be read.
 std::string read_file(const std::filesystem::path& path);

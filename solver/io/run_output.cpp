@@ -67,7 +67,8 @@ void RunOutputWriter::write_step_vtp(const coupling::Snapshot& snap) {
   std::vector<std::string> files;
   for (const auto& [name, data] : snapshot_parts(snap)) {
     const std::string f = "vtp/" + step_name(step, name);
-    write_vtp(dir_ / f, data, request_.binary_vtp ? VtpEncoding::kBase64Binary : VtpEncoding::kAscii);
+    write_file_atomic(dir_ / f, to_vtp(data, request_.binary_vtp ? VtpEncoding::kBase64Binary : VtpEncoding::kAscii),
+                      Sync::kAtomic);  // one fsync per file; finish() syncs the directory
     files.push_back(f);
   }
   pvd_.add_step(step, files);  // after the .vtp files exist: the .pvd only lists complete files
@@ -75,8 +76,14 @@ void RunOutputWriter::write_step_vtp(const coupling::Snapshot& snap) {
 }
 
 void RunOutputWriter::on_step(const coupling::StepRecord& record, const coupling::Runner& runner) {
-  history_.rows.push_back(history_table({record}).rows.front());
-  write_csv(dir_ / "history.csv", history_);
+  // history.csv grows by one appended row per step (one fsync); finish() rewrites it whole.
+  CsvTable row = history_table({record});
+  const std::string text = to_csv(row);
+  if (history_.rows.empty())
+    write_file_atomic(dir_ / "history.csv", text, Sync::kAtomic);
+  else
+    append_file(dir_ / "history.csv", text.substr(text.find('\n') + 1));
+  history_.rows.push_back(std::move(row.rows.front()));
   if (record.step % request_.write_every == 0) write_step_vtp(runner.snapshot());
 }
 

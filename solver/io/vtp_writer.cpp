@@ -137,7 +137,7 @@ void PvdSeries::add_step_parts(double time, const std::vector<std::pair<std::str
     os << "    <DataSet timestep=\"" << e.time << "\" group=\"\" part=\"" << e.part << "\" file=\"" << e.file
        << "\"/>\n";
   os << "  </Collection>\n</VTKFile>\n";
-  write_file_atomic(path_, os.str());
+  write_file_atomic(path_, os.str(), Sync::kAtomic);  // rewritten every step: one fsync
 }
 
 std::string base64_encode(const unsigned char* data, size_t n) {

@@ -3,8 +3,11 @@
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
+#include <algorithm>
 #include <cmath>
+#include <memory>
 #include <sstream>
+#include <vector>
 
 namespace telltale::structure {
 namespace {
@@ -21,9 +24,46 @@ double max_node_norm(const Eigen::VectorXd& v) {
   return m;
 }
 
+// SparseLU with its symbolic analysis (column ordering, elimination tree) done once per
+// sparsity pattern: a membrane's tangent keeps its pattern across Newton iterations and
+// coupled steps (the cords and free nodes do not change), so only the numeric
+// factorisation is repeated. One cached analysis per pattern, a few patterns per thread
+// (one per sail of a rig).
+class PatternLu {
+ public:
+  Eigen::SparseLU<SpMat>& for_matrix(const SpMat& k) {
+    for (Entry& e : cache_)
+      if (e.same_pattern(k)) return *e.lu;
+    if (cache_.size() >= 8) cache_.erase(cache_.begin());
+    Entry e;
+    e.rows = k.rows();
+    e.outer.assign(k.outerIndexPtr(), k.outerIndexPtr() + k.outerSize() + 1);
+    e.inner.assign(k.innerIndexPtr(), k.innerIndexPtr() + k.nonZeros());
+    e.lu = std::make_unique<Eigen::SparseLU<SpMat>>();
+    e.lu->analyzePattern(k);
+    cache_.push_back(std::move(e));
+    return *cache_.back().lu;
+  }
+
+ private:
+  struct Entry {
+    Eigen::Index rows = 0;
+    std::vector<SpMat::StorageIndex> outer, inner;
+    std::unique_ptr<Eigen::SparseLU<SpMat>> lu;
+    bool same_pattern(const SpMat& k) const {
+      return k.isCompressed() && k.rows() == rows && static_cast<size_t>(k.nonZeros()) == inner.size() &&
+             std::equal(outer.begin(), outer.end(), k.outerIndexPtr()) &&
+             std::equal(inner.begin(), inner.end(), k.innerIndexPtr());
+    }
+  };
+  std::vector<Entry> cache_;
+};
+
 // Symmetric tangent: LDLT, accepted only with positive pivots; otherwise (follower stiffness,
 // indefinite after the eq. 10 peak) SparseLU. Returns false if the matrix is singular.
-bool solve_tangent(const SpMat& k, const Eigen::VectorXd& r, bool symmetric, Eigen::VectorXd& dx) {
+bool solve_tangent(const SpMat& k_in, const Eigen::VectorXd& r, bool symmetric, Eigen::VectorXd& dx) {
+  SpMat k = k_in;
+  k.makeCompressed();
   if (symmetric) {
     Eigen::SimplicialLDLT<SpMat> ldlt(k);
     if (ldlt.info() == Eigen::Success && (ldlt.vectorD().array() > 0.0).all()) {
@@ -31,8 +71,8 @@ bool solve_tangent(const SpMat& k, const Eigen::VectorXd& r, bool symmetric, Eig
       if (dx.allFinite()) return true;
     }
   }
-  Eigen::SparseLU<SpMat> lu;
-  lu.analyzePattern(k);
+  thread_local PatternLu cache;
+  Eigen::SparseLU<SpMat>& lu = cache.for_matrix(k);
   lu.factorize(k);
   if (lu.info() != Eigen::Success) return false;
   dx = lu.solve(r);

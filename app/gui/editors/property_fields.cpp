@@ -211,6 +211,8 @@ std::vector<Field> solver_fields() {
   const QString cs = QStringLiteral("coupling.");
   return {
       field(coupling::case_table(), "analysis", QString(), analysis),
+      field(at, "mode", as, a),
+      field(at, "reference_area", as, a),
       field(at, "wake_row_chords", as, a),
       field(at, "max_wake_rows", as, a),
       field(at, "force_tolerance", as, a),
