@@ -4,9 +4,12 @@
 #include <iostream>
 
 #include "run_command.h"
+#include "core/thread_policy.h"
 #include "telltale/version.h"
 #include "verify_command.h"
 #include "vpp_command.h"
+
+TELLTALE_PASSIVE_OMP_WAIT_POLICY();
 
 int main(int argc, char** argv) {
   CLI::App app{"Telltale: upwind sail aerodynamics and flying-shape prediction"};

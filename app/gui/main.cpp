@@ -6,8 +6,11 @@
 
 #include "app/gui/first_frame_capture.h"
 #include "app/gui/main_window.h"
+#include "core/thread_policy.h"
 #include "telltale/version.h"
 #include "viz/vtk_view_widget.h"
+
+TELLTALE_PASSIVE_OMP_WAIT_POLICY();
 
 int main(int argc, char** argv) {
   telltale::viz::install_vtk_surface_format();  // must precede QApplication (docs/qt6-vtk.md)
