@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "aero/detail/linear_solver.h"
 
+#include <omp.h>
+
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -12,7 +15,9 @@ void LinearSolver::set_matrix(Eigen::MatrixXd A) {
 }
 
 void LinearSolver::factorise(int threads) {
-  if (threads > 0) Eigen::setNbThreads(threads);
+  // Eigen's GEMM threads are OpenMP threads: inside an enclosing parallel region (a sweep
+  // running one case per thread) the LU stays on its own thread instead of nesting a team.
+  Eigen::setNbThreads(omp_in_parallel() ? 1 : std::max(threads, 0));  // 0: the OpenMP default
   lu_.compute(A_);
   lu_valid_ = true;
   lu_current_ = true;
