@@ -51,15 +51,16 @@ __attribute__((always_inline)) inline void kernel(double px, double py, double p
 }
 
 template <CoreModel M>
-__attribute__((always_inline)) inline Vec3 sum_at_impl(const SegmentSet& s, const Vec3& p) {
+__attribute__((always_inline)) inline Vec3 sum_at_impl(const SegmentSet& s, const Vec3& p, int first = 0,
+                                                       int last = -1) {
   double sx = 0.0, sy = 0.0, sz = 0.0;
-  const int n = s.size();
+  const int n = last < 0 ? s.size() : last;
   const double *ax = s.ax.data(), *ay = s.ay.data(), *az = s.az.data();
   const double *bx = s.bx.data(), *by = s.by.data(), *bz = s.bz.data();
   const double *g = s.gamma.data(), *core = s.core_term.data();
   const double px = p.x(), py = p.y(), pz = p.z();
 #pragma omp simd reduction(+ : sx, sy, sz)
-  for (int k = 0; k < n; ++k) {
+  for (int k = first; k < n; ++k) {
     double vx, vy, vz;
     kernel<M>(px, py, pz, ax[k], ay[k], az[k], bx[k], by[k], bz[k], core[k], vx, vy, vz);
     sx += g[k] * vx;
@@ -96,6 +97,15 @@ TELLTALE_CLONES Vec3 sum_at_v2(const SegmentSet& s, const Vec3& p) {
 }
 TELLTALE_CLONES Vec3 sum_at_s(const SegmentSet& s, const Vec3& p) {
   return sum_at_impl<CoreModel::kSingular>(s, p);
+}
+TELLTALE_CLONES Vec3 range_v1(const SegmentSet& s, const Vec3& p, int a, int b) {
+  return sum_at_impl<CoreModel::kVatistas1>(s, p, a, b);
+}
+TELLTALE_CLONES Vec3 range_v2(const SegmentSet& s, const Vec3& p, int a, int b) {
+  return sum_at_impl<CoreModel::kVatistas2>(s, p, a, b);
+}
+TELLTALE_CLONES Vec3 range_s(const SegmentSet& s, const Vec3& p, int a, int b) {
+  return sum_at_impl<CoreModel::kSingular>(s, p, a, b);
 }
 TELLTALE_CLONES void normal_row_v1(const SegmentSet& s, const Vec3& p, const Vec3& n, double* o) {
   normal_row_impl<CoreModel::kVatistas1>(s, p, n, o);
@@ -215,6 +225,35 @@ Vec3 induced_velocity(const SegmentSet& s, CoreModel model, const Vec3& p) {
       return sum_at<CoreModel::kSingular>(s, p);
   }
   return Vec3::Zero();
+}
+
+Vec3 induced_velocity_range(const SegmentSet& s, CoreModel model, const Vec3& p, int first, int last) {
+  switch (model) {
+    case CoreModel::kVatistas1:
+      return range_v1(s, p, first, last);
+    case CoreModel::kVatistas2:
+      return range_v2(s, p, first, last);
+    case CoreModel::kSingular:
+      return range_s(s, p, first, last);
+  }
+  return Vec3::Zero();
+}
+
+double core_radius_m(const SegmentSet& s, int k, CoreModel model) {
+  const double l2 = (s.bx[size_t(k)] - s.ax[size_t(k)]) * (s.bx[size_t(k)] - s.ax[size_t(k)]) +
+                    (s.by[size_t(k)] - s.ay[size_t(k)]) * (s.by[size_t(k)] - s.ay[size_t(k)]) +
+                    (s.bz[size_t(k)] - s.az[size_t(k)]) * (s.bz[size_t(k)] - s.az[size_t(k)]);
+  if (l2 <= 0.0) return 0.0;
+  const double t = s.core_term[size_t(k)];
+  switch (model) {
+    case CoreModel::kVatistas1:
+      return std::sqrt(t / l2);
+    case CoreModel::kVatistas2:
+      return std::sqrt(std::sqrt(t) / l2);
+    case CoreModel::kSingular:
+      return 0.0;
+  }
+  return 0.0;
 }
 
 void normal_influence_row(const SegmentSet& s, CoreModel model, const Vec3& p, const Vec3& n, double* out) {

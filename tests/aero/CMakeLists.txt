@@ -1,7 +1,7 @@
 # Aerodynamics tests (docs/validation.md A1, A3, B1-B3).
 telltale_add_gtest(test_aero
   SOURCES strip2d_test.cpp solver_api_test.cpp mirror_test.cpp lattice_convergence_test.cpp
-          steady_mode_test.cpp
+          steady_mode_test.cpp treecode_test.cpp
   LIBS telltale::aero LABELS solver)
 # Minutes, not seconds: skipped in the sanitizer pass (ctest -L solver -LE heavy).
 # LABELS "solver;heavy" does not survive telltale_add_gtest -> gtest_discover_tests
@@ -11,3 +11,4 @@ telltale_add_gtest(test_aero
 telltale_add_gtest(test_aero_heavy
   SOURCES heavy_test.cpp
   LIBS telltale::aero telltale::geometry LABELS heavy)
+telltale_internal_headers(test_aero aero)

@@ -34,6 +34,12 @@ void add_induced_velocity(const SegmentSet& segments, CoreModel model, const std
 /// Velocity at one point induced by all segments [m/s].
 Vec3 induced_velocity(const SegmentSet& segments, CoreModel model, const Vec3& point);
 
+/// Velocity at one point induced by segments [first, last) [m/s].
+Vec3 induced_velocity_range(const SegmentSet& segments, CoreModel model, const Vec3& point, int first, int last);
+
+/// The core radius delta [m] of segment k (from its core term and length).
+double core_radius_m(const SegmentSet& segments, int k, CoreModel model);
+
 /// For one point and direction n: out[k] = gamma_k * n . v_k(point) for unit circulation,
 /// i.e. the normal velocity each segment induces per unit of its own gamma factor.
 void normal_influence_row(const SegmentSet& segments, CoreModel model, const Vec3& point, const Vec3& n,
