@@ -171,6 +171,12 @@ bool on_plane(const std::vector<Vec3>& line) {
   return true;
 }
 
+bool pointed(const std::vector<Vec3>& line) {
+  for (const Vec3& p : line)
+    if ((p - line.front()).norm() > 1e-12 * std::max(1.0, line.front().norm())) return false;
+  return true;
+}
+
 std::vector<Vec3> reflected(std::vector<Vec3> line) {
   for (Vec3& p : line) p.z() = -p.z();
   return line;
@@ -213,6 +219,12 @@ SurfaceLattice build_lattice(const StructuredGrid& g, const Options& opt, const 
   if (ghost_lo) lines.insert(lines.begin(), reflected(lines[1]));
   if (ghost_hi) lines.push_back(reflected(lines[lines.size() - 2]));
   const int ext_strips = L.panels_j + ghost_lo + ghost_hi;
+  // A pointed end (a line of zero length: an elliptic tip, a genoa's head) keeps its end
+  // strip's collocation at the geometric middle: the strip is a triangle, and at its
+  // parameter middle (nearer the apex, where its ring's segments converge) the near-field
+  // drag became erratic (elliptic AR-8 wing, 16 x 60 / 64 / 68: span efficiency 0.955 /
+  // 0.895 / 0.973 instead of 1.03 on every grid), while CL and the Trefftz drag were not.
+  const bool pointed_lo = !ghost_lo && pointed(lines.front()), pointed_hi = !ghost_hi && pointed(lines.back());
   for (int j = 0; j < L.panels_j; ++j) {
     for (int i = 0; i < L.panels_i; ++i) {
       const size_t p = static_cast<size_t>(j * L.panels_i + i);
@@ -225,7 +237,8 @@ SurfaceLattice build_lattice(const StructuredGrid& g, const Options& opt, const 
       // fraction and the middle of the spanwise spacing parameter (span_stencil);
       // (chordwise x spanwise tangent) points to windward like dP/di x dP/dj.
       const double sc = i + rule.collocation_fraction;
-      const SpanStencil st = span_stencil(ext_strips, j + ghost_lo);
+      const bool geometric = (j == 0 && pointed_lo) || (j == L.panels_j - 1 && pointed_hi);
+      const SpanStencil st = geometric ? SpanStencil{j + ghost_lo} : span_stencil(ext_strips, j + ghost_lo);
       Vec3 point = Vec3::Zero(), t_chord = Vec3::Zero(), t_span = Vec3::Zero();
       for (int k = 0; k < st.count; ++k) {
         const auto& line = lines[size_t(st.first + k)];

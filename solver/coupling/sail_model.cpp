@@ -43,9 +43,14 @@ SailModel::SailModel(const SailCase& sail, const SailTrim& trim, const geometry:
   for (const auto& b : sail.battens) gs.batten_heights_v.push_back(b.height_fraction);
   sgrid_ = structure::build_structures_grid([&mould](double u, double v) { return mould.point(u, v); }, gs);
   structure::MembraneSpec spec = membrane_spec_on_grid(sail, sgrid_);
-  auto& c = spec.constraints;
-  if (rigid && c.fixed_edges.empty() && c.fixed_nodes.empty() && c.prescribed.empty() && c.springs.empty())
-    c.fixed_edges.push_back(structure::SailEdge::kLuff);  // only carries the structures grid
+  if (rigid && !spec.validate(sgrid_.grid).ok()) {
+    // A rigid-mould run never solves the membrane: it only carries the structures grid for
+    // the outputs. A sail given without a (valid) structure gets a placeholder: 1 mil film,
+    // luff held.
+    spec = structure::MembraneSpec{};
+    spec.material = structure::BaseMaterial::isotropic_film(4.8e9, 25e-6);
+    spec.constraints.fixed_edges.push_back(structure::SailEdge::kLuff);
+  }
   membrane_ = std::make_unique<structure::Membrane>(sgrid_.grid, spec);
   luff_m_ = (mould.point(0.0, 1.0) - mould.point(0.0, 0.0)).norm();
   const size_t n = sgrid_.grid.points_gff_m.size();

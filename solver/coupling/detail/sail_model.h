@@ -17,7 +17,7 @@ namespace telltale::coupling {
 class SailModel {
  public:
   /// rigid: a rigid-mould (aero-only) run, which never solves the membrane; a sail without
-  /// any support (no structure given) then gets its luff as one, so that it needs no structure.
+  /// a valid structure (none given) then gets a placeholder one, so that it needs none.
   SailModel(const SailCase& sail, const SailTrim& trim, const geometry::RigAttitude& attitude,
             bool rigid = false);
 
