@@ -145,7 +145,11 @@ TEST(EllipticB2, LiftSlopeBelowLiftingLineAndSpanEfficiency) {
         "e Trefftz %.4f / %.4f / %.4f; e near-field KJ %.4f / %.4f / %.4f\n",
         ars[a], c1, c2, c3, ll[a], 100 * gap, t1, t2, t3, e1, e2, e3);
     EXPECT_LT(c3, ll[a]) << "lifting line is an upper bound";
-    EXPECT_LT(std::abs(c3 - c2), std::abs(c2 - c1)) << "converging with the grid";
+    // Grid-converged: with the collocation at the middle of the cosine spacing parameter
+    // (second order) the three grids agree to 0.05-0.09 % (CL_alpha 3.8157 / 3.8166 / 3.8176
+    // at AR 4); at the strips' geometric middle they spread 0.43 % at AR 4 and converged
+    // monotonically from above. The remaining 1e-3 differences are not monotone.
+    EXPECT_LT(std::abs(c3 - c1), 1e-3 * c3) << "grid-converged";
     EXPECT_LT(gap, previous_gap) << "approaches lifting line as AR grows";
     if (ars[a] == 8.0) {
       EXPECT_NEAR(gap, 0.045, 0.01) << "validation B2: about 4-5% less at AR 8";

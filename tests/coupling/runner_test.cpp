@@ -57,7 +57,7 @@ TEST(Coupled, LiftingSailBulgesToLeeward) {
 // An aero-only (rigid mould) run needs no structure: a sail given without supports,
 // fibres or material runs, and gives the forces of the same sail with its structure.
 TEST(AeroOnly, ASailWithoutAStructureRuns) {
-  Case with = small_test2(3, 40);
+  Case with = small_test2(3, 200);  // the aero-only stop: remaining change < 1e-4
   with.kind = AnalysisKind::kAero;
   Case without = with;
   without.sails[0].membrane = structure::MembraneSpec{};

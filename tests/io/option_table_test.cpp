@@ -340,6 +340,19 @@ TEST_P(ExampleCanonical, LoadsToTheSameCaseAsVersion2) {
   EXPECT_EQ(after["aero"]["wake_core_growth_per_chord"], defaults.wake_core_growth_per_chord);
   after["aero"].erase("convection_core_fraction");
   after["aero"].erase("wake_core_growth_per_chord");
+  // Options added since (steady mode, reference-area kind): written with their defaults.
+  EXPECT_EQ(after["aero"]["mode"], "time_stepping");
+  EXPECT_EQ(after["aero"]["reference_area"], "planform");
+  EXPECT_EQ(after["aero"]["steady_wake_relaxations"], defaults.steady_wake_relaxations);
+  EXPECT_EQ(after["aero"]["steady_wake_rows"], defaults.steady_wake_rows);
+  for (const char* k : {"mode", "reference_area", "steady_wake_relaxations", "steady_wake_rows"})
+    after["aero"].erase(k);
+  // max_wake_rows: the examples do not set it; its default is now 0 (tied to the force
+  // tolerance) where the previous build wrote 160.
+  EXPECT_EQ(before["aero"]["max_wake_rows"], 160);
+  EXPECT_EQ(after["aero"]["max_wake_rows"], 0);
+  before["aero"].erase("max_wake_rows");
+  after["aero"].erase("max_wake_rows");
   EXPECT_EQ(before, after) << nlohmann::json::diff(before, after).dump(1);
 }
 
