@@ -16,6 +16,7 @@
 #include <cmath>
 
 #include "aero/solver.h"
+#include "core/thread_policy.h"
 #include "geometry/mesh.h"
 #include "geometry/sail.h"
 
@@ -141,4 +142,5 @@ BENCHMARK(BM_FlatWingAR8)
     ->Args({1, 2})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
+TELLTALE_PASSIVE_OMP_WAIT_POLICY();  // as the programs (core/thread_policy.h)
 BENCHMARK_MAIN();
