@@ -3,8 +3,8 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
-#include "run_command.h"
 #include "core/thread_policy.h"
+#include "run_command.h"
 #include "telltale/version.h"
 #include "verify_command.h"
 #include "vpp_command.h"

@@ -224,7 +224,8 @@ SurfaceLattice build_lattice(const StructuredGrid& g, const Options& opt, const 
   // parameter middle (nearer the apex, where its ring's segments converge) the near-field
   // drag became erratic (elliptic AR-8 wing, 16 x 60 / 64 / 68: span efficiency 0.955 /
   // 0.895 / 0.973 instead of 1.03 on every grid), while CL and the Trefftz drag were not.
-  const bool pointed_lo = !ghost_lo && pointed(lines.front()), pointed_hi = !ghost_hi && pointed(lines.back());
+  const bool pointed_lo = !ghost_lo && pointed(lines.front()),
+             pointed_hi = !ghost_hi && pointed(lines.back());
   for (int j = 0; j < L.panels_j; ++j) {
     for (int i = 0; i < L.panels_i; ++i) {
       const size_t p = static_cast<size_t>(j * L.panels_i + i);

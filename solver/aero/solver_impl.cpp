@@ -72,7 +72,8 @@ void SolverImpl::resolve_references() {
   v.positive("aero reference speed |V_A(z_ref = " + std::to_string(z_ref_m) + " m)|", V_R_mps, " m/s");
   v.throw_if_any();
   dt_s = opt.time_step_s.value_or(opt.wake_row_chords * mean_chord_m / V_R_mps);
-  wake_rows_limit = wake_rows_for_tolerance(opt, mean_chord_m, (opt.mirror ? 2.0 : 1.0) * span, V_R_mps * dt_s);
+  wake_rows_limit =
+      wake_rows_for_tolerance(opt, mean_chord_m, (opt.mirror ? 2.0 : 1.0) * span, V_R_mps * dt_s);
 }
 
 LoadContext SolverImpl::load_context() const {

@@ -63,7 +63,8 @@ double relax_wake_lines(Wake& w, const std::vector<Vec3>& v, const SurfaceGuard&
     for (size_t j = 0; j < np; ++j) {
       const double step = (old[k][j] - old[k - 1][j]).norm();
       const Vec3 u = v[(k - 1) * np + j] + v[k * np + j];
-      Vec3 to = w.rows[k - 1][j] + (u.norm() > 0.0 ? Vec3(step * u.normalized()) : Vec3(old[k][j] - old[k - 1][j]));
+      Vec3 to =
+          w.rows[k - 1][j] + (u.norm() > 0.0 ? Vec3(step * u.normalized()) : Vec3(old[k][j] - old[k - 1][j]));
       guard.keep_outside(w.rows[k - 1][j], to);
       moved = std::max(moved, (to - old[k][j]).norm());
       w.rows[k][j] = to;

@@ -207,7 +207,8 @@ Vec3 SegmentTree::velocity_at(const Vec3& p) const {
   return v + kInv4Pi * far;
 }
 
-void SegmentTree::add_velocity(const std::vector<Vec3>& points, std::vector<Vec3>& velocity, int threads) const {
+void SegmentTree::add_velocity(const std::vector<Vec3>& points, std::vector<Vec3>& velocity,
+                               int threads) const {
   const int np = static_cast<int>(points.size());
   const int nt = team_size(threads);
 #pragma omp parallel for schedule(dynamic, 16) num_threads(nt) if (nt > 1 && np > 32)

@@ -36,6 +36,6 @@ inline void set_passive_wait(int, char** argv, char** env) {
 
 }  // namespace telltale::thread_policy
 
-#define TELLTALE_PASSIVE_OMP_WAIT_POLICY()                                                 \
+#define TELLTALE_PASSIVE_OMP_WAIT_POLICY()                                                     \
   __attribute__((section(".preinit_array"), used)) static void (*const telltale_preinit_wait)( \
       int, char**, char**) = &telltale::thread_policy::set_passive_wait

@@ -67,7 +67,8 @@ void RunOutputWriter::write_step_vtp(const coupling::Snapshot& snap) {
   std::vector<std::string> files;
   for (const auto& [name, data] : snapshot_parts(snap)) {
     const std::string f = "vtp/" + step_name(step, name);
-    write_file_atomic(dir_ / f, to_vtp(data, request_.binary_vtp ? VtpEncoding::kBase64Binary : VtpEncoding::kAscii),
+    write_file_atomic(dir_ / f,
+                      to_vtp(data, request_.binary_vtp ? VtpEncoding::kBase64Binary : VtpEncoding::kAscii),
                       Sync::kAtomic);  // one fsync per file; finish() syncs the directory
     files.push_back(f);
   }

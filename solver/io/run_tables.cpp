@@ -26,8 +26,8 @@ CsvTable history_table(const std::vector<coupling::StepRecord>& history) {
     const auto& F = r.total.force_gff_N;
     const auto& M = r.total.moment_gff_Nm;
     t.rows.push_back({static_cast<long long>(r.step), coupling::to_string(r.phase), F.x(), F.y(), F.z(),
-                      M.x(), M.y(), M.z(), r.total.CL, r.total.CD, r.total.CDi_trefftz, r.max_deflection_m, r.max_strain,
-                      r.force_change_rel, r.shape_change_m});
+                      M.x(), M.y(), M.z(), r.total.CL, r.total.CD, r.total.CDi_trefftz, r.max_deflection_m,
+                      r.max_strain, r.force_change_rel, r.shape_change_m});
   }
   return t;
 }

@@ -79,8 +79,9 @@ TEST(SteadyMode, RelaxedWakeStaysWithinTheFreeWakeSpread) {
   UnsteadySolver c(test::surfaces({{"sail", sail}}), kWind, st);
   RunSummary sum;
   const double cl_relaxed = last_step(c, 10, &sum).total.CL;
-  std::printf("cambered AR-3 sail on the mirror: CL straight steady wake %.5f, relaxed x3 %.5f, free wake %.5f\n",
-              cl_straight, cl_relaxed, cl_free);
+  std::printf(
+      "cambered AR-3 sail on the mirror: CL straight steady wake %.5f, relaxed x3 %.5f, free wake %.5f\n",
+      cl_straight, cl_relaxed, cl_free);
   EXPECT_EQ(sum.termination, Termination::kConverged);
   EXPECT_EQ(sum.steps, 4) << "one solve and three relaxations";
   EXPECT_NEAR(cl_straight, cl_free, 0.003 * cl_free);

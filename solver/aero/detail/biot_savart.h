@@ -35,7 +35,8 @@ void add_induced_velocity(const SegmentSet& segments, CoreModel model, const std
 Vec3 induced_velocity(const SegmentSet& segments, CoreModel model, const Vec3& point);
 
 /// Velocity at one point induced by segments [first, last) [m/s].
-Vec3 induced_velocity_range(const SegmentSet& segments, CoreModel model, const Vec3& point, int first, int last);
+Vec3 induced_velocity_range(const SegmentSet& segments, CoreModel model, const Vec3& point, int first,
+                            int last);
 
 /// The core radius delta [m] of segment k (from its core term and length).
 double core_radius_m(const SegmentSet& segments, int k, CoreModel model);

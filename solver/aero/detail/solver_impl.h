@@ -38,7 +38,7 @@ class SolverImpl {
   int steps = 0;
   double dt_s = 0.0, S_R_m2 = 0.0, z_ref_m = 0.0, V_R_mps = 0.0, mean_chord_m = 0.0, y_ref_m = 0.0;
   Vec3 previous_force = Vec3::Zero();
-  int wake_rows_limit = 160;         ///< resolved Options::max_wake_rows
+  int wake_rows_limit = 160;        ///< resolved Options::max_wake_rows
   int steady_relaxations_done = 0;  ///< steady mode: wake relaxations since the straight wake
 
  private:

@@ -18,7 +18,7 @@ struct TreeSettings {
   /// a 5k-segment wake sheet: 9.4e-3 / 4.0e-3 / 9.6e-4 / 3.9e-5 at 0.4 / 0.3 / 0.2 / 0.1):
   /// 0.1 keeps it under 1e-4 at 5k and 20k segments (tests/aero/treecode_test.cpp).
   double opening_angle = 0.1;
-  int leaf_size = 32;          ///< segments per leaf (summed directly)
+  int leaf_size = 32;  ///< segments per leaf (summed directly)
 };
 
 class SegmentTree {
@@ -37,9 +37,9 @@ class SegmentTree {
     int begin = 0, end = 0;   ///< segment range (tree order)
     int child[8] = {-1, -1, -1, -1, -1, -1, -1, -1};
     bool leaf = true;
-    Vec3 m0 = Vec3::Zero();        ///< sum Gamma l
-    Eigen::Matrix3d m1;            ///< sum Gamma l (x) d, d = midpoint - centre
-    Eigen::Matrix3d m2[3];         ///< m2[b](j,k) = sum Gamma l_b (d_j d_k + l_j l_k / 12)
+    Vec3 m0 = Vec3::Zero();  ///< sum Gamma l
+    Eigen::Matrix3d m1;      ///< sum Gamma l (x) d, d = midpoint - centre
+    Eigen::Matrix3d m2[3];   ///< m2[b](j,k) = sum Gamma l_b (d_j d_k + l_j l_k / 12)
   };
   int build(int begin, int end, int depth);
   void moments(Node& n) const;
