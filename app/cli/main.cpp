@@ -3,11 +3,14 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "core/thread_policy.h"
 #include "run_command.h"
 #include "sweep_command.h"
 #include "telltale/version.h"
 #include "verify_command.h"
 #include "vpp_command.h"
+
+TELLTALE_PASSIVE_OMP_WAIT_POLICY();
 
 int main(int argc, char** argv) {
   CLI::App app{"Telltale: upwind sail aerodynamics and flying-shape prediction"};

@@ -111,7 +111,7 @@ structure::MembraneSpec membrane_spec_on_grid(const SailCase& sail, const struct
 }
 
 SailModel::SailModel(const SailCase& sail, const SailTrim& trim, const geometry::RigAttitude& attitude,
-                     const std::string& path)
+                     const std::string& path, bool rigid)
     : name_(sail.plan.name) {
   const geometry::MouldSurface mould(trimmed_plan(sail, trim), attitude);
   aero_params_ = geometry::mesh_parameters(sail.aero_chord_panels, sail.aero_span_panels,
@@ -125,8 +125,17 @@ SailModel::SailModel(const SailCase& sail, const SailTrim& trim, const geometry:
   sgrid_ = structure::build_structures_grid([&mould](double u, double v) { return mould.point(u, v); }, gs);
   check_above_water(path, name_, mould_aero_, attitude);
   check_above_water(path, name_, sgrid_.grid, attitude);
+  structure::MembraneSpec spec = membrane_spec_on_grid(sail, sgrid_);
+  if (rigid && !spec.validate(sgrid_.grid).ok()) {
+    // A rigid-mould run never solves the membrane: it only carries the structures grid for
+    // the outputs. A sail given without a (valid) structure gets a placeholder: 1 mil film,
+    // luff held.
+    spec = structure::MembraneSpec{};
+    spec.material = structure::BaseMaterial::isotropic_film(4.8e9, 25e-6);
+    spec.constraints.fixed_edges.push_back(structure::SailEdge::kLuff);
+  }
   try {
-    membrane_ = std::make_unique<structure::Membrane>(sgrid_.grid, membrane_spec_on_grid(sail, sgrid_));
+    membrane_ = std::make_unique<structure::Membrane>(sgrid_.grid, spec);
   } catch (const ValidationError& e) {
     throw ValidationError(structure_paths(path, e.problems()));
   }

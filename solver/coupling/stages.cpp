@@ -12,7 +12,7 @@ void RunState::build_sails() {
   sails.clear();
   for (size_t k = 0; k < c.sails.size(); ++k)
     sails.emplace_back(c.sails[k], c.trims.empty() ? SailTrim{} : c.trims[k], c.attitude,
-                       "sails[" + std::to_string(k) + "]");
+                       "sails[" + std::to_string(k) + "]", c.kind == AnalysisKind::kAero);
   check_sails_apart(sails);
 }
 

@@ -30,7 +30,9 @@ ojson loads_json(const aero::Loads& l) {
              {"heeling_moment_Nm", l.heeling_moment_Nm},
              {"yawing_moment_Nm", l.yawing_moment_Nm},
              {"CL", l.CL},
-             {"CD", l.CD}};
+             {"CD", l.CD},
+             {"induced_drag_trefftz_N", l.induced_drag_trefftz_N},
+             {"CDi_trefftz", l.CDi_trefftz}};
   j["centre_of_effort_gff_m"] =
       l.centre_of_effort_gff_m.allFinite() ? vec(l.centre_of_effort_gff_m) : ojson(nullptr);
   return j;
@@ -71,7 +73,9 @@ void RunOutputWriter::write_step_vtp(const coupling::Snapshot& snap) {
   std::vector<std::string> files;
   for (const auto& [name, data] : snapshot_parts(snap)) {
     const std::string f = "vtp/" + step_name(step, name);
-    write_vtp(dir_ / f, data, request_.binary_vtp ? VtpEncoding::kBase64Binary : VtpEncoding::kAscii);
+    write_file_atomic(dir_ / f,
+                      to_vtp(data, request_.binary_vtp ? VtpEncoding::kBase64Binary : VtpEncoding::kAscii),
+                      Sync::kAtomic);  // one fsync per file; finish() syncs the directory
     files.push_back(f);
     wrote(f);
   }
@@ -81,8 +85,14 @@ void RunOutputWriter::write_step_vtp(const coupling::Snapshot& snap) {
 }
 
 void RunOutputWriter::on_step(const coupling::StepRecord& record, const coupling::Runner& runner) {
-  history_.rows.push_back(history_table({record}).rows.front());
-  write_csv(dir_ / "history.csv", history_);
+  // history.csv grows by one appended row per step (one fsync); finish() rewrites it whole.
+  CsvTable row = history_table({record});
+  const std::string text = to_csv(row);
+  if (history_.rows.empty())
+    write_file_atomic(dir_ / "history.csv", text, Sync::kAtomic);
+  else
+    append_file(dir_ / "history.csv", text.substr(text.find('\n') + 1));
+  history_.rows.push_back(std::move(row.rows.front()));
   wrote("history.csv");
   if (record.step % request_.write_every == 0) write_step_vtp(runner.snapshot());
 }
@@ -189,6 +199,7 @@ ojson summary_json(const coupling::RunSummary& summary, const coupling::Runner& 
                   {"angle", "deg"}};
   if (const aero::UnsteadySolver* a = runner.aero_solver())
     doc["reference"] = {{"area_m2", a->reference_area_m2()},
+                        {"area_basis", a->reference_area_basis()},
                         {"speed_mps", a->reference_speed_mps()},
                         {"height_m", a->reference_height_m()},
                         {"time_step_s", a->time_step_s()}};

@@ -18,8 +18,10 @@ class SailModel {
  public:
   /// `path` is the sail's JSON path ("sails[1]"): the membrane's refusals and the
   /// water-plane check after the trim name it. Throws ValidationError.
+  /// rigid: a rigid-mould (aero-only) run, which never solves the membrane; a sail without
+  /// a valid structure (none given) then gets a placeholder one, so that it needs none.
   SailModel(const SailCase& sail, const SailTrim& trim, const geometry::RigAttitude& attitude,
-            const std::string& path = "sail");
+            const std::string& path = "sail", bool rigid = false);
 
   const std::string& name() const { return name_; }
   /// This sail's component in the aero Configuration (invalid until the runner adds it).
