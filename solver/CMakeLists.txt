@@ -49,12 +49,12 @@ endfunction()
 add_subdirectory(core)
 add_subdirectory(geometry)
 add_subdirectory(wind)
+add_subdirectory(bodies)  # before aero: the lattice solves bodies beside the sails
 add_subdirectory(aero)
 add_subdirectory(boundary_layer)
 add_subdirectory(structure)
 add_subdirectory(coupling)
 add_subdirectory(io)
-add_subdirectory(bodies)
 
 add_library(telltale_solver INTERFACE)
 add_library(telltale::solver ALIAS telltale_solver)

@@ -1,8 +1,8 @@
 # Sail aerodynamics: the time-stepping vortex-ring lattice (docs/theory.md §3).
 telltale_solver_library(aero
   SOURCES options.cpp options_table.cpp biot_savart.cpp lattice.cpp strip2d.cpp wake.cpp linear_solver.cpp
-          system.cpp loads.cpp trefftz.cpp configuration.cpp solver_impl.cpp solver.cpp
-  DEPS telltale::core telltale::geometry telltale::wind)
+          system.cpp loads.cpp trefftz.cpp configuration.cpp solver_impl.cpp solver.cpp body_coupling.cpp
+  DEPS telltale::core telltale::geometry telltale::wind telltale::bodies)
 # The Biot-Savart kernels are the hot path: let the SIMD loops vectorise (no errno from
 # sqrt; the arguments are sums of squares, never negative).
 set_source_files_properties(biot_savart.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")

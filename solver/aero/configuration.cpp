@@ -8,9 +8,27 @@
 namespace telltale::aero {
 
 ComponentId Configuration::add_lifting_surface(std::string name, StructuredGrid grid) {
+  Validator v;
+  v.require(body_count() == 0, "aero.components[" + std::to_string(components_.size()) + "] (" + name +
+                                   "): a lifting surface after a body, violated constraint: every "
+                                   "lifting surface before the first body");
+  v.throw_if_any();
   const ComponentId id(static_cast<int>(components_.size()));
-  components_.push_back({id, ComponentKind::kLiftingSurface, std::move(name), std::move(grid)});
+  components_.push_back({id, ComponentKind::kLiftingSurface, std::move(name), std::move(grid), {}});
   return id;
+}
+
+ComponentId Configuration::add_body(std::string name, bodies::BodyMesh mesh) {
+  const ComponentId id(static_cast<int>(components_.size()));
+  if (mesh.name.empty()) mesh.name = name;
+  components_.push_back({id, ComponentKind::kBody, std::move(name), StructuredGrid{}, std::move(mesh)});
+  return id;
+}
+
+int Configuration::lifting_surface_count() const {
+  int n = 0;
+  for (const Component& c : components_) n += c.kind == ComponentKind::kLiftingSurface ? 1 : 0;
+  return n;
 }
 
 bool Configuration::contains(ComponentId id) const {

@@ -16,11 +16,12 @@ SolverImpl::SolverImpl(Configuration in, std::shared_ptr<const wind::OnsetFlow> 
     : opt(std::move(o)), config(std::move(in)), onset(std::move(flow)) {
   opt.validate().throw_if_any();
   Validator v;
-  v.require(!config.components().empty(),
+  v.require(config.lifting_surface_count() > 0,
             "aero.components: count = 0, violated constraint: at least one lifting surface");
   v.require(onset != nullptr, "aero.onset: null, violated constraint: an onset flow");
   v.throw_if_any();
   for (const Component& c : config.components()) {
+    if (c.kind != ComponentKind::kLiftingSurface) continue;  // bodies: BodyCoupling below
     surfaces.push_back(build_lattice(c.grid, opt, config.field(c.id)));
     transpiration_mps.emplace_back(size_t(surfaces.back().panels_i * surfaces.back().panels_j), 0.0);
     source_zeta_mps.push_back(transpiration_mps.back());
@@ -30,6 +31,10 @@ SolverImpl::SolverImpl(Configuration in, std::shared_ptr<const wind::OnsetFlow> 
   gamma_prev = gamma;
   guard.build(surfaces, opt.mirror, opt.wake_standoff_fraction);
   resolve_references();
+  if (config.body_count() > 0) {
+    bodies = std::make_unique<BodyCoupling>(config, opt);
+    bodies->set_onset(*onset);
+  }
   for (const SurfaceLattice& L : surfaces) {
     wakes.push_back(start_wake(L, near_wake_row(L)));
     wakes.back().core_growth_m_per_row = opt.wake_core_growth_per_chord * V_R_mps * dt_s;
@@ -100,6 +105,7 @@ Eigen::VectorXd SolverImpl::right_hand_side(const SegmentSet& W, std::vector<Vec
   v_colloc = onset_at(colloc);
   add_induced_velocity(W, opt.core_model, colloc, v_colloc, opt.threads);
   add_source_velocity(surfaces, source_zeta_mps, opt, colloc, v_colloc);
+  if (bodies) bodies->add_velocity(colloc, v_colloc, true, false);  // the bodies' known sources
   // Neumann: (V_onset + V_wake + V_sources + A gamma) . n = V_N (paper eq. 1, V_N given).
   Eigen::VectorXd b(layout.unknowns);
   for (const auto& blk : layout.blocks) {
@@ -134,6 +140,10 @@ void SolverImpl::evaluate_loads(const SegmentSet& B, const SegmentSet& W, std::v
   add_induced_velocity(B, opt.core_model, mids, v_mid, opt.threads);
   add_induced_velocity(W, opt.core_model, mids, v_mid, opt.threads);
   add_source_velocity(surfaces, source_zeta_mps, opt, mids, v_mid);
+  if (bodies) {  // (their sources are in v_colloc since right_hand_side)
+    bodies->add_velocity(colloc, v_colloc, false, true);
+    bodies->add_velocity(mids, v_mid, true, true);
+  }
   const LoadContext ctx = load_context();
   Vec3 F = Vec3::Zero(), M = Vec3::Zero();
   for (size_t s = 0; s < surfaces.size(); ++s) {
@@ -187,6 +197,7 @@ double SolverImpl::advance_wakes(const SegmentSet& W) {
     add_induced_velocity(B, opt.core_model, pts, v, opt.threads);
     add_induced_velocity(W, opt.core_model, pts, v, opt.threads);
     add_source_velocity(surfaces, source_zeta_mps, opt, pts, v);
+    if (bodies) bodies->add_velocity(pts, v, true, true);
   }
   double vmax = 0.0;
   for (const Vec3& u : v) vmax = std::max(vmax, std::isfinite(u.norm()) ? u.norm() : HUGE_VAL);
@@ -201,6 +212,7 @@ double SolverImpl::advance_wakes(const SegmentSet& W) {
     const std::vector<Vec3> vs(v.begin() + long(first[s]), v.begin() + long(end));
     advance_wake(wakes[s], vs, dt_s, near_wake_row(L), opt.max_wake_rows, guard);
   }
+  if (bodies) bodies->keep_outside(wakes, opt.wake_standoff_fraction);
   return vmax;
 }
 
@@ -232,13 +244,17 @@ void SolverImpl::fill_wake_snapshots(StepResult& r) const {
 StepResult SolverImpl::step() {
   StepResult r;
   if (matrix_dirty) {
-    linear.set_matrix(assemble_matrix(layout, surfaces, wakes, opt));
+    Eigen::MatrixXd A = assemble_matrix(layout, surfaces, wakes, opt);
+    if (bodies)
+      bodies->set_matrix(std::move(A), layout, surfaces, wakes);
+    else
+      linear.set_matrix(std::move(A));
     matrix_dirty = false;
   }
   std::vector<Vec3> v_colloc;
   const Eigen::VectorXd b = right_hand_side(wake_segments(wakes, opt, 1), v_colloc);  // the known wake
   SolveInfo info;
-  const Eigen::VectorXd g = linear.solve(b, gamma, opt, info);
+  const Eigen::VectorXd g = bodies ? bodies->solve(b, wakes, gamma, info) : linear.solve(b, gamma, opt, info);
   check_finite(g);
   gamma_prev = gamma;
   gamma = g;
@@ -256,6 +272,7 @@ StepResult SolverImpl::step() {
   r.matrix_refactorised = info.refactorised;
   const SegmentSet B = bound_segments(layout, surfaces, gamma, opt);
   evaluate_loads(B, W, v_colloc, r);
+  if (bodies) bodies->add_loads(*onset, load_context(), r);
   r.reference_dynamic_pressure_Pa = load_context().q_Pa();  // the q of every coefficient above
   r.max_wake_speed_mps = advance_wakes(W);
   fill_wake_snapshots(r);
@@ -274,7 +291,7 @@ void SolverImpl::set_geometry(const Configuration& in) {
                                            std::to_string(now.size()));
   v.throw_if_any();
   std::vector<SurfaceLattice> next;
-  for (size_t s = 0; s < in_c.size(); ++s) {
+  for (size_t s = 0; s < surfaces.size(); ++s) {  // (bodies keep their meshes)
     const std::string field = "aero.set_geometry: " + config.field(now[s].id);
     const StructuredGrid& g = in_c[s].grid;
     v.require(in_c[s].id == now[s].id && in_c[s].kind == now[s].kind,
@@ -304,6 +321,7 @@ void SolverImpl::set_onset_flow(std::shared_ptr<const wind::OnsetFlow> flow) {
   v.throw_if_any();
   onset = std::move(flow);
   resolve_references();
+  if (bodies) bodies->set_onset(*onset);
   for (size_t s = 0; s < surfaces.size(); ++s) {
     wakes[s].rows[1] = near_wake_row(surfaces[s]);
     wakes[s].core_growth_m_per_row = opt.wake_core_growth_per_chord * V_R_mps * dt_s;
@@ -317,6 +335,8 @@ void SolverImpl::set_panel_values(ComponentId id, std::vector<double> values, bo
   v.require(config.contains(id), what + ": component id = " + std::to_string(id.value()) +
                                      ", violated constraint: 0 <= id < component count " +
                                      std::to_string(config.components().size()));
+  v.require(config.component(id).kind == ComponentKind::kLiftingSurface,
+            what + ": component " + config.field(id) + ", violated constraint: a lifting surface");
   v.throw_if_any();
   const auto k = size_t(id.value());
   const size_t n = size_t(surfaces[k].panels_i * surfaces[k].panels_j);

@@ -60,6 +60,8 @@ class BodySolver {
   const BodyMesh& mesh(int b) const { return meshes_[size_t(b)]; }
   const std::vector<Panel>& panels(int b) const { return panels_[size_t(b)]; }
   const BlockOperator& doublet_operator() const { return doublet_; }
+  const BlockOperator& source_operator() const { return source_; }
+  const std::vector<std::vector<int>>& neighbours(int b) const { return neighbours_[size_t(b)]; }
 
  private:
   void assemble();

@@ -2,6 +2,11 @@
 telltale_add_gtest(test_aero
   SOURCES strip2d_test.cpp solver_api_test.cpp mirror_test.cpp
   LIBS telltale::aero LABELS solver)
+# Bodies beside the sails (docs/bodies.md): reaches the aero internals (ring potential).
+telltale_add_gtest(test_aero_bodies
+  SOURCES body_coupling_test.cpp
+  LIBS telltale::aero LABELS solver)
+telltale_internal_headers(test_aero_bodies aero)
 # Minutes, not seconds: skipped in the sanitizer pass (ctest -L solver -LE heavy).
 # LABELS "solver;heavy" does not survive telltale_add_gtest -> gtest_discover_tests
 # (the tests end up labelled "solver" only, so the ASan pass would run them); until that

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "aero/detail/body_coupling.h"
 #include "aero/detail/lattice.h"
 #include "aero/detail/linear_solver.h"
 #include "aero/detail/loads.h"
@@ -26,12 +27,15 @@ class SolverImpl {
 
   Options opt;
   Configuration config;
-  std::vector<SurfaceLattice> surfaces;  ///< surfaces[k]: the lattice of config.components()[k]
+  std::vector<SurfaceLattice> surfaces;  ///< surfaces[k]: the lattice of config.components()[k] (bodies follow)
   SystemLayout layout;
   std::shared_ptr<const wind::OnsetFlow> onset;
   std::vector<Wake> wakes;
   SurfaceGuard guard;
   LinearSolver linear;
+  /// The bodies of the configuration in the mixed system (nullptr without bodies: the
+  /// sails-only path, dense LU, unchanged).
+  std::unique_ptr<BodyCoupling> bodies;
   bool matrix_dirty = true;
   Eigen::VectorXd gamma, gamma_prev;
   std::vector<std::vector<double>> transpiration_mps, source_zeta_mps;
