@@ -10,6 +10,7 @@
 
 #include "aero/detail/biot_savart.h"
 #include "bodies/influence.h"
+#include "bodies/loads.h"
 #include "bodies/panel.h"
 #include "bodies/surface_gradient.h"
 #include "core/validation.h"
@@ -101,6 +102,15 @@ void BodyCoupling::set_onset(const wind::OnsetFlow& onset) {
 void BodyCoupling::set_matrix(Eigen::MatrixXd A, const SystemLayout& layout,
                               const std::vector<SurfaceLattice>& surfaces, const std::vector<Wake>& wakes) {
   sail_unknowns_ = layout.unknowns;
+  Validator v;  // a sail panel inside a body has no flow to meet its condition in
+  for (const auto& blk : layout.blocks) {
+    const SurfaceLattice& L = surfaces[size_t(blk.component)];
+    for (size_t p = 0; p < L.collocation.size() && v.ok(); ++p)
+      v.require(!inside(L.collocation[p]),
+                "aero.components[" + std::to_string(blk.component) + "]: collocation point of panel " +
+                    std::to_string(p) + " lies inside a body, violated constraint: sails outside the bodies");
+  }
+  v.throw_if_any();
   std::vector<int> sizes;
   for (const auto& blk : layout.blocks) sizes.push_back(blk.size);
   const int ns = int(sizes.size());
@@ -246,7 +256,6 @@ void BodyCoupling::add_loads(const wind::OnsetFlow& onset, const LoadContext& ct
     const std::vector<Vec3> grad = bodies::surface_gradient(panels, solver_->neighbours(b), mu);
     BodySnapshot s;
     s.component = ids_[size_t(b)];
-    Vec3 f_b = Vec3::Zero(), m_b = Vec3::Zero();
     for (size_t k = 0; k < panels.size(); ++k) {
       const auto& P = panels[k];
       const Eigen::Index i = D.offset(b) + Eigen::Index(k);
@@ -254,7 +263,6 @@ void BodyCoupling::add_loads(const wind::OnsetFlow& onset, const LoadContext& ct
       const Vec3 v = va - P.normal.dot(va) * P.normal + grad[k];
       // Unsteady Bernoulli with the total-head reference of the sails (aero/loads.cpp).
       const double cp = (va.squaredNorm() - v.squaredNorm()) / VR2 - 2.0 * (mu_(i) - mu_prev_(i)) / (ctx.dt_s * VR2);
-      const Vec3 f = -q * cp * P.area_m2 * P.normal;
       s.panel_centre_gff_m.push_back(P.centroid_gff_m);
       s.normal_gff.push_back(P.normal);
       s.panel_area_m2.push_back(P.area_m2);
@@ -262,10 +270,10 @@ void BodyCoupling::add_loads(const wind::OnsetFlow& onset, const LoadContext& ct
       s.doublet_m2ps.push_back(mu_(i));
       s.velocity_gff_mps.push_back(v);
       s.cp.push_back(cp);
-      s.panel_force_gff_N.push_back(f);
-      f_b += f;
-      m_b += P.centroid_gff_m.cross(f);
     }
+    bodies::PressureLoads pl = bodies::pressure_loads(panels, s.cp, q);
+    s.panel_force_gff_N = std::move(pl.panel_force_N);
+    const Vec3 f_b = pl.force_N, m_b = pl.moment_Nm;
     s.loads = make_loads(f_b, m_b, ctx);
     F += f_b;
     M += m_b;

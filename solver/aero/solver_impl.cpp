@@ -335,6 +335,7 @@ void SolverImpl::set_panel_values(ComponentId id, std::vector<double> values, bo
   v.require(config.contains(id), what + ": component id = " + std::to_string(id.value()) +
                                      ", violated constraint: 0 <= id < component count " +
                                      std::to_string(config.components().size()));
+  v.throw_if_any();
   v.require(config.component(id).kind == ComponentKind::kLiftingSurface,
             what + ": component " + config.field(id) + ", violated constraint: a lifting surface");
   v.throw_if_any();

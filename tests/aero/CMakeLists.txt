@@ -7,6 +7,11 @@ telltale_add_gtest(test_aero_bodies
   SOURCES body_coupling_test.cpp
   LIBS telltale::aero LABELS solver)
 telltale_internal_headers(test_aero_bodies aero)
+# The default sloop with mast and hull over 200 steps: minutes (heavy, see below).
+telltale_add_gtest(test_aero_sloop_bodies
+  SOURCES sloop_bodies_test.cpp
+  LIBS telltale::aero telltale::geometry LABELS heavy)
+telltale_internal_headers(test_aero_sloop_bodies aero)
 # Minutes, not seconds: skipped in the sanitizer pass (ctest -L solver -LE heavy).
 # LABELS "solver;heavy" does not survive telltale_add_gtest -> gtest_discover_tests
 # (the tests end up labelled "solver" only, so the ASan pass would run them); until that

@@ -72,7 +72,8 @@ inline double deck_height_m(const bodies::BodyMesh& hull, double x_m) {
 /// Sails, then the bodies asked for. The mast: elliptic 0.22 x 0.14 m, vertical, its
 /// trailing edge mast_gap_m ahead of the main's luff where the luff is furthest forward;
 /// from the water (open on the mirror) without the hull, from 2 cm above the deck with it;
-/// to 0.3 m above the genoa's head.
+/// to 0.3 m above the main's head (the genoa's head, on the forestay 0.3 m ahead of the
+/// mast's axis at 16.5 m, stays above it: a body may not hold a sail panel).
 inline Configuration configuration(const BodyChoice& c, const std::vector<StructuredGrid>& grids) {
   Configuration config;
   config.add_lifting_surface("main", grids[0]);
@@ -86,7 +87,7 @@ inline Configuration configuration(const BodyChoice& c, const std::vector<Struct
     m.thickness_m = 0.14;
     double luff_x = 1e9, top = 0.0;
     for (int j = 0; j < grids[0].nj; ++j) luff_x = std::min(luff_x, grids[0].at(0, j).x());
-    for (const Vec3& p : grids[1].points_gff_m) top = std::max(top, p.z());
+    for (const Vec3& p : grids[0].points_gff_m) top = std::max(top, p.z());
     const double x = luff_x - c.mast_gap_m - 0.5 * m.chord_m;
     const double base = c.hull ? deck_height_m(hull, x) + 0.02 : 0.0;
     m.foot_gff_m = Vec3(x, 0.0, base);
