@@ -95,7 +95,8 @@ int gmres_cycle(const BlockOperator& A, const BlockPreconditioner& M, const Eige
       w -= H(i, k) * V.col(i);
     }
     H(k + 1, k) = w.norm();
-    if (H(k + 1, k) > 0.0) V.col(k + 1) = w / H(k + 1, k);
+    const bool breakdown = !(H(k + 1, k) > 0.0);  // w in the Krylov space: x is exact there
+    if (!breakdown) V.col(k + 1) = w / H(k + 1, k);
     for (int i = 0; i < k; ++i) {  // the previous Givens rotations
       const double t = cs(i) * H(i, k) + sn(i) * H(i + 1, k);
       H(i + 1, k) = -sn(i) * H(i, k) + cs(i) * H(i + 1, k);
@@ -110,7 +111,7 @@ int gmres_cycle(const BlockOperator& A, const BlockPreconditioner& M, const Eige
     g(k) = cs(k) * g(k);
     ++k;
     residual = std::abs(g(k));
-    if (residual <= stop_abs || H(k, k - 1) == 0.0) break;
+    if (residual <= stop_abs || breakdown) break;
   }
   const Eigen::VectorXd y = H.topLeftCorner(k, k).triangularView<Eigen::Upper>().solve(g.head(k));
   x += M.apply(V.leftCols(k) * y);
@@ -136,12 +137,16 @@ GmresSummary gmres(const BlockOperator& A, const BlockPreconditioner& M, const E
     return s;
   }
   const double stop = opt.tolerance * bn;
-  double est = 0.0;
+  double est = 0.0, previous = HUGE_VAL;
   while (s.iterations < opt.max_iterations) {
     const int m = std::min(opt.restart, opt.max_iterations - s.iterations);
     const int k = gmres_cycle(A, M, b, x, m, stop, est);
     s.iterations += k;
     if (est <= stop || k == 0) break;
+    // A whole cycle that does not halve the residual has met the round-off floor (seen at
+    // 1e-10 relative on a sail beside a body): stop and let the true residual decide.
+    if (est > 0.5 * previous) break;
+    previous = est;
   }
   s.relative_residual = (b - A.apply(x)).norm() / bn;
   if (!std::isfinite(s.relative_residual)) {

@@ -150,5 +150,38 @@ TEST(BodiesBesideSails, MirrorEqualsTheImageBody) {
   EXPECT_LT(fm.z(), 0.0);  // a sphere near a wall in cross-flow is drawn to it (Bernoulli)
 }
 
+/// Validation B3's AR-2 sail (tests/aero/mirror_test.cpp): steady CL after 30 steps with
+/// the foot on the mirror, with a foot gap of 0.25 chord, and with that gap but a box
+/// "deck" under the foot (2 chords long, 1 wide, its deck 0.05 chord under the foot).
+double b3_CL(double gap_m, bool deck, int* gmres = nullptr) {
+  const wind::UniformApparentWind wind(0.0, 10.0);
+  Configuration c = test::surfaces({{"sail", test::rectangular_wing(8, 6, 1.0, 2.0, 6.0, gap_m, 0.05)}});
+  if (deck) {
+    std::string csv = "x_m,z_m,y_m\n";
+    for (double x : {-0.5, 0.0, 0.5, 1.0, 1.5})
+      for (double z : {0.0, 0.1, 0.2}) csv += std::to_string(x) + "," + std::to_string(z) + ",0.5\n";
+    c.add_body("deck", bodies::hull_from_offsets_csv_text(csv, 4, 6));
+  }
+  UnsteadySolver s(c, wind, Options{});
+  double cl = 0.0;
+  for (int k = 0; k < 30; ++k) {  // step() throws if the system fails to converge
+    const StepResult r = s.step();
+    cl = r.surfaces[0].loads.CL;
+    if (gmres) *gmres = std::max(*gmres, r.linear_iterations);
+  }
+  return cl;
+}
+
+// Validation B3 with a deck: a body under the foot closes most of the gap's loss, so the
+// sail's CL lies between the foot-gap and the foot-on-the-mirror values.
+TEST(BodiesBesideSails, ADeckUnderTheFootRecoversPartOfTheMirrorBenefit) {
+  int gmres = 0;
+  const double on = b3_CL(0.0, false), gap = b3_CL(0.25, false), deck = b3_CL(0.25, true, &gmres);
+  std::printf("B3 AR 2 sail: CL foot on mirror %.4f, gap 0.25 c %.4f, gap 0.25 c over a deck 0.05 c below %.4f "
+              "(GMRES <= %d)\n", on, gap, deck, gmres);
+  EXPECT_GT(deck, gap);
+  EXPECT_LT(deck, on);
+}
+
 }  // namespace
 }  // namespace telltale::aero
