@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "bodies/hull.h"
 
+#include "bodies/options_table.h"
+
 #include <cmath>
 
 #include "core/constants.h"
@@ -73,21 +75,11 @@ BodyMesh hull_from_stations(const std::vector<Station>& st, int n_deck) {
 }
 
 void HullSpec::validate(Validator& v) const {
-  v.positive("hull.length_m", length_m, " m");
-  v.positive("hull.beam_m", beam_m, " m");
-  v.positive("hull.freeboard_m", freeboard_m, " m");
-  v.in_range("hull.sheer_bow_m", sheer_bow_m, 0.0, length_m, " m");
-  v.in_range("hull.sheer_stern_m", sheer_stern_m, 0.0, length_m, " m");
-  v.in_range("hull.lowest_sheer_fraction", lowest_sheer_fraction, 0.05, 0.95);
-  v.in_range("hull.max_beam_fraction", max_beam_fraction, 0.05, 0.95);
-  v.in_range("hull.entry_exponent", entry_exponent, 1.0, 10.0);
-  v.in_range("hull.transom_beam_fraction", transom_beam_fraction, 0.0, 1.0);
+  opt::check_fields(hull_table(), *this, "hull.", v);  // each field's range (bodies/options_table.h)
+  if (!v.ok()) return;
+  // Against the length: a stem raked beyond 30 % or a transom beyond 10 % folds the mesh.
   v.in_range("hull.stem_rake_m", stem_rake_m, 0.0, 0.3 * length_m, " m");
   v.in_range("hull.transom_rake_m", transom_rake_m, -0.1 * length_m, 0.1 * length_m, " m");
-  v.in_range("hull.flare", flare, 0.0, 0.9);
-  v.in_range("hull.n_length", double(n_length), 2.0, 2000.0);
-  v.in_range("hull.n_side", double(n_side), 1.0, 2000.0);
-  v.in_range("hull.n_deck", double(n_deck), 1.0, 2000.0);
 }
 
 BodyMesh parametric_hull_mesh(const HullSpec& h) {

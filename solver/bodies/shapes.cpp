@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "bodies/shapes.h"
 
+#include "bodies/options_table.h"
+
 #include <cmath>
 
 #include "core/constants.h"
@@ -61,18 +63,8 @@ BodyMesh spheroid_mesh(double a_m, double b_m, int n_lat, int n_lon, const Vec3&
 }
 
 void MastSpec::validate(Validator& v) const {
-  v.positive("mast.chord_m", chord_m, " m");
-  v.positive("mast.thickness_m", thickness_m, " m");
-  v.positive("mast.height_m", height_m, " m");
-  v.in_range("mast.foot_gff_m.z", foot_gff_m.z(), 0.0, 1e3, " m");
-  v.in_range("mast.rotation_rad", rotation_rad, -kPi, kPi, " rad");
-  check_counts(v, "mast.n_around", n_around, 4);
-  check_counts(v, "mast.n_height", n_height, 1);
-  check_counts(v, "mast.n_cap", n_cap, 1);
-  if (section == MastSection::kCircular)
-    v.require(chord_m == thickness_m,
-              "mast.thickness_m = " + std::to_string(thickness_m) +
-                  " m, violated constraint: thickness_m = chord_m for a circular section");
+  opt::check_fields(mast_table(), *this, "mast.", v);  // each field's range (bodies/options_table.h)
+  v.in_range("mast.foot_gff_m.z", foot_gff_m.z(), 0.0, 1e3, " m");  // nothing under the water
   if (section == MastSection::kWingMast) {
     v.in_range("mast.thickness_m / mast.chord_m", thickness_m / chord_m, 0.01, 0.6);
     v.require(n_around % 2 == 0, "mast.n_around = " + std::to_string(n_around) +
@@ -96,7 +88,8 @@ std::vector<Eigen::Vector2d> section_outline(const MastSpec& s) {
       p = {(x - 0.5) * s.chord_m, (std::sin(b) >= 0.0 ? 1.0 : -1.0) * yt * s.chord_m};
       if (k == 0 || 2 * k == s.n_around) p.y() = 0.0;
     } else {
-      p = {0.5 * s.chord_m * std::cos(b), 0.5 * s.thickness_m * std::sin(b)};
+      const double t = s.section == MastSection::kCircular ? s.chord_m : s.thickness_m;  // diameter = chord
+      p = {0.5 * s.chord_m * std::cos(b), 0.5 * t * std::sin(b)};
     }
     out.emplace_back(c * p.x() - sn * p.y(), sn * p.x() + c * p.y());
   }

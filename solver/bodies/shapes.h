@@ -20,7 +20,7 @@ BodyMesh sphere_mesh(double radius_m, int n_lat, int n_lon, const Vec3& centre_g
 BodyMesh spheroid_mesh(double a_m, double b_m, int n_lat, int n_lon, const Vec3& centre_gff_m = Vec3::Zero());
 
 enum class MastSection {
-  kCircular,    ///< chord = thickness = diameter
+  kCircular,    ///< diameter = chord_m (thickness_m is not used)
   kElliptical,  ///< semi-axes chord/2 and thickness/2
   kWingMast,    ///< NACA 00xx thickness form, closed trailing edge, round nose forward
 };
@@ -28,7 +28,7 @@ enum class MastSection {
 struct MastSpec {
   MastSection section = MastSection::kCircular;
   double chord_m = 0.2;            ///< fore-and-aft length of the section
-  double thickness_m = 0.2;        ///< athwartships width
+  double thickness_m = 0.2;        ///< athwartships width (elliptical and wing sections)
   double rotation_rad = 0.0;       ///< chord direction from +X, positive toward +Y (about +Z)
   Vec3 foot_gff_m = Vec3::Zero();  ///< centre of the base section (z = 0: on the water)
   double height_m = 4.0;           ///< base to masthead

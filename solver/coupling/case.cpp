@@ -105,6 +105,8 @@ Validator Case::validate() const {
   if (kind != AnalysisKind::kStructureOnly) {
     v.merge(wind.validate("wind."));
     v.merge(aero.validate("aero."));
+    if (mast) mast->validate(v);
+    if (hull) hull->validate(v);
   } else {
     v.merge(pressure.validate("pressure."));
   }

@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "aero/options.h"
+#include "bodies/hull.h"
+#include "bodies/shapes.h"
 #include "core/validation.h"
 #include "geometry/mesh.h"
 #include "geometry/sail.h"
@@ -109,6 +111,10 @@ struct Case {
   aero::Options aero;
   CouplingOptions coupling;
   PrescribedPressure pressure;  ///< structure-only cases
+  /// Thick bodies beside the sails (docs/bodies.md), in the lattice's system when set: the
+  /// project file's optional `mast` and `hull` sections (bodies/options_table.h).
+  std::optional<bodies::MastSpec> mast;
+  std::optional<bodies::HullSpec> hull;
 
   /// Every field checked; messages name the field (as its project-file path), value, limit.
   Validator validate() const;

@@ -53,6 +53,7 @@ class AeroStage final : public Stage {
     run.flow = wind::make_onset_flow(run.c.wind);
     aero::Configuration config;
     for (auto& s : run.sails) s.set_component(config.add_lifting_surface(s.name(), s.flying_aero()));
+    add_bodies(run.c, config);
     run.solver = std::make_unique<aero::UnsteadySolver>(std::move(config), run.flow, run.c.aero);
   }
   void step(StepContext& ctx) override {

@@ -3,6 +3,7 @@
 #include "io/detail/project_read.h"
 
 #include "aero/options_table.h"
+#include "bodies/options_table.h"
 #include "coupling/case_table.h"
 #include "geometry/sail_table.h"
 #include "wind/wind_table.h"
@@ -68,6 +69,14 @@ void read_settings(JsonReader& root, Project& p) {
     read_fields(coupling, coupling::coupling_table(), p.analysis.coupling);
   }
   read_pressure(root.object("pressure"), p.analysis.pressure);
+  if (root.has("mast")) {  // optional (docs/project-format.md `mast`, `hull`)
+    auto mast = root.object("mast");
+    read_fields(mast, bodies::mast_table(), p.analysis.mast.emplace());
+  }
+  if (root.has("hull")) {
+    auto hull = root.object("hull");
+    read_fields(hull, bodies::hull_table(), p.analysis.hull.emplace());
+  }
   read_outputs(root.object("outputs"), p.outputs);
 }
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // coupling::Case -> the canonical JSON document (every field, defaults included).
 #include "aero/options_table.h"
+#include "bodies/options_table.h"
 #include "coupling/case_table.h"
 #include "geometry/sail_table.h"
 #include "io/project.h"
@@ -104,12 +105,15 @@ json settings_json(const Project& p) {
   outputs["shape_formats"] = formats;
   outputs["section_heights"] = p.outputs.section_heights;
   outputs["stripe_heights"] = p.outputs.stripe_heights;
-  return {{"trim", trim},
-          {"wind", wind_json(c.wind)},
-          {"aero", fields_json(aero::options_table(), c.aero)},
-          {"coupling", fields_json(coupling::coupling_table(), c.coupling)},
-          {"pressure", pressure},
-          {"outputs", outputs}};
+  json out = {{"trim", trim},
+              {"wind", wind_json(c.wind)},
+              {"aero", fields_json(aero::options_table(), c.aero)},
+              {"coupling", fields_json(coupling::coupling_table(), c.coupling)},
+              {"pressure", pressure},
+              {"outputs", outputs}};
+  if (c.mast) out["mast"] = fields_json(bodies::mast_table(), *c.mast);  // optional sections
+  if (c.hull) out["hull"] = fields_json(bodies::hull_table(), *c.hull);
+  return out;
 }
 
 }  // namespace

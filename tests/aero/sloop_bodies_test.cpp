@@ -100,23 +100,95 @@ TEST(SloopBodies, TwoHundredStepsNoNaNNoWakePointInsideABody) {
 }  // namespace telltale::aero
 namespace telltale::aero {
 namespace {
-TEST(SloopBodiesExplore, FirstSteps) {
-  for (int which = 0; which < 3; ++which) {
-    sloop::BodyChoice c;
-    c.mast = which != 1;
-    c.hull = which != 0;
-    c.mast_around = 16;
-    c.mast_height = 24;
-    c.hull_length = 24;
-    c.hull_side = 4;
-    c.hull_deck = 6;
-    try {
-      const RunStats r = run(c, 3);
-      std::printf("mast %d hull %d: gmres %d %d\n", c.mast, c.hull, r.gmres_first, r.gmres_max);
-    } catch (const std::exception& e) {
-      std::printf("mast %d hull %d: %s\n", c.mast, c.hull, e.what());
+
+struct SailNumbers {
+  double main_lift_N = 0.0, main_CL = 0.0, sails_CL = 0.0, sails_CD = 0.0, sails_lift_N = 0.0;
+  Luff luff;
+  Vec3 body_force_N = Vec3::Zero();
+  int gmres_first = 0;
+  double gmres_mean = 0.0, first_step_s = 0.0, step_s = 0.0;
+};
+
+/// kSteps steps (the default example's aero window: the genoa's wake is well past the main's
+/// leech by step 40); bodies coarse as in the 200-step test. `lower`: each sail moved down
+/// onto the mirror (its foot on Z = 0), the foot-on-the-mirror reference of validation B3.
+SailNumbers numbers(const sloop::BodyChoice& c, bool lower = false) {
+  constexpr int kSteps = 60;
+  std::vector<StructuredGrid> grids = sloop::sail_grids();
+  if (lower)
+    for (StructuredGrid& g : grids) {
+      double z0 = 1e9;
+      for (int i = 0; i < g.ni; ++i) z0 = std::min(z0, g.at(i, 0).z());
+      for (Vec3& p : g.points_gff_m) p.z() -= z0;
     }
+  const auto flow = sloop::wind();
+  UnsteadySolver s(sloop::configuration(c, grids), *flow, Options{});
+  SailNumbers n;
+  double total = 0.0;
+  for (int k = 0; k < kSteps; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const StepResult r = s.step();
+    const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (k == 0) {
+      n.first_step_s = dt;
+      n.gmres_first = r.linear_iterations;
+    } else {
+      total += dt;
+    }
+    n.gmres_mean += r.linear_iterations / double(kSteps);
+    if (k + 1 < kSteps) continue;
+    n.main_lift_N = r.surfaces[0].loads.lift_N;
+    n.main_CL = r.surfaces[0].loads.CL;
+    for (const SurfaceSnapshot& sn : r.surfaces) {
+      n.sails_CL += sn.loads.CL;
+      n.sails_CD += sn.loads.CD;
+      n.sails_lift_N += sn.loads.lift_N;
+    }
+    n.luff = luff(r.surfaces[0]);
+    for (const BodySnapshot& b : r.bodies) n.body_force_N += b.loads.force_gff_N;
   }
+  n.step_s = total / (kSteps - 1);
+  return n;
 }
+
+void print(const char* what, const SailNumbers& n) {
+  std::printf("%-26s main lift %7.1f N CL %.4f, luff Cp_L min %.3f, dCp(3 luff panels) %.3f; sails CL %.4f CD "
+              "%.4f lift %.1f N; bodies F (%.1f, %.1f, %.1f) N; GMRES first %d mean %.1f; first step %.2f s, "
+              "then %.2f s\n",
+              what, n.main_lift_N, n.main_CL, n.luff.suction_peak, n.luff.delta_cp, n.sails_CL, n.sails_CD,
+              n.sails_lift_N, n.body_force_N.x(), n.body_force_N.y(), n.body_force_N.z(), n.gmres_first,
+              n.gmres_mean, n.first_step_s, n.step_s);
+}
+
+sloop::BodyChoice coarse(bool mast, bool hull) {
+  sloop::BodyChoice c;
+  c.mast = mast;
+  c.hull = hull;
+  c.mast_around = 16;
+  c.mast_height = 24;
+  c.hull_length = 24;
+  c.hull_side = 4;
+  c.hull_deck = 6;
+  return c;
+}
+
+// The mast just ahead of the luff: the main's luff sits in the mast's slowed flow, so its
+// load near the luff falls (potential flow, no bubble yet; docs/bodies.md).
+// The hull's deck 0.2 m under the genoa's foot: part of the foot-on-the-mirror benefit
+// (validation B3) comes back; the sails' CL lies between the two.
+TEST(SloopBodies, MastAtTheLuffAndHullUnderTheFoot) {
+  const SailNumbers none = numbers(coarse(false, false));
+  print("sails only", none);
+  const SailNumbers mast = numbers(coarse(true, false));
+  print("mast (on the mirror)", mast);
+  const SailNumbers hull = numbers(coarse(false, true));
+  print("hull", hull);
+  const SailNumbers lowered = numbers(coarse(false, false), true);
+  print("sails on the mirror", lowered);
+  EXPECT_LT(mast.luff.delta_cp, none.luff.delta_cp);
+  EXPECT_GT(hull.sails_CL, none.sails_CL);
+  EXPECT_LT(hull.sails_CL, lowered.sails_CL);
+}
+
 }  // namespace
 }  // namespace telltale::aero

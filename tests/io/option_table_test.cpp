@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "aero/options_table.h"
+#include "bodies/options_table.h"
 #include "coupling/case_table.h"
 #include "geometry/sail_table.h"
 #include "io/atomic_file.h"
@@ -20,6 +21,27 @@
 
 namespace telltale::io {
 namespace {
+
+// The optional mast and hull sections: present (default values) once a probe touches them.
+bodies::MastSpec& mast_ref(Project& p) {
+  if (!p.analysis.mast) p.analysis.mast.emplace();
+  return *p.analysis.mast;
+}
+const bodies::MastSpec& mast_ref(const Project& p) {
+  static const bodies::MastSpec none{};  // a project without the section: the defaults
+  return p.analysis.mast ? *p.analysis.mast : none;
+}
+bodies::HullSpec& hull_ref(Project& p) {
+  if (!p.analysis.hull) p.analysis.hull.emplace();
+  return *p.analysis.hull;
+}
+const bodies::HullSpec& hull_ref(const Project& p) {
+  static const bodies::HullSpec none{};
+  return p.analysis.hull ? *p.analysis.hull : none;
+}
+const auto mast_of = [](auto& p) -> auto& { return mast_ref(p); };
+const auto hull_of = [](auto& p) -> auto& { return hull_ref(p); };
+
 
 std::filesystem::path source(const std::string& rel) {
   return std::filesystem::path(TELLTALE_SOURCE_DIR) / rel;
@@ -128,6 +150,8 @@ std::vector<TableCase> all_tables() {
           "coupling", coupling::coupling_table(), [](auto& p) -> auto& { return p.analysis.coupling; }),
       table_case(
           "outputs", output_table(), [](auto& p) -> auto& { return p.outputs; }),
+      table_case("mast", bodies::mast_table(), mast_of),
+      table_case("hull", bodies::hull_table(), hull_of),
   };
 }
 
@@ -222,6 +246,8 @@ TEST(OptionTables, ValidateAndLoadAgreeAtAndBeyondEveryLimit) {
       coupling::coupling_table(), [](auto& p) -> auto& { return p.analysis.coupling; }, "coupling");
   limits(
       output_table(), [](auto& p) -> auto& { return p.outputs; }, "outputs");
+  limits(bodies::mast_table(), mast_of, "mast");
+  limits(bodies::hull_table(), hull_of, "hull");
   EXPECT_GE(checked, 4 * 70);  // 72 numeric fields x 4 values: the probes ran
 }
 
@@ -299,6 +325,8 @@ TEST(OptionTables, TheDocsTablesAreTheOptionTables) {
   expect_rows_in(doc, "## `aero`", markdown_rows(aero::options_table()));
   expect_rows_in(doc, "## `coupling`", markdown_rows(coupling::coupling_table()));
   expect_rows_in(doc, "## `outputs`", markdown_rows(output_table()));
+  expect_rows_in(doc, "## `mast`", markdown_rows(bodies::mast_table()));
+  expect_rows_in(doc, "## `hull`", markdown_rows(bodies::hull_table()));
 }
 
 TEST(OptionTables, TheDocsSayWhichVersionThisBuildWrites) {

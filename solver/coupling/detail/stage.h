@@ -95,6 +95,9 @@ std::unique_ptr<ConvergencePolicy> make_policy(AnalysisKind kind);
 /// The aero results of `sail`'s component in `r`; throws CouplingError if it has none.
 const aero::SurfaceSnapshot& surface_of(const aero::StepResult& r, const SailModel& sail);
 
+/// The case's mast and hull, as bodies after the sails (bodies_setup.cpp).
+void add_bodies(const Case& c, aero::Configuration& config);
+
 /// The stages (stages.cpp).
 std::unique_ptr<Stage> make_aero_stage(RunState& run);
 std::unique_ptr<Stage> make_relaxation_stage();
