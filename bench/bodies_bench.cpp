@@ -3,10 +3,19 @@
 // three panel counts, 1 and 2 threads.
 //   BM_SphereAssemble / BM_MastAssemble: influence blocks + preconditioner (constructor)
 //   BM_SphereSolve / BM_MastSolve:       one solve (right-hand side, GMRES, surface velocity)
+//   BM_SloopStep/<bodies>: the default sloop (main + genoa, 30 x 10 panels each) alone (0),
+//     with a coarse mast and hull (1: 512 + 360 panels) or the example's (2: 1056 + 848):
+//     first_step_s (assembly, preconditioner, solve) and step_s (mean of steps 2-21, wall),
+//     cpu_step_s (process CPU per step), gmres (mean iterations), panels (sails + bodies).
 // Counters: gmres = iterations of the solve, panels, peak_rss_MB = ru_maxrss so far.
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
+#include <chrono>
+#include <ctime>
+
+#include "../tests/aero/sloop_bodies.h"
+#include "aero/solver.h"
 #include "bodies/body_solver.h"
 #include "bodies/shapes.h"
 
@@ -86,8 +95,39 @@ void MastArgs(benchmark::internal::Benchmark* b) {
   b->Unit(benchmark::kMillisecond)->Iterations(1);
 }
 
+void BM_SloopStep(benchmark::State& state) {
+  aero::sloop::BodyChoice c;
+  c.mast = c.hull = state.range(0) > 0;
+  if (state.range(0) == 1) {
+    c.mast_around = 16;
+    c.mast_height = 24;
+    c.hull_length = 24;
+    c.hull_side = 4;
+    c.hull_deck = 6;
+  }
+  const auto flow = aero::sloop::wind();
+  for (auto _ : state) {
+    aero::UnsteadySolver s(aero::sloop::configuration(c, aero::sloop::sail_grids()), *flow, aero::Options{});
+    auto t0 = std::chrono::steady_clock::now();
+    aero::StepResult r = s.step();
+    state.counters["first_step_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    int panels = 0;
+    for (const auto& sn : r.surfaces) panels += sn.panels_i * sn.panels_j;
+    for (const auto& b : r.bodies) panels += int(b.cp.size());
+    double gmres = 0.0;
+    t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
+    for (int k = 0; k < 20; ++k) gmres += s.step().linear_iterations / 20.0;
+    state.counters["step_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / 20;
+    state.counters["cpu_step_s"] = double(std::clock() - c0) / CLOCKS_PER_SEC / 20;
+    state.counters["gmres"] = gmres;
+    state.counters["panels"] = panels;
+  }
+}
+
 }  // namespace
 
+BENCHMARK(BM_SloopStep)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_Assemble<false>)->Name("BM_SphereAssemble")->Apply(SphereArgs);
 BENCHMARK(BM_Solve<false>)->Name("BM_SphereSolve")->Apply(SphereArgs);
 BENCHMARK(BM_Assemble<true>)->Name("BM_MastAssemble")->Apply(MastArgs);
