@@ -110,7 +110,8 @@ void BM_SloopStep(benchmark::State& state) {
     aero::UnsteadySolver s(aero::sloop::configuration(c, aero::sloop::sail_grids()), *flow, aero::Options{});
     auto t0 = std::chrono::steady_clock::now();
     aero::StepResult r = s.step();
-    state.counters["first_step_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    state.counters["first_step_s"] =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     int panels = 0;
     for (const auto& sn : r.surfaces) panels += sn.panels_i * sn.panels_j;
     for (const auto& b : r.bodies) panels += int(b.cp.size());
@@ -118,7 +119,8 @@ void BM_SloopStep(benchmark::State& state) {
     t0 = std::chrono::steady_clock::now();
     const std::clock_t c0 = std::clock();
     for (int k = 0; k < 20; ++k) gmres += s.step().linear_iterations / 20.0;
-    state.counters["step_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / 20;
+    state.counters["step_s"] =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / 20;
     state.counters["cpu_step_s"] = double(std::clock() - c0) / CLOCKS_PER_SEC / 20;
     state.counters["gmres"] = gmres;
     state.counters["panels"] = panels;

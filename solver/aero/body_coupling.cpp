@@ -76,7 +76,8 @@ BodyCoupling::BodyCoupling(const Configuration& config, const Options& opt) : op
   bo.threads = opt.threads;
   solver_ = std::make_unique<bodies::BodySolver>(std::move(meshes), bo);
   for (int b = 0; b < body_count(); ++b) {
-    Box box{Vec3::Constant(std::numeric_limits<double>::max()), Vec3::Constant(-std::numeric_limits<double>::max())};
+    Box box{Vec3::Constant(std::numeric_limits<double>::max()),
+            Vec3::Constant(-std::numeric_limits<double>::max())};
     for (const Vec3& x : solver_->mesh(b).vertices_gff_m) {
       box.lo = box.lo.cwiseMin(x);
       box.hi = box.hi.cwiseMax(x);
@@ -119,8 +120,9 @@ void BodyCoupling::set_matrix(Eigen::MatrixXd A, const SystemLayout& layout,
   op_ = std::make_unique<bodies::BlockOperator>(sizes);
   for (int r = 0; r < ns; ++r)  // sail-sail: the sails' own matrix, cut in blocks
     for (int c = 0; c < ns; ++c)
-      op_->set_block(r, c, A.block(layout.blocks[size_t(r)].offset, layout.blocks[size_t(c)].offset,
-                                   layout.blocks[size_t(r)].size, layout.blocks[size_t(c)].size));
+      op_->set_block(r, c,
+                     A.block(layout.blocks[size_t(r)].offset, layout.blocks[size_t(c)].offset,
+                             layout.blocks[size_t(r)].size, layout.blocks[size_t(c)].size));
   for (int b = 0; b < body_count(); ++b)  // body-body: the Dirichlet doublet operator
     for (int c = 0; c < body_count(); ++c) op_->set_block(ns + b, ns + c, *D.block(b, c));
   const int nt = team_size(opt_.threads);
@@ -136,7 +138,9 @@ void BodyCoupling::set_matrix(Eigen::MatrixXd A, const SystemLayout& layout,
         const Vec3& n = L.normal[size_t(p)];
         for (size_t k = 0; k < panels.size(); ++k) {
           double a = n.dot(bodies::velocity_influence(panels[k], x, io).doublet);
-          if (opt_.mirror) a += n.dot(bodies::mirrored(bodies::velocity_influence(panels[k], bodies::mirrored(x), io).doublet));
+          if (opt_.mirror)
+            a += n.dot(
+                bodies::mirrored(bodies::velocity_influence(panels[k], bodies::mirrored(x), io).doublet));
           M(p, Eigen::Index(k)) = a;
         }
       }
@@ -161,7 +165,8 @@ void BodyCoupling::set_matrix(Eigen::MatrixXd A, const SystemLayout& layout,
         }
         for (int s = 0; s < L.panels_j; ++s) {  // the near-wake ring carries the TE ring's strength
           ring_corners(near, s, q);
-          M(j, s * L.panels_i + L.panels_i - 1) += ring_potential(q, x) + (opt_.mirror ? ring_potential(q, xm) : 0.0);
+          M(j, s * L.panels_i + L.panels_i - 1) +=
+              ring_potential(q, x) + (opt_.mirror ? ring_potential(q, xm) : 0.0);
         }
       }
       op_->set_block(ns + b, c, std::move(M));
@@ -173,7 +178,7 @@ void BodyCoupling::set_matrix(Eigen::MatrixXd A, const SystemLayout& layout,
 }
 
 Eigen::VectorXd BodyCoupling::solve(const Eigen::VectorXd& b_sails, const std::vector<Wake>& wakes,
-                                    const Eigen::VectorXd& gamma0, SolveInfo& info) {
+                                    const Eigen::VectorXd& gamma0, int step, SolveInfo& info) {
   const int n = sail_unknowns_ + body_unknowns_;
   Eigen::VectorXd rhs(n), x(n);
   rhs.head(sail_unknowns_) = b_sails;
@@ -212,8 +217,9 @@ Eigen::VectorXd BodyCoupling::solve(const Eigen::VectorXd& b_sails, const std::v
   info.relative_residual = s.relative_residual;
   info.refactorised = false;
   if (!s.converged())
-    throw DivergenceError(0, DivergedQuantity::kRingStrength,
-                          "aero: the mixed sail-body system did not converge: " + s.message);
+    throw DivergenceError(step, DivergedQuantity::kRingStrength,
+                          "aero: the mixed sail-body system did not converge at step " +
+                              std::to_string(step) + ": " + s.message);
   mu_prev_ = mu_;
   mu_ = x.tail(body_unknowns_);
   return x.head(sail_unknowns_);
@@ -262,7 +268,8 @@ void BodyCoupling::add_loads(const wind::OnsetFlow& onset, const LoadContext& ct
       const Vec3 va = onset.apparent_velocity_gff_mps(P.centroid_gff_m.z());
       const Vec3 v = va - P.normal.dot(va) * P.normal + grad[k];
       // Unsteady Bernoulli with the total-head reference of the sails (aero/loads.cpp).
-      const double cp = (va.squaredNorm() - v.squaredNorm()) / VR2 - 2.0 * (mu_(i) - mu_prev_(i)) / (ctx.dt_s * VR2);
+      const double cp =
+          (va.squaredNorm() - v.squaredNorm()) / VR2 - 2.0 * (mu_(i) - mu_prev_(i)) / (ctx.dt_s * VR2);
       s.panel_centre_gff_m.push_back(P.centroid_gff_m);
       s.normal_gff.push_back(P.normal);
       s.panel_area_m2.push_back(P.area_m2);

@@ -81,12 +81,12 @@ struct BodySnapshot {
   std::vector<Vec3> panel_centre_gff_m;  ///< area centroid of the flat panel
   std::vector<Vec3> normal_gff;          ///< unit, outward
   std::vector<double> panel_area_m2;
-  std::vector<double> source_mps;        ///< sigma = V_N - n.V_A(z)
-  std::vector<double> doublet_m2ps;      ///< mu = perturbation potential just outside
-  std::vector<Vec3> velocity_gff_mps;    ///< surface velocity V_A,t + grad mu
-  std::vector<double> cp;                ///< (V_A(z)^2 - V^2) / V_R^2 - 2 (dmu/dt) / V_R^2
-  std::vector<Vec3> panel_force_gff_N;   ///< -q_R Cp n dS
-  Loads loads;                           ///< pressure force and moment of this body
+  std::vector<double> source_mps;       ///< sigma = V_N - n.V_A(z)
+  std::vector<double> doublet_m2ps;     ///< mu = perturbation potential just outside
+  std::vector<Vec3> velocity_gff_mps;   ///< surface velocity V_A,t + grad mu
+  std::vector<double> cp;               ///< (V_A(z)^2 - V^2) / V_R^2 - 2 (dmu/dt) / V_R^2
+  std::vector<Vec3> panel_force_gff_N;  ///< -q_R Cp n dS
+  Loads loads;                          ///< pressure force and moment of this body
 };
 
 /// One wake for drawing: (rows x points_per_row) points, row 0 at the shed line.
@@ -107,9 +107,9 @@ struct StepResult {
   std::vector<SurfaceSnapshot> surfaces;  ///< one per lifting surface
   std::vector<BodySnapshot> bodies;       ///< one per body (none without bodies)
   std::vector<WakeSnapshot> wakes;        ///< one per shedding edge
-  Loads total;  ///< the lifting surfaces' and the bodies' loads together
-  double relative_force_change = 0.0;  ///< |F_n - F_{n-1}| / |F_n| (total)
-  int linear_iterations = 0;           ///< 0 for a direct (LU) solve; GMRES iterations with bodies
+  Loads total;                            ///< the lifting surfaces' and the bodies' loads together
+  double relative_force_change = 0.0;     ///< |F_n - F_{n-1}| / |F_n| (total)
+  int linear_iterations = 0;              ///< 0 for a direct (LU) solve; GMRES iterations with bodies
   bool matrix_refactorised = false;
   double max_wake_speed_mps = 0.0;  ///< largest convection speed this step
 

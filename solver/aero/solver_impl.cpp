@@ -254,7 +254,8 @@ StepResult SolverImpl::step() {
   std::vector<Vec3> v_colloc;
   const Eigen::VectorXd b = right_hand_side(wake_segments(wakes, opt, 1), v_colloc);  // the known wake
   SolveInfo info;
-  const Eigen::VectorXd g = bodies ? bodies->solve(b, wakes, gamma, info) : linear.solve(b, gamma, opt, info);
+  const Eigen::VectorXd g =
+      bodies ? bodies->solve(b, wakes, gamma, steps + 1, info) : linear.solve(b, gamma, opt, info);
   check_finite(g);
   gamma_prev = gamma;
   gamma = g;

@@ -5,8 +5,9 @@
 
 namespace telltale::bodies {
 
-const opt::EnumNames<MastSection> kMastSectionNames{
-    {MastSection::kCircular, "circular"}, {MastSection::kElliptical, "elliptical"}, {MastSection::kWingMast, "wing"}};
+const opt::EnumNames<MastSection> kMastSectionNames{{MastSection::kCircular, "circular"},
+                                                    {MastSection::kElliptical, "elliptical"},
+                                                    {MastSection::kWingMast, "wing"}};
 
 namespace {
 
@@ -20,13 +21,15 @@ opt::Table<MastSpec> make_mast() {
   return {
       opt::enumeration<M>("section", "Section", kMastSectionNames,
                           "circular, elliptical or NACA 00xx wing-mast section", TT_REF(section)),
-      opt::scalar<M>("chord_m", "Chord", "m", 1e-3, 10.0, "fore-and-aft length of the section", TT_REF(chord_m)),
+      opt::scalar<M>("chord_m", "Chord", "m", 1e-3, 10.0, "fore-and-aft length of the section",
+                     TT_REF(chord_m)),
       opt::scalar<M>("thickness_m", "Thickness", "m", 1e-3, 10.0,
                      "athwartships width (not used by a circular section)", TT_REF(thickness_m)),
       opt::scalar<M>("rotation_rad", "Rotation", "rad", -3.14159, 3.14159,
                      "chord direction from +X, positive toward +Y", TT_REF(rotation_rad)),
       opt::vec3<M>("foot_gff_m", "Foot", "m", -1e3, 1e3,
-                   "centre of the base section (z = 0: on the water, open on the mirror)", TT_REF(foot_gff_m)),
+                   "centre of the base section (z = 0: on the water, open on the mirror)",
+                   TT_REF(foot_gff_m)),
       opt::scalar<M>("height_m", "Height", "m", 1e-3, 200.0, "base to masthead", TT_REF(height_m)),
       opt::scalar<M>("n_around", "Panels round", "", 4, 2000, "panels round the section", TT_REF(n_around)),
       opt::scalar<M>("n_height", "Panels up", "", 1, 2000, "panels base to masthead", TT_REF(n_height)),
@@ -37,35 +40,38 @@ opt::Table<MastSpec> make_mast() {
 opt::Table<HullSpec> make_hull() {
   using H = HullSpec;
   return {
-      opt::scalar<H>("length_m", "Length", "m", 0.1, 200.0, "stem head to transom at the sheer", TT_REF(length_m)),
+      opt::scalar<H>("length_m", "Length", "m", 0.1, 200.0, "stem head to transom at the sheer",
+                     TT_REF(length_m)),
       opt::scalar<H>("beam_m", "Beam", "m", 0.05, 50.0, "largest beam at the sheer", TT_REF(beam_m)),
       opt::scalar<H>("freeboard_m", "Freeboard", "m", 0.01, 20.0, "at the lowest point of the sheer",
                      TT_REF(freeboard_m)),
       opt::scalar<H>("sheer_bow_m", "Sheer at the bow", "m", 0.0, 20.0, "rise of the sheer at the stem",
                      TT_REF(sheer_bow_m)),
-      opt::scalar<H>("sheer_stern_m", "Sheer at the stern", "m", 0.0, 20.0, "rise of the sheer at the transom",
-                     TT_REF(sheer_stern_m)),
+      opt::scalar<H>("sheer_stern_m", "Sheer at the stern", "m", 0.0, 20.0,
+                     "rise of the sheer at the transom", TT_REF(sheer_stern_m)),
       opt::scalar<H>("lowest_sheer_fraction", "Lowest sheer at", "", 0.05, 0.95,
                      "where the sheer is lowest, fraction of the length from the stem",
                      TT_REF(lowest_sheer_fraction)),
       opt::scalar<H>("max_beam_fraction", "Largest beam at", "", 0.05, 0.95,
                      "where the beam is largest, fraction of the length", TT_REF(max_beam_fraction)),
       opt::scalar<H>("entry_exponent", "Entry exponent", "", 1.0, 10.0,
-                     "half-breadth 1 - (1 - x/x_max)^k forward: 1 a wedge, 2 parabolic", TT_REF(entry_exponent)),
+                     "half-breadth 1 - (1 - x/x_max)^k forward: 1 a wedge, 2 parabolic",
+                     TT_REF(entry_exponent)),
       opt::scalar<H>("transom_beam_fraction", "Transom beam", "", 0.0, 1.0,
                      "transom beam / beam (0: a canoe stern)", TT_REF(transom_beam_fraction)),
       opt::scalar<H>("stem_rake_m", "Stem rake", "m", 0.0, 60.0,
                      "the stem at the waterline lies this far aft of the stem head", TT_REF(stem_rake_m)),
       opt::scalar<H>("transom_rake_m", "Transom rake", "m", -20.0, 20.0,
                      "the transom's top lies this far aft of its foot", TT_REF(transom_rake_m)),
-      opt::scalar<H>("flare", "Flare", "", 0.0, 0.9, "waterline half-breadth = (1 - flare) x sheer half-breadth",
-                     TT_REF(flare)),
+      opt::scalar<H>("flare", "Flare", "", 0.0, 0.9,
+                     "waterline half-breadth = (1 - flare) x sheer half-breadth", TT_REF(flare)),
       opt::vec3<H>("stem_head_gff_m", "Stem head", "m", -1e3, 1e3, "x and y of the stem (z is ignored)",
                    TT_REF(stem_head_gff_m)),
-      opt::scalar<H>("n_length", "Stations", "", 2, 2000, "stations - 1, full cosine (fine at stem and transom)",
-                     TT_REF(n_length)),
+      opt::scalar<H>("n_length", "Stations", "", 2, 2000,
+                     "stations - 1, full cosine (fine at stem and transom)", TT_REF(n_length)),
       opt::scalar<H>("n_side", "Panels up a side", "", 1, 2000, "panels up each topside", TT_REF(n_side)),
-      opt::scalar<H>("n_deck", "Panels across the deck", "", 1, 2000, "panels across the deck", TT_REF(n_deck)),
+      opt::scalar<H>("n_deck", "Panels across the deck", "", 1, 2000, "panels across the deck",
+                     TT_REF(n_deck)),
   };
 }
 

@@ -30,7 +30,8 @@ Vec3 ring_velocity(const Vec3 c[4], const Vec3& p) {
 // grad phi_ring is the ring's Biot-Savart velocity, sign included.
 TEST(RingPotential, GradientIsTheBiotSavartVelocity) {
   const Vec3 c[4] = {Vec3(0, 0, 0), Vec3(1, 0, 0.1), Vec3(1.1, 0.8, 0), Vec3(0, 1, -0.05)};  // non-planar
-  const Vec3 points[] = {Vec3(0.4, 0.5, 0.3), Vec3(0.5, 0.4, -0.2), Vec3(2.0, -1.0, 0.7), Vec3(-1.5, 2.0, -2.0)};
+  const Vec3 points[] = {Vec3(0.4, 0.5, 0.3), Vec3(0.5, 0.4, -0.2), Vec3(2.0, -1.0, 0.7),
+                         Vec3(-1.5, 2.0, -2.0)};
   for (const Vec3& p : points) {
     const double h = 1e-5;
     Vec3 g;
@@ -42,13 +43,14 @@ TEST(RingPotential, GradientIsTheBiotSavartVelocity) {
     const Vec3 v = ring_velocity(c, p);
     // Central differences: error ~ h^2 phi''' ~ 1e-10 here; 1e-7 of |v| leaves room for round-off
     // (phi ~ 0.1, eps phi / h ~ 1e-12).
-    EXPECT_LT((g - v).norm(), 1e-7 * v.norm() + 1e-9) << p.transpose() << ": grad " << g.transpose()
-                                                       << " v " << v.transpose();
+    EXPECT_LT((g - v).norm(), 1e-7 * v.norm() + 1e-9)
+        << p.transpose() << ": grad " << g.transpose() << " v " << v.transpose();
   }
   // The jump across the ring is the circulation: phi(+n side) - phi(-n side) = -1 for a
   // unit ring (a doublet sheet of strength -Gamma, docs/bodies.md).
   const Vec3 mid = (c[0] + c[1] + c[2]) / 3.0;  // on the sheet's first triangle
-  EXPECT_NEAR(ring_potential(c, mid + Vec3(0, 0, 1e-6)) - ring_potential(c, mid - Vec3(0, 0, 1e-6)), -1.0, 1e-4);
+  EXPECT_NEAR(ring_potential(c, mid + Vec3(0, 0, 1e-6)) - ring_potential(c, mid - Vec3(0, 0, 1e-6)), -1.0,
+              1e-4);
 }
 
 TEST(RingPotential, FarFieldDipoleBeyondFiveDiameters) {
@@ -130,8 +132,10 @@ TEST(BodiesBesideSails, MirrorEqualsTheImageBody) {
       bodies::BodyMesh m = bodies::sphere_mesh(0.5, 8, 16, Vec3(-1.5, 0.3, 1.0));
       for (auto& v : m.vertices_gff_m) v.z() = -v.z();
       for (auto& p : m.panels) {  // z -> -z reverses the orientation
-        if (p[3] < 0) std::swap(p[1], p[2]);
-        else std::swap(p[1], p[3]);
+        if (p[3] < 0)
+          std::swap(p[1], p[2]);
+        else
+          std::swap(p[1], p[3]);
       }
       c.add_body("image", m);
     }
@@ -177,8 +181,10 @@ double b3_CL(double gap_m, bool deck, int* gmres = nullptr) {
 TEST(BodiesBesideSails, ADeckUnderTheFootRecoversPartOfTheMirrorBenefit) {
   int gmres = 0;
   const double on = b3_CL(0.0, false), gap = b3_CL(0.25, false), deck = b3_CL(0.25, true, &gmres);
-  std::printf("B3 AR 2 sail: CL foot on mirror %.4f, gap 0.25 c %.4f, gap 0.25 c over a deck 0.05 c below %.4f "
-              "(GMRES <= %d)\n", on, gap, deck, gmres);
+  std::printf(
+      "B3 AR 2 sail: CL foot on mirror %.4f, gap 0.25 c %.4f, gap 0.25 c over a deck 0.05 c below %.4f "
+      "(GMRES <= %d)\n",
+      on, gap, deck, gmres);
   EXPECT_GT(deck, gap);
   EXPECT_LT(deck, on);
 }

@@ -32,8 +32,10 @@ RunStats run(const sloop::BodyChoice& c, int steps, const std::function<void(con
     const auto t0 = std::chrono::steady_clock::now();
     r.last = s.step();
     const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (k == 0) r.first_step_s = dt;
-    else total += dt;
+    if (k == 0)
+      r.first_step_s = dt;
+    else
+      total += dt;
     if (k == 0) r.gmres_first = r.last.linear_iterations;
     r.gmres_max = std::max(r.gmres_max, r.last.linear_iterations);
     r.gmres_mean += r.last.linear_iterations / double(steps);
@@ -89,10 +91,11 @@ TEST(SloopBodies, TwoHundredStepsNoNaNNoWakePointInsideABody) {
         if (probe.inside(x)) ++inside;
       }
   });
-  std::printf("sloop + mast %d + hull %d panels: 200 steps, %d wake points checked, %d inside a body; "
-              "GMRES first %d, max %d, mean %.1f; first step %.2f s, then %.2f s/step\n",
-              int(r.last.bodies[0].cp.size()), int(r.last.bodies[1].cp.size()), checked, inside, r.gmres_first,
-              r.gmres_max, r.gmres_mean, r.first_step_s, r.step_s);
+  std::printf(
+      "sloop + mast %d + hull %d panels: 200 steps, %d wake points checked, %d inside a body; "
+      "GMRES first %d, max %d, mean %.1f; first step %.2f s, then %.2f s/step\n",
+      int(r.last.bodies[0].cp.size()), int(r.last.bodies[1].cp.size()), checked, inside, r.gmres_first,
+      r.gmres_max, r.gmres_mean, r.first_step_s, r.step_s);
   EXPECT_EQ(inside, 0);
 }
 
@@ -152,12 +155,13 @@ SailNumbers numbers(const sloop::BodyChoice& c, bool lower = false) {
 }
 
 void print(const char* what, const SailNumbers& n) {
-  std::printf("%-26s main lift %7.1f N CL %.4f, luff Cp_L min %.3f, dCp(3 luff panels) %.3f; sails CL %.4f CD "
-              "%.4f lift %.1f N; bodies F (%.1f, %.1f, %.1f) N; GMRES first %d mean %.1f; first step %.2f s, "
-              "then %.2f s\n",
-              what, n.main_lift_N, n.main_CL, n.luff.suction_peak, n.luff.delta_cp, n.sails_CL, n.sails_CD,
-              n.sails_lift_N, n.body_force_N.x(), n.body_force_N.y(), n.body_force_N.z(), n.gmres_first,
-              n.gmres_mean, n.first_step_s, n.step_s);
+  std::printf(
+      "%-26s main lift %7.1f N CL %.4f, luff Cp_L min %.3f, dCp(3 luff panels) %.3f; sails CL %.4f CD "
+      "%.4f lift %.1f N; bodies F (%.1f, %.1f, %.1f) N; GMRES first %d mean %.1f; first step %.2f s, "
+      "then %.2f s\n",
+      what, n.main_lift_N, n.main_CL, n.luff.suction_peak, n.luff.delta_cp, n.sails_CL, n.sails_CD,
+      n.sails_lift_N, n.body_force_N.x(), n.body_force_N.y(), n.body_force_N.z(), n.gmres_first, n.gmres_mean,
+      n.first_step_s, n.step_s);
 }
 
 sloop::BodyChoice coarse(bool mast, bool hull) {

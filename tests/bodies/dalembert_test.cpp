@@ -31,7 +31,8 @@ Drag drag_of(const BodyMesh& m, const Vec3& onset) {
   EXPECT_TRUE(s.gmres.converged()) << s.gmres.message;
   const PressureLoads L = pressure_loads(solver.panels(0), s.bodies[0].cp, 1.0);
   double frontal = 0.0;
-  for (const Panel& p : solver.panels(0)) frontal += std::max(0.0, -p.normal.dot(onset.normalized())) * p.area_m2;
+  for (const Panel& p : solver.panels(0))
+    frontal += std::max(0.0, -p.normal.dot(onset.normalized())) * p.area_m2;
   return {m.panel_count(), L.force_N.dot(onset.normalized()) / frontal, L.force_N.y() / frontal};
 }
 

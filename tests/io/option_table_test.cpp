@@ -39,9 +39,12 @@ const bodies::HullSpec& hull_ref(const Project& p) {
   static const bodies::HullSpec none{};
   return p.analysis.hull ? *p.analysis.hull : none;
 }
-const auto mast_of = [](auto& p) -> auto& { return mast_ref(p); };
-const auto hull_of = [](auto& p) -> auto& { return hull_ref(p); };
-
+const auto mast_of = [](auto& p) -> auto& {
+  return mast_ref(p);
+};
+const auto hull_of = [](auto& p) -> auto& {
+  return hull_ref(p);
+};
 
 std::filesystem::path source(const std::string& rel) {
   return std::filesystem::path(TELLTALE_SOURCE_DIR) / rel;

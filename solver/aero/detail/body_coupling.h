@@ -45,13 +45,14 @@ class BodyCoupling {
   void set_onset(const wind::OnsetFlow& onset);
   /// The sails' assembled matrix (assemble_matrix) and the coupling blocks of this
   /// geometry; refactorises the preconditioner.
-  void set_matrix(Eigen::MatrixXd sails, const SystemLayout& layout, const std::vector<SurfaceLattice>& surfaces,
-                  const std::vector<Wake>& wakes);
+  void set_matrix(Eigen::MatrixXd sails, const SystemLayout& layout,
+                  const std::vector<SurfaceLattice>& surfaces, const std::vector<Wake>& wakes);
   /// Solves the mixed system; b_sails is the sails' right-hand side with the bodies'
   /// source velocity already in it (add_velocity before). Keeps mu; returns the sails'
-  /// ring strengths. info.iterations = GMRES iterations.
+  /// ring strengths. info.iterations = GMRES iterations. Throws DivergenceError naming
+  /// `step` if GMRES does not converge.
   Eigen::VectorXd solve(const Eigen::VectorXd& b_sails, const std::vector<Wake>& wakes,
-                        const Eigen::VectorXd& gamma0, SolveInfo& info);
+                        const Eigen::VectorXd& gamma0, int step, SolveInfo& info);
   /// ADDS the bodies' velocity (sources and/or doublets, images included) at points off
   /// the bodies.
   void add_velocity(const std::vector<Vec3>& points, std::vector<Vec3>& velocity, bool sources,

@@ -27,7 +27,8 @@ class SolverImpl {
 
   Options opt;
   Configuration config;
-  std::vector<SurfaceLattice> surfaces;  ///< surfaces[k]: the lattice of config.components()[k] (bodies follow)
+  std::vector<SurfaceLattice>
+      surfaces;  ///< surfaces[k]: the lattice of config.components()[k] (bodies follow)
   SystemLayout layout;
   std::shared_ptr<const wind::OnsetFlow> onset;
   std::vector<Wake> wakes;
