@@ -1,0 +1,198 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The default sloop with its mast and hull (docs/bodies.md "Bodies beside the sails"):
+// 200 steps without NaN and with no wake point inside a body; the mast's effect on the
+// main's luff; the hull's deck under the genoa's foot against the mirror alone.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+
+#include "aero/detail/body_coupling.h"
+#include "aero/solver.h"
+#include "sloop_bodies.h"
+
+namespace telltale::aero {
+namespace {
+
+struct RunStats {
+  StepResult last;
+  int gmres_first = 0, gmres_max = 0;
+  double gmres_mean = 0.0;
+  double first_step_s = 0.0, step_s = 0.0;
+};
+
+RunStats run(const sloop::BodyChoice& c, int steps, const std::function<void(const StepResult&)>& each = {}) {
+  const auto flow = sloop::wind();
+  UnsteadySolver s(sloop::configuration(c, sloop::sail_grids()), *flow, Options{});
+  RunStats r;
+  double total = 0.0;
+  for (int k = 0; k < steps; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    r.last = s.step();
+    const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (k == 0)
+      r.first_step_s = dt;
+    else
+      total += dt;
+    if (k == 0) r.gmres_first = r.last.linear_iterations;
+    r.gmres_max = std::max(r.gmres_max, r.last.linear_iterations);
+    r.gmres_mean += r.last.linear_iterations / double(steps);
+    if (each) each(r.last);
+  }
+  r.step_s = steps > 1 ? total / (steps - 1) : 0.0;
+  return r;
+}
+
+/// Main's luff: the mean over the span of the first chordwise panel's leeward Cp (the
+/// suction peak sits there) and of Delta Cp on the first three panels.
+struct Luff {
+  double suction_peak = 0.0;  ///< min over the strips of the luff panel's Cp_L
+  double delta_cp = 0.0;      ///< area-weighted mean Delta Cp over the first 3 chordwise panels
+};
+
+Luff luff(const SurfaceSnapshot& s) {
+  Luff l;
+  double a = 0.0;
+  for (int j = 0; j < s.panels_j; ++j) {
+    l.suction_peak = std::min(l.suction_peak, s.cp_leeward[size_t(j * s.panels_i)]);
+    for (int i = 0; i < 3; ++i) {
+      const size_t p = size_t(j * s.panels_i + i);
+      l.delta_cp += s.delta_cp[p] * s.panel_area_m2[p];
+      a += s.panel_area_m2[p];
+    }
+  }
+  l.delta_cp /= a;
+  return l;
+}
+
+TEST(SloopBodies, TwoHundredStepsNoNaNNoWakePointInsideABody) {
+  sloop::BodyChoice c;
+  c.mast = c.hull = true;
+  c.mast_around = 16;
+  c.mast_height = 24;
+  c.hull_length = 24;
+  c.hull_side = 4;
+  c.hull_deck = 6;
+  const auto flow = sloop::wind();
+  const Configuration config = sloop::configuration(c, sloop::sail_grids());
+  const BodyCoupling probe(config, Options{});  // the same bodies, for the inside test
+  int inside = 0, checked = 0;
+  const RunStats r = run(c, 200, [&](const StepResult& s) {
+    EXPECT_TRUE(s.total.force_gff_N.allFinite()) << "step " << s.step;
+    for (const WakeSnapshot& w : s.wakes)
+      for (size_t k = 0; k < w.points_gff_m.size(); ++k) {
+        const Vec3& x = w.points_gff_m[k];
+        EXPECT_TRUE(x.allFinite()) << "step " << s.step;
+        // Rows 0 and 1 are the shed line and the prescribed near-wake row (on and next to the
+        // sail); every point is checked all the same.
+        ++checked;
+        if (probe.inside(x)) ++inside;
+      }
+  });
+  std::printf(
+      "sloop + mast %d + hull %d panels: 200 steps, %d wake points checked, %d inside a body; "
+      "GMRES first %d, max %d, mean %.1f; first step %.2f s, then %.2f s/step\n",
+      int(r.last.bodies[0].cp.size()), int(r.last.bodies[1].cp.size()), checked, inside, r.gmres_first,
+      r.gmres_max, r.gmres_mean, r.first_step_s, r.step_s);
+  EXPECT_EQ(inside, 0);
+}
+
+}  // namespace
+}  // namespace telltale::aero
+namespace telltale::aero {
+namespace {
+
+struct SailNumbers {
+  double main_lift_N = 0.0, main_CL = 0.0, sails_CL = 0.0, sails_CD = 0.0, sails_lift_N = 0.0;
+  Luff luff;
+  Vec3 body_force_N = Vec3::Zero();
+  int gmres_first = 0;
+  double gmres_mean = 0.0, first_step_s = 0.0, step_s = 0.0;
+};
+
+/// kSteps steps (the default example's aero window: the genoa's wake is well past the main's
+/// leech by step 40); bodies coarse as in the 200-step test. `lower`: each sail moved down
+/// onto the mirror (its foot on Z = 0), the foot-on-the-mirror reference of validation B3.
+SailNumbers numbers(const sloop::BodyChoice& c, bool lower = false) {
+  constexpr int kSteps = 60;
+  std::vector<StructuredGrid> grids = sloop::sail_grids();
+  if (lower)
+    for (StructuredGrid& g : grids) {
+      double z0 = 1e9;
+      for (int i = 0; i < g.ni; ++i) z0 = std::min(z0, g.at(i, 0).z());
+      for (Vec3& p : g.points_gff_m) p.z() -= z0;
+    }
+  const auto flow = sloop::wind();
+  UnsteadySolver s(sloop::configuration(c, grids), *flow, Options{});
+  SailNumbers n;
+  double total = 0.0;
+  for (int k = 0; k < kSteps; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const StepResult r = s.step();
+    const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (k == 0) {
+      n.first_step_s = dt;
+      n.gmres_first = r.linear_iterations;
+    } else {
+      total += dt;
+    }
+    n.gmres_mean += r.linear_iterations / double(kSteps);
+    if (k + 1 < kSteps) continue;
+    n.main_lift_N = r.surfaces[0].loads.lift_N;
+    n.main_CL = r.surfaces[0].loads.CL;
+    for (const SurfaceSnapshot& sn : r.surfaces) {
+      n.sails_CL += sn.loads.CL;
+      n.sails_CD += sn.loads.CD;
+      n.sails_lift_N += sn.loads.lift_N;
+    }
+    n.luff = luff(r.surfaces[0]);
+    for (const BodySnapshot& b : r.bodies) n.body_force_N += b.loads.force_gff_N;
+  }
+  n.step_s = total / (kSteps - 1);
+  return n;
+}
+
+void print(const char* what, const SailNumbers& n) {
+  std::printf(
+      "%-26s main lift %7.1f N CL %.4f, luff Cp_L min %.3f, dCp(3 luff panels) %.3f; sails CL %.4f CD "
+      "%.4f lift %.1f N; bodies F (%.1f, %.1f, %.1f) N; GMRES first %d mean %.1f; first step %.2f s, "
+      "then %.2f s\n",
+      what, n.main_lift_N, n.main_CL, n.luff.suction_peak, n.luff.delta_cp, n.sails_CL, n.sails_CD,
+      n.sails_lift_N, n.body_force_N.x(), n.body_force_N.y(), n.body_force_N.z(), n.gmres_first, n.gmres_mean,
+      n.first_step_s, n.step_s);
+}
+
+sloop::BodyChoice coarse(bool mast, bool hull) {
+  sloop::BodyChoice c;
+  c.mast = mast;
+  c.hull = hull;
+  c.mast_around = 16;
+  c.mast_height = 24;
+  c.hull_length = 24;
+  c.hull_side = 4;
+  c.hull_deck = 6;
+  return c;
+}
+
+// The mast just ahead of the luff: the main's luff sits in the mast's slowed flow, so its
+// load near the luff falls (potential flow, no bubble yet; docs/bodies.md).
+// The hull's deck 0.2 m under the genoa's foot: part of the foot-on-the-mirror benefit
+// (validation B3) comes back; the sails' CL lies between the two.
+TEST(SloopBodies, MastAtTheLuffAndHullUnderTheFoot) {
+  const SailNumbers none = numbers(coarse(false, false));
+  print("sails only", none);
+  const SailNumbers mast = numbers(coarse(true, false));
+  print("mast (on the mirror)", mast);
+  const SailNumbers hull = numbers(coarse(false, true));
+  print("hull", hull);
+  const SailNumbers lowered = numbers(coarse(false, false), true);
+  print("sails on the mirror", lowered);
+  EXPECT_LT(mast.luff.delta_cp, none.luff.delta_cp);
+  EXPECT_GT(hull.sails_CL, none.sails_CL);
+  EXPECT_LT(hull.sails_CL, lowered.sails_CL);
+}
+
+}  // namespace
+}  // namespace telltale::aero
