@@ -109,6 +109,7 @@ Validator Case::validate() const {
     v.merge(pressure.validate("pressure."));
   }
   v.merge(coupling.validate("coupling."));
+  v.merge(boundary_layer.validate("boundary_layer."));
   return v;
 }
 

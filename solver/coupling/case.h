@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "aero/options.h"
+#include "boundary_layer/sail_options.h"
 #include "core/validation.h"
 #include "geometry/mesh.h"
 #include "geometry/sail.h"
@@ -108,7 +109,8 @@ struct Case {
   wind::WindSpec wind;
   aero::Options aero;
   CouplingOptions coupling;
-  PrescribedPressure pressure;  ///< structure-only cases
+  boundary_layer::SailOptions boundary_layer;  ///< the viscous stage (off by default)
+  PrescribedPressure pressure;                 ///< structure-only cases
 
   /// Every field checked; messages name the field (as its project-file path), value, limit.
   Validator validate() const;

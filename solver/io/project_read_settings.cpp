@@ -3,6 +3,7 @@
 #include "io/detail/project_read.h"
 
 #include "aero/options_table.h"
+#include "boundary_layer/options_table.h"
 #include "coupling/case_table.h"
 #include "geometry/sail_table.h"
 #include "wind/wind_table.h"
@@ -66,6 +67,10 @@ void read_settings(JsonReader& root, Project& p) {
   {
     auto coupling = root.object("coupling");
     read_fields(coupling, coupling::coupling_table(), p.analysis.coupling);
+  }
+  {
+    auto bl = root.object("boundary_layer");
+    read_fields(bl, boundary_layer::sail_options_table(), p.analysis.boundary_layer);
   }
   read_pressure(root.object("pressure"), p.analysis.pressure);
   read_outputs(root.object("outputs"), p.outputs);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // coupling::Case -> the canonical JSON document (every field, defaults included).
 #include "aero/options_table.h"
+#include "boundary_layer/options_table.h"
 #include "coupling/case_table.h"
 #include "geometry/sail_table.h"
 #include "io/project.h"
@@ -108,6 +109,7 @@ json settings_json(const Project& p) {
           {"wind", wind_json(c.wind)},
           {"aero", fields_json(aero::options_table(), c.aero)},
           {"coupling", fields_json(coupling::coupling_table(), c.coupling)},
+          {"boundary_layer", fields_json(boundary_layer::sail_options_table(), c.boundary_layer)},
           {"pressure", pressure},
           {"outputs", outputs}};
 }

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "aero/options_table.h"
+#include "boundary_layer/options_table.h"
 #include "coupling/case_table.h"
 #include "geometry/sail_table.h"
 #include "io/atomic_file.h"
@@ -128,6 +129,9 @@ std::vector<TableCase> all_tables() {
           "coupling", coupling::coupling_table(), [](auto& p) -> auto& { return p.analysis.coupling; }),
       table_case(
           "outputs", output_table(), [](auto& p) -> auto& { return p.outputs; }),
+      table_case(
+          "boundary_layer", boundary_layer::sail_options_table(),
+          [](auto& p) -> auto& { return p.analysis.boundary_layer; }),
   };
 }
 
@@ -222,6 +226,9 @@ TEST(OptionTables, ValidateAndLoadAgreeAtAndBeyondEveryLimit) {
       coupling::coupling_table(), [](auto& p) -> auto& { return p.analysis.coupling; }, "coupling");
   limits(
       output_table(), [](auto& p) -> auto& { return p.outputs; }, "outputs");
+  limits(
+      boundary_layer::sail_options_table(), [](auto& p) -> auto& { return p.analysis.boundary_layer; },
+      "boundary_layer");
   EXPECT_GE(checked, 4 * 70);  // 72 numeric fields x 4 values: the probes ran
 }
 
@@ -299,6 +306,7 @@ TEST(OptionTables, TheDocsTablesAreTheOptionTables) {
   expect_rows_in(doc, "## `aero`", markdown_rows(aero::options_table()));
   expect_rows_in(doc, "## `coupling`", markdown_rows(coupling::coupling_table()));
   expect_rows_in(doc, "## `outputs`", markdown_rows(output_table()));
+  expect_rows_in(doc, "## `boundary_layer`", markdown_rows(boundary_layer::sail_options_table()));
 }
 
 TEST(OptionTables, TheDocsSayWhichVersionThisBuildWrites) {
@@ -340,6 +348,11 @@ TEST_P(ExampleCanonical, LoadsToTheSameCaseAsVersion2) {
   EXPECT_EQ(after["aero"]["wake_core_growth_per_chord"], defaults.wake_core_growth_per_chord);
   after["aero"].erase("convection_core_fraction");
   after["aero"].erase("wake_core_growth_per_chord");
+  // The boundary-layer section, newer than these examples, is written with its defaults (off).
+  EXPECT_EQ(after["boundary_layer"],
+            nlohmann::json::parse(
+                fields_json(boundary_layer::sail_options_table(), boundary_layer::SailOptions{}).dump()));
+  after.erase("boundary_layer");
   EXPECT_EQ(before, after) << nlohmann::json::diff(before, after).dump(1);
 }
 

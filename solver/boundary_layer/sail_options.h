@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The boundary layer of a run (the project file's "boundary_layer" section,
+// docs/project-format.md): whether the viscous stage runs, the march options it passes to
+// every streamline (boundary_layer/options.h), forced transition per face, how many
+// streamlines per aero row and how often the layer is recomputed (docs/theory.md §4).
+#pragma once
+#include <optional>
+#include <string>
+
+#include "boundary_layer/options.h"
+#include "core/validation.h"
+
+namespace telltale::boundary_layer {
+
+struct SailOptions {
+  /// Off by default: an inviscid run stays exactly what it was (the lattice alone).
+  bool enabled = false;
+  /// The march along each streamline (nu, transition model, N_crit, inverse-mode limits).
+  /// Its forced_transition_s_m is set per line from the fractions below.
+  Options march;
+  /// Forced transition (a trip) on each face, as a fraction of the streamline's length
+  /// from the attachment line; unset = free transition only.
+  std::optional<double> forced_transition_windward;
+  std::optional<double> forced_transition_leeward;
+  /// Streamlines per aero row and face, seeded at equal spacing inside the row.
+  int streamlines_per_row = 1;
+  /// The layer is recomputed every this many steps and its wall shear reused between.
+  int update_every_steps = 1;
+
+  /// Field ranges of boundary_layer/options_table.h and the march's own checks.
+  Validator validate(const std::string& prefix = "boundary_layer.") const;
+};
+
+}  // namespace telltale::boundary_layer
