@@ -104,6 +104,9 @@ const Options& UnsteadySolver::options() const {
 const Configuration& UnsteadySolver::configuration() const {
   return impl_->config;
 }
+Loads UnsteadySolver::loads_of(const Vec3& force_gff_N, const Vec3& moment_gff_Nm) const {
+  return make_loads(force_gff_N, moment_gff_Nm, impl_->load_context());
+}
 double UnsteadySolver::reference_area_m2() const {
   return impl_->S_R_m2;
 }

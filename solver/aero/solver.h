@@ -161,6 +161,10 @@ class UnsteadySolver {
   double reference_height_m() const;
   double time_step_s() const;
   double mean_chord_m() const;
+  /// The loads (coefficients, axes, centre of effort) of a force and moment about the GFF
+  /// origin, with this step's reference quantities: the one definition the lattice's own
+  /// loads use, for a force added to them (the boundary layer's wall shear).
+  Loads loads_of(const Vec3& force_gff_N, const Vec3& moment_gff_Nm) const;
   int steps_taken() const;
   int unknown_count() const;
 

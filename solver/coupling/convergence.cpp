@@ -15,6 +15,7 @@ class AeroPolicy final : public ConvergencePolicy {
   std::vector<std::unique_ptr<Stage>> stages(RunState& run) const override {
     std::vector<std::unique_ptr<Stage>> s;
     s.push_back(make_aero_stage(run));
+    if (run.c.boundary_layer.enabled) s.push_back(make_viscous_stage(run.c.boundary_layer));
     return s;
   }
   int step_budget(const Case& c) const override { return c.coupling.max_steps; }
@@ -53,6 +54,7 @@ class CoupledPolicy final : public ConvergencePolicy {
   std::vector<std::unique_ptr<Stage>> stages(RunState& run) const override {
     std::vector<std::unique_ptr<Stage>> s;
     s.push_back(make_aero_stage(run));
+    if (run.c.boundary_layer.enabled) s.push_back(make_viscous_stage(run.c.boundary_layer));
     s.push_back(make_relaxation_stage());
     return s;
   }

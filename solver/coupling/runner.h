@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "aero/solver.h"
+#include "boundary_layer/sail_streamlines.h"
 #include "core/cancel.h"
 #include "core/run.h"
 #include "coupling/case.h"
@@ -42,6 +43,12 @@ struct StepRecord {
   double force_change_rel = 0.0;   ///< |F_n - F_{n-1}| / |F_n|
   double shape_change_m = 0.0;     ///< largest node move in this step's structural update
   std::string structure_status;    ///< structure::to_string of the update, empty if none
+  /// With the boundary layer on: the wall shear of both faces, which `total` and `sails`
+  /// already include (force, moment, drag, thrust, ...), here on its own; drag_N of these
+  /// is the viscous drag, the rest of the drag is the lattice's (induced).
+  bool viscous = false;
+  aero::Loads viscous_total;
+  std::vector<aero::Loads> viscous_sails;
 };
 
 /// Per-sail state for output and drawing.
@@ -63,6 +70,8 @@ struct Snapshot {
   StepRecord record;
   std::optional<aero::StepResult> aero;  ///< Cp, ΔCp per panel, wakes (not structure-only)
   std::vector<SailState> sails;
+  /// Per sail, the boundary layer of the newest viscous update (empty when it is off).
+  std::vector<boundary_layer::SailBoundaryLayer> boundary_layers;
 };
 
 // The run vocabulary of core/run.h, also as coupling::Termination and coupling::to_string.

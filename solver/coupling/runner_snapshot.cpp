@@ -23,6 +23,7 @@ Snapshot Runner::snapshot() const {
   Snapshot s;
   if (!impl_->summary.history.empty()) s.record = impl_->summary.history.back();
   s.aero = m.last_aero;
+  s.boundary_layers = m.layers;
   for (const auto& sm : m.sails) {
     SailState st;
     st.name = sm.name();

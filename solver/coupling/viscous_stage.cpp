@@ -1,37 +1,91 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The viscous stage (coupling/detail/stage.h): after the aero stage, the boundary layer on both
-// faces of every sail from this step's face velocities (docs/theory.md §4). A skeleton:
-// it fills RunState::layers (per panel Cf, delta*, theta, H, state per face) and feeds
-// nothing back yet; the friction loads and the displacement source are the next step.
-#include "boundary_layer/sail_faces.h"
+// The viscous stage (coupling/detail/stage.h): after the aero stage, the boundary layer on
+// both faces of every sail along its surface streamlines, with this step's face velocities
+// V_m +- gamma/2 (boundary_layer/sail_streamlines.h, docs/theory.md §4), and the wall shear
+// of both faces added to the step's loads (the lattice's force is the induced part; the
+// record also keeps the viscous part on its own). The displacement effect and the
+// separation source (the transpiration door, docs/architecture.md) are not fed back yet.
+#include <limits>
+
+#include "boundary_layer/sail_streamlines.h"
 #include "coupling/detail/stage.h"
 
 namespace telltale::coupling {
 namespace {
 
+// The lattice's loads of `l` with the wall shear (F, M) added: force, moment, axes,
+// coefficients and centre of effort through the solver's one definition (loads_of); the
+// Trefftz-plane checks stay the lattice's (they are induced quantities).
+aero::Loads with_friction(const aero::UnsteadySolver& solver, const aero::Loads& l, const Vec3& F,
+                          const Vec3& M) {
+  aero::Loads out = solver.loads_of(l.force_gff_N + F, l.moment_gff_Nm + M);
+  out.induced_drag_trefftz_N = l.induced_drag_trefftz_N;
+  out.CDi_trefftz = l.CDi_trefftz;
+  out.lift_trefftz_N = l.lift_trefftz_N;
+  out.CL_trefftz = l.CL_trefftz;
+  return out;
+}
+
 class ViscousStage final : public Stage {
  public:
-  explicit ViscousStage(const boundary_layer::Options& o) : options_(o) {
+  explicit ViscousStage(const boundary_layer::SailOptions& o) : options_(o) {
     options_.validate().throw_if_any();
   }
+
   void step(StepContext& ctx) override {
-    if (!ctx.aero) return;  // structure-only: no face velocities
-    ctx.run.layers.clear();
-    for (const SailModel& sail : ctx.run.sails) {
-      const aero::SurfaceSnapshot& s = surface_of(*ctx.aero, sail);
-      ctx.run.layers.push_back(boundary_layer::march_sail_faces(s.panels_i, s.panels_j, s.panel_centre_gff_m,
-                                                                s.windward_velocity_gff_mps,
-                                                                s.leeward_velocity_gff_mps, options_));
+    if (!ctx.aero || !ctx.run.solver) return;  // structure-only: no face velocities
+    RunState& run = ctx.run;
+    // The layer is recomputed every update_every_steps steps (default 1: every step). Every
+    // step is the default because the friction is part of the force whose step-to-step
+    // change the convergence test judges: a layer updated every k steps would put a jump
+    // into that history every k steps. It costs a fraction of the aero step
+    // (bench/boundary_layer_bench.cpp); a larger k trades that for the jumps on big sails.
+    if (run.layers.size() != run.sails.size() || run.step - last_update_ >= options_.update_every_steps) {
+      run.layers.clear();
+      for (const SailModel& sail : run.sails) {
+        const aero::SurfaceSnapshot& s = surface_of(*ctx.aero, sail);
+        boundary_layer::SailSurface surf;
+        surf.grid = &sail.flying_aero();
+        surf.panel_centre_gff_m = s.panel_centre_gff_m;
+        surf.normal_gff = s.normal_gff;
+        surf.panel_area_m2 = s.panel_area_m2;
+        surf.windward_velocity_gff_mps = s.windward_velocity_gff_mps;
+        surf.leeward_velocity_gff_mps = s.leeward_velocity_gff_mps;
+        surf.air_density_kgm3 = run.c.aero.air_density_kgm3;
+        run.layers.push_back(boundary_layer::sail_boundary_layer(surf, options_));
+      }
+      last_update_ = run.step;
     }
+    const aero::UnsteadySolver& solver = *run.solver;
+    Vec3 F = Vec3::Zero(), M = Vec3::Zero();
+    ctx.record.viscous = true;
+    ctx.record.viscous_sails.clear();
+    for (std::size_t k = 0; k < run.layers.size(); ++k) {
+      const boundary_layer::SailBoundaryLayer& l = run.layers[k];
+      ctx.record.viscous_sails.push_back(solver.loads_of(l.friction_force_gff_N, l.friction_moment_gff_Nm));
+      if (k < ctx.record.sails.size())
+        ctx.record.sails[k] =
+            with_friction(solver, ctx.record.sails[k], l.friction_force_gff_N, l.friction_moment_gff_Nm);
+      F += l.friction_force_gff_N;
+      M += l.friction_moment_gff_Nm;
+    }
+    ctx.record.viscous_total = solver.loads_of(F, M);
+    ctx.record.total = with_friction(solver, ctx.record.total, F, M);
+  }
+
+  void retrim(RunState& run) override {
+    (void)run;
+    last_update_ = std::numeric_limits<int>::min() / 2;  // new trim or wind: a fresh layer next step
   }
 
  private:
-  boundary_layer::Options options_;
+  boundary_layer::SailOptions options_;
+  int last_update_ = std::numeric_limits<int>::min() / 2;
 };
 
 }  // namespace
 
-std::unique_ptr<Stage> make_viscous_stage(const boundary_layer::Options& options) {
+std::unique_ptr<Stage> make_viscous_stage(const boundary_layer::SailOptions& options) {
   return std::make_unique<ViscousStage>(options);
 }
 

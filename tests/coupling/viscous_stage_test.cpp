@@ -20,7 +20,9 @@ TEST(ViscousStage, Test2SailEveryPanelBothFacesFinite) {
               .project.analysis;
   run.build_sails();
   const auto aero_stage = make_aero_stage(run);
-  const auto viscous = make_viscous_stage();
+  boundary_layer::SailOptions o;
+  o.enabled = true;
+  const auto viscous = make_viscous_stage(o);
   StepRecord record;
   std::optional<aero::StepResult> result;
   StepContext ctx{run, record, result};
@@ -29,11 +31,11 @@ TEST(ViscousStage, Test2SailEveryPanelBothFacesFinite) {
     viscous->step(ctx);
   }
   ASSERT_EQ(run.layers.size(), run.sails.size());
-  const boundary_layer::SailLayers& l = run.layers.front();
+  const boundary_layer::SailBoundaryLayer& l = run.layers.front();
   EXPECT_EQ(l.panels_i * l.panels_j,
             static_cast<int>(surface_of(*result, run.sails.front()).panel_area_m2.size()));
-  EXPECT_EQ(l.degraded_strips, 0);
-  for (const boundary_layer::FaceLayer* f : {&l.windward, &l.leeward}) {
+  EXPECT_EQ(l.degraded_lines, 0);
+  for (const boundary_layer::FacePanels* f : {&l.windward, &l.leeward}) {
     for (std::size_t p = 0; p < f->cf.size(); ++p) {
       for (double v : {f->cf[p], f->delta_star_m[p], f->theta_m[p], f->h[p]})
         ASSERT_TRUE(std::isfinite(v)) << p;

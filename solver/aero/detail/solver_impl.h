@@ -38,10 +38,10 @@ class SolverImpl {
   int steps = 0;
   double dt_s = 0.0, S_R_m2 = 0.0, z_ref_m = 0.0, V_R_mps = 0.0, mean_chord_m = 0.0, y_ref_m = 0.0;
   Vec3 previous_force = Vec3::Zero();
+  LoadContext load_context() const;  ///< this step's reference quantities (also UnsteadySolver::loads_of)
 
  private:
   void resolve_references();
-  LoadContext load_context() const;
   std::vector<Vec3> onset_at(const std::vector<Vec3>& points) const;
   std::vector<Vec3> near_wake_row(const SurfaceLattice& L) const;
   SegmentSet near_wake_segments() const;

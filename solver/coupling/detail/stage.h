@@ -30,7 +30,8 @@
 #include <vector>
 
 #include "aero/solver.h"
-#include "boundary_layer/sail_faces.h"
+#include "boundary_layer/sail_options.h"
+#include "boundary_layer/sail_streamlines.h"
 #include "coupling/case.h"
 #include "coupling/detail/sail_model.h"
 #include "coupling/runner.h"
@@ -41,15 +42,15 @@ namespace telltale::coupling {
 /// What the stages of one case share across steps (owned by the Runner).
 struct RunState {
   Case c;
-  std::vector<SailModel> sails;                    ///< per sail: mould, grids, membrane, node loads
-  std::shared_ptr<const wind::OnsetFlow> flow;     ///< set by the aero stage
-  std::unique_ptr<aero::UnsteadySolver> solver;    ///< nullptr without an aero stage
-  std::optional<aero::StepResult> last_aero;       ///< the newest aero result (snapshots)
-  int step = 0;                                    ///< steps taken (all run() calls)
-  int relaxation_start_step = 0;                   ///< 0: no structural relaxation
-  std::vector<boundary_layer::SailLayers> layers;  ///< per sail, from the viscous stage
-  void build_sails();                              ///< sails on the case's moulds and trims
-  void set_aero_geometry();                        ///< the sails' flying grids to their components
+  std::vector<SailModel> sails;                           ///< per sail: mould, grids, membrane, node loads
+  std::shared_ptr<const wind::OnsetFlow> flow;            ///< set by the aero stage
+  std::unique_ptr<aero::UnsteadySolver> solver;           ///< nullptr without an aero stage
+  std::optional<aero::StepResult> last_aero;              ///< the newest aero result (snapshots)
+  int step = 0;                                           ///< steps taken (all run() calls)
+  int relaxation_start_step = 0;                          ///< 0: no structural relaxation
+  std::vector<boundary_layer::SailBoundaryLayer> layers;  ///< per sail, from the viscous stage
+  void build_sails();                                     ///< sails on the case's moulds and trims
+  void set_aero_geometry();                               ///< the sails' flying grids to their components
 };
 
 /// One step as the stages see it, filled in stage order.
@@ -99,8 +100,8 @@ const aero::SurfaceSnapshot& surface_of(const aero::StepResult& r, const SailMod
 std::unique_ptr<Stage> make_aero_stage(RunState& run);
 std::unique_ptr<Stage> make_relaxation_stage();
 std::unique_ptr<Stage> make_prescribed_load_stage();
-/// The boundary layer on both faces of every sail (viscous_stage.cpp). Not yet listed by
-/// any policy: off, so no existing number changes.
-std::unique_ptr<Stage> make_viscous_stage(const boundary_layer::Options& options = {});
+/// The boundary layer on both faces of every sail (viscous_stage.cpp); the aero and
+/// coupled policies list it after the aero stage when the case's boundary_layer.enabled.
+std::unique_ptr<Stage> make_viscous_stage(const boundary_layer::SailOptions& options);
 
 }  // namespace telltale::coupling

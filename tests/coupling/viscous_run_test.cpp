@@ -1,0 +1,124 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The boundary layer switched on in a run (boundary_layer.enabled, the Runner's aero
+// policy lists the viscous stage): on the Test 2 sail made flat and set at zero incidence
+// the face speed is the onset speed on every panel (no lift, no wake vorticity), so every
+// streamline is a flat plate and the sail's friction drag must be the flat-plate value of
+// each spanwise strip: 2 q c dz C_F(Re_c), both faces (docs/validation.md C1, C4).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "coupling/runner.h"
+#include "test_cases.h"
+
+namespace telltale::coupling {
+namespace {
+
+// Test 2 (resources/examples/test2-trapezoid.json) with no camber, sheeted along the
+// apparent wind (25 deg): chords 5 m (foot) to 2 m (head), 10 m/s, Re_c 1.3e6-3.3e6.
+Case flat_test2() {
+  Case c = testing::example_project("test2-trapezoid.json").analysis;
+  c.kind = AnalysisKind::kAero;
+  for (auto& s : c.sails[0].plan.stations) s.camber_ratio = 0.0;
+  c.sails[0].plan.sheeting_angle_deg = c.wind.apparent_angle_deg;
+  c.coupling.max_steps = 3;
+  c.boundary_layer.enabled = true;
+  return c;
+}
+
+// sum over the aero rows of 2 q c_j dz_j C_F(Re_cj), with c_j the row's chord at mid-row
+// and dz_j its height along the luff (the rows are horizontal: a trapezoid row's area is
+// c_j dz_j), from the aero grid.
+template <typename CF>
+double strip_sum(const Snapshot& snap, double q, double U, double nu, CF cf) {
+  const StructuredGrid& g = snap.sails.front().flying_aero;
+  double d = 0.0;
+  for (int j = 0; j + 1 < g.nj; ++j) {
+    const double c =
+        0.5 * ((g.at(g.ni - 1, j) - g.at(0, j)).norm() + (g.at(g.ni - 1, j + 1) - g.at(0, j + 1)).norm());
+    const double dz = (g.at(0, j + 1) - g.at(0, j)).norm();  // the luff is straight and normal to the rows
+    d += 2.0 * q * c * dz * cf(U * c / nu);
+  }
+  return d;
+}
+
+struct Measured {
+  double viscous_drag_N, reference_N, induced_drag_N;
+};
+
+template <typename CF>
+Measured run_flat(Case c, CF cf) {
+  Runner r(c);
+  r.run();
+  const Snapshot snap = r.snapshot();
+  EXPECT_TRUE(snap.record.viscous);
+  EXPECT_EQ(snap.boundary_layers.size(), 1u);
+  const double U = c.wind.apparent_speed_mps, q = 0.5 * c.aero.air_density_kgm3 * U * U;
+  return {snap.record.viscous_total.drag_N, strip_sum(snap, q, U, c.boundary_layer.march.nu_m2s, cf),
+          snap.record.total.drag_N - snap.record.viscous_total.drag_N};
+}
+
+// Laminar: N_crit 20 keeps the layer laminar below Re_x ~ 1e7 (tests/boundary_layer
+// C1), Blasius C_F = 1.32823 / sqrt(Re_c). Acceptance 1 %: the march is within 0.3 % of
+// Blasius (C1), the rest for the ten-row midpoint sum of a chord that varies linearly
+// across each row (sqrt(c) is smooth: its midpoint-rule error over a row is below 0.1 %)
+// and the tracer's lines, which are straight here but sampled at 0.2 cell. Measured +0.005 %.
+TEST(ViscousRun, FlatSailLaminarFrictionIsBlasius) {
+  Case c = flat_test2();
+  c.boundary_layer.march.n_crit = 20.0;
+  const Measured m = run_flat(c, [](double re) { return 1.32823 / std::sqrt(re); });
+  std::printf("laminar: viscous drag %.4f N, Blasius strips %.4f N (%+.2f %%), induced %.2e N\n",
+              m.viscous_drag_N, m.reference_N, 100.0 * (m.viscous_drag_N / m.reference_N - 1.0),
+              m.induced_drag_N);
+  EXPECT_NEAR(m.viscous_drag_N, m.reference_N, 0.01 * m.reference_N);
+}
+
+// Turbulent from the luff (a trip at 0 on both faces): White's C_F = 0.523 / ln^2(0.06 Re).
+// Acceptance 3 %, the method's own on a plate (tests/boundary_layer C4, measured -1 % at
+// Re 1e6-1e7), the strip sum adding under 0.1 % as above. Measured -0.67 %.
+TEST(ViscousRun, FlatSailTrippedFrictionIsWhitesTurbulentPlate) {
+  Case c = flat_test2();
+  c.boundary_layer.forced_transition_windward = 0.0;
+  c.boundary_layer.forced_transition_leeward = 0.0;
+  const Measured m = run_flat(c, [](double re) { return 0.523 / std::pow(std::log(0.06 * re), 2); });
+  std::printf("turbulent: viscous drag %.4f N, White strips %.4f N (%+.2f %%)\n", m.viscous_drag_N,
+              m.reference_N, 100.0 * (m.viscous_drag_N / m.reference_N - 1.0));
+  EXPECT_NEAR(m.viscous_drag_N, m.reference_N, 0.03 * m.reference_N);
+}
+
+// Requirement: off by default, the viscous stage is not in the run and the record carries
+// no viscous part; the loads are the lattice's alone (bit-identical to a run without the
+// section: tests/io compares an example's summary with the section absent and off).
+TEST(ViscousRun, OffByDefaultTheLoadsAreTheLatticesAlone) {
+  Case c = flat_test2();
+  c.boundary_layer.enabled = false;
+  Runner r(c);
+  r.run();
+  EXPECT_FALSE(r.snapshot().record.viscous);
+  EXPECT_TRUE(r.snapshot().boundary_layers.empty());
+}
+
+// On the cambered Test 2 sail at 11.5 deg: the friction adds drag along the wind and
+// the thrust falls by its X part; the totals are the lattice's plus the friction.
+TEST(ViscousRun, Test2FrictionAddsToTheLatticeLoads) {
+  Case c = testing::small_test2(1000, 4);
+  c.kind = AnalysisKind::kAero;
+  Case off = c;
+  c.boundary_layer.enabled = true;
+  Runner on_r(c), off_r(off);
+  on_r.run();
+  off_r.run();
+  const StepRecord on = on_r.snapshot().record, inviscid = off_r.snapshot().record;
+  ASSERT_TRUE(on.viscous);
+  EXPECT_GT(on.viscous_total.drag_N, 0.0);
+  // The lattice part is the same run (the layer feeds nothing back to the lattice yet).
+  EXPECT_NEAR((on.total.force_gff_N - on.viscous_total.force_gff_N - inviscid.total.force_gff_N).norm(), 0.0,
+              1e-9 * inviscid.total.force_gff_N.norm());
+  EXPECT_NEAR(on.total.thrust_N, inviscid.total.thrust_N + on.viscous_total.thrust_N,
+              1e-9 * std::abs(inviscid.total.thrust_N));
+  EXPECT_LT(on.viscous_total.thrust_N, 0.0);
+}
+
+}  // namespace
+}  // namespace telltale::coupling
