@@ -73,7 +73,9 @@ void RunOutputWriter::write_step_vtp(const coupling::Snapshot& snap) {
 }
 
 void RunOutputWriter::on_step(const coupling::StepRecord& record, const coupling::Runner& runner) {
-  history_.rows.push_back(history_table({record}).rows.front());
+  const CsvTable row = history_table({record});
+  if (history_.rows.empty()) history_.header = row.header;  // the viscous columns, when on
+  history_.rows.push_back(row.rows.front());
   write_csv(dir_ / "history.csv", history_);
   if (record.step % request_.write_every == 0) write_step_vtp(runner.snapshot());
 }
@@ -123,6 +125,10 @@ ojson RunOutputWriter::finish(const coupling::RunSummary& summary, const couplin
   if (!request_.section_heights.empty())
     write_csv(dir_ / "sections.csv", sections_table(snap, request_.section_heights));
   write_csv(dir_ / "history.csv", history_table(summary.history));
+  if (!snap.boundary_layers.empty()) {
+    write_csv(dir_ / "boundary_layer_lines.csv", boundary_layer_lines_table(snap));
+    write_csv(dir_ / "boundary_layer.csv", boundary_layer_table(snap));
+  }
   ojson doc = summary_json(summary, runner, snap, request_, context);
   write_file_atomic(dir_ / "summary.json", doc.dump(2) + "\n");
   return doc;
@@ -159,6 +165,11 @@ ojson summary_json(const coupling::RunSummary& summary, const coupling::Runner& 
   doc["final"] = loads_json(snap.record.total);
   doc["final"]["max_deflection_m"] = snap.record.max_deflection_m;
   doc["final"]["max_strain"] = snap.record.max_strain;
+  if (snap.record.viscous) {  // the boundary layer's wall shear, included in the loads above
+    doc["final"]["viscous_drag_N"] = snap.record.viscous_total.drag_N;
+    doc["final"]["induced_drag_N"] = snap.record.total.drag_N - snap.record.viscous_total.drag_N;
+    doc["final"]["viscous"] = loads_json(snap.record.viscous_total);
+  }
   ojson sails = ojson::array();
   for (size_t k = 0; k < snap.sails.size(); ++k) {
     const auto& st = snap.sails[k];
@@ -170,6 +181,7 @@ ojson summary_json(const coupling::RunSummary& summary, const coupling::Runner& 
     s["max_deflection_m"] = dmax;
     s["max_strain"] = emax;
     s["structure_termination"] = structure::to_string(st.structure.termination);
+    if (k < snap.boundary_layers.size()) s["boundary_layer"] = boundary_layer_json(snap, k);
     ojson stripes = {{"mould", ojson::array()}, {"flying", ojson::array()}};
     for (const auto& x : geometry::analyse_stripes(st.mould_aero, request.stripe_heights))
       stripes["mould"].push_back(stripe_json(x));

@@ -70,6 +70,14 @@ CsvTable history_table(const std::vector<coupling::StepRecord>& history);
 CsvTable stripes_table(const coupling::Snapshot& snap, const std::vector<double>& heights);
 CsvTable sections_table(const coupling::Snapshot& snap, const std::vector<double>& heights);
 
+/// With the boundary layer on (io/run_boundary_layer.cpp): boundary_layer_lines.csv (the
+/// transition and separation point of each streamline), boundary_layer.csv (every station
+/// of every streamline) and the "boundary_layer" object of sail k in summary.json (null
+/// when the viscous stage did not run).
+CsvTable boundary_layer_lines_table(const coupling::Snapshot& snap);
+CsvTable boundary_layer_table(const coupling::Snapshot& snap);
+nlohmann::ordered_json boundary_layer_json(const coupling::Snapshot& snap, std::size_t sail);
+
 /// summary.json as a document (termination, steps, relaxation start, forces in the GFF with
 /// units, coefficients, per-sail results, stripes, wall time, threads).
 nlohmann::ordered_json summary_json(const coupling::RunSummary& summary, const coupling::Runner& runner,

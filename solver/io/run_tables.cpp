@@ -21,12 +21,21 @@ CsvTable history_table(const std::vector<coupling::StepRecord>& history) {
               "max_strain",
               "force_change_rel",
               "shape_change_m"};
+  // With the boundary layer on, its wall shear is in the loads above and also apart.
+  const bool viscous = !history.empty() && history.front().viscous;
+  if (viscous)
+    for (const char* h : {"viscous_drag_N", "induced_drag_N", "viscous_thrust_N", "viscous_side_force_N"})
+      t.header.emplace_back(h);
   for (const auto& r : history) {
     const auto& F = r.total.force_gff_N;
     const auto& M = r.total.moment_gff_Nm;
     t.rows.push_back({static_cast<long long>(r.step), coupling::to_string(r.phase), F.x(), F.y(), F.z(),
                       M.x(), M.y(), M.z(), r.total.CL, r.total.CD, r.max_deflection_m, r.max_strain,
                       r.force_change_rel, r.shape_change_m});
+    if (!viscous) continue;
+    const aero::Loads& v = r.viscous_total;
+    for (double x : {v.drag_N, r.total.drag_N - v.drag_N, v.thrust_N, v.side_force_N})
+      t.rows.back().emplace_back(x);
   }
   return t;
 }
