@@ -3,6 +3,11 @@
 // of one step on a sail, where each aero step costs ~0.2 s.
 //   BM_March60:     one march of 60 stations (one streamline of one face)
 //   BM_Marches100:  100 such marches (e.g. 50 streamlines x 2 faces of a sail)
+//   BM_ViscousStageTest2 / BM_AeroStepTest2: the viscous stage's work on the Test 2 sail
+//     (validation A3, 30 x 10 panels, one streamline per row and face: trace, attachment,
+//     march, wall shear; boundary_layer/sail_streamlines.h) against one lattice step of
+//     the same sail after 15 steps (1 thread each), so that the ratio is the stage's cost
+//     per step.
 // Cases (range 0): 0 = attached lee face (free transition mid-chord, turbulent to the
 // leech), 1 = off the ideal incidence (leading-edge bubble: inverse mode, transition in
 // the shear layer, reattachment). Sail chord 3 m at 8 m/s: Re_c 1.6e6.
@@ -11,8 +16,14 @@
 #include <cmath>
 #include <vector>
 
+#include <chrono>
+
+#include "aero/solver.h"
 #include "boundary_layer/march.h"
+#include "boundary_layer/sail_streamlines.h"
 #include "core/constants.h"
+#include "geometry/mesh.h"
+#include "geometry/sail.h"
 
 namespace {
 
@@ -52,6 +63,50 @@ void BM_Marches100(benchmark::State& state) {
     for (const Line& l : lines) benchmark::DoNotOptimize(boundary_layer::march(l.s_m, l.ue_mps));
 }
 
+// The Test 2 sail after 15 lattice steps (the wake shed, the faces settled).
+struct Test2 {
+  StructuredGrid grid = geometry::mesh(geometry::MouldSurface(geometry::paper_test2_sail()), 30, 10);
+  wind::UniformApparentWind flow{25.0, 10.0};  // validation A3
+  aero::UnsteadySolver solver = make();
+  aero::StepResult last;
+  aero::UnsteadySolver make() {
+    aero::Options o;
+    o.threads = 1;
+    aero::Configuration config;
+    config.add_lifting_surface("main", grid);
+    return aero::UnsteadySolver(std::move(config), flow, o);
+  }
+  Test2() {
+    for (int k = 0; k < 15; ++k) last = solver.step();
+  }
+};
+
+void BM_ViscousStageTest2(benchmark::State& state) {
+  Test2 t;
+  const aero::SurfaceSnapshot& s = t.last.surfaces.front();
+  boundary_layer::SailSurface surf;
+  surf.grid = &t.grid;
+  surf.panel_centre_gff_m = s.panel_centre_gff_m;
+  surf.normal_gff = s.normal_gff;
+  surf.panel_area_m2 = s.panel_area_m2;
+  surf.windward_velocity_gff_mps = s.windward_velocity_gff_mps;
+  surf.leeward_velocity_gff_mps = s.leeward_velocity_gff_mps;
+  boundary_layer::SailOptions o;
+  o.enabled = true;
+  for (auto _ : state) benchmark::DoNotOptimize(boundary_layer::sail_boundary_layer(surf, o));
+}
+
+void BM_AeroStepTest2(benchmark::State& state) {
+  Test2 t;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(t.solver.step());
+    state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+}
+
+BENCHMARK(BM_ViscousStageTest2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AeroStepTest2)->UseManualTime()->Iterations(5)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_March60)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Marches100)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 

@@ -117,9 +117,14 @@ std::optional<LinePoint> point_at_s(const std::vector<LinePoint>& pts, double s)
   return std::nullopt;
 }
 
+// One station per grid cell along the line: the edge velocity is known once per panel,
+// so finer stations add cost (the march's is per station) and no information; the march
+// sub-steps each interval itself (Options::max_substep_theta) for its accuracy.
 geometry::FlowLine trace_one(const Ctx& c, Face f, double u, double v) {
   const std::vector<geometry::FlowSeed> seeds{{std::clamp(u, 0.0, 1.0), std::clamp(v, 0.0, 1.0)}};
-  return geometry::trace_surface_flow(*c.s.grid, GridParameters{}, f, c.face_velocity(f), seeds).front();
+  geometry::TraceOptions o;
+  o.step_cells = 1.0;
+  return geometry::trace_surface_flow(*c.s.grid, GridParameters{}, f, c.face_velocity(f), seeds, o).front();
 }
 
 // The layer of face f for the seed at height v in row j.

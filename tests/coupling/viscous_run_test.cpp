@@ -76,7 +76,7 @@ TEST(ViscousRun, FlatSailLaminarFrictionIsBlasius) {
 
 // Turbulent from the luff (a trip at 0 on both faces): White's C_F = 0.523 / ln^2(0.06 Re).
 // Acceptance 3 %, the method's own on a plate (tests/boundary_layer C4, measured -1 % at
-// Re 1e6-1e7), the strip sum adding under 0.1 % as above. Measured -0.67 %.
+// Re 1e6-1e7), the strip sum adding under 0.1 % as above. Measured -1.5 %.
 TEST(ViscousRun, FlatSailTrippedFrictionIsWhitesTurbulentPlate) {
   Case c = flat_test2();
   c.boundary_layer.forced_transition_windward = 0.0;
