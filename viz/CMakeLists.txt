@@ -25,6 +25,7 @@ add_library(telltale_viz STATIC
   snapshot_scene.h snapshot_scene.cpp
   streamlines.h streamlines.cpp section.h section.cpp
   overlay_content.h overlay_content.cpp overlays_from_snapshot.h overlays_from_snapshot.cpp
+  boundary_layer_lines.h boundary_layer_lines.cpp
   overlays.h overlays.cpp overlays_vtk.cpp detail/overlays_vtk.h overlays_offscreen.h overlays_offscreen.cpp)
 add_library(telltale::viz ALIAS telltale_viz)
 set_target_properties(telltale_viz PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)

@@ -41,6 +41,8 @@ Validator validate(const OverlayContent& c) {
   validate_lines(v, "streamlines_windward", c.streamlines_windward);
   validate_lines(v, "streamlines_leeward", c.streamlines_leeward);
   validate_lines(v, "cords", c.cords);
+  validate_lines(v, "transition_lines", c.transition_lines);
+  validate_lines(v, "separation_lines", c.separation_lines);
   v.require(std::all_of(c.cords.values.begin(), c.cords.values.end(), [](double t) { return t >= 0.0; }),
             "cords.values: a negative tension, violated constraint: tension >= 0 (slack cords carry 0)");
   for (const auto& f : c.forces) {

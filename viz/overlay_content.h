@@ -43,6 +43,9 @@ struct OverlayContent {
   std::vector<SurfaceLayer> ghosts;  ///< mould surfaces of the sails whose flying shape differs
   PolylineSet streamlines_windward;  ///< values: tangential speed [m/s]
   PolylineSet streamlines_leeward;
+  /// The boundary layer's lines on both faces (viz/boundary_layer_lines.h; empty when off).
+  PolylineSet transition_lines;
+  PolylineSet separation_lines;
   PolylineSet cords;                      ///< one two-point line per cord; values: tension [N]
   std::optional<ScalarRange> cord_range;  ///< colour range (0 to the 98th percentile: leech tapes saturate)
   std::vector<ForceArrow> forces;

@@ -54,7 +54,9 @@ struct Overlays::Impl {
   LineLayer windward{1.0, 1.0, 1.0, 1.5f};
   LineLayer leeward{0.05, 0.05, 0.05, 1.5f};
   LineLayer cords{0.0, 0.0, 0.0, 1.5f};
-  LineLayer cuts{0.75, 0.0, 0.55, 4.0f};  // magenta: apart from every colour map in use
+  LineLayer cuts{0.75, 0.0, 0.55, 4.0f};       // magenta: apart from every colour map in use
+  LineLayer transition{0.0, 0.75, 0.9, 3.5f};  // cyan and red: apart from the white and black streamlines
+  LineLayer separation{0.85, 0.0, 0.0, 3.5f};
   vtkNew<vtkActor> plane;
   vtkNew<vtkPolyDataMapper> plane_mapper;
   vtkNew<vtkScalarBarActor> cord_bar;
@@ -97,8 +99,8 @@ struct Overlays::Impl {
     legend->SetDisplayPosition(8, 8);
     legend->GetTextProperty()->SetBackgroundColor(1.0, 1.0, 1.0);  // readable over a sail
     legend->GetTextProperty()->SetBackgroundOpacity(0.6);
-    for (vtkActor* a :
-         {windward.actor.Get(), leeward.actor.Get(), cords.actor.Get(), cuts.actor.Get(), plane.Get()})
+    for (vtkActor* a : {windward.actor.Get(), leeward.actor.Get(), cords.actor.Get(), cuts.actor.Get(),
+                        plane.Get(), transition.actor.Get(), separation.actor.Get()})
       renderer->AddActor(a);
     renderer->AddActor2D(cord_bar);
     renderer->AddActor2D(legend);
@@ -108,8 +110,8 @@ struct Overlays::Impl {
     for (auto& a : ghosts) renderer->RemoveActor(a);
     for (auto& a : arrows) renderer->RemoveActor(a);
     for (auto& a : balls) renderer->RemoveActor(a);
-    for (vtkActor* a :
-         {windward.actor.Get(), leeward.actor.Get(), cords.actor.Get(), cuts.actor.Get(), plane.Get()})
+    for (vtkActor* a : {windward.actor.Get(), leeward.actor.Get(), cords.actor.Get(), cuts.actor.Get(),
+                        plane.Get(), transition.actor.Get(), separation.actor.Get()})
       renderer->RemoveActor(a);
     renderer->RemoveActor2D(cord_bar);
     renderer->RemoveActor2D(legend);
@@ -211,6 +213,8 @@ struct Overlays::Impl {
     char line[160];
     if (vis.streamlines && !(content.streamlines_windward.empty() && content.streamlines_leeward.empty()))
       out += "Surface streamlines: white windward, black leeward\n";
+    if (vis.streamlines && !(content.transition_lines.empty() && content.separation_lines.empty()))
+      out += "Boundary layer: cyan transition, red separation\n";
     if (vis.ghost && !content.ghosts.empty()) out += "Mould: translucent ghost\n";
     if (vis.forces && !content.forces.empty()) {
       std::snprintf(line, sizeof line, "Force arrows: %.3g m per kN, yellow ball = centre of effort\n",
@@ -234,6 +238,8 @@ struct Overlays::Impl {
     for (auto& a : ghosts) a->SetVisibility(vis.ghost ? 1 : 0);
     windward.actor->SetVisibility(vis.streamlines ? 1 : 0);
     leeward.actor->SetVisibility(vis.streamlines ? 1 : 0);
+    transition.actor->SetVisibility(vis.streamlines ? 1 : 0);  // with the streamlines they follow
+    separation.actor->SetVisibility(vis.streamlines ? 1 : 0);
     cords.actor->SetVisibility(vis.cords ? 1 : 0);
     cord_bar->SetVisibility(vis.cords && !content.cords.empty() ? 1 : 0);
     for (auto& a : arrows) a->SetVisibility(vis.forces ? 1 : 0);
@@ -255,6 +261,8 @@ void Overlays::set_content(const OverlayContent& content) {
   impl_->update_ghosts();
   impl_->windward.set(content.streamlines_windward);
   impl_->leeward.set(content.streamlines_leeward);
+  impl_->transition.set(content.transition_lines);
+  impl_->separation.set(content.separation_lines);
   impl_->update_cords();
   impl_->update_forces();
   impl_->update_sections();

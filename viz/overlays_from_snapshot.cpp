@@ -3,6 +3,8 @@
 
 #include <algorithm>
 
+#include "viz/boundary_layer_lines.h"
+
 namespace telltale::viz {
 
 namespace {
@@ -80,6 +82,7 @@ OverlayContent overlays_from_snapshot(const coupling::Snapshot& snap, const Over
                     options.seed_rows, offset_m);
     add_streamlines(out.streamlines_leeward, grid, geometry::Face::kLeeward, a->leeward_velocity_gff_mps,
                     options.seed_rows, offset_m);
+    add_boundary_layer_lines(snap, k, grid, 1.5 * offset_m, out.transition_lines, out.separation_lines);
     // The solver's centre of effort (geometry/centre_of_effort.h), the one summary.json
     // reports for this sail: drawn, never recomputed.
     if (k < snap.record.sails.size() && snap.record.sails[k].centre_of_effort_gff_m.allFinite()) {
