@@ -54,9 +54,11 @@ struct Overlays::Impl {
   LineLayer windward{1.0, 1.0, 1.0, 1.5f};
   LineLayer leeward{0.05, 0.05, 0.05, 1.5f};
   LineLayer cords{0.0, 0.0, 0.0, 1.5f};
-  LineLayer cuts{0.75, 0.0, 0.55, 4.0f};       // magenta: apart from every colour map in use
-  LineLayer transition{0.0, 0.75, 0.9, 3.5f};  // cyan and red: apart from the white and black streamlines
-  LineLayer separation{0.85, 0.0, 0.0, 3.5f};
+  LineLayer cuts{0.75, 0.0, 0.55, 4.0f};  // magenta: apart from every colour map in use
+  // Violet and pink: apart from the white and black streamlines, the magenta section and
+  // every colour of the ΔCp map they are drawn over.
+  LineLayer transition{0.5, 0.0, 1.0, 4.0f};
+  LineLayer separation{1.0, 0.45, 0.75, 5.0f};
   vtkNew<vtkActor> plane;
   vtkNew<vtkPolyDataMapper> plane_mapper;
   vtkNew<vtkScalarBarActor> cord_bar;
@@ -214,7 +216,7 @@ struct Overlays::Impl {
     if (vis.streamlines && !(content.streamlines_windward.empty() && content.streamlines_leeward.empty()))
       out += "Surface streamlines: white windward, black leeward\n";
     if (vis.streamlines && !(content.transition_lines.empty() && content.separation_lines.empty()))
-      out += "Boundary layer: cyan transition, red separation\n";
+      out += "Boundary layer: violet transition, pink separation\n";
     if (vis.ghost && !content.ghosts.empty()) out += "Mould: translucent ghost\n";
     if (vis.forces && !content.forces.empty()) {
       std::snprintf(line, sizeof line, "Force arrows: %.3g m per kN, yellow ball = centre of effort\n",

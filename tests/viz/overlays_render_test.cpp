@@ -47,6 +47,46 @@ TEST(OverlaysRender, CordsAndSectionHomeView) {
                                 "overlays_cords_section");
 }
 
+// The boundary layer's lines (viz/boundary_layer_lines.h) on the rigid Test 2 sail after
+// 20 aero steps with the layer on: from leeward, the leeward transition line (violet) across
+// the sail and the separation near the leech at mid-height (pink, docs/validation-a3.md)
+// are in the picture, and neither colour is without them. The render is written beside
+// the build (boundary_layer_lines_leeward.png) for a look.
+TEST(OverlaysRender, BoundaryLayerLinesFromLeeward) {
+  require_display();
+  coupling::Case c =
+      io::load_project(TELLTALE_SOURCE_DIR "/resources/examples/test2-trapezoid.json").project.analysis;
+  c.kind = coupling::AnalysisKind::kAero;
+  c.coupling.max_steps = 20;
+  c.boundary_layer.enabled = true;
+  coupling::Runner runner(c);
+  runner.run();
+  const coupling::Snapshot snap = runner.snapshot();
+  SceneContent sc = scene_from_snapshot(snap);
+  sc.wakes.clear();
+  OverlayContent o = overlays_from_snapshot(snap);
+  ASSERT_FALSE(o.transition_lines.empty());
+  const OffscreenOptions view{640, 480, ViewPreset::kFromLeeward, 0.0};
+  const Image with = render_offscreen(sc, o, OverlayVisibility{}, view);
+  write_png(with, TELLTALE_BINARY_DIR "/boundary_layer_lines_leeward.png");
+  o.transition_lines = {};
+  o.separation_lines = {};
+  const Image without = render_offscreen(sc, o, OverlayVisibility{}, view);
+  // Pixels of the two line colours (violet 0.5, 0, 1 and pink 1, 0.45, 0.75), shading allowed.
+  const auto count = [](const Image& im, bool pink) {
+    int n = 0;
+    for (std::size_t k = 0; k + 2 < im.rgb.size(); k += 3) {
+      const int r = im.rgb[k], g = im.rgb[k + 1], b = im.rgb[k + 2];
+      n += pink ? (r > 200 && g > 80 && g < 150 && b > 150) : (r > 90 && r < 170 && g < 50 && b > 200);
+    }
+    return n;
+  };
+  std::cout << "violet px " << count(with, false) << " (without " << count(without, false) << "), pink px "
+            << count(with, true) << " (without " << count(without, true) << ")\n";
+  EXPECT_GT(count(with, false), count(without, false) + 50);  // a line 3.5 px wide, tens of px long
+  EXPECT_GT(count(with, true), count(without, true) + 10);    // two short stretches near the leech
+}
+
 TEST(OverlaysRender, RefusesBadOverlays) {
   OverlayContent o;
   o.marker_radius_m = -1.0;
