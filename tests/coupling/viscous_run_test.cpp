@@ -120,5 +120,30 @@ TEST(ViscousRun, Test2FrictionAddsToTheLatticeLoads) {
   EXPECT_LT(on.viscous_total.thrust_N, 0.0);
 }
 
+// The example with the layer on (resources/examples/default-sloop-viscous.json): two sails,
+// the genoa's attachment line behind its luff on some rows. A few aero steps: every
+// station of every line finite, each sail's friction drag positive, the marches reported.
+TEST(ViscousRun, TheViscousSloopExampleGivesFiniteLayersOnBothSails) {
+  Case c = testing::example_project("default-sloop-viscous.json").analysis;
+  ASSERT_TRUE(c.boundary_layer.enabled);
+  c.kind = AnalysisKind::kAero;
+  c.coupling.max_steps = 4;
+  Runner r(c);
+  r.run();
+  const Snapshot snap = r.snapshot();
+  ASSERT_EQ(snap.boundary_layers.size(), 2u);
+  ASSERT_EQ(snap.record.viscous_sails.size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_GT(snap.record.viscous_sails[k].drag_N, 0.0) << k;
+    for (const auto& l : snap.boundary_layers[k].lines) {
+      ASSERT_GE(l.layer.stations.size(), 2u);
+      for (const auto& st : l.layer.stations)
+        ASSERT_TRUE(std::isfinite(st.theta_m) && std::isfinite(st.cf) && std::isfinite(st.h) &&
+                    st.theta_m >= 0.0)
+            << "sail " << k << " row " << l.row;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace telltale::coupling
