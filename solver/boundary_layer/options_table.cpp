@@ -39,6 +39,12 @@ opt::Table<SailOptions> make_table() {
       opt::scalar<O>("update_every_steps", "Update every", "steps", 1, 1000,
                      "recompute the layer every this many steps (wall shear kept between)",
                      TT_REF(update_every_steps)),
+      opt::scalar<O>("displacement_feedback", "Displacement feedback", "", 0, 1,
+                     "the faces' blowing d(ue delta*)/ds back to the lattice (transpiration, source)",
+                     TT_REF(displacement_feedback)),
+      opt::scalar<O>("displacement_relaxation", "Displacement relaxation", "", 0.01, 1.0,
+                     "fraction of the change in the blowing applied per update",
+                     TT_REF(displacement_relaxation)),
   };
 }
 

@@ -26,6 +26,12 @@ struct SailOptions {
   int streamlines_per_row = 1;
   /// The layer is recomputed every this many steps and its wall shear reused between.
   int update_every_steps = 1;
+  /// The displacement effect back to the lattice for the next step (docs/theory.md §4):
+  /// off by default (the wall shear alone). When on, each panel's transpiration is the
+  /// mean of the two faces' blowing d(U_e delta*)/ds (their difference: the decambering)
+  /// and its net source their sum, each moved this fraction of the way per update.
+  bool displacement_feedback = false;
+  double displacement_relaxation = 0.5;
 
   /// Field ranges of boundary_layer/options_table.h and the march's own checks.
   Validator validate(const std::string& prefix = "boundary_layer.") const;

@@ -194,6 +194,7 @@ void resize(FacePanels& f, std::size_t n) {
   f.delta_star_m.assign(n, 0.0);
   f.theta_m.assign(n, 0.0);
   f.h.assign(n, 0.0);
+  f.blowing_mps.assign(n, 0.0);
   f.state.assign(n, FlowState::kLaminar);
   f.crossed.assign(n, 0);
 }
@@ -231,6 +232,8 @@ void bin_stations(const Ctx& c, const std::vector<SailLine>& lines, SailBoundary
       f.delta_star_m[q] += ds * 0.5 * (a.delta_star_m + b.delta_star_m);
       f.theta_m[q] += ds * 0.5 * (a.theta_m + b.theta_m);
       f.h[q] += ds * 0.5 * (a.h + b.h);
+      f.blowing_mps[q] +=
+          b.ue_bl_mps * b.delta_star_m - a.ue_bl_mps * a.delta_star_m;  // ds x d(ue delta*)/ds
       f.state[q] = b.state;
       f.crossed[q] = 1;
     }
@@ -239,7 +242,7 @@ void bin_stations(const Ctx& c, const std::vector<SailLine>& lines, SailBoundary
     FacePanels& f = *faces[fi];
     for (std::size_t q = 0; q < n; ++q) {
       if (weight[fi][q] <= 0.0) continue;
-      for (std::vector<double>* v : {&f.cf, &f.tau_Pa, &f.delta_star_m, &f.theta_m, &f.h})
+      for (std::vector<double>* v : {&f.cf, &f.tau_Pa, &f.delta_star_m, &f.theta_m, &f.h, &f.blowing_mps})
         (*v)[q] /= weight[fi][q];
     }
     // Panels no line crossed: the nearest crossed panel of the column, then of the row.
@@ -255,7 +258,7 @@ void bin_stations(const Ctx& c, const std::vector<SailLine>& lines, SailBoundary
             if (!src && ii >= 0 && ii < c.ni && jj >= 0 && jj < c.nj && crossed[c.at(ii, jj)])
               src = c.at(ii, jj);
         if (!src) continue;
-        for (std::vector<double>* v : {&f.cf, &f.tau_Pa, &f.delta_star_m, &f.theta_m, &f.h})
+        for (std::vector<double>* v : {&f.cf, &f.tau_Pa, &f.delta_star_m, &f.theta_m, &f.h, &f.blowing_mps})
           (*v)[q] = (*v)[*src];
         f.state[q] = f.state[*src];
       }

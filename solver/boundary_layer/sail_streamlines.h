@@ -66,6 +66,8 @@ struct FacePanels {
   std::vector<double> delta_star_m;
   std::vector<double> theta_m;
   std::vector<double> h;
+  /// Blowing velocity d(U_e delta*)/ds out of this face [m/s] (the displacement effect).
+  std::vector<double> blowing_mps;
   std::vector<FlowState> state;  ///< of the last station in the panel
   std::vector<char> crossed;     ///< a line crossed the panel (else filled from a neighbour)
   double separated_area_m2 = 0.0;

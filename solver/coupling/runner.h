@@ -49,6 +49,9 @@ struct StepRecord {
   bool viscous = false;
   aero::Loads viscous_total;
   std::vector<aero::Loads> viscous_sails;
+  /// With boundary_layer.displacement_feedback: the largest change this step of the
+  /// transpiration fed to the lattice [m/s] (0 on steps without a layer update).
+  double displacement_change_mps = 0.0;
 };
 
 /// Per-sail state for output and drawing.

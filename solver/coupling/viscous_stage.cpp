@@ -3,11 +3,15 @@
 // both faces of every sail along its surface streamlines, with this step's face velocities
 // V_m +- gamma/2 (boundary_layer/sail_streamlines.h, docs/theory.md §4), and the wall shear
 // of both faces added to the step's loads (the lattice's force is the induced part; the
-// record also keeps the viscous part on its own). The displacement effect and the
-// separation source (the transpiration door, docs/architecture.md) are not fed back yet.
+// record also keeps the viscous part on its own). With displacement_feedback, the faces'
+// blowing goes back to the lattice for the next step through the transpiration door
+// (docs/architecture.md), under-relaxed.
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "boundary_layer/sail_streamlines.h"
+#include "core/constants.h"
 #include "coupling/detail/stage.h"
 
 namespace telltale::coupling {
@@ -55,6 +59,7 @@ class ViscousStage final : public Stage {
         run.layers.push_back(boundary_layer::sail_boundary_layer(surf, options_));
       }
       last_update_ = run.step;
+      if (options_.displacement_feedback) feed_back(run, ctx.record);
     }
     const aero::UnsteadySolver& solver = *run.solver;
     Vec3 F = Vec3::Zero(), M = Vec3::Zero();
@@ -73,6 +78,35 @@ class ViscousStage final : public Stage {
     ctx.record.total = with_friction(solver, ctx.record.total, F, M);
   }
 
+  // Per panel, from the blowing v = d(U_e delta*)/ds out of each face: the mean surface
+  // moves by the difference (transpiration V_N = (v_W - v_L) / 2 along the windward
+  // normal: a thicker leeward layer aft bends the effective leech to leeward, the
+  // decambering) and the sheet carries the sum as a net source (4 pi zeta = v_W + v_L,
+  // the kernel of aero's sources being zeta dS r / |r|^3). Each moves the relaxation
+  // fraction of the way to its new value per update (docs/theory.md §4).
+  void feed_back(RunState& run, StepRecord& record) {
+    vn_.resize(run.sails.size());
+    zeta_.resize(run.sails.size());
+    const double w = options_.displacement_relaxation;
+    double change = 0.0;
+    for (std::size_t k = 0; k < run.sails.size() && k < run.layers.size(); ++k) {
+      const boundary_layer::SailBoundaryLayer& l = run.layers[k];
+      const std::size_t n = l.windward.blowing_mps.size();
+      vn_[k].resize(n, 0.0);
+      zeta_[k].resize(n, 0.0);
+      for (std::size_t p = 0; p < n; ++p) {
+        const double vw = l.windward.blowing_mps[p], vl = l.leeward.blowing_mps[p];
+        const double dvn = w * (0.5 * (vw - vl) - vn_[k][p]);
+        vn_[k][p] += dvn;
+        zeta_[k][p] += w * ((vw + vl) / (4.0 * constants::kPi) - zeta_[k][p]);
+        change = std::max(change, std::abs(dvn));
+      }
+      run.solver->set_transpiration(run.sails[k].component(), vn_[k]);
+      run.solver->set_source_strength(run.sails[k].component(), zeta_[k]);
+    }
+    record.displacement_change_mps = change;
+  }
+
   void retrim(RunState& run) override {
     (void)run;
     last_update_ = std::numeric_limits<int>::min() / 2;  // new trim or wind: a fresh layer next step
@@ -81,6 +115,7 @@ class ViscousStage final : public Stage {
  private:
   boundary_layer::SailOptions options_;
   int last_update_ = std::numeric_limits<int>::min() / 2;
+  std::vector<std::vector<double>> vn_, zeta_;  ///< per sail and panel, as fed to the lattice
 };
 
 }  // namespace

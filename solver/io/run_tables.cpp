@@ -24,7 +24,8 @@ CsvTable history_table(const std::vector<coupling::StepRecord>& history) {
   // With the boundary layer on, its wall shear is in the loads above and also apart.
   const bool viscous = !history.empty() && history.front().viscous;
   if (viscous)
-    for (const char* h : {"viscous_drag_N", "induced_drag_N", "viscous_thrust_N", "viscous_side_force_N"})
+    for (const char* h : {"viscous_drag_N", "induced_drag_N", "viscous_thrust_N", "viscous_side_force_N",
+                          "displacement_change_mps"})
       t.header.emplace_back(h);
   for (const auto& r : history) {
     const auto& F = r.total.force_gff_N;
@@ -34,7 +35,8 @@ CsvTable history_table(const std::vector<coupling::StepRecord>& history) {
                       r.force_change_rel, r.shape_change_m});
     if (!viscous) continue;
     const aero::Loads& v = r.viscous_total;
-    for (double x : {v.drag_N, r.total.drag_N - v.drag_N, v.thrust_N, v.side_force_N})
+    for (double x :
+         {v.drag_N, r.total.drag_N - v.drag_N, v.thrust_N, v.side_force_N, r.displacement_change_mps})
       t.rows.back().emplace_back(x);
   }
   return t;

@@ -120,6 +120,33 @@ TEST(ViscousRun, Test2FrictionAddsToTheLatticeLoads) {
   EXPECT_LT(on.viscous_total.thrust_N, 0.0);
 }
 
+// The displacement feedback (boundary_layer.displacement_feedback): on the flat sail at zero
+// incidence the two faces' layers are the same, so their blowing cancels in the
+// transpiration (the mean surface does not move) and the lift stays zero to round-off; on
+// the cambered rigid Test 2 sail the thicker leeward layer aft decambers it: less side
+// force than the same run without the feedback, and the viscous-inviscid change per step
+// falls (under-relaxed, the coupling settles).
+TEST(ViscousRun, DisplacementFeedbackKeepsTheFlatSailAtZeroLiftAndDecambersTest2) {
+  Case flat = flat_test2();
+  flat.boundary_layer.displacement_feedback = true;
+  Runner rf(flat);
+  rf.run();
+  EXPECT_NEAR(rf.snapshot().record.total.lift_N, 0.0, 1e-6 * rf.snapshot().record.viscous_total.drag_N);
+
+  Case c = testing::small_test2(1000, 12);
+  c.kind = AnalysisKind::kAero;
+  c.boundary_layer.enabled = true;
+  Case fb = c;
+  fb.boundary_layer.displacement_feedback = true;
+  Runner r0(c), r1(fb);
+  const RunSummary s0 = r0.run(), s1 = r1.run();
+  EXPECT_LT(s1.history.back().total.side_force_N, s0.history.back().total.side_force_N);
+  EXPECT_LT(s1.history.back().displacement_change_mps, 0.5 * s1.history.front().displacement_change_mps);
+  std::printf("feedback: side force %.2f N against %.2f N; transpiration change %.4f -> %.4f m/s\n",
+              s1.history.back().total.side_force_N, s0.history.back().total.side_force_N,
+              s1.history.front().displacement_change_mps, s1.history.back().displacement_change_mps);
+}
+
 // The example with the layer on (resources/examples/default-sloop-viscous.json): two sails,
 // the genoa's attachment line behind its luff on some rows. A few aero steps: every
 // station of every line finite, each sail's friction drag positive, the marches reported.
