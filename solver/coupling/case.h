@@ -11,6 +11,7 @@
 #include "aero/options.h"
 #include "bodies/hull.h"
 #include "bodies/shapes.h"
+#include "boundary_layer/sail_options.h"
 #include "core/validation.h"
 #include "geometry/mesh.h"
 #include "geometry/sail.h"
@@ -117,7 +118,8 @@ struct Case {
   wind::WindSpec wind;
   aero::Options aero;
   CouplingOptions coupling;
-  PrescribedPressure pressure;  ///< structure-only cases
+  boundary_layer::SailOptions boundary_layer;  ///< the viscous stage (off by default)
+  PrescribedPressure pressure;                 ///< structure-only cases
   /// Thick bodies beside the sails (docs/bodies.md), in the lattice's system when set: the
   /// project file's optional `mast` and `hull` sections (bodies/options_table.h).
   std::optional<bodies::MastSpec> mast;

@@ -2,6 +2,7 @@
 // coupling::Case -> the canonical JSON document (every field, defaults included).
 #include "aero/options_table.h"
 #include "bodies/options_table.h"
+#include "boundary_layer/options_table.h"
 #include "coupling/case_table.h"
 #include "geometry/sail_table.h"
 #include "io/project.h"
@@ -109,6 +110,7 @@ json settings_json(const Project& p) {
               {"wind", wind_json(c.wind)},
               {"aero", fields_json(aero::options_table(), c.aero)},
               {"coupling", fields_json(coupling::coupling_table(), c.coupling)},
+              {"boundary_layer", fields_json(boundary_layer::sail_options_table(), c.boundary_layer)},
               {"pressure", pressure},
               {"outputs", outputs}};
   if (c.mast) out["mast"] = fields_json(bodies::mast_table(), *c.mast);  // optional sections

@@ -88,10 +88,12 @@ void RunOutputWriter::on_step(const coupling::StepRecord& record, const coupling
   // history.csv grows by one appended row per step (one fsync); finish() rewrites it whole.
   CsvTable row = history_table({record});
   const std::string text = to_csv(row);
-  if (history_.rows.empty())
+  if (history_.rows.empty()) {
+    history_.header = row.header;  // the viscous columns, when on
     write_file_atomic(dir_ / "history.csv", text, Sync::kAtomic);
-  else
+  } else {
     append_file(dir_ / "history.csv", text.substr(text.find('\n') + 1));
+  }
   history_.rows.push_back(std::move(row.rows.front()));
   wrote("history.csv");
   if (record.step % request_.write_every == 0) write_step_vtp(runner.snapshot());
@@ -162,6 +164,12 @@ ojson RunOutputWriter::finish(const coupling::RunSummary& summary, const couplin
     attempt("sections.csv",
             [&] { write_csv(dir_ / "sections.csv", sections_table(snap, request_.section_heights)); });
   attempt("history.csv", [&] { write_csv(dir_ / "history.csv", history_table(summary.history)); });
+  if (!snap.boundary_layers.empty()) {
+    attempt("boundary_layer_lines.csv",
+            [&] { write_csv(dir_ / "boundary_layer_lines.csv", boundary_layer_lines_table(snap)); });
+    attempt("boundary_layer.csv",
+            [&] { write_csv(dir_ / "boundary_layer.csv", boundary_layer_table(snap)); });
+  }
   ojson doc = summary_json(summary, runner, snap, request_, context);
   doc["export_failures"] = failures;
   write_file_atomic(dir_ / "summary.json", doc.dump(2) + "\n");
@@ -206,6 +214,11 @@ ojson summary_json(const coupling::RunSummary& summary, const coupling::Runner& 
   doc["final"] = loads_json(snap.record.total);
   doc["final"]["max_deflection_m"] = snap.record.max_deflection_m;
   doc["final"]["max_strain"] = snap.record.max_strain;
+  if (snap.record.viscous) {  // the boundary layer's wall shear, included in the loads above
+    doc["final"]["viscous_drag_N"] = snap.record.viscous_total.drag_N;
+    doc["final"]["induced_drag_N"] = snap.record.total.drag_N - snap.record.viscous_total.drag_N;
+    doc["final"]["viscous"] = loads_json(snap.record.viscous_total);
+  }
   ojson sails = ojson::array();
   for (size_t k = 0; k < snap.sails.size(); ++k) {
     const auto& st = snap.sails[k];
@@ -217,6 +230,7 @@ ojson summary_json(const coupling::RunSummary& summary, const coupling::Runner& 
     s["max_deflection_m"] = dmax;
     s["max_strain"] = emax;
     s["structure_termination"] = structure::to_string(st.structure.termination);
+    if (k < snap.boundary_layers.size()) s["boundary_layer"] = boundary_layer_json(snap, k);
     ojson stripes = {{"mould", ojson::array()}, {"flying", ojson::array()}};
     for (const auto& x : geometry::analyse_stripes(st.mould_aero, request.stripe_heights))
       stripes["mould"].push_back(stripe_json(x));

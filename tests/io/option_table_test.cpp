@@ -11,6 +11,7 @@
 
 #include "aero/options_table.h"
 #include "bodies/options_table.h"
+#include "boundary_layer/options_table.h"
 #include "coupling/case_table.h"
 #include "geometry/sail_table.h"
 #include "io/atomic_file.h"
@@ -155,6 +156,9 @@ std::vector<TableCase> all_tables() {
           "outputs", output_table(), [](auto& p) -> auto& { return p.outputs; }),
       table_case("mast", bodies::mast_table(), mast_of),
       table_case("hull", bodies::hull_table(), hull_of),
+      table_case(
+          "boundary_layer", boundary_layer::sail_options_table(),
+          [](auto& p) -> auto& { return p.analysis.boundary_layer; }),
   };
 }
 
@@ -251,6 +255,9 @@ TEST(OptionTables, ValidateAndLoadAgreeAtAndBeyondEveryLimit) {
       output_table(), [](auto& p) -> auto& { return p.outputs; }, "outputs");
   limits(bodies::mast_table(), mast_of, "mast");
   limits(bodies::hull_table(), hull_of, "hull");
+  limits(
+      boundary_layer::sail_options_table(), [](auto& p) -> auto& { return p.analysis.boundary_layer; },
+      "boundary_layer");
   EXPECT_GE(checked, 4 * 70);  // 72 numeric fields x 4 values: the probes ran
 }
 
@@ -330,6 +337,7 @@ TEST(OptionTables, TheDocsTablesAreTheOptionTables) {
   expect_rows_in(doc, "## `outputs`", markdown_rows(output_table()));
   expect_rows_in(doc, "## `mast`", markdown_rows(bodies::mast_table()));
   expect_rows_in(doc, "## `hull`", markdown_rows(bodies::hull_table()));
+  expect_rows_in(doc, "## `boundary_layer`", markdown_rows(boundary_layer::sail_options_table()));
 }
 
 TEST(OptionTables, TheDocsSayWhichVersionThisBuildWrites) {
@@ -384,6 +392,11 @@ TEST_P(ExampleCanonical, LoadsToTheSameCaseAsVersion2) {
   EXPECT_EQ(after["aero"]["max_wake_rows"], 0);
   before["aero"].erase("max_wake_rows");
   after["aero"].erase("max_wake_rows");
+  // The boundary-layer section, newer than these examples, is written with its defaults (off).
+  EXPECT_EQ(after["boundary_layer"],
+            nlohmann::json::parse(
+                fields_json(boundary_layer::sail_options_table(), boundary_layer::SailOptions{}).dump()));
+  after.erase("boundary_layer");
   EXPECT_EQ(before, after) << nlohmann::json::diff(before, after).dump(1);
 }
 
