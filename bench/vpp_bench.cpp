@@ -3,7 +3,17 @@
 //   BM_Equilibrium: one equilibrium (speed + heel) at fixed trim, 12 kn / 45 deg
 //   BM_PolarPoint:  one polar point with its de-powering search, 12 kn / 45 deg
 //   BM_Polar:       the whole polar (8 TWS x 13 TWA + 8 VMG searches)
+//   BM_BestTrimAwa:   one AWA's best-trim optimisation of the default sloop (continued
+//                     coupled runs, the example's own grids), 8 m/s apparent, 40 deg
+//   BM_BestTrimTable: the whole table, 20..60 deg in 5 deg steps at 8 m/s
+// The best-trim cases take minutes: run them alone with
+//   --benchmark_filter=BestTrim
 #include <benchmark/benchmark.h>
+
+#include <filesystem>
+
+#include "io/project.h"
+#include "vpp/best_trim.h"
 
 #include "core/constants.h"
 #include "vpp/boat_reader.h"
@@ -58,6 +68,41 @@ void BM_Polar(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Polar)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+coupling::Case sloop() {
+  return io::load_project(std::filesystem::path(TELLTALE_VPP_EXAMPLE_BOAT).parent_path() /
+                          "default-sloop.json")
+      .project.analysis;
+}
+
+void best_trim(benchmark::State& state, std::vector<double> awa) {
+  vpp::BestTrimOptions o;
+  o.awa_deg = std::move(awa);
+  o.aws_mps = {8.0};
+  o.heeling_moment_limit_Nm =
+      vpp::RightingMoment(boat()).at_Nm(boat().stability.max_heel_deg * constants::kDegToRad);
+  o.clr_depth_m = boat().clr_lever_m();
+  const coupling::Case c = sloop();
+  vpp::BestTrimTable t;
+  for (auto _ : state) t = vpp::best_trim_table(c, o);
+  int evaluations = 0, steps = 0;
+  for (const auto& r : t.rows) {
+    evaluations += r.evaluations;
+    steps += r.steps;
+  }
+  state.counters["evaluations"] = evaluations;
+  state.counters["coupled_steps"] = steps;
+}
+
+void BM_BestTrimAwa(benchmark::State& state) {
+  best_trim(state, {40.0});
+}
+BENCHMARK(BM_BestTrimAwa)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
+void BM_BestTrimTable(benchmark::State& state) {
+  best_trim(state, {20, 25, 30, 35, 40, 45, 50, 55, 60});
+}
+BENCHMARK(BM_BestTrimTable)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 }  // namespace
 

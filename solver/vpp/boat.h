@@ -71,6 +71,8 @@ struct Boat {
   Stability stability;
   double clr_depth_m = 0.0;  ///< centre of lateral resistance below the water; 0 = 0.45 T
   double total_draught_m() const { return hull.tc_m + keel.span_m; }
+  /// The lever of the heeling moment below the water: clr_depth_m, else 0.45 T.
+  double clr_lever_m() const { return clr_depth_m > 0.0 ? clr_depth_m : 0.45 * total_draught_m(); }
   double displacement_kg(double rho_water) const { return rho_water * (hull.volume_m3 + keel.volume_m3); }
 };
 

@@ -75,6 +75,20 @@ Stability read_stability(JsonReader r) {
 
 }  // namespace
 
+Boat read_boat_fields(io::JsonReader& root) {
+  Boat b;
+  b.name = root.text("name", std::string());
+  root.skip("notes");
+  root.skip("sources");
+  b.hull = read_hull(root.object("hull", true));
+  b.keel = read_foil(root.object("keel", true), true);
+  b.rudder = read_foil(root.object("rudder", true), false);
+  b.rig = read_rig(root.object("rig", true));
+  b.stability = read_stability(root.object("stability", true));
+  b.clr_depth_m = root.number("clr_depth_m", 0.0, 20.0, "m", 0.0);
+  return b;
+}
+
 BoatFile parse_boat(const std::string& json_text, const std::string& source_name) {
   const nlohmann::json doc = io::parse_json_text(json_text, source_name);
   auto diag = std::make_shared<io::Diagnostics>();
@@ -83,15 +97,7 @@ BoatFile parse_boat(const std::string& json_text, const std::string& source_name
     JsonReader root(doc, "", diag);
     root.choice("format", {"telltale-vpp-boat"});
     root.integer("version", 1, 1);
-    out.boat.name = root.text("name", std::string());
-    root.skip("notes");
-    root.skip("sources");
-    out.boat.hull = read_hull(root.object("hull", true));
-    out.boat.keel = read_foil(root.object("keel", true), true);
-    out.boat.rudder = read_foil(root.object("rudder", true), false);
-    out.boat.rig = read_rig(root.object("rig", true));
-    out.boat.stability = read_stability(root.object("stability", true));
-    out.boat.clr_depth_m = root.number("clr_depth_m", 0.0, 20.0, "m", 0.0);
+    out.boat = read_boat_fields(root);
   }  // the readers report unread keys as they close
   Validator v;
   for (const auto& e : diag->errors) v.require(false, source_name + ": " + e);

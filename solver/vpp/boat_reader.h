@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "io/json_reader.h"
 #include "vpp/boat.h"
 
 namespace telltale::vpp {
@@ -16,6 +17,11 @@ struct BoatFile {
   Boat boat;
   std::vector<std::string> warnings;  ///< unknown keys, DSYHS range extrapolations
 };
+
+/// The boat's fields (name, hull, keel, rudder, rig, stability, clr_depth_m) from one JSON
+/// object: the boat file's root or the project's "vpp.boat" (vpp/project_vpp.h). Each
+/// value range-checked into r's diagnostics, with its JSON path.
+Boat read_boat_fields(io::JsonReader& r);
 
 /// Throws io::IoError (unreadable file, JSON syntax) or ValidationError (every problem).
 BoatFile read_boat(const std::filesystem::path& path);

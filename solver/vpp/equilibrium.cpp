@@ -48,8 +48,7 @@ EquilibriumSolver::EquilibriumSolver(const Resistance& hull, const RightingMomen
     : hull_(hull), righting_(righting), sails_(sails), opt_(options) {}
 
 double EquilibriumSolver::clr_depth_m() const {
-  const Boat& b = hull_.boat();
-  return b.clr_depth_m > 0.0 ? b.clr_depth_m : 0.45 * b.total_draught_m();
+  return hull_.boat().clr_lever_m();
 }
 
 EquilibriumSolver::HeelSolve EquilibriumSolver::heel_at(double tws, double twa, double v,

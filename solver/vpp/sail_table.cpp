@@ -33,7 +33,8 @@ Validator SailTable::validate(const std::vector<SailTableSlice>& slices, double 
   return v;
 }
 
-SailTable::SailTable(std::vector<SailTableSlice> slices, double area_m2) : area_m2_(area_m2) {
+SailTable::SailTable(std::vector<SailTableSlice> slices, double area_m2, SliceWind key)
+    : area_m2_(area_m2), key_(key) {
   validate(slices, area_m2).throw_if_any();
   for (const auto& s : slices) {
     std::vector<double> a, cl, cdv, cdi, ce;
@@ -61,14 +62,15 @@ SailCoefficients SailTable::at_slice(const Curves& c, double awa_deg) const {
 SailCoefficients SailTable::coefficients(const OperatingPoint& op, const SailTrim& trim) const {
   const ApparentWind w = apparent_wind(op.tws_mps, op.twa_rad, op.boat_speed_mps, op.heel_rad);
   const double awa_deg = std::abs(w.angle_rad) / constants::kDegToRad;
+  const double speed = key_ == SliceWind::kApparent ? w.speed_mps : op.tws_mps;
   size_t hi = 0;
-  while (hi < curves_.size() && curves_[hi].tws_mps < op.tws_mps) ++hi;
+  while (hi < curves_.size() && curves_[hi].tws_mps < speed) ++hi;
   SailCoefficients c;
   if (hi == 0 || hi == curves_.size()) {
     c = at_slice(curves_[hi == 0 ? 0 : curves_.size() - 1], awa_deg);
   } else {
     const SailCoefficients a = at_slice(curves_[hi - 1], awa_deg), b = at_slice(curves_[hi], awa_deg);
-    const double t = (op.tws_mps - curves_[hi - 1].tws_mps) / (curves_[hi].tws_mps - curves_[hi - 1].tws_mps);
+    const double t = (speed - curves_[hi - 1].tws_mps) / (curves_[hi].tws_mps - curves_[hi - 1].tws_mps);
     c.cl = a.cl + t * (b.cl - a.cl);
     c.cd_viscous = a.cd_viscous + t * (b.cd_viscous - a.cd_viscous);
     c.cd_induced = a.cd_induced + t * (b.cd_induced - a.cd_induced);

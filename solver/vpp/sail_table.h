@@ -20,15 +20,18 @@ struct SailTableRow {
 };
 
 struct SailTableSlice {
-  double tws_mps = 0.0;
+  double tws_mps = 0.0;            ///< the slice's wind speed: true or apparent (SailTable::SliceWind)
   std::vector<SailTableRow> rows;  ///< awa_deg strictly increasing, >= 2 rows
 };
 
-/// Monotone cubic in AWA within a slice, linear in TWS between slices (end slices held).
+/// Monotone cubic in AWA within a slice, linear in the wind speed between slices (end
+/// slices held). The slices are keyed by the true wind speed, or by the apparent wind
+/// speed (Telltale's best-trim table, best_trim.h: its runs are in the apparent wind).
 /// Trim: flat scales CL and the induced drag by flat^2 (the ORC rule); reef is ignored.
 class SailTable final : public SailForceSource {
  public:
-  SailTable(std::vector<SailTableSlice> slices, double area_m2);
+  enum class SliceWind { kTrue, kApparent };
+  SailTable(std::vector<SailTableSlice> slices, double area_m2, SliceWind key = SliceWind::kTrue);
   SailCoefficients coefficients(const OperatingPoint& op, const SailTrim& trim) const override;
   static Validator validate(const std::vector<SailTableSlice>& slices, double area_m2);
 
@@ -40,6 +43,7 @@ class SailTable final : public SailForceSource {
   SailCoefficients at_slice(const Curves& c, double awa_deg) const;
   std::vector<Curves> curves_;
   double area_m2_;
+  SliceWind key_;
 };
 
 }  // namespace telltale::vpp

@@ -1,0 +1,329 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "vpp/best_trim.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+
+#include "coupling/runner.h"
+#include "geometry/centre_of_effort.h"
+#include "vpp/trim_optimizer.h"
+
+namespace telltale::vpp {
+namespace {
+
+// Area of a structured grid's bilinear panels (half the cross product of the diagonals).
+double grid_area_m2(const StructuredGrid& g) {
+  double a = 0.0;
+  for (int j = 0; j + 1 < g.nj; ++j)
+    for (int i = 0; i + 1 < g.ni; ++i)
+      a += 0.5 * (g.at(i + 1, j + 1) - g.at(i, j)).cross(g.at(i, j + 1) - g.at(i + 1, j)).norm();
+  return a;
+}
+
+struct Evaluation {
+  BestTrimRow row;  // forces and coefficients; trims and reef filled
+  int steps = 0;
+};
+
+class Evaluator {
+ public:
+  Evaluator(const coupling::Case& base, const BestTrimOptions& o) : base_(base), o_(o) {}
+
+  size_t sail_count() const { return base_.sails.size(); }
+
+  std::vector<coupling::SailTrim> trims_of(const std::vector<double>& x) const {
+    std::vector<coupling::SailTrim> t(sail_count());
+    for (size_t k = 0; k < t.size(); ++k) {
+      t[k].sheeting_delta_deg = x[3 * k];
+      t[k].twist_delta_deg = x[3 * k + 1];
+      t[k].camber_scale = x[3 * k + 2];
+    }
+    return t;
+  }
+  double reef_of(const std::vector<double>& x) const { return o_.reef_sail >= 0 ? x.back() : 1.0; }
+
+  wind::WindSpec wind_at(double aws, double awa) const {
+    wind::WindSpec w = base_.wind;
+    w.mode = wind::WindMode::kApparentDirect;
+    w.apparent_speed_mps = aws;
+    w.apparent_angle_deg = awa;
+    return w;
+  }
+
+  // A continued run at trim x (the first one builds the Runner and runs from the mould).
+  const Evaluation& evaluate(const std::vector<double>& x, double aws, double awa) {
+    const auto key = std::make_pair(std::make_pair(aws, awa), x);
+    if (auto it = cache_.find(key); it != cache_.end()) return it->second;
+    const int before = runner_ ? runner_->steps_taken() : 0;
+    if (!runner_) {
+      coupling::Case c = base_;
+      c.wind = wind_at(aws, awa);
+      c.trims = trims_of(x);
+      runner_ = std::make_unique<coupling::Runner>(std::move(c));
+    } else {
+      runner_->apply_trim(trims_of(x), base_.attitude, wind_at(aws, awa));
+    }
+    const coupling::RunSummary& s = runner_->run();
+    if (s.termination != Termination::kConverged && s.termination != Termination::kStepLimit)
+      throw RunError(s.termination,
+                     "the coupled run at AWA " + std::to_string(awa) + " deg stopped: " + s.message);
+    Evaluation e;
+    e.steps = runner_->steps_taken() - before;
+    e.row = loads_row(s.history.back(), aws, awa, reef_of(x));
+    e.row.trims = trims_of(x);
+    e.row.reef = reef_of(x);
+    return cache_.emplace(key, std::move(e)).first->second;
+  }
+
+  const coupling::Runner& runner() const { return *runner_; }
+  int steps_taken() const { return runner_ ? runner_->steps_taken() : 0; }
+  void forget() { cache_.clear(); }
+
+  /// The table's one reference area: the sails' areas at the first evaluation (the
+  /// case's own trim), fixed for the table (the run's S_R follows the camber scale).
+  double reference_area_m2() const {
+    double a = 0.0;
+    for (double x : areas_) a += x;
+    return a;
+  }
+  const std::vector<double>& sail_areas_m2() const { return areas_; }
+
+  std::vector<double> areas() const {
+    std::vector<double> a;
+    for (const auto& st : runner_->snapshot().sails) a.push_back(grid_area_m2(st.mould_aero));
+    return a;
+  }
+
+ private:
+  BestTrimRow loads_row(const coupling::StepRecord& rec, double aws, double awa, double reef) {
+    if (areas_.empty()) areas_ = areas();
+    const double q = 0.5 * base_.aero.air_density_kgm3 * aws * aws;
+    const double s_ref = reference_area_m2();
+    Vec3 f = Vec3::Zero(), m = Vec3::Zero();
+    double lift = 0.0, drag = 0.0;
+    BestTrimRow row;
+    row.aws_mps = aws;
+    row.awa_deg = awa;
+    for (size_t k = 0; k < rec.sails.size(); ++k) {
+      const aero::Loads& l = rec.sails[k];
+      double scale = 1.0;
+      Vec3 shift = Vec3::Zero();  // the reefed sail's CE moves towards its tack by the factor reef
+      if (static_cast<int>(k) == o_.reef_sail) {
+        scale = reef * reef;
+        const double z_tack = base_.sails[k].plan.tack_gff_m.z();
+        if (std::isfinite(l.centre_of_effort_gff_m.z()))
+          shift.z() = (reef - 1.0) * (l.centre_of_effort_gff_m.z() - z_tack);
+      }
+      f += scale * l.force_gff_N;
+      m += scale * (l.moment_gff_Nm + shift.cross(l.force_gff_N));
+      lift += scale * l.lift_N;
+      drag += scale * l.drag_N;
+      // Per sail on its own area: reef^2 scales lift and area alike, so these are unscaled.
+      row.sail_cl.push_back(l.lift_N / (q * areas_[k]));
+      row.sail_cd.push_back(l.drag_N / (q * areas_[k]));
+    }
+    row.cl = lift / (q * s_ref);
+    row.cd_induced = drag / (q * s_ref);
+    row.drive_N = -f.x();
+    row.side_N = std::abs(f.y());
+    row.heeling_moment_Nm = std::abs(m.x()) + row.side_N * o_.clr_depth_m;
+    // The one centre of effort (geometry/centre_of_effort.h), in the rig's plane: the
+    // run's total CE lies in it.
+    const Vec3 ce = geometry::centre_of_effort_gff_m(f, m, rec.total.centre_of_effort_gff_m.y());
+    row.ce_height_m = std::isfinite(ce.z()) ? ce.z() : 0.0;
+    return row;
+  }
+
+  const coupling::Case& base_;
+  const BestTrimOptions& o_;
+  std::unique_ptr<coupling::Runner> runner_;
+  std::vector<double> areas_;
+  std::map<std::pair<std::pair<double, double>, std::vector<double>>, Evaluation> cache_;
+};
+
+std::string status_name(TrimOptimizerStatus s) {
+  switch (s) {
+    case TrimOptimizerStatus::kConverged:
+      return "converged";
+    case TrimOptimizerStatus::kMaxEvaluations:
+      return "max_evaluations";
+    case TrimOptimizerStatus::kInfeasible:
+      return "infeasible";
+    case TrimOptimizerStatus::kFailed:
+      return "failed";
+  }
+  return "failed";
+}
+
+}  // namespace
+
+Validator BestTrimOptions::validate(int sail_count) const {
+  Validator v;
+  v.require(!awa_deg.empty(), "vpp.awa_deg is empty, violated constraint: at least 1 angle");
+  v.require(!aws_mps.empty(), "vpp.aws_mps is empty, violated constraint: at least 1 speed");
+  for (size_t i = 0; i < awa_deg.size(); ++i) {
+    v.in_range("vpp.awa_deg[" + std::to_string(i) + "]", awa_deg[i], 10.0, 90.0, " deg");
+    if (i > 0)
+      v.require(awa_deg[i] > awa_deg[i - 1],
+                "vpp.awa_deg[" + std::to_string(i) + "], violated constraint: increasing");
+  }
+  for (size_t i = 0; i < aws_mps.size(); ++i) {
+    v.in_range("vpp.aws_mps[" + std::to_string(i) + "]", aws_mps[i], 0.5, 40.0, " m/s");
+    if (i > 0)
+      v.require(aws_mps[i] > aws_mps[i - 1],
+                "vpp.aws_mps[" + std::to_string(i) + "], violated constraint: increasing");
+  }
+  v.positive("vpp.heeling_moment_limit_Nm", heeling_moment_limit_Nm, " N m");
+  v.in_range("vpp.clr_depth_m", clr_depth_m, 0.0, 20.0, " m");
+  v.in_range("vpp.reef_sail", reef_sail, -1, sail_count - 1);
+  const auto& b = bounds;
+  v.require(b.sheeting_min_deg < b.sheeting_max_deg, "vpp.bounds.sheeting: min < max violated");
+  v.require(b.twist_min_deg < b.twist_max_deg, "vpp.bounds.twist: min < max violated");
+  v.require(b.flat_min < b.flat_max && b.flat_min > 0.0, "vpp.bounds.flat: 0 < min < max violated");
+  v.require(b.reef_min < b.reef_max && b.reef_min > 0.0 && b.reef_max <= 1.0,
+            "vpp.bounds.reef: 0 < min < max <= 1 violated");
+  v.in_range("vpp.max_evaluations", max_evaluations, 2, 100000);
+  v.in_range("vpp.xtol_rel", xtol_rel, 1e-8, 0.5);
+  return v;
+}
+
+BestTrimTable best_trim_table(const coupling::Case& base, const BestTrimOptions& o,
+                              const BestTrimProgress& progress) {
+  const int n_sails = static_cast<int>(base.sails.size());
+  o.validate(n_sails).throw_if_any();
+  const auto& b = o.bounds;
+  // The variables, with the first AWA's start: the plans as drawn (deltas 0, camber 1),
+  // clamped into the bounds, and no reef. Initial steps: a third of each range, so the
+  // first simplex spans the trims a trimmer would try.
+  std::vector<TrimVariable> vars;
+  auto clamp = [](double x, double lo, double hi) { return std::min(hi, std::max(lo, x)); };
+  for (int k = 0; k < n_sails; ++k) {
+    const std::string s = base.sails[static_cast<size_t>(k)].plan.name + ".";
+    vars.push_back({s + "sheeting_deg", b.sheeting_min_deg, b.sheeting_max_deg,
+                    clamp(0.0, b.sheeting_min_deg, b.sheeting_max_deg),
+                    (b.sheeting_max_deg - b.sheeting_min_deg) / 3});
+    vars.push_back({s + "twist_deg", b.twist_min_deg, b.twist_max_deg,
+                    clamp(0.0, b.twist_min_deg, b.twist_max_deg), (b.twist_max_deg - b.twist_min_deg) / 3});
+    vars.push_back({s + "flat", b.flat_min, b.flat_max, clamp(1.0, b.flat_min, b.flat_max),
+                    (b.flat_max - b.flat_min) / 3});
+  }
+  if (o.reef_sail >= 0)
+    vars.push_back({"reef", b.reef_min, b.reef_max, b.reef_max, (b.reef_max - b.reef_min) / 3});
+
+  Evaluator ev(base, o);
+  BestTrimTable table;
+  table.heeling_moment_limit_Nm = o.heeling_moment_limit_Nm;
+  for (const auto& s : base.sails) table.sail_names.push_back(s.plan.name);
+  const int total = static_cast<int>(o.aws_mps.size() * o.awa_deg.size());
+  int done = 0;
+  TrimOptimizerOptions topt;
+  topt.max_evaluations = o.max_evaluations;
+  topt.xtol_rel = o.xtol_rel;
+  topt.constraint_tolerance = 1e-3;  // relative to the limit: the runs' own force tolerance
+  for (double aws : o.aws_mps) {
+    for (double awa : o.awa_deg) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const int steps0 = ev.steps_taken();
+      // Objective and constraint non-dimensional (drive / (q S) and M / M_limit - 1), so
+      // that COBYLA's merit function weighs them alike.
+      const double q = 0.5 * base.aero.air_density_kgm3 * aws * aws;
+      const TrimOptimizer optimizer(vars, topt);
+      const auto r = optimizer.maximise(
+          [&](const std::vector<double>& x) {
+            const auto& e = ev.evaluate(x, aws, awa);
+            return e.row.drive_N / (q * ev.reference_area_m2());
+          },
+          [&](const std::vector<double>& x) {
+            return ev.evaluate(x, aws, awa).row.heeling_moment_Nm / o.heeling_moment_limit_Nm - 1.0;
+          });
+      if (r.status == TrimOptimizerStatus::kFailed && r.x.empty())
+        throw RunError(Termination::kAborted, r.message);
+      if (r.status == TrimOptimizerStatus::kFailed &&
+          r.message.rfind("objective or constraint threw", 0) == 0)
+        throw RunError(Termination::kAborted, r.message);
+      BestTrimRow row = ev.evaluate(r.x, aws, awa).row;  // cached: the optimum's own run
+      row.status = status_name(r.status);
+      row.evaluations = r.evaluations;
+      row.steps = ev.runner().steps_taken() - steps0;
+      row.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (table.sail_area_m2.empty()) {
+        table.sail_area_m2 = ev.sail_areas_m2();
+        table.reference_area_m2 = ev.reference_area_m2();
+      }
+      table.rows.push_back(row);
+      ev.forget();
+      // Continuation: the next AWA starts from this optimum.
+      for (size_t i = 0; i < vars.size(); ++i) vars[i].initial = clamp(r.x[i], vars[i].lower, vars[i].upper);
+      if (progress) progress(++done, total, table.rows.back());
+    }
+  }
+  return table;
+}
+
+SailTable to_sail_table(const BestTrimTable& table) {
+  std::vector<SailTableSlice> slices;
+  for (const auto& r : table.rows) {
+    if (slices.empty() || slices.back().tws_mps != r.aws_mps) slices.push_back({r.aws_mps, {}});
+    slices.back().rows.push_back({r.awa_deg, r.cl, r.cd_viscous, r.cd_induced, r.ce_height_m});
+  }
+  return SailTable(std::move(slices), table.reference_area_m2, SailTable::SliceWind::kApparent);
+}
+
+io::CsvTable best_trim_csv(const BestTrimTable& table) {
+  io::CsvTable t;
+  t.header = {"aws_mps",     "awa_deg",    "status",     "evaluations", "steps",  "wall_s",
+              "cl",          "cd_induced", "cd_viscous", "drive_N",     "side_N", "heeling_moment_Nm",
+              "ce_height_m", "reef"};
+  for (const auto& n : table.sail_names)
+    for (const char* c : {"_sheeting_deg", "_twist_deg", "_flat"}) t.header.push_back(n + c);
+  for (const auto& r : table.rows) {
+    std::vector<io::CsvCell> row = {r.aws_mps,
+                                    r.awa_deg,
+                                    r.status,
+                                    static_cast<long long>(r.evaluations),
+                                    static_cast<long long>(r.steps),
+                                    r.wall_s,
+                                    r.cl,
+                                    r.cd_induced,
+                                    r.cd_viscous,
+                                    r.drive_N,
+                                    r.side_N,
+                                    r.heeling_moment_Nm,
+                                    r.ce_height_m,
+                                    r.reef};
+    for (const auto& tr : r.trims) {
+      row.emplace_back(tr.sheeting_delta_deg);
+      row.emplace_back(tr.twist_delta_deg);
+      row.emplace_back(tr.camber_scale);
+    }
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
+io::CsvTable orc_coefficients_csv(const BestTrimTable& table) {
+  io::CsvTable t;
+  t.header = {"aws_mps", "awa_deg"};
+  for (const auto& n : table.sail_names) {
+    t.header.push_back(n + "_cl");
+    t.header.push_back(n + "_cd_parasitic");
+  }
+  for (const auto& r : table.rows) {
+    std::vector<io::CsvCell> row = {r.aws_mps, r.awa_deg};
+    for (size_t k = 0; k < r.sail_cl.size(); ++k) {
+      row.emplace_back(r.sail_cl[k]);
+      row.emplace_back(0.0);  // viscous: zero until the boundary layer is coupled
+    }
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
+void write_best_trim(const std::filesystem::path& dir, const BestTrimTable& table) {
+  io::write_csv(dir / "best_trim.csv", best_trim_csv(table));
+  io::write_csv(dir / "orc_coefficients.csv", orc_coefficients_csv(table));
+}
+
+}  // namespace telltale::vpp

@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Telltale's own best-trim sail-force table, from the flying shape (docs/vpp.md §5): for
+// each apparent wind speed and angle, the trim of maximum drive force subject to a
+// heeling-moment limit, every evaluation a continued coupled run (coupling::Runner::
+// apply_trim, "more cases"), optimised by NLopt's COBYLA (trim_optimizer.h).
+//
+// Variables: each sail's sheeting, twist and camber scale ("flat"), and a reef of one
+// sail (the mainsail). The run is in a uniform apparent wind (wind::WindMode::
+// kApparentDirect) at the case's heel: the table's key is the apparent wind, as the ORC
+// tables' is. The reef is not a change of the run's geometry: the reefed sail's forces
+// are scaled by reef^2 (area) and its centre of effort is lowered towards its tack by
+// the factor reef (the rule the ORC model uses, docs/vpp.md §1).
+#pragma once
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "coupling/case.h"
+#include "io/csv_writer.h"
+#include "vpp/sail_table.h"
+
+namespace telltale::vpp {
+
+struct BestTrimBounds {
+  double sheeting_min_deg = -4.0, sheeting_max_deg = 8.0;  ///< added to the plan's sheeting
+  double twist_min_deg = -4.0, twist_max_deg = 12.0;       ///< added to the head twist
+  double flat_min = 0.5, flat_max = 1.0;                   ///< camber scale
+  double reef_min = 0.6, reef_max = 1.0;                   ///< reefed sail's luff factor
+};
+
+struct BestTrimOptions {
+  std::vector<double> awa_deg = {20, 25, 30, 35, 40, 45, 50, 55, 60};  ///< each 10..90 deg
+  std::vector<double> aws_mps = {8.0};                                 ///< apparent wind speeds
+  /// Heeling-moment limit about the centre of lateral resistance [N m]: the boat's
+  /// righting moment at its heel limit (the caller's), or a value the user gives.
+  double heeling_moment_limit_Nm = 4e4;
+  double clr_depth_m = 0.9;  ///< lever below the water for the heeling moment
+  int reef_sail = 0;         ///< index of the sail the reef applies to; -1 = no reef variable
+  BestTrimBounds bounds;
+  int max_evaluations = 40;  ///< per AWA
+  /// COBYLA's final trust radius, relative to each variable's range: the coupled run
+  /// converges to a force change of coupling.force_tolerance_rel, so a finer radius
+  /// only chases that noise.
+  double xtol_rel = 2e-2;
+  Validator validate(int sail_count) const;
+};
+
+/// The trim and forces at one apparent wind. Coefficients on the table's reference area
+/// (the sails' full areas at the case's own trim, BestTrimTable::reference_area_m2) and
+/// the apparent wind's dynamic pressure.
+struct BestTrimRow {
+  double aws_mps = 0.0;
+  double awa_deg = 0.0;
+  std::string status;  ///< trim_optimizer status in words ("converged", "max_evaluations", ...)
+  int evaluations = 0;
+  int steps = 0;                   ///< coupled steps spent on this AWA
+  double wall_s = 0.0;             ///< wall time of this AWA's optimisation
+  double cl = 0.0;                 ///< lift (normal to the apparent wind, horizontal) / (q S_R)
+  double cd_induced = 0.0;         ///< drag along the apparent wind / (q S_R): potential flow
+  double cd_viscous = 0.0;         ///< 0 until the boundary layer is coupled
+  double drive_N = 0.0;            ///< along the course
+  double side_N = 0.0;             ///< |Fy|
+  double heeling_moment_Nm = 0.0;  ///< |Mx| + |Fy| clr_depth, about the centre of lateral resistance
+  double ce_height_m = 0.0;        ///< geometry/centre_of_effort.h, of the whole rig
+  double reef = 1.0;
+  std::vector<coupling::SailTrim> trims;  ///< per sail
+  std::vector<double> sail_cl, sail_cd;   ///< per sail, on its own (reefed) area
+};
+
+struct BestTrimTable {
+  std::vector<std::string> sail_names;
+  std::vector<double> sail_area_m2;  ///< full (unreefed) areas of the aero grids, case's trim
+  double reference_area_m2 = 0.0;    ///< their sum: the coefficients' area
+  double heeling_moment_limit_Nm = 0.0;
+  std::vector<BestTrimRow> rows;  ///< aws-major, awa increasing
+};
+
+/// progress(done, total, row) after each AWA.
+using BestTrimProgress = std::function<void(int, int, const BestTrimRow&)>;
+
+/// Runs the case (its analysis kind; coupled for the flying shape) in the apparent wind
+/// of every (aws, awa), optimising the trim at each. Throws ValidationError for bad
+/// options, coupling::CouplingError / RunError when a run fails.
+BestTrimTable best_trim_table(const coupling::Case& base, const BestTrimOptions& options,
+                              const BestTrimProgress& progress = {});
+
+/// The table as the VPP's sail-force source: per apparent wind speed, CL, CD (induced,
+/// viscous) and CE height against AWA, on the reference area.
+SailTable to_sail_table(const BestTrimTable& table);
+
+io::CsvTable best_trim_csv(const BestTrimTable& table);
+/// ORC sail-coefficient convention (docs/vpp.md §1): per sail, lift and parasitic drag
+/// against AWA on the sail's own area; parasitic = viscous, zero until the boundary layer
+/// is coupled (the induced drag is the ORC model's own, from its effective span).
+io::CsvTable orc_coefficients_csv(const BestTrimTable& table);
+/// best_trim.csv and orc_coefficients.csv in dir (atomic).
+void write_best_trim(const std::filesystem::path& dir, const BestTrimTable& table);
+
+}  // namespace telltale::vpp

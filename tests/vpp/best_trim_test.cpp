@@ -1,0 +1,149 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The best-trim table from the flying shape (vpp/best_trim.h) on the default sloop with a
+// coarse aero grid (12 x 5 panels per sail), relaxation from step 20 and two AWAs. What
+// is checked is the machinery: the coefficient convention, the heeling-moment limit,
+// the optimiser improving on the drawn trim, the continuation, the table as a sail-force
+// source. None of these depends on the panel count; the grid-converged table of the
+// example's own grids is in docs/vpp.md §5 (bench/vpp_bench.cpp times it).
+#include "vpp/best_trim.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "core/constants.h"
+#include "coupling/runner.h"
+#include "io/project.h"
+
+namespace telltale::vpp {
+namespace {
+
+coupling::Case coarse_sloop() {
+  coupling::Case c =
+      io::load_project(std::filesystem::path(TELLTALE_SOURCE_DIR) / "resources/examples/default-sloop.json")
+          .project.analysis;
+  for (auto& s : c.sails) {
+    s.aero_chord_panels = 12;
+    s.aero_span_panels = 5;
+  }
+  c.coupling.relaxation_start_step = 20;
+  c.coupling.max_steps = 80;
+  return c;
+}
+
+BestTrimOptions small_options() {
+  BestTrimOptions o;
+  o.awa_deg = {25.0, 40.0};
+  o.aws_mps = {8.0};
+  o.heeling_moment_limit_Nm = 1e7;  // no limit: the drive's own optimum
+  o.max_evaluations = 14;           // the 7 variables' first simplex and a few steps
+  return o;
+}
+
+const BestTrimTable& loose() {
+  static const BestTrimTable t = best_trim_table(coarse_sloop(), small_options());
+  return t;
+}
+
+// Lift is normal to the apparent wind and drag along it, in the horizontal plane (heel 0):
+// drive = q S (CL sin b - CD cos b), side = q S (CL cos b + CD sin b). Identities of the
+// convention, so to round-off (1e-9 of the force) plus the force's vertical part, none.
+TEST(BestTrim, CoefficientsFollowTheApparentWindConvention) {
+  const auto& t = loose();
+  ASSERT_EQ(t.rows.size(), 2u);
+  for (const auto& r : t.rows) {
+    const double q = 0.5 * constants::kRhoAir_kgm3 * r.aws_mps * r.aws_mps;
+    const double b = r.awa_deg * constants::kDegToRad;
+    const double qs = q * t.reference_area_m2;
+    EXPECT_NEAR(r.drive_N, qs * (r.cl * std::sin(b) - r.cd_induced * std::cos(b)), 1e-9 * qs) << r.awa_deg;
+    EXPECT_NEAR(r.side_N, qs * (r.cl * std::cos(b) + r.cd_induced * std::sin(b)), 1e-9 * qs) << r.awa_deg;
+    EXPECT_EQ(r.cd_viscous, 0.0);  // until the boundary layer is coupled
+    EXPECT_GT(r.drive_N, 0.0);
+    // CE between the boom and the masthead of the 14 m main tacked at 1.8 m.
+    EXPECT_GT(r.ce_height_m, 1.8);
+    EXPECT_LT(r.ce_height_m, 1.8 + 14.0);
+    EXPECT_GT(r.evaluations, 7);  // at least COBYLA's first simplex (n + 1 = 8 runs)
+  }
+}
+
+// The optimum drives at least as hard as the trim the plans were drawn with, run the
+// same way (a fresh Runner at the first AWA, 25 deg: the optimiser's first evaluation is
+// that same run, and COBYLA returns its best feasible point). Margin: the coupled run's
+// convergence, 1e-3 of the force (the fresh run repeats the first evaluation exactly).
+TEST(BestTrim, OptimumDrivesAtLeastAsHardAsTheDrawnTrim) {
+  coupling::Case c = coarse_sloop();
+  c.wind.mode = wind::WindMode::kApparentDirect;
+  c.wind.apparent_speed_mps = 8.0;
+  c.wind.apparent_angle_deg = 25.0;
+  coupling::Runner r(c);
+  const auto s = r.run();
+  const double drawn = s.history.back().total.thrust_N;
+  const double best = loose().rows[0].drive_N;
+  std::printf("25 deg AWA, 8 m/s: drawn trim %.1f N, best trim %.1f N (%d evaluations, %d steps)\n", drawn,
+              best, loose().rows[0].evaluations, loose().rows[0].steps);
+  EXPECT_GT(best, drawn - 1e-3 * std::abs(drawn));
+}
+
+// A limit at 70 % of the unlimited optimum's heeling moment binds: the optimum sits on it
+// (within COBYLA's constraint tolerance, 1e-3 of the limit, plus the run's 1e-3), drives
+// less than the unlimited one, and has de-powered (flatter, more twist or reefed). 30
+// runs: the first simplex (8) leaves the start far over the limit; COBYLA needs about
+// as many again to walk back onto it.
+TEST(BestTrim, HeelingMomentLimitBindsAndDepowers) {
+  BestTrimOptions o = small_options();
+  o.awa_deg = {40.0};
+  o.max_evaluations = 30;
+  o.heeling_moment_limit_Nm = 0.7 * loose().rows[1].heeling_moment_Nm;
+  const BestTrimTable t = best_trim_table(coarse_sloop(), o);
+  ASSERT_EQ(t.rows.size(), 1u);
+  const auto& r = t.rows[0];
+  const auto& u = loose().rows[1];
+  EXPECT_NE(r.status, "infeasible");
+  EXPECT_LE(r.heeling_moment_Nm, o.heeling_moment_limit_Nm * (1.0 + 2e-3));
+  EXPECT_LT(r.drive_N, u.drive_N);
+  double depower = 0.0, power = 0.0;  // flat and reef down, twist up: de-powering
+  for (size_t k = 0; k < r.trims.size(); ++k) {
+    depower += (u.trims[k].camber_scale - r.trims[k].camber_scale) +
+               (r.trims[k].twist_delta_deg - u.trims[k].twist_delta_deg) / 10.0;
+    power += 1.0;
+  }
+  depower += u.reef - r.reef;
+  std::printf("limit %.0f N m: drive %.1f N (unlimited %.1f), reef %.3f, flats %.3f %.3f, twists %.2f %.2f\n",
+              o.heeling_moment_limit_Nm, r.drive_N, u.drive_N, r.reef, r.trims[0].camber_scale,
+              r.trims[1].camber_scale, r.trims[0].twist_delta_deg, r.trims[1].twist_delta_deg);
+  EXPECT_GT(depower, 0.0) << "over " << power << " sails";
+}
+
+// As a sail-force source the table returns its own rows at their apparent wind (the
+// monotone cubic passes through its nodes; heel 0, so the heeled-plane AWA is the AWA).
+TEST(BestTrim, TableAsSailForceSourceReturnsItsRows) {
+  const SailTable st = to_sail_table(loose());
+  for (const auto& r : loose().rows) {
+    // A boat at rest in a true wind equal to the apparent one.
+    const OperatingPoint op{r.aws_mps, r.awa_deg * constants::kDegToRad, 0.0, 0.0};
+    const SailCoefficients c = st.coefficients(op, SailTrim{});
+    EXPECT_NEAR(c.cl, r.cl, 1e-12);
+    EXPECT_NEAR(c.cd_induced, r.cd_induced, 1e-12);
+    EXPECT_NEAR(c.ce_height_m, r.ce_height_m, 1e-12);
+    EXPECT_DOUBLE_EQ(c.area_m2, loose().reference_area_m2);
+  }
+  const io::CsvTable orc = orc_coefficients_csv(loose());
+  EXPECT_EQ(orc.header.size(), 2u + 2u * 2u);  // aws, awa, per sail cl and cd
+  EXPECT_EQ(orc.rows.size(), 2u);
+}
+
+TEST(BestTrim, BadOptionsNameTheField) {
+  BestTrimOptions o = small_options();
+  o.awa_deg = {20.0, 95.0};
+  try {
+    best_trim_table(coarse_sloop(), o);
+    FAIL() << "accepted an AWA of 95 deg";
+  } catch (const ValidationError& e) {
+    EXPECT_NE(std::string(e.what()).find("vpp.awa_deg[1]"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("95"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace telltale::vpp
