@@ -37,11 +37,15 @@ int main(int argc, char** argv) {
   verify_cmd->add_flag("--quick", verify.quick, "Skip the coupled Test 2 run (the slowest case)");
 
   telltale::cli::VppArgs vpp;
-  CLI::App* vpp_cmd = app.add_subcommand("vpp", "Compute a boat's polar (ORC 2013 sails, DSYHS hull) as CSV");
-  vpp_cmd->add_option("boat", vpp.boat, "Boat file (telltale-vpp-boat JSON)")
+  CLI::App* vpp_cmd = app.add_subcommand(
+      "vpp", "Compute a boat's polar (DSYHS hull; Telltale's best-trim table or the ORC 2013 sails) as CSV");
+  vpp_cmd
+      ->add_option("boat", vpp.boat, "Boat file (telltale-vpp-boat JSON) or project with a \"vpp\" section")
       ->required()
       ->check(CLI::ExistingFile);
   vpp_cmd->add_option("--out", vpp.out_dir, "Output directory (created; must be writable)")->required();
+  vpp_cmd->add_option("--sail-forces", vpp.sail_forces, "telltale (the project's best-trim table) or orc")
+      ->check(CLI::IsMember({"telltale", "orc"}));
   vpp_cmd->add_flag("--quiet", vpp.quiet, "No progress display");
 
   CLI11_PARSE(app, argc, argv);

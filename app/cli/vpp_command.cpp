@@ -4,29 +4,109 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <iostream>
+#include <memory>
 
 #include "core/validation.h"
 #include "io/atomic_file.h"
+#include "io/json_reader.h"
+#include "io/project.h"
+#include "vpp/best_trim.h"
 #include "vpp/boat_reader.h"
 #include "vpp/orc_sails.h"
 #include "vpp/polar.h"
+#include "vpp/project_vpp.h"
 
 namespace telltale::cli {
+namespace {
+
+// The boat and, for a project, its sails and settings.
+struct Input {
+  vpp::Boat boat;
+  std::optional<io::Project> project;
+  std::optional<vpp::ProjectVpp> section;
+  std::vector<std::string> warnings;
+};
+
+Input read_input(const VppArgs& args) {
+  const nlohmann::json doc = io::parse_json_text(io::read_file(args.boat), args.boat);
+  Input in;
+  if (doc.is_object() && doc.value("format", std::string()) == io::kProjectFormatName) {
+    io::LoadedProject lp = io::load_project(args.boat);
+    in.warnings = lp.warnings;
+    in.section = vpp::read_project_vpp(lp.project, args.boat);
+    if (!in.section)
+      throw ValidationError({args.boat + " has no \"vpp\" section: the boat and the VPP settings "
+                                         "(docs/project-format.md, `vpp`)"});
+    in.boat = in.section->boat;
+    in.warnings.insert(in.warnings.end(), in.section->warnings.begin(), in.section->warnings.end());
+    in.project = std::move(lp.project);
+  } else {
+    vpp::BoatFile f = vpp::parse_boat(io::read_file(args.boat), args.boat);
+    in.boat = f.boat;
+    in.warnings = f.warnings;
+  }
+  return in;
+}
+
+}  // namespace
 
 int vpp_command(const VppArgs& args) {
-  vpp::BoatFile file;
+  Input in;
   try {
-    file = vpp::read_boat(args.boat);
+    in = read_input(args);
     io::ensure_writable_directory(args.out_dir);
-  } catch (const std::exception& e) {  // io::IoError, ValidationError: the message says what and where
+  } catch (
+      const std::exception& e) {  // IoError, ProjectError, ValidationError: the message says what and where
     std::cerr << "telltale-cli vpp: " << e.what() << "\n";
     return 2;
   }
-  for (const auto& w : file.warnings) std::cerr << "warning: " << w << "\n";
-  const vpp::OrcSailModel sails(file.boat.rig);
-  // A self-rewriting line on a terminal; otherwise a line per tenth of the points.
+  for (const auto& w : in.warnings) std::cerr << "warning: " << w << "\n";
+  vpp::SailForceKind kind = in.section ? in.section->settings.sail_forces : vpp::SailForceKind::kOrc;
+  if (!args.sail_forces.empty()) {
+    const auto k = opt::value_of(vpp::kSailForceKindNames, args.sail_forces);
+    if (!k || (*k == vpp::SailForceKind::kTelltale && !in.project)) {
+      std::cerr
+          << "telltale-cli vpp: --sail-forces " << args.sail_forces
+          << (k ? ": Telltale's table needs a project (its sails); a boat file has only the ORC tables\n"
+                : ": expected \"telltale\" or \"orc\"\n");
+      return 2;
+    }
+    kind = *k;
+  }
   const bool tty = isatty(STDERR_FILENO) != 0;
+
+  std::unique_ptr<vpp::SailForceSource> sails;
+  if (kind == vpp::SailForceKind::kTelltale) {
+    const vpp::BestTrimOptions o = vpp::best_trim_options(*in.section);
+    if (!args.quiet)
+      std::cerr << "vpp: best trim of " << in.project->analysis.sails.size() << " sails at "
+                << o.awa_deg.size() << " AWA x " << o.aws_mps.size() << " wind speeds, heeling-moment limit "
+                << o.heeling_moment_limit_Nm << " N m\n";
+    try {
+      const vpp::BestTrimTable table =
+          vpp::best_trim_table(in.project->analysis, o, [&](int done, int total, const vpp::BestTrimRow& r) {
+            if (args.quiet) return;
+            char line[200];
+            std::snprintf(
+                line, sizeof line,
+                "vpp: best trim %d / %d: AWS %.1f m/s AWA %.0f deg, drive %.0f N, heel moment %.0f N m, "
+                "%d runs, %.0f s",
+                done, total, r.aws_mps, r.awa_deg, r.drive_N, r.heeling_moment_Nm, r.evaluations, r.wall_s);
+            std::cerr << line << "\n";
+          });
+      vpp::write_best_trim(args.out_dir, table);
+      sails = std::make_unique<vpp::SailTable>(vpp::to_sail_table(table));
+    } catch (const std::exception& e) {  // a failed coupled run, an unwritable file
+      std::cerr << "telltale-cli vpp: " << e.what() << "\n";
+      return 1;
+    }
+  } else {
+    sails = std::make_unique<vpp::OrcSailModel>(in.boat.rig);
+  }
+
+  // A self-rewriting line on a terminal; otherwise a line per tenth of the points.
   auto progress = [&](int done, int total) {
     if (args.quiet) return;
     if (tty)
@@ -35,8 +115,7 @@ int vpp_command(const VppArgs& args) {
     else if (done == total || done % std::max(1, total / 10) == 0)
       std::cerr << "vpp: " << done << " / " << total << " points\n";
   };
-
-  const vpp::Polar polar = vpp::compute_polar(file.boat, sails, {}, progress);
+  const vpp::Polar polar = vpp::compute_polar(in.boat, *sails, {}, progress);
   try {
     vpp::write_polar(args.out_dir, polar);
   } catch (const std::exception& e) {
@@ -47,7 +126,8 @@ int vpp_command(const VppArgs& args) {
   for (const auto& p : polar.points) missing += p.point.found ? 0 : 1;
   for (const auto& v : polar.vmg) missing += v.found ? 0 : 1;
   if (!args.quiet)
-    std::cerr << "vpp: wrote " << args.out_dir << "/polar.csv and vmg.csv; " << missing
+    std::cerr << "vpp: wrote " << args.out_dir << "/polar.csv and vmg.csv ("
+              << opt::name_of(vpp::kSailForceKindNames, kind) << " sail forces); " << missing
               << " points not found\n";
   return missing == 0 ? 0 : 1;
 }

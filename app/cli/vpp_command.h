@@ -1,19 +1,24 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `telltale-cli vpp BOAT.json --out DIR`: the ORC-sail polar of a boat file, written as
-// DIR/polar.csv and DIR/vmg.csv, with progress on stderr.
+// `telltale-cli vpp FILE --out DIR`: the polar of a boat, written as DIR/polar.csv and
+// DIR/vmg.csv, with progress on stderr. FILE is a boat file (telltale-vpp-boat: ORC 2013
+// sails) or a project with a "vpp" section (docs/project-format.md): then the sail
+// forces are Telltale's best-trim table of the project's sails (DIR/best_trim.csv and
+// DIR/orc_coefficients.csv, each AWA optimised through continued coupled runs) or the
+// ORC tables, as the section's sail_forces or --sail-forces says.
 #pragma once
 #include <string>
 
 namespace telltale::cli {
 
 struct VppArgs {
-  std::string boat;
+  std::string boat;  ///< boat file or project file
   std::string out_dir;
+  std::string sail_forces;  ///< "", "telltale" or "orc": overrides the project's choice
   bool quiet = false;
 };
 
 /// Exit status: 0 every point found, 1 some points not found (marked in polar.csv with
-/// their reason), 2 bad input (message on stderr).
+/// their reason) or a coupled run failed, 2 bad input (message on stderr).
 int vpp_command(const VppArgs& args);
 
 }  // namespace telltale::cli

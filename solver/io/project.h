@@ -39,6 +39,9 @@ struct Project {
   std::string notes;        ///< free text (assumptions of a validation case, ...)
   coupling::Case analysis;  ///< the case description
   OutputRequest outputs;
+  /// The optional "vpp" section as written (null = none): kept and saved unchanged here,
+  /// read and checked by the VPP (vpp/project_vpp.h), which io does not link.
+  nlohmann::json vpp_section;
 };
 
 /// Result of loading: the project and the warnings (unknown keys, migration applied).

@@ -69,6 +69,8 @@ void read_settings(JsonReader& root, Project& p) {
   }
   read_pressure(root.object("pressure"), p.analysis.pressure);
   read_outputs(root.object("outputs"), p.outputs);
+  if (root.has("vpp")) p.vpp_section = root.node().at("vpp");
+  root.skip("vpp");  // the VPP reads it (vpp/project_vpp.h)
 }
 
 }  // namespace telltale::io::detail

@@ -124,6 +124,7 @@ nlohmann::ordered_json project_to_json(const Project& p) {
   for (const auto& s : p.analysis.sails) sails.push_back(sail_json(s));
   doc["sails"] = sails;
   doc.update(settings_json(p));
+  if (!p.vpp_section.is_null()) doc["vpp"] = p.vpp_section;
   return doc;
 }
 
