@@ -120,6 +120,9 @@ std::optional<ProjectVpp> read_project_vpp(const io::Project& project, const std
     v.require(out.settings.awa_min_deg <= out.settings.awa_max_deg,
               "vpp.awa_max_deg = " + std::to_string(out.settings.awa_max_deg) +
                   " deg, violated constraint: vpp.awa_min_deg <= vpp.awa_max_deg");
+    v.require(out.settings.sail_forces != SailForceKind::kTelltale || awa_list(out.settings).size() >= 2,
+              "vpp.awa_max_deg: the range gives " + std::to_string(awa_list(out.settings).size()) +
+                  " angle, violated constraint: at least 2 for the table of sail_forces \"telltale\"");
     v.merge(validate(out.boat));
     v.merge(best_trim_options(out).validate(static_cast<int>(project.analysis.sails.size())));
   }

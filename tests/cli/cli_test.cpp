@@ -147,6 +147,58 @@ TEST(Cli, OutOfRangeFieldIsNamedWithItsLimit) {
       << err;
 }
 
+// The VPP from a project: ORC sails (fast), and the refusals of a project without a
+// "vpp" section and of Telltale's table without sails.
+TEST(Cli, VppOfAProjectWithOrcSailsWritesThePolar) {
+  const fs::path d = scratch_dir("vpp_orc");
+  std::string err;
+  EXPECT_EQ(
+      run({"vpp", example("sloop-vpp.json"), "--sail-forces", "orc", "--out", (d / "out").string()}, d, &err),
+      0)
+      << err;
+  const auto vmg = read_csv(d / "out" / "vmg.csv");
+  ASSERT_EQ(vmg.size(), 9u);  // header + 8 wind speeds
+  for (size_t k = 1; k < vmg.size(); ++k) EXPECT_EQ(vmg[k][1], "converged") << k;
+  EXPECT_NE(err.find("orc sail forces"), std::string::npos) << err;
+  EXPECT_EQ(run({"vpp", example("default-sloop.json"), "--out", (d / "o2").string()}, d, &err), 2);
+  EXPECT_NE(err.find("no \"vpp\" section"), std::string::npos) << err;
+  EXPECT_EQ(run({"vpp", example("yd40-boat.json"), "--sail-forces", "telltale", "--out", (d / "o3").string()},
+                d, &err),
+            2);
+  EXPECT_NE(err.find("needs a project"), std::string::npos) << err;
+}
+
+// Telltale's table through the command line, on a coarse grid (12 x 5 panels, two AWAs,
+// 9 runs each: the machinery, not the numbers, which docs/vpp.md §5 gives): the table,
+// its ORC-convention copy and the polar are written, with progress per AWA.
+TEST(Cli, VppOfAProjectWithTelltaleSailsWritesTheTableAndThePolar) {
+  const fs::path d = scratch_dir("vpp_tt");
+  auto doc = nlohmann::json::parse(io::read_file(example("sloop-vpp.json")));
+  for (auto& s : doc["sails"]) {
+    s["grids"]["aero_chord_panels"] = 12;
+    s["grids"]["aero_span_panels"] = 5;
+  }
+  doc["coupling"]["relaxation_start_step"] = 20;
+  doc["coupling"]["max_steps"] = 60;
+  doc["vpp"]["awa_min_deg"] = 30.0;
+  doc["vpp"]["awa_max_deg"] = 40.0;
+  doc["vpp"]["awa_step_deg"] = 10.0;
+  doc["vpp"]["aws_mps"] = {8.0};
+  doc["vpp"]["max_evaluations"] = 9;
+  io::write_file_atomic(d / "p.json", doc.dump(2));
+  std::string err;
+  const int status = run({"vpp", (d / "p.json").string(), "--out", (d / "out").string()}, d, &err);
+  EXPECT_TRUE(status == 0 || status == 1) << err;  // 1: polar points outside the table's reach
+  const auto table = read_csv(d / "out" / "best_trim.csv");
+  ASSERT_EQ(table.size(), 3u);  // header + 2 AWAs
+  EXPECT_EQ(table[1][1], "30");
+  EXPECT_EQ(table[2][1], "40");
+  EXPECT_EQ(read_csv(d / "out" / "orc_coefficients.csv").size(), 3u);
+  EXPECT_EQ(read_csv(d / "out" / "polar.csv").size(), 1u + 8u * 13u);
+  EXPECT_NE(err.find("best trim 2 / 2"), std::string::npos) << err;
+  EXPECT_NE(err.find("telltale sail forces"), std::string::npos) << err;
+}
+
 // SIGINT: the run stops at the end of the current step; every file it wrote is complete.
 TEST(Cli, SigintLeavesCompleteFiles) {
   const fs::path d = scratch_dir("int");
