@@ -46,6 +46,10 @@ int main(int argc, char** argv) {
   vpp_cmd->add_option("--out", vpp.out_dir, "Output directory (created; must be writable)")->required();
   vpp_cmd->add_option("--sail-forces", vpp.sail_forces, "telltale (the project's best-trim table) or orc")
       ->check(CLI::IsMember({"telltale", "orc"}));
+  vpp_cmd
+      ->add_option("--table", vpp.tables,
+                   "best_trim.csv file(s) written before: Telltale's table without new runs")
+      ->check(CLI::ExistingFile);
   vpp_cmd->add_flag("--quiet", vpp.quiet, "No progress display");
 
   CLI11_PARSE(app, argc, argv);

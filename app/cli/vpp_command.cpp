@@ -66,7 +66,7 @@ int vpp_command(const VppArgs& args) {
   vpp::SailForceKind kind = in.section ? in.section->settings.sail_forces : vpp::SailForceKind::kOrc;
   if (!args.sail_forces.empty()) {
     const auto k = opt::value_of(vpp::kSailForceKindNames, args.sail_forces);
-    if (!k || (*k == vpp::SailForceKind::kTelltale && !in.project)) {
+    if (!k || (*k == vpp::SailForceKind::kTelltale && !in.project && args.tables.empty())) {
       std::cerr
           << "telltale-cli vpp: --sail-forces " << args.sail_forces
           << (k ? ": Telltale's table needs a project (its sails); a boat file has only the ORC tables\n"
@@ -78,7 +78,16 @@ int vpp_command(const VppArgs& args) {
   const bool tty = isatty(STDERR_FILENO) != 0;
 
   std::unique_ptr<vpp::SailForceSource> sails;
-  if (kind == vpp::SailForceKind::kTelltale) {
+  if (!args.tables.empty()) {
+    try {
+      std::vector<std::filesystem::path> paths(args.tables.begin(), args.tables.end());
+      sails = std::make_unique<vpp::SailTable>(vpp::read_best_trim_tables(paths));
+      kind = vpp::SailForceKind::kTelltale;
+    } catch (const std::exception& e) {
+      std::cerr << "telltale-cli vpp: " << e.what() << "\n";
+      return 2;
+    }
+  } else if (kind == vpp::SailForceKind::kTelltale) {
     const vpp::BestTrimOptions o = vpp::best_trim_options(*in.section);
     if (!args.quiet)
       std::cerr << "vpp: best trim of " << in.project->analysis.sails.size() << " sails at "

@@ -4,16 +4,19 @@
 // sails) or a project with a "vpp" section (docs/project-format.md): then the sail
 // forces are Telltale's best-trim table of the project's sails (DIR/best_trim.csv and
 // DIR/orc_coefficients.csv, each AWA optimised through continued coupled runs) or the
-// ORC tables, as the section's sail_forces or --sail-forces says.
+// ORC tables, as the section's sail_forces or --sail-forces says. --table FILE... uses
+// best_trim.csv files written before (one per wind speed, say) instead of new runs.
 #pragma once
 #include <string>
+#include <vector>
 
 namespace telltale::cli {
 
 struct VppArgs {
   std::string boat;  ///< boat file or project file
   std::string out_dir;
-  std::string sail_forces;  ///< "", "telltale" or "orc": overrides the project's choice
+  std::string sail_forces;          ///< "", "telltale" or "orc": overrides the project's choice
+  std::vector<std::string> tables;  ///< best_trim.csv files to use instead of new runs
   bool quiet = false;
 };
 

@@ -5,9 +5,11 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <sstream>
 
 #include "coupling/runner.h"
 #include "geometry/centre_of_effort.h"
+#include "io/atomic_file.h"
 #include "vpp/trim_optimizer.h"
 
 namespace telltale::vpp {
@@ -273,9 +275,9 @@ SailTable to_sail_table(const BestTrimTable& table) {
 
 io::CsvTable best_trim_csv(const BestTrimTable& table) {
   io::CsvTable t;
-  t.header = {"aws_mps",     "awa_deg",    "status",     "evaluations", "steps",  "wall_s",
-              "cl",          "cd_induced", "cd_viscous", "drive_N",     "side_N", "heeling_moment_Nm",
-              "ce_height_m", "reef"};
+  t.header = {"aws_mps",     "awa_deg",    "status",           "evaluations", "steps",  "wall_s",
+              "cl",          "cd_induced", "cd_viscous",       "drive_N",     "side_N", "heeling_moment_Nm",
+              "ce_height_m", "reef",       "reference_area_m2"};
   for (const auto& n : table.sail_names)
     for (const char* c : {"_sheeting_deg", "_twist_deg", "_flat"}) t.header.push_back(n + c);
   for (const auto& r : table.rows) {
@@ -292,7 +294,8 @@ io::CsvTable best_trim_csv(const BestTrimTable& table) {
                                     r.side_N,
                                     r.heeling_moment_Nm,
                                     r.ce_height_m,
-                                    r.reef};
+                                    r.reef,
+                                    table.reference_area_m2};
     for (const auto& tr : r.trims) {
       row.emplace_back(tr.sheeting_delta_deg);
       row.emplace_back(tr.twist_delta_deg);
@@ -319,6 +322,64 @@ io::CsvTable orc_coefficients_csv(const BestTrimTable& table) {
     t.rows.push_back(std::move(row));
   }
   return t;
+}
+
+std::vector<SailTableSlice> read_best_trim_slices(const std::filesystem::path& path, double& area_m2) {
+  std::istringstream in(io::read_file(path));
+  std::string line;
+  auto cells = [](const std::string& l) {
+    std::vector<std::string> c;
+    std::stringstream ls(l);
+    for (std::string x; std::getline(ls, x, ',');) c.push_back(x);
+    return c;
+  };
+  std::getline(in, line);
+  const auto head = cells(line);
+  auto col = [&](const std::string& name) {
+    const auto it = std::find(head.begin(), head.end(), name);
+    if (it == head.end())
+      throw ValidationError(
+          {path.string() + ": no column '" + name + "', violated constraint: a best_trim.csv"});
+    return static_cast<size_t>(it - head.begin());
+  };
+  const size_t c_aws = col("aws_mps"), c_awa = col("awa_deg"), c_cl = col("cl"), c_cdi = col("cd_induced"),
+               c_cdv = col("cd_viscous"), c_ce = col("ce_height_m"), c_area = col("reference_area_m2");
+  std::vector<SailTableSlice> slices;
+  area_m2 = 0.0;
+  for (int row = 2; std::getline(in, line); ++row) {
+    if (line.empty()) continue;
+    const auto c = cells(line);
+    auto num = [&](size_t k) {
+      try {
+        if (k < c.size()) return std::stod(c[k]);
+      } catch (const std::exception&) {
+      }
+      throw ValidationError({path.string() + ":" + std::to_string(row) + ": column '" + head[k] +
+                             "' is not a number, violated constraint: a best_trim.csv"});
+    };
+    const double aws = num(c_aws);
+    if (slices.empty() || slices.back().tws_mps != aws) slices.push_back({aws, {}});
+    slices.back().rows.push_back({num(c_awa), num(c_cl), num(c_cdv), num(c_cdi), num(c_ce)});
+    area_m2 = num(c_area);
+  }
+  SailTable::validate(slices, area_m2).throw_if_any();
+  return slices;
+}
+
+SailTable read_best_trim_tables(const std::vector<std::filesystem::path>& paths) {
+  std::vector<SailTableSlice> all;
+  double area = 0.0;
+  for (const auto& p : paths) {
+    double a = 0.0;
+    auto s = read_best_trim_slices(p, a);
+    if (area > 0.0 && std::abs(a - area) > 1e-9 * area)
+      throw ValidationError({p.string() + ": reference_area_m2 = " + std::to_string(a) +
+                             ", violated constraint: the same as the other tables' " + std::to_string(area)});
+    area = a;
+    all.insert(all.end(), s.begin(), s.end());
+  }
+  std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.tws_mps < b.tws_mps; });
+  return SailTable(std::move(all), area, SailTable::SliceWind::kApparent);
 }
 
 void write_best_trim(const std::filesystem::path& dir, const BestTrimTable& table) {

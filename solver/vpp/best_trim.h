@@ -94,6 +94,10 @@ io::CsvTable best_trim_csv(const BestTrimTable& table);
 /// against AWA on the sail's own area; parasitic = viscous, zero until the boundary layer
 /// is coupled (the induced drag is the ORC model's own, from its effective span).
 io::CsvTable orc_coefficients_csv(const BestTrimTable& table);
+/// The sail-force source of one or more best_trim.csv files written before (e.g. one per
+/// wind speed, run apart), their slices merged by wind speed. Throws ValidationError
+/// (missing column, not a number, areas that differ, the table's own checks) or IoError.
+SailTable read_best_trim_tables(const std::vector<std::filesystem::path>& paths);
 /// best_trim.csv and orc_coefficients.csv in dir (atomic).
 void write_best_trim(const std::filesystem::path& dir, const BestTrimTable& table);
 

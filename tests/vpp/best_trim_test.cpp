@@ -133,6 +133,27 @@ TEST(BestTrim, TableAsSailForceSourceReturnsItsRows) {
   EXPECT_EQ(orc.rows.size(), 2u);
 }
 
+// Written and read back (best_trim.csv, 10 significant digits: 1e-9 relative), the table
+// gives the same coefficients; two files merge by wind speed.
+TEST(BestTrim, TheCsvReadsBackAsTheSameSailForceSource) {
+  const auto dir = std::filesystem::path(TELLTALE_BINARY_DIR) / "scratch" / "best_trim_csv";
+  std::filesystem::create_directories(dir / "a");
+  std::filesystem::create_directories(dir / "b");
+  write_best_trim(dir / "a", loose());
+  BestTrimTable faster = loose();
+  for (auto& r : faster.rows) r.aws_mps = 12.0;
+  write_best_trim(dir / "b", faster);
+  const SailTable st = read_best_trim_tables({dir / "b" / "best_trim.csv", dir / "a" / "best_trim.csv"});
+  for (const auto& r : loose().rows) {
+    const OperatingPoint op{r.aws_mps, r.awa_deg * constants::kDegToRad, 0.0, 0.0};
+    const SailCoefficients c = st.coefficients(op, SailTrim{});
+    EXPECT_NEAR(c.cl, r.cl, 1e-9 * std::abs(r.cl));
+    EXPECT_NEAR(c.cd_induced, r.cd_induced, 1e-9 * std::abs(r.cd_induced));
+    EXPECT_NEAR(c.area_m2, loose().reference_area_m2, 1e-9 * loose().reference_area_m2);
+  }
+  EXPECT_THROW(read_best_trim_tables({dir / "a" / "orc_coefficients.csv"}), ValidationError);
+}
+
 TEST(BestTrim, BadOptionsNameTheField) {
   BestTrimOptions o = small_options();
   o.awa_deg = {20.0, 95.0};
