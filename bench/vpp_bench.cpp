@@ -4,8 +4,9 @@
 //   BM_PolarPoint:  one polar point with its de-powering search, 12 kn / 45 deg
 //   BM_Polar:       the whole polar (8 TWS x 13 TWA + 8 VMG searches)
 //   BM_BestTrimAwa:   one AWA's best-trim optimisation of the default sloop (continued
-//                     coupled runs, the example's own grids), 8 m/s apparent, 40 deg
-//   BM_BestTrimTable: the whole table, 20..60 deg in 5 deg steps at 8 m/s
+//                     coupled runs; 15 x 6 panels per sail and 16 runs per AWA, the
+//                     settings of docs/vpp.md §5), 10 m/s apparent, 40 deg
+//   BM_BestTrimTable: the whole table, 20..60 deg in 5 deg steps at 10 m/s
 // The best-trim cases take minutes: run them alone with
 //   --benchmark_filter=BestTrim
 #include <benchmark/benchmark.h>
@@ -78,7 +79,8 @@ coupling::Case sloop() {
 void best_trim(benchmark::State& state, std::vector<double> awa) {
   vpp::BestTrimOptions o;
   o.awa_deg = std::move(awa);
-  o.aws_mps = {8.0};
+  o.aws_mps = {10.0};
+  o.max_evaluations = 16;
   o.heeling_moment_limit_Nm =
       vpp::RightingMoment(boat()).at_Nm(boat().stability.max_heel_deg * constants::kDegToRad);
   o.clr_depth_m = boat().clr_lever_m();
