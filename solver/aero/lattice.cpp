@@ -238,7 +238,8 @@ SurfaceLattice build_lattice(const StructuredGrid& g, const Options& opt, const 
       // fraction and the middle of the spanwise spacing parameter (span_stencil);
       // (chordwise x spanwise tangent) points to windward like dP/di x dP/dj.
       const double sc = i + rule.collocation_fraction;
-      const bool geometric = (j == 0 && pointed_lo) || (j == L.panels_j - 1 && pointed_hi);
+      const bool geometric = opt.spanwise_collocation == SpanCollocation::kStripMiddle ||
+                             (j == 0 && pointed_lo) || (j == L.panels_j - 1 && pointed_hi);
       const SpanStencil st = geometric ? SpanStencil{j + ghost_lo} : span_stencil(ext_strips, j + ghost_lo);
       Vec3 point = Vec3::Zero(), t_chord = Vec3::Zero(), t_span = Vec3::Zero();
       for (int k = 0; k < st.count; ++k) {

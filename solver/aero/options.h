@@ -48,6 +48,18 @@ enum class AeroMode {
   kSteady,
 };
 
+/// Where a panel's collocation point sits across the span (docs/theory.md §3).
+enum class SpanCollocation {
+  /// Halfway between the panel's two spanwise grid lines (the strip's geometric middle).
+  kStripMiddle,
+  /// At the middle of the spanwise spacing parameter, as the classical lattice codes put it
+  /// (a cubic through the neighbouring grid lines): second-order lift convergence on cosine
+  /// spacing on a flat wing. Not the default: on coarse cambered sail grids (the sloop at
+  /// 12 x 5 panels) its four-line stencil moved the thrust by 28 % and the coupled run
+  /// diverged, where the strip middle converges.
+  kParameterMiddle,
+};
+
 /// The default reference area S_R (docs/theory.md §1).
 enum class ReferenceArea {
   /// The sail-plan area: the straight chords from luff to leech at every grid line, the
@@ -124,6 +136,7 @@ struct Options {
   /// area of kind reference_area, z_ref = area centroid height of the sails (curved
   /// panels), V_R = |V_A(z_ref)|.
   ReferenceArea reference_area = ReferenceArea::kPlanform;
+  SpanCollocation spanwise_collocation = SpanCollocation::kStripMiddle;
   std::optional<double> reference_area_m2;
   std::optional<double> reference_height_m;
   std::optional<double> reference_speed_mps;

@@ -9,6 +9,8 @@ const opt::EnumNames<LatticeLayout> kLatticeLayoutNames{
     {LatticeLayout::kQuarterChordShift, "quarter_chord_shift"}, {LatticeLayout::kUnshifted, "unshifted"}};
 const opt::EnumNames<AeroMode> kAeroModeNames{{AeroMode::kTimeStepping, "time_stepping"},
                                               {AeroMode::kSteady, "steady"}};
+const opt::EnumNames<SpanCollocation> kSpanCollocationNames{
+    {SpanCollocation::kStripMiddle, "strip_middle"}, {SpanCollocation::kParameterMiddle, "parameter_middle"}};
 const opt::EnumNames<ReferenceArea> kReferenceAreaNames{{ReferenceArea::kPlanform, "planform"},
                                                         {ReferenceArea::kCurved, "curved"}};
 const opt::EnumNames<CoreModel> kCoreModelNames{{CoreModel::kVatistas2, "vatistas2"},
@@ -91,6 +93,9 @@ opt::Table<Options> make_table() {
       opt::enumeration<O>("reference_area", "Reference area kind", kReferenceAreaNames,
                           "default S_R: planform (sail-plan chords, as sail coefficients) or curved",
                           TT_REF(reference_area)),
+      opt::enumeration<O>("spanwise_collocation", "Spanwise collocation", kSpanCollocationNames,
+                          "strip_middle (between the grid lines) or parameter_middle (of the spacing law)",
+                          TT_REF(spanwise_collocation)),
       opt::scalar<O>("reference_area_m2", "Reference area", "m^2", 1e-6, 1e5,
                      "S_R; null = total sail area of the kind above", TT_REF(reference_area_m2)),
       opt::scalar<O>("reference_height_m", "Reference height", "m", 0.0, 1000.0,

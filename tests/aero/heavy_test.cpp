@@ -122,6 +122,8 @@ double elliptic_cl_alpha(double ar, int nc, int ns, double* e, double* e_trefftz
   const int steps = 30;
   o.wake_row_chords = 2.0;        // 60 mean chords: the starting vortex is > 7 spans away
   o.freeze_wake_after_steps = 0;  // planar wake: lifting-surface theory's assumption
+  // The classical lattice codes' collocation (the grid-converged check below relies on it).
+  o.spanwise_collocation = SpanCollocation::kParameterMiddle;
   const History h =
       run_all(test::surfaces({{"wing", test::elliptic_half_wing(nc, ns, ar, 4.0)}}), flow, o, steps);
   const Loads& l = h.steps.back().total;
