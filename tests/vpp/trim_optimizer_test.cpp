@@ -62,7 +62,7 @@ TEST(TrimOptimizer, ThrowingObjectiveIsReportedNotPropagated) {
 
 TEST(TrimOptimizer, BadOptionsNameTheField) {
   try {
-    TrimOptimizer({{"flat", 1, 0, 0.5}});
+    [[maybe_unused]] const TrimOptimizer refused({{"flat", 1, 0, 0.5}});  // throws
     FAIL();
   } catch (const ValidationError& e) {
     EXPECT_NE(std::string(e.what()).find("trim_optimizer.flat"), std::string::npos) << e.what();
