@@ -337,6 +337,10 @@ TEST(RunKeys, EscInASpinBoxDoesNotCancelAndInTheViewItAsksFirst) {
 
   CancelWatch yes(QMessageBox::Yes);
   no.timer.stop();
+  // The question box took the activation and, with no window manager, nothing gives it
+  // back: activate the window again, or the slider cannot take the focus.
+  t.w.activateWindow();
+  ASSERT_TRUE(QTest::qWaitForWindowActive(&t.w));
   t.w.run_panel()->slider()->setFocus();  // the run dock
   ASSERT_TRUE(QTest::qWaitFor([&] { return t.w.run_panel()->slider()->hasFocus(); }));
   QTest::keyClick(t.w.run_panel()->slider(), Qt::Key_Escape);
