@@ -186,14 +186,20 @@ void SolverImpl::evaluate_loads(const SegmentSet& B, const SegmentSet& W, std::v
                           "aero: non-finite force at step " + std::to_string(steps));
 }
 
-double SolverImpl::advance_wakes(const SegmentSet& W) {
+std::vector<Vec3> SolverImpl::wake_points(std::vector<size_t>& first) const {
   std::vector<Vec3> pts;
-  std::vector<size_t> first;
+  first.clear();
   for (const Wake& w : wakes) {
     first.push_back(pts.size());
     const auto p = w.flat_points();
     pts.insert(pts.end(), p.begin(), p.end());
   }
+  return pts;
+}
+
+double SolverImpl::advance_wakes(const SegmentSet& W) {
+  std::vector<size_t> first;
+  const std::vector<Vec3> pts = wake_points(first);
   std::vector<Vec3> v = steps <= opt.freeze_wake_after_steps ? off_body_velocity(W, pts)  // force-free
                                                              : onset_at(pts);
   double vmax = 0.0;

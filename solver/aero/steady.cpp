@@ -91,13 +91,8 @@ void SolverImpl::build_steady_wakes() {
 }
 
 void SolverImpl::relax_steady_wakes() {
-  std::vector<Vec3> pts;
   std::vector<size_t> first;
-  for (const Wake& w : wakes) {
-    first.push_back(pts.size());
-    const auto p = w.flat_points();
-    pts.insert(pts.end(), p.begin(), p.end());
-  }
+  const std::vector<Vec3> pts = wake_points(first);
   const std::vector<Vec3> v = off_body_velocity(wake_segments(wakes, opt, 0), pts);
   for (size_t s = 0; s < wakes.size(); ++s) {
     const size_t end = s + 1 < wakes.size() ? first[s + 1] : pts.size();

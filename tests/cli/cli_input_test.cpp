@@ -20,12 +20,9 @@ namespace telltale::cli {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::example;
 using testing::run;
 using tests::scratch_dir;
-
-std::string example(const std::string& name) {
-  return (fs::path(TELLTALE_SOURCE_DIR) / "resources" / "examples" / name).string();
-}
 
 #define EXPECT_HAS(text, part) EXPECT_NE((text).find(part), std::string::npos) << (text)
 

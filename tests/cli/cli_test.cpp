@@ -17,13 +17,10 @@ namespace telltale::cli {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::example;
 using testing::run;
 
 using tests::scratch_dir;
-
-std::string example(const std::string& name) {
-  return (fs::path(TELLTALE_SOURCE_DIR) / "resources" / "examples" / name).string();
-}
 
 std::vector<std::vector<std::string>> read_csv(const fs::path& p) {
   std::vector<std::vector<std::string>> rows;

@@ -14,6 +14,11 @@
 
 namespace telltale::cli::testing {
 
+/// A bundled example project's path (resources/examples).
+inline std::string example(const std::string& name) {
+  return (std::filesystem::path(TELLTALE_SOURCE_DIR) / "resources" / "examples" / name).string();
+}
+
 struct Child {
   pid_t pid = -1;
   std::filesystem::path out, err;

@@ -57,6 +57,8 @@ class SolverImpl {
   void evaluate_loads(const SegmentSet& bound, const SegmentSet& wake_segs, std::vector<Vec3>& v_colloc,
                       StepResult& r) const;
   double advance_wakes(const SegmentSet& wake_segs);
+  /// Every wake point in wake order; first[s] is where wake s starts.
+  std::vector<Vec3> wake_points(std::vector<size_t>& first) const;
   /// Velocity at off-body points (wake points): onset, bound segments with the convection
   /// core, the wake segments `wake_segs` and the sources.
   std::vector<Vec3> off_body_velocity(const SegmentSet& wake_segs, const std::vector<Vec3>& points) const;
