@@ -14,6 +14,7 @@
 #include "bodies/loads.h"
 #include "bodies/panel.h"
 #include "bodies/surface_gradient.h"
+#include "core/run.h"
 #include "core/validation.h"
 
 namespace telltale::aero {
@@ -37,6 +38,9 @@ double vos(const Vec3& a, const Vec3& b, const Vec3& c) {
 }
 
 constexpr double kInv4Pi = 0.25 / M_PI;
+
+// Where a cancel inside set_matrix is reported (core/run.h, CancelledError).
+constexpr const char* kAssembly = "aero sail-body coupling assembly";
 
 void ring_corners(const RingGrid& g, int r, Vec3 c[4]) {
   const int i = r % (g.nvi - 1), j = r / (g.nvi - 1);
@@ -124,10 +128,12 @@ void BodyCoupling::set_matrix(Eigen::MatrixXd A, const SystemLayout& layout,
   Validator v;  // a sail panel inside a body has no flow to meet its condition in
   for (const auto& blk : layout.blocks) {
     const SurfaceLattice& L = surfaces[size_t(blk.component)];
-    for (size_t p = 0; p < L.collocation.size() && v.ok(); ++p)
+    for (size_t p = 0; p < L.collocation.size() && v.ok(); ++p) {
+      throw_if_cancelled(kAssembly);
       v.require(!inside(L.collocation[p]),
                 "aero.components[" + std::to_string(blk.component) + "]: collocation point of panel " +
                     std::to_string(p) + " lies inside a body, violated constraint: sails outside the bodies");
+    }
   }
   v.throw_if_any();
   // A vortex segment of a sail's lattice (its rings and its near-wake ring) through a body.
@@ -136,6 +142,7 @@ void BodyCoupling::set_matrix(Eigen::MatrixXd A, const SystemLayout& layout,
     const RingGrid near = wakes[size_t(blk.component)].ring_grid(0, 1);
     for (const RingGrid* g : {&L.rings, &near})
       for (int sgm = 0; sgm < g->segment_count() && v.ok(); ++sgm) {
+        throw_if_cancelled(kAssembly);
         Vec3 a, b;
         g->segment_ends(sgm, a, b);
         const int body = crossed_body(a, b);
@@ -158,15 +165,17 @@ void BodyCoupling::set_matrix(Eigen::MatrixXd A, const SystemLayout& layout,
   const int ns = int(sizes.size());
   const bodies::BlockOperator& D = solver_->doublet_operator();
   for (int b = 0; b < body_count(); ++b) sizes.push_back(D.block_size(b));
-  op_ = std::make_unique<bodies::BlockOperator>(sizes);
+  // Built aside and kept only when whole: a cancel inside leaves the previous system.
+  auto op = std::make_unique<bodies::BlockOperator>(sizes);
   for (int r = 0; r < ns; ++r)  // sail-sail: the sails' own matrix, cut in blocks
     for (int c = 0; c < ns; ++c)
-      op_->set_block(r, c,
-                     A.block(layout.blocks[size_t(r)].offset, layout.blocks[size_t(c)].offset,
-                             layout.blocks[size_t(r)].size, layout.blocks[size_t(c)].size));
+      op->set_block(r, c,
+                    A.block(layout.blocks[size_t(r)].offset, layout.blocks[size_t(c)].offset,
+                            layout.blocks[size_t(r)].size, layout.blocks[size_t(c)].size));
   for (int b = 0; b < body_count(); ++b)  // body-body: the Dirichlet doublet operator
-    for (int c = 0; c < body_count(); ++c) op_->set_block(ns + b, ns + c, *D.block(b, c));
+    for (int c = 0; c < body_count(); ++c) op->set_block(ns + b, ns + c, *D.block(b, c));
   const int nt = team_size(opt_.threads);
+  const CancellationToken* stop = active_cancel_token();  // the team does not share the thread_local
   const bodies::InfluenceOptions io;
   for (int r = 0; r < ns; ++r) {  // sail rows, body columns: n . doublet velocity
     const SurfaceLattice& L = surfaces[size_t(layout.blocks[size_t(r)].component)];
@@ -175,6 +184,7 @@ void BodyCoupling::set_matrix(Eigen::MatrixXd A, const SystemLayout& layout,
       Eigen::MatrixXd M(layout.blocks[size_t(r)].size, Eigen::Index(panels.size()));
 #pragma omp parallel for schedule(dynamic, 8) num_threads(nt) if (nt > 1)
       for (int p = 0; p < int(M.rows()); ++p) {
+        if (stop != nullptr && stop->cancel_requested()) continue;  // the block is dropped below
         const Vec3& x = L.collocation[size_t(p)];
         const Vec3& n = L.normal[size_t(p)];
         for (size_t k = 0; k < panels.size(); ++k) {
@@ -185,7 +195,8 @@ void BodyCoupling::set_matrix(Eigen::MatrixXd A, const SystemLayout& layout,
           M(p, Eigen::Index(k)) = a;
         }
       }
-      op_->set_block(r, ns + b, std::move(M));
+      throw_if_cancelled(kAssembly);
+      op->set_block(r, ns + b, std::move(M));
     }
   }
   for (int b = 0; b < body_count(); ++b) {  // body rows, sail columns: ring potentials
@@ -197,6 +208,7 @@ void BodyCoupling::set_matrix(Eigen::MatrixXd A, const SystemLayout& layout,
       Eigen::MatrixXd M(Eigen::Index(panels.size()), blk.size);
 #pragma omp parallel for schedule(dynamic, 8) num_threads(nt) if (nt > 1)
       for (int j = 0; j < int(panels.size()); ++j) {
+        if (stop != nullptr && stop->cancel_requested()) continue;  // the block is dropped below
         const Vec3& x = panels[size_t(j)].centroid_gff_m;
         const Vec3 xm = bodies::mirrored(x);
         Vec3 q[4];
@@ -210,12 +222,15 @@ void BodyCoupling::set_matrix(Eigen::MatrixXd A, const SystemLayout& layout,
               ring_potential(q, x) + (opt_.mirror ? ring_potential(q, xm) : 0.0);
         }
       }
-      op_->set_block(ns + b, c, std::move(M));
+      throw_if_cancelled(kAssembly);
+      op->set_block(ns + b, c, std::move(M));
     }
   }
   std::vector<int> groups(sizes.size());
   for (size_t k = 0; k < sizes.size(); ++k) groups[k] = sizes[k];  // each diagonal block's own LU
-  pre_ = std::make_unique<bodies::BlockPreconditioner>(*op_, groups);
+  auto pre = std::make_unique<bodies::BlockPreconditioner>(*op, groups);
+  op_ = std::move(op);
+  pre_ = std::move(pre);
 }
 
 Eigen::VectorXd BodyCoupling::solve(const Eigen::VectorXd& b_sails, const std::vector<Wake>& wakes,
@@ -226,11 +241,13 @@ Eigen::VectorXd BodyCoupling::solve(const Eigen::VectorXd& b_sails, const std::v
   // Body rows: -S sigma - phi of the known wake (ring rows 1.., images included).
   Eigen::VectorXd body_rhs = -solver_->source_operator().apply(sigma_);
   const int nt = team_size(opt_.threads);
+  const CancellationToken* stop = active_cancel_token();  // the team does not share the thread_local
   for (int b = 0; b < body_count(); ++b) {
     const auto& panels = solver_->panels(b);
     const int off = solver_->doublet_operator().offset(b);
 #pragma omp parallel for schedule(dynamic, 8) num_threads(nt) if (nt > 1)
     for (int j = 0; j < int(panels.size()); ++j) {
+      if (stop != nullptr && stop->cancel_requested()) continue;  // the right-hand side is dropped below
       const Vec3& x = panels[size_t(j)].centroid_gff_m;
       const Vec3 xm = bodies::mirrored(x);
       double phi = 0.0;
@@ -249,6 +266,7 @@ Eigen::VectorXd BodyCoupling::solve(const Eigen::VectorXd& b_sails, const std::v
       body_rhs(off + j) -= phi;
     }
   }
+  throw_if_cancelled("aero sail-body right-hand side (the wake's potential on the bodies)");
   rhs.tail(body_unknowns_) = body_rhs;
   x.head(sail_unknowns_) = gamma0;
   x.tail(body_unknowns_) = mu_;
@@ -271,8 +289,10 @@ void BodyCoupling::add_velocity(const std::vector<Vec3>& points, std::vector<Vec
   const bodies::InfluenceOptions io;
   const int nt = team_size(opt_.threads);
   const bodies::BlockOperator& D = solver_->doublet_operator();
+  const CancellationToken* stop = active_cancel_token();  // the team does not share the thread_local
 #pragma omp parallel for schedule(dynamic, 16) num_threads(nt) if (nt > 1)
   for (long p = 0; p < long(points.size()); ++p) {
+    if (stop != nullptr && stop->cancel_requested()) continue;  // the caller's velocities are dropped
     const Vec3& x = points[size_t(p)];
     const Vec3 xm = bodies::mirrored(x);
     Vec3 v = Vec3::Zero();
@@ -291,6 +311,7 @@ void BodyCoupling::add_velocity(const std::vector<Vec3>& points, std::vector<Vec
     }
     velocity[size_t(p)] += v;
   }
+  throw_if_cancelled("aero bodies' induced velocities");
 }
 
 void BodyCoupling::add_loads(const wind::OnsetFlow& onset, const LoadContext& ctx, StepResult& r) {
@@ -401,6 +422,7 @@ int BodyCoupling::keep_outside(std::vector<Wake>& wakes, double standoff_fractio
   for (Wake& w : wakes)
     for (size_t k = 2; k < w.rows.size(); ++k)
       for (Vec3& x : w.rows[k]) {
+        throw_if_cancelled("aero wake kept outside the bodies");
         for (int pass = 0; pass < 4 && inside(x); ++pass) {
           const bodies::Panel* best = nullptr;
           double d2 = std::numeric_limits<double>::max();

@@ -81,4 +81,32 @@ void SolverImpl::check_ring_strengths(const Eigen::VectorXd& g) const {
   }
 }
 
+void SolverImpl::check_forces(const StepResult& r) const {
+  // A slow drift to absurd but finite loads (a flying shape or a transpiration that does not
+  // settle, a wake vortex parked on a sail) stays below the ring-strength and wake-speed
+  // bounds for many steps. The force bound is physical: no sail carries more than ~3 times
+  // its area times the dynamic pressure of the fastest onset flow on it (C_L <= ~2 with its
+  // drag; the impulsive start's first step, its added-mass peak, measured 2.7 on the default
+  // sloop's jib), so Options::divergence_force_coefficient (10) x that is a runaway.
+  const LoadContext ctx = load_context();
+  for (size_t s = 0; s < surfaces.size() && s < r.surfaces.size(); ++s) {
+    const SurfaceLattice& L = surfaces[s];
+    double V = 0.0, area = 0.0;
+    for (const Vec3& p : L.collocation) V = std::max(V, onset->apparent_velocity_gff_mps(p.z()).norm());
+    for (double a : L.panel_area_m2) area += a;
+    const double qA = 0.5 * ctx.rho_kgm3 * V * V * area;
+    const double F = r.surfaces[s].loads.force_gff_N.norm();
+    if (!(qA > 0.0) || F <= opt.divergence_force_coefficient * qA) continue;
+    std::ostringstream os;
+    os << "aero: force of " << config.field(config.components()[s].id) << " |F| = " << F << " N is " << F / qA
+       << " x its area x the largest onset dynamic pressure on it (" << area << " m^2 x " << qA / area
+       << " Pa), violated constraint: <= aero.divergence_force_coefficient = "
+       << opt.divergence_force_coefficient << " (no sail carries more than ~3) at step " << r.step
+       << "; likely cause: loads drifting step by step, from a flying shape that does not settle (in a "
+          "coupled run, a smaller coupling.damping) or a transpiration that grows, or "
+       << likely_cause().substr(std::string("likely cause: ").size());
+    throw DivergenceError(r.step, DivergedQuantity::kForce, os.str());
+  }
+}
+
 }  // namespace telltale::aero

@@ -11,6 +11,24 @@
 
 namespace telltale::aero {
 
+namespace {
+
+// A x and LU solves at 40,000 unknowns are 1.6e9 multiply-adds each: the token is read
+// inside them (bodies/checked_product.h; the arithmetic is Eigen's, bit for bit).
+bodies::Checkpoints checkpoints(const char* where) {
+  bodies::Checkpoints cp;
+  cp.checkpoint = [where] { throw_if_cancelled(where); };
+  return cp;
+}
+
+Eigen::VectorXd product(const Eigen::MatrixXd& A, const Eigen::VectorXd& x, const bodies::Checkpoints& cp) {
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(A.rows());
+  bodies::add_product(y, A, x, cp);
+  return y;
+}
+
+}  // namespace
+
 void LinearSolver::set_matrix(Eigen::MatrixXd A) {
   A_ = std::move(A);
   lu_current_ = false;
@@ -41,9 +59,10 @@ Eigen::VectorXd LinearSolver::solve(const Eigen::VectorXd& b, const Eigen::Vecto
     factorise(opt.threads);  // no factorisation yet, policy, or GMRES stalled
     info.refactorised = true;
   }
-  Eigen::VectorXd x = lu_.solve(b);
+  const bodies::Checkpoints cp = checkpoints("aero dense LU solve");
+  Eigen::VectorXd x = lu_.solve(b, cp);
   const double bn = b.norm();
-  info.relative_residual = bn > 0.0 ? (A_ * x - b).norm() / bn : 0.0;
+  info.relative_residual = bn > 0.0 ? (product(A_, x, cp) - b).norm() / bn : 0.0;
   return x;
 }
 
@@ -58,7 +77,8 @@ bool LinearSolver::gmres(const Eigen::VectorXd& b, Eigen::VectorXd& x, const Opt
     x.setZero();
     return true;
   }
-  Eigen::VectorXd r = b - A_ * x;
+  const bodies::Checkpoints cp = checkpoints("aero GMRES iterations");
+  Eigen::VectorXd r = b - product(A_, x, cp);
   double beta = r.norm();
   if (beta / bn <= opt.gmres_tolerance) {
     info.relative_residual = beta / bn;
@@ -73,7 +93,7 @@ bool LinearSolver::gmres(const Eigen::VectorXd& b, Eigen::VectorXd& x, const Opt
   int k = 0;
   for (; k < m; ++k) {
     throw_if_cancelled("aero GMRES iterations");
-    Eigen::VectorXd w = A_ * lu_.solve(V.col(k));
+    Eigen::VectorXd w = product(A_, lu_.solve(V.col(k), cp), cp);
     for (int i = 0; i <= k; ++i) {  // modified Gram-Schmidt
       H(i, k) = w.dot(V.col(i));
       w -= H(i, k) * V.col(i);
@@ -99,8 +119,8 @@ bool LinearSolver::gmres(const Eigen::VectorXd& b, Eigen::VectorXd& x, const Opt
     }
   }
   const Eigen::VectorXd y = H.topLeftCorner(k, k).triangularView<Eigen::Upper>().solve(g.head(k));
-  x += lu_.solve(V.leftCols(k) * y);
-  info.relative_residual = (b - A_ * x).norm() / bn;
+  x += lu_.solve(V.leftCols(k) * y, cp);
+  info.relative_residual = (b - product(A_, x, cp)).norm() / bn;
   return info.relative_residual <= 10.0 * opt.gmres_tolerance;
 }
 

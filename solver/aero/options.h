@@ -37,6 +37,14 @@ enum class LinearSolverPolicy {
   kGmresOnly,   ///< GMRES after every geometry change (preconditioned by the first LU)
 };
 
+/// How the velocity that many vortex segments induce at many points is summed: the wake on
+/// itself (convection), the wake on the collocation points (right-hand side), the wake and
+/// the sails on off-body points (docs/theory.md §3). The influence matrix is always direct.
+enum class VelocityEvaluator {
+  kDirect,    ///< every segment at every point (the default)
+  kTreecode,  ///< octree with multipole expansions far away, the same cores near by
+};
+
 /// How the flow is solved (docs/theory.md §3).
 enum class AeroMode {
   /// The paper's method: time steps from an impulsive start, a free wake shed and
@@ -130,6 +138,15 @@ struct Options {
 
   int threads = 0;  ///< OpenMP threads; 0 = the OpenMP default
 
+  /// Wake velocities (VelocityEvaluator): direct by default. The treecode's settings below
+  /// (aero/detail/treecode.h): their defaults keep the largest point error below 1e-4 of the
+  /// rms speed on the wake sheets of 5k, 20k and 50k segments of tests/aero/treecode_test.cpp
+  /// (measured there and in docs/theory.md §3).
+  VelocityEvaluator velocity_evaluator = VelocityEvaluator::kDirect;
+  double tree_opening_angle = 0.4;  ///< (r_target + r_source) / distance below which expanded
+  int tree_order = 8;               ///< Taylor order of the expansions
+  int tree_leaf_size = 128;         ///< segments or points per leaf, summed directly
+
   /// Converged when the estimated remaining force change is below force_tolerance for
   /// convergence_window consecutive steps, and at least min_steps have run: the lift
   /// approaches its steady value as the starting vortex recedes, like 1 / n^2 after n
@@ -139,6 +156,10 @@ struct Options {
   int min_steps = 5;
   /// Diverged when a wake point moves faster than this multiple of V_R.
   double divergence_speed_ratio = 50.0;
+  /// Diverged when a sail's force exceeds this multiple of its area times the largest onset
+  /// dynamic pressure on it (aero/divergence_check.cpp): a sail's is at most ~3, the impulsive
+  /// start's first step included.
+  double divergence_force_coefficient = 10.0;
 
   /// Reference quantities (docs/theory.md §1). Unset = default: S_R = the sails' total
   /// area of kind reference_area, z_ref = area centroid height of the sails (curved

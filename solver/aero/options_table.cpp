@@ -19,6 +19,8 @@ const opt::EnumNames<CoreModel> kCoreModelNames{{CoreModel::kVatistas2, "vatista
 const opt::EnumNames<LinearSolverPolicy> kLinearSolverNames{{LinearSolverPolicy::kAuto, "auto"},
                                                             {LinearSolverPolicy::kDirectOnly, "direct"},
                                                             {LinearSolverPolicy::kGmresOnly, "gmres"}};
+const opt::EnumNames<VelocityEvaluator> kVelocityEvaluatorNames{{VelocityEvaluator::kDirect, "direct"},
+                                                                {VelocityEvaluator::kTreecode, "treecode"}};
 
 namespace {
 
@@ -83,6 +85,16 @@ opt::Table<Options> make_table() {
                      TT_REF(gmres_max_iterations)),
       opt::scalar<O>("threads", "Threads", "", 0, 1024, "OpenMP threads; 0 = the OpenMP default",
                      TT_REF(threads)),
+      opt::enumeration<O>("velocity_evaluator", "Wake velocity evaluator", kVelocityEvaluatorNames,
+                          "wake velocities summed directly or by the treecode (the matrix stays direct)",
+                          TT_REF(velocity_evaluator)),
+      opt::scalar<O>("tree_opening_angle", "Treecode opening angle", "", 0.05, 0.9,
+                     "treecode: (cluster radii) / distance below which the expansions are used",
+                     TT_REF(tree_opening_angle)),
+      opt::scalar<O>("tree_order", "Treecode order", "", 1, 15, "treecode: Taylor order of the expansions",
+                     TT_REF(tree_order)),
+      opt::scalar<O>("tree_leaf_size", "Treecode leaf size", "", 1, 100000,
+                     "treecode: segments or points per leaf, summed directly", TT_REF(tree_leaf_size)),
       opt::scalar<O>("force_tolerance", "Aero force tolerance", "", 1e-12, 0.5,
                      "aero-only convergence: estimated remaining relative force change",
                      TT_REF(force_tolerance)),
@@ -94,6 +106,10 @@ opt::Table<Options> make_table() {
                      "diverged when a wake point moves faster than this multiple of V_R, or a ring strength "
                      "exceeds it times the flow speed times the mean chord",
                      TT_REF(divergence_speed_ratio)),
+      opt::scalar<O>("divergence_force_coefficient", "Divergence force coefficient", "", 1.0, 1e6,
+                     "diverged when a sail's force exceeds this multiple of its area times the largest onset "
+                     "dynamic pressure on it (a sail's is at most ~3)",
+                     TT_REF(divergence_force_coefficient)),
       opt::enumeration<O>("reference_area", "Reference area kind", kReferenceAreaNames,
                           "default S_R: planform (sail-plan chords, as sail coefficients) or curved",
                           TT_REF(reference_area)),

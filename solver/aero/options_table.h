@@ -11,6 +11,7 @@ extern const opt::EnumNames<AeroMode> kAeroModeNames;
 extern const opt::EnumNames<ReferenceArea> kReferenceAreaNames;
 extern const opt::EnumNames<CoreModel> kCoreModelNames;
 extern const opt::EnumNames<LinearSolverPolicy> kLinearSolverNames;
+extern const opt::EnumNames<VelocityEvaluator> kVelocityEvaluatorNames;
 
 /// Every field of Options, in project-file order.
 const opt::Table<Options>& options_table();

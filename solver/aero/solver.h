@@ -21,6 +21,7 @@
 
 #include "aero/configuration.h"
 #include "aero/options.h"
+#include "bodies/separation.h"
 #include "core/cancel.h"
 #include "core/run.h"
 #include "core/types.h"
@@ -89,6 +90,8 @@ struct BodySnapshot {
   std::vector<double> cp;               ///< (V_A(z)^2 - V^2) / V_R^2 - 2 (dmu/dt) / V_R^2
   std::vector<Vec3> panel_force_gff_N;  ///< -q_R Cp n dS
   Loads loads;                          ///< pressure force and moment of this body
+  /// The separated region a coupling stage keeps on this body (the mast's lee bubble), if any.
+  std::optional<bodies::SeparatedRegion> separated;
 };
 
 /// One wake for drawing: (rows x points_per_row) points, row 0 at the shed line.

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "aero/detail/induced_velocity.h"
 #include "aero/detail/trefftz.h"
 #include "core/validation.h"
 #include "geometry/centre_of_effort.h"
@@ -110,7 +111,7 @@ Eigen::VectorXd SolverImpl::right_hand_side(const SegmentSet& W, std::vector<Vec
   for (const SurfaceLattice& L : surfaces)
     colloc.insert(colloc.end(), L.collocation.begin(), L.collocation.end());
   v_colloc = onset_at(colloc);
-  add_induced_velocity(W, opt.core_model, colloc, v_colloc, opt.threads);
+  add_induced_velocity(W, opt, colloc, v_colloc);  // the wake-on-panel terms
   add_source_velocity(surfaces, source_zeta_mps, opt, colloc, v_colloc);
   if (bodies) bodies->add_velocity(colloc, v_colloc, true, false);  // the bodies' known sources
   // Neumann: (V_onset + V_wake + V_sources + A gamma) . n = V_N (paper eq. 1, V_N given).
@@ -124,7 +125,7 @@ Eigen::VectorXd SolverImpl::right_hand_side(const SegmentSet& W, std::vector<Vec
   return b;
 }
 
-void SolverImpl::evaluate_loads(const SegmentSet& B, const SegmentSet& W, std::vector<Vec3>& v_colloc,
+void SolverImpl::evaluate_loads(const SegmentSet& B, const InducedVelocity& W, std::vector<Vec3>& v_colloc,
                                 StepResult& r) const {
   std::vector<Vec3> colloc, mids;
   std::vector<size_t> mid_first;
@@ -138,7 +139,7 @@ void SolverImpl::evaluate_loads(const SegmentSet& B, const SegmentSet& W, std::v
   add_induced_velocity(near_wake_segments(), opt.core_model, colloc, v_colloc, opt.threads);
   std::vector<Vec3> v_mid = onset_at(mids);
   add_induced_velocity(B, opt.core_model, mids, v_mid, opt.threads);
-  add_induced_velocity(W, opt.core_model, mids, v_mid, opt.threads);
+  W.add(mids, v_mid);
   add_source_velocity(surfaces, source_zeta_mps, opt, mids, v_mid);
   if (bodies) {  // (their sources are in v_colloc since right_hand_side)
     bodies->add_velocity(colloc, v_colloc, false, true);
@@ -194,7 +195,7 @@ std::vector<Vec3> SolverImpl::wake_points(std::vector<size_t>& first) const {
   return pts;
 }
 
-double SolverImpl::advance_wakes(const SegmentSet& W) {
+double SolverImpl::advance_wakes(const InducedVelocity& W) {
   std::vector<size_t> first;
   const std::vector<Vec3> pts = wake_points(first);
   std::vector<Vec3> v = steps <= opt.freeze_wake_after_steps ? off_body_velocity(W, pts)  // force-free
@@ -216,11 +217,12 @@ double SolverImpl::advance_wakes(const SegmentSet& W) {
   return vmax;
 }
 
-std::vector<Vec3> SolverImpl::off_body_velocity(const SegmentSet& W, const std::vector<Vec3>& pts) const {
+std::vector<Vec3> SolverImpl::off_body_velocity(const InducedVelocity& W,
+                                                const std::vector<Vec3>& pts) const {
   std::vector<Vec3> v = onset_at(pts);
   const SegmentSet B = bound_segments(layout, surfaces, gamma, opt, opt.convection_core_fraction);
-  add_induced_velocity(B, opt.core_model, pts, v, opt.threads);
-  add_induced_velocity(W, opt.core_model, pts, v, opt.threads);
+  add_induced_velocity(B, opt, pts, v);  // (aero/detail/induced_velocity.h)
+  W.add(pts, v);
   add_source_velocity(surfaces, source_zeta_mps, opt, pts, v);
   if (bodies) bodies->add_velocity(pts, v, true, true);
   return v;
@@ -280,6 +282,7 @@ StepResult SolverImpl::step() {
       wakes[s].strength[0][size_t(j)] = gamma(layout.blocks[s].offset + j * L.panels_i + L.panels_i - 1);
   }
   const SegmentSet W = wake_segments(wakes, opt, 0);
+  const InducedVelocity Wv(W, opt);  // (a treecode is built once for loads and convection)
   ++steps;
   r.step = steps;
   r.time_s = (steps - 1) * dt_s;
@@ -287,10 +290,11 @@ StepResult SolverImpl::step() {
   r.linear_iterations = info.iterations;
   r.matrix_refactorised = info.refactorised;
   const SegmentSet B = bound_segments(layout, surfaces, gamma, opt);
-  evaluate_loads(B, W, v_colloc, r);
+  evaluate_loads(B, Wv, v_colloc, r);
   if (bodies) bodies->add_loads(*onset, load_context(), r);
+  check_forces(r);
   r.reference_dynamic_pressure_Pa = load_context().q_Pa();  // the q of every coefficient above
-  r.max_wake_speed_mps = advance_wakes(W);
+  r.max_wake_speed_mps = advance_wakes(Wv);
   fill_wake_snapshots(r);
   const Vec3 F = r.total.force_gff_N;
   r.relative_force_change = F.norm() > 0.0 ? (F - previous_force).norm() / F.norm() : 0.0;

@@ -93,7 +93,8 @@ void SolverImpl::build_steady_wakes() {
 void SolverImpl::relax_steady_wakes() {
   std::vector<size_t> first;
   const std::vector<Vec3> pts = wake_points(first);
-  const std::vector<Vec3> v = off_body_velocity(wake_segments(wakes, opt, 0), pts);
+  const SegmentSet W = wake_segments(wakes, opt, 0);
+  const std::vector<Vec3> v = off_body_velocity(InducedVelocity(W, opt), pts);
   for (size_t s = 0; s < wakes.size(); ++s) {
     const size_t end = s + 1 < wakes.size() ? first[s + 1] : pts.size();
     relax_wake_lines(wakes[s], std::vector<Vec3>(v.begin() + long(first[s]), v.begin() + long(end)), guard);
@@ -135,7 +136,8 @@ StepResult SolverImpl::steady_step() {
   r.wake_length_chords = steady_wake_length_chords(opt.force_tolerance);
   r.linear_iterations = info.iterations;
   r.matrix_refactorised = info.refactorised;
-  evaluate_loads(bound_segments(layout, surfaces, gamma, opt), W, v_colloc, r);
+  evaluate_loads(bound_segments(layout, surfaces, gamma, opt), InducedVelocity(W, opt), v_colloc, r);
+  check_forces(r);
   r.reference_dynamic_pressure_Pa = load_context().q_Pa();
   fill_wake_snapshots(r);
   const Vec3 F = r.total.force_gff_N;

@@ -63,7 +63,6 @@ struct Tables {
   std::vector<std::array<int, 3>> e;
   std::vector<std::array<int, 3>> minus1, minus2, plus1;  ///< index of k -/+ e_c (-1: none)
   std::vector<double> c1, c2;                             ///< recurrence constants
-  std::vector<int> mono_from, mono_dim;                   ///< monomial k = (k - e_dim) x_dim
   struct Pair {
     int j, k, n;
     double c;
@@ -110,9 +109,6 @@ struct Tables {
       const int n = k[0] + k[1] + k[2];
       c1.push_back(n > 0 ? (2.0 * n - 1.0) / n : 0.0);
       c2.push_back(n > 0 ? (n - 1.0) / n : 0.0);
-      int dim = k[0] > 0 ? 0 : k[1] > 0 ? 1 : 2;
-      mono_dim.push_back(dim);
-      mono_from.push_back(n > 0 ? m1[size_t(dim)] : -1);
     }
     for (const auto& k : e) deg.push_back(k[0] + k[1] + k[2]);
     auto binom = [](int n, int r) {
@@ -156,9 +152,20 @@ struct Tables {
   }
 
   /// x^k for every multi-index of degree <= p.
+  /// m[k] = x^k for |k| <= p: products of the coordinates' powers, independent of each
+  /// other (a recurrence over the earlier monomials waited on its own stores).
   void monomials(const Vec3& x, double* m) const {
-    m[0] = 1.0;
-    for (int q = 1; q < count_p; ++q) m[q] = m[mono_from[size_t(q)]] * x(mono_dim[size_t(q)]);
+    std::array<double, kMaxOrder + 1> px, py, pz;
+    px[0] = py[0] = pz[0] = 1.0;
+    for (int n = 1; n <= p; ++n) {
+      px[size_t(n)] = px[size_t(n - 1)] * x(0);
+      py[size_t(n)] = py[size_t(n - 1)] * x(1);
+      pz[size_t(n)] = pz[size_t(n - 1)] * x(2);
+    }
+    for (int q = 0; q < count_p; ++q) {
+      const auto& k = e[size_t(q)];
+      m[q] = px[size_t(k[0])] * py[size_t(k[1])] * pz[size_t(k[2])];
+    }
   }
 };
 
@@ -291,6 +298,26 @@ TELLTALE_TREE_CLONES void m2l_terms(const Tables& T, int q, const double* a, con
   }
 }
 
+/// w[c] += weight * mono[c] (one Gauss point of a segment's moments).
+TELLTALE_TREE_CLONES void add_weighted(int nc, double weight, const double* __restrict mono,
+                                       double* __restrict w) {
+#pragma omp simd
+  for (int c = 0; c < nc; ++c) w[c] += weight * mono[c];
+}
+
+/// M_bc += q_b w_c (a segment's moments from its weighted monomial sums).
+TELLTALE_TREE_CLONES void add_moments(int nc, const Vec3& q, const double* __restrict w,
+                                      double* __restrict M) {
+  const double q0 = q(0), q1 = q(1), q2 = q(2);
+  double* __restrict M0 = M, * __restrict M1 = M + nc, * __restrict M2 = M + 2 * nc;
+#pragma omp simd
+  for (int c = 0; c < nc; ++c) {
+    M0[c] += q0 * w[c];
+    M1[c] += q1 * w[c];
+    M2[c] += q2 * w[c];
+  }
+}
+
 }  // namespace
 
 SegmentTree::SegmentTree(const SegmentSet& segments, CoreModel model, const TreeSettings& settings)
@@ -313,7 +340,7 @@ SegmentTree::SegmentTree(const SegmentSet& segments, CoreModel model, const Tree
   std::vector<double> gt, gw;
   gauss(settings_.order / 2 + 1, gt, gw);
   const double far = far_core_factor(model_);
-  std::vector<double> mono(static_cast<size_t>(nc));
+  std::vector<double> mono(static_cast<size_t>(nc)), wsum(static_cast<size_t>(nc));
   // Post-order (children have larger indices than their parent): geometry, then moments
   // (leaves from their segments, parents shifted from their children).
   for (int id = static_cast<int>(nodes_.size()) - 1; id >= 0; --id) {
@@ -342,12 +369,13 @@ SegmentTree::SegmentTree(const SegmentSet& segments, CoreModel model, const Tree
         const auto u = size_t(k);
         const Vec3 a(s_.ax[u], s_.ay[u], s_.az[u]), b(s_.bx[u], s_.by[u], s_.bz[u]);
         const Vec3 l = b - a, m = 0.5 * (a + b) - N.centre;
+        // m_bk = gamma l_b sum_g w_g s_g^k: the Gauss sum first, then the three components.
+        std::fill(wsum.begin(), wsum.end(), 0.0);
         for (size_t g = 0; g < gt.size(); ++g) {
           T.monomials(m + gt[g] * l, mono.data());
-          const Vec3 q = s_.gamma[u] * gw[g] * l;
-          for (int b3 = 0; b3 < 3; ++b3)
-            for (int c = 0; c < nc; ++c) M[b3 * nc + c] += q(b3) * mono[size_t(c)];
+          add_weighted(nc, gw[g], mono.data(), wsum.data());
         }
+        add_moments(nc, s_.gamma[u] * l, wsum.data(), M);
       }
     } else {
       for (int ci = 0; ci < N.children; ++ci) {

@@ -2,6 +2,7 @@
 telltale_add_gtest(test_aero
   SOURCES strip2d_test.cpp solver_api_test.cpp mirror_test.cpp lattice_convergence_test.cpp
           steady_mode_test.cpp treecode_test.cpp wake_merge_test.cpp divergence_test.cpp blocked_lu_test.cpp
+          velocity_evaluator_test.cpp
   LIBS telltale::aero LABELS solver)
 # Bodies beside the sails (docs/bodies.md): reaches the aero internals (ring potential).
 telltale_add_gtest(test_aero_bodies
@@ -19,6 +20,6 @@ telltale_internal_headers(test_aero_sloop_bodies aero)
 # shared function is fixed, label them "heavy" alone: the release pass (no label filter)
 # still runs them, the ASan pass skips them.
 telltale_add_gtest(test_aero_heavy
-  SOURCES heavy_test.cpp
+  SOURCES heavy_test.cpp sloop_evaluator_heavy_test.cpp
   LIBS telltale::aero telltale::geometry LABELS heavy)
 telltale_internal_headers(test_aero aero)

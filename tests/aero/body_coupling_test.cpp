@@ -12,10 +12,14 @@
 
 #include "aero/detail/biot_savart.h"
 #include "aero/detail/body_coupling.h"
+#include "aero/detail/lattice.h"
+#include "aero/detail/system.h"
+#include "aero/detail/wake.h"
 #include "aero/solver.h"
 #include "bodies/body_solver.h"
 #include "bodies/hull.h"
 #include "bodies/shapes.h"
+#include "core/run.h"
 #include "core/validation.h"
 #include "test_grids.h"
 
@@ -263,6 +267,61 @@ TEST(BodiesBesideSails, AUniformOutflowOnASphereIsRadial) {
     EXPECT_NE(std::string(e.what()).find("violated constraint: == panel count"), std::string::npos)
         << e.what();
   }
+}
+
+// A cancel inside the sail-body system (its coupling assembly, the wake's potential on the
+// bodies, the GMRES) stops it with CancelledError naming the loop, and leaves the system it
+// had: the solves after it are those of a coupling never cancelled, to the last bit. (The
+// GMRES's own checkpoints, inside one operator application, are tested in
+// tests/bodies/block_cancel_test.cpp.)
+TEST(BodiesBesideSails, ACancelInsideTheCouplingLeavesThePreviousSystem) {
+  const wind::UniformApparentWind wind(0.0, 10.0);
+  Options o;
+  o.mirror = false;
+  Configuration c = test::surfaces({{"wing", test::rectangular_wing(8, 6, 1.0, 4.0, 6.0, 1.0, 0.05)}});
+  c.add_body("ball", bodies::sphere_mesh(0.5, 8, 16, Vec3(-1.5, 0.0, 3.0)));
+  const std::vector<SurfaceLattice> surfaces{build_lattice(c.components()[0].grid, o, "wing")};
+  const SurfaceLattice& L = surfaces[0];
+  const SystemLayout layout = make_layout(surfaces);
+  std::vector<Vec3> near(L.shed_line.size());
+  for (size_t j = 0; j < near.size(); ++j)
+    near[j] = L.shed_line[j] + 0.05 * wind.apparent_velocity_gff_mps(0.0);
+  const std::vector<Wake> wakes{start_wake(L, near)};
+  const Eigen::MatrixXd A = assemble_matrix(layout, surfaces, wakes, o);
+  Eigen::VectorXd b(layout.unknowns);
+  for (int p = 0; p < layout.unknowns; ++p)
+    b(p) = -L.normal[size_t(p)].dot(wind.apparent_velocity_gff_mps(0.0));
+  const Eigen::VectorXd g0 = Eigen::VectorXd::Zero(layout.unknowns);
+
+  BodyCoupling plain(c, o), cut(c, o);
+  for (BodyCoupling* bc : {&plain, &cut}) {
+    bc->set_onset(wind);
+    bc->set_matrix(A, layout, surfaces, wakes);
+  }
+  SolveInfo info;
+  const Eigen::VectorXd first = plain.solve(b, wakes, g0, 1, info);
+  ASSERT_GT(info.iterations, 0);
+  const Eigen::VectorXd second = plain.solve(b, wakes, first, 2, info);
+  EXPECT_EQ((cut.solve(b, wakes, g0, 1, info) - first).cwiseAbs().maxCoeff(), 0.0);
+  {
+    CancellationToken token;
+    token.request_cancel();
+    const ActiveCancelScope active(&token);
+    try {
+      cut.set_matrix(2.0 * A, layout, surfaces, wakes);  // another system, never kept
+      ADD_FAILURE() << "the coupling was assembled to its end";
+    } catch (const CancelledError& e) {
+      EXPECT_NE(std::string(e.what()).find("sail-body coupling assembly"), std::string::npos) << e.what();
+    }
+    try {
+      (void)cut.solve(b, wakes, first, 2, info);
+      ADD_FAILURE() << "the cancelled solve ran to its end";
+    } catch (const CancelledError& e) {
+      EXPECT_NE(std::string(e.what()).find("cancelled during the"), std::string::npos) << e.what();
+    }
+  }
+  // Neither the half-built system nor the half-done solve's doublets were kept.
+  EXPECT_EQ((cut.solve(b, wakes, first, 2, info) - second).cwiseAbs().maxCoeff(), 0.0);
 }
 
 }  // namespace

@@ -67,5 +67,41 @@ TEST(Divergence, CoincidentSailsStopAtTheFirstStepWithTheCause) {
   }
 }
 
+// A slow drift to absurd but finite loads: a transpiration through the sail that grows by
+// 0.05 V each step (as a flying shape or a boundary layer's outflow that never settles would
+// push the loads) raises its force coefficient by ~0.4 a step. The ring strengths stay far
+// below their bound (C_L ~ 100) and the wake far below 50 V_R, so only the force bound
+// (aero.divergence_force_coefficient, 10) catches it: at the step where it crosses 10,
+// before that step is handed out, naming the sail, the quantity, the step and the cause.
+TEST(Divergence, ASlowDriftToAbsurdForcesStopsAtTheStepThatCrossesTheBound) {
+  const Configuration c = test::surfaces({{"main", small_sail()}});
+  const ComponentId main = c.components()[0].id;
+  UnsteadySolver s(c, kWind, Options{});
+  int seen = 0;
+  double worst = 0.0, first = 0.0;
+  const RunSummary r = s.run(400, [&](const StepResult& x) {
+    ++seen;
+    const double cf = largest_sail_force_coefficient(x);
+    if (x.step == 5) first = cf;
+    worst = std::max(worst, cf);
+    s.set_transpiration(main, std::vector<double>(x.surfaces[0].panel_area_m2.size(),
+                                                  0.05 * 8.0 * x.step));  // 0.05 V more each step
+    return CallbackResult::kContinue;
+  });
+  std::printf("%s\n(steps handed out %d, force coefficient %.2f at step 5, largest %.2f)\n",
+              r.message.c_str(), seen, first, worst);
+  ASSERT_EQ(r.termination, Termination::kDiverged) << r.message;
+  EXPECT_EQ(r.divergence.quantity, DivergedQuantity::kForce) << r.message;
+  EXPECT_EQ(seen, r.steps);
+  EXPECT_EQ(r.divergence.step, r.steps + 1);  // the diverged step is not among the steps taken
+  EXPECT_GT(r.steps, 10);                     // a drift over many steps, not a jump
+  EXPECT_LT(first, 3.0);                      // sane at the start
+  EXPECT_LE(worst, 10.0);                     // every step handed out is within the bound
+  EXPECT_NE(r.message.find("(main)"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("divergence_force_coefficient = 10"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("at step " + std::to_string(r.divergence.step)), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("likely cause: loads drifting"), std::string::npos) << r.message;
+}
+
 }  // namespace
 }  // namespace telltale::aero

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "aero/detail/body_coupling.h"
+#include "aero/detail/induced_velocity.h"
 #include "aero/detail/lattice.h"
 #include "aero/detail/linear_solver.h"
 #include "aero/detail/loads.h"
@@ -57,16 +58,22 @@ class SolverImpl {
   /// Throws DivergenceError for a non-finite or runaway ring strength of the step being
   /// solved, before its result exists (aero/divergence_check.cpp).
   void check_ring_strengths(const Eigen::VectorXd& g) const;
+  /// Throws DivergenceError when a sail's force exceeds Options::divergence_force_coefficient
+  /// x its area x the largest onset dynamic pressure on it: a slow drift to absurd but finite
+  /// loads, caught at the step where it crosses the bound, before the step is handed out
+  /// (aero/divergence_check.cpp).
+  void check_forces(const StepResult& r) const;
   /// "likely cause: ..." for divergence messages: two sails on each other, else a wake.
   std::string likely_cause() const;
-  void evaluate_loads(const SegmentSet& bound, const SegmentSet& wake_segs, std::vector<Vec3>& v_colloc,
+  /// (`wake`: the wake segments' velocity field, one per step for loads and convection.)
+  void evaluate_loads(const SegmentSet& bound, const InducedVelocity& wake, std::vector<Vec3>& v_colloc,
                       StepResult& r) const;
-  double advance_wakes(const SegmentSet& wake_segs);
+  double advance_wakes(const InducedVelocity& wake);
   /// Every wake point in wake order; first[s] is where wake s starts.
   std::vector<Vec3> wake_points(std::vector<size_t>& first) const;
   /// Velocity at off-body points (wake points): onset, bound segments with the convection
-  /// core, the wake segments `wake_segs` and the sources.
-  std::vector<Vec3> off_body_velocity(const SegmentSet& wake_segs, const std::vector<Vec3>& points) const;
+  /// core, the wake segments' field `wake` and the sources.
+  std::vector<Vec3> off_body_velocity(const InducedVelocity& wake, const std::vector<Vec3>& points) const;
   // Steady mode (aero/steady.cpp).
   StepResult steady_step();
   void build_steady_wakes();

@@ -17,15 +17,15 @@
 
 namespace telltale::aero {
 
+/// The treecode's settings; their defaults are the aero options' (aero/options.h
+/// tree_opening_angle, tree_order, tree_leaf_size), the one place they are written.
 struct TreeSettings {
   /// (target cluster radius + source cluster radius) / distance of their centres below
   /// which the expansions are used; each such pair is expanded only to the order that keeps
-  /// its truncation error at that of a pair at the opening angle (order p). The defaults keep
-  /// the largest point error below 1e-4 of the rms speed on the wake sheets of 5k, 20k and 50k
-  /// segments of tests/aero/treecode_test.cpp (measured there and in docs/theory.md §3).
-  double opening_angle = 0.4;
-  int order = 8;        ///< Taylor order p of the expansions (1 to 15)
-  int leaf_size = 128;  ///< segments (or points) per leaf, summed directly
+  /// its truncation error at that of a pair at the opening angle (order p).
+  double opening_angle = Options{}.tree_opening_angle;
+  int order = Options{}.tree_order;          ///< Taylor order p of the expansions (1 to 15)
+  int leaf_size = Options{}.tree_leaf_size;  ///< segments (or points) per leaf, summed directly
 };
 
 class SegmentTree {
