@@ -11,7 +11,8 @@
 //   BM_ViscousStageSloop / BM_AeroStepSloop / BM_RunnerStepSloop: the same on the default
 //     sloop (resources/examples/default-sloop.json, main and genoa, 2 x 300 panels, as an
 //     aero-only run after 15 steps, 1 thread): the layer on both sails against one Runner
-//     step without it, and one Runner step with it (arg 1) or without (arg 0). The issue's
+//     step without it, and one Runner step with it (arg 1) or without (arg 0), the second
+//     arg the re-march tolerance x 1000 (boundary_layer.remarch_tolerance). The issue's
 //     target: the layer under 20 % of the aero step. The layer's arg is its thread count
 //     (the streamlines in parallel; wall time, since CPU time counts every thread).
 // Cases (range 0): 0 = attached lee face (free transition mid-chord, turbulent to the
@@ -20,6 +21,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include <chrono>
@@ -118,12 +120,13 @@ void BM_AeroStepTest2(benchmark::State& state) {
 #endif
 
 // The default sloop as an aero-only run (rigid moulds), one thread, after 15 steps.
-coupling::Runner sloop_runner(bool layer) {
+coupling::Runner sloop_runner(bool layer, double remarch_tolerance = 0.0) {
   io::Project p = io::load_project(std::string(TELLTALE_EXAMPLES_DIR) + "/default-sloop.json").project;
   coupling::Case c = p.analysis;
   c.kind = coupling::AnalysisKind::kAero;
   c.aero.threads = 1;
   c.boundary_layer.enabled = layer;
+  c.boundary_layer.remarch_tolerance = remarch_tolerance;
   c.coupling.max_steps = 100000;
   coupling::Runner r(std::move(c));
   for (int k = 0; k < 15; ++k) r.advance();
@@ -151,15 +154,45 @@ void BM_ViscousStageSloop(benchmark::State& state) {
     for (const auto& surf : surfs)
       benchmark::DoNotOptimize(
           boundary_layer::sail_boundary_layer(surf, o, static_cast<int>(state.range(0))));
+  // The result, so that a faster layer can be seen to be the same layer.
+  Vec3 F = Vec3::Zero();
+  for (const auto& surf : surfs) F += boundary_layer::sail_boundary_layer(surf, o).friction_force_gff_N;
+  char label[96];
+  std::snprintf(label, sizeof label, "friction (%.9g, %.9g, %.9g) N", F.x(), F.y(), F.z());
+  state.SetLabel(label);
 }
 
+// Args: layer on (1) or off (0); remarch_tolerance x 1000. Counters: the fraction of
+// lines kept from the last update over the measured steps, and the viscous drag (the
+// friction force's component along the apparent wind) at the last one.
 void BM_RunnerStepSloop(benchmark::State& state) {
-  coupling::Runner r = sloop_runner(state.range(0) != 0);
-  for (auto _ : state) benchmark::DoNotOptimize(r.advance());
+  coupling::Runner r = sloop_runner(state.range(0) != 0, 1e-3 * static_cast<double>(state.range(1)));
+  double kept = 0.0, lines = 0.0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(r.advance());
+    state.PauseTiming();  // the snapshot is a copy of the whole state
+    for (const auto& l : r.snapshot().boundary_layers) {
+      kept += l.kept_lines;
+      lines += static_cast<double>(l.lines.size());
+    }
+    state.ResumeTiming();
+  }
+  state.counters["kept"] = lines > 0.0 ? kept / lines : 0.0;
+  Vec3 F = Vec3::Zero();
+  for (const auto& l : r.snapshot().boundary_layers) F += l.friction_force_gff_N;
+  char label[96];
+  std::snprintf(label, sizeof label, "friction (%.9g, %.9g, %.9g) N", F.x(), F.y(), F.z());
+  state.SetLabel(label);
 }
 
 BENCHMARK(BM_ViscousStageSloop)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_RunnerStepSloop)->Arg(0)->Arg(1)->Iterations(20)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RunnerStepSloop)
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Args({1, 2})
+    ->Args({1, 5})
+    ->Iterations(20)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ViscousStageTest2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AeroStepTest2)->UseManualTime()->Iterations(5)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_March60)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);

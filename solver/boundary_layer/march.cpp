@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <sstream>
 
 #include "boundary_layer/closures.h"
@@ -79,9 +78,7 @@ class Marcher {
   // between the first stations).
   void interval(double s_end) {
     const double ds = s_end - x_.s_m;
-    static const double lamf = std::getenv("BL_SUBLAM") ? std::atof(std::getenv("BL_SUBLAM")) : 1.0;
-    const double by_theta = ds / (o_.max_substep_theta * x_.theta_m *
-                                  (x_.regime == Regime::kLaminar && !last_.inverse ? lamf : 1.0));
+    const double by_theta = ds / (o_.max_substep_theta * x_.theta_m);
     const double by_ue = std::abs(std::log(ue_at(s_end) / x_.ue_mps)) / 0.05;
     const int n = std::clamp(static_cast<int>(std::ceil(std::max(by_theta, by_ue))), 1, 4000);
     const double s_start = x_.s_m;

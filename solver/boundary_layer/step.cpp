@@ -17,20 +17,36 @@ Closure closure_of(const LayerState& x, double nu) {
                                       : turbulent_closure(x.h, re_theta, x.theta_m, x.sqrt_ctau);
 }
 
+// The unknowns: x0 = ln theta, x1 = H (direct) or ln ue (inverse), x2 = ln sqrt_ctau.
+enum class Mode { kDirect, kInverse };
+
+// What stays fixed during the iterations of one interval a -> b: a, its closure in b's
+// regime and the logarithms of its state (the residuals take ln theta, ln ue and
+// ln sqrt_ctau of b from the unknowns instead of from b, one log each fewer).
+struct Fixed {
+  const LayerState& a;
+  Closure ca;
+  Mode mode;
+  double nu;
+  double ln_theta_a, ln_ue_a, ln_h_star_a, ln_s_a;
+  double ln_ue_b;  // direct mode: the prescribed edge velocity's
+};
+
 // Residuals of the interval a -> b; closures averaged over the two ends (trapezoidal).
-// ca: the closure of a, fixed during the Newton iterations.
-Eigen::Vector3d residuals(const LayerState& a, const Closure& ca, const LayerState& b, double nu) {
-  const Closure cb = closure_of(b, nu);
+Eigen::Vector3d residuals(const Fixed& f, const LayerState& b, const Eigen::Vector3d& x) {
+  const LayerState& a = f.a;
+  const Closure& ca = f.ca;
+  const Closure cb = closure_of(b, f.nu);
   const double ds = b.s_m - a.s_m;
   const double theta = 0.5 * (a.theta_m + b.theta_m), h = 0.5 * (a.h + b.h);
   const double cf2 = 0.25 * (ca.cf + cb.cf);
-  const double dlog_ue = std::log(b.ue_mps / a.ue_mps);
+  const double dlog_ue = (f.mode == Mode::kDirect ? f.ln_ue_b : x[1]) - f.ln_ue_a;
   Eigen::Vector3d r;
   // Momentum integral: d(ln theta) + (H + 2) d(ln ue) = Cf/2 ds / theta.
-  r[0] = std::log(b.theta_m / a.theta_m) + (h + 2.0) * dlog_ue - cf2 * ds / theta;
+  r[0] = (x[0] - f.ln_theta_a) + (h + 2.0) * dlog_ue - cf2 * ds / theta;
   // Kinetic-energy shape equation: d(ln H*) + (1 - H) d(ln ue) = (2 CD / H* - Cf/2) ds / theta.
   const double src = 0.5 * (ca.cd / ca.h_star + cb.cd / cb.h_star) * 2.0 - cf2;
-  r[1] = std::log(cb.h_star / ca.h_star) + (1.0 - h) * dlog_ue - src * ds / theta;
+  r[1] = (std::log(cb.h_star) - f.ln_h_star_a) + (1.0 - h) * dlog_ue - src * ds / theta;
   if (b.regime == Regime::kLaminar) {
     r[2] = 0.0;
     return r;
@@ -40,13 +56,10 @@ Eigen::Vector3d residuals(const LayerState& a, const Closure& ca, const LayerSta
   const double s = 0.5 * (a.sqrt_ctau + b.sqrt_ctau), s_eq = 0.5 * (ca.sqrt_ctau_eq + cb.sqrt_ctau_eq);
   const double delta = 0.5 * (ca.delta_m + cb.delta_m);
   const double g = (h - 1.0) / (6.7 * h);
-  r[2] = 2.0 * std::log(b.sqrt_ctau / a.sqrt_ctau) - 5.6 * (s_eq - s) * ds / delta -
+  r[2] = 2.0 * (x[2] - f.ln_s_a) - 5.6 * (s_eq - s) * ds / delta -
          8.0 / (3.0 * h * theta) * (cf2 - g * g) * ds + 2.0 * dlog_ue;
   return r;
 }
-
-// The unknowns: x0 = ln theta, x1 = H (direct) or ln ue (inverse), x2 = ln sqrt_ctau.
-enum class Mode { kDirect, kInverse };
 
 void apply(LayerState& b, const Eigen::Vector3d& x, Mode mode) {
   b.theta_m = std::exp(x[0]);
@@ -76,7 +89,16 @@ std::optional<LayerState> solve(const LayerState& a, LayerState b, Mode mode, do
   LayerState a_in_regime = a;
   a_in_regime.regime = b.regime;
   const Closure ca = closure_of(a_in_regime, nu);
-  Eigen::Vector3d x(std::log(a.theta_m), mode == Mode::kDirect ? a.h : std::log(b.ue_mps),
+  const Fixed f{a,
+                ca,
+                mode,
+                nu,
+                std::log(a.theta_m),
+                std::log(a.ue_mps),
+                std::log(ca.h_star),
+                n == 3 ? std::log(a.sqrt_ctau) : 0.0,
+                mode == Mode::kDirect ? std::log(b.ue_mps) : 0.0};
+  Eigen::Vector3d x(f.ln_theta_a, mode == Mode::kDirect ? a.h : std::log(b.ue_mps),
                     std::log(std::max(a.sqrt_ctau, 1e-6)));
   if (guess) {  // the caller's predictor (the march's extrapolation, a neighbouring solution)
     x[0] = std::log(guess->theta_m);
@@ -98,10 +120,13 @@ std::optional<LayerState> solve(const LayerState& a, LayerState b, Mode mode, do
   double last_norm = std::numeric_limits<double>::infinity();
   for (int it = 0; it < 40; ++it) {
     apply(b, x, mode);
-    const Eigen::Vector3d r = residuals(a, ca, b, nu);
+    const Eigen::Vector3d r = residuals(f, b, x);
     if (!r.allFinite()) return std::nullopt;
     const double norm = r.head(n).lpNorm<Eigen::Infinity>();
-    if (norm < 1e-11) return b;
+    // Converged: the residuals are changes of logarithms per sub-step, so 1e-9 is a relative
+    // error of theta, H* or ue of 1e-9 per sub-step, 1e-7 over a march of a hundred (1e-11
+    // before: one Newton iteration more per sub-step for a friction equal to 4e-8).
+    if (norm < 1e-9) return b;
     if (!have_j || norm > 0.25 * last_norm) {
       for (int k = 0; k < n; ++k) {
         Eigen::Vector3d xp = x;
@@ -109,7 +134,7 @@ std::optional<LayerState> solve(const LayerState& a, LayerState b, Mode mode, do
         xp[k] += eps;
         LayerState bp = b;
         apply(bp, xp, mode);
-        j.col(k) = (residuals(a, ca, bp, nu) - r) / eps;
+        j.col(k) = (residuals(f, bp, xp) - r) / eps;
       }
       have_j = true;
     }
