@@ -2,5 +2,7 @@
 # (docs/theory.md §3).
 telltale_solver_library(bodies
   SOURCES body_mesh.cpp panel.cpp shapes.cpp hull.cpp hull_offsets.cpp influence.cpp block_system.cpp blocked_lu.cpp
+          checked_product.cpp
           surface_gradient.cpp body_solver.cpp bubble.cpp loads.cpp options_table.cpp
+          separation.cpp
   DEPS telltale::core)

@@ -33,12 +33,16 @@ const Eigen::MatrixXd* BlockOperator::block(int row, int col) const {
   return m.size() > 0 ? &m : nullptr;
 }
 
-Eigen::VectorXd BlockOperator::apply(const Eigen::VectorXd& x) const {
+Eigen::VectorXd BlockOperator::apply(const Eigen::VectorXd& x, const Checkpoints& cp) const {
   Eigen::VectorXd y = Eigen::VectorXd::Zero(size());
   for (int r = 0; r < blocks(); ++r)
     for (int c = 0; c < blocks(); ++c)
-      if (const auto* m = block(r, c))
-        y.segment(offset(r), block_size(r)).noalias() += *m * x.segment(offset(c), block_size(c));
+      if (const auto* m = block(r, c)) {
+        if (cp.checkpoint)
+          add_product(y.segment(offset(r), block_size(r)), *m, x.segment(offset(c), block_size(c)), cp);
+        else
+          y.segment(offset(r), block_size(r)).noalias() += *m * x.segment(offset(c), block_size(c));
+      }
   return y;
 }
 
@@ -67,11 +71,12 @@ BlockPreconditioner::BlockPreconditioner(const BlockOperator& op, const std::vec
   }
 }
 
-Eigen::VectorXd BlockPreconditioner::apply(const Eigen::VectorXd& r) const {
+Eigen::VectorXd BlockPreconditioner::apply(const Eigen::VectorXd& r, const Checkpoints& cp) const {
   Eigen::VectorXd z(size_);
   for (const auto& g : groups_) {
     const auto len = g.lu.rows();  // BlockedLu::solve is PartialPivLU::solve
-    z.segment(g.begin, len) = g.lu.solve(r.segment(g.begin, len));
+    z.segment(g.begin, len) =
+        cp.checkpoint ? g.lu.solve(r.segment(g.begin, len), cp) : g.lu.solve(r.segment(g.begin, len));
   }
   return z;
 }
@@ -87,11 +92,9 @@ namespace {
 // One GMRES cycle of at most m steps from x; returns the steps taken, updates x and the
 // residual estimate |g(k)|.
 int gmres_cycle(const BlockOperator& A, const BlockPreconditioner& M, const Eigen::VectorXd& b,
-                Eigen::VectorXd& x, int m, double stop_abs, double& residual,
-                const std::function<void()>& checkpoint) {
+                Eigen::VectorXd& x, int m, double stop_abs, double& residual, const Checkpoints& cp) {
   const Eigen::Index n = b.size();
-  Eigen::VectorXd r = b - A.apply(x);
-  checkpoint();
+  Eigen::VectorXd r = b - A.apply(x, cp);
   const double beta = r.norm();
   residual = beta;
   if (beta <= stop_abs) return 0;
@@ -102,8 +105,7 @@ int gmres_cycle(const BlockOperator& A, const BlockPreconditioner& M, const Eige
   g(0) = beta;
   int k = 0;
   while (k < m) {
-    Eigen::VectorXd w = A.apply(M.apply(V.col(k)));
-    checkpoint();
+    Eigen::VectorXd w = A.apply(M.apply(V.col(k), cp), cp);
     for (int i = 0; i <= k; ++i) {  // modified Gram-Schmidt
       H(i, k) = w.dot(V.col(i));
       w -= H(i, k) * V.col(i);
@@ -128,7 +130,7 @@ int gmres_cycle(const BlockOperator& A, const BlockPreconditioner& M, const Eige
     if (residual <= stop_abs || breakdown) break;
   }
   const Eigen::VectorXd y = H.topLeftCorner(k, k).triangularView<Eigen::Upper>().solve(g.head(k));
-  x += M.apply(V.leftCols(k) * y);
+  x += M.apply(V.leftCols(k) * y, cp);  // (x changes only here, once the cycle is complete)
   return k;
 }
 
@@ -152,7 +154,9 @@ GmresSummary gmres(const BlockOperator& A, const BlockPreconditioner& M, const E
   }
   const double stop = opt.tolerance * bn;
   long checkpoints = 0;
-  const std::function<void()> checkpoint = [&] {
+  Checkpoints cp;
+  cp.multiply_adds = opt.multiply_adds_per_checkpoint;
+  cp.checkpoint = [&] {
     ++checkpoints;
     if (opt.observer) opt.observer(checkpoints);
     throw_if_cancelled("bodies GMRES iteration");
@@ -160,7 +164,7 @@ GmresSummary gmres(const BlockOperator& A, const BlockPreconditioner& M, const E
   double est = 0.0, previous = HUGE_VAL;
   while (s.iterations < opt.max_iterations) {
     const int m = std::min(opt.restart, opt.max_iterations - s.iterations);
-    const int k = gmres_cycle(A, M, b, x, m, stop, est, checkpoint);
+    const int k = gmres_cycle(A, M, b, x, m, stop, est, cp);
     s.iterations += k;
     if (est <= stop || k == 0) break;
     // A whole cycle that does not halve the residual has met the round-off floor (seen at
@@ -168,7 +172,7 @@ GmresSummary gmres(const BlockOperator& A, const BlockPreconditioner& M, const E
     if (est > 0.5 * previous) break;
     previous = est;
   }
-  s.relative_residual = (b - A.apply(x)).norm() / bn;
+  s.relative_residual = (b - A.apply(x, cp)).norm() / bn;
   if (!std::isfinite(s.relative_residual)) {
     s.termination = GmresSummary::Termination::kBreakdown;
     s.message = "gmres: the residual is not finite (a NaN in the matrix or the right-hand side)";

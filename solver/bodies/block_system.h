@@ -5,7 +5,8 @@
 // the solver. The preconditioner is block diagonal: each diagonal block brings its own
 // inverse (block-Jacobi groups for a body, a dense LU for a sail). A cancellation
 // (core/cancel.h) is seen inside the solve: inside each group's LU (bodies/blocked_lu.h,
-// by panels and tiles) and after every GMRES iteration (one operator application).
+// by panels and tiles) and inside every GMRES iteration, by blocks of rows of the operator's
+// product and panels of the preconditioner's substitutions (bodies/checked_product.h).
 #pragma once
 #include <functional>
 #include <memory>
@@ -16,6 +17,7 @@
 #include <Eigen/LU>
 
 #include "bodies/blocked_lu.h"
+#include "bodies/checked_product.h"
 #include "core/validation.h"
 
 namespace telltale::bodies {
@@ -30,8 +32,9 @@ class BlockOperator {
   int block_size(int b) const { return sizes_[size_t(b)]; }
   int offset(int b) const { return offsets_[size_t(b)]; }
   int size() const { return offsets_.back(); }
-  /// y = A x (OpenMP inside Eigen's products when enabled).
-  Eigen::VectorXd apply(const Eigen::VectorXd& x) const;
+  /// y = A x; with cp.checkpoint, by blocks of rows of each block, the checkpoint after each
+  /// (bodies/checked_product.h): the same arithmetic either way.
+  Eigen::VectorXd apply(const Eigen::VectorXd& x, const Checkpoints& cp = {}) const;
 
  private:
   std::vector<int> sizes_, offsets_;
@@ -50,7 +53,8 @@ class BlockPreconditioner {
   BlockPreconditioner(const BlockOperator& op, const std::vector<int>& group_per_block,
                       const BlockedLu::Observer& observer = {},
                       double tile_multiply_adds = BlockedLu::kMultiplyAddsPerTile);
-  Eigen::VectorXd apply(const Eigen::VectorXd& r) const;
+  /// z = M^-1 r; with cp.checkpoint, between the panels of each group's substitutions.
+  Eigen::VectorXd apply(const Eigen::VectorXd& r, const Checkpoints& cp = {}) const;
 
  private:
   struct Group {
@@ -65,9 +69,11 @@ struct GmresOptions {
   int restart = 60;           ///< Krylov vectors per cycle
   int max_iterations = 1000;  ///< total, over all cycles
   double tolerance = 1e-10;   ///< on |b - A x| / |b|
-  /// Called after every operator application (the checkpoints, where the active token is
-  /// checked) with the count so far: a test's hook.
+  /// Called at every checkpoint, where the active token is read, with the count so far (a
+  /// test's hook): inside every operator and preconditioner application, after each block of
+  /// about `multiply_adds_per_checkpoint`, and after each application.
   std::function<void(long checkpoint)> observer;
+  double multiply_adds_per_checkpoint = Checkpoints::kMultiplyAdds;
   void validate(Validator& v) const;
 };
 
@@ -82,8 +88,9 @@ struct GmresSummary {
 
 /// Restarted right-preconditioned GMRES (Saad, "Iterative Methods for Sparse Linear
 /// Systems", 2nd ed., alg. 9.5 with restarts, modified Gram-Schmidt, Givens rotations).
-/// x holds the initial guess on entry. Throws CancelledError after the operator application
-/// during which the active token asked to stop (at most one more A M v and its Gram-Schmidt).
+/// x holds the initial guess on entry. Throws CancelledError at the checkpoint after the active
+/// token asked to stop (at most one block of rows or of panels of work more); x then holds the
+/// guess of the last completed restart cycle, never a partial update.
 GmresSummary gmres(const BlockOperator& A, const BlockPreconditioner& M, const Eigen::VectorXd& b,
                    Eigen::VectorXd& x, const GmresOptions& opt);
 

@@ -80,4 +80,11 @@ Eigen::VectorXd BlockedLu::solve(const Eigen::Ref<const Eigen::VectorXd>& b) con
   return x;
 }
 
+Eigen::VectorXd BlockedLu::solve(const Eigen::Ref<const Eigen::VectorXd>& b, const Checkpoints& cp) const {
+  Eigen::VectorXd x = b;
+  for (Index i = 0; i < x.size(); ++i) std::swap(x(i), x(transpositions_[static_cast<size_t>(i)]));
+  lu_substitute(lu_, x, cp);
+  return x;
+}
+
 }  // namespace telltale::bodies

@@ -12,6 +12,8 @@
 #include <functional>
 #include <vector>
 
+#include "bodies/checked_product.h"
+
 namespace telltale::bodies {
 
 class BlockedLu {
@@ -31,6 +33,8 @@ class BlockedLu {
   Eigen::Index rows() const { return lu_.rows(); }
   /// x with A x = b (as PartialPivLU::solve: P b, then the unit-lower and upper solves).
   Eigen::VectorXd solve(const Eigen::Ref<const Eigen::VectorXd>& b) const;
+  /// The same solve, bit for bit, with cp.checkpoint between its panels (bodies/checked_product.h).
+  Eigen::VectorXd solve(const Eigen::Ref<const Eigen::VectorXd>& b, const Checkpoints& cp) const;
   /// The packed factors (L below the diagonal, unit diagonal implied; U on and above) and
   /// the row transpositions, as PartialPivLU::matrixLU() and transpositionsP().
   const Eigen::MatrixXd& matrix_lu() const { return lu_; }

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "bodies/surface_gradient.h"
+#include "core/run.h"
 
 namespace telltale::bodies {
 namespace {
@@ -59,6 +60,7 @@ BodySolver::BodySolver(std::vector<BodyMesh> meshes, const BodySolverOptions& op
 // inside, of every panel of body c (and its image).
 void BodySolver::assemble() {
   const bool mirror = opt_.mirror_z0;
+  const CancellationToken* stop = active_cancel_token();  // the team does not share the thread_local
   for (int r = 0; r < body_count(); ++r)
     for (int c = 0; c < body_count(); ++c) {
       const auto& rows = panels_[size_t(r)];
@@ -66,6 +68,7 @@ void BodySolver::assemble() {
       Eigen::MatrixXd D(rows.size(), cols.size()), S(rows.size(), cols.size());
 #pragma omp parallel for schedule(dynamic, 8) num_threads(team(opt_.threads))
       for (long j = 0; j < long(rows.size()); ++j) {
+        if (stop != nullptr && stop->cancel_requested()) continue;  // the blocks are dropped below
         const Vec3& x = rows[size_t(j)].centroid_gff_m;
         for (size_t k = 0; k < cols.size(); ++k) {
           const bool self = r == c && size_t(j) == k;
@@ -79,6 +82,7 @@ void BodySolver::assemble() {
           S(j, Eigen::Index(k)) = f.source;
         }
       }
+      throw_if_cancelled("bodies' influence assembly");
       doublet_.set_block(r, c, std::move(D));
       source_.set_block(r, c, std::move(S));
     }

@@ -274,6 +274,12 @@ double CoupledBubble::bubble_speed_mps() const {
 
 BubbleSpec mast_lee_bubble(const BodySolver& s, int body, const Vec3& onset, const Vec3& axis_point,
                            double separation_rad, double z_top) {
+  return mast_lee_bubble(s, body, onset, axis_point, std::array<double, 2>{separation_rad, separation_rad},
+                         z_top);
+}
+
+BubbleSpec mast_lee_bubble(const BodySolver& s, int body, const Vec3& onset, const Vec3& axis_point,
+                           const std::array<double, 2>& separation_rad, double z_top) {
   BubbleSpec b;
   b.body = body;
   const Vec3 along = Vec3(onset.x(), onset.y(), 0.0).normalized();
@@ -284,10 +290,11 @@ BubbleSpec mast_lee_bubble(const BodySolver& s, int body, const Vec3& onset, con
     const Panel& p = s.panels(body)[size_t(k)];
     if (std::abs(p.normal.z()) > 1e-6 || p.centroid_gff_m.z() > z_top) continue;
     const double theta = std::atan2(p.normal.dot(across), -p.normal.dot(along));  // 0 upstream
-    if (std::abs(theta) < separation_rad) continue;
+    const double sep = separation_rad[theta > 0 ? 1 : 0];
+    if (std::abs(theta) < sep) continue;
     b.panels.push_back(k);
     // across the bubble: from one separation line (-1) through the rear (0) to the other
-    angle.push_back((theta > 0 ? M_PI - theta : -M_PI - theta) / (M_PI - separation_rad));
+    angle.push_back((theta > 0 ? M_PI - theta : -M_PI - theta) / (M_PI - sep));
     height.push_back(p.centroid_gff_m.z() - axis_point.z());
     z_min = std::min(z_min, height.back());
     z_max = std::max(z_max, height.back());

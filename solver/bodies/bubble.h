@@ -14,6 +14,7 @@
 // the least-squares sense: minimise sum dS (|V|^2 - q_b^2)^2 over the modes and q_b,
 // subject to sum V_N dS = 0 (Gauss-Newton with the constraint by a Lagrange multiplier).
 #pragma once
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -93,5 +94,10 @@ class CoupledBubble {
 /// u = the angle across the bubble, v = the height, both mapped to [-1, 1].
 BubbleSpec mast_lee_bubble(const BodySolver& solver, int body, const Vec3& onset_gff_mps,
                            const Vec3& axis_point_gff_m, double separation_rad, double z_top_m);
+/// The same with a separation angle of its own on each side: [0] where the outward normal
+/// points to port of the onset (theta < 0), [1] to starboard.
+BubbleSpec mast_lee_bubble(const BodySolver& solver, int body, const Vec3& onset_gff_mps,
+                           const Vec3& axis_point_gff_m, const std::array<double, 2>& separation_rad,
+                           double z_top_m);
 
 }  // namespace telltale::bodies

@@ -8,6 +8,8 @@ namespace telltale::bodies {
 const opt::EnumNames<MastSection> kMastSectionNames{{MastSection::kCircular, "circular"},
                                                     {MastSection::kElliptical, "elliptical"},
                                                     {MastSection::kWingMast, "wing"}};
+const opt::EnumNames<SeparationCriterion> kSeparationCriterionNames{
+    {SeparationCriterion::kAngle, "angle"}, {SeparationCriterion::kStratford, "stratford"}};
 
 namespace {
 
@@ -34,6 +36,28 @@ opt::Table<MastSpec> make_mast() {
       opt::scalar<M>("n_around", "Panels round", "", 4, 2000, "panels round the section", TT_REF(n_around)),
       opt::scalar<M>("n_height", "Panels up", "", 1, 2000, "panels base to masthead", TT_REF(n_height)),
       opt::scalar<M>("n_cap", "Cap rings", "", 1, 2000, "rings on each closing cap", TT_REF(n_cap)),
+      // The lee bubble (docs/bodies.md "The mast's lee bubble in a run").
+      opt::scalar<M>("bubble", "Lee bubble", "", 0, 1,
+                     "the lee-side bubble in the run: constant pressure, net-zero source outflow",
+                     TT_REF(bubble.enabled)),
+      opt::enumeration<M>("bubble_separation", "Separation from", kSeparationCriterionNames,
+                          "angle: bubble_separation_deg from the stagnation line; stratford: Stratford's "
+                          "laminar criterion on the run's surface speed",
+                          TT_REF(bubble.criterion)),
+      opt::scalar<M>("bubble_separation_deg", "Separation angle", "deg", 30.0, 170.0,
+                     "from the stagnation line round each side (angle criterion)",
+                     TT_REF(bubble.separation_deg)),
+      opt::scalar<M>("bubble_top_gap_m", "Bubble top gap", "m", 0.0, 200.0,
+                     "the bubble ends this far below the masthead", TT_REF(bubble.top_gap_m)),
+      opt::scalar<M>("bubble_from_step", "Bubble lines at step", "", 1, 1000000,
+                     "the step whose flow gives the stagnation and separation lines; outflow from the next",
+                     TT_REF(bubble.from_step)),
+      opt::scalar<M>("bubble_modes_across", "Bubble modes across", "", 1, 20,
+                     "Legendre degrees of the outflow across the bubble", TT_REF(bubble.modes_across)),
+      opt::scalar<M>("bubble_modes_along", "Bubble modes up", "", 1, 20,
+                     "Legendre degrees of the outflow up the mast", TT_REF(bubble.modes_along)),
+      opt::scalar<M>("bubble_relaxation", "Bubble relaxation", "", 1e-3, 1.0,
+                     "fraction of each step's change of the outflow applied", TT_REF(bubble.relaxation)),
   };
 }
 

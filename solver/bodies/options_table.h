@@ -10,6 +10,7 @@
 namespace telltale::bodies {
 
 extern const opt::EnumNames<MastSection> kMastSectionNames;
+extern const opt::EnumNames<SeparationCriterion> kSeparationCriterionNames;
 const opt::Table<MastSpec>& mast_table();
 const opt::Table<HullSpec>& hull_table();
 

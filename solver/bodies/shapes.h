@@ -3,6 +3,7 @@
 // elliptic section)").
 #pragma once
 #include "bodies/body_mesh.h"
+#include "bodies/separation.h"
 
 namespace telltale::bodies {
 
@@ -35,6 +36,7 @@ struct MastSpec {
   int n_around = 32;               ///< panels round the section
   int n_height = 40;               ///< panels base to masthead
   int n_cap = 4;                   ///< rings on each closing cap
+  LeeBubbleOptions bubble;         ///< the lee bubble in a run (off by default)
   void validate(Validator& v) const;
 };
 

@@ -66,7 +66,7 @@ std::string format_bytes(double b) {
   return buf;
 }
 
-void check_memory(const Case& c, double budget_B) {
+void check_memory(const Case& c, double budget_B, const std::string& budget_name) {
   const bool from_machine = !(budget_B > 0.0);
   const double limit = from_machine ? available_memory_bytes() : budget_B;
   if (!(limit > 0.0)) return;  // unknown: nothing to check against
@@ -84,7 +84,7 @@ void check_memory(const Case& c, double budget_B) {
      << format_bytes(e.influence_matrix_B) << " and its LU " << format_bytes(e.factorisation_B) << " for "
      << e.aero_unknowns << " panels, structure " << format_bytes(e.structure_B) << ", wakes "
      << format_bytes(e.wakes_B) << "), violated constraint: estimate <= " << format_bytes(limit)
-     << (from_machine ? " (MemAvailable of this machine)" : " (--memory-budget)");
+     << (from_machine ? std::string(" (MemAvailable of this machine)") : " (" + budget_name + ")");
   if (c.kind == AnalysisKind::kStructureOnly || k == 0)
     os << "; no aero grid fits: reduce the structures grid";
   else

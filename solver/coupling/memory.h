@@ -28,8 +28,9 @@ double available_memory_bytes();
 
 /// Throws ValidationError when estimate_memory(c) exceeds `budget_B` (<= 0: the machine's
 /// MemAvailable), naming the estimate, its parts, the limit and the largest square aero grid
-/// (per sail) that fits.
-void check_memory(const Case& c, double budget_B);
+/// (per sail) that fits. `budget_name` names where a budget came from ("--memory-budget" on
+/// the command line, the GUI's environment variable).
+void check_memory(const Case& c, double budget_B, const std::string& budget_name = "--memory-budget");
 
 /// "12.8 GB", "340 MB": a byte count for messages.
 std::string format_bytes(double bytes);

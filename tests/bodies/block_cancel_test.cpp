@@ -1,15 +1,18 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // A cancellation reaches inside the bodies' linear solve (bodies/block_system.h): inside the
 // block preconditioner's LU of a diagonal block (by panels and tiles, bodies/blocked_lu.h)
-// and after every GMRES iteration. The bound is in work done after the cancel: at most one
-// checkpoint's worth (one tile of the LU's trailing update, one operator application), never
-// the rest of the factorisation or of the iterations. Not cancelled, the results are those
-// of Eigen's PartialPivLU groups to the last bit.
+// and inside every GMRES iteration (by blocks of rows of the operator's product and panels of
+// the preconditioner's substitutions, bodies/checked_product.h). The bound is in work done
+// after the cancel: at most one checkpoint's worth (one tile of the LU's trailing update, one
+// block of rows), never the rest of the factorisation, of the application or of the
+// iterations. Not cancelled, the results are those of Eigen's PartialPivLU groups and of its
+// matrix-vector product to the last bit.
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
 
 #include "bodies/block_system.h"
+#include "bodies/checked_product.h"
 #include "core/cancel.h"
 #include "core/run.h"
 
@@ -131,6 +134,93 @@ TEST(BodiesCancel, CancelDuringGmresStopsAfterOneMoreOperatorApplication) {
     EXPECT_NE(std::string(e.what()).find("bodies GMRES iteration"), std::string::npos) << e.what();
   }
   EXPECT_EQ(seen, 3);  // the token is read at the checkpoint where it was set: no more work
+}
+
+// The checked product and substitutions are Eigen's to the last bit, whatever the block of
+// work between checkpoints (one row, two rows, the whole): sizes around the kernel's packets
+// and the substitution's panels of 8 (1, 2, 9, 17, 601), a row count left over of one.
+TEST(BodiesCancel, CheckedProductAndSubstitutionAreEigensToTheLastBit) {
+  std::srand(5);
+  for (const int n : {1, 2, 9, 17, 130, 601}) {
+    Eigen::MatrixXd A = Eigen::MatrixXd::Random(n, n);
+    A.diagonal().array() += 2.0;
+    const Eigen::VectorXd x = Eigen::VectorXd::Random(n);
+    const Eigen::VectorXd y0 = Eigen::VectorXd::Random(n);
+    Eigen::VectorXd expected = y0;
+    expected.noalias() += A * x;
+    const Eigen::PartialPivLU<Eigen::MatrixXd> plu(A);
+    const Eigen::VectorXd solved = plu.solve(x);
+    BlockedLu lu;
+    lu.compute(A);
+    for (const double per : {1.0, 2.0 * n, 3.0 * n, 1e12}) {
+      long passed = 0;
+      Checkpoints cp;
+      cp.multiply_adds = per;
+      cp.checkpoint = [&] { ++passed; };
+      Eigen::VectorXd y = y0;
+      add_product(y, A, x, cp);
+      EXPECT_EQ((y - expected).cwiseAbs().maxCoeff(), 0.0) << "n " << n << ", per " << per;
+      EXPECT_EQ((lu.solve(x, cp) - solved).cwiseAbs().maxCoeff(), 0.0) << "n " << n << ", per " << per;
+      EXPECT_GE(passed, 2);  // at least the end of each
+    }
+  }
+}
+
+// A cancel inside the first operator application (the residual of the initial guess, A x0,
+// at 1,200 unknowns in blocks of about 20 rows) stops it at the next block of rows: no more
+// work, and x keeps the caller's guess (no partial result).
+TEST(BodiesCancel, CancelInsideOneOperatorApplicationStopsAtTheNextBlockOfRows) {
+  const BlockOperator op = test_operator();
+  const BlockPreconditioner M(op, kGroups);
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(op.size(), -1.0, 2.0);
+  GmresOptions opt;
+  opt.multiply_adds_per_checkpoint = 600.0 * 20.0;  // blocks of 20 rows of the 600-column blocks
+  long per_application = 0;
+  {
+    Checkpoints cp;
+    cp.multiply_adds = opt.multiply_adds_per_checkpoint;
+    cp.checkpoint = [&] { ++per_application; };
+    (void)op.apply(b, cp);
+  }
+  ASSERT_GT(per_application, 40);  // 600/20 + 300/40... blocks: many checkpoints in one application
+
+  CancellationToken token;
+  const ActiveCancelScope active(&token);
+  long seen = 0;
+  opt.observer = [&](long c) {
+    seen = c;
+    if (c == 7) token.request_cancel();  // inside the first application
+  };
+  const Eigen::VectorXd guess = Eigen::VectorXd::Constant(op.size(), 0.25);
+  Eigen::VectorXd x = guess;
+  try {
+    (void)gmres(op, M, b, x, opt);
+    ADD_FAILURE() << "GMRES ran to its end";
+  } catch (const CancelledError& e) {
+    EXPECT_NE(std::string(e.what()).find("bodies GMRES iteration"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(seen, 7);                                 // not one block of rows after the cancel
+  EXPECT_EQ((x - guess).cwiseAbs().maxCoeff(), 0.0);  // the guess, untouched
+}
+
+// A cancel inside the preconditioner's substitutions (the 600 x 600 LU, panels of 8 columns)
+// stops them at the next checkpoint.
+TEST(BodiesCancel, CancelInsideTheSubstitutionsStopsAtTheNextPanel) {
+  const BlockOperator op = test_operator();
+  const BlockPreconditioner M(op, kGroups);
+  const Eigen::VectorXd r = Eigen::VectorXd::LinSpaced(op.size(), -1.0, 2.0);
+  CancellationToken token;
+  const ActiveCancelScope active(&token);
+  long seen = 0;
+  Checkpoints cp;
+  cp.multiply_adds = 8.0 * 600.0;  // about one panel of the 600-unknown forward substitution
+  cp.checkpoint = [&] {
+    ++seen;
+    if (seen == 10) token.request_cancel();
+    throw_if_cancelled("test substitution");
+  };
+  EXPECT_THROW((void)M.apply(r, cp), CancelledError);
+  EXPECT_EQ(seen, 10);
 }
 
 }  // namespace

@@ -26,4 +26,20 @@ inline Case small_test2(int relax_at, int steps) {
   return c;
 }
 
+/// resources/examples/sloop-mast-hull.json on coarse bodies (mast 16 x 24, hull
+/// 24 x (4 + 6 + 4)), for the tests of the mast's bubble in a run and in the view.
+inline Case sloop_mast_hull_coarse_bodies() {
+  Case c = example_project("sloop-mast-hull.json").analysis;
+  if (c.mast) {
+    c.mast->n_around = 16;
+    c.mast->n_height = 24;
+  }
+  if (c.hull) {
+    c.hull->n_length = 24;
+    c.hull->n_side = 4;
+    c.hull->n_deck = 6;
+  }
+  return c;
+}
+
 }  // namespace telltale::coupling::testing

@@ -1,0 +1,302 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The mast's lee bubble over a run (coupling/detail/mast_bubble.h; docs/bodies.md "The
+// mast's lee bubble in a run") and its stage.
+#include "coupling/detail/mast_bubble.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "bodies/body_solver.h"
+#include "coupling/detail/stage.h"
+
+namespace telltale::coupling {
+namespace {
+
+constexpr double kDeg = 180.0 / M_PI;
+
+// The outward normal's angle from the stagnation line about the onset `along` (0 upstream,
+// > 0 toward starboard of it: bodies::mast_lee_bubble's convention).
+double angle_from_stagnation(const Vec3& n, const Vec3& along) {
+  const Vec3 across = Vec3::UnitZ().cross(along);
+  return std::atan2(n.dot(across), -n.dot(along));
+}
+
+const aero::BodySnapshot& mast_of(const aero::StepResult& r, aero::ComponentId id) {
+  const aero::BodySnapshot* m = r.body(id);
+  if (m == nullptr) throw CouplingError("mast bubble: no aero results for the mast's component");
+  return *m;
+}
+
+// The side panels (vertical normals) of the ring nearest z, each with its angle.
+std::vector<std::pair<double, size_t>> ring_at(const aero::BodySnapshot& m, double z, const Vec3& along) {
+  double dz = 1e300, z_ring = z;  // one ring: the lower of two at the same distance
+  for (size_t p = 0; p < m.cp.size(); ++p) {
+    const double zp = m.panel_centre_gff_m[p].z();
+    const double d = std::abs(zp - z);
+    if (std::abs(m.normal_gff[p].z()) < 1e-6 && (d < dz - 1e-9 || (d <= dz + 1e-9 && zp < z_ring - 1e-9))) {
+      dz = std::min(dz, d);
+      z_ring = zp;
+    }
+  }
+  std::vector<std::pair<double, size_t>> ring;
+  for (size_t p = 0; p < m.cp.size(); ++p)
+    if (std::abs(m.normal_gff[p].z()) < 1e-6 && std::abs(m.panel_centre_gff_m[p].z() - z_ring) < 1e-9)
+      ring.emplace_back(angle_from_stagnation(m.normal_gff[p], along), p);
+  std::sort(ring.begin(), ring.end());
+  return ring;
+}
+
+// Stratford's separation angle on one side of the ring (sign +1: theta > 0), from the
+// tangential speed at the panels' centroids, arc length from the stagnation panel's.
+std::optional<double> stratford_side(const aero::BodySnapshot& m,
+                                     const std::vector<std::pair<double, size_t>>& ring, int sign) {
+  std::vector<std::pair<double, size_t>> side;
+  for (const auto& e : ring)
+    if (sign * e.first > 0.0) side.emplace_back(sign * e.first, e.second);
+  std::sort(side.begin(), side.end());
+  if (side.empty()) return std::nullopt;
+  Vec3 centre = Vec3::Zero();
+  for (const auto& e : ring) centre += m.panel_centre_gff_m[e.second];
+  centre /= double(ring.size());
+  std::vector<double> s, u, theta;
+  // from the stagnation line: the first centroid's angle on the ring's radius, then chords
+  double arc = side.front().first * (m.panel_centre_gff_m[side.front().second] - centre).norm();
+  Vec3 prev = m.panel_centre_gff_m[side.front().second];
+  for (const auto& [t, p] : side) {
+    arc += (m.panel_centre_gff_m[p] - prev).norm();
+    prev = m.panel_centre_gff_m[p];
+    const Vec3& v = m.velocity_gff_mps[p];
+    const Vec3& n = m.normal_gff[p];
+    s.push_back(arc);
+    u.push_back((v - v.dot(n) * n).norm());
+    theta.push_back(t);
+  }
+  const std::optional<double> at = bodies::stratford_laminar_separation(s, u);
+  if (!at) return std::nullopt;
+  for (size_t k = 1; k < s.size(); ++k)
+    if (*at <= s[k]) return theta[k - 1] + (*at - s[k - 1]) / (s[k] - s[k - 1]) * (theta[k] - theta[k - 1]);
+  return theta.back();
+}
+
+// A line on the mast's surface at angle theta (from the stagnation line about `along`) up
+// the rings between z0 and z1: between the two centroids of each ring that straddle it, set
+// out by 2 % of the ring's size so that it shows over the panels.
+std::vector<Vec3> line_at(const aero::BodySnapshot& m, double theta, double z0, double z1,
+                          const Vec3& along) {
+  std::map<long, std::vector<std::pair<double, size_t>>> rings;  // by height in 0.1 mm
+  for (size_t p = 0; p < m.cp.size(); ++p) {
+    const double z = m.panel_centre_gff_m[p].z();
+    if (std::abs(m.normal_gff[p].z()) > 1e-6 || z < z0 - 1e-9 || z > z1 + 1e-9) continue;
+    rings[std::lround(z * 1e4)].emplace_back(angle_from_stagnation(m.normal_gff[p], along), p);
+  }
+  std::vector<Vec3> line;
+  for (auto& [key, ring] : rings) {
+    (void)key;
+    std::sort(ring.begin(), ring.end());
+    Vec3 centre = Vec3::Zero();
+    for (const auto& e : ring) centre += m.panel_centre_gff_m[e.second];
+    centre /= double(ring.size());
+    for (size_t k = 0; k < ring.size(); ++k) {
+      const auto& a = ring[k];
+      const auto& b = ring[(k + 1) % ring.size()];
+      double tb = b.first;
+      if (k + 1 == ring.size()) tb += 2.0 * M_PI;
+      double t = theta;
+      while (t < a.first) t += 2.0 * M_PI;
+      while (t >= a.first + 2.0 * M_PI) t -= 2.0 * M_PI;
+      if (t < a.first || t > tb) continue;
+      const double f = (t - a.first) / (tb - a.first);
+      const Vec3 q = (1.0 - f) * m.panel_centre_gff_m[a.second] + f * m.panel_centre_gff_m[b.second];
+      line.push_back(centre + 1.02 * (q - centre));
+      break;
+    }
+  }
+  return line;
+}
+
+}  // namespace
+
+MastBubble::MastBubble(const bodies::LeeBubbleOptions& o, aero::ComponentId mast, bool mirror, double rho)
+    : options_(o), mast_(mast), mirror_(mirror), rho_(rho) {}
+
+void MastBubble::start(const aero::BodySnapshot& m, const aero::UnsteadySolver& solver,
+                       const wind::OnsetFlow& flow) {
+  const aero::Component* c = nullptr;
+  for (const aero::Component& k : solver.configuration().components())
+    if (k.id == mast_) c = &k;
+  if (c == nullptr) throw CouplingError("mast bubble: the mast is not a component of the lattice");
+  const bodies::BodyMesh& mesh = c->body;
+  double z_lo = 1e300, z_top = -1e300;
+  for (const Vec3& v : mesh.vertices_gff_m) {
+    z_lo = std::min(z_lo, v.z());
+    z_top = std::max(z_top, v.z());
+  }
+  z_mid_ = 0.5 * (z_lo + z_top);
+  speed_mid_ = flow.apparent_speed_mps(z_mid_);
+  // The stagnation line at mid-height: the highest Cp on the ring's front half (about the
+  // apparent wind; the back's high Cp is the main's luff's own stagnation just behind).
+  const Vec3 va = flow.apparent_velocity_gff_mps(z_mid_);
+  const Vec3 wind_along = Vec3(va.x(), va.y(), 0.0).normalized();
+  const auto front = ring_at(m, z_mid_, wind_along);
+  size_t best = 0;
+  double cp_max = -1e300;
+  for (size_t k = 0; k < front.size(); ++k) {
+    const size_t p = front[k].second;
+    if (m.normal_gff[p].dot(va) < 0.0 && m.cp[p] > cp_max) {
+      cp_max = m.cp[p];
+      best = k;
+    }
+  }
+  // Between the panels: the vertex of the parabola through the Cp of the highest and its
+  // two neighbours round the ring, against the normals' direction.
+  auto phi = [&](size_t k) {
+    const Vec3& n = m.normal_gff[front[k % front.size()].second];
+    return std::atan2(n.y(), n.x());
+  };
+  auto cp_at = [&](size_t k) { return m.cp[front[k % front.size()].second]; };
+  const size_t nb = front.size(), ia = (best + nb - 1) % nb, ic = (best + 1) % nb;
+  const double p0 = phi(best), pa = p0 + std::remainder(phi(ia) - p0, 2.0 * M_PI),
+               pc = p0 + std::remainder(phi(ic) - p0, 2.0 * M_PI);
+  const double ya = cp_at(ia), y0 = cp_at(best), yc = cp_at(ic);
+  const double den = (pa - p0) * (pa - pc) * (p0 - pc);
+  const double A = (pc * (y0 - ya) + p0 * (ya - yc) + pa * (yc - y0)) / den;
+  const double B = (pc * pc * (ya - y0) + p0 * p0 * (yc - ya) + pa * pa * (y0 - yc)) / den;
+  const double p_stag =
+      den != 0.0 && A < 0.0 ? std::clamp(-B / (2.0 * A), std::min(pa, pc), std::max(pa, pc)) : p0;
+  const Vec3 along(-std::cos(p_stag), -std::sin(p_stag), 0.0);
+  const Vec3 onset = speed_mid_ * along;
+  bodies::SeparatedRegion region;
+  region.model = "lee bubble";
+  region.stagnation_deg = std::atan2(onset.y(), onset.x()) * kDeg;
+  std::array<double, 2> sep{options_.separation_deg / kDeg, options_.separation_deg / kDeg};
+  region.criterion = "angle";
+  if (options_.criterion == bodies::SeparationCriterion::kStratford) {
+    region.criterion = "stratford";
+    const auto ring = ring_at(m, z_mid_, along);
+    for (int side = 0; side < 2; ++side) {
+      const std::optional<double> t = stratford_side(m, ring, side == 0 ? -1 : 1);
+      if (t)
+        sep[size_t(side)] = *t;
+      else
+        region.criterion +=
+            side == 0 ? " (port: not reached, the set angle)" : " (starboard: not reached, the set angle)";
+    }
+  }
+  region.separation_deg = {sep[0] * kDeg, sep[1] * kDeg};
+  bodies::BodySolverOptions bo;
+  bo.mirror_z0 = mirror_;
+  const bodies::BodySolver alone({mesh}, bo);
+  bodies::BubbleSpec spec =
+      bodies::mast_lee_bubble(alone, 0, onset, Vec3(0.0, 0.0, z_lo), sep, z_top - options_.top_gap_m);
+  spec.modes_u = options_.modes_across;
+  spec.modes_v = options_.modes_along;
+  bubble_ = std::make_unique<bodies::CoupledBubble>(alone, onset, spec);
+  // The bubble's pressure: the run's static pressure constant over it, at the wall flow's
+  // next to the separation lines (|u| >= 0.8).
+  std::vector<double> w;
+  double a = 0.0, q2 = 0.0;
+  for (size_t q = 0; q < spec.panels.size(); ++q) {
+    const size_t p = size_t(spec.panels[q]);
+    w.push_back(flow.apparent_velocity_gff_mps(m.panel_centre_gff_m[p].z()).squaredNorm() -
+                speed_mid_ * speed_mid_);
+    if (std::abs(spec.coordinates[q].x()) < 0.8) continue;
+    q2 += (m.velocity_gff_mps[p].squaredNorm() - w.back()) * m.panel_area_m2[p];
+    a += m.panel_area_m2[p];
+  }
+  if (a > 0.0 && q2 > 0.0) bubble_->set_condition(w, std::sqrt(q2 / a));
+  region.panels = spec.panels;
+  region.z_min_m = 1e300;
+  region.z_max_m = -1e300;
+  for (int p : spec.panels) {
+    region.z_min_m = std::min(region.z_min_m, m.panel_centre_gff_m[size_t(p)].z());
+    region.z_max_m = std::max(region.z_max_m, m.panel_centre_gff_m[size_t(p)].z());
+  }
+  region.separation_lines_gff_m = {line_at(m, -sep[0], region.z_min_m, region.z_max_m, along),
+                                   line_at(m, sep[1], region.z_min_m, region.z_max_m, along)};
+  for (double z : {region.z_min_m, region.z_max_m}) {  // round the lee from one line to the other
+    std::vector<Vec3> arc;
+    const double from = sep[1], to = 2.0 * M_PI - sep[0];
+    const int n = std::max(2, int(std::ceil((to - from) / (5.0 / kDeg))));
+    for (int k = 0; k <= n; ++k) {
+      const std::vector<Vec3> p = line_at(m, from + (to - from) * k / n, z, z, along);
+      arc.insert(arc.end(), p.begin(), p.end());
+    }
+    region.edges_gff_m.push_back(std::move(arc));
+  }
+  region_ = std::move(region);
+}
+
+void MastBubble::after_step(aero::StepResult& r, aero::UnsteadySolver& solver, const wind::OnsetFlow& flow) {
+  aero::BodySnapshot* mp = nullptr;
+  for (aero::BodySnapshot& b : r.bodies)
+    if (b.component == mast_) mp = &b;
+  if (mp == nullptr) (void)mast_of(r, mast_);  // throws
+  aero::BodySnapshot& m = *mp;
+  if (applied_.empty()) applied_.assign(m.cp.size(), 0.0);
+  const bool starting = bubble_ ? restart_ : r.step >= options_.from_step;
+  if (starting) {
+    restart_ = false;
+    start(m, solver, flow);
+  } else if (bubble_) {
+    std::vector<Vec3> t;
+    for (int p : bubble_->spec().panels) {
+      const Vec3& v = m.velocity_gff_mps[size_t(p)];
+      const Vec3& n = m.normal_gff[size_t(p)];
+      t.push_back(v - v.dot(n) * n);
+    }
+    bubble_->update(t, options_.relaxation);
+  }
+  if (!bubble_) return;
+  // The region as this step's flow has it (the outflow it was solved with), then the next
+  // step's outflow.
+  bodies::SeparatedRegion& g = *region_;
+  const auto& spec = bubble_->spec();
+  const double qb = bubble_->bubble_speed_mps();
+  g.cp = (speed_mid_ * speed_mid_ - qb * qb) / (2.0 * r.reference_dynamic_pressure_Pa / rho_);
+  double a = 0.0, sum = 0.0, net = 0.0;
+  g.outflow_mps.clear();
+  for (size_t q = 0; q < spec.panels.size(); ++q) {
+    const size_t p = size_t(spec.panels[q]);
+    g.outflow_mps.push_back(applied_[p]);
+    net += applied_[p] * m.panel_area_m2[p];
+    if (std::abs(spec.coordinates[q].x()) < spec.recovery_u) continue;
+    sum += (m.cp[p] - g.cp) * (m.cp[p] - g.cp) * m.panel_area_m2[p];
+    a += m.panel_area_m2[p];
+  }
+  g.net_outflow_m3ps = net;
+  g.cp_rms_deviation = a > 0.0 ? std::sqrt(sum / a) : 0.0;
+  m.separated = g;
+  std::fill(applied_.begin(), applied_.end(), 0.0);
+  for (size_t q = 0; q < spec.panels.size(); ++q)
+    applied_[size_t(spec.panels[q])] = bubble_->outflow_mps()[q];
+  solver.set_transpiration(mast_, applied_);
+}
+
+namespace {
+
+// After the aero stage: the bubble's outflow for the next step.
+class MastBubbleStage final : public Stage {
+ public:
+  MastBubbleStage(const bodies::LeeBubbleOptions& o, aero::ComponentId id, const aero::Options& a)
+      : bubble_(o, id, a.mirror, a.air_density_kgm3) {}
+  void step(StepContext& ctx) override {
+    if (ctx.aero) bubble_.after_step(*ctx.aero, *ctx.run.solver, *ctx.run.flow);
+  }
+  void retrim(RunState&) override { bubble_.restart(); }
+
+ private:
+  MastBubble bubble_;
+};
+
+}  // namespace
+
+std::unique_ptr<Stage> make_mast_bubble_stage(const RunState& run) {
+  if (!run.c.mast || !run.c.mast->bubble.enabled || !run.solver) return nullptr;
+  for (const aero::Component& k : run.solver->configuration().components())
+    if (k.kind == aero::ComponentKind::kBody && k.name == "mast")
+      return std::make_unique<MastBubbleStage>(run.c.mast->bubble, k.id, run.c.aero);
+  return nullptr;
+}
+
+}  // namespace telltale::coupling

@@ -1,0 +1,171 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The mast's lee bubble in a run (coupling/detail/mast_bubble.h; docs/bodies.md "The
+// mast's lee bubble in a run"): a mast on the mirror in a cross flow, in the lattice's
+// system beside a flat sail at zero incidence 20 m to port (the lattice needs a lifting
+// surface; at zero incidence and 100 mast radii away it carries no circulation to speak
+// of, so the mast sees the uniform cross flow).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "aero/solver.h"
+#include "bodies/shapes.h"
+#include "coupling/detail/mast_bubble.h"
+#include "coupling/runner.h"
+#include "io/run_output.h"
+#include "test_cases.h"
+#include "wind/onset_flow.h"
+
+namespace telltale::coupling {
+namespace {
+
+constexpr double kU = 8.0;  // m/s along +X
+
+StructuredGrid far_plate() {
+  StructuredGrid g(6, 4);
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 4; ++j) g.at(i, j) = Vec3(-0.5 + 0.2 * i, -20.0, 0.2 + 0.3 * j);
+  return g;
+}
+
+struct CrossFlow {
+  bodies::SeparatedRegion region;
+  double wall_rms = 0.0;  ///< the wall flow's Cp about its mean over the same panels (step from_step)
+  double area = 0.0;      ///< the bubble's area
+  bool finite = true;
+};
+
+CrossFlow cross_flow(bodies::SeparationCriterion criterion, int steps) {
+  bodies::MastSpec m;  // D = 0.2 m, 1 m on the water, as the mast alone of tests/bodies
+  m.height_m = 1.0;
+  m.n_around = 32;
+  m.n_height = 16;
+  aero::Configuration config;
+  config.add_lifting_surface("plate", far_plate());
+  const aero::ComponentId mast = config.add_body("mast", bodies::mast_mesh(m));
+  const wind::UniformApparentWind flow(0.0, kU);
+  aero::Options o;
+  aero::UnsteadySolver s(config, flow, o);
+  bodies::LeeBubbleOptions b;
+  b.enabled = true;
+  b.criterion = criterion;
+  b.top_gap_m = 0.2;  // below 0.8 m
+  b.from_step = 3;
+  b.modes_across = 9;  // the mast alone's (32 round)
+  MastBubble bubble(b, mast, o.mirror, o.air_density_kgm3);
+  CrossFlow out;
+  for (int k = 0; k < steps; ++k) {
+    aero::StepResult r = s.step();
+    bubble.after_step(r, s, flow);
+    const aero::BodySnapshot& mb = *r.body(mast);
+    for (double cp : mb.cp) out.finite = out.finite && std::isfinite(cp);
+    if (r.step == b.from_step) {  // the wall flow over the region's pressure part
+      const auto& g = *bubble.region();
+      double a = 0.0, mean = 0.0, sum = 0.0;
+      for (size_t q = 0; q < g.panels.size(); ++q) {
+        const size_t p = size_t(g.panels[q]);
+        mean += mb.cp[p] * mb.panel_area_m2[p];
+        a += mb.panel_area_m2[p];
+      }
+      mean /= a;
+      for (int p : g.panels)
+        sum += (mb.cp[size_t(p)] - mean) * (mb.cp[size_t(p)] - mean) * mb.panel_area_m2[size_t(p)];
+      out.wall_rms = std::sqrt(sum / a);
+      out.area = a;
+    }
+    if (k + 1 == steps) {
+      EXPECT_TRUE(mb.separated.has_value());
+      out.region = *mb.separated;
+    }
+  }
+  return out;
+}
+
+// The bubble's definition in the run: the net source zero (the constraint, to GMRES's
+// 1e-10 and the relaxation's remainder), and the run's Cp over the bubble flat about the
+// bubble's set pressure: RMS(Cp - Cp_b) over the pressure part against the wall flow's
+// spread over the whole region at the step the lines were taken. The mast alone
+// (tests/bodies, free Cp_b) reaches 0.054 against 0.85; with Cp_b set from the wall flow
+// at the separation lines the fixed point is another, so the bound is a factor 3 flatter,
+// not that figure.
+TEST(MastBubble, CrossFlowGivesConstantPressureAndNetZeroSource) {
+  const CrossFlow c = cross_flow(bodies::SeparationCriterion::kAngle, 40);
+  const bodies::SeparatedRegion& g = c.region;
+  std::printf(
+      "mast in cross flow, bubble from 80 deg: %zu panels, z %.3f..%.3f m, Cp_b %.3f, RMS(Cp - Cp_b) %.3f "
+      "(wall flow's %.3f), net %.2e m3/s, stagnation %.2f deg\n",
+      g.panels.size(), g.z_min_m, g.z_max_m, g.cp, g.cp_rms_deviation, c.wall_rms, g.net_outflow_m3ps,
+      g.stagnation_deg);
+  EXPECT_TRUE(c.finite);
+  EXPECT_EQ(g.model, "lee bubble");
+  EXPECT_NEAR(g.separation_deg[0], 80.0, 1e-12);
+  EXPECT_NEAR(g.separation_deg[1], 80.0, 1e-12);
+  EXPECT_NEAR(g.stagnation_deg, 0.0, 1e-6);  // the flow along +X meets the panel at theta = 0
+  EXPECT_LT(std::abs(g.net_outflow_m3ps), 1e-8 * kU * c.area);
+  EXPECT_LT(g.cp_rms_deviation, c.wall_rms / 3.0);
+  ASSERT_EQ(g.separation_lines_gff_m.size(), 2u);
+  EXPECT_GT(g.separation_lines_gff_m[0].size(), 5u);
+}
+
+// Stratford's criterion on the run's own surface speed at mid-height: the same on both
+// sides of the symmetric flow, after the speed's peak (90 deg on the cylinder).
+TEST(MastBubble, StratfordLinesAreSymmetricInACrossFlow) {
+  const CrossFlow c = cross_flow(bodies::SeparationCriterion::kStratford, 6);
+  const bodies::SeparatedRegion& g = c.region;
+  std::printf("Stratford separation on the mast (32 round, AR 5 at mid-height): %.2f / %.2f deg\n",
+              g.separation_deg[0], g.separation_deg[1]);
+  EXPECT_EQ(g.criterion, "stratford");
+  EXPECT_NEAR(g.separation_deg[0], g.separation_deg[1], 1e-6);
+  EXPECT_GT(g.separation_deg[0], 90.0);
+  EXPECT_TRUE(c.finite);
+}
+
+// resources/examples/sloop-mast-hull.json with the mast's bubble on, through the Runner (the
+// coupled policy lists the bubble's stage after the aero stage) on coarse bodies (mast
+// 16 x 24, hull 24 x (4 + 6 + 4), as tests/aero/sloop_bodies_test.cpp's 200-step run),
+// 30 steps with the structure relaxing from step 16: every force and body Cp finite, the
+// bubble's net source zero (the constraint), its region in summary.json.
+TEST(MastBubble, TheSloopWithItsMastAndHullRunsWithTheBubble) {
+  Case c = testing::sloop_mast_hull_coarse_bodies();
+  ASSERT_TRUE(c.mast && c.hull);
+  c.mast->bubble.enabled = true;
+  c.coupling.max_steps = 30;
+  c.coupling.relaxation_start_step = 16;
+  Runner r(c);
+  const RunSummary s = r.run();
+  EXPECT_NE(s.termination, Termination::kDiverged) << s.message;
+  const Snapshot snap = r.snapshot();
+  ASSERT_TRUE(snap.aero);
+  for (const auto& row : s.history) {
+    EXPECT_TRUE(std::isfinite(row.total.force_gff_N.norm())) << "step " << row.step;
+  }
+  const aero::BodySnapshot* mast = nullptr;
+  for (const aero::BodySnapshot& b : snap.aero->bodies) {
+    for (double cp : b.cp) ASSERT_TRUE(std::isfinite(cp)) << b.name;
+    if (b.name == "mast") mast = &b;
+  }
+  ASSERT_NE(mast, nullptr);
+  ASSERT_TRUE(mast->separated.has_value());
+  const bodies::SeparatedRegion& g = *mast->separated;
+  double area = 0.0, vmax = 0.0;
+  for (size_t q = 0; q < g.panels.size(); ++q) {
+    area += mast->panel_area_m2[size_t(g.panels[q])];
+    vmax = std::max(vmax, std::abs(g.outflow_mps[q]));
+  }
+  EXPECT_TRUE(std::isfinite(g.cp));
+  EXPECT_GT(vmax, 0.0);
+  EXPECT_LT(std::abs(g.net_outflow_m3ps), 1e-6 * vmax * area);
+  const auto doc = io::summary_json(s, r, snap, io::OutputRequest{}, io::RunContext{});
+  const auto& sep = doc.at("bodies").at(0).at("separated");
+  EXPECT_EQ(sep.at("model"), "lee bubble");
+  EXPECT_EQ(sep.at("panels"), g.panels.size());
+  std::printf(
+      "sloop + mast bubble, 30 steps: %s; bubble %zu panels, z %.2f..%.2f m, separation %.1f / %.1f deg "
+      "from %.1f deg, Cp_b %.3f, RMS(Cp - Cp_b) %.3f, V_N up to %.2f m/s, net %.1e m3/s\n",
+      s.message.c_str(), g.panels.size(), g.z_min_m, g.z_max_m, g.separation_deg[0], g.separation_deg[1],
+      g.stagnation_deg, g.cp, g.cp_rms_deviation, vmax, g.net_outflow_m3ps);
+}
+
+}  // namespace
+}  // namespace telltale::coupling
