@@ -21,7 +21,7 @@ namespace telltale::geometry {
 /// draft never leaves the range the stations span. Outside the first/last station the
 /// end value is held.
 struct MouldStation {
-  double height_fraction = 0.0;  ///< v along the luff, 0 foot .. 1 head
+  double height_fraction = 0.0;  ///< v along the luff, 0 foot .. 1 head (above 1 up a gaff)
   double camber_ratio = 0.1;     ///< max camber / chord
   double draft_fraction = 0.5;   ///< x/c of max camber (used by the parabolic family only)
   double twist_deg = 0.0;        ///< chord angle relative to the foot chord, + opens the leech to +Y
@@ -34,11 +34,17 @@ struct MouldStation {
 /// horizontal chord). Monotone cubic between points, the end values held beyond them, zero
 /// with no points. A hollow leech, a roach of any shape, a Sailcut leech: any of these.
 struct LeechOffset {
-  double height_fraction = 0.0;  ///< v along the luff, 0 foot .. 1 head
+  double height_fraction = 0.0;  ///< v along the luff, 0 foot .. 1 head (above 1 up a gaff)
   double offset_m = 0.0;         ///< added to the chord, + aft
 };
 
 enum class LuffInput { kHeadPoint, kLengthAndRake };
+
+/// The shape of an edge round (foot, gaff), Sailcut's RoundP: two parabolas meeting at 1 at
+/// the fraction `position` of the edge (0.01 .. 0.99), 0 at both ends; 4 t (1 - t) at 0.5.
+double edge_round(double t, double position);
+/// Its slope d/dt.
+double edge_round_slope(double t, double position);
 enum class RoachShape {
   kParabolic,  ///< offset r * 4 v (1 - v)
   kSine,       ///< offset r * sin(pi v)
@@ -66,11 +72,35 @@ struct SailPlan {
   std::vector<LeechOffset> leech_offsets;
   /// Chord angle at the foot from the centreline (X), + moves the leech to +Y.
   double sheeting_angle_deg = 0.0;
+  /// A rising foot: the clew is the leech end of the chord at this luff fraction (0: the
+  /// foot chord, a level foot), and the foot runs straight from the tack up to it.
+  double clew_height_fraction = 0.0;
+  /// Foot round [m]: the foot's largest offset from the straight tack-to-clew line, in the
+  /// flat sail plane, + below it; largest at `foot_round_position` of the foot (Sailcut's
+  /// two parabolas, RoundP; 0.5: the parabola 4 t (1 - t)).
+  double foot_round_m = 0.0;
+  double foot_round_position = 0.5;
+  /// A gaff [m]: the head is then the throat, and the sail's fourth corner, the peak, is
+  /// `gaff_length_m` from it, turned `gaff_angle_deg` aft from the luff's direction (0: the
+  /// luff continued, 90: square to it). 0: no gaff, a three-cornered sail.
+  double gaff_length_m = 0.0;
+  double gaff_angle_deg = 45.0;
+  /// Gaff round [m], + above the straight head-to-peak line, largest at `gaff_round_position`.
+  double gaff_round_m = 0.0;
+  double gaff_round_position = 0.5;
   std::vector<MouldStation> stations{{0.0, 0.1, 0.5, 0.0}, {1.0, 0.1, 0.5, 0.0}};
   CamberFamily camber_family = CamberFamily::kNacaA08;
 
   /// Head point from either luff input.
   Vec3 head_point_gff_m() const;
+  /// The peak: the gaff's end (the head without a gaff).
+  Vec3 peak_point_gff_m() const;
+  /// The peak's height above the tack in luff heights (head - tack in Z): the mould's
+  /// height fraction of the peak, 1 without a gaff; stations and leech points reach up to it.
+  double peak_height_fraction() const;
+  /// A plain sail: three corners and a level, straight foot. Its (u, v) square is the
+  /// mould's chord fraction and luff fraction, as before rising feet and gaffs existed.
+  bool plain() const;
   /// Every field checked; messages are prefixed by `prefix` (e.g. "sails[1].").
   Validator validate(const std::string& prefix = "") const;
 };
@@ -94,6 +124,15 @@ struct RigAttitude {
 /// point; it makes the angle sheeting + twist(v) - twist(0) with X (rotation about the
 /// vertical through L(v), so chords stay horizontal). The camber is laid off
 /// perpendicular to the chord in the horizontal plane, to leeward (+Y side).
+///
+/// A rising or rounded foot, or a gaff (docs/theory.md §2): the mould is the same family of
+/// horizontal chords, extended below the tack (the tack's chord moved down) and above the
+/// head (the chord's forward end on the gaff, turned about the vertical through the head,
+/// its length tapering to nothing at the peak), and the sail is the part of it inside the
+/// four edges luff, foot (tack to clew), leech (clew to peak) and head or gaff. (u, v) is
+/// then a Coons patch of those edges in the flat coordinates (distance aft of the chord's
+/// pivot, height fraction): u = 0 the luff, u = 1 the leech, v = 0 the foot, v = 1 the head
+/// chord or the gaff. A plain sail (SailPlan::plain) keeps the square exactly.
 class MouldSurface {
  public:
   /// Throws ValidationError if plan or attitude is invalid.
@@ -105,7 +144,7 @@ class MouldSurface {
   /// Unit normal d_du x d_dv: points to WINDWARD (-Y for an upright port-tack sail).
   Vec3 normal(double u, double v) const;
 
-  // Interpolated mould quantities at height fraction v.
+  // Interpolated mould quantities at height fraction v (up to the peak's on a gaff).
   double chord_m(double v) const;
   double camber_ratio(double v) const;
   /// The stations' draft_fraction at v (the parabolic family's draft); for the sailcut
@@ -120,8 +159,25 @@ class MouldSurface {
   const SailPlan& plan() const { return plan_; }
   const RigAttitude& attitude() const { return attitude_; }
 
+  /// The mould's flat coordinates of the sail point (u, v): xi, the distance aft of the
+  /// chord's pivot along it [m], and w, the chord's height fraction (u and v themselves
+  /// times the chord on a plain sail).
+  Eigen::Vector2d flat_point(double u, double v) const;
+
  private:
   Vec3 point_boat(double u, double v) const;
+  // The general mould: the chord at height fraction w, xi [m] aft of its pivot.
+  Vec3 mould_boat(double xi, double w) const;
+  double height_m(double w) const;                    // Z of the chord
+  Vec3 pivot_boat_m(double w) const;                  // the chord turns about the vertical through this
+  double forward_offset_m(double w) const;            // the chord's forward end, aft of the pivot (gaff)
+  double w_at_height(double z) const;                 // height_m's inverse
+  Eigen::Vector2d flat_of(double x, double z) const;  // boat X, Z of the flat sail to (xi, w)
+  Eigen::Vector2d gaff_flat_xz(double t) const;       // the gaff curve, t 0 head .. 1 peak
+
+  bool plain_ = true;
+  double w_clew_ = 0.0, w_peak_ = 1.0;
+  Vec3 peak_m_;
 
   SailPlan plan_;
   RigAttitude attitude_;

@@ -25,6 +25,9 @@ namespace {
 
 // Lengths: a sail fits in a 200 m box (the largest rigs are ~100 m).
 constexpr double kMaxLength_m = 200.0;
+// Heights of stations and leech points: a gaff's peak is up to 3 luff heights above the tack
+// (each is also held to the peak's own height fraction, sail.cpp).
+constexpr double kMaxHeightFraction = 3.0;
 
 opt::Table<SailPlan> make_plan() {
   using P = SailPlan;
@@ -51,13 +54,30 @@ opt::Table<SailPlan> make_plan() {
                      "foot chord angle from the centreline, + to leeward", TT_REF(sheeting_angle_deg)),
       opt::enumeration<P>("camber_family", "Camber family", kCamberFamilyNames, "camber line",
                           TT_REF(camber_family)),
+      opt::scalar<P>("clew_height_fraction", "Clew height", "", 0.0, 0.9,
+                     "rising foot: the clew ends the chord at this height fraction (0: level foot)",
+                     TT_REF(clew_height_fraction)),
+      opt::scalar<P>("foot_round_m", "Foot round", "m", -25.0, 25.0,
+                     "foot round below the tack-clew line; within 25% of the foot chord",
+                     TT_REF(foot_round_m)),
+      opt::scalar<P>("foot_round_position", "Foot round position", "", 0.01, 0.99,
+                     "where the foot round is largest, fraction of the foot", TT_REF(foot_round_position)),
+      opt::scalar<P>("gaff_length_m", "Gaff length", "m", 0.0, 100.0,
+                     "gaff from the head to the peak (0: no gaff, three corners)", TT_REF(gaff_length_m)),
+      opt::scalar<P>("gaff_angle_deg", "Gaff angle", "deg", 0.0, 180.0,
+                     "gaff angle from the luff, turned aft; the gaff must rise", TT_REF(gaff_angle_deg)),
+      opt::scalar<P>("gaff_round_m", "Gaff round", "m", -25.0, 25.0,
+                     "gaff round above the head-peak line; within 25% of the gaff", TT_REF(gaff_round_m)),
+      opt::scalar<P>("gaff_round_position", "Gaff round position", "", 0.01, 0.99,
+                     "where the gaff round is largest, fraction of the gaff", TT_REF(gaff_round_position)),
   };
 }
 
 opt::Table<MouldStation> make_station() {
   using M = MouldStation;
   return {
-      opt::scalar<M>("height_fraction", "Height", "", 0.0, 1.0, "v along the luff, 0 foot .. 1 head",
+      opt::scalar<M>("height_fraction", "Height", "", -1.0, kMaxHeightFraction,
+                     "v along the luff, 0 tack .. 1 head; above 1 up a gaff, below 0 under a foot round",
                      TT_REF(height_fraction)),
       opt::scalar<M>("camber_ratio", "Camber", "", 0.0, kMaxCamberRatio, "max camber / chord",
                      TT_REF(camber_ratio)),
@@ -75,7 +95,8 @@ opt::Table<MouldStation> make_station() {
 opt::Table<LeechOffset> make_leech_offset() {
   using L = LeechOffset;
   return {
-      opt::scalar<L>("height_fraction", "Height", "", 0.0, 1.0, "v along the luff, 0 foot .. 1 head",
+      opt::scalar<L>("height_fraction", "Height", "", 0.0, kMaxHeightFraction,
+                     "v along the luff, 0 foot .. 1 head; above 1 up a gaff, to the peak",
                      TT_REF(height_fraction)),
       opt::scalar<L>("offset_m", "Chord offset", "m", -100.0, 100.0,
                      "added to the chord at that height, + aft", TT_REF(offset_m)),

@@ -34,20 +34,37 @@ bool is_temporary(const std::string& name) {
 
 }  // namespace
 
+FolderLock::FolderLock(const fs::path& dir, const std::string& what, const std::string& advice) {
+  const fs::path lock = dir / kLockFile;
+  fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw IoError("cannot create the lock file '" + lock.string() + "': " + std::strerror(errno));
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int e = errno;
+    ::close(fd_);
+    fd_ = -1;
+    throw IoError(what + " '" + dir.string() + "' is in use by another run" +
+                  (e == EWOULDBLOCK ? " (its lock is held)" + advice : std::string(": ") + std::strerror(e)));
+  }
+}
+
+FolderLock::~FolderLock() {
+  if (fd_ >= 0) ::close(fd_);  // releases the flock
+}
+
+std::string folder_in_use(const fs::path& dir) {
+  const fs::path lock = dir / kLockFile;
+  const int fd = ::open(lock.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return {};  // no lock file: no run has written there
+  const bool held = ::flock(fd, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+  ::close(fd);  // (releases the lock if this probe took it)
+  if (!held) return {};
+  return "the folder '" + dir.string() +
+         "' is in use by another run (its lock is held: a run is writing there); choose another folder";
+}
+
 OutputFolder::OutputFolder(fs::path dir) : dir_(std::move(dir)) {
   ensure_writable_directory(dir_);
-  const fs::path lock = dir_ / kLockFile;
-  lock_fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (lock_fd_ < 0)
-    throw IoError("cannot create the lock file '" + lock.string() + "': " + std::strerror(errno));
-  if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
-    const int e = errno;
-    ::close(lock_fd_);
-    lock_fd_ = -1;
-    throw IoError("output folder '" + dir_.string() + "' is in use by another run" +
-                  (e == EWOULDBLOCK ? std::string(" (its lock is held); use another --out folder")
-                                    : std::string(": ") + std::strerror(e)));
-  }
+  lock_.emplace(dir_, "output folder", "; use another --out folder");
   // The last run's files, exactly as its manifest lists them.
   std::error_code ec;
   const fs::path manifest = dir_ / kManifestFile;
@@ -76,9 +93,7 @@ OutputFolder::OutputFolder(fs::path dir) : dir_(std::move(dir)) {
   }
 }
 
-OutputFolder::~OutputFolder() {
-  if (lock_fd_ >= 0) ::close(lock_fd_);  // releases the flock
-}
+OutputFolder::~OutputFolder() = default;
 
 void OutputFolder::write_manifest(const std::vector<std::string>& files) const {
   nlohmann::json doc = {{"format", "telltale-manifest"}, {"version", 1}, {"files", files}};

@@ -4,6 +4,7 @@
 // never anything else) and of any temporary a killed run left.
 #pragma once
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,28 @@ namespace telltale::io {
 
 inline constexpr const char* kManifestFile = "manifest.json";
 inline constexpr const char* kLockFile = ".telltale.lock";
+
+/// The run lock of a folder (flock on DIR/.telltale.lock, released when the object goes or the
+/// process ends in any way), without touching anything else in the folder: what a writer
+/// other than a run (the GUI's exports) holds for as long as it writes there.
+class FolderLock {
+ public:
+  /// Takes the lock of the existing folder `dir`. Throws IoError "<what> 'DIR' is in use by
+  /// another run (its lock is held)<advice>" when another holder has it, or naming the cause.
+  FolderLock(const std::filesystem::path& dir, const std::string& what, const std::string& advice);
+  ~FolderLock();
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+/// Empty when nobody holds the lock of `dir` now (no lock file, or a free one); else the
+/// refusal for a writer that is not a run (the GUI's exports): "the folder 'DIR' is in use by
+/// another run (its lock is held: a run is writing there); choose another folder". Creates
+/// nothing.
+std::string folder_in_use(const std::filesystem::path& dir);
 
 class OutputFolder {
  public:
@@ -30,7 +53,7 @@ class OutputFolder {
 
  private:
   std::filesystem::path dir_;
-  int lock_fd_ = -1;
+  std::optional<FolderLock> lock_;
   std::vector<std::string> removed_;
 };
 

@@ -24,6 +24,13 @@ json plan_json(const geometry::SailPlan& p) {
   json st = json::array();
   for (const auto& s : p.stations) st.push_back(fields_json(geometry::mould_station_table(), s));
   json j = fields_json(geometry::sail_plan_table(), p);
+  // Optional (docs/project-format.md): the rising foot and the gaff are written only when
+  // set, so a plain sail's file is the one it was.
+  if (p.plain())
+    for (const char* k : {"clew_height_fraction", "foot_round_m", "foot_round_position", "gaff_length_m",
+                          "gaff_angle_deg", "gaff_round_m", "gaff_round_position"})
+      if (const auto* f = opt::find(geometry::sail_plan_table(), k); f && f->get(p) == f->default_value())
+        j.erase(k);
   j["stations"] = st;
   if (!p.leech_offsets.empty()) {  // optional: written only when the leech is given by points
     json lo = json::array();

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The bodies' per-panel results (docs/bodies.md): the "bodies" part of each written step
 // (vtp/step_NNNNN_bodies.vtp) and bodies.csv.
+#include <algorithm>
 #include <string>
 
 #include "io/run_output.h"
@@ -50,6 +51,24 @@ CsvTable bodies_table(const coupling::Snapshot& s) {
                         b.cp.at(k), f.x(), f.y(), f.z()});
     }
   return t;
+}
+
+nlohmann::ordered_json separated_region_json(const bodies::SeparatedRegion& g) {
+  double vn_min = 0.0, vn_max = 0.0;
+  for (double v : g.outflow_mps) {
+    vn_min = std::min(vn_min, v);
+    vn_max = std::max(vn_max, v);
+  }
+  return {{"model", g.model},
+          {"criterion", g.criterion},
+          {"panels", g.panels.size()},
+          {"stagnation_deg", g.stagnation_deg},
+          {"separation_deg", {g.separation_deg[0], g.separation_deg[1]}},
+          {"z_range_m", {g.z_min_m, g.z_max_m}},
+          {"cp", g.cp},
+          {"cp_rms_deviation", g.cp_rms_deviation},
+          {"net_outflow_m3ps", g.net_outflow_m3ps},
+          {"outflow_range_mps", {vn_min, vn_max}}};
 }
 
 }  // namespace telltale::io

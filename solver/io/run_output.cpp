@@ -243,8 +243,10 @@ ojson summary_json(const coupling::RunSummary& summary, const coupling::Runner& 
   doc["sails"] = sails;
   if (has_bodies(snap)) {  // pressure loads per body (docs/bodies.md), included in "final"
     ojson bodies = ojson::array();
-    for (const aero::BodySnapshot& b : snap.aero->bodies)
+    for (const aero::BodySnapshot& b : snap.aero->bodies) {
       bodies.push_back({{"name", b.name}, {"panels", b.cp.size()}, {"loads", loads_json(b.loads)}});
+      if (b.separated) bodies.back()["separated"] = separated_region_json(*b.separated);
+    }
     doc["bodies"] = bodies;
   }
   return doc;

@@ -76,6 +76,9 @@ std::vector<std::pair<std::string, PolyData>> snapshot_parts(const coupling::Sna
 bool has_bodies(const coupling::Snapshot& snap);
 void bodies_piece(const coupling::Snapshot& snap, PolyData& data);
 CsvTable bodies_table(const coupling::Snapshot& snap);
+/// The body's separated region (the mast's lee bubble) for summary.json's "bodies" entry:
+/// model, criterion, separation angles, height range, pressure, flatness, net outflow.
+nlohmann::ordered_json separated_region_json(const bodies::SeparatedRegion& region);
 
 /// history.csv header and one row per StepRecord.
 CsvTable history_table(const std::vector<coupling::StepRecord>& history);

@@ -126,14 +126,6 @@ class Fields {
   Validator& v_;
 };
 
-// Sailcut's RoundP: two parabolas meeting at 1 at x = p (p limited to 1 .. 99 %).
-double round_p(double x, int p_percent) {
-  const double p = std::clamp(p_percent / 100.0, 0.01, 0.99);
-  if (x <= 0.0 || x >= 1.0) return 0.0;
-  const double x1 = x > p ? (x - p) / (1.0 - p) : 1.0 - x / p;
-  return 1.0 - x1 * x1;
-}
-
 // Rotation about the z axis (Sailcut's frame), as Sailcut's CMatrix::rot3d(2, a).
 Vec3 rot_z(double a, const Vec3& v) {
   return Vec3(v.x() * std::cos(a) - v.y() * std::sin(a), v.x() * std::sin(a) + v.y() * std::cos(a), v.z());
@@ -144,7 +136,7 @@ struct Edge {
   Vec3 a, b, out;
   double r;
   int rp;
-  Vec3 at(double s) const { return a + s * (b - a) + r * round_p(s, rp) * out; }
+  Vec3 at(double s) const { return a + s * (b - a) + r * geometry::edge_round(s, rp / 100.0) * out; }
   // The point of the curve at height y (y between the ends' heights), by bisection on s.
   double x_at_height(double y) const {
     double lo = 0.0, hi = 1.0;
@@ -361,16 +353,24 @@ double luff_fraction_at_height(const SailcutSurface& sc, double y) {
   return 0.5 * (lo + hi);
 }
 
-// n luff fractions from 0 to 1, evenly between the knots (where Sailcut's chord, twist or
-// profile factors change slope: the clew's height, the middle profile's height), so that a
-// monotone cubic through them bends only there. Each stretch gets its share of the n - 1
-// intervals by length, at least one.
-std::vector<double> luff_fractions(int n, std::vector<double> knots) {
-  std::vector<double> b{0.0};
+// n height fractions from `lo` to `hi`, evenly between the knots (where Sailcut's chord,
+// twist or profile factors change slope: the clew's height, the middle profile's height, the
+// head under a gaff), with a point just above each knot too, so that the monotone cubic
+// through them (which has no kink) rounds a kink only over that short interval. Each stretch
+// gets its share of the remaining intervals by length, at least one.
+std::vector<double> luff_fractions(int n, std::vector<double> knots, double lo, double hi) {
+  constexpr double kJustAbove = 0.002;  // of the luff's height: 12-25 mm on these sails
+  std::vector<double> b{lo};
   std::sort(knots.begin(), knots.end());
-  for (double k : knots)
-    if (k > b.back() + 0.02 && k < 0.98) b.push_back(k);
-  b.push_back(1.0);
+  for (size_t i = 0; i < knots.size(); ++i) {
+    const double k = knots[i];
+    if (k > b.back() + 1e-6 && k < hi - 1e-6) b.push_back(k);
+    // The point just above, unless the next knot is as close (a station is worth more there).
+    const double next = i + 1 < knots.size() ? knots[i + 1] : hi;
+    const double above = k + kJustAbove;
+    if (next > k + 3.0 * kJustAbove && above > b.back() + 1e-6) b.push_back(above);
+  }
+  b.push_back(hi);
   const int stretches = static_cast<int>(b.size()) - 1;
   std::vector<int> count(stretches, 1);
   for (int left = n - 1 - stretches; left > 0; --left) {  // the longest intervals get one more
@@ -382,7 +382,7 @@ std::vector<double> luff_fractions(int n, std::vector<double> knots) {
   std::vector<double> v;
   for (int i = 0; i < stretches; ++i)
     for (int k = 0; k < count[i]; ++k) v.push_back(b[i] + (b[i + 1] - b[i]) * k / count[i]);
-  v.push_back(1.0);
+  v.push_back(hi);
   return v;
 }
 
@@ -405,22 +405,69 @@ SailcutImport import_sailcut(const SailcutDefinition& def) {
     out.notes.push_back("luffRP = " + std::to_string(d.luff_rp) +
                         " %: the luff round is put at mid-luff (Telltale's luff curve is a parabola)");
 
+  // The foot: from the tack up to the clew (the clew ends the chord at its height), with
+  // Sailcut's round below the tack-clew line.
+  if (sc.clew().y() > sc.tack().y() + 1e-6)
+    plan.clew_height_fraction = luff_fraction_at_height(sc, sc.clew().y());
+  else if (sc.clew().y() < sc.tack().y() - 1.0)
+    out.notes.push_back("the clew is below the tack (" + fmt((sc.tack().y() - sc.clew().y()) / 1000.0) +
+                        " m): the foot is made to rise from the clew's level at the tack");
+  plan.foot_round_m = d.foot_r / 1000.0;
+  plan.foot_round_position = d.foot_rp / 100.0;
+  // The gaff: Sailcut's head to peak (a 1 mm jib "gaff" and any under 10 mm make a pointed
+  // head instead), its round for a mainsail (Sailcut gives a jib none).
+  const Vec3 gaff = sc.peak() - sc.head(), luff = sc.head() - sc.tack();
+  const bool has_gaff = gaff.norm() >= 10.0;
+  if (has_gaff) {
+    plan.gaff_length_m = gaff.norm() / 1000.0;
+    plan.gaff_angle_deg = (std::atan2(gaff.x(), gaff.y()) - std::atan2(luff.x(), luff.y())) / kDeg;
+    plan.gaff_round_m = d.sail_type == "JIB" ? 0.0 : d.gaff_r / 1000.0;
+    plan.gaff_round_position = d.gaff_rp / 100.0;
+  }
+  const double top = plan.peak_height_fraction();
+  const double luff_height = sc.head().y() - sc.tack().y();
+  // The height of the chord at height fraction w: the luff point's up the luff, above the head
+  // in luff heights (geometry/sail.h).
+  const auto chord_y = [&](double w) {
+    if (w < 0.0) return sc.tack().y() + w * luff_height;
+    return w <= 1.0 ? sc.luff_point(w).y() : sc.head().y() + (w - 1.0) * luff_height;
+  };
+
   // Where Sailcut's chord and twist bend (the clew's height: the leech starts there, the
-  // twist is constant below it) and its profile factors do (the middle profile's height).
-  std::vector<double> knots;
+  // twist is constant below it), its profile factors do (the middle profile's height), and
+  // the chord's forward end leaves the luff for the gaff (the head).
+  std::vector<double> knots, chord_knots;  // of the profile and twist; of the chord
   if (sc.clew().y() > sc.luff_point(0.0).y() && sc.clew().y() < sc.head().y())
     knots.push_back(luff_fraction_at_height(sc, sc.clew().y()));
+  chord_knots = knots;
+  // The foot round's lowest point: below the tack, Sailcut's profile goes on (its depth
+  // extrapolated), so the stations start there.
+  double y_low = sc.tack().y();
+  {
+    const Vec3 ft = sc.clew() - sc.tack();
+    const Vec3 down = Vec3(ft.y(), -ft.x(), 0.0).normalized();
+    for (int k = 0; k <= 200; ++k) {
+      const double t = k / 200.0;
+      y_low = std::min(
+          y_low, (sc.tack() + t * ft + d.foot_r * geometry::edge_round(t, d.foot_rp / 100.0) * down).y());
+    }
+  }
+  const double bottom = std::min(0.0, (y_low - sc.tack().y()) / luff_height);
+  if (bottom < 0.0) knots.push_back(0.0);
   const double y_mid = sc.tack().y() + d.vertpos / 100.0 * (sc.peak().y() - sc.tack().y());
   if (y_mid < sc.head().y()) knots.push_back(luff_fraction_at_height(sc, y_mid));
+  if (has_gaff) chord_knots.push_back(1.0);
 
-  // The leech by points: Sailcut's chord at the height of each luff point, from its luff
-  // end to the leech (the clew's x below the clew), as the straight foot-to-head chord plus
-  // offsets at kMaxLeechOffsets heights up the luff. A pointed head keeps a 10 mm chord (the
-  // mould needs more than 1 mm at every height).
+  // The leech by points: Sailcut's chord at each height, from its forward end (luff or gaff)
+  // to the leech (the clew's x below the clew), as the straight foot-to-head chord plus
+  // offsets at kMaxLeechOffsets heights up to the peak; above the head the chord is the head
+  // chord plus the offset, tapered to nothing at the peak (geometry/sail.h). A pointed head
+  // keeps a 10 mm chord (the mould needs more than 1 mm at every height).
   constexpr double kMinChord_m = 0.01;
-  const auto sailcut_chord_m = [&](double v) {
-    const Vec3 l = sc.luff_point(v);
-    return std::max((sc.leech_x(l.y()) - l.x()) / 1000.0, kMinChord_m);
+  const auto sailcut_chord_m = [&](double w) {
+    const double y = chord_y(w);
+    const double c = (sc.leech_x(y) - sc.luff_x(y)) / 1000.0;
+    return w <= 1.0 && !has_gaff ? std::max(c, kMinChord_m) : c;
   };
   plan.foot_chord_m = sailcut_chord_m(0.0);
   plan.head_chord_m = sailcut_chord_m(1.0);
@@ -428,21 +475,26 @@ SailcutImport import_sailcut(const SailcutDefinition& def) {
   plan.roach_shape = geometry::RoachShape::kParabolic;
   plan.leech_offsets.clear();
   const int n_leech = geometry::kMaxLeechOffsets;
-  for (double v : luff_fractions(n_leech, knots)) {
-    const double straight = plan.foot_chord_m + (plan.head_chord_m - plan.foot_chord_m) * v;
-    plan.leech_offsets.push_back({v, sailcut_chord_m(v) - straight});
+  for (double w : luff_fractions(n_leech, chord_knots, 0.0, top)) {
+    double offset = 0.0;
+    if (w <= 1.0) {
+      offset = sailcut_chord_m(w) - (plan.foot_chord_m + (plan.head_chord_m - plan.foot_chord_m) * w);
+    } else {  // undo the taper; at the peak itself, its limit (just below it)
+      const double wt = std::min(w, top - 1e-6 * (top - 1.0));
+      offset = sailcut_chord_m(wt) * (top - 1.0) / (top - wt) - plan.head_chord_m;
+    }
+    plan.leech_offsets.push_back({w, offset});
   }
 
-  // Stations up the luff: Sailcut's profile (depth, kleech, kluff) and twist at the luff
-  // point's height, in the sailcut camber family (Sailcut's own profile).
+  // Stations up to the peak: Sailcut's profile (depth, kleech, kluff) and twist at each
+  // chord's height, in the sailcut camber family (Sailcut's own profile).
   const int n = geometry::kMaxMouldStations;
-  const std::vector<double> station_v = luff_fractions(n, knots);
+  const std::vector<double> station_v = luff_fractions(n, knots, bottom, top);
   std::vector<SailcutProfile> prof(n);
   std::vector<double> twist(n);
   const double h_span = sc.peak().y() - sc.tack().y();
   for (int k = 0; k < n; ++k) {
-    const double v = station_v[k];
-    const double y = sc.luff_point(v).y();
+    const double y = chord_y(station_v[k]);
     prof[k] = sc.profile_at((y - sc.tack().y()) / h_span);
     twist[k] = sc.twist_deg_at(y);
   }
@@ -467,8 +519,8 @@ SailcutImport import_sailcut(const SailcutDefinition& def) {
     double chord2 = 0.0, depth2 = 0.0;
     constexpr int kCheck = 1001;
     for (int k = 0; k < kCheck; ++k) {
-      const double v = k / double(kCheck - 1);
-      const double y = sc.luff_point(v).y();
+      const double v = top * k / double(kCheck - 1);
+      const double y = chord_y(v);
       const double e_chord = m.chord_m(v) - sailcut_chord_m(v);
       const SailcutProfile p = sc.profile_at((y - sc.tack().y()) / h_span);
       const double e_depth = (m.camber_ratio(v) - p.depth) * sailcut_chord_m(v);
@@ -480,13 +532,6 @@ SailcutImport import_sailcut(const SailcutDefinition& def) {
                         fmt(std::sqrt(chord2 / kCheck) * 1000.0) + " mm, maximum depth RMS " +
                         fmt(std::sqrt(depth2 / kCheck) * 1000.0) + " mm from Sailcut's up the luff");
   }
-  if (sc.peak().y() - sc.head().y() > 10.0)  // a gaff over 10 mm high
-    out.notes.push_back("the gaff (head to peak, " + fmt((sc.peak().y() - sc.head().y()) / 1000.0) +
-                        " m high) is left out: Telltale's sail ends at the head");
-  if (std::abs(sc.clew().y() - sc.tack().y()) > 1.0 || d.foot_r != 0.0)
-    out.notes.push_back("the foot is made level at the tack (Sailcut's rises " +
-                        fmt((sc.clew().y() - sc.tack().y()) / 1000.0) + " m to the clew, round " +
-                        fmt(d.foot_r / 1000.0) + " m)");
   // Sailcut has no structure: the membrane of the default sloop's sails (resources/examples/
   // default-sloop.json), the main's for a mainsail (luff, foot and head on spars), the
   // genoa's for a jib (luff and head on the stay, the clew held by the sheet).

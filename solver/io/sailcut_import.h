@@ -14,9 +14,8 @@
 // sailworker.cpp, sailmould.cpp and sailcalc.cpp, GPL-2.0-or-later), written anew here.
 //
 // Telltale's mould (geometry/sail.h) has the same horizontal-chord kinematics, so the
-// luff, the chords' twist, the leech (by points) and the camber (the sailcut family) map
-// field by field; what it cannot hold (an inclined or rounded foot, a gaff) is described in
-// docs/sailcut-import.md.
+// luff, the rising foot with its round, the gaff, the chords' twist, the leech (by points)
+// and the camber (the sailcut family) map field by field (docs/sailcut-import.md).
 #pragma once
 #include <array>
 #include <filesystem>

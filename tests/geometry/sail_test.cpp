@@ -219,3 +219,79 @@ TEST(MonotoneCubic, InterpolatesWithoutOvershoot) {
   EXPECT_EQ(line(-1.0), 2.0);           // end values held outside
   EXPECT_EQ(line(3.0), 4.0);
 }
+
+// A rising, rounded foot and a gaff (geometry/sail.h): the edges of the (u, v) patch are the
+// four edges of the sail, and a plain sail's mould is the one it was (bit for bit).
+TEST(SailPlan, RisingFootAndGaffAreTheEdgesOfTheSail) {
+  tg::SailPlan p = tg::paper_test2_sail();
+  const tg::MouldSurface plain(p);
+  p.clew_height_fraction = 0.1;  // the clew 1 m above the tack
+  p.foot_round_m = 0.2;
+  p.gaff_length_m = 3.0;
+  p.gaff_angle_deg = 60.0;  // from the vertical luff: 30 deg above horizontal
+  p.gaff_round_m = 0.15;
+  p.stations = {{0.0, 0.1, 0.5, 0.0}, {1.3, 0.1, 0.5, 5.0}};  // up to the peak (1.15)
+  EXPECT_FALSE(p.validate().ok());                            // a station above the peak's height fraction
+  EXPECT_TRUE(mentions(p.validate(), "stations[1].height_fraction = 1.3, violated constraint: <= 1.15"));
+  p.stations[1].height_fraction = 1.15;
+  const tg::MouldSurface m(p);
+  const Vec3 head = p.head_point_gff_m();
+  const Vec3 peak = head + 3.0 * Vec3(std::sin(60 * kDeg), 0, std::cos(60 * kDeg));
+  EXPECT_LT((p.peak_point_gff_m() - peak).norm(), kTol);
+  EXPECT_NEAR(p.peak_height_fraction(), 1.0 + 1.5 / 10.0, kTol);  // 3 m at 30 deg: 1.5 m up
+  // Corners: tack, clew (the leech end of the chord at 0.1, turned by the sheeting angle),
+  // head, peak. The coordinates are built by a Newton inversion of the luff's height (1e-15)
+  // and a 60-step bisection on the gaff (1e-18 of its parameter): 1e-9 m.
+  constexpr double kCorner = 1e-9;
+  const double th = m.chord_angle_deg(0.1) * kDeg;
+  EXPECT_LT((m.point(0, 0) - p.tack_gff_m).norm(), kCorner);
+  const Vec3 clew = p.tack_gff_m + Vec3(0, 0, 1.0) + m.chord_m(0.1) * Vec3(std::cos(th), std::sin(th), 0);
+  EXPECT_LT((m.point(1, 0) - clew).norm(), kCorner);
+  EXPECT_LT((m.point(0, 1) - head).norm(), kCorner);
+  // The peak is the flat one turned about the vertical through the head by its chord angle.
+  const double tp = m.chord_angle_deg(1.15) * kDeg;
+  const Vec3 peak_turned =
+      head + Vec3((peak - head).x() * std::cos(tp), (peak - head).x() * std::sin(tp), 1.5);
+  EXPECT_LT((m.point(1, 1) - peak_turned).norm(), kCorner);
+  // The foot: halfway along it, 0.2 m below the tack-clew line (the round's largest, at 0.5),
+  // in the flat plane; the sheeting turns it about the vertical through the tack.
+  const Vec3 mid_foot = m.point(0.5, 0);
+  const Vec3 clew_flat = p.tack_gff_m + Vec3(m.chord_m(0.1), 0, 1.0);
+  const Vec3 d = (clew_flat - p.tack_gff_m).normalized();
+  const Vec3 below = Vec3(d.z(), 0, -d.x());
+  const double foot_len = (clew_flat - p.tack_gff_m).norm();
+  // Below the tack the chord is the tack's, moved down: the flat point's distance from the
+  // luff is the horizontal distance, at the foot's chord angle.
+  const Vec3 flat = p.tack_gff_m + 0.5 * foot_len * d + 0.2 * below;
+  const Eigen::Vector2d f = m.flat_point(0.5, 0);
+  EXPECT_NEAR(mid_foot.z(), flat.z(), 1e-9);
+  EXPECT_NEAR(f.x(), flat.x() - p.tack_gff_m.x(), 1e-9);
+  // The gaff: halfway along it, 0.15 m out from the head-peak line (its outward normal).
+  const Vec3 g = (peak - head).normalized();
+  const Vec3 out(-g.z(), 0, g.x());
+  const Vec3 mid_gaff = head + 0.5 * (peak - head) + 0.15 * out;
+  const Vec3 q = m.point(0.5, 1);
+  // Above the head the chords turn about the vertical through the head: the horizontal
+  // distance from it and the height are the flat point's.
+  EXPECT_NEAR(q.z(), mid_gaff.z(), 1e-9);
+  EXPECT_NEAR(std::hypot(q.x() - head.x(), q.y() - head.y()), mid_gaff.x() - head.x(), 1e-9);
+  // The surface is regular: a normal everywhere, to windward.
+  for (int i = 0; i <= 10; ++i)
+    for (int j = 0; j <= 10; ++j) {
+      const Vec3 n = m.normal(i / 10.0, j / 10.0);
+      ASSERT_TRUE(n.allFinite()) << i << " " << j;
+    }
+  EXPECT_LT(m.normal(0.5, 0.5).y(), 0.0);
+  // Not rising: a level gaff with a round that dips its forward end.
+  tg::SailPlan level = p;
+  level.gaff_angle_deg = 90.0;
+  level.gaff_round_m = -0.2;
+  EXPECT_TRUE(mentions(level.validate("main."), "main.gaff_angle_deg = 90 deg, gaff_round_m = -0.2 m"));
+  EXPECT_TRUE(mentions(level.validate("main."), "violated constraint: rises at least 0.0005 m"));
+  // The defaults leave the plain sail exactly as it was.
+  const tg::MouldSurface again(tg::paper_test2_sail());
+  for (int i = 0; i <= 4; ++i)
+    for (int j = 0; j <= 4; ++j) EXPECT_EQ(again.point(i / 4.0, j / 4.0), plain.point(i / 4.0, j / 4.0));
+  EXPECT_TRUE(tg::paper_test2_sail().plain());
+  EXPECT_FALSE(p.plain());
+}

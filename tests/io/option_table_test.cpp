@@ -380,15 +380,21 @@ TEST_P(ExampleCanonical, LoadsToTheSameCaseAsVersion2) {
   EXPECT_EQ(after["aero"]["wake_core_growth_per_chord"], defaults.wake_core_growth_per_chord);
   after["aero"].erase("convection_core_fraction");
   after["aero"].erase("wake_core_growth_per_chord");
-  // Options added since (steady mode, reference-area kind): written with their defaults.
+  // Options added since (steady mode, reference-area kind, the force bound): written with their defaults.
   EXPECT_EQ(after["aero"]["mode"], "time_stepping");
   EXPECT_EQ(after["aero"]["reference_area"], "planform");
   EXPECT_EQ(after["aero"]["spanwise_collocation"], "strip_middle");
   EXPECT_EQ(after["aero"]["steady_wake_relaxations"], defaults.steady_wake_relaxations);
   EXPECT_EQ(after["aero"]["steady_wake_rows"], defaults.steady_wake_rows);
   EXPECT_EQ(after["aero"]["wake_merge_after_chords"], defaults.wake_merge_after_chords);
+  EXPECT_EQ(after["aero"]["divergence_force_coefficient"], defaults.divergence_force_coefficient);
+  EXPECT_EQ(after["aero"]["velocity_evaluator"], "direct");  // and the treecode's settings
+  EXPECT_EQ(after["aero"]["tree_opening_angle"], defaults.tree_opening_angle);
+  EXPECT_EQ(after["aero"]["tree_order"], defaults.tree_order);
+  EXPECT_EQ(after["aero"]["tree_leaf_size"], defaults.tree_leaf_size);
   for (const char* k : {"mode", "reference_area", "spanwise_collocation", "steady_wake_relaxations",
-                        "steady_wake_rows", "wake_merge_after_chords"})
+                        "steady_wake_rows", "wake_merge_after_chords", "divergence_force_coefficient",
+                        "velocity_evaluator", "tree_opening_angle", "tree_order", "tree_leaf_size"})
     after["aero"].erase(k);
   // max_wake_rows: the examples do not set it; its default is now 0 (tied to the force
   // tolerance) where the previous build wrote 160.
@@ -396,10 +402,17 @@ TEST_P(ExampleCanonical, LoadsToTheSameCaseAsVersion2) {
   EXPECT_EQ(after["aero"]["max_wake_rows"], 0);
   before["aero"].erase("max_wake_rows");
   after["aero"].erase("max_wake_rows");
-  // The boundary-layer section, newer than these examples, is written with its defaults (off).
+  // The boundary-layer section, newer than these examples, is written with its defaults (off),
+  // except in the sloop, which has since turned the layer on (with lines kept while their
+  // face speeds move by at most 0.2 %, docs/boundary-layer.md); the validation examples stay
+  // inviscid.
+  boundary_layer::SailOptions layer;
+  if (name == "default-sloop.json") {
+    layer.enabled = true;
+    layer.remarch_tolerance = 0.002;
+  }
   EXPECT_EQ(after["boundary_layer"],
-            nlohmann::json::parse(
-                fields_json(boundary_layer::sail_options_table(), boundary_layer::SailOptions{}).dump()));
+            nlohmann::json::parse(fields_json(boundary_layer::sail_options_table(), layer).dump()));
   after.erase("boundary_layer");
   // The sailcut family's station factors, newer than these examples, are written with their
   // defaults (0: unused by the examples' families).

@@ -167,13 +167,13 @@ MouldDistances distances(const io::SailcutSurface& s, const geometry::MouldSurfa
 
 // The imported Telltale mould against Sailcut's export, by closest-point distance. Along
 // the luff the two are the same curve (tack, head, luff round and the twist's pivot map
-// field by field): within 1 mm. Over the band between the higher of tack and clew and the
-// head the camber family is Sailcut's profile and the leech is Sailcut's chord by points;
-// what is left is the monotone cubics between the 12 stations and the 64 leech points. Below
-// the band Telltale's foot is level at the tack and above it the gaff is left out
-// (docs/sailcut-import.md). Each step is printed (the parabolic family and a fitted roach,
-// as the import was first written; the sailcut family with that roach; both), and the
-// band's RMS is held at the values measured (docs/sailcut-import.md's table).
+// field by field): within 1 mm. The camber family is Sailcut's profile, the leech is
+// Sailcut's chord by points, the foot rises to the clew with Sailcut's round and the gaff is
+// Sailcut's (docs/sailcut-import.md); what is left is the monotone cubics between the 12
+// stations and the 64 leech points. Each step is printed (the parabolic family and a fitted
+// roach, as the import was first written; the sailcut family with that roach; both, with
+// the foot and gaff), over the band between the higher of tack and clew and the head and
+// over the whole sail.
 TEST(SailcutImport, ImportedMouldAgainstSailcutsExport) {
   for (const char* name : kExamples) {
     SCOPED_TRACE(name);
@@ -194,17 +194,15 @@ TEST(SailcutImport, ImportedMouldAgainstSailcutsExport) {
         d.luff_max, d.luff);
     ASSERT_GT(d.luff, 5u);
     EXPECT_LT(d.luff_max, 1.0);
-    // Each step brings the mould closer: Sailcut's profile (8.5-12.5 mm to 0.31-5.6 mm), then
-    // the leech by points (to 0.28-2.2 mm, measured; docs/sailcut-import.md).
+    // Each step brings the mould closer: Sailcut's profile (8.5-12.5 mm to 0.57-5.6 mm), then
+    // the leech by points, the foot and the gaff (to 0.22-0.73 mm, measured;
+    // docs/sailcut-import.md).
     EXPECT_LT(d1.band_rms, d0.band_rms);
     EXPECT_LT(d.band_rms, d1.band_rms);
-    // The requirement, 1 mm RMS, where the band holds all of Sailcut's shape; examples-main and
-    // first-25.7-jib carry a small gaff (150 and 40 mm) and a foot that rises to the clew,
-    // both left out, so the band's top and bottom tenths miss 3.5-4.5 mm and their RMS is
-    // held at 2.5 mm (measured 2.18 and 1.36 mm, docs/sailcut-import.md).
-    const bool gaff_and_sloping_foot =
-        std::string(name) == "examples-main" || std::string(name) == "first-25.7-jib";
-    EXPECT_LT(d.band_rms, gaff_and_sloping_foot ? 2.5 : 1.0);
+    // The requirement, 1 mm RMS, on every example: over the band and over the whole sail
+    // (the rising foot with its round, the gaff and the head corner included).
+    EXPECT_LT(d.band_rms, 1.0);
+    EXPECT_LT(d.all_rms, 1.0);
   }
 }
 
@@ -262,4 +260,32 @@ TEST(SailcutImport, ImportedSailRunsCoupled) {
   EXPECT_GT(s.history[4].max_deflection_m, 0.0);  // the membrane took the load
   // Port tack, the sail sheeted to leeward (+Y): the lift pushes the sail to leeward.
   EXPECT_GT(s.history[4].total.force_gff_N.y(), 0.0);
+}
+
+// An imported gaff main (four corners, the foot rising 69 mm to the clew with a 150 mm round,
+// a 2.5 m gaff with its round) runs through the coupled solver: the lattice and the membrane
+// are meshed on the four-cornered patch, and every step's numbers are finite.
+TEST(SailcutImport, ImportedGaffMainRunsCoupled) {
+  const io::SailcutImport imp = io::import_sailcut(io::read_saildef(kData / "default-main.saildef"));
+  ASSERT_GT(imp.sail.plan.gaff_length_m, 2.0);
+  ASSERT_GT(imp.sail.plan.clew_height_fraction, 0.0);
+  io::Project p = io::project_with_sail(imp);
+  coupling::Case& c = p.analysis;
+  c.sails[0].aero_chord_panels = 12;
+  c.sails[0].aero_span_panels = 8;
+  c.sails[0].structure_grid.intervals_u = 6;
+  c.sails[0].structure_grid.intervals_v = 6;
+  c.coupling.relaxation_start_step = 3;
+  c.coupling.max_steps = 5;
+  coupling::Runner r(c);
+  const coupling::RunSummary s = r.run();
+  ASSERT_NE(s.termination, Termination::kDiverged) << s.message;
+  ASSERT_EQ(s.steps, 5);
+  for (const auto& h : s.history) {
+    EXPECT_TRUE(h.total.force_gff_N.allFinite());
+    EXPECT_TRUE(std::isfinite(h.max_deflection_m));
+  }
+  EXPECT_EQ(s.history[4].phase, coupling::Phase::kCoupled);
+  EXPECT_GT(s.history[4].max_deflection_m, 0.0);       // the membrane took the load
+  EXPECT_GT(s.history[4].total.force_gff_N.y(), 0.0);  // port tack: lift to leeward
 }
