@@ -11,6 +11,8 @@
 #include "coupling/runner.h"
 #include "geometry/centre_of_effort.h"
 #include "io/atomic_file.h"
+#include "vpp/detail/roots.h"
+#include "vpp/orc_sails.h"
 #include "vpp/reef.h"
 #include "vpp/trim_optimizer.h"
 
@@ -26,6 +28,13 @@ double grid_area_m2(const StructuredGrid& g) {
   return a;
 }
 
+// The sum of the sails' areas: the table's reference area.
+double table_reference(const std::vector<double>& areas) {
+  double a = 0.0;
+  for (double x : areas) a += x;
+  return a;
+}
+
 struct Evaluation {
   BestTrimRow row;  // forces and coefficients; trims and reef filled
   int steps = 0;
@@ -33,7 +42,10 @@ struct Evaluation {
 
 class Evaluator {
  public:
-  Evaluator(const coupling::Case& base, const BestTrimOptions& o) : base_(base), o_(o) {}
+  /// `reference` is the table's reference areas, shared by every evaluator of the table
+  /// (one per reef as a shorter luff): filled by the first evaluation of the first one.
+  Evaluator(coupling::Case base, const BestTrimOptions& o, std::vector<double>& reference)
+      : base_(std::move(base)), o_(o), reference_(reference) {}
 
   size_t sail_count() const { return base_.sails.size(); }
 
@@ -86,13 +98,11 @@ class Evaluator {
   void forget() { cache_.clear(); }
 
   /// The table's one reference area: the sails' areas at the first evaluation (the
-  /// case's own trim), fixed for the table (the run's S_R follows the camber scale).
-  double reference_area_m2() const {
-    double a = 0.0;
-    for (double x : areas_) a += x;
-    return a;
-  }
-  const std::vector<double>& sail_areas_m2() const { return areas_; }
+  /// case's own trim, unreefed when the reef is searched), fixed for the table (the run's
+  /// S_R follows the camber scale).
+  double reference_area_m2() const { return table_reference(reference_); }
+  double dynamic_pressure_Pa(double aws) const { return 0.5 * base_.aero.air_density_kgm3 * aws * aws; }
+  const std::vector<double>& sail_areas_m2() const { return reference_; }
 
   std::vector<double> areas() const {
     std::vector<double> a;
@@ -102,11 +112,12 @@ class Evaluator {
 
  private:
   BestTrimRow loads_row(const coupling::StepRecord& rec, double aws, double awa, double reef) {
-    if (areas_.empty()) areas_ = areas();
-    const double q = 0.5 * base_.aero.air_density_kgm3 * aws * aws;
+    if (areas_.empty()) areas_ = areas();  // this geometry's own (a reef's: smaller)
+    if (reference_.empty()) reference_ = areas_;
+    const double q = dynamic_pressure_Pa(aws);
     const double s_ref = reference_area_m2();
     Vec3 f = Vec3::Zero(), m = Vec3::Zero();
-    double lift = 0.0, drag = 0.0;
+    double lift = 0.0, drag = 0.0, viscous = 0.0;
     BestTrimRow row;
     row.aws_mps = aws;
     row.awa_deg = awa;
@@ -122,14 +133,20 @@ class Evaluator {
       }
       f += scale * l.force_gff_N;
       m += scale * (l.moment_gff_Nm + shift.cross(l.force_gff_N));
+      // With the boundary layer on, the loads include the wall shear; its drag is the
+      // viscous part (coupling/runner.h StepRecord::viscous_sails), the rest the lattice's.
+      const double dv = rec.viscous && k < rec.viscous_sails.size() ? rec.viscous_sails[k].drag_N : 0.0;
       lift += scale * l.lift_N;
       drag += scale * l.drag_N;
+      viscous += scale * dv;
       // Per sail on its own area: reef^2 scales lift and area alike, so these are unscaled.
       row.sail_cl.push_back(l.lift_N / (q * areas_[k]));
       row.sail_cd.push_back(l.drag_N / (q * areas_[k]));
+      row.sail_cd_viscous.push_back(dv / (q * areas_[k]));
     }
     row.cl = lift / (q * s_ref);
-    row.cd_induced = drag / (q * s_ref);
+    row.cd_induced = (drag - viscous) / (q * s_ref);
+    row.cd_viscous = viscous / (q * s_ref);
     row.drive_N = -f.x();
     row.side_N = std::abs(f.y());
     row.heeling_moment_Nm = std::abs(m.x()) + row.side_N * o_.clr_depth_m;
@@ -140,8 +157,9 @@ class Evaluator {
     return row;
   }
 
-  const coupling::Case& base_;
+  coupling::Case base_;
   const BestTrimOptions& o_;
+  std::vector<double>& reference_;
   std::unique_ptr<coupling::Runner> runner_;
   std::vector<double> areas_;
   std::map<std::pair<std::pair<double, double>, std::vector<double>>, Evaluation> cache_;
@@ -230,6 +248,14 @@ Validator BestTrimOptions::validate(int sail_count) const {
   if (reef_luff < 1.0)
     v.require(reef_sail >= 0, "vpp.reef_luff = " + std::to_string(reef_luff) +
                                   ", violated constraint: a reef as a shorter luff needs vpp.reef_sail >= 0");
+  if (reef_search == ReefSearch::kLuff) {
+    v.require(reef_sail >= 0, "vpp.reef_search = luff, violated constraint: needs vpp.reef_sail >= 0");
+    v.require(reef_luff == 1.0,
+              "vpp.reef_search = luff with vpp.reef_luff = " + std::to_string(reef_luff) +
+                  ", violated constraint: a searched reef and a fixed one exclude each other "
+                  "(vpp.reef_luff = 1)");
+  }
+  v.in_range("vpp.reef_luff_tolerance", reef_luff_tolerance, 1e-3, 0.5);
   const auto& b = bounds;
   v.require(b.sheeting_min_deg < b.sheeting_max_deg, "vpp.bounds.sheeting: min < max violated");
   v.require(b.twist_min_deg < b.twist_max_deg, "vpp.bounds.twist: min < max violated");
@@ -251,13 +277,95 @@ coupling::Case reefed_case(const coupling::Case& drawn, const BestTrimOptions& o
   return c;
 }
 
+namespace {
+
+// One AWA's trim optimisation on one evaluator (one geometry): COBYLA from `vars`, then
+// the feasibility step. The row is the chosen trim's own run, with the status, the runs
+// and the coupled steps spent; x its trim.
+struct AwaOptimum {
+  BestTrimRow row;
+  std::vector<double> x;
+};
+
+AwaOptimum optimise_trim(Evaluator& ev, const std::vector<TrimVariable>& vars, const BestTrimOptions& o,
+                         const TrimOptimizerOptions& topt, double aws, double awa) {
+  const int n_sails = static_cast<int>(ev.sail_count());
+  const auto& b = o.bounds;
+  const int steps0 = ev.steps_taken();
+  // Objective and constraint non-dimensional (drive / (q S) and M / M_limit - 1), so
+  // that COBYLA's merit function weighs them alike.
+  const double q = ev.dynamic_pressure_Pa(aws);
+  const TrimOptimizer optimizer(vars, topt);
+  const TrimFunction g = [&](const std::vector<double>& y) {
+    return ev.evaluate(y, aws, awa).row.heeling_moment_Nm / o.heeling_moment_limit_Nm - 1.0;
+  };
+  const auto r = optimizer.maximise(
+      [&](const std::vector<double>& x) {
+        const auto& e = ev.evaluate(x, aws, awa);
+        return e.row.drive_N / (q * ev.reference_area_m2());
+      },
+      g);
+  if (r.status == TrimOptimizerStatus::kFailed && r.x.empty())
+    throw RunError(Termination::kAborted, r.message);
+  if (r.status == TrimOptimizerStatus::kFailed && r.message.rfind("objective or constraint threw", 0) == 0)
+    throw RunError(Termination::kAborted, r.message);
+  // The feasibility step: the row never exceeds the limit. First de-power along sheet,
+  // twist and flat together (each sail eased to its sheeting upper bound, twist to
+  // its upper bound, flat to its lower one: + sheeting and twist move the leech to
+  // leeward, the trimmer's easing of sheet and leech; flat is the ORC model's FLAT),
+  // then, if that is not enough, along the reef. When even the fully de-powered trim
+  // is over the limit (the limit is below what the bounds allow at this AWA), the row
+  // is that trim, the least heeling one tried, marked "infeasible".
+  std::vector<double> x = r.x;
+  std::string status = status_name(r.status);
+  int extra_runs = 0;
+  if (const double g0 = g(x); g0 > 0.0) {
+    std::vector<double> eased = x;
+    for (size_t k = 0; k < static_cast<size_t>(n_sails); ++k) {
+      eased[3 * k] = b.sheeting_max_deg;
+      eased[3 * k + 1] = b.twist_max_deg;
+      eased[3 * k + 2] = b.flat_min;
+    }
+    std::vector<double> last = eased;
+    auto y = feasible_on_line(x, g0, eased, g, extra_runs);
+    if (!y && o.reef_sail >= 0) {
+      last.back() = b.reef_min;
+      y = feasible_on_line(eased, g(eased), last, g, extra_runs);
+    }
+    if (y) {
+      x = *y;
+      status += "+depowered";  // e.g. "infeasible+depowered": COBYLA ended over, the step fixed it
+    } else {
+      x = last;
+      status = "infeasible";
+    }
+  }
+  AwaOptimum out{ev.evaluate(x, aws, awa).row, x};  // cached: the chosen trim's own run
+  out.row.status = status;
+  out.row.evaluations = r.evaluations + extra_runs;
+  out.row.reef_evaluations = 1;
+  out.row.steps = ev.steps_taken() - steps0;
+  return out;
+}
+
+// The heel limit binds at the unreefed sail when its optimum is infeasible or within
+// twice the feasibility step's band of the limit (1 %): only then is a reef searched.
+constexpr double kBindingBand = 2.0 * kFeasibilityBand;
+// The golden-section score of an infeasible reef: below every feasible one (|drive / (q S)|
+// is far below 10), less so the less it heels, so that the search moves towards more reef.
+constexpr double kInfeasibleScore = -10.0;
+
+}  // namespace
+
 BestTrimTable best_trim_table(const coupling::Case& as_drawn, const BestTrimOptions& given,
                               const BestTrimProgress& progress) {
-  // A reef as a shorter luff is the runs' geometry, in place of the reef variable.
+  // A reef as a shorter luff is the runs' geometry, in place of the force-scaling reef
+  // variable: fixed for the table (reef_luff < 1), or searched (reef_search kLuff).
   const coupling::Case base = reefed_case(as_drawn, given);
   const bool luff_reef = given.reef_luff < 1.0;
+  const bool luff_search = given.reef_search == ReefSearch::kLuff && given.reef_sail >= 0;
   BestTrimOptions o = given;
-  if (luff_reef) o.reef_sail = -1;
+  if (luff_reef || luff_search) o.reef_sail = -1;
   const int n_sails = static_cast<int>(base.sails.size());
   const auto& b = o.bounds;
   // The variables, with the first AWA's start: the plans as drawn (deltas 0, camber 1),
@@ -279,7 +387,22 @@ BestTrimTable best_trim_table(const coupling::Case& as_drawn, const BestTrimOpti
     vars.push_back({"reef", b.reef_min, b.reef_max, b.reef_max, (b.reef_max - b.reef_min) / 3});
 
   const std::vector<TrimVariable> drawn = vars;
-  auto evp = std::make_unique<Evaluator>(base, o);
+  std::vector<double> reference_areas;  // the table's, from its first evaluation
+  // One evaluator (one Runner, one geometry) per reef: the one fixed reef (or none), or,
+  // with the luff search, every luff factor tried, each continuing across the AWAs.
+  std::map<double, std::unique_ptr<Evaluator>> evaluators;
+  auto evaluator_at = [&](double f) -> Evaluator& {
+    auto& e = evaluators[luff_search ? f : 1.0];
+    if (!e) {
+      coupling::Case c = base;
+      if (luff_search && f < 1.0) {
+        auto& plan = c.sails[static_cast<size_t>(given.reef_sail)].plan;
+        plan = reefed_plan(plan, f);
+      }
+      e = std::make_unique<Evaluator>(std::move(c), o, reference_areas);
+    }
+    return *e;
+  };
   BestTrimTable table;
   table.heeling_moment_limit_Nm = o.heeling_moment_limit_Nm;
   for (const auto& s : base.sails) table.sail_names.push_back(s.plan.name);
@@ -294,81 +417,68 @@ BestTrimTable best_trim_table(const coupling::Case& as_drawn, const BestTrimOpti
       if (o.awa_start == AwaStart::kDrawn && done > 0) {
         // Each AWA on its own, as a sweep case runs it: a fresh run from the mould at the
         // drawn trim, the first AWA's simplex.
-        evp = std::make_unique<Evaluator>(base, o);
+        evaluators.clear();
         vars = drawn;
       }
-      Evaluator& ev = *evp;
       const auto t0 = std::chrono::steady_clock::now();
-      const int steps0 = ev.steps_taken();
-      // Objective and constraint non-dimensional (drive / (q S) and M / M_limit - 1), so
-      // that COBYLA's merit function weighs them alike.
       const double q = 0.5 * base.aero.air_density_kgm3 * aws * aws;
-      const TrimOptimizer optimizer(vars, topt);
-      const auto r = optimizer.maximise(
-          [&](const std::vector<double>& x) {
-            const auto& e = ev.evaluate(x, aws, awa);
-            return e.row.drive_N / (q * ev.reference_area_m2());
-          },
-          [&](const std::vector<double>& x) {
-            return ev.evaluate(x, aws, awa).row.heeling_moment_Nm / o.heeling_moment_limit_Nm - 1.0;
-          });
-      if (r.status == TrimOptimizerStatus::kFailed && r.x.empty())
-        throw RunError(Termination::kAborted, r.message);
-      if (r.status == TrimOptimizerStatus::kFailed &&
-          r.message.rfind("objective or constraint threw", 0) == 0)
-        throw RunError(Termination::kAborted, r.message);
-      // The feasibility step: the row never exceeds the limit. First de-power along sheet,
-      // twist and flat together (each sail eased to its sheeting upper bound, twist to
-      // its upper bound, flat to its lower one: + sheeting and twist move the leech to
-      // leeward, the trimmer's easing of sheet and leech; flat is the ORC model's FLAT),
-      // then, if that is not enough, along the reef. When even the fully de-powered trim
-      // is over the limit (the limit is below what the bounds allow at this AWA), the row
-      // is that trim, the least heeling one tried, marked "infeasible".
-      std::vector<double> x = r.x;
-      std::string status = status_name(r.status);
-      int extra_runs = 0;
-      const TrimFunction g = [&](const std::vector<double>& y) {
-        return ev.evaluate(y, aws, awa).row.heeling_moment_Nm / o.heeling_moment_limit_Nm - 1.0;
+      // Each reef tried at this AWA: its trim optimisation, from the same start.
+      std::map<double, AwaOptimum> tried;
+      auto at_reef = [&](double f) -> const AwaOptimum& {
+        if (auto it = tried.find(f); it != tried.end()) return it->second;
+        AwaOptimum a = optimise_trim(evaluator_at(f), vars, o, topt, aws, awa);
+        if (luff_search) a.row.reef = f;
+        return tried.emplace(f, std::move(a)).first->second;
       };
-      if (const double g0 = g(x); g0 > 0.0) {
-        std::vector<double> eased = x;
-        for (size_t k = 0; k < static_cast<size_t>(n_sails); ++k) {
-          eased[3 * k] = b.sheeting_max_deg;
-          eased[3 * k + 1] = b.twist_max_deg;
-          eased[3 * k + 2] = b.flat_min;
-        }
-        std::vector<double> last = eased;
-        auto y = feasible_on_line(x, g0, eased, g, extra_runs);
-        if (!y && o.reef_sail >= 0) {
-          last.back() = b.reef_min;
-          y = feasible_on_line(eased, g(eased), last, g, extra_runs);
-        }
-        if (y) {
-          x = *y;
-          status += "+depowered";  // e.g. "infeasible+depowered": COBYLA ended over, the step fixed it
-        } else {
-          x = last;
-          status = "infeasible";
+      auto score = [&](double f) {
+        const BestTrimRow& r = at_reef(f).row;
+        if (r.status == "infeasible")
+          return kInfeasibleScore - r.heeling_moment_Nm / o.heeling_moment_limit_Nm;
+        return r.drive_N / (q * table_reference(reference_areas));
+      };
+      double best_f = luff_search ? b.reef_max : 1.0;
+      const BestTrimRow& top = at_reef(best_f).row;
+      if (luff_search && (top.status == "infeasible" ||
+                          top.heeling_moment_Nm >= (1.0 - kBindingBand) * o.heeling_moment_limit_Nm)) {
+        // The limit binds: the luff factor of maximum drive, by golden section (a reef
+        // changes the geometry, so each point is a trim optimisation of its own Runner).
+        // The unreefed point stays a candidate; if every point tried is infeasible, the
+        // deepest reef is tried too (the least heeling).
+        (void)golden_max(score, b.reef_min, b.reef_max, o.reef_luff_tolerance);
+        auto best_of = [&] {
+          double f_best = b.reef_max, s_best = -1e300;
+          for (const auto& [f, a] : tried)
+            if (const double sc = score(f); sc > s_best) s_best = sc, f_best = f;
+          return f_best;
+        };
+        best_f = best_of();
+        if (score(best_f) <= kInfeasibleScore) {
+          (void)at_reef(b.reef_min);
+          best_f = best_of();
         }
       }
-      BestTrimRow row = ev.evaluate(x, aws, awa).row;  // cached: the chosen trim's own run
-      row.status = status;
+      const AwaOptimum& best = tried.at(best_f);
+      BestTrimRow row = best.row;
       if (luff_reef) row.reef = given.reef_luff;
-      row.evaluations = r.evaluations + extra_runs;
-      row.steps = ev.runner().steps_taken() - steps0;
+      row.evaluations = row.steps = row.reef_evaluations = 0;
+      for (const auto& [f, a] : tried) {
+        row.evaluations += a.row.evaluations;
+        row.steps += a.row.steps;
+        ++row.reef_evaluations;
+      }
       row.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (table.sail_area_m2.empty()) {
-        table.sail_area_m2 = ev.sail_areas_m2();
-        table.reference_area_m2 = ev.reference_area_m2();
+        table.sail_area_m2 = reference_areas;
+        table.reference_area_m2 = table_reference(reference_areas);
       }
       table.rows.push_back(row);
-      ev.forget();
+      for (auto& [f, e] : evaluators) e->forget();
       // Continuation: the next AWA starts from this optimum, with a first simplex a tenth
       // of each range wide (a third at the first AWA): the neighbour's optimum is close,
       // and a wide simplex would leave its basin for a trim that is no better by more
       // than the runs' noise, which is what made the trims jump from one AWA to the next.
       for (size_t i = 0; i < vars.size(); ++i) {
-        vars[i].initial = clamp(x[i], vars[i].lower, vars[i].upper);
+        vars[i].initial = clamp(best.x[i], vars[i].lower, vars[i].upper);
         vars[i].initial_step = kWarmStartStep * (vars[i].upper - vars[i].lower);
       }
       if (progress) progress(++done, total, table.rows.back());
@@ -388,9 +498,22 @@ SailTable to_sail_table(const BestTrimTable& table) {
 
 io::CsvTable best_trim_csv(const BestTrimTable& table) {
   io::CsvTable t;
-  t.header = {"aws_mps",     "awa_deg",    "status",           "evaluations", "steps",  "wall_s",
-              "cl",          "cd_induced", "cd_viscous",       "drive_N",     "side_N", "heeling_moment_Nm",
-              "ce_height_m", "reef",       "reference_area_m2"};
+  t.header = {"aws_mps",
+              "awa_deg",
+              "status",
+              "evaluations",
+              "steps",
+              "wall_s",
+              "cl",
+              "cd_induced",
+              "cd_viscous",
+              "drive_N",
+              "side_N",
+              "heeling_moment_Nm",
+              "ce_height_m",
+              "reef",
+              "reference_area_m2",
+              "reef_evaluations"};
   for (const auto& n : table.sail_names)
     for (const char* c : {"_sheeting_deg", "_twist_deg", "_flat"}) t.header.push_back(n + c);
   for (const auto& r : table.rows) {
@@ -408,7 +531,8 @@ io::CsvTable best_trim_csv(const BestTrimTable& table) {
                                     r.heeling_moment_Nm,
                                     r.ce_height_m,
                                     r.reef,
-                                    table.reference_area_m2};
+                                    table.reference_area_m2,
+                                    static_cast<long long>(r.reef_evaluations)};
     for (const auto& tr : r.trims) {
       row.emplace_back(tr.sheeting_delta_deg);
       row.emplace_back(tr.twist_delta_deg);
@@ -425,13 +549,25 @@ io::CsvTable orc_coefficients_csv(const BestTrimTable& table) {
   for (const auto& n : table.sail_names) {
     t.header.push_back(n + "_cl");
     t.header.push_back(n + "_cd_parasitic");
+    t.header.push_back(n + "_cd_induced");
   }
+  for (const char* c : {"orc_main_cl", "orc_main_cd_parasitic", "orc_jib_cl", "orc_jib_cd_parasitic"})
+    t.header.push_back(c);
+  Rig rig;  // the curves do not depend on the rig's letters
+  rig.high_curves = true;
+  const OrcSailModel orc(rig);
   for (const auto& r : table.rows) {
     std::vector<io::CsvCell> row = {r.aws_mps, r.awa_deg};
     for (size_t k = 0; k < r.sail_cl.size(); ++k) {
+      const double cdv = k < r.sail_cd_viscous.size() ? r.sail_cd_viscous[k] : 0.0;
       row.emplace_back(r.sail_cl[k]);
-      row.emplace_back(0.0);  // viscous: zero until the boundary layer is coupled
+      row.emplace_back(cdv);  // parasitic = the wall shear's drag: 0 with the boundary layer off
+      row.emplace_back(r.sail_cd[k] - cdv);
     }
+    row.emplace_back(orc.main_cl(r.awa_deg));
+    row.emplace_back(orc.main_cd(r.awa_deg));
+    row.emplace_back(orc.jib_cl(r.awa_deg));
+    row.emplace_back(orc.jib_cd(r.awa_deg));
     t.rows.push_back(std::move(row));
   }
   return t;

@@ -10,7 +10,10 @@
 // tables' is. The reef is not a change of the run's geometry: the reefed sail's forces
 // are scaled by reef^2 (area) and its centre of effort is lowered towards its tack by
 // the factor reef (the rule the ORC model uses, docs/vpp.md §1). A real reef, a shorter
-// luff, is the option reef_luff: the reefed sail's geometry for every run of the table.
+// luff, is the option reef_luff: the reefed sail's geometry for every run of the table;
+// or, with reef_search kLuff, a variable of the optimiser: when the heel limit binds at
+// the unreefed sail, a golden-section search over the luff factor in [reef_min, reef_max],
+// each of its points the trim optimisation of that reef's own geometry.
 #pragma once
 #include <filesystem>
 #include <functional>
@@ -28,6 +31,12 @@ struct BestTrimBounds {
   double twist_min_deg = -4.0, twist_max_deg = 12.0;       ///< added to the head twist
   double flat_min = 0.5, flat_max = 1.0;                   ///< camber scale
   double reef_min = 0.6, reef_max = 1.0;                   ///< reefed sail's luff factor
+};
+
+/// How the reef of reef_sail is varied (docs/vpp.md §5, "Reef").
+enum class ReefSearch {
+  kScale,  ///< a force-scaling reef, one of COBYLA's variables (reef^2 area, lowered CE)
+  kLuff,   ///< a shorter luff (vpp/reef.h), searched over [reef_min, reef_max] when the limit binds
 };
 
 /// Where each AWA's optimisation starts (docs/vpp.md §5).
@@ -48,6 +57,9 @@ struct BestTrimOptions {
   /// < 1: a fixed reef of reef_sail as a shorter luff (vpp/reef.h), the runs' own geometry,
   /// in place of the force-scaling reef variable; 1: no such reef.
   double reef_luff = 1.0;
+  ReefSearch reef_search = ReefSearch::kScale;
+  /// kLuff: the golden-section search stops when its bracket of the luff factor is below this.
+  double reef_luff_tolerance = 0.05;
   BestTrimBounds bounds;
   AwaStart awa_start = AwaStart::kNeighbour;
   int max_evaluations = 40;  ///< per AWA
@@ -64,20 +76,22 @@ struct BestTrimOptions {
 struct BestTrimRow {
   double aws_mps = 0.0;
   double awa_deg = 0.0;
-  std::string status;  ///< trim_optimizer status in words ("converged", "max_evaluations", ...)
-  int evaluations = 0;
+  std::string status;              ///< trim_optimizer status in words ("converged", "max_evaluations", ...)
+  int evaluations = 0;             ///< coupled runs spent on this AWA (every reef tried)
+  int reef_evaluations = 0;        ///< reefs tried (reef_search kLuff; else 1)
   int steps = 0;                   ///< coupled steps spent on this AWA
   double wall_s = 0.0;             ///< wall time of this AWA's optimisation
   double cl = 0.0;                 ///< lift (normal to the apparent wind, horizontal) / (q S_R)
-  double cd_induced = 0.0;         ///< drag along the apparent wind / (q S_R): potential flow
-  double cd_viscous = 0.0;         ///< 0 until the boundary layer is coupled
+  double cd_induced = 0.0;         ///< lattice drag along the apparent wind / (q S_R): potential flow
+  double cd_viscous = 0.0;         ///< wall-shear drag / (q S_R); 0 with the boundary layer off
   double drive_N = 0.0;            ///< along the course
   double side_N = 0.0;             ///< |Fy|
   double heeling_moment_Nm = 0.0;  ///< |Mx| + |Fy| clr_depth, about the centre of lateral resistance
   double ce_height_m = 0.0;        ///< geometry/centre_of_effort.h, of the whole rig
-  double reef = 1.0;
+  double reef = 1.0;               ///< the force-scaling reef, or the luff factor
   std::vector<coupling::SailTrim> trims;  ///< per sail
-  std::vector<double> sail_cl, sail_cd;   ///< per sail, on its own (reefed) area
+  std::vector<double> sail_cl, sail_cd;   ///< per sail, on its own (reefed) area; cd all drag
+  std::vector<double> sail_cd_viscous;    ///< per sail, its wall-shear part (the parasitic drag)
 };
 
 struct BestTrimTable {
@@ -107,8 +121,10 @@ SailTable to_sail_table(const BestTrimTable& table);
 
 io::CsvTable best_trim_csv(const BestTrimTable& table);
 /// ORC sail-coefficient convention (docs/vpp.md §1): per sail, lift and parasitic drag
-/// against AWA on the sail's own area; parasitic = viscous, zero until the boundary layer
-/// is coupled (the induced drag is the ORC model's own, from its effective span).
+/// against AWA on the sail's own area; parasitic = viscous, zero with the boundary layer
+/// off (the induced drag, apart, is the ORC model's own from its effective span when the
+/// table is substituted). Beside them the ORC 2013 "high" main and jib C_l and C_d at the
+/// same AWA (vpp/orc_sails.h), for the comparison.
 io::CsvTable orc_coefficients_csv(const BestTrimTable& table);
 /// The sail-force source of one or more best_trim.csv files written before (e.g. one per
 /// wind speed, run apart), their slices merged by wind speed. Throws ValidationError

@@ -15,6 +15,7 @@ const opt::EnumNames<SailForceKind> kSailForceKindNames{{SailForceKind::kTelltal
                                                         {SailForceKind::kOrc, "orc"}};
 const opt::EnumNames<AwaStart> kAwaStartNames{{AwaStart::kNeighbour, "neighbour"},
                                               {AwaStart::kDrawn, "drawn"}};
+const opt::EnumNames<ReefSearch> kReefSearchNames{{ReefSearch::kScale, "scale"}, {ReefSearch::kLuff, "luff"}};
 
 namespace {
 
@@ -58,6 +59,16 @@ opt::Table<VppSettings> make_table() {
           "run; "
           "1 = none (the force-scaling reef is tried instead)",
           [](auto& s) -> auto& { return s.reef_luff; }),
+      opt::enumeration<S>(
+          "reef_search", "Reef search", kReefSearchNames,
+          "scale: a force-scaling reef (area reef^2, CE lowered), one of the optimiser's variables; luff: a "
+          "shorter luff, its factor searched in [reef_min, reef_max] (golden section, each point a trim "
+          "optimisation of that geometry) when the heel limit binds at reef_max",
+          [](auto& s) -> auto& { return s.reef_search; }),
+      opt::scalar<S>(
+          "reef_luff_tolerance", "Reef tolerance", "", 1e-3, 0.5,
+          "reef_search luff: the search stops when its bracket of the luff factor is below this",
+          [](auto& s) -> auto& { return s.reef_luff_tolerance; }),
       opt::scalar<S>(
           "sheeting_min_deg", "Sheeting min", "deg", -45, 45, "lowest sheeting change tried",
           [](auto& s) -> auto& { return s.bounds.sheeting_min_deg; }),
@@ -77,7 +88,8 @@ opt::Table<VppSettings> make_table() {
           "flat_max", "Flat max", "", 0.1, 1.5, "highest camber scale tried",
           [](auto& s) -> auto& { return s.bounds.flat_max; }),
       opt::scalar<S>(
-          "reef_min", "Reef min", "", 0.3, 1, "lowest reef (luff factor) tried",
+          "reef_min", "Reef min", "", 0.3, 1,
+          "lowest reef (luff factor) tried, by the force-scaling reef or the luff search",
           [](auto& s) -> auto& { return s.bounds.reef_min; }),
       opt::scalar<S>(
           "reef_max", "Reef max", "", 0.3, 1, "highest reef tried",
@@ -108,6 +120,8 @@ BestTrimOptions best_trim_options(const ProjectVpp& v) {
   o.xtol_rel = v.settings.xtol_rel;
   o.reef_sail = v.settings.reef_sail;
   o.reef_luff = v.settings.reef_luff;
+  o.reef_search = v.settings.reef_search;
+  o.reef_luff_tolerance = v.settings.reef_luff_tolerance;
   o.awa_start = v.settings.awa_start;
   o.clr_depth_m = v.boat.clr_lever_m();
   o.heeling_moment_limit_Nm = v.settings.heeling_moment_limit_Nm.value_or(

@@ -19,6 +19,7 @@ namespace telltale::vpp {
 enum class SailForceKind { kTelltale, kOrc };
 extern const opt::EnumNames<SailForceKind> kSailForceKindNames;  ///< "telltale", "orc"
 extern const opt::EnumNames<AwaStart> kAwaStartNames;            ///< "neighbour", "drawn"
+extern const opt::EnumNames<ReefSearch> kReefSearchNames;        ///< "scale", "luff"
 
 /// The scalar settings of the section (the AWA range, the optimiser, the trim bounds).
 struct VppSettings {
@@ -31,6 +32,8 @@ struct VppSettings {
   double xtol_rel = 2e-2;
   int reef_sail = 0;
   double reef_luff = 1.0;
+  ReefSearch reef_search = ReefSearch::kScale;
+  double reef_luff_tolerance = 0.05;
   AwaStart awa_start = AwaStart::kNeighbour;
   BestTrimBounds bounds;
 };

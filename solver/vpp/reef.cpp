@@ -19,6 +19,8 @@ geometry::SailPlan reefed_plan(const geometry::SailPlan& plan, double f) {
   r.luff_input = geometry::LuffInput::kHeadPoint;
   r.head_gff_m = tack + f * (head - tack);
   r.foot_chord_m = drawn.chord_m(v0);
+  r.clew_height_fraction = 0.0;  // the reef's foot is the level reef line
+  r.foot_round_m = 0.0;
   r.sheeting_angle_deg = plan.sheeting_angle_deg + drawn.twist_deg(v0);
   r.luff_curve_m = plan.luff_curve_m * f * f;
   r.roach_m = plan.roach_m * f * f;

@@ -5,9 +5,9 @@ telltale_add_gtest(test_vpp
   LABELS solver)
 # The tests reach the internals of the library they test (solver/CMakeLists.txt).
 telltale_internal_headers(test_vpp vpp)
-# Smoothness of the best trims across AWA: minutes of coupled runs (heavy; the label
-# reasoning is in tests/aero/CMakeLists.txt).
+# Smoothness of the best trims across AWA, and the reef search under a binding limit:
+# minutes of coupled runs (heavy; the label reasoning is in tests/aero/CMakeLists.txt).
 telltale_add_gtest(test_vpp_heavy
-  SOURCES best_trim_smooth_test.cpp
+  SOURCES best_trim_smooth_test.cpp reef_search_heavy_test.cpp
   LIBS telltale::vpp
   LABELS heavy)

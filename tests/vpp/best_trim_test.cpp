@@ -21,15 +21,7 @@ namespace telltale::vpp {
 namespace {
 
 using test::coarse_sloop;
-
-BestTrimOptions small_options() {
-  BestTrimOptions o;
-  o.awa_deg = {25.0, 40.0};
-  o.aws_mps = {8.0};
-  o.heeling_moment_limit_Nm = 1e7;  // no limit: the drive's own optimum
-  o.max_evaluations = 14;           // the 7 variables' first simplex and a few steps
-  return o;
-}
+using test::small_options;
 
 const BestTrimTable& loose() {
   static const BestTrimTable t = best_trim_table(coarse_sloop(), small_options());
@@ -39,16 +31,24 @@ const BestTrimTable& loose() {
 // Lift is normal to the apparent wind and drag along it, in the horizontal plane (heel 0):
 // drive = q S (CL sin b - CD cos b), side = q S (CL cos b + CD sin b). Identities of the
 // convention, so to round-off (1e-9 of the force) plus the force's vertical part, none.
+void expect_apparent_wind_convention(const BestTrimTable& t, const BestTrimRow& r) {
+  const double q = 0.5 * constants::kRhoAir_kgm3 * r.aws_mps * r.aws_mps;
+  const double b = r.awa_deg * constants::kDegToRad;
+  const double qs = q * t.reference_area_m2;
+  const double cd = r.cd_induced + r.cd_viscous;  // the whole drag: the lattice's and the wall shear's
+  EXPECT_NEAR(r.drive_N, qs * (r.cl * std::sin(b) - cd * std::cos(b)), 1e-9 * qs) << r.awa_deg;
+  EXPECT_NEAR(r.side_N, qs * (r.cl * std::cos(b) + cd * std::sin(b)), 1e-9 * qs) << r.awa_deg;
+}
+
 TEST(BestTrim, CoefficientsFollowTheApparentWindConvention) {
   const auto& t = loose();
   ASSERT_EQ(t.rows.size(), 2u);
   for (const auto& r : t.rows) {
-    const double q = 0.5 * constants::kRhoAir_kgm3 * r.aws_mps * r.aws_mps;
-    const double b = r.awa_deg * constants::kDegToRad;
-    const double qs = q * t.reference_area_m2;
-    EXPECT_NEAR(r.drive_N, qs * (r.cl * std::sin(b) - r.cd_induced * std::cos(b)), 1e-9 * qs) << r.awa_deg;
-    EXPECT_NEAR(r.side_N, qs * (r.cl * std::cos(b) + r.cd_induced * std::sin(b)), 1e-9 * qs) << r.awa_deg;
-    EXPECT_EQ(r.cd_viscous, 0.0);  // until the boundary layer is coupled
+    expect_apparent_wind_convention(t, r);
+    // The sloop runs with the boundary layer on: its wall shear is a drag of its own, a few
+    // per cent of the induced one (docs/boundary-layer.md).
+    EXPECT_GT(r.cd_viscous, 0.0);
+    EXPECT_LT(r.cd_viscous, r.cd_induced);
     EXPECT_GT(r.drive_N, 0.0);
     // CE between the boom and the masthead of the 14 m main tacked at 1.8 m.
     EXPECT_GT(r.ce_height_m, 1.8);
@@ -127,7 +127,7 @@ TEST(BestTrim, TableAsSailForceSourceReturnsItsRows) {
     EXPECT_DOUBLE_EQ(c.area_m2, loose().reference_area_m2);
   }
   const io::CsvTable orc = orc_coefficients_csv(loose());
-  EXPECT_EQ(orc.header.size(), 2u + 2u * 2u);  // aws, awa, per sail cl and cd
+  EXPECT_EQ(orc.header.size(), 2u + 3u * 2u + 4u);  // aws, awa, per sail cl, cd parasitic, cd induced; ORC
   EXPECT_EQ(orc.rows.size(), 2u);
 }
 
@@ -150,6 +150,76 @@ TEST(BestTrim, TheCsvReadsBackAsTheSameSailForceSource) {
     EXPECT_NEAR(c.area_m2, loose().reference_area_m2, 1e-9 * loose().reference_area_m2);
   }
   EXPECT_THROW(read_best_trim_tables({dir / "a" / "orc_coefficients.csv"}), ValidationError);
+}
+
+// The reef as a shorter luff searched by the optimiser (reef_search luff). With no limit
+// that binds, the unreefed optimisation is the only one run: the row stays at reef 1,
+// one reef tried, no more runs than the budget (plus the feasibility step's, none here:
+// the limit is slack).
+TEST(BestTrim, ReefSearchStaysUnreefedWhenTheLimitIsSlack) {
+  BestTrimOptions o = small_options();
+  o.awa_deg = {40.0};
+  o.max_evaluations = 9;
+  o.reef_search = ReefSearch::kLuff;
+  const BestTrimTable t = best_trim_table(coarse_sloop(), o);
+  ASSERT_EQ(t.rows.size(), 1u);
+  const auto& r = t.rows[0];
+  std::printf("reef search, slack limit: %s, reef %.3f, %d reefs, %d runs, %d steps, %.1f s wall\n",
+              r.status.c_str(), r.reef, r.reef_evaluations, r.evaluations, r.steps, r.wall_s);
+  EXPECT_EQ(r.reef, 1.0);
+  EXPECT_EQ(r.reef_evaluations, 1);
+  EXPECT_LE(r.evaluations, o.max_evaluations);
+  EXPECT_LT(r.heeling_moment_Nm, o.heeling_moment_limit_Nm);
+}
+
+// With the boundary layer on (the project's boundary_layer.enabled) the optimiser's runs
+// are viscous, the continued ones too (the second AWA is continued runs only): the
+// table's C_D splits into the wall shear's part (cd_viscous > 0, each sail's parasitic
+// C_d > 0) and the lattice's (cd_induced), and the convention's identities hold with
+// their sum, to round-off (1e-9 of the force). Two runs per AWA: the split, not an optimum.
+TEST(BestTrim, WithTheBoundaryLayerOnTheViscousDragIsInTheTable) {
+  BestTrimOptions o = small_options();
+  o.max_evaluations = 2;
+  o.reef_sail = -1;
+  coupling::Case c = coarse_sloop();
+  c.boundary_layer.enabled = true;
+  const BestTrimTable t = best_trim_table(c, o);
+  ASSERT_EQ(t.rows.size(), 2u);
+  for (const auto& r : t.rows) {
+    std::printf(
+        "boundary layer on, AWA %.0f: CL %.4f, CD induced %.4f, CD viscous %.5f, sails' parasitic %.5f "
+        "%.5f\n",
+        r.awa_deg, r.cl, r.cd_induced, r.cd_viscous, r.sail_cd_viscous[0], r.sail_cd_viscous[1]);
+    EXPECT_GT(r.cd_viscous, 0.0) << r.awa_deg;
+    EXPECT_GT(r.cd_induced, 0.0) << r.awa_deg;
+    ASSERT_EQ(r.sail_cd_viscous.size(), 2u);
+    for (double v : r.sail_cd_viscous) EXPECT_GT(v, 0.0) << r.awa_deg;
+    expect_apparent_wind_convention(t, r);
+  }
+  const io::CsvTable orc = orc_coefficients_csv(t);
+  EXPECT_EQ(std::get<double>(orc.rows[1][3]), t.rows[1].sail_cd_viscous[0]);  // main_cd_parasitic
+}
+
+// The reef search needs a sail to reef and excludes a fixed reef; the messages name the field.
+TEST(BestTrim, ReefSearchRefusesAFixedReefOrNoReefedSail) {
+  BestTrimOptions o = small_options();
+  o.reef_search = ReefSearch::kLuff;
+  o.reef_luff = 0.8;
+  try {
+    best_trim_table(coarse_sloop(), o);
+    FAIL() << "accepted a searched and a fixed reef";
+  } catch (const ValidationError& e) {
+    EXPECT_NE(std::string(e.what()).find("vpp.reef_search"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("vpp.reef_luff = 0.8"), std::string::npos) << e.what();
+  }
+  o.reef_luff = 1.0;
+  o.reef_sail = -1;
+  EXPECT_FALSE(o.validate(2).ok());
+  o.reef_sail = 0;
+  o.reef_luff_tolerance = 0.0;
+  EXPECT_FALSE(o.validate(2).ok());
+  o.reef_luff_tolerance = 0.05;
+  EXPECT_TRUE(o.validate(2).ok());
 }
 
 TEST(BestTrim, BadOptionsNameTheField) {

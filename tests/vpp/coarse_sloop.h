@@ -6,6 +6,7 @@
 
 #include "coupling/runner.h"
 #include "io/project.h"
+#include "vpp/best_trim.h"
 
 namespace telltale::vpp::test {
 
@@ -20,6 +21,17 @@ inline coupling::Case coarse_sloop() {
   c.coupling.relaxation_start_step = 20;
   c.coupling.max_steps = 80;
   return c;
+}
+
+/// Two AWAs (25 and 40 deg) at 8 m/s, no heeling-moment limit, 14 evaluations: the
+/// machinery's checks, not a converged optimum.
+inline BestTrimOptions small_options() {
+  BestTrimOptions o;
+  o.awa_deg = {25.0, 40.0};
+  o.aws_mps = {8.0};
+  o.heeling_moment_limit_Nm = 1e7;  // no limit: the drive's own optimum
+  o.max_evaluations = 14;           // the 7 variables' first simplex and a few steps
+  return o;
 }
 
 }  // namespace telltale::vpp::test

@@ -81,6 +81,32 @@ TEST(ProjectVpp, BadValuesNameTheirJsonPath) {
   }
 }
 
+// The reef search reads from the section into the best-trim options; a searched and a
+// fixed reef together are refused, by name.
+TEST(ProjectVpp, TheReefSearchReadsAndExcludesAFixedReef) {
+  auto doc = example_doc();
+  doc["vpp"]["reef_search"] = "luff";
+  doc["vpp"]["reef_luff_tolerance"] = 0.1;
+  const auto v = read_project_vpp(io::project_from_json_text(doc.dump(), "luff.json").project, "luff.json");
+  ASSERT_TRUE(v.has_value());
+  const BestTrimOptions o = best_trim_options(*v);
+  EXPECT_EQ(o.reef_search, ReefSearch::kLuff);
+  EXPECT_EQ(o.reef_luff_tolerance, 0.1);
+  EXPECT_EQ(
+      best_trim_options(*read_project_vpp(io::project_from_json_text(example_doc().dump(), "e.json").project))
+          .reef_search,
+      ReefSearch::kScale);  // the default
+  doc["vpp"]["reef_luff"] = 0.8;
+  try {
+    read_project_vpp(io::project_from_json_text(doc.dump(), "bad.json").project, "bad.json");
+    FAIL() << "accepted a searched and a fixed reef";
+  } catch (const ValidationError& e) {
+    EXPECT_NE(std::string(e.what()).find("vpp.reef_search = luff with vpp.reef_luff = 0.8"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(ProjectVpp, AwaListIncludesBothEnds) {
   VppSettings s;
   s.awa_min_deg = 20;
