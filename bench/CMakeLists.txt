@@ -1,7 +1,7 @@
 # Benchmarks for the hot paths: one program per discipline, <discipline>_bench.cpp.
 # Run them by hand (they are not tests): build/bench/<name>_bench
 find_package(benchmark REQUIRED)
-foreach(b aero structure coupling viz bodies vpp boundary_layer)
+foreach(b aero structure coupling viz bodies vpp boundary_layer sloop_wake)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${b}_bench.cpp)
     add_executable(${b}_bench ${b}_bench.cpp)
     target_link_libraries(${b}_bench PRIVATE telltale::solver benchmark::benchmark)
@@ -11,6 +11,7 @@ endforeach()
 telltale_internal_headers(coupling_bench coupling)
 # The treecode benchmark times the wake velocity evaluator (aero internals).
 telltale_internal_headers(aero_bench aero)
-# The boundary-layer benchmark runs the default sloop example.
-target_compile_definitions(boundary_layer_bench PRIVATE
-  TELLTALE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/resources/examples")
+# The boundary-layer and the wake-evaluator benchmarks run the default sloop example.
+foreach(b boundary_layer sloop_wake)
+  target_compile_definitions(${b}_bench PRIVATE TELLTALE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/resources/examples")
+endforeach()

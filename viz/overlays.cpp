@@ -3,7 +3,9 @@
 
 #include <vtkActor.h>
 #include <vtkArrowSource.h>
+#include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
+#include <vtkCommand.h>
 #include <vtkDoubleArray.h>
 #include <vtkIdTypeArray.h>
 #include <vtkLookupTable.h>
@@ -14,6 +16,7 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
+#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
 #include <vtkSphereSource.h>
@@ -39,6 +42,10 @@ namespace {
 
 constexpr double kGhostOpacity = 0.25;  // the mould reads as a ghost; the flying sail stays in front
 constexpr double kPlaneOpacity = 0.18;  // the section plane: faint, the cut curve carries the information
+// The legend's top left corner, in pixels from the view's top left: under the one line of
+// the field's definition (viz/scene.cpp, 13 pt at the top left).
+constexpr int kLegendLeft_px = 8;
+constexpr int kLegendTop_px = 30;
 
 using detail::arrow_matrix;
 using detail::LineLayer;
@@ -60,7 +67,21 @@ struct Overlays::Impl {
   // every colour of the ΔCp map they are drawn over.
   LineLayer transition{0.5, 0.0, 1.0, 4.0f};
   LineLayer separation{1.0, 0.45, 0.75, 5.0f};
-  LineLayer mast{0.25, 0.25, 0.28, 5.0f};  // dark grey: a spar, apart from every colour map
+  // The mast: a near-black line drawn over the picture by a renderer on layer 1 that shares
+  // the main camera (as the axis triad's corner does, viz/scene.cpp). Dark grey in the
+  // picture's depth was lost among the luff's panel edges (it lies on them), the camber
+  // map's dark purple at the luff and the genoa, which hides the main's luff in most views.
+  LineLayer mast{0.0, 0.0, 0.0, 3.0f};
+  vtkNew<vtkRenderer> through_renderer;
+
+  // Adds the layer-1 renderer to the main renderer's window once there is one (outside a
+  // render: one added while the window renders is refused for that frame).
+  void attach_through() {
+    vtkRenderWindow* window = renderer->GetRenderWindow();
+    if (window == nullptr || window->HasRenderer(through_renderer)) return;
+    window->SetNumberOfLayers(std::max(2, window->GetNumberOfLayers()));
+    window->AddRenderer(through_renderer);
+  }
   vtkNew<vtkActor> wind_arrow;
   vtkNew<vtkActor> plane;
   vtkNew<vtkPolyDataMapper> plane_mapper;
@@ -70,7 +91,16 @@ struct Overlays::Impl {
   vtkNew<vtkSphereSource> sphere_source;
   std::vector<vtkSmartPointer<vtkActor>> arrows, balls;
   vtkNew<vtkTextActor> legend;
+  vtkNew<vtkCallbackCommand> legend_placer;
+  unsigned long legend_observer = 0;
   std::vector<SectionDrawing> sections;
+
+  // Before every render: the legend's top left corner at a fixed distance from the view's
+  // top left, whatever the view's height.
+  void place_legend() {
+    const int* size = renderer->GetSize();
+    legend->SetDisplayPosition(kLegendLeft_px, std::max(0, size[1] - kLegendTop_px));
+  }
 
   explicit Impl(vtkRenderer* r) : renderer(r) {
     plane->SetMapper(plane_mapper);
@@ -83,9 +113,9 @@ struct Overlays::Impl {
     sphere_source->SetThetaResolution(24);
     sphere_source->SetPhiResolution(16);
     cord_bar->SetOrientationToVertical();
-    cord_bar->SetPosition(0.02, 0.25);
+    cord_bar->SetPosition(0.02, 0.08);  // low on the left: the legend holds the upper left
     cord_bar->SetWidth(0.22);
-    cord_bar->SetHeight(0.65);
+    cord_bar->SetHeight(0.52);
     cord_bar->SetBarRatio(0.25);
     cord_bar->SetNumberOfLabels(5);
     cord_bar->SetLabelFormat("%-#6.3g");
@@ -101,7 +131,15 @@ struct Overlays::Impl {
     }
     cord_bar->GetTitleTextProperty()->BoldOn();
     cord_bar->GetTitleTextProperty()->SetFontSize(14);
-    legend->SetDisplayPosition(8, 8);
+    legend->GetTextProperty()->SetVerticalJustificationToTop();
+    legend_placer->SetClientData(this);
+    legend_placer->SetCallback(
+        [](vtkObject*, unsigned long, void* self, void*) { static_cast<Impl*>(self)->place_legend(); });
+    legend_observer = renderer->AddObserver(vtkCommand::StartEvent, legend_placer);
+    through_renderer->SetLayer(1);
+    through_renderer->InteractiveOff();
+    through_renderer->SetActiveCamera(renderer->GetActiveCamera());
+    through_renderer->AddActor(mast.actor);
     legend->GetTextProperty()->SetBackgroundColor(1.0, 1.0, 1.0);  // readable over a sail
     legend->GetTextProperty()->SetBackgroundOpacity(0.6);
     vtkNew<vtkPolyDataMapper> wind_mapper;
@@ -109,21 +147,21 @@ struct Overlays::Impl {
     wind_arrow->SetMapper(wind_mapper);
     wind_arrow->GetProperty()->SetColor(0.1, 0.35, 0.9);  // blue: the wind; red arrows are forces
     wind_arrow->PickableOff();
-    for (vtkActor* a :
-         {windward.actor.Get(), leeward.actor.Get(), cords.actor.Get(), cuts.actor.Get(), plane.Get(),
-          transition.actor.Get(), separation.actor.Get(), mast.actor.Get(), wind_arrow.Get()})
+    for (vtkActor* a : {windward.actor.Get(), leeward.actor.Get(), cords.actor.Get(), cuts.actor.Get(),
+                        plane.Get(), transition.actor.Get(), separation.actor.Get(), wind_arrow.Get()})
       renderer->AddActor(a);
     renderer->AddActor2D(cord_bar);
     renderer->AddActor2D(legend);
   }
 
   ~Impl() {
+    renderer->RemoveObserver(legend_observer);
+    if (vtkRenderWindow* w = renderer->GetRenderWindow()) w->RemoveRenderer(through_renderer);
     for (auto& a : ghosts) renderer->RemoveActor(a);
     for (auto& a : arrows) renderer->RemoveActor(a);
     for (auto& a : balls) renderer->RemoveActor(a);
-    for (vtkActor* a :
-         {windward.actor.Get(), leeward.actor.Get(), cords.actor.Get(), cuts.actor.Get(), plane.Get(),
-          transition.actor.Get(), separation.actor.Get(), mast.actor.Get(), wind_arrow.Get()})
+    for (vtkActor* a : {windward.actor.Get(), leeward.actor.Get(), cords.actor.Get(), cuts.actor.Get(),
+                        plane.Get(), transition.actor.Get(), separation.actor.Get(), wind_arrow.Get()})
       renderer->RemoveActor(a);
     renderer->RemoveActor2D(cord_bar);
     renderer->RemoveActor2D(legend);
@@ -143,10 +181,20 @@ struct Overlays::Impl {
     }
   }
 
+  // The moulds do not move during a run: a ghost's polydata (and its upload to the GL)
+  // is made again only when its grid changed.
+  std::vector<StructuredGrid> ghost_grids;
+
   void update_ghosts() {
     resize_actors(ghosts, content.ghosts.size());
+    ghost_grids.resize(ghosts.size());
     for (std::size_t k = 0; k < ghosts.size(); ++k) {
+      const StructuredGrid& g = content.ghosts[k].grid;
       auto* mapper = static_cast<vtkPolyDataMapper*>(ghosts[k]->GetMapper());
+      if (mapper->GetInput() != nullptr && ghost_grids[k].ni == g.ni && ghost_grids[k].nj == g.nj &&
+          ghost_grids[k].points_gff_m == g.points_gff_m)
+        continue;
+      ghost_grids[k] = g;
       mapper->SetInputData(detail::make_surface_polydata(content.ghosts[k]));
       mapper->ScalarVisibilityOff();
       auto* p = ghosts[k]->GetProperty();
@@ -277,6 +325,7 @@ struct Overlays::Impl {
     for (auto& a : balls) a->SetVisibility(vis.forces ? 1 : 0);
     cuts.actor->SetVisibility(vis.section ? 1 : 0);
     mast.actor->SetVisibility(vis.mast ? 1 : 0);
+
     wind_arrow->SetVisibility(vis.wind && content.wind ? 1 : 0);
     plane->SetVisibility(vis.section ? 1 : 0);
     update_legend();
@@ -297,6 +346,8 @@ void Overlays::set_content(const OverlayContent& content) {
   impl_->transition.set(content.transition_lines);
   impl_->separation.set(content.separation_lines);
   impl_->mast.set(content.mast);
+  impl_->through_renderer->SetActiveCamera(impl_->renderer->GetActiveCamera());
+  impl_->attach_through();
   impl_->update_wind();
   impl_->update_cords();
   impl_->update_forces();
@@ -329,6 +380,9 @@ double Overlays::section_fraction() const {
 }
 std::string Overlays::legend_text() const {
   return impl_->legend_text();
+}
+vtkTextActor* Overlays::legend_actor() const {
+  return impl_->legend;
 }
 
 }  // namespace telltale::viz

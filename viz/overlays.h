@@ -10,6 +10,7 @@
 #include "viz/overlay_content.h"
 
 class vtkRenderer;
+class vtkTextActor;
 
 namespace telltale::viz {
 
@@ -44,8 +45,12 @@ class Overlays {
   void set_section_fraction(double fraction);
   double section_fraction() const;
 
-  /// The legend text drawn in the lower left (force scale, forces, line colours).
+  /// The legend text (force scale, forces, line colours), drawn in the upper left under the
+  /// field's definition: the sails fill the lower left of a small view (their feet), the
+  /// sky above the genoa's clew stays clear.
   std::string legend_text() const;
+  /// The legend's actor (for tests: where it is drawn).
+  vtkTextActor* legend_actor() const;
 
  private:
   struct Impl;

@@ -57,7 +57,7 @@ void add_mast(OverlayContent& out, const std::vector<const StructuredGrid*>& sai
   if (options.mast) {
     const Vec3 foot = options.mast->foot_gff_m;
     out.mast.add({foot, foot + options.mast->height_m * Vec3::UnitZ()});
-    out.mast_note = "Mast (grey line): the mast body's axis";
+    out.mast_note = "Mast (black line, drawn over the sails):\n  the mast body's axis";
     return;
   }
   const StructuredGrid* main = nullptr;
@@ -72,7 +72,7 @@ void add_mast(OverlayContent& out, const std::vector<const StructuredGrid*>& sai
   if (tack.z() > 0.0 && d.z() > 1e-9) line.push_back(tack - (tack.z() / d.z()) * d);  // down to Z = 0
   for (int j = 0; j < main->nj; ++j) line.push_back(main->at(0, j));
   out.mast.add(line);
-  out.mast_note = "Mast (grey line): the mainsail's luff, to the water";
+  out.mast_note = "Mast (black line, drawn over the sails):\n  the mainsail's luff, to the water";
 }
 
 // The apparent wind at the top of the mast line, from the run's onset flow.

@@ -6,9 +6,11 @@
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCaptionActor2D.h>
+#include <vtkCellArray.h>
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
 #include <vtkPlaneSource.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkPolyDataNormals.h>
@@ -38,6 +40,7 @@ namespace {
 
 constexpr double kSailGrey[3] = {0.92, 0.92, 0.88};  // undyed sailcloth when there is no scalar
 constexpr double kWaterBlue[3] = {0.10, 0.38, 0.72};
+constexpr std::array<double, 3> kSeparationLineColour{0.1, 0.75, 0.2};  // green: off the cool-warm scale
 constexpr double kBodyClipPercent = 2.0;  // the bodies' colour range: 2-98 % of their panels' values
 constexpr double kWaterOpacity = 0.45;    // translucent: the foot gap above Z = 0 stays readable
 constexpr double kWakeOpacity = 0.3;      // faded: the sails behind and under a wake stay readable
@@ -125,6 +128,9 @@ struct BodyView {
   vtkNew<vtkPolyDataNormals> normals;
   vtkNew<vtkPolyDataMapper> mapper;
   vtkNew<vtkActor> actor;
+  vtkNew<vtkPolyData> line_poly;
+  vtkNew<vtkPolyDataMapper> line_mapper;
+  vtkNew<vtkActor> line_actor;  ///< separation lines (docs/bodies.md), over the panels
 
   BodyView() {
     normals->SplittingOn();  // a body's edges (deck, transom, mast caps) are real creases
@@ -136,9 +142,29 @@ struct BodyView {
     prop->EdgeVisibilityOn();  // the panels the solver used, as on the sails
     prop->SetEdgeColor(0.35, 0.35, 0.35);
     prop->SetSpecular(0.15);
+    line_mapper->SetInputData(line_poly);
+    line_actor->SetMapper(line_mapper);
+    auto* lp = line_actor->GetProperty();
+    lp->SetColor(kSeparationLineColour[0], kSeparationLineColour[1], kSeparationLineColour[2]);
+    lp->SetLineWidth(4.0);
+    lp->LightingOff();
+  }
+
+  // The separation lines and the separated region's edges as polylines.
+  void show_lines(const BodyLayer& layer) {
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkCellArray> cells;
+    for (const auto& l : layer.lines_gff_m) {
+      cells->InsertNextCell(vtkIdType(l.size()));
+      for (const Vec3& p : l) cells->InsertCellPoint(points->InsertNextPoint(p.x(), p.y(), p.z()));
+    }
+    line_poly->SetPoints(points);
+    line_poly->SetLines(cells);
+    line_actor->SetVisibility(layer.lines_gff_m.empty() ? 0 : 1);
   }
 
   void show(const BodyLayer& layer, vtkLookupTable* lut) {
+    show_lines(layer);
     if (detail::same_body_topology(poly, layer)) {
       detail::update_body_polydata(poly, layer);
     } else {
@@ -343,11 +369,13 @@ struct Scene::Impl {
   void show_bodies() {
     while (bodies.size() > content.bodies.size()) {
       renderer->RemoveActor(bodies.back()->actor);
+      renderer->RemoveActor(bodies.back()->line_actor);
       bodies.pop_back();
     }
     while (bodies.size() < content.bodies.size()) {
       bodies.push_back(std::make_unique<BodyView>());
       renderer->AddActor(bodies.back()->actor);
+      renderer->AddActor(bodies.back()->line_actor);
     }
     // Clipped to the 2-98 % percentiles, as the sails' default: a few panels next to a
     // passing wake vortex (the deck under a sail's foot) reach Cp of -1e3 and would grey
@@ -444,7 +472,10 @@ Scene::Scene(vtkRenderer* renderer) : impl_(std::make_unique<Impl>(renderer)) {
 Scene::~Scene() {
   for (const auto* views : {&impl_->sails, &impl_->wakes})
     for (const auto& v : *views) impl_->renderer->RemoveActor(v->actor);
-  for (const auto& v : impl_->bodies) impl_->renderer->RemoveActor(v->actor);
+  for (const auto& v : impl_->bodies) {
+    impl_->renderer->RemoveActor(v->actor);
+    impl_->renderer->RemoveActor(v->line_actor);
+  }
   impl_->renderer->RemoveActor2D(impl_->body_bar);
   impl_->renderer->RemoveActor(impl_->water);
   impl_->renderer->RemoveActor2D(impl_->scalar_bar);

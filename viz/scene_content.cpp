@@ -43,6 +43,10 @@ void validate_body(Validator& v, const std::string& name, const BodyLayer& body)
   const bool finite_points = std::all_of(body.vertices_gff_m.begin(), body.vertices_gff_m.end(),
                                          [](const Vec3& p) { return p.allFinite(); });
   v.require(finite_points, name + ".vertices_gff_m has a non-finite point");
+  bool finite_lines = true;
+  for (const auto& l : body.lines_gff_m)
+    for (const Vec3& p : l) finite_lines = finite_lines && p.allFinite();
+  v.require(finite_lines, name + ".lines_gff_m has a non-finite point");
   const auto& s = body.scalar;
   if (s.values.empty()) return;
   v.require(s.location == ScalarLocation::kPanel && s.values.size() == body.panels.size(),

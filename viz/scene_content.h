@@ -37,6 +37,9 @@ struct BodyLayer {
   std::vector<Vec3> vertices_gff_m;
   std::vector<std::array<int, 4>> panels;
   ScalarField scalar;  ///< one value per panel (location kPanel); empty: drawn uniform grey
+  /// Separation lines and the separated region's edges (the mast's lee bubble), drawn over
+  /// the panels as polylines; empty when the body has no separated region.
+  std::vector<std::vector<Vec3>> lines_gff_m;
 };
 
 struct ScalarRange {

@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "viz/vtk_view_widget.h"
 
+#include <time.h>
 #include <vtkCommand.h>
 #include <QElapsedTimer>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
+
 #include <cstdio>
 
 #include "viz/detail/vtk_view_impl.h"
@@ -63,7 +65,13 @@ void on_interactor_render(vtkObject*, unsigned long, void* client, void*) {
   widget_of(client)->update();
 }
 
-void on_exit(vtkObject*, unsigned long, void*, void*) {}  // swallow 'q' / 'e': never quit the app
+void on_exit(vtkObject*, unsigned long, void*, void*) {}
+
+double thread_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
+}  // swallow 'q' / 'e': never quit the app
 
 }  // namespace
 
@@ -114,6 +122,9 @@ long VtkViewWidget::frames_painted() const {
 }
 double VtkViewWidget::last_render_ms() const {
   return impl_->last_render_ms;
+}
+double VtkViewWidget::last_render_cpu_ms() const {
+  return impl_->last_render_cpu_ms;
 }
 QString VtkViewWidget::gl_problem() const {
   return impl_->problem;
@@ -167,10 +178,14 @@ void VtkViewWidget::paintGL() {
   static const bool profile = qEnvironmentVariableIsSet("TELLTALE_PROFILE_FRAMES");
   QElapsedTimer t;
   t.start();
+  const double cpu0_ms = thread_cpu_ms();
   // VTK reads the bound framebuffer at Start and blits into it at Frame.
   d.window->Render();
   d.last_render_ms = t.nsecsElapsed() * 1e-6;
-  if (profile) std::fprintf(stderr, "paintGL: VTK render %.1f ms\n", d.last_render_ms);
+  d.last_render_cpu_ms = thread_cpu_ms() - cpu0_ms;
+  if (profile)
+    std::fprintf(stderr, "paintGL: VTK render %.1f ms (GUI thread CPU %.1f ms)\n", d.last_render_ms,
+                 d.last_render_cpu_ms);
   // VTK leaves alpha < 1 where it blended; Qt would composite the widget translucent.
   QOpenGLFunctions* f = context()->functions();
   f->glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);

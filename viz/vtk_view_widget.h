@@ -31,8 +31,12 @@ class VtkViewWidget : public QOpenGLWidget {
   vtkRenderWindow* render_window() const;
   /// Number of frames painted so far (for tests and the smoke harness).
   long frames_painted() const;
-  /// Wall time [ms] of the last paint's VTK render (callers pace their redraws by it).
+  /// Wall time [ms] of the last paint's VTK render.
   double last_render_ms() const;
+  /// CPU time [ms] of the GUI thread in the last paint's VTK render (llvmpipe's rasteriser
+  /// threads spend about as much again): unlike the wall time, it does not grow when other
+  /// programs load the machine, so callers pace their redraws by it.
+  double last_render_cpu_ms() const;
   /// Empty when the context is usable; otherwise why not (e.g. GL version too old).
   QString gl_problem() const;
 

@@ -19,6 +19,7 @@ add_library(telltale_gui STATIC
   main_window_import.cpp
   run/run_controller.h run/run_controller.cpp
   run/run_panel.h run/run_panel.cpp
+  run/run_guard.h run/run_guard.cpp
   run/series_export.h run/series_export.cpp)
 add_library(telltale::gui ALIAS telltale_gui)
 set_target_properties(telltale_gui PROPERTIES AUTOMOC ON)

@@ -72,6 +72,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   statusBar()->showMessage(
       tr("Paper Test 2 mould (validation A3): 30 x 10 aero panels, coloured by camber depth."));
   resize(1280, 860);
+  // The right-hand docks' heights shared 230 : 290 px, so that a trim's Properties fields
+  // show whole beside the editor of the same item (left to itself the layout gave
+  // Properties one or two rows) and the plots below keep their height.
+  resizeDocks({panels_.properties_dock, panels_.editors_dock}, {230, 290}, Qt::Vertical);
 }
 
 void MainWindow::show_document_mould(bool reset_view) {
@@ -91,6 +95,16 @@ void MainWindow::show_document_mould(bool reset_view) {
 }
 
 MainWindow::~MainWindow() = default;
+
+void MainWindow::showEvent(QShowEvent* event) {
+  QMainWindow::showEvent(event);
+  if (docks_sized_) return;
+  docks_sized_ = true;
+  // From the default width on, the right-hand docks 460 px wide (the Trim editor's sliders
+  // and spin boxes); a smaller window keeps Qt's widths, or the 3-D view would be left too
+  // narrow for its legend.
+  if (width() >= 1200) resizeDocks({panels_.properties_dock}, {460}, Qt::Horizontal);
+}
 
 void MainWindow::build_menus() {
   // install_panels appended Edit; File goes before it: File, Edit, View, Run, Help.

@@ -110,9 +110,14 @@ class MainWindow : public QMainWindow {
   /// Shows kept step `index` (time slider).
   void show_frame(int index);
 
+ private:
+  bool docks_sized_ = false;
+
  protected:
   /// Unsaved edits: asks Save / Discard / Cancel (main_window.cpp); a run is cancelled first.
   void closeEvent(QCloseEvent* event) override;
+  /// The first show sizes the right-hand docks for the window's size then.
+  void showEvent(QShowEvent* event) override;
 
  private:
   void build_menus();

@@ -23,6 +23,7 @@
 #include "app/gui/run/run_panel.h"
 #include "app/gui/run/series_export.h"
 #include "io/atomic_file.h"
+#include "io/output_folder.h"
 #include "io/project.h"
 #include "io/run_output.h"
 #include "viz/vtk_view_widget.h"
@@ -53,8 +54,17 @@ std::filesystem::path fs_path(const QString& path) {
   return std::filesystem::path(path.toStdString());
 }
 
+// The folder a file is written in ("." for a bare name): no export into a run's folder.
+QString in_use_for(const QString& file) {
+  return QString::fromStdString(io::folder_in_use(series_folder(fs_path(file))));
+}
+
 // PNG encoded in memory, then written atomically (no half-written image on a full disk).
 bool export_screenshot_atomic(const QImage& image, const QString& path, QString* error) {
+  if (const QString in_use = in_use_for(path); !in_use.isEmpty()) {
+    *error = QObject::tr("Could not write %1: %2").arg(path, in_use);
+    return false;
+  }
   QByteArray png;
   QBuffer buffer(&png);
   buffer.open(QIODevice::WriteOnly);
@@ -94,6 +104,7 @@ bool MainWindow::export_flying_shape(const QString& path, QString* error) {
                     .arg(QFileInfo(path).suffix()));
   const auto frame = run_->frame(run_panel_->slider_index());
   if (frame == nullptr) return fail(tr("no run step to export yet (press Run first)"));
+  if (const QString in_use = in_use_for(path); !in_use.isEmpty()) return fail(in_use);
   std::vector<io::NamedGrid> grids;
   for (const auto& s : frame->snapshot->sails) grids.push_back({s.name, s.flying_aero});
   try {
@@ -135,8 +146,10 @@ bool MainWindow::export_series(const QString& pvd_path, QString* error) {
   };
   const auto frames = kept_frames();
   if (frames.empty()) return fail(tr("no run steps kept yet (press Run first)"));
+  if (const QString in_use = in_use_for(pvd_path); !in_use.isEmpty()) return fail(in_use);
   try {
     prepare_series_folder(fs_path(pvd_path));
+    const io::FolderLock lock(series_folder(fs_path(pvd_path)), "the folder", "; choose another folder");
     write_series(frames, fs_path(pvd_path));
   } catch (const std::exception& e) {
     return fail(QString::fromStdString(e.what()));

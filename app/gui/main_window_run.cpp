@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // MainWindow: the run strip and what a run shows (frames into the 3-D view and plots).
+#include <time.h>
 #include <QAction>
 #include <QDockWidget>
 #include <QElapsedTimer>
@@ -8,6 +9,7 @@
 #include <QShortcut>
 #include <QStatusBar>
 #include <QTimer>
+
 #include <algorithm>
 #include <cstdio>
 #include <initializer_list>
@@ -19,6 +21,7 @@
 #include "app/gui/plots/plots_panel.h"
 #include "app/gui/plots/results_panel.h"
 #include "app/gui/run/run_controller.h"
+#include "app/gui/run/run_guard.h"
 #include "app/gui/run/run_panel.h"
 #include "viz/scene.h"
 #include "viz/snapshot_scene.h"
@@ -29,14 +32,24 @@ namespace telltale::app {
 namespace {
 
 // Pacing of a run's pictures on the GUI thread (the GUI stays responsive during a run;
-// TELLTALE_PROFILE_FRAMES=1 prints the costs): a VTK render takes 40-95 ms and a Qt Charts redraw 25-77 ms on
-// llvmpipe, and every repaint flushes the whole GL-composited window. So a run's frames are presented at most
-// every 0.2-1 s (the newest wins), the Cp plot redraws at most every 0.4 s and the force history every 0.5 s;
-// the end of a run presents the last of each.
-constexpr qint64 kMinPeriod_ms = 200;
+// TELLTALE_PROFILE_FRAMES=1 prints the costs, bench/gui_run_bench.sh the whole run's). A
+// presentation (progress, 3-D render, the window's flush) costs about 60 ms of CPU on
+// llvmpipe, a third of it the GUI thread's render and as much again in llvmpipe's
+// rasteriser threads. Its period is paced by that CPU time, not by the wall time, which
+// grows with whatever else loads the machine: 0.3 s (3.3 a second) while a presentation
+// costs under 75 ms of CPU, longer when it costs more, at most 1 s (the newest frame
+// wins). The Cp plot redraws at most every 0.4 s and the force history every 0.5 s; the
+// end of a run presents the last of each.
+constexpr qint64 kMinPeriod_ms = 300;
 constexpr qint64 kMaxPeriod_ms = 1000;
 constexpr qint64 kPlotPeriod_ms = 400;
 constexpr qint64 kHistoryPlotPeriod_ms = 500;
+
+double thread_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
+}
 
 bool due(const QElapsedTimer& clock, qint64 period_ms) {
   return !clock.isValid() || clock.elapsed() >= period_ms;
@@ -83,7 +96,16 @@ void MainWindow::build_run_dock() {
 }
 
 bool MainWindow::start_run() {
-  QString error;
+  QString error = run_->running() ? QString() : memory_refusal(doc_->project().analysis);
+  if (!error.isEmpty()) {  // before anything is allocated (app/gui/run/run_guard.h)
+    run_panel_->set_message(error);
+    statusBar()->showMessage(tr("Cannot run: %1").arg(error));
+    show_refusal(this, QStringLiteral("dialog.memory"), tr("Run refused: not enough memory"), error,
+                 tr("Nothing was started. Use at most the grid named above (Mould: aero panels), or set %1 "
+                    "to the memory the run may use [GB].")
+                     .arg(QLatin1String(kMemoryBudgetVariable)));
+    return false;
+  }
   if (!run_->start(doc_->project().analysis, &error)) {
     run_panel_->set_message(error);
     statusBar()->showMessage(tr("Cannot run: %1").arg(error));
@@ -172,6 +194,7 @@ void MainWindow::draw_pending_frame() {
   draw_timer_->stop();
   QElapsedTimer t;
   t.start();
+  const double cpu0_ms = thread_cpu_ms();
   bool history = false;
   if (auto frame = std::exchange(arrived_frame_, nullptr)) {
     const auto& record = frame->snapshot->record;
@@ -192,16 +215,18 @@ void MainWindow::draw_pending_frame() {
     draw_frame(*frame, false);
   }
   scene_clock_.restart();
-  // Keep about 3/4 of the GUI thread free for the user: the period is four times what a
-  // presentation costs (this handler, the last VTK render, and the window's flush, which
-  // TELLTALE_TRACE_EVENTS shows costing about as much as the render on llvmpipe), 0.2-1 s.
-  const double cost_ms = t.nsecsElapsed() * 1e-6 + 2.0 * view_->last_render_ms();
+  // The presentation's CPU: this handler, the last render on the GUI thread and about as
+  // much in llvmpipe's threads, and the window's flush (TELLTALE_TRACE_EVENTS shows it
+  // costing about as much as the render): four times it, 0.3-1 s.
+  const double cost_ms = (thread_cpu_ms() - cpu0_ms) + 3.0 * view_->last_render_cpu_ms();
   draw_period_ms_ = std::clamp<qint64>(static_cast<qint64>(4.0 * cost_ms), kMinPeriod_ms, kMaxPeriod_ms);
   if (profile) {
     std::fprintf(stderr,
-                 "present: progress%s %.1f ms, total %.1f ms, last VTK render %.1f ms, next in %lld ms\n",
+                 "present: progress%s %.1f ms, total %.1f ms, last VTK render %.1f ms (%.1f ms CPU), next in "
+                 "%lld ms\n",
                  history ? "+history plot" : "", progress_ms, t.nsecsElapsed() * 1e-6,
-                 view_->last_render_ms(), static_cast<long long>(draw_period_ms_));
+                 view_->last_render_ms(), view_->last_render_cpu_ms(),
+                 static_cast<long long>(draw_period_ms_));
   }
 }
 

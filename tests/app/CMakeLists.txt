@@ -68,3 +68,14 @@ target_include_directories(test_app_bodies_view PRIVATE ${PROJECT_SOURCE_DIR})
 # trims, export); TELLTALE_TOUR_DIR=folder also writes its pictures.
 telltale_add_gtest(test_app_tour SOURCES tour_test.cpp LIBS telltale::gui Qt6::Test LABELS gui)
 target_include_directories(test_app_tour PRIVATE ${PROJECT_SOURCE_DIR})
+
+# The memory estimate before a run and the output-folder lock for the exports
+# (app/gui/run/run_guard.h, io/output_folder.h).
+telltale_add_gtest(test_app_run_guard SOURCES run_guard_test.cpp LIBS telltale::gui Qt6::Test LABELS gui)
+target_include_directories(test_app_run_guard PRIVATE ${PROJECT_SOURCE_DIR})
+
+# What the new user's tour found rough: the run strip before a run, the legend's place, the
+# Properties dock's height, the mast line over the luff (app/gui, viz/overlays.cpp).
+telltale_add_gtest(test_app_tour_items SOURCES tour_items_test.cpp
+                   LIBS telltale::gui Qt6::Test VTK::CommonCore VTK::RenderingCore LABELS gui)
+target_include_directories(test_app_tour_items PRIVATE ${PROJECT_SOURCE_DIR})

@@ -282,6 +282,47 @@ TEST(EditorsTest, AMouldStationOutOfRangeIsRefused) {
   EXPECT_EQ(t->item(1, 1)->text().toDouble(), 0.15);
 }
 
+// A mould station's refusal and a rule across fields name the fields as the user sees them
+// (label, value in the shown unit), not only by the validator's JSON path and SI value.
+TEST(EditorsTest, MouldStationAndCrossFieldRefusalsUseTheFieldsLabelsAndUnits) {
+  qt_app();
+  Document doc;
+  MouldEditor mould(&doc);
+  QTableWidget* t = mould.table();
+  t->item(1, 1)->setText(QStringLiteral("0.5"));  // camber ratio over its 0.3 limit
+  EXPECT_TRUE(mould.message().startsWith(
+      QStringLiteral("Refused: Camber = 0.5 (sails[0].plan.stations[1].camber_ratio), violated limit: 0 <= "
+                     "Camber <= 0.3")))
+      << mould.message().toStdString();
+  // Heights must increase: the rule names the neighbour by its label too.
+  t->item(1, 0)->setText(QStringLiteral("-0.1"));
+  QString error;
+  ASSERT_FALSE(doc.edit(
+      QStringLiteral("station"),
+      [](io::Project& p) { p.analysis.sails[0].plan.stations[1].height_fraction = 0.0; }, {}, &error));
+  const QString stations = readable_refusal(doc.project(), error);
+  EXPECT_FALSE(stations.contains(QStringLiteral("stations[0].height_fraction"))) << stations.toStdString();
+  EXPECT_TRUE(stations.contains(QStringLiteral("(sails[0].plan.stations[1].height_fraction)")))
+      << stations.toStdString();
+  // The wind's reference height must lie above the log law's roughness length (wind.cpp):
+  // both in metres, by their labels.
+  ASSERT_FALSE(doc.edit(
+      QStringLiteral("log law"),
+      [](io::Project& p) {
+        p.analysis.wind.gradient.kind = wind::GradientKind::kLogLaw;
+        p.analysis.wind.gradient.roughness_z0_m = 0.8;
+        p.analysis.wind.reference_height_m = 0.5;
+      },
+      {}, &error));
+  const QString cross = readable_refusal(doc.project(), error);
+  EXPECT_TRUE(cross.contains(
+      QStringLiteral("Reference height = 0.5 m (wind.reference_height_m): violated constraint: > ")))
+      << cross.toStdString();
+  EXPECT_FALSE(cross.contains(QStringLiteral("gradient.roughness_z0_m = "))) << cross.toStdString();
+  EXPECT_TRUE(cross.contains(QStringLiteral("violated constraint: > Roughness z0 = 0.8 m")))
+      << cross.toStdString();
+}
+
 // The mould table carries Sailcut's two profile factors, and the section preview draws the
 // sailcut family with them (before, the preview built the line without the factors: a
 // plain parabola whatever the factors were).

@@ -4,6 +4,7 @@
 // slider replays a kept step.
 #include <gtest/gtest.h>
 
+#include <time.h>
 #include <QAction>
 #include <QElapsedTimer>
 #include <QFile>
@@ -13,18 +14,25 @@
 #include <QSlider>
 #include <QTest>
 #include <QTimer>
+
 #include <algorithm>
 #include <optional>
 
 #include "app/gui/main_window.h"
 #include "app/gui/run/run_controller.h"
 #include "app/gui/run/run_panel.h"
+#include "core/thread_policy.h"
 #include "tests/app/event_profile.h"
 #include "tests/app/qt_test_app.h"
+#include "tests/app/thread_cpu.h"
 #include "tests/common/qt_scratch.h"
 #include "viz/colour_range.h"
 #include "viz/scene.h"
 #include "viz/vtk_view_widget.h"
+
+// The solver's idle OpenMP threads sleep, as in the application (app/gui/main.cpp): the
+// whole-run measurement below is then the application's.
+TELLTALE_PASSIVE_OMP_WAIT_POLICY();
 
 namespace telltale::app {
 namespace {
@@ -140,6 +148,13 @@ TEST(RunInWindow, WholeDefaultRunWithEventLoopDelayMeasured) {
   std::optional<telltale::test::EventProfile>
       events;  // TELLTALE_PROFILE_EVENTS=1: where the GUI thread's time goes
   if (qEnvironmentVariableIsSet("TELLTALE_PROFILE_EVENTS")) events.emplace();
+  const auto process_cpu_s = [] {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);  // every thread: the solver's, the GUI's, llvmpipe's
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+  };
+  const double cpu_before_s = process_cpu_s();
+  const auto threads_before = telltale::test::thread_cpu_s();
   ASSERT_TRUE(w.start_run());
   QElapsedTimer run_clock;
   run_clock.start();
@@ -148,7 +163,20 @@ TEST(RunInWindow, WholeDefaultRunWithEventLoopDelayMeasured) {
   wait_until([&] { return finished.count() == 1; });
   probe.stop();
   const double run_s = run_clock.nsecsElapsed() * 1e-9;
+  const double run_cpu_s = process_cpu_s() - cpu_before_s;
   if (events) events->print();
+  if (qEnvironmentVariableIsSet("TELLTALE_PROFILE_FRAMES")) {
+    telltale::test::print_thread_cpu_since(threads_before, run_cpu_s);
+    // The last step's picture rendered again and again: what one render costs, all threads.
+    constexpr int kRenders = 20;
+    const double before_s = process_cpu_s();
+    QElapsedTimer wall;
+    wall.start();
+    for (int k = 0; k < kRenders; ++k) w.view()->repaint();
+    std::fprintf(stderr, "one render of the last step: %.1f ms CPU, %.1f ms wall (mean of %d)\n",
+                 1e3 * (process_cpu_s() - before_s) / kRenders, wall.nsecsElapsed() * 1e-6 / kRenders,
+                 kRenders);
+  }
   const auto termination = finished.at(0).at(0).value<coupling::Termination>();
   EXPECT_TRUE(termination == coupling::Termination::kConverged ||
               termination == coupling::Termination::kStepLimit)
@@ -170,11 +198,12 @@ TEST(RunInWindow, WholeDefaultRunWithEventLoopDelayMeasured) {
   std::sort(delays_ms.begin(), delays_ms.end());
   const auto pct = [&](double p) { return delays_ms[static_cast<size_t>(p * (delays_ms.size() - 1))]; };
   const auto late = std::count_if(delays_ms.begin(), delays_ms.end(), [](double d) { return d > 50.0; });
-  std::cout << "run: " << run->frame_count() << " steps in " << run_s << " s, "
-            << finished.at(0).at(1).toString().toStdString() << "\n3-D view painted "
-            << w.view()->frames_painted() - painted_before << " times\nevent-loop delay over "
-            << delays_ms.size() << " ticks of " << kPeriod_ms << " ms: median " << pct(0.5) << " ms, p95 "
-            << pct(0.95) << " ms, max " << delays_ms.back() << " ms; " << late << " ticks later than 50 ms\n";
+  const long painted = w.view()->frames_painted() - painted_before;
+  std::cout << "run: " << run->frame_count() << " steps in " << run_s << " s (process CPU " << run_cpu_s
+            << " s), " << finished.at(0).at(1).toString().toStdString() << "\n3-D view painted " << painted
+            << " times (" << painted / run_s << " a second)\nevent-loop delay over " << delays_ms.size()
+            << " ticks of " << kPeriod_ms << " ms: median " << pct(0.5) << " ms, p95 " << pct(0.95)
+            << " ms, max " << delays_ms.back() << " ms; " << late << " ticks later than 50 ms\n";
 }
 
 TEST(RunInWindow, InvalidCaseIsRefusedWithTheReason) {

@@ -49,6 +49,7 @@ TEST(VppPolar, ShowsOneCurvePerWindSpeedTheVmgPointsAndTheSailTable) {
     r.trims.resize(2);
     r.sail_cl = {1.0, 2.0};
     r.sail_cd = {0.1, 0.2};
+    r.sail_cd_viscous = {0.01, 0.02};  // the wall shear's part: the parasitic drag
     table.rows.push_back(r);
   }
   vpp::write_best_trim(dir, table);
@@ -99,6 +100,23 @@ TEST(VppPolar, ShowsOneCurvePerWindSpeedTheVmgPointsAndTheSailTable) {
     EXPECT_EQ(s->at(5).x(), 35.0);
     EXPECT_EQ(s->at(5).y(), k == 2 ? model.main_cl(35.0) : model.jib_cl(35.0));
   }
+  // The same for the parasitic C_d: each sail's viscous C_d, then the ORC 2013 main and
+  // jib C_d curves (not the "orc_..._cd_parasitic" columns read as a sail: drawn once).
+  const auto cd = view.orc_cd_chart()->series();
+  ASSERT_EQ(cd.size(), 4);
+  for (int k = 0; k < 2; ++k) {
+    auto* s = qobject_cast<QLineSeries*>(cd[k]);
+    ASSERT_NE(s, nullptr);
+    EXPECT_EQ(s->name(), QString("%1, AWS 8 m/s").arg(k == 0 ? "main" : "genoa"));
+    ASSERT_EQ(s->count(), 2);
+    EXPECT_EQ(s->at(1), QPointF(40.0, k == 0 ? 0.01 : 0.02));
+  }
+  for (int k = 2; k < 4; ++k) {
+    auto* s = qobject_cast<QLineSeries*>(cd[k]);
+    ASSERT_NE(s, nullptr);
+    ASSERT_EQ(s->count(), 11);  // 30 .. 40 deg
+    EXPECT_EQ(s->at(5).y(), k == 2 ? model.main_cd(35.0) : model.jib_cd(35.0));
+  }
   // A folder of the ORC tables' polar (no orc_coefficients.csv): no comparison.
   {
     const fs::path orc_only = tests::scratch_dir("vpp_polar_orc");
@@ -106,6 +124,7 @@ TEST(VppPolar, ShowsOneCurvePerWindSpeedTheVmgPointsAndTheSailTable) {
     VppPolarView v2;
     ASSERT_TRUE(v2.load(QString::fromStdString(orc_only.string()), &error)) << error.toStdString();
     EXPECT_TRUE(v2.orc_chart()->series().isEmpty());
+    EXPECT_TRUE(v2.orc_cd_chart()->series().isEmpty());
   }
 
   // A folder without polar.csv is refused with the file named, and the view keeps its content.
@@ -115,7 +134,7 @@ TEST(VppPolar, ShowsOneCurvePerWindSpeedTheVmgPointsAndTheSailTable) {
 
   // For looking at: TELLTALE_SCREENSHOT_DIR set, the view is saved as vpp-polar.png there.
   if (const char* shots = std::getenv("TELLTALE_SCREENSHOT_DIR")) {
-    view.resize(1100, 600);
+    view.resize(1100, 800);
     view.show();
     QApplication::processEvents();
     view.grab().save(QString::fromStdString((fs::path(shots) / "vpp-polar.png").string()));

@@ -2,7 +2,7 @@
 # viz tests: data side (no display) and offscreen renders against baselines/ (Xvfb).
 telltale_add_gtest(test_viz_scene SOURCES scene_content_test.cpp colour_range_test.cpp LIBS telltale::viz LABELS gui)
 target_include_directories(test_viz_scene PRIVATE ${PROJECT_SOURCE_DIR})
-telltale_add_gtest(test_viz_render SOURCES render_test.cpp scene_update_test.cpp LIBS telltale::viz LABELS gui)
+telltale_add_gtest(test_viz_render SOURCES render_test.cpp scene_update_test.cpp bubble_lines_test.cpp LIBS telltale::viz LABELS gui)
 target_include_directories(test_viz_render PRIVATE ${PROJECT_SOURCE_DIR})
 telltale_add_gtest(test_viz_stream SOURCES mailbox_test.cpp snapshot_scene_test.cpp LIBS telltale::viz LABELS gui)
 target_include_directories(test_viz_stream PRIVATE ${PROJECT_SOURCE_DIR})

@@ -23,6 +23,7 @@ struct VtkViewWidget::Impl {
   QMetaObject::Connection context_destroyed;
   long frames = 0;
   double last_render_ms = 0.0;
+  double last_render_cpu_ms = 0.0;
   QString problem;
 };
 

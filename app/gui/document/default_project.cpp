@@ -20,6 +20,12 @@ io::Project default_project() {
   sail.fibre_layouts.push_back(coupling::FibreLayout{});
   c.sails.push_back(sail);
   c.trims.assign(c.sails.size(), coupling::SailTrim{});
+  // New projects run with the boundary layer on both faces (the library's default stays
+  // off, so that a case built in code is the inviscid lattice unless it asks); lines whose
+  // face speeds moved by at most 0.2 % are kept from the last step
+  // (docs/boundary-layer.md, "Re-marching only what moved").
+  c.boundary_layer.enabled = true;
+  c.boundary_layer.remarch_tolerance = 0.002;
   return p;
 }
 

@@ -292,6 +292,61 @@ QString range_text(const Field& f) {
   return QStringLiteral("%1%3 .. %2%3").arg(shown_number(f, f.lo), shown_number(f, f.hi), u);
 }
 
+namespace {
+
+// The mould stations' fields (the Mould editor's table): in refusals only, by label and unit.
+std::vector<Field> station_fields(int k, int s) {
+  auto st = [ k, s ](auto& p) -> auto& {
+    return p.analysis.sails[static_cast<size_t>(k)].plan.stations[static_cast<size_t>(s)];
+  };
+  return all_fields(geometry::mould_station_table(),
+                    sail_path(k) + QStringLiteral("plan.stations[%1].").arg(s), st);
+}
+
+// The field a path in a validator's message names: the exact path, or, for a path relative
+// to the refused field's parent ("stations[0].height_fraction" in a rule on
+// "sails[0].plan.stations[1].height_fraction"), the field under that parent.
+const Field* field_named(const std::vector<Field>& all, const QString& path, const QString& context) {
+  for (const Field& f : all)
+    if (f.path == path) return &f;
+  for (qsizetype cut = context.lastIndexOf(QLatin1Char('.')); cut > 0;
+       cut = context.lastIndexOf(QLatin1Char('.'), cut - 1)) {
+    const QString full = context.left(cut + 1) + path;
+    for (const Field& f : all)
+      if (f.path == full) return &f;
+  }
+  return nullptr;
+}
+
+// A validator's message with every field path in it worded as the user sees the field: its
+// label, and a value after it ("path = 0.5 m") in the display unit.
+QString worded(const std::vector<Field>& all, const QString& text, const QString& context) {
+  static const QRegularExpression token(QStringLiteral(
+      R"(([A-Za-z_][A-Za-z0-9_]*(?:\[\d+\])?(?:\.[A-Za-z_][A-Za-z0-9_]*(?:\[\d+\])?)+)( = (-?[0-9.]+(?:[eE][-+]?[0-9]+)?)( ?[A-Za-z/^0-9]+)?)?)"));
+  QString out;
+  qsizetype at = 0;
+  for (auto it = token.globalMatch(text); it.hasNext();) {
+    const QRegularExpressionMatch m = it.next();
+    const Field* f = field_named(all, m.captured(1), context);
+    if (f == nullptr) continue;
+    out += text.mid(at, m.capturedStart() - at);
+    out += f->label;
+    if (m.capturedLength(2) > 0) {
+      bool ok = false;
+      const double si = m.captured(3).toDouble(&ok);
+      const QString unit = m.captured(4).trimmed();
+      if (ok && f->choices.isEmpty() && (unit.isEmpty() || unit == f->unit))
+        out += QStringLiteral(" = ") + shown_number(*f, si) + shown_unit(*f);
+      else
+        out += m.captured(2);
+    }
+    at = m.capturedEnd();
+  }
+  return out + text.mid(at);
+}
+
+}  // namespace
+
 QString refusal_text(const Field& f, double si, const QString& reason) {
   const QString u = shown_unit(f);
   QString value;
@@ -379,6 +434,8 @@ QString readable_refusal(const io::Project& p, const QString& reason) {
     const auto& sail = p.analysis.sails[static_cast<size_t>(k)];
     for (int i = 0; i < static_cast<int>(sail.fibre_layouts.size()); ++i) add({K::kFibreLayout, k, i});
     for (int i = 0; i < static_cast<int>(sail.battens.size()); ++i) add({K::kBatten, k, i});
+    for (int i = 0; i < static_cast<int>(sail.plan.stations.size()); ++i)
+      for (Field& f : station_fields(k, i)) all.push_back(std::move(f));
   }
   QStringList out;
   for (const QString& line : reason.split(QLatin1Char('\n'))) {
@@ -386,7 +443,7 @@ QString readable_refusal(const io::Project& p, const QString& reason) {
     const QString path = eq > 0 ? line.left(eq) : QString();
     const auto f = std::find_if(all.begin(), all.end(), [&](const Field& x) { return x.path == path; });
     if (f == all.end()) {
-      out << line;
+      out << worded(all, line, path);
       continue;
     }
     // The value as the validator wrote it (SI, then its unit or the constraint).
@@ -395,7 +452,11 @@ QString readable_refusal(const io::Project& p, const QString& reason) {
       number.truncate(end);
     bool ok = false;
     const double si = number.toDouble(&ok);
-    out << (ok && f->choices.isEmpty() ? refusal_text(*f, si, line) : f->label + QStringLiteral(": ") + line);
+    // A rule across fields: its wording after "path = value unit, " in the fields' labels and units.
+    QString rule = line;
+    if (const qsizetype comma = line.indexOf(QStringLiteral(", ")); comma > eq) rule = line.mid(comma + 2);
+    rule = worded(all, rule, path);
+    out << (ok && f->choices.isEmpty() ? refusal_text(*f, si, rule) : f->label + QStringLiteral(": ") + rule);
   }
   return out.join(QLatin1Char('\n'));
 }

@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <sstream>
 
@@ -97,6 +98,15 @@ VppPolarView::VppPolarView(QWidget* parent) : QWidget(parent) {
   orc_view->setRenderHint(QPainter::Antialiasing);
   orc_view->setMinimumHeight(260);
   rl->addWidget(orc_view, 1);
+  orc_cd_chart_ = new QChart;
+  orc_cd_chart_->setAnimationOptions(QChart::NoAnimation);
+  orc_cd_chart_->setTitle(tr("Sail parasitic C_d: Telltale (viscous) against ORC 2013"));
+  orc_cd_chart_->legend()->setAlignment(Qt::AlignRight);
+  auto* orc_cd_view = new QChartView(orc_cd_chart_);
+  orc_cd_view->setObjectName(QStringLiteral("vpp.orc_cd_chart"));
+  orc_cd_view->setRenderHint(QPainter::Antialiasing);
+  orc_cd_view->setMinimumHeight(260);
+  rl->addWidget(orc_cd_view, 1);
   auto* split = new QSplitter(Qt::Horizontal);
   split->addWidget(view);
   split->addWidget(right);
@@ -216,29 +226,47 @@ void VppPolarView::redraw() {
 }
 
 void VppPolarView::redraw_orc() {
-  orc_chart_->removeAllSeries();
-  for (QAbstractAxis* ax : orc_chart_->axes()) orc_chart_->removeAxis(ax);
+  // The ORC 2013 "high" curves (docs/vpp.md §1).
+  vpp::Rig rig;
+  rig.high_curves = true;
+  const vpp::OrcSailModel orc(rig);
+  redraw_comparison(
+      orc_chart_, "_cl", "C_l", 0.5, [&](double a) { return orc.main_cl(a); },
+      [&](double a) { return orc.jib_cl(a); });
+  redraw_comparison(
+      orc_cd_chart_, "_cd_parasitic", "parasitic C_d", 0.05, [&](double a) { return orc.main_cd(a); },
+      [&](double a) { return orc.jib_cd(a); });
+}
+
+void VppPolarView::redraw_comparison(QChart* chart, const std::string& suffix, const QString& y_title,
+                                     double y_tick, const std::function<double(double)>& orc_main,
+                                     const std::function<double(double)>& orc_jib) {
+  chart->removeAllSeries();
+  for (QAbstractAxis* ax : chart->axes()) chart->removeAxis(ax);
   const int c_aws = orc_.column("aws_mps"), c_awa = orc_.column("awa_deg");
   if (orc_.rows.empty() || c_aws < 0 || c_awa < 0) return;
   auto* x = new QValueAxis;
   x->setTitleText(tr("AWA [deg]"));
   x->setLabelFormat("%.0f");
   auto* y = new QValueAxis;
-  y->setTitleText(tr("C_l"));
-  orc_chart_->addAxis(x, Qt::AlignBottom);
-  orc_chart_->addAxis(y, Qt::AlignLeft);
-  double awa_lo = 90.0, awa_hi = 0.0, cl_hi = 0.0;
-  // Telltale: one curve per sail (each "<sail>_cl" column) and apparent wind speed.
+  y->setTitleText(y_title);
+  chart->addAxis(x, Qt::AlignBottom);
+  chart->addAxis(y, Qt::AlignLeft);
+  double awa_lo = 90.0, awa_hi = 0.0, y_hi = 0.0;
+  // Telltale: one curve per sail (each "<sail><suffix>" column; the "orc_..." columns are
+  // the ORC's own, drawn below from the model) and apparent wind speed.
   int hue = 0;
   for (size_t c = 0; c < orc_.header.size(); ++c) {
     const std::string& h = orc_.header[c];
-    if (h.size() < 4 || h.compare(h.size() - 3, 3, "_cl") != 0) continue;
-    const std::string sail = h.substr(0, h.size() - 3);
+    if (h.size() <= suffix.size() || h.compare(h.size() - suffix.size(), suffix.size(), suffix) != 0 ||
+        h.rfind("orc_", 0) == 0)
+      continue;
+    const std::string sail = h.substr(0, h.size() - suffix.size());
     std::map<double, QLineSeries*> by_aws;
     for (size_t r = 0; r < orc_.rows.size(); ++r) {
       const double aws = number(orc_, r, c_aws), awa = number(orc_, r, c_awa),
-                   cl = number(orc_, r, static_cast<int>(c));
-      if (!std::isfinite(aws) || !std::isfinite(awa) || !std::isfinite(cl)) continue;
+                   v = number(orc_, r, static_cast<int>(c));
+      if (!std::isfinite(aws) || !std::isfinite(awa) || !std::isfinite(v)) continue;
       auto& s = by_aws[aws];
       if (!s) {
         s = new QLineSeries;
@@ -247,32 +275,29 @@ void VppPolarView::redraw_orc() {
         s->setPen(QPen(QColor::fromHsv((hue * 67) % 360, 220, 200), 2));
         ++hue;
       }
-      s->append(awa, cl);
+      s->append(awa, v);
       awa_lo = std::min(awa_lo, awa);
       awa_hi = std::max(awa_hi, awa);
-      cl_hi = std::max(cl_hi, cl);
+      y_hi = std::max(y_hi, v);
     }
     for (auto& [aws, s] : by_aws) {
-      orc_chart_->addSeries(s);
+      chart->addSeries(s);
       s->attachAxis(x);
       s->attachAxis(y);
     }
   }
-  // The ORC 2013 "high" curves over the table's AWA range, 1 deg apart (docs/vpp.md §1).
-  vpp::Rig rig;
-  rig.high_curves = true;
-  const vpp::OrcSailModel orc(rig);
+  // The ORC 2013 curves over the table's AWA range, 1 deg apart.
   for (const bool main : {true, false}) {
     auto* s = new QLineSeries;
     s->setName(main ? tr("ORC 2013 main") : tr("ORC 2013 jib"));
     QPen pen(Qt::black, 1.5, main ? Qt::DashLine : Qt::DotLine);
     s->setPen(pen);
     for (double a = std::floor(awa_lo); a <= std::ceil(awa_hi) + 1e-9; a += 1.0) {
-      const double cl = main ? orc.main_cl(a) : orc.jib_cl(a);
-      s->append(a, cl);
-      cl_hi = std::max(cl_hi, cl);
+      const double v = main ? orc_main(a) : orc_jib(a);
+      s->append(a, v);
+      y_hi = std::max(y_hi, v);
     }
-    orc_chart_->addSeries(s);
+    chart->addSeries(s);
     s->attachAxis(x);
     s->attachAxis(y);
   }
@@ -280,10 +305,10 @@ void VppPolarView::redraw_orc() {
   x->setTickType(QValueAxis::TicksDynamic);  // every 5 deg of AWA
   x->setTickAnchor(0.0);
   x->setTickInterval(5.0);
-  y->setRange(0.0, std::ceil(cl_hi * 1.05 * 2.0) / 2.0);  // headroom above the highest curve
-  y->setTickType(QValueAxis::TicksDynamic);               // every 0.5 of C_l
+  y->setRange(0.0, std::max(y_tick, std::ceil(y_hi * 1.05 / y_tick) * y_tick));  // headroom above the highest
+  y->setTickType(QValueAxis::TicksDynamic);
   y->setTickAnchor(0.0);
-  y->setTickInterval(0.5);
+  y->setTickInterval(y_tick);
 }
 
 io::CsvTable VppPolarView::csv_table() const {
@@ -311,7 +336,7 @@ void open_vpp_results(QWidget* parent) {
   window->setWindowTitle(QObject::tr("VPP: %1").arg(dir));
   auto* layout = new QVBoxLayout(window);
   layout->addWidget(view);
-  window->resize(1100, 600);
+  window->resize(1100, 800);
   window->show();
 }
 

@@ -3,6 +3,8 @@
 
 #include <pthread.h>
 #include <QMetaObject>
+#include <chrono>
+#include <cstdio>
 
 #include "viz/overlays_from_snapshot.h"
 #include "viz/snapshot_scene.h"
@@ -233,9 +235,13 @@ bool RunController::apply_on_worker(coupling::Runner& runner, const TrimRequest&
 }
 
 CallbackResult RunController::on_step(const coupling::Runner& runner) {
+  static const bool profile = qEnvironmentVariableIsSet("TELLTALE_PROFILE_FRAMES");
+  const auto t0 = std::chrono::steady_clock::now();
   auto frame = std::make_shared<RunFrame>();
   frame->snapshot = std::make_shared<const coupling::Snapshot>(runner.snapshot());
+  const auto t1 = std::chrono::steady_clock::now();
   frame->scene = viz::scene_from_snapshot(*frame->snapshot);
+  const auto t2 = std::chrono::steady_clock::now();
   viz::OverlayOptions overlay_options;
   if (const aero::UnsteadySolver* solver = runner.aero_solver()) {
     overlay_options.onset = &solver->onset_flow();  // the wind arrow: the lattice's own onset flow
@@ -245,6 +251,12 @@ CallbackResult RunController::on_step(const coupling::Runner& runner) {
   }
   overlay_options.mast = runner.current_case().mast;
   frame->overlays = viz::overlays_from_snapshot(*frame->snapshot, overlay_options);
+  if (profile) {
+    const auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+    const auto t3 = std::chrono::steady_clock::now();
+    std::fprintf(stderr, "worker step %d: snapshot %.1f ms, scene %.1f ms, overlays %.1f ms\n",
+                 frame->snapshot->record.step, ms(t0, t1), ms(t1, t2), ms(t2, t3));
+  }
   frame->case_index = case_index_;
   {
     std::lock_guard<std::mutex> lock(history_mutex_);

@@ -26,7 +26,7 @@ RunPanel::RunPanel(QWidget* parent)
       marks_(new QLabel),
       message_(new QLabel) {
   setObjectName(QStringLiteral("run.panel"));
-  progress_->setFormat(tr("step %v / %m"));
+  progress_->setFormat(tr("no run yet"));  // "step %v / %m" from the first run on
   progress_->setRange(0, 1);
   progress_->setValue(0);
   cancel_->setEnabled(false);
@@ -80,6 +80,7 @@ void RunPanel::set_running(bool running, int max_steps) {
     marks_->clear();
     progress_->setRange(0, max_steps);
     progress_->setValue(0);
+    progress_->setFormat(tr("step %v / %m"));
     follow_->setChecked(true);
     phase_->setText(tr("starting"));
   }
@@ -98,7 +99,8 @@ void RunPanel::reset() {
   slider_label_->setText(tr("no steps"));
   progress_->setRange(0, 1);
   progress_->setValue(0);
-  phase_->clear();
+  progress_->setFormat(tr("no run yet"));
+  phase_->setText(tr("idle"));
   marks_->clear();
   message_->clear();
   emit controls_changed();

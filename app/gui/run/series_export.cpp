@@ -7,6 +7,7 @@
 
 #include "app/gui/run/run_controller.h"
 #include "io/atomic_file.h"
+#include "io/output_folder.h"
 #include "io/run_output.h"
 #include "io/vtp_writer.h"
 
@@ -19,8 +20,12 @@ std::string subfolder(const std::filesystem::path& pvd) {
 
 }  // namespace
 
+std::filesystem::path series_folder(const std::filesystem::path& pvd) {
+  return pvd.parent_path().empty() ? std::filesystem::path(".") : pvd.parent_path();
+}
+
 void prepare_series_folder(const std::filesystem::path& pvd) {
-  io::ensure_writable_directory(pvd.parent_path().empty() ? std::filesystem::path(".") : pvd.parent_path());
+  io::ensure_writable_directory(series_folder(pvd));
   std::filesystem::create_directories(pvd.parent_path() / subfolder(pvd));
 }
 
@@ -72,8 +77,12 @@ bool SeriesExport::start(std::vector<std::shared_ptr<const RunFrame>> frames, co
     return refuse(tr("the export to %1 is still being written (wait for it or cancel it)").arg(path_));
   if (frames.empty()) return refuse(tr("no run steps kept yet (press Run first)"));
   const std::filesystem::path pvd(pvd_path.toStdString());
+  std::unique_ptr<io::FolderLock> lock;  // held by the worker to its end: no run writes there meanwhile
   try {
+    const std::string in_use = io::folder_in_use(series_folder(pvd));
+    if (!in_use.empty()) return refuse(QString::fromStdString(in_use));
     prepare_series_folder(pvd);
+    lock = std::make_unique<io::FolderLock>(series_folder(pvd), "the folder", "; choose another folder");
   } catch (const std::exception& e) {
     return refuse(QString::fromStdString(e.what()));
   }
@@ -83,7 +92,7 @@ bool SeriesExport::start(std::vector<std::shared_ptr<const RunFrame>> frames, co
   cancel_ = false;
   done_ = 0;
   const int total = static_cast<int>(frames.size());
-  thread_ = std::thread([this, frames = std::move(frames), pvd, total] {
+  thread_ = std::thread([this, frames = std::move(frames), pvd, total, lock = std::move(lock)] {
     bool ok = true;
     QString message;
     int done = 0;

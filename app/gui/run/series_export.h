@@ -27,6 +27,9 @@ struct RunFrame;
 int write_series(const std::vector<std::shared_ptr<const RunFrame>>& frames, const std::filesystem::path& pvd,
                  const std::atomic<bool>* cancel = nullptr, const std::function<void(int)>& on_step = {});
 
+/// The folder the series is written in (the .pvd's; "." for a bare file name).
+std::filesystem::path series_folder(const std::filesystem::path& pvd);
+
 /// The folder and the "<stem>_vtp" subfolder exist and are writable; throws otherwise.
 void prepare_series_folder(const std::filesystem::path& pvd);
 

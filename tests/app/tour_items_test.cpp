@@ -1,0 +1,159 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// What the new user's tour (docs/new-user.md) found rough, each checked in the window under
+// Xvfb: the run strip before any run, the 3-D legend clear of the sails in a small view, the
+// Properties dock showing a trim's fields whole at the default window size, and the mast
+// line readable over the main's luff and the genoa.
+#include <gtest/gtest.h>
+
+#include <vtkRenderer.h>
+#include <vtkTextActor.h>
+#include <QDockWidget>
+#include <QFile>
+#include <QProgressBar>
+#include <QScrollArea>
+#include <QScrollBar>
+#include <QTest>
+#include <algorithm>
+#include <array>
+
+#include "app/gui/editors/item_ref.h"
+#include "app/gui/editors/project_tree.h"
+#include "app/gui/main_window.h"
+#include "app/gui/run/run_panel.h"
+#include "tests/app/qt_test_app.h"
+#include "tests/common/qt_scratch.h"
+#include "viz/overlays.h"
+#include "viz/scene.h"
+#include "viz/vtk_view_widget.h"
+
+namespace telltale::app {
+namespace {
+
+// A copy of the default example (an autosave beside the bundled one would stop the test
+// with its recovery dialog).
+QString sloop_copy(const char* folder) {
+  const QDir dir = tests::scratch_qdir(folder);
+  const QString copy = dir.filePath(QStringLiteral("default-sloop.json"));
+  QFile::remove(copy);
+  QFile::copy(QStringLiteral(TELLTALE_SOURCE_DIR "/resources/examples/default-sloop.json"), copy);
+  return copy;
+}
+
+// Paints the 3-D view once more and grabs it (no time limit of our own: qWaitFor's bound
+// is only a poll interval).
+QImage painted(MainWindow& w) {
+  const long before = w.view()->frames_painted();
+  w.view()->request_render();
+  while (!QTest::qWaitFor([&] { return w.view()->frames_painted() > before; })) {
+  }
+  return w.view()->grabFramebuffer().convertToFormat(QImage::Format_RGB888);
+}
+
+// `p` in the view's pixels (x right, y down, as in the grabbed image).
+QPointF on_screen(vtkRenderer* r, const Vec3& p) {
+  r->SetWorldPoint(p.x(), p.y(), p.z(), 1.0);
+  r->WorldToDisplay();
+  const double* d = r->GetDisplayPoint();
+  return {d[0], r->GetSize()[1] - 1 - d[1]};
+}
+
+int luminance(const QImage& img, int x, int y) {
+  const QRgb c = img.pixel(std::clamp(x, 0, img.width() - 1), std::clamp(y, 0, img.height() - 1));
+  return (299 * qRed(c) + 587 * qGreen(c) + 114 * qBlue(c)) / 1000;
+}
+
+TEST(TourItems, TheRunStripSaysNoRunYetBeforeAnyRun) {
+  test::qt_app();
+  MainWindow w;
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  // It read "step 0 / 1": a step count of a run that never was.
+  EXPECT_EQ(w.run_panel()->progress()->text(), QStringLiteral("no run yet"));
+  ASSERT_TRUE(w.open_project(sloop_copy("tour-items-strip")));
+  EXPECT_EQ(w.run_panel()->progress()->text(), QStringLiteral("no run yet"));
+}
+
+TEST(TourItems, TheLegendStaysInTheUpperLeftClearOfTheSailsInASmallView) {
+  test::qt_app();
+  MainWindow w;
+  w.resize(1000, 640);  // a small 3-D view (about 500 x 300 pixels between the docks)
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  ASSERT_TRUE(w.open_project(sloop_copy("tour-items-legend")));
+  w.fit_view();
+  painted(w);
+  vtkRenderer* r = w.view()->renderer();
+  vtkTextActor* legend = w.overlays().legend_actor();
+  ASSERT_TRUE(legend->GetVisibility());
+  double box[4];                   // display pixels, y up: x0, x1, y0, y1
+  legend->GetBoundingBox(r, box);  // about its anchor
+  const int* anchor = legend->GetPositionCoordinate()->GetComputedDisplayValue(r);
+  for (int k = 0; k < 4; ++k) box[k] += anchor[k / 2];
+  const int height = r->GetSize()[1];
+  EXPECT_GT(box[3] - box[2], 10.0);       // a drawn text, some lines high
+  EXPECT_NEAR(box[3], height - 30, 4.0);  // its top under the definition's line
+  EXPECT_GT(box[2], 0.5 * height);        // in the upper half
+  // No vertex of either sail is under it (at the lower left it covered the genoa's foot).
+  int covered = 0, seen = 0;
+  for (const viz::SurfaceLayer& s : w.scene().content().sails) {
+    for (const Vec3& p : s.grid.points_gff_m) {
+      const QPointF q = on_screen(r, p);
+      const double y_up = height - 1 - q.y();
+      ++seen;
+      if (q.x() >= box[0] && q.x() <= box[1] && y_up >= box[2] && y_up <= box[3]) ++covered;
+    }
+  }
+  EXPECT_GT(seen, 100);
+  EXPECT_EQ(covered, 0) << covered << " of " << seen << " sail vertices under the legend";
+}
+
+TEST(TourItems, ThePropertiesDockShowsATrimsFieldsWholeAtTheDefaultSize) {
+  test::qt_app();
+  MainWindow w;  // 1280 x 860, the default size
+  ASSERT_EQ(w.size(), QSize(1280, 860));
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  ASSERT_TRUE(w.open_project(sloop_copy("tour-items-properties")));
+  w.panels().tree->select({gui::ItemRef::Kind::kTrim, 0});
+  QTest::qWait(50);  // the layout settles in the event loop
+  auto* scroll = qobject_cast<QScrollArea*>(w.panels().properties_dock->widget());
+  ASSERT_NE(scroll, nullptr);
+  // All of the trim's rows in view: nothing to scroll (it showed one or two rows).
+  EXPECT_EQ(scroll->verticalScrollBar()->maximum(), 0)
+      << "Properties dock " << w.panels().properties_dock->height() << " px high, content "
+      << scroll->widget()->sizeHint().height() << " px";
+  EXPECT_EQ(scroll->horizontalScrollBar()->maximum(), 0) << w.panels().properties_dock->width() << " px wide";
+  EXPECT_GE(w.panels().editors_dock->height(), 250);  // the editor beside it keeps its room
+  EXPECT_GE(w.panels().editors_dock->width(), 400);
+  EXPECT_GE(w.panels().plots_dock->height(), 300);  // the plots below keep their axis labels
+}
+
+TEST(TourItems, TheMastLineIsNearBlackAlongTheMainsLuffInEveryView) {
+  test::qt_app();
+  MainWindow w;
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  ASSERT_TRUE(w.open_project(sloop_copy("tour-items-mast")));
+  const auto& mast = w.overlays().content().mast.points_gff_m;
+  ASSERT_GE(mast.size(), 3u);
+  vtkRenderer* r = w.view()->renderer();
+  // Along the line, from the default view (which sees the main's luff through the genoa)
+  // and from windward: the darkest pixel within 2 px of it is near-black. The old dark
+  // grey line (luminance 64), in the picture's depth, was lost among the luff's panel
+  // edges, the camber map's dark purple there and the genoa in front of it.
+  for (viz::ViewPreset view : {viz::ViewPreset::kReset, viz::ViewPreset::kFromWindward}) {
+    w.apply_view(view);
+    const QImage img = painted(w);
+    for (std::size_t k = 1; k + 1 < mast.size(); ++k) {
+      const QPointF q = on_screen(r, mast[k]);
+      int darkest = 255;
+      for (int dy = -2; dy <= 2; ++dy)
+        for (int dx = -2; dx <= 2; ++dx)
+          darkest = std::min(darkest, luminance(img, qRound(q.x()) + dx, qRound(q.y()) + dy));
+      EXPECT_LT(darkest, 40) << "mast point " << k << ", view " << static_cast<int>(view);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace telltale::app
