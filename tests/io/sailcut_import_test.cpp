@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 #include "coupling/runner.h"
 #include "geometry/sail.h"
@@ -242,18 +243,27 @@ TEST(SailcutImport, RefusesBadDefinitionsByFieldValueAndLimit) {
 }
 
 // An imported sail runs through the coupled solver (a few steps on coarse grids).
-TEST(SailcutImport, ImportedSailRunsCoupled) {
-  io::Project p = io::project_with_sail(io::import_sailcut(io::read_saildef(kData / "default-jib.saildef")));
+// The imported sail on a coarse grid (12 chordwise panels, 6 x 6 structure intervals),
+// relaxed from step 3, five steps: enough for the membrane to take the load, cheap enough
+// for the sanitizer pass.
+namespace {
+coupling::RunSummary run_coarse_coupled(io::Project p, int span_panels) {
   coupling::Case& c = p.analysis;
   c.sails[0].aero_chord_panels = 12;
-  c.sails[0].aero_span_panels = 6;
+  c.sails[0].aero_span_panels = span_panels;
   c.sails[0].structure_grid.intervals_u = 6;
   c.sails[0].structure_grid.intervals_v = 6;
-  c.sails[0].membrane.constraints.fixed_nodes = {{6, 0}};  // the clew on the coarser grid
   c.coupling.relaxation_start_step = 3;
   c.coupling.max_steps = 5;
   coupling::Runner r(c);
-  const coupling::RunSummary s = r.run();
+  return r.run();
+}
+}  // namespace
+
+TEST(SailcutImport, ImportedSailRunsCoupled) {
+  io::Project p = io::project_with_sail(io::import_sailcut(io::read_saildef(kData / "default-jib.saildef")));
+  p.analysis.sails[0].membrane.constraints.fixed_nodes = {{6, 0}};  // the clew on the coarser grid
+  const coupling::RunSummary s = run_coarse_coupled(std::move(p), 6);
   ASSERT_NE(s.termination, Termination::kDiverged) << s.message;
   ASSERT_EQ(s.steps, 5);
   EXPECT_EQ(s.history[4].phase, coupling::Phase::kCoupled);
@@ -269,16 +279,7 @@ TEST(SailcutImport, ImportedGaffMainRunsCoupled) {
   const io::SailcutImport imp = io::import_sailcut(io::read_saildef(kData / "default-main.saildef"));
   ASSERT_GT(imp.sail.plan.gaff_length_m, 2.0);
   ASSERT_GT(imp.sail.plan.clew_height_fraction, 0.0);
-  io::Project p = io::project_with_sail(imp);
-  coupling::Case& c = p.analysis;
-  c.sails[0].aero_chord_panels = 12;
-  c.sails[0].aero_span_panels = 8;
-  c.sails[0].structure_grid.intervals_u = 6;
-  c.sails[0].structure_grid.intervals_v = 6;
-  c.coupling.relaxation_start_step = 3;
-  c.coupling.max_steps = 5;
-  coupling::Runner r(c);
-  const coupling::RunSummary s = r.run();
+  const coupling::RunSummary s = run_coarse_coupled(io::project_with_sail(imp), 8);
   ASSERT_NE(s.termination, Termination::kDiverged) << s.message;
   ASSERT_EQ(s.steps, 5);
   for (const auto& h : s.history) {
