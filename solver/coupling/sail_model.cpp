@@ -145,16 +145,36 @@ SailModel::SailModel(const SailCase& sail, const SailTrim& trim, const geometry:
   node_dcp_.assign(n, 0.0);
 }
 
-void SailModel::load_from_aero(const aero::SurfaceSnapshot& a, double q_Pa) {
-  const PanelToNodeTransfer t(a.panel_centre_gff_m, a.normal_gff, membrane_->current().points_gff_m);
+void SailModel::load_from_aero(const aero::SurfaceSnapshot& a, double q_Pa,
+                               const std::vector<Vec3>* panel_friction_gff_N) {
+  const StructuredGrid& now = membrane_->current();
+  const PanelToNodeTransfer t(a.panel_centre_gff_m, a.normal_gff, now.points_gff_m);
   node_dcp_ = t.apply(a.delta_cp);
   for (size_t n = 0; n < node_dcp_.size(); ++n) {
     if (!std::isfinite(node_dcp_[n]))
       throw CouplingError("sail '" + name_ + "': non-finite ΔCp moved to node " + std::to_string(n));
     loads_.pressure_Pa[n] = q_Pa * node_dcp_[n];
   }
-  // C_F is zero until the boundary layer exists (docs/theory.md §4): no friction traction yet.
   loads_.friction_traction_gff_Pa.clear();
+  node_friction_N_.clear();
+  if (panel_friction_gff_N == nullptr) return;  // inviscid: no wall shear
+  if (panel_friction_gff_N->size() != a.panel_centre_gff_m.size())
+    throw CouplingError("sail '" + name_ + "': " + std::to_string(panel_friction_gff_N->size()) +
+                        " panel friction forces for " + std::to_string(a.panel_centre_gff_m.size()) +
+                        " panels");
+  // The force per node, then the traction the membrane multiplies by the same node area
+  // (structure::node_area_m2 on the shape it is loaded on): the nodes carry the panels' total.
+  node_friction_N_ = t.distribute(*panel_friction_gff_N);
+  const std::vector<double> area = structure::node_area_m2(now, now.points_gff_m);
+  loads_.friction_traction_gff_Pa.assign(node_friction_N_.size(), Vec3::Zero());
+  for (size_t n = 0; n < node_friction_N_.size(); ++n) {
+    const Vec3& f = node_friction_N_[n];
+    if (!f.allFinite() || (area[n] <= 0.0 && f.squaredNorm() > 0.0))
+      throw CouplingError("sail '" + name_ + "': wall-shear force " + std::to_string(f.norm()) +
+                          " N at node " + std::to_string(n) + " on an area of " + std::to_string(area[n]) +
+                          " m2 (a finite force on a positive area needed)");
+    if (area[n] > 0.0) loads_.friction_traction_gff_Pa[n] = f / area[n];
+  }
 }
 
 void SailModel::load_prescribed(const PrescribedPressure& p) {

@@ -74,7 +74,7 @@ class AeroStage final : public Stage {
   }
 };
 
-// From the relaxation step on: ΔCp to the nodes, one damped update per sail, the flying
+// From the relaxation step on: ΔCp (and the wall shear) to the nodes, one damped update per sail, the flying
 // shape back to the lattice (influence matrix rebuilt, wake kept).
 class RelaxationStage final : public Stage {
  public:
@@ -83,7 +83,10 @@ class RelaxationStage final : public Stage {
     if (run.relaxation_start_step <= 0 || run.step < run.relaxation_start_step) return;
     ctx.record.phase = Phase::kCoupled;
     for (size_t k = 0; k < run.sails.size(); ++k) {
-      run.sails[k].load_from_aero(surface_of(*ctx.aero, run.sails[k]), ctx.q_Pa);
+      // With the boundary layer, its wall shear of both faces goes to the same nodes
+      // (docs/boundary-layer.md, "Wall shear on the structure").
+      const std::vector<Vec3>* shear = k < run.layers.size() ? &run.layers[k].panel_friction_gff_N : nullptr;
+      run.sails[k].load_from_aero(surface_of(*ctx.aero, run.sails[k]), ctx.q_Pa, shear);
       relax_sail(run.sails[k], run.c.coupling.damping, ctx.record);
     }
     run.set_aero_geometry();  // influence matrix rebuilt, wake kept

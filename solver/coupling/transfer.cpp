@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 
 namespace telltale::coupling {
 namespace {
@@ -65,6 +66,28 @@ PanelToNodeTransfer::PanelToNodeTransfer(const std::vector<Vec3>& centres, const
     }
     for (double& w : W.w) w /= sum;
   }
+  index_columns(centres, nodes);
+}
+
+// The column sums of the weights (distribute()) and, for a panel no node's mean uses, the
+// nearest node (a structures grid coarser than the aero grid skips panels).
+void PanelToNodeTransfer::index_columns(const std::vector<Vec3>& centres, const std::vector<Vec3>& nodes) {
+  column_sum_.assign(centres.size(), 0.0);
+  nearest_node_.assign(centres.size(), -1);
+  for (const Weights& W : weights_)
+    for (size_t m = 0; m < W.panel.size(); ++m) column_sum_[static_cast<size_t>(W.panel[m])] += W.w[m];
+  if (nodes.empty() || std::all_of(column_sum_.begin(), column_sum_.end(), [](double c) { return c > 0.0; }))
+    return;
+  PointCloud cloud{&nodes};
+  KdTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+  tree.buildIndex();
+  for (size_t p = 0; p < centres.size(); ++p) {
+    if (column_sum_[p] > 0.0) continue;
+    uint32_t nearest = 0;
+    double d2 = 0;
+    tree.knnSearch(centres[p].data(), 1, &nearest, &d2);
+    nearest_node_[p] = static_cast<int>(nearest);
+  }
 }
 
 PanelToNodeTransfer::~PanelToNodeTransfer() = default;
@@ -82,6 +105,21 @@ std::vector<Vec3> PanelToNodeTransfer::apply(const std::vector<Vec3>& v) const {
   for (size_t n = 0; n < weights_.size(); ++n)
     for (size_t m = 0; m < weights_[n].panel.size(); ++m)
       out[n] += weights_[n].w[m] * v.at(static_cast<size_t>(weights_[n].panel[m]));
+  return out;
+}
+
+std::vector<Vec3> PanelToNodeTransfer::distribute(const std::vector<Vec3>& f) const {
+  if (f.size() != column_sum_.size())
+    throw std::invalid_argument("PanelToNodeTransfer::distribute: " + std::to_string(f.size()) +
+                                " panel forces for " + std::to_string(column_sum_.size()) + " panels");
+  std::vector<Vec3> out(weights_.size(), Vec3::Zero());
+  for (size_t n = 0; n < weights_.size(); ++n)
+    for (size_t m = 0; m < weights_[n].panel.size(); ++m) {
+      const auto p = static_cast<size_t>(weights_[n].panel[m]);
+      out[n] += (weights_[n].w[m] / column_sum_[p]) * f[p];
+    }
+  for (size_t p = 0; p < f.size(); ++p)
+    if (nearest_node_[p] >= 0) out[static_cast<size_t>(nearest_node_[p])] += f[p];
   return out;
 }
 

@@ -75,6 +75,21 @@ void add_cords(const Model& m, const std::vector<Vec3>& x, const AssemblyOptions
   }
 }
 
+}  // namespace
+
+std::vector<double> node_area_m2(const StructuredGrid& g, const std::vector<Vec3>& x) {
+  std::vector<double> area(static_cast<size_t>(g.ni * g.nj), 0.0);
+  for (int j = 0; j + 1 < g.nj; ++j)
+    for (int i = 0; i + 1 < g.ni; ++i) {
+      const double a = 0.25 * cell_area_vector(g, x, i, j).norm();
+      for (int k : {j * g.ni + i, j * g.ni + i + 1, (j + 1) * g.ni + i + 1, (j + 1) * g.ni + i})
+        area[static_cast<size_t>(k)] += a;
+    }
+  return area;
+}
+
+namespace {
+
 // Follower pressure (docs/theory.md §5, Figure 7): F_k = p_k A_k n_k with A_k the quarter-cell
 // tributary area and n_k the unit mean of the adjacent cell area vectors. For a string this is
 // P x (sum of the two half-cords) along the bisector, for which T = P R holds exactly.
@@ -85,7 +100,7 @@ void add_pressure(const Model& m, const std::vector<Vec3>& x, const NodeLoads& l
   const bool has_p = !loads.pressure_Pa.empty(), has_f = !loads.friction_traction_gff_Pa.empty();
   if (!has_p && !has_f) return;
   std::vector<Vec3> s(static_cast<size_t>(n), Vec3::Zero());
-  std::vector<double> area(static_cast<size_t>(n), 0.0);
+  const std::vector<double> area = node_area_m2(g, x);
   const int ncell = g.panel_count();
   std::vector<Vec3> av(static_cast<size_t>(ncell));
   auto corners = [&](int i, int j) {
@@ -97,7 +112,6 @@ void add_pressure(const Model& m, const std::vector<Vec3>& x, const NodeLoads& l
       av[static_cast<size_t>(j * (g.ni - 1) + i)] = a;
       for (int k : corners(i, j)) {
         s[static_cast<size_t>(k)] += 0.25 * a;
-        area[static_cast<size_t>(k)] += 0.25 * a.norm();
       }
     }
   for (int k = 0; k < n; ++k) {

@@ -144,6 +144,12 @@ struct NodeLoads {
   static NodeLoads uniform(const StructuredGrid& grid, double pressure_Pa);
 };
 
+/// The area each node's loads act on [m2] (index j*ni + i): a quarter of the area of every
+/// cell around the node, on the positions `x_gff_m` of `grid`'s nodes (docs/theory.md §5,
+/// Figure 7). NodeLoads' pressure and friction traction load a node over this area; a
+/// force per node is a traction of force / area.
+std::vector<double> node_area_m2(const StructuredGrid& grid, const std::vector<Vec3>& x_gff_m);
+
 /// How one equilibrium solve (solve_equilibrium) or one Newton update (relax_step) ended.
 /// Not a run termination (core/run.h Termination): it says why the Newton iteration
 /// stopped; a run that relaxes a membrane step by step reads it per update (coupling

@@ -42,4 +42,33 @@ inline Case sloop_mast_hull_coarse_bodies() {
   return c;
 }
 
+// Test 2 (resources/examples/test2-trapezoid.json) with no camber, sheeted along the
+// apparent wind (25 deg): chords 5 m (foot) to 2 m (head), 10 m/s, Re_c 1.3e6-3.3e6; an
+// aero run of 3 steps with the boundary layer on.
+inline Case flat_test2() {
+  Case c = example_project("test2-trapezoid.json").analysis;
+  c.kind = AnalysisKind::kAero;
+  for (auto& s : c.sails[0].plan.stations) s.camber_ratio = 0.0;
+  c.sails[0].plan.sheeting_angle_deg = c.wind.apparent_angle_deg;
+  c.coupling.max_steps = 3;
+  c.boundary_layer.enabled = true;
+  return c;
+}
+
+// The flat plate's friction of a flat sail (docs/validation.md C1, C4): the sum over the
+// aero rows of 2 q c_j dz_j C_F(Re_cj), both faces, with c_j the row's chord at mid-row and
+// dz_j its height along the luff (the rows are horizontal: a trapezoid row's area is
+// c_j dz_j), from the aero grid `g`.
+template <typename CF>
+double strip_sum(const StructuredGrid& g, double q, double U, double nu, CF cf) {
+  double d = 0.0;
+  for (int j = 0; j + 1 < g.nj; ++j) {
+    const double c =
+        0.5 * ((g.at(g.ni - 1, j) - g.at(0, j)).norm() + (g.at(g.ni - 1, j + 1) - g.at(0, j + 1)).norm());
+    const double dz = (g.at(0, j + 1) - g.at(0, j)).norm();  // the luff is straight and normal to the rows
+    d += 2.0 * q * c * dz * cf(U * c / nu);
+  }
+  return d;
+}
+
 }  // namespace telltale::coupling::testing

@@ -64,6 +64,39 @@ TEST(PanelToNodeTransfer, LinearFieldIsExactAtInteriorNodes) {
   EXPECT_NEAR(v[5 * 11 + 5], 2.0 * 1.5 - 1.0, 1e-9);  // centre node: symmetric neighbours
 }
 
+// distribute(): the panel forces' total reaches the nodes to round-off, on a structures grid
+// finer than the aero grid (every panel used by some node) and on a coarser one (most panels
+// used by none: they go whole to their nearest node); a single panel's force stays local.
+TEST(PanelToNodeTransfer, DistributeConservesTheTotalAndStaysLocal) {
+  const StructuredGrid aero = plate(31, 11);
+  std::vector<Vec3> c, n;
+  centres_of(aero, c, n);
+  std::vector<Vec3> f;
+  Vec3 total = Vec3::Zero();
+  for (const auto& p : c) {
+    f.emplace_back(1.0 + p.x() * p.z(), 0.1 * p.x(), std::sin(p.z()));
+    total += f.back();
+  }
+  for (const int nodes_i : {61, 7}) {
+    const std::vector<Vec3> nodes = plate(nodes_i, 5).points_gff_m;
+    const PanelToNodeTransfer t(c, n, nodes);
+    Vec3 sum = Vec3::Zero();
+    for (const Vec3& v : t.distribute(f)) sum += v;
+    // 300 panels, each split in at most 4 parts whose weights sum to 1: round-off only.
+    EXPECT_LT((sum - total).norm(), 1e-12 * total.norm()) << nodes_i;
+    std::vector<Vec3> one(c.size(), Vec3::Zero());
+    one[155] = Vec3(0.0, 0.0, 2.0);  // the panel centred at (0.55, 1.1)
+    const auto d = t.distribute(one);
+    for (std::size_t k = 0; k < nodes.size(); ++k)
+      if (d[k].norm() > 0.0) {
+        // Its share goes to nodes within one structures cell of it (0.5 m x 0.5 m: 0.71 m).
+        EXPECT_LT((nodes[k] - c[155]).norm(), 0.75) << nodes_i << " node " << k;
+      }
+  }
+  EXPECT_THROW((void)PanelToNodeTransfer(c, n, plate(7, 5).points_gff_m).distribute({Vec3::Zero()}),
+               std::invalid_argument);
+}
+
 TEST(NaturalCubicSpline, LinearDataAndKnotsAreExact) {
   const std::vector<double> x{0.0, 0.1, 0.35, 0.6, 1.0}, y{1.0, 1.2, 1.7, 2.2, 3.0};  // y = 1 + 2x
   const auto s = natural_cubic_spline(x, y, {0.0, 0.05, 0.5, 0.99, 1.0});

@@ -15,33 +15,8 @@
 namespace telltale::coupling {
 namespace {
 
-// Test 2 (resources/examples/test2-trapezoid.json) with no camber, sheeted along the
-// apparent wind (25 deg): chords 5 m (foot) to 2 m (head), 10 m/s, Re_c 1.3e6-3.3e6.
-Case flat_test2() {
-  Case c = testing::example_project("test2-trapezoid.json").analysis;
-  c.kind = AnalysisKind::kAero;
-  for (auto& s : c.sails[0].plan.stations) s.camber_ratio = 0.0;
-  c.sails[0].plan.sheeting_angle_deg = c.wind.apparent_angle_deg;
-  c.coupling.max_steps = 3;
-  c.boundary_layer.enabled = true;
-  return c;
-}
-
-// sum over the aero rows of 2 q c_j dz_j C_F(Re_cj), with c_j the row's chord at mid-row
-// and dz_j its height along the luff (the rows are horizontal: a trapezoid row's area is
-// c_j dz_j), from the aero grid.
-template <typename CF>
-double strip_sum(const Snapshot& snap, double q, double U, double nu, CF cf) {
-  const StructuredGrid& g = snap.sails.front().flying_aero;
-  double d = 0.0;
-  for (int j = 0; j + 1 < g.nj; ++j) {
-    const double c =
-        0.5 * ((g.at(g.ni - 1, j) - g.at(0, j)).norm() + (g.at(g.ni - 1, j + 1) - g.at(0, j + 1)).norm());
-    const double dz = (g.at(0, j + 1) - g.at(0, j)).norm();  // the luff is straight and normal to the rows
-    d += 2.0 * q * c * dz * cf(U * c / nu);
-  }
-  return d;
-}
+using testing::flat_test2;
+using testing::strip_sum;
 
 struct Measured {
   double viscous_drag_N, reference_N, induced_drag_N;
@@ -55,7 +30,8 @@ Measured run_flat(Case c, CF cf) {
   EXPECT_TRUE(snap.record.viscous);
   EXPECT_EQ(snap.boundary_layers.size(), 1u);
   const double U = c.wind.apparent_speed_mps, q = 0.5 * c.aero.air_density_kgm3 * U * U;
-  return {snap.record.viscous_total.drag_N, strip_sum(snap, q, U, c.boundary_layer.march.nu_m2s, cf),
+  return {snap.record.viscous_total.drag_N,
+          strip_sum(snap.sails.front().flying_aero, q, U, c.boundary_layer.march.nu_m2s, cf),
           snap.record.total.drag_N - snap.record.viscous_total.drag_N};
 }
 

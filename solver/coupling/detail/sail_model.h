@@ -38,7 +38,15 @@ class SailModel {
   /// p = q ΔCp along the +normal. Sign: ΔCp = Cp_L - Cp_W (aero/solver.h) and the +normal
   /// of both grids points to windward, so the net pressure p_W - p_L pushes the sail to
   /// leeward (-normal) by q (Cp_W - Cp_L) = -q ΔCp, i.e. +q ΔCp along +normal.
-  void load_from_aero(const aero::SurfaceSnapshot& aero, double q_Pa);
+  /// With `panel_friction_gff_N` (the boundary layer's wall shear of both faces per panel,
+  /// boundary_layer::SailBoundaryLayer, in the snapshot's panel order), each panel's
+  /// friction force also goes to the nodes by the same weights, conservatively
+  /// (PanelToNodeTransfer::distribute), as the friction traction on each node's area
+  /// (structure::node_area_m2 on the current shape): the nodes carry the panels' total.
+  /// Without it, no friction traction. Throws CouplingError on a size mismatch or a
+  /// non-finite value.
+  void load_from_aero(const aero::SurfaceSnapshot& aero, double q_Pa,
+                      const std::vector<Vec3>* panel_friction_gff_N = nullptr);
   /// Structure-only: the prescribed pressure at each node's mould (u, v).
   void load_prescribed(const PrescribedPressure& pressure);
 
@@ -53,6 +61,8 @@ class SailModel {
 
   const structure::NodeLoads& loads() const { return loads_; }
   const std::vector<double>& node_delta_cp() const { return node_dcp_; }
+  /// The wall-shear force moved to each node by the last load_from_aero [N] (empty without).
+  const std::vector<Vec3>& node_friction_gff_N() const { return node_friction_N_; }
   std::vector<Vec3> displacement_gff_m() const;
   double max_deflection_m() const;
 
@@ -67,6 +77,7 @@ class SailModel {
   std::unique_ptr<structure::Membrane> membrane_;
   structure::NodeLoads loads_;
   std::vector<double> node_dcp_;
+  std::vector<Vec3> node_friction_N_;
   double luff_m_ = 1.0;
 };
 

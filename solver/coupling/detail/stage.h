@@ -14,10 +14,10 @@
 //   - a boundary-layer (viscous) stage runs after AeroStage: it reads ctx.aero (surface
 //     velocities per panel in SailSnapshot) and ctx.q_Pa, writes the displacement effect
 //     to the aero solver for the next step (run.solver->set_transpiration / set_source_strength,
-//     paper eq. 1) and the skin friction into the loads (the sail's
-//     structure::NodeLoads::friction_traction_gff_Pa, today cleared by
-//     SailModel::load_from_aero since C_F = 0, docs/theory.md §4), and may add to
-//     ctx.record's loads; it must run before the stage that moves the loads to the nodes.
+//     paper eq. 1) and leaves its wall shear per panel in run.layers, which
+//     RelaxationStage moves to the nodes with the ΔCp (SailModel::load_from_aero, the
+//     sail's structure::NodeLoads::friction_traction_gff_Pa), and may add to ctx.record's
+//     loads; it must run before the stage that moves the loads to the nodes.
 //   - a body stage (hull, mast) runs before AeroStage: it adds its onset-flow or geometry
 //     change through run.solver, and its loads into ctx.record.total.
 // A stage reads and writes only the context and the RunState it is given; it never

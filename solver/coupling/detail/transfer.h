@@ -24,15 +24,24 @@ class PanelToNodeTransfer {
   /// Value at each node from the per-panel values (same order as panel_centres).
   std::vector<double> apply(const std::vector<double>& panel_values) const;
   std::vector<Vec3> apply(const std::vector<Vec3>& panel_values) const;
+  /// Forces on the panels -> forces on the nodes with the same weights, conservatively (the
+  /// transpose of apply(), each panel's column scaled to sum to one): a panel's force is
+  /// shared by the nodes whose means use it, in proportion to their weights; a panel no node
+  /// uses goes whole to its nearest node. The node forces sum to the panel forces to
+  /// round-off. Used for the wall shear (a force per panel, docs/boundary-layer.md).
+  std::vector<Vec3> distribute(const std::vector<Vec3>& panel_forces) const;
   /// Distance of each node to its projection on the aero surface [m] (diagnostics).
   const std::vector<double>& projection_distance_m() const { return proj_dist_; }
 
  private:
+  void index_columns(const std::vector<Vec3>& panel_centres, const std::vector<Vec3>& nodes);
   struct Weights {
     std::vector<int> panel;
     std::vector<double> w;
   };
   std::vector<Weights> weights_;
+  std::vector<double> column_sum_;  ///< per panel: the sum of the weights that use it
+  std::vector<int> nearest_node_;   ///< per panel no weight uses: its nearest node, else -1
   std::vector<double> proj_dist_;
 };
 
