@@ -3,10 +3,12 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
 #include "boundary_layer/closures.h"
+#include "boundary_layer/detail/closure_fits.h"
 
 namespace telltale::boundary_layer {
 namespace {
@@ -32,33 +34,86 @@ struct Fixed {
   double ln_ue_b;  // direct mode: the prescribed edge velocity's
 };
 
+// b's closure in its regime, for a scalar T (double, or detail::Dual for the Jacobian).
+template <class T>
+detail::ClosureT<T> closure_t(Regime regime, const T& h, const T& ue, const T& theta, const T& sqrt_ctau,
+                              double nu) {
+  const T re_theta = ue * theta / nu;
+  return regime == Regime::kLaminar ? detail::laminar_closure_t(h, re_theta)
+                                    : detail::turbulent_closure_t(h, re_theta, theta, sqrt_ctau);
+}
+
+// b's state as the residuals see it: the unknowns x and theta, H, ue, sqrt_ctau of b.
+template <class T>
+struct BState {
+  T x[3];
+  T theta, h, ue, s;
+};
+
 // Residuals of the interval a -> b; closures averaged over the two ends (trapezoidal).
-Eigen::Vector3d residuals(const Fixed& f, const LayerState& b, const Eigen::Vector3d& x) {
+// One definition for the values (T = double) and their Jacobian (T = detail::Dual).
+template <class T>
+std::array<T, 3> residuals_t(const Fixed& f, const LayerState& b, const BState<T>& y, double& cf_b) {
+  using std::log;
   const LayerState& a = f.a;
   const Closure& ca = f.ca;
-  const Closure cb = closure_of(b, f.nu);
+  const detail::ClosureT<T> cb = closure_t(b.regime, y.h, y.ue, y.theta, y.s, f.nu);
+  cf_b = detail::value(cb.cf);
   const double ds = b.s_m - a.s_m;
-  const double theta = 0.5 * (a.theta_m + b.theta_m), h = 0.5 * (a.h + b.h);
-  const double cf2 = 0.25 * (ca.cf + cb.cf);
-  const double dlog_ue = (f.mode == Mode::kDirect ? f.ln_ue_b : x[1]) - f.ln_ue_a;
-  Eigen::Vector3d r;
+  const T theta = 0.5 * (a.theta_m + y.theta), h = 0.5 * (a.h + y.h);
+  const T cf2 = 0.25 * (ca.cf + cb.cf);
+  const T dlog_ue = f.mode == Mode::kDirect ? T(f.ln_ue_b - f.ln_ue_a) : y.x[1] - f.ln_ue_a;
+  std::array<T, 3> r;
   // Momentum integral: d(ln theta) + (H + 2) d(ln ue) = Cf/2 ds / theta.
-  r[0] = (x[0] - f.ln_theta_a) + (h + 2.0) * dlog_ue - cf2 * ds / theta;
+  r[0] = (y.x[0] - f.ln_theta_a) + (h + 2.0) * dlog_ue - cf2 * ds / theta;
   // Kinetic-energy shape equation: d(ln H*) + (1 - H) d(ln ue) = (2 CD / H* - Cf/2) ds / theta.
-  const double src = 0.5 * (ca.cd / ca.h_star + cb.cd / cb.h_star) * 2.0 - cf2;
-  r[1] = (std::log(cb.h_star) - f.ln_h_star_a) + (1.0 - h) * dlog_ue - src * ds / theta;
+  const T src = 0.5 * (ca.cd / ca.h_star + cb.cd / cb.h_star) * 2.0 - cf2;
+  r[1] = (log(cb.h_star) - f.ln_h_star_a) + (1.0 - h) * dlog_ue - src * ds / theta;
   if (b.regime == Regime::kLaminar) {
-    r[2] = 0.0;
+    r[2] = T(0.0);
     return r;
   }
   // Lag equation (Drela 1989): 2 d(ln S) = 5.6 (S_eq - S) ds / delta
   //   + 2 [4 / (3 delta*) (Cf/2 - ((H - 1) / (6.7 H))^2) ds - d(ln ue)].
-  const double s = 0.5 * (a.sqrt_ctau + b.sqrt_ctau), s_eq = 0.5 * (ca.sqrt_ctau_eq + cb.sqrt_ctau_eq);
-  const double delta = 0.5 * (ca.delta_m + cb.delta_m);
-  const double g = (h - 1.0) / (6.7 * h);
-  r[2] = 2.0 * (x[2] - f.ln_s_a) - 5.6 * (s_eq - s) * ds / delta -
+  const T s = 0.5 * (a.sqrt_ctau + y.s), s_eq = 0.5 * (ca.sqrt_ctau_eq + cb.sqrt_ctau_eq);
+  const T delta = 0.5 * (ca.delta_m + cb.delta_m);
+  const T g = (h - 1.0) / (6.7 * h);
+  r[2] = 2.0 * (y.x[2] - f.ln_s_a) - 5.6 * (s_eq - s) * ds / delta -
          8.0 / (3.0 * h * theta) * (cf2 - g * g) * ds + 2.0 * dlog_ue;
   return r;
+}
+
+// The residuals at b (whose state apply() set from x).
+Eigen::Vector3d residuals(const Fixed& f, const LayerState& b, const Eigen::Vector3d& x, double& cf_b) {
+  const BState<double> y{{x[0], x[1], x[2]}, b.theta_m, b.h, b.ue_mps, b.sqrt_ctau};
+  const std::array<double, 3> r = residuals_t(f, b, y, cf_b);
+  return {r[0], r[1], r[2]};
+}
+
+// The residuals and their exact Jacobian with respect to the first N unknowns at x (the
+// same state as apply(b, x, mode)): one evaluation in dual numbers of N tangents (N = 2 for
+// a laminar layer, which has no lag equation).
+template <int N>
+Eigen::Vector3d residuals_and_jacobian_n(const Fixed& f, const LayerState& b, const Eigen::Vector3d& x,
+                                         Eigen::Matrix3d& j, double& cf_b) {
+  using D = detail::DualN<N>;
+  BState<D> y;
+  for (int k = 0; k < 3; ++k) y.x[k] = k < N ? D::variable(x[k], k) : D(x[k]);
+  y.theta = exp(y.x[0]);
+  y.h = f.mode == Mode::kDirect ? y.x[1] : D(b.h);
+  y.ue = f.mode == Mode::kDirect ? D(b.ue_mps) : exp(y.x[1]);
+  y.s = N == 3 ? exp(y.x[2]) : D(b.sqrt_ctau);
+  const std::array<D, 3> r = residuals_t(f, b, y, cf_b);
+  j = Eigen::Matrix3d::Identity();
+  for (int row = 0; row < N; ++row)
+    for (int k = 0; k < N; ++k) j(row, k) = r[static_cast<std::size_t>(row)].d[k];
+  return {r[0].v, r[1].v, r[2].v};
+}
+
+Eigen::Vector3d residuals_and_jacobian(const Fixed& f, const LayerState& b, const Eigen::Vector3d& x, int n,
+                                       Eigen::Matrix3d& j, double& cf_b) {
+  return n == 2 ? residuals_and_jacobian_n<2>(f, b, x, j, cf_b)
+                : residuals_and_jacobian_n<3>(f, b, x, j, cf_b);
 }
 
 void apply(LayerState& b, const Eigen::Vector3d& x, Mode mode) {
@@ -71,15 +126,17 @@ void apply(LayerState& b, const Eigen::Vector3d& x, Mode mode) {
   if (b.regime == Regime::kTurbulent) b.sqrt_ctau = std::exp(x[2]);
 }
 
-// The Newton step for the first n unknowns (n = 2 laminar, 3 turbulent), fixed-size.
-Eigen::Vector3d newton_step(const Eigen::Matrix3d& j, const Eigen::Vector3d& r, int n) {
-  Eigen::Vector3d dx = Eigen::Vector3d::Zero();
+// The inverse of the Jacobian's first n rows and columns (n = 2 laminar, 3 turbulent; the
+// rest zero), by cofactors (Eigen's fixed-size inverse): formed once per Jacobian, so that a
+// chord step that keeps the Jacobian costs one 3 x 3 product instead of a factorisation.
+Eigen::Matrix3d inverse_of(const Eigen::Matrix3d& j, int n) {
+  Eigen::Matrix3d inv = Eigen::Matrix3d::Zero();
   if (n == 2) {
-    dx.head<2>() = j.topLeftCorner<2, 2>().partialPivLu().solve(-r.head<2>());
+    inv.topLeftCorner<2, 2>() = j.topLeftCorner<2, 2>().inverse();
   } else {
-    dx = j.partialPivLu().solve(-r);
+    inv = j.inverse();
   }
-  return dx;
+  return inv;
 }
 
 std::optional<LayerState> solve(const LayerState& a, LayerState b, Mode mode, double nu,
@@ -111,35 +168,36 @@ std::optional<LayerState> solve(const LayerState& a, LayerState b, Mode mode, do
   }
   // Newton steps limited per unknown: the closures are strongly non-linear near H = 4.
   const Eigen::Vector3d max_step(0.5, mode == Mode::kDirect ? 0.3 : 0.2, 0.5);
-  // The Jacobian (finite differences) is kept while the residual falls at least fourfold
-  // per step (the chord method: from a good start each further step costs one residual
-  // instead of n + 1) and recomputed where it does not. The converged solution is the
+  // The Jacobian (exact, from one evaluation in dual numbers) is kept while the residual
+  // falls at least fourfold per step (the chord method: from a good start each further step
+  // costs one residual) and recomputed where it does not. The converged solution is the
   // same: only the residual decides convergence.
-  Eigen::Matrix3d j = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d j = Eigen::Matrix3d::Identity(), j_inv = Eigen::Matrix3d::Identity();
   bool have_j = false;
   double last_norm = std::numeric_limits<double>::infinity();
   for (int it = 0; it < 40; ++it) {
     apply(b, x, mode);
-    const Eigen::Vector3d r = residuals(f, b, x);
+    double cf_b = 0.0;
+    const Eigen::Vector3d r = have_j ? residuals(f, b, x, cf_b) : residuals_and_jacobian(f, b, x, n, j, cf_b);
     if (!r.allFinite()) return std::nullopt;
     const double norm = r.head(n).lpNorm<Eigen::Infinity>();
     // Converged: the residuals are changes of logarithms per sub-step, so 1e-9 is a relative
     // error of theta, H* or ue of 1e-9 per sub-step, 1e-7 over a march of a hundred (1e-11
     // before: one Newton iteration more per sub-step for a friction equal to 4e-8).
-    if (norm < 1e-9) return b;
-    if (!have_j || norm > 0.25 * last_norm) {
-      for (int k = 0; k < n; ++k) {
-        Eigen::Vector3d xp = x;
-        const double eps = 1e-7 * std::max(1.0, std::abs(x[k]));
-        xp[k] += eps;
-        LayerState bp = b;
-        apply(bp, xp, mode);
-        j.col(k) = (residuals(f, bp, xp) - r) / eps;
-      }
-      have_j = true;
+    if (norm < 1e-9) {
+      b.cf_solved = cf_b;
+      b.cf_h = b.h;
+      b.cf_theta_m = b.theta_m;
+      b.cf_ue_mps = b.ue_mps;
+      b.cf_regime = b.regime;
+      b.cf_nu_m2s = nu;
+      return b;
     }
+    if (have_j && norm > 0.25 * last_norm) residuals_and_jacobian(f, b, x, n, j, cf_b);
+    if (!have_j || norm > 0.25 * last_norm) j_inv = inverse_of(j, n);
+    have_j = true;
     last_norm = norm;
-    const Eigen::Vector3d dx = newton_step(j, r, n);
+    const Eigen::Vector3d dx = -(j_inv * r);
     if (!dx.allFinite()) return std::nullopt;
     double scale = 1.0;
     for (int k = 0; k < n; ++k) scale = std::min(scale, max_step[k] / std::max(std::abs(dx[k]), 1e-300));
@@ -153,6 +211,11 @@ std::optional<LayerState> solve(const LayerState& a, LayerState b, Mode mode, do
 }  // namespace
 
 double skin_friction(const LayerState& x, double nu_m2s) {
+  // The solve's own value while the state is the one it solved (bitwise the same number:
+  // the residual's closure is this closure at this state).
+  if (x.cf_h == x.h && x.cf_theta_m == x.theta_m && x.cf_ue_mps == x.ue_mps && x.cf_regime == x.regime &&
+      x.cf_nu_m2s == nu_m2s && std::isfinite(x.cf_solved))
+    return x.cf_solved;
   return closure_of(x, nu_m2s).cf;
 }
 
@@ -172,9 +235,24 @@ std::optional<LayerState> step_inverse(const LayerState& a, double s2_m, double 
   return solve(a, b, Mode::kInverse, nu_m2s, guess);
 }
 
-double advance_amplification(const LayerState& a, const LayerState& b, double nu_m2s) {
-  const double ra = amplification_rate_per_m(a.h, a.ue_mps * a.theta_m / nu_m2s, a.theta_m);
+namespace {
+
+// dN/ds at x: the kept value while x is the state it was computed for (one march, one nu).
+double amplification_rate_of(const LayerState& x, double nu_m2s) {
+  if (x.nr_h == x.h && x.nr_theta_m == x.theta_m && x.nr_ue_mps == x.ue_mps && std::isfinite(x.n_rate_per_m))
+    return x.n_rate_per_m;
+  return amplification_rate_per_m(x.h, x.ue_mps * x.theta_m / nu_m2s, x.theta_m);
+}
+
+}  // namespace
+
+double advance_amplification(const LayerState& a, LayerState& b, double nu_m2s) {
+  const double ra = amplification_rate_of(a, nu_m2s);
   const double rb = amplification_rate_per_m(b.h, b.ue_mps * b.theta_m / nu_m2s, b.theta_m);
+  b.n_rate_per_m = rb;
+  b.nr_h = b.h;
+  b.nr_theta_m = b.theta_m;
+  b.nr_ue_mps = b.ue_mps;
   return a.n_amp + 0.5 * (ra + rb) * (b.s_m - a.s_m);
 }
 

@@ -4,6 +4,7 @@
 // lag equation, differenced across the interval with the trapezoidal rule in logarithmic
 // variables (Drela & Giles 1987 §III), solved by Newton's method.
 #pragma once
+#include <limits>
 #include <optional>
 
 namespace telltale::boundary_layer {
@@ -19,6 +20,16 @@ struct LayerState {
   double sqrt_ctau = 0.0;  ///< turbulent shear stress^(1/2) (lag equation)
   double n_amp = 0.0;      ///< laminar amplification exponent N
   Regime regime = Regime::kLaminar;
+  /// The skin friction of this state as the Newton solve left it (its last residual's
+  /// closure; NaN: none), with the h, theta, ue, regime and nu it belongs to: skin_friction()
+  /// uses it only while they are unchanged (the march asks for a sub-step's Cf three times).
+  double cf_solved = std::numeric_limits<double>::quiet_NaN();
+  double cf_h = 0.0, cf_theta_m = 0.0, cf_ue_mps = 0.0, cf_nu_m2s = 0.0;
+  Regime cf_regime = Regime::kLaminar;
+  /// The e^N envelope's dN/ds [1/m] at this state as advance_amplification() computed it,
+  /// with the h, theta and ue it belongs to (reused as the next interval's start value).
+  double n_rate_per_m = std::numeric_limits<double>::quiet_NaN();
+  double nr_h = 0.0, nr_theta_m = 0.0, nr_ue_mps = 0.0;
 };
 
 /// Skin friction of a state (closure of its regime).
@@ -36,6 +47,7 @@ std::optional<LayerState> step_inverse(const LayerState& a, double s2_m, double 
 
 /// Advances the laminar amplification exponent across the interval (trapezoidal rule on
 /// the envelope rate, docs/validation.md C3); b's other fields are already solved.
-double advance_amplification(const LayerState& a, const LayerState& b, double nu_m2s);
+/// Also keeps b's rate in b (n_rate_per_m) for the next interval.
+double advance_amplification(const LayerState& a, LayerState& b, double nu_m2s);
 
 }  // namespace telltale::boundary_layer
