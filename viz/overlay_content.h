@@ -68,6 +68,9 @@ struct OverlayContent {
   /// one (its panels are not drawn yet), else the luff of the aftmost sail (the mainsail on
   /// its mast) continued straight down to the water. Empty without sails.
   PolylineSet mast;
+  /// The mast drawn as a tube of this radius [m] round the line moved forward by it (its aft
+  /// face on the luff, which stays visible); 0 when the mast body's own panels are drawn.
+  double mast_tube_radius_m = 0.0;
   std::string mast_note;  ///< what the line is, for the legend
 };
 

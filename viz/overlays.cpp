@@ -22,6 +22,7 @@
 #include <vtkSphereSource.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
+#include <vtkTubeFilter.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -67,11 +68,15 @@ struct Overlays::Impl {
   // every colour of the ΔCp map they are drawn over.
   LineLayer transition{0.5, 0.0, 1.0, 4.0f};
   LineLayer separation{1.0, 0.45, 0.75, 5.0f};
-  // The mast: a near-black line drawn over the picture by a renderer on layer 1 that shares
-  // the main camera (as the axis triad's corner does, viz/scene.cpp). Dark grey in the
-  // picture's depth was lost among the luff's panel edges (it lies on them), the camber
-  // map's dark purple at the luff and the genoa, which hides the main's luff in most views.
-  LineLayer mast{0.0, 0.0, 0.0, 3.0f};
+  // The mast: a dark tube in the picture's depth, forward of the luff by its radius (a line
+  // on the luff was lost among the luff's panel edges and the camber map's dark purple, and
+  // one drawn over it hid the luff), and its forward face as a thin near-black line drawn over
+  // the picture by a renderer on layer 1 that shares the main camera (as the axis triad's
+  // corner does, viz/scene.cpp): the genoa hides the mast in most views.
+  LineLayer mast{0.0, 0.0, 0.0, 2.0f};
+  vtkNew<vtkTubeFilter> mast_tube;
+  vtkNew<vtkPolyDataMapper> mast_tube_mapper;
+  vtkNew<vtkActor> mast_tube_actor;
   vtkNew<vtkRenderer> through_renderer;
 
   // Adds the layer-1 renderer to the main renderer's window once there is one (outside a
@@ -140,6 +145,14 @@ struct Overlays::Impl {
     through_renderer->InteractiveOff();
     through_renderer->SetActiveCamera(renderer->GetActiveCamera());
     through_renderer->AddActor(mast.actor);
+    mast_tube->SetNumberOfSides(16);
+    mast_tube->CappingOn();
+    mast_tube_mapper->SetInputConnection(mast_tube->GetOutputPort());
+    mast_tube_mapper->ScalarVisibilityOff();
+    mast_tube_actor->SetMapper(mast_tube_mapper);
+    mast_tube_actor->GetProperty()->SetColor(0.22, 0.24, 0.28);  // dark grey: no hue of the colour maps
+    mast_tube_actor->GetProperty()->SetSpecular(0.4);
+    mast_tube_actor->PickableOff();
     legend->GetTextProperty()->SetBackgroundColor(1.0, 1.0, 1.0);  // readable over a sail
     legend->GetTextProperty()->SetBackgroundOpacity(0.6);
     vtkNew<vtkPolyDataMapper> wind_mapper;
@@ -147,8 +160,9 @@ struct Overlays::Impl {
     wind_arrow->SetMapper(wind_mapper);
     wind_arrow->GetProperty()->SetColor(0.1, 0.35, 0.9);  // blue: the wind; red arrows are forces
     wind_arrow->PickableOff();
-    for (vtkActor* a : {windward.actor.Get(), leeward.actor.Get(), cords.actor.Get(), cuts.actor.Get(),
-                        plane.Get(), transition.actor.Get(), separation.actor.Get(), wind_arrow.Get()})
+    for (vtkActor* a :
+         {windward.actor.Get(), leeward.actor.Get(), cords.actor.Get(), cuts.actor.Get(), plane.Get(),
+          transition.actor.Get(), separation.actor.Get(), wind_arrow.Get(), mast_tube_actor.Get()})
       renderer->AddActor(a);
     renderer->AddActor2D(cord_bar);
     renderer->AddActor2D(legend);
@@ -160,8 +174,9 @@ struct Overlays::Impl {
     for (auto& a : ghosts) renderer->RemoveActor(a);
     for (auto& a : arrows) renderer->RemoveActor(a);
     for (auto& a : balls) renderer->RemoveActor(a);
-    for (vtkActor* a : {windward.actor.Get(), leeward.actor.Get(), cords.actor.Get(), cuts.actor.Get(),
-                        plane.Get(), transition.actor.Get(), separation.actor.Get(), wind_arrow.Get()})
+    for (vtkActor* a :
+         {windward.actor.Get(), leeward.actor.Get(), cords.actor.Get(), cuts.actor.Get(), plane.Get(),
+          transition.actor.Get(), separation.actor.Get(), wind_arrow.Get(), mast_tube_actor.Get()})
       renderer->RemoveActor(a);
     renderer->RemoveActor2D(cord_bar);
     renderer->RemoveActor2D(legend);
@@ -313,6 +328,18 @@ struct Overlays::Impl {
     return out;
   }
 
+  // The tube round the line moved forward (-X, the bow) by its radius, and the line over the
+  // picture along the tube's forward face: two radii clear of the luff, which stays visible.
+  void update_mast() {
+    PolylineSet axis = content.mast, face = content.mast;
+    const double r = content.mast_tube_radius_m;
+    for (Vec3& p : axis.points_gff_m) p.x() -= r;
+    for (Vec3& p : face.points_gff_m) p.x() -= 2.0 * r;
+    mast.set(face);
+    mast_tube->SetInputData(detail::lines_polydata(axis));
+    mast_tube->SetRadius(std::max(r, 1e-6));
+  }
+
   void apply_visibility() {
     for (auto& a : ghosts) a->SetVisibility(vis.ghost ? 1 : 0);
     windward.actor->SetVisibility(vis.streamlines ? 1 : 0);
@@ -325,6 +352,7 @@ struct Overlays::Impl {
     for (auto& a : balls) a->SetVisibility(vis.forces ? 1 : 0);
     cuts.actor->SetVisibility(vis.section ? 1 : 0);
     mast.actor->SetVisibility(vis.mast ? 1 : 0);
+    mast_tube_actor->SetVisibility(vis.mast && content.mast_tube_radius_m > 0.0 ? 1 : 0);
 
     wind_arrow->SetVisibility(vis.wind && content.wind ? 1 : 0);
     plane->SetVisibility(vis.section ? 1 : 0);
@@ -345,7 +373,7 @@ void Overlays::set_content(const OverlayContent& content) {
   impl_->leeward.set(content.streamlines_leeward);
   impl_->transition.set(content.transition_lines);
   impl_->separation.set(content.separation_lines);
-  impl_->mast.set(content.mast);
+  impl_->update_mast();
   impl_->through_renderer->SetActiveCamera(impl_->renderer->GetActiveCamera());
   impl_->attach_through();
   impl_->update_wind();
@@ -383,6 +411,13 @@ std::string Overlays::legend_text() const {
 }
 vtkTextActor* Overlays::legend_actor() const {
   return impl_->legend;
+}
+double Overlays::legend_bottom_px() const {
+  vtkTextActor* legend = impl_->legend;
+  if (legend->GetVisibility() == 0 || impl_->renderer->GetSize()[1] <= 0) return 0.0;
+  double box[4];  // x0, x1, y0, y1 about the anchor
+  legend->GetBoundingBox(impl_->renderer, box);
+  return kLegendTop_px + (box[3] - box[2]) + 4.0;  // its top sits kLegendTop_px below the view's top
 }
 
 }  // namespace telltale::viz

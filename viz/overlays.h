@@ -51,6 +51,9 @@ class Overlays {
   std::string legend_text() const;
   /// The legend's actor (for tests: where it is drawn).
   vtkTextActor* legend_actor() const;
+  /// How far the legend reaches down from the view's top [px] (0 when it is hidden or empty),
+  /// for Scene::set_top_reserve.
+  double legend_bottom_px() const;
 
  private:
   struct Impl;

@@ -57,7 +57,7 @@ void add_mast(OverlayContent& out, const std::vector<const StructuredGrid*>& sai
   if (options.mast) {
     const Vec3 foot = options.mast->foot_gff_m;
     out.mast.add({foot, foot + options.mast->height_m * Vec3::UnitZ()});
-    out.mast_note = "Mast (black line, drawn over the sails):\n  the mast body's axis";
+    out.mast_note = "Mast (its axis drawn over the sails)";
     return;
   }
   const StructuredGrid* main = nullptr;
@@ -72,7 +72,11 @@ void add_mast(OverlayContent& out, const std::vector<const StructuredGrid*>& sai
   if (tack.z() > 0.0 && d.z() > 1e-9) line.push_back(tack - (tack.z() / d.z()) * d);  // down to Z = 0
   for (int j = 0; j < main->nj; ++j) line.push_back(main->at(0, j));
   out.mast.add(line);
-  out.mast_note = "Mast (black line, drawn over the sails):\n  the mainsail's luff, to the water";
+  // A section of 1.6 % of the luff (0.19 m on a 12 m luff, a cruiser's mast): wide enough
+  // that its forward face, drawn over the sails, lies 4-6 px clear of the luff in the default view.
+  constexpr double kMastRadiusPerLuff = 0.008;
+  out.mast_tube_radius_m = kMastRadiusPerLuff * luff_length_m(*main);
+  out.mast_note = "Mast (dark tube forward of the mainsail's luff,\n  its forward face drawn over the sails)";
 }
 
 // The apparent wind at the top of the mast line, from the run's onset flow.

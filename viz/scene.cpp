@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "viz/colour_range.h"
+#include "viz/detail/bar_layout.h"
 #include "viz/detail/body_mesh.h"
 #include "viz/detail/sail_mesh.h"
 
@@ -211,6 +212,17 @@ struct Scene::Impl {
   vtkNew<vtkLookupTable> sail_lut;
   std::optional<ColourMap> sail_map;
   std::optional<ScalarRange> range;
+  // The last fit (a preset, or Fit to view) and what it was made for: while the user has not
+  // moved the camera since, a new view size or bar width fits again before the render.
+  enum class Fit { kNone, kPreset, kFitView };
+  Fit fitted = Fit::kNone;
+  ViewPreset fitted_preset = ViewPreset::kReset;
+  std::array<double, 13> fitted_camera{};
+  std::array<int, 2> fitted_size{};
+  double fitted_reserve_px = 0.0;
+  std::function<double()> top_reserve;  ///< the overlays' legend strip [px], or none
+  double fitted_top_px = 0.0;
+  double top_px() const { return top_reserve ? std::max(0.0, top_reserve()) : 0.0; }
 
   explicit Impl(vtkRenderer* r) : renderer(r) {
     vtkNew<vtkPolyDataMapper> mapper;
@@ -223,11 +235,10 @@ struct Scene::Impl {
     water->GetProperty()->SetDiffuse(0.3);
     water->GetProperty()->SetSpecular(0.0);
     water->PickableOff();
-    style_scalar_bar(scalar_bar);
+    detail::style_scalar_bar(scalar_bar);
     scalar_bar->SetLookupTable(sail_lut);
-    style_scalar_bar(body_bar);
+    detail::style_scalar_bar(body_bar);
     body_bar->SetLookupTable(body_lut);
-    body_bar->SetPosition(0.01, 0.1);
     body_bar->SetTextPositionToSucceedScalarBar();
     body_bar->VisibilityOff();
     renderer->AddActor(water);
@@ -248,32 +259,12 @@ struct Scene::Impl {
     style_triad();
     triad_sync->SetClientData(this);
     triad_sync->SetCallback(
-        [](vtkObject*, unsigned long, void* self, void*) { static_cast<Impl*>(self)->sync_triad(); });
+        [](vtkObject*, unsigned long, void* self, void*) { static_cast<Impl*>(self)->before_render(); });
     triad_observer = renderer->AddObserver(vtkCommand::StartEvent, triad_sync);
     renderer->AddActor2D(body_bar);
     renderer->GradientBackgroundOn();
     renderer->SetBackground(0.93, 0.95, 0.97);   // horizon
     renderer->SetBackground2(0.62, 0.74, 0.88);  // sky
-  }
-
-  static void style_scalar_bar(vtkScalarBarActor* scalar_bar) {
-    scalar_bar->SetNumberOfLabels(5);
-    scalar_bar->SetOrientationToVertical();
-    scalar_bar->SetPosition(0.76, 0.2);  // above the axis triad in the lower right corner
-    scalar_bar->SetWidth(0.22);          // the title is laid out inside this box: room for ~20 characters
-    scalar_bar->SetHeight(0.74);
-    scalar_bar->SetBarRatio(0.25);
-    scalar_bar->SetLabelFormat("%-#6.3g");
-    for (vtkTextProperty* t : {scalar_bar->GetTitleTextProperty(), scalar_bar->GetLabelTextProperty()}) {
-      t->SetColor(0.1, 0.1, 0.1);
-      t->ShadowOff();
-      t->ItalicOff();
-      t->SetFontFamilyToArial();
-    }
-    scalar_bar->GetTitleTextProperty()->BoldOn();
-    scalar_bar->UnconstrainedFontSizeOn();
-    scalar_bar->GetTitleTextProperty()->SetFontSize(14);
-    scalar_bar->GetLabelTextProperty()->SetFontSize(12);
   }
 
   void style_triad() {
@@ -308,6 +299,53 @@ struct Scene::Impl {
     if (window == nullptr || window->HasRenderer(triad_renderer)) return;
     window->SetNumberOfLayers(std::max(2, window->GetNumberOfLayers()));
     window->AddRenderer(triad_renderer);
+  }
+
+  // Before every render: the triad follows the camera, the bars take their frames for the
+  // view's size, and an untouched default camera is fitted again to a new size.
+  void before_render() {
+    sync_triad();
+    const double reserve = layout_bars();
+    const int* size = renderer->GetSize();
+    if (fitted == Fit::kNone || detail::camera_state(renderer) != fitted_camera) return;
+    if (size[0] == fitted_size[0] && size[1] == fitted_size[1] &&
+        std::abs(reserve - fitted_reserve_px) < 1.0 && std::abs(top_px() - fitted_top_px) < 1.0)
+      return;
+    if (fitted == Fit::kPreset)
+      apply_preset(fitted_preset);
+    else
+      fit_current();
+  }
+
+  // The bars' frames for the view's size; returns the widest side's strip [px] the sails keep
+  // clear of (frame and margins), 0 without a bar.
+  double layout_bars() {
+    const int* size = renderer->GetSize();
+    const double h = size[1];
+    double reserve = 0.0;
+    if (scalar_bar->GetVisibility() != 0) {
+      // Right: above the axis triad's corner, up to the top margin.
+      const double w = detail::layout_scalar_bar(scalar_bar, renderer, detail::BarSide::kRight,
+                                                 kTriadViewport * h + detail::kBarMargin_px, h - top_px());
+      reserve = std::max(reserve, w > 0.0 ? w + 2.0 * detail::kBarMargin_px : 0.0);
+    }
+    if (body_bar->GetVisibility() != 0) {
+      // Left: under the overlays' legend (upper left), as before.
+      const double w =
+          detail::layout_scalar_bar(body_bar, renderer, detail::BarSide::kLeft, 0.1 * h, 0.84 * h);
+      reserve = std::max(reserve, w > 0.0 ? w + 2.0 * detail::kBarMargin_px : 0.0);
+    }
+    return reserve;
+  }
+
+  void remember_fit(Fit kind, ViewPreset preset, double reserve_px) {
+    fitted = kind;
+    fitted_preset = preset;
+    fitted_camera = detail::camera_state(renderer);
+    const int* size = renderer->GetSize();
+    fitted_size = {size[0], size[1]};
+    fitted_reserve_px = reserve_px;
+    fitted_top_px = top_px();
   }
 
   // Before every render of the main renderer: the triad's camera takes the main camera's
@@ -442,16 +480,60 @@ struct Scene::Impl {
   }
 
   // Zooms so the box's projected corners fill 90% of the view: ResetCamera's bounding
-  // sphere leaves a 10 m luff seen from above at a third of the view.
-  void fit_box_corners(const std::array<double, 6>& box) {
-    double extent = 0.0;
+  // sphere leaves a 10 m luff seen from above at a third of the view. Across, the box keeps
+  // clear of a strip `reserve_px` wide at either side (the scalar bars).
+  void fit_box_corners(const std::array<double, 6>& box, double reserve_px) {
+    vtkCamera* cam = renderer->GetActiveCamera();
+    cam->SetWindowCenter(0.0, 0.0);
+    double ex = 0.0, ey = 0.0;
     for (int k = 0; k < 8; ++k) {
       renderer->SetWorldPoint(box[k & 1], box[2 + ((k >> 1) & 1)], box[4 + ((k >> 2) & 1)], 1.0);
       renderer->WorldToView();
       const double* v = renderer->GetViewPoint();  // [-1, 1] across the viewport
-      extent = std::max({extent, std::abs(v[0]), std::abs(v[1])});
+      ex = std::max(ex, std::abs(v[0]));
+      ey = std::max(ey, std::abs(v[1]));
     }
-    if (extent > 1e-6) renderer->GetActiveCamera()->Zoom(0.9 / extent);
+    const int width_px = renderer->GetSize()[0], height_px = renderer->GetSize()[1];
+    // View x spans the width: a strip of s px is 2 s / width of it. At least a third of the
+    // width stays for the sails however wide the bars; at least half the height below the
+    // legend's strip, the box centred in what is left (shifted down by the window centre).
+    const double across = width_px > 0 ? std::max(1.0 / 3.0, 1.0 - 2.0 * reserve_px / width_px) : 1.0;
+    const double top = height_px > 0 ? std::min(0.5, top_px() / height_px) : 0.0;  // of the full height 2
+    const double up = 1.0 - top;
+    const double fill = std::min(ey > 1e-6 ? up / ey : 1e6, ex > 1e-6 ? across / ex : 1e6);
+    if (fill < 1e6) cam->Zoom(0.9 * fill);
+    cam->SetWindowCenter(0.0, top);  // the image moves down by `top` (vtkCamera: by -centre)
+  }
+
+  void fit_current() {
+    const Bounds b = sail_bounds();
+    std::array<double, 6> box = {b.min_gff_m.x(), b.max_gff_m.x(), b.min_gff_m.y(),
+                                 b.max_gff_m.y(), b.min_gff_m.z(), b.max_gff_m.z()};
+    const double reserve = layout_bars();
+    // Keeps the direction of view (and view-up); moves the focal point to the box's centre.
+    renderer->ResetCamera(box.data());
+    fit_box_corners(box, reserve);
+    renderer->ResetCameraClippingRange();
+    remember_fit(Fit::kFitView, ViewPreset::kReset, reserve);
+  }
+
+  void apply_preset(ViewPreset preset) {
+    const Bounds b = sail_bounds();
+    double lee = 1.0;
+    if (!content.sails.empty()) lee = leeward_sign_y(content.sails.front().grid);
+    const CameraPose pose = camera_pose(preset, b, lee);
+    vtkCamera* cam = renderer->GetActiveCamera();
+    cam->SetFocalPoint(pose.focal_point_gff_m.data());
+    cam->SetPosition(pose.position_gff_m.data());
+    cam->SetViewUp(pose.view_up.data());
+    std::array<double, 6> box = {b.min_gff_m.x(), b.max_gff_m.x(), b.min_gff_m.y(),
+                                 b.max_gff_m.y(), b.min_gff_m.z(), b.max_gff_m.z()};
+    cam->SetViewAngle(30.0);
+    const double reserve = layout_bars();
+    renderer->ResetCamera(box.data());  // fits a sphere round the box: loose for a tall sail
+    fit_box_corners(box, reserve);
+    renderer->ResetCameraClippingRange();
+    remember_fit(Fit::kPreset, preset, reserve);
   }
 
   void update_water() {
@@ -501,10 +583,17 @@ Bounds Scene::sail_bounds() const {
 std::optional<ScalarRange> Scene::colour_range() const {
   return impl_->range;
 }
+vtkScalarBarActor* Scene::scalar_bar_actor() const {
+  return impl_->scalar_bar;
+}
 std::vector<vtkActor*> Scene::body_actors() const {
   std::vector<vtkActor*> out;
   for (const auto& v : impl_->bodies) out.push_back(v->actor);
   return out;
+}
+
+void Scene::set_top_reserve(std::function<double()> reserve_px) {
+  impl_->top_reserve = std::move(reserve_px);
 }
 
 void Scene::set_triad_visible(bool visible) {
@@ -515,31 +604,12 @@ bool Scene::triad_visible() const {
 }
 
 void Scene::fit_view() {
-  const Bounds b = sail_bounds();
-  std::array<double, 6> box = {b.min_gff_m.x(), b.max_gff_m.x(), b.min_gff_m.y(),
-                               b.max_gff_m.y(), b.min_gff_m.z(), b.max_gff_m.z()};
-  // Keeps the direction of view (and view-up); moves the focal point to the box's centre.
-  impl_->renderer->ResetCamera(box.data());
-  impl_->fit_box_corners(box);
-  impl_->renderer->ResetCameraClippingRange();
+  impl_->fit_current();
 }
 
 void Scene::apply_view(ViewPreset preset) {
   impl_->attach_triad();
-  const Bounds b = sail_bounds();
-  double lee = 1.0;
-  if (!impl_->content.sails.empty()) lee = leeward_sign_y(impl_->content.sails.front().grid);
-  const CameraPose pose = camera_pose(preset, b, lee);
-  vtkCamera* cam = impl_->renderer->GetActiveCamera();
-  cam->SetFocalPoint(pose.focal_point_gff_m.data());
-  cam->SetPosition(pose.position_gff_m.data());
-  cam->SetViewUp(pose.view_up.data());
-  std::array<double, 6> box = {b.min_gff_m.x(), b.max_gff_m.x(), b.min_gff_m.y(),
-                               b.max_gff_m.y(), b.min_gff_m.z(), b.max_gff_m.z()};
-  cam->SetViewAngle(30.0);
-  impl_->renderer->ResetCamera(box.data());  // fits a sphere round the box: loose for a tall sail
-  impl_->fit_box_corners(box);
-  impl_->renderer->ResetCameraClippingRange();
+  impl_->apply_preset(preset);
 }
 
 }  // namespace telltale::viz

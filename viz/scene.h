@@ -4,6 +4,7 @@
 // corner, the view presets and fit-to-view. Used by the GUI's
 // VtkViewWidget and by the offscreen renderer, so both draw the same pictures.
 #pragma once
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -12,6 +13,7 @@
 
 class vtkActor;
 class vtkRenderer;
+class vtkScalarBarActor;
 
 namespace telltale::viz {
 
@@ -32,6 +34,10 @@ class Scene {
   void apply_view(ViewPreset preset);
   /// Fit to view: the sails fill the view, seen from the current direction (View > Fit to view).
   void fit_view();
+  /// A strip at the top of the view [px] the fits keep the sails (and the scalar bar) clear
+  /// of: the overlays' legend in the upper left (Overlays::legend_bottom_px). Asked at every
+  /// fit and render; none by default.
+  void set_top_reserve(std::function<double()> reserve_px);
   /// The axis triad in the lower left corner (GFF X, Y, Z; on by default).
   void set_triad_visible(bool visible);
   bool triad_visible() const;
@@ -39,6 +45,9 @@ class Scene {
   Bounds sail_bounds() const;
   /// The colour range in use (fixed or from the data); empty without scalars.
   std::optional<ScalarRange> colour_range() const;
+  /// The sails' scalar bar (for tests): laid out before every render, against the right
+  /// edge, as wide as its title; the fits keep the sails clear of it.
+  vtkScalarBarActor* scalar_bar_actor() const;
   /// The actors of content().bodies, in order (for tests and exporters).
   std::vector<vtkActor*> body_actors() const;
 

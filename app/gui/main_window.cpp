@@ -13,6 +13,7 @@
 #include <QMessageBox>
 #include <QStatusBar>
 #include <QTimer>
+#include <algorithm>
 
 #include "app/gui/default_scene.h"
 #include "app/gui/document/document.h"
@@ -32,6 +33,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setCentralWidget(view_);
   scene_ = std::make_unique<viz::Scene>(view_->renderer());
   overlays_ = std::make_unique<viz::Overlays>(view_->renderer());
+  // The default view keeps the sails under the legend (upper left), not behind it.
+  scene_->set_top_reserve([this] { return overlays_->legend_bottom_px(); });
   doc_ = new gui::Document(this);
   panels_ = gui::install_panels(this, doc_);  // the docks, and Edit in the menu bar
   run_ = new RunController(this);
@@ -72,10 +75,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   statusBar()->showMessage(
       tr("Paper Test 2 mould (validation A3): 30 x 10 aero panels, coloured by camber depth."));
   resize(1280, 860);
-  // The right-hand docks' heights shared 230 : 290 px, so that a trim's Properties fields
-  // show whole beside the editor of the same item (left to itself the layout gave
-  // Properties one or two rows) and the plots below keep their height.
-  resizeDocks({panels_.properties_dock, panels_.editors_dock}, {230, 290}, Qt::Vertical);
 }
 
 void MainWindow::show_document_mould(bool reset_view) {
@@ -104,6 +103,18 @@ void MainWindow::showEvent(QShowEvent* event) {
   // and spin boxes); a smaller window keeps Qt's widths, or the 3-D view would be left too
   // narrow for its legend.
   if (width() >= 1200) resizeDocks({panels_.properties_dock}, {460}, Qt::Horizontal);
+  QTimer::singleShot(0, this, &MainWindow::share_right_docks);  // once the docks have their heights
+}
+
+// The right-hand docks' heights: Properties about 45 % of the column (a trim's seven fields
+// whole, a sail's first ten), the editor of the same item the rest but at least its 250 px.
+// Left to itself the layout gave Properties one or two rows; sized in the constructor, before
+// the window had its size, the request was lost.
+void MainWindow::share_right_docks() {
+  const int column = panels_.properties_dock->height() + panels_.editors_dock->height();
+  if (column <= 0) return;
+  const int editors = std::max(250, column - std::max(300, (45 * column) / 100));
+  resizeDocks({panels_.properties_dock, panels_.editors_dock}, {column - editors, editors}, Qt::Vertical);
 }
 
 void MainWindow::build_menus() {

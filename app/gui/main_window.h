@@ -149,6 +149,7 @@ class MainWindow : public QMainWindow {
   void on_save();
   void on_save_as();
   void on_about();
+  void share_right_docks();
   void show_document_mould(bool reset_view);
   void on_frame_ready(const std::shared_ptr<const RunFrame>& frame);
   /// Draws a frame now; the plots only if `force_plots` or 0.4 s passed since they last redrew.

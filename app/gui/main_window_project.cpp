@@ -25,6 +25,7 @@
 #include "app/gui/plots/vpp_polar.h"
 #include "app/gui/run/run_controller.h"
 #include "app/gui/run/run_panel.h"
+#include "coupling/runner.h"
 
 namespace telltale::app {
 
@@ -107,6 +108,7 @@ void MainWindow::end_and_clear_run() {
   run_termination_.reset();
   colour_range_.reset();
   run_panel_->reset();
+  run_panel_->set_planned_steps(coupling::step_budget(doc_->project().analysis));
   if (panels_.plots != nullptr) panels_.plots->clear();
   showing_run_ = false;
   update_stale_banner();

@@ -23,6 +23,7 @@
 #include "app/gui/run/run_controller.h"
 #include "app/gui/run/run_guard.h"
 #include "app/gui/run/run_panel.h"
+#include "coupling/runner.h"
 #include "viz/scene.h"
 #include "viz/snapshot_scene.h"
 #include "viz/vtk_view_widget.h"
@@ -71,6 +72,10 @@ void MainWindow::build_run_dock() {
     esc->setObjectName(QStringLiteral("shortcut.cancel_run"));
     connect(esc, &QShortcut::activated, this, &MainWindow::ask_and_cancel_run);
   }
+  // Before a run the strip gives the project's step budget, kept up to date with its edits.
+  auto planned = [this] { run_panel_->set_planned_steps(coupling::step_budget(doc_->project().analysis)); };
+  connect(doc_, &gui::Document::project_changed, run_panel_, planned);
+  planned();
   connect(run_panel_, &RunPanel::run_requested, this, &MainWindow::start_run);
   connect(run_panel_, &RunPanel::cancel_requested, this, &MainWindow::cancel_run);
   connect(run_panel_, &RunPanel::frame_selected, this, &MainWindow::show_frame);

@@ -133,6 +133,10 @@ const Case& Runner::current_case() const {
 int Runner::steps_taken() const {
   return impl_->run.step;
 }
+int step_budget(const Case& c) {
+  return make_policy(c.kind)->step_budget(c);
+}
+
 int Runner::max_steps() const {
   return impl_->step_limit;
 }

@@ -88,6 +88,11 @@ struct RunSummary : telltale::RunSummary {
 };
 
 class Runner;
+/// The step budget a run of `c` starts with (Runner::max_steps() before its first step):
+/// the analysis kind's policy (coupling.max_steps, or coupling.structure_iterations for
+/// structure-only). Front ends show it before a run.
+int step_budget(const Case& c);
+
 /// Called after every step with its row and the runner; return kAbort to stop there.
 using StepCallback = telltale::StepCallback<StepRecord, Runner>;
 

@@ -215,6 +215,31 @@ TEST(EditorsTest, ARefusalNamesTheFieldsLabelPathValueAndLimitInTheShownUnit) {
   set_speed_unit_preference(SpeedUnit::kKnots);  // the default, for the tests after
 }
 
+// The mast's rotation is kept in radians in the file and edited in degrees: the spin box, its
+// range and a refusal all say degrees (180 deg = pi rad, the table's +-3.14159 rad limit).
+TEST(EditorsTest, AnAngleKeptInRadiansIsEditedAndRefusedInDegrees) {
+  qt_app();
+  Document doc;
+  QString error;
+  ASSERT_TRUE(doc.edit(
+      QStringLiteral("mast"), [](io::Project& p) { p.analysis.mast.emplace(); }, {}, &error))
+      << error.toStdString();
+  PropertyEditor props(&doc);
+  props.set_item({ItemRef::Kind::kMast});
+  props.show();
+  auto* rotation = qobject_cast<QDoubleSpinBox*>(props.editor_for(QStringLiteral("mast.rotation_rad")));
+  ASSERT_NE(rotation, nullptr);
+  EXPECT_EQ(rotation->suffix(), QStringLiteral(" deg"));
+  type_into(rotation, QStringLiteral("10"));
+  EXPECT_NEAR(doc.project().analysis.mast->rotation_rad, 10.0 * M_PI / 180.0, 1e-15);
+  type_into(rotation, QStringLiteral("200"));
+  EXPECT_EQ(props.message(),
+            QStringLiteral("Refused: Rotation = 200 deg (mast.rotation_rad), violated limit: "
+                           "-180 deg <= Rotation <= 180 deg"))
+      << props.message().toStdString();
+  EXPECT_NEAR(doc.project().analysis.mast->rotation_rad, 10.0 * M_PI / 180.0, 1e-15);  // refused: kept
+}
+
 TEST(EditorsTest, SpeedsAreShownInTheChosenUnitAndStoredInSi) {
   qt_app();
   set_speed_unit_preference(SpeedUnit::kKnots);
@@ -274,12 +299,15 @@ TEST(EditorsTest, AMouldStationOutOfRangeIsRefused) {
   MouldEditor mould(&doc);
   QTableWidget* t = mould.table();
   ASSERT_EQ(t->rowCount(), 3);  // paper Test 2: stations at 0, 0.5, 1
-  t->item(1, 1)->setText(QStringLiteral("0.15"));
-  EXPECT_DOUBLE_EQ(doc.project().analysis.sails[0].plan.stations[1].camber_ratio, 0.15);
-  t->item(1, 1)->setText(QStringLiteral("0.5"));  // camber.h: kMaxCamberRatio = 0.3
+  // Camber is edited in % of the chord, kept as the ratio f/c.
+  EXPECT_EQ(t->horizontalHeaderItem(1)->text(), QStringLiteral("Camber [%]"));
+  EXPECT_EQ(t->item(1, 1)->text(), QStringLiteral("12.50"));  // paper Test 2: f/c = 0.125
+  t->item(1, 1)->setText(QStringLiteral("15"));
+  EXPECT_NEAR(doc.project().analysis.sails[0].plan.stations[1].camber_ratio, 0.15, 1e-15);  // 15 / 100
+  t->item(1, 1)->setText(QStringLiteral("50"));  // camber.h: kMaxCamberRatio = 0.3
   EXPECT_TRUE(mould.message().contains(QStringLiteral("camber_ratio"))) << mould.message().toStdString();
-  EXPECT_DOUBLE_EQ(doc.project().analysis.sails[0].plan.stations[1].camber_ratio, 0.15);
-  EXPECT_EQ(t->item(1, 1)->text().toDouble(), 0.15);
+  EXPECT_NEAR(doc.project().analysis.sails[0].plan.stations[1].camber_ratio, 0.15, 1e-15);
+  EXPECT_EQ(t->item(1, 1)->text(), QStringLiteral("15.00"));
 }
 
 // A mould station's refusal and a rule across fields name the fields as the user sees them
@@ -289,10 +317,26 @@ TEST(EditorsTest, MouldStationAndCrossFieldRefusalsUseTheFieldsLabelsAndUnits) {
   Document doc;
   MouldEditor mould(&doc);
   QTableWidget* t = mould.table();
-  t->item(1, 1)->setText(QStringLiteral("0.5"));  // camber ratio over its 0.3 limit
-  EXPECT_TRUE(mould.message().startsWith(
-      QStringLiteral("Refused: Camber = 0.5 (sails[0].plan.stations[1].camber_ratio), violated limit: 0 <= "
-                     "Camber <= 0.3")))
+  // Camber 50 %: the ratio 0.5 over its 0.3 limit, said in the % the column is edited in.
+  t->item(1, 1)->setText(QStringLiteral("50"));
+  EXPECT_EQ(
+      mould.message(),
+      QStringLiteral("Refused: Station 2 camber = 50 % (sails[0].plan.stations[1].camber_ratio), violated "
+                     "limit: 0 % <= Station 2 camber <= 30 %"))
+      << mould.message().toStdString();
+  // Draft in % too (geometry/camber.h's draft limits, x 100).
+  t->item(1, 2)->setText(QStringLiteral("99"));
+  EXPECT_TRUE(mould.message().startsWith(QStringLiteral(
+      "Refused: Station 2 draft = 99 % (sails[0].plan.stations[1].draft_fraction), violated limit: ")))
+      << mould.message().toStdString();
+  EXPECT_TRUE(mould.message().endsWith(QStringLiteral(" %"))) << mould.message().toStdString();
+  // A rule across stations (heights increase), as typed in the table: by the fields' labels.
+  t->item(1, 0)->setText(QStringLiteral("0"));
+  EXPECT_TRUE(mould.message().startsWith(QStringLiteral(
+      "Refused: Station 2 height = 0 (sails[0].plan.stations[1].height_fraction): violated constraint: > "
+      "Station 1 height = 0")))
+      << mould.message().toStdString();
+  EXPECT_FALSE(mould.message().contains(QStringLiteral("stations[0].height_fraction")))
       << mould.message().toStdString();
   // Heights must increase: the rule names the neighbour by its label too.
   t->item(1, 0)->setText(QStringLiteral("-0.1"));

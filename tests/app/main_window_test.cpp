@@ -180,7 +180,7 @@ TEST_F(MainWindowTest, TheMouldShowsTheMastLineAndTheApparentWindBeforeAnyRun) {
   EXPECT_NEAR(c.wind->speed_mps, flow->apparent_speed_mps(top), 1e-12);
   const std::string legend = window_->overlays().legend_text();
   EXPECT_NE(legend.find("Apparent wind at the masthead"), std::string::npos) << legend;
-  EXPECT_NE(legend.find("Mast (black line, drawn over the sails)"), std::string::npos) << legend;
+  EXPECT_NE(legend.find("Mast (dark tube forward of the mainsail's luff"), std::string::npos) << legend;
 
   // The arrow is drawn (its blue: 0.1, 0.35, 0.9) and goes when View > Apparent wind is off.
   auto blue_pixels = [](const viz::Image& img) {

@@ -3,6 +3,7 @@
 
 #include <QSettings>
 
+#include "core/constants.h"
 #include "wind/wind.h"
 
 namespace telltale::gui {
@@ -35,6 +36,10 @@ QString unit_label(Quantity q) {
       return QStringLiteral("N");
     case Quantity::kStiffness:
       return QStringLiteral("N m²");
+    case Quantity::kPercent:
+      return QStringLiteral("%");
+    case Quantity::kAngle_rad:
+      return QStringLiteral("deg");
     case Quantity::kRatio:
     case Quantity::kCount:
       return QString();
@@ -45,12 +50,16 @@ QString unit_label(Quantity q) {
 double to_display(Quantity q, double si) {
   if (q == Quantity::kSpeed_mps && speed_unit_preference() == SpeedUnit::kKnots)
     return wind::mps_to_knots(si);
+  if (q == Quantity::kPercent) return 100.0 * si;
+  if (q == Quantity::kAngle_rad) return si / constants::kDegToRad;
   return si;
 }
 
 double from_display(Quantity q, double shown) {
   if (q == Quantity::kSpeed_mps && speed_unit_preference() == SpeedUnit::kKnots)
     return wind::knots_to_mps(shown);
+  if (q == Quantity::kPercent) return shown / 100.0;
+  if (q == Quantity::kAngle_rad) return shown * constants::kDegToRad;
   return shown;
 }
 
@@ -63,6 +72,8 @@ int display_decimals(Quantity q) {
     case Quantity::kForce_N:
     case Quantity::kStiffness:
       return 1;
+    case Quantity::kPercent:
+      return 2;  // 0.01 % of the chord
     case Quantity::kLength_m:
       return 4;  // 0.1 mm: a roughness length z0 is 2e-4 m
     default:

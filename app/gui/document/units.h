@@ -15,6 +15,8 @@ enum class Quantity {
   kCount,  ///< integer
   kForce_N,
   kStiffness,  ///< EI [N m^2]
+  kPercent,    ///< a fraction shown in % (a mould station's camber f/c and draft x/c)
+  kAngle_rad,  ///< an angle kept in radians in the file (a mast's rotation), shown in degrees
 };
 
 enum class SpeedUnit { kKnots, kMetresPerSecond };
@@ -25,7 +27,7 @@ void set_speed_unit_preference(SpeedUnit unit);
 
 /// Unit label shown beside a field ("m", "deg", "kn", "m/s", "N", ""), for the current preference.
 QString unit_label(Quantity q);
-/// SI value -> display value, and back (only speeds differ today).
+/// SI value -> display value, and back (speeds by the preference, fractions in %, radians in deg).
 double to_display(Quantity q, double value_si);
 double from_display(Quantity q, double display_value);
 /// Decimals a spin box shows for the quantity.

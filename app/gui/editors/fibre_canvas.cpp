@@ -302,7 +302,7 @@ void FibreCanvas::drag_to(const QPointF& p) {
   }
   QString error;
   const bool ok = doc_->edit(text, change, QStringLiteral("drag:") + key, &error);
-  message_ = ok ? QString() : tr("Refused: %1").arg(readable_refusal(doc_->project(), error));
+  message_ = ok ? QString() : refusal_message(doc_->project(), error);
   update();
 }
 

@@ -156,7 +156,7 @@ bool FibreEditor::edit(const QString& text, const std::function<void(io::Project
                        const QString& key) {
   QString error;
   const bool ok = doc_->edit(text, change, key, &error);
-  message_->setText(ok ? QString() : tr("Refused: %1").arg(readable_refusal(doc_->project(), error)));
+  message_->setText(ok ? QString() : refusal_message(doc_->project(), error));
   if (!ok) refresh();  // put the accepted values back
   return ok;
 }

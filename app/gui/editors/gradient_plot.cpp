@@ -192,7 +192,7 @@ void GradientPlot::drag_to(const QPointF& viewport) {
   }
   QString error;
   const bool ok = doc_->edit(tr("Drag wind gradient"), change, QStringLiteral("drag:wind.") + field, &error);
-  message_ = ok ? QString() : tr("Refused: %1").arg(readable_refusal(doc_->project(), error));
+  message_ = ok ? QString() : refusal_message(doc_->project(), error);
   emit message_changed(message_);
 }
 

@@ -17,21 +17,16 @@ namespace telltale::gui {
 
 namespace {
 
-/// Table columns: the station fields, shown in the units of the project file.
-struct Column {
-  const char* header;
-  double geometry::MouldStation::*member;
-  int decimals;
-};
-const Column kColumns[] = {{"Height (luff fraction)", &geometry::MouldStation::height_fraction, 3},
-                           {"Camber f/c", &geometry::MouldStation::camber_ratio, 4},
-                           {"Draft x/c", &geometry::MouldStation::draft_fraction, 3},
-                           {"Twist [deg]", &geometry::MouldStation::twist_deg, 2},
-                           // Sailcut's profile factors: used by the sailcut camber family only.
-                           {"Leech factor", &geometry::MouldStation::leech_factor, 3},
-                           {"Luff factor", &geometry::MouldStation::luff_factor, 3}};
+/// Table columns: the station fields (mould_station_fields, in table order), each in the
+/// unit it is edited in (camber and draft in %), with these decimals.
+constexpr int kDecimals[] = {3, 2, 1, 2, 3, 3};
 constexpr int kColumnCount = 6;
-constexpr int kFirstSailcutColumn = 4;
+constexpr int kFirstSailcutColumn = 4;  // Sailcut's profile factors: used by the sailcut family only
+
+QString header_of(const Field& f) {
+  const QString unit = unit_label(f.quantity).isEmpty() ? f.unit : unit_label(f.quantity);
+  return unit.isEmpty() ? f.label : QStringLiteral("%1 [%2]").arg(f.label, unit);
+}
 
 }  // namespace
 
@@ -41,9 +36,13 @@ MouldEditor::MouldEditor(Document* doc, QWidget* parent) : QWidget(parent), doc_
   sail_->setObjectName(QStringLiteral("mould.sail"));
   table_ = new QTableWidget(0, kColumnCount);
   table_->setObjectName(QStringLiteral("mould.stations"));
-  QStringList headers;
-  for (const Column& c : kColumns) headers << tr(c.header);
-  table_->setHorizontalHeaderLabels(headers);
+  const std::vector<Field> columns = mould_station_fields(0, 0);  // labels and units only
+  Q_ASSERT(static_cast<int>(columns.size()) == kColumnCount);
+  for (int c = 0; c < kColumnCount; ++c) {
+    auto* header = new QTableWidgetItem(header_of(columns[static_cast<size_t>(c)]));
+    header->setToolTip(columns[static_cast<size_t>(c)].tooltip);
+    table_->setHorizontalHeaderItem(c, header);
+  }
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   section_ = new SectionView;
@@ -94,9 +93,10 @@ void MouldEditor::refresh() {
   const bool sailcut = plan.camber_family == geometry::CamberFamily::kSailcut;
   for (int c = kFirstSailcutColumn; c < kColumnCount; ++c) table_->setColumnHidden(c, !sailcut);
   for (int r = 0; r < table_->rowCount(); ++r) {
-    const auto& st = plan.stations[static_cast<size_t>(r)];
+    const std::vector<Field> fields = mould_station_fields(current_sail(), r);
     for (int c = 0; c < kColumnCount; ++c) {
-      const QString text = QString::number(st.*kColumns[c].member, 'f', kColumns[c].decimals);
+      const Field& f = fields[static_cast<size_t>(c)];
+      const QString text = QString::number(to_display(f.quantity, f.get(doc_->project())), 'f', kDecimals[c]);
       if (QTableWidgetItem* item = table_->item(r, c))
         item->setText(text);  // items are kept: refresh can run inside their own cellChanged
       else
@@ -115,18 +115,14 @@ void MouldEditor::refresh() {
 void MouldEditor::on_cell_changed(int row, int column) {
   if (updating_ || column < 0 || column >= kColumnCount) return;
   bool number = false;
-  const double v = table_->item(row, column)->text().toDouble(&number);
-  const int k = current_sail();
-  QString error = tr("not a number: \"%1\"").arg(table_->item(row, column)->text());
-  const bool ok =
-      number && doc_->edit(
-                    tr("Edit mould station %1").arg(row + 1),
-                    [&](io::Project& p) {
-                      p.analysis.sails[static_cast<size_t>(k)].plan.stations[static_cast<size_t>(row)].*
-                          kColumns[column].member = v;
-                    },
-                    {}, &error);
-  message_->setText(ok ? QString() : tr("Refused: %1").arg(readable_refusal(doc_->project(), error)));
+  const double shown = table_->item(row, column)->text().toDouble(&number);
+  const Field f = mould_station_fields(current_sail(), row)[static_cast<size_t>(column)];
+  const double si = from_display(f.quantity, shown);  // camber 12.5 % -> 0.125
+  QString error = tr("%1: not a number: \"%2\"").arg(header_of(f), table_->item(row, column)->text());
+  const bool ok = number && doc_->edit(
+                                tr("Edit mould station %1").arg(row + 1),
+                                [&](io::Project& p) { f.set(p, si); }, {}, &error);
+  message_->setText(ok ? QString() : refusal_message(doc_->project(), error));
   if (!ok) refresh();
 }
 
@@ -160,7 +156,7 @@ void MouldEditor::add_station() {
         st.insert(st.begin() + static_cast<long>(gap) + 1, mid);
       },
       {}, &error);
-  message_->setText(ok ? QString() : tr("Refused: %1").arg(readable_refusal(doc_->project(), error)));
+  message_->setText(ok ? QString() : refusal_message(doc_->project(), error));
 }
 
 void MouldEditor::remove_station() {
@@ -175,7 +171,7 @@ void MouldEditor::remove_station() {
         st.erase(st.begin() + row);
       },
       {}, &error);
-  message_->setText(ok ? QString() : tr("Refused: %1").arg(readable_refusal(doc_->project(), error)));
+  message_->setText(ok ? QString() : refusal_message(doc_->project(), error));
 }
 
 }  // namespace telltale::gui

@@ -187,8 +187,7 @@ void PropertyEditor::commit(size_t k, double shown, bool end_of_edit) {
   QString error;
   const bool ok = doc_->edit(
       tr("Set %1").arg(f.label), [&f, si](io::Project& p) { f.set(p, si); }, f.path, &error);
-  message_->setText(
-      ok ? QString() : tr("Refused: %1").arg(refusal_text(f, si, readable_refusal(doc_->project(), error))));
+  message_->setText(ok ? QString() : refusal_message(doc_->project(), error, &f, si));
   if (!ok) refresh_values();  // put the accepted value back
   if (end_of_edit) doc_->end_merge();
 }
@@ -201,7 +200,7 @@ void PropertyEditor::add_collection_buttons() {
     connect(b, &QPushButton::clicked, this, [this, text, change] {
       QString error;
       const bool ok = doc_->edit(text, change, {}, &error);
-      message_->setText(ok ? QString() : tr("Refused: %1").arg(readable_refusal(doc_->project(), error)));
+      message_->setText(ok ? QString() : refusal_message(doc_->project(), error));
     });
     buttons_->addWidget(b);
   };

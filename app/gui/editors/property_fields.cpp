@@ -25,6 +25,7 @@ Quantity quantity_of(const opt::Field<S>& e) {
   if (e.is_integral()) return Quantity::kCount;
   if (e.unit == "m") return Quantity::kLength_m;
   if (e.unit == "deg") return Quantity::kAngle_deg;
+  if (e.unit == "rad") return Quantity::kAngle_rad;  // shown and edited in degrees
   if (e.unit == "m/s") return Quantity::kSpeed_mps;
   if (e.unit == "N") return Quantity::kForce_N;
   if (e.unit == "N m^2") return Quantity::kStiffness;
@@ -292,16 +293,26 @@ QString range_text(const Field& f) {
   return QStringLiteral("%1%3 .. %2%3").arg(shown_number(f, f.lo), shown_number(f, f.hi), u);
 }
 
-namespace {
-
-// The mould stations' fields (the Mould editor's table): in refusals only, by label and unit.
-std::vector<Field> station_fields(int k, int s) {
-  auto st = [ k, s ](auto& p) -> auto& {
-    return p.analysis.sails[static_cast<size_t>(k)].plan.stations[static_cast<size_t>(s)];
+std::vector<Field> mould_station_fields(int sail, int station) {
+  auto st = [ sail, station ](auto& p) -> auto& {
+    return p.analysis.sails[static_cast<size_t>(sail)].plan.stations[static_cast<size_t>(station)];
   };
-  return all_fields(geometry::mould_station_table(),
-                    sail_path(k) + QStringLiteral("plan.stations[%1].").arg(s), st);
+  std::vector<Field> out =
+      all_fields(geometry::mould_station_table(),
+                 sail_path(sail) + QStringLiteral("plan.stations[%1].").arg(station), st);
+  // A designer reads a section's camber and draft in % of the chord (Sailcut, the stripes).
+  for (Field& f : out) {
+    if (f.path.endsWith(QStringLiteral(".camber_ratio")) ||
+        f.path.endsWith(QStringLiteral(".draft_fraction"))) {
+      f.quantity = Quantity::kPercent;
+      f.tooltip =
+          f.tooltip.left(f.tooltip.lastIndexOf(QStringLiteral(": "))) + QStringLiteral(": ") + range_text(f);
+    }
+  }
+  return out;
 }
+
+namespace {
 
 // The field a path in a validator's message names: the exact path, or, for a path relative
 // to the refused field's parent ("stations[0].height_fraction" in a rule on
@@ -435,7 +446,12 @@ QString readable_refusal(const io::Project& p, const QString& reason) {
     for (int i = 0; i < static_cast<int>(sail.fibre_layouts.size()); ++i) add({K::kFibreLayout, k, i});
     for (int i = 0; i < static_cast<int>(sail.battens.size()); ++i) add({K::kBatten, k, i});
     for (int i = 0; i < static_cast<int>(sail.plan.stations.size()); ++i)
-      for (Field& f : station_fields(k, i)) all.push_back(std::move(f));
+      for (Field& f : mould_station_fields(k, i)) {
+        // The Mould table's row number: "Station 2 camber", so a rule between two stations
+        // says which is which.
+        f.label = QObject::tr("Station %1 %2").arg(i + 1).arg(f.label.toLower());
+        all.push_back(std::move(f));
+      }
   }
   QStringList out;
   for (const QString& line : reason.split(QLatin1Char('\n'))) {
@@ -459,6 +475,13 @@ QString readable_refusal(const io::Project& p, const QString& reason) {
     out << (ok && f->choices.isEmpty() ? refusal_text(*f, si, rule) : f->label + QStringLiteral(": ") + rule);
   }
   return out.join(QLatin1Char('\n'));
+}
+
+QString refusal_message(const io::Project& project, const QString& error, const Field* edited, double si) {
+  const QString readable = readable_refusal(project, error);
+  // The edited field's own line is already worded; a rule elsewhere gets the field first.
+  const bool names_it = edited == nullptr || error.contains(edited->path + QStringLiteral(" = "));
+  return QObject::tr("Refused: %1").arg(names_it ? readable : refusal_text(*edited, si, readable));
 }
 
 }  // namespace telltale::gui

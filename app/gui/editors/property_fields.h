@@ -52,6 +52,18 @@ QString refusal_text(const Field& f, double si, const QString& reason);
 /// refusal_text (label, value in the display unit, path, limit); other lines as they are.
 QString readable_refusal(const io::Project& project, const QString& reason);
 
+/// The one wording of a refused edit for every editor: "Refused: " and the validator's lines
+/// as readable_refusal words them (labels, values and limits in the units the fields are
+/// edited in: speeds by the preference, angles in degrees, a station's camber and draft in %).
+/// With `edited` (the field the user changed to `si`), a refusal whose lines do not name that
+/// field starts with it.
+QString refusal_message(const io::Project& project, const QString& error, const Field* edited = nullptr,
+                        double si = 0.0);
+
+/// The fields of mould station `station` of sail `sail` (the Mould editor's columns, in table
+/// order: height, camber [%], draft [%], twist [deg], Sailcut's leech and luff factors).
+std::vector<Field> mould_station_fields(int sail, int station);
+
 /// Fields of `item`; empty when the item has none (a group, the results) or does not
 /// exist in `project` any more.
 std::vector<Field> fields_for(const ItemRef& item, const io::Project& project);

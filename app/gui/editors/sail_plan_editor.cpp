@@ -255,7 +255,7 @@ void SailPlanEditor::drag_to(const QPointF& p) {
       tr("Drag %1").arg(QString::fromLatin1(handle_name(h))),
       [&](io::Project& pr) { move_handle(pr.analysis.sails[static_cast<size_t>(k)].plan, h, q, *m); }, key,
       &error);
-  message_ = ok ? QString() : tr("Refused: %1").arg(readable_refusal(doc_->project(), error));
+  message_ = ok ? QString() : refusal_message(doc_->project(), error);
   update();
 }
 

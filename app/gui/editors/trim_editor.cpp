@@ -105,7 +105,7 @@ void TrimEditor::commit(const Row& row, double value) {
   const bool ok = doc_->edit(
       tr("Trim %1").arg(row.slider->toolTip()), [&](io::Project& p) { row.set(p, k, value); },
       QStringLiteral("trim[%1].%2").arg(k).arg(row.name), &error);
-  message_->setText(ok ? QString() : tr("Refused: %1").arg(readable_refusal(doc_->project(), error)));
+  message_->setText(ok ? QString() : refusal_message(doc_->project(), error));
   if (!ok) refresh();
 }
 

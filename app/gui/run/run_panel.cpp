@@ -26,7 +26,7 @@ RunPanel::RunPanel(QWidget* parent)
       marks_(new QLabel),
       message_(new QLabel) {
   setObjectName(QStringLiteral("run.panel"));
-  progress_->setFormat(tr("no run yet"));  // "step %v / %m" from the first run on
+  progress_->setFormat(not_run_text());  // "step %v / %m" from the first run on
   progress_->setRange(0, 1);
   progress_->setValue(0);
   cancel_->setEnabled(false);
@@ -77,6 +77,7 @@ void RunPanel::set_running(bool running, int max_steps) {
   set_paused(false);
   if (!running) phase_->setText(tr("ended at step %1").arg(progress_->value()));
   if (running) {
+    has_run_ = true;
     marks_->clear();
     progress_->setRange(0, max_steps);
     progress_->setValue(0);
@@ -99,11 +100,22 @@ void RunPanel::reset() {
   slider_label_->setText(tr("no steps"));
   progress_->setRange(0, 1);
   progress_->setValue(0);
-  progress_->setFormat(tr("no run yet"));
+  has_run_ = false;
+  progress_->setFormat(not_run_text());
   phase_->setText(tr("idle"));
   marks_->clear();
   message_->clear();
   emit controls_changed();
+}
+
+void RunPanel::set_planned_steps(int steps) {
+  planned_steps_ = steps;
+  if (!has_run_) progress_->setFormat(not_run_text());
+}
+
+// It read "step 0 / 1" once: the step count of a run that never was.
+QString RunPanel::not_run_text() const {
+  return planned_steps_ > 0 ? tr("not run (up to %1 steps)").arg(planned_steps_) : tr("not run");
 }
 
 void RunPanel::set_progress(int step, const QString& phase, int frame_count, const QString& forces) {

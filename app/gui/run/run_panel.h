@@ -21,6 +21,9 @@ class RunPanel : public QWidget {
   void set_running(bool running, int max_steps);
   /// No run: another project was opened (buttons idle, no steps on the slider, no messages).
   void reset();
+  /// Before any run, the progress bar says so and gives the step budget a run of the project
+  /// would start with (coupling::step_budget): "not run (up to 120 steps)".
+  void set_planned_steps(int steps);
   /// A new step arrived: progress to `step`, slider range to `frame_count` frames.
   void set_progress(int step, const QString& phase, int frame_count, const QString& forces);
   /// Paused: the pause button reads "Continue" and the phase "paused at step N".
@@ -65,6 +68,9 @@ class RunPanel : public QWidget {
   QPushButton* pause_;
   QPushButton* apply_trim_;
   bool paused_ = false;
+  bool has_run_ = false;  ///< a run started since the last reset()
+  int planned_steps_ = 0;
+  QString not_run_text() const;
   QProgressBar* progress_;
   QLabel* phase_;
   QSlider* slider_;
