@@ -64,7 +64,8 @@ double layout_scalar_bar(vtkScalarBarActor* bar, vtkRenderer* renderer, BarSide 
   const double width =
       std::min(std::max(title, thickness + label + kTextPad_px) + 2.0 * kTextPad_px, 0.45 * w);
   const double x = side == BarSide::kRight ? w - width - kBarMargin_px : kBarMargin_px;
-  const double top = std::min(top_px, h - kBarMargin_px);
+  // VTK draws the title from about a margin above the frame's top: three margins keep it whole.
+  const double top = std::min(top_px, h) - 3.0 * kBarMargin_px;
   const double height = std::max(top - bottom_px, 0.25 * h);
   bar->SetPosition(x / w, std::max(0.0, std::min(bottom_px, top - height)) / h);
   bar->SetWidth(width / w);

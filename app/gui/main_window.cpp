@@ -107,7 +107,7 @@ void MainWindow::showEvent(QShowEvent* event) {
 }
 
 // The right-hand docks' heights: Properties about 45 % of the column (a trim's seven fields
-// whole, a sail's first ten), the editor of the same item the rest but at least its 250 px.
+// whole, a sail's first six), the editor of the same item the rest but at least 250 px.
 // Left to itself the layout gave Properties one or two rows; sized in the constructor, before
 // the window had its size, the request was lost.
 void MainWindow::share_right_docks() {

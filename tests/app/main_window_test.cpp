@@ -195,7 +195,10 @@ TEST_F(MainWindowTest, TheMouldShowsTheMastLineAndTheApparentWindBeforeAnyRun) {
   v.wind = false;
   window_->overlays().set_visibility(v);
   const size_t without_arrow = blue_pixels(painted_view(*window_));
-  EXPECT_GT(with_arrow, without_arrow + 30)
+  // The arrow (a quarter of the tallest luff, its shaft 1-2 px wide) covers about 30 px in
+  // this 1000 x 700 window since the default fit keeps the sails under the legend and clear of
+  // the colour bar (it covered about 60 when the sails filled the view); none remain without it.
+  EXPECT_GT(with_arrow, without_arrow + 20)
       << with_arrow << " blue pixels with the arrow, " << without_arrow << " without";
 
   // An edit of the wind moves the arrow with it, still before any run.
