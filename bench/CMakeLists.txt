@@ -11,6 +11,8 @@ endforeach()
 telltale_internal_headers(coupling_bench coupling)
 # The treecode benchmark times the wake velocity evaluator (aero internals).
 telltale_internal_headers(aero_bench aero)
+# The wake-evaluator benchmark's calibrate mode times the treecode's plan (aero internals).
+telltale_internal_headers(sloop_wake_bench aero)
 # The boundary-layer and the wake-evaluator benchmarks run the default sloop example.
 foreach(b boundary_layer sloop_wake)
   target_compile_definitions(${b}_bench PRIVATE TELLTALE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/resources/examples")

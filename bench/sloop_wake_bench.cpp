@@ -3,14 +3,25 @@
 // or the treecode wake velocities (aero.velocity_evaluator), one thread: for every step its
 // wall and process CPU time, the wake points and the total force. Run by
 // bench/sloop_wake_bench.sh (both evaluators, peak memory, the force difference).
-//   sloop_wake_bench <direct|treecode> <steps> <coupled|aero> [merge chords, default the example's]
+//   sloop_wake_bench <direct|treecode|auto> <steps> <coupled|aero> [merge chords, default the example's]
+// With auto, each row also says which evaluator summed the step's largest evaluation, its
+// pairs N x M and the treecode's own cost estimate (aero/detail/induced_velocity.h).
+//   sloop_wake_bench calibrate [largest sheet side, default 100]
+// measures the weights of that estimate (aero::tree_cost_pairs): the rolled-up wake sheets of
+// tests/aero/wake_sheet.h at a few sizes, direct and treecode, one thread, process CPU; a
+// least-squares fit of the treecode's CPU, in direct pairs, less the pairs it sums directly,
+// to its M2L terms and its expansion coefficients.
 #include <time.h>
 
+#include <Eigen/Dense>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 
+#include "../tests/aero/wake_sheet.h"
+#include "aero/detail/induced_velocity.h"
+#include "aero/detail/treecode.h"
 #include "coupling/runner.h"
 #include "io/project.h"
 
@@ -26,25 +37,75 @@ double cpu_s() {
   return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 
+int calibrate(int largest_side) {
+  using namespace telltale;
+  std::printf(
+      "segments points pairs near_pairs m2l_terms coefficients direct_cpu_s tree_cpu_s "
+      "tree_in_direct_pairs estimate load\n");
+  std::vector<std::array<double, 3>> rows;  // (m2l terms, coefficients x items, residual pairs)
+  for (int side : {30, 45, 70, 100, 158}) {
+    if (side > largest_side) break;
+    const aero::testing::WakeSheet sh = aero::testing::wake_sheet(side, side);
+    std::vector<Vec3> v(sh.points.size(), Vec3::Zero());
+    const double c0 = cpu_s();
+    aero::add_induced_velocity(sh.segments, aero::CoreModel::kVatistas2, sh.points, v, 1);
+    const double c1 = cpu_s();
+    const aero::SegmentTree tree(sh.segments, aero::CoreModel::kVatistas2, aero::TreeSettings{});
+    const aero::SegmentTree::Plan plan = tree.plan(sh.points);
+    tree.add_velocity(plan, sh.points, v, 1);
+    const double c2 = cpu_s();
+    const double N = sh.segments.size(), M = double(sh.points.size()), pairs = N * M;
+    const double measured = (c2 - c1) / (c1 - c0) * pairs;
+    const int nc = tree.coefficient_count();
+    const double estimate = aero::tree_cost_pairs(plan.near_pairs, plan.m2l_terms, M, N, nc);
+    double load = 0.0;
+    if (FILE* f = std::fopen("/proc/loadavg", "r")) {
+      if (std::fscanf(f, "%lf", &load) != 1) load = -1.0;
+      std::fclose(f);
+    }
+    std::printf("%.0f %.0f %.3e %.3e %.3e %d %.3f %.3f %.3e %.3e %.2f\n", N, M, pairs, plan.near_pairs,
+                plan.m2l_terms, nc, c1 - c0, c2 - c1, measured, estimate, load);
+    rows.push_back({plan.m2l_terms, nc * (M + N), measured - plan.near_pairs});
+  }
+  Eigen::MatrixXd A(rows.size(), 2);
+  Eigen::VectorXd b(rows.size());
+  for (size_t k = 0; k < rows.size(); ++k) {
+    A(long(k), 0) = rows[k][0];
+    A(long(k), 1) = rows[k][1];
+    b(long(k)) = rows[k][2];
+  }
+  const Eigen::VectorXd w = A.colPivHouseholderQr().solve(b);
+  std::printf("fit: %.4f direct pairs per M2L term, %.4f per expansion coefficient of a point or segment\n",
+              w(0), w(1));
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace telltale;
+  if (argc >= 2 && std::string(argv[1]) == "calibrate")
+    return calibrate(argc >= 3 ? std::atoi(argv[2]) : 100);
   if (argc != 4 && argc != 5) {
-    std::fprintf(stderr, "usage: %s <direct|treecode> <steps> <coupled|aero> [merge chords]\n", argv[0]);
+    std::fprintf(stderr,
+                 "usage: %s <direct|treecode|auto> <steps> <coupled|aero> [merge chords]\n"
+                 "       %s calibrate [largest sheet side]\n",
+                 argv[0], argv[0]);
     return 2;
   }
   io::Project p = io::load_project(std::string(TELLTALE_EXAMPLES_DIR) + "/default-sloop.json").project;
   coupling::Case c = p.analysis;
   c.kind = std::string(argv[3]) == "aero" ? coupling::AnalysisKind::kAero : coupling::AnalysisKind::kCoupled;
   c.aero.threads = 1;
-  c.aero.velocity_evaluator = std::string(argv[1]) == "treecode" ? aero::VelocityEvaluator::kTreecode
-                                                                 : aero::VelocityEvaluator::kDirect;
+  const std::string e = argv[1];
+  c.aero.velocity_evaluator = e == "treecode" ? aero::VelocityEvaluator::kTreecode
+                              : e == "auto"   ? aero::VelocityEvaluator::kAuto
+                                              : aero::VelocityEvaluator::kDirect;
   if (argc == 5) c.aero.wake_merge_after_chords = std::atof(argv[4]);  // 0: no far-wake merging
   const int steps = std::atoi(argv[2]);
   c.coupling.max_steps = steps;
   coupling::Runner r(std::move(c));
-  std::printf("step wall_s cpu_s wake_points Fx_N Fy_N Fz_N\n");
+  std::printf("step wall_s cpu_s wake_points Fx_N Fy_N Fz_N largest_by pairs tree_estimate\n");
   for (int n = 1; n <= steps; ++n) {
     const double c0 = cpu_s();
     const auto t0 = std::chrono::steady_clock::now();
@@ -53,10 +114,14 @@ int main(int argc, char** argv) {
     const double cpu = cpu_s() - c0;
     size_t points = 0;
     const coupling::Snapshot s = r.snapshot();
-    if (s.aero)
+    aero::WakeEvaluatorStats st;
+    if (s.aero) {
       for (const aero::WakeSnapshot& w : s.aero->wakes) points += w.points_gff_m.size();
+      st = s.aero->wake_evaluator;
+    }
     const Vec3 F = rec.total.force_gff_N;
-    std::printf("%d %.4f %.4f %zu %.10e %.10e %.10e\n", n, wall, cpu, points, F.x(), F.y(), F.z());
+    std::printf("%d %.4f %.4f %zu %.10e %.10e %.10e %s %.3e %.3e\n", n, wall, cpu, points, F.x(), F.y(),
+                F.z(), st.largest_by_tree ? "tree" : "direct", st.largest_pairs, st.largest_tree_cost_pairs);
   }
   return 0;
 }

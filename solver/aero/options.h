@@ -41,8 +41,12 @@ enum class LinearSolverPolicy {
 /// itself (convection), the wake on the collocation points (right-hand side), the wake and
 /// the sails on off-body points (docs/theory.md §3). The influence matrix is always direct.
 enum class VelocityEvaluator {
-  kDirect,    ///< every segment at every point (the default)
+  kDirect,    ///< every segment at every point
   kTreecode,  ///< octree with multipole expansions far away, the same cores near by
+  /// Per evaluation, whichever the treecode's own pair counts say is cheaper
+  /// (aero/detail/induced_velocity.h, docs/theory.md §3): direct, bit for bit, on small
+  /// wakes and where grown cores keep the pairs near; the treecode on large wakes.
+  kAuto,
 };
 
 /// How the flow is solved (docs/theory.md §3).
@@ -138,11 +142,12 @@ struct Options {
 
   int threads = 0;  ///< OpenMP threads; 0 = the OpenMP default
 
-  /// Wake velocities (VelocityEvaluator): direct by default. The treecode's settings below
+  /// Wake velocities (VelocityEvaluator): auto by default (the direct sum, bit for bit, on
+  /// the default sloop; the treecode where its own estimate says it pays). The treecode's settings below
   /// (aero/detail/treecode.h): their defaults keep the largest point error below 1e-4 of the
   /// rms speed on the wake sheets of 5k, 20k and 50k segments of tests/aero/treecode_test.cpp
   /// (measured there and in docs/theory.md §3).
-  VelocityEvaluator velocity_evaluator = VelocityEvaluator::kDirect;
+  VelocityEvaluator velocity_evaluator = VelocityEvaluator::kAuto;
   double tree_opening_angle = 0.4;  ///< (r_target + r_source) / distance below which expanded
   int tree_order = 8;               ///< Taylor order of the expansions
   int tree_leaf_size = 128;         ///< segments or points per leaf, summed directly

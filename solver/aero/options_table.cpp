@@ -20,7 +20,8 @@ const opt::EnumNames<LinearSolverPolicy> kLinearSolverNames{{LinearSolverPolicy:
                                                             {LinearSolverPolicy::kDirectOnly, "direct"},
                                                             {LinearSolverPolicy::kGmresOnly, "gmres"}};
 const opt::EnumNames<VelocityEvaluator> kVelocityEvaluatorNames{{VelocityEvaluator::kDirect, "direct"},
-                                                                {VelocityEvaluator::kTreecode, "treecode"}};
+                                                                {VelocityEvaluator::kTreecode, "treecode"},
+                                                                {VelocityEvaluator::kAuto, "auto"}};
 
 namespace {
 
@@ -85,9 +86,11 @@ opt::Table<Options> make_table() {
                      TT_REF(gmres_max_iterations)),
       opt::scalar<O>("threads", "Threads", "", 0, 1024, "OpenMP threads; 0 = the OpenMP default",
                      TT_REF(threads)),
-      opt::enumeration<O>("velocity_evaluator", "Wake velocity evaluator", kVelocityEvaluatorNames,
-                          "wake velocities summed directly or by the treecode (the matrix stays direct)",
-                          TT_REF(velocity_evaluator)),
+      opt::enumeration<O>(
+          "velocity_evaluator", "Wake velocity evaluator", kVelocityEvaluatorNames,
+          "wake velocities summed directly, by the treecode, or auto: whichever is cheaper per evaluation "
+          "(the matrix stays direct)",
+          TT_REF(velocity_evaluator)),
       opt::scalar<O>("tree_opening_angle", "Treecode opening angle", "", 0.05, 0.9,
                      "treecode: (cluster radii) / distance below which the expansions are used",
                      TT_REF(tree_opening_angle)),

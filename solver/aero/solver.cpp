@@ -156,5 +156,8 @@ int UnsteadySolver::steps_taken() const {
 int UnsteadySolver::unknown_count() const {
   return impl_->layout.unknowns;
 }
+const WakeEvaluatorStats& UnsteadySolver::wake_evaluator_totals() const {
+  return impl_->evaluator_totals;
+}
 
 }  // namespace telltale::aero

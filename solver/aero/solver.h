@@ -104,6 +104,31 @@ struct WakeSnapshot {
   std::vector<double> ring_strength_m2ps;   ///< (rows-1) x (points_per_row-1), row-major
 };
 
+/// How the velocities of many vortex segments at many points were summed in a step or a run
+/// (aero.velocity_evaluator, docs/theory.md §3); one evaluation = one set of segments at one
+/// set of points (the wake on the collocation points, on the segment midpoints, on the wake).
+struct WakeEvaluatorStats {
+  int direct_evaluations = 0;
+  int tree_evaluations = 0;
+  /// The treecode's error measured at run time: at kTreeErrorSamples targets of each tree
+  /// evaluation, max |v_tree - v_direct| (the direct sum there) / the rms of the tree's speed
+  /// over all the evaluation's points, the largest over the evaluations; 0 when the tree did
+  /// not run. Its requirement: below 1e-4
+  /// (kTreeErrorTolerance).
+  double tree_sampled_error = 0.0;
+  /// The largest evaluation: its segment-point pairs N x M, and the treecode's own estimate
+  /// of its cost in the same units (direct pairs; 0 if no estimate was made).
+  double largest_pairs = 0.0;
+  double largest_tree_cost_pairs = 0.0;
+  bool largest_by_tree = false;
+
+  void add(const WakeEvaluatorStats& other);
+  /// "direct", "treecode", "direct and treecode" (some of each), or "none".
+  std::string evaluators() const;
+};
+inline constexpr int kTreeErrorSamples = 16;         ///< targets per tree evaluation, checked directly
+inline constexpr double kTreeErrorTolerance = 1e-4;  ///< of the rms speed (tests/aero/treecode_test.cpp)
+
 /// Everything one time step produced (streamed to the GUI, read by the coupling).
 struct StepResult {
   int step = 0;  ///< 1 for the first solved step
@@ -116,7 +141,8 @@ struct StepResult {
   double relative_force_change = 0.0;     ///< |F_n - F_{n-1}| / |F_n| (total)
   int linear_iterations = 0;              ///< 0 for a direct (LU) solve; GMRES iterations with bodies
   bool matrix_refactorised = false;
-  double max_wake_speed_mps = 0.0;  ///< largest convection speed this step
+  double max_wake_speed_mps = 0.0;    ///< largest convection speed this step
+  WakeEvaluatorStats wake_evaluator;  ///< how this step's wake velocities were summed
 
   /// q_R = rho V_R^2 / 2 [Pa], the reference dynamic pressure of this step's coefficients:
   /// the one the coupling turns ΔCp into node pressure with (docs/theory.md §1, §6).
@@ -204,6 +230,8 @@ class UnsteadySolver {
   Loads loads_of(const Vec3& force_gff_N, const Vec3& moment_gff_Nm) const;
   int steps_taken() const;
   int unknown_count() const;
+  /// How the wake velocities were summed over all steps so far (the run summary's record).
+  const WakeEvaluatorStats& wake_evaluator_totals() const;
 
  private:
   std::unique_ptr<SolverImpl> impl_;

@@ -111,7 +111,7 @@ Eigen::VectorXd SolverImpl::right_hand_side(const SegmentSet& W, std::vector<Vec
   for (const SurfaceLattice& L : surfaces)
     colloc.insert(colloc.end(), L.collocation.begin(), L.collocation.end());
   v_colloc = onset_at(colloc);
-  add_induced_velocity(W, opt, colloc, v_colloc);  // the wake-on-panel terms
+  add_induced_velocity(W, opt, colloc, v_colloc, &step_evaluations);  // the wake-on-panel terms
   add_source_velocity(surfaces, source_zeta_mps, opt, colloc, v_colloc);
   if (bodies) bodies->add_velocity(colloc, v_colloc, true, false);  // the bodies' known sources
   // Neumann: (V_onset + V_wake + V_sources + A gamma) . n = V_N (paper eq. 1, V_N given).
@@ -221,7 +221,7 @@ std::vector<Vec3> SolverImpl::off_body_velocity(const InducedVelocity& W,
                                                 const std::vector<Vec3>& pts) const {
   std::vector<Vec3> v = onset_at(pts);
   const SegmentSet B = bound_segments(layout, surfaces, gamma, opt, opt.convection_core_fraction);
-  add_induced_velocity(B, opt, pts, v);  // (aero/detail/induced_velocity.h)
+  add_induced_velocity(B, opt, pts, v, &step_evaluations);  // (aero/detail/induced_velocity.h)
   W.add(pts, v);
   add_source_velocity(surfaces, source_zeta_mps, opt, pts, v);
   if (bodies) bodies->add_velocity(pts, v, true, true);
@@ -242,6 +242,11 @@ SegmentSet SolverImpl::near_wake_segments() const {
   return S;
 }
 
+void SolverImpl::record_evaluations(StepResult& r) {
+  r.wake_evaluator = step_evaluations;
+  evaluator_totals.add(step_evaluations);
+}
+
 void SolverImpl::fill_wake_snapshots(StepResult& r) const {
   for (size_t s = 0; s < wakes.size(); ++s) {
     const Wake& w = wakes[s];
@@ -259,6 +264,7 @@ void SolverImpl::fill_wake_snapshots(StepResult& r) const {
 
 StepResult SolverImpl::step() {
   if (opt.mode == AeroMode::kSteady) return steady_step();
+  step_evaluations = {};
   StepResult r;
   if (matrix_dirty) {
     Eigen::MatrixXd A = assemble_matrix(layout, surfaces, wakes, opt);
@@ -282,7 +288,7 @@ StepResult SolverImpl::step() {
       wakes[s].strength[0][size_t(j)] = gamma(layout.blocks[s].offset + j * L.panels_i + L.panels_i - 1);
   }
   const SegmentSet W = wake_segments(wakes, opt, 0);
-  const InducedVelocity Wv(W, opt);  // (a treecode is built once for loads and convection)
+  const InducedVelocity Wv(W, opt, &step_evaluations);  // (one treecode for loads and convection)
   ++steps;
   r.step = steps;
   r.time_s = (steps - 1) * dt_s;
@@ -295,6 +301,7 @@ StepResult SolverImpl::step() {
   check_forces(r);
   r.reference_dynamic_pressure_Pa = load_context().q_Pa();  // the q of every coefficient above
   r.max_wake_speed_mps = advance_wakes(Wv);
+  record_evaluations(r);
   fill_wake_snapshots(r);
   const Vec3 F = r.total.force_gff_N;
   r.relative_force_change = F.norm() > 0.0 ? (F - previous_force).norm() / F.norm() : 0.0;

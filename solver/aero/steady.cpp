@@ -94,7 +94,7 @@ void SolverImpl::relax_steady_wakes() {
   std::vector<size_t> first;
   const std::vector<Vec3> pts = wake_points(first);
   const SegmentSet W = wake_segments(wakes, opt, 0);
-  const std::vector<Vec3> v = off_body_velocity(InducedVelocity(W, opt), pts);
+  const std::vector<Vec3> v = off_body_velocity(InducedVelocity(W, opt, &step_evaluations), pts);
   for (size_t s = 0; s < wakes.size(); ++s) {
     const size_t end = s + 1 < wakes.size() ? first[s + 1] : pts.size();
     relax_wake_lines(wakes[s], std::vector<Vec3>(v.begin() + long(first[s]), v.begin() + long(end)), guard);
@@ -102,6 +102,7 @@ void SolverImpl::relax_steady_wakes() {
 }
 
 StepResult SolverImpl::steady_step() {
+  step_evaluations = {};
   if (matrix_dirty) {  // first step, new geometry or onset flow: a straight wake again
     build_steady_wakes();
     steady_relaxations_done = 0;
@@ -136,7 +137,9 @@ StepResult SolverImpl::steady_step() {
   r.wake_length_chords = steady_wake_length_chords(opt.force_tolerance);
   r.linear_iterations = info.iterations;
   r.matrix_refactorised = info.refactorised;
-  evaluate_loads(bound_segments(layout, surfaces, gamma, opt), InducedVelocity(W, opt), v_colloc, r);
+  evaluate_loads(bound_segments(layout, surfaces, gamma, opt), InducedVelocity(W, opt, &step_evaluations),
+                 v_colloc, r);
+  record_evaluations(r);
   check_forces(r);
   r.reference_dynamic_pressure_Pa = load_context().q_Pa();
   fill_wake_snapshots(r);

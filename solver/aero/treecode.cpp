@@ -69,12 +69,13 @@ struct Tables {
   };
   /// M2L terms, j-major: for each j, k = 0, 1, ... (by degree) with |j| + |k| <= p, so a
   /// lower order q takes, for each j of degree <= q, the first count[q - |j|] of them.
-  std::vector<int> m2l_n;     ///< index of j + k
-  std::vector<double> m2l_c;  ///< (-1)^|j| C(k + j, j)
-  std::vector<int> m2l_off;   ///< first term of j
-  std::vector<int> deg;       ///< |k|
-  std::vector<int> count;     ///< count[q]: the multi-indices of degree <= q
-  std::vector<Pair> shift;    ///< (j, k, k - j, C(k, j)), j <= k, |k| <= p (M2M, L2L)
+  std::vector<int> m2l_n;      ///< index of j + k
+  std::vector<double> m2l_c;   ///< (-1)^|j| C(k + j, j)
+  std::vector<int> m2l_off;    ///< first term of j
+  std::vector<int> deg;        ///< |k|
+  std::vector<int> count;      ///< count[q]: the multi-indices of degree <= q
+  std::vector<int> m2l_count;  ///< m2l_count[q]: the M2L terms of a pair at order q
+  std::vector<Pair> shift;     ///< (j, k, k - j, C(k, j)), j <= k, |k| <= p (M2M, L2L)
   std::vector<int> lut;
 
   int id(int i, int j, int k) const {
@@ -133,6 +134,15 @@ struct Tables {
     count.assign(size_t(P + 1), 0);
     for (const auto& k : e) ++count[size_t(k[0] + k[1] + k[2])];
     for (int q = 1; q <= P; ++q) count[size_t(q)] += count[size_t(q - 1)];
+    m2l_count.assign(size_t(p + 1), 0);
+    for (int q = 0; q <= p; ++q)
+      for (int j = 0; j < count[size_t(q)]; ++j) m2l_count[size_t(q)] += count[size_t(q - deg[size_t(j)])];
+  }
+
+  /// The order a far pair of size ratio rho = (r_t + r_s) / distance needs for the error of
+  /// the worst accepted pair (ratio theta at order p): rho^q <= theta^p.
+  int pair_order(double rho, double log_budget) const {
+    return rho > 0.0 ? std::clamp(int(std::ceil(log_budget / std::log(rho))), 1, p) : 1;
   }
 
   /// a_k(R) for every multi-index of degree <= degree (count entries).
@@ -324,7 +334,6 @@ SegmentTree::SegmentTree(const SegmentSet& segments, CoreModel model, const Tree
     : model_(model), settings_(settings) {
   settings_.leaf_size = std::max(settings_.leaf_size, 1);
   settings_.order = std::clamp(settings_.order, 1, kMaxOrder - 1);
-  const Tables& T = tables(settings_.order);
   const int n = segments.size();
   std::vector<Vec3> mid(static_cast<size_t>(n));
   for (int k = 0; k < n; ++k) {
@@ -335,14 +344,8 @@ SegmentTree::SegmentTree(const SegmentSet& segments, CoreModel model, const Tree
   std::vector<int> order;
   build_octree(mid, settings_.leaf_size, order, nodes_);
   s_ = permuted(segments, order);
-  const int nc = T.count_p;
-  moments_.assign(nodes_.size() * size_t(3 * nc), 0.0);
-  std::vector<double> gt, gw;
-  gauss(settings_.order / 2 + 1, gt, gw);
   const double far = far_core_factor(model_);
-  std::vector<double> mono(static_cast<size_t>(nc)), wsum(static_cast<size_t>(nc));
-  // Post-order (children have larger indices than their parent): geometry, then moments
-  // (leaves from their segments, parents shifted from their children).
+  // Post-order (children have larger indices than their parent): each node's bounds.
   for (int id = static_cast<int>(nodes_.size()) - 1; id >= 0; --id) {
     Node& N = nodes_[size_t(id)];
     Vec3 lo = Vec3::Constant(HUGE_VAL), hi = Vec3::Constant(-HUGE_VAL);
@@ -363,6 +366,24 @@ SegmentTree::SegmentTree(const SegmentSet& segments, CoreModel model, const Tree
                      (Vec3(s_.bx[u], s_.by[u], s_.bz[u]) - N.centre).squaredNorm()});
     }
     N.radius = std::sqrt(r2);
+  }
+}
+
+const std::vector<double>& SegmentTree::moments() const {
+  std::call_once(moments_once_, [this] { build_moments(); });
+  return moments_;
+}
+
+void SegmentTree::build_moments() const {
+  const Tables& T = tables(settings_.order);
+  const int nc = T.count_p;
+  moments_.assign(nodes_.size() * size_t(3 * nc), 0.0);
+  std::vector<double> gt, gw;
+  gauss(settings_.order / 2 + 1, gt, gw);
+  std::vector<double> mono(static_cast<size_t>(nc)), wsum(static_cast<size_t>(nc));
+  // Post-order: leaves from their segments, parents shifted from their children.
+  for (int id = static_cast<int>(nodes_.size()) - 1; id >= 0; --id) {
+    const Node& N = nodes_[size_t(id)];
     double* M = moments_.data() + size_t(id) * size_t(3 * nc);
     if (N.leaf()) {
       for (int k = N.begin; k < N.end; ++k) {
@@ -408,7 +429,7 @@ Vec3 SegmentTree::velocity_at(const Vec3& p) const {
     const double r = R.norm();
     if (n.radius < theta * r && r > n.core_reach + n.radius) {
       T.taylor(R, T.count_P, a.data());
-      const double* M = moments_.data() + size_t(id) * size_t(3 * nc);
+      const double* M = moments().data() + size_t(id) * size_t(3 * nc);
       for (int k = 0; k < nc; ++k)
         for (int c = 0; c < 3; ++c) {
           const double w = (T.e[size_t(k)][size_t(c)] + 1) * a[size_t(T.plus1[size_t(k)][size_t(c)])];
@@ -425,14 +446,23 @@ Vec3 SegmentTree::velocity_at(const Vec3& p) const {
   return v + kInv4Pi * Vec3(H(1, 2) - H(2, 1), H(2, 0) - H(0, 2), H(0, 1) - H(1, 0));
 }
 
+int SegmentTree::coefficient_count() const {
+  return tables(settings_.order).count_p;
+}
+
 void SegmentTree::add_velocity(const std::vector<Vec3>& points, std::vector<Vec3>& velocity,
                                int threads) const {
   if (nodes_.empty() || points.empty()) return;
+  add_velocity(plan(points), points, velocity, threads);
+}
+
+SegmentTree::Plan SegmentTree::plan(const std::vector<Vec3>& points) const {
+  Plan P;
+  P.points = static_cast<int>(points.size());
+  if (nodes_.empty() || points.empty()) return P;
   const Tables& T = tables(settings_.order);
-  const int nc = T.count_p;
-  // Target tree.
-  std::vector<int> order;
-  std::vector<Node> tn;
+  std::vector<int>& order = P.order;
+  std::vector<Node>& tn = P.nodes;
   build_octree(points, settings_.leaf_size, order, tn);
   for (int id = static_cast<int>(tn.size()) - 1; id >= 0; --id) {
     Node& N = tn[size_t(id)];
@@ -448,8 +478,10 @@ void SegmentTree::add_velocity(const std::vector<Vec3>& points, std::vector<Vec3
     N.radius = std::sqrt(r2);
   }
   // Dual traversal: far pairs (M2L) per target node, near pairs (direct) per target leaf.
-  std::vector<std::vector<int>> far(tn.size()), near(tn.size());
+  P.far.assign(tn.size(), {});
+  P.near.assign(tn.size(), {});
   const double theta = settings_.opening_angle;
+  const double log_budget = T.p * std::log(theta) * (1.0 - 1e-12);
   std::vector<std::pair<int, int>> stack{{0, 0}};
   while (!stack.empty()) {
     const auto [t, s] = stack.back();
@@ -457,15 +489,31 @@ void SegmentTree::add_velocity(const std::vector<Vec3>& points, std::vector<Vec3
     const Node &A = tn[size_t(t)], &B = nodes_[size_t(s)];
     const double d = (A.centre - B.centre).norm(), rr = A.radius + B.radius;
     if (rr < theta * d && d > rr + B.core_reach) {
-      far[size_t(t)].push_back(s);
+      P.far[size_t(t)].push_back(s);
+      P.m2l_terms += T.m2l_count[size_t(T.pair_order(rr / d, log_budget))];
     } else if (A.leaf() && B.leaf()) {
-      near[size_t(t)].push_back(s);
+      P.near[size_t(t)].push_back(s);
+      P.near_pairs += double(A.end - A.begin) * double(B.end - B.begin);
     } else if (B.leaf() || (!A.leaf() && A.radius >= B.radius)) {
       for (int ci = 0; ci < A.children; ++ci) stack.emplace_back(A.child[size_t(ci)], s);
     } else {
       for (int ci = 0; ci < B.children; ++ci) stack.emplace_back(t, B.child[size_t(ci)]);
     }
   }
+  return P;
+}
+
+void SegmentTree::add_velocity(const Plan& plan, const std::vector<Vec3>& points, std::vector<Vec3>& velocity,
+                               int threads) const {
+  if (nodes_.empty() || points.empty()) return;
+  const Tables& T = tables(settings_.order);
+  const int nc = T.count_p;
+  const std::vector<int>& order = plan.order;
+  const std::vector<Node>& tn = plan.nodes;
+  const auto& far = plan.far;
+  const auto& near = plan.near;
+  const double theta = settings_.opening_angle;
+  moments();  // built once, before the team reads them
   const int nt = team_size(threads);
   const int nn = static_cast<int>(tn.size());
   std::vector<double> L(tn.size() * size_t(3 * nc), 0.0);
@@ -479,13 +527,11 @@ void SegmentTree::add_velocity(const std::vector<Vec3>& points, std::vector<Vec3
       if (stop != nullptr && stop->cancel_requested()) continue;
       double* Lt = L.data() + size_t(t) * size_t(3 * nc);
       for (int s : far[size_t(t)]) {
-        // The order this pair needs for the error of the worst accepted pair (ratio theta at
-        // order p): rho^q <= theta^p, rho = (r_t + r_s) / distance.
         const Vec3 R = tn[size_t(t)].centre - nodes_[size_t(s)].centre;
-        const double rho = (tn[size_t(t)].radius + nodes_[size_t(s)].radius) / R.norm();
-        const int q_order = rho > 0.0 ? std::clamp(int(std::ceil(log_budget / std::log(rho))), 1, T.p) : 1;
+        const int q_order =
+            T.pair_order((tn[size_t(t)].radius + nodes_[size_t(s)].radius) / R.norm(), log_budget);
         T.taylor(R, T.count[size_t(q_order)], a.data());
-        const double* M = moments_.data() + size_t(s) * size_t(3 * nc);
+        const double* M = moments_.data() + size_t(s) * size_t(3 * nc);  // (built above)
         m2l_terms(T, q_order, a.data(), M, Lt);
       }
     }

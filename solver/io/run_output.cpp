@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <functional>
 
+#include "aero/options_table.h"
 #include "geometry/stripes.h"
 #include "io/atomic_file.h"
 #include "io/cad_export.h"
@@ -212,6 +213,15 @@ ojson summary_json(const coupling::RunSummary& summary, const coupling::Runner& 
                         {"speed_mps", a->reference_speed_mps()},
                         {"height_m", a->reference_height_m()},
                         {"time_step_s", a->time_step_s()}};
+  if (const aero::UnsteadySolver* a = runner.aero_solver()) {  // which evaluator ran (docs/theory.md §3)
+    const aero::WakeEvaluatorStats& w = a->wake_evaluator_totals();
+    doc["wake_velocity"] = {
+        {"option", opt::name_of(aero::kVelocityEvaluatorNames, a->options().velocity_evaluator)},
+        {"evaluators", w.evaluators()},
+        {"direct_evaluations", w.direct_evaluations},
+        {"treecode_evaluations", w.tree_evaluations},
+        {"treecode_max_sampled_error", w.tree_sampled_error}};
+  }
   doc["final"] = loads_json(snap.record.total);
   doc["final"]["max_deflection_m"] = snap.record.max_deflection_m;
   doc["final"]["max_strain"] = snap.record.max_strain;

@@ -15,9 +15,10 @@
 namespace telltale::aero::testing {
 
 struct EvaluatorComparison {
-  double worst_force = 0.0;  ///< largest |F_tree - F_direct| / |F_direct| over the steps
-  double worst_cl = 0.0;     ///< largest |CL_tree - CL_direct| / |CL_direct|
-  size_t wake_points = 0;    ///< in the direct run's wakes after the last step
+  double worst_force = 0.0;    ///< largest |F_tree - F_direct| / |F_direct| over the steps
+  double worst_cl = 0.0;       ///< largest |CL_tree - CL_direct| / |CL_direct|
+  size_t wake_points = 0;      ///< in the direct run's wakes after the last step
+  double worst_sampled = 0.0;  ///< largest run-time sampled error of the treecode run
 };
 
 // The default sloop (main and genoa, its wind, mirror on, the default cores and wake merging),
@@ -31,6 +32,7 @@ inline EvaluatorComparison compare_evaluators(int n_chord, int n_span, int steps
   const Configuration config = sloop::configuration({}, sloop::sail_grids(n_chord, n_span));
   Options direct;
   direct.threads = 1;
+  direct.velocity_evaluator = VelocityEvaluator::kDirect;
   Options tree = direct;
   tree.velocity_evaluator = VelocityEvaluator::kTreecode;
   UnsteadySolver a(config, *flow, direct), b(config, *flow, tree);
@@ -46,13 +48,18 @@ inline EvaluatorComparison compare_evaluators(int n_chord, int n_span, int steps
     }
     c.worst_cl = std::max(c.worst_cl, std::abs(rb.total.CL - ra.total.CL) / std::abs(ra.total.CL));
     EXPECT_LT(e, 1e-4) << "step " << n;
+    // The treecode's run-time estimate (16 targets per evaluation against the direct sum) is
+    // held to the tree's own requirement, 1e-4 of the rms speed (treecode_test.cpp).
+    EXPECT_GT(rb.wake_evaluator.tree_evaluations, 0) << "step " << n;
+    EXPECT_LT(rb.wake_evaluator.tree_sampled_error, kTreeErrorTolerance) << "step " << n;
+    c.worst_sampled = std::max(c.worst_sampled, rb.wake_evaluator.tree_sampled_error);
     if (n == steps)
       for (const WakeSnapshot& w : ra.wakes) c.wake_points += w.points_gff_m.size();
   }
   std::printf(
       "default sloop %d x %d, %d steps, %zu wake points: largest |F_tree - F_direct| / |F| %.2e "
-      "(step %d), CL %.2e\n",
-      n_chord, n_span, steps, c.wake_points, c.worst_force, worst_step, c.worst_cl);
+      "(step %d), CL %.2e; treecode's sampled point error / rms speed at most %.2e\n",
+      n_chord, n_span, steps, c.wake_points, c.worst_force, worst_step, c.worst_cl, c.worst_sampled);
   EXPECT_LT(c.worst_cl, 1e-4);
   EXPECT_GT(c.worst_force, 0.0);  // the treecode ran: its far field differs in the last digits at least
   return c;

@@ -5,7 +5,8 @@
 // requirement: at the default settings every point within 1e-4 of the rms speed. At 20k and
 // 50k the direct sum is evaluated at every 5th / 23rd point only (the error check; the
 // treecode at all of them), to keep the test short. The speed-up is printed, not asserted
-// (bench/aero_bench.cpp BM_Treecode measures it; docs/theory.md §3 has the figures).
+// (bench/aero_bench.cpp BM_Treecode measures it; docs/theory.md §3 has the figures). The same
+// bound with strong and weak vortices mixed on one sheet.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -24,8 +25,7 @@ Sheet sheet(int nvi, int nvj) {
   return testing::wake_sheet(nvi, nvj);
 }
 
-void compare(int nvi, int nvj, int stride) {
-  const Sheet s = sheet(nvi, nvj);
+void compare(const Sheet& s, int stride) {
   std::vector<Vec3> sample;
   for (size_t k = 0; k < s.points.size(); k += size_t(stride)) sample.push_back(s.points[k]);
   std::vector<Vec3> direct(sample.size(), Vec3::Zero()), tree(s.points.size(), Vec3::Zero()),
@@ -57,6 +57,10 @@ void compare(int nvi, int nvj, int stride) {
   for (size_t k = 0; k < tree.size(); ++k) ASSERT_EQ(tree[k], tree2[k]) << "point " << k;
 }
 
+void compare(int nvi, int nvj, int stride) {
+  compare(sheet(nvi, nvj), stride);
+}
+
 TEST(Treecode, MatchesTheDirectSumAt5kSegments) {
   compare(50, 50, 1);
 }
@@ -67,6 +71,18 @@ TEST(Treecode, MatchesTheDirectSumAt20kSegments) {
 
 TEST(Treecode, MatchesTheDirectSumAt50kSegments) {
   compare(158, 158, 23);
+}
+
+// Strong and weak vortices mixed: the 20k sheet with the strengths of every other block of
+// 10 segments scaled by 1000 and the rest by 1e-3 (a rolled-up tip vortex beside a nearly
+// shed-free sheet, six decades apart). The acceptance test is geometric (cluster sizes,
+// distance, cores), not weighted by strength, and the expansions are linear in the strengths,
+// so the bound must hold as it does on the smooth sheet: every point within 1e-4 of the rms
+// speed, which the strong vortices now set.
+TEST(Treecode, MatchesTheDirectSumWithStrongAndWeakVorticesMixed) {
+  Sheet s = sheet(100, 100);
+  for (int k = 0; k < s.segments.size(); ++k) s.segments.gamma[size_t(k)] *= (k / 10) % 2 == 0 ? 1e3 : 1e-3;
+  compare(s, 5);
 }
 
 }  // namespace

@@ -388,7 +388,7 @@ TEST_P(ExampleCanonical, LoadsToTheSameCaseAsVersion2) {
   EXPECT_EQ(after["aero"]["steady_wake_rows"], defaults.steady_wake_rows);
   EXPECT_EQ(after["aero"]["wake_merge_after_chords"], defaults.wake_merge_after_chords);
   EXPECT_EQ(after["aero"]["divergence_force_coefficient"], defaults.divergence_force_coefficient);
-  EXPECT_EQ(after["aero"]["velocity_evaluator"], "direct");  // and the treecode's settings
+  EXPECT_EQ(after["aero"]["velocity_evaluator"], "auto");  // and the treecode's settings
   EXPECT_EQ(after["aero"]["tree_opening_angle"], defaults.tree_opening_angle);
   EXPECT_EQ(after["aero"]["tree_order"], defaults.tree_order);
   EXPECT_EQ(after["aero"]["tree_leaf_size"], defaults.tree_leaf_size);

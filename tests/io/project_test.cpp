@@ -132,6 +132,13 @@ TEST(Project, WrongTypesAndEnumsAreNamed) {
   EXPECT_NE(f.find("sails[0].structure.fixed_edges[0]"), std::string::npos) << f;
   const std::string g = load_error("test2-trapezoid.json", [](auto& d) { d["analysis"] = "dynamic"; });
   EXPECT_NE(g.find("analysis = \"dynamic\", violated constraint: one of"), std::string::npos) << g;
+  const std::string h =
+      load_error("test2-trapezoid.json", [](auto& d) { d["aero"]["velocity_evaluator"] = "fast"; });
+  EXPECT_NE(
+      h.find("aero.velocity_evaluator = \"fast\", violated constraint: one of \"direct\", \"treecode\", "
+             "\"auto\""),
+      std::string::npos)
+      << h;
 }
 
 TEST(Project, TruncatedFileGivesLineAndColumn) {

@@ -48,6 +48,10 @@ class SolverImpl {
   int wake_merge_rows = 0;           ///< resolved Options::wake_merge_after_chords, in rows
   int steady_relaxations_done = 0;   ///< steady mode: wake relaxations since the straight wake
   LoadContext load_context() const;  ///< this step's reference quantities (also UnsteadySolver::loads_of)
+  /// How this step's velocities were summed (filled by every evaluation of the step, const
+  /// ones included: a record, not state) and the run's totals.
+  mutable WakeEvaluatorStats step_evaluations;
+  WakeEvaluatorStats evaluator_totals;
 
  private:
   void resolve_references();
@@ -79,6 +83,7 @@ class SolverImpl {
   void build_steady_wakes();
   void relax_steady_wakes();
   void fill_wake_snapshots(StepResult& r) const;
+  void record_evaluations(StepResult& r);  ///< step_evaluations into r and the totals
 };
 
 }  // namespace telltale::aero

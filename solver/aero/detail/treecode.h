@@ -11,6 +11,7 @@
 // identical.
 #pragma once
 #include <array>
+#include <mutex>
 #include <vector>
 
 #include "aero/detail/biot_savart.h"
@@ -30,13 +31,6 @@ struct TreeSettings {
 
 class SegmentTree {
  public:
-  SegmentTree(const SegmentSet& segments, CoreModel model, const TreeSettings& settings);
-  /// Velocity at `points` [m/s], ADDED to `velocity`; OpenMP over target clusters.
-  void add_velocity(const std::vector<Vec3>& points, std::vector<Vec3>& velocity, int threads) const;
-  /// Velocity at one point (cluster-point interactions down the source tree).
-  Vec3 velocity_at(const Vec3& p) const;
-  int node_count() const { return static_cast<int>(nodes_.size()); }
-
   /// Octree node over a contiguous range of (permuted) items.
   struct Node {
     Vec3 centre = Vec3::Zero();
@@ -47,13 +41,46 @@ class SegmentTree {
     int children = 0;
     bool leaf() const { return children == 0; }
   };
+  /// The interaction lists of one set of target points (their octree, the far pairs taken
+  /// by expansions and the near pairs summed directly) and what they will cost, counted
+  /// before anything is evaluated: the input of the auto evaluator's choice
+  /// (aero/detail/induced_velocity.h).
+  struct Plan {
+    std::vector<int> order;  ///< target points in tree order
+    std::vector<Node> nodes;
+    std::vector<std::vector<int>> far, near;  ///< per target node: source nodes
+    double near_pairs = 0.0;                  ///< segment-point pairs summed directly
+    double m2l_terms = 0.0;                   ///< multiply-adds of the far pairs' translations
+    int points = 0;
+  };
+  SegmentTree(const SegmentSet& segments, CoreModel model, const TreeSettings& settings);
+  /// Velocity at `points` [m/s], ADDED to `velocity`; OpenMP over target clusters.
+  void add_velocity(const std::vector<Vec3>& points, std::vector<Vec3>& velocity, int threads) const;
+  Plan plan(const std::vector<Vec3>& points) const;
+  /// add_velocity with the lists of plan(points).
+  void add_velocity(const Plan& plan, const std::vector<Vec3>& points, std::vector<Vec3>& velocity,
+                    int threads) const;
+  int segment_count() const { return s_.size(); }
+  /// Coefficients per expansion (multi-indices of degree <= order): the L2P and M2M cost
+  /// per point and segment.
+  int coefficient_count() const;
+  /// Whether the source moments exist yet (plan() alone does not build them).
+  bool moments_built() const { return !moments_.empty(); }
+  /// Velocity at one point (cluster-point interactions down the source tree).
+  Vec3 velocity_at(const Vec3& p) const;
+  int node_count() const { return static_cast<int>(nodes_.size()); }
 
  private:
   SegmentSet s_;  ///< the segments in tree order
   CoreModel model_;
   TreeSettings settings_;
   std::vector<Node> nodes_;
-  std::vector<double> moments_;  ///< per node: 3 x coefficient count (b-major)
+  /// Per node: 3 x coefficient count (b-major); built on first use (moments()), so that a
+  /// plan() alone, the auto evaluator's cost estimate, does not pay for them.
+  mutable std::vector<double> moments_;
+  mutable std::once_flag moments_once_;
+  const std::vector<double>& moments() const;
+  void build_moments() const;
 };
 
 }  // namespace telltale::aero
