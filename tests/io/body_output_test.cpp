@@ -94,6 +94,14 @@ TEST(BodyOutput, StepPartsCsvAndSummaryCarryThePanels) {
   EXPECT_EQ(doc["bodies"][0]["name"], "mast");
   EXPECT_EQ(doc["bodies"][0]["panels"], n);
   EXPECT_DOUBLE_EQ(doc["bodies"][0]["loads"]["force_gff_N"][1].get<double>(), mast.loads.force_gff_N.y());
+  // ... and which wake velocity evaluator ran (docs/theory.md §3): the default auto, and on
+  // this small case the direct sum at every evaluation, so no sampled tree error.
+  ASSERT_TRUE(doc.contains("wake_velocity"));
+  EXPECT_EQ(doc["wake_velocity"]["option"], "auto");
+  EXPECT_EQ(doc["wake_velocity"]["evaluators"], "direct");
+  EXPECT_GT(doc["wake_velocity"]["direct_evaluations"].get<int>(), 0);
+  EXPECT_EQ(doc["wake_velocity"]["treecode_evaluations"], 0);
+  EXPECT_EQ(doc["wake_velocity"]["treecode_max_sampled_error"], 0.0);
 }
 
 TEST(BodyOutput, ASailsOnlyRunHasNoBodiesPart) {
