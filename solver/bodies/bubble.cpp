@@ -52,6 +52,7 @@ struct Problem {
   Eigen::VectorXd area_all;  // dS of every bubble panel (the net outflow)
   Eigen::VectorXd offset;    // w_k: the condition is |V_k|^2 - w_k = q^2 (empty: 0)
   bool fixed_q = false;      // q set, not an unknown
+  bool net_zero = true;      // sum V_N dS = 0 kept
 };
 
 // Residual f_k = |V_k|^2 - q^2 and its Jacobian for x = (modes, q).
@@ -83,6 +84,13 @@ Eigen::VectorXd start(const Problem& p, const BubbleSpec& b, double u) {
   const Eigen::Index n = p.phi.rows(), m = p.phi.cols();
   Eigen::VectorXd x = Eigen::VectorXd::Zero(m + 1);
   for (Eigen::Index k = 0; k < n; ++k) x(m) += p.t0.segment<3>(3 * k).norm() * p.area(k) / p.area.sum();
+  if (b.set_speed_mps > 0.0) x(m) = b.set_speed_mps;
+  // An open base: from a uniform outflow at the set speed (from V_N = 0 the condition
+  // |t|^2 + V_N^2 = q^2 has no slope in V_N where the wall flow stagnates, the transom's middle).
+  if (!b.net_zero) {
+    x(0) = x(m);
+    return x;
+  }
   if (b.modes_u < 3) return x;
   Eigen::VectorXd best = x;
   for (double c : {-2.0, -1.0, -0.5, 0.5, 1.0, 2.0}) {
@@ -102,6 +110,10 @@ void BubbleSpec::validate(Validator& v, const BodySolver& s) const {
   v.in_range("bubble.max_iterations", double(max_iterations), 1.0, 1000.0);
   v.in_range("bubble.tolerance", tolerance, 1e-15, 1e-2);
   v.in_range("bubble.recovery_u", recovery_u, 0.0, 0.9);
+  v.require(net_zero || set_speed_mps > 0.0,
+            "bubble.set_speed_mps = " + std::to_string(set_speed_mps) +
+                " m/s, violated constraint: > 0 for an open base (net_zero false: with its pressure free "
+                "any uniform outflow would do)");
   if (!v.ok()) return;
   v.require(
       int(panels.size()) > modes_u * modes_v,
@@ -127,6 +139,8 @@ namespace {
 
 Problem make_problem(const BodySolver& s, const Vec3& onset, const BubbleSpec& b) {
   Problem p;
+  p.net_zero = b.net_zero;
+  p.fixed_q = b.set_speed_mps > 0.0;
   p.phi = mode_matrix(b);
   const Eigen::Index n = p.phi.rows(), m = p.phi.cols();
   p.area.resize(n);
@@ -146,7 +160,9 @@ Problem make_problem(const BodySolver& s, const Vec3& onset, const BubbleSpec& b
 Eigen::VectorXd constrained_step(const Problem& p, const Eigen::VectorXd& x, const Eigen::VectorXd& f,
                                  const Eigen::MatrixXd& J) {
   const Eigen::Index m = p.phi.cols();
-  const Eigen::RowVectorXd a = p.area_all.transpose() * p.phi;
+  // An open base: the multiplier's row and column left out (an identity row).
+  const Eigen::RowVectorXd a =
+      p.net_zero ? Eigen::RowVectorXd(p.area_all.transpose() * p.phi) : Eigen::RowVectorXd::Zero(m);
   Eigen::MatrixXd K = Eigen::MatrixXd::Zero(m + 2, m + 2);
   K.topLeftCorner(m + 1, m + 1) = J.transpose() * p.area.asDiagonal() * J;
   if (p.fixed_q) K(m, m) = 1.0;  // (its column of J is zero: the step keeps q)
@@ -155,6 +171,7 @@ Eigen::VectorXd constrained_step(const Problem& p, const Eigen::VectorXd& x, con
   Eigen::VectorXd rhs(m + 2);
   rhs.head(m + 1) = -J.transpose() * (p.area.asDiagonal() * f);
   rhs(m + 1) = -a.dot(x.head(m));
+  if (!p.net_zero) K(m + 1, m + 1) = 1.0;
   return K.fullPivLu().solve(rhs).head(m + 1);
 }
 

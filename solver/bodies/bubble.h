@@ -33,6 +33,11 @@ struct BubbleSpec {
   /// (docs/theory.md §3: "rapid recovery at its end"). The two sides of a mast's bubble
   /// close on the rear line, u = 0.
   double recovery_u = 0.3;
+  /// sum V_N dS = 0 (a closed bubble). false: an open base (the hull's transom,
+  /// bodies/base_flow.h), whose fluid leaves with the wake; then the pressure must be set.
+  bool net_zero = true;
+  /// > 0: the bubble's speed q_b set (its Cp 1 - q_b^2/U^2), not an unknown.
+  double set_speed_mps = 0.0;
   int max_iterations = 200;
   double tolerance = 1e-8;  ///< on the relative decrease of the objective (Gauss-Newton on a
                             ///< non-zero residual converges linearly)

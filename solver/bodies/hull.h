@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "bodies/body_mesh.h"
+#include "bodies/separation.h"
 
 namespace telltale::bodies {
 
@@ -36,6 +37,7 @@ struct HullSpec {
   /// still set the panels, the other shape fields are not used.
   std::string offsets_csv;
   std::string offsets_csv_text;
+  BaseFlowOptions base_flow;  ///< the transom's base flow in a run (off by default)
   void validate(Validator& v) const;
 };
 

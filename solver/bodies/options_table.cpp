@@ -10,6 +10,8 @@ const opt::EnumNames<MastSection> kMastSectionNames{{MastSection::kCircular, "ci
                                                     {MastSection::kWingMast, "wing"}};
 const opt::EnumNames<SeparationCriterion> kSeparationCriterionNames{
     {SeparationCriterion::kAngle, "angle"}, {SeparationCriterion::kStratford, "stratford"}};
+const opt::EnumNames<BasePressure> kBasePressureNames{{BasePressure::kEdge, "edge"},
+                                                      {BasePressure::kSet, "set"}};
 
 namespace {
 
@@ -96,6 +98,25 @@ opt::Table<HullSpec> make_hull() {
       opt::scalar<H>("n_side", "Panels up a side", "", 1, 2000, "panels up each topside", TT_REF(n_side)),
       opt::scalar<H>("n_deck", "Panels across the deck", "", 1, 2000, "panels across the deck",
                      TT_REF(n_deck)),
+      // The transom's base flow (docs/bodies.md "The hull's base flow").
+      opt::scalar<H>("base_flow", "Base flow", "", 0, 1,
+                     "the transom's separated base flow in the run: constant pressure by source outflow",
+                     TT_REF(base_flow.enabled)),
+      opt::enumeration<H>("base_flow_pressure", "Base pressure from", kBasePressureNames,
+                          "edge: the wall flow's just upstream of the transom's edge; set: base_flow_cp",
+                          TT_REF(base_flow.pressure)),
+      opt::scalar<H>("base_flow_cp", "Base Cp", "", -3.0, 1.0, "the base Cp with base_flow_pressure set",
+                     TT_REF(base_flow.cp)),
+      opt::scalar<H>(
+          "base_flow_edge_band", "Edge band", "", 0.05, 2.0,
+          "edge: the wall flow over the panels within this fraction of the transom's height of its edge",
+          TT_REF(base_flow.edge_band)),
+      opt::scalar<H>("base_flow_modes", "Base flow modes", "", 1, 10,
+                     "Legendre degrees of the outflow across and up the transom", TT_REF(base_flow.modes)),
+      opt::scalar<H>("base_flow_from_step", "Base flow from step", "", 1, 1000000,
+                     "the outflow from the step after this one", TT_REF(base_flow.from_step)),
+      opt::scalar<H>("base_flow_relaxation", "Base flow relaxation", "", 1e-3, 1.0,
+                     "fraction of each step's change of the outflow applied", TT_REF(base_flow.relaxation)),
   };
 }
 

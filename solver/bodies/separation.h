@@ -36,6 +36,31 @@ struct LeeBubbleOptions {
   double relaxation = 0.5;  ///< of each step's Gauss-Newton change of the modes
 };
 
+/// How the hull's base pressure is set (BaseFlowOptions::pressure).
+enum class BasePressure {
+  kEdge,  ///< the wall flow's just upstream of the separation edge (free-streamline: the base
+          ///< pressure is the separation point's), taken again from each step's flow
+  kSet,   ///< a set base Cp (BaseFlowOptions::cp)
+};
+
+/// The hull's base flow in a project's run (the project file's `hull.base_flow*` fields,
+/// bodies/options_table.h; docs/bodies.md "The hull's base flow"): the transom separates at
+/// its sharp edges (the separation line is the edge: no criterion needed), and a source
+/// outflow over it (not net-zero: the base's fluid leaves with the wake) holds its pressure
+/// constant (docs/theory.md §3: "source outflow for bluff bases (lee of hull)").
+struct BaseFlowOptions {
+  bool enabled = false;
+  BasePressure pressure = BasePressure::kEdge;
+  double cp = 0.0;  ///< the base Cp with kSet (the paper's "Base Cp ~ 0" of its Figure 3)
+  /// kEdge: the wall flow's mean |V|^2 over the panels within this fraction of the transom's
+  /// height of its edge (bodies::edge_band; docs/bodies.md "The hull's base flow": 0.4 gives
+  /// a base drag converged to 3e-4 q A at 848-3392 panels, 0.2 to 8e-3)
+  double edge_band = 0.4;
+  int modes = 3;            ///< Legendre degrees 0..n-1 of the outflow across and up the transom
+  int from_step = 1;        ///< the outflow from the step after this one
+  double relaxation = 0.5;  ///< of each step's Gauss-Newton change of the modes
+};
+
 /// Stratford's (1954) laminar separation criterion on a surface-speed distribution: past
 /// the speed's peak U_m, with the canonical pressure Cp' = 1 - (u_e/U_m)^2 and x the
 /// distance from the origin of the flat plate of the same momentum thickness at the peak

@@ -16,6 +16,7 @@ class AeroPolicy final : public ConvergencePolicy {
     std::vector<std::unique_ptr<Stage>> s;
     s.push_back(make_aero_stage(run));
     if (auto b = make_mast_bubble_stage(run)) s.push_back(std::move(b));
+    if (auto b = make_hull_base_flow_stage(run)) s.push_back(std::move(b));
     if (run.c.boundary_layer.enabled) s.push_back(make_viscous_stage(run.c.boundary_layer));
     return s;
   }
@@ -56,6 +57,7 @@ class CoupledPolicy final : public ConvergencePolicy {
     std::vector<std::unique_ptr<Stage>> s;
     s.push_back(make_aero_stage(run));
     if (auto b = make_mast_bubble_stage(run)) s.push_back(std::move(b));
+    if (auto b = make_hull_base_flow_stage(run)) s.push_back(std::move(b));
     if (run.c.boundary_layer.enabled) s.push_back(make_viscous_stage(run.c.boundary_layer));
     s.push_back(make_relaxation_stage());
     return s;

@@ -106,6 +106,9 @@ std::unique_ptr<Stage> make_prescribed_load_stage();
 /// The mast's lee bubble (mast_bubble.cpp), after the aero stage: nullptr unless the
 /// case's mast has its bubble on.
 std::unique_ptr<Stage> make_mast_bubble_stage(const RunState& run);
+/// The hull's base flow (hull_base_flow.cpp), after the aero stage: nullptr unless the
+/// case's hull has its base flow on.
+std::unique_ptr<Stage> make_hull_base_flow_stage(const RunState& run);
 /// The boundary layer on both faces of every sail (viscous_stage.cpp); the aero and
 /// coupled policies list it after the aero stage when the case's boundary_layer.enabled.
 std::unique_ptr<Stage> make_viscous_stage(const boundary_layer::SailOptions& options);
