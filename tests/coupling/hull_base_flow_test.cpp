@@ -16,20 +16,20 @@
 namespace telltale::coupling {
 namespace {
 
-struct Run {
+struct SloopRun {
   RunSummary summary;
   aero::BodySnapshot hull;
   double hull_cp_min = 0.0;
 };
 
-Run run(bool base_flow) {
+SloopRun run(bool base_flow) {
   Case c = testing::sloop_mast_hull_coarse_bodies();
   EXPECT_TRUE(c.mast && c.hull);
   c.hull->base_flow.enabled = base_flow;
   c.coupling.max_steps = 30;
   c.coupling.relaxation_start_step = 16;
   Runner r(c);
-  Run out;
+  SloopRun out;
   out.summary = r.run();
   EXPECT_NE(out.summary.termination, Termination::kDiverged) << out.summary.message;
   for (const auto& row : out.summary.history)
@@ -51,7 +51,7 @@ Run run(bool base_flow) {
 }
 
 TEST(HullBaseFlow, TheSloopWithItsMastAndHullRunsWithTheBaseFlow) {
-  const Run off = run(false), on = run(true);
+  const SloopRun off = run(false), on = run(true);
   ASSERT_TRUE(on.hull.separated.has_value());
   const bodies::SeparatedRegion& g = *on.hull.separated;
   double vmin = 1e300, vmax = -1e300, edge_min_off = 1e300, edge_min_on = 1e300;
