@@ -18,7 +18,7 @@ namespace telltale::bodies {
 
 /// The transom's panels: those facing aft, the outward normal within 25 deg of the hull's
 /// +X (the hull runs along +X from the stem: bodies/hull.h). A canoe stern's topsides end
-/// at 34 deg or more from +X (tests/bodies/base_flow_test.cpp), so it has none.
+/// further from +X than that (tests/bodies/base_flow_test.cpp: none found), so it has none.
 std::vector<int> transom_panels(const std::vector<Panel>& panels);
 
 /// The upstream side of the region's separation edge: the panels outside `region` whose
