@@ -44,8 +44,11 @@ SloopRun run(bool base_flow) {
   for (double cp : out.hull.cp) out.hull_cp_min = std::min(out.hull_cp_min, cp);
   if (base_flow) {
     const auto doc = io::summary_json(out.summary, r, snap, io::OutputRequest{}, io::RunContext{});
-    for (const auto& b : doc.at("bodies"))
-      if (b.at("name") == "hull") EXPECT_EQ(b.at("separated").at("model"), "base flow");
+    for (const auto& b : doc.at("bodies")) {
+      if (b.at("name") == "hull") {
+        EXPECT_EQ(b.at("separated").at("model"), "base flow");
+      }
+    }
   }
   return out;
 }
