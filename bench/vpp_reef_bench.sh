@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The cost of the reef search (vpp.reef_search "luff", docs/vpp.md §5 "Reef") against the
 # force-scaling reef ("scale"): the default boat (resources/examples/sloop-vpp.json) on the
-# tests' coarse grid (12 x 5 aero panels per sail, relaxation from step 20, at most 60
-# steps per run), each AWA from the drawn trim (awa_start "drawn"), with a heeling-moment
-# limit given low enough to bind. Per AWA: the status, the reef found, the reefs tried,
+# tests' coarse grid (bench/vpp_coarse_project.py: 12 x 5 aero panels per sail, relaxation
+# from step 20, at most 60 steps per run), each AWA from the drawn trim (awa_start "drawn"),
+# with a heeling-moment limit given low enough to bind. Per AWA: the status, the reef found, the reefs tried,
 # the coupled runs and steps and the wall time (best_trim.csv), and per table the wall and
 # CPU time with the load average beside them (the machine may be shared).
 # SEARCHES="scale" (or "luff") runs one of the two only.
@@ -19,24 +19,8 @@ work=$(mktemp -d /tmp/telltale-vpp-reef.XXXXXX)
 trap 'rm -rf "$work"' EXIT
 source bench/measure.sh  # measure CMD...: "wall cpu" in seconds
 for search in ${SEARCHES:-scale luff}; do
-  python3 - "$limit" "$runs" "$awas" "$search" "$viscous" >"$work/$search.json" <<'PY'
-import json, sys
-limit, runs, awas, search, viscous = float(sys.argv[1]), int(sys.argv[2]), [float(a) for a in sys.argv[3].split(",")], sys.argv[4], sys.argv[5] == "1"
-doc = json.load(open("resources/examples/sloop-vpp.json"))
-for s in doc["sails"]:
-    s["grids"]["aero_chord_panels"] = 12
-    s["grids"]["aero_span_panels"] = 5
-doc["coupling"]["relaxation_start_step"] = 20
-doc["coupling"]["max_steps"] = 60
-v = doc["vpp"]
-v.update({"max_evaluations": runs, "heeling_moment_limit_Nm": limit, "aws_mps": [8.0], "awa_start": "drawn",
-          "awa_min_deg": awas[0], "awa_max_deg": awas[-1],
-          "awa_step_deg": (awas[-1] - awas[0]) / max(1, len(awas) - 1) if len(awas) > 1 else 5.0,
-          "reef_search": search})
-if viscous:
-    doc.setdefault("boundary_layer", {})["enabled"] = True
-json.dump(doc, sys.stdout, indent=1)
-PY
+  python3 bench/vpp_coarse_project.py --limit "$limit" --runs "$runs" --awas "$awas" --awa-start drawn \
+    --reef "$search" $([ "$viscous" = 1 ] && echo --viscous) >"$work/$search.json"
   before=$(cut -d' ' -f1-3 /proc/loadavg)
   read -r w c < <(measure "$cli" vpp "$work/$search.json" --trim-only --threads 1 --quiet --out "$work/$search")
   echo "reef_search $search: limit $limit N m, $runs runs per reef, AWAs $awas, boundary layer $viscous: $w s wall, $c s CPU (load $before before, $(cut -d' ' -f1-3 /proc/loadavg) after)"

@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The reef as a shorter luff searched at one AWA (vpp.reef_search "luff", docs/vpp.md §5
+// "Reef"): when the heel limit binds at the unreefed sail, a golden section over the luff
+// factor in [reef_min, reef_max], each of its points the trim optimisation of that reef's
+// own geometry (one Evaluator, one Runner, per luff factor tried, each continuing across
+// the AWAs). Internal to best_trim.cpp.
+#pragma once
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "vpp/detail/trim_evaluator.h"
+
+namespace telltale::vpp::detail {
+
+/// The table's evaluators: one per reef geometry (the one fixed reef or none, or with the
+/// luff search every luff factor tried), sharing the table's reference areas.
+class ReefEvaluators {
+ public:
+  /// `o` outlives this; reef_sail >= 0 makes each luff factor its own geometry
+  /// (vpp/reef.h), -1 one evaluator for every factor.
+  ReefEvaluators(coupling::Case base, const BestTrimOptions& o, int reef_sail)
+      : base_(std::move(base)), o_(o), reef_sail_(reef_sail) {}
+  ReefEvaluators(const ReefEvaluators&) = delete;  // the evaluators hold reference_areas
+  ReefEvaluators& operator=(const ReefEvaluators&) = delete;
+
+  Evaluator& at(double luff_factor);
+  void clear() { evaluators_.clear(); }  ///< fresh runs from the mould
+  void forget();                         ///< the cached runs of the AWA just done
+  const std::vector<double>& reference_areas() const { return reference_areas_; }
+  double dynamic_pressure_Pa(double aws) const { return 0.5 * base_.aero.air_density_kgm3 * aws * aws; }
+
+ private:
+  coupling::Case base_;
+  const BestTrimOptions& o_;
+  int reef_sail_;
+  std::vector<double> reference_areas_;  // the table's, from its first evaluation
+  std::map<double, std::unique_ptr<Evaluator>> evaluators_;
+};
+
+/// Every reef tried at one AWA (its trim optimisation, each from the same start) and the
+/// one chosen.
+struct ReefSearchResult {
+  std::map<double, AwaOptimum> tried;
+  double best_luff = 1.0;
+  const AwaOptimum& best() const { return tried.at(best_luff); }
+};
+
+/// The unreefed trim optimisation (reef_max with the search, else 1); with `search` and
+/// the limit binding there, the golden section over the luff factor.
+ReefSearchResult search_reef(ReefEvaluators& evaluators, const std::vector<TrimVariable>& vars,
+                             const BestTrimOptions& o, const TrimOptimizerOptions& topt, double aws,
+                             double awa, bool search, double luff_tolerance);
+
+}  // namespace telltale::vpp::detail

@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The best-trim table's evaluations (docs/vpp.md §5): one continued coupled run per trim
+// (coupling::Runner::apply_trim), its loads as a table row, and one AWA's trim
+// optimisation on one geometry (COBYLA, then the feasibility step). Internal to
+// best_trim.cpp and reef_search.cpp.
+#pragma once
+#include <map>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "coupling/runner.h"
+#include "vpp/best_trim.h"
+#include "vpp/trim_optimizer.h"
+
+namespace telltale::vpp::detail {
+
+/// The sum of the sails' areas: the table's reference area.
+double table_reference(const std::vector<double>& areas);
+
+struct Evaluation {
+  BestTrimRow row;  // forces and coefficients; trims and reef filled
+  int steps = 0;
+};
+
+/// One Runner (one geometry) continued from trim to trim and from AWA to AWA; the runs of
+/// the current AWA cached by trim.
+class Evaluator {
+ public:
+  /// `reference` is the table's reference areas, shared by every evaluator of the table
+  /// (one per reef as a shorter luff): filled by the first evaluation of the first one.
+  Evaluator(coupling::Case base, const BestTrimOptions& o, std::vector<double>& reference)
+      : base_(std::move(base)), o_(o), reference_(reference) {}
+
+  size_t sail_count() const { return base_.sails.size(); }
+  std::vector<coupling::SailTrim> trims_of(const std::vector<double>& x) const;
+  double reef_of(const std::vector<double>& x) const { return o_.reef_sail >= 0 ? x.back() : 1.0; }
+  wind::WindSpec wind_at(double aws, double awa) const;
+
+  /// A continued run at trim x (the first one builds the Runner and runs from the mould).
+  const Evaluation& evaluate(const std::vector<double>& x, double aws, double awa);
+
+  const coupling::Runner& runner() const { return *runner_; }
+  int steps_taken() const { return runner_ ? runner_->steps_taken() : 0; }
+  void forget() { cache_.clear(); }
+
+  /// The table's one reference area: the sails' areas at the first evaluation (the
+  /// case's own trim, unreefed when the reef is searched), fixed for the table (the run's
+  /// S_R follows the camber scale).
+  double reference_area_m2() const { return table_reference(reference_); }
+  double dynamic_pressure_Pa(double aws) const { return 0.5 * base_.aero.air_density_kgm3 * aws * aws; }
+  const std::vector<double>& sail_areas_m2() const { return reference_; }
+  std::vector<double> areas() const;
+
+ private:
+  BestTrimRow loads_row(const coupling::StepRecord& rec, double aws, double awa, double reef);
+
+  coupling::Case base_;
+  const BestTrimOptions& o_;
+  std::vector<double>& reference_;
+  std::unique_ptr<coupling::Runner> runner_;
+  std::vector<double> areas_;
+  std::map<std::pair<std::pair<double, double>, std::vector<double>>, Evaluation> cache_;
+};
+
+/// One AWA's trim optimisation on one evaluator: the row is the chosen trim's own run,
+/// with the status, the runs and the coupled steps spent; x its trim.
+struct AwaOptimum {
+  BestTrimRow row;
+  std::vector<double> x;
+};
+
+/// COBYLA from `vars`, then the feasibility step (docs/vpp.md §5): the row never exceeds
+/// the limit, or is the fully de-powered trim marked "infeasible".
+AwaOptimum optimise_trim(Evaluator& ev, const std::vector<TrimVariable>& vars, const BestTrimOptions& o,
+                         const TrimOptimizerOptions& topt, double aws, double awa);
+
+/// The feasibility step's band below the limit: 5x the runs' force convergence (1e-3).
+constexpr double kFeasibilityBand = 5e-3;
+
+}  // namespace telltale::vpp::detail

@@ -1,0 +1,247 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "vpp/detail/trim_evaluator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <string>
+
+#include "geometry/centre_of_effort.h"
+
+namespace telltale::vpp::detail {
+namespace {
+
+// Area of a structured grid's bilinear panels (half the cross product of the diagonals).
+double grid_area_m2(const StructuredGrid& g) {
+  double a = 0.0;
+  for (int j = 0; j + 1 < g.nj; ++j)
+    for (int i = 0; i + 1 < g.ni; ++i)
+      a += 0.5 * (g.at(i + 1, j + 1) - g.at(i, j)).cross(g.at(i, j + 1) - g.at(i + 1, j)).norm();
+  return a;
+}
+
+}  // namespace
+
+double table_reference(const std::vector<double>& areas) {
+  double a = 0.0;
+  for (double x : areas) a += x;
+  return a;
+}
+
+std::vector<coupling::SailTrim> Evaluator::trims_of(const std::vector<double>& x) const {
+  std::vector<coupling::SailTrim> t(sail_count());
+  for (size_t k = 0; k < t.size(); ++k) {
+    t[k].sheeting_delta_deg = x[3 * k];
+    t[k].twist_delta_deg = x[3 * k + 1];
+    t[k].camber_scale = x[3 * k + 2];
+  }
+  return t;
+}
+
+wind::WindSpec Evaluator::wind_at(double aws, double awa) const {
+  wind::WindSpec w = base_.wind;
+  w.mode = wind::WindMode::kApparentDirect;
+  w.apparent_speed_mps = aws;
+  w.apparent_angle_deg = awa;
+  return w;
+}
+
+const Evaluation& Evaluator::evaluate(const std::vector<double>& x, double aws, double awa) {
+  const auto key = std::make_pair(std::make_pair(aws, awa), x);
+  if (auto it = cache_.find(key); it != cache_.end()) return it->second;
+  const int before = runner_ ? runner_->steps_taken() : 0;
+  if (!runner_) {
+    coupling::Case c = base_;
+    c.wind = wind_at(aws, awa);
+    c.trims = trims_of(x);
+    runner_ = std::make_unique<coupling::Runner>(std::move(c));
+  } else {
+    runner_->apply_trim(trims_of(x), base_.attitude, wind_at(aws, awa));
+  }
+  const coupling::RunSummary& s = runner_->run();
+  if (s.termination != Termination::kConverged && s.termination != Termination::kStepLimit)
+    throw RunError(s.termination,
+                   "the coupled run at AWA " + std::to_string(awa) + " deg stopped: " + s.message);
+  Evaluation e;
+  e.steps = runner_->steps_taken() - before;
+  e.row = loads_row(s.history.back(), aws, awa, reef_of(x));
+  e.row.trims = trims_of(x);
+  e.row.reef = reef_of(x);
+  return cache_.emplace(key, std::move(e)).first->second;
+}
+
+std::vector<double> Evaluator::areas() const {
+  std::vector<double> a;
+  for (const auto& st : runner_->snapshot().sails) a.push_back(grid_area_m2(st.mould_aero));
+  return a;
+}
+
+BestTrimRow Evaluator::loads_row(const coupling::StepRecord& rec, double aws, double awa, double reef) {
+  if (areas_.empty()) areas_ = areas();  // this geometry's own (a reef's: smaller)
+  if (reference_.empty()) reference_ = areas_;
+  const double q = dynamic_pressure_Pa(aws);
+  const double s_ref = reference_area_m2();
+  Vec3 f = Vec3::Zero(), m = Vec3::Zero();
+  double lift = 0.0, drag = 0.0, viscous = 0.0;
+  BestTrimRow row;
+  row.aws_mps = aws;
+  row.awa_deg = awa;
+  for (size_t k = 0; k < rec.sails.size(); ++k) {
+    const aero::Loads& l = rec.sails[k];
+    double scale = 1.0;
+    Vec3 shift = Vec3::Zero();  // the reefed sail's CE moves towards its tack by the factor reef
+    if (static_cast<int>(k) == o_.reef_sail) {
+      scale = reef * reef;
+      const double z_tack = base_.sails[k].plan.tack_gff_m.z();
+      if (std::isfinite(l.centre_of_effort_gff_m.z()))
+        shift.z() = (reef - 1.0) * (l.centre_of_effort_gff_m.z() - z_tack);
+    }
+    f += scale * l.force_gff_N;
+    m += scale * (l.moment_gff_Nm + shift.cross(l.force_gff_N));
+    // With the boundary layer on, the loads include the wall shear; its drag is the
+    // viscous part (coupling/runner.h StepRecord::viscous_sails), the rest the lattice's.
+    const double dv = rec.viscous && k < rec.viscous_sails.size() ? rec.viscous_sails[k].drag_N : 0.0;
+    lift += scale * l.lift_N;
+    drag += scale * l.drag_N;
+    viscous += scale * dv;
+    // Per sail on its own area: reef^2 scales lift and area alike, so these are unscaled.
+    row.sail_cl.push_back(l.lift_N / (q * areas_[k]));
+    row.sail_cd.push_back(l.drag_N / (q * areas_[k]));
+    row.sail_cd_viscous.push_back(dv / (q * areas_[k]));
+  }
+  row.cl = lift / (q * s_ref);
+  row.cd_induced = (drag - viscous) / (q * s_ref);
+  row.cd_viscous = viscous / (q * s_ref);
+  row.drive_N = -f.x();
+  row.side_N = std::abs(f.y());
+  row.heeling_moment_Nm = std::abs(m.x()) + row.side_N * o_.clr_depth_m;
+  // The one centre of effort (geometry/centre_of_effort.h), in the rig's plane: the
+  // run's total CE lies in it.
+  const Vec3 ce = geometry::centre_of_effort_gff_m(f, m, rec.total.centre_of_effort_gff_m.y());
+  row.ce_height_m = std::isfinite(ce.z()) ? ce.z() : 0.0;
+  return row;
+}
+
+namespace {
+
+std::string status_name(TrimOptimizerStatus s) {
+  switch (s) {
+    case TrimOptimizerStatus::kConverged:
+      return "converged";
+    case TrimOptimizerStatus::kMaxEvaluations:
+      return "max_evaluations";
+    case TrimOptimizerStatus::kInfeasible:
+      return "infeasible";
+    case TrimOptimizerStatus::kFailed:
+      return "failed";
+  }
+  return "failed";
+}
+
+// The feasibility step after the optimiser (docs/vpp.md §5): COBYLA may end a hair over
+// the heeling-moment limit (its constraint tolerance, and a continued run's moment moves
+// by the run's own convergence from one path to the next). Along the straight line from
+// x0 (over the limit, g0 > 0) to the de-powered end x1, the smallest step t in [0, 1]
+// whose run is within the limit, by regula falsi with the Illinois halving, always
+// keeping the feasible end. It stops when -kFeasibilityBand <= g <= 0 or after
+// kFeasibilityRuns runs, and returns the feasible end; nullopt when x1 itself is over.
+constexpr int kFeasibilityRuns = 8;
+
+std::optional<std::vector<double>> feasible_on_line(const std::vector<double>& x0, double g0,
+                                                    const std::vector<double>& x1, const TrimFunction& g,
+                                                    int& runs) {
+  auto at = [&](double t) {
+    std::vector<double> y(x0.size());
+    for (size_t i = 0; i < y.size(); ++i) y[i] = x0[i] + t * (x1[i] - x0[i]);
+    return y;
+  };
+  double t_bad = 0.0, g_bad = g0;
+  double t_ok = 1.0;
+  double g_ok = g(x1);
+  ++runs;
+  if (g_ok > 0.0) return std::nullopt;
+  int side = 0;  // which end the last two steps kept (Illinois: halve the stale end's g)
+  for (int k = 0; k < kFeasibilityRuns && g_ok < -kFeasibilityBand; ++k) {
+    const double t = t_bad + (t_ok - t_bad) * g_bad / (g_bad - g_ok);
+    const double gt = g(at(t));
+    ++runs;
+    if (gt <= 0.0) {
+      t_ok = t;
+      g_ok = gt;
+      if (side == -1) g_bad *= 0.5;
+      side = -1;
+    } else {
+      t_bad = t;
+      g_bad = gt;
+      if (side == 1) g_ok *= 0.5;
+      side = 1;
+    }
+  }
+  return at(t_ok);
+}
+
+}  // namespace
+
+// One AWA's trim optimisation (detail/trim_evaluator.h).
+AwaOptimum optimise_trim(Evaluator& ev, const std::vector<TrimVariable>& vars, const BestTrimOptions& o,
+                         const TrimOptimizerOptions& topt, double aws, double awa) {
+  const int n_sails = static_cast<int>(ev.sail_count());
+  const auto& b = o.bounds;
+  const int steps0 = ev.steps_taken();
+  // Objective and constraint non-dimensional (drive / (q S) and M / M_limit - 1), so
+  // that COBYLA's merit function weighs them alike.
+  const double q = ev.dynamic_pressure_Pa(aws);
+  const TrimOptimizer optimizer(vars, topt);
+  const TrimFunction g = [&](const std::vector<double>& y) {
+    return ev.evaluate(y, aws, awa).row.heeling_moment_Nm / o.heeling_moment_limit_Nm - 1.0;
+  };
+  const auto r = optimizer.maximise(
+      [&](const std::vector<double>& x) {
+        const auto& e = ev.evaluate(x, aws, awa);
+        return e.row.drive_N / (q * ev.reference_area_m2());
+      },
+      g);
+  if (r.status == TrimOptimizerStatus::kFailed && r.x.empty())
+    throw RunError(Termination::kAborted, r.message);
+  if (r.status == TrimOptimizerStatus::kFailed && r.message.rfind("objective or constraint threw", 0) == 0)
+    throw RunError(Termination::kAborted, r.message);
+  // The feasibility step: the row never exceeds the limit. First de-power along sheet,
+  // twist and flat together (each sail eased to its sheeting upper bound, twist to
+  // its upper bound, flat to its lower one: + sheeting and twist move the leech to
+  // leeward, the trimmer's easing of sheet and leech; flat is the ORC model's FLAT),
+  // then, if that is not enough, along the reef. When even the fully de-powered trim
+  // is over the limit (the limit is below what the bounds allow at this AWA), the row
+  // is that trim, the least heeling one tried, marked "infeasible".
+  std::vector<double> x = r.x;
+  std::string status = status_name(r.status);
+  int extra_runs = 0;
+  if (const double g0 = g(x); g0 > 0.0) {
+    std::vector<double> eased = x;
+    for (size_t k = 0; k < static_cast<size_t>(n_sails); ++k) {
+      eased[3 * k] = b.sheeting_max_deg;
+      eased[3 * k + 1] = b.twist_max_deg;
+      eased[3 * k + 2] = b.flat_min;
+    }
+    std::vector<double> last = eased;
+    auto y = feasible_on_line(x, g0, eased, g, extra_runs);
+    if (!y && o.reef_sail >= 0) {
+      last.back() = b.reef_min;
+      y = feasible_on_line(eased, g(eased), last, g, extra_runs);
+    }
+    if (y) {
+      x = *y;
+      status += "+depowered";  // e.g. "infeasible+depowered": COBYLA ended over, the step fixed it
+    } else {
+      x = last;
+      status = "infeasible";
+    }
+  }
+  AwaOptimum out{ev.evaluate(x, aws, awa).row, x};  // cached: the chosen trim's own run
+  out.row.status = status;
+  out.row.evaluations = r.evaluations + extra_runs;
+  out.row.reef_evaluations = 1;
+  out.row.steps = ev.steps_taken() - steps0;
+  return out;
+}
+
+}  // namespace telltale::vpp::detail
