@@ -76,7 +76,8 @@ struct BestTrimOptions {
 struct BestTrimRow {
   double aws_mps = 0.0;
   double awa_deg = 0.0;
-  std::string status;              ///< trim_optimizer status in words ("converged", "max_evaluations", ...)
+  std::string status;              ///< trim_optimizer status in words ("converged", "max_evaluations", ...;
+                                   ///< "infeasible:sails_touch": docs/vpp.md §5)
   int evaluations = 0;             ///< coupled runs spent on this AWA (every reef tried)
   int reef_evaluations = 0;        ///< reefs tried (reef_search kLuff; else 1)
   int steps = 0;                   ///< coupled steps spent on this AWA

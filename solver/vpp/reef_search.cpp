@@ -47,13 +47,13 @@ ReefSearchResult search_reef(ReefEvaluators& evaluators, const std::vector<TrimV
   };
   auto score = [&](double f) {
     const BestTrimRow& r = at_reef(f).row;
-    if (r.status == "infeasible") return kInfeasibleScore - r.heeling_moment_Nm / o.heeling_moment_limit_Nm;
+    if (row_infeasible(r)) return kInfeasibleScore - r.heeling_moment_Nm / o.heeling_moment_limit_Nm;
     return r.drive_N / (q * table_reference(evaluators.reference_areas()));
   };
   out.best_luff = search ? b.reef_max : 1.0;
   const BestTrimRow& top = at_reef(out.best_luff).row;
-  if (!search || (top.status != "infeasible" &&
-                  top.heeling_moment_Nm < (1.0 - kBindingBand) * o.heeling_moment_limit_Nm))
+  if (!search ||
+      (!row_infeasible(top) && top.heeling_moment_Nm < (1.0 - kBindingBand) * o.heeling_moment_limit_Nm))
     return out;
   // The limit binds: the luff factor of maximum drive, by golden section (a reef changes
   // the geometry, so each point is a trim optimisation of its own Runner). The unreefed

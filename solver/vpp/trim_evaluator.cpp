@@ -7,6 +7,7 @@
 #include <string>
 
 #include "geometry/centre_of_effort.h"
+#include "vpp/detail/sail_gap.h"
 
 namespace telltale::vpp::detail {
 namespace {
@@ -58,6 +59,8 @@ const Evaluation& Evaluator::evaluate(const std::vector<double>& x, double aws, 
   } else {
     runner_->apply_trim(trims_of(x), base_.attitude, wind_at(aws, awa));
   }
+  if (const double gap = smallest_gap_in_panels(flying_grids()); gap < base_.aero.wake_standoff_fraction)
+    return cache_.emplace(key, refused(x, aws, awa, gap)).first->second;
   const coupling::RunSummary& s = runner_->run();
   if (s.termination != Termination::kConverged && s.termination != Termination::kStepLimit)
     throw RunError(s.termination,
@@ -68,6 +71,35 @@ const Evaluation& Evaluator::evaluate(const std::vector<double>& x, double aws, 
   e.row.trims = trims_of(x);
   e.row.reef = reef_of(x);
   return cache_.emplace(key, std::move(e)).first->second;
+}
+
+std::vector<StructuredGrid> Evaluator::flying_grids() const {
+  std::vector<StructuredGrid> grids;
+  for (const auto& st : runner_->snapshot().sails) grids.push_back(st.flying_aero);
+  return grids;
+}
+
+// A trim whose sails come within aero.wake_standoff_fraction of a panel of each other (a
+// genoa's leech laid onto an eased main): no room for the wake between them, its near-wake
+// ring (in the influence matrix) on the other sail, and the run diverges (docs/vpp.md
+// §5.1c). Not run: no drive, and a heeling moment of 1 to 2 x the limit as the gap
+// closes, so that COBYLA moves away from it and the feasibility step never ends on it.
+Evaluation Evaluator::refused(const std::vector<double>& x, double aws, double awa, double gap_panels) {
+  if (areas_.empty()) areas_ = areas();
+  if (reference_.empty()) reference_ = areas_;
+  Evaluation e;
+  e.refused = true;
+  e.row.aws_mps = aws;
+  e.row.awa_deg = awa;
+  e.row.status = kSailsTouch;
+  e.row.heeling_moment_Nm =
+      o_.heeling_moment_limit_Nm * (2.0 - std::max(0.0, gap_panels) / base_.aero.wake_standoff_fraction);
+  e.row.trims = trims_of(x);
+  e.row.reef = reef_of(x);
+  e.row.sail_cl.assign(sail_count(), 0.0);
+  e.row.sail_cd.assign(sail_count(), 0.0);
+  e.row.sail_cd_viscous.assign(sail_count(), 0.0);
+  return e;
 }
 
 std::vector<double> Evaluator::areas() const {
@@ -236,8 +268,9 @@ AwaOptimum optimise_trim(Evaluator& ev, const std::vector<TrimVariable>& vars, c
       status = "infeasible";
     }
   }
-  AwaOptimum out{ev.evaluate(x, aws, awa).row, x};  // cached: the chosen trim's own run
-  out.row.status = status;
+  const Evaluation& chosen = ev.evaluate(x, aws, awa);  // cached: the chosen trim's own run
+  AwaOptimum out{chosen.row, x};
+  out.row.status = chosen.refused ? kSailsTouch : status;
   out.row.evaluations = r.evaluations + extra_runs;
   out.row.reef_evaluations = 1;
   out.row.steps = ev.steps_taken() - steps0;

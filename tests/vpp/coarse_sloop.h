@@ -23,6 +23,21 @@ inline coupling::Case coarse_sloop() {
   return c;
 }
 
+/// The VPP example (resources/examples/sloop-vpp.json: the default sloop and its boat) as
+/// bench/vpp_coarse_project.py makes it: 12 x 5 aero panels per sail, relaxation from step
+/// 20, at most 60 steps per run.
+inline io::LoadedProject coarse_sloop_vpp() {
+  io::LoadedProject lp =
+      io::load_project(std::filesystem::path(TELLTALE_SOURCE_DIR) / "resources/examples/sloop-vpp.json");
+  for (auto& s : lp.project.analysis.sails) {
+    s.aero_chord_panels = 12;
+    s.aero_span_panels = 5;
+  }
+  lp.project.analysis.coupling.relaxation_start_step = 20;
+  lp.project.analysis.coupling.max_steps = 60;
+  return lp;
+}
+
 /// Two AWAs (25 and 40 deg) at 8 m/s, no heeling-moment limit, 14 evaluations: the
 /// machinery's checks, not a converged optimum.
 inline BestTrimOptions small_options() {

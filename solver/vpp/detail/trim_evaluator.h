@@ -21,7 +21,16 @@ double table_reference(const std::vector<double>& areas);
 struct Evaluation {
   BestTrimRow row;  // forces and coefficients; trims and reef filled
   int steps = 0;
+  bool refused = false;  // not run: the sails touch (Evaluator::refused)
 };
+
+/// The status of a row whose trim was refused because its sails touch.
+inline constexpr const char* kSailsTouch = "infeasible:sails_touch";
+/// A row no trim within the bounds made feasible: "infeasible" (the fully de-powered trim,
+/// over the limit) or kSailsTouch.
+inline bool row_infeasible(const BestTrimRow& r) {
+  return r.status == "infeasible" || r.status == kSailsTouch;
+}
 
 /// One Runner (one geometry) continued from trim to trim and from AWA to AWA; the runs of
 /// the current AWA cached by trim.
@@ -53,6 +62,8 @@ class Evaluator {
   std::vector<double> areas() const;
 
  private:
+  std::vector<StructuredGrid> flying_grids() const;
+  Evaluation refused(const std::vector<double>& x, double aws, double awa, double gap_panels);
   BestTrimRow loads_row(const coupling::StepRecord& rec, double aws, double awa, double reef);
 
   coupling::Case base_;
