@@ -7,6 +7,8 @@ csv=$1
 png=$2
 limit=$3
 title=${4:-best trim}
+# gnuplot is a plotting aid, not a build or test dependency: scripts/setup-debian.sh leaves it out.
+command -v gnuplot >/dev/null || { echo "vpp_best_trim_plot: needs gnuplot (sudo apt-get install gnuplot-nox)" >&2; exit 2; }
 work=$(mktemp -d /tmp/telltale-vpp-plot.XXXXXX)
 trap 'rm -rf "$work"' EXIT
 python3 - "$csv" "$limit" "$work" <<'PY'
