@@ -2,6 +2,9 @@
 // The case's mast and hull into the lattice's configuration (docs/bodies.md "Bodies beside
 // the sails"): after the sails, so the sails keep their component ids.
 #include <algorithm>
+#include <optional>
+#include <string>
+#include <string_view>
 
 #include "bodies/hull.h"
 #include "bodies/shapes.h"
@@ -11,8 +14,15 @@
 namespace telltale::coupling {
 
 void add_bodies(const Case& c, aero::Configuration& config) {
-  if (c.mast) config.add_body("mast", bodies::mast_mesh(*c.mast));
-  if (c.hull) config.add_body("hull", bodies::hull_mesh(*c.hull));
+  if (c.mast) config.add_body(std::string(kMastBodyName), bodies::mast_mesh(*c.mast));
+  if (c.hull) config.add_body(std::string(kHullBodyName), bodies::hull_mesh(*c.hull));
+}
+
+std::optional<aero::ComponentId> body_component(const RunState& run, std::string_view name) {
+  if (!run.solver) return std::nullopt;
+  for (const aero::Component& k : run.solver->configuration().components())
+    if (k.kind == aero::ComponentKind::kBody && k.name == name) return k.id;
+  return std::nullopt;
 }
 
 bodies::MastSpec mast_ahead_of_luff(const std::vector<SailCase>& sails) {

@@ -12,14 +12,7 @@ namespace {
 // Rigid mould: the aero-only rule of aero::force_settled, over coupling.max_steps.
 class AeroPolicy final : public ConvergencePolicy {
  public:
-  std::vector<std::unique_ptr<Stage>> stages(RunState& run) const override {
-    std::vector<std::unique_ptr<Stage>> s;
-    s.push_back(make_aero_stage(run));
-    if (auto b = make_mast_bubble_stage(run)) s.push_back(std::move(b));
-    if (auto b = make_hull_base_flow_stage(run)) s.push_back(std::move(b));
-    if (run.c.boundary_layer.enabled) s.push_back(make_viscous_stage(run.c.boundary_layer));
-    return s;
-  }
+  std::vector<std::unique_ptr<Stage>> stages(RunState& run) const override { return aero_stages(run); }
   int step_budget(const Case& c) const override { return c.coupling.max_steps; }
   bool step_met(const Case& c, const StepRecord& r, int, double) const override {
     return aero::force_settled(c.aero, r.force_change_rel, r.step);
@@ -54,11 +47,7 @@ class StructurePolicy final : public ConvergencePolicy {
 class CoupledPolicy final : public ConvergencePolicy {
  public:
   std::vector<std::unique_ptr<Stage>> stages(RunState& run) const override {
-    std::vector<std::unique_ptr<Stage>> s;
-    s.push_back(make_aero_stage(run));
-    if (auto b = make_mast_bubble_stage(run)) s.push_back(std::move(b));
-    if (auto b = make_hull_base_flow_stage(run)) s.push_back(std::move(b));
-    if (run.c.boundary_layer.enabled) s.push_back(make_viscous_stage(run.c.boundary_layer));
+    std::vector<std::unique_ptr<Stage>> s = aero_stages(run);
     s.push_back(make_relaxation_stage());
     return s;
   }
@@ -83,6 +72,15 @@ class CoupledPolicy final : public ConvergencePolicy {
 };
 
 }  // namespace
+
+std::vector<std::unique_ptr<Stage>> aero_stages(RunState& run) {
+  std::vector<std::unique_ptr<Stage>> s;
+  s.push_back(make_aero_stage(run));
+  if (auto b = make_mast_bubble_stage(run)) s.push_back(std::move(b));
+  if (auto b = make_hull_base_flow_stage(run)) s.push_back(std::move(b));
+  if (run.c.boundary_layer.enabled) s.push_back(make_viscous_stage(run.c.boundary_layer));
+  return s;
+}
 
 std::unique_ptr<ConvergencePolicy> make_policy(AnalysisKind kind) {
   switch (kind) {

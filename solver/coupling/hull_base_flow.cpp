@@ -176,10 +176,8 @@ class HullBaseFlowStage final : public Stage {
 
 std::unique_ptr<Stage> make_hull_base_flow_stage(const RunState& run) {
   if (!run.c.hull || !run.c.hull->base_flow.enabled || !run.solver) return nullptr;
-  for (const aero::Component& k : run.solver->configuration().components())
-    if (k.kind == aero::ComponentKind::kBody && k.name == "hull")
-      return std::make_unique<HullBaseFlowStage>(run.c.hull->base_flow, k.id, run.c.aero);
-  return nullptr;
+  const std::optional<aero::ComponentId> id = body_component(run, kHullBodyName);
+  return id ? std::make_unique<HullBaseFlowStage>(run.c.hull->base_flow, *id, run.c.aero) : nullptr;
 }
 
 }  // namespace telltale::coupling

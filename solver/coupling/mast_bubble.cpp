@@ -293,10 +293,8 @@ class MastBubbleStage final : public Stage {
 
 std::unique_ptr<Stage> make_mast_bubble_stage(const RunState& run) {
   if (!run.c.mast || !run.c.mast->bubble.enabled || !run.solver) return nullptr;
-  for (const aero::Component& k : run.solver->configuration().components())
-    if (k.kind == aero::ComponentKind::kBody && k.name == "mast")
-      return std::make_unique<MastBubbleStage>(run.c.mast->bubble, k.id, run.c.aero);
-  return nullptr;
+  const std::optional<aero::ComponentId> id = body_component(run, kMastBodyName);
+  return id ? std::make_unique<MastBubbleStage>(run.c.mast->bubble, *id, run.c.aero) : nullptr;
 }
 
 }  // namespace telltale::coupling

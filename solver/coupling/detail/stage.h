@@ -27,6 +27,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "aero/solver.h"
@@ -96,8 +97,14 @@ std::unique_ptr<ConvergencePolicy> make_policy(AnalysisKind kind);
 /// The aero results of `sail`'s component in `r`; throws CouplingError if it has none.
 const aero::SurfaceSnapshot& surface_of(const aero::StepResult& r, const SailModel& sail);
 
-/// The case's mast and hull, as bodies after the sails (bodies_setup.cpp).
+/// The case's mast and hull, as bodies after the sails (bodies_setup.cpp), named
+/// kMastBodyName and kHullBodyName.
 void add_bodies(const Case& c, aero::Configuration& config);
+inline constexpr std::string_view kMastBodyName = "mast";
+inline constexpr std::string_view kHullBodyName = "hull";
+/// The run's lattice component of the body `name` (one of the two above); nullopt when the
+/// run has no aero solver or no such body.
+std::optional<aero::ComponentId> body_component(const RunState& run, std::string_view name);
 
 /// The stages (stages.cpp).
 std::unique_ptr<Stage> make_aero_stage(RunState& run);
@@ -112,5 +119,9 @@ std::unique_ptr<Stage> make_hull_base_flow_stage(const RunState& run);
 /// The boundary layer on both faces of every sail (viscous_stage.cpp); the aero and
 /// coupled policies list it after the aero stage when the case's boundary_layer.enabled.
 std::unique_ptr<Stage> make_viscous_stage(const boundary_layer::SailOptions& options);
+/// The aero stage and what follows each aero solve, in order: the mast's bubble, the hull's
+/// base flow, the boundary layer, each where the case has it on (the aero and coupled
+/// policies, convergence.cpp).
+std::vector<std::unique_ptr<Stage>> aero_stages(RunState& run);
 
 }  // namespace telltale::coupling
