@@ -66,7 +66,13 @@ void stop_inside_the_step(int sig, const char* name) {
   std::printf("%s: exit %.3f s after the signal\n", name, latency_s);
   ::testing::Test::RecordProperty("exit_latency_s", std::to_string(latency_s));
   EXPECT_EQ(status, 128 + sig) << c.stderr_text();
-  EXPECT_NE(c.stderr_text().find("cancelled during the structure"), std::string::npos) << c.stderr_text();
+  // Inside step 2 either way: the wait above aims at its structural update, but on a loaded
+  // machine under the sanitizers step 2's aero solve can outlast it (seen in a fresh-clone
+  // ASan pass), and the run then stops in the aero part: "cancelled after step 1".
+  const std::string err = c.stderr_text();
+  EXPECT_TRUE(err.find("cancelled during the structure") != std::string::npos ||
+              err.find("cancelled after step 1") != std::string::npos)
+      << err;
   const auto summary = nlohmann::json::parse(io::read_file(out / "summary.json"));
   EXPECT_EQ(summary["termination"], "cancelled");
   EXPECT_EQ(summary["steps"], 1);                // the step in progress is dropped
