@@ -25,6 +25,20 @@ if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
 endif()
 
+# The linker: lld where the compiler takes it. GNU ld spends 3-4 s of CPU on each of the ~90
+# programs (the GUI tests link Qt, VTK and OCCT), lld about 0.4 s; ccache caches no link, so
+# that is about 5 CPU-minutes in every build, warm cache or not. Empty: the compiler's default.
+set(TELLTALE_LINKER "lld" CACHE STRING "Linker for -fuse-ld= (lld, gold, bfd; empty: the compiler's default)")
+if(TELLTALE_LINKER)
+  include(CheckLinkerFlag)
+  check_linker_flag(CXX "-fuse-ld=${TELLTALE_LINKER}" TELLTALE_HAVE_LINKER_${TELLTALE_LINKER})
+  if(TELLTALE_HAVE_LINKER_${TELLTALE_LINKER})
+    add_link_options("-fuse-ld=${TELLTALE_LINKER}")
+  else()
+    message(STATUS "Linker ${TELLTALE_LINKER} not usable: the compiler's default linker is used")
+  endif()
+endif()
+
 if(TELLTALE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -7,6 +7,8 @@ set -euo pipefail
 PACKAGES=(
   # toolchain
   build-essential cmake ninja-build ccache pkg-config git dpkg-dev file
+  # the linker (CMakeLists.txt TELLTALE_LINKER: about ten times GNU ld's speed on our programs)
+  lld
   # solver
   libeigen3-dev libnanoflann-dev nlohmann-json3-dev libcli11-dev libfmt-dev libnlopt-dev
   # geometry export (STEP / IGES)
