@@ -157,8 +157,8 @@ void BM_ViscousStageSloop(benchmark::State& state) {
   // The result, so that a faster layer can be seen to be the same layer.
   Vec3 F = Vec3::Zero();
   for (const auto& surf : surfs) F += boundary_layer::sail_boundary_layer(surf, o).friction_force_gff_N;
-  char label[96];
-  std::snprintf(label, sizeof label, "friction (%.9g, %.9g, %.9g) N", F.x(), F.y(), F.z());
+  char label[128];
+  std::snprintf(label, sizeof label, "friction (%.17g, %.17g, %.17g) N", F.x(), F.y(), F.z());
   state.SetLabel(label);
 }
 
@@ -180,8 +180,8 @@ void BM_RunnerStepSloop(benchmark::State& state) {
   state.counters["kept"] = lines > 0.0 ? kept / lines : 0.0;
   Vec3 F = Vec3::Zero();
   for (const auto& l : r.snapshot().boundary_layers) F += l.friction_force_gff_N;
-  char label[96];
-  std::snprintf(label, sizeof label, "friction (%.9g, %.9g, %.9g) N", F.x(), F.y(), F.z());
+  char label[128];
+  std::snprintf(label, sizeof label, "friction (%.17g, %.17g, %.17g) N", F.x(), F.y(), F.z());
   state.SetLabel(label);
 }
 

@@ -236,9 +236,12 @@ const Sample* nearest(const std::array<Sample, kSamples>& samples) {
 
 }  // namespace
 
-Solved solve_substep(const LayerState& a, double s2, double ue_direct, double ue2, const Options& o,
+Solved solve_substep(const LayerState& a_in, double s2, double ue_direct, double ue2, const Options& o,
                      bool reattaching, const LayerState* guess) {
   const double nu = o.nu_m2s;
+  // a's closure and logarithms once for every solve of this sub-step (the inverse search
+  // solves up to a few tens from it).
+  const LayerState a = with_start_cache(a_in, nu);
   const bool laminar = a.regime == Regime::kLaminar;
   const double direct_max = laminar ? o.laminar_direct_max_h : o.turbulent_direct_max_h;
   if (a.h <= direct_max + 0.2) {

@@ -207,11 +207,10 @@ class Marcher {
   }
 
   void record(std::size_t i) {
-    const Closure c = x_.regime == Regime::kLaminar
-                          ? laminar_closure(x_.h, re_theta(x_))
-                          : turbulent_closure(x_.h, re_theta(x_), x_.theta_m, x_.sqrt_ctau);
+    // The closure of the regime (the solve's own while x_ is the state it solved).
+    const double cf = skin_friction(x_, o_.nu_m2s);
     r_.stations[i] = {s_[i], ue_[i],       x_.ue_mps, x_.theta_m,   x_.theta_m * x_.h, x_.h,
-                      c.cf,  re_theta(x_), x_.n_amp,  x_.sqrt_ctau, state_now(),       last_.inverse};
+                      cf,    re_theta(x_), x_.n_amp,  x_.sqrt_ctau, state_now(),       last_.inverse};
   }
 
   void finish() {

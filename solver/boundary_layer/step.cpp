@@ -19,6 +19,22 @@ Closure closure_of(const LayerState& x, double nu) {
                                       : turbulent_closure(x.h, re_theta, x.theta_m, x.sqrt_ctau);
 }
 
+bool cache_matches(const LayerState& x, double nu) {
+  const LayerState::Cache& c = x.cache;
+  return c.h == x.h && c.theta_m == x.theta_m && c.ue_mps == x.ue_mps && c.sqrt_ctau == x.sqrt_ctau &&
+         c.regime == x.regime && c.nu_m2s == nu;
+}
+
+void set_cache_key(LayerState& x, double nu) {
+  LayerState::Cache& c = x.cache;
+  c.h = x.h;
+  c.theta_m = x.theta_m;
+  c.ue_mps = x.ue_mps;
+  c.sqrt_ctau = x.sqrt_ctau;
+  c.regime = x.regime;
+  c.nu_m2s = nu;
+}
+
 // The unknowns: x0 = ln theta, x1 = H (direct) or ln ue (inverse), x2 = ln sqrt_ctau.
 enum class Mode { kDirect, kInverse };
 
@@ -43,6 +59,12 @@ detail::ClosureT<T> closure_t(Regime regime, const T& h, const T& ue, const T& t
                                     : detail::turbulent_closure_t(h, re_theta, theta, sqrt_ctau);
 }
 
+// b's closure and ln H* as the last residual evaluation left them (values only).
+struct BValues {
+  detail::ClosureT<double> c{};
+  double ln_h_star = 0.0;
+};
+
 // b's state as the residuals see it: the unknowns x and theta, H, ue, sqrt_ctau of b.
 template <class T>
 struct BState {
@@ -53,12 +75,15 @@ struct BState {
 // Residuals of the interval a -> b; closures averaged over the two ends (trapezoidal).
 // One definition for the values (T = double) and their Jacobian (T = detail::Dual).
 template <class T>
-std::array<T, 3> residuals_t(const Fixed& f, const LayerState& b, const BState<T>& y, double& cf_b) {
+std::array<T, 3> residuals_t(const Fixed& f, const LayerState& b, const BState<T>& y, BValues& out) {
   using std::log;
   const LayerState& a = f.a;
   const Closure& ca = f.ca;
   const detail::ClosureT<T> cb = closure_t(b.regime, y.h, y.ue, y.theta, y.s, f.nu);
-  cf_b = detail::value(cb.cf);
+  const T ln_h_star_b = log(cb.h_star);
+  out.c = {detail::value(cb.h_star), detail::value(cb.cf), detail::value(cb.cd),
+           detail::value(cb.sqrt_ctau_eq), detail::value(cb.delta_m)};
+  out.ln_h_star = detail::value(ln_h_star_b);
   const double ds = b.s_m - a.s_m;
   const T theta = 0.5 * (a.theta_m + y.theta), h = 0.5 * (a.h + y.h);
   const T cf2 = 0.25 * (ca.cf + cb.cf);
@@ -68,7 +93,7 @@ std::array<T, 3> residuals_t(const Fixed& f, const LayerState& b, const BState<T
   r[0] = (y.x[0] - f.ln_theta_a) + (h + 2.0) * dlog_ue - cf2 * ds / theta;
   // Kinetic-energy shape equation: d(ln H*) + (1 - H) d(ln ue) = (2 CD / H* - Cf/2) ds / theta.
   const T src = 0.5 * (ca.cd / ca.h_star + cb.cd / cb.h_star) * 2.0 - cf2;
-  r[1] = (log(cb.h_star) - f.ln_h_star_a) + (1.0 - h) * dlog_ue - src * ds / theta;
+  r[1] = (ln_h_star_b - f.ln_h_star_a) + (1.0 - h) * dlog_ue - src * ds / theta;
   if (b.regime == Regime::kLaminar) {
     r[2] = T(0.0);
     return r;
@@ -84,9 +109,9 @@ std::array<T, 3> residuals_t(const Fixed& f, const LayerState& b, const BState<T
 }
 
 // The residuals at b (whose state apply() set from x).
-Eigen::Vector3d residuals(const Fixed& f, const LayerState& b, const Eigen::Vector3d& x, double& cf_b) {
+Eigen::Vector3d residuals(const Fixed& f, const LayerState& b, const Eigen::Vector3d& x, BValues& out) {
   const BState<double> y{{x[0], x[1], x[2]}, b.theta_m, b.h, b.ue_mps, b.sqrt_ctau};
-  const std::array<double, 3> r = residuals_t(f, b, y, cf_b);
+  const std::array<double, 3> r = residuals_t(f, b, y, out);
   return {r[0], r[1], r[2]};
 }
 
@@ -95,15 +120,16 @@ Eigen::Vector3d residuals(const Fixed& f, const LayerState& b, const Eigen::Vect
 // a laminar layer, which has no lag equation).
 template <int N>
 Eigen::Vector3d residuals_and_jacobian_n(const Fixed& f, const LayerState& b, const Eigen::Vector3d& x,
-                                         Eigen::Matrix3d& j, double& cf_b) {
+                                         Eigen::Matrix3d& j, BValues& out) {
   using D = detail::DualN<N>;
   BState<D> y;
   for (int k = 0; k < 3; ++k) y.x[k] = k < N ? D::variable(x[k], k) : D(x[k]);
-  y.theta = exp(y.x[0]);
+  // exp of the unknowns: apply() has set b's fields to them (d exp(x) / dx = exp(x)).
+  y.theta = detail::chain(b.theta_m, y.x[0], b.theta_m);
   y.h = f.mode == Mode::kDirect ? y.x[1] : D(b.h);
-  y.ue = f.mode == Mode::kDirect ? D(b.ue_mps) : exp(y.x[1]);
-  y.s = N == 3 ? exp(y.x[2]) : D(b.sqrt_ctau);
-  const std::array<D, 3> r = residuals_t(f, b, y, cf_b);
+  y.ue = f.mode == Mode::kDirect ? D(b.ue_mps) : detail::chain(b.ue_mps, y.x[1], b.ue_mps);
+  y.s = N == 3 ? detail::chain(b.sqrt_ctau, y.x[2], b.sqrt_ctau) : D(b.sqrt_ctau);
+  const std::array<D, 3> r = residuals_t(f, b, y, out);
   j = Eigen::Matrix3d::Identity();
   for (int row = 0; row < N; ++row)
     for (int k = 0; k < N; ++k) j(row, k) = r[static_cast<std::size_t>(row)].d[k];
@@ -111,9 +137,8 @@ Eigen::Vector3d residuals_and_jacobian_n(const Fixed& f, const LayerState& b, co
 }
 
 Eigen::Vector3d residuals_and_jacobian(const Fixed& f, const LayerState& b, const Eigen::Vector3d& x, int n,
-                                       Eigen::Matrix3d& j, double& cf_b) {
-  return n == 2 ? residuals_and_jacobian_n<2>(f, b, x, j, cf_b)
-                : residuals_and_jacobian_n<3>(f, b, x, j, cf_b);
+                                       Eigen::Matrix3d& j, BValues& out) {
+  return n == 2 ? residuals_and_jacobian_n<2>(f, b, x, j, out) : residuals_and_jacobian_n<3>(f, b, x, j, out);
 }
 
 void apply(LayerState& b, const Eigen::Vector3d& x, Mode mode) {
@@ -142,18 +167,24 @@ Eigen::Matrix3d inverse_of(const Eigen::Matrix3d& j, int n) {
 std::optional<LayerState> solve(const LayerState& a, LayerState b, Mode mode, double nu,
                                 const LayerState* guess) {
   const int n = b.regime == Regime::kLaminar ? 2 : 3;
-  // a's closure in b's regime (at a transition point a is laminar, b turbulent).
-  LayerState a_in_regime = a;
-  a_in_regime.regime = b.regime;
-  const Closure ca = closure_of(a_in_regime, nu);
+  // a's closure in b's regime and its logarithms (kept in a's cache where it has them).
+  LayerState a_in_regime;
+  const LayerState* start = &a;
+  if (a.regime != b.regime || !a.cache.has_logs || !cache_matches(a, nu)) {
+    a_in_regime = a;
+    a_in_regime.regime = b.regime;
+    a_in_regime = with_start_cache(a_in_regime, nu);
+    start = &a_in_regime;
+  }
+  const LayerState::Cache& ac = start->cache;
   const Fixed f{a,
-                ca,
+                ac.closure,
                 mode,
                 nu,
-                std::log(a.theta_m),
-                std::log(a.ue_mps),
-                std::log(ca.h_star),
-                n == 3 ? std::log(a.sqrt_ctau) : 0.0,
+                ac.ln_theta_m,
+                ac.ln_ue_mps,
+                ac.ln_h_star,
+                n == 3 ? ac.ln_sqrt_ctau : 0.0,
                 mode == Mode::kDirect ? std::log(b.ue_mps) : 0.0};
   Eigen::Vector3d x(f.ln_theta_a, mode == Mode::kDirect ? a.h : std::log(b.ue_mps),
                     std::log(std::max(a.sqrt_ctau, 1e-6)));
@@ -177,23 +208,22 @@ std::optional<LayerState> solve(const LayerState& a, LayerState b, Mode mode, do
   double last_norm = std::numeric_limits<double>::infinity();
   for (int it = 0; it < 40; ++it) {
     apply(b, x, mode);
-    double cf_b = 0.0;
-    const Eigen::Vector3d r = have_j ? residuals(f, b, x, cf_b) : residuals_and_jacobian(f, b, x, n, j, cf_b);
+    BValues vb;
+    const Eigen::Vector3d r = have_j ? residuals(f, b, x, vb) : residuals_and_jacobian(f, b, x, n, j, vb);
     if (!r.allFinite()) return std::nullopt;
     const double norm = r.head(n).lpNorm<Eigen::Infinity>();
     // Converged: the residuals are changes of logarithms per sub-step, so 1e-9 is a relative
     // error of theta, H* or ue of 1e-9 per sub-step, 1e-7 over a march of a hundred (1e-11
     // before: one Newton iteration more per sub-step for a friction equal to 4e-8).
     if (norm < 1e-9) {
-      b.cf_solved = cf_b;
-      b.cf_h = b.h;
-      b.cf_theta_m = b.theta_m;
-      b.cf_ue_mps = b.ue_mps;
-      b.cf_regime = b.regime;
-      b.cf_nu_m2s = nu;
+      b.cache = {};
+      b.cache.has_closure = true;
+      b.cache.closure = {vb.c.h_star, vb.c.cf, vb.c.cd, vb.c.sqrt_ctau_eq, vb.c.delta_m};
+      b.cache.ln_h_star = vb.ln_h_star;
+      set_cache_key(b, nu);
       return b;
     }
-    if (have_j && norm > 0.25 * last_norm) residuals_and_jacobian(f, b, x, n, j, cf_b);
+    if (have_j && norm > 0.25 * last_norm) residuals_and_jacobian(f, b, x, n, j, vb);
     if (!have_j || norm > 0.25 * last_norm) j_inv = inverse_of(j, n);
     have_j = true;
     last_norm = norm;
@@ -213,10 +243,27 @@ std::optional<LayerState> solve(const LayerState& a, LayerState b, Mode mode, do
 double skin_friction(const LayerState& x, double nu_m2s) {
   // The solve's own value while the state is the one it solved (bitwise the same number:
   // the residual's closure is this closure at this state).
-  if (x.cf_h == x.h && x.cf_theta_m == x.theta_m && x.cf_ue_mps == x.ue_mps && x.cf_regime == x.regime &&
-      x.cf_nu_m2s == nu_m2s && std::isfinite(x.cf_solved))
-    return x.cf_solved;
+  if (x.cache.has_closure && cache_matches(x, nu_m2s)) return x.cache.closure.cf;
   return closure_of(x, nu_m2s).cf;
+}
+
+LayerState with_start_cache(const LayerState& x, double nu_m2s) {
+  LayerState r = x;
+  LayerState::Cache& c = r.cache;
+  if (!c.has_closure || !cache_matches(r, nu_m2s)) {
+    c = {};
+    c.has_closure = true;
+    c.closure = closure_of(r, nu_m2s);
+    c.ln_h_star = std::log(c.closure.h_star);
+    set_cache_key(r, nu_m2s);
+  }
+  if (!c.has_logs) {
+    c.has_logs = true;
+    c.ln_theta_m = std::log(r.theta_m);
+    c.ln_ue_mps = std::log(r.ue_mps);
+    c.ln_sqrt_ctau = r.regime == Regime::kTurbulent ? std::log(r.sqrt_ctau) : 0.0;
+  }
+  return r;
 }
 
 std::optional<LayerState> step_direct(const LayerState& a, double s2_m, double ue2_mps, double nu_m2s,

@@ -7,6 +7,8 @@
 #include <limits>
 #include <optional>
 
+#include "boundary_layer/closures.h"
+
 namespace telltale::boundary_layer {
 
 enum class Regime { kLaminar, kTurbulent };
@@ -20,12 +22,19 @@ struct LayerState {
   double sqrt_ctau = 0.0;  ///< turbulent shear stress^(1/2) (lag equation)
   double n_amp = 0.0;      ///< laminar amplification exponent N
   Regime regime = Regime::kLaminar;
-  /// The skin friction of this state as the Newton solve left it (its last residual's
-  /// closure; NaN: none), with the h, theta, ue, regime and nu it belongs to: skin_friction()
-  /// uses it only while they are unchanged (the march asks for a sub-step's Cf three times).
-  double cf_solved = std::numeric_limits<double>::quiet_NaN();
-  double cf_h = 0.0, cf_theta_m = 0.0, cf_ue_mps = 0.0, cf_nu_m2s = 0.0;
-  Regime cf_regime = Regime::kLaminar;
+  /// What the Newton solves need of this state, kept so that each is computed once
+  /// (docs/boundary-layer.md "Cost"): its closure in its regime and ln H* as the solve that
+  /// produced it left them (its last residual's), and the logarithms of theta, ue and
+  /// sqrt_ctau of a sub-step starting here. Each is used only while h, theta, ue, sqrt_ctau,
+  /// the regime and nu are the ones it belongs to (the key); the values are bitwise those
+  /// computed afresh.
+  struct Cache {
+    bool has_closure = false, has_logs = false;
+    Closure closure{};
+    double ln_h_star = 0.0, ln_theta_m = 0.0, ln_ue_mps = 0.0, ln_sqrt_ctau = 0.0;
+    double h = 0.0, theta_m = 0.0, ue_mps = 0.0, sqrt_ctau = 0.0, nu_m2s = 0.0;
+    Regime regime = Regime::kLaminar;
+  } cache;
   /// The e^N envelope's dN/ds [1/m] at this state as advance_amplification() computed it,
   /// with the h, theta and ue it belongs to (reused as the next interval's start value).
   double n_rate_per_m = std::numeric_limits<double>::quiet_NaN();
@@ -34,6 +43,11 @@ struct LayerState {
 
 /// Skin friction of a state (closure of its regime).
 double skin_friction(const LayerState& x, double nu_m2s);
+
+/// x with its cache (LayerState::cache) filled for the sub-steps that start at it: the
+/// closure (unless the solve's is still valid) and the logarithms. Every solve from the
+/// result reuses them (the inverse search solves many from one state).
+LayerState with_start_cache(const LayerState& x, double nu_m2s);
 
 /// Direct mode: U_e at s2 is given; solves theta, H (and sqrt_ctau). Empty when Newton
 /// does not converge (near the Goldstein singularity). guess: where Newton starts (the
