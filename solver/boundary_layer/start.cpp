@@ -12,19 +12,21 @@ namespace {
 //   q [(1 - m)/2 + (H + 2) m] = F,  F = Re_theta Cf / 2,
 // and the shape equation (dH*/dx = 0)
 //   D - F + (H - 1) m q = 0,  D = 2 Re_theta CD / H*.
-// F and D depend on H alone (laminar closures), so the shape equation is one equation in H.
-double f_of(double h) {
-  return 0.5 * laminar_closure(h, 1.0).cf;
-}
-double d_of(double h) {
+// F and D depend on H alone (laminar closures), so the shape equation is one equation in H;
+// both come from one closure evaluation.
+struct FandD {
+  double f, d;
+};
+FandD f_and_d(double h) {
   const Closure c = laminar_closure(h, 1.0);
-  return 2.0 * c.cd / c.h_star;
+  return {0.5 * c.cf, 2.0 * c.cd / c.h_star};
 }
-double q_of(double h, double m) {
-  return f_of(h) / (0.5 * (1.0 - m) + (h + 2.0) * m);
+double q_of(double h, double m, double f) {
+  return f / (0.5 * (1.0 - m) + (h + 2.0) * m);
 }
 double shape_residual(double h, double m) {
-  return d_of(h) - f_of(h) + (h - 1.0) * m * q_of(h, m);
+  const FandD fd = f_and_d(h);
+  return fd.d - fd.f + (h - 1.0) * m * q_of(h, m, fd.f);
 }
 
 }  // namespace
@@ -37,14 +39,18 @@ SimilarStart similar_start(double m_in) {
   const double r_lo = shape_residual(lo, m);
   for (int it = 0; it < 60; ++it) {
     const double mid = 0.5 * (lo + hi);
+    const bool at_end = mid == lo || mid == hi;
     if ((shape_residual(mid, m) > 0.0) == (r_lo > 0.0)) {
       lo = mid;
     } else {
       hi = mid;
     }
+    // lo and hi adjacent doubles: every further step repeats this one (the same mid, the
+    // same side), so stopping here gives the 60 steps' answer.
+    if (at_end) break;
   }
   const double h = 0.5 * (lo + hi);
-  return {h, q_of(h, m), m};
+  return {h, q_of(h, m, f_and_d(h).f), m};
 }
 
 }  // namespace telltale::boundary_layer
