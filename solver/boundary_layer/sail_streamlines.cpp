@@ -120,14 +120,23 @@ std::optional<LinePoint> point_at_s(const std::vector<LinePoint>& pts, double s)
   return std::nullopt;
 }
 
-// One station per grid cell along the line: the edge velocity is known once per panel,
-// so finer stations add cost (the march's is per station) and no information; the march
-// sub-steps each interval itself (Options::max_substep_theta) for its accuracy.
-geometry::FlowLine trace_one(const Ctx& c, Face f, double u, double v) {
-  const std::vector<geometry::FlowSeed> seeds{{std::clamp(u, 0.0, 1.0), std::clamp(v, 0.0, 1.0)}};
+// The seed of the one trace a line needs (line_of): on its face, from the attachment line
+// where that face carries it, else from the luff.
+geometry::FlowSeed trace_seed(Face f, double v, const std::optional<Attachment>& att) {
+  const double u = att && att->face == f ? att->u : 0.0;
+  return {std::clamp(u, 0.0, 1.0), std::clamp(v, 0.0, 1.0)};
+}
+
+// The traces of several seeds on face f, in one call (one interpolation field of the face
+// for all of them; each seed's trace is independent of the others). One station per grid
+// cell along the line: the edge velocity is known once per panel, so finer stations add
+// cost (the march's is per station) and no information; the march sub-steps each interval
+// itself (Options::max_substep_theta) for its accuracy.
+std::vector<geometry::FlowLine> trace_face(const Ctx& c, Face f,
+                                           const std::vector<geometry::FlowSeed>& seeds) {
   geometry::TraceOptions o;
   o.step_cells = 1.0;
-  return geometry::trace_surface_flow(*c.s.grid, GridParameters{}, f, c.face_velocity(f), seeds, o).front();
+  return geometry::trace_surface_flow(*c.s.grid, GridParameters{}, f, c.face_velocity(f), seeds, o);
 }
 
 // The current tangential face speed of the panel of every point of a line.
@@ -142,20 +151,19 @@ std::vector<double> speeds_along(const Ctx& c, const SailLine& l) {
   return out;
 }
 
-// The layer of face f for the seed at height v in row j.
-SailLine line_of(const Ctx& c, Face f, int j, double v, const std::optional<Attachment>& att) {
+// The layer of face f for the seed at height v in row j; fl: its trace (trace_seed).
+SailLine line_of(const Ctx& c, Face f, int j, double v, const std::optional<Attachment>& att,
+                 const geometry::FlowLine& fl) {
   SailLine line;
   line.face = f;
   line.row = j;
   line.seed_v = v;
   std::vector<double> ue;
   if (!att) {  // sharp luff: both faces start there with the first speed
-    const geometry::FlowLine fl = trace_one(c, f, 0.0, v);
     append_trace(fl, f, line.points, ue);
     line.stop = fl.stop;
   } else if (att->face == f) {  // this face carries the attachment line: a stagnation start
     line.stagnation_start = true;
-    const geometry::FlowLine fl = trace_one(c, f, att->u, v);
     append_trace(fl, f, line.points, ue);
     line.stop = fl.stop;
   } else {  // from the attachment line forward along the other face, round the luff, then aft
@@ -169,7 +177,6 @@ SailLine line_of(const Ctx& c, Face f, int j, double v, const std::optional<Atta
       push(line.points, ue, LinePoint{a, u, v, geometry::surface_point(g, none, u, v), 0.0},
            tangential_speed(c, a, i, j));
     }
-    const geometry::FlowLine fl = trace_one(c, f, 0.0, v);
     append_trace(fl, f, line.points, ue);
     line.stop = fl.stop;
   }
@@ -343,21 +350,52 @@ SailBoundaryLayer sail_boundary_layer(const SailSurface& surface, const SailOpti
   std::vector<char> kept(static_cast<std::size_t>(n_lines), 0);
   std::vector<std::exception_ptr> failed(static_cast<std::size_t>(n_lines));
   const int nt = threads > 0 ? threads : omp_get_max_threads();
+  const auto row_of = [&](int q) { return q / (2 * per_row); };
+  const auto face_of = [](int q) { return q % 2 == 0 ? Face::kWindward : Face::kLeeward; };
+  const auto height_of = [&](int q) { return (row_of(q) + ((q / 2) % per_row + 0.5) / per_row) / c.nj; };
+  for (int q = 0; q < n_lines; ++q) {
+    const auto slot = static_cast<std::size_t>(q);
+    kept[slot] = reuse && still_valid(c, previous->lines[slot], options.remarch_tolerance);
+  }
+  // The traces of the lines to march, per face in as many batches as threads.
+  std::vector<geometry::FlowLine> traces(static_cast<std::size_t>(n_lines));
+  std::vector<int> todo[2];
+  for (int q = 0; q < n_lines; ++q)
+    if (!kept[static_cast<std::size_t>(q)]) todo[q % 2].push_back(q);
+  const int batches = std::max(nt, 1);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(nt) if (nt > 1)
+  for (int t = 0; t < 2 * batches; ++t) {
+    const std::vector<int>& lines = todo[t % 2];
+    const std::size_t b = static_cast<std::size_t>(t / 2), nb = static_cast<std::size_t>(batches);
+    const std::size_t from = lines.size() * b / nb, to = lines.size() * (b + 1) / nb;
+    if (from == to) continue;
+    try {
+      std::vector<geometry::FlowSeed> seeds;
+      for (std::size_t k = from; k < to; ++k)
+        seeds.push_back(trace_seed(face_of(lines[k]), height_of(lines[k]),
+                                   att[static_cast<std::size_t>(row_of(lines[k]))]));
+      std::vector<geometry::FlowLine> fl = trace_face(c, face_of(lines[from]), seeds);
+      for (std::size_t k = from; k < to; ++k)
+        traces[static_cast<std::size_t>(lines[k])] = std::move(fl[k - from]);
+    } catch (...) {
+      failed[static_cast<std::size_t>(lines[from])] = std::current_exception();
+    }
+  }
+  for (const std::exception_ptr& e : failed)
+    if (e) std::rethrow_exception(e);
 #pragma omp parallel for schedule(dynamic, 1) num_threads(nt) if (nt > 1)
   for (int q = 0; q < n_lines; ++q) {
-    const int j = q / (2 * per_row), k = (q / 2) % per_row;
-    const Face f = q % 2 == 0 ? Face::kWindward : Face::kLeeward;
-    const double v = (j + (k + 0.5) / per_row) / c.nj;
+    const auto slot = static_cast<std::size_t>(q);
     try {
-      const auto slot = static_cast<std::size_t>(q);
-      if (reuse && still_valid(c, previous->lines[slot], options.remarch_tolerance)) {
+      if (kept[slot]) {
         out.lines[slot] = previous->lines[slot];
-        kept[slot] = 1;
         continue;
       }
-      out.lines[slot] = line_of(c, f, j, v, att[static_cast<std::size_t>(j)]);
+      const int j = row_of(q);
+      out.lines[slot] =
+          line_of(c, face_of(q), j, height_of(q), att[static_cast<std::size_t>(j)], traces[slot]);
     } catch (...) {
-      failed[static_cast<std::size_t>(q)] = std::current_exception();
+      failed[slot] = std::current_exception();
     }
   }
   for (const std::exception_ptr& e : failed)
