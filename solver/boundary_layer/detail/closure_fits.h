@@ -69,7 +69,6 @@ ClosureT<T> turbulent_closure_t(const T& h_in, const T& re_theta_in, const T& th
   using std::exp;
   using std::log;
   using std::sqrt;
-  using std::tanh;
   const T h = clamp_h(h_in);
   // The fits use log(Re_theta): keep it above the low-Re limit of the data (~ 200 is where
   // a turbulent layer exists at all; lower values occur just after a forced transition).
@@ -89,8 +88,11 @@ ClosureT<T> turbulent_closure_t(const T& h_in, const T& re_theta_in, const T& th
   }
   // Swafford 1983 profile fit (Drela & Giles 1987 eq. 17), incompressible:
   // 0.3 e^(-1.33 H) / log10(Re_theta)^(1.74 + 0.31 H) + 0.00011 (tanh(4 - H / 0.875) - 1).
+  // tanh(z) - 1 = -2 / (e^(2z) + 1): one exp instead of tanh (an expm1 and more), and no
+  // cancellation (the values agree to round-off; docs/boundary-layer.md "Cost").
   const T ln_log_re = log(ln_re / std::numbers::ln10);
-  c.cf = 0.3 * exp(-1.33 * h - (1.74 + 0.31 * h) * ln_log_re) + 0.00011 * (tanh(4.0 - h / 0.875) - 1.0);
+  c.cf =
+      0.3 * exp(-1.33 * h - (1.74 + 0.31 * h) * ln_log_re) - 0.00022 / (exp(2.0 * (4.0 - h / 0.875)) + 1.0);
   // Drela 1989: wall slip velocity Us, equilibrium Ctau (G-beta locus, A = 6.7, B = 0.75),
   // dissipation CD = Cf/2 Us + Ctau (1 - Us).
   const T us = min_t(0.5 * c.h_star * (1.0 - 4.0 * (h - 1.0) / (3.0 * h)), 0.98);
