@@ -48,15 +48,18 @@ struct Fixed {
   double nu;
   double ln_theta_a, ln_ue_a, ln_h_star_a, ln_s_a;
   double ln_ue_b;  // direct mode: the prescribed edge velocity's
+  double ln_nu;
 };
 
 // b's closure in its regime, for a scalar T (double, or detail::Dual for the Jacobian).
+// ln_re_theta: ln theta + ln ue - ln nu from the unknowns (turbulent only; no log).
 template <class T>
 detail::ClosureT<T> closure_t(Regime regime, const T& h, const T& ue, const T& theta, const T& sqrt_ctau,
-                              double nu) {
+                              double nu, const T& ln_re_theta) {
   const T re_theta = ue * theta / nu;
-  return regime == Regime::kLaminar ? detail::laminar_closure_t(h, re_theta)
-                                    : detail::turbulent_closure_t(h, re_theta, theta, sqrt_ctau);
+  return regime == Regime::kLaminar
+             ? detail::laminar_closure_t(h, re_theta)
+             : detail::turbulent_closure_ln_t(h, re_theta, ln_re_theta, theta, sqrt_ctau);
 }
 
 // b's closure and ln H* as the last residual evaluation left them (values only).
@@ -79,7 +82,9 @@ std::array<T, 3> residuals_t(const Fixed& f, const LayerState& b, const BState<T
   using std::log;
   const LayerState& a = f.a;
   const Closure& ca = f.ca;
-  const detail::ClosureT<T> cb = closure_t(b.regime, y.h, y.ue, y.theta, y.s, f.nu);
+  const T ln_ue_b = f.mode == Mode::kDirect ? T(f.ln_ue_b) : y.x[1];
+  const detail::ClosureT<T> cb =
+      closure_t(b.regime, y.h, y.ue, y.theta, y.s, f.nu, y.x[0] + ln_ue_b - f.ln_nu);
   const T ln_h_star_b = log(cb.h_star);
   out.c = {detail::value(cb.h_star), detail::value(cb.cf), detail::value(cb.cd),
            detail::value(cb.sqrt_ctau_eq), detail::value(cb.delta_m)};
@@ -185,7 +190,8 @@ std::optional<LayerState> solve(const LayerState& a, LayerState b, Mode mode, do
                 ac.ln_ue_mps,
                 ac.ln_h_star,
                 n == 3 ? ac.ln_sqrt_ctau : 0.0,
-                mode == Mode::kDirect ? std::log(b.ue_mps) : 0.0};
+                mode == Mode::kDirect ? std::log(b.ue_mps) : 0.0,
+                n == 3 ? std::log(nu) : 0.0};
   Eigen::Vector3d x(f.ln_theta_a, mode == Mode::kDirect ? a.h : std::log(b.ue_mps),
                     std::log(std::max(a.sqrt_ctau, 1e-6)));
   if (guess) {  // the caller's predictor (the march's extrapolation, a neighbouring solution)

@@ -64,8 +64,11 @@ ClosureT<T> laminar_closure_t(const T& h_in, const T& re_theta_in) {
   return c;
 }
 
+// ln_re_theta_in: ln(re_theta_in), given by a caller that has it without a log (the
+// march's Newton unknowns are logarithms: ln theta + ln ue - ln nu, equal to round-off).
 template <class T>
-ClosureT<T> turbulent_closure_t(const T& h_in, const T& re_theta_in, const T& theta_m, const T& sqrt_ctau) {
+ClosureT<T> turbulent_closure_ln_t(const T& h_in, const T& re_theta_in, const T& ln_re_theta_in,
+                                   const T& theta_m, const T& sqrt_ctau) {
   using std::exp;
   using std::log;
   using std::sqrt;
@@ -76,7 +79,7 @@ ClosureT<T> turbulent_closure_t(const T& h_in, const T& re_theta_in, const T& th
   ClosureT<T> c{};
   // The powers below are written as exp / log of one ln Re_theta (the closures are the
   // march's inner loop).
-  const T ln_re = log(re_theta);
+  const T ln_re = re_theta_in < 200.0 ? T(std::log(200.0)) : ln_re_theta_in;
   // Drela & Giles 1987 eq. (16): turbulent H*, its minimum at H0.
   const T h0 = turbulent_h0_t(re_theta);
   const T base = 1.505 + 4.0 / re_theta;
@@ -103,6 +106,12 @@ ClosureT<T> turbulent_closure_t(const T& h_in, const T& re_theta_in, const T& th
   // Green's shear-layer thickness: delta = theta (3.15 + 1.72 / (H - 1)) + delta*.
   c.delta_m = theta_m * (3.15 + 1.72 / (h - 1.0) + h);
   return c;
+}
+
+template <class T>
+ClosureT<T> turbulent_closure_t(const T& h_in, const T& re_theta_in, const T& theta_m, const T& sqrt_ctau) {
+  using std::log;
+  return turbulent_closure_ln_t(h_in, re_theta_in, log(max_t(re_theta_in, 200.0)), theta_m, sqrt_ctau);
 }
 
 }  // namespace telltale::boundary_layer::detail
