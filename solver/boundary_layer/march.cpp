@@ -125,21 +125,35 @@ class Marcher {
 
   // Where Newton starts for the sub-step to sb: the last two states of this regime
   // extrapolated linearly in s (ln theta, H, ln ue, ln sqrt_ctau). Only the start moves:
-  // the solution is the one the residuals fix.
+  // the solution is the one the residuals fix. The logarithms are the states' own (their
+  // caches: no log here), and the guess carries the extrapolated ones to the solve.
   std::optional<LayerState> predict(double sb) const {
     if (!have_prev_ || prev_.regime != x_.regime || !(x_.s_m > prev_.s_m) || prev_.theta_m <= 0.0)
       return std::nullopt;
-    const double t = std::min((sb - x_.s_m) / (x_.s_m - prev_.s_m), 2.0);
-    LayerState g = x_;
+    const double nu = o_.nu_m2s;
+    const LayerState& x = x_;  // with its logarithms (substep)
+    const LayerState p = prev_.cache.has_logs && cache_valid(prev_, nu) ? prev_ : with_start_cache(prev_, nu);
+    const double t = std::min((sb - x.s_m) / (x.s_m - p.s_m), 2.0);
+    const auto ext = [t](double now, double before) { return now + t * (now - before); };
+    LayerState g = x;
     g.s_m = sb;
-    g.theta_m = x_.theta_m * std::pow(x_.theta_m / prev_.theta_m, t);
-    g.h = x_.h + t * (x_.h - prev_.h);
-    g.ue_mps = x_.ue_mps * std::pow(x_.ue_mps / prev_.ue_mps, t);
-    if (x_.regime == Regime::kTurbulent && prev_.sqrt_ctau > 0.0)
-      g.sqrt_ctau = x_.sqrt_ctau * std::pow(x_.sqrt_ctau / prev_.sqrt_ctau, t);
+    g.cache.has_closure = false;
+    g.cache.ln_theta_m = ext(x.cache.ln_theta_m, p.cache.ln_theta_m);
+    g.cache.ln_ue_mps = ext(x.cache.ln_ue_mps, p.cache.ln_ue_mps);
+    g.theta_m = std::exp(g.cache.ln_theta_m);
+    g.h = ext(x.h, p.h);
+    g.ue_mps = std::exp(g.cache.ln_ue_mps);
+    if (x.regime == Regime::kTurbulent && p.sqrt_ctau > 0.0) {
+      g.cache.ln_sqrt_ctau = ext(x.cache.ln_sqrt_ctau, p.cache.ln_sqrt_ctau);
+      g.sqrt_ctau = std::exp(g.cache.ln_sqrt_ctau);
+    }
     if (!std::isfinite(g.theta_m) || !std::isfinite(g.h) || !std::isfinite(g.ue_mps) ||
         !std::isfinite(g.sqrt_ctau))
       return std::nullopt;
+    g.cache.h = g.h;
+    g.cache.theta_m = g.theta_m;
+    g.cache.ue_mps = g.ue_mps;
+    g.cache.sqrt_ctau = g.sqrt_ctau;
     return g;
   }
   void advance_to(const LayerState& b) {
@@ -149,6 +163,7 @@ class Marcher {
   }
 
   void substep(double sb) {
+    x_ = with_start_cache(x_, o_.nu_m2s);  // its closure and logarithms (the solves, predict)
     const LayerState a = x_;
     const std::optional<LayerState> guess = predict(sb);
     Solved b = solve_substep(a, sb, target_ue(sb), ue_at(sb), o_, in_bubble_, guess ? &*guess : nullptr);

@@ -195,10 +195,14 @@ std::optional<LayerState> solve(const LayerState& a, LayerState b, Mode mode, do
   Eigen::Vector3d x(f.ln_theta_a, mode == Mode::kDirect ? a.h : std::log(b.ue_mps),
                     std::log(std::max(a.sqrt_ctau, 1e-6)));
   if (guess) {  // the caller's predictor (the march's extrapolation, a neighbouring solution)
-    x[0] = std::log(guess->theta_m);
+    // Its logarithms where it carries them (the march's predictor extrapolates in them).
+    const bool logs = guess->cache.has_logs && cache_matches(*guess, nu);
+    x[0] = logs ? guess->cache.ln_theta_m : std::log(guess->theta_m);
     if (mode == Mode::kDirect) x[1] = std::max(guess->h, 1.05);
-    if (mode == Mode::kInverse) x[1] = std::log(guess->ue_mps);
-    if (n == 3) x[2] = std::log(std::max(guess->sqrt_ctau, 1e-6));
+    if (mode == Mode::kInverse) x[1] = logs ? guess->cache.ln_ue_mps : std::log(guess->ue_mps);
+    if (n == 3)
+      x[2] = logs && guess->sqrt_ctau >= 1e-6 ? guess->cache.ln_sqrt_ctau
+                                              : std::log(std::max(guess->sqrt_ctau, 1e-6));
   } else {
     // Initial guess: theta grows like a flat-plate layer across the interval.
     x[0] += 0.5 * std::log1p((b.s_m - a.s_m) / std::max(a.s_m, b.s_m - a.s_m));
@@ -251,6 +255,10 @@ double skin_friction(const LayerState& x, double nu_m2s) {
   // the residual's closure is this closure at this state).
   if (x.cache.has_closure && cache_matches(x, nu_m2s)) return x.cache.closure.cf;
   return closure_of(x, nu_m2s).cf;
+}
+
+bool cache_valid(const LayerState& x, double nu_m2s) {
+  return cache_matches(x, nu_m2s);
 }
 
 LayerState with_start_cache(const LayerState& x, double nu_m2s) {

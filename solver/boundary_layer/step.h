@@ -49,9 +49,13 @@ double skin_friction(const LayerState& x, double nu_m2s);
 /// result reuses them (the inverse search solves many from one state).
 LayerState with_start_cache(const LayerState& x, double nu_m2s);
 
+/// Whether x's cache belongs to x's present fields (and nu).
+bool cache_valid(const LayerState& x, double nu_m2s);
+
 /// Direct mode: U_e at s2 is given; solves theta, H (and sqrt_ctau). Empty when Newton
 /// does not converge (near the Goldstein singularity). guess: where Newton starts (the
-/// march's extrapolation of the last sub-steps); null: a flat-plate growth from a.
+/// march's extrapolation of the last sub-steps, whose cache may carry the logarithms it was
+/// extrapolated in); null: a flat-plate growth from a.
 std::optional<LayerState> step_direct(const LayerState& a, double s2_m, double ue2_mps, double nu_m2s,
                                       const LayerState* guess = nullptr);
 
