@@ -26,8 +26,9 @@ struct LayerState {
   /// (docs/boundary-layer.md "Cost"): its closure in its regime and ln H* as the solve that
   /// produced it left them (its last residual's), and the logarithms of theta, ue and
   /// sqrt_ctau of a sub-step starting here. Each is used only while h, theta, ue, sqrt_ctau,
-  /// the regime and nu are the ones it belongs to (the key); the values are bitwise those
-  /// computed afresh.
+  /// the regime and nu are the ones it belongs to (the key). The values are those computed
+  /// afresh to round-off (the solve's turbulent closure takes ln Re_theta from its unknowns); a
+  /// predictor's guess carries the logarithms it was extrapolated in (its fields their exp).
   struct Cache {
     bool has_closure = false, has_logs = false;
     Closure closure{};
