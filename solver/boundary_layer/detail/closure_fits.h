@@ -64,12 +64,14 @@ ClosureT<T> laminar_closure_t(const T& h_in, const T& re_theta_in) {
   return c;
 }
 
+// ln_re_theta_in: ln(re_theta_in), given by a caller that has it without a log (the
+// march's Newton unknowns are logarithms: ln theta + ln ue - ln nu, equal to round-off).
 template <class T>
-ClosureT<T> turbulent_closure_t(const T& h_in, const T& re_theta_in, const T& theta_m, const T& sqrt_ctau) {
+ClosureT<T> turbulent_closure_ln_t(const T& h_in, const T& re_theta_in, const T& ln_re_theta_in,
+                                   const T& theta_m, const T& sqrt_ctau) {
   using std::exp;
   using std::log;
   using std::sqrt;
-  using std::tanh;
   const T h = clamp_h(h_in);
   // The fits use log(Re_theta): keep it above the low-Re limit of the data (~ 200 is where
   // a turbulent layer exists at all; lower values occur just after a forced transition).
@@ -77,7 +79,7 @@ ClosureT<T> turbulent_closure_t(const T& h_in, const T& re_theta_in, const T& th
   ClosureT<T> c{};
   // The powers below are written as exp / log of one ln Re_theta (the closures are the
   // march's inner loop).
-  const T ln_re = log(re_theta);
+  const T ln_re = re_theta_in < 200.0 ? T(std::log(200.0)) : ln_re_theta_in;
   // Drela & Giles 1987 eq. (16): turbulent H*, its minimum at H0.
   const T h0 = turbulent_h0_t(re_theta);
   const T base = 1.505 + 4.0 / re_theta;
@@ -89,8 +91,11 @@ ClosureT<T> turbulent_closure_t(const T& h_in, const T& re_theta_in, const T& th
   }
   // Swafford 1983 profile fit (Drela & Giles 1987 eq. 17), incompressible:
   // 0.3 e^(-1.33 H) / log10(Re_theta)^(1.74 + 0.31 H) + 0.00011 (tanh(4 - H / 0.875) - 1).
+  // tanh(z) - 1 = -2 / (e^(2z) + 1): one exp instead of tanh (an expm1 and more), and no
+  // cancellation (the values agree to round-off; docs/boundary-layer.md "Cost").
   const T ln_log_re = log(ln_re / std::numbers::ln10);
-  c.cf = 0.3 * exp(-1.33 * h - (1.74 + 0.31 * h) * ln_log_re) + 0.00011 * (tanh(4.0 - h / 0.875) - 1.0);
+  c.cf =
+      0.3 * exp(-1.33 * h - (1.74 + 0.31 * h) * ln_log_re) - 0.00022 / (exp(2.0 * (4.0 - h / 0.875)) + 1.0);
   // Drela 1989: wall slip velocity Us, equilibrium Ctau (G-beta locus, A = 6.7, B = 0.75),
   // dissipation CD = Cf/2 Us + Ctau (1 - Us).
   const T us = min_t(0.5 * c.h_star * (1.0 - 4.0 * (h - 1.0) / (3.0 * h)), 0.98);
@@ -101,6 +106,12 @@ ClosureT<T> turbulent_closure_t(const T& h_in, const T& re_theta_in, const T& th
   // Green's shear-layer thickness: delta = theta (3.15 + 1.72 / (H - 1)) + delta*.
   c.delta_m = theta_m * (3.15 + 1.72 / (h - 1.0) + h);
   return c;
+}
+
+template <class T>
+ClosureT<T> turbulent_closure_t(const T& h_in, const T& re_theta_in, const T& theta_m, const T& sqrt_ctau) {
+  using std::log;
+  return turbulent_closure_ln_t(h_in, re_theta_in, log(max_t(re_theta_in, 200.0)), theta_m, sqrt_ctau);
 }
 
 }  // namespace telltale::boundary_layer::detail
