@@ -10,11 +10,15 @@
 // measures the weights of that estimate (aero::tree_cost_pairs): the rolled-up wake sheets of
 // tests/aero/wake_sheet.h at a few sizes, direct and treecode, one thread, process CPU; a
 // least-squares fit of the treecode's CPU, in direct pairs, less the pairs it sums directly,
-// to its M2L terms and its expansion coefficients.
+// to its M2L terms and its expansion coefficients. Each row also gives the treecode's speed-up
+// over the direct sum and its largest point error / the rms speed (every point summed both
+// ways): `calibrate 158` measures the 5k, 20k and 50k sheets of tests/aero/treecode_test.cpp.
 #include <time.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -40,20 +44,28 @@ double cpu_s() {
 int calibrate(int largest_side) {
   using namespace telltale;
   std::printf(
-      "segments points pairs near_pairs m2l_terms coefficients direct_cpu_s tree_cpu_s "
-      "tree_in_direct_pairs estimate load\n");
-  std::vector<std::array<double, 3>> rows;  // (m2l terms, coefficients x items, residual pairs)
-  for (int side : {30, 45, 70, 100, 158}) {
+      "segments points pairs near_pairs m2l_terms coefficients direct_cpu_s tree_cpu_s speed_up "
+      "largest_error_of_rms tree_in_direct_pairs estimate load\n");
+  std::vector<std::array<double, 3>> rows;   // (m2l terms, coefficients x items, residual pairs)
+  for (int side : {30, 50, 70, 100, 158}) {  // 50, 100, 158: the 5k, 20k, 50k sheets
     if (side > largest_side) break;
     const aero::testing::WakeSheet sh = aero::testing::wake_sheet(side, side);
-    std::vector<Vec3> v(sh.points.size(), Vec3::Zero());
+    std::vector<Vec3> v(sh.points.size(), Vec3::Zero()), vt = v;
     const double c0 = cpu_s();
     aero::add_induced_velocity(sh.segments, aero::CoreModel::kVatistas2, sh.points, v, 1);
     const double c1 = cpu_s();
     const aero::SegmentTree tree(sh.segments, aero::CoreModel::kVatistas2, aero::TreeSettings{});
     const aero::SegmentTree::Plan plan = tree.plan(sh.points);
-    tree.add_velocity(plan, sh.points, v, 1);
+    tree.add_velocity(plan, sh.points, vt, 1);
     const double c2 = cpu_s();
+    // The treecode's largest point error / the rms speed, against the direct sum at every point
+    // (the requirement of tests/aero/treecode_test.cpp: below 1e-4).
+    double rms = 0.0, worst = 0.0;
+    for (size_t k = 0; k < v.size(); ++k) {
+      rms += v[k].squaredNorm();
+      worst = std::max(worst, (vt[k] - v[k]).norm());
+    }
+    rms = std::sqrt(rms / double(v.size()));
     const double N = sh.segments.size(), M = double(sh.points.size()), pairs = N * M;
     const double measured = (c2 - c1) / (c1 - c0) * pairs;
     const int nc = tree.coefficient_count();
@@ -63,8 +75,9 @@ int calibrate(int largest_side) {
       if (std::fscanf(f, "%lf", &load) != 1) load = -1.0;
       std::fclose(f);
     }
-    std::printf("%.0f %.0f %.3e %.3e %.3e %d %.3f %.3f %.3e %.3e %.2f\n", N, M, pairs, plan.near_pairs,
-                plan.m2l_terms, nc, c1 - c0, c2 - c1, measured, estimate, load);
+    std::printf("%.0f %.0f %.3e %.3e %.3e %d %.3f %.3f %.2f %.2e %.3e %.3e %.2f\n", N, M, pairs,
+                plan.near_pairs, plan.m2l_terms, nc, c1 - c0, c2 - c1, (c1 - c0) / (c2 - c1), worst / rms,
+                measured, estimate, load);
     rows.push_back({plan.m2l_terms, nc * (M + N), measured - plan.near_pairs});
   }
   Eigen::MatrixXd A(rows.size(), 2);

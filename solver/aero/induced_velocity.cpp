@@ -8,15 +8,6 @@
 namespace telltale::aero {
 namespace {
 
-// The weights of tree_cost_pairs, in direct pairs, measured by `bench/sloop_wake_bench
-// calibrate` (wake sheets of 1.7k-20k segments, one thread, load average 10 on the 2 cores;
-// docs/theory.md §3): one M2L term (a gathered coefficient times three moments) 2.7 pairs,
-// one expansion coefficient of a point (L2P, its share of the target tree and the traversal)
-// or of a segment (its moments at the Gauss points, the source tree) 4.3 pairs; a near pair
-// is a direct pair (the same kernel). The model is within 5 % of the measured CPU from 4k
-// segments up, 10 % at 1.7k.
-constexpr double kM2lTermPairs = 2.7;
-constexpr double kCoefficientPairs = 4.3;
 /// The treecode runs only where its estimate is below this fraction of N x M: the model is
 /// 10 % off at the small end of its fit, and the plan's own cost (a few % of a direct sum,
 /// paid whichever runs) is not in it; with 1.0 one of the default sloop's smaller evaluations

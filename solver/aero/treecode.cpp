@@ -1,19 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Treecode for vortex segments with cluster-cluster interactions (aero/detail/treecode.h).
 //
-// Segment velocity as the curl of three Laplace potentials: with phi(x, y) = 1 / |x - y|,
-//   v_a(x) = -(1 / 4 pi) eps_abc d_c Psi_b(x),  Psi_b(x) = sum Gamma int dl_b phi(x, y).
-// About a source centre c (y = c + s), phi(x, c + s) = sum_k a_k(x, c) s^k with the Taylor
-// coefficients a_k = D_y^k phi / k! (multi-indices k, |k| <= p), which obey (Lindsay &
-// Krasny, J. Comput. Phys. 172, 2001), with R = x - c:
-//   |k| |R|^2 a_k = (2|k| - 1) sum_i R_i a_{k - e_i} - (|k| - 1) sum_i a_{k - 2 e_i}.
-// Source moments m_bk = sum Gamma l_b int s^k dt along each segment (Gauss-Legendre, exact
-// to degree p), so Psi_b = sum_k a_k m_bk. Far clusters (source S, target T, centres c_s,
-// c_t): the local expansion Psi_b(c_t + t) = sum_j L_bj t^j with
-//   L_bj = sum_{|j| + |k| <= p} (-1)^|j| C(k + j, j) a_{k + j}(c_t - c_s) m_bk      (M2L),
-// shifted down the target tree (L2L, binomial), and at a point
-//   d_c Psi_b = sum_j j_c t^(j - e_c) L_bj                                           (L2P).
-// One point alone (velocity_at): v_a = (1 / 4 pi) eps_abc sum_k (k_c + 1) a_{k + e_c} m_bk.
+// The expansions themselves (their algebra, with the formulas) are in
+// aero/treecode_expansion.cpp.
 #include "aero/detail/treecode.h"
 
 #include <omp.h>
@@ -24,25 +13,30 @@
 #include <mutex>
 #include <numeric>
 
+#include "aero/detail/treecode_expansion.h"
+#include "aero/solver.h"
 #include "core/constants.h"
-#include "core/legendre.h"
 #include "core/run.h"
 
 namespace telltale::aero {
 namespace {
 
 constexpr double kInv4Pi = 1.0 / (4.0 * constants::kPi);
-constexpr int kMaxOrder = 16;
+using tree::kMaxOrder;
+using tree::Tables;
+using tree::tables;
 
-/// Distance, in core radii, beyond which a cluster may use its (singular) expansion. The
-/// regularised kernel acts on the distance h from the segment's LINE, so it differs from the
-/// singular one not only by (delta/h)^4 / 2 (Vatistas 2) or (delta/h)^2 (Vatistas 1) off the
-/// line, but also for a point nearly in line with a far segment (h < delta at any distance),
-/// by up to delta / distance of that segment's velocity: on a wake, whose points sit on its
-/// vortex lines, this was the treecode's largest error (1e-3 of the rms speed with clusters
-/// accepted from 15 core radii on the 20k-segment sheet of tests/aero/treecode_test.cpp at
-/// 64 per leaf; 7e-5 / 5e-5 from 60 / 80 radii, the same at opening angles 0.4 and 0.5 and
-/// orders 8 and 9).
+/// Distance, in core radii, beyond which a cluster may use its (singular) expansion whatever
+/// its strength. The regularised kernel acts on the distance h from the segment's LINE, so it
+/// differs from the singular one not only by (delta/h)^4 / 2 (Vatistas 2) or (delta/h)^2
+/// (Vatistas 1) off the line, but also for a point nearly in line with a far segment (h <
+/// delta at any distance), by up to delta / distance of that segment's velocity: on a wake,
+/// whose points sit on its vortex lines, this was the treecode's largest error (1e-3 of the
+/// rms speed with clusters accepted from 15 core radii on the 20k-segment sheet of
+/// tests/aero/treecode_test.cpp at 64 per leaf; 7e-5 / 5e-5 from 60 / 80 radii, the same at
+/// opening angles 0.4 and 0.5 and orders 8 and 9). Nearer, a pair is taken only if the bound
+/// of its cores' effect, weighted by the segments' strengths and directions, is within its
+/// allowance (Allowance below).
 double far_core_factor(CoreModel m) {
   switch (m) {
     case CoreModel::kVatistas2:
@@ -55,136 +49,126 @@ double far_core_factor(CoreModel m) {
   return 0.0;
 }
 
-/// Multi-indices of total degree <= P (ordered by degree) and the index tables the
-/// expansions need; p = the expansion order, P = p + 1 (velocity_at needs a_{k + e_c}).
-struct Tables {
-  int p = 0, P = 0;
-  int count_p = 0, count_P = 0;  ///< multi-indices of degree <= p, <= P
-  std::vector<std::array<int, 3>> e;
-  std::vector<std::array<int, 3>> minus1, minus2, plus1;  ///< index of k -/+ e_c (-1: none)
-  std::vector<double> c1, c2;                             ///< recurrence constants
-  struct Pair {
-    int j, k, n;
-    double c;
-  };
-  /// M2L terms, j-major: for each j, k = 0, 1, ... (by degree) with |j| + |k| <= p, so a
-  /// lower order q takes, for each j of degree <= q, the first count[q - |j|] of them.
-  std::vector<int> m2l_n;      ///< index of j + k
-  std::vector<double> m2l_c;   ///< (-1)^|j| C(k + j, j)
-  std::vector<int> m2l_off;    ///< first term of j
-  std::vector<int> deg;        ///< |k|
-  std::vector<int> count;      ///< count[q]: the multi-indices of degree <= q
-  std::vector<int> m2l_count;  ///< m2l_count[q]: the M2L terms of a pair at order q
-  std::vector<Pair> shift;     ///< (j, k, k - j, C(k, j)), j <= k, |k| <= p (M2M, L2L)
-  std::vector<int> lut;
-
-  int id(int i, int j, int k) const {
-    if (i < 0 || j < 0 || k < 0 || i + j + k > P) return -1;
-    return lut[size_t((i * (P + 1) + j) * (P + 1) + k)];
+/// max over h of h (1 - K(h)) / delta, K(h) = the regularised kernel over the singular one
+/// at a distance h from the segment's line: h^2 / sqrt(h^4 + delta^4) (Vatistas 2, largest at
+/// h = 0.627 delta), h^2 / (h^2 + delta^2) (Vatistas 1, at h = delta). With the singular
+/// velocity of a segment at most Gamma l h / (4 pi D^3) (D the least distance to it), the two
+/// kernels differ by at most this x Gamma l delta / (4 pi D^3) at any point, in line or not.
+double core_error_constant(CoreModel m) {
+  switch (m) {
+    case CoreModel::kVatistas2:
+      return 0.3976;
+    case CoreModel::kVatistas1:
+      return 0.5;
+    case CoreModel::kSingular:
+      return 0.0;
   }
+  return 0.0;
+}
 
-  explicit Tables(int order) : p(order), P(order + 1) {
-    lut.assign(size_t((P + 1) * (P + 1) * (P + 1)), -1);
-    for (int n = 0; n <= P; ++n)
-      for (int i = n; i >= 0; --i)
-        for (int j = n - i; j >= 0; --j) {
-          lut[size_t((i * (P + 1) + j) * (P + 1) + (n - i - j))] = static_cast<int>(e.size());
-          e.push_back({i, j, n - i - j});
-          if (n <= p) count_p = static_cast<int>(e.size());
-        }
-    count_P = static_cast<int>(e.size());
-    for (const auto& k : e) {
-      std::array<int, 3> m1{}, m2{}, p1{};
-      for (int c = 0; c < 3; ++c) {
-        auto a = k, b = k, d = k;
-        a[size_t(c)] -= 1;
-        b[size_t(c)] -= 2;
-        d[size_t(c)] += 1;
-        m1[size_t(c)] = id(a[0], a[1], a[2]);
-        m2[size_t(c)] = id(b[0], b[1], b[2]);
-        p1[size_t(c)] = id(d[0], d[1], d[2]);
-      }
-      minus1.push_back(m1);
-      minus2.push_back(m2);
-      plus1.push_back(p1);
-      const int n = k[0] + k[1] + k[2];
-      c1.push_back(n > 0 ? (2.0 * n - 1.0) / n : 0.0);
-      c2.push_back(n > 0 ? (n - 1.0) / n : 0.0);
-    }
-    for (const auto& k : e) deg.push_back(k[0] + k[1] + k[2]);
-    auto binom = [](int n, int r) {
-      double b = 1.0;
-      for (int q = 1; q <= r; ++q) b = b * (n - r + q) / q;
-      return b;
-    };
-    for (int j = 0; j < count_p; ++j)
-      for (int k = 0; k < count_p; ++k) {
-        const auto &J = e[size_t(j)], &K = e[size_t(k)];
-        const int nj = J[0] + J[1] + J[2], nk = K[0] + K[1] + K[2];
-        if (nj + nk <= p) {
-          const double c = binom(J[0] + K[0], J[0]) * binom(J[1] + K[1], J[1]) * binom(J[2] + K[2], J[2]);
-          if (k == 0) m2l_off.push_back(static_cast<int>(m2l_n.size()));
-          m2l_n.push_back(id(J[0] + K[0], J[1] + K[1], J[2] + K[2]));
-          m2l_c.push_back(nj % 2 == 0 ? c : -c);
-        }
-        if (J[0] <= K[0] && J[1] <= K[1] && J[2] <= K[2])
-          shift.push_back({j, k, id(K[0] - J[0], K[1] - J[1], K[2] - J[2]),
-                           binom(K[0], J[0]) * binom(K[1], J[1]) * binom(K[2], J[2])});
-      }
-    count.assign(size_t(P + 1), 0);
-    for (const auto& k : e) ++count[size_t(k[0] + k[1] + k[2])];
-    for (int q = 1; q <= P; ++q) count[size_t(q)] += count[size_t(q - 1)];
-    m2l_count.assign(size_t(p + 1), 0);
-    for (int q = 0; q <= p; ++q)
-      for (int j = 0; j < count[size_t(q)]; ++j) m2l_count[size_t(q)] += count[size_t(q - deg[size_t(j)])];
-  }
+/// The line directions of SegmentTree::CoreBins: the cube's axes, face and body diagonals.
+const Vec3& core_bin_direction(int c) {
+  static const std::array<Vec3, SegmentTree::kCoreBins> d = [] {
+    std::array<Vec3, SegmentTree::kCoreBins> v{};
+    const double a = 1.0 / std::sqrt(2.0), b = 1.0 / std::sqrt(3.0);
+    v = {Vec3(1, 0, 0),  Vec3(0, 1, 0),  Vec3(0, 0, 1), Vec3(a, a, 0),  Vec3(a, -a, 0),
+         Vec3(a, 0, a),  Vec3(a, 0, -a), Vec3(0, a, a), Vec3(0, a, -a), Vec3(b, b, b),
+         Vec3(b, b, -b), Vec3(b, -b, b), Vec3(-b, b, b)};
+    return v;
+  }();
+  return d[size_t(c)];
+}
 
-  /// The order a far pair of size ratio rho = (r_t + r_s) / distance needs for the error of
-  /// the worst accepted pair (ratio theta at order p): rho^q <= theta^p.
-  int pair_order(double rho, double log_budget) const {
-    return rho > 0.0 ? std::clamp(int(std::ceil(log_budget / std::log(rho))), 1, p) : 1;
-  }
+/// Targets whose direct sum sets an evaluation's velocity scale (Plan::velocity_scale):
+/// evenly spread in input order, kScaleSamples x N pairs.
+constexpr int kScaleSamples = 32;
 
-  /// a_k(R) for every multi-index of degree <= degree (count entries).
-  void taylor(const Vec3& R, int count, double* a) const {
-    const double ir2 = 1.0 / R.squaredNorm();
-    a[0] = std::sqrt(ir2);
-    for (int q = 1; q < count; ++q) {
-      const auto& m1 = minus1[size_t(q)];
-      const auto& m2 = minus2[size_t(q)];
-      double s1 = 0.0, s2 = 0.0;
-      for (int c = 0; c < 3; ++c) {
-        if (m1[size_t(c)] >= 0) s1 += R(c) * a[m1[size_t(c)]];
-        if (m2[size_t(c)] >= 0) s2 += a[m2[size_t(c)]];
-      }
-      a[q] = (c1[size_t(q)] * s1 - c2[size_t(q)] * s2) * ir2;
-    }
-  }
+/// The allowances of one far pair, in units of the velocity scale (docs/theory.md §3):
+/// - its cores: the bound of core_sum() at most 0.3 x the tolerance (kTreeErrorTolerance).
+///   The bound is the worst case (every segment at its most harmful distance from the targets,
+///   all in phase) and is not summed over a target's pairs: on the sheets of
+///   tests/aero/treecode_test.cpp the largest point error stays the distance margin's alone
+///   (4.5e-5 at 50k, the same with the whole tolerance; 1.2e-4 with every core ignored), but
+///   on the default sloop (30 x 10, 200 steps) the sampled error reached 8.7e-5 with the whole
+///   tolerance and 2.9e-5 with 0.3 of it (4.6e-5 with the margin alone).
+/// - its truncation: U rho^q / (1 - rho) (U the pair's largest speed) at most a tenth of the
+///   tolerance, never above the order the opening angle's rule gives: weak pairs take a lower
+///   order (a third fewer M2L terms at 50k, the errors unchanged; a whole tolerance gave 3e-4).
+constexpr double kCoreAllowance = 0.3 * kTreeErrorTolerance;
+constexpr double kTruncationAllowance = 0.1 * kTreeErrorTolerance;
 
-  /// x^k for every multi-index of degree <= p.
-  /// m[k] = x^k for |k| <= p: products of the coordinates' powers, independent of each
-  /// other (a recurrence over the earlier monomials waited on its own stores).
-  void monomials(const Vec3& x, double* m) const {
-    std::array<double, kMaxOrder + 1> px, py, pz;
-    px[0] = py[0] = pz[0] = 1.0;
-    for (int n = 1; n <= p; ++n) {
-      px[size_t(n)] = px[size_t(n - 1)] * x(0);
-      py[size_t(n)] = py[size_t(n - 1)] * x(1);
-      pz[size_t(n)] = pz[size_t(n - 1)] * x(2);
-    }
-    for (int q = 0; q < count_p; ++q) {
-      const auto& k = e[size_t(q)];
-      m[q] = px[size_t(k[0])] * py[size_t(k[1])] * pz[size_t(k[2])];
-    }
-  }
+/// A far pair's order (0: not far) and whether only its strength-weighted core bound let it.
+struct Far {
+  int order = 0;
+  bool by_strength = false;
 };
 
-const Tables& tables(int order) {
-  static std::array<std::once_flag, kMaxOrder + 1> once;
-  static std::array<std::unique_ptr<Tables>, kMaxOrder + 1> t;
-  std::call_once(once[size_t(order)], [&] { t[size_t(order)] = std::make_unique<Tables>(order); });
-  return *t[size_t(order)];
-}
+/// The acceptance test of a pair of cells (docs/theory.md §3): the opening angle, then the
+/// cores (by distance, or by strength and direction) and the order by strength.
+class Allowance {
+ public:
+  Allowance(const TreeSettings& s, CoreModel m, double velocity_scale)
+      : theta_(s.opening_angle),
+        log_budget_(s.order * std::log(s.opening_angle) * (1.0 - 1e-12)),
+        core_e_(core_error_constant(m)),
+        peak_(m == CoreModel::kVatistas1 ? 1.0 : 0.6272),
+        model_(m),
+        core_allow_(kCoreAllowance * velocity_scale),
+        trunc_allow_(kTruncationAllowance * velocity_scale) {}
+
+  /// The pair of a target cell and the source cell S (bins C), centres c_s + R apart
+  /// (d = |R|), radii summing to rr: its order if it may use the expansions, else 0.
+  Far far(const Tables& T, const SegmentTree::Node& S, const SegmentTree::CoreBins& C, const Vec3& R,
+          double d, double rr) const {
+    if (!(rr < theta_ * d)) return {};
+    const double D = d - rr;  // the least distance of a target to a source segment
+    const double rho = rr / d;
+    Far f;
+    f.order = T.pair_order(rho, log_budget_);
+    const double U = kInv4Pi * S.strength / (D * D);      // the pair's speed, at most
+    const double ratio = trunc_allow_ * (1.0 - rho) / U;  // rho^q <= ratio
+    if (!(ratio < 1.0))
+      f.order = 1;
+    else if (rho > 0.0 && ratio > 0.0)  // (no scale, e.g. all samples 0: the opening angle's order)
+      f.order = std::clamp(int(std::ceil(std::log(ratio) / std::log(rho))), 1, f.order);
+    if (d <= rr + S.core_reach) {  // inside the distance margin: the cores' bound decides
+      if (!(kInv4Pi * core_sum(C, R, d, rr) <= core_allow_ * D * D * D)) return {};
+      f.by_strength = true;
+    }
+    return f;
+  }
+
+ private:
+  /// Over the bins, their strength x the largest h (1 - K(h)) / delta of a member at the
+  /// targets: h >= d sin(phi) - rr, phi the least angle of a member's line from R. Times
+  /// 1 / (4 pi D^3), the bound of the two kernels' difference over the pair.
+  double core_sum(const SegmentTree::CoreBins& C, const Vec3& R, double d, double rr) const {
+    double sum = 0.0;
+    for (int c = 0; c < SegmentTree::kCoreBins; ++c) {
+      if (C.strength[size_t(c)] <= 0.0) continue;
+      const double cu = std::min(1.0, std::abs(R.dot(core_bin_direction(c))) / d),
+                   cs = C.cos_spread[size_t(c)];
+      double x = 0.0;  // h / delta, at least
+      if (cu < cs) {   // sin(angle(R, bin) - spread)
+        const double sin_phi = std::sqrt(1.0 - cu * cu) * cs - cu * std::sqrt(std::max(0.0, 1.0 - cs * cs));
+        x = (d * sin_phi - rr) / C.core_max;
+      }
+      sum += C.strength[size_t(c)] * core_deviation(x);
+    }
+    return sum;
+  }
+  /// max over h >= x delta of h (1 - K(h)) / delta: the constant up to its peak, then its
+  /// tail's bound (1 / (2 x^3) for Vatistas 2, 1 / x for Vatistas 1).
+  double core_deviation(double x) const {
+    if (model_ == CoreModel::kVatistas2) return x > peak_ ? std::min(core_e_, 0.5 / (x * x * x)) : core_e_;
+    if (model_ == CoreModel::kVatistas1) return x > peak_ ? std::min(core_e_, 1.0 / x) : core_e_;
+    return 0.0;
+  }
+
+  double theta_, log_budget_, core_e_, peak_;
+  CoreModel model_;
+  double core_allow_, trunc_allow_;
+};
 
 /// Recursive octant split of `key` (box centre of each range), leaves of at most `leaf`
 /// items; nodes in pre-order (a parent before its children), `order` the item permutation.
@@ -255,79 +239,6 @@ SegmentSet permuted(const SegmentSet& s, const std::vector<int>& order) {
   return o;
 }
 
-/// Gauss-Legendre nodes on [-1/2, 1/2] and weights summing to 1, exact to degree 2 n - 1.
-void gauss(int n, std::vector<double>& t, std::vector<double>& w) {
-  t.assign(size_t(n), 0.0);
-  w.assign(size_t(n), 0.0);
-  for (int i = 0; i < n; ++i) {
-    double x = std::cos(constants::kPi * (i + 0.75) / (n + 0.5));
-    // P_n' = n (x P_n - P_{n-1}) / (x^2 - 1)
-    const auto slope = [n](double x_, const LegendrePair& q) {
-      return n * (x_ * q.p - q.p_prev) / (x_ * x_ - 1.0);
-    };
-    for (int it = 0; it < 100; ++it) {  // Newton on P_n
-      const LegendrePair q = legendre_pair(n, x);
-      const double dx = q.p / slope(x, q);
-      x -= dx;
-      if (std::abs(dx) < 1e-16) break;
-    }
-    const double dp = slope(x, legendre_pair(n, x));
-    t[size_t(i)] = 0.5 * x;
-    w[size_t(i)] = 1.0 / ((1.0 - x * x) * dp * dp);  // 2 / ((1 - x^2) P'^2), halved
-  }
-}
-
-// Runtime ISA dispatch as for the direct kernel (aero/biot_savart.cpp): FMA and gathers
-// where the CPU has them; not under ThreadSanitizer (the ifunc resolver runs before it).
-#if defined(__SANITIZE_THREAD__)
-#define TELLTALE_TREE_CLONES
-#else
-#define TELLTALE_TREE_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-#endif
-
-/// L_bj += sum_k c_jk a_{j + k} M_bk for |j| + |k| <= q (one far pair, M2L).
-TELLTALE_TREE_CLONES void m2l_terms(const Tables& T, int q, const double* a, const double* M, double* L) {
-  const int nc = T.count_p;
-  const int nj = T.count[size_t(q)];
-  for (int j = 0; j < nj; ++j) {
-    const int nk = T.count[size_t(q - T.deg[size_t(j)])];
-    const int* n = T.m2l_n.data() + T.m2l_off[size_t(j)];
-    const double* c = T.m2l_c.data() + T.m2l_off[size_t(j)];
-    const double *M0 = M, *M1 = M + nc, *M2 = M + 2 * nc;
-    double s0 = 0.0, s1 = 0.0, s2 = 0.0;
-#pragma omp simd reduction(+ : s0, s1, s2)
-    for (int k = 0; k < nk; ++k) {
-      const double f = c[k] * a[n[k]];
-      s0 += f * M0[k];
-      s1 += f * M1[k];
-      s2 += f * M2[k];
-    }
-    L[j] += s0;
-    L[nc + j] += s1;
-    L[2 * nc + j] += s2;
-  }
-}
-
-/// w[c] += weight * mono[c] (one Gauss point of a segment's moments).
-TELLTALE_TREE_CLONES void add_weighted(int nc, double weight, const double* __restrict mono,
-                                       double* __restrict w) {
-#pragma omp simd
-  for (int c = 0; c < nc; ++c) w[c] += weight * mono[c];
-}
-
-/// M_bc += q_b w_c (a segment's moments from its weighted monomial sums).
-TELLTALE_TREE_CLONES void add_moments(int nc, const Vec3& q, const double* __restrict w,
-                                      double* __restrict M) {
-  const double q0 = q(0), q1 = q(1), q2 = q(2);
-  double* __restrict M0 = M, * __restrict M1 = M + nc, * __restrict M2 = M + 2 * nc;
-#pragma omp simd
-  for (int c = 0; c < nc; ++c) {
-    M0[c] += q0 * w[c];
-    M1[c] += q1 * w[c];
-    M2[c] += q2 * w[c];
-  }
-}
-
 }  // namespace
 
 SegmentTree::SegmentTree(const SegmentSet& segments, CoreModel model, const TreeSettings& settings)
@@ -345,18 +256,36 @@ SegmentTree::SegmentTree(const SegmentSet& segments, CoreModel model, const Tree
   build_octree(mid, settings_.leaf_size, order, nodes_);
   s_ = permuted(segments, order);
   const double far = far_core_factor(model_);
+  bins_.assign(nodes_.size(), CoreBins{});
   // Post-order (children have larger indices than their parent): each node's bounds.
   for (int id = static_cast<int>(nodes_.size()) - 1; id >= 0; --id) {
     Node& N = nodes_[size_t(id)];
     Vec3 lo = Vec3::Constant(HUGE_VAL), hi = Vec3::Constant(-HUGE_VAL);
     double core = 0.0;
+    N.strength = 0.0;
+    CoreBins& C = bins_[size_t(id)];
+    C.cos_spread.fill(1.0);
     for (int k = N.begin; k < N.end; ++k) {
       const auto u = size_t(k);
       const Vec3 a(s_.ax[u], s_.ay[u], s_.az[u]), b(s_.bx[u], s_.by[u], s_.bz[u]);
       lo = lo.cwiseMin(a).cwiseMin(b);
       hi = hi.cwiseMax(a).cwiseMax(b);
-      core = std::max(core, core_radius_m(s_, k, model_));
+      const double len = (b - a).norm(), delta = core_radius_m(s_, k, model_),
+                   w = std::abs(s_.gamma[u]) * len;
+      core = std::max(core, delta);
+      N.strength += w;
+      if (len <= 0.0 || w * delta <= 0.0) continue;
+      const Vec3 t = (b - a) / len;
+      int bin = 0;
+      double best = -1.0;
+      for (int c = 0; c < kCoreBins; ++c) {
+        const double cu = std::abs(t.dot(core_bin_direction(c)));
+        if (cu > best) best = cu, bin = c;
+      }
+      C.strength[size_t(bin)] += w * delta;
+      C.cos_spread[size_t(bin)] = std::min(C.cos_spread[size_t(bin)], best);
     }
+    C.core_max = core;
     N.centre = 0.5 * (lo + hi);
     N.core_reach = far * core;
     double r2 = 0.0;
@@ -369,6 +298,15 @@ SegmentTree::SegmentTree(const SegmentSet& segments, CoreModel model, const Tree
   }
 }
 
+double SegmentTree::sampled_rms_speed(const std::vector<Vec3>& points) const {
+  const size_t n = std::min(points.size(), size_t(kScaleSamples));
+  double sum = 0.0;
+  for (size_t k = 0; k < n; ++k)
+    sum +=
+        induced_velocity(s_, model_, points[k * points.size() / n + points.size() / (2 * n)]).squaredNorm();
+  return n > 0 ? std::sqrt(sum / double(n)) : 0.0;
+}
+
 const std::vector<double>& SegmentTree::moments() const {
   std::call_once(moments_once_, [this] { build_moments(); });
   return moments_;
@@ -379,7 +317,7 @@ void SegmentTree::build_moments() const {
   const int nc = T.count_p;
   moments_.assign(nodes_.size() * size_t(3 * nc), 0.0);
   std::vector<double> gt, gw;
-  gauss(settings_.order / 2 + 1, gt, gw);
+  tree::gauss(settings_.order / 2 + 1, gt, gw);
   std::vector<double> mono(static_cast<size_t>(nc)), wsum(static_cast<size_t>(nc));
   // Post-order: leaves from their segments, parents shifted from their children.
   for (int id = static_cast<int>(nodes_.size()) - 1; id >= 0; --id) {
@@ -394,9 +332,9 @@ void SegmentTree::build_moments() const {
         std::fill(wsum.begin(), wsum.end(), 0.0);
         for (size_t g = 0; g < gt.size(); ++g) {
           T.monomials(m + gt[g] * l, mono.data());
-          add_weighted(nc, gw[g], mono.data(), wsum.data());
+          tree::add_weighted(nc, gw[g], mono.data(), wsum.data());
         }
-        add_moments(nc, s_.gamma[u] * l, wsum.data(), M);
+        tree::add_moments(nc, s_.gamma[u] * l, wsum.data(), M);
       }
     } else {
       for (int ci = 0; ci < N.children; ++ci) {
@@ -477,20 +415,28 @@ SegmentTree::Plan SegmentTree::plan(const std::vector<Vec3>& points) const {
       r2 = std::max(r2, (points[size_t(order[size_t(k)])] - N.centre).squaredNorm());
     N.radius = std::sqrt(r2);
   }
+  // The allowance of one far pair [m/s]: a fraction of the targets' velocity scale.
+  P.velocity_scale = sampled_rms_speed(points);
+  const Allowance allow(settings_, model_, P.velocity_scale);
   // Dual traversal: far pairs (M2L) per target node, near pairs (direct) per target leaf.
   P.far.assign(tn.size(), {});
+  P.far_order.assign(tn.size(), {});
   P.near.assign(tn.size(), {});
-  const double theta = settings_.opening_angle;
-  const double log_budget = T.p * std::log(theta) * (1.0 - 1e-12);
   std::vector<std::pair<int, int>> stack{{0, 0}};
   while (!stack.empty()) {
     const auto [t, s] = stack.back();
     stack.pop_back();
     const Node &A = tn[size_t(t)], &B = nodes_[size_t(s)];
     const double d = (A.centre - B.centre).norm(), rr = A.radius + B.radius;
-    if (rr < theta * d && d > rr + B.core_reach) {
+    const Far f = allow.far(T, B, bins_[size_t(s)], A.centre - B.centre, d, rr);
+    // A pair of leaves is summed directly where that is cheaper than its M2L (and exact).
+    if (f.order > 0 && !(A.leaf() && B.leaf() &&
+                         double(A.end - A.begin) * double(B.end - B.begin) <=
+                             kM2lTermPairs * T.m2l_count[size_t(f.order)])) {
       P.far[size_t(t)].push_back(s);
-      P.m2l_terms += T.m2l_count[size_t(T.pair_order(rr / d, log_budget))];
+      P.far_order[size_t(t)].push_back(f.order);
+      P.m2l_terms += T.m2l_count[size_t(f.order)];
+      P.core_weighted_pairs += f.by_strength ? 1 : 0;
     } else if (A.leaf() && B.leaf()) {
       P.near[size_t(t)].push_back(s);
       P.near_pairs += double(A.end - A.begin) * double(B.end - B.begin);
@@ -512,12 +458,10 @@ void SegmentTree::add_velocity(const Plan& plan, const std::vector<Vec3>& points
   const std::vector<Node>& tn = plan.nodes;
   const auto& far = plan.far;
   const auto& near = plan.near;
-  const double theta = settings_.opening_angle;
   moments();  // built once, before the team reads them
   const int nt = team_size(threads);
   const int nn = static_cast<int>(tn.size());
   std::vector<double> L(tn.size() * size_t(3 * nc), 0.0);
-  const double log_budget = T.p * std::log(theta) * (1.0 - 1e-12);
   const CancellationToken* stop = active_cancel_token();  // the team does not share the thread_local
 #pragma omp parallel num_threads(nt) if (nt > 1 && points.size() > 64)
   {
@@ -526,13 +470,12 @@ void SegmentTree::add_velocity(const Plan& plan, const std::vector<Vec3>& points
     for (int t = 0; t < nn; ++t) {
       if (stop != nullptr && stop->cancel_requested()) continue;
       double* Lt = L.data() + size_t(t) * size_t(3 * nc);
-      for (int s : far[size_t(t)]) {
+      for (size_t f = 0; f < far[size_t(t)].size(); ++f) {
+        const int s = far[size_t(t)][f], q_order = plan.far_order[size_t(t)][f];
         const Vec3 R = tn[size_t(t)].centre - nodes_[size_t(s)].centre;
-        const int q_order =
-            T.pair_order((tn[size_t(t)].radius + nodes_[size_t(s)].radius) / R.norm(), log_budget);
         T.taylor(R, T.count[size_t(q_order)], a.data());
         const double* M = moments_.data() + size_t(s) * size_t(3 * nc);  // (built above)
-        m2l_terms(T, q_order, a.data(), M, Lt);
+        tree::m2l_terms(T, q_order, a.data(), M, Lt);
       }
     }
   }

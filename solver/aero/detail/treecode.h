@@ -3,10 +3,12 @@
 // interactions (docs/theory.md §3). A segment's velocity is the curl of a vector potential,
 // v = curl A, A_b(x) = (1 / 4 pi) sum Gamma int dl_b / |x - y|: three Laplace potentials.
 // Octrees over the segments and over the target points; a pair of clusters far enough apart
-// (sum of radii / distance below the opening angle, and the sources' cores far away) acts
-// through Cartesian Taylor expansions of order p: the sources' moments (taken exactly along
-// each segment) are turned into a local expansion about the target cluster's centre, passed
-// down the target tree and differentiated at each point. Everything else is summed directly
+// (sum of radii / distance below the opening angle, and the sources' cores far away or their
+// bounded effect, weighted by strength and direction, within an allowance of the targets'
+// velocity scale) acts through Cartesian Taylor expansions of order p (lower for weak pairs):
+// the sources' moments (taken exactly along each segment) are turned into a local expansion
+// about the target cluster's centre, passed down the target tree and differentiated at each
+// point. Everything else is summed directly
 // with the same regularised kernel as the direct sum, so near the sheets the two are
 // identical.
 #pragma once
@@ -29,6 +31,17 @@ struct TreeSettings {
   int leaf_size = Options{}.tree_leaf_size;  ///< segments (or points) per leaf, summed directly
 };
 
+// The treecode's costs in direct pairs (one segment at one point by the direct kernel),
+// measured by `bench/sloop_wake_bench calibrate` (wake sheets of 1.7k-50k segments, one
+// thread, process CPU; docs/theory.md §3): one M2L term (a gathered coefficient times three
+// moments) kM2lTermPairs, one expansion coefficient of a point (L2P, its share of the target
+// tree and the traversal) or of a segment (its moments at the Gauss points, the source tree)
+// kCoefficientPairs; a near pair is a direct pair (the same kernel). The weights of
+// aero::tree_cost_pairs, and a pair of leaves whose M2L would cost more than its direct
+// pairs is summed directly.
+inline constexpr double kM2lTermPairs = 2.7;
+inline constexpr double kCoefficientPairs = 4.3;
+
 class SegmentTree {
  public:
   /// Octree node over a contiguous range of (permuted) items.
@@ -36,10 +49,21 @@ class SegmentTree {
     Vec3 centre = Vec3::Zero();
     double radius = 0.0;      ///< bounds every item of the node about centre
     double core_reach = 0.0;  ///< sources: largest core radius x the far-field factor
+    double strength = 0.0;    ///< sources: sum |Gamma| l [m^3/s]
     int begin = 0, end = 0;   ///< item range (tree order)
     std::array<int, 8> child{-1, -1, -1, -1, -1, -1, -1, -1};
     int children = 0;
     bool leaf() const { return children == 0; }
+  };
+  /// A source node's core strength by segment direction (docs/theory.md §3): its segments
+  /// binned to the nearest of kCoreBins line directions (the cube's 3 axes, 6 face and 4 body
+  /// diagonals), per bin sum |Gamma| l delta and the cosine of its members' largest angle from
+  /// the bin's direction (1 if empty).
+  static constexpr int kCoreBins = 13;
+  struct CoreBins {
+    std::array<double, kCoreBins> strength{};  ///< [m^4/s]
+    std::array<double, kCoreBins> cos_spread{};
+    double core_max = 0.0;  ///< the largest core radius [m]
   };
   /// The interaction lists of one set of target points (their octree, the far pairs taken
   /// by expansions and the near pairs summed directly) and what they will cost, counted
@@ -49,8 +73,13 @@ class SegmentTree {
     std::vector<int> order;  ///< target points in tree order
     std::vector<Node> nodes;
     std::vector<std::vector<int>> far, near;  ///< per target node: source nodes
-    double near_pairs = 0.0;                  ///< segment-point pairs summed directly
-    double m2l_terms = 0.0;                   ///< multiply-adds of the far pairs' translations
+    std::vector<std::vector<int>> far_order;  ///< per target node: each far pair's order
+    /// The targets' velocity scale [m/s]: the rms of the direct sum at kScaleSamples of them,
+    /// which sets the pairs' error allowance (docs/theory.md §3).
+    double velocity_scale = 0.0;
+    int core_weighted_pairs = 0;  ///< far pairs inside the distance margin, accepted by strength
+    double near_pairs = 0.0;      ///< segment-point pairs summed directly
+    double m2l_terms = 0.0;       ///< multiply-adds of the far pairs' translations
     int points = 0;
   };
   SegmentTree(const SegmentSet& segments, CoreModel model, const TreeSettings& settings);
@@ -75,11 +104,14 @@ class SegmentTree {
   CoreModel model_;
   TreeSettings settings_;
   std::vector<Node> nodes_;
+  std::vector<CoreBins> bins_;  ///< per node
   /// Per node: 3 x coefficient count (b-major); built on first use (moments()), so that a
   /// plan() alone, the auto evaluator's cost estimate, does not pay for them.
   mutable std::vector<double> moments_;
   mutable std::once_flag moments_once_;
   const std::vector<double>& moments() const;
+  /// The rms of the direct sum at kScaleSamples of the points (aero/treecode.cpp).
+  double sampled_rms_speed(const std::vector<Vec3>& points) const;
   void build_moments() const;
 };
 
