@@ -49,23 +49,6 @@ double far_core_factor(CoreModel m) {
   return 0.0;
 }
 
-/// max over h of h (1 - K(h)) / delta, K(h) = the regularised kernel over the singular one
-/// at a distance h from the segment's line: h^2 / sqrt(h^4 + delta^4) (Vatistas 2, largest at
-/// h = 0.627 delta), h^2 / (h^2 + delta^2) (Vatistas 1, at h = delta). With the singular
-/// velocity of a segment at most Gamma l h / (4 pi D^3) (D the least distance to it), the two
-/// kernels differ by at most this x Gamma l delta / (4 pi D^3) at any point, in line or not.
-double core_error_constant(CoreModel m) {
-  switch (m) {
-    case CoreModel::kVatistas2:
-      return 0.3976;
-    case CoreModel::kVatistas1:
-      return 0.5;
-    case CoreModel::kSingular:
-      return 0.0;
-  }
-  return 0.0;
-}
-
 /// The line directions of SegmentTree::CoreBins: the cube's axes, face and body diagonals.
 const Vec3& core_bin_direction(int c) {
   static const std::array<Vec3, SegmentTree::kCoreBins> d = [] {
@@ -110,8 +93,6 @@ class Allowance {
   Allowance(const TreeSettings& s, CoreModel m, double velocity_scale)
       : theta_(s.opening_angle),
         log_budget_(s.order * std::log(s.opening_angle) * (1.0 - 1e-12)),
-        core_e_(core_error_constant(m)),
-        peak_(m == CoreModel::kVatistas1 ? 1.0 : 0.6272),
         model_(m),
         core_allow_(kCoreAllowance * velocity_scale),
         trunc_allow_(kTruncationAllowance * velocity_scale) {}
@@ -153,19 +134,11 @@ class Allowance {
         const double sin_phi = std::sqrt(1.0 - cu * cu) * cs - cu * std::sqrt(std::max(0.0, 1.0 - cs * cs));
         x = (d * sin_phi - rr) / C.core_max;
       }
-      sum += C.strength[size_t(c)] * core_deviation(x);
+      sum += C.strength[size_t(c)] * core_deviation_bound(model_, x);
     }
     return sum;
   }
-  /// max over h >= x delta of h (1 - K(h)) / delta: the constant up to its peak, then its
-  /// tail's bound (1 / (2 x^3) for Vatistas 2, 1 / x for Vatistas 1).
-  double core_deviation(double x) const {
-    if (model_ == CoreModel::kVatistas2) return x > peak_ ? std::min(core_e_, 0.5 / (x * x * x)) : core_e_;
-    if (model_ == CoreModel::kVatistas1) return x > peak_ ? std::min(core_e_, 1.0 / x) : core_e_;
-    return 0.0;
-  }
-
-  double theta_, log_budget_, core_e_, peak_;
+  double theta_, log_budget_;
   CoreModel model_;
   double core_allow_, trunc_allow_;
 };
@@ -240,6 +213,20 @@ SegmentSet permuted(const SegmentSet& s, const std::vector<int>& order) {
 }
 
 }  // namespace
+
+double core_deviation_bound(CoreModel model, double x) {
+  // h (1 - K(h)) / delta peaks at h = 0.6272 delta (0.3976, Vatistas 2) and at h = delta (0.5,
+  // Vatistas 1); beyond, 1 - K <= (delta / h)^4 / 2 and (delta / h)^2 bound its tail.
+  switch (model) {
+    case CoreModel::kVatistas2:
+      return x > 0.6272 ? std::min(0.3976, 0.5 / (x * x * x)) : 0.3976;
+    case CoreModel::kVatistas1:
+      return x > 1.0 ? std::min(0.5, 1.0 / x) : 0.5;
+    case CoreModel::kSingular:
+      return 0.0;
+  }
+  return 0.0;
+}
 
 SegmentTree::SegmentTree(const SegmentSet& segments, CoreModel model, const TreeSettings& settings)
     : model_(model), settings_(settings) {

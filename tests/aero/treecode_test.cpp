@@ -6,7 +6,8 @@
 // 50k the direct sum is evaluated at every 5th / 23rd point only (the error check; the
 // treecode at all of them), to keep the test short. The speed-up is printed, not asserted
 // (bench/aero_bench.cpp BM_Treecode measures it; docs/theory.md §3 has the figures). The same
-// bound with strong and weak vortices mixed on one sheet.
+// bound with strong and weak vortices mixed on one sheet, and the bound of the cores' effect
+// that lets far pairs inside the distance margin use the expansions.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -71,6 +72,35 @@ TEST(Treecode, MatchesTheDirectSumAt20kSegments) {
 
 TEST(Treecode, MatchesTheDirectSumAt50kSegments) {
   compare(158, 158, 23);
+}
+
+// The bound the treecode's strength-weighted acceptance rests on (docs/theory.md §3): at a
+// point h from a segment's line and D from the segment, the regularised and the singular
+// kernels differ by at most core_deviation_bound(h / delta) Gamma l delta / (4 pi D^3), in
+// line with the segment and beside it, near and far; and the bound is attained to within the
+// spread of distances along the segment (its worst point in line, 10 m away: the velocity
+// there comes from distances D to D + l, so (D / (D + l))^3 = 0.86 of the bound at most).
+TEST(Treecode, TheCoreBoundHoldsInLineAndBesideASegment) {
+  const double l = 0.5, delta = 0.05;
+  const Vec3 a(0.0, 0.0, 0.0), b(l, 0.0, 0.0);
+  for (CoreModel m : {CoreModel::kVatistas2, CoreModel::kVatistas1}) {
+    double tightest = 0.0;
+    for (double s : {-10.0, -3.0, -1.0, 0.25, 1.5, 5.0, 10.5})
+      for (double x : {0.0, 0.1, 0.3, 0.6272, 1.0, 1.5, 2.0, 5.0, 20.0, 100.0})
+        for (double angle : {0.0, 1.0, 2.5}) {  // about the segment's line
+          const Vec3 p(s, x * delta * std::cos(angle), x * delta * std::sin(angle));
+          const Vec3 reg = segment_velocity(a, b, p, delta, m),
+                     sing = segment_velocity(a, b, p, 0.0, CoreModel::kSingular);
+          const double D = s < 0.0 ? (p - a).norm() : s > l ? (p - b).norm() : x * delta;
+          const double bound = core_deviation_bound(m, x) * l * delta / (4.0 * M_PI * D * D * D);
+          // (1e-9: the kernels' rounding, far below the bound's own scale)
+          EXPECT_LE((reg - sing).norm(), bound * (1.0 + 1e-9)) << "s " << s << " h/delta " << x;
+          if (std::abs(s) >= 5.0) tightest = std::max(tightest, (reg - sing).norm() / bound);
+        }
+    std::printf("core model %d: the kernels' largest difference is %.3f of the bound\n", int(m), tightest);
+    EXPECT_GT(tightest, 0.8);  // 10 m in line at the peak: (10 / 10.5)^3 = 0.86 of the bound
+    EXPECT_LE(tightest, 1.0);
+  }
 }
 
 // Strong and weak vortices mixed: the 20k sheet with the strengths of every other block of

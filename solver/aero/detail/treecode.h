@@ -42,6 +42,15 @@ struct TreeSettings {
 inline constexpr double kM2lTermPairs = 2.7;
 inline constexpr double kCoefficientPairs = 4.3;
 
+/// The largest h (1 - K(h)) / delta over h >= x delta, K(h) the regularised kernel over the
+/// singular one at a distance h from a segment's line (h^2 / sqrt(h^4 + delta^4) for
+/// Vatistas 2, h^2 / (h^2 + delta^2) for Vatistas 1; docs/theory.md §3). The singular velocity
+/// of a segment is at most Gamma l h / (4 pi D^3), D the least distance to it, so at a point
+/// at least x delta from its line the two kernels differ by at most this x Gamma l delta /
+/// (4 pi D^3), in line with the segment (x = 0) or not: the treecode's bound of a far pair's
+/// cores.
+double core_deviation_bound(CoreModel model, double x);
+
 class SegmentTree {
  public:
   /// Octree node over a contiguous range of (permuted) items.
