@@ -88,16 +88,10 @@ void InducedVelocity::add_by_tree(const std::vector<Vec3>& points, std::vector<V
                                   const SegmentTree::Plan& plan, WakeEvaluatorStats& record) const {
   const std::vector<Vec3> before = velocity;  // the tree's share at every point: velocity - before
   tree_->add_velocity(plan, points, velocity, opt_.threads);
-  // Evenly spread targets (every (M / samples)-th, in input order: along each wake's rows),
-  // summed directly: 16 N pairs, cheap.
-  const size_t n = std::min(points.size(), size_t(kTreeErrorSamples));
-  std::vector<size_t> at(n);
-  std::vector<Vec3> where(n), direct(n, Vec3::Zero());
-  for (size_t k = 0; k < n; ++k) {
-    at[k] = k * points.size() / n + points.size() / (2 * n);
-    where[k] = points[at[k]];
-  }
-  add_induced_velocity(segments_, opt_.core_model, where, direct, 1);
+  // The plan's samples: evenly spread targets summed directly (16 N pairs, cheap).
+  const std::vector<size_t>& at = plan.sample_at;
+  const std::vector<Vec3>& direct = plan.sample_velocity;
+  const size_t n = at.size();
   // The error in units of the rms speed over ALL the points (the tolerance's definition,
   // tests/aero/treecode_test.cpp), from the tree's own result: 16 samples would make a noisy
   // denominator.

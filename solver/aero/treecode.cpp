@@ -62,10 +62,6 @@ const Vec3& core_bin_direction(int c) {
   return d[size_t(c)];
 }
 
-/// Targets whose direct sum sets an evaluation's velocity scale (Plan::velocity_scale):
-/// evenly spread in input order, kScaleSamples x N pairs.
-constexpr int kScaleSamples = 32;
-
 /// The allowances of one far pair, in units of the velocity scale (docs/theory.md §3):
 /// - its cores: the bound of core_sum() at most 0.3 x the tolerance (kTreeErrorTolerance).
 ///   The bound is the worst case (every segment at its most harmful distance from the targets,
@@ -285,13 +281,17 @@ SegmentTree::SegmentTree(const SegmentSet& segments, CoreModel model, const Tree
   }
 }
 
-double SegmentTree::sampled_rms_speed(const std::vector<Vec3>& points) const {
-  const size_t n = std::min(points.size(), size_t(kScaleSamples));
+void SegmentTree::sample(const std::vector<Vec3>& points, Plan& P) const {
+  const size_t n = std::min(points.size(), size_t(kTreeErrorSamples));
+  P.sample_at.resize(n);
+  P.sample_velocity.resize(n);
   double sum = 0.0;
-  for (size_t k = 0; k < n; ++k)
-    sum +=
-        induced_velocity(s_, model_, points[k * points.size() / n + points.size() / (2 * n)]).squaredNorm();
-  return n > 0 ? std::sqrt(sum / double(n)) : 0.0;
+  for (size_t k = 0; k < n; ++k) {
+    P.sample_at[k] = k * points.size() / n + points.size() / (2 * n);
+    P.sample_velocity[k] = induced_velocity(s_, model_, points[P.sample_at[k]]);
+    sum += P.sample_velocity[k].squaredNorm();
+  }
+  P.velocity_scale = n > 0 ? std::sqrt(sum / double(n)) : 0.0;
 }
 
 const std::vector<double>& SegmentTree::moments() const {
@@ -403,7 +403,7 @@ SegmentTree::Plan SegmentTree::plan(const std::vector<Vec3>& points) const {
     N.radius = std::sqrt(r2);
   }
   // The allowance of one far pair [m/s]: a fraction of the targets' velocity scale.
-  P.velocity_scale = sampled_rms_speed(points);
+  sample(points, P);
   const Allowance allow(settings_, model_, P.velocity_scale);
   // Dual traversal: far pairs (M2L) per target node, near pairs (direct) per target leaf.
   P.far.assign(tn.size(), {});

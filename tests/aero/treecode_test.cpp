@@ -79,7 +79,8 @@ TEST(Treecode, MatchesTheDirectSumAt50kSegments) {
 // kernels differ by at most core_deviation_bound(h / delta) Gamma l delta / (4 pi D^3), in
 // line with the segment and beside it, near and far; and the bound is attained to within the
 // spread of distances along the segment (its worst point in line, 10 m away: the velocity
-// there comes from distances D to D + l, so (D / (D + l))^3 = 0.86 of the bound at most).
+// there comes from distances D to D + l, so at least (D / (D + l))^3 = 0.86 of the bound is
+// reached; 0.94 measured).
 TEST(Treecode, TheCoreBoundHoldsInLineAndBesideASegment) {
   const double l = 0.5, delta = 0.05;
   const Vec3 a(0.0, 0.0, 0.0), b(l, 0.0, 0.0);
@@ -98,7 +99,7 @@ TEST(Treecode, TheCoreBoundHoldsInLineAndBesideASegment) {
           if (std::abs(s) >= 5.0) tightest = std::max(tightest, (reg - sing).norm() / bound);
         }
     std::printf("core model %d: the kernels' largest difference is %.3f of the bound\n", int(m), tightest);
-    EXPECT_GT(tightest, 0.8);  // 10 m in line at the peak: (10 / 10.5)^3 = 0.86 of the bound
+    EXPECT_GT(tightest, 0.86);  // 10 m in line at the peak: (10 / 10.5)^3 = 0.86 of the bound
     EXPECT_LE(tightest, 1.0);
   }
 }

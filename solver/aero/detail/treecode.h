@@ -83,8 +83,12 @@ class SegmentTree {
     std::vector<Node> nodes;
     std::vector<std::vector<int>> far, near;  ///< per target node: source nodes
     std::vector<std::vector<int>> far_order;  ///< per target node: each far pair's order
-    /// The targets' velocity scale [m/s]: the rms of the direct sum at kScaleSamples of them,
-    /// which sets the pairs' error allowance (docs/theory.md §3).
+    /// The direct sum at kTreeErrorSamples targets, evenly spread in input order (every
+    /// (M / samples)-th, along each wake's rows: kTreeErrorSamples N pairs): their rms is the
+    /// targets' velocity scale [m/s], which sets the pairs' error allowance (docs/theory.md
+    /// §3), and they are the run-time error check's reference (aero/detail/induced_velocity.h).
+    std::vector<size_t> sample_at;
+    std::vector<Vec3> sample_velocity;
     double velocity_scale = 0.0;
     int core_weighted_pairs = 0;  ///< far pairs inside the distance margin, accepted by strength
     double near_pairs = 0.0;      ///< segment-point pairs summed directly
@@ -119,8 +123,8 @@ class SegmentTree {
   mutable std::vector<double> moments_;
   mutable std::once_flag moments_once_;
   const std::vector<double>& moments() const;
-  /// The rms of the direct sum at kScaleSamples of the points (aero/treecode.cpp).
-  double sampled_rms_speed(const std::vector<Vec3>& points) const;
+  /// The plan's samples and velocity scale.
+  void sample(const std::vector<Vec3>& points, Plan& plan) const;
   void build_moments() const;
 };
 
