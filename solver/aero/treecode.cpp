@@ -240,7 +240,28 @@ SegmentTree::SegmentTree(const SegmentSet& segments, CoreModel model, const Tree
   s_ = permuted(segments, order);
   const double far = far_core_factor(model_);
   bins_.assign(nodes_.size(), CoreBins{});
-  // Post-order (children have larger indices than their parent): each node's bounds.
+  // Per segment once: its |Gamma| l, its core, its direction's bin and cosine from it.
+  struct Item {
+    double w = 0.0, delta = 0.0, cos = 1.0;
+    int bin = -1;
+  };
+  std::vector<Item> items(static_cast<size_t>(n));
+  for (int k = 0; k < n; ++k) {
+    const auto u = size_t(k);
+    const Vec3 l = Vec3(s_.bx[u], s_.by[u], s_.bz[u]) - Vec3(s_.ax[u], s_.ay[u], s_.az[u]);
+    const double len = l.norm();
+    Item& it = items[u];
+    it.w = std::abs(s_.gamma[u]) * len;
+    it.delta = core_radius_m(s_, k, model_);
+    if (len <= 0.0 || it.w * it.delta <= 0.0) continue;
+    for (int c = 0; c < kCoreBins; ++c) {
+      const double cu = std::abs(l.dot(core_bin_direction(c))) / len;
+      if (it.bin < 0 || cu > it.cos) it.cos = cu, it.bin = c;
+    }
+  }
+  std::vector<Vec3> lo_of(nodes_.size()), hi_of(nodes_.size());
+  // Post-order (children have larger indices than their parent): each node's bounds, from
+  // its segments (a leaf) or its children.
   for (int id = static_cast<int>(nodes_.size()) - 1; id >= 0; --id) {
     Node& N = nodes_[size_t(id)];
     Vec3 lo = Vec3::Constant(HUGE_VAL), hi = Vec3::Constant(-HUGE_VAL);
@@ -248,26 +269,33 @@ SegmentTree::SegmentTree(const SegmentSet& segments, CoreModel model, const Tree
     N.strength = 0.0;
     CoreBins& C = bins_[size_t(id)];
     C.cos_spread.fill(1.0);
-    for (int k = N.begin; k < N.end; ++k) {
-      const auto u = size_t(k);
-      const Vec3 a(s_.ax[u], s_.ay[u], s_.az[u]), b(s_.bx[u], s_.by[u], s_.bz[u]);
-      lo = lo.cwiseMin(a).cwiseMin(b);
-      hi = hi.cwiseMax(a).cwiseMax(b);
-      const double len = (b - a).norm(), delta = core_radius_m(s_, k, model_),
-                   w = std::abs(s_.gamma[u]) * len;
-      core = std::max(core, delta);
-      N.strength += w;
-      if (len <= 0.0 || w * delta <= 0.0) continue;
-      const Vec3 t = (b - a) / len;
-      int bin = 0;
-      double best = -1.0;
-      for (int c = 0; c < kCoreBins; ++c) {
-        const double cu = std::abs(t.dot(core_bin_direction(c)));
-        if (cu > best) best = cu, bin = c;
+    if (N.leaf()) {
+      for (int k = N.begin; k < N.end; ++k) {
+        const auto u = size_t(k);
+        lo = lo.cwiseMin(Vec3(s_.ax[u], s_.ay[u], s_.az[u])).cwiseMin(Vec3(s_.bx[u], s_.by[u], s_.bz[u]));
+        hi = hi.cwiseMax(Vec3(s_.ax[u], s_.ay[u], s_.az[u])).cwiseMax(Vec3(s_.bx[u], s_.by[u], s_.bz[u]));
+        const Item& it = items[u];
+        core = std::max(core, it.delta);
+        N.strength += it.w;
+        if (it.bin < 0) continue;
+        C.strength[size_t(it.bin)] += it.w * it.delta;
+        C.cos_spread[size_t(it.bin)] = std::min(C.cos_spread[size_t(it.bin)], it.cos);
       }
-      C.strength[size_t(bin)] += w * delta;
-      C.cos_spread[size_t(bin)] = std::min(C.cos_spread[size_t(bin)], best);
+    } else {
+      for (int ci = 0; ci < N.children; ++ci) {
+        const auto ch = size_t(N.child[size_t(ci)]);
+        lo = lo.cwiseMin(lo_of[ch]);
+        hi = hi.cwiseMax(hi_of[ch]);
+        core = std::max(core, bins_[ch].core_max);
+        N.strength += nodes_[ch].strength;
+        for (int c = 0; c < kCoreBins; ++c) {
+          C.strength[size_t(c)] += bins_[ch].strength[size_t(c)];
+          C.cos_spread[size_t(c)] = std::min(C.cos_spread[size_t(c)], bins_[ch].cos_spread[size_t(c)]);
+        }
+      }
     }
+    lo_of[size_t(id)] = lo;
+    hi_of[size_t(id)] = hi;
     C.core_max = core;
     N.centre = 0.5 * (lo + hi);
     N.core_reach = far * core;
