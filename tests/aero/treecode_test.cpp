@@ -54,6 +54,12 @@ void compare(const Sheet& s, int stride) {
       s.segments.size(), s.points.size(), worst / rms, worst_single / rms, td, stride, tt, td / tt);
   EXPECT_LT(worst / rms, 1e-4);
   EXPECT_LT(worst_single / rms, 1e-4);
+  // The bound holds with far pairs inside the 80-core-radii margin taken by their cores'
+  // strength-weighted bound (docs/theory.md §3): the comparison covers them.
+  const SegmentTree::Plan plan = t.plan(s.points);
+  std::printf("  %d far pairs inside the distance margin, taken by the cores' bound\n",
+              plan.core_weighted_pairs);
+  EXPECT_GT(plan.core_weighted_pairs, 0);
   // Each target cluster is summed by one thread in a fixed order: the team size changes nothing.
   for (size_t k = 0; k < tree.size(); ++k) ASSERT_EQ(tree[k], tree2[k]) << "point " << k;
 }
