@@ -8,15 +8,6 @@
 namespace telltale::aero {
 namespace {
 
-// The weights of tree_cost_pairs, in direct pairs, measured by `bench/sloop_wake_bench
-// calibrate` (wake sheets of 1.7k-20k segments, one thread, load average 10 on the 2 cores;
-// docs/theory.md §3): one M2L term (a gathered coefficient times three moments) 2.7 pairs,
-// one expansion coefficient of a point (L2P, its share of the target tree and the traversal)
-// or of a segment (its moments at the Gauss points, the source tree) 4.3 pairs; a near pair
-// is a direct pair (the same kernel). The model is within 5 % of the measured CPU from 4k
-// segments up, 10 % at 1.7k.
-constexpr double kM2lTermPairs = 2.7;
-constexpr double kCoefficientPairs = 4.3;
 /// The treecode runs only where its estimate is below this fraction of N x M: the model is
 /// 10 % off at the small end of its fit, and the plan's own cost (a few % of a direct sum,
 /// paid whichever runs) is not in it; with 1.0 one of the default sloop's smaller evaluations
@@ -97,16 +88,10 @@ void InducedVelocity::add_by_tree(const std::vector<Vec3>& points, std::vector<V
                                   const SegmentTree::Plan& plan, WakeEvaluatorStats& record) const {
   const std::vector<Vec3> before = velocity;  // the tree's share at every point: velocity - before
   tree_->add_velocity(plan, points, velocity, opt_.threads);
-  // Evenly spread targets (every (M / samples)-th, in input order: along each wake's rows),
-  // summed directly: 16 N pairs, cheap.
-  const size_t n = std::min(points.size(), size_t(kTreeErrorSamples));
-  std::vector<size_t> at(n);
-  std::vector<Vec3> where(n), direct(n, Vec3::Zero());
-  for (size_t k = 0; k < n; ++k) {
-    at[k] = k * points.size() / n + points.size() / (2 * n);
-    where[k] = points[at[k]];
-  }
-  add_induced_velocity(segments_, opt_.core_model, where, direct, 1);
+  // The plan's samples: evenly spread targets summed directly (16 N pairs, cheap).
+  const std::vector<size_t>& at = plan.sample_at;
+  const std::vector<Vec3>& direct = plan.sample_velocity;
+  const size_t n = at.size();
   // The error in units of the rms speed over ALL the points (the tolerance's definition,
   // tests/aero/treecode_test.cpp), from the tree's own result: 16 samples would make a noisy
   // denominator.
