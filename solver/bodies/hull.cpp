@@ -82,22 +82,34 @@ void HullSpec::validate(Validator& v) const {
   v.in_range("hull.transom_rake_m", transom_rake_m, -0.1 * length_m, 0.1 * length_m, " m");
   if (offsets_csv.empty()) return;
   // The table itself (its line and field named), as the mesh would read it.
+  // The mesh is checked too (closed, no degenerate panel, positive volume): a station of
+  // zero half-breadth between two others, say, folds it.
+  Validator table;
   try {
-    (void)hull_from_offsets_csv_text(offsets_csv_text, n_side, n_deck);
+    hull_from_offsets_csv_text(offsets_csv_text, n_side, n_deck).validate(table);
   } catch (const ValidationError& e) {
-    for (const std::string& p : e.problems())
-      v.require(false, "hull.offsets_csv ('" + offsets_csv + "'): " + p);
+    for (const std::string& p : e.problems()) table.require(false, p);
   }
+  for (const std::string& p : table.problems())
+    v.require(false, "hull.offsets_csv ('" + offsets_csv + "'): " + p);
 }
 
 BodyMesh hull_mesh(const HullSpec& h) {
   if (h.offsets_csv.empty()) return parametric_hull_mesh(h);
-  BodyMesh m = hull_from_offsets_csv_text(h.offsets_csv_text, h.n_side, h.n_deck);
+  BodyMesh m;
+  try {
+    m = hull_from_offsets_csv_text(h.offsets_csv_text, h.n_side, h.n_deck);
+  } catch (const ValidationError& e) {
+    std::vector<std::string> named;
+    for (const std::string& p : e.problems())
+      named.push_back("hull.offsets_csv ('" + h.offsets_csv + "'): " + p);
+    throw ValidationError(named);
+  }
   for (Vec3& x : m.vertices_gff_m) x += Vec3(h.stem_head_gff_m.x(), h.stem_head_gff_m.y(), 0.0);
   return m;
 }
 
-BodyMesh parametric_hull_mesh(const HullSpec& h) {
+std::vector<Station> parametric_hull_stations(const HullSpec& h) {
   Validator v;
   h.validate(v);
   v.throw_if_any();
@@ -126,7 +138,11 @@ BodyMesh parametric_hull_mesh(const HullSpec& h) {
     }
     st.push_back(std::move(s));
   }
-  BodyMesh m = hull_from_stations(st, h.n_deck);
+  return st;
+}
+
+BodyMesh parametric_hull_mesh(const HullSpec& h) {
+  BodyMesh m = hull_from_stations(parametric_hull_stations(h), h.n_deck);
   for (auto& p : m.vertices_gff_m) p.y() += h.stem_head_gff_m.y();
   return m;
 }

@@ -49,6 +49,12 @@ using Station = std::vector<Vec3>;
 /// station has the same number of points. n_deck panels across the deck.
 BodyMesh hull_from_stations(const std::vector<Station>& stations, int n_deck);
 
+/// The parametric hull's stations (spec.n_length + 1, full-cosine from the stem; each
+/// spec.n_side + 1 points up the starboard topside), x including stem_head_gff_m.x(), y the
+/// half-breadth (stem_head_gff_m.y() not added): what parametric_hull_mesh meshes, and
+/// what an offset table of this hull lists (tests/bodies/hull_offsets_test.cpp).
+std::vector<Station> parametric_hull_stations(const HullSpec& spec);
+
 BodyMesh parametric_hull_mesh(const HullSpec& spec);
 
 /// The hull of `spec`: from its offset table when it has one (moved to stem_head_gff_m),

@@ -24,14 +24,18 @@ std::vector<std::string> split(const std::string& line) {
   return out;
 }
 
+// A coordinate's magnitude limit: 10 km, far beyond any hull's lines, so that the
+// resampling's lengths and the mesh's products stay finite.
+constexpr double kMaxOffset_m = 1e4;
+
 double number(const std::string& cell, const std::string& where, Validator& v) {
   try {
     size_t used = 0;
     const double x = std::stod(cell, &used);
-    if (used == cell.size() && std::isfinite(x)) return x;
+    if (used == cell.size() && std::isfinite(x) && std::abs(x) <= kMaxOffset_m) return x;
   } catch (const std::exception&) {
   }
-  v.require(false, where + " = '" + cell + "', violated constraint: a finite number");
+  v.require(false, where + " = '" + cell + "', violated constraint: a finite number of at most 1e4 m");
   return 0.0;
 }
 
@@ -51,6 +55,13 @@ Station resample(const Station& s, int n) {
   return out;
 }
 
+// A value as a person wrote it: 6 significant digits, no trailing zeros.
+std::string fmt(double x) {
+  std::ostringstream os;
+  os << x;
+  return os.str();
+}
+
 }  // namespace
 
 BodyMesh hull_from_offsets_csv_text(const std::string& csv, int n_side, int n_deck) {
@@ -58,37 +69,54 @@ BodyMesh hull_from_offsets_csv_text(const std::string& csv, int n_side, int n_de
   v.in_range("offsets.n_side", double(n_side), 1.0, 2000.0);
   std::stringstream in(csv);
   std::string line;
-  std::getline(in, line);
+  if (!std::getline(in, line) || trim(line).empty())
+    v.require(false,
+              "offsets line 1: header '" + trim(line) +
+                  "' (the file is empty or starts with an empty line), violated constraint: 'x_m,z_m,y_m'");
+  v.throw_if_any();
   const auto head = split(line);
   v.require(head == std::vector<std::string>{"x_m", "z_m", "y_m"},
             "offsets line 1: header '" + trim(line) + "', violated constraint: 'x_m,z_m,y_m'");
   v.throw_if_any();
+  static const char* const kField[3] = {"x_m", "z_m", "y_m"};
   std::vector<Station> st;
   for (int no = 2; std::getline(in, line); ++no) {
     if (trim(line).empty()) continue;
     const auto c = split(line);
     const std::string at = "offsets line " + std::to_string(no);
     if (c.size() != 3) {
-      v.require(false, at + ": " + std::to_string(c.size()) + " cells, violated constraint: 3 (x_m,z_m,y_m)");
+      const std::string got = std::to_string(c.size()) + " cells '" + trim(line) + "'";
+      v.require(false, c.size() < 3 ? at + " " + kField[c.size()] + " = (missing: " + got +
+                                          "), violated constraint: 3 cells x_m,z_m,y_m"
+                                    : at + ": " + got + ", violated constraint: 3 cells x_m,z_m,y_m");
       continue;
     }
-    const Vec3 p(number(c[0], at + " x_m", v), number(c[2], at + " y_m", v), number(c[1], at + " z_m", v));
+    Validator cells;  // a row with a bad number is not checked further (its 0 would mislead)
+    const Vec3 p(number(c[0], at + " x_m", cells), number(c[2], at + " y_m", cells),
+                 number(c[1], at + " z_m", cells));
+    if (!cells.ok()) {
+      for (const std::string& m : cells.problems()) v.require(false, m);
+      continue;
+    }
     v.require(p.y() >= 0.0, at + " y_m = " + c[2] + ", violated constraint: y_m >= 0 (a half-breadth)");
     if (st.empty() || st.back().back().x() != p.x()) {
-      v.require(st.empty() || p.x() > st.back().back().x(),
-                at + " x_m = " + c[0] + ", violated constraint: stations in increasing x_m, bow first");
-      v.require(p.z() == 0.0, at + " z_m = " + c[1] + ", violated constraint: a station starts at z_m = 0");
+      if (!st.empty() && !(p.x() > st.back().back().x()))
+        v.require(false, at + " x_m = " + c[0] + ", violated constraint: x_m > " + fmt(st.back().back().x()) +
+                             " (the previous station's; stations in increasing x_m, bow first)");
+      v.require(p.z() == 0.0,
+                at + " z_m = " + c[1] + ", violated constraint: z_m = 0 (a station starts at the waterline)");
       st.emplace_back();
-    } else {
-      v.require(p.z() > st.back().back().z(),
-                at + " z_m = " + c[1] + ", violated constraint: z_m increasing");
+    } else if (!(p.z() > st.back().back().z())) {
+      v.require(false, at + " z_m = " + c[1] + ", violated constraint: z_m > " + fmt(st.back().back().z()) +
+                           " (the previous point's; z_m increasing up a station)");
     }
     st.back().push_back(p);
   }
+  v.throw_if_any();  // (the stations' counts below would only repeat a bad row's skip)
   v.require(st.size() >= 2, "offsets: " + std::to_string(st.size()) + " stations, violated constraint: >= 2");
   for (size_t j = 0; j < st.size(); ++j)
     v.require(st[j].size() >= 2, "offsets station " + std::to_string(j) +
-                                     " (x_m = " + std::to_string(st[j].front().x()) +
+                                     " (x_m = " + fmt(st[j].front().x()) +
                                      "): 1 point, violated constraint: >= 2 (waterline and sheer)");
   v.throw_if_any();
   for (auto& s : st) s = resample(s, n_side);
@@ -100,7 +128,13 @@ BodyMesh hull_from_offsets_csv(const std::filesystem::path& path, int n_side, in
   if (!f) throw ValidationError({"offsets file '" + path.string() + "': cannot be read"});
   std::stringstream ss;
   ss << f.rdbuf();
-  return hull_from_offsets_csv_text(ss.str(), n_side, n_deck);
+  try {
+    return hull_from_offsets_csv_text(ss.str(), n_side, n_deck);
+  } catch (const ValidationError& e) {
+    std::vector<std::string> named;
+    for (const std::string& p : e.problems()) named.push_back("offsets file '" + path.string() + "': " + p);
+    throw ValidationError(named);
+  }
 }
 
 }  // namespace telltale::bodies
