@@ -40,13 +40,14 @@ std::vector<int> edge_band(const BodyMesh& mesh, const std::vector<Panel>& panel
 }
 
 BubbleSpec base_flow_spec(const BodySolver& s, int body, const std::vector<int>& region, int modes,
-                          double speed_mps) {
+                          double speed_mps, bool outflow_only) {
   BubbleSpec b;
   b.body = body;
   b.panels = region;
   b.modes_u = b.modes_v = modes;
   b.recovery_u = 0.0;  // the condition on every panel: the recovery is downstream, in the wake
   b.net_zero = false;
+  b.outflow_only = outflow_only;
   b.set_speed_mps = speed_mps;
   double y0 = 1e300, y1 = -1e300, z0 = 1e300, z1 = -1e300;
   for (int k : region) {
@@ -108,7 +109,7 @@ BaseFlowSolution solve_with_base_flow(const BodySolver& s, int body, const Vec3&
   double q2 = o.pressure == BasePressure::kSet ? (1.0 - o.cp) * U2 : U2;  // kEdge starts from Cp 0
   v.positive("the base speed^2 (1 - base_flow_cp) U^2", q2, " m^2/s^2");
   v.throw_if_any();
-  CoupledBubble bubble(s, onset, base_flow_spec(s, body, out.panels, o.modes, std::sqrt(q2)));
+  CoupledBubble bubble(s, onset, base_flow_spec(s, body, out.panels, o.modes, std::sqrt(q2), o.outflow_only));
   std::vector<std::vector<double>> vn(size_t(s.body_count()));
   for (int i = 0; i < s.body_count(); ++i) vn[size_t(i)].assign(size_t(s.mesh(i).panel_count()), 0.0);
   auto apply = [&]() {

@@ -34,7 +34,7 @@ std::vector<int> edge_band(const BodyMesh& mesh, const std::vector<Panel>& panel
 /// to [-1, 1], modes x modes Legendre modes, the pressure condition on every panel (the
 /// recovery is downstream, in the wake), not net-zero, the speed q_b set.
 BubbleSpec base_flow_spec(const BodySolver& solver, int body, const std::vector<int>& region, int modes,
-                          double speed_mps);
+                          double speed_mps, bool outflow_only = false);
 
 struct BaseFlowSolution {
   BodySolution flow;                ///< the flow with the outflow applied

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "bodies/bubble.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -45,14 +46,15 @@ Eigen::VectorXd tangential(const BodySolver& s, const Vec3& onset, const BubbleS
 }
 
 struct Problem {
-  Eigen::MatrixXd phi;       // panels x modes
-  Eigen::VectorXd t0;        // tangential velocity at V_N = 0 (3 per panel)
-  Eigen::MatrixXd g;         // its change per unit of each mode (3 per panel x modes)
-  Eigen::VectorXd area;      // dS of the panels under the pressure condition, 0 in the closure zone
-  Eigen::VectorXd area_all;  // dS of every bubble panel (the net outflow)
-  Eigen::VectorXd offset;    // w_k: the condition is |V_k|^2 - w_k = q^2 (empty: 0)
-  bool fixed_q = false;      // q set, not an unknown
-  bool net_zero = true;      // sum V_N dS = 0 kept
+  Eigen::MatrixXd phi;        // panels x modes
+  Eigen::VectorXd t0;         // tangential velocity at V_N = 0 (3 per panel)
+  Eigen::MatrixXd g;          // its change per unit of each mode (3 per panel x modes)
+  Eigen::VectorXd area;       // dS of the panels under the pressure condition, 0 in the closure zone
+  Eigen::VectorXd area_all;   // dS of every bubble panel (the net outflow)
+  Eigen::VectorXd offset;     // w_k: the condition is |V_k|^2 - w_k = q^2 (empty: 0)
+  bool fixed_q = false;       // q set, not an unknown
+  bool net_zero = true;       // sum V_N dS = 0 kept
+  bool outflow_only = false;  // V_N >= 0 on every panel kept
 };
 
 // Residual f_k = |V_k|^2 - q^2 and its Jacobian for x = (modes, q).
@@ -140,6 +142,7 @@ namespace {
 Problem make_problem(const BodySolver& s, const Vec3& onset, const BubbleSpec& b) {
   Problem p;
   p.net_zero = b.net_zero;
+  p.outflow_only = b.outflow_only;
   p.fixed_q = b.set_speed_mps > 0.0;
   p.phi = mode_matrix(b);
   const Eigen::Index n = p.phi.rows(), m = p.phi.cols();
@@ -172,7 +175,55 @@ Eigen::VectorXd constrained_step(const Problem& p, const Eigen::VectorXd& x, con
   rhs.head(m + 1) = -J.transpose() * (p.area.asDiagonal() * f);
   rhs(m + 1) = -a.dot(x.head(m));
   if (!p.net_zero) K(m + 1, m + 1) = 1.0;
-  return K.fullPivLu().solve(rhs).head(m + 1);
+  if (!p.outflow_only) return K.fullPivLu().solve(rhs).head(m + 1);
+  // V_N >= 0 on every panel (an open base can only blow out): the step's quadratic model
+  // min 1/2 d'Hd + g'd (the KKT system's upper block, H = J'WJ, g = -rhs) subject to
+  // phi (c + d) >= 0, by the primal active-set method (Nocedal & Wright alg. 16.3) from
+  // d = 0, feasible as x is. The working set's rows are held as equalities in the KKT
+  // system; a blocking row joins, a row with a negative multiplier leaves.
+  const Eigen::Index n = p.phi.rows(), nk = m + 2;
+  const Eigen::VectorXd vn = p.phi * x.head(m);
+  std::vector<Eigen::Index> work;
+  Eigen::VectorXd d = Eigen::VectorXd::Zero(nk);
+  for (int it = 0; it < 4 * int(n) + 20; ++it) {
+    // The minimum with the working set's rows as equalities, phi_w (c + D) = 0.
+    const Eigen::Index w = Eigen::Index(work.size());
+    Eigen::MatrixXd Kw = Eigen::MatrixXd::Zero(nk + w, nk + w);
+    Eigen::VectorXd rw(nk + w);
+    Kw.topLeftCorner(nk, nk) = K;
+    rw.head(nk) = rhs;
+    for (Eigen::Index i = 0; i < w; ++i) {
+      Kw.block(nk + i, 0, 1, m) = p.phi.row(work[size_t(i)]);
+      Kw.block(0, nk + i, m, 1) = p.phi.row(work[size_t(i)]).transpose();
+      rw(nk + i) = -vn(work[size_t(i)]);
+    }
+    const Eigen::VectorXd sol = Kw.fullPivLu().solve(rw);
+    const Eigen::VectorXd step = sol.head(nk) - d;
+    if (step.head(m + 1).norm() <= 1e-14 * (1.0 + d.head(m + 1).norm())) {
+      // Multipliers: the last w entries are -lambda (H D + phi_w' mu = -g, lambda >= 0 at
+      // the minimum of the bounded problem).
+      Eigen::Index worst = -1;
+      double most = 0.0;
+      for (Eigen::Index i = 0; i < w; ++i)
+        if (sol(nk + i) > most) most = sol(nk + i), worst = i;
+      if (worst < 0) break;  // every multiplier >= 0: the constrained minimum
+      work.erase(work.begin() + worst);
+      continue;
+    }
+    double alpha = 1.0;
+    Eigen::Index block = -1;
+    for (Eigen::Index k = 0; k < n; ++k) {
+      if (std::find(work.begin(), work.end(), k) != work.end()) continue;
+      const double now = vn(k) + p.phi.row(k).dot(d.head(m)), rate = p.phi.row(k).dot(step.head(m));
+      if (rate < 0.0 && now + alpha * rate < 0.0) alpha = std::max(0.0, -now / rate), block = k;
+    }
+    d += alpha * step;
+    if (block >= 0)
+      work.push_back(block);
+    else if (alpha == 1.0 && w == 0)
+      break;  // the unconstrained step is feasible
+  }
+  return d.head(m + 1);
 }
 
 // Gauss-Newton with backtracking from x; returns the steps taken and whether the

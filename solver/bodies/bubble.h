@@ -36,6 +36,9 @@ struct BubbleSpec {
   /// sum V_N dS = 0 (a closed bubble). false: an open base (the hull's transom,
   /// bodies/base_flow.h), whose fluid leaves with the wake; then the pressure must be set.
   bool net_zero = true;
+  /// V_N >= 0 on every panel (an open base can only blow out; docs/bodies.md "The hull's
+  /// base flow"): each Gauss-Newton step is then a bounded least squares (active set).
+  bool outflow_only = false;
   /// > 0: the bubble's speed q_b set (its Cp 1 - q_b^2/U^2), not an unknown.
   double set_speed_mps = 0.0;
   int max_iterations = 200;

@@ -117,6 +117,9 @@ opt::Table<HullSpec> make_hull() {
                      "the outflow from the step after this one", TT_REF(base_flow.from_step)),
       opt::scalar<H>("base_flow_relaxation", "Base flow relaxation", "", 1e-3, 1.0,
                      "fraction of each step's change of the outflow applied", TT_REF(base_flow.relaxation)),
+      opt::scalar<H>("base_flow_outflow_only", "Base flow outflow only", "", 0, 1,
+                     "V_N >= 0 on every transom panel: the base only blows out (bounded least squares)",
+                     TT_REF(base_flow.outflow_only)),
   };
 }
 

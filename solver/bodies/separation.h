@@ -34,6 +34,9 @@ struct LeeBubbleOptions {
   int modes_across = 5;     ///< Legendre degrees 0..n-1 across the bubble
   int modes_along = 3;      ///< and up the mast
   double relaxation = 0.5;  ///< of each step's Gauss-Newton change of the modes
+  /// V_N >= 0 on every transom panel: the base only blows out (bounded least squares;
+  /// docs/bodies.md "The hull's base flow in a yawed flow").
+  bool outflow_only = false;
 };
 
 /// How the hull's base pressure is set (BaseFlowOptions::pressure).
@@ -59,6 +62,9 @@ struct BaseFlowOptions {
   int modes = 3;            ///< Legendre degrees 0..n-1 of the outflow across and up the transom
   int from_step = 1;        ///< the outflow from the step after this one
   double relaxation = 0.5;  ///< of each step's Gauss-Newton change of the modes
+  /// V_N >= 0 on every transom panel: the base only blows out (bounded least squares;
+  /// docs/bodies.md "The hull's base flow in a yawed flow").
+  bool outflow_only = false;
 };
 
 /// Stratford's (1954) laminar separation criterion on a surface-speed distribution: past

@@ -87,7 +87,7 @@ void HullBaseFlow::start(const aero::BodySnapshot& h, const aero::UnsteadySolver
   speed_ref_ = flow.apparent_speed_mps(z_ref_);
   const Vec3 va = flow.apparent_velocity_gff_mps(z_ref_);
   base_ = std::make_unique<bodies::CoupledBubble>(
-      alone, va, bodies::base_flow_spec(alone, 0, region, options_.modes, speed_ref_));
+      alone, va, bodies::base_flow_spec(alone, 0, region, options_.modes, speed_ref_, options_.outflow_only));
   bodies::SeparatedRegion g;
   g.model = "base flow";
   g.criterion = "sharp edge (the transom)";

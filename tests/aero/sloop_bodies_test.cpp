@@ -413,9 +413,9 @@ BubbleRun bubble_run(double sep_deg, bool set_pressure) {
 // and the pressure flatter over the bubble than the wall flow's (RMS about its mean over the
 // same panels, at the step before the outflow starts; the mast alone, tests/bodies: 0.054
 // against 0.85).
+// (The table's "mast, no bubble" row is MastAtTheLuffAndHullUnderTheFoot's "mast (on the
+// mirror)" run, the same case and steps: printed there, not run again here.)
 TEST(SloopBodies, TheMastsLeeBubbleAtTheMainsLuff) {
-  const SailNumbers wall = numbers(coarse(true, false));
-  print("mast, no bubble", wall);
   for (double sep : {80.0, 100.0}) {
     const BubbleRun b = bubble_run(sep, true);
     std::printf(

@@ -138,5 +138,77 @@ TEST(BaseFlow, ASetBaseCpIsHeld) {
   EXPECT_THROW((void)solve_with_base_flow(s, 0, kOnset, bad), ValidationError);
 }
 
+// A yawed flow (24.5 deg off the bow: the sloop's apparent wind at its transom; and 45 deg)
+// onto the 848-panel hull, with outflow_only (V_N >= 0 on every panel, the active-set
+// bounded least squares: the base may only blow out) and without. Measured for
+// docs/bodies.md "The hull's base flow in a yawed flow": each side's edge band Cp, the drag
+// and side force, the V_N range. The hull alone's base does not sink with its pressure
+// from the edge (the sloop's does); held at Cp 0.5 in the 45-deg flow it does.
+TEST(BaseFlow, InAYawedFlowTheOutflowOnlyBaseNeverSinks) {
+  const BodySolver s = solver_of(refined(2));
+  const struct {
+    double yaw_deg;
+    bool set;
+    double cp;
+  } cases[] = {{24.5, false, 0.0}, {45.0, false, 0.0}, {45.0, true, 0.5}};
+  for (const auto& c : cases) {
+    const double yaw_deg = c.yaw_deg;
+    const double yaw = yaw_deg * M_PI / 180.0;
+    const Vec3 onset(std::cos(yaw), std::sin(yaw), 0.0);
+    const BodySolution wall = s.solve(onset);
+    auto sides = [&](const std::vector<double>& cp, const std::vector<int>& band, double& windward,
+                     double& lee) {
+      windward = lee = 1e300;  // the flow goes from -y to +y: the lee side is +y
+      for (int k : band) {
+        double& side = s.panels(0)[size_t(k)].centroid_gff_m.y() > 0.0 ? lee : windward;
+        side = std::min(side, cp[size_t(k)]);
+      }
+    };
+    auto forces = [&](const std::vector<double>& cp) {
+      const PressureLoads L = pressure_loads(s.panels(0), cp, 1.0);
+      double frontal = 0.0;
+      for (const Panel& p : s.panels(0)) frontal += std::max(0.0, -p.normal.dot(onset)) * p.area_m2;
+      return Vec3(L.force_N.dot(onset) / frontal, L.force_N.dot(Vec3(-onset.y(), onset.x(), 0.0)) / frontal,
+                  0.0);
+    };
+    BaseFlowOptions free, only;
+    if (c.set) free.pressure = BasePressure::kSet, free.cp = c.cp;
+    only = free;
+    only.outflow_only = true;
+    const BaseFlowSolution a = solve_with_base_flow(s, 0, onset, free),
+                           b = solve_with_base_flow(s, 0, onset, only);
+    double w0, l0, wa, la, wb, lb;
+    sides(wall.bodies[0].cp, a.edge, w0, l0);
+    sides(a.flow.bodies[0].cp, a.edge, wa, la);
+    sides(b.flow.bodies[0].cp, b.edge, wb, lb);
+    const Vec3 f0 = forces(wall.bodies[0].cp), fa = forces(a.flow.bodies[0].cp),
+               fb = forces(b.flow.bodies[0].cp);
+    auto range = [](const std::vector<double>& v) {
+      return std::make_pair(*std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end()));
+    };
+    const auto ra = range(a.outflow_mps), rb = range(b.outflow_mps);
+    std::printf(
+        "yaw %.1f deg, base Cp %s, 848 panels: edge band Cp min windward / lee; drag, side force (q "
+        "A_frontal)\n"
+        "  wall flow:    %.2f / %.2f; %.4f, %.4f\n",
+        yaw_deg, c.set ? "set 0.5" : "from the edge", w0, l0, f0.x(), f0.y());
+    std::printf(
+        "  base flow:    %.2f / %.2f; %.4f, %.4f; base Cp %.4f, RMS %.3f, V_N %.3f..%.3f U, %d solves%s\n"
+        "  outflow only: %.2f / %.2f; %.4f, %.4f; base Cp %.4f, RMS %.3f, V_N %.3f..%.3f U, %d solves%s\n",
+        wa, la, fa.x(), fa.y(), a.cp_base, a.cp_rms_deviation, ra.first, ra.second, a.iterations,
+        a.converged ? "" : " (not converged)", wb, lb, fb.x(), fb.y(), b.cp_base, b.cp_rms_deviation,
+        rb.first, rb.second, b.iterations, b.converged ? "" : " (not converged)");
+    EXPECT_TRUE(a.converged);
+    EXPECT_TRUE(b.converged);
+    EXPECT_GE(rb.first, 0.0);  // the bounded base never sinks (the active set holds V_N = 0 exactly)
+    // Where the unbounded one does not sink either, the bound is inactive: the same solution
+    // (to the secant's 1e-8 U).
+    if (ra.first > 0.0) EXPECT_NEAR(a.cp_base, b.cp_base, 1e-7);
+    // A base held at Cp 0.5 (above the edge's) in the 45-deg flow: the unbounded outflow
+    // sinks at a corner (measured -0.031 U), so there the bound is active.
+    if (c.set) EXPECT_LT(ra.first, 0.0);
+  }
+}
+
 }  // namespace
 }  // namespace telltale::bodies

@@ -86,5 +86,50 @@ TEST(BubbleInTheView, SeparationLinesOfTheMastFromARun) {
   EXPECT_GT(green_pixels(with) - green_pixels(without), 200);
 }
 
+// The hull's transom edges (docs/bodies.md "The hull's base flow in a run"): a short aero run
+// with hull.base_flow on streams the edges between the transom's panels and the topsides'
+// and deck's as separation-line segments of the hull's layer, drawn in the lines' green
+// over the hull's Cp. TELLTALE_TRANSOM_PNG=file also writes the picture (from astern).
+TEST(BubbleInTheView, TransomEdgesOfTheHullFromARun) {
+  coupling::Case c = coupling::testing::sloop_mast_hull_coarse_bodies();
+  c.kind = coupling::AnalysisKind::kAero;
+  c.hull->base_flow.enabled = true;
+  c.coupling.max_steps = 4;
+  coupling::Runner r(c);
+  r.run();
+  const coupling::Snapshot snap = r.snapshot();
+  ASSERT_TRUE(snap.aero);
+  const aero::BodySnapshot* hull = nullptr;
+  for (const auto& b : snap.aero->bodies)
+    if (b.name == "hull") hull = &b;
+  ASSERT_NE(hull, nullptr);
+  ASSERT_TRUE(hull->separated.has_value());
+  // The transom's boundary above the water: two topside edges of n_side segments and the
+  // deck's edge of n_deck (its foot lies on the mirror, with no panel beyond it).
+  EXPECT_EQ(int(hull->separated->separation_lines_gff_m.size()), 2 * c.hull->n_side + c.hull->n_deck);
+  const SceneContent scene = scene_from_snapshot(snap);
+  SceneContent bodies = scene;
+  bodies.sails.clear();
+  bodies.wakes.clear();
+  const auto it = std::find_if(bodies.bodies.begin(), bodies.bodies.end(),
+                               [](const BodyLayer& b) { return b.label == "hull"; });
+  ASSERT_NE(it, bodies.bodies.end());
+  EXPECT_EQ(it->lines_gff_m.size(), hull->separated->separation_lines_gff_m.size());
+  const char* d = std::getenv("DISPLAY");
+  ASSERT_TRUE(d != nullptr && *d != '\0') << "no X display: run the rendering tests under xvfb-run -a";
+  OffscreenOptions o;
+  o.view = ViewPreset::kFromAstern;
+  o.azimuth_deg = 25.0;
+  const Image with = render_offscreen(bodies, o);
+  SceneContent plain = bodies;
+  for (auto& b : plain.bodies) b.lines_gff_m.clear();
+  const Image without = render_offscreen(plain, o);
+  if (const char* png = std::getenv("TELLTALE_TRANSOM_PNG")) write_png(with, png);
+  std::printf("transom: %zu edge segments; green pixels %d with the lines, %d without\n",
+              it->lines_gff_m.size(), green_pixels(with), green_pixels(without));
+  // The transom's outline: about 3.8 m + 2 x 0.8 m of line, 4 px wide.
+  EXPECT_GT(green_pixels(with) - green_pixels(without), 200);
+}
+
 }  // namespace
 }  // namespace telltale::viz
