@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "viz/detail/sail_mesh.h"
 
+#include <algorithm>
+
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkColorTransferFunction.h>
@@ -111,9 +113,16 @@ std::vector<ColourStop> stops_of(ColourMap map) {
 }  // namespace
 
 void fill_lookup_table(vtkLookupTable* lut, ColourMap map) {
+  fill_lookup_table(lut, map, 0.5);
+}
+
+void fill_lookup_table(vtkLookupTable* lut, ColourMap map, double middle) {
   auto ctf = vtkSmartPointer<vtkColorTransferFunction>::New();
   ctf->SetColorSpaceToRGB();
-  for (const ColourStop& s : stops_of(map)) ctf->AddRGBPoint(s.t, s.r, s.g, s.b);
+  // A stop at t maps to t' piecewise linearly, 0.5 -> middle (the identity at 0.5).
+  const double m = std::clamp(middle, 0.0, 1.0);
+  auto moved = [m](double t) { return t <= 0.5 ? 2.0 * t * m : m + (t - 0.5) * 2.0 * (1.0 - m); };
+  for (const ColourStop& s : stops_of(map)) ctf->AddRGBPoint(moved(s.t), s.r, s.g, s.b);
   constexpr int kEntries = 256;
   lut->SetNumberOfTableValues(kEntries);
   for (int k = 0; k < kEntries; ++k) {

@@ -143,6 +143,10 @@ struct BodyView {
     prop->EdgeVisibilityOn();  // the panels the solver used, as on the sails
     prop->SetEdgeColor(0.35, 0.35, 0.35);
     prop->SetSpecular(0.15);
+    // The headlight at a grazing angle leaves a face nearly black (the deck seen from astern,
+    // 10 deg above it): some ambient light keeps every panel's Cp colour readable.
+    prop->SetAmbient(0.35);
+    prop->SetDiffuse(0.65);
     line_mapper->SetInputData(line_poly);
     line_actor->SetMapper(line_mapper);
     auto* lp = line_actor->GetProperty();
@@ -425,7 +429,17 @@ struct Scene::Impl {
     if (!all.empty())
       r = ScalarRange{*percentile(all, kBodyClipPercent), *percentile(all, 100.0 - kBodyClipPercent)};
     if (r && !(r->min < r->max)) *r = {r->min - 1e-9, r->max + 1e-9};
-    if (r) set_lut(body_lut, body_map, ColourMap::kCoolWarm, *r);
+    // The cool-warm map's white at Cp = 0 (the undisturbed static pressure), not at the
+    // clipped range's middle: on the example's hull (-5.8 .. +1.1) the middle is -2.4, and
+    // a deck at Cp -1 showed red, as if above the free stream's pressure.
+    if (r) {
+      const double* now = body_lut->GetRange();
+      if (!(body_map && now[0] == r->min && now[1] == r->max)) {
+        body_lut->SetRange(r->min, r->max);
+        detail::fill_lookup_table(body_lut, ColourMap::kCoolWarm, -r->min / (r->max - r->min));
+        body_map = ColourMap::kCoolWarm;
+      }
+    }
     for (std::size_t k = 0; k < content.bodies.size(); ++k)
       bodies[k]->show(content.bodies[k], r ? body_lut.Get() : nullptr);
     const bool bar = content.show_scalar_bar && r.has_value();
@@ -433,7 +447,7 @@ struct Scene::Impl {
     if (bar) {
       const auto it = std::find_if(content.bodies.begin(), content.bodies.end(),
                                    [](const BodyLayer& b) { return !b.scalar.values.empty(); });
-      body_bar->SetTitle((it->scalar.title + "\nclipped 2-98 %").c_str());
+      body_bar->SetTitle((it->scalar.title + "\nclipped 2-98 %, white 0").c_str());
     }
   }
 

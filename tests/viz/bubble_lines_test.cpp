@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <string>
 
 #include "coupling/runner.h"
 #include "io/project.h"
@@ -89,12 +90,16 @@ TEST(BubbleInTheView, SeparationLinesOfTheMastFromARun) {
 // The hull's transom edges (docs/bodies.md "The hull's base flow in a run"): a short aero run
 // with hull.base_flow on streams the edges between the transom's panels and the topsides'
 // and deck's as separation-line segments of the hull's layer, drawn in the lines' green
-// over the hull's Cp. TELLTALE_TRANSOM_PNG=file also writes the picture (from astern).
+// over the hull's Cp. TELLTALE_TRANSOM_PNG=file.png also writes the pictures (file.png from
+// astern, file-above.png from above); with TELLTALE_TRANSOM_EXAMPLE=1 they are of the
+// example's own meshes after 30 steps (to look at, not asserted further).
 TEST(BubbleInTheView, TransomEdgesOfTheHullFromARun) {
-  coupling::Case c = coupling::testing::sloop_mast_hull_coarse_bodies();
+  const bool example = std::getenv("TELLTALE_TRANSOM_EXAMPLE") != nullptr;
+  coupling::Case c = example ? coupling::testing::example_project("sloop-mast-hull.json").analysis
+                             : coupling::testing::sloop_mast_hull_coarse_bodies();
   c.kind = coupling::AnalysisKind::kAero;
   c.hull->base_flow.enabled = true;
-  c.coupling.max_steps = 4;
+  c.coupling.max_steps = example ? 30 : 4;
   coupling::Runner r(c);
   r.run();
   const coupling::Snapshot snap = r.snapshot();
@@ -124,7 +129,15 @@ TEST(BubbleInTheView, TransomEdgesOfTheHullFromARun) {
   SceneContent plain = bodies;
   for (auto& b : plain.bodies) b.lines_gff_m.clear();
   const Image without = render_offscreen(plain, o);
-  if (const char* png = std::getenv("TELLTALE_TRANSOM_PNG")) write_png(with, png);
+  if (const char* png = std::getenv("TELLTALE_TRANSOM_PNG")) {
+    write_png(with, png);
+    OffscreenOptions above = o;
+    above.view = ViewPreset::kFromAbove;
+    above.azimuth_deg = 0.0;
+    std::string name = png;
+    name = name.substr(0, name.rfind('.')) + "-above.png";
+    write_png(render_offscreen(bodies, above), name);
+  }
   std::printf("transom: %zu edge segments; green pixels %d with the lines, %d without\n",
               it->lines_gff_m.size(), green_pixels(with), green_pixels(without));
   // The transom's outline: about 3.8 m + 2 x 0.8 m of line, 4 px wide.

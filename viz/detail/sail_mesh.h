@@ -37,5 +37,8 @@ void update_surface_polydata(vtkPolyData* poly, const SurfaceLayer& layer);
 vtkSmartPointer<vtkLookupTable> make_lookup_table(ColourMap map, const ScalarRange& range);
 /// Writes the map's 256 colours into `lut` (its range is left as it is).
 void fill_lookup_table(vtkLookupTable* lut, ColourMap map);
+/// The same with a diverging map's middle colour at `middle` in [0, 1] of the table (not
+/// its centre): the bodies' Cp keeps white at Cp = 0 on a range that is not symmetric.
+void fill_lookup_table(vtkLookupTable* lut, ColourMap map, double middle);
 
 }  // namespace telltale::viz::detail
