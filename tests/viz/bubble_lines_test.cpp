@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <string>
 
 #include "coupling/runner.h"
 #include "io/project.h"
@@ -83,6 +84,63 @@ TEST(BubbleInTheView, SeparationLinesOfTheMastFromARun) {
   std::printf("green pixels: %d with the lines, %d without\n", green_pixels(with), green_pixels(without));
   // The triad's Y arrow is green in both; the lines (4 px wide, some 14 m of mast at
   // 800 x 600, 3 px per metre) add at least a few hundred.
+  EXPECT_GT(green_pixels(with) - green_pixels(without), 200);
+}
+
+// The hull's transom edges (docs/bodies.md "The hull's base flow in a run"): a short aero run
+// with hull.base_flow on streams the edges between the transom's panels and the topsides'
+// and deck's as separation-line segments of the hull's layer, drawn in the lines' green
+// over the hull's Cp. TELLTALE_TRANSOM_PNG=file.png also writes the pictures (file.png from
+// astern, file-above.png from above); with TELLTALE_TRANSOM_EXAMPLE=1 they are of the
+// example's own meshes after 30 steps (to look at, not asserted further).
+TEST(BubbleInTheView, TransomEdgesOfTheHullFromARun) {
+  const bool example = std::getenv("TELLTALE_TRANSOM_EXAMPLE") != nullptr;
+  coupling::Case c = example ? coupling::testing::example_project("sloop-mast-hull.json").analysis
+                             : coupling::testing::sloop_mast_hull_coarse_bodies();
+  c.kind = coupling::AnalysisKind::kAero;
+  c.hull->base_flow.enabled = true;
+  c.coupling.max_steps = example ? 30 : 4;
+  coupling::Runner r(c);
+  r.run();
+  const coupling::Snapshot snap = r.snapshot();
+  ASSERT_TRUE(snap.aero);
+  const aero::BodySnapshot* hull = nullptr;
+  for (const auto& b : snap.aero->bodies)
+    if (b.name == "hull") hull = &b;
+  ASSERT_NE(hull, nullptr);
+  ASSERT_TRUE(hull->separated.has_value());
+  // The transom's boundary above the water: two topside edges of n_side segments and the
+  // deck's edge of n_deck (its foot lies on the mirror, with no panel beyond it).
+  EXPECT_EQ(int(hull->separated->separation_lines_gff_m.size()), 2 * c.hull->n_side + c.hull->n_deck);
+  const SceneContent scene = scene_from_snapshot(snap);
+  SceneContent bodies = scene;
+  bodies.sails.clear();
+  bodies.wakes.clear();
+  const auto it = std::find_if(bodies.bodies.begin(), bodies.bodies.end(),
+                               [](const BodyLayer& b) { return b.label == "hull"; });
+  ASSERT_NE(it, bodies.bodies.end());
+  EXPECT_EQ(it->lines_gff_m.size(), hull->separated->separation_lines_gff_m.size());
+  const char* d = std::getenv("DISPLAY");
+  ASSERT_TRUE(d != nullptr && *d != '\0') << "no X display: run the rendering tests under xvfb-run -a";
+  OffscreenOptions o;
+  o.view = ViewPreset::kFromAstern;
+  o.azimuth_deg = 25.0;
+  const Image with = render_offscreen(bodies, o);
+  SceneContent plain = bodies;
+  for (auto& b : plain.bodies) b.lines_gff_m.clear();
+  const Image without = render_offscreen(plain, o);
+  if (const char* png = std::getenv("TELLTALE_TRANSOM_PNG")) {
+    write_png(with, png);
+    OffscreenOptions above = o;
+    above.view = ViewPreset::kFromAbove;
+    above.azimuth_deg = 0.0;
+    std::string name = png;
+    name = name.substr(0, name.rfind('.')) + "-above.png";
+    write_png(render_offscreen(bodies, above), name);
+  }
+  std::printf("transom: %zu edge segments; green pixels %d with the lines, %d without\n",
+              it->lines_gff_m.size(), green_pixels(with), green_pixels(without));
+  // The transom's outline: about 3.8 m + 2 x 0.8 m of line, 4 px wide.
   EXPECT_GT(green_pixels(with) - green_pixels(without), 200);
 }
 
