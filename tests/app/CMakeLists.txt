@@ -16,7 +16,7 @@ telltale_add_gtest(test_app_window SOURCES main_window_test.cpp LIBS telltale::g
 target_include_directories(test_app_window PRIVATE ${PROJECT_SOURCE_DIR})
 
 # Editing side of the desktop application (app/gui/document, editors, plots): telltale_gui_panels.
-foreach(t document editors plots fibre_editor sweep_plot vpp_polar)
+foreach(t document editors trim_editor plots fibre_editor sweep_plot vpp_polar)
   telltale_add_gtest(test_gui_${t} SOURCES ${t}_test.cpp LIBS telltale::gui_panels Qt6::Test LABELS gui)
   target_include_directories(test_gui_${t} PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()

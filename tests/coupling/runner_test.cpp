@@ -169,5 +169,35 @@ TEST(Case, InvalidCaseNamesTheField) {
   }
 }
 
+// A trim's camber scale multiplies every station's camber: test2's stations are at 0.125, so
+// the scale may reach 0.3 / 0.125 = 2.4 (exact in binary: 0.125 is a power of two) and no
+// further; past it the run is refused at its start, and a trim applied mid-run likewise,
+// naming the field, its value, the limit and the station that sets it.
+TEST(Case, ACamberScaleOverTheCamberLimitIsRefused) {
+  Case c = small_test2(3, 5);
+  c.trims = {SailTrim{0.0, 0.0, 2.4}};
+  EXPECT_TRUE(c.validate().ok()) << c.validate().message();
+  c.trims[0].camber_scale = 2.5;
+  const std::string expected =
+      "trim.sails[0].camber_scale = 2.5, violated constraint: trim.sails[0].camber_scale <= 2.4 "
+      "(sails[0].plan.stations[0].camber_ratio = 0.125; scaled it is 31.25 % of the chord, over the 30 % "
+      "camber "
+      "limit)";
+  try {
+    Runner r(c);
+    FAIL() << "a run with 31.25 % camber started";
+  } catch (const ValidationError& e) {
+    EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+  }
+  c.trims[0].camber_scale = 1.0;
+  Runner r(c);
+  try {
+    r.apply_trim({SailTrim{0.0, 0.0, 2.5}}, c.attitude, c.wind);
+    FAIL() << "a trim to 31.25 % camber was applied";
+  } catch (const ValidationError& e) {
+    EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace telltale::coupling

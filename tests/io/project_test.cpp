@@ -122,6 +122,19 @@ TEST(Project, OutOfRangeFieldNamesPathValueAndLimit) {
       << k;
 }
 
+// The camber scale times the deepest station's camber is held to the camber limit when a
+// project loads (test2's stations are at 0.125: 2.5 x 0.125 = 31.25 % > 30 %).
+TEST(Project, ATrimOverTheCamberLimitIsRefusedOnLoad) {
+  const std::string e = load_error("test2-trapezoid.json", [](auto& d) {
+    d["trim"] = {{"sails", {{{"camber_scale", 2.5}}}}};
+  });
+  EXPECT_NE(
+      e.find("trim.sails[0].camber_scale = 2.5, violated constraint: trim.sails[0].camber_scale <= 2.4"),
+      std::string::npos)
+      << e;
+  EXPECT_NE(e.find("over the 30 % camber limit"), std::string::npos) << e;
+}
+
 TEST(Project, WrongTypesAndEnumsAreNamed) {
   const std::string e = load_error("test2-trapezoid.json",
                                    [](auto& d) { d["sails"][0]["grids"]["aero_chord_panels"] = "thirty"; });

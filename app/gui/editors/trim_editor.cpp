@@ -65,6 +65,7 @@ void TrimEditor::add_row(const QString& name, const QString& label, const QStrin
   Row row{name, new QSlider(Qt::Horizontal), new QDoubleSpinBox, step, std::move(get), std::move(set)};
   row.slider->setObjectName(QStringLiteral("trim.") + name);
   row.slider->setToolTip(label);
+  row.spin->setObjectName(QStringLiteral("trim.") + name + QStringLiteral(".value"));
   row.slider->setRange(static_cast<int>(std::lround(lo / step)), static_cast<int>(std::lround(hi / step)));
   row.spin->setRange(-1e6, 1e6);  // typed values beyond the slider go to the validators
   row.spin->setDecimals(step < 0.1 ? 2 : 1);
@@ -85,6 +86,12 @@ void TrimEditor::add_row(const QString& name, const QString& label, const QStrin
 QSlider* TrimEditor::slider(const QString& name) const {
   for (const Row& r : rows_)
     if (r.name == name) return r.slider;
+  return nullptr;
+}
+
+QDoubleSpinBox* TrimEditor::value_box(const QString& name) const {
+  for (const Row& r : rows_)
+    if (r.name == name) return r.spin;
   return nullptr;
 }
 

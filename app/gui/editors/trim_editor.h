@@ -24,6 +24,8 @@ class TrimEditor : public QWidget {
   explicit TrimEditor(Document* doc, QWidget* parent = nullptr);
   /// The slider of a row: "sheeting", "twist", "camber", "heel", "leeway".
   QSlider* slider(const QString& name) const;
+  /// The value box beside a row's slider (a typed value may pass the slider's range).
+  QDoubleSpinBox* value_box(const QString& name) const;
   int current_sail() const;
   /// Shows sail `k`'s trim (the project tree's Trim > sail item selects it).
   void set_current_sail(int k);
