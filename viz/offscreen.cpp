@@ -59,10 +59,10 @@ OffscreenWindow::OffscreenWindow(const char* who, int width_px, int height_px) {
   window_->AddRenderer(renderer_);
 }
 
-void OffscreenWindow::turn(double azimuth_deg) {
+void OffscreenWindow::turn(double azimuth_deg, Scene& scene) {
   if (azimuth_deg == 0.0) return;
   renderer_->GetActiveCamera()->Azimuth(azimuth_deg);
-  renderer_->ResetCameraClippingRange();
+  scene.fit_view();
 }
 
 Image OffscreenWindow::grab() {
@@ -86,7 +86,7 @@ Image render_offscreen(const SceneContent& content, const OffscreenOptions& opti
   Scene scene(window.renderer());
   scene.set_content(content);
   scene.apply_view(options.view);
-  window.turn(options.azimuth_deg);
+  window.turn(options.azimuth_deg, scene);
   return window.grab();
 }
 

@@ -19,7 +19,7 @@ Image render_offscreen_sequence(const std::vector<SceneContent>& contents, const
     scene.apply_view(options.view);  // each step, so the last camera is a fresh Scene's
     window.render();                 // every step executes its pipelines, as a paint would
   }
-  window.turn(options.azimuth_deg);
+  window.turn(options.azimuth_deg, scene);
   return window.grab();
 }
 

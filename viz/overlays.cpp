@@ -419,5 +419,29 @@ double Overlays::legend_bottom_px() const {
   legend->GetBoundingBox(impl_->renderer, box);
   return kLegendTop_px + (box[3] - box[2]) + 4.0;  // its top sits kLegendTop_px below the view's top
 }
+std::vector<Vec3> Overlays::fit_points_gff_m() const {
+  const OverlayContent& c = impl_->content;
+  const OverlayVisibility& v = impl_->vis;
+  std::vector<Vec3> out;
+  if (v.forces)
+    for (const ForceArrow& f : c.forces)
+      out.push_back(f.centre_of_effort_gff_m + c.force_scale_m_per_N * f.force_gff_N);
+  if (v.wind && c.wind && c.wind->velocity_gff_mps.norm() > 0.0)  // the tip at the masthead (update_wind)
+    out.push_back(c.wind->masthead_gff_m - c.wind->length_m * c.wind->velocity_gff_mps.normalized());
+  if (v.ghost)
+    for (const SurfaceLayer& g : c.ghosts)
+      out.insert(out.end(), g.grid.points_gff_m.begin(), g.grid.points_gff_m.end());
+  return out;
+}
+OverlayExtent Overlays::extent() const {
+  return {legend_right_px(), legend_bottom_px(), fit_points_gff_m()};
+}
+double Overlays::legend_right_px() const {
+  vtkTextActor* legend = impl_->legend;
+  if (legend->GetVisibility() == 0 || impl_->renderer->GetSize()[1] <= 0) return 0.0;
+  double box[4];  // x0, x1, y0, y1 about the anchor
+  legend->GetBoundingBox(impl_->renderer, box);
+  return kLegendLeft_px + (box[1] - box[0]) + 4.0;
+}
 
 }  // namespace telltale::viz

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "viz/overlay_content.h"
+#include "viz/scene.h"
 
 class vtkRenderer;
 class vtkTextActor;
@@ -52,8 +53,15 @@ class Overlays {
   /// The legend's actor (for tests: where it is drawn).
   vtkTextActor* legend_actor() const;
   /// How far the legend reaches down from the view's top [px] (0 when it is hidden or empty),
-  /// for Scene::set_top_reserve.
+  /// for Scene::set_overlay_extent.
   double legend_bottom_px() const;
+  /// How far the legend reaches right from the view's left edge [px] (0 when hidden or empty).
+  double legend_right_px() const;
+  /// The shown layers' points beyond the sails that a fit keeps in view: each force arrow's
+  /// tip, the wind arrow's tail, the mould ghosts' vertices.
+  std::vector<Vec3> fit_points_gff_m() const;
+  /// The legend's box and fit_points_gff_m, for Scene::set_overlay_extent.
+  OverlayExtent extent() const;
 
  private:
   struct Impl;

@@ -19,8 +19,10 @@ Image render_offscreen(const SceneContent& content, const OverlayContent& overla
   Overlays layers(window.renderer());
   layers.set_visibility(visibility);
   layers.set_content(overlays);
+  // The same fit as the GUI's default camera (app/gui/main_window.cpp): clear of the legend.
+  scene.set_overlay_extent([&layers] { return layers.extent(); });
   scene.apply_view(options.view);
-  window.turn(options.azimuth_deg);
+  window.turn(options.azimuth_deg, scene);
   return window.grab();
 }
 

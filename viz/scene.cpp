@@ -33,6 +33,7 @@
 #include "viz/colour_range.h"
 #include "viz/detail/bar_layout.h"
 #include "viz/detail/body_mesh.h"
+#include "viz/detail/camera_fit.h"
 #include "viz/detail/sail_mesh.h"
 
 namespace telltale::viz {
@@ -220,9 +221,14 @@ struct Scene::Impl {
   std::array<double, 13> fitted_camera{};
   std::array<int, 2> fitted_size{};
   double fitted_reserve_px = 0.0;
-  std::function<double()> top_reserve;  ///< the overlays' legend strip [px], or none
-  double fitted_top_px = 0.0;
-  double top_px() const { return top_reserve ? std::max(0.0, top_reserve()) : 0.0; }
+  std::function<OverlayExtent()> overlay_extent;  ///< the overlays' legend and points, or none
+  std::array<double, 2> fitted_legend_px{};
+  std::array<double, 2> legend_px() const {
+    if (!overlay_extent) return {0.0, 0.0};
+    const OverlayExtent e = overlay_extent();
+    return {std::max(0.0, e.legend_width_px), std::max(0.0, e.legend_depth_px)};
+  }
+  double top_px() const { return legend_px()[1]; }
 
   explicit Impl(vtkRenderer* r) : renderer(r) {
     vtkNew<vtkPolyDataMapper> mapper;
@@ -309,7 +315,8 @@ struct Scene::Impl {
     const int* size = renderer->GetSize();
     if (fitted == Fit::kNone || detail::camera_state(renderer) != fitted_camera) return;
     if (size[0] == fitted_size[0] && size[1] == fitted_size[1] &&
-        std::abs(reserve - fitted_reserve_px) < 1.0 && std::abs(top_px() - fitted_top_px) < 1.0)
+        std::abs(reserve - fitted_reserve_px) < 1.0 && std::abs(legend_px()[0] - fitted_legend_px[0]) < 1.0 &&
+        std::abs(legend_px()[1] - fitted_legend_px[1]) < 1.0)
       return;
     if (fitted == Fit::kPreset)
       apply_preset(fitted_preset);
@@ -345,7 +352,7 @@ struct Scene::Impl {
     const int* size = renderer->GetSize();
     fitted_size = {size[0], size[1]};
     fitted_reserve_px = reserve_px;
-    fitted_top_px = top_px();
+    fitted_legend_px = legend_px();
   }
 
   // Before every render of the main renderer: the triad's camera takes the main camera's
@@ -479,30 +486,37 @@ struct Scene::Impl {
     return b;
   }
 
-  // Zooms so the box's projected corners fill 90% of the view: ResetCamera's bounding
-  // sphere leaves a 10 m luff seen from above at a third of the view. Across, the box keeps
-  // clear of a strip `reserve_px` wide at either side (the scalar bars).
-  void fit_box_corners(const std::array<double, 6>& box, double reserve_px) {
-    vtkCamera* cam = renderer->GetActiveCamera();
-    cam->SetWindowCenter(0.0, 0.0);
-    double ex = 0.0, ey = 0.0;
-    for (int k = 0; k < 8; ++k) {
-      renderer->SetWorldPoint(box[k & 1], box[2 + ((k >> 1) & 1)], box[4 + ((k >> 2) & 1)], 1.0);
-      renderer->WorldToView();
-      const double* v = renderer->GetViewPoint();  // [-1, 1] across the viewport
-      ex = std::max(ex, std::abs(v[0]));
-      ey = std::max(ey, std::abs(v[1]));
+  // The boxes drawn over the sails that the fit keeps them clear of, in pixels (y up): the
+  // bars, the overlays' legend, the field's definition and the triad.
+  std::vector<detail::PixelBox> drawn_over() const {
+    const int* size = renderer->GetSize();
+    const double w = size[0], h = size[1];
+    std::vector<detail::PixelBox> out;
+    for (vtkScalarBarActor* bar : {scalar_bar.GetPointer(), body_bar.GetPointer()})
+      if (bar->GetVisibility() != 0) out.push_back(detail::bar_box(bar, renderer));
+    const std::array<double, 2> legend = legend_px();
+    out.push_back({0.0, h - legend[1], legend[0], h});
+    if (definition->GetVisibility() != 0) out.push_back(detail::text_box(definition, renderer));
+    if (triad->GetVisibility() != 0) out.push_back({w - kTriadViewport * h, 0.0, w, kTriadViewport * h});
+    return out;
+  }
+
+  // The sails and bodies (or the box's corners) as large as they fit clear of what is drawn
+  // over them, along the camera's current direction (viz/detail/camera_fit.h).
+  void fit_clear(const std::array<double, 6>& box) {
+    std::vector<Vec3> points;
+    for (const auto& s : content.sails)
+      points.insert(points.end(), s.grid.points_gff_m.begin(), s.grid.points_gff_m.end());
+    for (const auto& body : content.bodies)
+      points.insert(points.end(), body.vertices_gff_m.begin(), body.vertices_gff_m.end());
+    if (overlay_extent && !points.empty()) {
+      const std::vector<Vec3> more = overlay_extent().points_gff_m;
+      points.insert(points.end(), more.begin(), more.end());
     }
-    const int width_px = renderer->GetSize()[0], height_px = renderer->GetSize()[1];
-    // View x spans the width: a strip of s px is 2 s / width of it. At least a third of the
-    // width stays for the sails however wide the bars; at least half the height below the
-    // legend's strip, the box centred in what is left (shifted down by the window centre).
-    const double across = width_px > 0 ? std::max(1.0 / 3.0, 1.0 - 2.0 * reserve_px / width_px) : 1.0;
-    const double top = height_px > 0 ? std::min(0.5, top_px() / height_px) : 0.0;  // of the full height 2
-    const double up = 1.0 - top;
-    const double fill = std::min(ey > 1e-6 ? up / ey : 1e6, ex > 1e-6 ? across / ex : 1e6);
-    if (fill < 1e6) cam->Zoom(0.9 * fill);
-    cam->SetWindowCenter(0.0, top);  // the image moves down by `top` (vtkCamera: by -centre)
+    if (points.empty())
+      for (int k = 0; k < 8; ++k)
+        points.emplace_back(box[k & 1], box[2 + ((k >> 1) & 1)], box[4 + ((k >> 2) & 1)]);
+    detail::fit_camera_clear_of(renderer, points, drawn_over());
   }
 
   void fit_current() {
@@ -510,9 +524,11 @@ struct Scene::Impl {
     std::array<double, 6> box = {b.min_gff_m.x(), b.max_gff_m.x(), b.min_gff_m.y(),
                                  b.max_gff_m.y(), b.min_gff_m.z(), b.max_gff_m.z()};
     const double reserve = layout_bars();
+    // The presets' lens first: a fit narrows it, and a second fit would narrow it again.
+    renderer->GetActiveCamera()->SetViewAngle(30.0);
     // Keeps the direction of view (and view-up); moves the focal point to the box's centre.
     renderer->ResetCamera(box.data());
-    fit_box_corners(box, reserve);
+    fit_clear(box);
     renderer->ResetCameraClippingRange();
     remember_fit(Fit::kFitView, ViewPreset::kReset, reserve);
   }
@@ -531,7 +547,7 @@ struct Scene::Impl {
     cam->SetViewAngle(30.0);
     const double reserve = layout_bars();
     renderer->ResetCamera(box.data());  // fits a sphere round the box: loose for a tall sail
-    fit_box_corners(box, reserve);
+    fit_clear(box);
     renderer->ResetCameraClippingRange();
     remember_fit(Fit::kPreset, preset, reserve);
   }
@@ -592,8 +608,8 @@ std::vector<vtkActor*> Scene::body_actors() const {
   return out;
 }
 
-void Scene::set_top_reserve(std::function<double()> reserve_px) {
-  impl_->top_reserve = std::move(reserve_px);
+void Scene::set_overlay_extent(std::function<OverlayExtent()> extent) {
+  impl_->overlay_extent = std::move(extent);
 }
 
 void Scene::set_triad_visible(bool visible) {

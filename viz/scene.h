@@ -4,6 +4,7 @@
 // corner, the view presets and fit-to-view. Used by the GUI's
 // VtkViewWidget and by the offscreen renderer, so both draw the same pictures.
 #pragma once
+#include <array>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -16,6 +17,13 @@ class vtkRenderer;
 class vtkScalarBarActor;
 
 namespace telltale::viz {
+
+/// See Scene::set_overlay_extent.
+struct OverlayExtent {
+  double legend_width_px = 0.0;
+  double legend_depth_px = 0.0;
+  std::vector<Vec3> points_gff_m;
+};
 
 class Scene {
  public:
@@ -34,10 +42,14 @@ class Scene {
   void apply_view(ViewPreset preset);
   /// Fit to view: the sails fill the view, seen from the current direction (View > Fit to view).
   void fit_view();
-  /// A strip at the top of the view [px] the fits keep the sails (and the scalar bar) clear
-  /// of: the overlays' legend in the upper left (Overlays::legend_bottom_px). Asked at every
-  /// fit and render; none by default.
-  void set_top_reserve(std::function<double()> reserve_px);
+  /// What the overlays draw that the fits keep in view and clear of: the legend in the upper
+  /// left corner, {width, depth from the view's top} [px] (Overlays::legend_right_px,
+  /// legend_bottom_px), kept clear of the sails (beside them or above them, whichever lets
+  /// them be larger) with the scalar bar under it; and points drawn beyond the sails (the
+  /// arrows' tips, the mould ghost: Overlays::fit_points_gff_m), fitted with them. Asked at
+  /// every fit and render (a change of the legend's size fits an untouched camera again; a
+  /// moving arrow does not); none by default.
+  void set_overlay_extent(std::function<OverlayExtent()> extent);
   /// The axis triad in the lower left corner (GFF X, Y, Z; on by default).
   void set_triad_visible(bool visible);
   bool triad_visible() const;

@@ -33,8 +33,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setCentralWidget(view_);
   scene_ = std::make_unique<viz::Scene>(view_->renderer());
   overlays_ = std::make_unique<viz::Overlays>(view_->renderer());
-  // The default view keeps the sails under the legend (upper left), not behind it.
-  scene_->set_top_reserve([this] { return overlays_->legend_bottom_px(); });
+  // The default view keeps the sails clear of the legend (upper left), not behind it, and
+  // the arrows and the mould ghost in the picture.
+  scene_->set_overlay_extent([this] { return overlays_->extent(); });
   doc_ = new gui::Document(this);
   panels_ = gui::install_panels(this, doc_);  // the docks, and Edit in the menu bar
   run_ = new RunController(this);

@@ -11,6 +11,10 @@
 #include "viz/image.h"
 #include "viz/offscreen.h"
 
+namespace telltale::viz {
+class Scene;
+}
+
 namespace telltale::viz::detail {
 
 /// Size (16..8192 px) and azimuth (-360..360 deg) checks, added to `v`.
@@ -22,8 +26,9 @@ class OffscreenWindow {
   /// Debian's VTK aborts the process: "bad X server connection").
   OffscreenWindow(const char* who, int width_px, int height_px);
   vtkRenderer* renderer() { return renderer_; }
-  /// After a scene's apply_view: the options' extra turn about the view-up axis.
-  void turn(double azimuth_deg);
+  /// After a scene's apply_view: the options' extra turn about the view-up axis, then the
+  /// scene fitted again along the new direction (clear of its bars and legend, as the preset).
+  void turn(double azimuth_deg, Scene& scene);
   void render() { window_->Render(); }
   /// Renders and reads the frame back, top row first.
   Image grab();
