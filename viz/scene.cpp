@@ -314,9 +314,15 @@ struct Scene::Impl {
     const double reserve = layout_bars();
     const int* size = renderer->GetSize();
     if (fitted == Fit::kNone || detail::camera_state(renderer) != fitted_camera) return;
+    // The legend's width moves with its numbers during a run (a force passing 10 kN): within
+    // the fit's gap to it the sails stay clear, so only a larger change fits again (the camera
+    // would otherwise shift with the digits).
+    const std::array<double, 2> legend = legend_px();
     if (size[0] == fitted_size[0] && size[1] == fitted_size[1] &&
-        std::abs(reserve - fitted_reserve_px) < 1.0 && std::abs(legend_px()[0] - fitted_legend_px[0]) < 1.0 &&
-        std::abs(legend_px()[1] - fitted_legend_px[1]) < 1.0)
+        std::abs(reserve - fitted_reserve_px) < 1.0 &&
+        legend[0] - fitted_legend_px[0] < detail::kBarMargin_px &&
+        fitted_legend_px[0] - legend[0] < detail::kBarMargin_px &&
+        std::abs(legend[1] - fitted_legend_px[1]) < 1.0)
       return;
     if (fitted == Fit::kPreset)
       apply_preset(fitted_preset);
