@@ -9,7 +9,7 @@ telltale_add_gtest(test_coupling
 # as tests/aero does, they are labelled "heavy" alone: the release pass runs them, the
 # ASan pass (-L solver -LE heavy) skips them.
 telltale_add_gtest(test_coupling_heavy
-  SOURCES validation_runs_test.cpp hull_base_flow_test.cpp
+  SOURCES validation_runs_test.cpp hull_base_flow_test.cpp mast_bubble_sloop_heavy_test.cpp
   LIBS telltale::coupling telltale::io
   LABELS heavy)
 # The tests reach the internals of the library they test (solver/CMakeLists.txt).
