@@ -8,47 +8,22 @@
 #include <sstream>
 
 #include "aero/detail/solver_impl.h"
+#include "aero/sail_gap.h"
 #include "core/run.h"
 
 namespace telltale::aero {
-namespace {
-
-// At most ~2000 of a surface's collocation points (every k-th): enough to find two sails
-// within a fraction of a panel of each other, cheap on the largest grids.
-std::vector<Vec3> sampled(const std::vector<Vec3>& pts) {
-  const size_t k = std::max<size_t>(1, pts.size() / 2000);
-  std::vector<Vec3> out;
-  for (size_t p = 0; p < pts.size(); p += k) out.push_back(pts[p]);
-  return out;
-}
-
-double mean_of(const std::vector<double>& v) {
-  double s = 0.0;
-  for (double x : v) s += x;
-  return v.empty() ? 0.0 : s / static_cast<double>(v.size());
-}
-
-}  // namespace
 
 std::string SolverImpl::likely_cause() const {
-  // Two lifting surfaces closer than a tenth of a panel somewhere: their rings are (nearly)
-  // the same rings, the system is (nearly) singular and their wakes sit on each other.
-  for (size_t a = 0; a < surfaces.size(); ++a)
-    for (size_t b = a + 1; b < surfaces.size(); ++b) {
-      const auto pa = sampled(surfaces[a].collocation), pb = sampled(surfaces[b].collocation);
-      const double panel = std::min(mean_of(surfaces[a].panel_size_m), mean_of(surfaces[b].panel_size_m));
-      double d = HUGE_VAL;
-      for (const Vec3& p : pa)
-        for (const Vec3& q : pb) d = std::min(d, (p - q).norm());
-      if (d <= 0.1 * panel) {
-        std::ostringstream os;
-        os << "likely cause: " << config.field(config.components()[a].id) << " and "
-           << config.field(config.components()[b].id) << " come within " << d
-           << " m of each other (a panel is " << panel
-           << " m): coincident or intersecting sails, which the lattice cannot separate";
-        return os.str();
-      }
-    }
+  // Two lifting surfaces closer than the wake's standoff somewhere (aero/sail_gap.h, the
+  // measure the coupled Runner refuses a trim by): their rings are (nearly) the same rings,
+  // the system is (nearly) singular and their wakes sit on each other.
+  std::vector<StructuredGrid> grids;
+  std::vector<ComponentId> ids;
+  for (const Component& c : config.components())
+    if (c.kind == ComponentKind::kLiftingSurface) grids.push_back(c.grid), ids.push_back(c.id);
+  if (const auto g = closest_surfaces(grids); g && surfaces_touch(*g, opt.wake_standoff_fraction))
+    return "likely cause: " +
+           touching_message(*g, config.field(ids[g->a]), config.field(ids[g->b]), opt.wake_standoff_fraction);
   return "likely cause: a wake vortex passing through a sail or very close to it (a shorter time step, "
          "aero.wake_row_chords, or a larger aero.convection_core_fraction damps it), or an "
          "ill-conditioned influence matrix (a sail folded onto itself)";

@@ -42,6 +42,13 @@ void Runner::Impl::fill_structure_stats(StepRecord& r) const {
   }
 }
 
+// The lattice's limit on how close two sails' flying grids come (aero/sail_gap.h): a
+// structure-only run has no lattice, so no limit.
+void Runner::Impl::check_sails_gap() const {
+  if (run.c.kind != AnalysisKind::kStructureOnly)
+    coupling::check_sails_gap(run.sails, run.c.aero.wake_standoff_fraction);
+}
+
 void Runner::Impl::reset_convergence() {
   summary.relaxation_start_step = run.relaxation_start_step;
   summary.convergence_criteria = policy->criteria(run.c, run.relaxation_start_step);
@@ -79,6 +86,7 @@ Runner::Runner(Case c) : impl_(std::make_unique<Impl>()) {
   m.run.c = std::move(c);
   m.policy = make_policy(m.run.c.kind);
   m.run.build_sails();
+  m.check_sails_gap();  // before the solver is built: a refused case costs no lattice
   m.stages = m.policy->stages(m.run);
   m.run.relaxation_start_step = m.policy->relaxation_start(m.run.c);
   m.reset_convergence();
@@ -106,7 +114,7 @@ void Runner::apply_trim(const std::vector<SailTrim>& trims, const geometry::RigA
   next.attitude = attitude;
   next.wind = wind;
   next.validate().throw_if_any();
-  // A failure below (a carried shape refused) leaves the runner as it was.
+  // A failure below (a carried shape refused, sails that touch) leaves the runner as it was.
   std::vector<SailModel> old = std::move(m.sails);
   Case previous = m.c;
   m.c = std::move(next);
@@ -117,6 +125,7 @@ void Runner::apply_trim(const std::vector<SailTrim>& trims, const geometry::RigA
       for (size_t k = 0; k < m.sails.size(); ++k)
         m.sails[k].set_flying_shape(carry_deflection(
             old[k].structures_grid().grid, old[k].membrane().current(), m.sails[k].structures_grid().grid));
+    impl_->check_sails_gap();  // on the carried flying shapes, the ones the next step runs
   } catch (...) {
     m.c = std::move(previous);
     m.sails = std::move(old);

@@ -24,6 +24,7 @@
 #include "boundary_layer/sail_streamlines.h"
 #include "core/cancel.h"
 #include "core/run.h"
+#include "core/validation.h"
 #include "coupling/case.h"
 #include "structure/membrane.h"
 
@@ -98,7 +99,9 @@ using StepCallback = telltale::StepCallback<StepRecord, Runner>;
 
 class Runner {
  public:
-  explicit Runner(Case c);  ///< builds moulds, grids, solver and membranes; throws ValidationError
+  /// Builds moulds, grids, solver and membranes; throws ValidationError, SailsTouchError
+  /// (below) when two sails' grids touch.
+  explicit Runner(Case c);
   ~Runner();
   Runner(Runner&&) noexcept;
   Runner& operator=(Runner&&) noexcept;
@@ -122,7 +125,9 @@ class Runner {
   /// change takes the carried shape as its initial guess). With kFromMould the membranes
   /// restart from the new mould. Relaxation resumes `restart_relaxation_after` aero steps
   /// later (but not before the case's relaxation_start_step, which lets the wake develop
-  /// first). Resets convergence and gives a fresh step budget (max_steps()).
+  /// first). Resets convergence and gives a fresh step budget (max_steps()). Throws
+  /// ValidationError (SailsTouchError when the trimmed sails' flying grids touch) and then
+  /// leaves the runner as it was.
   enum class TrimStart { kCarryShape, kFromMould };
   void apply_trim(const std::vector<SailTrim>& trims, const geometry::RigAttitude& attitude,
                   const wind::WindSpec& wind, int restart_relaxation_after = 1,
@@ -146,6 +151,22 @@ class Runner {
 class CouplingError : public RunError {
  public:
   explicit CouplingError(const std::string& what) : RunError(Termination::kStructureFailed, what) {}
+};
+
+/// Thrown by the Runner, at its construction and by apply_trim (which then leaves it as it
+/// was), when two sails' flying grids come closer than aero.wake_standoff_fraction of a
+/// panel (aero/sail_gap.h): the lattice cannot run the case, so it is refused before its
+/// first step. A ValidationError (the message names both sails, the gap in m and in
+/// panels, and the limit) that also carries the gap in panels, for the best-trim table's
+/// optimiser (docs/vpp.md §5.1c).
+class SailsTouchError : public ValidationError {
+ public:
+  SailsTouchError(const std::string& what, double gap_panels)
+      : ValidationError({what}), gap_panels_(gap_panels) {}
+  double gap_panels() const { return gap_panels_; }
+
+ private:
+  double gap_panels_;
 };
 
 }  // namespace telltale::coupling

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "aero/sail_gap.h"
 #include "coupling/detail/transfer.h"
 #include "coupling/runner.h"
 
@@ -49,17 +50,6 @@ std::vector<Vec3> sample_points(const StructuredGrid& g) {
   return out;
 }
 
-// The mean edge length of a grid's cells [m].
-double mean_panel_size_m(const StructuredGrid& g) {
-  double sum = 0.0;
-  int n = 0;
-  for (int j = 0; j < g.nj; ++j)
-    for (int i = 0; i + 1 < g.ni; ++i, ++n) sum += (g.at(i + 1, j) - g.at(i, j)).norm();
-  for (int j = 0; j + 1 < g.nj; ++j)
-    for (int i = 0; i < g.ni; ++i, ++n) sum += (g.at(i, j + 1) - g.at(i, j)).norm();
-  return n > 0 ? sum / n : 0.0;
-}
-
 }  // namespace
 
 void check_sails_apart(const std::vector<SailModel>& sails) {
@@ -69,7 +59,7 @@ void check_sails_apart(const std::vector<SailModel>& sails) {
       const StructuredGrid& gb = sails[b].mould_aero();
       const auto pa = sample_points(ga), pb = sample_points(gb);
       // Coincident: every sampled point of one sail on the other's, to 1e-3 of a panel.
-      const double tol = 1e-3 * std::min(mean_panel_size_m(ga), mean_panel_size_m(gb));
+      const double tol = 1e-3 * std::min(aero::mean_panel_size_m(ga), aero::mean_panel_size_m(gb));
       size_t on = 0;
       double d_max = 0.0;
       for (const Vec3& p : pa) {
@@ -86,6 +76,16 @@ void check_sails_apart(const std::vector<SailModel>& sails) {
          << "lattice cannot separate coincident sails; their wakes would diverge)";
       throw ValidationError({os.str()});
     }
+}
+
+void check_sails_gap(const std::vector<SailModel>& sails, double wake_standoff_fraction) {
+  std::vector<StructuredGrid> grids;
+  for (const auto& s : sails) grids.push_back(s.flying_aero());
+  const auto g = aero::closest_surfaces(grids);
+  if (!g || !aero::surfaces_touch(*g, wake_standoff_fraction)) return;
+  auto named = [&](size_t k) { return "sails[" + std::to_string(k) + "] ('" + sails[k].name() + "')"; };
+  throw SailsTouchError(aero::touching_message(*g, named(g->a), named(g->b), wake_standoff_fraction),
+                        g->in_panels());
 }
 
 structure::MembraneSpec membrane_spec_on_grid(const SailCase& sail, const structure::StructuresGrid& g) {

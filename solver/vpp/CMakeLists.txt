@@ -5,7 +5,7 @@ find_package(NLopt REQUIRED CONFIG)
 telltale_solver_library(vpp
   SOURCES boat.cpp boat_reader.cpp dsyhs.cpp resistance.cpp righting.cpp roots.cpp
           sail_force_source.cpp orc_sails.cpp sail_table.cpp equilibrium.cpp depower.cpp polar.cpp
-          trim_optimizer.cpp trim_evaluator.cpp reef_search.cpp sail_gap.cpp best_trim.cpp best_trim_cases.cpp
+          trim_optimizer.cpp trim_evaluator.cpp reef_search.cpp best_trim.cpp best_trim_cases.cpp
           project_vpp.cpp reef.cpp
   DEPS telltale::core telltale::geometry telltale::wind telltale::coupling telltale::io telltale::sweep
   PRIVATE_DEPS NLopt::nlopt)

@@ -7,7 +7,6 @@
 #include <string>
 
 #include "geometry/centre_of_effort.h"
-#include "vpp/detail/sail_gap.h"
 
 namespace telltale::vpp::detail {
 namespace {
@@ -52,15 +51,19 @@ const Evaluation& Evaluator::evaluate(const std::vector<double>& x, double aws, 
   if (auto it = cache_.find(key); it != cache_.end()) return it->second;
   const int before = runner_ ? runner_->steps_taken() : 0;
   if (!runner_) {
+    // The first run of this geometry: a refusal here (its sails touch) ends the table, as
+    // any invalid case does; there is no run yet to measure the table's areas on.
     coupling::Case c = base_;
     c.wind = wind_at(aws, awa);
     c.trims = trims_of(x);
     runner_ = std::make_unique<coupling::Runner>(std::move(c));
   } else {
-    runner_->apply_trim(trims_of(x), base_.attitude, wind_at(aws, awa));
+    try {
+      runner_->apply_trim(trims_of(x), base_.attitude, wind_at(aws, awa));
+    } catch (const coupling::SailsTouchError& e) {  // the runner is left at the last trim run
+      return cache_.emplace(key, refused(x, aws, awa, e.gap_panels())).first->second;
+    }
   }
-  if (const double gap = smallest_gap_in_panels(flying_grids()); gap < base_.aero.wake_standoff_fraction)
-    return cache_.emplace(key, refused(x, aws, awa, gap)).first->second;
   const coupling::RunSummary& s = runner_->run();
   if (s.termination != Termination::kConverged && s.termination != Termination::kStepLimit)
     throw RunError(s.termination,
@@ -73,17 +76,11 @@ const Evaluation& Evaluator::evaluate(const std::vector<double>& x, double aws, 
   return cache_.emplace(key, std::move(e)).first->second;
 }
 
-std::vector<StructuredGrid> Evaluator::flying_grids() const {
-  std::vector<StructuredGrid> grids;
-  for (const auto& st : runner_->snapshot().sails) grids.push_back(st.flying_aero);
-  return grids;
-}
-
 // A trim whose sails come within aero.wake_standoff_fraction of a panel of each other (a
-// genoa's leech laid onto an eased main): no room for the wake between them, its near-wake
-// ring (in the influence matrix) on the other sail, and the run diverges (docs/vpp.md
-// §5.1c). Not run: no drive, and a heeling moment of 1 to 2 x the limit as the gap
-// closes, so that COBYLA moves away from it and the feasibility step never ends on it.
+// genoa's leech laid onto an eased main), refused by the Runner (aero/sail_gap.h): no room
+// for the wake between them, its near-wake ring (in the influence matrix) on the other
+// sail, and the run would diverge (docs/vpp.md §5.1c). Not run: no drive, and a heeling moment of 1 to 2 x
+// the limit as the gap closes, so that COBYLA moves away from it and the feasibility step never ends on it.
 Evaluation Evaluator::refused(const std::vector<double>& x, double aws, double awa, double gap_panels) {
   if (areas_.empty()) areas_ = areas();
   if (reference_.empty()) reference_ = areas_;

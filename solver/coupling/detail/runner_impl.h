@@ -20,6 +20,7 @@ struct Runner::Impl {
 
   StepRecord advance();
   void reset_convergence();
+  void check_sails_gap() const;  ///< throws SailsTouchError (coupling/runner.h)
   double shape_tolerance_m() const;
   void fill_structure_stats(StepRecord& r) const;
 };

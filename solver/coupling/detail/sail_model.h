@@ -86,6 +86,11 @@ class SailModel {
 /// away. Throws ValidationError naming both sails (JSON paths) and their distance.
 void check_sails_apart(const std::vector<SailModel>& sails);
 
+/// On the sails' flying grids: no two within `wake_standoff_fraction` of a panel of each
+/// other (aero/sail_gap.h), the lattice's limit. Throws SailsTouchError (coupling/runner.h)
+/// naming both sails (JSON paths), the gap in m and in panels, and the limit.
+void check_sails_gap(const std::vector<SailModel>& sails, double wake_standoff_fraction);
+
 /// The membrane spec of `sail` on its structures grid: grid parameters, expanded fibre
 /// layouts and battens placed on their rows.
 structure::MembraneSpec membrane_spec_on_grid(const SailCase& sail, const structure::StructuresGrid& grid);

@@ -62,7 +62,6 @@ class Evaluator {
   std::vector<double> areas() const;
 
  private:
-  std::vector<StructuredGrid> flying_grids() const;
   Evaluation refused(const std::vector<double>& x, double aws, double awa, double gap_panels);
   BestTrimRow loads_row(const coupling::StepRecord& rec, double aws, double awa, double reef);
 
