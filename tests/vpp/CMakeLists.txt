@@ -5,10 +5,12 @@ telltale_add_gtest(test_vpp
   LABELS solver)
 # The tests reach the internals of the library they test (solver/CMakeLists.txt).
 telltale_internal_headers(test_vpp vpp)
-# Smoothness of the best trims across AWA, the reef search under a binding limit and the
-# neighbour start with the heel limit binding:
-# minutes of coupled runs (heavy; the label reasoning is in tests/aero/CMakeLists.txt).
+# The two-AWA table's properties checked on one table, the smoothness of the best trims
+# across AWA, the reef search under a binding limit and the neighbour start with the heel
+# limit binding: minutes of coupled runs (heavy; the label reasoning is in
+# tests/aero/CMakeLists.txt).
 telltale_add_gtest(test_vpp_heavy
-  SOURCES best_trim_smooth_test.cpp reef_search_heavy_test.cpp neighbour_start_heavy_test.cpp
+  SOURCES best_trim_table_heavy_test.cpp best_trim_smooth_test.cpp reef_search_heavy_test.cpp
+          neighbour_start_heavy_test.cpp
   LIBS telltale::vpp
   LABELS heavy)

@@ -2,7 +2,7 @@
 // Smoothness of the best trims across AWA (vpp/best_trim.h): each AWA starts from its
 // neighbour's optimum, with a first simplex a tenth of each range wide, so that the
 // table's trims move little from one AWA to the next unless the drive gains by it. The
-// default sloop on the coarse grid of best_trim_test.cpp (12 x 5 panels per sail), four
+// default sloop on the coarse grid of coarse_sloop.h (12 x 5 panels per sail), four
 // AWAs 30..60 deg at 8 m/s, with a heeling-moment limit that binds from 40 deg. Minutes:
 // labelled heavy (tests/vpp/CMakeLists.txt).
 #include <gtest/gtest.h>
@@ -22,7 +22,7 @@ namespace {
 using test::coarse_sloop;
 
 // The limit: 40 kN m, below the unlimited optimum's heeling moment from 30 deg AWA at 8 m/s
-// on this grid (best_trim_test.cpp: 71 kN m at 40 deg unlimited), so it binds over most
+// on this grid (best_trim_table_heavy_test.cpp: 71 kN m at 40 deg unlimited), so it binds over most
 // of the range and the trims must move towards de-powering as the AWA rises.
 TEST(BestTrimSmooth, TrimsMoveSmoothlyAndDepowerAsTheHeelLimitIsReached) {
   BestTrimOptions o;

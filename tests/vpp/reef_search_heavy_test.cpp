@@ -22,14 +22,17 @@ using test::small_options;
 // every sail eased to its sheeting and twist bounds and flattened to flat_min, run from the
 // mould at 40 deg): no trim of the unreefed rig is feasible, so the search must reef
 // (luff factor < 1, within its bounds), and the row respects the limit exactly (it is the
-// run that was checked). 9 runs per reef and a bracket of 0.15: the test checks the
-// search's logic, not a converged optimum.
+// run that was checked). 9 runs per reef and a bracket of 0.25: the test checks the
+// search's logic, not a converged optimum. Over the luff factors' range of 0.4 that is the
+// unreefed point, the golden section's two first points and one narrowing step (4 reefs,
+// each a trim optimisation of its own Runner; a bracket of 0.15 took 6, 70 runs, 7 minutes
+// at load 11); the narrowing itself is golden_max's, to 1e-6 (equilibrium_test.cpp).
 TEST(BestTrim, ReefSearchReefsUnderALowLimitAndRespectsIt) {
   BestTrimOptions o = small_options();
   o.awa_deg = {40.0};
   o.max_evaluations = 9;
   o.reef_search = ReefSearch::kLuff;
-  o.reef_luff_tolerance = 0.15;
+  o.reef_luff_tolerance = 0.25;
   coupling::Case c = coarse_sloop();
   c.wind.mode = wind::WindMode::kApparentDirect;
   c.wind.apparent_speed_mps = 8.0;
@@ -54,7 +57,7 @@ TEST(BestTrim, ReefSearchReefsUnderALowLimitAndRespectsIt) {
   EXPECT_LT(r.reef, 1.0);
   EXPECT_GE(r.reef, o.bounds.reef_min);
   EXPECT_LE(r.heeling_moment_Nm, o.heeling_moment_limit_Nm);
-  EXPECT_GE(r.reef_evaluations, 3);  // the unreefed point and the golden section's two
+  EXPECT_GE(r.reef_evaluations, 3);  // the unreefed point and the golden section's two (and its step)
 }
 
 }  // namespace
