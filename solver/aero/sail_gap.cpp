@@ -80,6 +80,7 @@ double mean_panel_size_m(const StructuredGrid& g) {
 std::optional<SurfaceGap> closest_surfaces(const std::vector<StructuredGrid>& grids) {
   std::optional<SurfaceGap> best;
   std::vector<double> panel;
+  panel.reserve(grids.size());
   for (const auto& g : grids) panel.push_back(mean_panel_size_m(g));
   for (size_t a = 0; a < grids.size(); ++a)
     for (size_t b = a + 1; b < grids.size(); ++b) {

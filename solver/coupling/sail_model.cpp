@@ -80,6 +80,7 @@ void check_sails_apart(const std::vector<SailModel>& sails) {
 
 void check_sails_gap(const std::vector<SailModel>& sails, double wake_standoff_fraction) {
   std::vector<StructuredGrid> grids;
+  grids.reserve(sails.size());
   for (const auto& s : sails) grids.push_back(s.flying_aero());
   const auto g = aero::closest_surfaces(grids);
   if (!g || !aero::surfaces_touch(*g, wake_standoff_fraction)) return;
