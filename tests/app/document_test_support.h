@@ -5,6 +5,8 @@
 #pragma once
 #include <QApplication>
 #include <QDir>
+#include <QDoubleSpinBox>
+#include <QTest>
 #include <fstream>
 #include <string>
 
@@ -26,6 +28,14 @@ inline QApplication& qt_app() {
     return a;
   }();
   return *app;
+}
+
+/// Types `text` into a spin box as a user would, then Enter.
+inline void type_into(QDoubleSpinBox* spin, const QString& text) {
+  spin->setFocus();
+  spin->selectAll();
+  QTest::keyClicks(spin, text);
+  QTest::keyClick(spin, Qt::Key_Return);
 }
 
 /// Writes `text` to `path` as it is (for corrupt files).

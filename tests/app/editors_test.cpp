@@ -39,14 +39,7 @@ namespace telltale::gui {
 namespace {
 
 using test::qt_app;
-
-/// Types `text` into a spin box as a user would, then Enter.
-void type_into(QDoubleSpinBox* spin, const QString& text) {
-  spin->setFocus();
-  spin->selectAll();
-  QTest::keyClicks(spin, text);
-  QTest::keyClick(spin, Qt::Key_Return);
-}
+using test::type_into;
 
 TEST(EditorsTest, TheTreeListsTheProjectAndSelectingAnItemFillsThePropertyEditor) {
   qt_app();

@@ -27,14 +27,8 @@ namespace telltale::gui {
 namespace {
 
 using test::qt_app;
+using test::type_into;
 using H = FibreCanvas::HandleKind;
-
-void type_into(QDoubleSpinBox* spin, const QString& text) {
-  spin->setFocus();
-  spin->selectAll();
-  QTest::keyClicks(spin, text);
-  QTest::keyClick(spin, Qt::Key_Return);
-}
 
 /// Press on `from`, move in 10 steps to `to`, release there (a user's drag).
 void drag(QWidget* w, QPointF from, QPointF to) {

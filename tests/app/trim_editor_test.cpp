@@ -15,13 +15,7 @@ namespace telltale::gui {
 namespace {
 
 using test::qt_app;
-
-void type_into(QDoubleSpinBox* spin, const QString& text) {
-  spin->setFocus();
-  spin->selectAll();
-  QTest::keyClicks(spin, text);
-  QTest::keyClick(spin, Qt::Key_Return);
-}
+using test::type_into;
 
 // Requirement: a camber scale that takes a station's camber over the camber lines' 30 % limit
 // (geometry::kMaxCamberRatio) is refused in the Trim editor, worded as the other refusals:
