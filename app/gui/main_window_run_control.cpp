@@ -8,6 +8,7 @@
 #include <QStatusBar>
 
 #include "app/gui/document/document.h"
+#include "app/gui/editors/property_fields.h"
 #include "app/gui/main_window.h"
 #include "app/gui/plots/force_history_plot.h"
 #include "app/gui/plots/plots_panel.h"
@@ -25,6 +26,12 @@ QString marks_text(const std::vector<TrimMark>& marks) {
                  .arg(m.after_step)
                  .arg(m.first_frame + 1);
   return parts.join(QStringLiteral("; "));
+}
+
+// A trim refused (by the validator, or by the runner: sails that touch) in the one wording of
+// the GUI's refusals, and what the run does meanwhile.
+QString trim_refusal_text(const io::Project& project, const QString& problems, const QString& then) {
+  return QObject::tr("The trim was not applied. %1\n%2").arg(gui::refusal_message(project, problems), then);
 }
 
 }  // namespace
@@ -48,6 +55,14 @@ void MainWindow::connect_run_control() {
     if (run_->running()) run_panel_->set_paused(false);
   });
   connect(run_, &RunController::trim_applied, this, [this](const TrimMark& mark, int max_steps) {
+    run_termination_.reset();
+    if (run_project_) {  // the shown result now follows the trims, attitude and wind applied
+      const coupling::Case& applied = run_->applied_case();
+      run_project_->analysis.trims = applied.trims;
+      run_project_->analysis.attitude = applied.attitude;
+      run_project_->analysis.wind = applied.wind;
+    }
+    update_stale_banner();
     run_panel_->set_continued(max_steps);
     run_panel_->set_trim_marks(marks_text(run_->trim_marks()));
     if (panels_.plots != nullptr) {  // a dashed line in the force history where the trim was applied
@@ -59,6 +74,15 @@ void MainWindow::connect_run_control() {
                                  .arg(mark.case_index)
                                  .arg(mark.after_step)
                                  .arg(max_steps));
+  });
+  // The runner refused the trim (sails that touch, say) and is as it was; the worker waits,
+  // paused, at its last step. The shown result and its stale banner stay as they were.
+  connect(run_, &RunController::trim_refused, this, [this](const QString& problems) {
+    const QString text = trim_refusal_text(
+        doc_->project(), problems,
+        tr("The run waits with its last trim: Continue runs it on, or apply another trim."));
+    run_panel_->set_notice(text);  // a late-drawn step's force line does not hide it
+    statusBar()->showMessage(text);
   });
   connect(run_, &RunController::finished, this,
           [this] { run_panel_->set_can_continue(run_->can_continue()); });
@@ -115,19 +139,15 @@ bool MainWindow::apply_trim_and_continue() {
   const coupling::Case& a = doc_->project().analysis;
   const bool was_running = run_->running();
   QString error;
-  if (!run_->apply_trim(a.trims, a.attitude, a.wind, &error)) {
-    run_panel_->set_message(tr("Cannot apply the trim: %1").arg(error));
-    statusBar()->showMessage(tr("Cannot apply the trim: %1").arg(error));
+  if (!run_->apply_trim(a.trims, a.attitude, a.wind, &error)) {  // nothing changed: the run is as it was
+    const QString text = run_->can_continue()
+                             ? trim_refusal_text(doc_->project(), error, tr("The run is as it was."))
+                             : tr("Cannot apply the trim: %1").arg(error);
+    run_panel_->set_notice(text);
+    statusBar()->showMessage(text);
     return false;
   }
-  run_panel_->set_continued(run_->max_steps());
-  run_termination_.reset();
-  if (run_project_) {  // the shown result now follows the edited trims, attitude and wind
-    run_project_->analysis.trims = a.trims;
-    run_project_->analysis.attitude = a.attitude;
-    run_project_->analysis.wind = a.wind;
-  }
-  update_stale_banner();
+  run_panel_->set_continued(run_->max_steps());  // the shown result follows once trim_applied says so
   statusBar()->showMessage(was_running ? tr("The trim is applied at the end of the step in progress…")
                                        : tr("Continuing the ended run with the new trim…"));
   return true;

@@ -35,15 +35,12 @@ std::string sail_name_problem(const std::string& name) {
   return {};
 }
 
-namespace {
-
 // A trim's camber scale multiplies every station's camber (trimmed_plan), so the deepest
 // station times the scale must stay within the camber lines' limit
 // (geometry::kMaxCamberRatio); otherwise the run would stop inside the geometry with a
 // message that names no field of the project.
-void check_trimmed_camber(const Case& c, size_t k, Validator& v) {
+void check_camber_scale(const Case& c, size_t k, double scale, const std::string& field, Validator& v) {
   const auto& stations = c.sails[k].plan.stations;
-  const double scale = c.trims[k].camber_scale;
   size_t deepest = 0;
   for (size_t i = 1; i < stations.size(); ++i)
     if (stations[i].camber_ratio > stations[deepest].camber_ratio) deepest = i;
@@ -52,7 +49,6 @@ void check_trimmed_camber(const Case& c, size_t k, Validator& v) {
   // A station over the limit by itself is the station's own refusal.
   if (!(camber > 0.0) || camber > geometry::kMaxCamberRatio || scale * camber <= geometry::kMaxCamberRatio)
     return;
-  const std::string field = "trim.sails[" + std::to_string(k) + "].camber_scale";
   std::ostringstream os;
   os << field << " = " << scale << ", violated constraint: " << field
      << " <= " << geometry::kMaxCamberRatio / camber << " (sails[" << k << "].plan.stations[" << deepest
@@ -60,8 +56,6 @@ void check_trimmed_camber(const Case& c, size_t k, Validator& v) {
      << " % of the chord, over the " << 100.0 * geometry::kMaxCamberRatio << " % camber limit)";
   v.require(false, os.str());
 }
-
-}  // namespace
 
 Validator SailCase::validate(const std::string& p) const {
   Validator v = plan.validate(p + "plan.");
@@ -163,7 +157,9 @@ Validator Case::validate() const {
             "trim.sails must have one entry per sail (or none)");
   for (size_t k = 0; k < trims.size(); ++k)
     opt::check_fields(sail_trim_table(), trims[k], "trim.sails[" + std::to_string(k) + "].", v);
-  for (size_t k = 0; k < trims.size() && k < sails.size(); ++k) check_trimmed_camber(*this, k, v);
+  for (size_t k = 0; k < trims.size() && k < sails.size(); ++k)
+    check_camber_scale(*this, k, trims[k].camber_scale, "trim.sails[" + std::to_string(k) + "].camber_scale",
+                       v);
   v.merge(attitude.validate("trim."));
   if (kind != AnalysisKind::kStructureOnly) {
     v.merge(wind.validate("wind."));

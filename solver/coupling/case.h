@@ -129,6 +129,12 @@ struct Case {
   Validator validate() const;
 };
 
+/// The one check of a camber scale (a trim's, or the highest the best-trim table may try) on
+/// sail k of `c`: the deepest station's camber_ratio times `scale` must stay within
+/// geometry::kMaxCamberRatio. Adds a message naming `field`, `scale` and the largest scale
+/// allowed (with the station and the limit) when it does not.
+void check_camber_scale(const Case& c, size_t k, double scale, const std::string& field, Validator& v);
+
 /// The plan of sail k with its trim applied (sheeting, twist, camber).
 geometry::SailPlan trimmed_plan(const SailCase& sail, const SailTrim& trim);
 

@@ -56,8 +56,15 @@ Validator BestTrimOptions::validate(int sail_count) const {
   return v;
 }
 
+Validator BestTrimOptions::validate(const coupling::Case& drawn) const {
+  Validator v = validate(static_cast<int>(drawn.sails.size()));
+  for (size_t k = 0; k < drawn.sails.size(); ++k)
+    coupling::check_camber_scale(drawn, k, bounds.flat_max, "vpp.flat_max", v);
+  return v;
+}
+
 coupling::Case reefed_case(const coupling::Case& drawn, const BestTrimOptions& o) {
-  o.validate(static_cast<int>(drawn.sails.size())).throw_if_any();
+  o.validate(drawn).throw_if_any();
   coupling::Case c = drawn;
   if (o.reef_luff < 1.0) {
     auto& plan = c.sails[static_cast<size_t>(o.reef_sail)].plan;

@@ -68,6 +68,10 @@ struct BestTrimOptions {
   /// only chases that noise.
   double xtol_rel = 2e-2;
   Validator validate(int sail_count) const;
+  /// validate(drawn.sails.size()), and bounds.flat_max (the project's vpp.flat_max) within every sail's
+  /// camber limit (coupling::check_camber_scale: the deepest station scaled by it stays within
+  /// geometry::kMaxCamberRatio), so that no evaluation of the table is refused mid-run.
+  Validator validate(const coupling::Case& drawn) const;
 };
 
 /// The trim and forces at one apparent wind. Coefficients on the table's reference area

@@ -150,7 +150,7 @@ std::optional<ProjectVpp> read_project_vpp(const io::Project& project, const std
               "vpp.awa_max_deg = " + std::to_string(out.settings.awa_max_deg) +
                   " deg, violated constraint: vpp.awa_min_deg <= vpp.awa_max_deg");
     v.merge(validate(out.boat));
-    v.merge(best_trim_options(out).validate(static_cast<int>(project.analysis.sails.size())));
+    v.merge(best_trim_options(out).validate(project.analysis));
   }
   v.throw_if_any();
   out.warnings = diag->warnings;

@@ -32,6 +32,10 @@ target_include_directories(test_gui_baseline_2d PRIVATE ${PROJECT_SOURCE_DIR} ${
 telltale_add_gtest(test_app_run_control SOURCES run_control_test.cpp LIBS telltale::gui Qt6::Test LABELS gui)
 target_include_directories(test_app_run_control PRIVATE ${PROJECT_SOURCE_DIR})
 
+# A trim the runner refuses (sails that touch) leaves the run continuable (app/gui/run/run_controller.cpp).
+telltale_add_gtest(test_app_trim_refusal SOURCES trim_refusal_test.cpp LIBS telltale::gui Qt6::Test LABELS gui)
+target_include_directories(test_app_trim_refusal PRIVATE ${PROJECT_SOURCE_DIR})
+
 # The run's step budget comes from the Runner (app/gui/run/run_controller.cpp).
 telltale_add_gtest(test_app_run_budget SOURCES run_budget_test.cpp LIBS telltale::gui Qt6::Test LABELS gui)
 target_include_directories(test_app_run_budget PRIVATE ${PROJECT_SOURCE_DIR})

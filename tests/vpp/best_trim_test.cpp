@@ -12,6 +12,9 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <regex>
+
+#include "geometry/camber.h"
 
 #include "apparent_wind_convention.h"
 #include "coarse_sloop.h"
@@ -102,6 +105,47 @@ TEST(BestTrim, BadOptionsNameTheField) {
     EXPECT_NE(std::string(e.what()).find("vpp.awa_deg[1]"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("95"), std::string::npos) << e.what();
   }
+}
+
+// The highest camber scale the optimiser may try (vpp.flat_max) scales the deepest station
+// too: over geometry::kMaxCamberRatio it is refused with the options, before any run, by
+// the same check as a trim's camber scale (coupling::check_camber_scale). The main's
+// deepest station at 25 % camber allows scales up to 0.30 / 0.25 = 1.2.
+TEST(BestTrim, AFlatMaxOverTheCamberLimitIsRefusedBeforeAnyRun) {
+  coupling::Case c = coarse_sloop();
+  auto& stations = c.sails[0].plan.stations;
+  size_t deepest = 0;
+  for (size_t i = 1; i < stations.size(); ++i)
+    if (stations[i].camber_ratio > stations[deepest].camber_ratio) deepest = i;
+  stations[deepest].camber_ratio = 0.25;
+  ASSERT_TRUE(c.validate().ok()) << c.validate().message();
+  for (const auto& s : c.sails[1].plan.stations)  // the genoa stays within the limit at 1.3
+    ASSERT_LE(1.3 * s.camber_ratio, geometry::kMaxCamberRatio);
+  BestTrimOptions o = small_options();
+  o.bounds.flat_max = 1.3;  // 1.3 x 25 % = 32.5 % of the chord, over the 30 % limit
+  const Validator v = o.validate(c);
+  ASSERT_EQ(v.problems().size(), 1u) << v.message();
+  const std::string m = v.problems()[0];
+  std::printf("%s\n", m.c_str());
+  EXPECT_TRUE(std::regex_search(
+      m,
+      std::regex(
+          "^vpp\\.flat_max = 1\\.3, violated constraint: vpp\\.flat_max <= 1\\.2 \\(sails\\[0\\]\\.plan\\."
+          "stations\\[" +
+          std::to_string(deepest) +
+          "\\]\\.camber_ratio = 0\\.25; scaled it is 32\\.5 % of the chord, over the 30 % camber limit\\)$")))
+      << m;
+  int progress_calls = 0;
+  try {
+    best_trim_table(c, o, [&](int, int, const BestTrimRow&) { ++progress_calls; });
+    ADD_FAILURE() << "best_trim_table accepted vpp.flat_max = 1.3";
+  } catch (const ValidationError& e) {
+    EXPECT_NE(std::string(e.what()).find("vpp.flat_max = 1.3"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(progress_calls, 0);  // refused before the first AWA's runs
+  o.bounds.flat_max = 1.19;      // within the limit (1.19 x 25 % = 29.75 %)
+  EXPECT_TRUE(o.validate(c).ok()) << o.validate(c).message();
+  EXPECT_TRUE(small_options().validate(c).ok());  // the default, 1.0, never exceeds a valid station
 }
 
 }  // namespace

@@ -3,13 +3,25 @@
 
 #include <pthread.h>
 #include <QMetaObject>
+#include <QStringList>
 #include <chrono>
 #include <cstdio>
 
+#include "core/validation.h"
 #include "viz/overlays_from_snapshot.h"
 #include "viz/snapshot_scene.h"
 
 namespace telltale::app {
+namespace {
+
+// The validator's problems one a line, as gui::refusal_message words them.
+QString problem_lines(const std::vector<std::string>& problems) {
+  QStringList lines;
+  for (const std::string& p : problems) lines << QString::fromStdString(p);
+  return lines.join(QLatin1Char('\n'));
+}
+
+}  // namespace
 
 RunController::RunController(QObject* parent) : QObject(parent) {
   qRegisterMetaType<coupling::Termination>("telltale::coupling::Termination");
@@ -46,6 +58,7 @@ bool RunController::start(const coupling::Case& c, QString* error) {
   cancel_.reset();
   max_steps_ = runner->max_steps();  // the Runner's budget (structure_iterations for structure-only)
   case_ = c;
+  applied_case_ = c;
   case_index_ = 0;
   runner_ = runner;
   launch(std::move(runner), std::nullopt);
@@ -144,7 +157,7 @@ bool RunController::apply_trim(const std::vector<coupling::SailTrim>& trims,
   next.attitude = attitude;
   next.wind = wind;
   const Validator v = next.validate();
-  if (!v.ok()) return fail(QString::fromStdString(v.message()));
+  if (!v.ok()) return fail(problem_lines(v.problems()));
   TrimRequest request{trims, attitude, wind};
   {
     std::lock_guard<std::mutex> lock(control_mutex_);
@@ -188,8 +201,27 @@ void RunController::work(std::shared_ptr<coupling::Runner> runner, std::optional
   QString message;
   bool usable = true;
   for (;;) {
-    if (request && !apply_on_worker(*runner, *request, &message)) {
+    const Applied applied = request ? apply_on_worker(*runner, *request, &message) : Applied::kApplied;
+    if (applied == Applied::kFailed) {
       usable = false;
+    } else if (applied == Applied::kRefused) {
+      // The runner is as it was (Runner::apply_trim): the run waits, paused at its last
+      // step, for Continue (its last trim runs on), another trim, or Cancel.
+      std::unique_lock<std::mutex> lock(control_mutex_);
+      request.reset();
+      pause_ = true;
+      const int step = runner->steps_taken();
+      post([this, message, step, generation] {
+        if (generation != generation_) return;
+        emit paused(step);
+        emit trim_refused(message);  // last: its words stay on the status bar
+      });
+      wake_.wait(lock, [this] { return !pause_ || request_.has_value() || cancel_.cancel_requested(); });
+      pause_ = false;
+      request = std::move(request_);
+      request_.reset();
+      post([this] { emit resumed(); });
+      continue;  // the new trim, or run() from the unchanged state (cancelled: it ends at once)
     } else {
       const coupling::RunSummary summary = runner->run(
           [this](const coupling::StepRecord&, const coupling::Runner& r) { return on_step(r); }, &cancel_);
@@ -213,12 +245,16 @@ void RunController::work(std::shared_ptr<coupling::Runner> runner, std::optional
   });
 }
 
-bool RunController::apply_on_worker(coupling::Runner& runner, const TrimRequest& request, QString* error) {
+RunController::Applied RunController::apply_on_worker(coupling::Runner& runner, const TrimRequest& request,
+                                                      QString* error) {
   try {
     runner.apply_trim(request.trims, request.attitude, request.wind);
+  } catch (const ValidationError& e) {  // sails that touch, say: refused, the runner as it was
+    *error = problem_lines(e.problems());
+    return Applied::kRefused;
   } catch (const std::exception& e) {
     *error = tr("The trim was not applied: %1").arg(QString::fromStdString(e.what()));
-    return false;
+    return Applied::kFailed;
   }
   TrimMark mark;
   mark.case_index = ++case_index_;
@@ -230,8 +266,13 @@ bool RunController::apply_on_worker(coupling::Runner& runner, const TrimRequest&
   }
   max_steps_ = runner.max_steps();  // apply_trim gave a fresh step budget
   const int limit = max_steps_.load();
-  post([this, mark, limit] { emit trim_applied(mark, limit); });
-  return true;
+  post([this, mark, limit, request] {
+    applied_case_.trims = request.trims;
+    applied_case_.attitude = request.attitude;
+    applied_case_.wind = request.wind;
+    emit trim_applied(mark, limit);
+  });
+  return Applied::kApplied;
 }
 
 CallbackResult RunController::on_step(const coupling::Runner& runner) {

@@ -84,6 +84,9 @@ class RunController : public QObject {
   /// forgets it: no frames, no trim marks, no kept runner; a finished() of it is not emitted.
   void clear();
   bool running() const;
+  /// The case the runner runs: the one started, with the trims, attitude and wind of the
+  /// last trim applied (as trim_applied() is emitted; a refused trim leaves it). GUI thread.
+  const coupling::Case& applied_case() const { return applied_case_; }
   /// The step budget of the run (coupling::Runner::max_steps, updated by apply_trim).
   int max_steps() const { return max_steps_.load(); }
 
@@ -102,6 +105,11 @@ class RunController : public QObject {
   void resumed();
   /// The trim was applied by the worker; the run continues up to step `max_steps`.
   void trim_applied(const telltale::app::TrimMark& mark, int max_steps);
+  /// The runner refused the trim (Runner::apply_trim: sails that touch, say) and is as it
+  /// was; `problems` are the validator's lines (field, value, limit; gui::refusal_message
+  /// words them). paused() follows: Continue runs the last trim on, apply_trim() tries
+  /// another, cancel() ends the run with its runner kept.
+  void trim_refused(const QString& problems);
 
  private:
   struct TrimRequest {
@@ -129,7 +137,9 @@ class RunController : public QObject {
   Q_INVOKABLE void run_posted();
   void launch(std::shared_ptr<coupling::Runner> runner, std::optional<TrimRequest> first);
   void work(std::shared_ptr<coupling::Runner> runner, std::optional<TrimRequest> request, int generation);
-  bool apply_on_worker(coupling::Runner& runner, const TrimRequest& request, QString* error);
+  /// kRefused: Runner::apply_trim refused the trim (a ValidationError) and left the runner as it was.
+  enum class Applied { kApplied, kRefused, kFailed };
+  Applied apply_on_worker(coupling::Runner& runner, const TrimRequest& request, QString* error);
   CallbackResult on_step(const coupling::Runner& runner);
   void post(std::function<void()> gui_call);
 
@@ -154,6 +164,7 @@ class RunController : public QObject {
   // GUI thread only.
   std::shared_ptr<coupling::Runner> runner_;  ///< kept after a run for "apply trim and continue"
   coupling::Case case_;                       ///< the case last started or trimmed (for validation)
+  coupling::Case applied_case_;               ///< the case the runner runs (trim_applied updates it)
   int generation_ = 0;                        ///< a finished() of an older worker is dropped
   int case_index_ = 0;                        ///< worker only: the case being run
 };

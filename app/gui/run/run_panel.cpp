@@ -24,7 +24,8 @@ RunPanel::RunPanel(QWidget* parent)
       slider_label_(new QLabel(tr("no steps"))),
       follow_(new QCheckBox(tr("Follow latest"))),
       marks_(new QLabel),
-      message_(new QLabel) {
+      message_(new QLabel),
+      notice_(new QLabel) {
   setObjectName(QStringLiteral("run.panel"));
   progress_->setFormat(not_run_text());  // "step %v / %m" from the first run on
   progress_->setRange(0, 1);
@@ -41,6 +42,9 @@ RunPanel::RunPanel(QWidget* parent)
   slider_->setRange(0, 0);
   follow_->setChecked(true);
   message_->setWordWrap(true);
+  notice_->setWordWrap(true);
+  notice_->setObjectName(QStringLiteral("run.notice"));
+  notice_->setVisible(false);
   marks_->setWordWrap(true);  // several trims must not widen the dock
   marks_->setObjectName(QStringLiteral("run.trim_marks"));
   auto* grid = new QGridLayout(this);
@@ -55,7 +59,8 @@ RunPanel::RunPanel(QWidget* parent)
   grid->addWidget(follow_, 1, 4);
   grid->addWidget(apply_trim_, 2, 0, 1, 2);
   grid->addWidget(marks_, 2, 2, 1, 3);
-  grid->addWidget(message_, 3, 0, 1, 5);
+  grid->addWidget(notice_, 3, 0, 1, 5);
+  grid->addWidget(message_, 4, 0, 1, 5);
   grid->setColumnStretch(2, 1);
   connect(run_, &QPushButton::clicked, this, &RunPanel::run_requested);
   connect(cancel_, &QPushButton::clicked, this, &RunPanel::cancel_requested);
@@ -75,6 +80,7 @@ void RunPanel::set_running(bool running, int max_steps) {
   pause_->setEnabled(running);
   apply_trim_->setEnabled(running);
   set_paused(false);
+  if (running) set_notice({});
   if (!running) phase_->setText(tr("ended at step %1").arg(progress_->value()));
   if (running) {
     has_run_ = true;
@@ -105,6 +111,7 @@ void RunPanel::reset() {
   phase_->setText(tr("idle"));
   marks_->clear();
   message_->clear();
+  set_notice({});
   emit controls_changed();
 }
 
@@ -135,6 +142,7 @@ void RunPanel::set_progress(int step, const QString& phase, int frame_count, con
 void RunPanel::set_paused(bool paused, int step) {
   paused_ = paused;
   pause_->setText(paused ? tr("C&ontinue") : tr("&Pause"));
+  if (!paused) set_notice({});  // the run goes on: a refusal's notice is over
   if (paused)
     phase_->setText(tr("paused at step %1").arg(step));
   else if (run_->isEnabled() == false)
@@ -176,6 +184,13 @@ QString RunPanel::trim_marks_text() const {
 
 void RunPanel::set_message(const QString& text) {
   message_->setText(text);
+}
+void RunPanel::set_notice(const QString& text) {
+  notice_->setText(text);
+  notice_->setVisible(!text.isEmpty());
+}
+QString RunPanel::notice_text() const {
+  return notice_->text();
 }
 int RunPanel::slider_index() const {
   return slider_->value();

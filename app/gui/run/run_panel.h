@@ -37,6 +37,10 @@ class RunPanel : public QWidget {
   /// Where trims were applied ("trim 1 after step 12 (frames 13-)"), empty for none.
   void set_trim_marks(const QString& text);
   void set_message(const QString& text);
+  /// A notice that the steps' force lines do not overwrite (a refused trim): shown until the
+  /// run goes on (continued, resumed, trimmed, a new run) or reset().
+  void set_notice(const QString& text);
+  QString notice_text() const;
   /// Index the slider shows; follow_latest() is true while it sits at the newest frame.
   int slider_index() const;
   bool follow_latest() const;
@@ -78,6 +82,7 @@ class RunPanel : public QWidget {
   QCheckBox* follow_;
   QLabel* marks_;
   QLabel* message_;
+  QLabel* notice_;
 };
 
 }  // namespace telltale::app
