@@ -128,7 +128,10 @@ TEST(TrimRefusal, ARefusedTrimLeavesTheRunContinuable) {
   const int budget = run->max_steps();
 
   // 1. Refused, then Continue: the run goes on from the same state with its last trim.
-  const int held = refuse(w, run, panel, dir.filePath(QStringLiteral("refused.png")));
+  // The refusal state's screenshot: into TELLTALE_SCREENSHOT_DIR when set (to look at), else
+  // into the scratch folder (removed after a passing test).
+  const QString shots = qEnvironmentVariable("TELLTALE_SCREENSHOT_DIR", dir.path());
+  const int held = refuse(w, run, panel, QDir(shots).filePath(QStringLiteral("trim-refused.png")));
   EXPECT_EQ(run->max_steps(), budget);
   panel->pause_button()->click();  // "Continue"
   wait_until([&] { return run->frame_count() >= held + 2; });
