@@ -110,8 +110,13 @@ TEST(Hull, BadOffsetsNameTheLine) {
   EXPECT_NE(message("x,z,y\n").find("offsets line 1: header 'x,z,y'"), std::string::npos);
   EXPECT_NE(message("x_m,z_m,y_m\n0,0,1\n0,abc,1\n").find("offsets line 3 z_m = 'abc'"), std::string::npos);
   EXPECT_NE(message("x_m,z_m,y_m\n0,0,1\n0,0.5,-1\n").find("offsets line 3 y_m = -1"), std::string::npos);
-  EXPECT_NE(message("x_m,z_m,y_m\n0,0.1,1\n").find("offsets line 2 z_m = 0.1, violated constraint: z_m = 0 (a station starts at the waterline)"), std::string::npos);
-  EXPECT_NE(message("x_m,z_m,y_m\n1,0,1\n1,1,1\n0,0,1\n0,1,1\n").find("offsets line 4 x_m = 0, violated constraint: x_m > 1 (the previous station's"), std::string::npos);
+  EXPECT_NE(
+      message("x_m,z_m,y_m\n0,0.1,1\n")
+          .find("offsets line 2 z_m = 0.1, violated constraint: z_m = 0 (a station starts at the waterline)"),
+      std::string::npos);
+  EXPECT_NE(message("x_m,z_m,y_m\n1,0,1\n1,1,1\n0,0,1\n0,1,1\n")
+                .find("offsets line 4 x_m = 0, violated constraint: x_m > 1 (the previous station's"),
+            std::string::npos);
   EXPECT_NE(hull_from_offsets_csv_text(box_csv(), 4, 4).panel_count(), 0);
 }
 
