@@ -88,6 +88,26 @@ std::optional<LayerState> best_root(const LayerState& a, double s2, double ue2, 
   return best;
 }
 
+// The least |g| at an end of the sampled range (k = 0 or the last): one solve at tol inside
+// that end says whether f = sign g still falls towards the end. Then no search is needed: a
+// dip of f below zero between the end sample and its neighbour would need a second extremum
+// of g within one sample spacing (g has one, at the singular point), or lie within tol of the
+// end, below the resolution of the search itself (which stops at a bracket of a few tol). The
+// difference must exceed the solves' own noise (the Newton tolerance, 1e-9 in ln ue) with a
+// margin, else the search runs. A sign change at the probe is a root's sample. On the default
+// sloop this skips half of the searches (a third of their solves) and changes no result
+// (the skipped searches found no root either; docs/boundary-layer.md "Cost").
+bool falls_to_end(const LayerState& a, double s2, double ue2, double nu, const Sample& end, double sign,
+                  double step_in, Sample& extra) {
+  const Sample p = inverse_at(a, s2, end.h + step_in, ue2, nu, end.layer);
+  if (!p.layer) return false;
+  if (sign * p.g < 0.0) {
+    extra = p;
+    return true;
+  }
+  return sign * (p.g - end.g) > 1e-8 * ue2;
+}
+
 // Near the singular point g(H) has an extremum and two close roots, which the samples can
 // straddle: when no sample pair brackets a root, the extremum next to the sample of least
 // |g| is searched (Brent's minimisation: golden sections with parabolic steps, each
@@ -106,6 +126,9 @@ void add_extremum(const LayerState& a, double s2, double ue2, double nu,
   // The bracket shrinks to 2e-4 of its width (the golden-section search of 16 steps it
   // replaces ended at 5e-4); g is flat at its extremum, so f is known far better there.
   const double tol = 1e-4 * (hi - lo);
+  if ((k == 0 || k == kSamples - 1) &&
+      falls_to_end(a, s2, ue2, nu, samples[k], sign, k == 0 ? tol : -tol, extra))
+    return;
   double x = samples[k].h, w = x, v = x;
   double fx = sign * samples[k].g, fw = fx, fv = fx;
   double d = 0.0, e = 0.0;
