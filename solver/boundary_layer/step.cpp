@@ -216,6 +216,14 @@ std::optional<LayerState> solve(const LayerState& a, LayerState b, Mode mode, do
   Eigen::Matrix3d j = Eigen::Matrix3d::Identity(), j_inv = Eigen::Matrix3d::Identity();
   bool have_j = false;
   double last_norm = std::numeric_limits<double>::infinity();
+  // A direct solve with no root (the prescribed deceleration beyond the singular point, H
+  // near 4) ends in a limit cycle of the step limit: H alternates between two values a step
+  // limit apart, bitwise the same every second iteration, and the residual stays where it is.
+  // Four such periods in a row end the solve (none that converged had one on the examples:
+  // the friction of every example and of the default sloop unchanged, docs/boundary-layer.md
+  // "Cost"); before, it ran all 40 iterations, a Jacobian each.
+  std::array<double, 2> h_before{-1.0, -1.0}, norm_before{0.0, 0.0};
+  int cycling = 0;
   for (int it = 0; it < 40; ++it) {
     apply(b, x, mode);
     BValues vb;
@@ -232,6 +240,12 @@ std::optional<LayerState> solve(const LayerState& a, LayerState b, Mode mode, do
       b.cache.ln_h_star = vb.ln_h_star;
       set_cache_key(b, nu);
       return b;
+    }
+    if (mode == Mode::kDirect) {
+      cycling = x[1] == h_before[1] && norm > 0.99 * norm_before[1] ? cycling + 1 : 0;
+      if (cycling >= 8) return std::nullopt;
+      h_before = {x[1], h_before[0]};
+      norm_before = {norm, norm_before[0]};
     }
     if (have_j && norm > 0.25 * last_norm) residuals_and_jacobian(f, b, x, n, j, vb);
     if (!have_j || norm > 0.25 * last_norm) j_inv = inverse_of(j, n);
