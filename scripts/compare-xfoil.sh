@@ -140,8 +140,13 @@ int main(int argc, char** argv) {
   return 2;
 }
 CPP
-g++ -std=c++20 -O2 -I"$root/solver" -I/usr/include/eigen3 "$root"/solver/boundary_layer/*.cpp march_dump.cpp \
-  -o march_dump
+# The march's own sources (the sail ones, the streamlines and the separation model, need the
+# geometry and aero libraries).
+srcs=()
+for f in "$root"/solver/boundary_layer/*.cpp; do
+  case $(basename "$f") in sail_*.cpp | separation_model.cpp) ;; *) srcs+=("$f") ;; esac
+done
+g++ -std=c++20 -O2 -I"$root/solver" -I/usr/include/eigen3 "${srcs[@]}" march_dump.cpp -o march_dump
 
 # 10 % circular-arc camber line, 1.5 % thick (NACA 4-digit thickness form), closed TE.
 python3 - <<'PY'
