@@ -95,8 +95,9 @@ std::optional<LayerState> best_root(const LayerState& a, double s2, double ue2, 
 // end, below the resolution of the search itself (which stops at a bracket of a few tol). The
 // difference must exceed the solves' own noise (the Newton tolerance, 1e-9 in ln ue) with a
 // margin, else the search runs. A sign change at the probe is a root's sample. On the default
-// sloop this skips half of the searches (a third of their solves) and changes no result
-// (the skipped searches found no root either; docs/boundary-layer.md "Cost").
+// sloop this skips half of the searches (a third of their solves) and changes no result: run
+// anyway, none of the skipped searches found a root there, in the BL tests or in the examples
+// test (docs/boundary-layer.md "Cost").
 bool falls_to_end(const LayerState& a, double s2, double ue2, double nu, const Sample& end, double sign,
                   double step_in, Sample& extra) {
   const Sample p = inverse_at(a, s2, end.h + step_in, ue2, nu, end.layer);
