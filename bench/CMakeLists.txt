@@ -17,3 +17,7 @@ telltale_internal_headers(sloop_wake_bench aero)
 foreach(b boundary_layer sloop_wake)
   target_compile_definitions(${b}_bench PRIVATE TELLTALE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/resources/examples")
 endforeach()
+# The best-trim trim scan (docs/vpp.md §5.1c) runs the table's own evaluations (vpp internals).
+add_executable(vpp_trim_scan vpp_trim_scan.cpp)
+target_link_libraries(vpp_trim_scan PRIVATE telltale::solver)
+telltale_internal_headers(vpp_trim_scan vpp)
