@@ -6,6 +6,8 @@
 # (bench/vpp_coarse_project.py: 12 x 5 aero panels per sail, relaxation from step 20, at most
 # 60 steps per run). reef: "none" (the trim alone de-powers), "luff" (the reef search) or
 # "scale" (the force-scaling reef). AWA_RANGE=MIN:MAX:STEP (default 20:60:5): another range.
+# RUN_FORCE_TOLERANCE=F: vpp.run_force_tolerance_rel, the runs' convergence (default 2e-4;
+# 1e-3, the example's coupling.force_tolerance_rel, is the table before it: docs/vpp.md §5.1c).
 #   bench/vpp_best_trim_table.sh OUT_DIR [telltale-cli] [reef] [runs per AWA] [AWS m/s] [limit N m or ""] [awa_start: neighbour|drawn]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -18,7 +20,8 @@ limit=${6:-}
 start=${7:-neighbour}
 mkdir -p "$out"
 python3 bench/vpp_coarse_project.py --reef "$reef" --runs "$runs" --aws "$aws" --limit "$limit" \
-  --awa-start "$start" --awa-range "${AWA_RANGE:-20:60:5}" >"$out/project.json"
+  --awa-start "$start" --awa-range "${AWA_RANGE:-20:60:5}" \
+  --run-force-tolerance "${RUN_FORCE_TOLERANCE:-0}" >"$out/project.json"
 echo "load before: $(cut -d' ' -f1-3 /proc/loadavg)"
 /usr/bin/time -f "%e s wall, %U s user, %S s system" "$cli" vpp "$out/project.json" --trim-only --threads 1 --quiet --out "$out"
 echo "load after: $(cut -d' ' -f1-3 /proc/loadavg)"

@@ -5,6 +5,7 @@ the best-trim benchmarks (bench/vpp_best_trim_table.sh, bench/vpp_reef_bench.sh;
 §5). Written to stdout. Run from the source tree's root.
   bench/vpp_coarse_project.py [--runs N] [--aws M/S] [--limit N_M] [--awas A,B,C | --awa-range MIN:MAX:STEP]
                               [--awa-start neighbour|drawn] [--reef none|luff|scale] [--viscous]
+                              [--run-force-tolerance F]
 --reef none: no reef variable (vpp.reef_sail -1, the trim alone de-powers); luff or scale:
 vpp.reef_search. Without --limit the boat's own limit (its righting moment at its heel limit).
 --awas: AWA_min, AWA_max and an even step between them, as the table's range takes them."""
@@ -20,6 +21,8 @@ p.add_argument("--awas", default="", help="comma-separated AWAs [deg]")
 p.add_argument("--awa-range", default="20:60:5", help="MIN:MAX:STEP [deg], when --awas is not given")
 p.add_argument("--awa-start", default="neighbour", choices=["neighbour", "drawn"])
 p.add_argument("--reef", default="none", choices=["none", "luff", "scale"])
+p.add_argument("--run-force-tolerance", type=float, default=0.0,
+               help="vpp.run_force_tolerance_rel, the table's runs' convergence; 0: the default")
 p.add_argument("--viscous", action="store_true", help="boundary_layer.enabled")
 a = p.parse_args()
 
@@ -39,6 +42,8 @@ doc["coupling"]["max_steps"] = 60
 v = doc["vpp"]
 v.update({"max_evaluations": a.runs, "aws_mps": [a.aws], "awa_start": a.awa_start,
           "awa_min_deg": lo, "awa_max_deg": hi, "awa_step_deg": step})
+if a.run_force_tolerance > 0:
+    v["run_force_tolerance_rel"] = a.run_force_tolerance
 if a.limit:
     v["heeling_moment_limit_Nm"] = float(a.limit)
 if a.reef == "none":

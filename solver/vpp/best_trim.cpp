@@ -53,6 +53,7 @@ Validator BestTrimOptions::validate(int sail_count) const {
             "vpp.bounds.reef: 0 < min < max <= 1 violated");
   v.in_range("vpp.max_evaluations", max_evaluations, 2, 100000);
   v.in_range("vpp.xtol_rel", xtol_rel, 1e-8, 0.5);
+  v.in_range("vpp.run_force_tolerance_rel", run_force_tolerance_rel, 1e-6, 1e-2);
   return v;
 }
 

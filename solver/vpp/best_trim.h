@@ -67,6 +67,12 @@ struct BestTrimOptions {
   /// converges to a force change of coupling.force_tolerance_rel, so a finer radius
   /// only chases that noise.
   double xtol_rel = 2e-2;
+  /// The force convergence of the table's coupled runs (in place of the case's
+  /// coupling.force_tolerance_rel): a continued run stopped at a force change of 1e-3 a
+  /// step leaves its drive 1-2 % apart between two paths to the same trim (slow modes),
+  /// more than a genoa twist of several degrees moves it; 2e-4 leaves 0.05 % (docs/vpp.md
+  /// §5.1c, measured with bench/vpp_trim_scan).
+  double run_force_tolerance_rel = 2e-4;
   Validator validate(int sail_count) const;
   /// validate(drawn.sails.size()), and bounds.flat_max (the project's vpp.flat_max) within every sail's
   /// camber limit (coupling::check_camber_scale: the deepest station scaled by it stays within

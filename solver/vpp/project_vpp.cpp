@@ -45,6 +45,11 @@ opt::Table<VppSettings> make_table() {
       opt::scalar<S>(
           "xtol_rel", "Trim tolerance", "", 1e-6, 0.5, "COBYLA's final step, relative to each trim range",
           [](auto& s) -> auto& { return s.xtol_rel; }),
+      opt::scalar<S>(
+          "run_force_tolerance_rel", "Run force tolerance", "", 1e-6, 1e-2,
+          "the table's coupled runs converge to this force change a step (in place of "
+          "coupling.force_tolerance_rel)",
+          [](auto& s) -> auto& { return s.run_force_tolerance_rel; }),
       opt::enumeration<S>(
           "awa_start", "AWA start", kAwaStartNames,
           "each AWA from its neighbour's optimum (one continued run), or from the drawn trim (independent, "
@@ -118,6 +123,7 @@ BestTrimOptions best_trim_options(const ProjectVpp& v) {
   o.bounds = v.settings.bounds;
   o.max_evaluations = v.settings.max_evaluations;
   o.xtol_rel = v.settings.xtol_rel;
+  o.run_force_tolerance_rel = v.settings.run_force_tolerance_rel;
   o.reef_sail = v.settings.reef_sail;
   o.reef_luff = v.settings.reef_luff;
   o.reef_search = v.settings.reef_search;

@@ -30,6 +30,7 @@ struct VppSettings {
   double awa_step_deg = 5.0;
   int max_evaluations = 40;
   double xtol_rel = 2e-2;
+  double run_force_tolerance_rel = 2e-4;
   int reef_sail = 0;
   double reef_luff = 1.0;
   ReefSearch reef_search = ReefSearch::kScale;

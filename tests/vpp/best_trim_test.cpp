@@ -15,6 +15,7 @@
 #include <regex>
 
 #include "geometry/camber.h"
+#include "vpp/detail/trim_evaluator.h"
 
 #include "apparent_wind_convention.h"
 #include "coarse_sloop.h"
@@ -43,6 +44,28 @@ TEST(BestTrim, ReefSearchStaysUnreefedWhenTheLimitIsSlack) {
   EXPECT_EQ(r.reef_evaluations, 1);
   EXPECT_LE(r.evaluations, o.max_evaluations);
   EXPECT_LT(r.heeling_moment_Nm, o.heeling_moment_limit_Nm);
+}
+
+// The table's runs converge to vpp.run_force_tolerance_rel, not to the case's
+// coupling.force_tolerance_rel (docs/vpp.md §5.1c: at 1e-3 a step, two paths to one trim
+// left its drive 1-2 % apart): the evaluator's Runner carries the option, and a converged
+// continued run's last convergence_window steps each changed the force by less than it.
+TEST(BestTrim, TheTablesRunsConvergeToTheirOwnForceTolerance) {
+  BestTrimOptions o = small_options();
+  o.reef_sail = -1;
+  o.run_force_tolerance_rel = 3e-4;
+  coupling::Case c = coarse_sloop();
+  c.coupling.force_tolerance_rel = 1e-3;  // the case's own, looser
+  std::vector<double> reference;
+  detail::Evaluator ev(c, o, reference);
+  (void)ev.evaluate({0, 0, 1, 0, 0, 1}, 8.0, 40.0);      // from the mould: may end at its step budget
+  (void)ev.evaluate({2, 2, 0.9, 2, 2, 0.9}, 8.0, 40.0);  // continued, as the optimiser's runs
+  EXPECT_EQ(ev.runner().current_case().coupling.force_tolerance_rel, 3e-4);
+  const auto& s = ev.runner().summary();
+  ASSERT_EQ(s.termination, Termination::kConverged) << s.message;
+  const int window = c.coupling.convergence_window;
+  ASSERT_GE(static_cast<int>(s.history.size()), window);
+  for (int k = 1; k <= window; ++k) EXPECT_LT(s.history[s.history.size() - k].force_change_rel, 3e-4);
 }
 
 // With the boundary layer on (the project's boundary_layer.enabled) the optimiser's runs

@@ -107,6 +107,31 @@ TEST(ProjectVpp, TheReefSearchReadsAndExcludesAFixedReef) {
   }
 }
 
+// The table's run convergence (vpp.run_force_tolerance_rel, docs/vpp.md §5.1c) reads into
+// the best-trim options, defaults to 2e-4 (the best_trim.h default: one definition), and a
+// value over its 1e-2 bound is refused by name, value and limit.
+TEST(ProjectVpp, TheRunForceToleranceReadsAndIsBounded) {
+  auto doc = example_doc();
+  EXPECT_EQ(best_trim_options(*read_project_vpp(io::project_from_json_text(doc.dump(), "e.json").project))
+                .run_force_tolerance_rel,
+            BestTrimOptions{}.run_force_tolerance_rel);
+  EXPECT_EQ(BestTrimOptions{}.run_force_tolerance_rel, 2e-4);
+  doc["vpp"]["run_force_tolerance_rel"] = 5e-4;
+  EXPECT_EQ(best_trim_options(*read_project_vpp(io::project_from_json_text(doc.dump(), "t.json").project))
+                .run_force_tolerance_rel,
+            5e-4);
+  doc["vpp"]["run_force_tolerance_rel"] = 0.05;
+  try {
+    read_project_vpp(io::project_from_json_text(doc.dump(), "bad.json").project, "bad.json");
+    FAIL() << "accepted run_force_tolerance_rel 0.05";
+  } catch (const ValidationError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("vpp.run_force_tolerance_rel"), std::string::npos) << m;
+    EXPECT_NE(m.find("0.05"), std::string::npos) << m;
+    EXPECT_NE(m.find("0.01"), std::string::npos) << m;
+  }
+}
+
 TEST(ProjectVpp, AwaListIncludesBothEnds) {
   VppSettings s;
   s.awa_min_deg = 20;

@@ -39,7 +39,9 @@ class Evaluator {
   /// `reference` is the table's reference areas, shared by every evaluator of the table
   /// (one per reef as a shorter luff): filled by the first evaluation of the first one.
   Evaluator(coupling::Case base, const BestTrimOptions& o, std::vector<double>& reference)
-      : base_(std::move(base)), o_(o), reference_(reference) {}
+      : base_(std::move(base)), o_(o), reference_(reference) {
+    base_.coupling.force_tolerance_rel = o.run_force_tolerance_rel;  // the table's own (best_trim.h)
+  }
 
   size_t sail_count() const { return base_.sails.size(); }
   std::vector<coupling::SailTrim> trims_of(const std::vector<double>& x) const;
