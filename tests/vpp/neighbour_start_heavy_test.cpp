@@ -4,11 +4,12 @@
 // no reef, 24 runs per AWA, 20-30 deg. Its COBYLA once eased the main and sheeted the genoa
 // in until the genoa's leech lay on the main (0.0055 panels off it) and the continued run
 // diverged at 30 deg (step 819); the table now refuses such a trim unrun (the sails within
-// aero.wake_standoff_fraction of a panel of each other) and completes. 12 s of CPU:
-// heavy (tests/vpp/CMakeLists.txt).
+// aero.wake_standoff_fraction of a panel of each other) and completes, and each sail's
+// sheeting and twist rise with the AWA. About 20 s of CPU: heavy (tests/vpp/CMakeLists.txt).
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <string>
 
 #include "coarse_sloop.h"
 #include "vpp/best_trim.h"
@@ -40,10 +41,27 @@ TEST(BestTrimNeighbourStart, TheHeelLimitedTableFrom20To30DegCompletes) {
     EXPECT_NE(r.status, "infeasible:sails_touch");
     EXPECT_LE(r.heeling_moment_Nm, o.heeling_moment_limit_Nm);
   }
-  // At the limit the drive grows with the AWA (the force turns forward): 1181, 1612 and
-  // 2052 N measured; each step of 5 deg adds over 25 %, far above the runs' 1e-3 noise.
+  // At the limit the drive grows with the AWA (the force turns forward): 1173, 1613 and
+  // 2066 N measured; each step of 5 deg adds over 25 %, far above the runs' path noise
+  // (0.05 % at vpp.run_force_tolerance_rel 2e-4, 1-2 % at 1e-3: docs/vpp.md §5.1c).
   EXPECT_GT(t.rows[1].drive_N, 1.2 * t.rows[0].drive_N);
   EXPECT_GT(t.rows[2].drive_N, 1.2 * t.rows[1].drive_N);
+  // As the limit is reached each sail is eased and twisted more with the AWA, never less:
+  // the genoa's twist stepped back at 30 deg (-2.8 -> -3.9 deg) while the runs stopped at a
+  // force change of 1e-3, whose path noise hid the drive's dependence on it (docs/vpp.md
+  // §5.1c). Allowed back: COBYLA's final trust radius, xtol_rel of the range (0.24 deg of
+  // sheeting, 0.32 deg of twist), below which it does not place a trim.
+  const auto& b = o.bounds;
+  for (size_t i = 1; i < t.rows.size(); ++i)
+    for (size_t k = 0; k < t.sail_names.size(); ++k) {
+      const auto &a = t.rows[i - 1].trims[k], &c = t.rows[i].trims[k];
+      const std::string at = t.sail_names[k] + ", AWA " + std::to_string(t.rows[i].awa_deg);
+      EXPECT_GE(c.sheeting_delta_deg,
+                a.sheeting_delta_deg - o.xtol_rel * (b.sheeting_max_deg - b.sheeting_min_deg))
+          << "sheeting, " << at;
+      EXPECT_GE(c.twist_delta_deg, a.twist_delta_deg - o.xtol_rel * (b.twist_max_deg - b.twist_min_deg))
+          << "twist, " << at;
+    }
 }
 
 }  // namespace
