@@ -4,7 +4,7 @@ grid (12 x 5 aero panels per sail, relaxation from step 20, at most 60 steps per
 the best-trim benchmarks (bench/vpp_best_trim_table.sh, bench/vpp_reef_bench.sh; docs/vpp.md
 §5). Written to stdout. Run from the source tree's root.
   bench/vpp_coarse_project.py [--runs N] [--aws M/S] [--limit N_M] [--awas A,B,C | --awa-range MIN:MAX:STEP]
-                              [--awa-start neighbour|drawn] [--reef none|luff|scale] [--viscous]
+                              [--awa-start neighbour|drawn] [--reef none|luff|scale|joint] [--viscous]
                               [--run-force-tolerance F]
 --reef none: no reef variable (vpp.reef_sail -1, the trim alone de-powers); luff or scale:
 vpp.reef_search. Without --limit the boat's own limit (its righting moment at its heel limit).
@@ -20,7 +20,7 @@ p.add_argument("--limit", default="", help="vpp.heeling_moment_limit_Nm; empty: 
 p.add_argument("--awas", default="", help="comma-separated AWAs [deg]")
 p.add_argument("--awa-range", default="20:60:5", help="MIN:MAX:STEP [deg], when --awas is not given")
 p.add_argument("--awa-start", default="neighbour", choices=["neighbour", "drawn"])
-p.add_argument("--reef", default="none", choices=["none", "luff", "scale"])
+p.add_argument("--reef", default="none", choices=["none", "luff", "scale", "joint"])
 p.add_argument("--run-force-tolerance", type=float, default=0.0,
                help="vpp.run_force_tolerance_rel, the table's runs' convergence; 0: the default")
 p.add_argument("--viscous", action="store_true", help="boundary_layer.enabled")

@@ -6,7 +6,7 @@
 # with a heeling-moment limit given low enough to bind. Per AWA: the status, the reef found, the reefs tried,
 # the coupled runs and steps and the wall time (best_trim.csv), and per table the wall and
 # CPU time with the load average beside them (the machine may be shared).
-# SEARCHES="scale" (or "luff") runs one of the two only.
+# SEARCHES="scale" (or "luff", "joint": the luff factor inside COBYLA) runs those only.
 #   bench/vpp_reef_bench.sh [telltale-cli] [limit N m] [runs per reef] [AWAs, comma-separated] [viscous: 0|1]
 set -euo pipefail
 cd "$(dirname "$0")/.."

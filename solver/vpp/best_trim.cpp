@@ -37,10 +37,12 @@ Validator BestTrimOptions::validate(int sail_count) const {
   if (reef_luff < 1.0)
     v.require(reef_sail >= 0, "vpp.reef_luff = " + std::to_string(reef_luff) +
                                   ", violated constraint: a reef as a shorter luff needs vpp.reef_sail >= 0");
-  if (reef_search == ReefSearch::kLuff) {
-    v.require(reef_sail >= 0, "vpp.reef_search = luff, violated constraint: needs vpp.reef_sail >= 0");
+  if (reef_search != ReefSearch::kScale) {
+    const std::string name = reef_search == ReefSearch::kLuff ? "luff" : "joint";
+    v.require(reef_sail >= 0,
+              "vpp.reef_search = " + name + ", violated constraint: needs vpp.reef_sail >= 0");
     v.require(reef_luff == 1.0,
-              "vpp.reef_search = luff with vpp.reef_luff = " + std::to_string(reef_luff) +
+              "vpp.reef_search = " + name + " with vpp.reef_luff = " + std::to_string(reef_luff) +
                   ", violated constraint: a searched reef and a fixed one exclude each other "
                   "(vpp.reef_luff = 1)");
   }
@@ -133,7 +135,7 @@ BestTrimRow awa_row(const ReefSearchResult& s, const BestTrimOptions& given, dou
   for (const auto& [f, a] : s.tried) {
     row.evaluations += a.row.evaluations;
     row.steps += a.row.steps;
-    ++row.reef_evaluations;
+    row.reef_evaluations += a.row.reef_evaluations;
   }
   row.wall_s = wall_s;
   return row;
@@ -150,7 +152,8 @@ BestTrimTable best_trim_table(const coupling::Case& as_drawn, const BestTrimOpti
   // A reef as a shorter luff is the runs' geometry, in place of the force-scaling reef
   // variable: fixed for the table (reef_luff < 1), or searched (reef_search kLuff).
   const coupling::Case base = reefed_case(as_drawn, given);
-  const bool luff_search = given.reef_search == ReefSearch::kLuff && given.reef_sail >= 0;
+  const bool luff_search = given.reef_search != ReefSearch::kScale && given.reef_sail >= 0;
+  double luff0 = given.bounds.reef_max;  // the joint search's start: the previous AWA's reef
   BestTrimOptions o = given;
   if (given.reef_luff < 1.0 || luff_search) o.reef_sail = -1;
   const std::vector<TrimVariable> drawn = drawn_variables(base, o);
@@ -168,10 +171,14 @@ BestTrimTable best_trim_table(const coupling::Case& as_drawn, const BestTrimOpti
         // drawn trim, the first AWA's simplex.
         evaluators.clear();
         vars = drawn;
+        luff0 = given.bounds.reef_max;
       }
       const auto t0 = std::chrono::steady_clock::now();
       const ReefSearchResult s =
-          detail::search_reef(evaluators, vars, o, topt, aws, awa, luff_search, o.reef_luff_tolerance);
+          given.reef_search == ReefSearch::kJoint && luff_search
+              ? detail::joint_reef(evaluators, vars, o, topt, aws, awa, luff0)
+              : detail::search_reef(evaluators, vars, o, topt, aws, awa, luff_search, o.reef_luff_tolerance);
+      luff0 = s.best_luff;
       table.rows.push_back(awa_row(s, given, seconds_since(t0)));
       if (table.sail_area_m2.empty()) {
         table.sail_area_m2 = evaluators.reference_areas();

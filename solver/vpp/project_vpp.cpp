@@ -15,7 +15,8 @@ const opt::EnumNames<SailForceKind> kSailForceKindNames{{SailForceKind::kTelltal
                                                         {SailForceKind::kOrc, "orc"}};
 const opt::EnumNames<AwaStart> kAwaStartNames{{AwaStart::kNeighbour, "neighbour"},
                                               {AwaStart::kDrawn, "drawn"}};
-const opt::EnumNames<ReefSearch> kReefSearchNames{{ReefSearch::kScale, "scale"}, {ReefSearch::kLuff, "luff"}};
+const opt::EnumNames<ReefSearch> kReefSearchNames{
+    {ReefSearch::kScale, "scale"}, {ReefSearch::kLuff, "luff"}, {ReefSearch::kJoint, "joint"}};
 
 namespace {
 
@@ -68,7 +69,8 @@ opt::Table<VppSettings> make_table() {
           "reef_search", "Reef search", kReefSearchNames,
           "scale: a force-scaling reef (area reef^2, CE lowered), one of the optimiser's variables; luff: a "
           "shorter luff, its factor searched in [reef_min, reef_max] (golden section, each point a trim "
-          "optimisation of that geometry) when the heel limit binds at reef_max",
+          "optimisation of that geometry) when the heel limit binds at reef_max; joint: the shorter luff's "
+          "factor one of COBYLA's variables beside the trim's",
           [](auto& s) -> auto& { return s.reef_search; }),
       opt::scalar<S>(
           "reef_luff_tolerance", "Reef tolerance", "", 1e-3, 0.5,

@@ -19,7 +19,7 @@ namespace telltale::vpp {
 enum class SailForceKind { kTelltale, kOrc };
 extern const opt::EnumNames<SailForceKind> kSailForceKindNames;  ///< "telltale", "orc"
 extern const opt::EnumNames<AwaStart> kAwaStartNames;            ///< "neighbour", "drawn"
-extern const opt::EnumNames<ReefSearch> kReefSearchNames;        ///< "scale", "luff"
+extern const opt::EnumNames<ReefSearch> kReefSearchNames;        ///< "scale", "luff", "joint"
 
 /// The scalar settings of the section (the AWA range, the optimiser, the trim bounds).
 struct VppSettings {

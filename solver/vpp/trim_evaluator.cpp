@@ -214,8 +214,6 @@ std::optional<std::vector<double>> feasible_on_line(const std::vector<double>& x
 // One AWA's trim optimisation (detail/trim_evaluator.h).
 AwaOptimum optimise_trim(Evaluator& ev, const std::vector<TrimVariable>& vars, const BestTrimOptions& o,
                          const TrimOptimizerOptions& topt, double aws, double awa) {
-  const int n_sails = static_cast<int>(ev.sail_count());
-  const auto& b = o.bounds;
   const int steps0 = ev.steps_taken();
   // Objective and constraint non-dimensional (drive / (q S) and M / M_limit - 1), so
   // that COBYLA's merit function weighs them alike.
@@ -234,6 +232,19 @@ AwaOptimum optimise_trim(Evaluator& ev, const std::vector<TrimVariable>& vars, c
     throw RunError(Termination::kAborted, r.message);
   if (r.status == TrimOptimizerStatus::kFailed && r.message.rfind("objective or constraint threw", 0) == 0)
     throw RunError(Termination::kAborted, r.message);
+  AwaOptimum out = feasible_optimum(ev, r, o, aws, awa);
+  out.row.steps = ev.steps_taken() - steps0;
+  return out;
+}
+
+// The feasibility step and the row after COBYLA (detail/trim_evaluator.h).
+AwaOptimum feasible_optimum(Evaluator& ev, const TrimOptimizerResult& r, const BestTrimOptions& o, double aws,
+                            double awa) {
+  const int n_sails = static_cast<int>(ev.sail_count());
+  const auto& b = o.bounds;
+  const TrimFunction g = [&](const std::vector<double>& y) {
+    return ev.evaluate(y, aws, awa).row.heeling_moment_Nm / o.heeling_moment_limit_Nm - 1.0;
+  };
   // The feasibility step: the row never exceeds the limit. First de-power along sheet,
   // twist and flat together (each sail eased to its sheeting upper bound, twist to
   // its upper bound, flat to its lower one: + sheeting and twist move the leech to
@@ -270,7 +281,6 @@ AwaOptimum optimise_trim(Evaluator& ev, const std::vector<TrimVariable>& vars, c
   out.row.status = chosen.refused ? kSailsTouch : status;
   out.row.evaluations = r.evaluations + extra_runs;
   out.row.reef_evaluations = 1;
-  out.row.steps = ev.steps_taken() - steps0;
   return out;
 }
 

@@ -132,6 +132,25 @@ TEST(ProjectVpp, TheRunForceToleranceReadsAndIsBounded) {
   }
 }
 
+// The joint reef (the luff factor inside COBYLA) reads, and excludes a fixed reef as the
+// golden-section search does, by name.
+TEST(ProjectVpp, TheJointReefReadsAndExcludesAFixedReef) {
+  auto doc = example_doc();
+  doc["vpp"]["reef_search"] = "joint";
+  const auto v = read_project_vpp(io::project_from_json_text(doc.dump(), "j.json").project, "j.json");
+  ASSERT_TRUE(v.has_value());
+  EXPECT_EQ(best_trim_options(*v).reef_search, ReefSearch::kJoint);
+  doc["vpp"]["reef_luff"] = 0.8;
+  try {
+    read_project_vpp(io::project_from_json_text(doc.dump(), "bad.json").project, "bad.json");
+    FAIL() << "accepted a joint and a fixed reef";
+  } catch (const ValidationError& e) {
+    EXPECT_NE(std::string(e.what()).find("vpp.reef_search = joint with vpp.reef_luff = 0.8"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(ProjectVpp, AwaListIncludesBothEnds) {
   VppSettings s;
   s.awa_min_deg = 20;

@@ -87,6 +87,11 @@ struct AwaOptimum {
 AwaOptimum optimise_trim(Evaluator& ev, const std::vector<TrimVariable>& vars, const BestTrimOptions& o,
                          const TrimOptimizerOptions& topt, double aws, double awa);
 
+/// The feasibility step after an optimiser's result `r` (a trim of ev's geometry), then
+/// the chosen trim's row, its status and runs (its steps are the caller's to count).
+AwaOptimum feasible_optimum(Evaluator& ev, const TrimOptimizerResult& r, const BestTrimOptions& o, double aws,
+                            double awa);
+
 /// The feasibility step's band below the limit: 5x the runs' force convergence (1e-3).
 constexpr double kFeasibilityBand = 5e-3;
 
