@@ -5,7 +5,8 @@
 // in until the genoa's leech lay on the main (0.0055 panels off it) and the continued run
 // diverged at 30 deg (step 819); the table now refuses such a trim unrun (the sails within
 // aero.wake_standoff_fraction of a panel of each other) and completes, and each sail's
-// sheeting and twist rise with the AWA. About 20 s of CPU: heavy (tests/vpp/CMakeLists.txt).
+// sheeting and twist rise with the AWA. 28 s of CPU (12 s with the runs at 1e-3): heavy
+// (tests/vpp/CMakeLists.txt).
 #include <gtest/gtest.h>
 
 #include <cstdio>
