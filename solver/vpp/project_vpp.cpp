@@ -15,7 +15,8 @@ const opt::EnumNames<SailForceKind> kSailForceKindNames{{SailForceKind::kTelltal
                                                         {SailForceKind::kOrc, "orc"}};
 const opt::EnumNames<AwaStart> kAwaStartNames{{AwaStart::kNeighbour, "neighbour"},
                                               {AwaStart::kDrawn, "drawn"}};
-const opt::EnumNames<ReefSearch> kReefSearchNames{{ReefSearch::kScale, "scale"}, {ReefSearch::kLuff, "luff"}};
+const opt::EnumNames<ReefSearch> kReefSearchNames{
+    {ReefSearch::kScale, "scale"}, {ReefSearch::kLuff, "luff"}, {ReefSearch::kJoint, "joint"}};
 
 namespace {
 
@@ -45,6 +46,11 @@ opt::Table<VppSettings> make_table() {
       opt::scalar<S>(
           "xtol_rel", "Trim tolerance", "", 1e-6, 0.5, "COBYLA's final step, relative to each trim range",
           [](auto& s) -> auto& { return s.xtol_rel; }),
+      opt::scalar<S>(
+          "run_force_tolerance_rel", "Run force tolerance", "", 1e-6, 1e-2,
+          "the table's coupled runs converge to this force change a step (in place of "
+          "coupling.force_tolerance_rel)",
+          [](auto& s) -> auto& { return s.run_force_tolerance_rel; }),
       opt::enumeration<S>(
           "awa_start", "AWA start", kAwaStartNames,
           "each AWA from its neighbour's optimum (one continued run), or from the drawn trim (independent, "
@@ -63,7 +69,8 @@ opt::Table<VppSettings> make_table() {
           "reef_search", "Reef search", kReefSearchNames,
           "scale: a force-scaling reef (area reef^2, CE lowered), one of the optimiser's variables; luff: a "
           "shorter luff, its factor searched in [reef_min, reef_max] (golden section, each point a trim "
-          "optimisation of that geometry) when the heel limit binds at reef_max",
+          "optimisation of that geometry) when the heel limit binds at reef_max; joint: the shorter luff's "
+          "factor one of COBYLA's variables beside the trim's",
           [](auto& s) -> auto& { return s.reef_search; }),
       opt::scalar<S>(
           "reef_luff_tolerance", "Reef tolerance", "", 1e-3, 0.5,
@@ -118,6 +125,7 @@ BestTrimOptions best_trim_options(const ProjectVpp& v) {
   o.bounds = v.settings.bounds;
   o.max_evaluations = v.settings.max_evaluations;
   o.xtol_rel = v.settings.xtol_rel;
+  o.run_force_tolerance_rel = v.settings.run_force_tolerance_rel;
   o.reef_sail = v.settings.reef_sail;
   o.reef_luff = v.settings.reef_luff;
   o.reef_search = v.settings.reef_search;

@@ -19,7 +19,7 @@ namespace telltale::vpp {
 enum class SailForceKind { kTelltale, kOrc };
 extern const opt::EnumNames<SailForceKind> kSailForceKindNames;  ///< "telltale", "orc"
 extern const opt::EnumNames<AwaStart> kAwaStartNames;            ///< "neighbour", "drawn"
-extern const opt::EnumNames<ReefSearch> kReefSearchNames;        ///< "scale", "luff"
+extern const opt::EnumNames<ReefSearch> kReefSearchNames;        ///< "scale", "luff", "joint"
 
 /// The scalar settings of the section (the AWA range, the optimiser, the trim bounds).
 struct VppSettings {
@@ -30,6 +30,7 @@ struct VppSettings {
   double awa_step_deg = 5.0;
   int max_evaluations = 40;
   double xtol_rel = 2e-2;
+  double run_force_tolerance_rel = 2e-4;
   int reef_sail = 0;
   double reef_luff = 1.0;
   ReefSearch reef_search = ReefSearch::kScale;

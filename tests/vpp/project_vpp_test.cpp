@@ -107,6 +107,50 @@ TEST(ProjectVpp, TheReefSearchReadsAndExcludesAFixedReef) {
   }
 }
 
+// The table's run convergence (vpp.run_force_tolerance_rel, docs/vpp.md §5.1c) reads into
+// the best-trim options, defaults to 2e-4 (the best_trim.h default: one definition), and a
+// value over its 1e-2 bound is refused by name, value and limit.
+TEST(ProjectVpp, TheRunForceToleranceReadsAndIsBounded) {
+  auto doc = example_doc();
+  EXPECT_EQ(best_trim_options(*read_project_vpp(io::project_from_json_text(doc.dump(), "e.json").project))
+                .run_force_tolerance_rel,
+            BestTrimOptions{}.run_force_tolerance_rel);
+  EXPECT_EQ(BestTrimOptions{}.run_force_tolerance_rel, 2e-4);
+  doc["vpp"]["run_force_tolerance_rel"] = 5e-4;
+  EXPECT_EQ(best_trim_options(*read_project_vpp(io::project_from_json_text(doc.dump(), "t.json").project))
+                .run_force_tolerance_rel,
+            5e-4);
+  doc["vpp"]["run_force_tolerance_rel"] = 0.05;
+  try {
+    read_project_vpp(io::project_from_json_text(doc.dump(), "bad.json").project, "bad.json");
+    FAIL() << "accepted run_force_tolerance_rel 0.05";
+  } catch (const ValidationError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("vpp.run_force_tolerance_rel"), std::string::npos) << m;
+    EXPECT_NE(m.find("0.05"), std::string::npos) << m;
+    EXPECT_NE(m.find("0.01"), std::string::npos) << m;
+  }
+}
+
+// The joint reef (the luff factor inside COBYLA) reads, and excludes a fixed reef as the
+// golden-section search does, by name.
+TEST(ProjectVpp, TheJointReefReadsAndExcludesAFixedReef) {
+  auto doc = example_doc();
+  doc["vpp"]["reef_search"] = "joint";
+  const auto v = read_project_vpp(io::project_from_json_text(doc.dump(), "j.json").project, "j.json");
+  ASSERT_TRUE(v.has_value());
+  EXPECT_EQ(best_trim_options(*v).reef_search, ReefSearch::kJoint);
+  doc["vpp"]["reef_luff"] = 0.8;
+  try {
+    read_project_vpp(io::project_from_json_text(doc.dump(), "bad.json").project, "bad.json");
+    FAIL() << "accepted a joint and a fixed reef";
+  } catch (const ValidationError& e) {
+    EXPECT_NE(std::string(e.what()).find("vpp.reef_search = joint with vpp.reef_luff = 0.8"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(ProjectVpp, AwaListIncludesBothEnds) {
   VppSettings s;
   s.awa_min_deg = 20;

@@ -39,7 +39,9 @@ class Evaluator {
   /// `reference` is the table's reference areas, shared by every evaluator of the table
   /// (one per reef as a shorter luff): filled by the first evaluation of the first one.
   Evaluator(coupling::Case base, const BestTrimOptions& o, std::vector<double>& reference)
-      : base_(std::move(base)), o_(o), reference_(reference) {}
+      : base_(std::move(base)), o_(o), reference_(reference) {
+    base_.coupling.force_tolerance_rel = o.run_force_tolerance_rel;  // the table's own (best_trim.h)
+  }
 
   size_t sail_count() const { return base_.sails.size(); }
   std::vector<coupling::SailTrim> trims_of(const std::vector<double>& x) const;
@@ -84,6 +86,11 @@ struct AwaOptimum {
 /// the limit, or is the fully de-powered trim marked "infeasible".
 AwaOptimum optimise_trim(Evaluator& ev, const std::vector<TrimVariable>& vars, const BestTrimOptions& o,
                          const TrimOptimizerOptions& topt, double aws, double awa);
+
+/// The feasibility step after an optimiser's result `r` (a trim of ev's geometry), then
+/// the chosen trim's row, its status and runs (its steps are the caller's to count).
+AwaOptimum feasible_optimum(Evaluator& ev, const TrimOptimizerResult& r, const BestTrimOptions& o, double aws,
+                            double awa);
 
 /// The feasibility step's band below the limit: 5x the runs' force convergence (1e-3).
 constexpr double kFeasibilityBand = 5e-3;
