@@ -25,6 +25,7 @@
 #include <vtkTubeFilter.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -98,13 +99,14 @@ struct Overlays::Impl {
   vtkNew<vtkTextActor> legend;
   vtkNew<vtkCallbackCommand> legend_placer;
   unsigned long legend_observer = 0;
+  int top_inset_px = 0;  ///< Overlays::set_top_inset_px
   std::vector<SectionDrawing> sections;
 
   // Before every render: the legend's top left corner at a fixed distance from the view's
   // top left, whatever the view's height.
   void place_legend() {
     const int* size = renderer->GetSize();
-    legend->SetDisplayPosition(kLegendLeft_px, std::max(0, size[1] - kLegendTop_px));
+    legend->SetDisplayPosition(kLegendLeft_px, std::max(0, size[1] - kLegendTop_px - top_inset_px));
   }
 
   explicit Impl(vtkRenderer* r) : renderer(r) {
@@ -417,7 +419,8 @@ double Overlays::legend_bottom_px() const {
   if (legend->GetVisibility() == 0 || impl_->renderer->GetSize()[1] <= 0) return 0.0;
   double box[4];  // x0, x1, y0, y1 about the anchor
   legend->GetBoundingBox(impl_->renderer, box);
-  return kLegendTop_px + (box[3] - box[2]) + 4.0;  // its top sits kLegendTop_px below the view's top
+  // its top sits kLegendTop_px below the view's top band
+  return impl_->top_inset_px + kLegendTop_px + (box[3] - box[2]) + 4.0;
 }
 std::vector<Vec3> Overlays::fit_points_gff_m() const {
   const OverlayContent& c = impl_->content;
@@ -432,6 +435,9 @@ std::vector<Vec3> Overlays::fit_points_gff_m() const {
     for (const SurfaceLayer& g : c.ghosts)
       out.insert(out.end(), g.grid.points_gff_m.begin(), g.grid.points_gff_m.end());
   return out;
+}
+void Overlays::set_top_inset_px(double px) {
+  impl_->top_inset_px = static_cast<int>(std::ceil(std::max(0.0, px)));
 }
 OverlayExtent Overlays::extent() const {
   return {legend_right_px(), legend_bottom_px(), fit_points_gff_m()};

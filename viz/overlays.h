@@ -50,6 +50,9 @@ class Overlays {
   /// field's definition: the sails fill the lower left of a small view (their feet), the
   /// sky above the genoa's clew stays clear.
   std::string legend_text() const;
+  /// A band [px] at the view's top the legend starts under (Scene::set_top_inset_px, the
+  /// GUI's stale-result banner); 0 by default.
+  void set_top_inset_px(double px);
   /// The legend's actor (for tests: where it is drawn).
   vtkTextActor* legend_actor() const;
   /// How far the legend reaches down from the view's top [px] (0 when it is hidden or empty),

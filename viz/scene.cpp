@@ -47,6 +47,7 @@ constexpr double kBodyClipPercent = 2.0;  // the bodies' colour range: 2-98 % of
 constexpr double kWaterOpacity = 0.45;    // translucent: the foot gap above Z = 0 stays readable
 constexpr double kWakeOpacity = 0.3;      // faded: the sails behind and under a wake stay readable
 constexpr double kTriadViewport = 0.16;   // the axis triad's corner: this fraction of the view's height
+constexpr double kDefinitionTop = 0.985;  // the field's definition's top, normalised viewport
 
 // A font with Greek capitals and the minus sign for the ΔCp definition (Debian's
 // fonts-dejavu-core). VTK's embedded Arial has neither: without the file the text is ASCII.
@@ -232,7 +233,11 @@ struct Scene::Impl {
     const OverlayExtent e = overlay_extent();
     return {std::max(0.0, e.legend_width_px), std::max(0.0, e.legend_depth_px)};
   }
-  double top_px() const { return legend_px()[1]; }
+  double top_inset_px = 0.0;  ///< a band at the view's top kept free (Scene::set_top_inset_px)
+  double fitted_inset_px = 0.0;
+  // How far down from the view's top the right-hand bar keeps clear: the legend, or the
+  // top band when it reaches lower.
+  double top_px() const { return std::max(legend_px()[1], top_inset_px); }
 
   explicit Impl(vtkRenderer* r) : renderer(r) {
     vtkNew<vtkPolyDataMapper> mapper;
@@ -256,7 +261,7 @@ struct Scene::Impl {
     // Top left: clear of the scalar bar (right), the legend (lower left) and the triad
     // (lower right).
     definition->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-    definition->SetPosition(0.01, 0.985);
+    definition->SetPosition(0.01, kDefinitionTop);  // and under the top band: layout_bars
     vtkTextProperty* t = definition->GetTextProperty();
     t->SetVerticalJustificationToTop();
     t->SetColor(0.1, 0.1, 0.1);
@@ -326,7 +331,7 @@ struct Scene::Impl {
         std::abs(reserve - fitted_reserve_px) < 1.0 &&
         legend[0] - fitted_legend_px[0] < detail::kBarMargin_px &&
         fitted_legend_px[0] - legend[0] < detail::kBarMargin_px &&
-        std::abs(legend[1] - fitted_legend_px[1]) < 1.0)
+        std::abs(legend[1] - fitted_legend_px[1]) < 1.0 && std::abs(top_inset_px - fitted_inset_px) < 1.0)
       return;
     if (fitted == Fit::kPreset)
       apply_preset(fitted_preset);
@@ -339,6 +344,8 @@ struct Scene::Impl {
   double layout_bars() {
     const int* size = renderer->GetSize();
     const double h = size[1];
+    // The field's definition: its top 1.5 % of the height below the view's top, under the top band.
+    if (h > 0.0) definition->SetPosition(0.01, (kDefinitionTop * h - top_inset_px) / h);
     double reserve = 0.0;
     if (scalar_bar->GetVisibility() != 0) {
       // Right: above the axis triad's corner, up to the top margin.
@@ -363,6 +370,7 @@ struct Scene::Impl {
     fitted_size = {size[0], size[1]};
     fitted_reserve_px = reserve_px;
     fitted_legend_px = legend_px();
+    fitted_inset_px = top_inset_px;
   }
 
   // Before every render of the main renderer: the triad's camera takes the main camera's
@@ -518,6 +526,7 @@ struct Scene::Impl {
     out.push_back({0.0, h - legend[1], legend[0], h});
     if (definition->GetVisibility() != 0) out.push_back(detail::text_box(definition, renderer));
     if (triad->GetVisibility() != 0) out.push_back({w - kTriadViewport * h, 0.0, w, kTriadViewport * h});
+    if (top_inset_px > 0.0) out.push_back({0.0, h - top_inset_px, w, h});  // the GUI's banner
     return out;
   }
 
@@ -622,6 +631,9 @@ std::optional<ScalarRange> Scene::colour_range() const {
 vtkScalarBarActor* Scene::scalar_bar_actor() const {
   return impl_->scalar_bar;
 }
+vtkTextActor* Scene::definition_actor() const {
+  return impl_->definition;
+}
 std::vector<vtkActor*> Scene::body_actors() const {
   std::vector<vtkActor*> out;
   for (const auto& v : impl_->bodies) out.push_back(v->actor);
@@ -630,6 +642,13 @@ std::vector<vtkActor*> Scene::body_actors() const {
 
 void Scene::set_overlay_extent(std::function<OverlayExtent()> extent) {
   impl_->overlay_extent = std::move(extent);
+}
+
+void Scene::set_top_inset_px(double px) {
+  impl_->top_inset_px = std::max(0.0, px);
+}
+double Scene::top_inset_px() const {
+  return impl_->top_inset_px;
 }
 
 void Scene::set_triad_visible(bool visible) {

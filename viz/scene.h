@@ -15,6 +15,7 @@
 class vtkActor;
 class vtkRenderer;
 class vtkScalarBarActor;
+class vtkTextActor;
 
 namespace telltale::viz {
 
@@ -50,6 +51,12 @@ class Scene {
   /// every fit and render (a change of the legend's size fits an untouched camera again; a
   /// moving arrow does not); none by default.
   void set_overlay_extent(std::function<OverlayExtent()> extent);
+  /// A band [px] at the view's top that something drawn over the view holds (the GUI's
+  /// stale-result banner): the field's definition, the legend (Overlays::set_top_inset_px)
+  /// and the scalar bar start under it, and the fits keep the sails clear of it. An untouched
+  /// default camera is fitted again at the next render when it changes. 0 by default.
+  void set_top_inset_px(double px);
+  double top_inset_px() const;
   /// The axis triad in the lower left corner (GFF X, Y, Z; on by default).
   void set_triad_visible(bool visible);
   bool triad_visible() const;
@@ -60,6 +67,8 @@ class Scene {
   /// The sails' scalar bar (for tests): laid out before every render, against the right
   /// edge, as wide as its title; the fits keep the sails clear of it.
   vtkScalarBarActor* scalar_bar_actor() const;
+  /// The field's definition's text (for tests: where it is drawn), top left.
+  vtkTextActor* definition_actor() const;
   /// The actors of content().bodies, in order (for tests and exporters).
   std::vector<vtkActor*> body_actors() const;
 

@@ -48,6 +48,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
                      "border-radius: 3px; }"));
   stale_banner_->move(8, 8);
   stale_banner_->hide();
+  view_->installEventFilter(this);
   show_document_mould(true);
   // Edits, undo and redo redraw the mould; a run's result, while one is shown, stays with
   // a "stale" banner when the project no longer is the one it was computed for.
@@ -95,6 +96,13 @@ void MainWindow::show_document_mould(bool reset_view) {
 }
 
 MainWindow::~MainWindow() = default;
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == view_ && event->type() == QEvent::Resize && stale_banner_ != nullptr &&
+      stale_banner_->isVisible())
+    update_stale_banner();
+  return QMainWindow::eventFilter(watched, event);
+}
 
 void MainWindow::showEvent(QShowEvent* event) {
   QMainWindow::showEvent(event);

@@ -118,6 +118,8 @@ class MainWindow : public QMainWindow {
   void closeEvent(QCloseEvent* event) override;
   /// The first show sizes the right-hand docks for the window's size then.
   void showEvent(QShowEvent* event) override;
+  /// The 3-D view's resize lays the stale banner out again for the new width.
+  bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
   void build_menus();
@@ -130,7 +132,8 @@ class MainWindow : public QMainWindow {
   bool ask_to_leave_project(const QString& action);
   void end_and_clear_run();
   void show_open_error(const QString& path, const QString& error);
-  void update_stale_banner();  ///< main_window_run.cpp
+  void update_stale_banner();          ///< main_window_run.cpp
+  void set_view_top_inset(double px);  ///< the band the banner holds, for the scene and overlays
   /// Esc in the 3-D view or the run dock: asks, then cancels (main_window_run_control.cpp).
   void ask_and_cancel_run();
   void build_view_menu_overlays(QMenu* view);  ///< main_window_view.cpp

@@ -24,6 +24,7 @@
 #include "app/gui/run/run_guard.h"
 #include "app/gui/run/run_panel.h"
 #include "coupling/runner.h"
+#include "viz/overlays.h"
 #include "viz/scene.h"
 #include "viz/snapshot_scene.h"
 #include "viz/vtk_view_widget.h"
@@ -142,6 +143,7 @@ void MainWindow::update_stale_banner() {
   if (stale_banner_ == nullptr) return;
   if (!result_is_stale()) {
     stale_banner_->hide();
+    set_view_top_inset(0.0);
     return;
   }
   stale_banner_->setText(
@@ -152,6 +154,17 @@ void MainWindow::update_stale_banner() {
   stale_banner_->adjustSize();
   stale_banner_->show();
   stale_banner_->raise();
+  // The legend, the field's definition and the colour bar start under the banner (and an
+  // untouched camera keeps the sails clear of it): 4 px under its lower edge, in the
+  // renderer's device pixels.
+  set_view_top_inset((stale_banner_->geometry().bottom() + 1 + 4) * view_->devicePixelRatioF());
+}
+
+void MainWindow::set_view_top_inset(double px) {
+  if (scene_->top_inset_px() == px) return;
+  scene_->set_top_inset_px(px);
+  overlays_->set_top_inset_px(px);
+  view_->request_render();
 }
 
 void MainWindow::ask_and_cancel_run() {

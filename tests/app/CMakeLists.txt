@@ -50,7 +50,9 @@ target_include_directories(test_app_menu_export PRIVATE ${PROJECT_SOURCE_DIR})
 
 # New / Open / Recent / Save as, clearing the run, Esc and the stale banner, kill -9 recovery
 # (app/gui/main_window_project.cpp, app/gui/document).
-telltale_add_gtest(test_app_project_life SOURCES project_life_test.cpp LIBS telltale::gui Qt6::Test LABELS gui)
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel RenderingCore RenderingAnnotation)
+telltale_add_gtest(test_app_project_life SOURCES project_life_test.cpp
+                   LIBS telltale::gui Qt6::Test VTK::CommonCore VTK::RenderingCore VTK::RenderingAnnotation LABELS gui)
 target_include_directories(test_app_project_life PRIVATE ${PROJECT_SOURCE_DIR})
 
 # The results panel against the CLI's summary.json and history.csv (app/gui/plots/results_*).
@@ -63,7 +65,6 @@ add_dependencies(test_app_results telltale-cli)
 telltale_add_gtest(test_app_import SOURCES import_test.cpp LIBS telltale::gui Qt6::Test LABELS gui)
 target_include_directories(test_app_import PRIVATE ${PROJECT_SOURCE_DIR})
 # The mast and hull drawn in the 3-D view after a run (viz/scene.cpp, viz/snapshot_scene.cpp).
-find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel RenderingCore)
 telltale_add_gtest(test_app_bodies_view SOURCES bodies_view_test.cpp
                    LIBS telltale::gui Qt6::Test VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore LABELS gui)
 target_include_directories(test_app_bodies_view PRIVATE ${PROJECT_SOURCE_DIR})

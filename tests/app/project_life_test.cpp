@@ -8,6 +8,10 @@
 // kill -9 with unsaved edits, the edits come back (saved file, untitled, file damaged since).
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <vtkCoordinate.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkTextActor.h>
 
 #include <QAbstractButton>
 #include <QDoubleSpinBox>
@@ -26,6 +30,7 @@
 #include <QUndoStack>
 #include <functional>
 #include <memory>
+#include <ostream>
 
 #include "app/gui/document/autosave.h"
 #include "app/gui/document/document.h"
@@ -34,6 +39,7 @@
 #include "app/gui/run/run_controller.h"
 #include "app/gui/run/run_panel.h"
 #include "tests/common/qt_scratch.h"
+#include "viz/overlays.h"
 #include "viz/scene.h"
 #include "viz/vtk_view_widget.h"
 
@@ -371,6 +377,71 @@ TEST(RunKeys, AnEditAfterARunKeepsTheResultWithAStaleBanner) {
   EXPECT_TRUE(banner->text().contains(QStringLiteral("Stale"))) << banner->text().toStdString();
   t.w.document()->undo_stack()->undo();  // back to the project the result is of
   EXPECT_FALSE(banner->isVisible());
+}
+
+// A box in the renderer's pixels, y up (VTK's display coordinates).
+struct Box {
+  double x0, y0, x1, y1;
+  bool overlaps(const Box& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
+};
+std::ostream& operator<<(std::ostream& os, const Box& b) {
+  return os << "[" << b.x0 << ", " << b.x1 << "] x [" << b.y0 << ", " << b.y1 << "] px";
+}
+Box text_box(vtkTextActor* text, vtkRenderer* renderer) {
+  double box[4];  // x0, x1, y0, y1 about the anchor, justification included
+  text->GetBoundingBox(renderer, box);
+  const double* anchor = text->GetPositionCoordinate()->GetComputedDoubleDisplayValue(renderer);
+  return {anchor[0] + box[0], anchor[1] + box[2], anchor[0] + box[1], anchor[1] + box[3]};
+}
+
+TEST(RunKeys, TheStaleBannerCoversNeitherTheLegendNorTheDefinitionNorTheColourBar) {
+  Window t;
+  ASSERT_TRUE(t.w.open_project(copy_example(t.dir, "default-sloop.json")));
+  RunController* run = t.w.run_controller();
+  QSignalSpy finished(run, &RunController::finished);
+  ASSERT_TRUE(t.w.start_run());
+  wait_until([&] { return run->frame_count() >= 3; });
+  t.w.cancel_run();
+  wait_until([&] { return finished.count() == 1; });
+  ASSERT_TRUE(edit_sheeting(t.w, sheeting(t.w) + 3.0));
+  auto* banner = t.w.findChild<QLabel*>(QStringLiteral("banner.stale"));
+  ASSERT_NE(banner, nullptr);
+  ASSERT_TRUE(banner->isVisible());
+  viz::VtkViewWidget* view = t.w.view();
+  const long painted = view->frames_painted();
+  view->request_render();
+  wait_until([&] { return view->frames_painted() > painted; });  // laid out for the banner
+
+  vtkRenderer* renderer = view->renderer();
+  const double h = renderer->GetSize()[1], dpr = view->devicePixelRatioF();
+  const QRect g = banner->geometry();  // in the view's logical pixels, y down
+  const Box banner_box{g.left() * dpr, h - (g.bottom() + 1) * dpr, (g.right() + 1) * dpr, h - g.top() * dpr};
+  vtkTextActor* legend = t.w.overlays().legend_actor();
+  vtkTextActor* definition = t.w.scene().definition_actor();
+  vtkScalarBarActor* bar = t.w.scene().scalar_bar_actor();
+  ASSERT_TRUE(legend->GetVisibility() && definition->GetVisibility() && bar->GetVisibility());
+  const Box legend_box = text_box(legend, renderer), definition_box = text_box(definition, renderer);
+  const double* at = bar->GetPosition();  // the bar's frame, normalised viewport
+  const double w = renderer->GetSize()[0];
+  // Its title is drawn above the frame, within three 8 px margins (viz/bar_layout.cpp).
+  const Box bar_box{at[0] * w, at[1] * h, (at[0] + bar->GetWidth()) * w,
+                    (at[1] + bar->GetHeight()) * h + 24.0};
+  EXPECT_FALSE(banner_box.overlaps(legend_box)) << "banner " << banner_box << ", legend " << legend_box;
+  EXPECT_FALSE(banner_box.overlaps(definition_box))
+      << "banner " << banner_box << ", definition " << definition_box;
+  EXPECT_FALSE(banner_box.overlaps(bar_box)) << "banner " << banner_box << ", bar " << bar_box;
+  EXPECT_FALSE(definition_box.overlaps(legend_box))
+      << "definition " << definition_box << ", legend " << legend_box;
+  // Under the banner, not pushed out of the view: the legend's top is below the banner's lower edge.
+  EXPECT_LT(legend_box.y1, banner_box.y0);
+  EXPECT_GT(legend_box.y0, 0.0);
+
+  t.w.document()->undo_stack()->undo();  // the banner goes: the legend comes back up
+  ASSERT_FALSE(banner->isVisible());
+  const long again = view->frames_painted();
+  view->request_render();
+  wait_until([&] { return view->frames_painted() > again; });
+  EXPECT_GT(text_box(legend, renderer).y1, banner_box.y0) << "the legend stayed down without the banner";
 }
 
 // ---- kill -9 with unsaved edits, then start again ----
