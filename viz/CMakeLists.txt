@@ -15,6 +15,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS ${TELLTALE_VTK_COMPONENTS})
 add_library(telltale_viz STATIC
   vtk_view_widget.h vtk_view_widget.cpp
   scene.h scene.cpp bar_layout.cpp detail/bar_layout.h camera_fit.cpp detail/camera_fit.h
+  scene_fit.cpp detail/scene_fit.h
   scene_content.h scene_content.cpp
   colour_range.h colour_range.cpp
   sail_mesh.cpp detail/sail_mesh.h body_mesh.cpp detail/body_mesh.h detail/vtk_view_impl.h vtk_view_events.cpp

@@ -35,6 +35,7 @@
 #include "viz/detail/body_mesh.h"
 #include "viz/detail/camera_fit.h"
 #include "viz/detail/sail_mesh.h"
+#include "viz/detail/scene_fit.h"
 
 namespace telltale::viz {
 
@@ -218,23 +219,14 @@ struct Scene::Impl {
   vtkNew<vtkLookupTable> sail_lut;
   std::optional<ColourMap> sail_map;
   std::optional<ScalarRange> range;
-  // The last fit (a preset, or Fit to view) and what it was made for: while the user has not
-  // moved the camera since, a new view size or bar width fits again before the render.
-  enum class Fit { kNone, kPreset, kFitView };
-  Fit fitted = Fit::kNone;
-  ViewPreset fitted_preset = ViewPreset::kReset;
-  std::array<double, 13> fitted_camera{};
-  std::array<int, 2> fitted_size{};
-  double fitted_reserve_px = 0.0;
+  detail::FitRecord fitted;  ///< the last fit, fitted again before a render while untouched
   std::function<OverlayExtent()> overlay_extent;  ///< the overlays' legend and points, or none
-  std::array<double, 2> fitted_legend_px{};
   std::array<double, 2> legend_px() const {
     if (!overlay_extent) return {0.0, 0.0};
     const OverlayExtent e = overlay_extent();
     return {std::max(0.0, e.legend_width_px), std::max(0.0, e.legend_depth_px)};
   }
   double top_inset_px = 0.0;  ///< a band at the view's top kept free (Scene::set_top_inset_px)
-  double fitted_inset_px = 0.0;
   // How far down from the view's top the right-hand bar keeps clear: the legend, or the
   // top band when it reaches lower.
   double top_px() const { return std::max(legend_px()[1], top_inset_px); }
@@ -320,21 +312,9 @@ struct Scene::Impl {
   // view's size, and an untouched default camera is fitted again to a new size.
   void before_render() {
     sync_triad();
-    const double reserve = layout_bars();
-    const int* size = renderer->GetSize();
-    if (fitted == Fit::kNone || detail::camera_state(renderer) != fitted_camera) return;
-    // The legend's width moves with its numbers during a run (a force passing 10 kN): within
-    // the fit's gap to it the sails stay clear, so only a larger change fits again (the camera
-    // would otherwise shift with the digits).
-    const std::array<double, 2> legend = legend_px();
-    if (size[0] == fitted_size[0] && size[1] == fitted_size[1] &&
-        std::abs(reserve - fitted_reserve_px) < 1.0 &&
-        legend[0] - fitted_legend_px[0] < detail::kBarMargin_px &&
-        fitted_legend_px[0] - legend[0] < detail::kBarMargin_px &&
-        std::abs(legend[1] - fitted_legend_px[1]) < 1.0 && std::abs(top_inset_px - fitted_inset_px) < 1.0)
-      return;
-    if (fitted == Fit::kPreset)
-      apply_preset(fitted_preset);
+    if (!fitted.wants_refit(renderer, {layout_bars(), legend_px(), top_inset_px})) return;
+    if (fitted.kind == detail::FitRecord::Kind::kPreset)
+      apply_preset(fitted.preset);
     else
       fit_current();
   }
@@ -360,17 +340,6 @@ struct Scene::Impl {
       reserve = std::max(reserve, w > 0.0 ? w + 2.0 * detail::kBarMargin_px : 0.0);
     }
     return reserve;
-  }
-
-  void remember_fit(Fit kind, ViewPreset preset, double reserve_px) {
-    fitted = kind;
-    fitted_preset = preset;
-    fitted_camera = detail::camera_state(renderer);
-    const int* size = renderer->GetSize();
-    fitted_size = {size[0], size[1]};
-    fitted_reserve_px = reserve_px;
-    fitted_legend_px = legend_px();
-    fitted_inset_px = top_inset_px;
   }
 
   // Before every render of the main renderer: the triad's camera takes the main camera's
@@ -493,73 +462,32 @@ struct Scene::Impl {
   }
   std::string shown_definition;
 
-  Bounds sail_bounds() const {
-    Bounds b;
-    bool any = false;
-    for (const auto& s : content.sails) {
-      for (const Vec3& p : s.grid.points_gff_m) {
-        b.min_gff_m = any ? b.min_gff_m.cwiseMin(p) : p;
-        b.max_gff_m = any ? b.max_gff_m.cwiseMax(p) : p;
-        any = true;
-      }
-    }
-    for (const auto& body : content.bodies) {
-      for (const Vec3& p : body.vertices_gff_m) {
-        b.min_gff_m = any ? b.min_gff_m.cwiseMin(p) : p;
-        b.max_gff_m = any ? b.max_gff_m.cwiseMax(p) : p;
-        any = true;
-      }
-    }
-    if (!any) b.max_gff_m = Vec3::Ones();
-    return b;
-  }
-
-  // The boxes drawn over the sails that the fit keeps them clear of, in pixels (y up): the
-  // bars, the overlays' legend, the field's definition and the triad.
-  std::vector<detail::PixelBox> drawn_over() const {
-    const int* size = renderer->GetSize();
-    const double w = size[0], h = size[1];
-    std::vector<detail::PixelBox> out;
-    for (vtkScalarBarActor* bar : {scalar_bar.GetPointer(), body_bar.GetPointer()})
-      if (bar->GetVisibility() != 0) out.push_back(detail::bar_box(bar, renderer));
-    const std::array<double, 2> legend = legend_px();
-    out.push_back({0.0, h - legend[1], legend[0], h});
-    if (definition->GetVisibility() != 0) out.push_back(detail::text_box(definition, renderer));
-    if (triad->GetVisibility() != 0) out.push_back({w - kTriadViewport * h, 0.0, w, kTriadViewport * h});
-    if (top_inset_px > 0.0) out.push_back({0.0, h - top_inset_px, w, h});  // the GUI's banner
-    return out;
-  }
+  Bounds sail_bounds() const { return detail::content_bounds(content); }
 
   // The sails and bodies (or the box's corners) as large as they fit clear of what is drawn
-  // over them, along the camera's current direction (viz/detail/camera_fit.h).
-  void fit_clear(const std::array<double, 6>& box) {
-    std::vector<Vec3> points;
-    for (const auto& s : content.sails)
-      points.insert(points.end(), s.grid.points_gff_m.begin(), s.grid.points_gff_m.end());
-    for (const auto& body : content.bodies)
-      points.insert(points.end(), body.vertices_gff_m.begin(), body.vertices_gff_m.end());
-    if (overlay_extent && !points.empty()) {
-      const std::vector<Vec3> more = overlay_extent().points_gff_m;
-      points.insert(points.end(), more.begin(), more.end());
-    }
-    if (points.empty())
-      for (int k = 0; k < 8; ++k)
-        points.emplace_back(box[k & 1], box[2 + ((k >> 1) & 1)], box[4 + ((k >> 2) & 1)]);
-    detail::fit_camera_clear_of(renderer, points, drawn_over());
+  // over them, along the camera's current direction (viz/detail/camera_fit.h); remembered.
+  void fit_clear(const std::array<double, 6>& box, detail::FitRecord::Kind kind, ViewPreset preset,
+                 double reserve_px) {
+    const std::vector<Vec3> more = overlay_extent ? overlay_extent().points_gff_m : std::vector<Vec3>{};
+    const detail::DrawnOver over{{scalar_bar.GetPointer(), body_bar.GetPointer()},
+                                 legend_px(),
+                                 definition.GetPointer(),
+                                 triad->GetVisibility() != 0 ? kTriadViewport * renderer->GetSize()[1] : 0.0,
+                                 top_inset_px};
+    detail::fit_camera_clear_of(renderer, detail::fit_points(content, more, box),
+                                detail::drawn_over_boxes(renderer, over));
+    renderer->ResetCameraClippingRange();
+    fitted.remember(renderer, kind, preset, {reserve_px, legend_px(), top_inset_px});
   }
 
   void fit_current() {
-    const Bounds b = sail_bounds();
-    std::array<double, 6> box = {b.min_gff_m.x(), b.max_gff_m.x(), b.min_gff_m.y(),
-                                 b.max_gff_m.y(), b.min_gff_m.z(), b.max_gff_m.z()};
+    std::array<double, 6> box = detail::vtk_box(sail_bounds());
     const double reserve = layout_bars();
     // The presets' lens first: a fit narrows it, and a second fit would narrow it again.
     renderer->GetActiveCamera()->SetViewAngle(30.0);
     // Keeps the direction of view (and view-up); moves the focal point to the box's centre.
     renderer->ResetCamera(box.data());
-    fit_clear(box);
-    renderer->ResetCameraClippingRange();
-    remember_fit(Fit::kFitView, ViewPreset::kReset, reserve);
+    fit_clear(box, detail::FitRecord::Kind::kFitView, ViewPreset::kReset, reserve);
   }
 
   void apply_preset(ViewPreset preset) {
@@ -571,14 +499,11 @@ struct Scene::Impl {
     cam->SetFocalPoint(pose.focal_point_gff_m.data());
     cam->SetPosition(pose.position_gff_m.data());
     cam->SetViewUp(pose.view_up.data());
-    std::array<double, 6> box = {b.min_gff_m.x(), b.max_gff_m.x(), b.min_gff_m.y(),
-                                 b.max_gff_m.y(), b.min_gff_m.z(), b.max_gff_m.z()};
+    std::array<double, 6> box = detail::vtk_box(b);
     cam->SetViewAngle(30.0);
     const double reserve = layout_bars();
     renderer->ResetCamera(box.data());  // fits a sphere round the box: loose for a tall sail
-    fit_clear(box);
-    renderer->ResetCameraClippingRange();
-    remember_fit(Fit::kPreset, preset, reserve);
+    fit_clear(box, detail::FitRecord::Kind::kPreset, preset, reserve);
   }
 
   void update_water() {
