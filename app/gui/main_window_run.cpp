@@ -211,7 +211,7 @@ void MainWindow::draw_pending_frame() {
   static const bool profile = qEnvironmentVariableIsSet("TELLTALE_PROFILE_FRAMES");
   draw_timer_->stop();
   QElapsedTimer t;
-  t.start();
+  t.start();  // the next presentation is due a period after this one's start (below)
   const double cpu0_ms = thread_cpu_ms();
   bool history = false;
   if (auto frame = std::exchange(arrived_frame_, nullptr)) {
@@ -232,7 +232,11 @@ void MainWindow::draw_pending_frame() {
     shown_frame_ = frame;
     draw_frame(*frame, false);
   }
-  scene_clock_.restart();
+  // The period runs from this presentation's start, so that its own wall time (and the paint's,
+  // which follows at once) is inside the period rather than added to it: restarting the clock
+  // here, after the draw, gave 1.3-2.5 presentations a second at a 0.3 s period on a loaded
+  // machine (bench/gui_run_bench.sh).
+  scene_clock_ = t;
   // The presentation's CPU: this handler, the last render on the GUI thread and about as
   // much in llvmpipe's threads, and the window's flush (TELLTALE_TRACE_EVENTS shows it
   // costing about as much as the render): four times it, 0.3-1 s.

@@ -164,6 +164,8 @@ TEST(RunInWindow, WholeDefaultRunWithEventLoopDelayMeasured) {
   probe.stop();
   const double run_s = run_clock.nsecsElapsed() * 1e-9;
   const double run_cpu_s = process_cpu_s() - cpu_before_s;
+  const long painted =
+      w.view()->frames_painted() - painted_before;  // during the run, not the profile's below
   if (events) events->print();
   if (qEnvironmentVariableIsSet("TELLTALE_PROFILE_FRAMES")) {
     telltale::test::print_thread_cpu_since(threads_before, run_cpu_s);
@@ -198,7 +200,6 @@ TEST(RunInWindow, WholeDefaultRunWithEventLoopDelayMeasured) {
   std::sort(delays_ms.begin(), delays_ms.end());
   const auto pct = [&](double p) { return delays_ms[static_cast<size_t>(p * (delays_ms.size() - 1))]; };
   const auto late = std::count_if(delays_ms.begin(), delays_ms.end(), [](double d) { return d > 50.0; });
-  const long painted = w.view()->frames_painted() - painted_before;
   std::cout << "run: " << run->frame_count() << " steps in " << run_s << " s (process CPU " << run_cpu_s
             << " s), " << finished.at(0).at(1).toString().toStdString() << "\n3-D view painted " << painted
             << " times (" << painted / run_s << " a second)\nevent-loop delay over " << delays_ms.size()
