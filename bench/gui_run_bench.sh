@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The desktop application's run against the command line's, on the default sloop, one after
-# the other (docs/new-user.md, "What a run costs"): the CLI's run (summary.json's
+# the other (README.md, "Not done yet", GUI: the figures): the CLI's run (summary.json's
 # wall_time_s, its process CPU) and the GUI's (tests/app/run_test.cpp
 # RunInWindow.WholeDefaultRunWithEventLoopDelayMeasured: start_run to finished, the
 # process's CPU over the run, the 3-D view's paints a second) plus the X server's CPU over
