@@ -24,6 +24,7 @@
 #include "app/gui/run/run_guard.h"
 #include "app/gui/run/run_panel.h"
 #include "coupling/runner.h"
+#include "viz/overlays.h"
 #include "viz/scene.h"
 #include "viz/snapshot_scene.h"
 #include "viz/vtk_view_widget.h"
@@ -142,6 +143,7 @@ void MainWindow::update_stale_banner() {
   if (stale_banner_ == nullptr) return;
   if (!result_is_stale()) {
     stale_banner_->hide();
+    set_view_top_inset(0.0);
     return;
   }
   stale_banner_->setText(
@@ -152,6 +154,17 @@ void MainWindow::update_stale_banner() {
   stale_banner_->adjustSize();
   stale_banner_->show();
   stale_banner_->raise();
+  // The legend, the field's definition and the colour bar start under the banner (and an
+  // untouched camera keeps the sails clear of it): 4 px under its lower edge, in the
+  // renderer's device pixels.
+  set_view_top_inset((stale_banner_->geometry().bottom() + 1 + 4) * view_->devicePixelRatioF());
+}
+
+void MainWindow::set_view_top_inset(double px) {
+  if (scene_->top_inset_px() == px) return;
+  scene_->set_top_inset_px(px);
+  overlays_->set_top_inset_px(px);
+  view_->request_render();
 }
 
 void MainWindow::ask_and_cancel_run() {
@@ -198,7 +211,7 @@ void MainWindow::draw_pending_frame() {
   static const bool profile = qEnvironmentVariableIsSet("TELLTALE_PROFILE_FRAMES");
   draw_timer_->stop();
   QElapsedTimer t;
-  t.start();
+  t.start();  // the next presentation is due a period after this one's start (below)
   const double cpu0_ms = thread_cpu_ms();
   bool history = false;
   if (auto frame = std::exchange(arrived_frame_, nullptr)) {
@@ -219,7 +232,11 @@ void MainWindow::draw_pending_frame() {
     shown_frame_ = frame;
     draw_frame(*frame, false);
   }
-  scene_clock_.restart();
+  // The period runs from this presentation's start, so that its own wall time (and the paint's,
+  // which follows at once) is inside the period rather than added to it: restarting the clock
+  // here, after the draw, gave 1.3-2.5 presentations a second at a 0.3 s period on a loaded
+  // machine (bench/gui_run_bench.sh).
+  scene_clock_ = t;
   // The presentation's CPU: this handler, the last render on the GUI thread and about as
   // much in llvmpipe's threads, and the window's flush (TELLTALE_TRACE_EVENTS shows it
   // costing about as much as the render): four times it, 0.3-1 s.
