@@ -516,6 +516,8 @@ void SegmentTree::add_velocity(const Plan& plan, const std::vector<Vec3>& points
 #pragma omp parallel num_threads(nt) if (nt > 1 && points.size() > 64)
   {
     std::vector<double> mono(static_cast<size_t>(nc));
+    const int nw = T.count[size_t(T.p - 1)];  // the curl's coefficients: degree <= p - 1
+    std::vector<double> W(size_t(3 * nw));
     std::vector<std::pair<int, int>> ranges;
 #pragma omp for schedule(dynamic, 4)
     for (int t = 0; t < nn; ++t) {
@@ -532,22 +534,13 @@ void SegmentTree::add_velocity(const Plan& plan, const std::vector<Vec3>& points
           ranges[++m] = ranges[k];
       }
       if (!ranges.empty()) ranges.resize(m + 1);
-      const double* Lt = L.data() + size_t(t) * size_t(3 * nc);
+      // The local expansion's curl, once per leaf: v = -(1 / 4 pi) W . x^i (aero/treecode_expansion.h).
+      tree::curl_coefficients(T, L.data() + size_t(t) * size_t(3 * nc), W.data());
       for (int k = N.begin; k < N.end; ++k) {
         const auto u = size_t(order[size_t(k)]);
         const Vec3& x = points[u];
-        T.monomials(x - N.centre, mono.data());
-        Eigen::Matrix3d G = Eigen::Matrix3d::Zero();  // G(b, c) = d_c Psi_b
-        for (int j = 1; j < nc; ++j) {
-          const auto& m1 = T.minus1[size_t(j)];
-          const auto& ej = T.e[size_t(j)];
-          for (int c = 0; c < 3; ++c) {
-            if (m1[size_t(c)] < 0) continue;
-            const double w = ej[size_t(c)] * mono[size_t(m1[size_t(c)])];
-            for (int b = 0; b < 3; ++b) G(b, c) += w * Lt[b * nc + j];
-          }
-        }
-        Vec3 v = -kInv4Pi * Vec3(G(1, 2) - G(2, 1), G(2, 0) - G(0, 2), G(0, 1) - G(1, 0));
+        T.monomials(x - N.centre, mono.data(), nw);
+        Vec3 v = -kInv4Pi * tree::dot3(nw, mono.data(), W.data());
         for (const auto& r : ranges) v += induced_velocity_range(s_, model_, x, r.first, r.second);
         velocity[u] += v;
       }

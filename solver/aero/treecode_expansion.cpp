@@ -97,7 +97,7 @@ void Tables::taylor(const Vec3& R, int count, double* a) const {
   }
 }
 
-void Tables::monomials(const Vec3& x, double* m) const {
+void Tables::monomials(const Vec3& x, double* m, int n) const {
   std::array<double, kMaxOrder + 1> px, py, pz;
   px[0] = py[0] = pz[0] = 1.0;
   for (int n = 1; n <= p; ++n) {
@@ -105,7 +105,8 @@ void Tables::monomials(const Vec3& x, double* m) const {
     py[size_t(n)] = py[size_t(n - 1)] * x(1);
     pz[size_t(n)] = pz[size_t(n - 1)] * x(2);
   }
-  for (int q = 0; q < count_p; ++q) {
+  const int last = n < 0 ? count_p : std::min(n, count_p);
+  for (int q = 0; q < last; ++q) {
     const auto& k = e[size_t(q)];
     m[q] = px[size_t(k[0])] * py[size_t(k[1])] * pz[size_t(k[2])];
   }
@@ -167,6 +168,32 @@ TELLTALE_TREE_CLONES void m2l_terms(const Tables& T, int q, const double* a, con
     L[nc + j] += s1;
     L[2 * nc + j] += s2;
   }
+}
+
+void curl_coefficients(const Tables& T, const double* L, double* W) {
+  const int nc = T.count_p, nw = T.count[size_t(T.p - 1)];
+  const double *L0 = L, *L1 = L + nc, *L2 = L + 2 * nc;
+  for (int i = 0; i < nw; ++i) {
+    const auto& e = T.e[size_t(i)];
+    const auto& up = T.plus1[size_t(i)];  // degree <= p: inside L
+    const double d0 = e[0] + 1.0, d1 = e[1] + 1.0, d2 = e[2] + 1.0;
+    const auto u0 = size_t(up[0]), u1 = size_t(up[1]), u2 = size_t(up[2]);
+    W[i] = d2 * L1[u2] - d1 * L2[u1];           // d_z Psi_y - d_y Psi_z
+    W[nw + i] = d0 * L2[u0] - d2 * L0[u2];      // d_x Psi_z - d_z Psi_x
+    W[2 * nw + i] = d1 * L0[u1] - d0 * L1[u0];  // d_y Psi_x - d_x Psi_y
+  }
+}
+
+TELLTALE_TREE_CLONES Vec3 dot3(int n, const double* __restrict m, const double* __restrict W) {
+  const double *W0 = W, *W1 = W + n, *W2 = W + 2 * n;
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0;
+#pragma omp simd reduction(+ : s0, s1, s2)
+  for (int i = 0; i < n; ++i) {
+    s0 += W0[i] * m[i];
+    s1 += W1[i] * m[i];
+    s2 += W2[i] * m[i];
+  }
+  return {s0, s1, s2};
 }
 
 TELLTALE_TREE_CLONES void add_weighted(int nc, double weight, const double* __restrict mono,

@@ -53,9 +53,10 @@ struct Tables {
 
   /// a_k(R) for every multi-index of the first `count` (by degree).
   void taylor(const Vec3& R, int count, double* a) const;
-  /// m[k] = x^k for |k| <= p: products of the coordinates' powers, independent of each
-  /// other (a recurrence over the earlier monomials waited on its own stores).
-  void monomials(const Vec3& x, double* m) const;
+  /// m[k] = x^k for the first n multi-indices (by degree; n < 0: all of degree <= p):
+  /// products of the coordinates' powers, independent of each other (a recurrence over the
+  /// earlier monomials waited on its own stores).
+  void monomials(const Vec3& x, double* m, int n = -1) const;
 };
 
 /// The tables of one order (built once, shared by every tree of that order).
@@ -66,6 +67,15 @@ void gauss(int n, std::vector<double>& t, std::vector<double>& w);
 
 /// L_bj += sum_k c_jk a_{j + k} M_bk for |j| + |k| <= q (one far pair, M2L).
 void m2l_terms(const Tables& T, int q, const double* a, const double* M, double* L);
+
+/// The curl of a local expansion L (3 x count_p, b-major) as coefficients of the monomials
+/// of degree <= p - 1: W_a[i] = eps_abc (i_c + 1) L_b[i + e_c], so that at t from the
+/// centre eps_abc d_c Psi_b = sum_i W_a[i] t^i (the L2P of every point of a leaf then is
+/// three dot products). W: 3 x count[p - 1], a-major.
+void curl_coefficients(const Tables& T, const double* L, double* W);
+
+/// (W_0 . m, W_1 . m, W_2 . m) over the first n entries (W a-major, n apart).
+Vec3 dot3(int n, const double* m, const double* W);
 
 /// w[c] += weight * mono[c] (one Gauss point of a segment's moments).
 void add_weighted(int nc, double weight, const double* mono, double* w);
