@@ -208,6 +208,22 @@ SegmentSet permuted(const SegmentSet& s, const std::vector<int>& order) {
   return o;
 }
 
+/// Appends segments [begin, end) of s to o.
+void append_range(const SegmentSet& s, int begin, int end, SegmentSet& o) {
+  const auto b = std::ptrdiff_t(begin), e = std::ptrdiff_t(end);
+  auto put = [&](const std::vector<double>& from, std::vector<double>& to) {
+    to.insert(to.end(), from.begin() + b, from.begin() + e);
+  };
+  put(s.ax, o.ax);
+  put(s.ay, o.ay);
+  put(s.az, o.az);
+  put(s.bx, o.bx);
+  put(s.by, o.by);
+  put(s.bz, o.bz);
+  put(s.gamma, o.gamma);
+  put(s.core_term, o.core_term);
+}
+
 }  // namespace
 
 double core_deviation_bound(CoreModel model, double x) {
@@ -518,22 +534,16 @@ void SegmentTree::add_velocity(const Plan& plan, const std::vector<Vec3>& points
     std::vector<double> mono(static_cast<size_t>(nc));
     const int nw = T.count[size_t(T.p - 1)];  // the curl's coefficients: degree <= p - 1
     std::vector<double> W(size_t(3 * nw));
-    std::vector<std::pair<int, int>> ranges;
+    SegmentSet near_set;
 #pragma omp for schedule(dynamic, 4)
     for (int t = 0; t < nn; ++t) {
       const Node& N = tn[size_t(t)];
       if (!N.leaf() || (stop != nullptr && stop->cancel_requested())) continue;
-      ranges.clear();  // contiguous source ranges of the near leaves, merged
-      for (int s : near[size_t(t)]) ranges.emplace_back(nodes_[size_t(s)].begin, nodes_[size_t(s)].end);
-      std::sort(ranges.begin(), ranges.end());
-      size_t m = 0;
-      for (size_t k = 1; k < ranges.size(); ++k) {
-        if (ranges[k].first == ranges[m].second)
-          ranges[m].second = ranges[k].second;
-        else
-          ranges[++m] = ranges[k];
-      }
-      if (!ranges.empty()) ranges.resize(m + 1);
+      // The near leaves' segments gathered once per target leaf (contiguous, in tree order):
+      // one vectorised sum per point instead of a call, a remainder and a reduction per leaf.
+      near_set.clear();
+      for (int s : near[size_t(t)])
+        append_range(s_, nodes_[size_t(s)].begin, nodes_[size_t(s)].end, near_set);
       // The local expansion's curl, once per leaf: v = -(1 / 4 pi) W . x^i (aero/treecode_expansion.h).
       tree::curl_coefficients(T, L.data() + size_t(t) * size_t(3 * nc), W.data());
       for (int k = N.begin; k < N.end; ++k) {
@@ -541,7 +551,7 @@ void SegmentTree::add_velocity(const Plan& plan, const std::vector<Vec3>& points
         const Vec3& x = points[u];
         T.monomials(x - N.centre, mono.data(), nw);
         Vec3 v = -kInv4Pi * tree::dot3(nw, mono.data(), W.data());
-        for (const auto& r : ranges) v += induced_velocity_range(s_, model_, x, r.first, r.second);
+        if (near_set.size() > 0) v += induced_velocity(near_set, model_, x);
         velocity[u] += v;
       }
     }
