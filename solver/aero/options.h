@@ -139,6 +139,11 @@ struct Options {
   int gmres_threshold_unknowns = 2500;
   double gmres_tolerance = 1e-10;  ///< relative residual
   int gmres_max_iterations = 60;
+  /// Above this many unknowns (sails without bodies, time-stepping mode) the influence matrix
+  /// is never formed: GMRES with its products by the wake velocity evaluator (the treecode on
+  /// large lattices) and a block preconditioner (docs/theory.md §3, "Matrix-free solve"):
+  /// memory n x 600 instead of 2 n^2 (matrix and LU; 25.6 GB for one 200 x 200 sail).
+  int matrix_free_above_unknowns = 8000;
 
   int threads = 0;  ///< OpenMP threads; 0 = the OpenMP default
 

@@ -84,6 +84,10 @@ opt::Table<Options> make_table() {
                      TT_REF(gmres_tolerance)),
       opt::scalar<O>("gmres_max_iterations", "GMRES iterations", "", 1, 10000, "GMRES iteration limit",
                      TT_REF(gmres_max_iterations)),
+      opt::scalar<O>("matrix_free_above_unknowns", "Matrix-free above", "unknowns", 1, 1e7,
+                     "GMRES without the influence matrix (treecode products, block preconditioner) above "
+                     "this many unknowns",
+                     TT_REF(matrix_free_above_unknowns)),
       opt::scalar<O>("threads", "Threads", "", 0, 1024, "OpenMP threads; 0 = the OpenMP default",
                      TT_REF(threads)),
       opt::enumeration<O>(

@@ -3,11 +3,14 @@
 // of the previous steps, evaluate surface velocities and forces, shed and convect.
 #include "aero/detail/solver_impl.h"
 
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <string>
 
 #include "aero/detail/induced_velocity.h"
 #include "aero/detail/trefftz.h"
+#include "core/run.h"
 #include "core/validation.h"
 #include "geometry/centre_of_effort.h"
 
@@ -262,23 +265,45 @@ void SolverImpl::fill_wake_snapshots(StepResult& r) const {
   }
 }
 
+Eigen::VectorXd SolverImpl::solve_matrix_free(const Eigen::VectorXd& b, SolveInfo& info) const {
+  Eigen::VectorXd g = matrix_free->solve(b, gamma, info);
+  const double tol = std::max(opt.gmres_tolerance, kMatrixFreeResidualFloor);
+  if (!(info.relative_residual <= 10.0 * tol)) {
+    std::ostringstream os;
+    os << "aero: the matrix-free GMRES (aero.matrix_free_above_unknowns = " << opt.matrix_free_above_unknowns
+       << " < " << layout.unknowns << " unknowns) stalled at a relative residual of "
+       << info.relative_residual << " after " << info.iterations
+       << " products, violated constraint: residual <= " << 10.0 * tol;
+    throw DivergenceError(steps + 1, DivergedQuantity::kRingStrength, os.str());
+  }
+  return g;
+}
+
 StepResult SolverImpl::step() {
   if (opt.mode == AeroMode::kSteady) return steady_step();
   step_evaluations = {};
   StepResult r;
   if (matrix_dirty) {
+    matrix_free.reset();
+    if (!bodies && layout.unknowns > opt.matrix_free_above_unknowns) {
+      matrix_free = std::make_unique<MatrixFreeSystem>(layout, surfaces, wakes, opt);
+      linear = LinearSolver{};  // no dense matrix kept beside it
+    }
+  }
+  if (matrix_dirty && !matrix_free) {
     Eigen::MatrixXd A = assemble_matrix(layout, surfaces, wakes, opt);
     if (bodies)
       bodies->set_matrix(std::move(A), layout, surfaces, wakes);
     else
       linear.set_matrix(std::move(A));
-    matrix_dirty = false;
   }
+  matrix_dirty = false;
   std::vector<Vec3> v_colloc;
   const Eigen::VectorXd b = right_hand_side(wake_segments(wakes, opt, 1), v_colloc);  // the known wake
   SolveInfo info;
-  const Eigen::VectorXd g =
-      bodies ? bodies->solve(b, wakes, gamma, steps + 1, info) : linear.solve(b, gamma, opt, info);
+  const Eigen::VectorXd g = bodies        ? bodies->solve(b, wakes, gamma, steps + 1, info)
+                            : matrix_free ? solve_matrix_free(b, info)
+                                          : linear.solve(b, gamma, opt, info);
   check_ring_strengths(g);
   gamma_prev = gamma;
   gamma = g;

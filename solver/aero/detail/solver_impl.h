@@ -11,6 +11,7 @@
 #include "aero/detail/lattice.h"
 #include "aero/detail/linear_solver.h"
 #include "aero/detail/loads.h"
+#include "aero/detail/matrix_free.h"
 #include "aero/detail/system.h"
 #include "aero/detail/wake.h"
 #include "aero/solver.h"
@@ -35,6 +36,9 @@ class SolverImpl {
   std::vector<Wake> wakes;
   SurfaceGuard guard;
   LinearSolver linear;
+  /// Above Options::matrix_free_above_unknowns (no bodies): the system without its matrix,
+  /// in place of `linear` (rebuilt where the matrix would be).
+  std::unique_ptr<MatrixFreeSystem> matrix_free;
   /// The bodies of the configuration in the mixed system (nullptr without bodies: the
   /// sails-only path, dense LU, unchanged).
   std::unique_ptr<BodyCoupling> bodies;
@@ -55,6 +59,9 @@ class SolverImpl {
 
  private:
   void resolve_references();
+  /// The matrix-free solve from the last strengths; a GMRES that stalls above 10 x its
+  /// tolerance is a DivergenceError (its residual and products in the message).
+  Eigen::VectorXd solve_matrix_free(const Eigen::VectorXd& b, SolveInfo& info) const;
   std::vector<Vec3> onset_at(const std::vector<Vec3>& points) const;
   std::vector<Vec3> near_wake_row(const SurfaceLattice& L) const;
   SegmentSet near_wake_segments() const;
