@@ -13,6 +13,10 @@
 // to its M2L terms and its expansion coefficients. Each row also gives the treecode's speed-up
 // over the direct sum and its largest point error / the rms speed (every point summed both
 // ways): `calibrate 158` measures the 5k, 20k and 50k sheets of tests/aero/treecode_test.cpp.
+//   sloop_wake_bench system <chord panels> <span panels> <dense|free>
+// one cambered sail (5 m x 15 m, 8 deg, on the mirror, its first wake row) solved once by
+// the dense LU or matrix-free (aero/detail/matrix_free.h, the default evaluator), one thread:
+// the set-up's and the solve's CPU, GMRES products, what the system keeps and the peak RSS.
 #include <time.h>
 
 #include <Eigen/Dense>
@@ -23,8 +27,10 @@
 #include <cstdlib>
 #include <string>
 
+#include "../tests/aero/test_grids.h"
 #include "../tests/aero/wake_sheet.h"
 #include "aero/detail/induced_velocity.h"
+#include "aero/detail/matrix_free.h"
 #include "aero/detail/treecode.h"
 #include "coupling/runner.h"
 #include "io/project.h"
@@ -93,17 +99,70 @@ int calibrate(int largest_side) {
   return 0;
 }
 
+double peak_rss_B() {
+  std::FILE* f = std::fopen("/proc/self/status", "r");
+  if (f == nullptr) return -1.0;
+  char line[256];
+  double kb = -1.0;
+  while (std::fgets(line, sizeof line, f) != nullptr)
+    if (std::sscanf(line, "VmHWM: %lf kB", &kb) == 1) break;
+  std::fclose(f);
+  return kb * 1024.0;
+}
+
+int system_bench(int n_chord, int n_span, bool dense) {
+  using namespace telltale;
+  aero::Options opt;
+  opt.threads = 1;
+  const Vec3 V(10.0, 1.4, 0.0);  // m/s, 8 deg on the chord
+  const aero::Configuration c = aero::test::surfaces(
+      {{"sail", aero::test::rectangular_wing(n_chord, n_span, 5.0, 15.0, 0.0, 0.3, 0.06)}});
+  const std::vector<aero::SurfaceLattice> surfaces{aero::build_lattice(c.components()[0].grid, opt, "sail")};
+  const aero::SurfaceLattice& L = surfaces[0];
+  std::vector<Vec3> near(L.shed_line.size());
+  for (size_t j = 0; j < near.size(); ++j) near[j] = L.shed_line[j] + 0.05 * V;
+  const std::vector<aero::Wake> wakes{aero::start_wake(L, near)};
+  const aero::SystemLayout layout = aero::make_layout(surfaces);
+  Eigen::VectorXd b(layout.unknowns);
+  for (int p = 0; p < layout.unknowns; ++p) b(p) = -V.dot(L.normal[size_t(p)]);
+  const double c0 = cpu_s();
+  Eigen::VectorXd x;
+  double kept = 0.0, c1 = 0.0;
+  aero::SolveInfo info;
+  if (dense) {
+    const Eigen::MatrixXd A = aero::assemble_matrix(layout, surfaces, wakes, opt);
+    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(A);
+    c1 = cpu_s();
+    x = lu.solve(b);
+    kept = 2.0 * 8.0 * double(A.size());
+  } else {
+    const aero::MatrixFreeSystem mf(layout, surfaces, wakes, opt);
+    c1 = cpu_s();
+    x = mf.solve(b, Eigen::VectorXd(), info);
+    kept = mf.stored_bytes();
+  }
+  const double c2 = cpu_s();
+  std::printf(
+      "unknowns solver setup_cpu_s solve_cpu_s products relative_residual kept_MB peak_rss_MB sum_gamma\n");
+  std::printf("%d %s %.2f %.2f %d %.2e %.1f %.1f %.10e\n", layout.unknowns, dense ? "dense" : "free", c1 - c0,
+              c2 - c1, info.iterations, info.relative_residual, kept / 1e6, peak_rss_B() / 1e6, x.sum());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace telltale;
   if (argc >= 2 && std::string(argv[1]) == "calibrate")
     return calibrate(argc >= 3 ? std::atoi(argv[2]) : 100);
+  if (argc == 5 && std::string(argv[1]) == "system")
+    return system_bench(std::atoi(argv[2]), std::atoi(argv[3]), std::string(argv[4]) == "dense");
   if (argc != 4 && argc != 5) {
     std::fprintf(stderr,
                  "usage: %s <direct|treecode|auto> <steps> <coupled|aero> [merge chords]\n"
-                 "       %s calibrate [largest sheet side]\n",
-                 argv[0], argv[0]);
+                 "       %s calibrate [largest sheet side]\n"
+                 "       %s system <chord panels> <span panels> <dense|free>\n",
+                 argv[0], argv[0], argv[0]);
     return 2;
   }
   io::Project p = io::load_project(std::string(TELLTALE_EXAMPLES_DIR) + "/default-sloop.json").project;

@@ -28,6 +28,11 @@ enum class CoreModel {
 };
 
 /// How the ring strengths are solved each step.
+/// Unknowns per diagonal block of the matrix-free solve's preconditioner, at most (whole
+/// strips, at least one; Options::matrix_free_above_unknowns): a block's LU costs block^2 of
+/// memory, so n x this in all.
+inline constexpr int kMatrixFreeBlockUnknowns = 600;
+
 enum class LinearSolverPolicy {
   /// LU (Eigen PartialPivLU) factorised once, reused while the geometry is unchanged;
   /// after a geometry change: refactor if unknowns <= gmres_threshold_unknowns, else GMRES

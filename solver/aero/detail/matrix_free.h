@@ -19,10 +19,6 @@
 
 namespace telltale::aero {
 
-/// Unknowns per diagonal block of the preconditioner, at most (whole strips; at least one):
-/// a block's LU costs block^2 of memory per block, so n x this in all.
-inline constexpr int kMatrixFreeBlockUnknowns = 600;
-
 /// The relative residual the matrix-free GMRES stops at: the larger of the options'
 /// gmres_tolerance and this floor. A treecode product is exact only to its tolerance (1e-4
 /// of the targets' rms speed, aero/solver.h kTreeErrorTolerance), and its plan follows the
