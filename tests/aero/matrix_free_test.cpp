@@ -98,11 +98,10 @@ TEST(MatrixFree, TheTreecodeSolveEqualsTheDenseOneToTheTreecodesTolerance) {
 }
 
 // The solver switches over above Options::matrix_free_above_unknowns: 12 time steps of the two
-// sails at 10 x 20 panels (400 unknowns) with the switch at 1 (matrix-free, the default evaluator: auto) against
-// the dense run. Each step's strengths are GMRES's to its residual floor (1e-7) from the last
-// step's (the auto evaluator sums these products directly), so the total force agrees to
-// about that: asserted to 1e-6 of its size at every step, and the matrix-free run reports its
-// products as the linear iterations.
+// sails at 10 x 20 panels (400 unknowns) with the switch at 1 (matrix-free, the default evaluator: auto)
+// against the dense run. Each step's strengths are GMRES's to its residual floor (1e-7) from the last step's
+// (the auto evaluator sums these products directly), so the total force agrees to about that: asserted to
+// 1e-6 of its size at every step, and the matrix-free run reports its products as the linear iterations.
 TEST(MatrixFree, TheSolverSwitchesOverAboveItsThresholdWithTheDenseForces) {
   const TwoSails t = two_sails(10, 20, VelocityEvaluator::kAuto);
   Configuration c;
