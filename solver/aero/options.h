@@ -28,6 +28,11 @@ enum class CoreModel {
 };
 
 /// How the ring strengths are solved each step.
+/// Unknowns per diagonal block of the matrix-free solve's preconditioner, at most (whole
+/// strips, at least one; Options::matrix_free_above_unknowns): a block's LU costs block^2 of
+/// memory, so n x this in all.
+inline constexpr int kMatrixFreeBlockUnknowns = 600;
+
 enum class LinearSolverPolicy {
   /// LU (Eigen PartialPivLU) factorised once, reused while the geometry is unchanged;
   /// after a geometry change: refactor if unknowns <= gmres_threshold_unknowns, else GMRES
@@ -139,6 +144,11 @@ struct Options {
   int gmres_threshold_unknowns = 2500;
   double gmres_tolerance = 1e-10;  ///< relative residual
   int gmres_max_iterations = 60;
+  /// Above this many unknowns (sails without bodies, time-stepping mode) the influence matrix
+  /// is never formed: GMRES with its products by the wake velocity evaluator (the treecode on
+  /// large lattices) and a block preconditioner (docs/theory.md §3, "Matrix-free solve"):
+  /// memory n x 600 instead of 2 n^2 (matrix and LU; 25.6 GB for one 200 x 200 sail).
+  int matrix_free_above_unknowns = 8000;
 
   int threads = 0;  ///< OpenMP threads; 0 = the OpenMP default
 

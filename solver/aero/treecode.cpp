@@ -208,6 +208,22 @@ SegmentSet permuted(const SegmentSet& s, const std::vector<int>& order) {
   return o;
 }
 
+/// Appends segments [begin, end) of s to o.
+void append_range(const SegmentSet& s, int begin, int end, SegmentSet& o) {
+  const auto b = std::ptrdiff_t(begin), e = std::ptrdiff_t(end);
+  auto put = [&](const std::vector<double>& from, std::vector<double>& to) {
+    to.insert(to.end(), from.begin() + b, from.begin() + e);
+  };
+  put(s.ax, o.ax);
+  put(s.ay, o.ay);
+  put(s.az, o.az);
+  put(s.bx, o.bx);
+  put(s.by, o.by);
+  put(s.bz, o.bz);
+  put(s.gamma, o.gamma);
+  put(s.core_term, o.core_term);
+}
+
 }  // namespace
 
 double core_deviation_bound(CoreModel model, double x) {
@@ -516,39 +532,26 @@ void SegmentTree::add_velocity(const Plan& plan, const std::vector<Vec3>& points
 #pragma omp parallel num_threads(nt) if (nt > 1 && points.size() > 64)
   {
     std::vector<double> mono(static_cast<size_t>(nc));
-    std::vector<std::pair<int, int>> ranges;
+    const int nw = T.count[size_t(T.p - 1)];  // the curl's coefficients: degree <= p - 1
+    std::vector<double> W(size_t(3 * nw));
+    SegmentSet near_set;
 #pragma omp for schedule(dynamic, 4)
     for (int t = 0; t < nn; ++t) {
       const Node& N = tn[size_t(t)];
       if (!N.leaf() || (stop != nullptr && stop->cancel_requested())) continue;
-      ranges.clear();  // contiguous source ranges of the near leaves, merged
-      for (int s : near[size_t(t)]) ranges.emplace_back(nodes_[size_t(s)].begin, nodes_[size_t(s)].end);
-      std::sort(ranges.begin(), ranges.end());
-      size_t m = 0;
-      for (size_t k = 1; k < ranges.size(); ++k) {
-        if (ranges[k].first == ranges[m].second)
-          ranges[m].second = ranges[k].second;
-        else
-          ranges[++m] = ranges[k];
-      }
-      if (!ranges.empty()) ranges.resize(m + 1);
-      const double* Lt = L.data() + size_t(t) * size_t(3 * nc);
+      // The near leaves' segments gathered once per target leaf (contiguous, in tree order):
+      // one vectorised sum per point instead of a call, a remainder and a reduction per leaf.
+      near_set.clear();
+      for (int s : near[size_t(t)])
+        append_range(s_, nodes_[size_t(s)].begin, nodes_[size_t(s)].end, near_set);
+      // The local expansion's curl, once per leaf: v = -(1 / 4 pi) W . x^i (aero/treecode_expansion.h).
+      tree::curl_coefficients(T, L.data() + size_t(t) * size_t(3 * nc), W.data());
       for (int k = N.begin; k < N.end; ++k) {
         const auto u = size_t(order[size_t(k)]);
         const Vec3& x = points[u];
-        T.monomials(x - N.centre, mono.data());
-        Eigen::Matrix3d G = Eigen::Matrix3d::Zero();  // G(b, c) = d_c Psi_b
-        for (int j = 1; j < nc; ++j) {
-          const auto& m1 = T.minus1[size_t(j)];
-          const auto& ej = T.e[size_t(j)];
-          for (int c = 0; c < 3; ++c) {
-            if (m1[size_t(c)] < 0) continue;
-            const double w = ej[size_t(c)] * mono[size_t(m1[size_t(c)])];
-            for (int b = 0; b < 3; ++b) G(b, c) += w * Lt[b * nc + j];
-          }
-        }
-        Vec3 v = -kInv4Pi * Vec3(G(1, 2) - G(2, 1), G(2, 0) - G(0, 2), G(0, 1) - G(1, 0));
-        for (const auto& r : ranges) v += induced_velocity_range(s_, model_, x, r.first, r.second);
+        T.monomials(x - N.centre, mono.data(), nw);
+        Vec3 v = -kInv4Pi * tree::dot3(nw, mono.data(), W.data());
+        if (near_set.size() > 0) v += induced_velocity(near_set, model_, x);
         velocity[u] += v;
       }
     }
