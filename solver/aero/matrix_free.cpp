@@ -56,7 +56,7 @@ MatrixFreeSystem::MatrixFreeSystem(const SystemLayout& layout, const std::vector
     normal_.insert(normal_.end(), L.normal.begin(), L.normal.end());
     // Blocks of whole strips (strip j: unknowns j panels_i ... + panels_i - 1, with its
     // trailing-edge ring and so its near-wake rings).
-    const int strips = std::max(1, kMatrixFreeBlockUnknowns / std::max(L.panels_i, 1));
+    const int strips = matrix_free_block_strips(L.panels_i);
     for (int j = 0; j < L.panels_j; j += strips) {
       Block k;
       k.sail = b.component;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Options of the sail lattice solver; they validate themselves (Ceres style).
 #pragma once
+#include <algorithm>
 #include <optional>
 #include <string>
 
@@ -190,5 +191,19 @@ struct Options {
   /// field, value and limit.
   Validator validate(const std::string& prefix = "aero.") const;
 };
+
+/// Whether a lattice of `unknowns` sail unknowns is solved matrix-free: time-stepping mode,
+/// sails without bodies (their mixed system keeps its matrix), above
+/// Options::matrix_free_above_unknowns. The one rule of the solver and of the memory estimate
+/// made before a run (coupling/memory.h).
+inline bool uses_matrix_free(const Options& opt, long long unknowns, bool with_bodies) {
+  return opt.mode == AeroMode::kTimeStepping && !with_bodies && unknowns > opt.matrix_free_above_unknowns;
+}
+
+/// Strips per block of the matrix-free preconditioner for a sail of `chord_panels` panels a
+/// strip: as many whole strips as fit kMatrixFreeBlockUnknowns, at least one.
+inline int matrix_free_block_strips(int chord_panels) {
+  return std::max(1, kMatrixFreeBlockUnknowns / std::max(chord_panels, 1));
+}
 
 }  // namespace telltale::aero

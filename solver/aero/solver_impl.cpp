@@ -285,7 +285,7 @@ StepResult SolverImpl::step() {
   StepResult r;
   if (matrix_dirty) {
     matrix_free.reset();
-    if (!bodies && layout.unknowns > opt.matrix_free_above_unknowns) {
+    if (uses_matrix_free(opt, layout.unknowns, bodies != nullptr)) {
       matrix_free = std::make_unique<MatrixFreeSystem>(layout, surfaces, wakes, opt);
       linear = LinearSolver{};  // no dense matrix kept beside it
     }

@@ -12,9 +12,10 @@ namespace telltale::coupling {
 
 /// The largest parts of a run's memory [bytes] (the rest is small against them).
 struct MemoryEstimate {
-  int aero_unknowns = 0;            ///< panels of all sails: the dense system's size n
-  double influence_matrix_B = 0.0;  ///< n x n doubles
-  double factorisation_B = 0.0;     ///< the LU of that matrix: another n x n doubles
+  int aero_unknowns = 0;            ///< panels of all sails: the system's size n
+  bool matrix_free = false;         ///< aero::uses_matrix_free: no influence matrix formed
+  double influence_matrix_B = 0.0;  ///< n x n doubles (0 when matrix-free)
+  double factorisation_B = 0.0;     ///< its LU, another n x n; matrix-free: the blocks' LUs
   double gmres_B = 0.0;             ///< the Krylov basis: n x (gmres_max_iterations + 1)
   double wakes_B = 0.0;             ///< every wake ring of coupling.max_steps steps
   double structure_B = 0.0;         ///< membrane nodes, cords and the sparse tangent's LU

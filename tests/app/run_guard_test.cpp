@@ -33,6 +33,9 @@ TEST(RunGuard, ACaseTooLargeForTheBudgetIsRefusedBeforeTheRunInADialog) {
     s.aero_chord_panels = 200;
     s.aero_span_panels = 200;
   }
+  // The dense system kept at every size (matrix-free, above the default 8000 unknowns, the
+  // two sails need about 0.4 GB and fit: tests/coupling/memory_test.cpp).
+  p.analysis.aero.matrix_free_above_unknowns = 10000000;
   r.w.document()->reset(p);
   const QString expected = memory_refusal(p.analysis);
   ASSERT_FALSE(expected.isEmpty());

@@ -111,6 +111,9 @@ TEST(CliInput, GridBeyondTheMemoryIsRefusedBeforeAnyFile) {
   auto doc = nlohmann::json::parse(io::read_file(example("test2-trapezoid.json")));
   doc["sails"][0]["grids"]["aero_chord_panels"] = 200;
   doc["sails"][0]["grids"]["aero_span_panels"] = 200;
+  // The dense system kept at every size (above the default 8000 unknowns the solve is
+  // matrix-free, about 0.2 GB here, and fits: tests/coupling/memory_test.cpp).
+  doc["aero"]["matrix_free_above_unknowns"] = 10000000;
   io::write_file_atomic(d / "p.json", doc.dump(2));
   std::string err;
   EXPECT_EQ(
@@ -129,6 +132,7 @@ TEST(CliInput, GridBeyondTheMemoryIsRefusedBeforeAnyFile) {
     s["grids"]["aero_chord_panels"] = 200;
     s["grids"]["aero_span_panels"] = 200;
   }
+  sloop["aero"]["matrix_free_above_unknowns"] = 10000000;  // dense, as above
   io::write_file_atomic(d / "sloop.json", sloop.dump(2));
   EXPECT_EQ(run({"run", (d / "sloop.json").string(), "--out", (d / "out").string()}, d, &err), 2);
   EXPECT_HAS(err, "(MemAvailable of this machine)");
