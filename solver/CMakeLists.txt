@@ -49,9 +49,9 @@ endfunction()
 add_subdirectory(core)
 add_subdirectory(geometry)
 add_subdirectory(wind)
+add_subdirectory(boundary_layer)  # before bodies: a body's separation line from its layer
 add_subdirectory(bodies)  # before aero: the lattice solves bodies beside the sails
 add_subdirectory(aero)
-add_subdirectory(boundary_layer)
 add_subdirectory(structure)
 add_subdirectory(coupling)
 add_subdirectory(io)

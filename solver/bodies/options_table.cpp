@@ -9,7 +9,9 @@ const opt::EnumNames<MastSection> kMastSectionNames{{MastSection::kCircular, "ci
                                                     {MastSection::kElliptical, "elliptical"},
                                                     {MastSection::kWingMast, "wing"}};
 const opt::EnumNames<SeparationCriterion> kSeparationCriterionNames{
-    {SeparationCriterion::kAngle, "angle"}, {SeparationCriterion::kStratford, "stratford"}};
+    {SeparationCriterion::kAngle, "angle"},
+    {SeparationCriterion::kStratford, "stratford"},
+    {SeparationCriterion::kBoundaryLayer, "boundary_layer"}};
 const opt::EnumNames<BasePressure> kBasePressureNames{{BasePressure::kEdge, "edge"},
                                                       {BasePressure::kSet, "set"}};
 
@@ -44,7 +46,8 @@ opt::Table<MastSpec> make_mast() {
                      TT_REF(bubble.enabled)),
       opt::enumeration<M>("bubble_separation", "Separation from", kSeparationCriterionNames,
                           "angle: bubble_separation_deg from the stagnation line; stratford: Stratford's "
-                          "laminar criterion on the run's surface speed",
+                          "laminar criterion on the run's surface speed; boundary_layer: the integral "
+                          "boundary layer marched on it from the stagnation line",
                           TT_REF(bubble.criterion)),
       opt::scalar<M>("bubble_separation_deg", "Separation angle", "deg", 30.0, 170.0,
                      "from the stagnation line round each side (angle criterion)",
@@ -120,6 +123,10 @@ opt::Table<HullSpec> make_hull() {
       opt::scalar<H>("base_flow_outflow_only", "Base flow outflow only", "", 0, 1,
                      "V_N >= 0 on every transom panel: the base only blows out (bounded least squares)",
                      TT_REF(base_flow.outflow_only)),
+      opt::scalar<H>("base_flow_lee_topside", "Base flow on the lee topside", "", 0, 1,
+                     "the lee topside's aft run separated too, from the boundary layer marched along "
+                     "its rows; the base flow over it",
+                     TT_REF(base_flow.lee_topside)),
   };
 }
 

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "boundary_layer/march.h"
+
 namespace telltale::bodies {
 
 std::optional<double> stratford_laminar_separation(const std::vector<double>& s,
@@ -38,6 +40,40 @@ std::optional<double> stratford_laminar_separation(const std::vector<double>& s,
     F_prev = F;
   }
   return std::nullopt;
+}
+
+LayerSeparation boundary_layer_separation(const std::vector<double>& s_m,
+                                          const std::vector<double>& speed_mps,
+                                          const boundary_layer::Options& options) {
+  const size_t n = std::min(s_m.size(), speed_mps.size());
+  std::vector<double> s, u;
+  if (n == 0 || s_m[0] > 0.0) {  // the stagnation point first
+    s.push_back(0.0);
+    u.push_back(0.0);
+  }
+  for (size_t k = 0; k < n; ++k) {
+    if (!s.empty() && !(s_m[k] > s.back())) continue;  // the march wants s increasing
+    if (!(speed_mps[k] > 1e-6)) break;                 // a rear stagnation: the layer ends there
+    s.push_back(s_m[k]);
+    u.push_back(speed_mps[k]);
+  }
+  LayerSeparation out;
+  if (s.size() < 3) return out;
+  const boundary_layer::Result r = boundary_layer::march(s, u, options);
+  const auto& st = r.stations;
+  for (size_t k = 1; k < st.size(); ++k) {
+    if (!st[k].inverse || st[k - 1].inverse) continue;  // the start of an inverse stretch
+    const bool laminar = st[k - 1].state == boundary_layer::FlowState::kLaminar;
+    const double h_limit = laminar ? options.laminar_direct_max_h : options.turbulent_direct_max_h;
+    const double dh = st[k].h - st[k - 1].h;
+    const double f = dh > 0.0 ? std::clamp((h_limit - st[k - 1].h) / dh, 0.0, 1.0) : 1.0;
+    const double at = st[k - 1].s_m + f * (st[k].s_m - st[k - 1].s_m);
+    const std::string kind = laminar ? "laminar" : "turbulent";
+    if (!out.first_s_m) out.first_s_m = at, out.first_kind = kind;
+    out.final_s_m = at, out.final_kind = kind;
+  }
+  if (out.final_s_m && !st.back().inverse) out.final_s_m.reset(), out.final_kind.clear();  // reattached
+  return out;
 }
 
 }  // namespace telltale::bodies

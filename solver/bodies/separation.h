@@ -10,13 +10,16 @@
 #include <string>
 #include <vector>
 
+#include "boundary_layer/options.h"
 #include "core/types.h"
 
 namespace telltale::bodies {
 
 enum class SeparationCriterion {
-  kAngle,      ///< a set angle from the stagnation line
-  kStratford,  ///< Stratford's laminar criterion (stratford_laminar_separation)
+  kAngle,          ///< a set angle from the stagnation line
+  kStratford,      ///< Stratford's laminar criterion (stratford_laminar_separation)
+  kBoundaryLayer,  ///< the integral boundary layer marched on the surface speed
+                   ///< (boundary_layer_separation)
 };
 
 /// The mast's lee bubble in a project's run (the project file's `mast.bubble*` fields,
@@ -65,6 +68,10 @@ struct BaseFlowOptions {
   /// V_N >= 0 on every transom panel: the base only blows out (bounded least squares;
   /// docs/bodies.md "The hull's base flow in a yawed flow").
   bool outflow_only = false;
+  /// The lee topside's aft run separated too (bodies/lee_topside.h; docs/bodies.md "The lee
+  /// topside's separation"): its line from the boundary layer marched along each row of the
+  /// lee topside's panels at base_flow_from_step, the base flow over the transom and it.
+  bool lee_topside = false;
 };
 
 /// Stratford's (1954) laminar separation criterion on a surface-speed distribution: past
@@ -77,6 +84,30 @@ struct BaseFlowOptions {
 /// reached. On u_e = 2 U sin(s/R) it gives 104.9 deg (Terrill's exact 104.5 deg).
 std::optional<double> stratford_laminar_separation(const std::vector<double>& s_m,
                                                    const std::vector<double>& speed_mps);
+
+/// Where the integral boundary layer (boundary_layer/march.h, docs/boundary-layer.md) marched
+/// on a body's surface speed separates. The separation under the prescribed speed is where
+/// the direct march becomes singular (Goldstein: H reaches the march's direct limit,
+/// laminar_direct_max_h 3.8 or turbulent_direct_max_h 2.5, linear in H between stations),
+/// not the inverse march's Cf = 0, which its bounded growth of H puts later (9 deg on
+/// Hiemenz's cylinder: docs/bodies.md "Separation from the boundary layer").
+struct LayerSeparation {
+  std::optional<double> first_s_m;  ///< the first separation (a bubble's start)
+  std::string first_kind;           ///< "laminar" or "turbulent" ("" if none)
+  /// The start of the separation that lasts to the last sample (none if every separated
+  /// stretch reattaches); e.g. the turbulent separation behind a laminar bubble.
+  std::optional<double> final_s_m;
+  std::string final_kind;
+};
+
+/// The boundary layer marched from the stagnation point (s = 0, u_e = 0, implied when s_m[0]
+/// > 0) along `s_m` with edge speed `speed_mps` (as stratford_laminar_separation's samples,
+/// ending at the first speed of 0: a rear stagnation). On u_e = 2 U sin(s/R) the first
+/// (laminar) separation is at 105.5 deg (Terrill 1960: 104.5 deg), on Hiemenz's measured
+/// speed at 80.9 deg (about 80.5 deg).
+LayerSeparation boundary_layer_separation(const std::vector<double>& s_m,
+                                          const std::vector<double>& speed_mps,
+                                          const boundary_layer::Options& options = {});
 
 /// A separated region on a body as the run holds it (streamed with the body's snapshot:
 /// summary.json, the 3-D view).

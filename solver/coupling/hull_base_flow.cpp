@@ -6,8 +6,10 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <string>
 
 #include "bodies/body_solver.h"
+#include "bodies/lee_topside.h"
 #include "coupling/detail/stage.h"
 
 namespace telltale::coupling {
@@ -86,11 +88,31 @@ void HullBaseFlow::start(const aero::BodySnapshot& h, const aero::UnsteadySolver
   z_ref_ /= a;
   speed_ref_ = flow.apparent_speed_mps(z_ref_);
   const Vec3 va = flow.apparent_velocity_gff_mps(z_ref_);
-  base_ = std::make_unique<bodies::CoupledBubble>(
-      alone, va, bodies::base_flow_spec(alone, 0, region, options_.modes, speed_ref_, options_.outflow_only));
   bodies::SeparatedRegion g;
   g.model = "base flow";
   g.criterion = "sharp edge (the transom)";
+  std::vector<int> topside;
+  const int lee_sign = va.y() >= 0.0 ? 1 : -1;  // the cross flow leaves the hull to that side
+  if (options_.lee_topside) {
+    const auto rows = bodies::lee_topside_rows(c->body, alone.panels(0), region, lee_sign);
+    const bodies::LeeSeparation sep = bodies::lee_topside_separation(
+        rows, alone.panels(0), h.velocity_gff_mps, bodies::SeparationCriterion::kBoundaryLayer);
+    topside = sep.panels;
+    int laminar = 0, turbulent = 0;
+    for (const std::string& k : sep.kind) laminar += k == "laminar", turbulent += k == "turbulent";
+    g.criterion += " + boundary layer on the lee topside (" + std::to_string(rows.size()) +
+                   " rows: " + std::to_string(turbulent) + " turbulent, " + std::to_string(laminar) +
+                   " laminar separations, " + std::to_string(topside.size()) + " panels)";
+    const std::set<int> in(topside.begin(), topside.end());
+    std::erase_if(edge_, [&](int k) { return in.count(k) > 0; });
+  }
+  base_ = std::make_unique<bodies::CoupledBubble>(
+      alone, va,
+      topside.empty()
+          ? bodies::base_flow_spec(alone, 0, region, options_.modes, speed_ref_, options_.outflow_only)
+          : bodies::unfolded_base_flow_spec(alone, 0, region, topside, lee_sign, options_.modes, speed_ref_,
+                                            options_.outflow_only));
+  region.insert(region.end(), topside.begin(), topside.end());
   g.panels = region;
   g.stagnation_deg = std::atan2(va.y(), va.x()) * 180.0 / M_PI;  // the apparent wind's direction there
   g.z_min_m = 1e300;

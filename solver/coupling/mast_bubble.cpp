@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <string>
 
 #include "bodies/body_solver.h"
 #include "coupling/detail/stage.h"
@@ -47,10 +48,12 @@ std::vector<std::pair<double, size_t>> ring_at(const aero::BodySnapshot& m, doub
   return ring;
 }
 
-// Stratford's separation angle on one side of the ring (sign +1: theta > 0), from the
-// tangential speed at the panels' centroids, arc length from the stagnation panel's.
-std::optional<double> stratford_side(const aero::BodySnapshot& m,
-                                     const std::vector<std::pair<double, size_t>>& ring, int sign) {
+// The separation angle on one side of the ring (sign +1: theta > 0) by `criterion`
+// (Stratford's, or the boundary layer marched from the stagnation line), from the
+// tangential speed at the panels' centroids, arc length from the stagnation line.
+std::optional<double> criterion_side(const aero::BodySnapshot& m,
+                                     const std::vector<std::pair<double, size_t>>& ring, int sign,
+                                     bodies::SeparationCriterion criterion, std::string& kind) {
   std::vector<std::pair<double, size_t>> side;
   for (const auto& e : ring)
     if (sign * e.first > 0.0) side.emplace_back(sign * e.first, e.second);
@@ -72,8 +75,16 @@ std::optional<double> stratford_side(const aero::BodySnapshot& m,
     u.push_back((v - v.dot(n) * n).norm());
     theta.push_back(t);
   }
-  const std::optional<double> at = bodies::stratford_laminar_separation(s, u);
+  std::optional<double> at;
+  if (criterion == bodies::SeparationCriterion::kBoundaryLayer) {
+    const bodies::LayerSeparation l = bodies::boundary_layer_separation(s, u);
+    at = l.first_s_m;  // the bubble's start
+    kind = l.first_kind;
+  } else {
+    at = bodies::stratford_laminar_separation(s, u);
+  }
   if (!at) return std::nullopt;
+  if (*at <= s.front()) return *at / s.front() * theta.front();
   for (size_t k = 1; k < s.size(); ++k)
     if (*at <= s[k]) return theta[k - 1] + (*at - s[k - 1]) / (s[k] - s[k - 1]) * (theta[k] - theta[k - 1]);
   return theta.back();
@@ -171,16 +182,19 @@ void MastBubble::start(const aero::BodySnapshot& m, const aero::UnsteadySolver& 
   region.stagnation_deg = std::atan2(onset.y(), onset.x()) * kDeg;
   std::array<double, 2> sep{options_.separation_deg / kDeg, options_.separation_deg / kDeg};
   region.criterion = "angle";
-  if (options_.criterion == bodies::SeparationCriterion::kStratford) {
-    region.criterion = "stratford";
+  if (options_.criterion != bodies::SeparationCriterion::kAngle) {
+    const bool layer = options_.criterion == bodies::SeparationCriterion::kBoundaryLayer;
+    region.criterion = layer ? "boundary layer" : "stratford";
     const auto ring = ring_at(m, z_mid_, along);
     for (int side = 0; side < 2; ++side) {
-      const std::optional<double> t = stratford_side(m, ring, side == 0 ? -1 : 1);
+      std::string kind;
+      const std::optional<double> t = criterion_side(m, ring, side == 0 ? -1 : 1, options_.criterion, kind);
+      const char* name = side == 0 ? " (port: " : " (starboard: ";
       if (t)
         sep[size_t(side)] = *t;
       else
-        region.criterion +=
-            side == 0 ? " (port: not reached, the set angle)" : " (starboard: not reached, the set angle)";
+        region.criterion += std::string(name) + "not reached, the set angle)";
+      if (t && layer) region.criterion += std::string(name) + kind + ")";
     }
   }
   region.separation_deg = {sep[0] * kDeg, sep[1] * kDeg};

@@ -121,5 +121,22 @@ TEST(MastBubble, StratfordLinesAreSymmetricInACrossFlow) {
   EXPECT_TRUE(c.finite);
 }
 
+// The boundary layer marched round the mid-height ring from the stagnation line on the
+// run's own surface speed (32 round, D 0.2 m at 8 m/s: Re 1.1e5, laminar): symmetric, past
+// the speed's peak, and laminar. The mast alone's speed there is nearly the 2-D cylinder's
+// 2 U sin(theta), whose laminar layer separates at 104.5 deg (Terrill 1960; tests/bodies
+// BoundaryLayerOnTheCylinderAgreesWithTerrill gives the sampling's own error), so the line
+// lies within 10 deg of it (the AR 5 mast's finite length and the 16 samples a side).
+TEST(MastBubble, BoundaryLayerLinesAreSymmetricLaminarInACrossFlow) {
+  const CrossFlow c = cross_flow(bodies::SeparationCriterion::kBoundaryLayer, 6);
+  const bodies::SeparatedRegion& g = c.region;
+  std::printf("boundary-layer separation on the mast (32 round, AR 5 at mid-height): %.2f / %.2f deg (%s)\n",
+              g.separation_deg[0], g.separation_deg[1], g.criterion.c_str());
+  EXPECT_EQ(g.criterion, "boundary layer (port: laminar) (starboard: laminar)");
+  EXPECT_NEAR(g.separation_deg[0], g.separation_deg[1], 1e-6);
+  EXPECT_NEAR(g.separation_deg[0], 104.5, 10.0);
+  EXPECT_TRUE(c.finite);
+}
+
 }  // namespace
 }  // namespace telltale::coupling
