@@ -74,7 +74,7 @@ void HullBaseFlow::start(const aero::BodySnapshot& h, const aero::UnsteadySolver
   bodies::BodySolverOptions bo;
   bo.mirror_z0 = mirror_;
   const bodies::BodySolver alone({c->body}, bo);
-  const std::vector<int> region = bodies::transom_panels(alone.panels(0));
+  std::vector<int> region = bodies::transom_panels(alone.panels(0));
   if (region.empty()) throw CouplingError("hull base flow: the hull has no transom (no panel faces aft)");
   edge_ = bodies::edge_band(c->body, alone.panels(0), region, options_.edge_band);
   if (edge_.empty())

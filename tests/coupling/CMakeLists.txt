@@ -1,6 +1,6 @@
 telltale_add_gtest(test_coupling
   SOURCES transfer_test.cpp friction_transfer_test.cpp metrics_test.cpp runner_test.cpp trim_carry_test.cpp viscous_stage_test.cpp viscous_run_test.cpp
-          mast_bubble_test.cpp hull_offsets_run_test.cpp
+          mast_bubble_test.cpp hull_offsets_run_test.cpp hull_lee_topside_run_test.cpp
   LIBS telltale::coupling telltale::io
   LABELS solver)
 # Full-length validation runs (Test 2, the default sloop): tens of seconds each.
