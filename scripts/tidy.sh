@@ -52,15 +52,29 @@ PY
 n=$(printf '%s' "$units" | grep -c . || true)
 echo "tidy: $n translation units for the files changed $since"
 [ "$n" -eq 0 ] && exit 0
+# The test programs compile with GCC's precompiled header (tests/CMakeLists.txt), which clang
+# cannot read ("not a valid precompiled PCH file"): a copy of the database without the
+# `-include .../cmake_pch.hxx` lets clang-tidy compile each unit from its own includes alone,
+# so a unit that leans on the PCH for a header it does not include fails here.
+tmpdb=$(mktemp -d)
 log=$(mktemp)
+trap 'rm -rf "$tmpdb" "$log"' EXIT
+python3 - "$db/compile_commands.json" "$tmpdb/compile_commands.json" <<'PY'
+import json, re, sys
+db = json.load(open(sys.argv[1]))
+pch = re.compile(r" -Winvalid-pch| -include \S*/cmake_pch\.hxx")
+for e in db:
+    if "command" in e:
+        e["command"] = pch.sub("", e["command"])
+json.dump(db, open(sys.argv[2], "w"), indent=0)
+PY
 status=0
-printf '%s\n' "$units" | xargs -P "$jobs" -I{} sh -c 'clang-tidy -p "$1" --quiet "$2" 2>&1' _ "$db" {} >"$log" || status=$?
+printf '%s\n' "$units" | xargs -P "$jobs" -I{} sh -c 'clang-tidy -p "$1" --quiet "$2" 2>&1' _ "$tmpdb" {} >"$log" || status=$?
 # The errors with the source line and caret clang prints under each; "N warnings generated"
 # chatter dropped.
 grep -v -E "^[0-9]+ warnings? (and [0-9]+ errors? )?generated\.$" "$log" | grep -A2 -E "error:|Error while processing" || true
 echo "tidy: warnings not kept as errors, by check:"
 grep -oE "warning: .*\[[a-z.-]+[^]]*\]$" "$log" | grep -oE "\[[^]]*\]$" | sort | uniq -c | sort -rn || true
-rm -f "$log"
 if [ "$status" -ne 0 ]; then
   echo "tidy: FAILED (the errors above: checks in .clang-tidy WarningsAsErrors)" >&2
   exit 1
