@@ -3,7 +3,7 @@
 # release: RelWithDebInfo (-O2 -g1), everything (GUI, CLI, tests, benchmarks) in build/release
 # asan:    solver + CLI + solver tests with ASan/UBSan in build/asan (no GUI)
 # tsan:    ThreadSanitizer in build/tsan, only the two test programs of the threads handing
-#          frames to the GUI: test_app_run_control (app/gui/run) and test_viz_stream
+#          frames to the GUI: test_app_run_control (app/gui/run) and test_viz_mailbox
 #          (viz/latest_mailbox.h); scripts/test.sh runs them under Xvfb
 # fuzz:    clang with libFuzzer, ASan and UBSan in build/fuzz, only the fuzz targets of fuzz/
 #          (fuzz_project, fuzz_sweep); scripts/fuzz.sh runs them
@@ -29,13 +29,14 @@ case "$flavour" in
                  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
                  -DTELLTALE_BUILD_GUI=OFF -DTELLTALE_BUILD_BENCHMARKS=OFF ;;
   # tsan at -O1 -g1 as asan. The flags go in CMAKE_*_FLAGS, so only Telltale's code is
-  # instrumented (Qt, VTK and libgomp are Debian's): their locks are invisible to TSan.
+  # instrumented (Qt, VTK and libgomp are Debian's): their locks are invisible to TSan. No
+  # precompiled header: for two test units it costs (~11 s of CPU) more than it saves (~1 s a unit).
   tsan)    cmake -S . -B build/tsan "${gen[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
                  "-DCMAKE_CXX_FLAGS=-fsanitize=thread" "-DCMAKE_C_FLAGS=-fsanitize=thread" \
                  "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread" "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=thread" \
                  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
-                 -DTELLTALE_BUILD_BENCHMARKS=OFF
-           targets=(--target test_app_run_control test_viz_stream) ;;
+                 -DTELLTALE_BUILD_BENCHMARKS=OFF -DCMAKE_DISABLE_PRECOMPILE_HEADERS=ON
+           targets=(--target test_app_run_control test_viz_mailbox) ;;
   # fuzz at -O1 -g1 as asan; every library is instrumented for coverage (fuzzer-no-link).
   fuzz)    CC=clang CXX=clang++ cmake -S . -B build/fuzz "${gen[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTELLTALE_FUZZ=ON \
                  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \

@@ -23,11 +23,16 @@ set(telltale_test_pch_headers
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/test_pch_owner.cpp
      CONTENT "// The owner of the test programs' precompiled header (tests/CMakeLists.txt).\n")
 # ccache and PCH (man ccache, "Precompiled headers"): ccache caches a unit built with a GCC
-# PCH included by -include (as CMake does) only with sloppiness pch_defines,time_macros.
-# Set for the test targets alone, through their launcher; without ccache nothing changes.
+# PCH included by -include (as CMake does) only with sloppiness pch_defines,time_macros. A hit
+# hashes every include, the 190 MB .gch too (~0.8 s of CPU a unit, measured): the inode cache
+# keeps that hash by inode and mtime, and a hit costs ~0.05 s again. GCC's .gch is not
+# byte-reproducible, so the units hit only after a hit on the PCH itself (as in a rebuild
+# from a warm cache; a changed third-party header recompiles everything anyway). Set for the
+# test targets alone, through their launcher; without ccache nothing changes.
 set(telltale_test_launcher)
 if(CCACHE_PROGRAM)
-  set(telltale_test_launcher ${CMAKE_COMMAND} -E env CCACHE_SLOPPINESS=pch_defines,time_macros ${CCACHE_PROGRAM})
+  set(telltale_test_launcher ${CMAKE_COMMAND} -E env CCACHE_SLOPPINESS=pch_defines,time_macros
+      CCACHE_INODECACHE=true ${CCACHE_PROGRAM})
 endif()
 function(telltale_test_pch_owner name)
   add_library(${name} OBJECT ${CMAKE_CURRENT_BINARY_DIR}/test_pch_owner.cpp)

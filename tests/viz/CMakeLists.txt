@@ -4,8 +4,12 @@ telltale_add_gtest(test_viz_scene SOURCES scene_content_test.cpp colour_range_te
 target_include_directories(test_viz_scene PRIVATE ${PROJECT_SOURCE_DIR})
 telltale_add_gtest(test_viz_render SOURCES render_test.cpp scene_update_test.cpp bubble_lines_test.cpp LIBS telltale::viz LABELS gui)
 target_include_directories(test_viz_render PRIVATE ${PROJECT_SOURCE_DIR})
-telltale_add_gtest(test_viz_stream SOURCES mailbox_test.cpp snapshot_scene_test.cpp LIBS telltale::viz LABELS gui)
+telltale_add_gtest(test_viz_stream SOURCES snapshot_scene_test.cpp LIBS telltale::viz LABELS gui)
 target_include_directories(test_viz_stream PRIVATE ${PROJECT_SOURCE_DIR})
+# The latest-wins mailbox (viz/latest_mailbox.h) alone: the ThreadSanitizer build
+# (scripts/build.sh tsan) builds this program and runs it, without the snapshot scene tests.
+telltale_add_gtest(test_viz_mailbox SOURCES mailbox_test.cpp LIBS telltale::viz LABELS gui)
+target_include_directories(test_viz_mailbox PRIVATE ${PROJECT_SOURCE_DIR})
 
 # 3-D view overlays: streamlines, sections, centre of effort; from a real short run; renders.
 telltale_add_gtest(test_viz_overlays SOURCES streamlines_test.cpp overlay_content_test.cpp overlays_snapshot_test.cpp
