@@ -7,9 +7,10 @@ include(GoogleTest)
 add_library(telltale_test_common INTERFACE)
 target_include_directories(telltale_test_common INTERFACE ${PROJECT_SOURCE_DIR})
 
-# Precompiled headers: each test unit spends about a third of its ~17 CPU-seconds parsing
-# gtest, Eigen, nlohmann/json and the standard library. Those headers are compiled once per
-# build into one PCH, and every test program reuses it (REUSE_FROM). GCC takes a PCH only
+# Precompiled headers: a test unit parses gtest, Eigen, nlohmann/json and the standard library
+# (json_reader_test.cpp at -O2, -ftime-report: parsing 5.2 s of 11.1 s without the PCH, 0.2 s
+# of 5.3 s with it; the rest is code generation). Those headers are compiled once per build
+# into one PCH (~9 s), and every test program reuses it (REUSE_FROM). GCC takes a PCH only
 # when the code-generation flags match, so there are two owners: the plain solver-test flags,
 # and those of the programs that link Qt (Qt adds -fPIC). Only third-party and standard
 # headers go in: a test still has to include what it uses (scripts/tidy.sh compiles each
