@@ -334,9 +334,9 @@ struct Scene::Impl {
       reserve = std::max(reserve, w > 0.0 ? w + 2.0 * detail::kBarMargin_px : 0.0);
     }
     if (body_bar->GetVisibility() != 0) {
-      // Left: under the overlays' legend (upper left), as before.
+      // Left: under the overlays' legend (upper left) and the top band, as the right-hand bar.
       const double w =
-          detail::layout_scalar_bar(body_bar, renderer, detail::BarSide::kLeft, 0.1 * h, 0.84 * h);
+          detail::layout_scalar_bar(body_bar, renderer, detail::BarSide::kLeft, 0.1 * h, h - top_px());
       reserve = std::max(reserve, w > 0.0 ? w + 2.0 * detail::kBarMargin_px : 0.0);
     }
     return reserve;
@@ -555,6 +555,9 @@ std::optional<ScalarRange> Scene::colour_range() const {
 }
 vtkScalarBarActor* Scene::scalar_bar_actor() const {
   return impl_->scalar_bar;
+}
+vtkScalarBarActor* Scene::body_bar_actor() const {
+  return impl_->body_bar;
 }
 vtkTextActor* Scene::definition_actor() const {
   return impl_->definition;

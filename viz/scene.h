@@ -67,6 +67,8 @@ class Scene {
   /// The sails' scalar bar (for tests): laid out before every render, against the right
   /// edge, as wide as its title; the fits keep the sails clear of it.
   vtkScalarBarActor* scalar_bar_actor() const;
+  /// The bodies' scalar bar (for tests): on the left, under the legend.
+  vtkScalarBarActor* body_bar_actor() const;
   /// The field's definition's text (for tests: where it is drawn), top left.
   vtkTextActor* definition_actor() const;
   /// The actors of content().bodies, in order (for tests and exporters).

@@ -20,9 +20,12 @@
 #include "app/gui/run/run_controller.h"
 #include "app/gui/run/run_panel.h"
 #include "tests/app/qt_test_app.h"
+#include "tests/app/view_boxes.h"
 #include "tests/common/qt_scratch.h"
+#include "viz/overlays.h"
 #include "viz/scene.h"
 #include "viz/snapshot_scene.h"
+#include "viz/vtk_view_widget.h"
 
 namespace telltale::app {
 namespace {
@@ -81,6 +84,20 @@ TEST(BodiesInTheView, MastAndHullActorsAfterARun) {
     EXPECT_LT(cp->GetRange()[0], 0.0) << bodies[k].label;
     EXPECT_GT(cp->GetRange()[1], 0.5) << bodies[k].label;
   }
+
+  // The bodies' bar (left) starts under the legend (upper left): it covered the bar's title
+  // and top label once, the legend having grown by the boundary layer's and the mast's lines.
+  viz::VtkViewWidget* view = w.view();
+  const long painted = view->frames_painted();
+  view->request_render();
+  wait_until([&] { return view->frames_painted() > painted; });
+  vtkRenderer* renderer = view->renderer();
+  vtkScalarBarActor* body_bar = w.scene().body_bar_actor();
+  vtkTextActor* legend = w.overlays().legend_actor();
+  ASSERT_TRUE(body_bar->GetVisibility() && legend->GetVisibility());
+  const test::Box bar = test::bar_box(body_bar, renderer), text = test::text_box(legend, renderer);
+  EXPECT_FALSE(bar.overlaps(text)) << "bodies' bar " << bar << ", legend " << text;
+  EXPECT_GT(bar.y0, 0.0) << bar;  // still inside the view
   w.document()->undo_stack()->clear();
 }
 

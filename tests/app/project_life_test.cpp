@@ -38,6 +38,7 @@
 #include "app/gui/main_window.h"
 #include "app/gui/run/run_controller.h"
 #include "app/gui/run/run_panel.h"
+#include "tests/app/view_boxes.h"
 #include "tests/common/qt_scratch.h"
 #include "viz/overlays.h"
 #include "viz/scene.h"
@@ -45,6 +46,10 @@
 
 namespace telltale::app {
 namespace {
+
+using test::bar_box;
+using test::Box;
+using test::text_box;
 
 // The crash child (a second run of this executable, killed by SIGKILL) must share the
 // parent's per-user folders (the untitled autosave lives there): it keeps the inherited ones.
@@ -379,21 +384,6 @@ TEST(RunKeys, AnEditAfterARunKeepsTheResultWithAStaleBanner) {
   EXPECT_FALSE(banner->isVisible());
 }
 
-// A box in the renderer's pixels, y up (VTK's display coordinates).
-struct Box {
-  double x0, y0, x1, y1;
-  bool overlaps(const Box& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
-};
-std::ostream& operator<<(std::ostream& os, const Box& b) {
-  return os << "[" << b.x0 << ", " << b.x1 << "] x [" << b.y0 << ", " << b.y1 << "] px";
-}
-Box text_box(vtkTextActor* text, vtkRenderer* renderer) {
-  double box[4];  // x0, x1, y0, y1 about the anchor, justification included
-  text->GetBoundingBox(renderer, box);
-  const double* anchor = text->GetPositionCoordinate()->GetComputedDoubleDisplayValue(renderer);
-  return {anchor[0] + box[0], anchor[1] + box[2], anchor[0] + box[1], anchor[1] + box[3]};
-}
-
 TEST(RunKeys, TheStaleBannerCoversNeitherTheLegendNorTheDefinitionNorTheColourBar) {
   Window t;
   ASSERT_TRUE(t.w.open_project(copy_example(t.dir, "default-sloop.json")));
@@ -421,15 +411,11 @@ TEST(RunKeys, TheStaleBannerCoversNeitherTheLegendNorTheDefinitionNorTheColourBa
   vtkScalarBarActor* bar = t.w.scene().scalar_bar_actor();
   ASSERT_TRUE(legend->GetVisibility() && definition->GetVisibility() && bar->GetVisibility());
   const Box legend_box = text_box(legend, renderer), definition_box = text_box(definition, renderer);
-  const double* at = bar->GetPosition();  // the bar's frame, normalised viewport
-  const double w = renderer->GetSize()[0];
-  // Its title is drawn above the frame, within three 8 px margins (viz/bar_layout.cpp).
-  const Box bar_box{at[0] * w, at[1] * h, (at[0] + bar->GetWidth()) * w,
-                    (at[1] + bar->GetHeight()) * h + 24.0};
+  const Box bar_frame = bar_box(bar, renderer);  // its title included
   EXPECT_FALSE(banner_box.overlaps(legend_box)) << "banner " << banner_box << ", legend " << legend_box;
   EXPECT_FALSE(banner_box.overlaps(definition_box))
       << "banner " << banner_box << ", definition " << definition_box;
-  EXPECT_FALSE(banner_box.overlaps(bar_box)) << "banner " << banner_box << ", bar " << bar_box;
+  EXPECT_FALSE(banner_box.overlaps(bar_frame)) << "banner " << banner_box << ", bar " << bar_frame;
   EXPECT_FALSE(definition_box.overlaps(legend_box))
       << "definition " << definition_box << ", legend " << legend_box;
   // Under the banner, not pushed out of the view: the legend's top is below the banner's lower edge.
