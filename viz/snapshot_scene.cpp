@@ -150,7 +150,7 @@ SceneContent scene_from_snapshot(const coupling::Snapshot& snapshot, const Snaps
   if (snapshot.aero) {
     for (const aero::BodySnapshot& b : snapshot.aero->bodies) {
       if (!b.mesh) continue;
-      BodyLayer layer{b.name, b.mesh->vertices_gff_m, b.mesh->panels, {}};
+      BodyLayer layer{b.name, b.mesh->vertices_gff_m, b.mesh->panels, {}, {}};
       if (b.cp.size() == b.mesh->panels.size()) layer.scalar = {kBodyCpTitle, ScalarLocation::kPanel, b.cp};
       if (b.separated) {  // the lee bubble's separation lines and edges (docs/bodies.md)
         for (const auto* lines : {&b.separated->separation_lines_gff_m, &b.separated->edges_gff_m})

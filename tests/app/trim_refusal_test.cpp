@@ -104,7 +104,9 @@ int refuse(MainWindow& w, RunController* run, RunPanel* panel, const QString& sc
   EXPECT_EQ(panel->slider_index(), held - 1);
   EXPECT_TRUE(w.result_is_stale());
   EXPECT_EQ(panel->notice_text(), message);  // the late frames' force lines did not hide it
-  if (!screenshot.isEmpty()) EXPECT_TRUE(w.grab().save(screenshot));
+  if (!screenshot.isEmpty()) {
+    EXPECT_TRUE(w.grab().save(screenshot));
+  }
   return held;
 }
 

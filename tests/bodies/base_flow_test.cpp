@@ -203,10 +203,14 @@ TEST(BaseFlow, InAYawedFlowTheOutflowOnlyBaseNeverSinks) {
     EXPECT_GE(rb.first, 0.0);  // the bounded base never sinks (the active set holds V_N = 0 exactly)
     // Where the unbounded one does not sink either, the bound is inactive: the same solution
     // (to the secant's 1e-8 U).
-    if (ra.first > 0.0) EXPECT_NEAR(a.cp_base, b.cp_base, 1e-7);
+    if (ra.first > 0.0) {
+      EXPECT_NEAR(a.cp_base, b.cp_base, 1e-7);
+    }
     // A base held at Cp 0.5 (above the edge's) in the 45-deg flow: the unbounded outflow
     // sinks at a corner (measured -0.031 U), so there the bound is active.
-    if (c.set) EXPECT_LT(ra.first, 0.0);
+    if (c.set) {
+      EXPECT_LT(ra.first, 0.0);
+    }
   }
 }
 

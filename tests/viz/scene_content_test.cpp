@@ -45,7 +45,8 @@ TEST(SceneValidation, BodiesNameTheIndexAndTheCount) {
   BodyLayer tet{"mast",
                 {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)},
                 {{{0, 2, 1, -1}}, {{0, 1, 3, -1}}, {{1, 2, 3, -1}}, {{0, 3, 2, -1}}},
-                {"Body Cp [-]", ScalarLocation::kPanel, {-2.0, -0.5, 0.3, 1.0}}};
+                {"Body Cp [-]", ScalarLocation::kPanel, {-2.0, -0.5, 0.3, 1.0}},
+                {}};
   SceneContent scene;
   scene.bodies.push_back(tet);
   EXPECT_TRUE(validate(scene).ok()) << validate(scene).message();
