@@ -7,6 +7,7 @@
 #include <cmath>
 #include <vector>
 
+#include "aero/detail/gmres.h"
 #include "core/run.h"
 
 namespace telltale::aero {
@@ -84,42 +85,10 @@ bool LinearSolver::gmres(const Eigen::VectorXd& b, Eigen::VectorXd& x, const Opt
     info.relative_residual = beta / bn;
     return true;
   }
-  const Eigen::Index n = b.size();
-  Eigen::MatrixXd V(n, m + 1), H = Eigen::MatrixXd::Zero(m + 1, m);
-  std::vector<double> cs(static_cast<size_t>(m)), sn(static_cast<size_t>(m));
-  Eigen::VectorXd g = Eigen::VectorXd::Zero(m + 1);
-  V.col(0) = r / beta;
-  g(0) = beta;
-  int k = 0;
-  for (; k < m; ++k) {
-    throw_if_cancelled("aero GMRES iterations");
-    Eigen::VectorXd w = product(A_, lu_.solve(V.col(k), cp), cp);
-    for (int i = 0; i <= k; ++i) {  // modified Gram-Schmidt
-      H(i, k) = w.dot(V.col(i));
-      w -= H(i, k) * V.col(i);
-    }
-    H(k + 1, k) = w.norm();
-    if (H(k + 1, k) > 0.0) V.col(k + 1) = w / H(k + 1, k);
-    for (int i = 0; i < k; ++i) {  // previous Givens rotations
-      const double t = cs[size_t(i)] * H(i, k) + sn[size_t(i)] * H(i + 1, k);
-      H(i + 1, k) = -sn[size_t(i)] * H(i, k) + cs[size_t(i)] * H(i + 1, k);
-      H(i, k) = t;
-    }
-    const double d = std::hypot(H(k, k), H(k + 1, k));
-    cs[size_t(k)] = H(k, k) / d;
-    sn[size_t(k)] = H(k + 1, k) / d;
-    H(k, k) = d;
-    H(k + 1, k) = 0.0;
-    g(k + 1) = -sn[size_t(k)] * g(k);
-    g(k) = cs[size_t(k)] * g(k);
-    info.iterations = k + 1;
-    if (std::abs(g(k + 1)) / bn <= opt.gmres_tolerance) {
-      ++k;
-      break;
-    }
-  }
-  const Eigen::VectorXd y = H.topLeftCorner(k, k).triangularView<Eigen::Upper>().solve(g.head(k));
-  x += lu_.solve(V.leftCols(k) * y, cp);
+  info.iterations =
+      detail::gmres_cycle([&](const Eigen::VectorXd& v) { return product(A_, lu_.solve(v, cp), cp); },
+                          [&](const Eigen::VectorXd& v) { return lu_.solve(v, cp); }, r, beta, bn,
+                          opt.gmres_tolerance, m, "aero GMRES iterations", x);
   info.relative_residual = (b - product(A_, x, cp)).norm() / bn;
   return info.relative_residual <= 10.0 * opt.gmres_tolerance;
 }

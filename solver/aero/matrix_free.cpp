@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "aero/detail/gmres.h"
 #include "aero/detail/induced_velocity.h"
 #include "core/run.h"
 
@@ -158,49 +159,14 @@ Eigen::VectorXd MatrixFreeSystem::solve(const Eigen::VectorXd& b, const Eigen::V
   const double tol = std::max(opt_.gmres_tolerance, kMatrixFreeResidualFloor);
   Eigen::VectorXd x = x0.size() == b.size() ? x0 : precondition(b);
   const int m = std::max(opt_.gmres_max_iterations, 1);
-  const Eigen::Index n = b.size();
-  Eigen::MatrixXd V(n, m + 1), H(m + 1, m);
-  std::vector<double> cs(static_cast<size_t>(m)), sn(static_cast<size_t>(m));
   for (int restart = 0; restart < kRestarts; ++restart) {
     const Eigen::VectorXd r = b - apply(x);
     const double beta = r.norm();
     info.relative_residual = beta / bn;
     if (info.relative_residual <= tol) return x;
-    H.setZero();
-    Eigen::VectorXd g = Eigen::VectorXd::Zero(m + 1);
-    V.col(0) = r / beta;
-    g(0) = beta;
-    int k = 0;
-    for (; k < m; ++k) {
-      throw_if_cancelled("aero matrix-free GMRES");
-      Eigen::VectorXd w = apply(precondition(V.col(k)));
-      ++info.iterations;
-      for (int i = 0; i <= k; ++i) {  // modified Gram-Schmidt
-        H(i, k) = w.dot(V.col(i));
-        w -= H(i, k) * V.col(i);
-      }
-      H(k + 1, k) = w.norm();
-      const bool breakdown = !(H(k + 1, k) > 0.0);  // the Krylov space is exhausted: x is exact
-      if (!breakdown) V.col(k + 1) = w / H(k + 1, k);
-      for (int i = 0; i < k; ++i) {  // previous Givens rotations
-        const double t = cs[size_t(i)] * H(i, k) + sn[size_t(i)] * H(i + 1, k);
-        H(i + 1, k) = -sn[size_t(i)] * H(i, k) + cs[size_t(i)] * H(i + 1, k);
-        H(i, k) = t;
-      }
-      const double d = std::hypot(H(k, k), H(k + 1, k));
-      cs[size_t(k)] = H(k, k) / d;
-      sn[size_t(k)] = H(k + 1, k) / d;
-      H(k, k) = d;
-      H(k + 1, k) = 0.0;
-      g(k + 1) = -sn[size_t(k)] * g(k);
-      g(k) = cs[size_t(k)] * g(k);
-      if (std::abs(g(k + 1)) / bn <= tol || breakdown) {
-        ++k;
-        break;
-      }
-    }
-    const Eigen::VectorXd y = H.topLeftCorner(k, k).triangularView<Eigen::Upper>().solve(g.head(k));
-    x += precondition(V.leftCols(k) * y);
+    info.iterations += detail::gmres_cycle([&](const Eigen::VectorXd& v) { return apply(precondition(v)); },
+                                           [&](const Eigen::VectorXd& v) { return precondition(v); }, r, beta,
+                                           bn, tol, m, "aero matrix-free GMRES", x);
   }
   info.relative_residual = (b - apply(x)).norm() / bn;
   return x;
