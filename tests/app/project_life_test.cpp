@@ -360,8 +360,8 @@ TEST(RunKeys, EscInASpinBoxDoesNotCancelAndInTheViewItAsksFirst) {
   EXPECT_EQ(finished.at(0).at(0).value<coupling::Termination>(), coupling::Termination::kCancelled);
 }
 
-TEST(RunKeys, AnEditAfterARunKeepsTheResultWithAStaleBanner) {
-  Window t;
+// The default sloop opened, run for three steps and cancelled: a result on the screen.
+void run_sloop_three_steps(Window& t) {
   ASSERT_TRUE(t.w.open_project(copy_example(t.dir, "default-sloop.json")));
   RunController* run = t.w.run_controller();
   QSignalSpy finished(run, &RunController::finished);
@@ -369,6 +369,11 @@ TEST(RunKeys, AnEditAfterARunKeepsTheResultWithAStaleBanner) {
   wait_until([&] { return run->frame_count() >= 3; });
   t.w.cancel_run();
   wait_until([&] { return finished.count() == 1; });
+}
+
+TEST(RunKeys, AnEditAfterARunKeepsTheResultWithAStaleBanner) {
+  Window t;
+  ASSERT_NO_FATAL_FAILURE(run_sloop_three_steps(t));
   auto* banner = t.w.findChild<QLabel*>(QStringLiteral("banner.stale"));
   ASSERT_NE(banner, nullptr);
   EXPECT_FALSE(banner->isVisible());
@@ -386,13 +391,7 @@ TEST(RunKeys, AnEditAfterARunKeepsTheResultWithAStaleBanner) {
 
 TEST(RunKeys, TheStaleBannerCoversNeitherTheLegendNorTheDefinitionNorTheColourBar) {
   Window t;
-  ASSERT_TRUE(t.w.open_project(copy_example(t.dir, "default-sloop.json")));
-  RunController* run = t.w.run_controller();
-  QSignalSpy finished(run, &RunController::finished);
-  ASSERT_TRUE(t.w.start_run());
-  wait_until([&] { return run->frame_count() >= 3; });
-  t.w.cancel_run();
-  wait_until([&] { return finished.count() == 1; });
+  ASSERT_NO_FATAL_FAILURE(run_sloop_three_steps(t));
   ASSERT_TRUE(edit_sheeting(t.w, sheeting(t.w) + 3.0));
   auto* banner = t.w.findChild<QLabel*>(QStringLiteral("banner.stale"));
   ASSERT_NE(banner, nullptr);
