@@ -103,8 +103,8 @@ struct LayerSeparation {
 /// The boundary layer marched from the stagnation point (s = 0, u_e = 0, implied when s_m[0]
 /// > 0) along `s_m` with edge speed `speed_mps` (as stratford_laminar_separation's samples,
 /// ending at the first speed of 0: a rear stagnation). On u_e = 2 U sin(s/R) the first
-/// (laminar) separation is at 105.5 deg (Terrill 1960: 104.5 deg), on Hiemenz's measured
-/// speed at 80.9 deg (about 80.5 deg).
+/// (laminar) separation is at 105.3 deg (Terrill 1960: 104.5 deg), on Hiemenz's measured
+/// speed at 80.3 deg (about 80.5 deg); docs/bodies.md "Separation from the boundary layer".
 LayerSeparation boundary_layer_separation(const std::vector<double>& s_m,
                                           const std::vector<double>& speed_mps,
                                           const boundary_layer::Options& options = {});

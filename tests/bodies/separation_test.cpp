@@ -69,7 +69,8 @@ double potential_ue(double t) {
 // earlier and lower (Hiemenz 1911's measured distribution gives about 80.5 deg, Schlichting,
 // Boundary-Layer Theory, the circular cylinder); a layer marched on a panel method's u_e can
 // only give the first. Bound: 1.5 deg at 2000 samples, the integral method's closure error
-// (Thwaites' method gives 103.9 deg, 0.6 deg early; the march's laminar closures are
+// (Thwaites' method, separating at lambda = -0.09, gives 103.1 deg, 1.4 deg early, as
+// docs/bodies.md tabulates; the march's laminar closures are
 // Drela's, docs/boundary-layer.md); at 16 samples a side (32 round) the straight lines
 // between samples, 5 deg (printed).
 TEST(Separation, BoundaryLayerOnTheCylinderAgreesWithTerrill) {
