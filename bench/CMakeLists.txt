@@ -13,9 +13,12 @@ telltale_internal_headers(coupling_bench coupling)
 telltale_internal_headers(aero_bench aero)
 # The wake-evaluator benchmark's calibrate mode times the treecode's plan (aero internals).
 telltale_internal_headers(sloop_wake_bench aero)
-# The boundary-layer and the wake-evaluator benchmarks run the default sloop example.
-foreach(b boundary_layer sloop_wake)
-  target_compile_definitions(${b}_bench PRIVATE TELLTALE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/resources/examples")
+# The boundary-layer, wake-evaluator and VPP benchmarks run the examples (the default sloop,
+# the YD-40 boat). A definition of the one unit that reads it, not of the program: a -D with
+# an absolute path is in the unit's ccache key, so a clone elsewhere recompiles that unit only.
+foreach(b boundary_layer sloop_wake vpp)
+  set_property(SOURCE ${b}_bench.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+               TELLTALE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/resources/examples")
 endforeach()
 # The best-trim trim scan (docs/vpp.md §5.1c) runs the table's own evaluations (vpp internals).
 add_executable(vpp_trim_scan vpp_trim_scan.cpp)

@@ -28,7 +28,8 @@ namespace {
 using namespace telltale;
 
 const vpp::Boat& boat() {
-  static const vpp::Boat b = vpp::read_boat(TELLTALE_VPP_EXAMPLE_BOAT).boat;
+  static const vpp::Boat b =
+      vpp::read_boat(std::filesystem::path(TELLTALE_EXAMPLES_DIR) / "yd40-boat.json").boat;
   return b;
 }
 
@@ -74,8 +75,7 @@ BENCHMARK(BM_Polar)->Unit(benchmark::kMillisecond)->Iterations(3);
 // The default sloop at the docs/vpp.md §5.1 settings: 15 x 6 aero panels per sail.
 coupling::Case sloop() {
   coupling::Case c =
-      io::load_project(std::filesystem::path(TELLTALE_VPP_EXAMPLE_BOAT).parent_path() / "default-sloop.json")
-          .project.analysis;
+      io::load_project(std::filesystem::path(TELLTALE_EXAMPLES_DIR) / "default-sloop.json").project.analysis;
   for (auto& s : c.sails) {
     s.aero_chord_panels = 15;
     s.aero_span_panels = 6;

@@ -12,7 +12,3 @@ telltale_solver_library(vpp
 # Front ends link telltale::solver; add this discipline to it (solver/CMakeLists.txt
 # defines the bundle before adding this folder).
 target_link_libraries(telltale_solver INTERFACE telltale::vpp)
-# The example boat's path for the benchmark (bench/vpp_bench.cpp; bench/CMakeLists.txt
-# gives its programs no source-tree definition of their own).
-target_compile_definitions(telltale_vpp INTERFACE
-  TELLTALE_VPP_EXAMPLE_BOAT="${PROJECT_SOURCE_DIR}/resources/examples/yd40-boat.json")

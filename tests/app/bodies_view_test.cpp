@@ -41,8 +41,9 @@ TEST(BodiesInTheView, MastAndHullActorsAfterARun) {
   test::qt_app();
   const QDir dir = tests::scratch_qdir("files");
   const QString copy = dir.filePath(QStringLiteral("sloop-mast-hull.json"));
-  ASSERT_TRUE(
-      QFile::copy(QStringLiteral(TELLTALE_SOURCE_DIR "/resources/examples/sloop-mast-hull.json"), copy));
+  ASSERT_TRUE(QFile::copy(
+      QString::fromUtf8(TELLTALE_SOURCE_DIR) + QStringLiteral("/resources/examples/sloop-mast-hull.json"),
+      copy));
   MainWindow w;
   w.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));

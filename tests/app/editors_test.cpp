@@ -444,7 +444,9 @@ TEST(EditorsTest, TheWindEditorShowsTheSolversOnsetFlowAtEveryHeight) {
   qt_app();
   Document doc;
   QString error;
-  ASSERT_TRUE(doc.open(QStringLiteral(TELLTALE_SOURCE_DIR "/resources/examples/default-sloop.json"), &error))
+  ASSERT_TRUE(doc.open(
+      QString::fromUtf8(TELLTALE_SOURCE_DIR) + QStringLiteral("/resources/examples/default-sloop.json"),
+      &error))
       << error.toStdString();
   ASSERT_EQ(doc.project().analysis.wind.mode, wind::WindMode::kTrueWind);
   WindEditor editor(&doc);

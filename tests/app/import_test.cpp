@@ -35,7 +35,8 @@ QApplication& app() {
   return *a;
 }
 
-const QString kMain = QStringLiteral(TELLTALE_SOURCE_DIR "/tests/io/data/sailcut/default-main.saildef");
+const QString kMain =
+    QString::fromUtf8(TELLTALE_SOURCE_DIR) + QStringLiteral("/tests/io/data/sailcut/default-main.saildef");
 
 TEST(GuiImportSailcut, MenuAddsTheSailAsOneUndoableEdit) {
   app();

@@ -133,7 +133,8 @@ TEST_F(MainWindowTest, OpeningAVersion2FileShowsTheLoadersWarnings) {
   QTemporaryDir dir;
   const QString path = dir.filePath(QStringLiteral("v2.json"));
   {
-    QFile f(QStringLiteral(TELLTALE_SOURCE_DIR "/resources/examples/test2-trapezoid.json"));
+    QFile f(QString::fromUtf8(TELLTALE_SOURCE_DIR) +
+            QStringLiteral("/resources/examples/test2-trapezoid.json"));
     ASSERT_TRUE(f.open(QIODevice::ReadOnly));
     QString text = QString::fromUtf8(f.readAll());
     text.replace(QStringLiteral("\"coupling\": {"),
@@ -161,7 +162,8 @@ TEST_F(MainWindowTest, OpeningAVersion2FileShowsTheLoadersWarnings) {
 TEST_F(MainWindowTest, TheMouldShowsTheMastLineAndTheApparentWindBeforeAnyRun) {
   QString error;
   ASSERT_TRUE(window_->open_project(
-      QStringLiteral(TELLTALE_SOURCE_DIR "/resources/examples/default-sloop.json"), &error))
+      QString::fromUtf8(TELLTALE_SOURCE_DIR) + QStringLiteral("/resources/examples/default-sloop.json"),
+      &error))
       << error.toStdString();
   const viz::OverlayContent& c = window_->overlays().content();
   ASSERT_FALSE(c.mast.empty());

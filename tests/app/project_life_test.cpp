@@ -127,8 +127,9 @@ double sheeting(const MainWindow& w) {
 QString copy_example(const QDir& dir, const char* name) {
   const QString copy = dir.filePath(QLatin1String(name));
   QFile::remove(copy);
-  EXPECT_TRUE(
-      QFile::copy(QStringLiteral(TELLTALE_SOURCE_DIR "/resources/examples/") + QLatin1String(name), copy));
+  EXPECT_TRUE(QFile::copy(
+      QString::fromUtf8(TELLTALE_SOURCE_DIR) + QStringLiteral("/resources/examples/") + QLatin1String(name),
+      copy));
   QFile::setPermissions(copy, QFile::ReadOwner | QFile::WriteOwner);
   return copy;
 }

@@ -45,7 +45,8 @@ void wait_until(F condition) {
 /// test2-trapezoid (coupled, 30 x 10 panels) with the relaxation from step 6 and 12 steps in
 /// all: short, and with a flying shape (deflection, strain) at the end.
 QString short_coupled_project(const QDir& dir) {
-  QFile in(QStringLiteral(TELLTALE_SOURCE_DIR "/resources/examples/test2-trapezoid.json"));
+  QFile in(QString::fromUtf8(TELLTALE_SOURCE_DIR) +
+           QStringLiteral("/resources/examples/test2-trapezoid.json"));
   EXPECT_TRUE(in.open(QIODevice::ReadOnly));
   QString text = QString::fromUtf8(in.readAll());
   EXPECT_TRUE(text.contains(QStringLiteral("\"relaxation_start_step\": 40")));

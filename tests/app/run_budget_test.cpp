@@ -25,7 +25,8 @@ void wait_until(F condition) {
 TEST(RunBudget, StructureOnlyCaseUsesTheStructureIterations) {
   test::qt_app();
   coupling::Case c =
-      io::load_project(TELLTALE_SOURCE_DIR "/resources/examples/test1-membrane.json").project.analysis;
+      io::load_project(std::string(TELLTALE_SOURCE_DIR) + "/resources/examples/test1-membrane.json")
+          .project.analysis;
   ASSERT_EQ(c.kind, coupling::AnalysisKind::kStructureOnly);
   c.coupling.structure_iterations = 45;
   c.coupling.max_steps = 120;  // a different number: the wrong budget would show

@@ -48,7 +48,9 @@ void wait_until(F condition) {
 // app (another session's) would stop a test with its recovery dialog.
 QString sloop_copy(const QDir& dir) {
   const QString copy = dir.filePath(QStringLiteral("default-sloop.json"));
-  QFile::copy(QStringLiteral(TELLTALE_SOURCE_DIR "/resources/examples/default-sloop.json"), copy);
+  QFile::copy(
+      QString::fromUtf8(TELLTALE_SOURCE_DIR) + QStringLiteral("/resources/examples/default-sloop.json"),
+      copy);
   return copy;
 }
 

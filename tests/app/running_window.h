@@ -38,8 +38,9 @@ struct RunningWindow {
     w.show();
     EXPECT_TRUE(QTest::qWaitForWindowExposed(&w));
     const QString copy = project_dir.filePath(QStringLiteral("default-sloop.json"));
-    EXPECT_TRUE(
-        QFile::copy(QStringLiteral(TELLTALE_SOURCE_DIR "/resources/examples/default-sloop.json"), copy));
+    EXPECT_TRUE(QFile::copy(
+        QString::fromUtf8(TELLTALE_SOURCE_DIR) + QStringLiteral("/resources/examples/default-sloop.json"),
+        copy));
     EXPECT_TRUE(w.open_project(copy));
     run = w.run_controller();
     panel = w.run_panel();

@@ -38,7 +38,9 @@ QString sloop_copy(const char* folder) {
   const QDir dir = tests::scratch_qdir(folder);
   const QString copy = dir.filePath(QStringLiteral("default-sloop.json"));
   QFile::remove(copy);
-  QFile::copy(QStringLiteral(TELLTALE_SOURCE_DIR "/resources/examples/default-sloop.json"), copy);
+  QFile::copy(
+      QString::fromUtf8(TELLTALE_SOURCE_DIR) + QStringLiteral("/resources/examples/default-sloop.json"),
+      copy);
   return copy;
 }
 

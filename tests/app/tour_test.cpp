@@ -66,8 +66,9 @@ TEST(NewUserTour, OpenEditTrimRunReadResultsCompareTwoTrimsExport) {
   const QDir dir = tests::scratch_qdir("tour");
   const QString project = dir.filePath(QStringLiteral("default-sloop.json"));
   QFile::remove(project);
-  ASSERT_TRUE(
-      QFile::copy(QStringLiteral(TELLTALE_SOURCE_DIR "/resources/examples/default-sloop.json"), project));
+  ASSERT_TRUE(QFile::copy(
+      QString::fromUtf8(TELLTALE_SOURCE_DIR) + QStringLiteral("/resources/examples/default-sloop.json"),
+      project));
   MainWindow w;
   w.resize(1280, 860);
   w.show();

@@ -33,7 +33,8 @@ namespace fs = std::filesystem;
 TEST(VppPolar, ShowsOneCurvePerWindSpeedTheVmgPointsAndTheSailTable) {
   test::qt_app();
   const fs::path dir = tests::scratch_dir("vpp_polar");
-  const vpp::Boat boat = vpp::read_boat(TELLTALE_VPP_EXAMPLE_BOAT).boat;
+  const vpp::Boat boat =
+      vpp::read_boat(fs::path(TELLTALE_SOURCE_DIR) / "resources" / "examples" / "yd40-boat.json").boat;
   const vpp::OrcSailModel sails(boat.rig);
   const vpp::Polar polar = vpp::compute_polar(boat, sails);
   vpp::write_polar(dir, polar);

@@ -36,7 +36,7 @@ void wait_until(F condition) {  // no time limit of our own (common.md)
 // The default sloop with relaxation from step 3 and 16 steps in all, written to this test's
 // scratch folder (an autosave beside a shared copy would stop another run with its dialog).
 QString short_sloop() {
-  std::ifstream in(TELLTALE_SOURCE_DIR "/resources/examples/default-sloop.json");
+  std::ifstream in(std::string(TELLTALE_SOURCE_DIR) + "/resources/examples/default-sloop.json");
   std::stringstream ss;
   ss << in.rdbuf();
   std::string text = ss.str();
@@ -56,8 +56,9 @@ void screenshot(MainWindow& w, const QString& name) {
   const long before = w.view()->frames_painted();
   w.view()->request_render();
   wait_until([&] { return w.view()->frames_painted() > before; });
-  QDir().mkpath(QStringLiteral(TELLTALE_BINARY_DIR "/tests/viz/renders"));
-  EXPECT_TRUE(w.export_screenshot(QStringLiteral(TELLTALE_BINARY_DIR "/tests/viz/renders/") + name + ".png"));
+  QDir().mkpath(QString::fromUtf8(TELLTALE_BINARY_DIR) + QStringLiteral("/tests/viz/renders"));
+  EXPECT_TRUE(w.export_screenshot(QString::fromUtf8(TELLTALE_BINARY_DIR) +
+                                  QStringLiteral("/tests/viz/renders/") + name + ".png"));
   const QString extra = qEnvironmentVariable("TELLTALE_SCREENSHOT_DIR");
   if (!extra.isEmpty()) w.export_screenshot(extra + "/view3d-" + name + ".png");
 }

@@ -55,7 +55,8 @@ TEST(OverlaysRender, CordsAndSectionHomeView) {
 TEST(OverlaysRender, BoundaryLayerLinesFromLeeward) {
   require_display();
   coupling::Case c =
-      io::load_project(TELLTALE_SOURCE_DIR "/resources/examples/test2-trapezoid.json").project.analysis;
+      io::load_project(std::string(TELLTALE_SOURCE_DIR) + "/resources/examples/test2-trapezoid.json")
+          .project.analysis;
   c.kind = coupling::AnalysisKind::kAero;
   c.coupling.max_steps = 20;
   c.boundary_layer.enabled = true;
@@ -68,7 +69,7 @@ TEST(OverlaysRender, BoundaryLayerLinesFromLeeward) {
   ASSERT_FALSE(o.transition_lines.empty());
   const OffscreenOptions view{640, 480, ViewPreset::kFromLeeward, 0.0};
   const Image with = render_offscreen(sc, o, OverlayVisibility{}, view);
-  write_png(with, TELLTALE_BINARY_DIR "/boundary_layer_lines_leeward.png");
+  write_png(with, std::string(TELLTALE_BINARY_DIR) + "/boundary_layer_lines_leeward.png");
   o.transition_lines = {};
   o.separation_lines = {};
   const Image without = render_offscreen(sc, o, OverlayVisibility{}, view);

@@ -20,7 +20,8 @@ struct ShortRun {
 inline const ShortRun& short_run() {
   static const ShortRun run = [] {
     coupling::Case c =
-        io::load_project(TELLTALE_SOURCE_DIR "/resources/examples/test2-trapezoid.json").project.analysis;
+        io::load_project(std::string(TELLTALE_SOURCE_DIR) + "/resources/examples/test2-trapezoid.json")
+            .project.analysis;
     c.coupling.relaxation_start_step = 3;
     c.coupling.max_steps = 5;
     coupling::Runner runner(c);
