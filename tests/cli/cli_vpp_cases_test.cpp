@@ -15,6 +15,7 @@
 #include <regex>
 #include <sstream>
 
+#include "coupling/case.h"
 #include "io/atomic_file.h"
 #include "process.h"
 #include "tests/common/one_node_cluster.h"
@@ -28,6 +29,17 @@ using testing::example;
 using testing::read_csv;
 using testing::run;
 using tests::scratch_dir;
+
+// The project's table runs at the case's own run convergence (coupling.force_tolerance_rel,
+// 1e-3) in place of vpp.run_force_tolerance_rel's 2e-4 (1.6 x the coupled steps): what is
+// checked is that two paths through the machinery give the same table to the last digit,
+// which holds at any convergence.
+nlohmann::json coarse_vpp_project_at_the_cases_tolerance() {
+  auto doc = testing::coarse_vpp_project();
+  doc["vpp"]["run_force_tolerance_rel"] =
+      doc["coupling"].value("force_tolerance_rel", coupling::CouplingOptions{}.force_tolerance_rel);
+  return doc;
+}
 
 // Two VPP output folders hold the same table: best_trim.csv and orc_coefficients.csv to the
 // last written digit in every column but the wall time.
@@ -58,7 +70,7 @@ void expect_same_outputs(const fs::path& a_dir, const fs::path& b_dir) {
 
 TEST(CliVppCases, TheSweepCasesGatherIntoTheSerialTable) {
   const fs::path d = scratch_dir("vpp_cases");
-  auto doc = testing::coarse_vpp_project();
+  auto doc = coarse_vpp_project_at_the_cases_tolerance();
   doc["vpp"]["awa_start"] = "drawn";
   io::write_file_atomic(d / "p.json", doc.dump(2));
   std::string err;
@@ -86,7 +98,7 @@ TEST(CliVppCases, TheSweepCasesGatherIntoTheSerialTable) {
 
 TEST(CliVppCases, TheSlurmScriptsAndAOneNodeClusterGiveTheLocalTableToTheLastDigit) {
   const fs::path d = scratch_dir("vpp_slurm");
-  auto doc = testing::coarse_vpp_project();
+  auto doc = coarse_vpp_project_at_the_cases_tolerance();
   doc["vpp"]["max_evaluations"] = 3;  // the machinery, not an optimum: 3 runs per AWA
   io::write_file_atomic(d / "p.json", doc.dump(2));
   const std::string p = (d / "p.json").string();

@@ -14,3 +14,4 @@ telltale_add_gtest(test_vpp_heavy
           neighbour_start_heavy_test.cpp
   LIBS telltale::vpp
   LABELS heavy)
+telltale_internal_headers(test_vpp_heavy vpp)

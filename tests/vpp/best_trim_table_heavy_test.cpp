@@ -22,6 +22,7 @@
 #include "coupling/runner.h"
 #include "io/project.h"
 #include "vpp/best_trim.h"
+#include "vpp/detail/trim_evaluator.h"
 
 namespace telltale::vpp {
 namespace {
@@ -46,9 +47,10 @@ void expect_coefficients_follow_the_apparent_wind_convention(const BestTrimTable
 }
 
 // The optimum drives at least as hard as the trim the plans were drawn with, run the
-// same way (a fresh Runner at the first AWA, 25 deg: the optimiser's first evaluation is
-// that same run, and COBYLA returns its best feasible point). Margin: the coupled run's
-// convergence, 1e-3 of the force (the fresh run repeats the first evaluation exactly).
+// same way (a fresh Runner at the first AWA, 25 deg, at the case's own run convergence as
+// the table's runs here: the optimiser's first evaluation is that very run, and COBYLA
+// returns its best feasible point). No margin: the fresh run repeats the first evaluation
+// step for step, so the same drive to the last bit (printed).
 void expect_optimum_drives_at_least_as_hard_as_the_drawn_trim(const BestTrimTable& t) {
   coupling::Case c = coarse_sloop();
   c.wind.mode = wind::WindMode::kApparentDirect;
@@ -58,9 +60,9 @@ void expect_optimum_drives_at_least_as_hard_as_the_drawn_trim(const BestTrimTabl
   const auto s = r.run();
   const double drawn = s.history.back().total.thrust_N;
   const double best = t.rows[0].drive_N;
-  std::printf("25 deg AWA, 8 m/s: drawn trim %.1f N, best trim %.1f N (%d evaluations, %d steps)\n", drawn,
-              best, t.rows[0].evaluations, t.rows[0].steps);
-  EXPECT_GT(best, drawn - 1e-3 * std::abs(drawn));
+  std::printf("25 deg AWA, 8 m/s: drawn trim %.1f N, best trim %.1f N (%+.3e N; %d evaluations, %d steps)\n",
+              drawn, best, best - drawn, t.rows[0].evaluations, t.rows[0].steps);
+  EXPECT_GE(best, drawn);
 }
 
 // As a sail-force source the table returns its own rows at their apparent wind (the
@@ -108,9 +110,12 @@ void expect_the_csv_reads_back_as_the_same_sail_force_source(const BestTrimTable
 // force convergence) when the step ran, drives less than the unlimited optimum, and has
 // de-powered (flatter, more twist or reefed). 30 runs: the first simplex (8) leaves the
 // start far over the limit; COBYLA needs about as many again to walk back towards it, and
-// may end a hair over it (1 % here), which the feasibility step then removes.
+// may end a hair over it (1 % here), which the feasibility step then removes; as COBYLA
+// may as well end within the limit, the step is then also run on its own, from the
+// unlimited optimum's trim.
 void expect_heeling_moment_limit_binds_and_depowers(const BestTrimTable& unlimited) {
-  BestTrimOptions o = small_options();
+  BestTrimOptions o =
+      test::at_the_cases_tolerance(small_options(), coarse_sloop());  // as the unlimited table
   o.awa_deg = {40.0};
   o.max_evaluations = 30;
   o.heeling_moment_limit_Nm = 0.7 * unlimited.rows[1].heeling_moment_Nm;
@@ -138,10 +143,33 @@ void expect_heeling_moment_limit_binds_and_depowers(const BestTrimTable& unlimit
       r.reef, r.trims[0].camber_scale, r.trims[1].camber_scale, r.trims[0].twist_delta_deg,
       r.trims[1].twist_delta_deg);
   EXPECT_GT(depower, 0.0) << "over " << power << " sails";
+  // The feasibility step itself, on every run (COBYLA's row above may end within the limit,
+  // and then the step does not run): from the unlimited optimum's trim, 1 / 0.7 = 1.43 x
+  // over the limit, it de-powers to a run within the limit and within its band below it.
+  std::vector<double> reference;
+  detail::Evaluator ev(coarse_sloop(), o, reference);
+  TrimOptimizerResult over;
+  for (const auto& tr : u.trims)
+    over.x.insert(over.x.end(), {tr.sheeting_delta_deg, tr.twist_delta_deg, tr.camber_scale});
+  over.x.push_back(u.reef);  // o.reef_sail 0: the force-scaling reef, the last variable
+  over.status = TrimOptimizerStatus::kInfeasible;
+  const detail::AwaOptimum f = detail::feasible_optimum(ev, over, o, 8.0, 40.0);
+  std::printf("feasibility step from the unlimited optimum: %s, %d runs, M_h / limit %.4f\n",
+              f.row.status.c_str(), f.row.evaluations, f.row.heeling_moment_Nm / o.heeling_moment_limit_Nm);
+  EXPECT_EQ(f.row.status, "infeasible+depowered");
+  EXPECT_LE(f.row.heeling_moment_Nm, o.heeling_moment_limit_Nm);
+  EXPECT_GE(f.row.heeling_moment_Nm, o.heeling_moment_limit_Nm * (1.0 - detail::kFeasibilityBand));
 }
 
+// The table's runs at the case's own convergence, 1e-3 (test::at_the_cases_tolerance, 1.6 x
+// fewer steps than vpp.run_force_tolerance_rel's 2e-4): the convention's identities, the
+// source and the CSV hold for any row to round-off; the drawn trim's fresh run (at the
+// case's own) is then the first evaluation itself; and the limit's row is the run the
+// feasibility step checked, its band 0.5 % five times 1e-3, the limit 30 % below the
+// unlimited moment and the drive's fall far above the 1-2 % path noise of 1e-3 (printed).
 TEST(BestTrim, TheTwoAwaTableAsASourceAsACsvAndUnderAHeelLimit) {
-  const BestTrimTable t = best_trim_table(coarse_sloop(), small_options());
+  const BestTrimTable t =
+      best_trim_table(coarse_sloop(), test::at_the_cases_tolerance(small_options(), coarse_sloop()));
   ASSERT_EQ(t.rows.size(), 2u);
   {
     SCOPED_TRACE("the coefficients follow the apparent-wind convention");

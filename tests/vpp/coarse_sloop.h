@@ -20,6 +20,11 @@ inline coupling::Case coarse_sloop() {
   }
   c.coupling.relaxation_start_step = 20;
   c.coupling.max_steps = 80;
+  // One solver thread: ctest runs two tests at once on CI's two cores, and with the OpenMP
+  // default (2 here) each test's threads spin waiting for each other on a 60-panel lattice.
+  // The smoothness test's table: 115.8 s of CPU at 2 threads, 17.3 s at 1, every printed
+  // digit the same (2026-12-25, load 13).
+  c.aero.threads = 1;
   return c;
 }
 
@@ -46,6 +51,15 @@ inline BestTrimOptions small_options() {
   o.aws_mps = {8.0};
   o.heeling_moment_limit_Nm = 1e7;  // no limit: the drive's own optimum
   o.max_evaluations = 14;           // the 7 variables' first simplex and a few steps
+  return o;
+}
+
+/// `o` with the table's runs converged to the case's own coupling.force_tolerance_rel
+/// (1e-3) in place of vpp.run_force_tolerance_rel (2e-4, 1.6 x the coupled steps), for the
+/// tests whose assertions do not depend on what 2e-4 is for: the 1-2 % of the drive by which
+/// two paths to one trim differ at 1e-3 (docs/vpp.md §5.1c). Each such test says why beside it.
+inline BestTrimOptions at_the_cases_tolerance(BestTrimOptions o, const coupling::Case& c) {
+  o.run_force_tolerance_rel = c.coupling.force_tolerance_rel;
   return o;
 }
 

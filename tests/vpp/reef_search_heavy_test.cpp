@@ -26,9 +26,13 @@ using test::small_options;
 // search's logic, not a converged optimum. Over the luff factors' range of 0.4 that is the
 // unreefed point, the golden section's two first points and one narrowing step (4 reefs,
 // each a trim optimisation of its own Runner; a bracket of 0.15 took 6, 70 runs, 7 minutes
-// at load 11); the narrowing itself is golden_max's, to 1e-6 (equilibrium_test.cpp).
+// at load 11); the narrowing itself is golden_max's, to 1e-6 (equilibrium_test.cpp). The
+// table's runs at the case's own convergence, 1e-3 (test::at_the_cases_tolerance; 1.6 x
+// fewer steps than 2e-4), as the fully de-powered run that sets the limit: the limit is
+// 15 % below what the unreefed rig can reach, far beyond the 1-2 % by which two paths to a
+// trim differ at 1e-3, and the row within it is the very run that was checked.
 TEST(BestTrim, ReefSearchReefsUnderALowLimitAndRespectsIt) {
-  BestTrimOptions o = small_options();
+  BestTrimOptions o = test::at_the_cases_tolerance(small_options(), coarse_sloop());
   o.awa_deg = {40.0};
   o.max_evaluations = 9;
   o.reef_search = ReefSearch::kLuff;
