@@ -108,8 +108,21 @@ RunSummary Runner::run(const StepCallback& callback, const CancellationToken* ca
 
 void Runner::apply_trim(const std::vector<SailTrim>& trims, const geometry::RigAttitude& attitude,
                         const wind::WindSpec& wind, int restart_relaxation_after, TrimStart start) {
+  std::vector<geometry::SailPlan> plans;
+  for (const auto& s : impl_->run.c.sails) plans.push_back(s.plan);
+  apply_plans(plans, trims, attitude, wind, restart_relaxation_after, start);
+}
+
+void Runner::apply_plans(const std::vector<geometry::SailPlan>& plans, const std::vector<SailTrim>& trims,
+                         const geometry::RigAttitude& attitude, const wind::WindSpec& wind,
+                         int restart_relaxation_after, TrimStart start) {
   RunState& m = impl_->run;
+  if (plans.size() != m.c.sails.size())
+    throw ValidationError({"apply_plans: " + std::to_string(plans.size()) +
+                           " sail plans, violated constraint: one per sail of the case (" +
+                           std::to_string(m.c.sails.size()) + ")"});
   Case next = m.c;
+  for (size_t k = 0; k < plans.size(); ++k) next.sails[k].plan = plans[k];
   next.trims = trims;
   next.attitude = attitude;
   next.wind = wind;
@@ -122,9 +135,11 @@ void Runner::apply_trim(const std::vector<SailTrim>& trims, const geometry::RigA
     m.build_sails();  // new moulds, membranes on them
     for (size_t k = 0; k < m.sails.size(); ++k) m.sails[k].set_component(old[k].component());
     if (start == TrimStart::kCarryShape)
-      for (size_t k = 0; k < m.sails.size(); ++k)
-        m.sails[k].set_flying_shape(carry_deflection(
-            old[k].structures_grid().grid, old[k].membrane().current(), m.sails[k].structures_grid().grid));
+      for (size_t k = 0; k < m.sails.size(); ++k) {
+        const StructuredGrid &from = old[k].structures_grid().grid, &to = m.sails[k].structures_grid().grid;
+        if (from.ni != to.ni || from.nj != to.nj) continue;  // a plan of another grid: from its mould
+        m.sails[k].set_flying_shape(carry_deflection(from, old[k].membrane().current(), to));
+      }
     impl_->check_sails_gap();  // on the carried flying shapes, the ones the next step runs
   } catch (...) {
     m.c = std::move(previous);

@@ -132,6 +132,14 @@ class Runner {
   void apply_trim(const std::vector<SailTrim>& trims, const geometry::RigAttitude& attitude,
                   const wind::WindSpec& wind, int restart_relaxation_after = 1,
                   TrimStart start = TrimStart::kCarryShape);
+  /// apply_trim with new sail plans as well (one per sail, e.g. a reef as a shorter luff:
+  /// vpp/reef.h), the grids' panel and node counts those of the case: each membrane's
+  /// flying shape is carried onto its new mould as apply_trim carries it (node by node in
+  /// each mould's local frame), the wake kept. A sail whose new structures grid differs in
+  /// size restarts from its mould. Throws as apply_trim, and then leaves the runner as it was.
+  void apply_plans(const std::vector<geometry::SailPlan>& plans, const std::vector<SailTrim>& trims,
+                   const geometry::RigAttitude& attitude, const wind::WindSpec& wind,
+                   int restart_relaxation_after = 1, TrimStart start = TrimStart::kCarryShape);
 
   Snapshot snapshot() const;
   const Case& current_case() const;

@@ -37,8 +37,8 @@ struct BestTrimBounds {
 enum class ReefSearch {
   kScale,  ///< a force-scaling reef, one of COBYLA's variables (reef^2 area, lowered CE)
   kLuff,   ///< a shorter luff (vpp/reef.h), searched over [reef_min, reef_max] when the limit binds
-  kJoint,  ///< a shorter luff, its factor one of COBYLA's variables beside the trim's
-           ///< (each factor its own geometry, rounded to kJointReefGrid)
+  kJoint,  ///< a shorter luff, its factor one of COBYLA's variables beside the trim's (one
+           ///< Runner, each run's flying shape carried onto the next one's luff)
 };
 
 /// Where each AWA's optimisation starts (docs/vpp.md §5).

@@ -35,12 +35,18 @@ Evaluator& ReefEvaluators::at(double f) {
 
 void ReefEvaluators::forget() {
   for (auto& [f, e] : evaluators_) e->forget();
+  if (joint_) joint_->forget();
 }
 
 int ReefEvaluators::steps_taken() const {
   int n = 0;
   for (const auto& [f, e] : evaluators_) n += e->steps_taken();
-  return n;
+  return n + (joint_ ? joint_->steps_taken() : 0);
+}
+
+Evaluator& ReefEvaluators::joint() {
+  if (!joint_) joint_ = std::make_unique<Evaluator>(base_, o_, reference_areas_, reef_sail_);
+  return *joint_;
 }
 
 ReefSearchResult joint_reef(ReefEvaluators& evaluators, const std::vector<TrimVariable>& vars,
@@ -48,59 +54,33 @@ ReefSearchResult joint_reef(ReefEvaluators& evaluators, const std::vector<TrimVa
                             double awa, double start_luff) {
   const auto& b = o.bounds;
   const size_t n = vars.size();
-  const double q = evaluators.dynamic_pressure_Pa(aws);
-  const int steps0 = evaluators.steps_taken();
-  auto luff_of = [&](const std::vector<double>& x) {
-    return std::clamp(std::round(x[n] / kJointReefGrid) * kJointReefGrid, b.reef_min, b.reef_max);
-  };
+  Evaluator& ev = evaluators.joint();
+  const int steps0 = ev.steps_taken();
   std::set<double> factors;
-  // A continued run of the trim x[0..n) on the geometry of x[n]'s luff factor; nullptr when
-  // that geometry's first run is refused (its sails touch: no run, counted infeasible).
-  auto run = [&](const std::vector<double>& x) -> const Evaluation* {
-    const double f = luff_of(x);
-    factors.insert(f);
-    try {
-      return &evaluators.at(f).evaluate({x.begin(), x.begin() + static_cast<long>(n)}, aws, awa);
-    } catch (const coupling::SailsTouchError&) {
-      return nullptr;
-    }
+  const TrimFunction g = [&](const std::vector<double>& x) {
+    factors.insert(x[n]);
+    return ev.evaluate(x, aws, awa).row.heeling_moment_Nm / o.heeling_moment_limit_Nm - 1.0;
   };
   // The first simplex's reef step: the same fraction of its range as the trim's steps.
   std::vector<TrimVariable> jv = vars;
   const double frac = vars[0].initial_step / (vars[0].upper - vars[0].lower);
   jv.push_back({"reef_luff", b.reef_min, b.reef_max, std::clamp(start_luff, b.reef_min, b.reef_max),
                 frac * (b.reef_max - b.reef_min)});
+  const double q = evaluators.dynamic_pressure_Pa(aws);
   const TrimOptimizer optimizer(jv, topt);
   const auto r = optimizer.maximise(
       [&](const std::vector<double>& x) {
-        const Evaluation* e = run(x);
-        return e ? e->row.drive_N / (q * table_reference(evaluators.reference_areas())) : 0.0;
+        factors.insert(x[n]);
+        return ev.evaluate(x, aws, awa).row.drive_N / (q * ev.reference_area_m2());
       },
-      [&](const std::vector<double>& x) {
-        const Evaluation* e = run(x);
-        return e ? e->row.heeling_moment_Nm / o.heeling_moment_limit_Nm - 1.0 : 1.0;
-      });
+      g);
   if (r.status == TrimOptimizerStatus::kFailed &&
       (r.x.empty() || r.message.rfind("objective or constraint threw", 0) == 0))
     throw RunError(Termination::kAborted, r.message);
-  const double f = luff_of(r.x);
-  TrimOptimizerResult trim = r;
-  trim.x.resize(n);
-  AwaOptimum a = feasible_optimum(evaluators.at(f), trim, o, aws, awa);
-  a.row.reef = f;
-  if (row_infeasible(a.row) && f > b.reef_min) {
-    // Over the limit even eased: the deepest reef too (the least heeling), as the golden
-    // section does, keeping the less heeling of the two.
-    factors.insert(b.reef_min);
-    AwaOptimum deep = feasible_optimum(evaluators.at(b.reef_min), trim, o, aws, awa);
-    deep.row.reef = b.reef_min;
-    const int runs = a.row.evaluations + deep.row.evaluations - r.evaluations;  // both steps' runs
-    if (!row_infeasible(deep.row) || deep.row.heeling_moment_Nm < a.row.heeling_moment_Nm)
-      a = std::move(deep);
-    a.row.evaluations = runs;
-  }
+  AwaOptimum a = feasible_optimum(ev, r, o, aws, awa);  // eased, then reefed to reef_min if still over
+  factors.insert(a.x[n]);
   a.row.reef_evaluations = static_cast<int>(factors.size());
-  a.row.steps = evaluators.steps_taken() - steps0;
+  a.row.steps = ev.steps_taken() - steps0;
   ReefSearchResult out;
   out.best_luff = a.row.reef;
   out.tried.emplace(out.best_luff, std::move(a));

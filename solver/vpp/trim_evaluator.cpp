@@ -7,6 +7,7 @@
 #include <string>
 
 #include "geometry/centre_of_effort.h"
+#include "vpp/reef.h"
 
 namespace telltale::vpp::detail {
 namespace {
@@ -46,24 +47,42 @@ wind::WindSpec Evaluator::wind_at(double aws, double awa) const {
   return w;
 }
 
+std::vector<geometry::SailPlan> Evaluator::plans_of(const std::vector<double>& x) const {
+  std::vector<geometry::SailPlan> plans;
+  for (const auto& s : base_.sails) plans.push_back(s.plan);
+  if (luff_sail_ >= 0 && x.back() < 1.0) {
+    auto& p = plans[static_cast<size_t>(luff_sail_)];
+    p = reefed_plan(p, x.back());
+  }
+  return plans;
+}
+
 const Evaluation& Evaluator::evaluate(const std::vector<double>& x, double aws, double awa) {
   const auto key = std::make_pair(std::make_pair(aws, awa), x);
   if (auto it = cache_.find(key); it != cache_.end()) return it->second;
   const int before = runner_ ? runner_->steps_taken() : 0;
+  const double luff = luff_sail_ >= 0 ? x.back() : 1.0;
   if (!runner_) {
     // The first run of this geometry: a refusal here (its sails touch) ends the table, as
     // any invalid case does; there is no run yet to measure the table's areas on.
     coupling::Case c = base_;
+    const auto plans = plans_of(x);
+    for (size_t k = 0; k < plans.size(); ++k) c.sails[k].plan = plans[k];
     c.wind = wind_at(aws, awa);
     c.trims = trims_of(x);
     runner_ = std::make_unique<coupling::Runner>(std::move(c));
   } else {
     try {
-      runner_->apply_trim(trims_of(x), base_.attitude, wind_at(aws, awa));
+      if (luff_sail_ >= 0)
+        runner_->apply_plans(plans_of(x), trims_of(x), base_.attitude, wind_at(aws, awa));
+      else
+        runner_->apply_trim(trims_of(x), base_.attitude, wind_at(aws, awa));
     } catch (const coupling::SailsTouchError& e) {  // the runner is left at the last trim run
       return cache_.emplace(key, refused(x, aws, awa, e.gap_panels())).first->second;
     }
   }
+  if (luff != areas_luff_) areas_.clear();  // a new luff: its own areas (loads_row)
+  areas_luff_ = luff;
   const coupling::RunSummary& s = runner_->run();
   if (s.termination != Termination::kConverged && s.termination != Termination::kStepLimit)
     throw RunError(s.termination,
@@ -264,7 +283,7 @@ AwaOptimum feasible_optimum(Evaluator& ev, const TrimOptimizerResult& r, const B
     }
     std::vector<double> last = eased;
     auto y = feasible_on_line(x, g0, eased, g, extra_runs);
-    if (!y && o.reef_sail >= 0) {
+    if (!y && ev.has_reef_variable()) {
       last.back() = b.reef_min;
       y = feasible_on_line(eased, g(eased), last, g, extra_runs);
     }

@@ -68,6 +68,40 @@ TEST(BestTrim, TheTablesRunsConvergeToTheirOwnForceTolerance) {
   for (int k = 1; k <= window; ++k) EXPECT_LT(s.history[s.history.size() - k].force_change_rel, 3e-4);
 }
 
+// The joint reef search's evaluator (reef_search joint): the main's luff factor is the
+// trim's last variable, and a run at a new factor continues the one Runner, the flying
+// shape carried onto the reefed mould (coupling::Runner::apply_plans), instead of a new
+// Runner from the mould. The continued run has the reefed plan (vpp/reef.h: head at
+// tack + 0.8 (head - tack), to round-off), converges (not its step budget) in fewer steps
+// than the run from the mould, and its row is the reefed sail's: reef 0.8 and the main's
+// own area smaller (C_l on it), the table's reference area the unreefed one.
+TEST(BestTrim, TheJointReefEvaluatorContinuesAcrossALuffChange) {
+  BestTrimOptions o = small_options();
+  o.reef_sail = -1;  // as best_trim_table passes it to the luff searches: no force-scaling reef
+  coupling::Case c = coarse_sloop();
+  std::vector<double> reference;
+  detail::Evaluator ev(c, test::at_the_cases_tolerance(o, c), reference, 0);
+  ASSERT_TRUE(ev.has_reef_variable());
+  const detail::Evaluation full = ev.evaluate({0, 0, 1, 0, 0, 1, 1.0}, 8.0, 40.0);  // from the mould
+  const std::vector<double> main_area_full = ev.areas();
+  const detail::Evaluation reefed = ev.evaluate({0, 0, 1, 0, 0, 1, 0.8}, 8.0, 40.0);
+  const auto& plan = ev.runner().current_case().sails[0].plan;
+  const auto& drawn = c.sails[0].plan;
+  const Vec3 head = drawn.tack_gff_m + 0.8 * (drawn.head_point_gff_m() - drawn.tack_gff_m);
+  EXPECT_LT((plan.head_point_gff_m() - head).norm(), 1e-9) << "the main's plan is the reefed one";
+  const auto& s = ev.runner().summary();
+  std::printf("joint evaluator: from the mould %d steps, reefed to 0.8 and continued %d steps (%s)\n",
+              full.steps, reefed.steps, to_string(s.termination).c_str());
+  EXPECT_EQ(s.termination, Termination::kConverged) << s.message;
+  EXPECT_LT(reefed.steps, full.steps);
+  EXPECT_EQ(reefed.row.reef, 0.8);
+  const std::vector<double> main_area_reefed = ev.areas();
+  EXPECT_LT(main_area_reefed[0],
+            0.9 * main_area_full[0]);  // the top 80 % of the luff: 2/3 to 4/5 of the area
+  EXPECT_NEAR(main_area_reefed[1], main_area_full[1], 1e-12 * main_area_full[1]);  // the genoa's as drawn
+  EXPECT_EQ(ev.sail_areas_m2(), main_area_full);  // the table's reference: the unreefed areas
+}
+
 // With the boundary layer on (the project's boundary_layer.enabled) the optimiser's runs
 // are viscous, the continued ones too (the second AWA is continued runs only): the
 // table's C_D splits into the wall shear's part (cd_viscous > 0, each sail's parasitic

@@ -25,9 +25,15 @@ class ReefEvaluators {
   ReefEvaluators& operator=(const ReefEvaluators&) = delete;
 
   Evaluator& at(double luff_factor);
-  void clear() { evaluators_.clear(); }  ///< fresh runs from the mould
-  void forget();                         ///< the cached runs of the AWA just done
-  int steps_taken() const;               ///< the coupled steps of every geometry's Runner
+  /// The joint search's one evaluator (reef_search joint): the luff factor of reef_sail its
+  /// trims' last variable, every run continued from the previous one's flying shape.
+  Evaluator& joint();
+  void clear() {  ///< fresh runs from the mould
+    evaluators_.clear();
+    joint_.reset();
+  }
+  void forget();            ///< the cached runs of the AWA just done
+  int steps_taken() const;  ///< the coupled steps of every geometry's Runner
   size_t size() const { return evaluators_.size(); }
   const std::vector<double>& reference_areas() const { return reference_areas_; }
   double dynamic_pressure_Pa(double aws) const { return 0.5 * base_.aero.air_density_kgm3 * aws * aws; }
@@ -38,6 +44,7 @@ class ReefEvaluators {
   int reef_sail_;
   std::vector<double> reference_areas_;  // the table's, from its first evaluation
   std::map<double, std::unique_ptr<Evaluator>> evaluators_;
+  std::unique_ptr<Evaluator> joint_;
 };
 
 /// Every reef tried at one AWA (its trim optimisation, each from the same start) and the
@@ -48,17 +55,14 @@ struct ReefSearchResult {
   const AwaOptimum& best() const { return tried.at(best_luff); }
 };
 
-/// The luff factor as one of COBYLA's variables (reef_search joint), from `start_luff`:
-/// each factor, rounded to kJointReefGrid, is its own geometry (one Evaluator); the
-/// feasibility step then runs on the chosen factor's. `tried` holds the chosen factor only,
-/// its row's reef_evaluations the factors run.
+/// The luff factor as one of COBYLA's variables (reef_search joint), from `start_luff`, on
+/// the one joint() evaluator: every run, whatever its factor, continues the previous one's
+/// flying shape carried onto its luff's mould; then the feasibility step, eased and then
+/// reefed along its line to reef_min as the force-scaling reef's. `tried` holds the chosen
+/// factor only, its row's reef_evaluations the distinct factors run.
 ReefSearchResult joint_reef(ReefEvaluators& evaluators, const std::vector<TrimVariable>& vars,
                             const BestTrimOptions& o, const TrimOptimizerOptions& topt, double aws,
                             double awa, double start_luff);
-
-/// The luff factors of the joint search are rounded to this (a factor met again continues
-/// its Runner): a fifth of the golden section's default bracket (vpp.reef_luff_tolerance).
-inline constexpr double kJointReefGrid = 0.01;
 
 /// The unreefed trim optimisation (reef_max with the search, else 1); with `search` and
 /// the limit binding there, the golden section over the luff factor.

@@ -32,20 +32,25 @@ inline bool row_infeasible(const BestTrimRow& r) {
   return r.status == "infeasible" || r.status == kSailsTouch;
 }
 
-/// One Runner (one geometry) continued from trim to trim and from AWA to AWA; the runs of
-/// the current AWA cached by trim.
+/// One Runner continued from trim to trim and from AWA to AWA; the runs of the current AWA
+/// cached by trim. One geometry, or with `luff_sail` >= 0 the reef of that sail as a shorter
+/// luff whose factor is the trim's last variable (reef_search joint): each run continues
+/// from the previous one's flying shape, carried onto the new luff's mould
+/// (coupling::Runner::apply_plans).
 class Evaluator {
  public:
   /// `reference` is the table's reference areas, shared by every evaluator of the table
   /// (one per reef as a shorter luff): filled by the first evaluation of the first one.
-  Evaluator(coupling::Case base, const BestTrimOptions& o, std::vector<double>& reference)
-      : base_(std::move(base)), o_(o), reference_(reference) {
+  Evaluator(coupling::Case base, const BestTrimOptions& o, std::vector<double>& reference, int luff_sail = -1)
+      : base_(std::move(base)), o_(o), reference_(reference), luff_sail_(luff_sail) {
     base_.coupling.force_tolerance_rel = o.run_force_tolerance_rel;  // the table's own (best_trim.h)
   }
 
   size_t sail_count() const { return base_.sails.size(); }
   std::vector<coupling::SailTrim> trims_of(const std::vector<double>& x) const;
-  double reef_of(const std::vector<double>& x) const { return o_.reef_sail >= 0 ? x.back() : 1.0; }
+  /// The trim's last variable is a reef: the force-scaling one (o.reef_sail) or the luff's.
+  bool has_reef_variable() const { return o_.reef_sail >= 0 || luff_sail_ >= 0; }
+  double reef_of(const std::vector<double>& x) const { return has_reef_variable() ? x.back() : 1.0; }
   wind::WindSpec wind_at(double aws, double awa) const;
 
   /// A continued run at trim x (the first one builds the Runner and runs from the mould).
@@ -66,10 +71,14 @@ class Evaluator {
  private:
   Evaluation refused(const std::vector<double>& x, double aws, double awa, double gap_panels);
   BestTrimRow loads_row(const coupling::StepRecord& rec, double aws, double awa, double reef);
+  /// The sails' plans at trim x: the drawn ones, luff_sail's reefed to x's luff factor.
+  std::vector<geometry::SailPlan> plans_of(const std::vector<double>& x) const;
 
   coupling::Case base_;
   const BestTrimOptions& o_;
   std::vector<double>& reference_;
+  int luff_sail_ = -1;
+  double areas_luff_ = 1.0;  // the luff factor areas_ were measured at
   std::unique_ptr<coupling::Runner> runner_;
   std::vector<double> areas_;
   std::map<std::pair<std::pair<double, double>, std::vector<double>>, Evaluation> cache_;
