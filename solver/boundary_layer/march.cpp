@@ -111,6 +111,8 @@ class Marcher {
   // which would throw the turbulent closures far outside their range. The inverse search
   // always aims at the prescribed U_e.
   double target_ue(double s) const {
+    // No mismatch (no inverse stretch yet, or one that met U_e): the factor is exactly 1.
+    if (mismatch_ == 0.0) return ue_at(s);
     const double relax = mismatch_ * std::exp(-(s - release_s_) / relax_length_);
     return ue_at(s) * (1.0 + relax);
   }

@@ -49,7 +49,22 @@ struct Fixed {
   double ln_theta_a, ln_ue_a, ln_h_star_a, ln_s_a;
   double ln_ue_b;  // direct mode: the prescribed edge velocity's
   double ln_nu;
+  // A laminar inverse solve: b's H is prescribed, so the laminar fits' functions of H and
+  // ln H* of b are formed once for every iteration (the same operations on the same H).
+  bool fixed_laminar_shape = false;
+  detail::LaminarShapeT<double> shape_b{};
+  double ln_h_star_b = 0.0;
 };
+
+// ln nu, kept per thread for the last nu asked (the solves of one march share one nu).
+double ln_nu_of(double nu) {
+  thread_local double last_nu = 0.0, last_ln = 0.0;
+  if (nu != last_nu) {
+    last_ln = std::log(nu);
+    last_nu = nu;
+  }
+  return last_ln;
+}
 
 // b's closure in its regime, for a scalar T (double, or detail::Dual for the Jacobian).
 // ln_re_theta: ln theta + ln ue - ln nu from the unknowns (turbulent only; no log).
@@ -84,8 +99,9 @@ std::array<T, 3> residuals_t(const Fixed& f, const LayerState& b, const BState<T
   const Closure& ca = f.ca;
   const T ln_ue_b = f.mode == Mode::kDirect ? T(f.ln_ue_b) : y.x[1];
   const detail::ClosureT<T> cb =
-      closure_t(b.regime, y.h, y.ue, y.theta, y.s, f.nu, y.x[0] + ln_ue_b - f.ln_nu);
-  const T ln_h_star_b = log(cb.h_star);
+      f.fixed_laminar_shape ? detail::laminar_closure_of_shape_t(f.shape_b, y.ue * y.theta / f.nu)
+                            : closure_t(b.regime, y.h, y.ue, y.theta, y.s, f.nu, y.x[0] + ln_ue_b - f.ln_nu);
+  const T ln_h_star_b = f.fixed_laminar_shape ? T(f.ln_h_star_b) : log(cb.h_star);
   out.c = {detail::value(cb.h_star), detail::value(cb.cf), detail::value(cb.cd),
            detail::value(cb.sqrt_ctau_eq), detail::value(cb.delta_m)};
   out.ln_h_star = detail::value(ln_h_star_b);
@@ -182,18 +198,25 @@ std::optional<LayerState> solve(const LayerState& a, LayerState b, Mode mode, do
     start = &a_in_regime;
   }
   const LayerState::Cache& ac = start->cache;
-  const Fixed f{a,
-                ac.closure,
-                mode,
-                nu,
-                ac.ln_theta_m,
-                ac.ln_ue_mps,
-                ac.ln_h_star,
-                n == 3 ? ac.ln_sqrt_ctau : 0.0,
-                mode == Mode::kDirect ? std::log(b.ue_mps) : 0.0,
-                n == 3 ? std::log(nu) : 0.0};
-  Eigen::Vector3d x(f.ln_theta_a, mode == Mode::kDirect ? a.h : std::log(b.ue_mps),
-                    std::log(std::max(a.sqrt_ctau, 1e-6)));
+  Fixed f{a,
+          ac.closure,
+          mode,
+          nu,
+          ac.ln_theta_m,
+          ac.ln_ue_mps,
+          ac.ln_h_star,
+          n == 3 ? ac.ln_sqrt_ctau : 0.0,
+          mode == Mode::kDirect ? std::log(b.ue_mps) : 0.0,
+          n == 3 ? ln_nu_of(nu) : 0.0};
+  if (mode == Mode::kInverse && n == 2) {
+    f.fixed_laminar_shape = true;
+    f.shape_b = detail::laminar_shape_t(b.h);
+    f.ln_h_star_b = std::log(f.shape_b.h_star);
+  }
+  // x[2] of a laminar layer is never read (no lag equation; its Jacobian row and column
+  // are zero), so it stays 0; the logarithms of the start are taken only where no guess
+  // replaces them.
+  Eigen::Vector3d x(f.ln_theta_a, 0.0, 0.0);
   if (guess) {  // the caller's predictor (the march's extrapolation, a neighbouring solution)
     // Its logarithms where it carries them (the march's predictor extrapolates in them).
     const bool logs = guess->cache.has_logs && cache_matches(*guess, nu);
@@ -204,6 +227,8 @@ std::optional<LayerState> solve(const LayerState& a, LayerState b, Mode mode, do
       x[2] = logs && guess->sqrt_ctau >= 1e-6 ? guess->cache.ln_sqrt_ctau
                                               : std::log(std::max(guess->sqrt_ctau, 1e-6));
   } else {
+    x[1] = mode == Mode::kDirect ? a.h : std::log(b.ue_mps);
+    if (n == 3) x[2] = std::log(std::max(a.sqrt_ctau, 1e-6));
     // Initial guess: theta grows like a flat-plate layer across the interval.
     x[0] += 0.5 * std::log1p((b.s_m - a.s_m) / std::max(a.s_m, b.s_m - a.s_m));
   }

@@ -43,25 +43,45 @@ T turbulent_h0_t(const T& re_theta) {
   return re_theta > 400.0 ? 3.0 + 400.0 / re_theta : T(4.0);
 }
 
+// The laminar fits' functions of H alone (H*, Re_theta Cf / 2, 2 Re_theta CD / H*): an
+// inverse solve, where H is prescribed, forms them once for all its iterations.
 template <class T>
-ClosureT<T> laminar_closure_t(const T& h_in, const T& re_theta_in) {
+struct LaminarShapeT {
+  T h_star, f, d;
+};
+
+template <class T>
+LaminarShapeT<T> laminar_shape_t(const T& h_in) {
   using std::sqrt;
   const T h = clamp_h(h_in);
-  const T re_theta = max_t(re_theta_in, 1e-3);
-  ClosureT<T> c{};
+  LaminarShapeT<T> s{};
   // Drela & Giles 1987 eq. (13): H* with its minimum at H = 4 (the Goldstein singularity
   // of the direct march).
-  c.h_star = h < 4.0 ? 1.515 + 0.076 * (4.0 - h) * (4.0 - h) / h : 1.515 + 0.040 * (h - 4.0) * (h - 4.0) / h;
+  s.h_star = h < 4.0 ? 1.515 + 0.076 * (4.0 - h) * (4.0 - h) / h : 1.515 + 0.040 * (h - 4.0) * (h - 4.0) / h;
   // Drela & Giles 1987 eq. (14): Re_theta Cf / 2; zero (separation) at H = 4.03-4.1.
-  const T f = h < 7.4 ? -0.067 + 0.01977 * (7.4 - h) * (7.4 - h) / (h - 1.0)
-                      : -0.067 + 0.022 * (1.0 - 1.4 / (h - 6.0)) * (1.0 - 1.4 / (h - 6.0));
-  c.cf = 2.0 * f / re_theta;
+  s.f = h < 7.4 ? -0.067 + 0.01977 * (7.4 - h) * (7.4 - h) / (h - 1.0)
+                : -0.067 + 0.022 * (1.0 - 1.4 / (h - 6.0)) * (1.0 - 1.4 / (h - 6.0));
   // Drela & Giles 1987 eq. (15): 2 Re_theta CD / H*.
   const T b = 4.0 - h;  // (4 - H)^5.5 without pow
-  const T d = h < 4.0 ? 0.207 + 0.00205 * (b * b) * (b * b) * b * sqrt(b)
-                      : 0.207 - 0.003 * (h - 4.0) * (h - 4.0) / (1.0 + 0.02 * (h - 4.0) * (h - 4.0));
-  c.cd = d * c.h_star / (2.0 * re_theta);
+  s.d = h < 4.0 ? 0.207 + 0.00205 * (b * b) * (b * b) * b * sqrt(b)
+                : 0.207 - 0.003 * (h - 4.0) * (h - 4.0) / (1.0 + 0.02 * (h - 4.0) * (h - 4.0));
+  return s;
+}
+
+// The laminar closure from its shape functions at Re_theta.
+template <class T, class S>
+ClosureT<T> laminar_closure_of_shape_t(const LaminarShapeT<S>& s, const T& re_theta_in) {
+  const T re_theta = max_t(re_theta_in, 1e-3);
+  ClosureT<T> c{};
+  c.h_star = T(s.h_star);
+  c.cf = 2.0 * T(s.f) / re_theta;
+  c.cd = T(s.d) * c.h_star / (2.0 * re_theta);
   return c;
+}
+
+template <class T>
+ClosureT<T> laminar_closure_t(const T& h_in, const T& re_theta_in) {
+  return laminar_closure_of_shape_t(laminar_shape_t(h_in), re_theta_in);
 }
 
 // ln_re_theta_in: ln(re_theta_in), given by a caller that has it without a log (the
