@@ -263,6 +263,13 @@ std::optional<LayerState> solve(const LayerState& a, LayerState b, Mode mode, do
       b.cache.has_closure = true;
       b.cache.closure = {vb.c.h_star, vb.c.cf, vb.c.cd, vb.c.sqrt_ctau_eq, vb.c.delta_m};
       b.cache.ln_h_star = vb.ln_h_star;
+      // The logarithms of a sub-step starting here are the converged unknowns themselves
+      // (b's fields are their exp; in direct mode ln ue is the one the residuals used):
+      // equal to log(exp(x)) to round-off, three logs fewer per sub-step.
+      b.cache.has_logs = true;
+      b.cache.ln_theta_m = x[0];
+      b.cache.ln_ue_mps = mode == Mode::kDirect ? f.ln_ue_b : x[1];
+      b.cache.ln_sqrt_ctau = n == 3 ? x[2] : 0.0;
       set_cache_key(b, nu);
       return b;
     }
