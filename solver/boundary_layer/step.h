@@ -28,7 +28,8 @@ struct LayerState {
   /// sqrt_ctau of a sub-step starting here. Each is used only while h, theta, ue, sqrt_ctau,
   /// the regime and nu are the ones it belongs to (the key). The values are those computed
   /// afresh to round-off (the solve's turbulent closure takes ln Re_theta from its unknowns); a
-  /// predictor's guess carries the logarithms it was extrapolated in (its fields their exp).
+  /// solve's result carries its converged unknowns as the logarithms and a predictor's guess
+  /// the ones it was extrapolated in (the fields are their exp).
   struct Cache {
     bool has_closure = false, has_logs = false;
     Closure closure{};
