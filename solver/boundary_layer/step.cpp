@@ -93,7 +93,8 @@ struct BState {
 // Residuals of the interval a -> b; closures averaged over the two ends (trapezoidal).
 // One definition for the values (T = double) and their Jacobian (T = detail::Dual).
 template <class T>
-std::array<T, 3> residuals_t(const Fixed& f, const LayerState& b, const BState<T>& y, BValues& out) {
+[[gnu::always_inline]] inline std::array<T, 3> residuals_t(const Fixed& f, const LayerState& b,
+                                                           const BState<T>& y, BValues& out) {
   using std::log;
   const LayerState& a = f.a;
   const Closure& ca = f.ca;

@@ -51,7 +51,7 @@ struct LaminarShapeT {
 };
 
 template <class T>
-LaminarShapeT<T> laminar_shape_t(const T& h_in) {
+[[gnu::always_inline]] inline LaminarShapeT<T> laminar_shape_t(const T& h_in) {
   using std::sqrt;
   const T h = clamp_h(h_in);
   LaminarShapeT<T> s{};
@@ -70,7 +70,8 @@ LaminarShapeT<T> laminar_shape_t(const T& h_in) {
 
 // The laminar closure from its shape functions at Re_theta.
 template <class T, class S>
-ClosureT<T> laminar_closure_of_shape_t(const LaminarShapeT<S>& s, const T& re_theta_in) {
+[[gnu::always_inline]] inline ClosureT<T> laminar_closure_of_shape_t(const LaminarShapeT<S>& s,
+                                                                     const T& re_theta_in) {
   const T re_theta = max_t(re_theta_in, 1e-3);
   ClosureT<T> c{};
   c.h_star = T(s.h_star);
@@ -80,15 +81,16 @@ ClosureT<T> laminar_closure_of_shape_t(const LaminarShapeT<S>& s, const T& re_th
 }
 
 template <class T>
-ClosureT<T> laminar_closure_t(const T& h_in, const T& re_theta_in) {
+[[gnu::always_inline]] inline ClosureT<T> laminar_closure_t(const T& h_in, const T& re_theta_in) {
   return laminar_closure_of_shape_t(laminar_shape_t(h_in), re_theta_in);
 }
 
 // ln_re_theta_in: ln(re_theta_in), given by a caller that has it without a log (the
 // march's Newton unknowns are logarithms: ln theta + ln ue - ln nu, equal to round-off).
 template <class T>
-ClosureT<T> turbulent_closure_ln_t(const T& h_in, const T& re_theta_in, const T& ln_re_theta_in,
-                                   const T& theta_m, const T& sqrt_ctau) {
+[[gnu::always_inline]] inline ClosureT<T> turbulent_closure_ln_t(const T& h_in, const T& re_theta_in,
+                                                                 const T& ln_re_theta_in, const T& theta_m,
+                                                                 const T& sqrt_ctau) {
   using std::exp;
   using std::log;
   using std::sqrt;
