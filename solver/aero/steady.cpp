@@ -55,17 +55,23 @@ Wake straight_wake(const SurfaceLattice& L, const std::vector<Vec3>& dir, const 
   return w;
 }
 
-double relax_wake_lines(Wake& w, const std::vector<Vec3>& v, const SurfaceGuard& guard) {
+double relax_wake_lines(Wake& w, const std::vector<Vec3>& v, const SurfaceGuard& guard, double factor) {
   const size_t np = size_t(w.points_per_row);
   const std::vector<std::vector<Vec3>> old = w.rows;
-  double moved = 0.0;
-  for (size_t k = 1; k < w.rows.size(); ++k)
+  // Row 1 stays: the near-wake row along the onset flow, as a time step prescribes it.
+  for (size_t k = 2; k < w.rows.size(); ++k)
     for (size_t j = 0; j < np; ++j) {
-      const double step = (old[k][j] - old[k - 1][j]).norm();
+      const Vec3 seg = old[k][j] - old[k - 1][j];
       const Vec3 u = v[(k - 1) * np + j] + v[k * np + j];
-      Vec3 to =
-          w.rows[k - 1][j] + (u.norm() > 0.0 ? Vec3(step * u.normalized()) : Vec3(old[k][j] - old[k - 1][j]));
+      Vec3 to = w.rows[k - 1][j] + (u.norm() > 0.0 ? Vec3(seg.norm() * u.normalized()) : seg);
       guard.keep_outside(w.rows[k - 1][j], to);
+      w.rows[k][j] = to;
+    }
+  double moved = 0.0;
+  for (size_t k = 2; k < w.rows.size(); ++k)
+    for (size_t j = 0; j < np; ++j) {
+      Vec3 to = old[k][j] + factor * (w.rows[k][j] - old[k][j]);
+      if (factor < 1.0) guard.keep_outside(w.rows[k - 1][j], to);
       moved = std::max(moved, (to - old[k][j]).norm());
       w.rows[k][j] = to;
     }
@@ -87,6 +93,12 @@ void SolverImpl::build_steady_wakes() {
       dir[j] = u.norm() > 0.0 ? Vec3(u.normalized()) : Vec3(Vec3::UnitX());
     }
     wakes[s] = straight_wake(L, dir, d, guard);
+    // Cores growing with the distance travelled, as a shed wake's with its age (a wake
+    // without them read 4.5e-4 higher than the time-stepped free wake on the AR-3 sail of
+    // tests/aero/steady_mode_test.cpp).
+    wakes[s].core_growth_m_per_row = opt.wake_core_growth_per_chord * V_R_mps * dt_s;
+    wakes[s].point_row_age.assign(1, 0.0);
+    for (double x : d) wakes[s].point_row_age.push_back(x / (V_R_mps * dt_s));
   }
 }
 
@@ -97,7 +109,8 @@ void SolverImpl::relax_steady_wakes() {
   const std::vector<Vec3> v = off_body_velocity(InducedVelocity(W, opt, &step_evaluations), pts);
   for (size_t s = 0; s < wakes.size(); ++s) {
     const size_t end = s + 1 < wakes.size() ? first[s + 1] : pts.size();
-    relax_wake_lines(wakes[s], std::vector<Vec3>(v.begin() + long(first[s]), v.begin() + long(end)), guard);
+    relax_wake_lines(wakes[s], std::vector<Vec3>(v.begin() + long(first[s]), v.begin() + long(end)), guard,
+                     kSteadyWakeRelaxationFactor);
   }
 }
 

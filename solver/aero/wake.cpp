@@ -25,9 +25,9 @@ int Wake::row_age(int k) const {
 std::vector<double> Wake::segment_cores(const RingGrid& g, int first_row) const {
   std::vector<double> core(static_cast<size_t>(g.segment_count()));
   const int nstrip = g.nvj - 1;
-  std::vector<int> age(static_cast<size_t>(g.nvi));  // of each point row (rows as shed)
+  std::vector<double> age(static_cast<size_t>(g.nvi));  // of each point row (rows as shed)
   for (int k = 0, a = row_age(first_row); k < g.nvi; ++k) {
-    age[size_t(k)] = a;
+    age[size_t(k)] = point_row_age.empty() ? double(a) : point_row_age[size_t(first_row + k)];
     a += row_span(first_row + k);
   }
   for (int j = 0; j < g.nvj; ++j) {  // streamwise segments on strip edges

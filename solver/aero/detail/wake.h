@@ -36,6 +36,10 @@ struct Wake {
   /// Steps of shed vorticity each ring row holds: 1 for a row as shed, 2^m after m far-wake
   /// merges (advance_wake). Empty or short: 1 for the rows it does not cover.
   std::vector<int> span;
+  /// Ages of the point rows in rows of V_R dt where the wake was not shed step by step (the
+  /// steady mode's fixed wake: its distances from the shed line / V_R dt), so that its cores
+  /// grow with distance as a shed wake's do. Empty: row_age().
+  std::vector<double> point_row_age;
 
   int ring_rows() const { return static_cast<int>(strength.size()); }
   int row_span(int r) const { return size_t(r) < span.size() ? span[size_t(r)] : 1; }
