@@ -145,7 +145,7 @@ struct Options {
   int gmres_threshold_unknowns = 2500;
   double gmres_tolerance = 1e-10;  ///< relative residual
   int gmres_max_iterations = 60;
-  /// Above this many unknowns (sails without bodies, time-stepping mode) the influence matrix
+  /// Above this many unknowns (sails without bodies, either mode) the influence matrix
   /// is never formed: GMRES with its products by the wake velocity evaluator (the treecode on
   /// large lattices) and a block preconditioner (docs/theory.md §3, "Matrix-free solve"):
   /// memory n x 600 instead of 2 n^2 (matrix and LU; 25.6 GB for one 200 x 200 sail).
@@ -192,12 +192,13 @@ struct Options {
   Validator validate(const std::string& prefix = "aero.") const;
 };
 
-/// Whether a lattice of `unknowns` sail unknowns is solved matrix-free: time-stepping mode,
-/// sails without bodies (their mixed system keeps its matrix), above
-/// Options::matrix_free_above_unknowns. The one rule of the solver and of the memory estimate
-/// made before a run (coupling/memory.h).
+/// Whether a lattice of `unknowns` sail unknowns is solved matrix-free: sails without bodies
+/// (their mixed system keeps its matrix), above Options::matrix_free_above_unknowns, in either
+/// mode (the steady mode's fixed wake rings are its trailing-edge rings' as the time step's
+/// near-wake row is). The one rule of the solver and of the memory estimate made before a run
+/// (coupling/memory.h).
 inline bool uses_matrix_free(const Options& opt, long long unknowns, bool with_bodies) {
-  return opt.mode == AeroMode::kTimeStepping && !with_bodies && unknowns > opt.matrix_free_above_unknowns;
+  return !with_bodies && unknowns > opt.matrix_free_above_unknowns;
 }
 
 /// Strips per block of the matrix-free preconditioner for a sail of `chord_panels` panels a

@@ -124,15 +124,21 @@ StepResult SolverImpl::steady_step() {
     ++steady_relaxations_done;
     matrix_dirty = true;
   }
-  if (matrix_dirty) {
-    linear.set_matrix(assemble_matrix(layout, surfaces, wakes, opt));
+  if (matrix_dirty) {  // the same switch as a time step's (aero::uses_matrix_free)
+    matrix_free.reset();
+    if (uses_matrix_free(opt, layout.unknowns, bodies != nullptr)) {
+      matrix_free = std::make_unique<MatrixFreeSystem>(layout, surfaces, wakes, opt);
+      linear = LinearSolver{};  // no dense matrix kept beside it
+    } else {
+      linear.set_matrix(assemble_matrix(layout, surfaces, wakes, opt));
+    }
     matrix_dirty = false;
   }
   StepResult r;
   std::vector<Vec3> v_colloc;
   const Eigen::VectorXd b = right_hand_side(SegmentSet{}, v_colloc);  // the whole wake is in the matrix
   SolveInfo info;
-  const Eigen::VectorXd g = linear.solve(b, gamma, opt, info);
+  const Eigen::VectorXd g = matrix_free ? solve_matrix_free(b, info) : linear.solve(b, gamma, opt, info);
   check_ring_strengths(g);
   gamma = g;
   gamma_prev = g;  // steady: no dGamma/dt term

@@ -128,5 +128,42 @@ TEST(MatrixFree, TheSolverSwitchesOverAboveItsThresholdWithTheDenseForces) {
   EXPECT_LT(worst, 1e-6);
 }
 
+// The steady mode switches over by the same rule (aero::uses_matrix_free): the two sails at
+// 10 x 20 panels, a straight fixed wake and two relaxations, matrix-free (switch at 1) against
+// dense. Its fixed wake's rings, 24 a strip at the trailing-edge strength, are in the product
+// and in each block of the preconditioner as the time step's near-wake ring is; GMRES stops at
+// its residual floor (1e-7), so the forces agree to about that at every solve: asserted to 1e-6.
+TEST(MatrixFree, TheSteadyModeSwitchesOverByTheSameRule) {
+  Configuration c;
+  {
+    const StructuredGrid main = test::rectangular_wing(10, 20, 4.0, 12.0, 0.0, 0.3, 0.06);
+    StructuredGrid jib = test::rectangular_wing(10, 20, 3.0, 10.0, 0.0, 0.3, 0.06);
+    for (Vec3& p : jib.points_gff_m) p += Vec3(-3.5, 1.2, 0.0);
+    c = test::surfaces({{"main", main}, {"jib", jib}});
+  }
+  const wind::UniformApparentWind wind(10.0, 10.0);
+  Options dense;
+  dense.mode = AeroMode::kSteady;
+  dense.steady_wake_relaxations = 2;
+  dense.threads = 1;
+  dense.matrix_free_above_unknowns = 100000;
+  Options mf = dense;
+  mf.matrix_free_above_unknowns = 1;
+  ASSERT_FALSE(uses_matrix_free(dense, 400, false));
+  ASSERT_TRUE(uses_matrix_free(mf, 400, false));
+  EXPECT_FALSE(uses_matrix_free(mf, 400, true)) << "with bodies: the mixed system's matrix";
+  UnsteadySolver a(c, wind, dense), b(c, wind, mf);
+  double worst = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const StepResult ra = a.step(), rb = b.step();
+    worst =
+        std::max(worst, (rb.total.force_gff_N - ra.total.force_gff_N).norm() / ra.total.force_gff_N.norm());
+    EXPECT_EQ(ra.linear_iterations, 0);
+    EXPECT_GT(rb.linear_iterations, 0);
+  }
+  std::printf("steady, 3 solves, 400 unknowns: largest |F_mf - F_dense| / |F| %.2e\n", worst);
+  EXPECT_LT(worst, 1e-6);
+}
+
 }  // namespace
 }  // namespace telltale::aero

@@ -61,10 +61,23 @@ TEST(MemoryEstimate, AtTheSwitchAndWithBodiesTheMatrixIsDense) {
   with_mast.mast = example_project("sloop-mast-hull.json").analysis.mast;
   ASSERT_TRUE(with_mast.mast.has_value());
   EXPECT_FALSE(estimate_memory(with_mast).matrix_free);
-  // The steady mode keeps its matrix too.
+}
+
+// The steady mode switches over by the same rule as the time stepping (aero::uses_matrix_free):
+// above the switch its estimate is the same blocks', not the dense 25.6 GB.
+TEST(MemoryEstimate, TheSteadyModeIsMatrixFreeAboveTheSameSwitch) {
   Case steady = test2_at(200, 200);
   steady.aero.mode = aero::AeroMode::kSteady;
-  EXPECT_FALSE(estimate_memory(steady).matrix_free);
+  const MemoryEstimate e = estimate_memory(steady), t = estimate_memory(test2_at(200, 200));
+  EXPECT_TRUE(e.matrix_free);
+  EXPECT_EQ(e.influence_matrix_B, 0.0);
+  EXPECT_EQ(e.factorisation_B, t.factorisation_B);
+  EXPECT_EQ(e.factorisation_B, 191520000.0);  // the blocks of the test above
+  EXPECT_EQ(refusal(steady, 8e9), "");
+  Case at = test2_at(80, 100);  // 8000 unknowns: not above the switch, dense
+  at.aero.mode = aero::AeroMode::kSteady;
+  EXPECT_FALSE(estimate_memory(at).matrix_free);
+  EXPECT_EQ(estimate_memory(at).influence_matrix_B, 8.0 * 8000.0 * 8000.0);
 }
 
 TEST(MemoryEstimate, ARefusalNamesTheMatrixFreeSystemAndTheLargestGridThatFits) {
