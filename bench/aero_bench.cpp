@@ -6,8 +6,9 @@
 //   BM_LaterStep: mean of steps 11-15 (LU reused, 10-14 wake rows, free wake)
 //   BM_FlatWingAR8: the flat rectangular wing of aspect ratio 8, 32 chordwise x 80 spanwise
 //     uniform panels (2,560 rings), 5 deg, no mirror, run until CL is converged to 1e-4
-//     (force_tolerance 1e-4), in the steady mode (arg 0) and time stepping (arg 1);
-//     counters: CL, steps, cpu_s (process CPU, all threads).
+//     (force_tolerance 1e-4), in the steady mode (arg 0) and time stepping (arg 1); the third
+//     arg: the steady mode's wake relaxations (each one more assembly, factorisation and
+//     wake velocity evaluation); counters: CL, steps, cpu_s (process CPU, all threads).
 //   BM_Treecode: wake-on-wake velocities of a rolled-up wake sheet of 5k, 20k and 50k vortex
 //     segments (the sheet of tests/aero/treecode_test.cpp) at its 5k, 20k, 50k points and as
 //     many off the sheet, direct sum (arg 1 = 0) and treecode at its defaults (arg 1 = 1);
@@ -113,6 +114,7 @@ void BM_FlatWingAR8(benchmark::State& state) {
     o.mirror = false;
     o.threads = static_cast<int>(state.range(1));
     o.mode = state.range(0) == 0 ? aero::AeroMode::kSteady : aero::AeroMode::kTimeStepping;
+    o.steady_wake_relaxations = static_cast<int>(state.range(2));
     aero::Configuration config;
     config.add_lifting_surface("wing", flat_wing_ar8(32, 80));
     aero::UnsteadySolver s(std::move(config), flow, o);
@@ -180,10 +182,12 @@ BENCHMARK(BM_FirstStep)->Apply([](benchmark::internal::Benchmark* b) { Args(b, t
 BENCHMARK(BM_LaterStep)->UseManualTime()->Apply([](benchmark::internal::Benchmark* b) { Args(b, true); });
 BENCHMARK(BM_Run60)->Apply([](benchmark::internal::Benchmark* b) { Args(b, true); });
 BENCHMARK(BM_FlatWingAR8)
-    ->Args({0, 1})
-    ->Args({0, 2})
-    ->Args({1, 1})
-    ->Args({1, 2})
+    ->Args({0, 1, 0})
+    ->Args({0, 2, 0})
+    ->Args({0, 1, 3})
+    ->Args({0, 2, 3})
+    ->Args({1, 1, 0})
+    ->Args({1, 2, 0})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 BENCHMARK(BM_Treecode)
