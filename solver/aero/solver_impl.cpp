@@ -23,6 +23,12 @@ SolverImpl::SolverImpl(Configuration in, std::shared_ptr<const wind::OnsetFlow> 
   v.require(config.lifting_surface_count() > 0,
             "aero.components: count = 0, violated constraint: at least one lifting surface");
   v.require(onset != nullptr, "aero.onset: null, violated constraint: an onset flow");
+  // The steady step solves the sails' system alone (aero/steady.cpp): a body's doublets
+  // and loads would be left out silently.
+  v.require(opt.mode != AeroMode::kSteady || config.body_count() == 0,
+            "aero.mode = steady with " + std::to_string(config.body_count()) +
+                " bodies (mast, hull), violated constraint: time_stepping when there are bodies (the "
+                "steady mode does not solve them)");
   v.throw_if_any();
   for (const Component& c : config.components()) {
     if (c.kind != ComponentKind::kLiftingSurface) continue;  // bodies: BodyCoupling below

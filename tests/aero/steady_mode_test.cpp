@@ -5,8 +5,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "aero/solver.h"
+#include "bodies/shapes.h"
+#include "core/validation.h"
 #include "test_grids.h"
 
 namespace telltale::aero {
@@ -108,6 +111,26 @@ TEST(SteadyMode, RelaxedWakeAgreesWithTheTimeSteppedFreeWake) {
   EXPECT_NEAR(relaxed.total.CD, cd_free, 1e-4 * cd_free);
   EXPECT_NEAR(relaxed.total.CDi_trefftz, cdi_free, 1e-4 * cdi_free);
   EXPECT_GT(std::abs(cl_straight - cl_free), 1e-4 * cl_free) << "the wake's shape is resolved, not lost";
+}
+
+// The steady step solves the sails alone: with a body it is refused, naming the field, the
+// value and the constraint, rather than leaving the body's doublets and loads out.
+TEST(SteadyMode, ABodyIsRefusedNotLeftOut) {
+  Configuration c = test::surfaces({{"sail", test::rectangular_wing(4, 4, 1.0, 3.0, 6.0)}});
+  c.add_body("ball", bodies::sphere_mesh(0.3, 6, 12, Vec3(5, 0, 2)));
+  Options st;
+  st.mode = AeroMode::kSteady;
+  try {
+    UnsteadySolver s(c, kWind, st);
+    ADD_FAILURE() << "no refusal";
+  } catch (const ValidationError& e) {
+    EXPECT_NE(
+        std::string(e.what()).find("aero.mode = steady with 1 bodies (mast, hull), violated constraint: "
+                                   "time_stepping when there are bodies"),
+        std::string::npos)
+        << e.what();
+  }
+  EXPECT_NO_THROW(UnsteadySolver(c, kWind, Options{})) << "time stepping takes the body";
 }
 
 }  // namespace
