@@ -93,6 +93,7 @@ void SolverImpl::build_steady_wakes() {
       dir[j] = u.norm() > 0.0 ? Vec3(u.normalized()) : Vec3(Vec3::UnitX());
     }
     wakes[s] = straight_wake(L, dir, d, guard);
+    wakes[s].rows[1] = near_wake_row(L);  // the time step's (|V_A(z)| dt: a gradient makes it uneven)
     // Cores growing with the distance travelled, as a shed wake's with its age (a wake
     // without them read 4.5e-4 higher than the time-stepped free wake on the AR-3 sail of
     // tests/aero/steady_mode_test.cpp).
