@@ -25,6 +25,12 @@ bash scripts/tidy.sh build/release
 t4=$(date +%s)
 # -noreset: Xvfb would otherwise reset whenever its last client disconnects, and a test
 # process connecting during that reset aborts in VTK ("bad X server connection").
+# OMP_WAIT_POLICY=PASSIVE: the test programs run with the wait policy that telltale and
+# telltale-cli choose for themselves (solver/core/thread_policy.h). With libgomp's default,
+# two tests at once on two cores each spin their idle OpenMP threads against the other's:
+# DefaultSloop.ConvergesWithoutNan... took 13-15 s of CPU at load 10-12 against 6.7-6.8 s
+# passive, the same results.
+export OMP_WAIT_POLICY=PASSIVE
 "${xvfb[@]}" ctest --test-dir build/release --output-on-failure -j 2
 t5=$(date +%s)
 bash scripts/build.sh asan
