@@ -19,6 +19,7 @@ add_library(telltale_gui STATIC
   main_window_import.cpp
   run/run_controller.h run/run_controller.cpp
   run/run_panel.h run/run_panel.cpp
+  run/live_text.h run/live_text.cpp
   run/run_guard.h run/run_guard.cpp
   run/series_export.h run/series_export.cpp)
 add_library(telltale::gui ALIAS telltale_gui)

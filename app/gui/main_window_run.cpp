@@ -86,6 +86,7 @@ void MainWindow::build_run_dock() {
   connect(draw_timer_, &QTimer::timeout, this, &MainWindow::draw_pending_frame);
   connect(run_, &RunController::finished, this, [this](coupling::Termination t, const QString& message) {
     draw_pending_frame();  // the last step, and the plots of the frame shown
+    if (panels_.plots != nullptr) panels_.plots->sync_all();  // the tabs not shown during the run
     if (unplotted_ && panels_.plots != nullptr)
       panels_.plots->set_snapshot(std::exchange(unplotted_, nullptr));
     run_panel_->set_running(false, run_->max_steps());
@@ -216,14 +217,11 @@ void MainWindow::draw_pending_frame() {
   bool history = false;
   if (auto frame = std::exchange(arrived_frame_, nullptr)) {
     const auto& record = frame->snapshot->record;
-    // QProgressBar::setValue repaints at once (a window flush of its own): defer it to the turn's flush.
-    run_panel_->setUpdatesEnabled(false);
     run_panel_->set_progress(record.step, QString::fromStdString(coupling::to_string(record.phase)),
                              run_->frame_count(), forces_text(record));
-    run_panel_->setUpdatesEnabled(true);
     history = panels_.plots != nullptr && due(history_plot_clock_, kHistoryPlotPeriod_ms);
     if (history) {
-      panels_.plots->set_history(run_->records());
+      panels_.plots->follow_history(run_->records());
       history_plot_clock_.restart();
     }
   }
@@ -304,9 +302,13 @@ void MainWindow::draw_frame(const RunFrame& frame, bool force_plots) {
   if (first) scene_->apply_view(viz::ViewPreset::kReset);  // the wakes extend the picture
   const double scene_ms = t.nsecsElapsed() * 1e-6;
   if (panels_.plots != nullptr) {
-    if (force_plots || due(plot_clock_, kPlotPeriod_ms)) {
+    if (force_plots) {  // the slider, a colour or view change: every tab at once
       panels_.plots->results()->set_status(frame_note(frame));
       panels_.plots->set_snapshot(frame.snapshot);
+      plot_clock_.restart();
+      unplotted_.reset();
+    } else if (due(plot_clock_, kPlotPeriod_ms)) {  // a run's presentation: the tab shown
+      panels_.plots->follow_snapshot(frame.snapshot, frame_note(frame));
       plot_clock_.restart();
       unplotted_.reset();
     } else {

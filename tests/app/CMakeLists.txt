@@ -40,6 +40,10 @@ target_include_directories(test_app_trim_refusal PRIVATE ${PROJECT_SOURCE_DIR})
 telltale_add_gtest(test_app_run_budget SOURCES run_budget_test.cpp LIBS telltale::gui Qt6::Test LABELS gui)
 target_include_directories(test_app_run_budget PRIVATE ${PROJECT_SOURCE_DIR})
 
+# A run's presentation is one flush of the window (app/gui/plots, app/gui/run/live_text.h).
+telltale_add_gtest(test_app_window_flush SOURCES window_flush_test.cpp LIBS telltale::gui Qt6::Test LABELS gui)
+target_include_directories(test_app_window_flush PRIVATE ${PROJECT_SOURCE_DIR})
+
 # Closing with unsaved edits (main_window.cpp closeEvent, ~Document).
 telltale_add_gtest(test_app_quit SOURCES quit_test.cpp LIBS telltale::gui Qt6::Test LABELS gui)
 target_include_directories(test_app_quit PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})

@@ -2,7 +2,8 @@
 // Where the GUI thread's time goes, event by event (TELLTALE_PROFILE_EVENTS=1 in the run
 // test): the time from one event's delivery to the next is charged to the first
 // (receiver class, event type), idle waits in the event dispatcher excluded. Prints the
-// largest totals (TELLTALE_TRACE_EVENTS=1: every event of 1 ms or more, in order). A
+// largest totals (TELLTALE_TRACE_EVENTS=1: every event of 1 ms or more, in order;
+// TELLTALE_TRACE_EVENTS_MS=0.01 lowers that bound, to see every event of a turn). A
 // measuring aid only: nothing is asserted on it.
 #pragma once
 #include <QAbstractEventDispatcher>
@@ -57,7 +58,7 @@ class EventProfile : public QObject {
   void close() {
     if (!clock_.isValid()) return;
     const double ms = clock_.nsecsElapsed() * 1e-6;
-    if (trace_ && ms >= 1.0)
+    if (trace_ && ms >= trace_ms_)
       std::fprintf(stderr, "%10.1f ms  %-48s %7.1f ms\n", since_.nsecsElapsed() * 1e-6, current_.c_str(), ms);
     Cost& c = costs_[current_];
     ++c.count;
@@ -69,6 +70,9 @@ class EventProfile : public QObject {
   std::string current_;
   QElapsedTimer clock_, since_;
   bool trace_ = qEnvironmentVariableIsSet("TELLTALE_TRACE_EVENTS");  // each event of 1 ms or more, in order
+  double trace_ms_ = qEnvironmentVariableIsSet("TELLTALE_TRACE_EVENTS_MS")
+                         ? qEnvironmentVariable("TELLTALE_TRACE_EVENTS_MS").toDouble()
+                         : 1.0;
 };
 
 }  // namespace telltale::test

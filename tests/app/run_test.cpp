@@ -145,6 +145,15 @@ TEST(RunInWindow, WholeDefaultRunWithEventLoopDelayMeasured) {
     clock.restart();
   });
   const long painted_before = w.view()->frames_painted();
+  // The window's compositions (QOpenGLWidget::frameSwapped: every flush of the window, since
+  // the 3-D view makes Qt compose the whole window with OpenGL): one per presentation is the
+  // least a run can cost; a plot redrawn in a later event-loop turn adds one.
+  long flushes = 0;
+  const bool trace = qEnvironmentVariableIsSet("TELLTALE_TRACE_EVENTS");
+  QObject::connect(w.view(), &QOpenGLWidget::frameSwapped, [&] {
+    ++flushes;
+    if (trace) std::fprintf(stderr, "window flushed (%ld)\n", flushes);
+  });
   std::optional<telltale::test::EventProfile>
       events;  // TELLTALE_PROFILE_EVENTS=1: where the GUI thread's time goes
   if (qEnvironmentVariableIsSet("TELLTALE_PROFILE_EVENTS")) events.emplace();
@@ -166,6 +175,7 @@ TEST(RunInWindow, WholeDefaultRunWithEventLoopDelayMeasured) {
   const double run_cpu_s = process_cpu_s() - cpu_before_s;
   const long painted =
       w.view()->frames_painted() - painted_before;  // during the run, not the profile's below
+  const long run_flushes = flushes;
   if (events) events->print();
   if (qEnvironmentVariableIsSet("TELLTALE_PROFILE_FRAMES")) {
     telltale::test::print_thread_cpu_since(threads_before, run_cpu_s);
@@ -202,9 +212,10 @@ TEST(RunInWindow, WholeDefaultRunWithEventLoopDelayMeasured) {
   const auto late = std::count_if(delays_ms.begin(), delays_ms.end(), [](double d) { return d > 50.0; });
   std::cout << "run: " << run->frame_count() << " steps in " << run_s << " s (process CPU " << run_cpu_s
             << " s), " << finished.at(0).at(1).toString().toStdString() << "\n3-D view painted " << painted
-            << " times (" << painted / run_s << " a second)\nevent-loop delay over " << delays_ms.size()
-            << " ticks of " << kPeriod_ms << " ms: median " << pct(0.5) << " ms, p95 " << pct(0.95)
-            << " ms, max " << delays_ms.back() << " ms; " << late << " ticks later than 50 ms\n";
+            << " times (" << painted / run_s << " a second), the window flushed " << run_flushes
+            << " times\nevent-loop delay over " << delays_ms.size() << " ticks of " << kPeriod_ms
+            << " ms: median " << pct(0.5) << " ms, p95 " << pct(0.95) << " ms, max " << delays_ms.back()
+            << " ms; " << late << " ticks later than 50 ms\n";
 }
 
 TEST(RunInWindow, InvalidCaseIsRefusedWithTheReason) {

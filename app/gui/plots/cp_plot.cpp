@@ -133,6 +133,7 @@ void CpPlot::redraw() {
                                              .arg(section_.strip + 1)
                                              .arg(section_.height_fraction, 0, 'f', 3)
                                              .arg(snapshot_->record.step));
+  settle_chart(chart_);  // one window flush with the rest of the turn (force_history_plot.h)
 }
 
 io::CsvTable CpPlot::csv_table() const {

@@ -3,6 +3,7 @@
 
 #include <QChart>
 #include <QChartView>
+#include <QCoreApplication>
 #include <QLegend>
 #include <QLegendMarker>
 #include <QLineSeries>
@@ -34,6 +35,13 @@ void set_round_range(QValueAxis* axis, double lo, double hi, int max_intervals) 
   axis->setRange(r.lo, r.hi);
   axis->setTickCount(r.ticks);
   axis->setLabelFormat(QStringLiteral("%.") + QString::number(r.decimals) + QStringLiteral("f"));
+}
+
+void settle_chart(QChart* chart) {
+  // The scene's queued update of its views then runs before the window's (low-priority)
+  // update request. Delivering that queued call here too made the view repaint and flush the
+  // window at once, before the 3-D view had its new frame.
+  QCoreApplication::sendPostedEvents(chart, QEvent::LayoutRequest);
 }
 
 ForceHistoryPlot::ForceHistoryPlot(QWidget* parent) : QWidget(parent) {
@@ -95,11 +103,13 @@ void ForceHistoryPlot::set_history(const std::vector<coupling::StepRecord>& hist
   set_round_range(moment_, m_lo, m_hi);
   if (history_.empty()) trim_steps_.clear();  // a new run
   draw_trim_marks();
+  settle_chart(chart_);
 }
 
 void ForceHistoryPlot::set_trim_steps(const std::vector<int>& after_steps) {
   trim_steps_ = after_steps;
   draw_trim_marks();
+  settle_chart(chart_);
 }
 
 void ForceHistoryPlot::draw_trim_marks() {

@@ -45,6 +45,13 @@ class ForceHistoryPlot : public QWidget, public CsvSource {
 /// (round_axis of plot_data.h: 1, 2 or 5 x 10^k apart), with labels that show them exactly.
 void set_round_range(QValueAxis* axis, double lo, double hi, int max_intervals = 8);
 
+/// Lays `chart` out now rather than in the next event-loop turn (QtCharts posts the chart a
+/// layout request after a change of its data or axes): the chart's repaint then joins the
+/// one window flush of the turn that changed it (with the 3-D view's, during a run) instead
+/// of flushing the whole window again a turn later (an OpenGL composition, about as dear as
+/// a render on llvmpipe). Only the chart's own layout request is delivered.
+void settle_chart(QChart* chart);
+
 /// Axis range [lo, hi] padded by 5% (and widened when flat) so curves never touch the frame.
 void padded_range(double lo, double hi, double& out_lo, double& out_hi);
 

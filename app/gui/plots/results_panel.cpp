@@ -18,6 +18,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "app/gui/plots/force_history_plot.h"
+
 namespace telltale::gui {
 
 QString ResultsPanel::default_note() {
@@ -162,6 +164,7 @@ void ResultsPanel::set_history(const std::vector<coupling::StepRecord>& history)
   // Whole decades around the curves: the ticks fall on round powers of ten.
   residual_->setRange(std::pow(10.0, std::floor(std::log10(lo))),
                       std::pow(10.0, std::ceil(std::log10(hi)) + (lo == hi ? 1 : 0)));
+  settle_chart(chart_);  // one window flush with the rest of the turn (force_history_plot.h)
 }
 
 QString ResultsPanel::table_text() const {

@@ -10,6 +10,8 @@
 #include <QSignalBlocker>
 #include <QSlider>
 
+#include "app/gui/run/live_text.h"
+
 namespace telltale::app {
 
 RunPanel::RunPanel(QWidget* parent)
@@ -21,12 +23,16 @@ RunPanel::RunPanel(QWidget* parent)
       progress_(new QProgressBar),
       phase_(new QLabel(tr("idle"))),
       slider_(new QSlider(Qt::Horizontal)),
-      slider_label_(new QLabel(tr("no steps"))),
+      slider_label_(new LiveText(tr("step 9999 / 9999"))),
       follow_(new QCheckBox(tr("Follow latest"))),
       marks_(new QLabel),
+      forces_(new LiveText(tr("thrust 9999.9 N, side force 9999.9 N, heeling moment 99999 N m"))),
       message_(new QLabel),
       notice_(new QLabel) {
   setObjectName(QStringLiteral("run.panel"));
+  slider_label_->set_text(tr("no steps"));
+  slider_label_->setObjectName(QStringLiteral("run.slider_text"));
+  forces_->setObjectName(QStringLiteral("run.forces"));
   progress_->setFormat(not_run_text());  // "step %v / %m" from the first run on
   progress_->setRange(0, 1);
   progress_->setValue(0);
@@ -60,7 +66,8 @@ RunPanel::RunPanel(QWidget* parent)
   grid->addWidget(apply_trim_, 2, 0, 1, 2);
   grid->addWidget(marks_, 2, 2, 1, 3);
   grid->addWidget(notice_, 3, 0, 1, 5);
-  grid->addWidget(message_, 4, 0, 1, 5);
+  grid->addWidget(forces_, 4, 0, 1, 5);
+  grid->addWidget(message_, 5, 0, 1, 5);
   grid->setColumnStretch(2, 1);
   connect(run_, &QPushButton::clicked, this, &RunPanel::run_requested);
   connect(cancel_, &QPushButton::clicked, this, &RunPanel::cancel_requested);
@@ -68,7 +75,7 @@ RunPanel::RunPanel(QWidget* parent)
           [this] { emit pause_toggled(pause_->text() == tr("&Pause")); });
   connect(apply_trim_, &QPushButton::clicked, this, &RunPanel::apply_trim_requested);
   connect(slider_, &QSlider::valueChanged, this, [this](int v) {
-    slider_label_->setText(tr("step %1 / %2").arg(v + 1).arg(slider_->maximum() + 1));
+    slider_label_->set_text(tr("step %1 / %2").arg(v + 1).arg(slider_->maximum() + 1));
     follow_->setChecked(v == slider_->maximum());
     emit frame_selected(v);
   });
@@ -85,6 +92,8 @@ void RunPanel::set_running(bool running, int max_steps) {
   if (running) {
     has_run_ = true;
     marks_->clear();
+    forces_->set_text({});
+    message_->clear();  // the previous run's end
     progress_->setRange(0, max_steps);
     progress_->setValue(0);
     progress_->setFormat(tr("step %v / %m"));
@@ -103,13 +112,14 @@ void RunPanel::reset() {
     slider_->setValue(0);
   }
   slider_->setEnabled(false);
-  slider_label_->setText(tr("no steps"));
+  slider_label_->set_text(tr("no steps"));
   progress_->setRange(0, 1);
   progress_->setValue(0);
   has_run_ = false;
   progress_->setFormat(not_run_text());
   phase_->setText(tr("idle"));
   marks_->clear();
+  forces_->set_text({});
   message_->clear();
   set_notice({});
   emit controls_changed();
@@ -126,6 +136,8 @@ QString RunPanel::not_run_text() const {
 }
 
 void RunPanel::set_progress(int step, const QString& phase, int frame_count, const QString& forces) {
+  // QProgressBar::setValue repaints at once (a window flush of its own): defer it to the turn's flush.
+  setUpdatesEnabled(false);
   progress_->setValue(std::min(step, progress_->maximum()));
   if (!paused_) phase_->setText(phase);
   const bool follow = follow_->isChecked();
@@ -135,8 +147,9 @@ void RunPanel::set_progress(int step, const QString& phase, int frame_count, con
     if (follow) slider_->setValue(slider_->maximum());
   }
   slider_->setEnabled(frame_count > 0);
-  slider_label_->setText(tr("step %1 / %2").arg(slider_->value() + 1).arg(frame_count));
-  message_->setText(forces);
+  slider_label_->set_text(tr("step %1 / %2").arg(slider_->value() + 1).arg(frame_count));
+  forces_->set_text(forces);
+  setUpdatesEnabled(true);
 }
 
 void RunPanel::set_paused(bool paused, int step) {
@@ -180,6 +193,12 @@ QString RunPanel::phase_text() const {
 }
 QString RunPanel::trim_marks_text() const {
   return marks_->text();
+}
+QString RunPanel::slider_text() const {
+  return slider_label_->text();
+}
+QString RunPanel::forces_text() const {
+  return forces_->text();
 }
 
 void RunPanel::set_message(const QString& text) {

@@ -13,6 +13,8 @@ class QSlider;
 
 namespace telltale::app {
 
+class LiveText;
+
 class RunPanel : public QWidget {
   Q_OBJECT
  public:
@@ -52,6 +54,9 @@ class RunPanel : public QWidget {
   QPushButton* apply_trim_button() const { return apply_trim_; }
   QString phase_text() const;
   QString trim_marks_text() const;
+  /// The shown step's slider text ("step 12 / 40") and the latest step's forces.
+  QString slider_text() const;
+  QString forces_text() const;
   QSlider* slider() const { return slider_; }
   QProgressBar* progress() const { return progress_; }
 
@@ -78,9 +83,10 @@ class RunPanel : public QWidget {
   QProgressBar* progress_;
   QLabel* phase_;
   QSlider* slider_;
-  QLabel* slider_label_;
+  LiveText* slider_label_;  ///< changes every step: no relayout (live_text.h)
   QCheckBox* follow_;
   QLabel* marks_;
+  LiveText* forces_;  ///< the latest step's forces, every step
   QLabel* message_;
   QLabel* notice_;
 };
