@@ -27,7 +27,7 @@ add_library(telltale_viz STATIC
   streamlines.h streamlines.cpp section.h section.cpp
   overlay_content.h overlay_content.cpp overlays_from_snapshot.h overlays_from_snapshot.cpp
   boundary_layer_lines.h boundary_layer_lines.cpp
-  overlays.h overlays.cpp overlays_vtk.cpp detail/overlays_vtk.h overlays_offscreen.h overlays_offscreen.cpp)
+  overlays.h overlays.cpp legend_text.h legend_text.cpp overlays_vtk.cpp detail/overlays_vtk.h overlays_offscreen.h overlays_offscreen.cpp)
 add_library(telltale::viz ALIAS telltale_viz)
 set_target_properties(telltale_viz PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)
 target_include_directories(telltale_viz PUBLIC ${PROJECT_SOURCE_DIR})

@@ -34,9 +34,9 @@
 
 #include "viz/detail/overlays_vtk.h"
 #include "viz/detail/sail_mesh.h"
+#include "viz/legend_text.h"
 #include "viz/overlays_from_snapshot.h"
 #include "viz/section.h"
-#include "wind/wind.h"
 
 namespace telltale::viz {
 
@@ -295,39 +295,7 @@ struct Overlays::Impl {
   }
 
   std::string legend_text() const {
-    std::string out;
-    char line[160];
-    if (vis.streamlines && !(content.streamlines_windward.empty() && content.streamlines_leeward.empty()))
-      out += "Surface streamlines: white windward, black leeward\n";
-    if (vis.streamlines && !(content.transition_lines.empty() && content.separation_lines.empty()))
-      out += "Boundary layer: violet transition, pink separation\n";
-    if (vis.ghost && !content.ghosts.empty()) out += "Mould: translucent ghost\n";
-    if (vis.forces && !content.forces.empty()) {
-      std::snprintf(
-          line, sizeof line, "Force arrows (red): %.3g m per kN%s;\n  yellow ball = centre of effort\n",
-          content.force_scale_m_per_N * 1e3, content.force_scale_fixed ? ", fixed for the run" : "");
-      out += line;
-      for (const auto& f : content.forces) {
-        std::snprintf(line, sizeof line, "  %s: %.2f kN, CE at Z = %.2f m\n", f.sail.c_str(),
-                      f.force_gff_N.norm() * 1e-3, f.centre_of_effort_gff_m.z());
-        out += line;
-      }
-    }
-    if (vis.wind && content.wind) {
-      std::snprintf(
-          line, sizeof line,
-          "Apparent wind at the masthead (blue), %.1f m:\n  %.2f m/s = %.1f kn, %.1f deg from the course\n",
-          content.wind->masthead_gff_m.z(), content.wind->speed_mps,
-          wind::mps_to_knots(content.wind->speed_mps), content.wind->angle_deg);
-      out += line;
-    }
-    if (vis.mast && !content.mast.empty() && !content.mast_note.empty()) out += content.mast_note + "\n";
-    if (vis.section && !sections.empty()) {
-      std::snprintf(line, sizeof line, "Section at %.0f%% of the luff (magenta)\n", fraction * 100.0);
-      out += line;
-    }
-    if (!out.empty()) out.pop_back();
-    return out;
+    return viz::legend_text(content, vis, vis.section && !sections.empty() ? fraction : -1.0);
   }
 
   // The tube round the line moved forward (-X, the bow) by its radius, and the line over the

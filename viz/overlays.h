@@ -21,8 +21,10 @@ struct OverlayVisibility {
   bool forces = true;
   bool cords = false;
   bool section = false;
-  bool wind = true;  ///< the apparent-wind arrow at the masthead
-  bool mast = true;  ///< the mast line
+  bool wind = true;          ///< the apparent-wind arrow at the masthead
+  bool mast = true;          ///< the mast line
+  bool legend = true;        ///< the legend in the upper left (viz/legend_text.h)
+  bool full_legend = false;  ///< every line spelled out, not the compact legend
 };
 
 class Overlays {

@@ -29,7 +29,8 @@ struct LayerAction {
 
 void MainWindow::build_view_menu_overlays(QMenu* view) {
   view->addSeparator();
-  // Defaults (viz::OverlayVisibility): ghost, streamlines and forces on; cords and section off.
+  // Defaults (viz::OverlayVisibility): ghost, streamlines and forces on; cords and section off;
+  // the legend compact (viz/legend_text.h).
   const LayerAction layers[] = {
       {"Surface &streamlines", "action.view.streamlines", &viz::OverlayVisibility::streamlines},
       {"&Mould ghost", "action.view.ghost", &viz::OverlayVisibility::ghost},
@@ -38,6 +39,9 @@ void MainWindow::build_view_menu_overlays(QMenu* view) {
       {"Section &plane", "action.view.section", &viz::OverlayVisibility::section},
       {"Apparent &wind at the masthead", "action.view.wind", &viz::OverlayVisibility::wind},
       {"Mast &line", "action.view.mast", &viz::OverlayVisibility::mast},
+      {"&Legend", "action.view.legend", &viz::OverlayVisibility::legend},
+      {"Full legend (every line spelled out)", "action.view.full_legend",
+       &viz::OverlayVisibility::full_legend},
   };
   const viz::OverlayVisibility initial = overlays_->visibility();
   for (const LayerAction& l : layers) {

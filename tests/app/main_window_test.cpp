@@ -3,6 +3,7 @@
 // rotation through the bridge widget, and a refused project file.
 #include <gtest/gtest.h>
 
+#include <QAction>
 #include <QDockWidget>
 #include <QFile>
 #include <QMenuBar>
@@ -12,6 +13,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <algorithm>
+#include <cstdio>
 
 #include "app/gui/document/document.h"
 #include "app/gui/main_window.h"
@@ -178,9 +180,31 @@ TEST_F(MainWindowTest, TheMouldShowsTheMastLineAndTheApparentWindBeforeAnyRun) {
   const auto flow = wind::make_onset_flow(p.analysis.wind);              // what the aero stage builds
   EXPECT_NEAR(c.wind->angle_deg, flow->apparent_angle_deg(top), 1e-12);  // the same function: same bits
   EXPECT_NEAR(c.wind->speed_mps, flow->apparent_speed_mps(top), 1e-12);
+  // The compact legend by default (viz/legend_text.h): the wind in knots at the masthead's
+  // height, the mast named; View > Full legend spells both out.
   const std::string legend = window_->overlays().legend_text();
-  EXPECT_NE(legend.find("Apparent wind at the masthead"), std::string::npos) << legend;
-  EXPECT_NE(legend.find("Mast (dark tube forward of the mainsail's luff"), std::string::npos) << legend;
+  char wind_line[120];
+  std::snprintf(wind_line, sizeof wind_line, "Apparent wind (blue) at %.1f m: %.1f kn, %.1f deg", top,
+                wind::mps_to_knots(c.wind->speed_mps), c.wind->angle_deg);
+  EXPECT_NE(legend.find(wind_line), std::string::npos) << legend;
+  EXPECT_NE(legend.find("ark tube = mast"), std::string::npos) << legend;
+  QAction* full = window_->findChild<QAction*>(QStringLiteral("action.view.full_legend"));
+  ASSERT_NE(full, nullptr);
+  EXPECT_FALSE(full->isChecked());
+  full->setChecked(true);
+  const std::string full_legend = window_->overlays().legend_text();
+  EXPECT_NE(full_legend.find("Apparent wind at the masthead"), std::string::npos) << full_legend;
+  EXPECT_NE(full_legend.find("Mast (dark tube forward of the mainsail's luff"), std::string::npos)
+      << full_legend;
+  EXPECT_LT(std::count(legend.begin(), legend.end(), '\n'),
+            std::count(full_legend.begin(), full_legend.end(), '\n'));
+  full->setChecked(false);
+  QAction* shown = window_->findChild<QAction*>(QStringLiteral("action.view.legend"));
+  ASSERT_NE(shown, nullptr);
+  shown->setChecked(false);  // View > Legend off: no legend at all
+  EXPECT_EQ(window_->overlays().legend_text(), "");
+  EXPECT_EQ(window_->overlays().legend_bottom_px(), 0.0);
+  shown->setChecked(true);
 
   // The arrow is drawn (its blue: 0.1, 0.35, 0.9) and goes when View > Apparent wind is off.
   auto blue_pixels = [](const viz::Image& img) {
