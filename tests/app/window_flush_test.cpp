@@ -54,6 +54,8 @@ class WindowFlush : public ::testing::Test {
     w_->show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(w_.get()));
     w_->panels().plots->tabs()->setCurrentIndex(0);  // the force history, as a new window shows it
+    // The focus in the 3-D view: a text field's blinking cursor would flush the window too.
+    w_->view()->setFocus();
     settle();
   }
   void TearDown() override { w_.reset(); }
