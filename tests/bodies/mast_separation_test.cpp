@@ -1,0 +1,133 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The mast's separation line at the fixed point with its lee bubble's own flow
+// (bodies/mast_separation.h; docs/bodies.md "The separation line on the bubble's own flow"),
+// on a long circular cylinder (the 2-D limit) against a real subcritical cylinder's
+// measured laminar separation and base pressure.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "bodies/mast_separation.h"
+#include "bodies/shapes.h"
+
+namespace telltale::bodies {
+namespace {
+
+constexpr double kDeg = 180.0 / M_PI;
+// A real subcritical cylinder (Re_D 1e4-2e5): laminar separation at about 80-82 deg from
+// the stagnation line (Achenbach 1968: 78-80 deg at Re 1e5), base Cp about -1.0 to -1.2
+// (Roshko 1961; Achenbach 1968), lowest Cp about -1.2 near 70 deg (the wake lowers and
+// moves forward the potential flow's -3 at 90 deg).
+constexpr double kMeasuredSeparationDeg = 81.0, kMeasuredSeparationSpreadDeg = 2.0;
+constexpr double kMeasuredBaseCpHigh = -1.0, kMeasuredBaseCpLow = -1.2;
+
+struct LongMast {
+  MastSpec spec;
+  BodySolver solver;
+  LongMast() : spec(make()), solver({mast_mesh(spec)}, options()) {}
+  static MastSpec make() {
+    MastSpec m;  // D 0.2 m, 4 m on the mirror: AR 40 with its image, the 2-D limit at mid-height
+    m.height_m = 4.0;
+    m.n_around = 32;
+    m.n_height = 24;
+    return m;
+  }
+  static BodySolverOptions options() {
+    BodySolverOptions o;
+    o.mirror_z0 = true;
+    return o;
+  }
+  SeparationFixedPoint run(const SeparationIteration& it) const {
+    // 8 m/s: Re_D 1.1e5, subcritical; the bubble to 0.4 m (2 D) under the top
+    return mast_separation_fixed_point(solver, 0, Vec3(8.0, 0.0, 0.0), spec.foot_gff_m, 0.5 * spec.height_m,
+                                       spec.height_m - 0.4, it);
+  }
+  // The lowest Cp on the mid-height ring of the last flow.
+  double ring_cp_min(const SeparationFixedPoint& f) const {
+    std::vector<Vec3> c, n;
+    for (const Panel& p : solver.panels(0)) c.push_back(p.centroid_gff_m), n.push_back(p.normal);
+    double lo = 1e300;
+    for (const auto& [t, p] : mast_ring(c, n, 0.5 * spec.height_m, Vec3::UnitX()))
+      lo = std::min(lo, f.bubble.flow.bodies[0].cp[p]);
+    return lo;
+  }
+};
+
+void print(const char* name, const SeparationFixedPoint& f, double cp_min) {
+  std::printf("%s: potential-flow line %.2f deg; lines", name, f.potential_rad[1] * kDeg);
+  for (const auto& h : f.history_rad) std::printf(" %.2f", h[1] * kDeg);
+  std::printf(
+      "\n  fixed point %.2f / %.2f deg (%s), %d iterations, converged %d %s; residual %.3f deg, bracket %.3g "
+      "deg;"
+      " bubble Cp_b %.3f (RMS %.3f), Cp at 180 deg %.3f, ring Cp min %.3f\n",
+      f.separation_rad[0] * kDeg, f.separation_rad[1] * kDeg, f.kind[1].c_str(), f.iterations,
+      int(f.converged), f.message.c_str(), f.residual_rad[1] * kDeg, std::min(f.bracket_rad[1] * kDeg, 1e9),
+      f.bubble.cp_bubble, f.bubble.cp_rms_deviation, f.cp_base, cp_min);
+}
+
+// The free-streamline bubble (its pressure the separation line's, taken again each
+// iteration): the line moves upstream of the potential flow's, to a fixed point, but not to
+// a real cylinder's. Observed at 32 round, 9 x 3 modes: 105.83 -> 98.26 deg in 6 iterations
+// (residual 0.10 deg), Cp_b -2.15, Cp at the rear -0.58 (the closure zone's recovery), ring
+// Cp min -2.77; at 24 / 40 / 48 round 96.3 / 94.6 / 98.5 deg, Cp_b -2.4 / -2.3 / -1.7.
+TEST(MastSeparation, FixedPointOnALongCylinderStopsShortOfTheMeasuredLine) {
+  const LongMast mast;
+  const SeparationFixedPoint f = mast.run({});
+  const double cp_min = mast.ring_cp_min(f);
+  print("line's pressure", f, cp_min);
+  EXPECT_TRUE(f.converged) << f.message;
+  // The bracket halves each iteration once it closes; 12 leaves room over the observed 6.
+  EXPECT_LE(f.iterations, 12);
+  // A cross flow on a section symmetric about it: both sides the same to round-off.
+  EXPECT_NEAR(f.separation_rad[0], f.separation_rad[1], 1e-6 / kDeg);
+  EXPECT_EQ(f.kind[1], "laminar");
+  // The bubble's outflow moves the line upstream: by at least 3 deg (observed 7.6; over
+  // 24-48 round 5.0-12.0).
+  EXPECT_LT(f.separation_rad[1] * kDeg, f.potential_rad[1] * kDeg - 3.0);
+  // ... but it does not land on the measured 81 +- 2 deg, nor the bubble's pressure on the
+  // measured base's -1.0 to -1.2: the bubble is closed on the mast's back (net-zero source,
+  // its recovery on the rear line), so its displacement hardly changes the front's speed
+  // (the ring's lowest Cp stays about the potential flow's -3, against the measured -1.2): a real
+  // cylinder's lower, earlier speed peak is its open wake's (Roshko's free streamlines,
+  // the base pressure set by the wake, not by the body's layer). Asserted as the gap it is,
+  // so that a model that closes it has to say so here.
+  EXPECT_GT(f.separation_rad[1] * kDeg, kMeasuredSeparationDeg + kMeasuredSeparationSpreadDeg);
+  EXPECT_LT(f.bubble.cp_bubble, kMeasuredBaseCpLow);
+  EXPECT_LT(cp_min, -2.5);
+}
+
+// Even with the measured base pressure set (Cp_b -1.1), the layer on the bubble's flow
+// separates at the potential flow's angle: the front's speed is unchanged (observed
+// 100.72 deg in 7 iterations, ring Cp min -3.34, RMS(Cp - Cp_b) 0.46: the smooth outflow
+// cannot hold -1.1 next to a line where the attached flow's Cp is -3).
+TEST(MastSeparation, WithTheMeasuredBasePressureTheLineStaysThePotentialFlows) {
+  const LongMast mast;
+  SeparationIteration it;
+  it.pressure = BubblePressure::kSet;
+  it.cp_bubble = 0.5 * (kMeasuredBaseCpHigh + kMeasuredBaseCpLow);
+  const SeparationFixedPoint f = mast.run(it);
+  const double cp_min = mast.ring_cp_min(f);
+  print("measured base Cp set", f, cp_min);
+  EXPECT_TRUE(f.converged) << f.message;
+  EXPECT_NEAR(f.bubble.cp_bubble, it.cp_bubble, 1e-12);  // set, not solved for
+  EXPECT_GT(f.separation_rad[1] * kDeg, kMeasuredSeparationDeg + kMeasuredSeparationSpreadDeg);
+  EXPECT_LT(cp_min, -2.5);
+}
+
+TEST(MastSeparation, BadOptionsNameTheField) {
+  const LongMast mast;
+  SeparationIteration it;
+  it.relaxation = 0.0;
+  try {
+    mast.run(it);
+    FAIL() << "no ValidationError";
+  } catch (const ValidationError& e) {
+    EXPECT_NE(std::string(e.what()).find("separation_iteration.relaxation = 0"), std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace telltale::bodies
