@@ -336,6 +336,20 @@ void CoupledBubble::set_condition(const std::vector<double>& offset_m2ps2, doubl
   model_->x(model_->x.size() - 1) = bubble_speed_mps;
 }
 
+void CoupledBubble::carry_modes(const CoupledBubble& from) {
+  if (from.model_->x.size() != model_->x.size()) return;
+  const Problem& p = model_->p;
+  Eigen::VectorXd x = from.model_->x;
+  const Eigen::Index m = p.phi.cols();
+  if (p.net_zero) {  // the nearest modes with a zero net outflow
+    const Eigen::VectorXd a = p.phi.transpose() * p.area_all;
+    if (a.squaredNorm() > 0.0) x.head(m) -= a * (a.dot(x.head(m)) / a.squaredNorm());
+  }
+  model_->x = x;
+  const Eigen::VectorXd vn = p.phi * x.head(m);
+  outflow_.assign(vn.data(), vn.data() + vn.size());
+}
+
 double CoupledBubble::bubble_speed_mps() const {
   return std::abs(model_->x(model_->x.size() - 1));
 }

@@ -86,6 +86,10 @@ class CoupledBubble {
   /// then being the bubble's speed at z_ref; e.g. q_b from the wall flow at the separation
   /// line (the free-streamline bubble's pressure is the separation point's).
   void set_condition(const std::vector<double>& offset_m2ps2, double bubble_speed_mps);
+  /// The modes and q_b of `from` (the same modes on lines moved: the outflow keeps its
+  /// shape in (u, v)), projected onto sum V_N dS = 0 over this bubble's panels; nothing if
+  /// the mode counts differ.
+  void carry_modes(const CoupledBubble& from);
   const std::vector<double>& outflow_mps() const { return outflow_; }
   double bubble_speed_mps() const;  ///< q_b of the last update
   const BubbleSpec& spec() const { return spec_; }

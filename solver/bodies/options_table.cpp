@@ -49,6 +49,10 @@ opt::Table<MastSpec> make_mast() {
                           "laminar criterion on the run's surface speed; boundary_layer: the integral "
                           "boundary layer marched on it from the stagnation line",
                           TT_REF(bubble.criterion)),
+      opt::scalar<M>("bubble_separation_fixed_point", "Lines on the bubble's flow", "", 0, 1,
+                     "boundary_layer: the layer marched again each step on the bubble's own flow, the "
+                     "lines moved to their fixed point",
+                     TT_REF(bubble.line_fixed_point)),
       opt::scalar<M>("bubble_separation_deg", "Separation angle", "deg", 30.0, 170.0,
                      "from the stagnation line round each side (angle criterion)",
                      TT_REF(bubble.separation_deg)),

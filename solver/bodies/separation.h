@@ -40,6 +40,11 @@ struct LeeBubbleOptions {
   /// V_N >= 0 on every transom panel: the base only blows out (bounded least squares;
   /// docs/bodies.md "The hull's base flow in a yawed flow").
   bool outflow_only = false;
+  /// kBoundaryLayer: after the lines are taken, the layer is marched again each step on the
+  /// run's speed (the bubble's flow) and the lines moved to their fixed point
+  /// (bodies::SeparationIteration's relaxation, tolerance and cap; docs/bodies.md "The
+  /// separation line on the bubble's own flow").
+  bool line_fixed_point = false;
 };
 
 /// How the hull's base pressure is set (BaseFlowOptions::pressure).

@@ -6,9 +6,11 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <sstream>
 #include <string>
 
 #include "bodies/body_solver.h"
+#include "bodies/mast_separation.h"
 #include "coupling/detail/stage.h"
 
 namespace telltale::coupling {
@@ -29,65 +31,13 @@ const aero::BodySnapshot& mast_of(const aero::StepResult& r, aero::ComponentId i
   return *m;
 }
 
-// The side panels (vertical normals) of the ring nearest z, each with its angle.
-std::vector<std::pair<double, size_t>> ring_at(const aero::BodySnapshot& m, double z, const Vec3& along) {
-  double dz = 1e300, z_ring = z;  // one ring: the lower of two at the same distance
-  for (size_t p = 0; p < m.cp.size(); ++p) {
-    const double zp = m.panel_centre_gff_m[p].z();
-    const double d = std::abs(zp - z);
-    if (std::abs(m.normal_gff[p].z()) < 1e-6 && (d < dz - 1e-9 || (d <= dz + 1e-9 && zp < z_ring - 1e-9))) {
-      dz = std::min(dz, d);
-      z_ring = zp;
-    }
-  }
-  std::vector<std::pair<double, size_t>> ring;
-  for (size_t p = 0; p < m.cp.size(); ++p)
-    if (std::abs(m.normal_gff[p].z()) < 1e-6 && std::abs(m.panel_centre_gff_m[p].z() - z_ring) < 1e-9)
-      ring.emplace_back(angle_from_stagnation(m.normal_gff[p], along), p);
-  std::sort(ring.begin(), ring.end());
-  return ring;
-}
-
-// The separation angle on one side of the ring (sign +1: theta > 0) by `criterion`
-// (Stratford's, or the boundary layer marched from the stagnation line), from the
-// tangential speed at the panels' centroids, arc length from the stagnation line.
-std::optional<double> criterion_side(const aero::BodySnapshot& m,
-                                     const std::vector<std::pair<double, size_t>>& ring, int sign,
+// The separation angle on one side of the mid-height ring (sign +1: theta > 0) by
+// `criterion` (bodies::ring_separation: Stratford's, or the boundary layer's first separation).
+std::optional<double> criterion_side(const aero::BodySnapshot& m, double z, const Vec3& along, int sign,
                                      bodies::SeparationCriterion criterion, std::string& kind) {
-  std::vector<std::pair<double, size_t>> side;
-  for (const auto& e : ring)
-    if (sign * e.first > 0.0) side.emplace_back(sign * e.first, e.second);
-  std::sort(side.begin(), side.end());
-  if (side.empty()) return std::nullopt;
-  Vec3 centre = Vec3::Zero();
-  for (const auto& e : ring) centre += m.panel_centre_gff_m[e.second];
-  centre /= double(ring.size());
-  std::vector<double> s, u, theta;
-  // from the stagnation line: the first centroid's angle on the ring's radius, then chords
-  double arc = side.front().first * (m.panel_centre_gff_m[side.front().second] - centre).norm();
-  Vec3 prev = m.panel_centre_gff_m[side.front().second];
-  for (const auto& [t, p] : side) {
-    arc += (m.panel_centre_gff_m[p] - prev).norm();
-    prev = m.panel_centre_gff_m[p];
-    const Vec3& v = m.velocity_gff_mps[p];
-    const Vec3& n = m.normal_gff[p];
-    s.push_back(arc);
-    u.push_back((v - v.dot(n) * n).norm());
-    theta.push_back(t);
-  }
-  std::optional<double> at;
-  if (criterion == bodies::SeparationCriterion::kBoundaryLayer) {
-    const bodies::LayerSeparation l = bodies::boundary_layer_separation(s, u);
-    at = l.first_s_m;  // the bubble's start
-    kind = l.first_kind;
-  } else {
-    at = bodies::stratford_laminar_separation(s, u);
-  }
-  if (!at) return std::nullopt;
-  if (*at <= s.front()) return *at / s.front() * theta.front();
-  for (size_t k = 1; k < s.size(); ++k)
-    if (*at <= s[k]) return theta[k - 1] + (*at - s[k - 1]) / (s[k] - s[k - 1]) * (theta[k] - theta[k - 1]);
-  return theta.back();
+  const auto ring = bodies::mast_ring(m.panel_centre_gff_m, m.normal_gff, z, along);
+  return bodies::ring_separation(ring, m.panel_centre_gff_m, m.normal_gff, m.velocity_gff_mps, sign,
+                                 criterion, kind);
 }
 
 // A line on the mast's surface at angle theta (from the stagnation line about `along`) up
@@ -138,18 +88,19 @@ void MastBubble::start(const aero::BodySnapshot& m, const aero::UnsteadySolver& 
     if (k.id == mast_) c = &k;
   if (c == nullptr) throw CouplingError("mast bubble: the mast is not a component of the lattice");
   const bodies::BodyMesh& mesh = c->body;
-  double z_lo = 1e300, z_top = -1e300;
+  z_lo_ = 1e300;
+  z_top_ = -1e300;
   for (const Vec3& v : mesh.vertices_gff_m) {
-    z_lo = std::min(z_lo, v.z());
-    z_top = std::max(z_top, v.z());
+    z_lo_ = std::min(z_lo_, v.z());
+    z_top_ = std::max(z_top_, v.z());
   }
-  z_mid_ = 0.5 * (z_lo + z_top);
+  z_mid_ = 0.5 * (z_lo_ + z_top_);
   speed_mid_ = flow.apparent_speed_mps(z_mid_);
   // The stagnation line at mid-height: the highest Cp on the ring's front half (about the
   // apparent wind; the back's high Cp is the main's luff's own stagnation just behind).
   const Vec3 va = flow.apparent_velocity_gff_mps(z_mid_);
   const Vec3 wind_along = Vec3(va.x(), va.y(), 0.0).normalized();
-  const auto front = ring_at(m, z_mid_, wind_along);
+  const auto front = bodies::mast_ring(m.panel_centre_gff_m, m.normal_gff, z_mid_, wind_along);
   size_t best = 0;
   double cp_max = -1e300;
   for (size_t k = 0; k < front.size(); ++k) {
@@ -175,39 +126,56 @@ void MastBubble::start(const aero::BodySnapshot& m, const aero::UnsteadySolver& 
   const double B = (pc * pc * (ya - y0) + p0 * p0 * (yc - ya) + pa * pa * (y0 - yc)) / den;
   const double p_stag =
       den != 0.0 && A < 0.0 ? std::clamp(-B / (2.0 * A), std::min(pa, pc), std::max(pa, pc)) : p0;
-  const Vec3 along(-std::cos(p_stag), -std::sin(p_stag), 0.0);
-  const Vec3 onset = speed_mid_ * along;
-  bodies::SeparatedRegion region;
-  region.model = "lee bubble";
-  region.stagnation_deg = std::atan2(onset.y(), onset.x()) * kDeg;
+  along_ = Vec3(-std::cos(p_stag), -std::sin(p_stag), 0.0);
   std::array<double, 2> sep{options_.separation_deg / kDeg, options_.separation_deg / kDeg};
-  region.criterion = "angle";
+  criterion_ = "angle";
   if (options_.criterion != bodies::SeparationCriterion::kAngle) {
     const bool layer = options_.criterion == bodies::SeparationCriterion::kBoundaryLayer;
-    region.criterion = layer ? "boundary layer" : "stratford";
-    const auto ring = ring_at(m, z_mid_, along);
+    criterion_ = layer ? "boundary layer" : "stratford";
     for (int side = 0; side < 2; ++side) {
       std::string kind;
-      const std::optional<double> t = criterion_side(m, ring, side == 0 ? -1 : 1, options_.criterion, kind);
+      const std::optional<double> t =
+          criterion_side(m, z_mid_, along_, side == 0 ? -1 : 1, options_.criterion, kind);
       const char* name = side == 0 ? " (port: " : " (starboard: ";
       if (t)
         sep[size_t(side)] = *t;
       else
-        region.criterion += std::string(name) + "not reached, the set angle)";
-      if (t && layer) region.criterion += std::string(name) + kind + ")";
+        criterion_ += std::string(name) + "not reached, the set angle)";
+      if (t && layer) criterion_ += std::string(name) + kind + ")";
     }
   }
-  region.separation_deg = {sep[0] * kDeg, sep[1] * kDeg};
+  potential_ = sep;
+  lo_ = {-1e300, -1e300};
+  hi_ = {1e300, 1e300};
+  line_iterations_ = 0;
+  line_state_.clear();
+  following_ = options_.line_fixed_point && options_.criterion == bodies::SeparationCriterion::kBoundaryLayer;
+  if (following_) line_state_ = "; lines on the bubble's flow: started";
   bodies::BodySolverOptions bo;
   bo.mirror_z0 = mirror_;
-  const bodies::BodySolver alone({mesh}, bo);
+  alone_ = std::make_unique<bodies::BodySolver>(std::vector<bodies::BodyMesh>{mesh}, bo);
+  build(m, flow, sep);
+}
+
+void MastBubble::build(const aero::BodySnapshot& m, const wind::OnsetFlow& flow,
+                       const std::array<double, 2>& sep) {
+  const Vec3 onset = speed_mid_ * along_;
+  bodies::SeparatedRegion region;
+  region.model = "lee bubble";
+  region.stagnation_deg = std::atan2(onset.y(), onset.x()) * kDeg;
+  region.criterion = criterion_ + line_state_;
+  region.separation_deg = {sep[0] * kDeg, sep[1] * kDeg};
+  sep_ = sep;
+  const bodies::BodySolver& alone = *alone_;
   bodies::BubbleSpec spec =
-      bodies::mast_lee_bubble(alone, 0, onset, Vec3(0.0, 0.0, z_lo), sep, z_top - options_.top_gap_m);
+      bodies::mast_lee_bubble(alone, 0, onset, Vec3(0.0, 0.0, z_lo_), sep, z_top_ - options_.top_gap_m);
   spec.modes_u = options_.modes_across;
   spec.modes_v = options_.modes_along;
-  bubble_ = std::make_unique<bodies::CoupledBubble>(alone, onset, spec);
-  // The bubble's pressure: the run's static pressure constant over it, at the wall flow's
-  // next to the separation lines (|u| >= 0.8).
+  auto bubble = std::make_unique<bodies::CoupledBubble>(alone, onset, spec);
+  if (bubble_) bubble->carry_modes(*bubble_);  // lines moved: the outflow keeps its shape
+  bubble_ = std::move(bubble);
+  // The bubble's pressure: the run's static pressure constant over it, at the flow's next
+  // to the separation lines (|u| >= 0.8).
   std::vector<double> w;
   double a = 0.0, q2 = 0.0;
   for (size_t q = 0; q < spec.panels.size(); ++q) {
@@ -226,19 +194,55 @@ void MastBubble::start(const aero::BodySnapshot& m, const aero::UnsteadySolver& 
     region.z_min_m = std::min(region.z_min_m, m.panel_centre_gff_m[size_t(p)].z());
     region.z_max_m = std::max(region.z_max_m, m.panel_centre_gff_m[size_t(p)].z());
   }
-  region.separation_lines_gff_m = {line_at(m, -sep[0], region.z_min_m, region.z_max_m, along),
-                                   line_at(m, sep[1], region.z_min_m, region.z_max_m, along)};
+  region.separation_lines_gff_m = {line_at(m, -sep[0], region.z_min_m, region.z_max_m, along_),
+                                   line_at(m, sep[1], region.z_min_m, region.z_max_m, along_)};
   for (double z : {region.z_min_m, region.z_max_m}) {  // round the lee from one line to the other
     std::vector<Vec3> arc;
     const double from = sep[1], to = 2.0 * M_PI - sep[0];
     const int n = std::max(2, int(std::ceil((to - from) / (5.0 / kDeg))));
     for (int k = 0; k <= n; ++k) {
-      const std::vector<Vec3> p = line_at(m, from + (to - from) * k / n, z, z, along);
+      const std::vector<Vec3> p = line_at(m, from + (to - from) * k / n, z, z, along_);
       arc.insert(arc.end(), p.begin(), p.end());
     }
     region.edges_gff_m.push_back(std::move(arc));
   }
   region_ = std::move(region);
+}
+
+// The layer marched again on this step's flow (the bubble's): each line moved by the
+// iteration's relaxation toward the layer's, inside its bracket (bodies::SeparationIteration,
+// as mast_separation_fixed_point), until both are within its tolerance or its cap.
+bool MastBubble::follow_lines(const aero::BodySnapshot& m) {
+  const bodies::SeparationIteration it;
+  ++line_iterations_;
+  std::array<double, 2> next = sep_;
+  bool done = true, moved = false;
+  for (size_t side = 0; side < 2; ++side) {
+    std::string kind;
+    const std::optional<double> t = criterion_side(m, z_mid_, along_, side == 0 ? -1 : 1,
+                                                   bodies::SeparationCriterion::kBoundaryLayer, kind);
+    if (!t) continue;  // not reached on the bubble's flow: the line stays
+    const double d = *t - sep_[side];
+    (d > 0.0 ? lo_ : hi_)[side] = sep_[side];
+    if (std::abs(d) * kDeg <= it.tolerance_deg || (hi_[side] - lo_[side]) * kDeg <= it.tolerance_deg)
+      continue;
+    done = false;
+    const double step = sep_[side] + it.relaxation * d;
+    next[side] = step > lo_[side] && step < hi_[side] ? step : 0.5 * (lo_[side] + hi_[side]);
+    moved = moved || std::abs(next[side] - sep_[side]) * kDeg > 1e-9;
+  }
+  std::ostringstream os;
+  os << "; lines on the bubble's flow: " << (done ? "converged" : "moving") << " at iteration "
+     << line_iterations_ << " (from " << potential_[0] * kDeg << " / " << potential_[1] * kDeg << " deg)";
+  if (!done && line_iterations_ >= it.max_iterations) {
+    os << ", not converged: the cap of " << it.max_iterations << " iterations";
+    done = true;
+  }
+  line_state_ = os.str();
+  if (done) following_ = false;
+  if (!moved) region_->criterion = criterion_ + line_state_;
+  if (moved) sep_ = next;
+  return moved;
 }
 
 void MastBubble::after_step(aero::StepResult& r, aero::UnsteadySolver& solver, const wind::OnsetFlow& flow) {
@@ -252,6 +256,8 @@ void MastBubble::after_step(aero::StepResult& r, aero::UnsteadySolver& solver, c
   if (starting) {
     restart_ = false;
     start(m, solver, flow);
+  } else if (bubble_ && following_ && follow_lines(m)) {
+    build(m, flow, sep_);
   } else if (bubble_) {
     std::vector<Vec3> t;
     for (int p : bubble_->spec().panels) {

@@ -10,8 +10,10 @@
 // sensitivities), net sum V_N dS = 0, applied to the next step through
 // UnsteadySolver::set_transpiration. The region is written into the mast's snapshot.
 #pragma once
+#include <array>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "aero/solver.h"
 #include "bodies/bubble.h"
@@ -35,12 +37,23 @@ class MastBubble {
 
  private:
   void start(const aero::BodySnapshot& m, const aero::UnsteadySolver& solver, const wind::OnsetFlow& flow);
+  /// The bubble and the region on lines `sep` (port, starboard) [rad].
+  void build(const aero::BodySnapshot& m, const wind::OnsetFlow& flow, const std::array<double, 2>& sep);
+  /// With line_fixed_point: the layer again on this step's flow; true if the lines moved.
+  bool follow_lines(const aero::BodySnapshot& m);
   bodies::LeeBubbleOptions options_;
   aero::ComponentId mast_;
   bool mirror_ = true;
   double rho_ = 1.225;
   bool restart_ = false;
-  double z_mid_ = 0.0, speed_mid_ = 0.0;
+  double z_mid_ = 0.0, speed_mid_ = 0.0, z_lo_ = 0.0, z_top_ = 0.0;
+  Vec3 along_ = Vec3::UnitX();                 ///< the flow's direction onto the mast at mid-height
+  std::unique_ptr<bodies::BodySolver> alone_;  ///< the mast alone: the outflow's sensitivities
+  std::array<double, 2> sep_{0.0, 0.0}, potential_{0.0, 0.0};  ///< the lines now, and as first taken
+  std::array<double, 2> lo_{0.0, 0.0}, hi_{0.0, 0.0};          ///< the fixed point's bracket
+  bool following_ = false;  ///< the lines still iterated on the bubble's flow
+  int line_iterations_ = 0;
+  std::string criterion_, line_state_;
   std::unique_ptr<bodies::CoupledBubble> bubble_;
   std::vector<double> applied_;  ///< V_N per mast panel in the flow just solved
   std::optional<bodies::SeparatedRegion> region_;
