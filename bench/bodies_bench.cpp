@@ -7,16 +7,22 @@
 //     with a coarse mast and hull (1: 512 + 360 panels) or the example's (2: 1056 + 848):
 //     first_step_s (assembly, preconditioner, solve) and step_s (mean of steps 2-21, wall),
 //     cpu_step_s (process CPU per step), gmres (mean iterations), panels (sails + bodies).
+//   BM_MastSeparationFixedPoint/<round>: the mast's boundary-layer lines iterated with its lee
+//     bubble to their fixed point (bodies/mast_separation.h) on the long mast of
+//     tests/bodies MastSeparation (4 m, 24 up), the assembly outside the timing; counters
+//     iterations, per_iteration_s (CPU), separation_deg.
 // Counters: gmres = iterations of the solve, panels, peak_rss_MB = ru_maxrss so far.
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 
 #include "../tests/aero/sloop_bodies.h"
 #include "aero/solver.h"
 #include "bodies/body_solver.h"
+#include "bodies/mast_separation.h"
 #include "bodies/shapes.h"
 
 namespace {
@@ -129,6 +135,26 @@ void BM_SloopStep(benchmark::State& state) {
 
 }  // namespace
 
+void BM_MastSeparationFixedPoint(benchmark::State& state) {
+  MastSpec m;
+  m.height_m = 4.0;
+  m.n_around = int(state.range(0));
+  m.n_height = 24;
+  const BodySolver s({mast_mesh(m)}, options(1, true));
+  SeparationFixedPoint f;
+  for (auto _ : state) {
+    f = mast_separation_fixed_point(s, 0, Vec3(8.0, 0.0, 0.0), m.foot_gff_m, 2.0, 3.6);
+    benchmark::DoNotOptimize(f.separation_rad.data());
+  }
+  state.counters["iterations"] = f.iterations;
+  state.counters["per_iteration_s"] =
+      benchmark::Counter(double(std::max(f.iterations, 1)),
+                         benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["separation_deg"] = f.separation_rad[1] * 180.0 / M_PI;
+  state.counters["panels"] = s.mesh(0).panel_count();
+}
+
+BENCHMARK(BM_MastSeparationFixedPoint)->Arg(24)->Arg(32)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_SloopStep)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_Assemble<false>)->Name("BM_SphereAssemble")->Apply(SphereArgs);
 BENCHMARK(BM_Solve<false>)->Name("BM_SphereSolve")->Apply(SphereArgs);

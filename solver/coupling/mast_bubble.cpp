@@ -256,8 +256,9 @@ void MastBubble::after_step(aero::StepResult& r, aero::UnsteadySolver& solver, c
   if (starting) {
     restart_ = false;
     start(m, solver, flow);
-  } else if (bubble_ && following_ && follow_lines(m)) {
+  } else if (bubble_ && following_ && settled_ && follow_lines(m)) {
     build(m, flow, sep_);
+    settled_ = false;
   } else if (bubble_) {
     std::vector<Vec3> t;
     for (int p : bubble_->spec().panels) {
@@ -265,7 +266,17 @@ void MastBubble::after_step(aero::StepResult& r, aero::UnsteadySolver& solver, c
       const Vec3& n = m.normal_gff[size_t(p)];
       t.push_back(v - v.dot(n) * n);
     }
+    const std::vector<double> before = bubble_->outflow_mps();
     bubble_->update(t, options_.relaxation);
+    // The lines are marched again only on a flow whose outflow has settled (its change this
+    // step below 1 % of its largest value): on the start's outflow the layer finds the wall
+    // flow's lines and the iteration would stop there.
+    double change = 0.0, largest = 0.0;
+    for (size_t q = 0; q < before.size(); ++q) {
+      change = std::max(change, std::abs(bubble_->outflow_mps()[q] - before[q]));
+      largest = std::max(largest, std::abs(bubble_->outflow_mps()[q]));
+    }
+    settled_ = change <= 0.01 * largest;
   }
   if (!bubble_) return;
   // The region as this step's flow has it (the outflow it was solved with), then the next

@@ -36,7 +36,7 @@ struct CrossFlow {
   bool finite = true;
 };
 
-CrossFlow cross_flow(bodies::SeparationCriterion criterion, int steps) {
+CrossFlow cross_flow(bodies::SeparationCriterion criterion, int steps, bool line_fixed_point = false) {
   bodies::MastSpec m;  // D = 0.2 m, 1 m on the water, as the mast alone of tests/bodies
   m.height_m = 1.0;
   m.n_around = 32;
@@ -53,6 +53,7 @@ CrossFlow cross_flow(bodies::SeparationCriterion criterion, int steps) {
   b.top_gap_m = 0.2;  // below 0.8 m
   b.from_step = 3;
   b.modes_across = 9;  // the mast alone's (32 round)
+  b.line_fixed_point = line_fixed_point;
   MastBubble bubble(b, mast, o.mirror, o.air_density_kgm3);
   CrossFlow out;
   for (int k = 0; k < steps; ++k) {
@@ -135,6 +136,30 @@ TEST(MastBubble, BoundaryLayerLinesAreSymmetricLaminarInACrossFlow) {
   EXPECT_EQ(g.criterion, "boundary layer (port: laminar) (starboard: laminar)");
   EXPECT_NEAR(g.separation_deg[0], g.separation_deg[1], 1e-6);
   EXPECT_NEAR(g.separation_deg[0], 104.5, 10.0);
+  EXPECT_TRUE(c.finite);
+}
+
+// The lines iterated on the run's own bubble flow (mast.bubble_separation_fixed_point): the
+// iteration of tests/bodies MastSeparation in the run, one iteration a step once the
+// outflow has settled. Symmetric, and
+// moved upstream of the wall flow's lines by the bubble's outflow, as on the mast alone
+// (there 105.8 -> 98.3 deg on a long 32-round mast with the line's pressure; docs/bodies.md
+// "The separation line on the bubble's own flow"), still short of a real cylinder's 80-82 deg.
+TEST(MastBubble, BoundaryLayerLinesOnTheBubblesFlowMoveUpstream) {
+  const CrossFlow once = cross_flow(bodies::SeparationCriterion::kBoundaryLayer, 6);
+  const CrossFlow c = cross_flow(bodies::SeparationCriterion::kBoundaryLayer, 30, true);
+  const bodies::SeparatedRegion& g = c.region;
+  std::printf(
+      "lines on the bubble's flow: %.2f / %.2f deg (once: %.2f), %zu panels, Cp_b %.3f, RMS %.3f (%s)\n",
+      g.separation_deg[0], g.separation_deg[1], once.region.separation_deg[0], g.panels.size(), g.cp,
+      g.cp_rms_deviation, g.criterion.c_str());
+  EXPECT_NE(g.criterion.find("lines on the bubble's flow: "), std::string::npos) << g.criterion;
+  // Upstream of the wall flow's lines by at least 3 deg, as on the mast alone (observed
+  // 105.85 -> 92.58 deg at iteration 3, step 30; 89.63 deg and still moving at iteration 18,
+  // step 80: each move waits for the rebuilt bubble's outflow to settle, so in a run the
+  // iteration is slow and this short mast's lines had not converged by step 80).
+  EXPECT_LT(g.separation_deg[0], once.region.separation_deg[0] - 3.0);
+  EXPECT_NEAR(g.separation_deg[0], g.separation_deg[1], 1e-6);
   EXPECT_TRUE(c.finite);
 }
 

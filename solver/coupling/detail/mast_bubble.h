@@ -52,6 +52,7 @@ class MastBubble {
   std::array<double, 2> sep_{0.0, 0.0}, potential_{0.0, 0.0};  ///< the lines now, and as first taken
   std::array<double, 2> lo_{0.0, 0.0}, hi_{0.0, 0.0};          ///< the fixed point's bracket
   bool following_ = false;  ///< the lines still iterated on the bubble's flow
+  bool settled_ = false;    ///< the outflow's last change below 1 % of its largest value
   int line_iterations_ = 0;
   std::string criterion_, line_state_;
   std::unique_ptr<bodies::CoupledBubble> bubble_;
