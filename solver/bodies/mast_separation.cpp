@@ -14,11 +14,6 @@ namespace {
 
 constexpr double kDeg = 180.0 / M_PI;
 
-double angle_from_stagnation(const Vec3& n, const Vec3& along) {
-  const Vec3 across = Vec3::UnitZ().cross(along);
-  return std::atan2(n.dot(across), -n.dot(along));
-}
-
 // One side of the ring (sign * angle > 0), by angle from the stagnation line.
 std::vector<std::pair<double, size_t>> side_of(const std::vector<std::pair<double, size_t>>& ring, int sign) {
   std::vector<std::pair<double, size_t>> side;
@@ -45,6 +40,11 @@ double at_angle(const std::vector<std::pair<double, size_t>>& side, double theta
 }
 
 }  // namespace
+
+double angle_from_stagnation(const Vec3& n, const Vec3& along) {
+  const Vec3 across = Vec3::UnitZ().cross(along);
+  return std::atan2(n.dot(across), -n.dot(along));
+}
 
 std::vector<std::pair<double, size_t>> mast_ring(const std::vector<Vec3>& c, const std::vector<Vec3>& n,
                                                  double z, const Vec3& along) {

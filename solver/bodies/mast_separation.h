@@ -16,6 +16,11 @@
 
 namespace telltale::bodies {
 
+/// The outward normal `n`'s angle from the stagnation line about the onset `along` (0
+/// upstream, > 0 toward starboard of it): the convention of mast_lee_bubble, of the rings
+/// here and of the run's bubble stage.
+double angle_from_stagnation(const Vec3& n, const Vec3& along);
+
 /// The side panels (vertical outward normals) of the ring of a vertical mast nearest height
 /// z (the lower of two at the same distance), each with its angle from the stagnation line
 /// about the horizontal onset direction `along` (0 upstream, > 0 toward +Z x along), sorted

@@ -18,13 +18,6 @@ namespace {
 
 constexpr double kDeg = 180.0 / M_PI;
 
-// The outward normal's angle from the stagnation line about the onset `along` (0 upstream,
-// > 0 toward starboard of it: bodies::mast_lee_bubble's convention).
-double angle_from_stagnation(const Vec3& n, const Vec3& along) {
-  const Vec3 across = Vec3::UnitZ().cross(along);
-  return std::atan2(n.dot(across), -n.dot(along));
-}
-
 const aero::BodySnapshot& mast_of(const aero::StepResult& r, aero::ComponentId id) {
   const aero::BodySnapshot* m = r.body(id);
   if (m == nullptr) throw CouplingError("mast bubble: no aero results for the mast's component");
@@ -49,7 +42,7 @@ std::vector<Vec3> line_at(const aero::BodySnapshot& m, double theta, double z0, 
   for (size_t p = 0; p < m.cp.size(); ++p) {
     const double z = m.panel_centre_gff_m[p].z();
     if (std::abs(m.normal_gff[p].z()) > 1e-6 || z < z0 - 1e-9 || z > z1 + 1e-9) continue;
-    rings[std::lround(z * 1e4)].emplace_back(angle_from_stagnation(m.normal_gff[p], along), p);
+    rings[std::lround(z * 1e4)].emplace_back(bodies::angle_from_stagnation(m.normal_gff[p], along), p);
   }
   std::vector<Vec3> line;
   for (auto& [key, ring] : rings) {

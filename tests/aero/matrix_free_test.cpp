@@ -24,15 +24,20 @@ struct TwoSails {
   Eigen::VectorXd b;  ///< the onset flow's Neumann right-hand side, -V . n
 };
 
+// The two sails: a main and a jib ahead and to windward of it, n_chord x n_span panels each.
+Configuration two_sail_configuration(int n_chord, int n_span) {
+  const StructuredGrid main = test::rectangular_wing(n_chord, n_span, 4.0, 12.0, 0.0, 0.3, 0.06);
+  StructuredGrid jib = test::rectangular_wing(n_chord, n_span, 3.0, 10.0, 0.0, 0.3, 0.06);
+  for (Vec3& p : jib.points_gff_m) p += Vec3(-3.5, 1.2, 0.0);  // ahead and to windward
+  return test::surfaces({{"main", main}, {"jib", jib}});
+}
+
 TwoSails two_sails(int n_chord, int n_span, VelocityEvaluator evaluator) {
   TwoSails t;
   t.opt.velocity_evaluator = evaluator;
   t.opt.threads = 1;
   const Vec3 V(10.0, 2.0, 0.0);  // m/s, 11 deg on the chord
-  const StructuredGrid main = test::rectangular_wing(n_chord, n_span, 4.0, 12.0, 0.0, 0.3, 0.06);
-  StructuredGrid jib = test::rectangular_wing(n_chord, n_span, 3.0, 10.0, 0.0, 0.3, 0.06);
-  for (Vec3& p : jib.points_gff_m) p += Vec3(-3.5, 1.2, 0.0);  // ahead and to windward
-  const Configuration c = test::surfaces({{"main", main}, {"jib", jib}});
+  const Configuration c = two_sail_configuration(n_chord, n_span);
   for (size_t s = 0; s < c.components().size(); ++s) {
     t.surfaces.push_back(build_lattice(c.components()[s].grid, t.opt, c.components()[s].name));
     const SurfaceLattice& L = t.surfaces.back();
@@ -104,13 +109,7 @@ TEST(MatrixFree, TheTreecodeSolveEqualsTheDenseOneToTheTreecodesTolerance) {
 // 1e-6 of its size at every step, and the matrix-free run reports its products as the linear iterations.
 TEST(MatrixFree, TheSolverSwitchesOverAboveItsThresholdWithTheDenseForces) {
   const TwoSails t = two_sails(10, 20, VelocityEvaluator::kAuto);
-  Configuration c;
-  {
-    const StructuredGrid main = test::rectangular_wing(10, 20, 4.0, 12.0, 0.0, 0.3, 0.06);
-    StructuredGrid jib = test::rectangular_wing(10, 20, 3.0, 10.0, 0.0, 0.3, 0.06);
-    for (Vec3& p : jib.points_gff_m) p += Vec3(-3.5, 1.2, 0.0);
-    c = test::surfaces({{"main", main}, {"jib", jib}});
-  }
+  const Configuration c = two_sail_configuration(10, 20);
   const wind::UniformApparentWind wind(10.0, 10.0);  // 10 deg incidence, 10 m/s
   Options dense = t.opt, mf = t.opt;
   dense.matrix_free_above_unknowns = 100000;
@@ -134,13 +133,7 @@ TEST(MatrixFree, TheSolverSwitchesOverAboveItsThresholdWithTheDenseForces) {
 // and in each block of the preconditioner as the time step's near-wake ring is; GMRES stops at
 // its residual floor (1e-7), so the forces agree to about that at every solve: asserted to 1e-6.
 TEST(MatrixFree, TheSteadyModeSwitchesOverByTheSameRule) {
-  Configuration c;
-  {
-    const StructuredGrid main = test::rectangular_wing(10, 20, 4.0, 12.0, 0.0, 0.3, 0.06);
-    StructuredGrid jib = test::rectangular_wing(10, 20, 3.0, 10.0, 0.0, 0.3, 0.06);
-    for (Vec3& p : jib.points_gff_m) p += Vec3(-3.5, 1.2, 0.0);
-    c = test::surfaces({{"main", main}, {"jib", jib}});
-  }
+  const Configuration c = two_sail_configuration(10, 20);
   const wind::UniformApparentWind wind(10.0, 10.0);
   Options dense;
   dense.mode = AeroMode::kSteady;
