@@ -24,9 +24,20 @@
 namespace telltale::app {
 namespace {
 
-// Lets every posted event, and those they post in turn, be delivered.
-void settle() {
-  for (int k = 0; k < 10; ++k) QTest::qWait(20);
+// Lets every posted event, and those they post in turn, be delivered: the event loop turns
+// until the window has flushed at least `at_least` times and then not again for 10 turns of
+// 20 ms. A fixed wait is not enough on a loaded machine: a flush owed to an earlier change
+// could land late, inside the next change's count (seen once in a fresh clone's suite). The
+// cap (10 s) only ends the loop; nothing is timed or bounded.
+int settle(QOpenGLWidget* view, int at_least = 0) {
+  QSignalSpy swapped(view, &QOpenGLWidget::frameSwapped);
+  int quiet = 0;
+  for (int k = 0; k < 500 && (quiet < 10 || swapped.count() < at_least); ++k) {
+    const qsizetype before = swapped.count();
+    QTest::qWait(20);
+    quiet = swapped.count() == before ? quiet + 1 : 0;
+  }
+  return static_cast<int>(swapped.count());
 }
 
 std::vector<coupling::StepRecord> records(int steps) {
@@ -56,16 +67,17 @@ class WindowFlush : public ::testing::Test {
     w_->panels().plots->tabs()->setCurrentIndex(0);  // the force history, as a new window shows it
     // The focus in the 3-D view: a text field's blinking cursor would flush the window too.
     w_->view()->setFocus();
-    settle();
+    settle(w_->view());
   }
   void TearDown() override { w_.reset(); }
   // Flushes of the window caused by `change` (made in one event-loop turn with a 3-D render).
   template <typename F>
   int flushes_of(F change) {
+    settle(w_->view());  // nothing still owed to an earlier change
     QSignalSpy swapped(w_->view(), &QOpenGLWidget::frameSwapped);
     change();
     w_->view()->request_render();
-    settle();
+    settle(w_->view(), 1 - static_cast<int>(swapped.count()));  // the render's flush, then quiet
     return static_cast<int>(swapped.count());
   }
   std::unique_ptr<MainWindow> w_;
@@ -89,7 +101,7 @@ TEST_F(WindowFlush, StepProgressJoinsTheViewsFlush) {
   // The first step enables the slider and changes the phase ("starting" to "relaxing"): a
   // relayout once per phase, not per step.
   run->set_progress(1, QStringLiteral("relaxing"), 1, {});
-  settle();
+  settle(w_->view());
   for (int step : {2, 9, 10, 99, 100}) {
     const QString forces = QStringLiteral("thrust %1 N, side force %2 N, heeling moment %3 N m")
                                .arg(1.5 * step, 0, 'f', 1)
