@@ -80,7 +80,10 @@ TEST(BestTrim, TheJointReefEvaluatorContinuesAcrossALuffChange) {
   o.reef_sail = -1;  // as best_trim_table passes it to the luff searches: no force-scaling reef
   coupling::Case c = coarse_sloop();
   std::vector<double> reference;
-  detail::Evaluator ev(c, test::at_the_cases_tolerance(o, c), reference, 0);
+  // A named options object: the Evaluator keeps a reference to it (a temporary here was
+  // gone before the first call: ASan's stack-use-after-scope).
+  const BestTrimOptions run_options = test::at_the_cases_tolerance(o, c);
+  detail::Evaluator ev(c, run_options, reference, 0);
   ASSERT_TRUE(ev.has_reef_variable());
   const detail::Evaluation full = ev.evaluate({0, 0, 1, 0, 0, 1, 1.0}, 8.0, 40.0);  // from the mould
   const std::vector<double> main_area_full = ev.areas();
