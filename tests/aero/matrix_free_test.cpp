@@ -53,6 +53,20 @@ TwoSails two_sails(int n_chord, int n_span, VelocityEvaluator evaluator) {
   return t;
 }
 
+// Steps the dense solver `a` and the matrix-free `b` side by side: the largest |F_b - F_a| / |F_a|
+// over `steps` steps, each dense step without iterations and each matrix-free one with some.
+double largest_force_difference(UnsteadySolver& a, UnsteadySolver& b, int steps) {
+  double worst = 0.0;
+  for (int k = 0; k < steps; ++k) {
+    const StepResult ra = a.step(), rb = b.step();
+    worst =
+        std::max(worst, (rb.total.force_gff_N - ra.total.force_gff_N).norm() / ra.total.force_gff_N.norm());
+    EXPECT_EQ(ra.linear_iterations, 0);
+    EXPECT_GT(rb.linear_iterations, 0);
+  }
+  return worst;
+}
+
 double relative(const Eigen::VectorXd& a, const Eigen::VectorXd& ref) {
   return (a - ref).norm() / ref.norm();
 }
@@ -115,14 +129,7 @@ TEST(MatrixFree, TheSolverSwitchesOverAboveItsThresholdWithTheDenseForces) {
   dense.matrix_free_above_unknowns = 100000;
   mf.matrix_free_above_unknowns = 1;
   UnsteadySolver a(c, wind, dense), b(c, wind, mf);
-  double worst = 0.0;
-  for (int k = 0; k < 12; ++k) {
-    const StepResult ra = a.step(), rb = b.step();
-    worst =
-        std::max(worst, (rb.total.force_gff_N - ra.total.force_gff_N).norm() / ra.total.force_gff_N.norm());
-    EXPECT_EQ(ra.linear_iterations, 0);
-    EXPECT_GT(rb.linear_iterations, 0);
-  }
+  const double worst = largest_force_difference(a, b, 12);
   std::printf("12 steps, 400 unknowns: largest |F_mf - F_dense| / |F| %.2e\n", worst);
   EXPECT_LT(worst, 1e-6);
 }
@@ -146,14 +153,7 @@ TEST(MatrixFree, TheSteadyModeSwitchesOverByTheSameRule) {
   ASSERT_TRUE(uses_matrix_free(mf, 400, false));
   EXPECT_FALSE(uses_matrix_free(mf, 400, true)) << "with bodies: the mixed system's matrix";
   UnsteadySolver a(c, wind, dense), b(c, wind, mf);
-  double worst = 0.0;
-  for (int k = 0; k < 3; ++k) {
-    const StepResult ra = a.step(), rb = b.step();
-    worst =
-        std::max(worst, (rb.total.force_gff_N - ra.total.force_gff_N).norm() / ra.total.force_gff_N.norm());
-    EXPECT_EQ(ra.linear_iterations, 0);
-    EXPECT_GT(rb.linear_iterations, 0);
-  }
+  const double worst = largest_force_difference(a, b, 3);
   std::printf("steady, 3 solves, 400 unknowns: largest |F_mf - F_dense| / |F| %.2e\n", worst);
   EXPECT_LT(worst, 1e-6);
 }
