@@ -265,7 +265,11 @@ Solved solve_substep(const LayerState& a_in, double s2, double ue_direct, double
   const double nu = o.nu_m2s;
   // a's closure and logarithms once for every solve of this sub-step (the inverse search
   // solves up to a few tens from it).
-  const LayerState a = with_start_cache(a_in, nu);
+  // (The march's start states have them already: then a is a_in, not a copy.)
+  LayerState a_cached;
+  const bool ready = has_start_cache(a_in, nu);
+  if (!ready) a_cached = with_start_cache(a_in, nu);
+  const LayerState& a = ready ? a_in : a_cached;
   const bool laminar = a.regime == Regime::kLaminar;
   const double direct_max = laminar ? o.laminar_direct_max_h : o.turbulent_direct_max_h;
   if (a.h <= direct_max + 0.2) {

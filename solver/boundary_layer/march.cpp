@@ -29,9 +29,15 @@ class Marcher {
   }
 
  private:
+  // The interval of the last call is tried first (the sub-steps walk the stations in order):
+  // where s lies in it, it is the one the binary search would find.
   double ue_at(double s) const {
-    const auto it = std::upper_bound(s_.begin(), s_.end(), s);
-    const std::size_t j = std::clamp<std::size_t>(it - s_.begin(), 1, s_.size() - 1);
+    std::size_t j = j_hint_;
+    if (!(s_[j - 1] <= s && s < s_[j])) {
+      const auto it = std::upper_bound(s_.begin(), s_.end(), s);
+      j = std::clamp<std::size_t>(it - s_.begin(), 1, s_.size() - 1);
+      j_hint_ = j;
+    }
     const double t = (s - s_[j - 1]) / (s_[j] - s_[j - 1]);
     return ue_[j - 1] + t * (ue_[j] - ue_[j - 1]);
   }
@@ -110,11 +116,16 @@ class Marcher {
   // perturbs the outer flow, thin-aerofoil theory) instead of being imposed as a jump,
   // which would throw the turbulent closures far outside their range. The inverse search
   // always aims at the prescribed U_e.
-  double target_ue(double s) const {
+  // ue_s: ue_at(s), which the caller also passes on as the prescribed value.
+  double target_ue(double s, double ue_s) const {
     // No mismatch (no inverse stretch yet, or one that met U_e): the factor is exactly 1.
-    if (mismatch_ == 0.0) return ue_at(s);
+    if (mismatch_ == 0.0) return ue_s;
     const double relax = mismatch_ * std::exp(-(s - release_s_) / relax_length_);
-    return ue_at(s) * (1.0 + relax);
+    return ue_s * (1.0 + relax);
+  }
+  Solved solve_to(const LayerState& a, double s, bool reattaching, const LayerState* guess = nullptr) const {
+    const double ue_s = ue_at(s);
+    return solve_substep(a, s, target_ue(s, ue_s), ue_s, o_, reattaching, guess);
   }
   void note_mode(const Solved& b) {
     if (b.inverse) {
@@ -165,23 +176,23 @@ class Marcher {
   }
 
   void substep(double sb) {
-    x_ = with_start_cache(x_, o_.nu_m2s);  // its closure and logarithms (the solves, predict)
-    const LayerState a = x_;
+    // Its closure and logarithms (the solves, predict), where it does not have them yet.
+    if (!has_start_cache(x_, o_.nu_m2s)) x_ = with_start_cache(x_, o_.nu_m2s);
+    const LayerState& a = x_;  // until advance_to()
     const std::optional<LayerState> guess = predict(sb);
-    Solved b = solve_substep(a, sb, target_ue(sb), ue_at(sb), o_, in_bubble_, guess ? &*guess : nullptr);
+    Solved b = solve_to(a, sb, in_bubble_, guess ? &*guess : nullptr);
     if (a.regime == Regime::kLaminar) {
       b.layer.n_amp = advance_amplification(a, b.layer, o_.nu_m2s);
       if (const auto t = transition_in(a, b.layer)) {
         if (t->first > a.s_m + 1e-9 * (sb - a.s_m)) {
-          Solved lam = solve_substep(a, t->first, target_ue(t->first), ue_at(t->first), o_, false);
+          Solved lam = solve_to(a, t->first, false);
           lam.layer.n_amp = advance_amplification(a, lam.layer, o_.nu_m2s);
           track(a, lam);
           advance_to(lam.layer);
         }
         become_turbulent(t->second);
         const LayerState tr = x_;
-        b = sb > tr.s_m ? solve_substep(tr, sb, target_ue(sb), ue_at(sb), o_, in_bubble_)
-                        : Solved{tr, false, false, true};
+        b = sb > tr.s_m ? solve_to(tr, sb, in_bubble_) : Solved{tr, false, false, true};
         track(tr, b);
         advance_to(b.layer);
         return;
@@ -251,6 +262,7 @@ class Marcher {
   }
 
   std::span<const double> s_, ue_;
+  mutable std::size_t j_hint_ = 1;  // ue_at's last interval (s_[j - 1], s_[j])
   const Options& o_;
   Result r_;
   LayerState x_;

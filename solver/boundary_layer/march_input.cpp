@@ -38,11 +38,17 @@ void validate_input(std::span<const double> s_m, std::span<const double> ue_mps,
   v.require(s_m.size() >= 2,
             "s_m has " + std::to_string(s_m.size()) + " stations, violated constraint: at least 2 stations");
   const std::size_t n = std::min(s_m.size(), ue_mps.size());
+  // Validator::in_range's own test, so that the field names (two strings a station, a few
+  // per cent of a sail's layer update) are built only for a station that fails it.
+  const auto outside = [](double x, double lo, double hi) { return !std::isfinite(x) || x < lo || x > hi; };
   for (std::size_t i = 0; i < n && v.ok(); ++i) {
-    const std::string at = "[" + std::to_string(i) + "]";
-    v.in_range("s_m" + at, s_m[i], i == 0 ? -1e6 : s_m[i - 1] + 1e-12, 1e6, " m");
+    const double s_lo = i == 0 ? -1e6 : s_m[i - 1] + 1e-12;
     // ue may be 0 only at the start (a stagnation point): the march divides by it.
-    v.in_range("ue_mps" + at, ue_mps[i], i == 0 ? 0.0 : 1e-9, 1e4, " m/s");
+    const double ue_lo = i == 0 ? 0.0 : 1e-9;
+    if (!outside(s_m[i], s_lo, 1e6) && !outside(ue_mps[i], ue_lo, 1e4)) continue;
+    const std::string at = "[" + std::to_string(i) + "]";
+    v.in_range("s_m" + at, s_m[i], s_lo, 1e6, " m");
+    v.in_range("ue_mps" + at, ue_mps[i], ue_lo, 1e4, " m/s");
   }
   v.throw_if_any();
 }

@@ -308,6 +308,10 @@ bool cache_valid(const LayerState& x, double nu_m2s) {
   return cache_matches(x, nu_m2s);
 }
 
+bool has_start_cache(const LayerState& x, double nu_m2s) {
+  return x.cache.has_closure && x.cache.has_logs && cache_matches(x, nu_m2s);
+}
+
 LayerState with_start_cache(const LayerState& x, double nu_m2s) {
   LayerState r = x;
   LayerState::Cache& c = r.cache;

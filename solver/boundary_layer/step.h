@@ -54,6 +54,9 @@ LayerState with_start_cache(const LayerState& x, double nu_m2s);
 /// Whether x's cache belongs to x's present fields (and nu).
 bool cache_valid(const LayerState& x, double nu_m2s);
 
+/// Whether with_start_cache(x) would return x unchanged (its closure and logarithms are there).
+bool has_start_cache(const LayerState& x, double nu_m2s);
+
 /// Direct mode: U_e at s2 is given; solves theta, H (and sqrt_ctau). Empty when Newton
 /// does not converge (near the Goldstein singularity). guess: where Newton starts (the
 /// march's extrapolation of the last sub-steps, whose cache may carry the logarithms it was
