@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Boundary-layer march benchmarks (boundary_layer/march.h): the cost of the viscous part
-// of one step on a sail, where each aero step costs ~0.2 s.
+// of one step on a sail, against the aero step (about 18 ms of CPU on the default sloop, one thread).
 //   BM_March60:     one march of 60 stations (one streamline of one face)
 //   BM_Marches100:  100 such marches (e.g. 50 streamlines x 2 faces of a sail)
 //   BM_ViscousStageTest2 / BM_AeroStepTest2: the viscous stage's work on the Test 2 sail
