@@ -5,7 +5,10 @@
 #include <vtkCommand.h>
 #include <QElapsedTimer>
 #include <QOpenGLContext>
-#include <QOpenGLFunctions>
+#include <QOpenGLExtraFunctions>
+#include <QPainter>
+#include <QPixmap>
+#include <QVBoxLayout>
 
 #include <cstdio>
 
@@ -35,24 +38,24 @@ void install_vtk_surface_format() {
 
 namespace {
 
-VtkViewWidget* widget_of(void* client) {
-  return static_cast<VtkViewWidget*>(client);
+detail::VtkGlWindow* window_of(void* client) {
+  return static_cast<detail::VtkGlWindow*>(client);
 }
 
-bool widget_context_is_current(VtkViewWidget* w) {
+bool window_context_is_current(detail::VtkGlWindow* w) {
   return w->context() != nullptr && QOpenGLContext::currentContext() == w->context();
 }
 
-// The black-widget trap: VTK asks for MakeCurrent many times a frame. Calling
-// QOpenGLWidget::makeCurrent each time rebinds Qt's framebuffer under VTK, so only
-// make current when another context (or none) is current.
+// The black-view trap: VTK asks for MakeCurrent many times a frame, and each
+// QOpenGLWindow::makeCurrent rebinds the default framebuffer under VTK, so only make current
+// when another context (or none) is current.
 void on_make_current(vtkObject*, unsigned long, void* client, void*) {
-  auto* w = widget_of(client);
-  if (w->context() != nullptr && !widget_context_is_current(w)) w->makeCurrent();
+  auto* w = window_of(client);
+  if (w->context() != nullptr && !window_context_is_current(w)) w->makeCurrent();
 }
 
 void on_is_current(vtkObject*, unsigned long, void* client, void* call_data) {
-  *static_cast<bool*>(call_data) = widget_context_is_current(widget_of(client));
+  *static_cast<bool*>(call_data) = window_context_is_current(window_of(client));
 }
 
 void on_supports_query(vtkObject*, unsigned long, void*, void* call_data) {
@@ -60,35 +63,47 @@ void on_supports_query(vtkObject*, unsigned long, void*, void* call_data) {
 }
 
 // The interactor never renders itself: its renders become update() so that every
-// render happens inside paintGL with the widget's framebuffer bound.
+// render happens inside paintGL with the window's framebuffer bound.
 void on_interactor_render(vtkObject*, unsigned long, void* client, void*) {
-  widget_of(client)->update();
+  window_of(client)->update();
 }
 
-void on_exit(vtkObject*, unsigned long, void*, void*) {}
+void on_exit(vtkObject*, unsigned long, void*, void*) {}  // swallow 'q' / 'e': never quit the app
 
 double thread_cpu_ms() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
-}  // swallow 'q' / 'e': never quit the app
+}
 
 }  // namespace
 
-VtkViewWidget::VtkViewWidget(QWidget* parent) : QOpenGLWidget(parent), impl_(std::make_unique<Impl>()) {
+VtkViewWidget::VtkViewWidget(QWidget* parent) : QWidget(parent), impl_(std::make_unique<Impl>()) {
   setFocusPolicy(Qt::StrongFocus);
   setMouseTracking(true);
   setMinimumSize(200, 150);
   auto& d = *impl_;
+  // The GL window takes neither the mouse nor the focus: its input falls through to this
+  // widget, which keeps the focus, the shortcuts and the forwarding to VTK of a plain widget.
+  d.gl = new detail::VtkGlWindow(this);
+  d.gl->setFlags(d.gl->flags() | Qt::WindowTransparentForInput | Qt::WindowDoesNotAcceptFocus);
+  d.container = QWidget::createWindowContainer(d.gl, this);
+  d.container->setFocusPolicy(Qt::NoFocus);
+  d.container->setMouseTracking(true);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(d.container);
+  connect(d.gl, &QOpenGLWindow::frameSwapped, this, &VtkViewWidget::frame_swapped);
+
   d.window->SetReadyForRendering(false);  // not until initializeGL
   d.window->SetOwnContext(false);
   d.window->SetFrameBlitModeToBlitToCurrent();
   d.window->SetMultiSamples(0);
   d.window->AddRenderer(d.renderer);
 
-  auto observe = [this](vtkObject* subject, unsigned long event, vtkCallbackCommand* cb,
-                        void (*fn)(vtkObject*, unsigned long, void*, void*)) {
-    cb->SetClientData(this);
+  auto observe = [&d](vtkObject* subject, unsigned long event, vtkCallbackCommand* cb,
+                      void (*fn)(vtkObject*, unsigned long, void*, void*)) {
+    cb->SetClientData(d.gl);
     cb->SetCallback(fn);
     subject->AddObserver(event, cb);
   };
@@ -105,10 +120,11 @@ VtkViewWidget::VtkViewWidget(QWidget* parent) : QOpenGLWidget(parent), impl_(std
 }
 
 VtkViewWidget::~VtkViewWidget() {
-  // ~QOpenGLWidget destroys the context after impl_ is gone: release VTK's GL
-  // resources now and stop listening to aboutToBeDestroyed.
+  // The GL window (and its context) goes with its container: release VTK's GL resources
+  // first, stop listening to aboutToBeDestroyed, and delete the container while impl_ lives.
   disconnect(impl_->context_destroyed);
-  if (context() != nullptr) release_context();
+  if (impl_->gl->context() != nullptr) release_context();
+  delete impl_->container;
 }
 
 vtkRenderer* VtkViewWidget::renderer() const {
@@ -116,6 +132,9 @@ vtkRenderer* VtkViewWidget::renderer() const {
 }
 vtkRenderWindow* VtkViewWidget::render_window() const {
   return impl_->window;
+}
+QWindow* VtkViewWidget::gl_window() const {
+  return impl_->gl;
 }
 long VtkViewWidget::frames_painted() const {
   return impl_->frames;
@@ -130,14 +149,15 @@ QString VtkViewWidget::gl_problem() const {
   return impl_->problem;
 }
 void VtkViewWidget::request_render() {
-  update();
+  impl_->gl->update();
 }
 
-void VtkViewWidget::initializeGL() {
+void VtkViewWidget::initialize_gl() {
   auto& d = *impl_;
   // VTK 9.1's InitializeFromCurrentContext reports success even when its GL version
   // check failed, so check the version Qt actually gave us.
-  const auto version = context()->format().version();
+  QOpenGLContext* context = d.gl->context();
+  const auto version = context->format().version();
   if (version < qMakePair(3, 2)) {
     d.problem =
         QStringLiteral("OpenGL %1.%2 context; VTK needs 3.2 core").arg(version.first).arg(version.second);
@@ -146,54 +166,94 @@ void VtkViewWidget::initializeGL() {
   }
   d.problem.clear();
   disconnect(d.context_destroyed);
-  // Context re-creation (re-parenting, docking): drop VTK's resources with the old
-  // context; the next initializeGL adopts the new one.
-  d.context_destroyed = connect(context(), &QOpenGLContext::aboutToBeDestroyed, this,
+  // Should the context be destroyed with the window still alive, VTK's resources go with it.
+  d.context_destroyed = connect(context, &QOpenGLContext::aboutToBeDestroyed, this,
                                 &VtkViewWidget::release_context, Qt::DirectConnection);
   d.window->SetReadyForRendering(true);
   d.window->SetIsCurrent(true);
   d.window->InitializeFromCurrentContext();
-  const double dpr = devicePixelRatioF();
-  d.interactor->UpdateSize(static_cast<int>(width() * dpr), static_cast<int>(height() * dpr));
+  resize_gl();
   if (d.interactor->GetInitialized() == 0) d.interactor->Initialize();
 }
 
 void VtkViewWidget::release_context() {
   auto& d = *impl_;
   if (!d.window->GetReadyForRendering()) return;
-  makeCurrent();
+  d.gl->makeCurrent();
   d.window->Finalize();
   d.window->SetReadyForRendering(false);
-  doneCurrent();
+  d.gl->doneCurrent();
 }
 
-void VtkViewWidget::resizeGL(int, int) {
-  const double dpr = devicePixelRatioF();
-  impl_->interactor->UpdateSize(static_cast<int>(width() * dpr), static_cast<int>(height() * dpr));
+void VtkViewWidget::resize_gl() {
+  const double dpr = impl_->gl->devicePixelRatio();
+  impl_->interactor->UpdateSize(static_cast<int>(impl_->gl->width() * dpr),
+                                static_cast<int>(impl_->gl->height() * dpr));
 }
 
-void VtkViewWidget::paintGL() {
+// One VTK render into the window's back buffer (the default framebuffer, bound).
+void VtkViewWidget::render_scene() {
+  auto& d = *impl_;
+  // VTK reads the bound framebuffer at Start and blits into it at Frame.
+  d.window->Render();
+  // VTK leaves alpha < 1 where it blended; a window with an alpha channel would show through.
+  QOpenGLFunctions* f = d.gl->context()->functions();
+  f->glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
+  f->glClearColor(0.0F, 0.0F, 0.0F, 1.0F);
+  f->glClear(GL_COLOR_BUFFER_BIT);
+  f->glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+}
+
+void VtkViewWidget::paint_gl() {
   auto& d = *impl_;
   if (!d.window->GetReadyForRendering()) return;
   static const bool profile = qEnvironmentVariableIsSet("TELLTALE_PROFILE_FRAMES");
   QElapsedTimer t;
   t.start();
   const double cpu0_ms = thread_cpu_ms();
-  // VTK reads the bound framebuffer at Start and blits into it at Frame.
-  d.window->Render();
+  render_scene();
   d.last_render_ms = t.nsecsElapsed() * 1e-6;
   d.last_render_cpu_ms = thread_cpu_ms() - cpu0_ms;
   if (profile)
     std::fprintf(stderr, "paintGL: VTK render %.1f ms (GUI thread CPU %.1f ms)\n", d.last_render_ms,
                  d.last_render_cpu_ms);
-  // VTK leaves alpha < 1 where it blended; Qt would composite the widget translucent.
-  QOpenGLFunctions* f = context()->functions();
-  f->glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
-  f->glClearColor(0.0F, 0.0F, 0.0F, 1.0F);
-  f->glClear(GL_COLOR_BUFFER_BIT);
-  f->glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   ++d.frames;
   emit frame_rendered();
+}
+
+QImage VtkViewWidget::grabFramebuffer() {
+  auto& d = *impl_;
+  if (d.gl->context() == nullptr || !d.window->GetReadyForRendering()) return {};
+  d.gl->makeCurrent();  // binds the default framebuffer
+  render_scene();
+  const double dpr = d.gl->devicePixelRatio();
+  const QSize size(static_cast<int>(d.gl->width() * dpr), static_cast<int>(d.gl->height() * dpr));
+  QImage image(size, QImage::Format_RGBA8888);
+  QOpenGLExtraFunctions* f = d.gl->context()->extraFunctions();
+  f->glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);  // VTK may leave its own bound for reading
+  f->glReadBuffer(GL_BACK);                      // the frame just rendered, not yet swapped
+  f->glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  f->glReadPixels(0, 0, size.width(), size.height(), GL_RGBA, GL_UNSIGNED_BYTE, image.bits());
+  image = std::move(image).mirrored(false, true).convertToFormat(QImage::Format_RGB32);  // GL rows go up
+  image.setDevicePixelRatio(dpr);
+  return image;
+}
+
+// On the screen the GL window covers this widget; painted only for grab_window.
+void VtkViewWidget::paintEvent(QPaintEvent*) {
+  if (!impl_->painting_for_grab) return;
+  const QImage frame = grabFramebuffer();
+  if (frame.isNull()) return;
+  QPainter painter(this);
+  painter.drawImage(QRectF(rect()), frame);
+}
+
+QPixmap grab_window(QWidget* window) {
+  const QList<VtkViewWidget*> views = window->findChildren<VtkViewWidget*>();
+  for (VtkViewWidget* v : views) v->impl_->painting_for_grab = true;
+  QPixmap shot = window->grab();
+  for (VtkViewWidget* v : views) v->impl_->painting_for_grab = false;
+  return shot;
 }
 
 }  // namespace telltale::viz

@@ -1,14 +1,20 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The Qt 6 bridge: a QOpenGLWidget hosting a vtkGenericOpenGLRenderWindow with a
-// forwarded trackball-camera interactor. Debian's QVTKOpenGLNativeWidget links Qt 5,
-// so this replaces it (see docs/qt6-vtk.md for the traps this class avoids).
+// The Qt 6 bridge: a widget holding a native child window (a QOpenGLWindow in a
+// QWidget::createWindowContainer) that hosts a vtkGenericOpenGLRenderWindow, with a
+// forwarded trackball-camera interactor. Debian's QVTKOpenGLNativeWidget links Qt 5, so this
+// replaces it. A native window, not a QOpenGLWidget: a 3-D frame swaps only its own surface,
+// and the rest of the main window stays a raster backing store instead of being composed
+// with OpenGL on every flush (docs/qt6-vtk.md, "The bridge widget", for the traps).
 #pragma once
-#include <QOpenGLWidget>
+#include <QImage>
 #include <QSurfaceFormat>
+#include <QWidget>
 #include <memory>
 
 class vtkRenderer;
 class vtkRenderWindow;
+class QPixmap;
+class QWindow;
 
 namespace telltale::viz {
 
@@ -17,9 +23,14 @@ namespace telltale::viz {
 QSurfaceFormat vtk_surface_format();
 void install_vtk_surface_format();
 
-/// A 3-D view. Every VTK render happens inside paintGL; call request_render()
-/// (or update()) after changing the scene.
-class VtkViewWidget : public QOpenGLWidget {
+namespace detail {
+class VtkGlWindow;
+}
+
+/// A 3-D view. Every VTK render happens inside the GL window's paint; call
+/// request_render() after changing the scene. Mouse, wheel and key events reach this widget
+/// (the GL window is transparent for input) and are forwarded to VTK's interactor.
+class VtkViewWidget : public QWidget {
   Q_OBJECT
  public:
   explicit VtkViewWidget(QWidget* parent = nullptr);
@@ -29,6 +40,8 @@ class VtkViewWidget : public QOpenGLWidget {
   vtkRenderer* renderer() const;
   /// The render window (for tests and exporters; do not render it directly).
   vtkRenderWindow* render_window() const;
+  /// The native window the picture is drawn in (its frameSwapped: one per 3-D frame).
+  QWindow* gl_window() const;
   /// Number of frames painted so far (for tests and the smoke harness).
   long frames_painted() const;
   /// Wall time [ms] of the last paint's VTK render.
@@ -39,18 +52,22 @@ class VtkViewWidget : public QOpenGLWidget {
   double last_render_cpu_ms() const;
   /// Empty when the context is usable; otherwise why not (e.g. GL version too old).
   QString gl_problem() const;
+  /// The scene rendered now and read back (device pixels); null before the window has a
+  /// context. Neither counted in frames_painted nor signalled.
+  QImage grabFramebuffer();
 
  public slots:
   void request_render();
 
  signals:
-  /// Emitted after every paintGL that rendered the VTK scene.
+  /// Emitted after every paint that rendered the VTK scene (before its swap).
   void frame_rendered();
+  /// Emitted after each swap of the GL window: a 3-D frame on the screen (the rest of the
+  /// main window is flushed apart, by its raster backing store).
+  void frame_swapped();
 
  protected:
-  void initializeGL() override;
-  void resizeGL(int w, int h) override;
-  void paintGL() override;
+  void paintEvent(QPaintEvent* e) override;
   void mousePressEvent(QMouseEvent* e) override;
   void mouseReleaseEvent(QMouseEvent* e) override;
   void mouseMoveEvent(QMouseEvent* e) override;
@@ -62,9 +79,20 @@ class VtkViewWidget : public QOpenGLWidget {
   void leaveEvent(QEvent* e) override;
 
  private:
+  friend class detail::VtkGlWindow;
+  friend QPixmap grab_window(QWidget* window);
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  void initialize_gl();
+  void resize_gl();
+  void paint_gl();
+  void render_scene();
   void release_context();
 };
+
+/// `window` as the user sees it, 3-D views included: QWidget::grab leaves a native child
+/// window's area empty, so each VtkViewWidget inside paints its picture for the grab (and
+/// the widgets over it, e.g. a banner, on top as on the screen).
+QPixmap grab_window(QWidget* window);
 
 }  // namespace telltale::viz

@@ -41,7 +41,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   run_ = new RunController(this);
   build_run_dock();
   build_menus();
-  stale_banner_ = new QLabel(view_);  // a child of the GL view: drawn over the picture
+  // A child of the 3-D view, drawn over the picture: a native window of its own, or the view's
+  // native GL window would cover it (viz/vtk_view_widget.h); its ancestors stay plain widgets.
+  stale_banner_ = new QLabel(view_);
+  stale_banner_->setAttribute(Qt::WA_DontCreateNativeAncestors);
+  stale_banner_->setAttribute(Qt::WA_NativeWindow);
   stale_banner_->setObjectName(QStringLiteral("banner.stale"));
   stale_banner_->setStyleSheet(
       QStringLiteral("QLabel { background: rgba(255, 214, 102, 230); color: black; padding: 4px 8px; "

@@ -25,6 +25,7 @@
 #include "tests/app/event_profile.h"
 #include "tests/app/qt_test_app.h"
 #include "tests/app/thread_cpu.h"
+#include "tests/app/window_passes.h"
 #include "tests/common/qt_scratch.h"
 #include "viz/colour_range.h"
 #include "viz/scene.h"
@@ -147,15 +148,16 @@ TEST(RunInWindow, WholeDefaultRunWithEventLoopDelayMeasured) {
     clock.restart();
   });
   const long painted_before = w.view()->frames_painted();
-  // The window's compositions (QOpenGLWidget::frameSwapped: every flush of the window, since
-  // the 3-D view makes Qt compose the whole window with OpenGL): one per presentation is the
-  // least a run can cost; a plot redrawn in a later event-loop turn adds one.
-  long flushes = 0;
+  // The 3-D view's frames (its native GL window's swaps) and the window's repaint passes (each
+  // one flush of its raster backing store): one of each per presentation is the least a run
+  // can cost; a plot or a label redrawn in a later event-loop turn adds a pass.
+  long swaps = 0;
   const bool trace = qEnvironmentVariableIsSet("TELLTALE_TRACE_EVENTS");
-  QObject::connect(w.view(), &QOpenGLWidget::frameSwapped, [&] {
-    ++flushes;
-    if (trace) std::fprintf(stderr, "window flushed (%ld)\n", flushes);
+  QObject::connect(w.view(), &viz::VtkViewWidget::frame_swapped, [&] {
+    ++swaps;
+    if (trace) std::fprintf(stderr, "3-D frame swapped (%ld)\n", swaps);
   });
+  test::RepaintPasses passes(&w);
   std::optional<telltale::test::EventProfile>
       events;  // TELLTALE_PROFILE_EVENTS=1: where the GUI thread's time goes
   if (qEnvironmentVariableIsSet("TELLTALE_PROFILE_EVENTS")) events.emplace();
@@ -177,17 +179,22 @@ TEST(RunInWindow, WholeDefaultRunWithEventLoopDelayMeasured) {
   const double run_cpu_s = process_cpu_s() - cpu_before_s;
   const long painted =
       w.view()->frames_painted() - painted_before;  // during the run, not the profile's below
-  const long run_flushes = flushes;
+  const long run_swaps = swaps;
+  const int run_passes = passes.count();
   if (events) events->print();
   if (qEnvironmentVariableIsSet("TELLTALE_PROFILE_FRAMES")) {
     telltale::test::print_thread_cpu_since(threads_before, run_cpu_s);
-    // The last step's picture rendered again and again: what one render costs, all threads.
+    // The last step's picture rendered again and again: what one frame costs, all threads.
     constexpr int kRenders = 20;
     const double before_s = process_cpu_s();
     QElapsedTimer wall;
     wall.start();
-    for (int k = 0; k < kRenders; ++k) w.view()->repaint();
-    std::fprintf(stderr, "one render of the last step: %.1f ms CPU, %.1f ms wall (mean of %d)\n",
+    for (int k = 0; k < kRenders; ++k) {
+      const long before = w.view()->frames_painted();
+      w.view()->request_render();
+      wait_until([&] { return w.view()->frames_painted() > before; });
+    }
+    std::fprintf(stderr, "one frame of the last step: %.1f ms CPU, %.1f ms wall (mean of %d)\n",
                  1e3 * (process_cpu_s() - before_s) / kRenders, wall.nsecsElapsed() * 1e-6 / kRenders,
                  kRenders);
   }
@@ -214,10 +221,10 @@ TEST(RunInWindow, WholeDefaultRunWithEventLoopDelayMeasured) {
   const auto late = std::count_if(delays_ms.begin(), delays_ms.end(), [](double d) { return d > 50.0; });
   std::cout << "run: " << run->frame_count() << " steps in " << run_s << " s (process CPU " << run_cpu_s
             << " s), " << finished.at(0).at(1).toString().toStdString() << "\n3-D view painted " << painted
-            << " times (" << painted / run_s << " a second), the window flushed " << run_flushes
-            << " times\nevent-loop delay over " << delays_ms.size() << " ticks of " << kPeriod_ms
-            << " ms: median " << pct(0.5) << " ms, p95 " << pct(0.95) << " ms, max " << delays_ms.back()
-            << " ms; " << late << " ticks later than 50 ms\n";
+            << " times (" << painted / run_s << " a second; " << run_swaps
+            << " frames swapped), the window repainted " << run_passes << " times\nevent-loop delay over "
+            << delays_ms.size() << " ticks of " << kPeriod_ms << " ms: median " << pct(0.5) << " ms, p95 "
+            << pct(0.95) << " ms, max " << delays_ms.back() << " ms; " << late << " ticks later than 50 ms\n";
 }
 
 TEST(RunInWindow, InvalidCaseIsRefusedWithTheReason) {

@@ -11,6 +11,7 @@
 #include <QFile>
 #include <QGuiApplication>
 #include <QLabel>
+#include <QPixmap>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSlider>
@@ -33,6 +34,7 @@
 #include "tests/common/qt_scratch.h"
 #include "viz/overlays.h"
 #include "viz/scene.h"
+#include "viz/vtk_view_widget.h"
 
 namespace telltale::app {
 namespace {
@@ -49,7 +51,8 @@ void grab(MainWindow& w, const char* name) {
   const QString dir = qEnvironmentVariable("TELLTALE_TOUR_DIR");
   if (dir.isEmpty()) return;
   QTest::qWait(300);  // let the paced draw and the plots catch up
-  ASSERT_TRUE(w.grab().save(dir + QLatin1Char('/') + QString::fromLatin1(name) + QStringLiteral(".png")));
+  ASSERT_TRUE(
+      viz::grab_window(&w).save(dir + QLatin1Char('/') + QString::fromLatin1(name) + QStringLiteral(".png")));
 }
 
 // The results table's value in the row `quantity`, column `column` (0 the unit, 1 the total).

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <QLabel>
+#include <QPixmap>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSlider>
@@ -26,6 +27,7 @@
 #include "tests/app/qt_test_app.h"
 #include "tests/app/running_window.h"
 #include "tests/common/qt_scratch.h"
+#include "viz/vtk_view_widget.h"
 
 namespace telltale::app {
 namespace {
@@ -105,7 +107,7 @@ int refuse(MainWindow& w, RunController* run, RunPanel* panel, const QString& sc
   EXPECT_TRUE(w.result_is_stale());
   EXPECT_EQ(panel->notice_text(), message);  // the late frames' force lines did not hide it
   if (!screenshot.isEmpty()) {
-    EXPECT_TRUE(w.grab().save(screenshot));
+    EXPECT_TRUE(viz::grab_window(&w).save(screenshot));
   }
   return held;
 }

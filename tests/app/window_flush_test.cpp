@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// A run's presentation costs one flush of the window (under Xvfb). The 3-D view makes Qt
-// compose the whole window with OpenGL on every flush, as dear as a render on llvmpipe, so a
-// plot or a label that repaints a turn later costs a second one. Counted by the view's
-// frameSwapped (emitted once per composition of the window), after the event loop has gone
-// idle: no time is measured or bounded.
+// A run's presentation costs one 3-D frame and one repaint pass of the rest of the window
+// (under Xvfb). The 3-D view is a native GL window: its frames swap only its own surface,
+// counted by its frame_swapped; the docks, plots and labels are the main window's raster
+// backing store, whose repaint passes (tests/app/window_passes.h) each flush it once. A plot
+// or a label that repaints a turn later than the rest costs a second pass (when the view was a
+// QOpenGLWidget, a second composition of the whole window with OpenGL). Counted after the
+// event loop has gone idle: no time is measured or bounded.
 #include <gtest/gtest.h>
 
 #include <QLineSeries>
@@ -19,25 +21,34 @@
 #include "app/gui/run/run_panel.h"
 #include "coupling/runner.h"
 #include "tests/app/qt_test_app.h"
+#include "tests/app/window_passes.h"
 #include "viz/vtk_view_widget.h"
 
 namespace telltale::app {
 namespace {
 
+// What a change cost: the 3-D view's frames and the window's repaint passes.
+struct Flushes {
+  int frames = 0;
+  int passes = 0;
+};
+
 // Lets every posted event, and those they post in turn, be delivered: the event loop turns
-// until the window has flushed at least `at_least` times and then not again for 10 turns of
-// 20 ms. A fixed wait is not enough on a loaded machine: a flush owed to an earlier change
-// could land late, inside the next change's count (seen once in a fresh clone's suite). The
-// cap (10 s) only ends the loop; nothing is timed or bounded.
-int settle(QOpenGLWidget* view, int at_least = 0) {
-  QSignalSpy swapped(view, &QOpenGLWidget::frameSwapped);
+// until the view has swapped at least `frames_at_least` frames and then neither it nor the
+// window has flushed for 10 turns of 20 ms. A fixed wait is not enough on a loaded machine: a
+// flush owed to an earlier change could land late, inside the next change's count (seen once
+// in a fresh clone's suite). The cap (10 s) only ends the loop; nothing is timed or bounded.
+Flushes settle(MainWindow& w, int frames_at_least = 0) {
+  QSignalSpy swapped(w.view(), &viz::VtkViewWidget::frame_swapped);
+  test::RepaintPasses passes(&w);
   int quiet = 0;
-  for (int k = 0; k < 500 && (quiet < 10 || swapped.count() < at_least); ++k) {
-    const qsizetype before = swapped.count();
+  for (int k = 0; k < 500 && (quiet < 10 || swapped.count() < frames_at_least); ++k) {
+    const qsizetype frames_before = swapped.count();
+    const int passes_before = passes.count();
     QTest::qWait(20);
-    quiet = swapped.count() == before ? quiet + 1 : 0;
+    quiet = swapped.count() == frames_before && passes.count() == passes_before ? quiet + 1 : 0;
   }
-  return static_cast<int>(swapped.count());
+  return {static_cast<int>(swapped.count()), passes.count()};
 }
 
 std::vector<coupling::StepRecord> records(int steps) {
@@ -67,18 +78,19 @@ class WindowFlush : public ::testing::Test {
     w_->panels().plots->tabs()->setCurrentIndex(0);  // the force history, as a new window shows it
     // The focus in the 3-D view: a text field's blinking cursor would flush the window too.
     w_->view()->setFocus();
-    settle(w_->view());
+    settle(*w_);
   }
   void TearDown() override { w_.reset(); }
-  // Flushes of the window caused by `change` (made in one event-loop turn with a 3-D render).
+  // Frames and repaint passes caused by `change` (made in one event-loop turn with a 3-D render).
   template <typename F>
-  int flushes_of(F change) {
-    settle(w_->view());  // nothing still owed to an earlier change
-    QSignalSpy swapped(w_->view(), &QOpenGLWidget::frameSwapped);
+  Flushes flushes_of(F change) {
+    settle(*w_);  // nothing still owed to an earlier change
+    QSignalSpy swapped(w_->view(), &viz::VtkViewWidget::frame_swapped);
+    test::RepaintPasses passes(w_.get());
     change();
     w_->view()->request_render();
-    settle(w_->view(), 1 - static_cast<int>(swapped.count()));  // the render's flush, then quiet
-    return static_cast<int>(swapped.count());
+    settle(*w_, 1 - static_cast<int>(swapped.count()));  // the render's frame, then quiet
+    return {static_cast<int>(swapped.count()), passes.count()};
   }
   std::unique_ptr<MainWindow> w_;
 };
@@ -88,7 +100,9 @@ class WindowFlush : public ::testing::Test {
 TEST_F(WindowFlush, ForceHistoryRedrawJoinsTheViewsFlush) {
   gui::PlotsPanel* plots = w_->panels().plots;
   for (int steps : {3, 12, 40}) {
-    EXPECT_EQ(flushes_of([&] { plots->follow_history(records(steps)); }), 1) << steps << " steps";
+    const Flushes f = flushes_of([&] { plots->follow_history(records(steps)); });
+    EXPECT_EQ(f.frames, 1) << steps << " steps";
+    EXPECT_EQ(f.passes, 1) << steps << " steps";
     EXPECT_EQ(plots->force_history()->point_count(), steps);
   }
 }
@@ -101,14 +115,15 @@ TEST_F(WindowFlush, StepProgressJoinsTheViewsFlush) {
   // The first step enables the slider and changes the phase ("starting" to "relaxing"): a
   // relayout once per phase, not per step.
   run->set_progress(1, QStringLiteral("relaxing"), 1, {});
-  settle(w_->view());
+  settle(*w_);
   for (int step : {2, 9, 10, 99, 100}) {
     const QString forces = QStringLiteral("thrust %1 N, side force %2 N, heeling moment %3 N m")
                                .arg(1.5 * step, 0, 'f', 1)
                                .arg(-20.25 * step, 0, 'f', 1)
                                .arg(1e3 * step, 0, 'f', 0);
-    EXPECT_EQ(flushes_of([&] { run->set_progress(step, QStringLiteral("relaxing"), step, forces); }), 1)
-        << "step " << step;
+    const Flushes f = flushes_of([&] { run->set_progress(step, QStringLiteral("relaxing"), step, forces); });
+    EXPECT_EQ(f.frames, 1) << "step " << step;
+    EXPECT_EQ(f.passes, 1) << "step " << step;
     EXPECT_EQ(run->forces_text(), forces);
     EXPECT_EQ(run->slider_text(), QStringLiteral("step %1 / %1").arg(step));
   }
