@@ -6,7 +6,9 @@
 # RunInWindow.WholeDefaultRunWithEventLoopDelayMeasured: start_run to finished, the
 # process's CPU over the run, the 3-D view's paints a second) plus the X server's CPU over
 # the GUI's run, under a private Xvfb at 1400x950. Prints one line per pair with the load
-# average before it.
+# average before it. steps/s is the GUI run's steps a second: the 3-D view cannot refresh
+# faster than new steps come (a presentation draws the newest step), so where it is below the
+# pacing's 4 a second (app/gui/main_window_run.cpp) it bounds paint/s.
 #
 #   bench/gui_run_bench.sh [BUILD_DIR] [PAIRS]     (default build/release, 3)
 set -euo pipefail
@@ -26,7 +28,7 @@ trap 'kill $xvfb 2>/dev/null; rm -rf "$scratch"' EXIT
 sleep 1
 # CPU seconds (user + system) of a process so far, from /proc/PID/stat.
 cpu_of() { awk -v hz="$(getconf CLK_TCK)" '{ printf "%.2f", ($14 + $15) / hz }' /proc/$1/stat; }
-printf "%-16s %8s %8s %8s %8s %8s %8s %8s %7s\n" load cli_s cli_cpu gui_s gui_cpu x_cpu ratio cpu_rat paint/s
+printf "%-16s %8s %8s %8s %8s %8s %8s %8s %7s %7s\n" load cli_s cli_cpu gui_s gui_cpu x_cpu ratio cpu_rat paint/s steps/s
 for k in $(seq 1 "$pairs"); do
   load=$(cut -d' ' -f1-3 /proc/loadavg | tr ' ' '/')
   rm -rf "$scratch/cli"
@@ -41,12 +43,13 @@ print("%.2f" % (r.ru_utime + r.ru_stime))' "$cli" run "$project" --out "$scratch
   x1=$(cpu_of $xvfb)
   line=$(grep '^run:' "$scratch/gui.out")
   gui_s=$(sed -E 's/.* steps in ([0-9.]+) s.*/\1/' <<<"$line")
+  steps=$(sed -E 's/^run: ([0-9]+) steps.*/\1/' <<<"$line")
   gui_cpu=$(sed -E 's/.*process CPU ([0-9.]+) s.*/\1/' <<<"$line")
   rate=$(grep '^3-D view painted' "$scratch/gui.out" | sed -E 's/.*\(([0-9.]+) a second.*/\1/')
   python3 -c '
 import sys
-load, cs, cc, gs, gc, x0, x1, rate = sys.argv[1:]
+load, cs, cc, gs, gc, x0, x1, rate, steps = sys.argv[1:]
 cs, cc, gs, gc, xc = float(cs), float(cc), float(gs), float(gc), float(x1) - float(x0)
-print("%-16s %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %7.2f" % (load, cs, cc, gs, gc, xc, gs / cs, (gc + xc) / cc, float(rate)))
-' "$load" "$cli_s" "$cli_cpu" "$gui_s" "$gui_cpu" "$x0" "$x1" "$rate"
+print("%-16s %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %7.2f %7.2f" % (load, cs, cc, gs, gc, xc, gs / cs, (gc + xc) / cc, float(rate), float(steps) / gs))
+' "$load" "$cli_s" "$cli_cpu" "$gui_s" "$gui_cpu" "$x0" "$x1" "$rate" "$steps"
 done

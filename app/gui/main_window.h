@@ -183,7 +183,8 @@ class MainWindow : public QMainWindow {
   // Pacing (the GUI stays responsive during a run): at most one 3-D draw every 0.2 s and one Cp/stripe redraw
   // every 0.4 s.
   std::shared_ptr<const RunFrame> pending_frame_, shown_frame_, arrived_frame_;
-  qint64 draw_period_ms_ = 200;  ///< adapts to what a draw costs (main_window_run.cpp)
+  qint64 draw_period_ms_ = 200;         ///< adapts to what a draw costs (main_window_run.cpp)
+  double earlier_render_cpu_ms_ = 0.0;  ///< the 3-D render before the last (main_window_run.cpp)
   std::shared_ptr<const coupling::Snapshot> unplotted_;  ///< drawn in 3-D, not yet in the plots
   QTimer* draw_timer_ = nullptr;
   QElapsedTimer scene_clock_, plot_clock_;

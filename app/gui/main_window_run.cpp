@@ -35,14 +35,16 @@ namespace {
 
 // Pacing of a run's pictures on the GUI thread (the GUI stays responsive during a run;
 // TELLTALE_PROFILE_FRAMES=1 prints the costs, bench/gui_run_bench.sh the whole run's). A
-// presentation (progress, 3-D render, the window's flush) costs about 60 ms of CPU on
-// llvmpipe, a third of it the GUI thread's render and as much again in llvmpipe's
-// rasteriser threads. Its period is paced by that CPU time, not by the wall time, which
-// grows with whatever else loads the machine: 0.3 s (3.3 a second) while a presentation
-// costs under 75 ms of CPU, longer when it costs more, at most 1 s (the newest frame
-// wins). The Cp plot redraws at most every 0.4 s and the force history every 0.5 s; the
-// end of a run presents the last of each.
-constexpr qint64 kMinPeriod_ms = 300;
+// presentation (progress, 3-D render, the window's repaint) costs about 20-40 ms of CPU on
+// llvmpipe: the GUI thread's render and as much again in llvmpipe's rasteriser threads (the
+// 3-D view is a native window: no composition of the whole window any more). Its period is
+// paced by that CPU time, not by the wall time, which grows with whatever else loads the
+// machine: 0.25 s (4 a second, so that a run shows at least 3 a second once its first frame is
+// up, while its steps come faster than that) while a presentation costs under 62.5 ms of
+// CPU, longer when it costs more, at most 1 s (the newest frame wins). The Cp plot redraws at
+// most every 0.4 s and the force history every 0.5 s; the end of a run presents the last of
+// each.
+constexpr qint64 kMinPeriod_ms = 250;
 constexpr qint64 kMaxPeriod_ms = 1000;
 constexpr qint64 kPlotPeriod_ms = 400;
 constexpr qint64 kHistoryPlotPeriod_ms = 500;
@@ -130,6 +132,7 @@ bool MainWindow::start_run() {
   scene_clock_.invalidate();
   plot_clock_.invalidate();
   draw_period_ms_ = kMinPeriod_ms;
+  earlier_render_cpu_ms_ = 0.0;
   if (panels_.plots != nullptr) panels_.plots->clear();
   run_panel_->set_running(true, run_->max_steps());
   statusBar()->showMessage(tr("Running %1…").arg(doc_->display_name()));
@@ -235,10 +238,13 @@ void MainWindow::draw_pending_frame() {
   // here, after the draw, gave 1.3-2.5 presentations a second at a 0.3 s period on a loaded
   // machine (bench/gui_run_bench.sh).
   scene_clock_ = t;
-  // The presentation's CPU: this handler, the last render on the GUI thread and about as
-  // much in llvmpipe's threads, and the window's flush (TELLTALE_TRACE_EVENTS shows it
-  // costing about as much as the render): four times it, 0.3-1 s.
-  const double cost_ms = (thread_cpu_ms() - cpu0_ms) + 3.0 * view_->last_render_cpu_ms();
+  // The presentation's CPU: this handler, and the render on the GUI thread and about as much
+  // in llvmpipe's threads; four times it, 0.25-1 s. The render is the smaller of the last two:
+  // a run's first frames compile the shaders of their new actors (270-680 ms of CPU once, seen
+  // under load), which would hold the next presentation back by the whole second for nothing.
+  const double render_cpu_ms = std::min(view_->last_render_cpu_ms(), earlier_render_cpu_ms_);
+  earlier_render_cpu_ms_ = view_->last_render_cpu_ms();
+  const double cost_ms = (thread_cpu_ms() - cpu0_ms) + 2.0 * render_cpu_ms;
   draw_period_ms_ = std::clamp<qint64>(static_cast<qint64>(4.0 * cost_ms), kMinPeriod_ms, kMaxPeriod_ms);
   if (profile) {
     std::fprintf(stderr,
