@@ -102,7 +102,7 @@ const Evaluation& Evaluator::evaluate(const std::vector<double>& x, double aws, 
 // the limit as the gap closes, so that COBYLA moves away from it and the feasibility step never ends on it.
 Evaluation Evaluator::refused(const std::vector<double>& x, double aws, double awa, double gap_panels) {
   if (areas_.empty()) areas_ = areas();
-  if (reference_.empty()) reference_ = areas_;
+  if (reference_->empty()) *reference_ = areas_;
   Evaluation e;
   e.refused = true;
   e.row.aws_mps = aws;
@@ -126,7 +126,7 @@ std::vector<double> Evaluator::areas() const {
 
 BestTrimRow Evaluator::loads_row(const coupling::StepRecord& rec, double aws, double awa, double reef) {
   if (areas_.empty()) areas_ = areas();  // this geometry's own (a reef's: smaller)
-  if (reference_.empty()) reference_ = areas_;
+  if (reference_->empty()) *reference_ = areas_;
   const double q = dynamic_pressure_Pa(aws);
   const double s_ref = reference_area_m2();
   Vec3 f = Vec3::Zero(), m = Vec3::Zero();

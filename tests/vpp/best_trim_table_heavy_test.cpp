@@ -146,8 +146,7 @@ void expect_heeling_moment_limit_binds_and_depowers(const BestTrimTable& unlimit
   // The feasibility step itself, on every run (COBYLA's row above may end within the limit,
   // and then the step does not run): from the unlimited optimum's trim, 1 / 0.7 = 1.43 x
   // over the limit, it de-powers to a run within the limit and within its band below it.
-  std::vector<double> reference;
-  detail::Evaluator ev(coarse_sloop(), o, reference);
+  detail::Evaluator ev(coarse_sloop(), o);
   TrimOptimizerResult over;
   for (const auto& tr : u.trims)
     over.x.insert(over.x.end(), {tr.sheeting_delta_deg, tr.twist_delta_deg, tr.camber_scale});

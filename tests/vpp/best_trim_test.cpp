@@ -56,8 +56,7 @@ TEST(BestTrim, TheTablesRunsConvergeToTheirOwnForceTolerance) {
   o.run_force_tolerance_rel = 3e-4;
   coupling::Case c = coarse_sloop();
   c.coupling.force_tolerance_rel = 1e-3;  // the case's own, looser
-  std::vector<double> reference;
-  detail::Evaluator ev(c, o, reference);
+  detail::Evaluator ev(c, o);
   (void)ev.evaluate({0, 0, 1, 0, 0, 1}, 8.0, 40.0);      // from the mould: may end at its step budget
   (void)ev.evaluate({2, 2, 0.9, 2, 2, 0.9}, 8.0, 40.0);  // continued, as the optimiser's runs
   EXPECT_EQ(ev.runner().current_case().coupling.force_tolerance_rel, 3e-4);
@@ -79,11 +78,9 @@ TEST(BestTrim, TheJointReefEvaluatorContinuesAcrossALuffChange) {
   BestTrimOptions o = small_options();
   o.reef_sail = -1;  // as best_trim_table passes it to the luff searches: no force-scaling reef
   coupling::Case c = coarse_sloop();
-  std::vector<double> reference;
-  // A named options object: the Evaluator keeps a reference to it (a temporary here was
+  // The options a temporary: the Evaluator keeps its own copy (a reference to this one was
   // gone before the first call: ASan's stack-use-after-scope).
-  const BestTrimOptions run_options = test::at_the_cases_tolerance(o, c);
-  detail::Evaluator ev(c, run_options, reference, 0);
+  detail::Evaluator ev(c, test::at_the_cases_tolerance(o, c), nullptr, 0);
   ASSERT_TRUE(ev.has_reef_variable());
   const detail::Evaluation full = ev.evaluate({0, 0, 1, 0, 0, 1, 1.0}, 8.0, 40.0);  // from the mould
   const std::vector<double> main_area_full = ev.areas();

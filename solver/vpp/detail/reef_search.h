@@ -17,12 +17,10 @@ namespace telltale::vpp::detail {
 /// luff search every luff factor tried), sharing the table's reference areas.
 class ReefEvaluators {
  public:
-  /// `o` outlives this; reef_sail >= 0 makes each luff factor its own geometry
-  /// (vpp/reef.h), -1 one evaluator for every factor.
-  ReefEvaluators(coupling::Case base, const BestTrimOptions& o, int reef_sail)
-      : base_(std::move(base)), o_(o), reef_sail_(reef_sail) {}
-  ReefEvaluators(const ReefEvaluators&) = delete;  // the evaluators hold reference_areas
-  ReefEvaluators& operator=(const ReefEvaluators&) = delete;
+  /// `o` is copied, as each evaluator copies it; reef_sail >= 0 makes each luff factor its
+  /// own geometry (vpp/reef.h), -1 one evaluator for every factor.
+  ReefEvaluators(coupling::Case base, BestTrimOptions o, int reef_sail)
+      : base_(std::move(base)), o_(std::move(o)), reef_sail_(reef_sail) {}
 
   Evaluator& at(double luff_factor);
   /// The joint search's one evaluator (reef_search joint): the luff factor of reef_sail its
@@ -35,14 +33,15 @@ class ReefEvaluators {
   void forget();            ///< the cached runs of the AWA just done
   int steps_taken() const;  ///< the coupled steps of every geometry's Runner
   size_t size() const { return evaluators_.size(); }
-  const std::vector<double>& reference_areas() const { return reference_areas_; }
+  const std::vector<double>& reference_areas() const { return *reference_areas_; }
   double dynamic_pressure_Pa(double aws) const { return 0.5 * base_.aero.air_density_kgm3 * aws * aws; }
 
  private:
   coupling::Case base_;
-  const BestTrimOptions& o_;
+  BestTrimOptions o_;
   int reef_sail_;
-  std::vector<double> reference_areas_;  // the table's, from its first evaluation
+  // The table's, from its first evaluation; each evaluator holds a share.
+  SharedAreas reference_areas_ = std::make_shared<std::vector<double>>();
   std::map<double, std::unique_ptr<Evaluator>> evaluators_;
   std::unique_ptr<Evaluator> joint_;
 };

@@ -32,6 +32,10 @@ inline bool row_infeasible(const BestTrimRow& r) {
   return r.status == "infeasible" || r.status == kSailsTouch;
 }
 
+/// The table's reference areas, shared by every evaluator of one table (one per reef as a
+/// shorter luff) and owned by all of them: filled by the first evaluation of the first one.
+using SharedAreas = std::shared_ptr<std::vector<double>>;
+
 /// One Runner continued from trim to trim and from AWA to AWA; the runs of the current AWA
 /// cached by trim. One geometry, or with `luff_sail` >= 0 the reef of that sail as a shorter
 /// luff whose factor is the trim's last variable (reef_search joint): each run continues
@@ -39,11 +43,15 @@ inline bool row_infeasible(const BestTrimRow& r) {
 /// (coupling::Runner::apply_plans).
 class Evaluator {
  public:
-  /// `reference` is the table's reference areas, shared by every evaluator of the table
-  /// (one per reef as a shorter luff): filled by the first evaluation of the first one.
-  Evaluator(coupling::Case base, const BestTrimOptions& o, std::vector<double>& reference, int luff_sail = -1)
-      : base_(std::move(base)), o_(o), reference_(reference), luff_sail_(luff_sail) {
-    base_.coupling.force_tolerance_rel = o.run_force_tolerance_rel;  // the table's own (best_trim.h)
+  /// The evaluator owns what it reads: a copy of the options (a reference to them dangled
+  /// when a caller passed a temporary) and a share of `reference` (null: its own, the
+  /// evaluator then the table's only one).
+  Evaluator(coupling::Case base, BestTrimOptions o, SharedAreas reference = nullptr, int luff_sail = -1)
+      : base_(std::move(base)),
+        o_(std::move(o)),
+        reference_(reference ? std::move(reference) : std::make_shared<std::vector<double>>()),
+        luff_sail_(luff_sail) {
+    base_.coupling.force_tolerance_rel = o_.run_force_tolerance_rel;  // the table's own (best_trim.h)
   }
 
   size_t sail_count() const { return base_.sails.size(); }
@@ -63,9 +71,9 @@ class Evaluator {
   /// The table's one reference area: the sails' areas at the first evaluation (the
   /// case's own trim, unreefed when the reef is searched), fixed for the table (the run's
   /// S_R follows the camber scale).
-  double reference_area_m2() const { return table_reference(reference_); }
+  double reference_area_m2() const { return table_reference(*reference_); }
   double dynamic_pressure_Pa(double aws) const { return 0.5 * base_.aero.air_density_kgm3 * aws * aws; }
-  const std::vector<double>& sail_areas_m2() const { return reference_; }
+  const std::vector<double>& sail_areas_m2() const { return *reference_; }
   std::vector<double> areas() const;
 
  private:
@@ -75,8 +83,8 @@ class Evaluator {
   std::vector<geometry::SailPlan> plans_of(const std::vector<double>& x) const;
 
   coupling::Case base_;
-  const BestTrimOptions& o_;
-  std::vector<double>& reference_;
+  BestTrimOptions o_;
+  SharedAreas reference_;
   int luff_sail_ = -1;
   double areas_luff_ = 1.0;  // the luff factor areas_ were measured at
   std::unique_ptr<coupling::Runner> runner_;
