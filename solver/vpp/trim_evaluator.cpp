@@ -73,10 +73,15 @@ const Evaluation& Evaluator::evaluate(const std::vector<double>& x, double aws, 
     runner_ = std::make_unique<coupling::Runner>(std::move(c));
   } else {
     try {
+      // The flying shape is carried only from a converged run: one that ended at its step
+      // budget still moving (a backed main's luff creeping to windward, docs/vpp.md §5.1d)
+      // would carry its drift into every later trim of the table.
+      const auto start =
+          carry_shape_ ? coupling::Runner::TrimStart::kCarryShape : coupling::Runner::TrimStart::kFromMould;
       if (luff_sail_ >= 0)
-        runner_->apply_plans(plans_of(x), trims_of(x), base_.attitude, wind_at(aws, awa));
+        runner_->apply_plans(plans_of(x), trims_of(x), base_.attitude, wind_at(aws, awa), 1, start);
       else
-        runner_->apply_trim(trims_of(x), base_.attitude, wind_at(aws, awa));
+        runner_->apply_trim(trims_of(x), base_.attitude, wind_at(aws, awa), 1, start);
     } catch (const coupling::SailsTouchError& e) {  // the runner is left at the last trim run
       return cache_.emplace(key, refused(x, aws, awa, e.gap_panels())).first->second;
     }
@@ -87,6 +92,7 @@ const Evaluation& Evaluator::evaluate(const std::vector<double>& x, double aws, 
   if (s.termination != Termination::kConverged && s.termination != Termination::kStepLimit)
     throw RunError(s.termination,
                    "the coupled run at AWA " + std::to_string(awa) + " deg stopped: " + s.message);
+  carry_shape_ = s.termination == Termination::kConverged;
   Evaluation e;
   e.steps = runner_->steps_taken() - before;
   e.row = loads_row(s.history.back(), aws, awa, reef_of(x));

@@ -62,9 +62,33 @@ TEST(BestTrim, TheTablesRunsConvergeToTheirOwnForceTolerance) {
   EXPECT_EQ(ev.runner().current_case().coupling.force_tolerance_rel, 3e-4);
   const auto& s = ev.runner().summary();
   ASSERT_EQ(s.termination, Termination::kConverged) << s.message;
+  EXPECT_TRUE(ev.carries_shape());  // converged: the next trim continues this flying shape
   const int window = c.coupling.convergence_window;
   ASSERT_GE(static_cast<int>(s.history.size()), window);
   for (int k = 1; k <= window; ++k) EXPECT_LT(s.history[s.history.size() - k].force_change_rel, 3e-4);
+}
+
+// A run that ends at its step budget still moving is not carried into the next trim
+// (docs/vpp.md §5.1d: at 10 m/s a backed main's luff crept to windward run after run, and
+// every later trim of the AWA inherited the drift, its drive 20-60 % low): the next run's
+// membranes restart from the mould, so its first step (aero only: relaxation resumes one
+// step later) has no deflection at all, exactly (the nodes are the mould's). After a
+// converged run the shape is carried: that first step's deflection is the flown shape's.
+TEST(BestTrim, ARunEndedAtItsStepBudgetIsNotCarriedIntoTheNextTrim) {
+  BestTrimOptions o = small_options();
+  o.reef_sail = -1;
+  coupling::Case c = coarse_sloop();
+  c.coupling.max_steps = c.coupling.relaxation_start_step + 2;  // two structural steps: not converged
+  detail::Evaluator ev(c, o);
+  (void)ev.evaluate({0, 0, 1, 0, 0, 1}, 8.0, 40.0);
+  ASSERT_EQ(ev.runner().summary().termination, Termination::kStepLimit);
+  EXPECT_FALSE(ev.carries_shape());
+  const size_t first = ev.runner().summary().history.size();  // the next run's first step
+  EXPECT_GT(ev.runner().summary().history.back().max_deflection_m, 0.0);
+  (void)ev.evaluate({2, 2, 0.9, 2, 2, 0.9}, 8.0, 40.0);
+  const auto& h = ev.runner().summary().history;
+  ASSERT_GT(h.size(), first);
+  EXPECT_EQ(h[first].max_deflection_m, 0.0) << "restarted from the mould";
 }
 
 // The joint reef search's evaluator (reef_search joint): the main's luff factor is the

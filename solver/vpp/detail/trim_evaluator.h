@@ -67,6 +67,9 @@ class Evaluator {
   const coupling::Runner& runner() const { return *runner_; }
   int steps_taken() const { return runner_ ? runner_->steps_taken() : 0; }
   void forget() { cache_.clear(); }
+  /// Whether the next run continues the last one's flying shape: only a converged run's
+  /// (one that ended at its step budget still moving restarts the membranes from the mould).
+  bool carries_shape() const { return carry_shape_; }
 
   /// The table's one reference area: the sails' areas at the first evaluation (the
   /// case's own trim, unreefed when the reef is searched), fixed for the table (the run's
@@ -87,6 +90,7 @@ class Evaluator {
   SharedAreas reference_;
   int luff_sail_ = -1;
   double areas_luff_ = 1.0;  // the luff factor areas_ were measured at
+  bool carry_shape_ = true;  // the last run converged: the next one continues its flying shape
   std::unique_ptr<coupling::Runner> runner_;
   std::vector<double> areas_;
   std::map<std::pair<std::pair<double, double>, std::vector<double>>, Evaluation> cache_;
