@@ -83,7 +83,8 @@ struct Scan {
                   h[k].max_deflection_m, h[k].structure_status.c_str());
   }
   // Per sail: the largest deflection from the mould, its node (i along the chord, j up the
-  // luff) and the share of nodes whose pressure is to windward (< 0: the sail backed).
+  // luff) and the share of nodes loaded the other way from a drawing sail (pressure > 0 along
+  // the +normal: on the sloop a drawing genoa has none; the sail backed).
   void print_sails() const {
     for (const auto& st : ev.runner().snapshot().sails) {
       const auto& d = st.node_deflection_m;
@@ -91,7 +92,7 @@ struct Scan {
       const size_t k = static_cast<size_t>(std::max_element(d.begin(), d.end()) - d.begin());
       const int ni = st.mould_structure.ni;
       size_t backed = 0;
-      for (double p : st.node_pressure_Pa) backed += p < 0.0 ? 1 : 0;
+      for (double p : st.node_pressure_Pa) backed += p > 0.0 ? 1 : 0;
       std::printf("    %-6s deflection %.4f m at node i %d j %d of %d x %d, backed %.1f %%\n",
                   st.name.c_str(), d[k], static_cast<int>(k) % ni, static_cast<int>(k) / ni, ni,
                   st.mould_structure.nj,
