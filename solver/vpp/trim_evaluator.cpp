@@ -73,9 +73,8 @@ const Evaluation& Evaluator::evaluate(const std::vector<double>& x, double aws, 
     runner_ = std::make_unique<coupling::Runner>(std::move(c));
   } else {
     try {
-      // The flying shape is carried only from a converged run: one that ended at its step
-      // budget still moving (a backed main's luff creeping to windward, docs/vpp.md §5.1d)
-      // would carry its drift into every later trim of the table.
+      // Not carried after a creep (carries_shape(): a backed main's luff creeping to
+      // windward, docs/vpp.md §5.1d, would pass its drift on to every later trim).
       const auto start =
           carry_shape_ ? coupling::Runner::TrimStart::kCarryShape : coupling::Runner::TrimStart::kFromMould;
       if (luff_sail_ >= 0)
@@ -92,7 +91,12 @@ const Evaluation& Evaluator::evaluate(const std::vector<double>& x, double aws, 
   if (s.termination != Termination::kConverged && s.termination != Termination::kStepLimit)
     throw RunError(s.termination,
                    "the coupled run at AWA " + std::to_string(awa) + " deg stopped: " + s.message);
-  carry_shape_ = s.termination == Termination::kConverged;
+  // Restart from the mould only after a run that began from a converged shape and ended at
+  // its budget: that trim has no equilibrium within reach (a creep). A run that continued
+  // an unconverged one (the relaxation from the mould still going) is carried on.
+  const bool converged = s.termination == Termination::kConverged;
+  carry_shape_ = converged || !last_converged_;
+  last_converged_ = converged;
   Evaluation e;
   e.steps = runner_->steps_taken() - before;
   e.row = loads_row(s.history.back(), aws, awa, reef_of(x));

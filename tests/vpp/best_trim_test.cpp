@@ -68,19 +68,27 @@ TEST(BestTrim, TheTablesRunsConvergeToTheirOwnForceTolerance) {
   for (int k = 1; k <= window; ++k) EXPECT_LT(s.history[s.history.size() - k].force_change_rel, 3e-4);
 }
 
-// A run that ends at its step budget still moving is not carried into the next trim
-// (docs/vpp.md §5.1d: at 10 m/s a backed main's luff crept to windward run after run, and
-// every later trim of the AWA inherited the drift, its drive 20-60 % low): the next run's
-// membranes restart from the mould, so its first step (aero only: relaxation resumes one
-// step later) has no deflection at all, exactly (the nodes are the mould's). After a
-// converged run the shape is carried: that first step's deflection is the flown shape's.
-TEST(BestTrim, ARunEndedAtItsStepBudgetIsNotCarriedIntoTheNextTrim) {
+// A run that began from a converged flying shape and ended at its step budget is not
+// carried into the next trim (docs/vpp.md §5.1d: at 10 m/s a backed main's luff crept to
+// windward run after run, and every later trim of the AWA inherited the drift, its drive
+// 20-60 % low): the next run's membranes restart from the mould, so its first step (aero
+// only: relaxation resumes one step later) has no deflection at all, exactly (the nodes are
+// the mould's). A run that continued an unconverged one (the relaxation from the mould cut
+// short by a small budget) is carried on. Budget: 2 structural steps a run, 8 runs at most
+// to converge the drawn trim (it converges in 4 here), then the fully eased trim.
+TEST(BestTrim, ARunFromAConvergedShapeEndedAtItsBudgetIsNotCarried) {
   BestTrimOptions o = small_options();
   o.reef_sail = -1;
   coupling::Case c = coarse_sloop();
-  c.coupling.max_steps = c.coupling.relaxation_start_step + 2;  // two structural steps: not converged
+  c.coupling.max_steps = c.coupling.relaxation_start_step + 2;
   detail::Evaluator ev(c, o);
-  (void)ev.evaluate({0, 0, 1, 0, 0, 1}, 8.0, 40.0);
+  (void)ev.evaluate({0, 0, 1, 0, 0, 1}, 8.0, 40.0);  // builds the Runner
+  ASSERT_EQ(ev.runner().summary().termination, Termination::kStepLimit);
+  EXPECT_TRUE(ev.carries_shape()) << "from the mould: carried on";
+  for (int k = 1; k <= 8 && ev.runner().summary().termination != Termination::kConverged; ++k)
+    (void)ev.evaluate({1e-3 * k, 0, 1, 0, 0, 1}, 8.0, 40.0);  // the same trim, a new cache key
+  ASSERT_EQ(ev.runner().summary().termination, Termination::kConverged);
+  (void)ev.evaluate({8, 12, 0.5, 8, 12, 0.5}, 8.0, 40.0);
   ASSERT_EQ(ev.runner().summary().termination, Termination::kStepLimit);
   EXPECT_FALSE(ev.carries_shape());
   const size_t first = ev.runner().summary().history.size();  // the next run's first step

@@ -67,8 +67,10 @@ class Evaluator {
   const coupling::Runner& runner() const { return *runner_; }
   int steps_taken() const { return runner_ ? runner_->steps_taken() : 0; }
   void forget() { cache_.clear(); }
-  /// Whether the next run continues the last one's flying shape: only a converged run's
-  /// (one that ended at its step budget still moving restarts the membranes from the mould).
+  /// Whether the next run continues the last one's flying shape: a converged run's, or one
+  /// that continued an unconverged run (the relaxation from the mould still under way). A
+  /// run that began from a converged shape and ended at its step budget (a creep,
+  /// docs/vpp.md §5.1d) is not carried: the next run restarts the membranes from the mould.
   bool carries_shape() const { return carry_shape_; }
 
   /// The table's one reference area: the sails' areas at the first evaluation (the
@@ -89,8 +91,9 @@ class Evaluator {
   BestTrimOptions o_;
   SharedAreas reference_;
   int luff_sail_ = -1;
-  double areas_luff_ = 1.0;  // the luff factor areas_ were measured at
-  bool carry_shape_ = true;  // the last run converged: the next one continues its flying shape
+  double areas_luff_ = 1.0;      // the luff factor areas_ were measured at
+  bool carry_shape_ = true;      // the next run continues the last one's flying shape
+  bool last_converged_ = false;  // the last run converged (none yet: the mould's start)
   std::unique_ptr<coupling::Runner> runner_;
   std::vector<double> areas_;
   std::map<std::pair<std::pair<double, double>, std::vector<double>>, Evaluation> cache_;
