@@ -73,10 +73,14 @@ const Evaluation& Evaluator::evaluate(const std::vector<double>& x, double aws, 
     runner_ = std::make_unique<coupling::Runner>(std::move(c));
   } else {
     try {
+      // Not carried after a creep (carries_shape(): a backed main's luff creeping to
+      // windward, docs/vpp.md §5.1d, would pass its drift on to every later trim).
+      const auto start =
+          carry_shape_ ? coupling::Runner::TrimStart::kCarryShape : coupling::Runner::TrimStart::kFromMould;
       if (luff_sail_ >= 0)
-        runner_->apply_plans(plans_of(x), trims_of(x), base_.attitude, wind_at(aws, awa));
+        runner_->apply_plans(plans_of(x), trims_of(x), base_.attitude, wind_at(aws, awa), 1, start);
       else
-        runner_->apply_trim(trims_of(x), base_.attitude, wind_at(aws, awa));
+        runner_->apply_trim(trims_of(x), base_.attitude, wind_at(aws, awa), 1, start);
     } catch (const coupling::SailsTouchError& e) {  // the runner is left at the last trim run
       return cache_.emplace(key, refused(x, aws, awa, e.gap_panels())).first->second;
     }
@@ -87,6 +91,12 @@ const Evaluation& Evaluator::evaluate(const std::vector<double>& x, double aws, 
   if (s.termination != Termination::kConverged && s.termination != Termination::kStepLimit)
     throw RunError(s.termination,
                    "the coupled run at AWA " + std::to_string(awa) + " deg stopped: " + s.message);
+  // Restart from the mould only after a run that began from a converged shape and ended at
+  // its budget: that trim has no equilibrium within reach (a creep). A run that continued
+  // an unconverged one (the relaxation from the mould still going) is carried on.
+  const bool converged = s.termination == Termination::kConverged;
+  carry_shape_ = converged || !last_converged_;
+  last_converged_ = converged;
   Evaluation e;
   e.steps = runner_->steps_taken() - before;
   e.row = loads_row(s.history.back(), aws, awa, reef_of(x));
@@ -102,7 +112,7 @@ const Evaluation& Evaluator::evaluate(const std::vector<double>& x, double aws, 
 // the limit as the gap closes, so that COBYLA moves away from it and the feasibility step never ends on it.
 Evaluation Evaluator::refused(const std::vector<double>& x, double aws, double awa, double gap_panels) {
   if (areas_.empty()) areas_ = areas();
-  if (reference_.empty()) reference_ = areas_;
+  if (reference_->empty()) *reference_ = areas_;
   Evaluation e;
   e.refused = true;
   e.row.aws_mps = aws;
@@ -126,7 +136,7 @@ std::vector<double> Evaluator::areas() const {
 
 BestTrimRow Evaluator::loads_row(const coupling::StepRecord& rec, double aws, double awa, double reef) {
   if (areas_.empty()) areas_ = areas();  // this geometry's own (a reef's: smaller)
-  if (reference_.empty()) reference_ = areas_;
+  if (reference_->empty()) *reference_ = areas_;
   const double q = dynamic_pressure_Pa(aws);
   const double s_ref = reference_area_m2();
   Vec3 f = Vec3::Zero(), m = Vec3::Zero();

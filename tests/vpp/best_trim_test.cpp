@@ -56,16 +56,47 @@ TEST(BestTrim, TheTablesRunsConvergeToTheirOwnForceTolerance) {
   o.run_force_tolerance_rel = 3e-4;
   coupling::Case c = coarse_sloop();
   c.coupling.force_tolerance_rel = 1e-3;  // the case's own, looser
-  std::vector<double> reference;
-  detail::Evaluator ev(c, o, reference);
+  detail::Evaluator ev(c, o);
   (void)ev.evaluate({0, 0, 1, 0, 0, 1}, 8.0, 40.0);      // from the mould: may end at its step budget
   (void)ev.evaluate({2, 2, 0.9, 2, 2, 0.9}, 8.0, 40.0);  // continued, as the optimiser's runs
   EXPECT_EQ(ev.runner().current_case().coupling.force_tolerance_rel, 3e-4);
   const auto& s = ev.runner().summary();
   ASSERT_EQ(s.termination, Termination::kConverged) << s.message;
+  EXPECT_TRUE(ev.carries_shape());  // converged: the next trim continues this flying shape
   const int window = c.coupling.convergence_window;
   ASSERT_GE(static_cast<int>(s.history.size()), window);
   for (int k = 1; k <= window; ++k) EXPECT_LT(s.history[s.history.size() - k].force_change_rel, 3e-4);
+}
+
+// A run that began from a converged flying shape and ended at its step budget is not
+// carried into the next trim (docs/vpp.md §5.1d: at 10 m/s a backed main's luff crept to
+// windward run after run, and every later trim of the AWA inherited the drift, its drive
+// 20-60 % low): the next run's membranes restart from the mould, so its first step (aero
+// only: relaxation resumes one step later) has no deflection at all, exactly (the nodes are
+// the mould's). A run that continued an unconverged one (the relaxation from the mould cut
+// short by a small budget) is carried on. Budget: 2 structural steps a run, 8 runs at most
+// to converge the drawn trim (it converges in 4 here), then the fully eased trim.
+TEST(BestTrim, ARunFromAConvergedShapeEndedAtItsBudgetIsNotCarried) {
+  BestTrimOptions o = small_options();
+  o.reef_sail = -1;
+  coupling::Case c = coarse_sloop();
+  c.coupling.max_steps = c.coupling.relaxation_start_step + 2;
+  detail::Evaluator ev(c, o);
+  (void)ev.evaluate({0, 0, 1, 0, 0, 1}, 8.0, 40.0);  // builds the Runner
+  ASSERT_EQ(ev.runner().summary().termination, Termination::kStepLimit);
+  EXPECT_TRUE(ev.carries_shape()) << "from the mould: carried on";
+  for (int k = 1; k <= 8 && ev.runner().summary().termination != Termination::kConverged; ++k)
+    (void)ev.evaluate({1e-3 * k, 0, 1, 0, 0, 1}, 8.0, 40.0);  // the same trim, a new cache key
+  ASSERT_EQ(ev.runner().summary().termination, Termination::kConverged);
+  (void)ev.evaluate({8, 12, 0.5, 8, 12, 0.5}, 8.0, 40.0);
+  ASSERT_EQ(ev.runner().summary().termination, Termination::kStepLimit);
+  EXPECT_FALSE(ev.carries_shape());
+  const size_t first = ev.runner().summary().history.size();  // the next run's first step
+  EXPECT_GT(ev.runner().summary().history.back().max_deflection_m, 0.0);
+  (void)ev.evaluate({2, 2, 0.9, 2, 2, 0.9}, 8.0, 40.0);
+  const auto& h = ev.runner().summary().history;
+  ASSERT_GT(h.size(), first);
+  EXPECT_EQ(h[first].max_deflection_m, 0.0) << "restarted from the mould";
 }
 
 // The joint reef search's evaluator (reef_search joint): the main's luff factor is the
@@ -79,11 +110,9 @@ TEST(BestTrim, TheJointReefEvaluatorContinuesAcrossALuffChange) {
   BestTrimOptions o = small_options();
   o.reef_sail = -1;  // as best_trim_table passes it to the luff searches: no force-scaling reef
   coupling::Case c = coarse_sloop();
-  std::vector<double> reference;
-  // A named options object: the Evaluator keeps a reference to it (a temporary here was
+  // The options a temporary: the Evaluator keeps its own copy (a reference to this one was
   // gone before the first call: ASan's stack-use-after-scope).
-  const BestTrimOptions run_options = test::at_the_cases_tolerance(o, c);
-  detail::Evaluator ev(c, run_options, reference, 0);
+  detail::Evaluator ev(c, test::at_the_cases_tolerance(o, c), nullptr, 0);
   ASSERT_TRUE(ev.has_reef_variable());
   const detail::Evaluation full = ev.evaluate({0, 0, 1, 0, 0, 1, 1.0}, 8.0, 40.0);  // from the mould
   const std::vector<double> main_area_full = ev.areas();
