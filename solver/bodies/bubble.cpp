@@ -16,11 +16,13 @@ namespace {
 // V_N per bubble panel of each mode (columns).
 Eigen::MatrixXd mode_matrix(const BubbleSpec& b) {
   Eigen::MatrixXd phi(Eigen::Index(b.panels.size()), b.modes_u * b.modes_v);
-  for (size_t k = 0; k < b.panels.size(); ++k)
+  for (size_t k = 0; k < b.panels.size(); ++k) {
+    const double u = b.coordinates[k].x();
+    const double w = b.edge_exponent > 0.0 ? std::pow(std::max(0.0, 1.0 - u * u), b.edge_exponent) : 1.0;
     for (int i = 0; i < b.modes_u; ++i)
       for (int j = 0; j < b.modes_v; ++j)
-        phi(Eigen::Index(k), i * b.modes_v + j) =
-            legendre(i, b.coordinates[k].x()) * legendre(j, b.coordinates[k].y());
+        phi(Eigen::Index(k), i * b.modes_v + j) = w * legendre(i, u) * legendre(j, b.coordinates[k].y());
+  }
   return phi;
 }
 
@@ -112,6 +114,7 @@ void BubbleSpec::validate(Validator& v, const BodySolver& s) const {
   v.in_range("bubble.max_iterations", double(max_iterations), 1.0, 1000.0);
   v.in_range("bubble.tolerance", tolerance, 1e-15, 1e-2);
   v.in_range("bubble.recovery_u", recovery_u, 0.0, 0.9);
+  v.in_range("bubble.edge_exponent", edge_exponent, 0.0, 2.0);
   v.require(net_zero || set_speed_mps > 0.0,
             "bubble.set_speed_mps = " + std::to_string(set_speed_mps) +
                 " m/s, violated constraint: > 0 for an open base (net_zero false: with its pressure free "

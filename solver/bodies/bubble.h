@@ -39,6 +39,11 @@ struct BubbleSpec {
   /// V_N >= 0 on every panel (an open base can only blow out; docs/bodies.md "The hull's
   /// base flow"): each Gauss-Newton step is then a bounded least squares (active set).
   bool outflow_only = false;
+  /// Each mode times (1 - u^2)^edge_exponent: > 0 makes V_N vanish on the lines u = +-1
+  /// (0.5: V_N ~ s^1/2 from the line, the free streamline leaving the body tangentially;
+  /// docs/bodies.md "An open wake behind the mast"); 0: the modes as they are (V_N jumps
+  /// at the lines, a source sheet's edge: a logarithmic singularity of the wall speed).
+  double edge_exponent = 0.0;
   /// > 0: the bubble's speed q_b set (its Cp 1 - q_b^2/U^2), not an unknown.
   double set_speed_mps = 0.0;
   int max_iterations = 200;

@@ -39,6 +39,44 @@ double at_angle(const std::vector<std::pair<double, size_t>>& side, double theta
   return value(side.back().second);
 }
 
+// Per body and panel: V_N = `outflow` on the bubble's panels, 0 elsewhere.
+std::vector<std::vector<double>> outflow_on(const BodySolver& s, const BubbleSpec& b,
+                                            const std::vector<double>& outflow) {
+  std::vector<std::vector<double>> out(size_t(s.body_count()));
+  for (int i = 0; i < s.body_count(); ++i) out[size_t(i)].assign(size_t(s.mesh(i).panel_count()), 0.0);
+  for (size_t k = 0; k < b.panels.size(); ++k) out[size_t(b.body)][size_t(b.panels[k])] = outflow[k];
+  return out;
+}
+
+// The flow's tangential velocity on the bubble's panels (spec order).
+std::vector<Vec3> tangential_on(const BodySolver& s, const BubbleSpec& b, const BodySolution& flow) {
+  std::vector<Vec3> t;
+  for (int k : b.panels)
+    t.push_back(tangential(flow.bodies[size_t(b.body)].velocity_gff_mps[size_t(k)],
+                           s.panels(b.body)[size_t(k)].normal));
+  return t;
+}
+
+// solve_with_bubble's summary of a CoupledBubble's last flow.
+BubbleSolution bubble_solution(const BodySolver& s, const Vec3& onset, const BubbleSpec& b,
+                               const CoupledBubble& cb, BodySolution flow) {
+  BubbleSolution out;
+  out.flow = std::move(flow);
+  out.outflow_mps = cb.outflow_mps();
+  out.cp_bubble = 1.0 - cb.bubble_speed_mps() * cb.bubble_speed_mps() / onset.squaredNorm();
+  double sum = 0.0, area = 0.0;
+  for (size_t k = 0; k < b.panels.size(); ++k) {
+    if (std::abs(b.coordinates[k].x()) < b.recovery_u) continue;
+    const double d = out.flow.bodies[size_t(b.body)].cp[size_t(b.panels[k])] - out.cp_bubble;
+    const double a = s.panels(b.body)[size_t(b.panels[k])].area_m2;
+    sum += d * d * a;
+    area += a;
+  }
+  out.cp_rms_deviation = std::sqrt(sum / area);
+  out.termination = BubbleSolution::Termination::kConverged;
+  return out;
+}
+
 }  // namespace
 
 double angle_from_stagnation(const Vec3& n, const Vec3& along) {
@@ -106,6 +144,11 @@ void SeparationIteration::validate(Validator& v) const {
   v.in_range("separation_iteration.cp_bubble", cp_bubble, -10.0, 0.99);
   v.in_range("separation_iteration.modes_u", double(modes_u), 1.0, 20.0);
   v.in_range("separation_iteration.modes_v", double(modes_v), 1.0, 20.0);
+  v.in_range("separation_iteration.edge_exponent", edge_exponent, 0.0, 2.0);
+  v.in_range("separation_iteration.max_pressure_solves", double(max_pressure_solves), 2.0, 200.0);
+  v.require(region != LeeRegion::kOpenWake || pressure != BubblePressure::kFree,
+            "separation_iteration.pressure = free, violated constraint: an open wake's pressure is the "
+            "lines' or set (with net outflow free any uniform outflow would do)");
 }
 
 SeparationFixedPoint mast_separation_fixed_point(const BodySolver& solver, int body, const Vec3& onset,
@@ -135,6 +178,14 @@ SeparationFixedPoint mast_separation_fixed_point(const BodySolver& solver, int b
     }
     return t;
   };
+  // The mean speed at the two lines of a flow.
+  auto line_speed = [&](const BodyResult& r, const std::array<double, 2>& t) {
+    double q = 0.0;
+    for (int side = 0; side < 2; ++side)
+      q += 0.5 * at_angle(sides[size_t(side)], t[size_t(side)],
+                          [&](size_t p) { return tangential(r.velocity_gff_mps[p], n[p]).norm(); });
+    return q;
+  };
   const BodySolution wall = solver.solve(onset);
   std::array<bool, 2> reached{false, false};
   std::array<double, 2> theta = lines(wall.bodies[size_t(body)], {M_PI / 2, M_PI / 2}, reached);
@@ -154,17 +205,44 @@ SeparationFixedPoint mast_separation_fixed_point(const BodySolver& solver, int b
     BubbleSpec spec = mast_lee_bubble(solver, body, onset, axis_point, theta, z_top);
     spec.modes_u = o.modes_u;
     spec.modes_v = o.modes_v;
-    if (o.pressure == BubblePressure::kSeparationLine) {  // the mean speed at the two lines
-      double q = 0.0;
-      for (int side = 0; side < 2; ++side)
-        q += 0.5 * at_angle(sides[size_t(side)], theta[size_t(side)],
-                            [&](size_t p) { return tangential(flow->velocity_gff_mps[p], n[p]).norm(); });
-      spec.set_speed_mps = q;
+    spec.edge_exponent = o.edge_exponent;
+    if (o.pressure == BubblePressure::kSeparationLine) {
+      spec.set_speed_mps = line_speed(*flow, theta);
     } else if (o.pressure == BubblePressure::kSet) {
       spec.set_speed_mps = onset.norm() * std::sqrt(1.0 - o.cp_bubble);
     }
     out.history_rad.push_back(theta);
-    out.bubble = solve_with_bubble(solver, onset, spec);
+    if (o.region == LeeRegion::kOpenWake) {
+      spec.net_zero = false;  // the wake's fluid leaves downstream
+      spec.recovery_u = 0.0;  // no closure on the body: the pressure held to the rear line
+    }
+    if (o.region == LeeRegion::kOpenWake && o.pressure == BubblePressure::kSeparationLine) {
+      // Free-streamline: the speed is continuous at the separation point, so the wake holds
+      // the lines' speed in its own flow: g(q) = (speed at the lines in the flow with q) - q
+      // = 0 by the secant method (g is smooth; from the last flow's line speed).
+      // The sensitivities do not depend on q: one solve per mode for all the trials (the
+      // body alone's model is exact), then one solve per trial for the flow.
+      CoupledBubble cb(solver, onset, spec);
+      const std::vector<double> no_offset(spec.panels.size(), 0.0);
+      BodySolution now = solver.solve(onset, outflow_on(solver, spec, cb.outflow_mps()));
+      auto g = [&](double q) {
+        cb.set_condition(no_offset, q);
+        cb.update(tangential_on(solver, spec, now));
+        now = solver.solve(onset, outflow_on(solver, spec, cb.outflow_mps()));
+        ++out.pressure_solves;
+        return line_speed(now.bodies[size_t(body)], theta) - q;
+      };
+      double qa = spec.set_speed_mps, ga = g(qa);
+      double qb = qa + ga, gb = g(qb);
+      for (int k = 2; k < o.max_pressure_solves && std::abs(gb) > 1e-8 * onset.norm() && gb != ga; ++k) {
+        const double q = std::max(0.05 * onset.norm(), qb - gb * (qb - qa) / (gb - ga));
+        qa = qb, ga = gb;
+        qb = q, gb = g(q);
+      }
+      out.bubble = bubble_solution(solver, onset, spec, cb, std::move(now));
+    } else {
+      out.bubble = solve_with_bubble(solver, onset, spec);
+    }
     flow = &out.bubble.flow.bodies[size_t(body)];
     const std::array<double, 2> next = lines(*flow, theta, reached);
     if (!reached[0] || !reached[1]) {
@@ -207,6 +285,11 @@ SeparationFixedPoint mast_separation_fixed_point(const BodySolver& solver, int b
   const size_t a = sides[0].back().second, b = sides[1].back().second;
   const double ta = M_PI - sides[0].back().first, tb = M_PI - sides[1].back().first;
   out.cp_base = (flow->cp[a] * tb + flow->cp[b] * ta) / (ta + tb);
+  if (!out.history_rad.empty()) {
+    const BubbleSpec last = mast_lee_bubble(solver, body, onset, axis_point, out.separation_rad, z_top);
+    for (size_t k = 0; k < last.panels.size() && k < out.bubble.outflow_mps.size(); ++k)
+      out.net_outflow_m3ps += out.bubble.outflow_mps[k] * solver.panels(body)[size_t(last.panels[k])].area_m2;
+  }
   return out;
 }
 

@@ -49,6 +49,13 @@ enum class BubblePressure {
   kSet,             ///< a set bubble Cp (SeparationIteration::cp_bubble), e.g. a measured base's
 };
 
+/// What the separated lee side is (docs/bodies.md "An open wake behind the mast").
+enum class LeeRegion {
+  kClosedBubble,  ///< net-zero source, its recovery in a closure zone on the rear line
+  kOpenWake,      ///< a wake source: net outflow over the whole lee side at one pressure, no
+                  ///< closure on the body (the recovery is downstream, in the wake)
+};
+
 struct SeparationIteration {
   double relaxation = 0.5;     ///< of each iteration's change of the lines
   double tolerance_deg = 0.1;  ///< converged when both lines' changes are below this
@@ -56,6 +63,12 @@ struct SeparationIteration {
   BubblePressure pressure = BubblePressure::kSeparationLine;
   double cp_bubble = -1.1;       ///< with kSet
   int modes_u = 9, modes_v = 3;  ///< the bubble's modes (BubbleSpec)
+  LeeRegion region = LeeRegion::kClosedBubble;
+  double edge_exponent = 0.0;  ///< the bubble's modes' (BubbleSpec::edge_exponent)
+  /// kOpenWake with kSeparationLine: at each set of lines the wake's speed q_b is found so
+  /// that the speed at the lines in its own flow is q_b (the secant method, at most this
+  /// many solves); a closed bubble takes the last flow's.
+  int max_pressure_solves = 20;
   boundary_layer::Options layer;
   void validate(Validator& v) const;
 };
@@ -69,10 +82,12 @@ struct SeparationFixedPoint {
   /// fixed point), and the bracket's width (hi - lo, 1e300 while one side of it is open).
   std::array<double, 2> residual_rad{0.0, 0.0}, bracket_rad{1e300, 1e300};
   int iterations = 0;
-  bool converged = false;  ///< every side's residual or bracket within tolerance_deg
-  std::string message;     ///< why not converged, or that the bracket closed on a jump
-  BubbleSolution bubble;   ///< the last bubble's flow
-  double cp_base = 0.0;    ///< Cp at the rear of the ring (theta = 180 deg, between the centroids)
+  bool converged = false;         ///< every side's residual or bracket within tolerance_deg
+  std::string message;            ///< why not converged, or that the bracket closed on a jump
+  BubbleSolution bubble;          ///< the last bubble's flow
+  double cp_base = 0.0;           ///< Cp at the rear of the ring (theta = 180 deg, between the centroids)
+  double net_outflow_m3ps = 0.0;  ///< sum V_N dS over the region (0 for a closed bubble)
+  int pressure_solves = 0;        ///< bubble solves spent on q_b (kOpenWake)
 };
 
 /// On a vertical mast of `solver` (body `body`, uniform `onset`): the layer's lines at the

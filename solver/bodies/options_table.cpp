@@ -53,6 +53,10 @@ opt::Table<MastSpec> make_mast() {
                      "boundary_layer: the layer marched again each step on the bubble's own flow, the "
                      "lines moved to their fixed point",
                      TT_REF(bubble.line_fixed_point)),
+      opt::scalar<M>("bubble_open_wake", "Open wake behind the mast", "", 0, 1,
+                     "the lee side an open wake (net source outflow at the separation lines' pressure, "
+                     "no closure on the mast) instead of the closed bubble",
+                     TT_REF(bubble.open_wake)),
       opt::scalar<M>("bubble_separation_deg", "Separation angle", "deg", 30.0, 170.0,
                      "from the stagnation line round each side (angle criterion)",
                      TT_REF(bubble.separation_deg)),

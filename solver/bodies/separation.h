@@ -45,6 +45,10 @@ struct LeeBubbleOptions {
   /// (bodies::SeparationIteration's relaxation, tolerance and cap; docs/bodies.md "The
   /// separation line on the bubble's own flow").
   bool line_fixed_point = false;
+  /// An open wake instead of the closed bubble: net outflow over the lee side, the pressure
+  /// held to the rear line, the lines' speed taken again each step (relaxed); docs/bodies.md
+  /// "An open wake behind the mast".
+  bool open_wake = false;
 };
 
 /// How the hull's base pressure is set (BaseFlowOptions::pressure).

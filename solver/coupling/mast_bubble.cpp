@@ -164,9 +164,6 @@ void MastBubble::build(const aero::BodySnapshot& m, const wind::OnsetFlow& flow,
       bodies::mast_lee_bubble(alone, 0, onset, Vec3(0.0, 0.0, z_lo_), sep, z_top_ - options_.top_gap_m);
   spec.modes_u = options_.modes_across;
   spec.modes_v = options_.modes_along;
-  auto bubble = std::make_unique<bodies::CoupledBubble>(alone, onset, spec);
-  if (bubble_) bubble->carry_modes(*bubble_);  // lines moved: the outflow keeps its shape
-  bubble_ = std::move(bubble);
   // The bubble's pressure: the run's static pressure constant over it, at the flow's next
   // to the separation lines (|u| >= 0.8).
   std::vector<double> w;
@@ -179,7 +176,17 @@ void MastBubble::build(const aero::BodySnapshot& m, const wind::OnsetFlow& flow,
     q2 += (m.velocity_gff_mps[p].squaredNorm() - w.back()) * m.panel_area_m2[p];
     a += m.panel_area_m2[p];
   }
-  if (a > 0.0 && q2 > 0.0) bubble_->set_condition(w, std::sqrt(q2 / a));
+  const double qb = a > 0.0 && q2 > 0.0 ? std::sqrt(q2 / a) : speed_mid_;
+  if (options_.open_wake) {  // docs/bodies.md "An open wake behind the mast"
+    spec.net_zero = false;   // the wake's fluid leaves downstream
+    spec.recovery_u = 0.0;   // no closure on the mast: the pressure held to the rear line
+    spec.set_speed_mps = qb;
+  }
+  auto bubble = std::make_unique<bodies::CoupledBubble>(alone, onset, spec);
+  if (bubble_) bubble->carry_modes(*bubble_);  // lines moved: the outflow keeps its shape
+  bubble_ = std::move(bubble);
+  if (options_.open_wake || (a > 0.0 && q2 > 0.0)) bubble_->set_condition(w, qb);
+  offset_ = w;
   region.panels = spec.panels;
   region.z_min_m = 1e300;
   region.z_max_m = -1e300;
@@ -200,6 +207,33 @@ void MastBubble::build(const aero::BodySnapshot& m, const wind::OnsetFlow& flow,
     region.edges_gff_m.push_back(std::move(arc));
   }
   region_ = std::move(region);
+}
+
+// The mean speed at the two lines on the mid-height ring (linear in the angle between the
+// centroids that straddle each), less the wind gradient's offset there (none at mid-height).
+double MastBubble::line_speed(const aero::BodySnapshot& m) const {
+  const auto ring = bodies::mast_ring(m.panel_centre_gff_m, m.normal_gff, z_mid_, along_);
+  double q = 0.0;
+  for (int side = 0; side < 2; ++side) {
+    const double t = (side == 0 ? -1.0 : 1.0) * sep_[size_t(side)];
+    std::vector<std::pair<double, double>> s;  // (angle on this side, tangential speed)
+    for (const auto& [a, p] : ring) {
+      if (a * t <= 0.0) continue;
+      const Vec3& v = m.velocity_gff_mps[p];
+      const Vec3& n = m.normal_gff[p];
+      s.emplace_back(std::abs(a), (v - v.dot(n) * n).norm());
+    }
+    std::sort(s.begin(), s.end());
+    double u = s.empty() ? speed_mid_ : s.back().second;
+    for (size_t k = 1; k < s.size(); ++k)
+      if (std::abs(t) <= s[k].first) {
+        const double f = std::clamp((std::abs(t) - s[k - 1].first) / (s[k].first - s[k - 1].first), 0.0, 1.0);
+        u = (1.0 - f) * s[k - 1].second + f * s[k].second;
+        break;
+      }
+    q += 0.5 * u;
+  }
+  return q;
 }
 
 // The layer marched again on this step's flow (the bubble's): each line moved by the
@@ -260,6 +294,12 @@ void MastBubble::after_step(aero::StepResult& r, aero::UnsteadySolver& solver, c
       t.push_back(v - v.dot(n) * n);
     }
     const std::vector<double> before = bubble_->outflow_mps();
+    if (options_.open_wake) {
+      // Free-streamline: the wake holds the lines' speed in the run's own flow (relaxed,
+      // as the modes: taken at once it oscillates, the lines' speed falling as q_b rises).
+      const double q = bubble_->bubble_speed_mps();
+      bubble_->set_condition(offset_, q + options_.relaxation * (line_speed(m) - q));
+    }
     bubble_->update(t, options_.relaxation);
     // The lines are marched again only on a flow whose outflow has settled (its change this
     // step below 1 % of its largest value): on the start's outflow the layer finds the wall

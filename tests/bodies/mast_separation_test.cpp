@@ -26,11 +26,11 @@ constexpr double kMeasuredBaseCpHigh = -1.0, kMeasuredBaseCpLow = -1.2;
 struct LongMast {
   MastSpec spec;
   BodySolver solver;
-  LongMast() : spec(make()), solver({mast_mesh(spec)}, options()) {}
-  static MastSpec make() {
+  explicit LongMast(int n_around = 32) : spec(make(n_around)), solver({mast_mesh(spec)}, options()) {}
+  static MastSpec make(int n_around) {
     MastSpec m;  // D 0.2 m, 4 m on the mirror: AR 40 with its image, the 2-D limit at mid-height
     m.height_m = 4.0;
-    m.n_around = 32;
+    m.n_around = n_around;
     m.n_height = 24;
     return m;
   }
@@ -91,8 +91,9 @@ TEST(MastSeparation, FixedPointOnALongCylinderStopsShortOfTheMeasuredLine) {
   // its recovery on the rear line), so its displacement hardly changes the front's speed
   // (the ring's lowest Cp stays about the potential flow's -3, against the measured -1.2): a real
   // cylinder's lower, earlier speed peak is its open wake's (Roshko's free streamlines,
-  // the base pressure set by the wake, not by the body's layer). Asserted as the gap it is,
-  // so that a model that closes it has to say so here.
+  // the base pressure set by the wake, not by the body's layer). Asserted as the gap it is
+  // for the closed bubble; the open wake (OpenWakeSeparatesNearTheMeasuredLine... below)
+  // closes the line's part of it.
   EXPECT_GT(f.separation_rad[1] * kDeg, kMeasuredSeparationDeg + kMeasuredSeparationSpreadDeg);
   EXPECT_LT(f.bubble.cp_bubble, kMeasuredBaseCpLow);
   EXPECT_LT(cp_min, -2.5);
@@ -114,6 +115,60 @@ TEST(MastSeparation, WithTheMeasuredBasePressureTheLineStaysThePotentialFlows) {
   EXPECT_NEAR(f.bubble.cp_bubble, it.cp_bubble, 1e-12);  // set, not solved for
   EXPECT_GT(f.separation_rad[1] * kDeg, kMeasuredSeparationDeg + kMeasuredSeparationSpreadDeg);
   EXPECT_LT(cp_min, -2.5);
+}
+
+// The open wake (docs/bodies.md "An open wake behind the mast"): the lee side from the
+// lines round the rear a wake source (net outflow, Parkinson & Jandali 1970) at one pressure,
+// the lines' speed in its own flow (free-streamline), no closure on the mast. No measured
+// figure goes in. Observed at 32 round, 9 x 3 modes: 105.83 -> 79.15 deg in 9 iterations,
+// laminar, Cp_b -0.646 (RMS 0.046), net outflow 1.49 U D per unit height, ring Cp min
+// -0.83; at 24 / 40 / 48 round 81.4 / 76.6 / 76.7 deg, Cp_b -0.644 / -0.643 / -0.651.
+TEST(MastSeparation, OpenWakeSeparatesNearTheMeasuredLineButItsBaseIsHigher) {
+  const LongMast mast;
+  SeparationIteration it;
+  it.region = LeeRegion::kOpenWake;
+  const SeparationFixedPoint f = mast.run(it);
+  const double cp_min = mast.ring_cp_min(f);
+  print("open wake", f, cp_min);
+  std::printf("  net outflow %.4f m3/s (%.4f U D per unit height), %d solves for q_b\n", f.net_outflow_m3ps,
+              f.net_outflow_m3ps / (8.0 * 0.2 * (mast.spec.height_m - 0.4)), f.pressure_solves);
+  EXPECT_TRUE(f.converged) << f.message;
+  EXPECT_NEAR(f.separation_rad[0], f.separation_rad[1], 1e-6 / kDeg);  // a symmetric cross flow
+  EXPECT_EQ(f.kind[1], "laminar");
+  // The separation line: the measured subcritical band (78-82 deg: Achenbach 1968's 78-80
+  // at Re 1e5, 80-82 over the subcritical range) widened by the model's own spread over
+  // the mesh, 2.4 deg (76.6-81.4 at 24-48 round: the line lies between centroids 7.5-15 deg
+  // apart and the layer's line jumps where it stops separating ahead of it).
+  EXPECT_GE(f.separation_rad[1] * kDeg, 78.0 - 2.4);
+  EXPECT_LE(f.separation_rad[1] * kDeg, 82.0 + 2.4);
+  // The closed bubble's gap is closed: the line is more than 20 deg upstream of the
+  // potential flow's (the closed bubble's fixed point moves it 7.6 deg).
+  EXPECT_LT(f.separation_rad[1] * kDeg, f.potential_rad[1] * kDeg - 20.0);
+  // The wake holds one pressure over the lee side (observed RMS 0.046: 9 modes across).
+  EXPECT_LT(f.bubble.cp_rms_deviation, 0.1);
+  EXPECT_GT(f.net_outflow_m3ps, 0.0);  // an open wake: its fluid leaves downstream
+  // The base pressure is not the measured -1.0 to -1.2: this steady wake's base is higher
+  // (observed -0.65, mesh-converged to 0.01) and so is the suction peak ahead of the line
+  // (-0.83 against the measured -1.2): a real cylinder's base suction is deepened by its
+  // shedding vortices (Roshko 1955: k = sqrt(1 - Cp_b) depends on the wake's dynamics),
+  // which a steady source wake does not have. Asserted as the gap it is.
+  EXPECT_GT(f.bubble.cp_bubble, kMeasuredBaseCpHigh + 0.25);
+  EXPECT_LT(f.bubble.cp_bubble, 0.0);
+  EXPECT_GT(cp_min, kMeasuredBaseCpLow);
+}
+
+TEST(MastSeparation, AnOpenWakeWithAFreePressureIsRefused) {
+  const LongMast mast(16);
+  SeparationIteration it;
+  it.region = LeeRegion::kOpenWake;
+  it.pressure = BubblePressure::kFree;
+  try {
+    mast.run(it);
+    FAIL() << "no ValidationError";
+  } catch (const ValidationError& e) {
+    EXPECT_NE(std::string(e.what()).find("separation_iteration.pressure = free"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(MastSeparation, BadOptionsNameTheField) {

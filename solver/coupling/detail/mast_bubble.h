@@ -41,6 +41,8 @@ class MastBubble {
   void build(const aero::BodySnapshot& m, const wind::OnsetFlow& flow, const std::array<double, 2>& sep);
   /// With line_fixed_point: the layer again on this step's flow; true if the lines moved.
   bool follow_lines(const aero::BodySnapshot& m);
+  /// The mean tangential speed at the two lines on the mid-height ring (the open wake's q_b).
+  double line_speed(const aero::BodySnapshot& m) const;
   bodies::LeeBubbleOptions options_;
   aero::ComponentId mast_;
   bool mirror_ = true;
@@ -57,6 +59,7 @@ class MastBubble {
   std::string criterion_, line_state_;
   std::unique_ptr<bodies::CoupledBubble> bubble_;
   std::vector<double> applied_;  ///< V_N per mast panel in the flow just solved
+  std::vector<double> offset_;   ///< the condition's wind-gradient offset per bubble panel
   std::optional<bodies::SeparatedRegion> region_;
 };
 
