@@ -213,8 +213,9 @@ SeparationFixedPoint mast_separation_fixed_point(const BodySolver& solver, int b
     }
     out.history_rad.push_back(theta);
     if (o.region == LeeRegion::kOpenWake) {
-      spec.net_zero = false;  // the wake's fluid leaves downstream
-      spec.recovery_u = 0.0;  // no closure on the body: the pressure held to the rear line
+      spec.net_zero = false;     // the wake's fluid leaves downstream
+      spec.recovery_u = 0.0;     // no closure on the body: the pressure held to the rear line
+      spec.outflow_only = true;  // a wake source only blows out (Parkinson & Jandali's sources)
     }
     if (o.region == LeeRegion::kOpenWake && o.pressure == BubblePressure::kSeparationLine) {
       // Free-streamline: the speed is continuous at the separation point, so the wake holds

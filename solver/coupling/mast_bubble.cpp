@@ -181,6 +181,7 @@ void MastBubble::build(const aero::BodySnapshot& m, const wind::OnsetFlow& flow,
     spec.net_zero = false;   // the wake's fluid leaves downstream
     spec.recovery_u = 0.0;   // no closure on the mast: the pressure held to the rear line
     spec.set_speed_mps = qb;
+    spec.outflow_only = true;  // a wake source only blows out (Parkinson & Jandali's sources)
   }
   auto bubble = std::make_unique<bodies::CoupledBubble>(alone, onset, spec);
   if (bubble_) bubble->carry_modes(*bubble_);  // lines moved: the outflow keeps its shape

@@ -36,7 +36,8 @@ struct CrossFlow {
   bool finite = true;
 };
 
-CrossFlow cross_flow(bodies::SeparationCriterion criterion, int steps, bool line_fixed_point = false) {
+CrossFlow cross_flow(bodies::SeparationCriterion criterion, int steps, bool line_fixed_point = false,
+                     bool open_wake = false) {
   bodies::MastSpec m;  // D = 0.2 m, 1 m on the water, as the mast alone of tests/bodies
   m.height_m = 1.0;
   m.n_around = 32;
@@ -54,6 +55,7 @@ CrossFlow cross_flow(bodies::SeparationCriterion criterion, int steps, bool line
   b.from_step = 3;
   b.modes_across = 9;  // the mast alone's (32 round)
   b.line_fixed_point = line_fixed_point;
+  b.open_wake = open_wake;
   MastBubble bubble(b, mast, o.mirror, o.air_density_kgm3);
   CrossFlow out;
   for (int k = 0; k < steps; ++k) {
@@ -161,6 +163,30 @@ TEST(MastBubble, BoundaryLayerLinesOnTheBubblesFlowMoveUpstream) {
   EXPECT_LT(g.separation_deg[0], once.region.separation_deg[0] - 3.0);
   EXPECT_NEAR(g.separation_deg[0], g.separation_deg[1], 1e-6);
   EXPECT_TRUE(c.finite);
+}
+
+// The open wake in a run (docs/bodies.md "An open wake behind the mast"): net outflow, one
+// pressure to the rear line, q_b relaxed each step toward the lines' speed in the run's flow,
+// and the boundary layer's lines following that flow.
+TEST(MastBubble, OpenWakeLinesFollowTheWakesFlow) {
+  const CrossFlow once = cross_flow(bodies::SeparationCriterion::kBoundaryLayer, 6);
+  const CrossFlow c = cross_flow(bodies::SeparationCriterion::kBoundaryLayer, 30, true, true);
+  const bodies::SeparatedRegion& g = c.region;
+  std::printf(
+      "open wake in a run: %.2f / %.2f deg (once: %.2f), %zu panels, Cp_b %.3f, RMS %.3f, net %.4f m3/s "
+      "(%s)\n",
+      g.separation_deg[0], g.separation_deg[1], once.region.separation_deg[0], g.panels.size(), g.cp,
+      g.cp_rms_deviation, g.net_outflow_m3ps, g.criterion.c_str());
+  EXPECT_TRUE(c.finite);
+  EXPECT_GT(g.net_outflow_m3ps, 0.0);  // observed 1.77 m3/s, about 1.5 U D per unit height of the wake
+  // Upstream of the closed bubble's run at the same step (92.58 deg, iteration 3): observed
+  // 85.59 deg at iteration 3, still moving (the mast alone's fixed point is 79.2 deg).
+  EXPECT_LT(g.separation_deg[1], once.region.separation_deg[1] - 15.0);
+  // Symmetric: the plate 20 m to port tilts the flow by about 1e-6 deg here (observed
+  // 1.3e-6 deg between the sides), far below a panel's 11 deg.
+  EXPECT_NEAR(g.separation_deg[0], g.separation_deg[1], 1e-4);
+  // One pressure over the wake, to a factor 3 of the wall flow's spread (observed 0.119)
+  EXPECT_LT(g.cp_rms_deviation, c.wall_rms / 3.0);
 }
 
 }  // namespace
