@@ -77,6 +77,34 @@ BubbleSolution bubble_solution(const BodySolver& s, const Vec3& onset, const Bub
   return out;
 }
 
+// The open wake on set lines whose speed it holds. Free-streamline: the speed is continuous
+// at the separation point, so g(q) = (speed at the lines in the flow with q) - q = 0, by the
+// secant method (g is smooth) from spec.set_speed_mps (the last flow's line speed). The
+// sensitivities do not depend on q: one solve per mode for all the trials (the body alone's
+// linear model is exact), then one solve per trial for the flow.
+template <class LineSpeed>
+BubbleSolution open_wake_at_line_speed(const BodySolver& solver, const Vec3& onset, BubbleSpec spec,
+                                       LineSpeed line_speed, int max_solves, int& solves) {
+  CoupledBubble cb(solver, onset, spec);
+  const std::vector<double> no_offset(spec.panels.size(), 0.0);
+  BodySolution now = solver.solve(onset, outflow_on(solver, spec, cb.outflow_mps()));
+  auto g = [&](double q) {
+    cb.set_condition(no_offset, q);
+    cb.update(tangential_on(solver, spec, now));
+    now = solver.solve(onset, outflow_on(solver, spec, cb.outflow_mps()));
+    ++solves;
+    return line_speed(now) - q;
+  };
+  double qa = spec.set_speed_mps, ga = g(qa);
+  double qb = qa + ga, gb = g(qb);
+  for (int k = 2; k < max_solves && std::abs(gb) > 1e-8 * onset.norm() && gb != ga; ++k) {
+    const double q = std::max(0.05 * onset.norm(), qb - gb * (qb - qa) / (gb - ga));
+    qa = qb, ga = gb;
+    qb = q, gb = g(q);
+  }
+  return bubble_solution(solver, onset, spec, cb, std::move(now));
+}
+
 }  // namespace
 
 double angle_from_stagnation(const Vec3& n, const Vec3& along) {
@@ -218,29 +246,10 @@ SeparationFixedPoint mast_separation_fixed_point(const BodySolver& solver, int b
       spec.outflow_only = true;  // a wake source only blows out (Parkinson & Jandali's sources)
     }
     if (o.region == LeeRegion::kOpenWake && o.pressure == BubblePressure::kSeparationLine) {
-      // Free-streamline: the speed is continuous at the separation point, so the wake holds
-      // the lines' speed in its own flow: g(q) = (speed at the lines in the flow with q) - q
-      // = 0 by the secant method (g is smooth; from the last flow's line speed).
-      // The sensitivities do not depend on q: one solve per mode for all the trials (the
-      // body alone's model is exact), then one solve per trial for the flow.
-      CoupledBubble cb(solver, onset, spec);
-      const std::vector<double> no_offset(spec.panels.size(), 0.0);
-      BodySolution now = solver.solve(onset, outflow_on(solver, spec, cb.outflow_mps()));
-      auto g = [&](double q) {
-        cb.set_condition(no_offset, q);
-        cb.update(tangential_on(solver, spec, now));
-        now = solver.solve(onset, outflow_on(solver, spec, cb.outflow_mps()));
-        ++out.pressure_solves;
-        return line_speed(now.bodies[size_t(body)], theta) - q;
-      };
-      double qa = spec.set_speed_mps, ga = g(qa);
-      double qb = qa + ga, gb = g(qb);
-      for (int k = 2; k < o.max_pressure_solves && std::abs(gb) > 1e-8 * onset.norm() && gb != ga; ++k) {
-        const double q = std::max(0.05 * onset.norm(), qb - gb * (qb - qa) / (gb - ga));
-        qa = qb, ga = gb;
-        qb = q, gb = g(q);
-      }
-      out.bubble = bubble_solution(solver, onset, spec, cb, std::move(now));
+      out.bubble = open_wake_at_line_speed(
+          solver, onset, spec,
+          [&](const BodySolution& f) { return line_speed(f.bodies[size_t(body)], theta); },
+          o.max_pressure_solves, out.pressure_solves);
     } else {
       out.bubble = solve_with_bubble(solver, onset, spec);
     }
