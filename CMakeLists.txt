@@ -54,6 +54,13 @@ add_compile_options(-Wall -Wextra)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+# The dense LU of the lattice (bodies/blocked_lu.cpp) through a tuned, runtime-dispatched BLAS /
+# LAPACK: Debian's OpenBLAS, its OpenMP build (libopenblas-openmp-dev) so that its threads are
+# OpenMP's (one pool, the passive wait policy) and follow the solver's thread count. Eigen's
+# own GEMM is SSE2 at -O2 without -march (a package cannot assume the machine); OpenBLAS picks
+# its kernels for the processor at run time (docs/theory.md §3, "Dense LU").
+set(BLA_VENDOR OpenBLAS)
+find_package(LAPACK REQUIRED)
 
 include(GNUInstallDirs)
 enable_testing()

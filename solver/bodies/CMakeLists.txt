@@ -5,4 +5,5 @@ telltale_solver_library(bodies
           checked_product.cpp
           surface_gradient.cpp body_solver.cpp bubble.cpp loads.cpp options_table.cpp
           separation.cpp mast_separation.cpp base_flow.cpp lee_topside.cpp
-  DEPS telltale::core telltale::boundary_layer)
+  DEPS telltale::core telltale::boundary_layer
+  PRIVATE_DEPS LAPACK::LAPACK)

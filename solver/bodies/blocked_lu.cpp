@@ -1,67 +1,107 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "bodies/blocked_lu.h"
 
+#include <omp.h>
+
 #include <Eigen/LU>
 #include <algorithm>
 
 #include "core/run.h"
 
+// The reference BLAS / LAPACK interface (Fortran: arguments by reference, column-major, a
+// hidden length after each character argument), served by OpenBLAS (CMakeLists.txt).
+extern "C" {
+void dgetrf_(const int* m, const int* n, double* a, const int* lda, int* ipiv, int* info);
+void dlaswp_(const int* n, double* a, const int* lda, const int* k1, const int* k2, const int* ipiv,
+             const int* incx);
+void dtrsm_(const char* side, const char* uplo, const char* transa, const char* diag, const int* m,
+            const int* n, const double* alpha, const double* a, const int* lda, double* b, const int* ldb,
+            size_t, size_t, size_t, size_t);
+void dgemm_(const char* transa, const char* transb, const int* m, const int* n, const int* k,
+            const double* alpha, const double* a, const int* lda, const double* b, const int* ldb,
+            const double* beta, double* c, const int* ldc, size_t, size_t);
+}
+
 namespace telltale::bodies {
 
 using Eigen::Index;
 
+namespace {
+
+/// OpenBLAS's OpenMP build takes its team size from omp_get_max_threads() at each call (one
+/// thread inside a parallel region): the caller's Eigen thread count for the factorisation,
+/// the caller's own setting restored afterwards.
+class BlasThreads {
+ public:
+  explicit BlasThreads(int threads) : saved_(omp_get_max_threads()) {
+    omp_set_num_threads(std::max(threads, 1));
+  }
+  ~BlasThreads() { omp_set_num_threads(saved_); }
+  BlasThreads(const BlasThreads&) = delete;
+  BlasThreads& operator=(const BlasThreads&) = delete;
+
+ private:
+  int saved_;
+};
+
+/// The row interchanges of rows [k1, k2) (0-based; ipiv 1-based, LAPACK's) to `cols` columns from `a`.
+void swap_rows(double* a, int lda, int cols, int k1, int k2, const int* ipiv) {
+  if (cols <= 0) return;
+  const int one = 1, lo = k1 + 1, hi = k2;
+  dlaswp_(&cols, a, &lda, &lo, &hi, ipiv, &one);
+}
+
+}  // namespace
+
 void BlockedLu::compute(const Eigen::MatrixXd& A, const Observer& observer, double tile_multiply_adds,
                         const char* where) {
-  using Impl = Eigen::internal::partial_lu_impl<double, Eigen::ColMajor, int>;
   valid_ = false;
   checkpoints_ = 0;
   lu_ = A;
-  const Index n = lu_.rows();
+  const int n = static_cast<int>(lu_.rows());
   transpositions_.assign(static_cast<size_t>(n), 0);
+  if (n == 0) {
+    valid_ = true;
+    return;
+  }
   auto checkpoint = [&] {
     ++checkpoints_;
     if (observer) observer(checkpoints_);
     throw_if_cancelled(where);
   };
-  int swaps = 0;                    // (their count, the determinant's sign, is not needed)
-  if (n <= Impl::UnBlockedBound) {  // as Eigen: no blocking
-    if (n > 0) Impl::blocked_lu(n, n, lu_.data(), n, transpositions_.data(), swaps);
-    valid_ = true;
-    return;
-  }
-  // Eigen's block size for the top level (partial_lu_impl::blocked_lu, maxBlockSize 256).
-  Index bsize = n / 8;
-  bsize = (bsize / 16) * 16;
-  bsize = std::min(std::max(bsize, Index(8)), Index(256));
-  int* t = transpositions_.data();
-  for (Index k = 0; k < n; k += bsize) {
-    const Index bs = std::min(n - k, bsize);
-    const Index trows = n - k - bs;  // trailing rows (= trailing columns: square)
-    // The panel [A11; A21], by Eigen's recursive blocked LU with block size 16.
-    Impl::blocked_lu(trows + bs, bs, &lu_.coeffRef(k, k), n, t + k, swaps, 16);
-    auto A_0 = lu_.leftCols(k);
-    for (Index i = k; i < k + bs; ++i) {  // the panel's row swaps, to the left columns
-      const Index piv = (t[i] += static_cast<int>(k));
-      A_0.row(i).swap(A_0.row(piv));
-    }
+  const BlasThreads team(Eigen::nbThreads());
+  double* a = lu_.data();
+  std::vector<int> ipiv(static_cast<size_t>(n));  // LAPACK's: 1-based, absolute after each panel
+  // Eigen's block size for the top level (partial_lu_impl::blocked_lu: n / 8 in multiples of
+  // 16, 8 to 256): a panel of 256 columns keeps the trailing update's GEMM near its peak.
+  const int bsize = std::min(std::max(n / 8 / 16 * 16, 8), 256);
+  const double one = 1.0, minus_one = -1.0;
+  for (int k = 0; k < n; k += bsize) {
+    const int bs = std::min(n - k, bsize);
+    const int trows = n - k - bs;  // trailing rows (= trailing columns: square)
+    const int prows = trows + bs;
+    int info = 0;
+    // The panel [A11; A21] by LAPACK's partial-pivoting LU (a singular pivot, info > 0, is
+    // left as a zero on U's diagonal, as Eigen does: the solve then gives inf / NaN, which
+    // the callers' checks name).
+    dgetrf_(&prows, &bs, a + k + Index(k) * n, &n, ipiv.data() + k, &info);
+    for (int i = k; i < k + bs; ++i) ipiv[size_t(i)] += k;  // to absolute rows
+    swap_rows(a, n, k, k, k + bs, ipiv.data());             // the panel's row swaps, to the left columns
     if (trows > 0) {
-      auto A_2 = lu_.block(0, k + bs, n, trows);
-      for (Index i = k; i < k + bs; ++i) A_2.row(i).swap(A_2.row(t[i]));
-      auto A11 = lu_.block(k, k, bs, bs);
-      auto A12 = lu_.block(k, k + bs, bs, trows);
-      A11.triangularView<Eigen::UnitLower>().solveInPlace(A12);
+      double* a12 = a + k + Index(k + bs) * n;
+      swap_rows(a + Index(k + bs) * n, n, trows, k, k + bs, ipiv.data());  // and to the right ones
+      dtrsm_("L", "L", "N", "U", &bs, &trows, &one, a + k + Index(k) * n, &n, a12, &n, 1, 1, 1, 1);
       checkpoint();
       // A22 -= A21 A12 by tiles of whole block columns and rows.
-      const Index cols =
-          std::max<Index>(bs, static_cast<Index>(tile_multiply_adds / double(bs * trows)) / bs * bs);
-      for (Index c0 = 0; c0 < trows; c0 += cols) {
-        const Index cw = std::min(cols, trows - c0);
-        const Index rows =
-            std::max<Index>(bs, static_cast<Index>(tile_multiply_adds / double(bs * cw)) / bs * bs);
-        for (Index r0 = 0; r0 < trows; r0 += rows) {
-          const Index rh = std::min(rows, trows - r0);
-          lu_.block(k + bs + r0, k + bs + c0, rh, cw).noalias() -=
-              lu_.block(k + bs + r0, k, rh, bs) * lu_.block(k, k + bs + c0, bs, cw);
+      const int cols = std::max(bs, static_cast<int>(tile_multiply_adds / (double(bs) * trows)) / bs * bs);
+      for (int c0 = 0; c0 < trows; c0 += cols) {
+        const int cw = std::min(cols, trows - c0);
+        const int rows = std::max(bs, static_cast<int>(tile_multiply_adds / (double(bs) * cw)) / bs * bs);
+        for (int r0 = 0; r0 < trows; r0 += rows) {
+          const int rh = std::min(rows, trows - r0);
+          dgemm_("N", "N", &rh, &cw, &bs, &minus_one, a + (k + bs + r0) + Index(k) * n, &n,
+                 a + k + Index(k + bs + c0) * n, &n, &one, a + (k + bs + r0) + Index(k + bs + c0) * n, &n, 1,
+                 1);
           checkpoint();
         }
       }
@@ -69,6 +109,7 @@ void BlockedLu::compute(const Eigen::MatrixXd& A, const Observer& observer, doub
       checkpoint();
     }
   }
+  for (int i = 0; i < n; ++i) transpositions_[size_t(i)] = ipiv[size_t(i)] - 1;
   valid_ = true;
 }
 

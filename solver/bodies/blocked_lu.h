@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The dense LU with partial pivoting of the lattice system (aero's sails) and of the
 // diagonal blocks of the mixed sail-body system (bodies/block_system.h), factorised by
-// panels so that a
-// cancellation (core/cancel.h) is seen inside it: Eigen's own blocked right-looking
-// algorithm (PartialPivLU's blocked_lu: the same block size, the same panel factorisation,
-// the same row swaps), with the trailing update A22 -= A21 A12 done by tiles and the token
-// checked after every panel and every tile. Each entry's sum runs over the same panel in the
-// same order as in Eigen's one GEMM, so the factors are Eigen's (tests/aero/blocked_lu_test.cpp).
+// panels so that a cancellation (core/cancel.h) is seen inside it: the blocked right-looking
+// algorithm of Eigen's PartialPivLU (the same block size), each panel by LAPACK's dgetrf, the
+// row swaps by dlaswp, A12 by dtrsm and the trailing update A22 -= A21 A12 by dgemm tiles,
+// all through OpenBLAS (its kernels chosen for the processor at run time, its threads
+// OpenMP's: the caller's Eigen::nbThreads()), the token checked after every panel and every
+// tile. The factors are Eigen's to rounding, with the same pivots on a matrix without ties
+// (tests/aero/blocked_lu_test.cpp; docs/theory.md §3, "Dense LU").
 #pragma once
 #include <Eigen/Core>
 #include <functional>
