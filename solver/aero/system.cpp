@@ -2,8 +2,10 @@
 #include "aero/detail/system.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
+#include "core/huge_pages.h"
 #include "core/run.h"
 
 namespace telltale::aero {
@@ -38,12 +40,51 @@ SegmentSet unit_segments(const std::vector<SurfaceLattice>& surfaces, const std:
   return U;
 }
 
-double ring_sum(const RingGrid& g, int r, const double* s) {
+/// A ring's four unique segments as indices into the row of segment influences (ring_segments:
+/// the first two along, the last two against the ring's sense).
+using RingStencil = std::array<int, 4>;
+
+RingStencil ring_stencil(const RingGrid& g, int r, int first) {
   int seg[4];
   double sign[4];
   g.ring_segments(r, seg, sign);
-  return sign[0] * s[seg[0]] + sign[1] * s[seg[1]] + sign[2] * s[seg[2]] + sign[3] * s[seg[3]];
+  return {first + seg[0], first + seg[1], first + seg[2], first + seg[3]};
 }
+
+/// As ring_segments' signed sum, sign[k] * s[seg[k]] left to right (+, +, -, -): bit for bit.
+double ring_sum(const RingStencil& r, const double* s) {
+  return s[r[0]] + s[r[1]] - s[r[2]] - s[r[3]];
+}
+
+/// The columns of the matrix as stencils into the row of segment influences: each sail ring's,
+/// and for the trailing-edge column of each strip its near-wake rings' (added in ring order).
+struct ColumnStencils {
+  std::vector<RingStencil> ring;               ///< per column (unknown)
+  std::vector<std::vector<RingStencil>> wake;  ///< per column: the near-wake rings it carries
+};
+
+ColumnStencils column_stencils(const SystemLayout& layout, const std::vector<SurfaceLattice>& surfaces,
+                               const std::vector<int>& first, const std::vector<int>& first_near,
+                               const std::vector<RingGrid>& near) {
+  ColumnStencils c;
+  c.ring.resize(size_t(layout.unknowns));
+  c.wake.resize(size_t(layout.unknowns));
+  for (const auto& b : layout.blocks) {
+    const auto s = size_t(b.component);
+    const SurfaceLattice& C = surfaces[s];
+    for (int r = 0; r < b.size; ++r) c.ring[size_t(b.offset + r)] = ring_stencil(C.rings, r, first[s]);
+    const int mr = near[s].nvi - 1;  // matrix rows of the wake (1 in time stepping)
+    for (int j = 0; j < C.panels_j; ++j)
+      for (int k = 0; k < mr; ++k)
+        c.wake[size_t(b.offset + j * C.panels_i + C.panels_i - 1)].push_back(
+            ring_stencil(near[s], j * mr + k, first_near[s]));
+  }
+  return c;
+}
+
+/// Rows evaluated together: their entries of a column are written as one contiguous run of
+/// the column-major matrix (a row at a time wrote one entry per column, n^2 strided stores).
+constexpr int kAssemblyRowBlock = 8;
 
 }  // namespace
 
@@ -55,34 +96,40 @@ Eigen::MatrixXd assemble_matrix(const SystemLayout& layout, const std::vector<Su
   const int nseg = U.size();
   if (opt.mirror) U.append_mirror_images(nseg);
   const int n = layout.unknowns;
-  Eigen::MatrixXd A(n, n);
+  const ColumnStencils cols = column_stencils(layout, surfaces, first, first_near, near);
+  Eigen::MatrixXd A = huge_page_matrix(n, n);
   // Rows: the Neumann condition of each sail block (all rows are sail rows today).
   std::vector<std::pair<int, int>> rows;  // (sail, panel)
   for (const auto& b : layout.blocks)
     for (int p = 0; p < b.size; ++p) rows.emplace_back(b.component, p);
   const int nt = team_size(opt.threads);
+  const int row_blocks = (n + kAssemblyRowBlock - 1) / kAssemblyRowBlock;
+  const auto width = static_cast<size_t>(U.size());
   const CancellationToken* stop = active_cancel_token();  // the team does not share the thread_local
 #pragma omp parallel num_threads(nt) if (nt > 1)
   {
-    std::vector<double> buf(static_cast<size_t>(U.size()));
+    std::vector<double> buf(width * kAssemblyRowBlock);
 #pragma omp for schedule(static)
-    for (int row = 0; row < n; ++row) {
+    for (int rb = 0; rb < row_blocks; ++rb) {
       if (stop != nullptr && stop->cancel_requested()) continue;  // the matrix is dropped below
-      const auto [s, p] = rows[size_t(row)];
-      const SurfaceLattice& L = surfaces[size_t(s)];
-      normal_influence_row(U, opt.core_model, L.collocation[size_t(p)], L.normal[size_t(p)], buf.data());
-      if (opt.mirror)
-        for (int k = 0; k < nseg; ++k) buf[size_t(k)] += buf[size_t(k + nseg)];
-      for (const auto& b : layout.blocks) {  // columns: ring strengths of each sail block
-        const auto c = size_t(b.component);
-        const SurfaceLattice& C = surfaces[c];
-        const double* sb = buf.data() + first[c];
-        for (int r = 0; r < b.size; ++r) A(row, b.offset + r) = ring_sum(C.rings, r, sb);
-        const double* sn = buf.data() + first_near[c];
-        const int mr = near[c].nvi - 1;       // matrix rows of the wake (1 in time stepping)
-        for (int j = 0; j < C.panels_j; ++j)  // near-wake rings of strip j have the TE ring's strength
-          for (int k = 0; k < mr; ++k)
-            A(row, b.offset + j * C.panels_i + C.panels_i - 1) += ring_sum(near[c], j * mr + k, sn);
+      const int r0 = rb * kAssemblyRowBlock, nr = std::min(kAssemblyRowBlock, n - r0);
+      for (int q = 0; q < nr; ++q) {
+        const auto [s, p] = rows[size_t(r0 + q)];
+        const SurfaceLattice& L = surfaces[size_t(s)];
+        double* row = buf.data() + size_t(q) * width;
+        normal_influence_row(U, opt.core_model, L.collocation[size_t(p)], L.normal[size_t(p)], row);
+        if (opt.mirror)
+          for (int k = 0; k < nseg; ++k) row[k] += row[k + nseg];
+      }
+      for (int col = 0; col < n; ++col) {  // columns: ring strengths of each sail block
+        double* out = &A(r0, col);
+        for (int q = 0; q < nr; ++q) {
+          const double* row = buf.data() + size_t(q) * width;
+          double v = ring_sum(cols.ring[size_t(col)], row);
+          for (const RingStencil& w : cols.wake[size_t(col)])
+            v += ring_sum(w, row);  // near wake: TE strength
+          out[q] = v;
+        }
       }
     }
   }

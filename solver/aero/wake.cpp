@@ -105,34 +105,61 @@ void SurfaceGuard::build(const std::vector<SurfaceLattice>& surfaces, bool mirro
       }
     }
   }
+  group_panels();
+}
+
+void SurfaceGuard::group_panels() {
+  groups.clear();
+  for (int first = 0; first < int(panels.size()); first += kGuardGroupPanels) {
+    Group g;
+    g.first = first;
+    g.count = std::min(kGuardGroupPanels, int(panels.size()) - first);
+    g.c = Vec3::Zero();
+    for (int k = first; k < first + g.count; ++k) g.c += panels[size_t(k)].c / double(g.count);
+    for (int k = first; k < first + g.count; ++k) {
+      const Panel& q = panels[size_t(k)];
+      g.radius = std::max(g.radius, (q.c - g.c).norm() + std::sqrt(q.radius2));
+    }
+    groups.push_back(g);
+  }
 }
 
 bool SurfaceGuard::keep_outside(const Vec3& from, Vec3& to) const {
   bool moved = false;
   const Vec3 d = to - from;
-  const double reach2 = d.squaredNorm();
-  for (const Panel& q : panels) {
-    // Both ends far from the panel's bounding sphere: no crossing possible.
-    const double r = std::sqrt(q.radius2) + std::sqrt(reach2);
-    if ((from - q.c).squaredNorm() > r * r) continue;
-    const double d0 = q.n.dot(from - q.c), d1 = q.n.dot(to - q.c);
-    if (!(d0 * d1 < 0.0)) continue;                            // no change of side of the panel plane
-    if (std::abs(d0) < 1e-9 * std::sqrt(q.radius2)) continue;  // starts on it: the shed line
-    const double t = d0 / (d0 - d1);
-    const Vec3 x = from + t * d;
-    bool inside = true;
-    for (int e = 0; e < 4 && inside; ++e)
-      inside = (q.v[(e + 1) % 4] - q.v[e]).cross(x - q.v[e]).dot(q.n) >= 0.0;
-    if (!inside) continue;
-    // Back to the side it came from, at the standoff distance from the plane.
-    to += (std::copysign(q.standoff, d0) - d1) * q.n;
-    moved = true;
+  const double reach2 = d.squaredNorm(), reach = std::sqrt(reach2);
+  for (const Group& g : groups) {
+    // |from - c_q| >= |from - C| - |c_q - C| > r_q + reach (a margin for the round-off)
+    const double R = (g.radius + reach) * (1.0 + 1e-12);
+    if ((from - g.c).squaredNorm() > R * R) continue;
+    for (int k = g.first; k < g.first + g.count; ++k)
+      moved = keep_off_panel(panels[size_t(k)], from, d, reach2, to) || moved;
   }
   if (mirror && to.z() < 0.0) {  // the water plane: reflect back above it
     to.z() = -to.z();
     moved = true;
   }
   return moved;
+}
+
+bool SurfaceGuard::keep_off_panel(const Panel& q, const Vec3& from, const Vec3& d, double reach2, Vec3& to) {
+  {
+    // Both ends far from the panel's bounding sphere: no crossing possible.
+    const double r = std::sqrt(q.radius2) + std::sqrt(reach2);
+    if ((from - q.c).squaredNorm() > r * r) return false;
+    const double d0 = q.n.dot(from - q.c), d1 = q.n.dot(to - q.c);
+    if (!(d0 * d1 < 0.0)) return false;                            // no change of side of the panel plane
+    if (std::abs(d0) < 1e-9 * std::sqrt(q.radius2)) return false;  // starts on it: the shed line
+    const double t = d0 / (d0 - d1);
+    const Vec3 x = from + t * d;
+    bool inside = true;
+    for (int e = 0; e < 4 && inside; ++e)
+      inside = (q.v[(e + 1) % 4] - q.v[e]).cross(x - q.v[e]).dot(q.n) >= 0.0;
+    if (!inside) return false;
+    // Back to the side it came from, at the standoff distance from the plane.
+    to += (std::copysign(q.standoff, d0) - d1) * q.n;
+    return true;
+  }
 }
 
 int advance_wake(Wake& w, const std::vector<Vec3>& velocity, double dt, const std::vector<Vec3>& near_row,

@@ -6,6 +6,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 
+#include "core/huge_pages.h"
 #include "core/run.h"
 
 // The reference BLAS / LAPACK interface (Fortran: arguments by reference, column-major, a
@@ -57,7 +58,8 @@ void BlockedLu::compute(const Eigen::MatrixXd& A, const Observer& observer, doub
                         const char* where) {
   valid_ = false;
   checkpoints_ = 0;
-  lu_ = A;
+  if (lu_.rows() != A.rows() || lu_.cols() != A.cols()) lu_ = huge_page_matrix(A.rows(), A.cols());
+  lu_ = A;  // (the storage kept from the last factorisation of this size)
   const int n = static_cast<int>(lu_.rows());
   transpositions_.assign(static_cast<size_t>(n), 0);
   if (n == 0) {

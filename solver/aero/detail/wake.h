@@ -69,13 +69,29 @@ struct SurfaceGuard {
     double radius2;   ///< squared bounding radius about c
     double standoff;  ///< distance to put a crossing point back at [m]
   };
+  /// Consecutive panels [first, first + count) inside one sphere (centre, radius taking in
+  /// every member's bounding sphere): a point whose path cannot reach the sphere cannot reach
+  /// any of them, so keep_outside skips the group, the same panels visited in the same order.
+  struct Group {
+    Vec3 c;
+    double radius = 0.0;
+    int first = 0, count = 0;
+  };
   std::vector<Panel> panels;
+  std::vector<Group> groups;
   bool mirror = false;
 
   void build(const std::vector<SurfaceLattice>& surfaces, bool mirror_plane, double standoff_fraction);
   /// Moves `to` back to the side of `from` if the path from -> to crossed a panel, and
   /// above Z = 0 with the mirror. Returns true if the point was moved.
   bool keep_outside(const Vec3& from, Vec3& to) const;
+
+ private:
+  /// Panels per group: a sail's chordwise strip or less (on the AR-8 wing's 2,560 panels
+  /// the guard was 22 % of a time step's CPU, a test of every panel for every wake point).
+  static constexpr int kGuardGroupPanels = 16;
+  void group_panels();
+  static bool keep_off_panel(const Panel& q, const Vec3& from, const Vec3& d, double reach2, Vec3& to);
 };
 
 /// One time step of a wake: convect rows 1.. by dt with `velocity` (flat, as
