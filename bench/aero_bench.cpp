@@ -2,7 +2,7 @@
 // Sail lattice benchmarks: the paper's Test 2 sail (validation A3) meshed at
 // 30x10 = 300, 60x20 = 1,200 and 120x40 = 4,800 panels, 1 and 2 threads.
 //   BM_Run60:     a whole 60-step run from the impulsive start (wall time per run)
-//   BM_FirstStep: step 1 alone (influence assembly + LU factorisation)
+//   BM_FirstStep: step 1 alone (influence assembly + LU factorisation); cpu_s: process CPU
 //   BM_LaterStep: mean of steps 11-15 (LU reused, 10-14 wake rows, free wake)
 //   BM_FlatWingAR8: the flat rectangular wing of aspect ratio 8, 32 chordwise x 80 spanwise
 //     uniform panels (2,560 rings), 5 deg, no mirror, run until CL is converged to 1e-4
@@ -48,6 +48,13 @@ aero::UnsteadySolver make_solver(int panels, int threads) {
   return aero::UnsteadySolver(std::move(config), flow, o);
 }
 
+double process_cpu_s() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
 double peak_rss_MB() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -65,13 +72,17 @@ void BM_Run60(benchmark::State& state) {
 }
 
 void BM_FirstStep(benchmark::State& state) {
+  double cpu = 0.0;
   for (auto _ : state) {
     state.PauseTiming();
     aero::UnsteadySolver s = make_solver(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
     state.ResumeTiming();
+    const double c0 = process_cpu_s();
     benchmark::DoNotOptimize(s.step());
+    cpu = process_cpu_s() - c0;
   }
   state.counters["peak_rss_MB"] = peak_rss_MB();
+  state.counters["cpu_s"] = cpu;
 }
 
 void BM_LaterStep(benchmark::State& state) {
@@ -84,13 +95,6 @@ void BM_LaterStep(benchmark::State& state) {
                            5.0);
   }
   state.counters["peak_rss_MB"] = peak_rss_MB();
-}
-
-double process_cpu_s() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
-         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
 /// Chord 1 m along (cos a, -sin a, 0), span 8 m up from z = 10 m, uniform panels; wind +X.

@@ -226,6 +226,16 @@ Eigen::VectorXd constrained_step(const Problem& p, const Eigen::VectorXd& x, con
   return d.head(m + 1);
 }
 
+// The panels' outflow V_N of the modes in x. An outflow-only base (V_N >= 0) holds its active
+// panels at V_N = 0 as equalities of a dense solve, so only to round-off (-8e-17 U was seen
+// once the lattice's LU went through OpenBLAS): an open base only blows out, and such a
+// residue is the bound itself.
+Eigen::VectorXd outflow_of(const Problem& p, const Eigen::VectorXd& x) {
+  Eigen::VectorXd vn = p.phi * x.head(p.phi.cols());
+  if (p.outflow_only) vn = vn.cwiseMax(0.0);
+  return vn;
+}
+
 // Gauss-Newton with backtracking from x; returns the steps taken and whether the
 // relative decrease of the objective fell below the tolerance.
 bool gauss_newton(const Problem& p, const BubbleSpec& b, Eigen::VectorXd& x, int& iterations) {
@@ -272,7 +282,7 @@ BubbleSolution solve_with_bubble(const BodySolver& s, const Vec3& onset, const B
        << " Gauss-Newton steps, violated constraint: relative decrease <= " << b.tolerance;
     out.message = os.str();
   }
-  const Eigen::VectorXd vn = p.phi * x.head(m);
+  const Eigen::VectorXd vn = outflow_of(p, x);
   out.outflow_mps.assign(vn.data(), vn.data() + n);
   out.flow = s.solve(onset, normal_velocity(s, b, vn));
   out.cp_bubble = 1.0 - x(m) * x(m) / onset.squaredNorm();
@@ -298,7 +308,7 @@ CoupledBubble::CoupledBubble(const BodySolver& s, const Vec3& onset, const Bubbl
   v.throw_if_any();
   model_->p = make_problem(s, onset, b);
   model_->x = start(model_->p, b, onset.norm());
-  const Eigen::VectorXd vn = model_->p.phi * model_->x.head(model_->p.phi.cols());
+  const Eigen::VectorXd vn = outflow_of(model_->p, model_->x);
   outflow_.assign(vn.data(), vn.data() + vn.size());
 }
 
@@ -318,7 +328,7 @@ const std::vector<double>& CoupledBubble::update(const std::vector<Vec3>& t, dou
   int iterations = 0;
   gauss_newton(p, spec_, x, iterations);
   model_->x += relaxation * (x - model_->x);
-  const Eigen::VectorXd vn = p.phi * model_->x.head(m);
+  const Eigen::VectorXd vn = outflow_of(p, model_->x);
   outflow_.assign(vn.data(), vn.data() + n);
   return outflow_;
 }
@@ -346,7 +356,7 @@ void CoupledBubble::carry_modes(const CoupledBubble& from) {
     if (a.squaredNorm() > 0.0) x.head(m) -= a * (a.dot(x.head(m)) / a.squaredNorm());
   }
   model_->x = x;
-  const Eigen::VectorXd vn = p.phi * x.head(m);
+  const Eigen::VectorXd vn = outflow_of(p, x);
   outflow_.assign(vn.data(), vn.data() + vn.size());
 }
 

@@ -48,18 +48,23 @@ const std::vector<int> kGroups{600, 50};
 // own test, tests/aero/blocked_lu_test.cpp).
 constexpr double kSmallTile = 65536.0;
 
-// Not cancelled (a token active and never set): the preconditioner is Eigen's PartialPivLU
-// of each group, bit for bit, and GMRES converges to the same x as with no token at all.
+// Not cancelled (a token active and never set): the preconditioner is the blocked LU of each
+// group (bodies/blocked_lu.h: Eigen's PartialPivLU to rounding, tests/aero/blocked_lu_test.cpp),
+// bit for bit, and GMRES converges to the same x as with no token at all.
 TEST(BodiesCancel, NotCancelledTheResultsAreEigensToTheLastBit) {
   const BlockOperator op = test_operator();
   const Eigen::VectorXd r = Eigen::VectorXd::LinSpaced(op.size(), -1.0, 2.0);
   Eigen::VectorXd expected(op.size());
   const Eigen::MatrixXd& sail = *op.block(0, 0);
-  expected.head(600) = Eigen::PartialPivLU<Eigen::MatrixXd>(sail).solve(r.head(600));
+  auto blocked_solve = [](const Eigen::MatrixXd& A, const Eigen::VectorXd& b) {
+    BlockedLu lu;
+    lu.compute(A);
+    return lu.solve(b);
+  };
+  expected.head(600) = blocked_solve(sail, r.head(600));
   const Eigen::MatrixXd& body = *op.block(1, 1);
   for (int s = 0; s < 300; s += 50)
-    expected.segment(600 + s, 50) =
-        Eigen::PartialPivLU<Eigen::MatrixXd>(body.block(s, s, 50, 50)).solve(r.segment(600 + s, 50));
+    expected.segment(600 + s, 50) = blocked_solve(body.block(s, s, 50, 50), r.segment(600 + s, 50));
   const BlockPreconditioner plain(op, kGroups);
   EXPECT_EQ((plain.apply(r) - expected).cwiseAbs().maxCoeff(), 0.0);  // tolerance 0: the same arithmetic
 
@@ -136,9 +141,10 @@ TEST(BodiesCancel, CancelDuringGmresStopsAfterOneMoreOperatorApplication) {
   EXPECT_EQ(seen, 3);  // the token is read at the checkpoint where it was set: no more work
 }
 
-// The checked product and substitutions are Eigen's to the last bit, whatever the block of
-// work between checkpoints (one row, two rows, the whole): sizes around the kernel's packets
-// and the substitution's panels of 8 (1, 2, 9, 17, 601), a row count left over of one.
+// The checked product and substitutions are Eigen's to the last bit (the substitution: Eigen's unchecked one
+// of the same factors), whatever the block of work between checkpoints (one row, two rows, the whole): sizes
+// around the kernel's packets and the substitution's panels of 8 (1, 2, 9, 17, 601), a row count left over of
+// one.
 TEST(BodiesCancel, CheckedProductAndSubstitutionAreEigensToTheLastBit) {
   std::srand(5);
   for (const int n : {1, 2, 9, 17, 130, 601}) {
@@ -148,10 +154,9 @@ TEST(BodiesCancel, CheckedProductAndSubstitutionAreEigensToTheLastBit) {
     const Eigen::VectorXd y0 = Eigen::VectorXd::Random(n);
     Eigen::VectorXd expected = y0;
     expected.noalias() += A * x;
-    const Eigen::PartialPivLU<Eigen::MatrixXd> plu(A);
-    const Eigen::VectorXd solved = plu.solve(x);
     BlockedLu lu;
     lu.compute(A);
+    const Eigen::VectorXd solved = lu.solve(x);  // the substitution without checkpoints
     for (const double per : {1.0, 2.0 * n, 3.0 * n, 1e12}) {
       long passed = 0;
       Checkpoints cp;
