@@ -163,6 +163,14 @@ struct Options {
   int tree_order = 8;               ///< Taylor order of the expansions
   int tree_leaf_size = 128;         ///< segments or points per leaf, summed directly
 
+  /// The off-body flow survey (aero/flow_survey.h: 3-D streamlines upstream of the rig and
+  /// through its slots, a horizontal slice of the speed), taken every this many steps and at
+  /// the step a run converges or ends its budget; 0 = off. One survey evaluates about 10^4
+  /// points, a few aero steps' cost on the default sloop (docs/theory.md §3).
+  int flow_survey_every_steps = 0;
+  int flow_survey_seeds_per_height = 8;            ///< upstream rake seeds at each of 3 heights
+  double flow_survey_slice_height_fraction = 0.4;  ///< slice height / the rig's top height
+
   /// Converged when the estimated remaining force change is below force_tolerance for
   /// convergence_window consecutive steps, and at least min_steps have run: the lift
   /// approaches its steady value as the starting vortex recedes, like 1 / n^2 after n

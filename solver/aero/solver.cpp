@@ -147,6 +147,9 @@ double UnsteadySolver::reference_height_m() const {
 double UnsteadySolver::time_step_s() const {
   return impl_->dt_s;
 }
+std::vector<Vec3> UnsteadySolver::velocity_at(const std::vector<Vec3>& points_gff_m) const {
+  return impl_->velocity_at(points_gff_m);
+}
 double UnsteadySolver::mean_chord_m() const {
   return impl_->mean_chord_m;
 }

@@ -230,6 +230,13 @@ class UnsteadySolver {
   Loads loads_of(const Vec3& force_gff_N, const Vec3& moment_gff_Nm) const;
   int steps_taken() const;
   int unknown_count() const;
+  /// The flow velocity at off-body points [m/s] for the current solution: the onset flow,
+  /// the sails' bound rings with the convection core (Options::convection_core_fraction, as
+  /// the wake's own points see them), the wakes, the sources and the bodies, summed by the
+  /// wake velocity evaluator (Options::velocity_evaluator). What the wake is convected
+  /// with, at any points (the off-body survey, aero/flow_survey.h); it adds nothing to the
+  /// step's evaluator record. Before the first step: the onset flow (no strengths yet).
+  std::vector<Vec3> velocity_at(const std::vector<Vec3>& points_gff_m) const;
   /// How the wake velocities were summed over all steps so far (the run summary's record).
   const WakeEvaluatorStats& wake_evaluator_totals() const;
 

@@ -237,6 +237,17 @@ std::vector<Vec3> SolverImpl::off_body_velocity(const InducedVelocity& W,
   return v;
 }
 
+std::vector<Vec3> SolverImpl::velocity_at(const std::vector<Vec3>& pts) const {
+  std::vector<Vec3> v = onset_at(pts);
+  const SegmentSet B = bound_segments(layout, surfaces, gamma, opt, opt.convection_core_fraction);
+  add_induced_velocity(B, opt, pts, v);
+  const SegmentSet W = wake_segments(wakes, opt, 0);
+  add_induced_velocity(W, opt, pts, v);
+  add_source_velocity(surfaces, source_zeta_mps, opt, pts, v);
+  if (bodies) bodies->add_velocity(pts, v, true, true);
+  return v;
+}
+
 SegmentSet SolverImpl::near_wake_segments() const {
   SegmentSet S;
   for (const Wake& w : wakes) {  // the matrix rows (ring row 0 in time stepping)

@@ -2,7 +2,7 @@
 telltale_add_gtest(test_aero
   SOURCES strip2d_test.cpp solver_api_test.cpp mirror_test.cpp lattice_convergence_test.cpp
           steady_mode_test.cpp treecode_test.cpp wake_merge_test.cpp divergence_test.cpp blocked_lu_test.cpp
-          velocity_evaluator_test.cpp matrix_free_test.cpp
+          velocity_evaluator_test.cpp matrix_free_test.cpp flow_survey_test.cpp
   LIBS telltale::aero LABELS solver)
 # Bodies beside the sails (docs/bodies.md): reaches the aero internals (ring potential).
 telltale_add_gtest(test_aero_bodies

@@ -52,6 +52,8 @@ class SolverImpl {
   int wake_merge_rows = 0;           ///< resolved Options::wake_merge_after_chords, in rows
   int steady_relaxations_done = 0;   ///< steady mode: wake relaxations since the straight wake
   LoadContext load_context() const;  ///< this step's reference quantities (also UnsteadySolver::loads_of)
+  /// UnsteadySolver::velocity_at: off_body_velocity with the current wake, no evaluator record.
+  std::vector<Vec3> velocity_at(const std::vector<Vec3>& points) const;
   /// How this step's velocities were summed (filled by every evaluation of the step, const
   /// ones included: a record, not state) and the run's totals.
   mutable WakeEvaluatorStats step_evaluations;

@@ -1,0 +1,258 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "aero/flow_survey.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Geometry>  // cross()
+
+namespace telltale::aero {
+
+FlowSurveySettings FlowSurveySettings::from(const Options& o) {
+  FlowSurveySettings s;
+  s.seeds_per_height = o.flow_survey_seeds_per_height;
+  s.slice_height_fraction = o.flow_survey_slice_height_fraction;
+  return s;
+}
+
+bool TraceBox::contains(const Vec3& p) const {
+  return (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all();
+}
+
+std::vector<FlowLine> trace_streamlines(const BatchVelocity& field, const std::vector<Vec3>& seeds,
+                                        const std::vector<int>& direction, double step_m, int max_points,
+                                        const TraceBox& box, double min_speed_mps, long long* evaluated) {
+  const size_t n = seeds.size();
+  std::vector<FlowLine> lines(n);
+  std::vector<size_t> active;  // lines still being traced
+  std::vector<Vec3> x;         // their newest points
+  for (size_t k = 0; k < n; ++k)
+    if (box.contains(seeds[k])) active.push_back(k);
+  x.reserve(active.size());
+  for (size_t k : active) x.push_back(seeds[k]);
+  long long count = 0;
+  auto eval = [&](const std::vector<Vec3>& p) {
+    count += static_cast<long long>(p.size());
+    return field(p);
+  };
+  // dx/ds = d V / |V|; a zero or non-finite speed gives no direction (the line ends there).
+  auto unit = [&](const Vec3& v, double d, bool& ok) {
+    const double s = v.norm();
+    ok = std::isfinite(s) && s >= min_speed_mps && s > 0.0;
+    return ok ? Vec3(d * v / s) : Vec3(Vec3::Zero());
+  };
+  std::vector<Vec3> v = eval(x);
+  for (int point = 0; !active.empty(); ++point) {
+    const size_t m = active.size();
+    std::vector<char> ok(m, 1);
+    // Record the current points with their speeds.
+    for (size_t a = 0; a < m; ++a) {
+      const double s = v[a].norm();
+      if (!std::isfinite(s) || s < min_speed_mps || s == 0.0) {
+        ok[a] = 0;
+        continue;
+      }
+      lines[active[a]].points_gff_m.push_back(x[a]);
+      lines[active[a]].speed_mps.push_back(s);
+    }
+    if (point + 1 >= max_points) break;
+    // One classical RK4 step for every line still going.
+    std::vector<Vec3> k1(m), k2(m), k3(m), k4(m), p(m);
+    auto stage = [&](std::vector<Vec3>& k, const std::vector<Vec3>& vel) {
+      for (size_t a = 0; a < m; ++a) {
+        bool good = true;
+        k[a] = unit(vel[a], direction[active[a]], good);
+        if (!good) ok[a] = 0;
+      }
+    };
+    stage(k1, v);
+    for (size_t a = 0; a < m; ++a) p[a] = x[a] + 0.5 * step_m * k1[a];
+    stage(k2, eval(p));
+    for (size_t a = 0; a < m; ++a) p[a] = x[a] + 0.5 * step_m * k2[a];
+    stage(k3, eval(p));
+    for (size_t a = 0; a < m; ++a) p[a] = x[a] + step_m * k3[a];
+    stage(k4, eval(p));
+    std::vector<size_t> next_active;
+    std::vector<Vec3> next_x;
+    for (size_t a = 0; a < m; ++a) {
+      if (!ok[a]) continue;
+      const Vec3 y = x[a] + (step_m / 6.0) * (k1[a] + 2.0 * k2[a] + 2.0 * k3[a] + k4[a]);
+      if (!y.allFinite() || !box.contains(y)) continue;
+      next_active.push_back(active[a]);
+      next_x.push_back(y);
+    }
+    active = std::move(next_active);
+    x = std::move(next_x);
+    if (!active.empty()) v = eval(x);
+  }
+  for (size_t k = 0; k < n; ++k)
+    if (direction[k] < 0) {  // traced against the flow: put its points in the flow's order
+      std::reverse(lines[k].points_gff_m.begin(), lines[k].points_gff_m.end());
+      std::reverse(lines[k].speed_mps.begin(), lines[k].speed_mps.end());
+    }
+  if (evaluated != nullptr) *evaluated += count;
+  return lines;
+}
+
+namespace {
+
+struct Rig {
+  std::vector<const StructuredGrid*> sails;
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max());
+  Vec3 hi = Vec3::Constant(-std::numeric_limits<double>::max());
+};
+
+Rig rig_of(const Configuration& config) {
+  Rig r;
+  for (const Component& c : config.components()) {
+    if (c.kind != ComponentKind::kLiftingSurface || c.grid.ni < 2 || c.grid.nj < 2) continue;
+    r.sails.push_back(&c.grid);
+    for (const Vec3& p : c.grid.points_gff_m) {
+      r.lo = r.lo.cwiseMin(p);
+      r.hi = r.hi.cwiseMax(p);
+    }
+  }
+  return r;
+}
+
+// The leech (i = ni - 1) of `g` at height z, interpolated between the rows about it; false
+// when z is outside the leech's height.
+bool leech_at(const StructuredGrid& g, double z, Vec3& out) {
+  for (int j = 0; j + 1 < g.nj; ++j) {
+    const Vec3 &a = g.at(g.ni - 1, j), &b = g.at(g.ni - 1, j + 1);
+    const double lo = std::min(a.z(), b.z()), hi = std::max(a.z(), b.z());
+    if (z < lo || z > hi || hi - lo <= 0.0) continue;
+    out = a + ((z - a.z()) / (b.z() - a.z())) * (b - a);
+    return true;
+  }
+  return false;
+}
+
+Vec3 nearest_point(const StructuredGrid& g, const Vec3& p) {
+  Vec3 best = g.points_gff_m.front();
+  for (const Vec3& q : g.points_gff_m)
+    if ((q - p).squaredNorm() < (best - p).squaredNorm()) best = q;
+  return best;
+}
+
+// The distance from `c` along the horizontal unit vector `d` to the box's side walls.
+double distance_to_wall(const TraceBox& box, const Vec3& c, const Vec3& d) {
+  double t = std::numeric_limits<double>::max();
+  for (int axis = 0; axis < 2; ++axis) {
+    if (std::abs(d[axis]) < 1e-12) continue;
+    const double wall = d[axis] > 0.0 ? box.hi[axis] : box.lo[axis];
+    t = std::min(t, (wall - c[axis]) / d[axis]);
+  }
+  return t;
+}
+
+}  // namespace
+
+FlowSurvey survey_flow(const UnsteadySolver& solver, const FlowSurveySettings& settings, int step) {
+  const auto start = std::chrono::steady_clock::now();
+  FlowSurvey out;
+  out.step = step;
+  out.reference_speed_mps = solver.reference_speed_mps();
+  const Rig rig = rig_of(solver.configuration());
+  if (rig.sails.empty()) return out;
+  const double chord = solver.mean_chord_m();
+  const double height = rig.hi.z();
+  // The box: the rig grown by a chord, or a quarter of its height if that is more, on every
+  // horizontal side (room for the flow to turn before the luffs and to leave the leeches),
+  // from the water (the mirror) to above the heads.
+  const double margin = std::max(chord, 0.25 * height);
+  TraceBox box;
+  box.lo = rig.lo - Vec3(margin, margin, 0.0);
+  box.hi = rig.hi + Vec3(margin, margin, 0.25 * margin);
+  box.lo.z() = solver.options().mirror ? 0.0 : rig.lo.z() - margin;
+  const Vec3 centre = 0.5 * (rig.lo + rig.hi);
+
+  std::vector<Vec3> seeds;
+  std::vector<int> direction;
+  std::vector<std::string> kind;
+  const int n = std::max(1, settings.seeds_per_height);
+  for (const double f : {0.25, 0.5, 0.75}) {
+    const double z = f * height;
+    Vec3 w = solver.onset_flow().apparent_velocity_gff_mps(z);
+    w.z() = 0.0;
+    if (w.norm() <= 0.0) continue;
+    w.normalize();
+    const Vec3 across = Vec3::UnitZ().cross(w);
+    double half = 0.0;  // the rig's half-width across the wind, and a fifth of the margin
+    for (const StructuredGrid* g : rig.sails)
+      for (const Vec3& p : g->points_gff_m) half = std::max(half, std::abs((p - centre).dot(across)));
+    half += 0.2 * margin;
+    const Vec3 c(centre.x(), centre.y(), z);
+    for (int k = 0; k < n; ++k) {
+      // Across the wind through the rig's centre, then upstream to just inside the box's wall.
+      const double s = n == 1 ? 0.0 : -half + 2.0 * half * k / (n - 1);
+      const Vec3 abreast = c + s * across;
+      if (!box.contains(abreast)) continue;
+      seeds.push_back(abreast - 0.97 * distance_to_wall(box, abreast, -w) * w);
+      direction.push_back(+1);
+      kind.emplace_back("upstream");
+    }
+    // The slots: a forward sail's leech (smaller X: the wind blows towards +X) and the
+    // nearest point of a sail aft of it, when they are within a chord.
+    for (const StructuredGrid* a : rig.sails)
+      for (const StructuredGrid* b : rig.sails) {
+        if (a == b || a->at(0, 0).x() >= b->at(0, 0).x()) continue;
+        Vec3 leech;
+        if (!leech_at(*a, z, leech)) continue;
+        const Vec3 q = nearest_point(*b, leech);
+        if ((q - leech).norm() > chord) continue;
+        for (const int d : {-1, +1}) {
+          seeds.push_back(0.5 * (leech + q));
+          direction.push_back(d);
+          kind.emplace_back("slot");
+        }
+      }
+  }
+  const BatchVelocity field = [&solver](const std::vector<Vec3>& p) { return solver.velocity_at(p); };
+  const double step_m = settings.step_chords * chord;
+  const Vec3 diagonal = box.hi - box.lo;
+  // Room for a line that winds: three times the box's diagonal.
+  const int max_points = static_cast<int>(std::ceil(3.0 * diagonal.norm() / step_m)) + 1;
+  const double min_speed = 1e-6 * std::max(out.reference_speed_mps, 1e-9);
+  std::vector<FlowLine> traced =
+      trace_streamlines(field, seeds, direction, step_m, max_points, box, min_speed, &out.points_evaluated);
+  // A slot's two halves become one line: the upstream half (in flow order) then the other.
+  for (size_t k = 0; k < traced.size(); ++k) {
+    traced[k].seed = kind[k];
+    if (kind[k] == "slot" && direction[k] < 0 && k + 1 < traced.size()) {
+      FlowLine& up = traced[k];
+      FlowLine& down = traced[k + 1];
+      if (!down.points_gff_m.empty() && !up.points_gff_m.empty()) {  // the seed is in both
+        up.points_gff_m.pop_back();
+        up.speed_mps.pop_back();
+      }
+      up.points_gff_m.insert(up.points_gff_m.end(), down.points_gff_m.begin(), down.points_gff_m.end());
+      up.speed_mps.insert(up.speed_mps.end(), down.speed_mps.begin(), down.speed_mps.end());
+      if (up.points_gff_m.size() >= 2) out.lines.push_back(std::move(up));
+      ++k;
+      continue;
+    }
+    if (traced[k].points_gff_m.size() >= 2) out.lines.push_back(std::move(traced[k]));
+  }
+
+  // The slice: a horizontal grid over the box at its height.
+  FlowSlice& sl = out.slice;
+  sl.height_m = std::clamp(settings.slice_height_fraction, 0.0, 1.0) * height;
+  const double lx = diagonal.x(), ly = diagonal.y();
+  const int long_side = std::max(2, settings.slice_points_long);
+  sl.nx = lx >= ly ? long_side : std::max(2, static_cast<int>(std::lround(long_side * lx / ly)));
+  sl.ny = lx >= ly ? std::max(2, static_cast<int>(std::lround(long_side * ly / lx))) : long_side;
+  sl.points_gff_m.reserve(static_cast<size_t>(sl.nx * sl.ny));
+  for (int j = 0; j < sl.ny; ++j)
+    for (int i = 0; i < sl.nx; ++i)
+      sl.points_gff_m.emplace_back(box.lo.x() + lx * i / (sl.nx - 1), box.lo.y() + ly * j / (sl.ny - 1),
+                                   sl.height_m);
+  sl.velocity_gff_mps = solver.velocity_at(sl.points_gff_m);
+  out.points_evaluated += static_cast<long long>(sl.points_gff_m.size());
+  out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+}  // namespace telltale::aero
