@@ -77,6 +77,12 @@ StepRecord Runner::Impl::advance() {
   }
   summary.history.push_back(r);
   summary.steps = run.step;
+  // The off-body survey of this step's solution, every N steps and at the run's last step
+  // (converged or at its budget), after the step is recorded: a cancel inside it keeps the step.
+  const int every = run.c.aero.flow_survey_every_steps;
+  if (every > 0 && run.solver && (run.step % every == 0 || converged || run.step >= step_limit))
+    run.flow_survey = std::make_shared<const aero::FlowSurvey>(
+        aero::survey_flow(*run.solver, aero::FlowSurveySettings::from(run.c.aero), run.step));
   return r;
 }
 

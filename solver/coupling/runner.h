@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "aero/flow_survey.h"
 #include "aero/solver.h"
 #include "boundary_layer/sail_streamlines.h"
 #include "core/cancel.h"
@@ -76,6 +77,9 @@ struct Snapshot {
   std::vector<SailState> sails;
   /// Per sail, the boundary layer of the newest viscous update (empty when it is off).
   std::vector<boundary_layer::SailBoundaryLayer> boundary_layers;
+  /// The newest off-body flow survey (aero.flow_survey_every_steps; its `step` says which
+  /// step it is of), shared, not copied: null when the survey is off or not taken yet.
+  std::shared_ptr<const aero::FlowSurvey> flow_survey;
 };
 
 // The run vocabulary of core/run.h, also as coupling::Termination and coupling::to_string.

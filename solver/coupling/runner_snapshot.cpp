@@ -24,6 +24,7 @@ Snapshot Runner::snapshot() const {
   if (!impl_->summary.history.empty()) s.record = impl_->summary.history.back();
   s.aero = m.last_aero;
   s.boundary_layers = m.layers;
+  s.flow_survey = m.flow_survey;
   for (const auto& sm : m.sails) {
     SailState st;
     st.name = sm.name();

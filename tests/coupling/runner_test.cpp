@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <vector>
 
 #include "coupling/metrics.h"
 #include "geometry/stripes.h"
@@ -197,6 +199,41 @@ TEST(Case, ACamberScaleOverTheCamberLimitIsRefused) {
   } catch (const ValidationError& e) {
     EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
   }
+}
+
+// The off-body flow survey (aero.flow_survey_every_steps, aero/flow_survey.h) in a run:
+// taken at every N-th step and at the step that ends the budget, handed on in the
+// snapshot, none when off; on the default sloop (aero-only, its own grids) the slot between
+// the genoa's leech and the main gives lines seeded there as well as the upstream rake's.
+TEST(AeroOnly, FlowSurveyAtEveryNthStepAndTheLastInTheSnapshot) {
+  Case c = example_project("default-sloop.json").analysis;
+  c.kind = AnalysisKind::kAero;
+  c.coupling.max_steps = 7;
+  c.aero.force_tolerance = 1e-12;  // the whole budget
+  c.aero.flow_survey_every_steps = 3;
+  c.aero.flow_survey_seeds_per_height = 4;
+  Runner r(c);
+  std::vector<int> surveyed;  // the survey's step after each step (0: none yet)
+  r.run([&](const StepRecord&, const Runner& run) {
+    const Snapshot s = run.snapshot();
+    surveyed.push_back(s.flow_survey ? s.flow_survey->step : 0);
+    return CallbackResult::kContinue;
+  });
+  EXPECT_EQ(surveyed, (std::vector<int>{0, 0, 3, 3, 3, 6, 7}));
+  const Snapshot last = r.snapshot();
+  ASSERT_TRUE(last.flow_survey);
+  int slot = 0, upstream = 0;
+  for (const aero::FlowLine& l : last.flow_survey->lines) (l.seed == "slot" ? slot : upstream) += 1;
+  std::printf(
+      "default sloop survey at step 7: %d upstream + %d slot lines, %lld points evaluated in %.3f s\n",
+      upstream, slot, last.flow_survey->points_evaluated, last.flow_survey->wall_time_s);
+  EXPECT_EQ(upstream, 12) << "4 seeds at each of 3 heights";
+  EXPECT_GE(slot, 1) << "the genoa's leech lies within a chord of the main";
+  c.aero.flow_survey_every_steps = 0;
+  c.coupling.max_steps = 2;
+  Runner off(c);
+  off.run();
+  EXPECT_FALSE(off.snapshot().flow_survey);
 }
 
 }  // namespace

@@ -30,6 +30,7 @@
 #include <string_view>
 #include <vector>
 
+#include "aero/flow_survey.h"
 #include "aero/solver.h"
 #include "boundary_layer/sail_options.h"
 #include "boundary_layer/sail_streamlines.h"
@@ -43,10 +44,12 @@ namespace telltale::coupling {
 /// What the stages of one case share across steps (owned by the Runner).
 struct RunState {
   Case c;
-  std::vector<SailModel> sails;                           ///< per sail: mould, grids, membrane, node loads
-  std::shared_ptr<const wind::OnsetFlow> flow;            ///< set by the aero stage
-  std::unique_ptr<aero::UnsteadySolver> solver;           ///< nullptr without an aero stage
-  std::optional<aero::StepResult> last_aero;              ///< the newest aero result (snapshots)
+  std::vector<SailModel> sails;                  ///< per sail: mould, grids, membrane, node loads
+  std::shared_ptr<const wind::OnsetFlow> flow;   ///< set by the aero stage
+  std::unique_ptr<aero::UnsteadySolver> solver;  ///< nullptr without an aero stage
+  std::optional<aero::StepResult> last_aero;     ///< the newest aero result (snapshots)
+  /// The newest off-body flow survey (aero.flow_survey_every_steps; null when off or before it).
+  std::shared_ptr<const aero::FlowSurvey> flow_survey;
   int step = 0;                                           ///< steps taken (all run() calls)
   int relaxation_start_step = 0;                          ///< 0: no structural relaxation
   std::vector<boundary_layer::SailBoundaryLayer> layers;  ///< per sail, from the viscous stage
