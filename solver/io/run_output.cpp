@@ -222,6 +222,15 @@ ojson summary_json(const coupling::RunSummary& summary, const coupling::Runner& 
         {"treecode_evaluations", w.tree_evaluations},
         {"treecode_max_sampled_error", w.tree_sampled_error}};
   }
+  if (snap.flow_survey) {  // the newest off-body survey (aero/flow_survey.h), the series' "flow" part
+    const aero::FlowSurvey& f = *snap.flow_survey;
+    doc["flow_survey"] = {{"step", f.step},
+                          {"lines", f.lines.size()},
+                          {"slice_points", f.slice.points_gff_m.size()},
+                          {"slice_height_m", f.slice.height_m},
+                          {"points_evaluated", f.points_evaluated},
+                          {"wall_time_s", f.wall_time_s}};
+  }
   doc["final"] = loads_json(snap.record.total);
   doc["final"]["max_deflection_m"] = snap.record.max_deflection_m;
   doc["final"]["max_strain"] = snap.record.max_strain;

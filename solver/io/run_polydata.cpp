@@ -76,6 +76,40 @@ void cords_piece(const coupling::Snapshot& s, PolyData& d) {
   d.cell_data = {t, e, kind};
 }
 
+// The newest off-body flow survey (aero/flow_survey.h): its streamlines as polylines, then
+// its slice as quads; the speed and V / V_R at every point, per cell what it is (0 a line
+// seeded upstream, 1 a slot's line, 2 the slice) and the step surveyed.
+void flow_piece(const aero::FlowSurvey& f, PolyData& d) {
+  DataArray speed{"speed_mps", 1, {}}, ratio{"speed_ratio", 1, {}};
+  DataArray kind{"kind", 1, {}}, step{"survey_step", 1, {}};
+  const double v_ref = f.reference_speed_mps > 0.0 ? f.reference_speed_mps : 1.0;
+  for (const aero::FlowLine& l : f.lines) {
+    d.append_polyline(l.points_gff_m);
+    for (double v : l.speed_mps) {
+      speed.values.push_back(v);
+      ratio.values.push_back(v / v_ref);
+    }
+    kind.values.push_back(l.seed == "slot" ? 1.0 : 0.0);
+    step.values.push_back(f.step);
+  }
+  const aero::FlowSlice& sl = f.slice;
+  if (sl.nx >= 2 && sl.ny >= 2 && sl.velocity_gff_mps.size() == static_cast<size_t>(sl.nx * sl.ny)) {
+    StructuredGrid g(sl.nx, sl.ny);
+    g.points_gff_m = sl.points_gff_m;
+    d.append_grid(g);
+    for (const Vec3& v : sl.velocity_gff_mps) {
+      speed.values.push_back(v.norm());
+      ratio.values.push_back(v.norm() / v_ref);
+    }
+    for (int q = 0; q < g.panel_count(); ++q) {
+      kind.values.push_back(2.0);
+      step.values.push_back(f.step);
+    }
+  }
+  d.point_data = {speed, ratio};
+  d.cell_data = {kind, step};
+}
+
 }  // namespace
 
 PolyData snapshot_polydata(const coupling::Snapshot& s) {
@@ -95,6 +129,7 @@ std::vector<std::pair<std::string, PolyData>> snapshot_parts(const coupling::Sna
   parts[3].first = "cords";
   cords_piece(s, parts[3].second);
   if (has_bodies(s)) bodies_piece(s, parts.emplace_back("bodies", PolyData{}).second);
+  if (s.flow_survey) flow_piece(*s.flow_survey, parts.emplace_back("flow", PolyData{}).second);
   return parts;
 }
 
