@@ -29,6 +29,8 @@ add_library(telltale_viz STATIC
   boundary_layer_lines.h boundary_layer_lines.cpp
   overlays.h overlays.cpp legend_text.h legend_text.cpp overlays_vtk.cpp detail/overlays_vtk.h overlays_offscreen.h overlays_offscreen.cpp)
 add_library(telltale::viz ALIAS telltale_viz)
+# The off-body flow survey's drawing (viz/detail/flow_layer.h).
+target_sources(telltale_viz PRIVATE flow_layer.cpp detail/flow_layer.h)
 set_target_properties(telltale_viz PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)
 target_include_directories(telltale_viz PUBLIC ${PROJECT_SOURCE_DIR})
 # VTK stays private: the public headers forward-declare the few VTK types they name.

@@ -44,6 +44,13 @@ Validator validate(const OverlayContent& c) {
   validate_lines(v, "transition_lines", c.transition_lines);
   validate_lines(v, "separation_lines", c.separation_lines);
   validate_lines(v, "mast", c.mast);
+  validate_lines(v, "flow_lines", c.flow_lines);
+  if (c.flow_slice) {  // the surface checks of SceneContent (grid size, values per node)
+    SceneContent slice;
+    slice.sails = {*c.flow_slice};
+    const Validator checked = validate(slice);
+    for (const std::string& m : checked.problems()) v.require(false, "flow_slice: " + m);
+  }
   if (c.wind) {
     v.require(c.wind->masthead_gff_m.allFinite() && c.wind->velocity_gff_mps.allFinite() &&
                   c.wind->velocity_gff_mps.norm() > 0.0 && c.wind->length_m > 0.0,

@@ -72,7 +72,17 @@ struct OverlayContent {
   /// face on the luff, which stays visible); 0 when the mast body's own panels are drawn.
   double mast_tube_radius_m = 0.0;
   std::string mast_note;  ///< what the line is, for the legend
+  /// The off-body flow survey (aero/flow_survey.h; empty when the run takes none):
+  /// streamlines through the rig, values V / V_R at each point, and the horizontal slice,
+  /// node values V / V_R. flow_step: the solver step the survey is of.
+  PolylineSet flow_lines;
+  std::optional<SurfaceLayer> flow_slice;
+  int flow_step = 0;
 };
+
+/// The colours of the off-body flow: V / V_R from 0.5 (blue) to 1.5 (red), fixed over a run
+/// and symmetric about the reference speed, so that a frame's colours mean what the last one's did.
+inline constexpr ScalarRange kFlowSpeedRatioRange{0.5, 1.5};
 
 /// Sizes, finiteness, cord tensions >= 0, positive scales.
 Validator validate(const OverlayContent& content);

@@ -32,6 +32,7 @@
 
 #include <Eigen/Geometry>  // cross()
 
+#include "viz/detail/flow_layer.h"
 #include "viz/detail/overlays_vtk.h"
 #include "viz/detail/sail_mesh.h"
 #include "viz/legend_text.h"
@@ -101,6 +102,7 @@ struct Overlays::Impl {
   unsigned long legend_observer = 0;
   int top_inset_px = 0;  ///< Overlays::set_top_inset_px
   std::vector<SectionDrawing> sections;
+  detail::FlowLayer flow;
 
   // Before every render: the legend's top left corner at a fixed distance from the view's
   // top left, whatever the view's height.
@@ -168,6 +170,7 @@ struct Overlays::Impl {
       renderer->AddActor(a);
     renderer->AddActor2D(cord_bar);
     renderer->AddActor2D(legend);
+    flow.add_to(renderer);
   }
 
   ~Impl() {
@@ -182,6 +185,7 @@ struct Overlays::Impl {
       renderer->RemoveActor(a);
     renderer->RemoveActor2D(cord_bar);
     renderer->RemoveActor2D(legend);
+    flow.remove_from(renderer);
   }
 
   // Keeps `actors` at `count` entries (reusing the existing ones), each added to the renderer.
@@ -326,6 +330,9 @@ struct Overlays::Impl {
 
     wind_arrow->SetVisibility(vis.wind && content.wind ? 1 : 0);
     plane->SetVisibility(vis.section ? 1 : 0);
+    flow.set_visible(vis.flow, content);
+    // The flow's scale takes the lower left when both are on (the cord bar goes there too).
+    if (vis.flow && (!content.flow_lines.empty() || content.flow_slice)) cord_bar->SetVisibility(0);
     update_legend();
   }
 };
@@ -350,6 +357,7 @@ void Overlays::set_content(const OverlayContent& content) {
   impl_->update_cords();
   impl_->update_forces();
   impl_->update_sections();
+  impl_->flow.set(content);
   impl_->apply_visibility();
 }
 

@@ -25,6 +25,7 @@ struct OverlayVisibility {
   bool mast = true;          ///< the mast line
   bool legend = true;        ///< the legend in the upper left (viz/legend_text.h)
   bool full_legend = false;  ///< every line spelled out, not the compact legend
+  bool flow = true;          ///< the off-body flow survey (streamlines, slice), when the run takes one
 };
 
 class Overlays {

@@ -93,6 +93,31 @@ void add_wind(OverlayContent& out, const OverlayOptions& options, double tallest
   if (w.velocity_gff_mps.allFinite() && w.velocity_gff_mps.norm() > 0.0) out.wind = w;
 }
 
+// The survey's lines and slice, coloured by V / V_R (the survey's reference speed).
+void add_flow(OverlayContent& out, const aero::FlowSurvey& f) {
+  const double v_ref = f.reference_speed_mps > 0.0 ? f.reference_speed_mps : 1.0;
+  for (const aero::FlowLine& l : f.lines) {
+    std::vector<double> ratio;
+    ratio.reserve(l.speed_mps.size());
+    for (double s : l.speed_mps) ratio.push_back(s / v_ref);
+    out.flow_lines.add(l.points_gff_m, ratio);
+  }
+  const aero::FlowSlice& sl = f.slice;
+  if (sl.nx >= 2 && sl.ny >= 2 && sl.points_gff_m.size() == static_cast<std::size_t>(sl.nx * sl.ny) &&
+      sl.velocity_gff_mps.size() == sl.points_gff_m.size()) {
+    SurfaceLayer layer;
+    layer.label = "flow slice";
+    layer.grid.ni = sl.nx;
+    layer.grid.nj = sl.ny;
+    layer.grid.points_gff_m = sl.points_gff_m;
+    layer.scalar.title = "V / V_R";
+    layer.scalar.location = ScalarLocation::kNode;
+    for (const Vec3& v : sl.velocity_gff_mps) layer.scalar.values.push_back(v.norm() / v_ref);
+    out.flow_slice = std::move(layer);
+  }
+  out.flow_step = f.step;
+}
+
 }  // namespace
 
 double luff_length_m(const StructuredGrid& g) {
@@ -145,6 +170,7 @@ OverlayContent overlays_from_snapshot(const coupling::Snapshot& snap, const Over
   add_mast(out, drawn, options);
   add_wind(out, options, tallest_m);
   out.marker_radius_m = std::max(0.02, 0.015 * tallest_m);  // wider than the arrow's shaft (3% of its length)
+  if (snap.flow_survey) add_flow(out, *snap.flow_survey);
   return out;
 }
 

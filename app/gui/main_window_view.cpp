@@ -39,6 +39,7 @@ void MainWindow::build_view_menu_overlays(QMenu* view) {
       {"Section &plane", "action.view.section", &viz::OverlayVisibility::section},
       {"Apparent &wind at the masthead", "action.view.wind", &viz::OverlayVisibility::wind},
       {"Mast &line", "action.view.mast", &viz::OverlayVisibility::mast},
+      {"&Off-body flow (streamlines and speed slice)", "action.view.flow", &viz::OverlayVisibility::flow},
       {"&Legend", "action.view.legend", &viz::OverlayVisibility::legend},
       {"Full legend (every line spelled out)", "action.view.full_legend",
        &viz::OverlayVisibility::full_legend},

@@ -8,6 +8,8 @@
 #include <iostream>
 
 #include "tests/viz/short_run.h"
+#include "viz/legend_text.h"
+#include "viz/overlays.h"
 #include "viz/overlays_from_snapshot.h"
 #include "viz/section.h"
 
@@ -142,6 +144,44 @@ TEST(OverlaysFromSnapshot, BeforeAnyStepThereIsNothingButTheSectionGrid) {
   EXPECT_TRUE(o.forces.empty());
   EXPECT_EQ(o.section_grids.size(), 1u);
   EXPECT_TRUE(validate(o).ok());
+}
+
+// The off-body flow survey of a snapshot (aero/flow_survey.h) drawn as it was computed: its
+// lines and slice, coloured by V / V_R of the survey's own reference speed, its step in the
+// legend, and nothing of it without a survey.
+TEST(OverlaysFromSnapshot, TheFlowSurveysLinesAndSliceAsSpeedRatios) {
+  coupling::Snapshot snap = test::short_coupled_run();
+  EXPECT_TRUE(overlays_from_snapshot(snap).flow_lines.empty());
+  EXPECT_FALSE(overlays_from_snapshot(snap).flow_slice);
+  auto f = std::make_shared<aero::FlowSurvey>();
+  f->step = 4;
+  f->reference_speed_mps = 8.0;
+  f->lines.push_back({{Vec3(-5, 0, 2), Vec3(-4, 0, 2), Vec3(-3, 0.1, 2)}, {8.0, 6.0, 10.0}, "upstream"});
+  f->lines.push_back({{Vec3(1, 1, 3), Vec3(2, 1, 3)}, {12.0, 4.0}, "slot"});
+  f->slice.nx = 3;
+  f->slice.ny = 2;
+  f->slice.height_m = 4.0;
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 3; ++i) {
+      f->slice.points_gff_m.emplace_back(i, j, 4.0);
+      f->slice.velocity_gff_mps.emplace_back(8.0 + i, 0.0, 0.0);
+    }
+  snap.flow_survey = f;
+  const OverlayContent o = overlays_from_snapshot(snap);
+  EXPECT_TRUE(validate(o).ok()) << validate(o).message();
+  ASSERT_EQ(o.flow_lines.line_count(), 2);
+  EXPECT_EQ(o.flow_lines.line_starts, (std::vector<int>{0, 3}));
+  EXPECT_EQ(o.flow_lines.values, (std::vector<double>{1.0, 0.75, 1.25, 1.5, 0.5}));
+  ASSERT_TRUE(o.flow_slice);
+  EXPECT_EQ(o.flow_slice->grid.ni, 3);
+  EXPECT_EQ(o.flow_slice->grid.nj, 2);
+  EXPECT_EQ(o.flow_slice->scalar.values, (std::vector<double>{1.0, 1.125, 1.25, 1.0, 1.125, 1.25}));
+  EXPECT_EQ(o.flow_step, 4);
+  OverlayVisibility vis;
+  EXPECT_NE(legend_text(o, vis, -1.0).find("Off-body flow (step 4)"), std::string::npos)
+      << legend_text(o, vis, -1.0);
+  vis.flow = false;
+  EXPECT_EQ(legend_text(o, vis, -1.0).find("Off-body"), std::string::npos);
 }
 
 }  // namespace
