@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Hot paths of the coupled loop: ΔCp transfer (k-d tree + inverse-squared-distance
-// weights), flying aero-grid interpolation, and whole coupled steps of the Test 2 sail.
+// weights), flying aero-grid interpolation, whole coupled steps of the Test 2 sail, and the
+// off-body flow survey of the default sloop.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <filesystem>
 
+#include "aero/flow_survey.h"
 #include "coupling/detail/transfer.h"
 #include "coupling/runner.h"
 #include "io/project.h"
@@ -68,6 +70,33 @@ void BM_Test2CoupledStep(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(r.advance());
 }
 BENCHMARK(BM_Test2CoupledStep)->Unit(benchmark::kMillisecond)->Iterations(20);
+
+// The off-body flow survey (aero/flow_survey.h) of the default sloop's solution after
+// state.range(0) aero steps (its wake that long), against one aero step of the same run:
+// the cost of one survey frame in the views (summary.json's flow_survey.wall_time_s).
+void BM_FlowSurveySloop(benchmark::State& state) {
+  auto p = telltale::io::load_project(std::filesystem::path(__FILE__).parent_path().parent_path() /
+                                      "resources" / "examples" / "default-sloop.json");
+  auto c = p.project.analysis;
+  c.kind = telltale::coupling::AnalysisKind::kAero;
+  c.coupling.max_steps = 100000;
+  c.aero.force_tolerance = 1e-12;
+  telltale::coupling::Runner r(c);
+  for (int k = 0; k < state.range(0); ++k) r.advance();
+  const auto settings = telltale::aero::FlowSurveySettings::from(c.aero);
+  long long points = 0;
+  std::size_t lines = 0;
+  for (auto _ : state) {
+    const telltale::aero::FlowSurvey f =
+        telltale::aero::survey_flow(*r.aero_solver(), settings, r.steps_taken());
+    points = f.points_evaluated;
+    lines = f.lines.size();
+    benchmark::DoNotOptimize(f.lines.data());
+  }
+  state.counters["points"] = static_cast<double>(points);
+  state.counters["lines"] = static_cast<double>(lines);
+}
+BENCHMARK(BM_FlowSurveySloop)->Arg(20)->Arg(80)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 
