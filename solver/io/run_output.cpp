@@ -73,7 +73,15 @@ void RunOutputWriter::write_step_vtp(const coupling::Snapshot& snap) {
   const int step = snap.record.step;
   std::vector<std::string> files;
   for (const auto& [name, data] : snapshot_parts(snap)) {
-    const std::string f = "vtp/" + step_name(step, name);
+    // The flow survey is taken every few steps: its file is named by the step it is of,
+    // written once, and listed again at the later steps that show it.
+    const bool flow = name == "flow" && snap.flow_survey;
+    const std::string f = "vtp/" + step_name(flow ? snap.flow_survey->step : step, name);
+    if (flow && snap.flow_survey->step == last_flow_step_) {
+      files.push_back(f);
+      continue;
+    }
+    if (flow) last_flow_step_ = snap.flow_survey->step;
     write_file_atomic(dir_ / f,
                       to_vtp(data, request_.binary_vtp ? VtpEncoding::kBase64Binary : VtpEncoding::kAscii),
                       Sync::kAtomic);  // one fsync per file; finish() syncs the directory

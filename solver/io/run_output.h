@@ -50,6 +50,7 @@ class RunOutputWriter {
   CsvTable history_;
   PvdSeries pvd_;
   int last_vtp_step_ = -1;
+  int last_flow_step_ = -1;  ///< the flow survey's step whose file is written
   std::vector<std::string> files_;
   void wrote(const std::string& file);
 };

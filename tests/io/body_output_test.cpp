@@ -115,5 +115,51 @@ TEST(BodyOutput, ASailsOnlyRunHasNoBodiesPart) {
   EXPECT_TRUE(bodies_table(snap).rows.empty());
 }
 
+// The off-body flow survey in the output folder: a survey's "flow" part is written once,
+// named by the step it is of, and listed at every later step that shows it; its points
+// carry the speed and V / V_R, as many as the survey's lines and slice; summary.json names
+// the survey's step and size.
+TEST(FlowOutput, EachSurveyIsWrittenOnceAndListedAtTheStepsThatShowIt) {
+  coupling::Case c = coupling::testing::small_test2(10, 5);
+  c.kind = coupling::AnalysisKind::kAero;
+  c.aero.force_tolerance = 1e-12;  // all 5 steps
+  c.aero.flow_survey_every_steps = 2;
+  c.aero.flow_survey_seeds_per_height = 3;
+  coupling::Runner runner(c);
+  const auto dir = tests::scratch_dir("flow");
+  OutputRequest req;
+  req.shape_formats = {};
+  req.binary_vtp = false;
+  RunOutputWriter out(dir, req);
+  const coupling::RunSummary sum = runner.run([&](const coupling::StepRecord& r, const coupling::Runner& ru) {
+    out.on_step(r, ru);
+    return CallbackResult::kContinue;
+  });
+  const nlohmann::ordered_json doc = out.finish(sum, runner, RunContext{});
+  const std::string pvd = read(dir / "series.pvd");
+  for (const char* written : {"step_00002_flow.vtp", "step_00004_flow.vtp", "step_00005_flow.vtp"})
+    EXPECT_TRUE(std::filesystem::exists(dir / "vtp" / written)) << written;
+  for (const char* absent : {"step_00001_flow.vtp", "step_00003_flow.vtp"})
+    EXPECT_FALSE(std::filesystem::exists(dir / "vtp" / absent)) << absent;
+  auto count = [&](const std::string& s) {
+    size_t n = 0;
+    for (size_t at = pvd.find(s); at != std::string::npos; at = pvd.find(s, at + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(count("step_00002_flow.vtp"), 2u) << "steps 2 and 3 show the survey of step 2\n" << pvd;
+  EXPECT_EQ(count("step_00004_flow.vtp"), 1u);
+  EXPECT_EQ(count("step_00005_flow.vtp"), 1u) << "the last step's own survey";
+  const coupling::Snapshot snap = runner.snapshot();
+  ASSERT_TRUE(snap.flow_survey);
+  size_t points = snap.flow_survey->slice.points_gff_m.size();
+  for (const aero::FlowLine& l : snap.flow_survey->lines) points += l.points_gff_m.size();
+  const std::string vtp = read(dir / "vtp" / "step_00005_flow.vtp");
+  EXPECT_NE(vtp.find("NumberOfPoints=\"" + std::to_string(points) + "\""), std::string::npos);
+  EXPECT_NE(vtp.find("Name=\"speed_ratio\""), std::string::npos);
+  ASSERT_TRUE(doc.contains("flow_survey"));
+  EXPECT_EQ(doc["flow_survey"]["step"], 5);
+  EXPECT_EQ(doc["flow_survey"]["lines"], snap.flow_survey->lines.size());
+}
+
 }  // namespace
 }  // namespace telltale::io
