@@ -14,10 +14,10 @@ namespace telltale::viz::detail {
 
 namespace {
 // The slice is a backdrop: translucent enough that the sails and the lines behind it read.
-constexpr double kSliceOpacity = 0.45;
+constexpr double kSliceOpacity = 0.6;
 }  // namespace
 
-FlowLayer::FlowLayer() : lut(make_lookup_table(ColourMap::kCoolWarm, kFlowSpeedRatioRange)) {
+FlowLayer::FlowLayer() : lut(make_lookup_table(ColourMap::kViridis, kFlowSpeedRatioRange)) {
   for (vtkPolyDataMapper* m : {lines_mapper.Get(), slice_mapper.Get()}) {
     m->SetLookupTable(lut);
     m->UseLookupTableScalarRangeOn();

@@ -80,7 +80,7 @@ struct OverlayContent {
   int flow_step = 0;
 };
 
-/// The colours of the off-body flow: V / V_R from 0.5 (blue) to 1.5 (red), fixed over a run
+/// The colours of the off-body flow: V / V_R from 0.5 (dark) to 1.5 (yellow), fixed over a run
 /// and symmetric about the reference speed, so that a frame's colours mean what the last one's did.
 inline constexpr ScalarRange kFlowSpeedRatioRange{0.5, 1.5};
 

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Private to viz/overlays.cpp: the off-body flow survey's drawing (OverlayContent::flow_lines
 // and flow_slice): streamlines and a translucent slice, both coloured by V / V_R on one fixed
-// cool-warm scale (kFlowSpeedRatioRange) with its own scalar bar.
+// viridis scale (kFlowSpeedRatioRange; not the ΔCp map's blue-white-red, which the sails wear)
+// with its own scalar bar.
 #pragma once
 #include <vtkActor.h>
 #include <vtkNew.h>
