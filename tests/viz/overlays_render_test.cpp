@@ -88,6 +88,49 @@ TEST(OverlaysRender, BoundaryLayerLinesFromLeeward) {
   EXPECT_GT(count(with, true), count(without, true) + 10);    // two short stretches near the leech
 }
 
+// The off-body flow survey (aero/flow_survey.h) of the rigid Test 2 sail after 10 aero steps,
+// seen from above: its lines and slice put viridis' greens and yellows (V / V_R from about 1
+// up, the fast flow to leeward) in the picture, and hiding the layer (View > Off-body flow)
+// takes them out again. The render is written beside the build (offbody_flow_above.png).
+TEST(OverlaysRender, OffBodyFlowFromAboveAndHidden) {
+  require_display();
+  coupling::Case c =
+      io::load_project(std::string(TELLTALE_SOURCE_DIR) + "/resources/examples/test2-trapezoid.json")
+          .project.analysis;
+  c.kind = coupling::AnalysisKind::kAero;
+  c.coupling.max_steps = 10;
+  c.aero.force_tolerance = 1e-12;
+  c.aero.flow_survey_every_steps = 5;
+  coupling::Runner runner(c);
+  runner.run();
+  const coupling::Snapshot snap = runner.snapshot();
+  ASSERT_TRUE(snap.flow_survey);
+  SceneContent sc = scene_from_snapshot(snap);
+  sc.wakes.clear();
+  const OverlayContent o = overlays_from_snapshot(snap);
+  ASSERT_GE(o.flow_lines.line_count(), 20);
+  ASSERT_TRUE(o.flow_slice);
+  const OffscreenOptions view{640, 480, ViewPreset::kFromAbove, 0.0};
+  const Image shown = render_offscreen(sc, o, OverlayVisibility{}, view);
+  write_png(shown, std::string(TELLTALE_BINARY_DIR) + "/offbody_flow_above.png");
+  OverlayVisibility off;
+  off.flow = false;
+  const Image hidden = render_offscreen(sc, o, off, view);
+  // Viridis from its green (0.4, 0.8, 0.4) to its yellow (0.99, 0.91, 0.14): green above red
+  // and blue, which no other layer, the ΔCp map, the sky or the water has.
+  const auto greens = [](const Image& im) {
+    int n = 0;
+    for (std::size_t k = 0; k + 2 < im.rgb.size(); k += 3) {
+      const int r = im.rgb[k], g = im.rgb[k + 1], b = im.rgb[k + 2];
+      n += g > 150 && g > r + 20 && g > b + 60;
+    }
+    return n;
+  };
+  std::cout << "viridis green px shown " << greens(shown) << ", hidden " << greens(hidden) << "\n";
+  EXPECT_GT(greens(shown), 1000) << "a slice over most of the view, lines across it";
+  EXPECT_LT(greens(hidden), 50) << "nothing of the layer left";
+}
+
 TEST(OverlaysRender, RefusesBadOverlays) {
   OverlayContent o;
   o.marker_radius_m = -1.0;
