@@ -39,9 +39,8 @@ std::string read(const std::filesystem::path& p) {
   return s.str();
 }
 
-TEST(BodyOutput, StepPartsCsvAndSummaryCarryThePanels) {
-  coupling::Runner runner(sail_with_mast());
-  const auto dir = tests::scratch_dir("run");
+// Runs `runner` with a writer into `dir` (ASCII VTP, no shape files) and returns summary.json.
+nlohmann::ordered_json run_writing(coupling::Runner& runner, const std::filesystem::path& dir) {
   OutputRequest req;
   req.shape_formats = {};
   req.binary_vtp = false;
@@ -50,7 +49,13 @@ TEST(BodyOutput, StepPartsCsvAndSummaryCarryThePanels) {
     out.on_step(r, ru);
     return CallbackResult::kContinue;
   });
-  const nlohmann::ordered_json doc = out.finish(sum, runner, RunContext{});
+  return out.finish(sum, runner, RunContext{});
+}
+
+TEST(BodyOutput, StepPartsCsvAndSummaryCarryThePanels) {
+  coupling::Runner runner(sail_with_mast());
+  const auto dir = tests::scratch_dir("run");
+  const nlohmann::ordered_json doc = run_writing(runner, dir);
   const coupling::Snapshot snap = runner.snapshot();
   ASSERT_TRUE(snap.aero);
   ASSERT_EQ(snap.aero->bodies.size(), 1u);
@@ -127,15 +132,7 @@ TEST(FlowOutput, EachSurveyIsWrittenOnceAndListedAtTheStepsThatShowIt) {
   c.aero.flow_survey_seeds_per_height = 3;
   coupling::Runner runner(c);
   const auto dir = tests::scratch_dir("flow");
-  OutputRequest req;
-  req.shape_formats = {};
-  req.binary_vtp = false;
-  RunOutputWriter out(dir, req);
-  const coupling::RunSummary sum = runner.run([&](const coupling::StepRecord& r, const coupling::Runner& ru) {
-    out.on_step(r, ru);
-    return CallbackResult::kContinue;
-  });
-  const nlohmann::ordered_json doc = out.finish(sum, runner, RunContext{});
+  const nlohmann::ordered_json doc = run_writing(runner, dir);
   const std::string pvd = read(dir / "series.pvd");
   for (const char* written : {"step_00002_flow.vtp", "step_00004_flow.vtp", "step_00005_flow.vtp"})
     EXPECT_TRUE(std::filesystem::exists(dir / "vtp" / written)) << written;

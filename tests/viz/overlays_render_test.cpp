@@ -25,6 +25,15 @@ SceneContent scene() {
   return s;
 }
 
+// The Test 2 example as an aero-only (rigid) case.
+coupling::Case test2_aero() {
+  coupling::Case c =
+      io::load_project(std::string(TELLTALE_SOURCE_DIR) + "/resources/examples/test2-trapezoid.json")
+          .project.analysis;
+  c.kind = coupling::AnalysisKind::kAero;
+  return c;
+}
+
 TEST(OverlaysRender, DefaultLayersFromLeeward) {
   require_display();
   const OverlayContent o = overlays_from_snapshot(test::short_coupled_run());
@@ -54,10 +63,7 @@ TEST(OverlaysRender, CordsAndSectionHomeView) {
 // the build (boundary_layer_lines_leeward.png) for a look.
 TEST(OverlaysRender, BoundaryLayerLinesFromLeeward) {
   require_display();
-  coupling::Case c =
-      io::load_project(std::string(TELLTALE_SOURCE_DIR) + "/resources/examples/test2-trapezoid.json")
-          .project.analysis;
-  c.kind = coupling::AnalysisKind::kAero;
+  coupling::Case c = test2_aero();
   c.coupling.max_steps = 20;
   c.boundary_layer.enabled = true;
   coupling::Runner runner(c);
@@ -94,10 +100,7 @@ TEST(OverlaysRender, BoundaryLayerLinesFromLeeward) {
 // takes them out again. The render is written beside the build (offbody_flow_above.png).
 TEST(OverlaysRender, OffBodyFlowFromAboveAndHidden) {
   require_display();
-  coupling::Case c =
-      io::load_project(std::string(TELLTALE_SOURCE_DIR) + "/resources/examples/test2-trapezoid.json")
-          .project.analysis;
-  c.kind = coupling::AnalysisKind::kAero;
+  coupling::Case c = test2_aero();
   c.coupling.max_steps = 10;
   c.aero.force_tolerance = 1e-12;
   c.aero.flow_survey_every_steps = 5;
