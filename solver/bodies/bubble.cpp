@@ -231,11 +231,16 @@ Eigen::VectorXd constrained_step(const Problem& p, const Eigen::VectorXd& x, con
 
 // The panels' outflow V_N of the modes in x. An outflow-only base (V_N >= 0) holds its active
 // panels at V_N = 0 as equalities of a dense solve, so only to round-off (-8e-17 U was seen
-// once the lattice's LU went through OpenBLAS): an open base only blows out, and such a
-// residue is the bound itself.
+// once the lattice's LU went through OpenBLAS): such a residue, within 1e-12 of the largest
+// outflow, is the bound itself and is set to it. Nothing larger is touched: clamping every
+// negative value changed the mast's open wake (its Cp_b by 0.04) and broke its symmetry.
 Eigen::VectorXd outflow_of(const Problem& p, const Eigen::VectorXd& x) {
   Eigen::VectorXd vn = p.phi * x.head(p.phi.cols());
-  if (p.outflow_only) vn = vn.cwiseMax(0.0);
+  if (p.outflow_only && vn.size() > 0) {
+    const double roundoff = 1e-12 * vn.cwiseAbs().maxCoeff();
+    for (Eigen::Index k = 0; k < vn.size(); ++k)
+      if (vn(k) < 0.0 && vn(k) > -roundoff) vn(k) = 0.0;
+  }
   return vn;
 }
 
