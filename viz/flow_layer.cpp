@@ -5,7 +5,6 @@
 #include <vtkPolyData.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
-#include <vtkTextProperty.h>
 
 #include "viz/detail/overlays_vtk.h"
 #include "viz/detail/sail_mesh.h"
@@ -31,24 +30,8 @@ FlowLayer::FlowLayer() : lut(make_lookup_table(ColourMap::kViridis, kFlowSpeedRa
   slice->GetProperty()->LightingOff();
   slice->PickableOff();
   bar->SetLookupTable(lut);
-  bar->SetOrientationToVertical();
-  bar->SetPosition(0.02, 0.08);  // low on the left, where the cord bar goes (the two are not shown together)
-  bar->SetWidth(0.22);
-  bar->SetHeight(0.45);
-  bar->SetBarRatio(0.25);
-  bar->SetNumberOfLabels(5);
-  bar->SetLabelFormat("%-#6.2f");
-  bar->SetTitle("Off-body speed\nV / V_R");
-  bar->UnconstrainedFontSizeOn();
-  for (vtkTextProperty* t : {bar->GetTitleTextProperty(), bar->GetLabelTextProperty()}) {
-    t->SetColor(0.1, 0.1, 0.1);
-    t->ShadowOff();
-    t->ItalicOff();
-    t->SetFontFamilyToArial();
-    t->SetFontSize(12);
-  }
-  bar->GetTitleTextProperty()->BoldOn();
-  bar->GetTitleTextProperty()->SetFontSize(14);
+  // Low on the left, where the cord bar goes (the two are not shown together).
+  style_lower_left_bar(bar, "Off-body speed\nV / V_R", "%-#6.2f", 0.45);
 }
 
 void FlowLayer::add_to(vtkRenderer* r) {

@@ -121,25 +121,8 @@ struct Overlays::Impl {
     arrow_source->SetShaftResolution(24);
     sphere_source->SetThetaResolution(24);
     sphere_source->SetPhiResolution(16);
-    cord_bar->SetOrientationToVertical();
-    cord_bar->SetPosition(0.02, 0.08);  // low on the left: the legend holds the upper left
-    cord_bar->SetWidth(0.22);
-    cord_bar->SetHeight(0.52);
-    cord_bar->SetBarRatio(0.25);
-    cord_bar->SetNumberOfLabels(5);
-    cord_bar->SetLabelFormat("%-#6.3g");
-    cord_bar->SetTitle("Cord tension [N]\n0-98 %");
-    cord_bar->UnconstrainedFontSizeOn();
-    for (vtkTextProperty* t :
-         {cord_bar->GetTitleTextProperty(), cord_bar->GetLabelTextProperty(), legend->GetTextProperty()}) {
-      t->SetColor(0.1, 0.1, 0.1);
-      t->ShadowOff();
-      t->ItalicOff();
-      t->SetFontFamilyToArial();
-      t->SetFontSize(12);
-    }
-    cord_bar->GetTitleTextProperty()->BoldOn();
-    cord_bar->GetTitleTextProperty()->SetFontSize(14);
+    detail::style_lower_left_bar(cord_bar, "Cord tension [N]\n0-98 %", "%-#6.3g", 0.52);
+    detail::style_overlay_text(legend->GetTextProperty());
     legend->GetTextProperty()->SetVerticalJustificationToTop();
     legend_placer->SetClientData(this);
     legend_placer->SetCallback(

@@ -9,6 +9,8 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkProperty.h>
+#include <vtkScalarBarActor.h>
+#include <vtkTextProperty.h>
 
 #include <algorithm>
 
@@ -54,6 +56,31 @@ LineLayer::LineLayer(double r, double g, double b, float width) {
 
 void LineLayer::set(const PolylineSet& s) {
   mapper->SetInputData(lines_polydata(s));
+}
+
+void style_overlay_text(vtkTextProperty* t) {
+  t->SetColor(0.1, 0.1, 0.1);
+  t->ShadowOff();
+  t->ItalicOff();
+  t->SetFontFamilyToArial();
+  t->SetFontSize(12);
+}
+
+void style_lower_left_bar(vtkScalarBarActor* bar, const char* title, const char* label_format,
+                          double height) {
+  bar->SetOrientationToVertical();
+  bar->SetPosition(0.02, 0.08);
+  bar->SetWidth(0.22);
+  bar->SetHeight(height);
+  bar->SetBarRatio(0.25);
+  bar->SetNumberOfLabels(5);
+  bar->SetLabelFormat(label_format);
+  bar->SetTitle(title);
+  bar->UnconstrainedFontSizeOn();
+  style_overlay_text(bar->GetTitleTextProperty());
+  style_overlay_text(bar->GetLabelTextProperty());
+  bar->GetTitleTextProperty()->BoldOn();
+  bar->GetTitleTextProperty()->SetFontSize(14);
 }
 
 void arrow_matrix(vtkMatrix4x4* m, const Vec3& origin, const Vec3& dir, double length) {

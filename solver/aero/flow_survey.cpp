@@ -148,6 +148,108 @@ double distance_to_wall(const TraceBox& box, const Vec3& c, const Vec3& d) {
   return t;
 }
 
+// The seeds of the survey's lines, each with the way it is traced and what it is.
+struct Seeds {
+  std::vector<Vec3> points;
+  std::vector<int> direction;
+  std::vector<std::string> kind;
+  void add(const Vec3& p, int d, const char* k) {
+    points.push_back(p);
+    direction.push_back(d);
+    kind.emplace_back(k);
+  }
+};
+
+// The box: the rig grown by `margin` on every horizontal side (room for the flow to turn
+// before the luffs and to leave the leeches), from the water (the mirror) to above the heads.
+TraceBox survey_box(const Rig& rig, double margin, bool mirror) {
+  TraceBox box;
+  box.lo = rig.lo - Vec3(margin, margin, 0.0);
+  box.hi = rig.hi + Vec3(margin, margin, 0.25 * margin);
+  box.lo.z() = mirror ? 0.0 : rig.lo.z() - margin;
+  return box;
+}
+
+// At height z: `n` seeds across the apparent wind through the rig's centre, each moved
+// upstream to just inside the box's wall.
+void add_upstream_seeds(const UnsteadySolver& solver, const Rig& rig, const TraceBox& box, double margin,
+                        double z, int n, Seeds& seeds) {
+  Vec3 w = solver.onset_flow().apparent_velocity_gff_mps(z);
+  w.z() = 0.0;
+  if (w.norm() <= 0.0) return;
+  w.normalize();
+  const Vec3 across = Vec3::UnitZ().cross(w);
+  const Vec3 centre = 0.5 * (rig.lo + rig.hi);
+  double half = 0.0;  // the rig's half-width across the wind, and a fifth of the margin
+  for (const StructuredGrid* g : rig.sails)
+    for (const Vec3& p : g->points_gff_m) half = std::max(half, std::abs((p - centre).dot(across)));
+  half += 0.2 * margin;
+  const Vec3 c(centre.x(), centre.y(), z);
+  for (int k = 0; k < n; ++k) {
+    const double s = n == 1 ? 0.0 : -half + 2.0 * half * k / (n - 1);
+    const Vec3 abreast = c + s * across;
+    if (!box.contains(abreast)) continue;
+    seeds.add(abreast - 0.97 * distance_to_wall(box, abreast, -w) * w, +1, "upstream");
+  }
+}
+
+// At height z, the slots: midway between a forward sail's leech (smaller X: the wind blows
+// towards +X) and the nearest point of a sail aft of it, when they are within a chord; each
+// traced against the flow, then along it.
+void add_slot_seeds(const Rig& rig, double z, double chord, Seeds& seeds) {
+  for (const StructuredGrid* a : rig.sails)
+    for (const StructuredGrid* b : rig.sails) {
+      if (a == b || a->at(0, 0).x() >= b->at(0, 0).x()) continue;
+      Vec3 leech;
+      if (!leech_at(*a, z, leech)) continue;
+      const Vec3 q = nearest_point(*b, leech);
+      if ((q - leech).norm() > chord) continue;
+      for (const int d : {-1, +1}) seeds.add(0.5 * (leech + q), d, "slot");
+    }
+}
+
+// The traced lines of `seeds` with their kinds, a slot's two halves joined into one line (the
+// half traced against the flow, then the other; their common seed once); lines of fewer than
+// two points dropped.
+std::vector<FlowLine> joined_lines(std::vector<FlowLine> traced, const Seeds& seeds) {
+  std::vector<FlowLine> out;
+  for (size_t k = 0; k < traced.size(); ++k) {
+    traced[k].seed = seeds.kind[k];
+    if (seeds.kind[k] == "slot" && seeds.direction[k] < 0 && k + 1 < traced.size()) {
+      FlowLine& up = traced[k];
+      FlowLine& down = traced[k + 1];
+      if (!down.points_gff_m.empty() && !up.points_gff_m.empty()) {  // the seed is in both
+        up.points_gff_m.pop_back();
+        up.speed_mps.pop_back();
+      }
+      up.points_gff_m.insert(up.points_gff_m.end(), down.points_gff_m.begin(), down.points_gff_m.end());
+      up.speed_mps.insert(up.speed_mps.end(), down.speed_mps.begin(), down.speed_mps.end());
+      if (up.points_gff_m.size() >= 2) out.push_back(std::move(up));
+      ++k;
+      continue;
+    }
+    if (traced[k].points_gff_m.size() >= 2) out.push_back(std::move(traced[k]));
+  }
+  return out;
+}
+
+// A horizontal grid of points over the box at `height_m`, `long_side` points along its longer side.
+FlowSlice slice_points(const TraceBox& box, double height_m, int long_side) {
+  FlowSlice sl;
+  sl.height_m = height_m;
+  const Vec3 diagonal = box.hi - box.lo;
+  const double lx = diagonal.x(), ly = diagonal.y();
+  long_side = std::max(2, long_side);
+  sl.nx = lx >= ly ? long_side : std::max(2, static_cast<int>(std::lround(long_side * lx / ly)));
+  sl.ny = lx >= ly ? std::max(2, static_cast<int>(std::lround(long_side * ly / lx))) : long_side;
+  sl.points_gff_m.reserve(static_cast<size_t>(sl.nx * sl.ny));
+  for (int j = 0; j < sl.ny; ++j)
+    for (int i = 0; i < sl.nx; ++i)
+      sl.points_gff_m.emplace_back(box.lo.x() + lx * i / (sl.nx - 1), box.lo.y() + ly * j / (sl.ny - 1),
+                                   height_m);
+  return sl;
+}
+
 }  // namespace
 
 FlowSurvey survey_flow(const UnsteadySolver& solver, const FlowSurveySettings& settings, int step) {
@@ -159,98 +261,26 @@ FlowSurvey survey_flow(const UnsteadySolver& solver, const FlowSurveySettings& s
   if (rig.sails.empty()) return out;
   const double chord = solver.mean_chord_m();
   const double height = rig.hi.z();
-  // The box: the rig grown by a chord, or a quarter of its height if that is more, on every
-  // horizontal side (room for the flow to turn before the luffs and to leave the leeches),
-  // from the water (the mirror) to above the heads.
+  // A chord, or a quarter of the rig's height if that is more.
   const double margin = std::max(chord, 0.25 * height);
-  TraceBox box;
-  box.lo = rig.lo - Vec3(margin, margin, 0.0);
-  box.hi = rig.hi + Vec3(margin, margin, 0.25 * margin);
-  box.lo.z() = solver.options().mirror ? 0.0 : rig.lo.z() - margin;
-  const Vec3 centre = 0.5 * (rig.lo + rig.hi);
-
-  std::vector<Vec3> seeds;
-  std::vector<int> direction;
-  std::vector<std::string> kind;
-  const int n = std::max(1, settings.seeds_per_height);
+  const TraceBox box = survey_box(rig, margin, solver.options().mirror);
+  Seeds seeds;
   for (const double f : {0.25, 0.5, 0.75}) {
-    const double z = f * height;
-    Vec3 w = solver.onset_flow().apparent_velocity_gff_mps(z);
-    w.z() = 0.0;
-    if (w.norm() <= 0.0) continue;
-    w.normalize();
-    const Vec3 across = Vec3::UnitZ().cross(w);
-    double half = 0.0;  // the rig's half-width across the wind, and a fifth of the margin
-    for (const StructuredGrid* g : rig.sails)
-      for (const Vec3& p : g->points_gff_m) half = std::max(half, std::abs((p - centre).dot(across)));
-    half += 0.2 * margin;
-    const Vec3 c(centre.x(), centre.y(), z);
-    for (int k = 0; k < n; ++k) {
-      // Across the wind through the rig's centre, then upstream to just inside the box's wall.
-      const double s = n == 1 ? 0.0 : -half + 2.0 * half * k / (n - 1);
-      const Vec3 abreast = c + s * across;
-      if (!box.contains(abreast)) continue;
-      seeds.push_back(abreast - 0.97 * distance_to_wall(box, abreast, -w) * w);
-      direction.push_back(+1);
-      kind.emplace_back("upstream");
-    }
-    // The slots: a forward sail's leech (smaller X: the wind blows towards +X) and the
-    // nearest point of a sail aft of it, when they are within a chord.
-    for (const StructuredGrid* a : rig.sails)
-      for (const StructuredGrid* b : rig.sails) {
-        if (a == b || a->at(0, 0).x() >= b->at(0, 0).x()) continue;
-        Vec3 leech;
-        if (!leech_at(*a, z, leech)) continue;
-        const Vec3 q = nearest_point(*b, leech);
-        if ((q - leech).norm() > chord) continue;
-        for (const int d : {-1, +1}) {
-          seeds.push_back(0.5 * (leech + q));
-          direction.push_back(d);
-          kind.emplace_back("slot");
-        }
-      }
+    add_upstream_seeds(solver, rig, box, margin, f * height, std::max(1, settings.seeds_per_height), seeds);
+    add_slot_seeds(rig, f * height, chord, seeds);
   }
   const BatchVelocity field = [&solver](const std::vector<Vec3>& p) { return solver.velocity_at(p); };
   const double step_m = settings.step_chords * chord;
-  const Vec3 diagonal = box.hi - box.lo;
   // Room for a line that winds: three times the box's diagonal.
-  const int max_points = static_cast<int>(std::ceil(3.0 * diagonal.norm() / step_m)) + 1;
+  const int max_points = static_cast<int>(std::ceil(3.0 * (box.hi - box.lo).norm() / step_m)) + 1;
   const double min_speed = 1e-6 * std::max(out.reference_speed_mps, 1e-9);
-  std::vector<FlowLine> traced =
-      trace_streamlines(field, seeds, direction, step_m, max_points, box, min_speed, &out.points_evaluated);
-  // A slot's two halves become one line: the upstream half (in flow order) then the other.
-  for (size_t k = 0; k < traced.size(); ++k) {
-    traced[k].seed = kind[k];
-    if (kind[k] == "slot" && direction[k] < 0 && k + 1 < traced.size()) {
-      FlowLine& up = traced[k];
-      FlowLine& down = traced[k + 1];
-      if (!down.points_gff_m.empty() && !up.points_gff_m.empty()) {  // the seed is in both
-        up.points_gff_m.pop_back();
-        up.speed_mps.pop_back();
-      }
-      up.points_gff_m.insert(up.points_gff_m.end(), down.points_gff_m.begin(), down.points_gff_m.end());
-      up.speed_mps.insert(up.speed_mps.end(), down.speed_mps.begin(), down.speed_mps.end());
-      if (up.points_gff_m.size() >= 2) out.lines.push_back(std::move(up));
-      ++k;
-      continue;
-    }
-    if (traced[k].points_gff_m.size() >= 2) out.lines.push_back(std::move(traced[k]));
-  }
-
-  // The slice: a horizontal grid over the box at its height.
-  FlowSlice& sl = out.slice;
-  sl.height_m = std::clamp(settings.slice_height_fraction, 0.0, 1.0) * height;
-  const double lx = diagonal.x(), ly = diagonal.y();
-  const int long_side = std::max(2, settings.slice_points_long);
-  sl.nx = lx >= ly ? long_side : std::max(2, static_cast<int>(std::lround(long_side * lx / ly)));
-  sl.ny = lx >= ly ? std::max(2, static_cast<int>(std::lround(long_side * ly / lx))) : long_side;
-  sl.points_gff_m.reserve(static_cast<size_t>(sl.nx * sl.ny));
-  for (int j = 0; j < sl.ny; ++j)
-    for (int i = 0; i < sl.nx; ++i)
-      sl.points_gff_m.emplace_back(box.lo.x() + lx * i / (sl.nx - 1), box.lo.y() + ly * j / (sl.ny - 1),
-                                   sl.height_m);
-  sl.velocity_gff_mps = solver.velocity_at(sl.points_gff_m);
-  out.points_evaluated += static_cast<long long>(sl.points_gff_m.size());
+  out.lines = joined_lines(trace_streamlines(field, seeds.points, seeds.direction, step_m, max_points, box,
+                                             min_speed, &out.points_evaluated),
+                           seeds);
+  out.slice = slice_points(box, std::clamp(settings.slice_height_fraction, 0.0, 1.0) * height,
+                           settings.slice_points_long);
+  out.slice.velocity_gff_mps = solver.velocity_at(out.slice.points_gff_m);
+  out.points_evaluated += static_cast<long long>(out.slice.points_gff_m.size());
   out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }

@@ -12,6 +12,8 @@
 #include "viz/overlay_content.h"
 
 class vtkMatrix4x4;
+class vtkScalarBarActor;
+class vtkTextProperty;
 class vtkPolyData;
 
 namespace telltale::viz::detail {
@@ -27,6 +29,13 @@ struct LineLayer {
   LineLayer(double r, double g, double b, float width);
   void set(const PolylineSet& s);
 };
+
+/// The overlays' text: 12 pt Arial, near-black, no shadow or italics (legend and bars).
+void style_overlay_text(vtkTextProperty* t);
+
+/// A vertical scalar bar low on the left of the view (the legend holds the upper left),
+/// `height` of the view tall, 5 labels in `label_format`, its title bold at 14 pt.
+void style_lower_left_bar(vtkScalarBarActor* bar, const char* title, const char* label_format, double height);
 
 /// 4x4 taking the unit +X arrow of vtkArrowSource to `length` along `dir` from `origin`.
 void arrow_matrix(vtkMatrix4x4* m, const Vec3& origin, const Vec3& dir, double length);
