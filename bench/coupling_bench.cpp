@@ -59,17 +59,24 @@ void BM_FlyingAeroGrid(benchmark::State& state) {
 BENCHMARK(BM_FlyingAeroGrid);
 
 // One coupled step of the Test 2 case (aero solve + transfer + damped update + rebuild).
+// One coupled step of Test 2 with a state.range(0) x state.range(0) structures grid (the
+// project's own is 10 x 10; 40 x 40 is the fine grid whose sparse tangent factorisation
+// dominated a coupled step before the symbolic analysis was kept per pattern).
 void BM_Test2CoupledStep(benchmark::State& state) {
   auto p = telltale::io::load_project(std::filesystem::path(__FILE__).parent_path().parent_path() /
                                       "resources" / "examples" / "test2-trapezoid.json");
   auto c = p.project.analysis;
+  for (auto& s : c.sails) {
+    s.structure_grid.intervals_u = static_cast<int>(state.range(0));
+    s.structure_grid.intervals_v = static_cast<int>(state.range(0));
+  }
   c.coupling.relaxation_start_step = 2;
   c.coupling.max_steps = 100000;
   telltale::coupling::Runner r(c);
   r.advance();  // the first (aero-only) step: factorisation
   for (auto _ : state) benchmark::DoNotOptimize(r.advance());
 }
-BENCHMARK(BM_Test2CoupledStep)->Unit(benchmark::kMillisecond)->Iterations(20);
+BENCHMARK(BM_Test2CoupledStep)->Arg(10)->Arg(40)->Unit(benchmark::kMillisecond)->Iterations(20);
 
 // The off-body flow survey (aero/flow_survey.h) of the default sloop's solution after
 // state.range(0) aero steps (its wake that long), against one aero step of the same run:
