@@ -5,6 +5,7 @@
 // perpendicular distance. With |r1 x r2| = h |r0| the core is added in the same units.
 #include "aero/detail/biot_savart.h"
 
+#include <immintrin.h>
 #include <omp.h>
 
 #include <cmath>
@@ -88,6 +89,77 @@ __attribute__((always_inline)) inline void normal_row_impl(const SegmentSet& s, 
   }
 }
 
+#if defined(__x86_64__) && !defined(__SANITIZE_THREAD__)
+#define TELLTALE_RSQRT_KERNEL 1
+/// 1 / sqrt(x) to double precision without a square root or a divide: the 14-bit estimate
+/// of AVX-512 and two Newton steps (FMA only; relative error 2^-14 -> 1.5 e^2 -> ~1e-16).
+__attribute__((target("avx512f"), always_inline)) inline __m512d rsqrt_newton(__m512d x) {
+  const __m512d h = _mm512_mul_pd(x, _mm512_set1_pd(0.5)), c = _mm512_set1_pd(1.5);
+  __m512d y = _mm512_maskz_rsqrt14_pd(0xFF, x);
+  y = _mm512_mul_pd(y, _mm512_fnmadd_pd(h, _mm512_mul_pd(y, y), c));
+  return _mm512_mul_pd(y, _mm512_fnmadd_pd(h, _mm512_mul_pd(y, y), c));
+}
+
+/// kernel<kVatistas2> summed over segments [first, last) at p, with its 3 square roots and
+/// 3 divides replaced by three reciprocal square roots (docs/theory.md §3, "Cheaper kernel"):
+/// k / max(sqrt(c^4 + core), floor) = k rsqrt(max(c^4 + core, floor^2)). The same quantities
+/// to about 1e-16 of each, not bit for bit; 8 segments a pass, the tail masked.
+__attribute__((target("avx512f"))) Vec3 sum_v2_avx512(const SegmentSet& s, const Vec3& p, int first,
+                                                      int last) {
+  const int n = last < 0 ? s.size() : last;
+  const double *ax = s.ax.data(), *ay = s.ay.data(), *az = s.az.data();
+  const double *bx = s.bx.data(), *by = s.by.data(), *bz = s.bz.data();
+  const double *g = s.gamma.data(), *core = s.core_term.data();
+  const __m512d px = _mm512_set1_pd(p.x()), py = _mm512_set1_pd(p.y()), pz = _mm512_set1_pd(p.z());
+  const __m512d tiny = _mm512_set1_pd(kTinyLength2), rel = _mm512_set1_pd(kMinRelDistance2),
+                least = _mm512_set1_pd(1e-300);
+  __m512d sx = _mm512_setzero_pd(), sy = _mm512_setzero_pd(), sz = _mm512_setzero_pd();
+  for (int k = first; k < n; k += 8) {
+    const __mmask8 m = n - k >= 8 ? __mmask8(0xFF) : __mmask8((1u << (n - k)) - 1u);
+    const __m512d Ax = _mm512_maskz_loadu_pd(m, ax + k), Ay = _mm512_maskz_loadu_pd(m, ay + k),
+                  Az = _mm512_maskz_loadu_pd(m, az + k), Bx = _mm512_maskz_loadu_pd(m, bx + k),
+                  By = _mm512_maskz_loadu_pd(m, by + k), Bz = _mm512_maskz_loadu_pd(m, bz + k);
+    const __m512d G = _mm512_maskz_loadu_pd(m, g + k), C = _mm512_maskz_loadu_pd(m, core + k);
+    const __m512d r1x = _mm512_sub_pd(px, Ax), r1y = _mm512_sub_pd(py, Ay), r1z = _mm512_sub_pd(pz, Az);
+    const __m512d r2x = _mm512_sub_pd(px, Bx), r2y = _mm512_sub_pd(py, By), r2z = _mm512_sub_pd(pz, Bz);
+    const __m512d r0x = _mm512_sub_pd(Bx, Ax), r0y = _mm512_sub_pd(By, Ay), r0z = _mm512_sub_pd(Bz, Az);
+    const __m512d cx = _mm512_fmsub_pd(r1y, r2z, _mm512_mul_pd(r1z, r2y));
+    const __m512d cy = _mm512_fmsub_pd(r1z, r2x, _mm512_mul_pd(r1x, r2z));
+    const __m512d cz = _mm512_fmsub_pd(r1x, r2y, _mm512_mul_pd(r1y, r2x));
+    const __m512d c2 = _mm512_fmadd_pd(cx, cx, _mm512_fmadd_pd(cy, cy, _mm512_mul_pd(cz, cz)));
+    const __m512d q1 = _mm512_fmadd_pd(r1x, r1x, _mm512_fmadd_pd(r1y, r1y, _mm512_fmadd_pd(r1z, r1z, tiny)));
+    const __m512d q2 = _mm512_fmadd_pd(r2x, r2x, _mm512_fmadd_pd(r2y, r2y, _mm512_fmadd_pd(r2z, r2z, tiny)));
+    const __m512d d1 = _mm512_fmadd_pd(r0x, r1x, _mm512_fmadd_pd(r0y, r1y, _mm512_mul_pd(r0z, r1z)));
+    const __m512d d2 = _mm512_fmadd_pd(r0x, r2x, _mm512_fmadd_pd(r0y, r2y, _mm512_mul_pd(r0z, r2z)));
+    const __m512d kk = _mm512_fmsub_pd(d1, rsqrt_newton(q1), _mm512_mul_pd(d2, rsqrt_newton(q2)));
+    const __m512d r0sq = _mm512_fmadd_pd(r0x, r0x, _mm512_fmadd_pd(r0y, r0y, _mm512_mul_pd(r0z, r0z)));
+    const __m512d fl = _mm512_mul_pd(rel, _mm512_mul_pd(r0sq, r0sq));
+    const __m512d D = _mm512_maskz_max_pd(
+        0xFF, _mm512_maskz_max_pd(0xFF, _mm512_fmadd_pd(c2, c2, C), _mm512_mul_pd(fl, fl)), least);
+    const __m512d f = _mm512_mul_pd(G, _mm512_mul_pd(kk, rsqrt_newton(D)));
+    sx = _mm512_fmadd_pd(f, cx, sx);
+    sy = _mm512_fmadd_pd(f, cy, sy);
+    sz = _mm512_fmadd_pd(f, cz, sz);
+  }
+  alignas(64) double t[3][8];  // (not _mm512_reduce_add_pd: GCC 12 warns inside it)
+  _mm512_store_pd(t[0], sx);
+  _mm512_store_pd(t[1], sy);
+  _mm512_store_pd(t[2], sz);
+  double r[3] = {0.0, 0.0, 0.0};
+  for (int c = 0; c < 3; ++c)
+    for (int l = 0; l < 8; ++l) r[c] += t[c][l];
+  return Vec3(r[0], r[1], r[2]) * kInv4Pi;
+}
+
+bool has_avx512f() {
+  static const bool yes = [] {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx512f") != 0;
+  }();
+  return yes;
+}
+#endif
+
 // Runtime ISA dispatch (GCC ifunc): AVX-512 / AVX2 where the CPU has them, SSE2 otherwise.
 // Not under ThreadSanitizer: the ifunc resolver runs while the dynamic loader relocates, before
 // TSan's runtime is up, and its instrumented code crashes there (the TSan build of
@@ -100,17 +172,23 @@ __attribute__((always_inline)) inline void normal_row_impl(const SegmentSet& s, 
 TELLTALE_CLONES Vec3 sum_at_v1(const SegmentSet& s, const Vec3& p) {
   return sum_at_impl<CoreModel::kVatistas1>(s, p);
 }
-TELLTALE_CLONES Vec3 sum_at_v2(const SegmentSet& s, const Vec3& p) {
-  return sum_at_impl<CoreModel::kVatistas2>(s, p);
+TELLTALE_CLONES Vec3 sum_at_v2_clones(const SegmentSet& s, const Vec3& p, int a, int b) {
+  return sum_at_impl<CoreModel::kVatistas2>(s, p, a, b);
+}
+Vec3 range_v2(const SegmentSet& s, const Vec3& p, int a, int b) {
+#ifdef TELLTALE_RSQRT_KERNEL
+  if (has_avx512f()) return sum_v2_avx512(s, p, a, b);
+#endif
+  return sum_at_v2_clones(s, p, a, b);
+}
+Vec3 sum_at_v2(const SegmentSet& s, const Vec3& p) {
+  return range_v2(s, p, 0, -1);
 }
 TELLTALE_CLONES Vec3 sum_at_s(const SegmentSet& s, const Vec3& p) {
   return sum_at_impl<CoreModel::kSingular>(s, p);
 }
 TELLTALE_CLONES Vec3 range_v1(const SegmentSet& s, const Vec3& p, int a, int b) {
   return sum_at_impl<CoreModel::kVatistas1>(s, p, a, b);
-}
-TELLTALE_CLONES Vec3 range_v2(const SegmentSet& s, const Vec3& p, int a, int b) {
-  return sum_at_impl<CoreModel::kVatistas2>(s, p, a, b);
 }
 TELLTALE_CLONES Vec3 range_s(const SegmentSet& s, const Vec3& p, int a, int b) {
   return sum_at_impl<CoreModel::kSingular>(s, p, a, b);

@@ -7,6 +7,9 @@
 // tree's tolerance where the tree is right and above it where it is not.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "aero/detail/induced_velocity.h"
 #include "aero/solver.h"
 #include "core/run.h"
@@ -135,6 +138,60 @@ TEST(VelocityEvaluator, TheTreecodesSampledErrorIsBelowItsToleranceAndCatchesACr
   std::printf("sampled treecode error / rms speed: %.2e at the defaults, %.2e at angle 0.9 order 1\n",
               good.tree_sampled_error, crude.tree_sampled_error);
   EXPECT_GT(crude.tree_sampled_error, kTreeErrorTolerance);
+}
+
+// The direct kernel (aero/biot_savart.cpp: on AVX-512 three reciprocal square roots with two
+// Newton steps each, in place of three square roots and three divides) against the same
+// formula in long double: Katz & Plotkin's segment with the Vatistas-2 core, its floor and
+// its end guard. Segments of 1 cm to 1 m, points within a core of them, on their lines
+// (inside, beyond their ends, at an end) and 1,000 lengths away; 37 segments, so the 8-wide
+// passes end in a masked tail. Tolerance 1e-13 of the sum of |f| |r1| |r2| over the terms
+// (v = f r1 x r2): r1 x r2 is exact to a few ulps (2e-16) of |r1| |r2| in double, whatever the
+// kernel (on a segment's line it is all round-off), and the estimate's 2^-14 after two Newton
+// steps is 1e-16.
+TEST(VelocityEvaluator, DirectKernelIsTheFormulaToRoundOff) {
+  using LD = long double;
+  SegmentSet s;
+  std::vector<Vec3> pts;
+  unsigned x = 12345u;
+  const auto uni = [&x] {
+    x = x * 1664525u + 1013904223u;
+    return double(x >> 8) / double(1u << 24);
+  };
+  for (int k = 0; k < 37; ++k) {
+    const Vec3 a(uni() * 8.0, uni() * 2.0, 10.0 + uni() * 8.0);
+    const double l = 0.01 * std::pow(100.0, uni());
+    const Vec3 d = Vec3(uni() - 0.5, uni() - 0.5, uni() - 0.5).normalized();
+    s.add(a, a + l * d, uni() - 0.5, 0.05 * l, CoreModel::kVatistas2);
+    pts.push_back(a + 0.5 * l * d + 0.01 * l * d.unitOrthogonal());  // inside the core
+    pts.push_back(a + 0.3 * l * d);                                  // on it
+    pts.push_back(a + 2.0 * l * d);                                  // in line, beyond its end
+    pts.push_back(a);                                                // at its end
+    pts.push_back(a + 1000.0 * l * d.unitOrthogonal());              // far
+  }
+  for (const Vec3& p : pts) {
+    LD v[3] = {0, 0, 0}, scale = 0;
+    for (int k = 0; k < s.size(); ++k) {
+      const auto u = size_t(k);
+      const LD r1[3] = {LD(p.x()) - s.ax[u], LD(p.y()) - s.ay[u], LD(p.z()) - s.az[u]};
+      const LD r2[3] = {LD(p.x()) - s.bx[u], LD(p.y()) - s.by[u], LD(p.z()) - s.bz[u]};
+      const LD r0[3] = {r1[0] - r2[0], r1[1] - r2[1], r1[2] - r2[2]};
+      const LD c[3] = {r1[1] * r2[2] - r1[2] * r2[1], r1[2] * r2[0] - r1[0] * r2[2],
+                       r1[0] * r2[1] - r1[1] * r2[0]};
+      const LD c2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+      const LD n1 = std::sqrt(r1[0] * r1[0] + r1[1] * r1[1] + r1[2] * r1[2] + LD(1e-30));
+      const LD n2 = std::sqrt(r2[0] * r2[0] + r2[1] * r2[1] + r2[2] * r2[2] + LD(1e-30));
+      const LD kk = (r0[0] * r1[0] + r0[1] * r1[1] + r0[2] * r1[2]) / n1 -
+                    (r0[0] * r2[0] + r0[1] * r2[1] + r0[2] * r2[2]) / n2;
+      const LD r0sq = r0[0] * r0[0] + r0[1] * r0[1] + r0[2] * r0[2];
+      const LD den = std::max(std::sqrt(c2 * c2 + LD(s.core_term[u])), LD(1e-12) * r0sq * r0sq);
+      const LD f = LD(s.gamma[u]) * kk / den / (4 * LD(M_PI));
+      for (int i = 0; i < 3; ++i) v[i] += f * c[i];
+      scale += std::abs(f) * n1 * n2;  // |r1 x r2| <= |r1| |r2|: the cross product's round-off
+    }
+    const Vec3 got = induced_velocity(s, CoreModel::kVatistas2, p);
+    for (int i = 0; i < 3; ++i) EXPECT_LE(std::abs(LD(got[i]) - v[i]), 1e-13 * scale) << "component " << i;
+  }
 }
 
 }  // namespace
