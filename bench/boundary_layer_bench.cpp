@@ -133,8 +133,9 @@ coupling::Runner sloop_runner(bool layer, double remarch_tolerance = 0.0) {
   return r;
 }
 
-// Both sails' surfaces of a snapshot (which must outlive them).
-std::vector<boundary_layer::SailSurface> sloop_surfaces(const coupling::Snapshot& snap) {
+void BM_ViscousStageSloop(benchmark::State& state) {
+  coupling::Runner r = sloop_runner(false);
+  const coupling::Snapshot snap = r.snapshot();
   std::vector<boundary_layer::SailSurface> surfs;
   for (std::size_t k = 0; k < snap.sails.size(); ++k) {
     const aero::SurfaceSnapshot& s = snap.aero->surfaces[k];
@@ -147,13 +148,6 @@ std::vector<boundary_layer::SailSurface> sloop_surfaces(const coupling::Snapshot
     surf.leeward_velocity_gff_mps = s.leeward_velocity_gff_mps;
     surfs.push_back(surf);
   }
-  return surfs;
-}
-
-void BM_ViscousStageSloop(benchmark::State& state) {
-  coupling::Runner r = sloop_runner(false);
-  const coupling::Snapshot snap = r.snapshot();
-  const std::vector<boundary_layer::SailSurface> surfs = sloop_surfaces(snap);
   boundary_layer::SailOptions o = r.current_case().boundary_layer;
   o.enabled = true;
   for (auto _ : state)
@@ -165,37 +159,6 @@ void BM_ViscousStageSloop(benchmark::State& state) {
   for (const auto& surf : surfs) F += boundary_layer::sail_boundary_layer(surf, o).friction_force_gff_N;
   char label[128];
   std::snprintf(label, sizeof label, "friction (%.17g, %.17g, %.17g) N", F.x(), F.y(), F.z());
-  state.SetLabel(label);
-}
-
-// The layer of step 16, warm-started (arg 1) from the layer of step 15 (the lines of the
-// update before, as the Runner passes them: boundary_layer::sail_boundary_layer's previous)
-// or cold (arg 0), one thread. The label: the friction force and its largest difference
-// between the cold and the warm layer.
-void BM_ViscousStageSloopWarm(benchmark::State& state) {
-  coupling::Runner r = sloop_runner(false);
-  const coupling::Snapshot before = r.snapshot();
-  r.advance();
-  const coupling::Snapshot snap = r.snapshot();
-  const std::vector<boundary_layer::SailSurface> surfs_before = sloop_surfaces(before),
-                                                 surfs = sloop_surfaces(snap);
-  boundary_layer::SailOptions o = r.current_case().boundary_layer;
-  o.enabled = true;
-  std::vector<boundary_layer::SailBoundaryLayer> previous;
-  for (const auto& surf : surfs_before) previous.push_back(boundary_layer::sail_boundary_layer(surf, o));
-  const bool warm = state.range(0) != 0;
-  for (auto _ : state)
-    for (std::size_t k = 0; k < surfs.size(); ++k)
-      benchmark::DoNotOptimize(
-          boundary_layer::sail_boundary_layer(surfs[k], o, 1, warm ? &previous[k] : nullptr));
-  Vec3 F = Vec3::Zero(), cold = Vec3::Zero();
-  for (std::size_t k = 0; k < surfs.size(); ++k) {
-    F += boundary_layer::sail_boundary_layer(surfs[k], o, 1, &previous[k]).friction_force_gff_N;
-    cold += boundary_layer::sail_boundary_layer(surfs[k], o).friction_force_gff_N;
-  }
-  char label[160];
-  std::snprintf(label, sizeof label, "friction (%.17g, %.17g, %.17g) N, cold - warm %.2e N", F.x(), F.y(),
-                F.z(), (cold - F).lpNorm<Eigen::Infinity>());
   state.SetLabel(label);
 }
 
@@ -223,7 +186,6 @@ void BM_RunnerStepSloop(benchmark::State& state) {
 }
 
 BENCHMARK(BM_ViscousStageSloop)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ViscousStageSloopWarm)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RunnerStepSloop)
     ->Args({0, 0})
     ->Args({1, 0})

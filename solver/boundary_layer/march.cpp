@@ -14,16 +14,9 @@
 namespace telltale::boundary_layer {
 namespace {
 
-// The warm start's range (warm_start): H below which the direct problem of a sub-step has
-// one root, laminar (below the singular point H = 4 with a margin: near it two roots lie
-// close and a start can pick either) and turbulent (below the direct limit's range).
-constexpr double kWarmLaminarMaxH = 3.0;
-constexpr double kWarmTurbulentMaxH = 2.0;
-
 class Marcher {
  public:
-  Marcher(std::span<const double> s, std::span<const double> ue, const Options& o, const Result* warm)
-      : s_(s), ue_(ue), o_(o), warm_(warm && warm->stations.size() >= 3 ? warm : nullptr) {}
+  Marcher(std::span<const double> s, std::span<const double> ue, const Options& o) : s_(s), ue_(ue), o_(o) {}
 
   Result run() {
     start();
@@ -170,58 +163,11 @@ class Marcher {
     if (!std::isfinite(g.theta_m) || !std::isfinite(g.h) || !std::isfinite(g.ue_mps) ||
         !std::isfinite(g.sqrt_ctau))
       return std::nullopt;
-    warm_start(sb, g);
     g.cache.h = g.h;
     g.cache.theta_m = g.theta_m;
     g.cache.ue_mps = g.ue_mps;
     g.cache.sqrt_ctau = g.sqrt_ctau;
     return g;
-  }
-  // The warm layer's ln theta, H and ln sqrt_ctau at s, linear between its stations, where
-  // the stations around s are attached, direct, of this regime and inside the one-root range.
-  struct WarmPoint {
-    double ln_theta, h, ln_s;
-  };
-  std::optional<WarmPoint> warm_at(double s, Regime regime) const {
-    const std::vector<Station>& w = warm_->stations;
-    if (!(s > w[1].s_m && s <= w.back().s_m)) return std::nullopt;
-    std::size_t j = warm_hint_;
-    if (!(j < w.size() && w[j - 1].s_m < s && s <= w[j].s_m)) {
-      const auto it =
-          std::lower_bound(w.begin() + 1, w.end(), s, [](const Station& st, double v) { return st.s_m < v; });
-      j = static_cast<std::size_t>(it - w.begin());
-      warm_hint_ = j;
-    }
-    const FlowState want = regime == Regime::kLaminar ? FlowState::kLaminar : FlowState::kTurbulent;
-    const double h_max = regime == Regime::kLaminar ? kWarmLaminarMaxH : kWarmTurbulentMaxH;
-    const Station &p = w[j - 1], &q = w[j];
-    for (const Station* st : {&p, &q})
-      if (st->state != want || st->inverse || !(st->theta_m > 0.0) || !(st->h < h_max) ||
-          (regime == Regime::kTurbulent && !(st->sqrt_ctau > 0.0)))
-        return std::nullopt;
-    const double t = (s - p.s_m) / (q.s_m - p.s_m);
-    const auto lerp = [t](double a, double b) { return a + t * (b - a); };
-    return WarmPoint{lerp(std::log(p.theta_m), std::log(q.theta_m)), lerp(p.h, q.h),
-                     regime == Regime::kTurbulent ? lerp(std::log(p.sqrt_ctau), std::log(q.sqrt_ctau)) : 0.0};
-  }
-  // The predictor g for the sub-step x_ -> sb replaced by x_ plus the warm layer's change
-  // from x_.s_m to sb, where both starts lie in the one-root range (so that neither can pick
-  // another branch of the direct problem than the cold march's).
-  void warm_start(double sb, LayerState& g) const {
-    if (!warm_) return;
-    const double h_max = x_.regime == Regime::kLaminar ? kWarmLaminarMaxH : kWarmTurbulentMaxH;
-    if (!(x_.h < h_max) || !(g.h < h_max) || !x_.cache.has_logs) return;
-    const std::optional<WarmPoint> wa = warm_at(x_.s_m, x_.regime), wb = warm_at(sb, x_.regime);
-    if (!wa || !wb) return;
-    const double h = x_.h + (wb->h - wa->h);
-    if (!(h < h_max) || !(h > 1.05)) return;
-    g.cache.ln_theta_m = x_.cache.ln_theta_m + (wb->ln_theta - wa->ln_theta);
-    g.theta_m = std::exp(g.cache.ln_theta_m);
-    g.h = h;
-    if (x_.regime == Regime::kTurbulent && x_.sqrt_ctau > 0.0) {
-      g.cache.ln_sqrt_ctau = x_.cache.ln_sqrt_ctau + (wb->ln_s - wa->ln_s);
-      g.sqrt_ctau = std::exp(g.cache.ln_sqrt_ctau);
-    }
   }
   void advance_to(const LayerState& b) {
     prev_ = x_;
@@ -318,8 +264,6 @@ class Marcher {
   std::span<const double> s_, ue_;
   mutable std::size_t j_hint_ = 1;  // ue_at's last interval (s_[j - 1], s_[j])
   const Options& o_;
-  const Result* warm_;                 // the last update's layer of this line (warm_start)
-  mutable std::size_t warm_hint_ = 1;  // warm_at's last interval
   Result r_;
   LayerState x_;
   LayerState prev_;  // the state before x_ (predict)
@@ -333,10 +277,9 @@ class Marcher {
 
 }  // namespace
 
-Result march(std::span<const double> s_m, std::span<const double> ue_mps, const Options& options,
-             const Result* warm) {
+Result march(std::span<const double> s_m, std::span<const double> ue_mps, const Options& options) {
   validate_input(s_m, ue_mps, options);
-  return Marcher(s_m, ue_mps, options, warm).run();
+  return Marcher(s_m, ue_mps, options).run();
 }
 
 }  // namespace telltale::boundary_layer

@@ -59,14 +59,7 @@ struct Result {
 /// Marches the layer along s_m (strictly increasing, s_m[0] the sharp edge or the
 /// stagnation point) with edge velocity ue_mps (>= 0; ue_mps[0] == 0 marks a
 /// stagnation point). Throws ValidationError for invalid options or input.
-/// warm: the same line's layer of the last update (its stations), or null. Where it and the
-/// march are both attached, direct and well inside the direct problem's one-root range, the
-/// Newton solve of a sub-step starts from this march's state plus the warm layer's change
-/// over the same arc length instead of the linear extrapolation of the last two sub-steps.
-/// Only the start moves: the converged state is the one the residuals fix, to the Newton
-/// tolerance (docs/boundary-layer.md "Cost": the bound and its checks).
-Result march(std::span<const double> s_m, std::span<const double> ue_mps, const Options& options = {},
-             const Result* warm = nullptr);
+Result march(std::span<const double> s_m, std::span<const double> ue_mps, const Options& options = {});
 
 /// Squire-Young drag coefficient of one surface from its trailing-edge layer:
 /// Cd = 2 theta / c (ue_TE / U_inf)^((H_TE + 5) / 2).

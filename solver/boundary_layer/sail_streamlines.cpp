@@ -153,7 +153,7 @@ std::vector<double> speeds_along(const Ctx& c, const SailLine& l) {
 
 // The layer of face f for the seed at height v in row j; fl: its trace (trace_seed).
 SailLine line_of(const Ctx& c, Face f, int j, double v, const std::optional<Attachment>& att,
-                 const geometry::FlowLine& fl, const SailLine* warm) {
+                 const geometry::FlowLine& fl) {
   SailLine line;
   line.face = f;
   line.row = j;
@@ -200,10 +200,7 @@ SailLine line_of(const Ctx& c, Face f, int j, double v, const std::optional<Atta
   if (trip) mo.forced_transition_s_m = *trip * line.points.back().s_m;
   std::vector<double> s;
   for (const LinePoint& p : line.points) s.push_back(p.s_m);
-  // The same line of the last update as the march's warm start, where it starts the same way.
-  const bool same = warm && warm->face == line.face && warm->row == line.row &&
-                    warm->stagnation_start == line.stagnation_start;
-  line.layer = march(s, ue, mo, same ? &warm->layer : nullptr);
+  line.layer = march(s, ue, mo);
   if (line.layer.transition_s_m) line.transition = point_at_s(line.points, *line.layer.transition_s_m);
   std::optional<double> sep = line.layer.turbulent_separation_s_m;
   if (line.layer.bubble_burst && line.layer.laminar_separation_s_m &&
@@ -347,9 +344,9 @@ SailBoundaryLayer sail_boundary_layer(const SailSurface& surface, const SailOpti
   // order, and so the result, does not depend on the thread count).
   const int n_lines = c.nj * per_row * 2;
   out.lines.resize(static_cast<std::size_t>(n_lines));
-  const bool same_lines = previous && previous->lines.size() == out.lines.size() &&
-                          previous->panels_i == c.ni && previous->panels_j == c.nj;
-  const bool reuse = same_lines && options.remarch_tolerance > 0.0;
+  const bool reuse = previous && options.remarch_tolerance > 0.0 &&
+                     previous->lines.size() == out.lines.size() && previous->panels_i == c.ni &&
+                     previous->panels_j == c.nj;
   std::vector<char> kept(static_cast<std::size_t>(n_lines), 0);
   std::vector<std::exception_ptr> failed(static_cast<std::size_t>(n_lines));
   const int nt = threads > 0 ? threads : omp_get_max_threads();
@@ -395,8 +392,8 @@ SailBoundaryLayer sail_boundary_layer(const SailSurface& surface, const SailOpti
         continue;
       }
       const int j = row_of(q);
-      out.lines[slot] = line_of(c, face_of(q), j, height_of(q), att[static_cast<std::size_t>(j)],
-                                traces[slot], same_lines ? &previous->lines[slot] : nullptr);
+      out.lines[slot] =
+          line_of(c, face_of(q), j, height_of(q), att[static_cast<std::size_t>(j)], traces[slot]);
     } catch (...) {
       failed[slot] = std::current_exception();
     }
