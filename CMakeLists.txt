@@ -61,6 +61,14 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 # its kernels for the processor at run time (docs/theory.md §3, "Dense LU").
 set(BLA_VENDOR OpenBLAS)
 find_package(LAPACK REQUIRED)
+# The membranes' unsymmetric sparse tangent (structure/newton.cpp) through UMFPACK, Debian's
+# SuiteSparse (libsuitesparse-dev), by Eigen's UmfPackSupport: 5.6x less CPU than Eigen's own
+# SparseLU on a 40 x 40 structures grid (docs/theory.md §5, "The tangent's factorisation").
+find_path(UMFPACK_INCLUDE_DIR umfpack.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(UMFPACK_LIBRARY umfpack REQUIRED)
+add_library(telltale_umfpack INTERFACE)
+target_include_directories(telltale_umfpack SYSTEM INTERFACE ${UMFPACK_INCLUDE_DIR})
+target_link_libraries(telltale_umfpack INTERFACE ${UMFPACK_LIBRARY})
 
 include(GNUInstallDirs)
 enable_testing()

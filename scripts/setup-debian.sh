@@ -13,6 +13,8 @@ PACKAGES=(
   libeigen3-dev libnanoflann-dev nlohmann-json3-dev libcli11-dev libfmt-dev libnlopt-dev
   # the lattice's dense LU: a tuned, runtime-dispatched BLAS / LAPACK whose threads are OpenMP's
   libopenblas-openmp-dev
+  # the membranes' sparse tangent LU (UMFPACK)
+  libsuitesparse-dev
   # geometry export (STEP / IGES)
   libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev
   libocct-data-exchange-dev libocct-ocaf-dev

@@ -12,4 +12,5 @@ telltale_solver_library(structure
     results.cpp
     spec_validate.cpp
     structures_grid.cpp
-  DEPS telltale::core)
+  DEPS telltale::core
+  PRIVATE_DEPS telltale_umfpack)

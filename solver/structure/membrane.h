@@ -171,7 +171,7 @@ struct SolveOptions {
   double displacement_tolerance_rel = 1e-7;  ///< max node update <= tol * grid size
   double max_step_rel = 0.1;                 ///< step limit: max node update / grid size
   int load_steps = 1;                        ///< load factors k/load_steps, k = 1..n
-  bool follower_stiffness = true;            ///< include the pressure load stiffness (SparseLU)
+  bool follower_stiffness = true;            ///< include the pressure load stiffness (unsymmetric: an LU)
   double slack_stiffness_fraction = 1e-6;    ///< tangent-only stiffness of slack cords (x AE/l)
   const CancellationToken* cancel = nullptr;
 

@@ -5,6 +5,7 @@
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
+#include <Eigen/UmfPackSupport>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -32,14 +33,17 @@ double max_node_norm(const Eigen::VectorXd& v) {
   return m;
 }
 
-// SparseLU with its symbolic analysis (column ordering, elimination tree) done once per
-// sparsity pattern: a membrane's tangent keeps its pattern across Newton iterations and
-// coupled steps (the cords and free nodes do not change), so only the numeric
-// factorisation is repeated. One cached analysis per pattern, a few patterns per thread
-// (one per sail of a rig).
+// The unsymmetric tangent's LU: UMFPACK (Debian's SuiteSparse), about 5.6x less CPU than
+// Eigen's SparseLU on a 40 x 40 grid's 4,800 unknowns (factorise + solve 17 ms against 94 ms,
+// one thread), and its residual as small (docs/theory.md §5, "The tangent's factorisation").
+// Its symbolic analysis (column ordering, elimination tree) is done once per sparsity pattern:
+// a membrane's tangent keeps its pattern across Newton iterations and coupled steps (the
+// cords and free nodes do not change), so only the numeric factorisation is repeated. One
+// cached analysis per pattern, a few patterns per thread (one per sail of a rig).
+using TangentLu = Eigen::UmfPackLU<SpMat>;
 class PatternLu {
  public:
-  Eigen::SparseLU<SpMat>& for_matrix(const SpMat& k) {
+  TangentLu& for_matrix(const SpMat& k) {
     for (Entry& e : cache_)
       if (e.same_pattern(k)) return *e.lu;
     if (cache_.size() >= 8) cache_.erase(cache_.begin());
@@ -47,7 +51,7 @@ class PatternLu {
     e.rows = k.rows();
     e.outer.assign(k.outerIndexPtr(), k.outerIndexPtr() + k.outerSize() + 1);
     e.inner.assign(k.innerIndexPtr(), k.innerIndexPtr() + k.nonZeros());
-    e.lu = std::make_unique<Eigen::SparseLU<SpMat>>();
+    e.lu = std::make_unique<TangentLu>();
     e.lu->analyzePattern(k);
     cache_.push_back(std::move(e));
     return *cache_.back().lu;
@@ -57,7 +61,7 @@ class PatternLu {
   struct Entry {
     Eigen::Index rows = 0;
     std::vector<SpMat::StorageIndex> outer, inner;
-    std::unique_ptr<Eigen::SparseLU<SpMat>> lu;
+    std::unique_ptr<TangentLu> lu;
     bool same_pattern(const SpMat& k) const {
       return k.isCompressed() && k.rows() == rows && static_cast<size_t>(k.nonZeros()) == inner.size() &&
              std::equal(outer.begin(), outer.end(), k.outerIndexPtr()) &&
@@ -68,7 +72,7 @@ class PatternLu {
 };
 
 // Symmetric tangent: LDLT, accepted only with positive pivots; otherwise (follower stiffness,
-// indefinite after the eq. 10 peak) SparseLU. Returns false if the matrix is singular.
+// indefinite after the eq. 10 peak) the LU. Returns false if the matrix is singular.
 bool solve_tangent(const SpMat& k_in, const Eigen::VectorXd& r, bool symmetric, Eigen::VectorXd& dx) {
   SpMat k = k_in;
   k.makeCompressed();
@@ -80,8 +84,8 @@ bool solve_tangent(const SpMat& k_in, const Eigen::VectorXd& r, bool symmetric, 
     }
   }
   thread_local PatternLu cache;
-  Eigen::SparseLU<SpMat>& lu = cache.for_matrix(k);
-  lu.factorize(k);
+  TangentLu& lu = cache.for_matrix(k);
+  lu.factorize(k);  // UMFPACK keeps a view of k: factorise and solve while k is alive
   if (lu.info() != Eigen::Success) return false;
   dx = lu.solve(r);
   return dx.allFinite();
