@@ -39,14 +39,11 @@ std::string full_text(const OverlayContent& content, const OverlayVisibility& vi
   }
   if (vis.mast && !content.mast.empty() && !content.mast_note.empty()) out += content.mast_note + "\n";
   if (vis.flow && (!content.flow_lines.empty() || content.flow_slice)) {
-    std::snprintf(
-        line, sizeof line,
-        "Off-body flow of step %d: %d streamlines and a slice\n  at Z = %.1f m, coloured by V / V_R\n",
-        content.flow_step, content.flow_lines.line_count(),
-        content.flow_slice && !content.flow_slice->grid.points_gff_m.empty()
-            ? content.flow_slice->grid.points_gff_m.front().z()
-            : 0.0);
+    std::snprintf(line, sizeof line, "Off-body flow of step %d: %d streamlines%s, coloured by V / V_R\n",
+                  content.flow_step, content.flow_lines.line_count(),
+                  content.flow_slice ? " and a slice" : "");
     out += line;
+    if (content.flow_slice) out += "  slice " + content.flow_slice_place + "\n";
   }
   if (section_fraction >= 0.0) {
     std::snprintf(line, sizeof line, "Section at %.0f%% of the luff (magenta)\n", section_fraction * 100.0);
@@ -96,6 +93,7 @@ std::string compact_text(const OverlayContent& content, const OverlayVisibility&
   if (vis.flow && (!content.flow_lines.empty() || content.flow_slice)) {
     std::snprintf(line, sizeof line, "Off-body flow (step %d): colour = V / V_R\n", content.flow_step);
     out += line;
+    if (content.flow_slice) out += "  slice " + content.flow_slice_place + "\n";
   }
   if (section_fraction >= 0.0) {
     std::snprintf(line, sizeof line, "Section at %.0f%% of the luff (magenta)\n", section_fraction * 100.0);

@@ -77,6 +77,7 @@ struct OverlayContent {
   /// node values V / V_R. flow_step: the solver step the survey is of.
   PolylineSet flow_lines;
   std::optional<SurfaceLayer> flow_slice;
+  std::string flow_slice_place;  ///< where the slice is, for the legend ("Z = 5.2 m (40 % of the rig's top)")
   int flow_step = 0;
 };
 

@@ -2,6 +2,7 @@
 #include "viz/overlays_from_snapshot.h"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "viz/boundary_layer_lines.h"
 
@@ -93,6 +94,37 @@ void add_wind(OverlayContent& out, const OverlayOptions& options, double tallest
   if (w.velocity_gff_mps.allFinite() && w.velocity_gff_mps.norm() > 0.0) out.wind = w;
 }
 
+}  // namespace
+
+void set_flow_slice(OverlayContent& out, const aero::FlowSurvey& f, const aero::FlowSlice& sl) {
+  out.flow_slice.reset();
+  out.flow_slice_place.clear();
+  if (sl.nx < 2 || sl.ny < 2 || sl.points_gff_m.size() != static_cast<std::size_t>(sl.nx * sl.ny) ||
+      sl.velocity_gff_mps.size() != sl.points_gff_m.size())
+    return;
+  const double v_ref = f.reference_speed_mps > 0.0 ? f.reference_speed_mps : 1.0;
+  SurfaceLayer layer;
+  layer.label = "flow slice";
+  layer.grid.ni = sl.nx;
+  layer.grid.nj = sl.ny;
+  layer.grid.points_gff_m = sl.points_gff_m;
+  layer.scalar.title = "V / V_R";
+  layer.scalar.location = ScalarLocation::kNode;
+  for (const Vec3& v : sl.velocity_gff_mps) layer.scalar.values.push_back(v.norm() / v_ref);
+  out.flow_slice = std::move(layer);
+  char place[96];
+  if (sl.normal_axis == 0)
+    std::snprintf(place, sizeof place, "vertical at X = %.2f m (across the wind)", sl.position_m);
+  else if (f.rig_top_m > 0.0)
+    std::snprintf(place, sizeof place, "horizontal at Z = %.2f m (%.0f %% of the rig's top)", sl.height_m,
+                  100.0 * sl.height_m / f.rig_top_m);
+  else
+    std::snprintf(place, sizeof place, "horizontal at Z = %.2f m", sl.height_m);
+  out.flow_slice_place = place;
+}
+
+namespace {
+
 // The survey's lines and slice, coloured by V / V_R (the survey's reference speed).
 void add_flow(OverlayContent& out, const aero::FlowSurvey& f) {
   const double v_ref = f.reference_speed_mps > 0.0 ? f.reference_speed_mps : 1.0;
@@ -102,19 +134,7 @@ void add_flow(OverlayContent& out, const aero::FlowSurvey& f) {
     for (double s : l.speed_mps) ratio.push_back(s / v_ref);
     out.flow_lines.add(l.points_gff_m, ratio);
   }
-  const aero::FlowSlice& sl = f.slice;
-  if (sl.nx >= 2 && sl.ny >= 2 && sl.points_gff_m.size() == static_cast<std::size_t>(sl.nx * sl.ny) &&
-      sl.velocity_gff_mps.size() == sl.points_gff_m.size()) {
-    SurfaceLayer layer;
-    layer.label = "flow slice";
-    layer.grid.ni = sl.nx;
-    layer.grid.nj = sl.ny;
-    layer.grid.points_gff_m = sl.points_gff_m;
-    layer.scalar.title = "V / V_R";
-    layer.scalar.location = ScalarLocation::kNode;
-    for (const Vec3& v : sl.velocity_gff_mps) layer.scalar.values.push_back(v.norm() / v_ref);
-    out.flow_slice = std::move(layer);
-  }
+  set_flow_slice(out, f, f.slice);
   out.flow_step = f.step;
 }
 

@@ -23,6 +23,11 @@ struct OverlayOptions {
       1e-3;  ///< the mould is drawn as a ghost once the flying shape moved this far
 };
 
+/// `slice` (the survey's own, or one cut from its volume: aero::cut_slice) as `out`'s flow
+/// slice, coloured by V / V_R of `survey`, with where it is for the legend. A slice with no
+/// points clears it.
+void set_flow_slice(OverlayContent& out, const aero::FlowSurvey& survey, const aero::FlowSlice& slice);
+
 /// Streamlines need aero results on the grid drawn (flying, or the mould before the
 /// flying shape exists); the ghost needs a flying shape; cords need the structure's
 /// cords; forces need aero results. What a step lacks is left empty.

@@ -239,6 +239,29 @@ QImage VtkViewWidget::grabFramebuffer() {
   return image;
 }
 
+int VtkViewWidget::shader_programs() {
+  auto& d = *impl_;
+  if (d.gl->context() == nullptr || !d.window->GetReadyForRendering()) return -1;
+  d.gl->makeCurrent();
+  QOpenGLExtraFunctions* f = d.gl->context()->extraFunctions();
+  // Mesa names shaders and programs from one counter, from 1 up, and VTK keeps its programs
+  // for the context's life: a scan of the first names finds them all (the default scene
+  // holds about 20; a name beyond the scan would be a leak of thousands of objects).
+  constexpr GLuint kScan = 8192;
+  int programs = 0;
+  for (GLuint id = 1; id <= kScan; ++id)
+    if (f->glIsProgram(id) == GL_TRUE) ++programs;
+  return programs;
+}
+
+bool VtkViewWidget::render_unshown() {
+  auto& d = *impl_;
+  if (d.gl->context() == nullptr || !d.window->GetReadyForRendering()) return false;
+  d.gl->makeCurrent();
+  render_scene();
+  return true;
+}
+
 // On the screen the GL window covers this widget; painted only for grab_window.
 void VtkViewWidget::paintEvent(QPaintEvent*) {
   if (!impl_->painting_for_grab) return;

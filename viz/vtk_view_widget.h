@@ -50,6 +50,14 @@ class VtkViewWidget : public QWidget {
   /// threads spend about as much again): unlike the wall time, it does not grow when other
   /// programs load the machine, so callers pace their redraws by it.
   double last_render_cpu_ms() const;
+  /// The GL program objects alive in the view's context (-1 before it has one): VTK compiles
+  /// one per shader variant it meets and keeps it, so a frame that makes this grow paid for
+  /// a compile (a run's first frames, unless warmed: warm_up()).
+  int shader_programs();
+  /// Renders the scene once into the back buffer, not shown (the next paint draws over it),
+  /// not counted in frames_painted: compiles the shaders of the actors now in the scene.
+  /// False before the window has a context.
+  bool render_unshown();
   /// Empty when the context is usable; otherwise why not (e.g. GL version too old).
   QString gl_problem() const;
   /// The scene rendered now and read back (device pixels); null before the window has a

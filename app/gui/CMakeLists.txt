@@ -9,6 +9,7 @@ add_subdirectory(plots)
 add_library(telltale_gui STATIC
   main_window.h main_window.cpp
   default_scene.h default_scene.cpp
+  warm_up.h warm_up.cpp
   first_frame_capture.h first_frame_capture.cpp
   main_window_run.cpp
   main_window_project.cpp
@@ -21,7 +22,8 @@ add_library(telltale_gui STATIC
   run/run_panel.h run/run_panel.cpp
   run/live_text.h run/live_text.cpp
   run/run_guard.h run/run_guard.cpp
-  run/series_export.h run/series_export.cpp)
+  run/series_export.h run/series_export.cpp
+  run/flow_slice_controls.h run/flow_slice_controls.cpp)
 add_library(telltale::gui ALIAS telltale_gui)
 set_target_properties(telltale_gui PROPERTIES AUTOMOC ON)
 target_include_directories(telltale_gui PUBLIC ${PROJECT_SOURCE_DIR})

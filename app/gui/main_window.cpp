@@ -54,6 +54,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   stale_banner_->hide();
   view_->installEventFilter(this);
   show_document_mould(true);
+  // The shader warm-up once the view's first frame is shown (app/gui/warm_up.h), queued so
+  // that it runs after the swap, not inside the paint.
+  connect(view_, &viz::VtkViewWidget::frame_swapped, this, [this] {
+    if (!shaders_warmed_) QTimer::singleShot(0, this, &MainWindow::warm_shaders);
+  });
   // Edits, undo and redo redraw the mould; a run's result, while one is shown, stays with
   // a "stale" banner when the project no longer is the one it was computed for.
   connect(doc_, &gui::Document::project_changed, this, [this] {

@@ -35,6 +35,7 @@ class Document;
 
 namespace telltale::app {
 
+class FlowSliceControls;
 class RunController;
 class RunPanel;
 class SeriesExport;
@@ -53,6 +54,10 @@ class MainWindow : public QMainWindow {
   gui::Document* document() const { return doc_; }
   RunController* run_controller() const { return run_; }
   RunPanel* run_panel() const { return run_panel_; }
+  FlowSliceControls* flow_slice_controls() const { return flow_slice_; }
+  /// The shader warm-up (app/gui/warm_up.h) ran: the view's first frame was shown and the
+  /// run's kinds of content were drawn once, unshown.
+  bool shaders_warmed() const { return shaders_warmed_; }
 
   /// Opens a project file (main_window_project.cpp) without asking: a run going on is
   /// ended and the old run's frames, slider and plots are cleared. Returns false (and
@@ -112,6 +117,8 @@ class MainWindow : public QMainWindow {
 
  private:
   bool docks_sized_ = false;
+  bool shaders_warmed_ = false;
+  void warm_shaders();  ///< main_window_view.cpp
 
  protected:
   /// Unsaved edits: asks Save / Discard / Cancel (main_window.cpp); a run is cancelled first.
@@ -139,6 +146,7 @@ class MainWindow : public QMainWindow {
   void build_view_menu_overlays(QMenu* view);  ///< main_window_view.cpp
   void build_field_menu(QMenu* view);          ///< main_window_colour.cpp: View > Colour sails by
   viz::SailField sail_field() const;           ///< the field chosen there (ΔCp by default)
+  void build_flow_slice_dock(QMenu* view);     ///< View > Off-body slice plane (main_window_view.cpp)
   void show_overlays(const RunFrame& frame);   ///< main_window_view.cpp
   void build_run_dock();
   void connect_run_control();
@@ -164,6 +172,7 @@ class MainWindow : public QMainWindow {
   viz::VtkViewWidget* view_ = nullptr;
   std::unique_ptr<viz::Scene> scene_;
   std::unique_ptr<viz::Overlays> overlays_;
+  FlowSliceControls* flow_slice_ = nullptr;  ///< the off-body slice plane's controls (its dock)
   gui::Document* doc_ = nullptr;
   gui::Panels panels_;
   RunController* run_ = nullptr;

@@ -19,6 +19,7 @@
 
 #include "app/gui/document/document.h"
 #include "app/gui/main_window.h"
+#include "app/gui/run/flow_slice_controls.h"
 #include "app/gui/run/run_controller.h"
 #include "app/gui/run/run_panel.h"
 #include "app/gui/run/series_export.h"
@@ -150,7 +151,7 @@ bool MainWindow::export_series(const QString& pvd_path, QString* error) {
   try {
     prepare_series_folder(fs_path(pvd_path));
     const io::FolderLock lock(series_folder(fs_path(pvd_path)), "the folder", "; choose another folder");
-    write_series(frames, fs_path(pvd_path));
+    write_series(frames, fs_path(pvd_path), nullptr, {}, flow_slice_->plane());
   } catch (const std::exception& e) {
     return fail(QString::fromStdString(e.what()));
   }
@@ -162,7 +163,7 @@ bool MainWindow::start_series_export(const QString& pvd_path, QString* error) {
   QString why;
   auto frames = kept_frames();
   const int total = static_cast<int>(frames.size());
-  if (!series_export_->start(std::move(frames), pvd_path, &why)) {
+  if (!series_export_->start(std::move(frames), pvd_path, &why, flow_slice_->plane())) {
     statusBar()->showMessage(why);
     if (error != nullptr) *error = why;
     return false;

@@ -3,13 +3,20 @@
 // drawing a run frame's overlays (viz/overlays.h).
 #include <QAction>
 #include <QActionGroup>
+#include <QDockWidget>
+#include <QElapsedTimer>
 #include <QMenu>
 #include <QStatusBar>
+#include <cstdio>
 #include <functional>
 
+#include "app/gui/document/document.h"
 #include "app/gui/main_window.h"
+#include "app/gui/run/flow_slice_controls.h"
 #include "app/gui/run/run_controller.h"
+#include "app/gui/warm_up.h"
 #include "viz/overlays.h"
+#include "viz/overlays_from_snapshot.h"
 #include "viz/scene.h"
 #include "viz/vtk_view_widget.h"
 
@@ -58,6 +65,7 @@ void MainWindow::build_view_menu_overlays(QMenu* view) {
       view_->request_render();
     });
   }
+  build_flow_slice_dock(view);
   // The wake sheets belong to the scene, not the overlays: draw_frame drops them when off
   // (from above and astern they hide the ghost and the windward streamlines).
   QAction* wakes = view->addAction(tr("&Wake sheets"));
@@ -98,9 +106,80 @@ void MainWindow::build_view_menu_overlays(QMenu* view) {
   }
 }
 
-void MainWindow::show_overlays(const RunFrame& frame) {
+// The off-body slice plane (run/flow_slice_controls.h): a dock beside the Run dock, hidden
+// until View > Off-body slice plane opens it; moving the plane redraws the shown step's
+// overlays with the plane cut from its survey's volume.
+void MainWindow::build_flow_slice_dock(QMenu* view) {
+  auto* dock = new QDockWidget(tr("Off-body slice"), this);
+  dock->setObjectName(QStringLiteral("dock.flow_slice"));
+  flow_slice_ = new FlowSliceControls(dock);
+  dock->setWidget(flow_slice_);
+  addDockWidget(Qt::BottomDockWidgetArea, dock);
+  dock->hide();
+  QAction* open = dock->toggleViewAction();
+  open->setText(tr("Off-body slice &plane (move it)"));
+  open->setObjectName(QStringLiteral("action.view.flow_slice"));
+  view->addAction(open);
+  connect(flow_slice_, &FlowSliceControls::plane_changed, this, [this] {
+    if (!showing_run_ || !shown_frame_) return;
+    show_overlays(*shown_frame_);
+    view_->request_render();
+  });
+}
+
+// Once, after the view's first frame is on the screen: draw a run frame's kinds of content
+// unshown (app/gui/warm_up.h), every overlay on, then the mould again. The programs VTK
+// compiles for them stay with the context, so a run's first frames compile none.
+void MainWindow::warm_shaders() {
+  if (shaders_warmed_ || showing_run_) return;
+  // TELLTALE_NO_SHADER_WARMUP: main's behaviour, to measure what the warm-up saves
+  // (tests/app/first_frame_test.cpp, bench/gui_run_bench.sh).
+  static const bool off = qEnvironmentVariableIsSet("TELLTALE_NO_SHADER_WARMUP");
+  if (off) return;
+  static const bool profile = qEnvironmentVariableIsSet("TELLTALE_PROFILE_FRAMES");
+  QElapsedTimer t;
+  t.start();
+  const int before = profile ? view_->shader_programs() : 0;
+  const viz::OverlayVisibility shown = overlays_->visibility();
   try {
-    overlays_->set_content(frame.overlays);
+    auto [scene, over] = warm_up_content(doc_->project().analysis);
+    viz::OverlayVisibility all;
+    for (bool* flag : {&all.ghost, &all.streamlines, &all.forces, &all.cords, &all.section, &all.wind,
+                       &all.mast, &all.legend, &all.flow})
+      *flag = true;
+    scene_->set_content(scene);
+    overlays_->set_content(over);
+    overlays_->set_visibility(all);
+    if (!view_->render_unshown()) return;  // no context yet: the next frame tries again
+  } catch (const std::exception&) {
+    // An invalid project draws no mould either; the warm-up waits for the next frame.
+    overlays_->set_visibility(shown);
+    show_document_mould(false);
+    return;
+  }
+  shaders_warmed_ = true;
+  overlays_->set_visibility(shown);
+  show_document_mould(false);
+  if (profile)
+    std::fprintf(stderr, "shader warm-up: %d -> %d GL programs, %.1f ms\n", before, view_->shader_programs(),
+                 t.nsecsElapsed() * 1e-6);
+}
+
+// The frame's overlays, with the designer's slice plane cut from its survey's volume once
+// they moved it (a survey without a volume keeps its own slice).
+void MainWindow::show_overlays(const RunFrame& frame) {
+  const aero::FlowSurvey* survey = frame.snapshot ? frame.snapshot->flow_survey.get() : nullptr;
+  if (flow_slice_ != nullptr) flow_slice_->set_survey(survey);
+  const SlicePlane plane = flow_slice_ != nullptr ? flow_slice_->plane() : SlicePlane{};
+  try {
+    if (plane.moved && survey != nullptr && !survey->volume.empty()) {
+      viz::OverlayContent content = frame.overlays;
+      viz::set_flow_slice(content, *survey,
+                          aero::cut_slice(survey->volume, plane.normal_axis, plane.position_m));
+      overlays_->set_content(content);
+    } else {
+      overlays_->set_content(frame.overlays);
+    }
   } catch (const std::exception& e) {  // inconsistent overlays: the sails stay drawn
     statusBar()->showMessage(tr("Cannot draw the overlays: %1").arg(QString::fromStdString(e.what())));
   }

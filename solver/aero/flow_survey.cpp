@@ -14,6 +14,7 @@ FlowSurveySettings FlowSurveySettings::from(const Options& o) {
   FlowSurveySettings s;
   s.seeds_per_height = o.flow_survey_seeds_per_height;
   s.slice_height_fraction = o.flow_survey_slice_height_fraction;
+  s.volume_levels = o.flow_survey_volume_levels;
   return s;
 }
 
@@ -250,7 +251,64 @@ FlowSlice slice_points(const TraceBox& box, double height_m, int long_side) {
   return sl;
 }
 
+// The volume's nodes: a horizontal grid over the box (`long_side` nodes along its longer
+// side, as the slice's) at `levels` heights from the box's floor to its roof.
+FlowVolume volume_nodes(const TraceBox& box, int long_side, int levels) {
+  FlowVolume v;
+  if (levels < 2) return v;
+  const FlowSlice plan = slice_points(box, box.lo.z(), long_side);
+  v.nx = plan.nx;
+  v.ny = plan.ny;
+  v.nz = levels;
+  v.lo = box.lo;
+  v.hi = box.hi;
+  return v;
+}
+
 }  // namespace
+
+Vec3 FlowVolume::node(int i, int j, int k) const {
+  const Vec3 d = hi - lo;
+  return lo + Vec3(d.x() * i / (nx - 1), d.y() * j / (ny - 1), d.z() * k / (nz - 1));
+}
+
+FlowSlice cut_slice(const FlowVolume& v, int normal_axis, double position_m) {
+  FlowSlice s;
+  if (v.empty() || v.velocity_gff_mps.size() != static_cast<size_t>(v.nx) * v.ny * v.nz) return s;
+  const int axis = normal_axis == 0 ? 0 : 2;
+  const int layers = axis == 0 ? v.nx : v.nz;
+  const double lo = v.lo[axis], hi = v.hi[axis];
+  const double p = std::clamp(position_m, lo, hi);
+  // The two node layers about p and the weight of the upper one.
+  const double t = hi > lo ? (p - lo) / (hi - lo) * (layers - 1) : 0.0;
+  const int a = std::clamp(static_cast<int>(std::floor(t)), 0, layers - 2);
+  const double w = t - a;
+  auto at = [&](int i, int j, int k) {
+    return v.velocity_gff_mps[(static_cast<size_t>(k) * v.ny + j) * v.nx + i];
+  };
+  s.normal_axis = axis;
+  s.position_m = p;
+  s.height_m = axis == 2 ? p : 0.0;
+  s.nx = axis == 0 ? v.ny : v.nx;  // vertical: Y across, Z up; horizontal: X along, Y across
+  s.ny = axis == 0 ? v.nz : v.ny;
+  s.points_gff_m.reserve(static_cast<size_t>(s.nx) * s.ny);
+  s.velocity_gff_mps.reserve(s.points_gff_m.capacity());
+  for (int j = 0; j < s.ny; ++j)
+    for (int i = 0; i < s.nx; ++i) {
+      Vec3 x;
+      if (axis == 0) {
+        x = v.node(a, i, j);
+        x.x() = p;
+        s.velocity_gff_mps.push_back((1.0 - w) * at(a, i, j) + w * at(a + 1, i, j));
+      } else {
+        x = v.node(i, j, a);
+        x.z() = p;
+        s.velocity_gff_mps.push_back((1.0 - w) * at(i, j, a) + w * at(i, j, a + 1));
+      }
+      s.points_gff_m.push_back(x);
+    }
+  return s;
+}
 
 FlowSurvey survey_flow(const UnsteadySolver& solver, const FlowSurveySettings& settings, int step) {
   const auto start = std::chrono::steady_clock::now();
@@ -261,6 +319,7 @@ FlowSurvey survey_flow(const UnsteadySolver& solver, const FlowSurveySettings& s
   if (rig.sails.empty()) return out;
   const double chord = solver.mean_chord_m();
   const double height = rig.hi.z();
+  out.rig_top_m = height;
   // A chord, or a quarter of the rig's height if that is more.
   const double margin = std::max(chord, 0.25 * height);
   const TraceBox box = survey_box(rig, margin, solver.options().mirror);
@@ -281,6 +340,16 @@ FlowSurvey survey_flow(const UnsteadySolver& solver, const FlowSurveySettings& s
                            settings.slice_points_long);
   out.slice.velocity_gff_mps = solver.velocity_at(out.slice.points_gff_m);
   out.points_evaluated += static_cast<long long>(out.slice.points_gff_m.size());
+  out.volume = volume_nodes(box, settings.volume_points_long, settings.volume_levels);
+  if (!out.volume.empty()) {
+    std::vector<Vec3> nodes;
+    nodes.reserve(static_cast<size_t>(out.volume.nx) * out.volume.ny * out.volume.nz);
+    for (int k = 0; k < out.volume.nz; ++k)
+      for (int j = 0; j < out.volume.ny; ++j)
+        for (int i = 0; i < out.volume.nx; ++i) nodes.push_back(out.volume.node(i, j, k));
+    out.volume.velocity_gff_mps = solver.velocity_at(nodes);
+    out.points_evaluated += static_cast<long long>(nodes.size());
+  }
   out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }

@@ -30,19 +30,44 @@ struct FlowLine {
   std::string seed;  ///< "upstream" or "slot"
 };
 
-/// A horizontal plane of points, i-fastest: point (i, j) = points_gff_m[j * nx + i].
+/// A plane of points, i-fastest: point (i, j) = points_gff_m[j * nx + i]. The survey's own
+/// slice is horizontal (normal_axis 2, at Z = height_m); one cut from the volume may also be
+/// vertical (normal_axis 0, at X = position_m: across the rig and its slots).
 struct FlowSlice {
   int nx = 0, ny = 0;
-  double height_m = 0.0;
+  double height_m = 0.0;    ///< Z of a horizontal slice
+  int normal_axis = 2;      ///< 2: horizontal (Z constant); 0: vertical across the wind (X constant)
+  double position_m = 0.0;  ///< the plane's coordinate along its normal axis (= height_m when horizontal)
   std::vector<Vec3> points_gff_m;
   std::vector<Vec3> velocity_gff_mps;
 };
 
+/// The velocity on a regular grid over the survey box, i fastest, then j, then k: node
+/// (i, j, k) = lo + (i, j, k) * spacing, its velocity velocity_gff_mps[(k * ny + j) * nx + i].
+/// A designer's slice plane is cut from it anywhere in the box (cut_slice) without the
+/// solver: after a run, and at every kept step, with no call into the running solver
+/// (docs/theory.md §3, "Off-body flow survey").
+struct FlowVolume {
+  int nx = 0, ny = 0, nz = 0;
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+  std::vector<Vec3> velocity_gff_mps;
+  bool empty() const { return nx < 2 || ny < 2 || nz < 2; }
+  Vec3 node(int i, int j, int k) const;
+};
+
+/// The plane of `volume` at `position_m` along `normal_axis` (2: horizontal at that Z, 0:
+/// vertical at that X), its points the volume's nodes in the plane's two axes and its
+/// velocities linear between the two node layers about it (position clamped into the box).
+/// Empty (nx = ny = 0) when the volume is.
+FlowSlice cut_slice(const FlowVolume& volume, int normal_axis, double position_m);
+
 struct FlowSurvey {
   int step = 0;                      ///< the solver step the survey is of
   double reference_speed_mps = 0.0;  ///< V_R of the solver (the views colour speed / V_R)
+  double rig_top_m = 0.0;            ///< the rig's top height (slice heights are fractions of it)
   std::vector<FlowLine> lines;
   FlowSlice slice;
+  FlowVolume volume;               ///< empty when flow_survey_volume_levels = 0
   long long points_evaluated = 0;  ///< velocity evaluations made
   double wall_time_s = 0.0;  ///< what the survey took (a record of its cost, for the views and summary.json)
 };
@@ -52,6 +77,10 @@ struct FlowSurveySettings {
   int seeds_per_height = 8;            ///< upstream rake seeds at each of the three heights
   double slice_height_fraction = 0.4;  ///< slice height / the rig's top height
   int slice_points_long = 48;          ///< slice points along its longer side
+  int volume_levels = 12;              ///< node layers of the volume over the box's height; 0 = none
+  /// Volume nodes along the box's longer side: half the slice's, so that a volume of 12
+  /// layers costs about 3,700 points on the default sloop (3/4 of the lines and slice).
+  int volume_points_long = 24;
   /// Streamline step as a fraction of the mean chord: 0.15 keeps the 4th-order tracer's error
   /// (h^4) far under a pixel of a whole-rig view, and a line through a sloop's box takes about
   /// 150 steps.

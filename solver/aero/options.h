@@ -170,6 +170,12 @@ struct Options {
   int flow_survey_every_steps = 0;
   int flow_survey_seeds_per_height = 8;            ///< upstream rake seeds at each of 3 heights
   double flow_survey_slice_height_fraction = 0.4;  ///< slice height / the rig's top height
+  /// Node layers of the survey's velocity volume over its box's height (the slice's grid at
+  /// each), from which the GUI cuts a slice plane the designer moves (horizontal at any
+  /// height, vertical at any X) without the solver; 0 = none (the slice stays fixed).
+  /// 12 layers of 24 x 13 nodes on the default sloop: 3,744 points, 3/4 of the lines' and
+  /// the slice's (docs/theory.md §3).
+  int flow_survey_volume_levels = 12;
 
   /// Converged when the estimated remaining force change is below force_tolerance for
   /// convergence_window consecutive steps, and at least min_steps have run: the lift

@@ -112,6 +112,10 @@ opt::Table<Options> make_table() {
       opt::scalar<O>("flow_survey_slice_height_fraction", "Flow survey slice height", "", 0.0, 1.0,
                      "height of the speed slice, fraction of the rig's top",
                      TT_REF(flow_survey_slice_height_fraction)),
+      opt::scalar<O>("flow_survey_volume_levels", "Flow survey volume levels", "", 0, 64,
+                     "node layers of the speed volume the views cut a movable slice from; 0 = none "
+                     "(the slice stays at its height)",
+                     TT_REF(flow_survey_volume_levels)),
       opt::scalar<O>("force_tolerance", "Aero force tolerance", "", 1e-12, 0.5,
                      "aero-only convergence: estimated remaining relative force change",
                      TT_REF(force_tolerance)),

@@ -69,6 +69,9 @@ PolyData snapshot_polydata(const coupling::Snapshot& snap);
 /// (lines: tension_N, strain, kind 0 u / 1 v / 2 diag+ / 3 diag-), and "bodies" when the
 /// case has a mast or hull (bodies_piece below).
 std::vector<std::pair<std::string, PolyData>> snapshot_parts(const coupling::Snapshot& snap);
+/// The "flow" part of snapshot_parts: the survey's streamlines, then its slice (the GUI writes
+/// it with the slice plane the designer moved, aero::cut_slice, in place of the survey's own).
+PolyData flow_polydata(const aero::FlowSurvey& survey);
 
 /// The bodies (io/run_bodies.cpp, docs/bodies.md), when the step has any: the "bodies"
 /// part (the panels with cp, source_mps, doublet_m2ps, velocity_mps, body_index per cell)

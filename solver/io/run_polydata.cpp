@@ -112,6 +112,12 @@ void flow_piece(const aero::FlowSurvey& f, PolyData& d) {
 
 }  // namespace
 
+PolyData flow_polydata(const aero::FlowSurvey& f) {
+  PolyData d;
+  flow_piece(f, d);
+  return d;
+}
+
 PolyData snapshot_polydata(const coupling::Snapshot& s) {
   PolyData d;
   sails_piece(s, d);

@@ -4,6 +4,7 @@
 // Stokes' theorem round a wing section.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -169,6 +170,72 @@ TEST(FlowSurvey, SurveyOfAWingSeedsUpstreamAndStaysInItsBox) {
     EXPECT_LT(dv, bound);
   }
   EXPECT_GT(f.points_evaluated, static_cast<long long>(f.slice.velocity_gff_mps.size()));
+  // The volume (flow_survey_volume_levels, 12 by default) over the same box, each node's
+  // velocity the solver's at that node (the layout: i fastest, then j, then k).
+  ASSERT_EQ(f.volume.nz, set.volume_levels);
+  ASSERT_EQ(f.volume.velocity_gff_mps.size(), static_cast<size_t>(f.volume.nx * f.volume.ny * f.volume.nz));
+  for (const auto& [i, j, k] : {std::array<int, 3>{0, 0, 0}, std::array<int, 3>{3, 2, 5},
+                                std::array<int, 3>{f.volume.nx - 1, f.volume.ny - 1, f.volume.nz - 1}}) {
+    const Vec3 at = s.velocity_at({f.volume.node(i, j, k)}).front();
+    const Vec3& stored =
+        f.volume.velocity_gff_mps[static_cast<size_t>((k * f.volume.ny + j) * f.volume.nx + i)];
+    EXPECT_LT((stored - at).norm(), 1e-12 * at.norm()) << "node " << i << ", " << j << ", " << k;
+  }
+}
+
+// aero::cut_slice: a plane cut from the volume is linear between the two node layers about
+// it, so a field linear in every coordinate is reproduced exactly (to round-off, 1e-12) at
+// every point of a horizontal and of a vertical plane between layers; a position beyond the
+// box is clamped to its face.
+TEST(FlowSurvey, CutSliceOfALinearFieldIsExactOnBothPlanes) {
+  FlowVolume v;
+  v.nx = 5;
+  v.ny = 4;
+  v.nz = 6;
+  v.lo = Vec3(-1.0, -2.0, 0.0);
+  v.hi = Vec3(3.0, 2.0, 5.0);
+  auto field = [](const Vec3& p) {
+    return Vec3(1.0 + 0.5 * p.x() - 0.2 * p.z(), 0.3 * p.y(), 0.1 * p.x() + 0.4 * p.z());
+  };
+  for (int k = 0; k < v.nz; ++k)
+    for (int j = 0; j < v.ny; ++j)
+      for (int i = 0; i < v.nx; ++i) v.velocity_gff_mps.push_back(field(v.node(i, j, k)));
+  const FlowSlice h = cut_slice(v, 2, 1.7);
+  ASSERT_EQ(h.nx, 5);
+  ASSERT_EQ(h.ny, 4);
+  EXPECT_DOUBLE_EQ(h.height_m, 1.7);
+  const FlowSlice x = cut_slice(v, 0, 0.35);
+  ASSERT_EQ(x.nx, 4);  // Y across
+  ASSERT_EQ(x.ny, 6);  // Z up
+  EXPECT_EQ(x.normal_axis, 0);
+  for (const FlowSlice* sl : {&h, &x}) {
+    ASSERT_EQ(sl->velocity_gff_mps.size(), sl->points_gff_m.size());
+    for (size_t q = 0; q < sl->points_gff_m.size(); ++q) {
+      EXPECT_NEAR(sl->points_gff_m[q][sl->normal_axis], sl->position_m, 1e-12);
+      EXPECT_LT((sl->velocity_gff_mps[q] - field(sl->points_gff_m[q])).norm(), 1e-12);
+    }
+  }
+  EXPECT_DOUBLE_EQ(cut_slice(v, 2, 99.0).position_m, 5.0);  // clamped to the roof
+  EXPECT_TRUE(cut_slice(FlowVolume{}, 2, 1.0).points_gff_m.empty());
+}
+
+// One layer is no volume: refused with the field, the value and the limit; 65 is past the table's.
+TEST(FlowSurvey, VolumeLevelsOutsideTheirLimitsAreRefusedByName) {
+  Options o;
+  o.flow_survey_volume_levels = 1;
+  const Validator one = o.validate("aero.");
+  ASSERT_EQ(one.problems().size(), 1u);
+  EXPECT_EQ(
+      one.problems().front(),
+      "aero.flow_survey_volume_levels = 1, violated constraint: aero.flow_survey_volume_levels = 0 or 2 <= "
+      "aero.flow_survey_volume_levels <= 64");
+  o.flow_survey_volume_levels = 65;
+  const Validator many = o.validate("aero.");
+  ASSERT_EQ(many.problems().size(), 1u);
+  EXPECT_NE(many.problems().front().find("aero.flow_survey_volume_levels = 65"), std::string::npos);
+  EXPECT_NE(many.problems().front().find("<= 64"), std::string::npos);
+  o.flow_survey_volume_levels = 0;
+  EXPECT_TRUE(o.validate("aero.").ok());
 }
 
 }  // namespace

@@ -88,3 +88,11 @@ target_include_directories(test_app_run_guard PRIVATE ${PROJECT_SOURCE_DIR})
 telltale_add_gtest(test_app_tour_items SOURCES tour_items_test.cpp
                    LIBS telltale::gui Qt6::Test VTK::CommonCore VTK::RenderingCore LABELS gui)
 target_include_directories(test_app_tour_items PRIVATE ${PROJECT_SOURCE_DIR})
+
+# The off-body slice plane a designer moves (app/gui/run/flow_slice_controls.h).
+telltale_add_gtest(test_app_flow_slice SOURCES flow_slice_test.cpp LIBS telltale::gui Qt6::Test LABELS gui)
+target_include_directories(test_app_flow_slice PRIVATE ${PROJECT_SOURCE_DIR})
+
+# A run's first frames compile no shaders (app/gui/warm_up.h).
+telltale_add_gtest(test_app_first_frame SOURCES first_frame_test.cpp LIBS telltale::gui Qt6::Test LABELS gui)
+target_include_directories(test_app_first_frame PRIVATE ${PROJECT_SOURCE_DIR})

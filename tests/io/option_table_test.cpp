@@ -396,11 +396,12 @@ TEST_P(ExampleCanonical, LoadsToTheSameCaseAsVersion2) {
   EXPECT_EQ(after["aero"]["flow_survey_every_steps"], 0);  // the off-body survey: off
   EXPECT_EQ(after["aero"]["flow_survey_seeds_per_height"], defaults.flow_survey_seeds_per_height);
   EXPECT_EQ(after["aero"]["flow_survey_slice_height_fraction"], defaults.flow_survey_slice_height_fraction);
+  EXPECT_EQ(after["aero"]["flow_survey_volume_levels"], defaults.flow_survey_volume_levels);
   for (const char* k :
        {"mode", "reference_area", "spanwise_collocation", "steady_wake_relaxations", "steady_wake_rows",
         "wake_merge_after_chords", "divergence_force_coefficient", "velocity_evaluator", "tree_opening_angle",
         "tree_order", "tree_leaf_size", "matrix_free_above_unknowns", "flow_survey_every_steps",
-        "flow_survey_seeds_per_height", "flow_survey_slice_height_fraction"})
+        "flow_survey_seeds_per_height", "flow_survey_slice_height_fraction", "flow_survey_volume_levels"})
     after["aero"].erase(k);
   // max_wake_rows: the examples do not set it; its default is now 0 (tied to the force
   // tolerance) where the previous build wrote 160.

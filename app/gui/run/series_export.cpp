@@ -30,7 +30,8 @@ void prepare_series_folder(const std::filesystem::path& pvd) {
 }
 
 int write_series(const std::vector<std::shared_ptr<const RunFrame>>& frames, const std::filesystem::path& pvd,
-                 const std::atomic<bool>* cancel, const std::function<void(int)>& on_step) {
+                 const std::atomic<bool>* cancel, const std::function<void(int)>& on_step,
+                 const SlicePlane& plane) {
   const std::string sub = subfolder(pvd);
   io::PvdSeries series(pvd);
   int done = 0;
@@ -38,7 +39,15 @@ int write_series(const std::vector<std::shared_ptr<const RunFrame>>& frames, con
     if (cancel != nullptr && cancel->load()) break;
     const coupling::Snapshot& snap = *frame->snapshot;
     std::vector<std::string> files;
-    for (const auto& [part, data] : io::snapshot_parts(snap)) {
+    auto parts = io::snapshot_parts(snap);
+    if (plane.moved && snap.flow_survey && !snap.flow_survey->volume.empty())
+      for (auto& [part, data] : parts)
+        if (part == "flow") {  // the plane the view draws, not the survey's own slice
+          aero::FlowSurvey moved = *snap.flow_survey;
+          moved.slice = aero::cut_slice(moved.volume, plane.normal_axis, plane.position_m);
+          data = io::flow_polydata(moved);
+        }
+    for (const auto& [part, data] : parts) {
       char name[64];
       std::snprintf(name, sizeof name, "step_%05d_%s.vtp", snap.record.step, part.c_str());
       const std::string file = sub + "/" + name;
@@ -68,7 +77,7 @@ void SeriesExport::cancel() {
 }
 
 bool SeriesExport::start(std::vector<std::shared_ptr<const RunFrame>> frames, const QString& pvd_path,
-                         QString* error) {
+                         QString* error, const SlicePlane& plane) {
   auto refuse = [&](const QString& why) {
     if (error != nullptr) *error = tr("Could not export the ParaView series to %1: %2").arg(pvd_path, why);
     return false;
@@ -92,22 +101,25 @@ bool SeriesExport::start(std::vector<std::shared_ptr<const RunFrame>> frames, co
   cancel_ = false;
   done_ = 0;
   const int total = static_cast<int>(frames.size());
-  thread_ = std::thread([this, frames = std::move(frames), pvd, total, lock = std::move(lock)] {
+  thread_ = std::thread([this, frames = std::move(frames), pvd, total, plane, lock = std::move(lock)] {
     bool ok = true;
     QString message;
     int done = 0;
     try {
-      done = write_series(frames, pvd, &cancel_, [this, total](int k) {
-        done_ = k;
-        if (progress_posted_.exchange(true)) return;  // the GUI has not read the last one yet
-        QMetaObject::invokeMethod(
-            this,
-            [this, total] {
-              progress_posted_ = false;
-              emit progress(done_.load(), total);
-            },
-            Qt::QueuedConnection);
-      });
+      done = write_series(
+          frames, pvd, &cancel_,
+          [this, total](int k) {
+            done_ = k;
+            if (progress_posted_.exchange(true)) return;  // the GUI has not read the last one yet
+            QMetaObject::invokeMethod(
+                this,
+                [this, total] {
+                  progress_posted_ = false;
+                  emit progress(done_.load(), total);
+                },
+                Qt::QueuedConnection);
+          },
+          plane);
     } catch (const std::exception& e) {
       ok = false;
       done = done_.load();

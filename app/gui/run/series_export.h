@@ -16,6 +16,8 @@
 #include <thread>
 #include <vector>
 
+#include "app/gui/run/flow_slice_controls.h"
+
 namespace telltale::app {
 
 struct RunFrame;
@@ -23,9 +25,11 @@ struct RunFrame;
 /// Writes `frames` as the series `pvd` ("<stem>_vtp/step_NNNNN_<part>.vtp" beside it).
 /// `on_step(k)` after step k (1-based) is complete and listed; returns the number of steps
 /// written (fewer than frames.size() when `cancel` became true). Throws io::IoError /
-/// std::exception naming the file.
+/// std::exception naming the file. A moved `plane` is written as each survey's slice (cut
+/// from its volume, as the view draws it); else the survey's own slice.
 int write_series(const std::vector<std::shared_ptr<const RunFrame>>& frames, const std::filesystem::path& pvd,
-                 const std::atomic<bool>* cancel = nullptr, const std::function<void(int)>& on_step = {});
+                 const std::atomic<bool>* cancel = nullptr, const std::function<void(int)>& on_step = {},
+                 const SlicePlane& plane = {});
 
 /// The folder the series is written in (the .pvd's; "." for a bare file name).
 std::filesystem::path series_folder(const std::filesystem::path& pvd);
@@ -43,7 +47,8 @@ class SeriesExport : public QObject {
   /// Starts writing `frames` to `pvd_path` on a worker thread. False with the reason in
   /// `error` (another export is going on, no frames, the folder is not writable); nothing
   /// is started then.
-  bool start(std::vector<std::shared_ptr<const RunFrame>> frames, const QString& pvd_path, QString* error);
+  bool start(std::vector<std::shared_ptr<const RunFrame>> frames, const QString& pvd_path, QString* error,
+             const SlicePlane& plane = {});
   void cancel();
   bool busy() const { return busy_; }
   QString path() const { return path_; }
