@@ -8,6 +8,7 @@
 #include <QMenu>
 #include <QStatusBar>
 #include <cstdio>
+#include <ctime>
 #include <functional>
 
 #include "app/gui/document/document.h"
@@ -128,7 +129,7 @@ void MainWindow::build_flow_slice_dock(QMenu* view) {
 }
 
 // Once, after the view's first frame is on the screen: draw a run frame's kinds of content
-// unshown (app/gui/warm_up.h), every overlay on, then the mould again. The programs VTK
+// unshown (app/gui/warm_up.h) with the layers shown, then the mould again. The programs VTK
 // compiles for them stay with the context, so a run's first frames compile none.
 void MainWindow::warm_shaders() {
   if (shaders_warmed_ || showing_run_) return;
@@ -139,14 +140,21 @@ void MainWindow::warm_shaders() {
   static const bool profile = qEnvironmentVariableIsSet("TELLTALE_PROFILE_FRAMES");
   QElapsedTimer t;
   t.start();
+  auto cpu_ms = [] {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
+  };
+  const double cpu0 = cpu_ms();
   const int before = profile ? view_->shader_programs() : 0;
   const viz::OverlayVisibility shown = overlays_->visibility();
   try {
     auto [scene, over] = warm_up_content(doc_->project().analysis);
-    viz::OverlayVisibility all;
-    for (bool* flag : {&all.ghost, &all.streamlines, &all.forces, &all.cords, &all.section, &all.wind,
-                       &all.mast, &all.legend, &all.flow})
-      *flag = true;
+    // The layers shown now, the ones a run will draw (plus the off-body flow, drawn once a
+    // survey arrives): every layer on also compiled the programs of cords and the section
+    // plane, which a run does not draw unless asked, and doubled the warm-up's time.
+    viz::OverlayVisibility all = shown;
+    all.flow = true;
     scene_->set_content(scene);
     overlays_->set_content(over);
     overlays_->set_visibility(all);
@@ -161,8 +169,8 @@ void MainWindow::warm_shaders() {
   overlays_->set_visibility(shown);
   show_document_mould(false);
   if (profile)
-    std::fprintf(stderr, "shader warm-up: %d -> %d GL programs, %.1f ms\n", before, view_->shader_programs(),
-                 t.nsecsElapsed() * 1e-6);
+    std::fprintf(stderr, "shader warm-up: %d -> %d GL programs, %.1f ms (%.1f ms GUI-thread CPU)\n", before,
+                 view_->shader_programs(), t.nsecsElapsed() * 1e-6, cpu_ms() - cpu0);
 }
 
 // The frame's overlays, with the designer's slice plane cut from its survey's volume once
