@@ -73,7 +73,9 @@ BENCHMARK(BM_Test2CoupledStep)->Unit(benchmark::kMillisecond)->Iterations(20);
 
 // The off-body flow survey (aero/flow_survey.h) of the default sloop's solution after
 // state.range(0) aero steps (its wake that long), against one aero step of the same run:
-// the cost of one survey frame in the views (summary.json's flow_survey.wall_time_s).
+// the cost of one survey frame in the views (summary.json's flow_survey.wall_time_s);
+// state.range(1): its velocity volume's layers (flow_survey_volume_levels; 0 = none), so that
+// the volume's share is measured in one binary, interleaved.
 void BM_FlowSurveySloop(benchmark::State& state) {
   auto p = telltale::io::load_project(std::filesystem::path(__FILE__).parent_path().parent_path() /
                                       "resources" / "examples" / "default-sloop.json");
@@ -83,7 +85,8 @@ void BM_FlowSurveySloop(benchmark::State& state) {
   c.aero.force_tolerance = 1e-12;
   telltale::coupling::Runner r(c);
   for (int k = 0; k < state.range(0); ++k) r.advance();
-  const auto settings = telltale::aero::FlowSurveySettings::from(c.aero);
+  auto settings = telltale::aero::FlowSurveySettings::from(c.aero);
+  settings.volume_levels = static_cast<int>(state.range(1));
   long long points = 0;
   std::size_t lines = 0;
   for (auto _ : state) {
@@ -96,7 +99,13 @@ void BM_FlowSurveySloop(benchmark::State& state) {
   state.counters["points"] = static_cast<double>(points);
   state.counters["lines"] = static_cast<double>(lines);
 }
-BENCHMARK(BM_FlowSurveySloop)->Arg(20)->Arg(80)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_FlowSurveySloop)
+    ->Args({20, 0})
+    ->Args({20, 12})
+    ->Args({80, 0})
+    ->Args({80, 12})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 }  // namespace
 
