@@ -174,6 +174,11 @@ void SeparationIteration::validate(Validator& v) const {
   v.in_range("separation_iteration.modes_v", double(modes_v), 1.0, 20.0);
   v.in_range("separation_iteration.edge_exponent", edge_exponent, 0.0, 2.0);
   v.in_range("separation_iteration.max_pressure_solves", double(max_pressure_solves), 2.0, 200.0);
+  if (set_lines_rad)
+    for (int side = 0; side < 2; ++side)
+      v.in_range(
+          side == 0 ? "separation_iteration.set_lines_rad[0]" : "separation_iteration.set_lines_rad[1]",
+          (*set_lines_rad)[size_t(side)], 0.1, M_PI - 0.1, " rad");
   v.require(region != LeeRegion::kOpenWake || pressure != BubblePressure::kFree,
             "separation_iteration.pressure = free, violated constraint: an open wake's pressure is the "
             "lines' or set (with net outflow free any uniform outflow would do)");
@@ -223,6 +228,7 @@ SeparationFixedPoint mast_separation_fixed_point(const BodySolver& solver, int b
     out.separation_rad = theta;
     return out;
   }
+  if (o.set_lines_rad) theta = *o.set_lines_rad;
   const BodyResult* flow = &wall.bodies[size_t(body)];
   // Per side a bracket of the fixed point: a line whose layer separates behind it (next >
   // theta) is a lower bound, one whose layer separates ahead of it an upper bound. The map
@@ -254,6 +260,10 @@ SeparationFixedPoint mast_separation_fixed_point(const BodySolver& solver, int b
       out.bubble = solve_with_bubble(solver, onset, spec);
     }
     flow = &out.bubble.flow.bodies[size_t(body)];
+    if (o.set_lines_rad) {  // the lines are set: no layer, no iteration
+      out.converged = true;
+      break;
+    }
     const std::array<double, 2> next = lines(*flow, theta, reached);
     if (!reached[0] || !reached[1]) {
       out.message = "mast separation: the layer on the bubble's flow does not separate on the " +
@@ -291,6 +301,7 @@ SeparationFixedPoint mast_separation_fixed_point(const BodySolver& solver, int b
     out.message = os.str();
   }
   out.separation_rad = out.history_rad.empty() ? theta : out.history_rad.back();
+  out.line_speed_mps = line_speed(*flow, out.separation_rad);
   // Cp at the rear, between the two sides' last centroids.
   const size_t a = sides[0].back().second, b = sides[1].back().second;
   const double ta = M_PI - sides[0].back().first, tb = M_PI - sides[1].back().first;

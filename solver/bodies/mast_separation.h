@@ -41,14 +41,6 @@ std::optional<double> ring_separation(const std::vector<std::pair<double, size_t
                                       SeparationCriterion criterion, std::string& kind,
                                       const boundary_layer::Options& layer = {});
 
-/// The bubble's pressure in the fixed point.
-enum class BubblePressure {
-  kSeparationLine,  ///< the speed at the lines in the last flow (free-streamline: the bubble
-                    ///< holds the separation point's pressure), taken again each iteration
-  kFree,            ///< the least-squares q_b of solve_with_bubble
-  kSet,             ///< a set bubble Cp (SeparationIteration::cp_bubble), e.g. a measured base's
-};
-
 /// What the separated lee side is (docs/bodies.md "An open wake behind the mast").
 enum class LeeRegion {
   kClosedBubble,  ///< net-zero source, its recovery in a closure zone on the rear line
@@ -61,14 +53,18 @@ struct SeparationIteration {
   double tolerance_deg = 0.1;  ///< converged when both lines' changes are below this
   int max_iterations = 30;
   BubblePressure pressure = BubblePressure::kSeparationLine;
-  double cp_bubble = -1.1;       ///< with kSet
-  int modes_u = 9, modes_v = 3;  ///< the bubble's modes (BubbleSpec)
+  double cp_bubble = kMeasuredCylinderBaseCp;  ///< with kSet
+  int modes_u = 9, modes_v = 3;                ///< the bubble's modes (BubbleSpec)
   LeeRegion region = LeeRegion::kClosedBubble;
   double edge_exponent = 0.0;  ///< the bubble's modes' (BubbleSpec::edge_exponent)
   /// kOpenWake with kSeparationLine: at each set of lines the wake's speed q_b is found so
   /// that the speed at the lines in its own flow is q_b (the secant method, at most this
   /// many solves); a closed bubble takes the last flow's.
   int max_pressure_solves = 20;
+  /// Set lines (port, starboard: the angles from the stagnation line, both > 0) instead of
+  /// the layer's: one region on them and no iteration, e.g. the open wake's base pressure as
+  /// a function of its line (docs/bodies.md "The open wake's base pressure").
+  std::optional<std::array<double, 2>> set_lines_rad;
   boundary_layer::Options layer;
   void validate(Validator& v) const;
 };
@@ -88,6 +84,10 @@ struct SeparationFixedPoint {
   double cp_base = 0.0;           ///< Cp at the rear of the ring (theta = 180 deg, between the centroids)
   double net_outflow_m3ps = 0.0;  ///< sum V_N dS over the region (0 for a closed bubble)
   int pressure_solves = 0;        ///< bubble solves spent on q_b (kOpenWake)
+  /// The mean tangential speed at the last lines in the last flow: q_b's own with
+  /// kSeparationLine (the speed continuous at the lines), else the attached flow's there
+  /// beside a set q_b (the jump the free-streamline condition would not allow).
+  double line_speed_mps = 0.0;
 };
 
 /// On a vertical mast of `solver` (body `body`, uniform `onset`): the layer's lines at the

@@ -14,6 +14,8 @@ const opt::EnumNames<SeparationCriterion> kSeparationCriterionNames{
     {SeparationCriterion::kBoundaryLayer, "boundary_layer"}};
 const opt::EnumNames<BasePressure> kBasePressureNames{{BasePressure::kEdge, "edge"},
                                                       {BasePressure::kSet, "set"}};
+const opt::EnumNames<BubblePressure> kBubblePressureNames{{BubblePressure::kSeparationLine, "lines"},
+                                                          {BubblePressure::kSet, "set"}};
 
 namespace {
 
@@ -57,6 +59,14 @@ opt::Table<MastSpec> make_mast() {
                      "the lee side an open wake (net source outflow at the separation lines' pressure, "
                      "no closure on the mast) instead of the closed bubble",
                      TT_REF(bubble.open_wake)),
+      opt::enumeration<M>("bubble_pressure", "Lee pressure from", kBubblePressureNames,
+                          "lines: the flow's next to the separation lines (the open wake's: their speed); "
+                          "set: bubble_cp, e.g. a measured base pressure",
+                          TT_REF(bubble.pressure)),
+      opt::scalar<M>("bubble_cp", "Lee Cp", "", -3.0, 0.99,
+                     "the lee region's Cp with bubble_pressure set, against the apparent wind at the "
+                     "mast's mid-height (a circular cylinder's measured subcritical base: -1.0 to -1.2)",
+                     TT_REF(bubble.cp)),
       opt::scalar<M>("bubble_separation_deg", "Separation angle", "deg", 30.0, 170.0,
                      "from the stagnation line round each side (angle criterion)",
                      TT_REF(bubble.separation_deg)),

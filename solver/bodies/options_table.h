@@ -12,6 +12,7 @@ namespace telltale::bodies {
 extern const opt::EnumNames<MastSection> kMastSectionNames;
 extern const opt::EnumNames<SeparationCriterion> kSeparationCriterionNames;
 extern const opt::EnumNames<BasePressure> kBasePressureNames;
+extern const opt::EnumNames<BubblePressure> kBubblePressureNames;  ///< the run's: no kFree
 const opt::Table<MastSpec>& mast_table();
 const opt::Table<HullSpec>& hull_table();
 

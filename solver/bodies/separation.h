@@ -22,6 +22,22 @@ enum class SeparationCriterion {
                    ///< (boundary_layer_separation)
 };
 
+/// The separated lee region's pressure (the mast's bubble or open wake).
+enum class BubblePressure {
+  kSeparationLine,  ///< the speed at the lines in the last flow (free-streamline: the region
+                    ///< holds the separation point's pressure), taken again each iteration
+  kFree,            ///< the least-squares q_b of solve_with_bubble (the fixed point only)
+  kSet,             ///< a set Cp, e.g. a measured base's (kMeasuredCylinderBaseCp)
+};
+
+/// A circular cylinder's measured base pressure at subcritical Reynolds numbers (Re_D 1e4 -
+/// 2e5, the mast's regime): Cp_b -1.0 to -1.2 (Roshko 1961, J. Fluid Mech. 10, 345-356, its
+/// compilation of the subcritical data; Achenbach 1968, J. Fluid Mech. 34, 625-639), the
+/// middle of the band. The steady open wake cannot find it (its own base is -0.65:
+/// docs/bodies.md "The open wake's base pressure"), so a model that needs it takes it as
+/// Parkinson & Jandali (1970) do: as the one measured input.
+inline constexpr double kMeasuredCylinderBaseCp = -1.1;
+
 /// The mast's lee bubble in a project's run (the project file's `mast.bubble*` fields,
 /// bodies/options_table.h; docs/bodies.md "The mast's lee bubble in a run").
 struct LeeBubbleOptions {
@@ -49,6 +65,11 @@ struct LeeBubbleOptions {
   /// held to the rear line, the lines' speed taken again each step (relaxed); docs/bodies.md
   /// "An open wake behind the mast".
   bool open_wake = false;
+  /// The region's pressure: kSeparationLine (the flow's next to the lines; the open wake's
+  /// the lines' speed, relaxed each step) or kSet (`cp`, against the apparent wind at the
+  /// mast's mid-height: a measured base's, Parkinson & Jandali's one input).
+  BubblePressure pressure = BubblePressure::kSeparationLine;
+  double cp = kMeasuredCylinderBaseCp;  ///< with kSet
 };
 
 /// How the hull's base pressure is set (BaseFlowOptions::pressure).

@@ -176,7 +176,11 @@ void MastBubble::build(const aero::BodySnapshot& m, const wind::OnsetFlow& flow,
     q2 += (m.velocity_gff_mps[p].squaredNorm() - w.back()) * m.panel_area_m2[p];
     a += m.panel_area_m2[p];
   }
-  const double qb = a > 0.0 && q2 > 0.0 ? std::sqrt(q2 / a) : speed_mid_;
+  double qb = a > 0.0 && q2 > 0.0 ? std::sqrt(q2 / a) : speed_mid_;
+  // A set Cp (a measured base's) against the apparent wind at mid-height: docs/bodies.md
+  // "The open wake's base pressure".
+  const bool set = options_.pressure == bodies::BubblePressure::kSet;
+  if (set) qb = speed_mid_ * std::sqrt(1.0 - options_.cp);
   if (options_.open_wake) {  // docs/bodies.md "An open wake behind the mast"
     spec.net_zero = false;   // the wake's fluid leaves downstream
     spec.recovery_u = 0.0;   // no closure on the mast: the pressure held to the rear line
@@ -186,7 +190,7 @@ void MastBubble::build(const aero::BodySnapshot& m, const wind::OnsetFlow& flow,
   auto bubble = std::make_unique<bodies::CoupledBubble>(alone, onset, spec);
   if (bubble_) bubble->carry_modes(*bubble_);  // lines moved: the outflow keeps its shape
   bubble_ = std::move(bubble);
-  if (options_.open_wake || (a > 0.0 && q2 > 0.0)) bubble_->set_condition(w, qb);
+  if (set || options_.open_wake || (a > 0.0 && q2 > 0.0)) bubble_->set_condition(w, qb);
   offset_ = w;
   region.panels = spec.panels;
   region.z_min_m = 1e300;
@@ -295,7 +299,7 @@ void MastBubble::after_step(aero::StepResult& r, aero::UnsteadySolver& solver, c
       t.push_back(v - v.dot(n) * n);
     }
     const std::vector<double> before = bubble_->outflow_mps();
-    if (options_.open_wake) {
+    if (options_.open_wake && options_.pressure != bodies::BubblePressure::kSet) {
       // Free-streamline: the wake holds the lines' speed in the run's own flow (relaxed,
       // as the modes: taken at once it oscillates, the lines' speed falling as q_b rises).
       const double q = bubble_->bubble_speed_mps();

@@ -157,6 +157,94 @@ TEST(MastSeparation, OpenWakeSeparatesNearTheMeasuredLineButItsBaseIsHigher) {
   EXPECT_GT(cp_min, kMeasuredBaseCpLow);
 }
 
+// The open wake's own free-streamline relation between its line and its base (docs/bodies.md
+// "The open wake's base pressure"): on set lines, q_b such that the speed at the lines in the
+// wake's flow is q_b (Roshko's continuity at separation). Observed at 32 round, 9 x 3 modes:
+// Cp_b -0.49 / -0.60 / -0.66 / -0.69 / -0.65 / -0.54 / -0.38 at 50 / 55 / 60 / 70 / 79.15 /
+// 90 / 100 deg: the deepest, -0.69 near 70 deg, is 0.31 above the measured band's top
+// (-1.0), so no line holds the measured base; the model takes it as an input
+// (Parkinson & Jandali 1970's one input), below.
+TEST(MastSeparation, OpenWakesOwnBaseIsAboveTheMeasuredAtEveryLine) {
+  const LongMast mast;
+  for (double deg : {60.0, 70.0, 80.0, 90.0}) {
+    SeparationIteration it;
+    it.region = LeeRegion::kOpenWake;
+    it.set_lines_rad = std::array<double, 2>{deg / kDeg, deg / kDeg};
+    const SeparationFixedPoint f = mast.run(it);
+    const double k = std::sqrt(1.0 - f.bubble.cp_bubble);
+    std::printf(
+        "open wake on lines at %.1f deg: Cp_b %.4f (k %.4f, RMS %.3f), line speed / U %.4f, ring Cp min "
+        "%.3f\n",
+        deg, f.bubble.cp_bubble, k, f.bubble.cp_rms_deviation, f.line_speed_mps / 8.0, mast.ring_cp_min(f));
+    EXPECT_TRUE(f.converged) << f.message;
+    EXPECT_NEAR(f.separation_rad[1] * kDeg, deg, 1e-9);  // set, not the layer's
+    // Continuous at the lines: the secant's stop, 1e-8 U, widened to 1e-6 for the linear
+    // interpolation between the centroids that it and this share.
+    EXPECT_NEAR(f.line_speed_mps, k * 8.0, 1e-6 * 8.0);
+    // Above the measured band by more than 0.25 (observed 0.31-0.46 at these lines).
+    EXPECT_GT(f.bubble.cp_bubble, kMeasuredBaseCpHigh + 0.25);
+  }
+}
+
+// The measured base set (Parkinson & Jandali's input, kMeasuredCylinderBaseCp -1.1) and the
+// line left to the layer: the deeper base's larger outflow slows the front further and the
+// layer separates ever further upstream; the bracket closes on a jump of the layer's line
+// at 61.9 deg (residual 20.6 deg: no fixed point), where the attached flow's speed is
+// 1.08 U against the wake's k U = 1.45 U. Observed at 32 round: -1.0 and -1.2 set give
+// 61.9 and 28.1 deg. So the layer and the measured base together do not give the measured
+// line: with this model the line is an input too, as in Parkinson & Jandali's cylinder.
+TEST(MastSeparation, OpenWakeWithTheMeasuredBaseSetSeparatesUpstreamOfTheMeasuredLine) {
+  const LongMast mast;
+  SeparationIteration it;
+  it.region = LeeRegion::kOpenWake;
+  it.pressure = BubblePressure::kSet;
+  it.cp_bubble = kMeasuredCylinderBaseCp;
+  const SeparationFixedPoint f = mast.run(it);
+  print("open wake, measured Cp_b set", f, mast.ring_cp_min(f));
+  std::printf("  line speed / U %.4f against k %.4f\n", f.line_speed_mps / 8.0,
+              std::sqrt(1.0 - it.cp_bubble));
+  EXPECT_NEAR(f.bubble.cp_bubble, kMeasuredCylinderBaseCp, 1e-12);  // set, not solved for
+  // Upstream of the measured band widened by the mesh's spread (78 - 2.4 deg): observed 61.9.
+  EXPECT_LT(f.separation_rad[1] * kDeg, 78.0 - 2.4);
+  EXPECT_NE(f.message.find("jump"), std::string::npos) << f.message;  // not a fixed point
+  // The speed jumps at the line (observed 1.08 U against 1.45 U): more than 0.2 U.
+  EXPECT_LT(f.line_speed_mps, std::sqrt(1.0 - it.cp_bubble) * 8.0 - 0.2 * 8.0);
+}
+
+// Parkinson & Jandali's cylinder: both the measured line (81 deg) and the measured base set.
+// The wake holds -1.1 (RMS 0.065), but the attached front ahead of the line does not reach
+// the measured suction (about -1.2 near 70 deg): the lee sources' outflow (2.1 U D per unit
+// height) decelerates it into the line, Cp +0.23 at 73 deg, and the speed jumps there from
+// 0.98 U to k U = 1.45 U (observed at 32 round; with V_N zero at the lines, edge exponent
+// 0.5, the same to 0.01). So the measured base is an input this model holds but cannot
+// join to its attached flow; docs/bodies.md "The open wake's base pressure".
+TEST(MastSeparation, OpenWakeWithTheMeasuredLineAndBaseDoesNotJoinItsFront) {
+  const LongMast mast;
+  SeparationIteration it;
+  it.region = LeeRegion::kOpenWake;
+  it.pressure = BubblePressure::kSet;
+  it.cp_bubble = kMeasuredCylinderBaseCp;
+  it.set_lines_rad = std::array<double, 2>{kMeasuredSeparationDeg / kDeg, kMeasuredSeparationDeg / kDeg};
+  const SeparationFixedPoint f = mast.run(it);
+  print("open wake, measured line and Cp_b set", f, mast.ring_cp_min(f));
+  const double k = std::sqrt(1.0 - it.cp_bubble);
+  std::printf("  line speed / U %.4f against k %.4f\n", f.line_speed_mps / 8.0, k);
+  std::vector<Vec3> c, n;
+  for (const Panel& p : mast.solver.panels(0)) c.push_back(p.centroid_gff_m), n.push_back(p.normal);
+  double cp_ahead = 0.0, angle_ahead = 0.0;  // the last centroid ahead of the line
+  for (const auto& [t, p] : mast_ring(c, n, 0.5 * mast.spec.height_m, Vec3::UnitX()))
+    if (t > 0.0 && t * kDeg < kMeasuredSeparationDeg)
+      cp_ahead = f.bubble.flow.bodies[0].cp[p], angle_ahead = t;
+  std::printf("  Cp at %.2f deg, ahead of the line: %.3f\n", angle_ahead * kDeg, cp_ahead);
+  EXPECT_NEAR(f.bubble.cp_bubble, kMeasuredCylinderBaseCp, 1e-12);  // set, not solved for
+  EXPECT_LT(f.bubble.cp_rms_deviation, 0.1);                        // one pressure over the wake
+  // The gap, asserted as it is: ahead of the line the front is decelerated (observed +0.23)
+  // where the measured is about -1.2, and the speed jumps at the line by more than 0.3 U
+  // (observed 0.47 U).
+  EXPECT_GT(cp_ahead, 0.0);
+  EXPECT_LT(f.line_speed_mps, (k - 0.3) * 8.0);
+}
+
 TEST(MastSeparation, AnOpenWakeWithAFreePressureIsRefused) {
   const LongMast mast(16);
   SeparationIteration it;

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "aero/solver.h"
 #include "bodies/shapes.h"
@@ -37,7 +38,7 @@ struct CrossFlow {
 };
 
 CrossFlow cross_flow(bodies::SeparationCriterion criterion, int steps, bool line_fixed_point = false,
-                     bool open_wake = false) {
+                     bool open_wake = false, std::optional<double> set_cp = std::nullopt) {
   bodies::MastSpec m;  // D = 0.2 m, 1 m on the water, as the mast alone of tests/bodies
   m.height_m = 1.0;
   m.n_around = 32;
@@ -56,6 +57,10 @@ CrossFlow cross_flow(bodies::SeparationCriterion criterion, int steps, bool line
   b.modes_across = 9;  // the mast alone's (32 round)
   b.line_fixed_point = line_fixed_point;
   b.open_wake = open_wake;
+  if (set_cp) {
+    b.pressure = bodies::BubblePressure::kSet;
+    b.cp = *set_cp;
+  }
   MastBubble bubble(b, mast, o.mirror, o.air_density_kgm3);
   CrossFlow out;
   for (int k = 0; k < steps; ++k) {
@@ -187,6 +192,25 @@ TEST(MastBubble, OpenWakeLinesFollowTheWakesFlow) {
   EXPECT_NEAR(g.separation_deg[0], g.separation_deg[1], 1e-4);
   // One pressure over the wake, to a factor 3 of the wall flow's spread (observed 0.119)
   EXPECT_LT(g.cp_rms_deviation, c.wall_rms / 3.0);
+}
+
+// The open wake with its base pressure set (`bubble_pressure` "set": a measured base's,
+// Parkinson & Jandali's input; docs/bodies.md "The open wake's base pressure"): q_b from
+// the set Cp against the apparent wind at mid-height, not relaxed toward the lines' speed.
+TEST(MastBubble, OpenWakeHoldsASetBasePressure) {
+  const CrossFlow c = cross_flow(bodies::SeparationCriterion::kBoundaryLayer, 30, true, true,
+                                 bodies::kMeasuredCylinderBaseCp);
+  const bodies::SeparatedRegion& g = c.region;
+  std::printf(
+      "open wake, Cp_b set: %.2f / %.2f deg, %zu panels, Cp_b %.4f, RMS %.3f (wall %.3f), net %.4f m3/s "
+      "(%s)\n",
+      g.separation_deg[0], g.separation_deg[1], g.panels.size(), g.cp, g.cp_rms_deviation, c.wall_rms,
+      g.net_outflow_m3ps, g.criterion.c_str());
+  EXPECT_TRUE(c.finite);
+  // A uniform wind: the run's reference dynamic pressure is the mid-height's, so the region's
+  // Cp is the set one to round-off.
+  EXPECT_NEAR(g.cp, bodies::kMeasuredCylinderBaseCp, 1e-9);
+  EXPECT_GT(g.net_outflow_m3ps, 0.0);  // an open wake
 }
 
 }  // namespace
