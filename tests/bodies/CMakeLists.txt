@@ -6,3 +6,7 @@ telltale_add_gtest(test_bodies
           separation_test.cpp base_flow_test.cpp hull_offsets_test.cpp
           lee_topside_test.cpp mast_separation_test.cpp
   LIBS telltale::bodies LABELS solver)
+# The open wake's base pressure over its line (tens of seconds: heavy, as tests/coupling's).
+telltale_add_gtest(test_bodies_heavy
+  SOURCES open_wake_base_heavy_test.cpp
+  LIBS telltale::bodies LABELS heavy)

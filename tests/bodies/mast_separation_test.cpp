@@ -9,51 +9,12 @@
 #include <cmath>
 #include <cstdio>
 
-#include "bodies/mast_separation.h"
-#include "bodies/shapes.h"
+#include "long_mast.h"
 
 namespace telltale::bodies {
 namespace {
 
-constexpr double kDeg = 180.0 / M_PI;
-// A real subcritical cylinder (Re_D 1e4-2e5): laminar separation at about 80-82 deg from
-// the stagnation line (Achenbach 1968: 78-80 deg at Re 1e5), base Cp about -1.0 to -1.2
-// (Roshko 1961; Achenbach 1968), lowest Cp about -1.2 near 70 deg (the wake lowers and
-// moves forward the potential flow's -3 at 90 deg).
-constexpr double kMeasuredSeparationDeg = 81.0, kMeasuredSeparationSpreadDeg = 2.0;
-constexpr double kMeasuredBaseCpHigh = -1.0, kMeasuredBaseCpLow = -1.2;
-
-struct LongMast {
-  MastSpec spec;
-  BodySolver solver;
-  explicit LongMast(int n_around = 32) : spec(make(n_around)), solver({mast_mesh(spec)}, options()) {}
-  static MastSpec make(int n_around) {
-    MastSpec m;  // D 0.2 m, 4 m on the mirror: AR 40 with its image, the 2-D limit at mid-height
-    m.height_m = 4.0;
-    m.n_around = n_around;
-    m.n_height = 24;
-    return m;
-  }
-  static BodySolverOptions options() {
-    BodySolverOptions o;
-    o.mirror_z0 = true;
-    return o;
-  }
-  SeparationFixedPoint run(const SeparationIteration& it) const {
-    // 8 m/s: Re_D 1.1e5, subcritical; the bubble to 0.4 m (2 D) under the top
-    return mast_separation_fixed_point(solver, 0, Vec3(8.0, 0.0, 0.0), spec.foot_gff_m, 0.5 * spec.height_m,
-                                       spec.height_m - 0.4, it);
-  }
-  // The lowest Cp on the mid-height ring of the last flow.
-  double ring_cp_min(const SeparationFixedPoint& f) const {
-    std::vector<Vec3> c, n;
-    for (const Panel& p : solver.panels(0)) c.push_back(p.centroid_gff_m), n.push_back(p.normal);
-    double lo = 1e300;
-    for (const auto& [t, p] : mast_ring(c, n, 0.5 * spec.height_m, Vec3::UnitX()))
-      lo = std::min(lo, f.bubble.flow.bodies[0].cp[p]);
-    return lo;
-  }
-};
+using namespace test;
 
 void print(const char* name, const SeparationFixedPoint& f, double cp_min) {
   std::printf("%s: potential-flow line %.2f deg; lines", name, f.potential_rad[1] * kDeg);
@@ -155,35 +116,6 @@ TEST(MastSeparation, OpenWakeSeparatesNearTheMeasuredLineButItsBaseIsHigher) {
   EXPECT_GT(f.bubble.cp_bubble, kMeasuredBaseCpHigh + 0.25);
   EXPECT_LT(f.bubble.cp_bubble, 0.0);
   EXPECT_GT(cp_min, kMeasuredBaseCpLow);
-}
-
-// The open wake's own free-streamline relation between its line and its base (docs/bodies.md
-// "The open wake's base pressure"): on set lines, q_b such that the speed at the lines in the
-// wake's flow is q_b (Roshko's continuity at separation). Observed at 32 round, 9 x 3 modes:
-// Cp_b -0.49 / -0.60 / -0.66 / -0.69 / -0.65 / -0.54 / -0.38 at 50 / 55 / 60 / 70 / 79.15 /
-// 90 / 100 deg: the deepest, -0.69 near 70 deg, is 0.31 above the measured band's top
-// (-1.0), so no line holds the measured base; the model takes it as an input
-// (Parkinson & Jandali 1970's one input), below.
-TEST(MastSeparation, OpenWakesOwnBaseIsAboveTheMeasuredAtEveryLine) {
-  const LongMast mast;
-  for (double deg : {60.0, 70.0, 80.0, 90.0}) {
-    SeparationIteration it;
-    it.region = LeeRegion::kOpenWake;
-    it.set_lines_rad = std::array<double, 2>{deg / kDeg, deg / kDeg};
-    const SeparationFixedPoint f = mast.run(it);
-    const double k = std::sqrt(1.0 - f.bubble.cp_bubble);
-    std::printf(
-        "open wake on lines at %.1f deg: Cp_b %.4f (k %.4f, RMS %.3f), line speed / U %.4f, ring Cp min "
-        "%.3f\n",
-        deg, f.bubble.cp_bubble, k, f.bubble.cp_rms_deviation, f.line_speed_mps / 8.0, mast.ring_cp_min(f));
-    EXPECT_TRUE(f.converged) << f.message;
-    EXPECT_NEAR(f.separation_rad[1] * kDeg, deg, 1e-9);  // set, not the layer's
-    // Continuous at the lines: the secant's stop, 1e-8 U, widened to 1e-6 for the linear
-    // interpolation between the centroids that it and this share.
-    EXPECT_NEAR(f.line_speed_mps, k * 8.0, 1e-6 * 8.0);
-    // Above the measured band by more than 0.25 (observed 0.31-0.46 at these lines).
-    EXPECT_GT(f.bubble.cp_bubble, kMeasuredBaseCpHigh + 0.25);
-  }
 }
 
 // The measured base set (Parkinson & Jandali's input, kMeasuredCylinderBaseCp -1.1) and the
