@@ -223,7 +223,7 @@ SeparationFixedPoint mast_separation_fixed_point(const BodySolver& solver, int b
   std::array<bool, 2> reached{false, false};
   std::array<double, 2> theta = lines(wall.bodies[size_t(body)], {M_PI / 2, M_PI / 2}, reached);
   out.potential_rad = theta;
-  if (!reached[0] || !reached[1]) {
+  if (!o.set_lines_rad && (!reached[0] || !reached[1])) {  // set lines need no layer
     out.message = "mast separation: the layer on the wall flow does not separate on both sides";
     out.separation_rad = theta;
     return out;

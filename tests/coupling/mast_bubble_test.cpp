@@ -197,6 +197,9 @@ TEST(MastBubble, OpenWakeLinesFollowTheWakesFlow) {
 // The open wake with its base pressure set (`bubble_pressure` "set": a measured base's,
 // Parkinson & Jandali's input; docs/bodies.md "The open wake's base pressure"): q_b from
 // the set Cp against the apparent wind at mid-height, not relaxed toward the lines' speed.
+// Observed (the cross-flow mast, 30 steps, -1.1 set): the lines 105.85 -> 71.43 deg at
+// iteration 4, still moving (the lines' own pressure: 85.56 deg), 180 panels, RMS 0.388
+// against the wall flow's 1.266, net outflow 2.60 m^3/s.
 TEST(MastBubble, OpenWakeHoldsASetBasePressure) {
   const CrossFlow c = cross_flow(bodies::SeparationCriterion::kBoundaryLayer, 30, true, true,
                                  bodies::kMeasuredCylinderBaseCp);
