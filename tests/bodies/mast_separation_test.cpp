@@ -145,11 +145,11 @@ TEST(MastSeparation, OpenWakeWithTheMeasuredBaseSetSeparatesUpstreamOfTheMeasure
 
 // Parkinson & Jandali's cylinder: both the measured line (81 deg) and the measured base set.
 // The wake holds -1.1 (RMS 0.065), but the attached front ahead of the line does not reach
-// the measured suction (about -1.2 near 70 deg): the lee sources' outflow (2.1 U D per unit
-// height) decelerates it into the line, Cp +0.23 at 73 deg, and the speed jumps there from
-// 0.98 U to k U = 1.45 U (observed at 32 round; with V_N zero at the lines, edge exponent
-// 0.5, the same to 0.01). So the measured base is an input this model holds but cannot
-// join to its attached flow; docs/bodies.md "The open wake's base pressure".
+// the measured suction (about -1.2 near 70 deg): the lee sources' outflow decelerates it
+// into the line, Cp +0.23 at 73 deg, and the speed jumps there from 0.98 U to k U = 1.45 U
+// (observed at 32 round; with V_N zero at the lines, edge exponent 0.5, the same to 0.01).
+// So the measured base is an input this model holds but cannot join to its attached flow;
+// docs/bodies.md "The open wake's base pressure".
 TEST(MastSeparation, OpenWakeWithTheMeasuredLineAndBaseDoesNotJoinItsFront) {
   const LongMast mast;
   SeparationIteration it;
