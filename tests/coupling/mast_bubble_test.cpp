@@ -216,5 +216,22 @@ TEST(MastBubble, OpenWakeHoldsASetBasePressure) {
   EXPECT_GT(g.net_outflow_m3ps, 0.0);  // an open wake
 }
 
+// The closed bubble with a set pressure (`bubble_pressure` "set"): its region's Cp is the
+// set one to round-off (a uniform wind: the reference is the mid-height's), still net-zero
+// (the constraint, as CrossFlowGivesConstantPressureAndNetZeroSource's bound).
+// Observed (12 steps, 80 deg): 162 panels, net 1.2e-16 m^3/s, RMS(Cp - Cp_b) 0.81 against the
+// wall flow's 1.44: the set -1.1 is far from the closed bubble's own (the mast alone's
+// fixed point: 0.46 with it set), so no flatness is asserted.
+TEST(MastBubble, ClosedBubbleHoldsASetPressure) {
+  const CrossFlow c =
+      cross_flow(bodies::SeparationCriterion::kAngle, 12, false, false, bodies::kMeasuredCylinderBaseCp);
+  const bodies::SeparatedRegion& g = c.region;
+  std::printf("closed bubble, Cp_b set: %zu panels, Cp_b %.4f, RMS %.3f (wall %.3f), net %.2e m3/s\n",
+              g.panels.size(), g.cp, g.cp_rms_deviation, c.wall_rms, g.net_outflow_m3ps);
+  EXPECT_TRUE(c.finite);
+  EXPECT_NEAR(g.cp, bodies::kMeasuredCylinderBaseCp, 1e-9);
+  EXPECT_LT(std::abs(g.net_outflow_m3ps), 1e-8 * kU * c.area);
+}
+
 }  // namespace
 }  // namespace telltale::coupling
