@@ -9,51 +9,12 @@
 #include <cmath>
 #include <cstdio>
 
-#include "bodies/mast_separation.h"
-#include "bodies/shapes.h"
+#include "long_mast.h"
 
 namespace telltale::bodies {
 namespace {
 
-constexpr double kDeg = 180.0 / M_PI;
-// A real subcritical cylinder (Re_D 1e4-2e5): laminar separation at about 80-82 deg from
-// the stagnation line (Achenbach 1968: 78-80 deg at Re 1e5), base Cp about -1.0 to -1.2
-// (Roshko 1961; Achenbach 1968), lowest Cp about -1.2 near 70 deg (the wake lowers and
-// moves forward the potential flow's -3 at 90 deg).
-constexpr double kMeasuredSeparationDeg = 81.0, kMeasuredSeparationSpreadDeg = 2.0;
-constexpr double kMeasuredBaseCpHigh = -1.0, kMeasuredBaseCpLow = -1.2;
-
-struct LongMast {
-  MastSpec spec;
-  BodySolver solver;
-  explicit LongMast(int n_around = 32) : spec(make(n_around)), solver({mast_mesh(spec)}, options()) {}
-  static MastSpec make(int n_around) {
-    MastSpec m;  // D 0.2 m, 4 m on the mirror: AR 40 with its image, the 2-D limit at mid-height
-    m.height_m = 4.0;
-    m.n_around = n_around;
-    m.n_height = 24;
-    return m;
-  }
-  static BodySolverOptions options() {
-    BodySolverOptions o;
-    o.mirror_z0 = true;
-    return o;
-  }
-  SeparationFixedPoint run(const SeparationIteration& it) const {
-    // 8 m/s: Re_D 1.1e5, subcritical; the bubble to 0.4 m (2 D) under the top
-    return mast_separation_fixed_point(solver, 0, Vec3(8.0, 0.0, 0.0), spec.foot_gff_m, 0.5 * spec.height_m,
-                                       spec.height_m - 0.4, it);
-  }
-  // The lowest Cp on the mid-height ring of the last flow.
-  double ring_cp_min(const SeparationFixedPoint& f) const {
-    std::vector<Vec3> c, n;
-    for (const Panel& p : solver.panels(0)) c.push_back(p.centroid_gff_m), n.push_back(p.normal);
-    double lo = 1e300;
-    for (const auto& [t, p] : mast_ring(c, n, 0.5 * spec.height_m, Vec3::UnitX()))
-      lo = std::min(lo, f.bubble.flow.bodies[0].cp[p]);
-    return lo;
-  }
-};
+using namespace test;
 
 void print(const char* name, const SeparationFixedPoint& f, double cp_min) {
   std::printf("%s: potential-flow line %.2f deg; lines", name, f.potential_rad[1] * kDeg);
@@ -155,6 +116,65 @@ TEST(MastSeparation, OpenWakeSeparatesNearTheMeasuredLineButItsBaseIsHigher) {
   EXPECT_GT(f.bubble.cp_bubble, kMeasuredBaseCpHigh + 0.25);
   EXPECT_LT(f.bubble.cp_bubble, 0.0);
   EXPECT_GT(cp_min, kMeasuredBaseCpLow);
+}
+
+// The measured base set (Parkinson & Jandali's input, kMeasuredCylinderBaseCp -1.1) and the
+// line left to the layer: the deeper base's larger outflow slows the front further and the
+// layer separates ever further upstream; the bracket closes on a jump of the layer's line
+// at 61.9 deg (residual 20.6 deg: no fixed point), where the attached flow's speed is
+// 1.08 U against the wake's k U = 1.45 U. Observed at 32 round: -1.0 and -1.2 set give
+// 61.9 and 28.1 deg. So the layer and the measured base together do not give the measured
+// line: with this model the line is an input too, as in Parkinson & Jandali's cylinder.
+TEST(MastSeparation, OpenWakeWithTheMeasuredBaseSetSeparatesUpstreamOfTheMeasuredLine) {
+  const LongMast mast;
+  SeparationIteration it;
+  it.region = LeeRegion::kOpenWake;
+  it.pressure = BubblePressure::kSet;
+  it.cp_bubble = kMeasuredCylinderBaseCp;
+  const SeparationFixedPoint f = mast.run(it);
+  print("open wake, measured Cp_b set", f, mast.ring_cp_min(f));
+  std::printf("  line speed / U %.4f against k %.4f\n", f.line_speed_mps / 8.0,
+              std::sqrt(1.0 - it.cp_bubble));
+  EXPECT_NEAR(f.bubble.cp_bubble, kMeasuredCylinderBaseCp, 1e-12);  // set, not solved for
+  // Upstream of the measured band widened by the mesh's spread (78 - 2.4 deg): observed 61.9.
+  EXPECT_LT(f.separation_rad[1] * kDeg, 78.0 - 2.4);
+  EXPECT_NE(f.message.find("jump"), std::string::npos) << f.message;  // not a fixed point
+  // The speed jumps at the line (observed 1.08 U against 1.45 U): more than 0.2 U.
+  EXPECT_LT(f.line_speed_mps, std::sqrt(1.0 - it.cp_bubble) * 8.0 - 0.2 * 8.0);
+}
+
+// Parkinson & Jandali's cylinder: both the measured line (81 deg) and the measured base set.
+// The wake holds -1.1 (RMS 0.065), but the attached front ahead of the line does not reach
+// the measured suction (about -1.2 near 70 deg): the lee sources' outflow decelerates it
+// into the line, Cp +0.23 at 73 deg, and the speed jumps there from 0.98 U to k U = 1.45 U
+// (observed at 32 round; with V_N zero at the lines, edge exponent 0.5, the same to 0.01).
+// So the measured base is an input this model holds but cannot join to its attached flow;
+// docs/bodies.md "The open wake's base pressure".
+TEST(MastSeparation, OpenWakeWithTheMeasuredLineAndBaseDoesNotJoinItsFront) {
+  const LongMast mast;
+  SeparationIteration it;
+  it.region = LeeRegion::kOpenWake;
+  it.pressure = BubblePressure::kSet;
+  it.cp_bubble = kMeasuredCylinderBaseCp;
+  it.set_lines_rad = std::array<double, 2>{kMeasuredSeparationDeg / kDeg, kMeasuredSeparationDeg / kDeg};
+  const SeparationFixedPoint f = mast.run(it);
+  print("open wake, measured line and Cp_b set", f, mast.ring_cp_min(f));
+  const double k = std::sqrt(1.0 - it.cp_bubble);
+  std::printf("  line speed / U %.4f against k %.4f\n", f.line_speed_mps / 8.0, k);
+  std::vector<Vec3> c, n;
+  for (const Panel& p : mast.solver.panels(0)) c.push_back(p.centroid_gff_m), n.push_back(p.normal);
+  double cp_ahead = 0.0, angle_ahead = 0.0;  // the last centroid ahead of the line
+  for (const auto& [t, p] : mast_ring(c, n, 0.5 * mast.spec.height_m, Vec3::UnitX()))
+    if (t > 0.0 && t * kDeg < kMeasuredSeparationDeg)
+      cp_ahead = f.bubble.flow.bodies[0].cp[p], angle_ahead = t;
+  std::printf("  Cp at %.2f deg, ahead of the line: %.3f\n", angle_ahead * kDeg, cp_ahead);
+  EXPECT_NEAR(f.bubble.cp_bubble, kMeasuredCylinderBaseCp, 1e-12);  // set, not solved for
+  EXPECT_LT(f.bubble.cp_rms_deviation, 0.1);                        // one pressure over the wake
+  // The gap, asserted as it is: ahead of the line the front is decelerated (observed +0.23)
+  // where the measured is about -1.2, and the speed jumps at the line by more than 0.3 U
+  // (observed 0.47 U).
+  EXPECT_GT(cp_ahead, 0.0);
+  EXPECT_LT(f.line_speed_mps, (k - 0.3) * 8.0);
 }
 
 TEST(MastSeparation, AnOpenWakeWithAFreePressureIsRefused) {
