@@ -131,10 +131,11 @@ TrimOptimizerOptions optimizer_options(const BestTrimOptions& o) {
 BestTrimRow awa_row(const ReefSearchResult& s, const BestTrimOptions& given, double wall_s) {
   BestTrimRow row = s.best().row;
   if (given.reef_luff < 1.0) row.reef = given.reef_luff;
-  row.evaluations = row.steps = row.reef_evaluations = 0;
+  row.evaluations = row.steps = row.reef_evaluations = row.runs_at_budget = 0;
   for (const auto& [f, a] : s.tried) {
     row.evaluations += a.row.evaluations;
     row.steps += a.row.steps;
+    row.runs_at_budget += a.row.runs_at_budget;
     row.reef_evaluations += a.row.reef_evaluations;
   }
   row.wall_s = wall_s;
@@ -218,7 +219,9 @@ io::CsvTable best_trim_csv(const BestTrimTable& table) {
               "ce_height_m",
               "reef",
               "reference_area_m2",
-              "reef_evaluations"};
+              "reef_evaluations",
+              "run_end",
+              "runs_at_budget"};
   for (const auto& n : table.sail_names)
     for (const char* c : {"_sheeting_deg", "_twist_deg", "_flat"}) t.header.push_back(n + c);
   for (const auto& r : table.rows) {
@@ -237,7 +240,9 @@ io::CsvTable best_trim_csv(const BestTrimTable& table) {
                                     r.ce_height_m,
                                     r.reef,
                                     table.reference_area_m2,
-                                    static_cast<long long>(r.reef_evaluations)};
+                                    static_cast<long long>(r.reef_evaluations),
+                                    r.run_end,
+                                    static_cast<long long>(r.runs_at_budget)};
     for (const auto& tr : r.trims) {
       row.emplace_back(tr.sheeting_delta_deg);
       row.emplace_back(tr.twist_delta_deg);

@@ -88,20 +88,25 @@ struct BestTrimOptions {
 struct BestTrimRow {
   double aws_mps = 0.0;
   double awa_deg = 0.0;
-  std::string status;              ///< trim_optimizer status in words ("converged", "max_evaluations", ...;
-                                   ///< "infeasible:sails_touch": docs/vpp.md §5)
-  int evaluations = 0;             ///< coupled runs spent on this AWA (every reef tried)
-  int reef_evaluations = 0;        ///< reefs tried (reef_search kLuff; else 1)
-  int steps = 0;                   ///< coupled steps spent on this AWA
-  double wall_s = 0.0;             ///< wall time of this AWA's optimisation
-  double cl = 0.0;                 ///< lift (normal to the apparent wind, horizontal) / (q S_R)
-  double cd_induced = 0.0;         ///< lattice drag along the apparent wind / (q S_R): potential flow
-  double cd_viscous = 0.0;         ///< wall-shear drag / (q S_R); 0 with the boundary layer off
-  double drive_N = 0.0;            ///< along the course
-  double side_N = 0.0;             ///< |Fy|
-  double heeling_moment_Nm = 0.0;  ///< |Mx| + |Fy| clr_depth, about the centre of lateral resistance
-  double ce_height_m = 0.0;        ///< geometry/centre_of_effort.h, of the whole rig
-  double reef = 1.0;               ///< the force-scaling reef, or the luff factor
+  std::string status;        ///< trim_optimizer status in words ("converged", "max_evaluations", ...;
+                             ///< "infeasible:sails_touch": docs/vpp.md §5)
+  int evaluations = 0;       ///< coupled runs spent on this AWA (every reef tried)
+  int reef_evaluations = 0;  ///< reefs tried (reef_search kLuff; else 1)
+  int steps = 0;             ///< coupled steps spent on this AWA
+  /// How the chosen trim's own run ended: "converged" (the coupled criteria held),
+  /// "step_limit" (its step budget ended first: its forces are not an equilibrium's) or
+  /// "refused" (not run: its sails touch). docs/vpp.md §5.1f.
+  std::string run_end;
+  int runs_at_budget = 0;                 ///< of this AWA's runs, those that ended at their step budget
+  double wall_s = 0.0;                    ///< wall time of this AWA's optimisation
+  double cl = 0.0;                        ///< lift (normal to the apparent wind, horizontal) / (q S_R)
+  double cd_induced = 0.0;                ///< lattice drag along the apparent wind / (q S_R): potential flow
+  double cd_viscous = 0.0;                ///< wall-shear drag / (q S_R); 0 with the boundary layer off
+  double drive_N = 0.0;                   ///< along the course
+  double side_N = 0.0;                    ///< |Fy|
+  double heeling_moment_Nm = 0.0;         ///< |Mx| + |Fy| clr_depth, about the centre of lateral resistance
+  double ce_height_m = 0.0;               ///< geometry/centre_of_effort.h, of the whole rig
+  double reef = 1.0;                      ///< the force-scaling reef, or the luff factor
   std::vector<coupling::SailTrim> trims;  ///< per sail
   std::vector<double> sail_cl, sail_cd;   ///< per sail, on its own (reefed) area; cd all drag
   std::vector<double> sail_cd_viscous;    ///< per sail, its wall-shear part (the parasitic drag)

@@ -56,10 +56,13 @@ ReefSearchResult joint_reef(ReefEvaluators& evaluators, const std::vector<TrimVa
   const size_t n = vars.size();
   Evaluator& ev = evaluators.joint();
   const int steps0 = ev.steps_taken();
+  const int budget0 = ev.runs_at_budget();
   std::set<double> factors;
   const TrimFunction g = [&](const std::vector<double>& x) {
     factors.insert(x[n]);
-    return ev.evaluate(x, aws, awa).row.heeling_moment_Nm / o.heeling_moment_limit_Nm - 1.0;
+    return optimiser_moment_Nm(ev.evaluate(x, aws, awa), o.heeling_moment_limit_Nm) /
+               o.heeling_moment_limit_Nm -
+           1.0;
   };
   // The first simplex's reef step: the same fraction of its range as the trim's steps.
   std::vector<TrimVariable> jv = vars;
@@ -71,7 +74,7 @@ ReefSearchResult joint_reef(ReefEvaluators& evaluators, const std::vector<TrimVa
   const auto r = optimizer.maximise(
       [&](const std::vector<double>& x) {
         factors.insert(x[n]);
-        return ev.evaluate(x, aws, awa).row.drive_N / (q * ev.reference_area_m2());
+        return optimiser_drive_N(ev.evaluate(x, aws, awa)) / (q * ev.reference_area_m2());
       },
       g);
   if (r.status == TrimOptimizerStatus::kFailed &&
@@ -81,6 +84,7 @@ ReefSearchResult joint_reef(ReefEvaluators& evaluators, const std::vector<TrimVa
   factors.insert(a.x[n]);
   a.row.reef_evaluations = static_cast<int>(factors.size());
   a.row.steps = ev.steps_taken() - steps0;
+  a.row.runs_at_budget = ev.runs_at_budget() - budget0;
   ReefSearchResult out;
   out.best_luff = a.row.reef;
   out.tried.emplace(out.best_luff, std::move(a));

@@ -95,9 +95,13 @@ const Evaluation& Evaluator::evaluate(const std::vector<double>& x, double aws, 
   // its budget: that trim has no equilibrium within reach (a creep). A run that continued
   // an unconverged one (the relaxation from the mould still going) is carried on.
   const bool converged = s.termination == Termination::kConverged;
+  const bool creep = !converged && last_converged_;
   carry_shape_ = converged || !last_converged_;
   last_converged_ = converged;
+  if (!converged) ++runs_at_budget_;
   Evaluation e;
+  e.converged = converged;
+  e.no_equilibrium = creep;
   e.steps = runner_->steps_taken() - before;
   e.row = loads_row(s.history.back(), aws, awa, reef_of(x));
   e.row.trims = trims_of(x);
@@ -244,17 +248,19 @@ std::optional<std::vector<double>> feasible_on_line(const std::vector<double>& x
 AwaOptimum optimise_trim(Evaluator& ev, const std::vector<TrimVariable>& vars, const BestTrimOptions& o,
                          const TrimOptimizerOptions& topt, double aws, double awa) {
   const int steps0 = ev.steps_taken();
+  const int budget0 = ev.runs_at_budget();
   // Objective and constraint non-dimensional (drive / (q S) and M / M_limit - 1), so
   // that COBYLA's merit function weighs them alike.
   const double q = ev.dynamic_pressure_Pa(aws);
   const TrimOptimizer optimizer(vars, topt);
   const TrimFunction g = [&](const std::vector<double>& y) {
-    return ev.evaluate(y, aws, awa).row.heeling_moment_Nm / o.heeling_moment_limit_Nm - 1.0;
+    return optimiser_moment_Nm(ev.evaluate(y, aws, awa), o.heeling_moment_limit_Nm) /
+               o.heeling_moment_limit_Nm -
+           1.0;
   };
   const auto r = optimizer.maximise(
       [&](const std::vector<double>& x) {
-        const auto& e = ev.evaluate(x, aws, awa);
-        return e.row.drive_N / (q * ev.reference_area_m2());
+        return optimiser_drive_N(ev.evaluate(x, aws, awa)) / (q * ev.reference_area_m2());
       },
       g);
   if (r.status == TrimOptimizerStatus::kFailed && r.x.empty())
@@ -263,6 +269,7 @@ AwaOptimum optimise_trim(Evaluator& ev, const std::vector<TrimVariable>& vars, c
     throw RunError(Termination::kAborted, r.message);
   AwaOptimum out = feasible_optimum(ev, r, o, aws, awa);
   out.row.steps = ev.steps_taken() - steps0;
+  out.row.runs_at_budget = ev.runs_at_budget() - budget0;
   return out;
 }
 
@@ -272,7 +279,9 @@ AwaOptimum feasible_optimum(Evaluator& ev, const TrimOptimizerResult& r, const B
   const int n_sails = static_cast<int>(ev.sail_count());
   const auto& b = o.bounds;
   const TrimFunction g = [&](const std::vector<double>& y) {
-    return ev.evaluate(y, aws, awa).row.heeling_moment_Nm / o.heeling_moment_limit_Nm - 1.0;
+    return optimiser_moment_Nm(ev.evaluate(y, aws, awa), o.heeling_moment_limit_Nm) /
+               o.heeling_moment_limit_Nm -
+           1.0;
   };
   // The feasibility step: the row never exceeds the limit. First de-power along sheet,
   // twist and flat together (each sail eased to its sheeting upper bound, twist to
@@ -307,7 +316,8 @@ AwaOptimum feasible_optimum(Evaluator& ev, const TrimOptimizerResult& r, const B
   }
   const Evaluation& chosen = ev.evaluate(x, aws, awa);  // cached: the chosen trim's own run
   AwaOptimum out{chosen.row, x};
-  out.row.status = chosen.refused ? kSailsTouch : status;
+  out.row.status = chosen.refused ? kSailsTouch : chosen.no_equilibrium ? kNoEquilibrium : status;
+  out.row.run_end = run_end(chosen);
   out.row.evaluations = r.evaluations + extra_runs;
   out.row.reef_evaluations = 1;
   return out;

@@ -75,7 +75,10 @@ TEST(BestTrim, TheTablesRunsConvergeToTheirOwnForceTolerance) {
 // only: relaxation resumes one step later) has no deflection at all, exactly (the nodes are
 // the mould's). A run that continued an unconverged one (the relaxation from the mould cut
 // short by a small budget) is carried on. Budget: 2 structural steps a run, 8 runs at most
-// to converge the drawn trim (it converges in 4 here), then the fully eased trim.
+// to converge the drawn trim (it converges in 4 here), then the fully eased trim. That run
+// (from a converged shape, ended at its budget) is also a trim with no equilibrium within
+// reach (docs/vpp.md §5.1f): counted as a run at its budget, infeasible to the optimiser
+// (no drive, at least twice the limit: exact, the rule's own values), its row's forces its own.
 TEST(BestTrim, ARunFromAConvergedShapeEndedAtItsBudgetIsNotCarried) {
   BestTrimOptions o = small_options();
   o.reef_sail = -1;
@@ -88,15 +91,28 @@ TEST(BestTrim, ARunFromAConvergedShapeEndedAtItsBudgetIsNotCarried) {
   for (int k = 1; k <= 8 && ev.runner().summary().termination != Termination::kConverged; ++k)
     (void)ev.evaluate({1e-3 * k, 0, 1, 0, 0, 1}, 8.0, 40.0);  // the same trim, a new cache key
   ASSERT_EQ(ev.runner().summary().termination, Termination::kConverged);
-  (void)ev.evaluate({8, 12, 0.5, 8, 12, 0.5}, 8.0, 40.0);
+  const int at_budget = ev.runs_at_budget();
+  const detail::Evaluation eased = ev.evaluate({8, 12, 0.5, 8, 12, 0.5}, 8.0, 40.0);
   ASSERT_EQ(ev.runner().summary().termination, Termination::kStepLimit);
   EXPECT_FALSE(ev.carries_shape());
+  // No equilibrium within reach: the optimiser sees it as infeasible (no drive, at least
+  // twice the limit), whatever its drifting forces were; the row keeps them.
+  EXPECT_TRUE(eased.no_equilibrium);
+  EXPECT_FALSE(eased.converged);
+  EXPECT_STREQ(detail::run_end(eased), "step_limit");
+  EXPECT_EQ(ev.runs_at_budget(), at_budget + 1);
+  EXPECT_EQ(detail::optimiser_drive_N(eased), 0.0);
+  EXPECT_GE(detail::optimiser_moment_Nm(eased, o.heeling_moment_limit_Nm), 2.0 * o.heeling_moment_limit_Nm);
+  EXPECT_NE(eased.row.drive_N, 0.0) << "the row keeps the run's own forces";
   const size_t first = ev.runner().summary().history.size();  // the next run's first step
   EXPECT_GT(ev.runner().summary().history.back().max_deflection_m, 0.0);
-  (void)ev.evaluate({2, 2, 0.9, 2, 2, 0.9}, 8.0, 40.0);
+  const detail::Evaluation next = ev.evaluate({2, 2, 0.9, 2, 2, 0.9}, 8.0, 40.0);
   const auto& h = ev.runner().summary().history;
   ASSERT_GT(h.size(), first);
   EXPECT_EQ(h[first].max_deflection_m, 0.0) << "restarted from the mould";
+  // From the mould, the relaxation under way again: not a creep, whatever its end.
+  EXPECT_FALSE(next.no_equilibrium);
+  EXPECT_EQ(detail::optimiser_drive_N(next), next.row.drive_N);
 }
 
 // The joint reef search's evaluator (reef_search joint): the main's luff factor is the

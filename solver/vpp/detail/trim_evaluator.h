@@ -4,6 +4,7 @@
 // optimisation on one geometry (COBYLA, then the feasibility step). Internal to
 // best_trim.cpp and reef_search.cpp.
 #pragma once
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <utility>
@@ -21,15 +22,41 @@ double table_reference(const std::vector<double>& areas);
 struct Evaluation {
   BestTrimRow row;  // forces and coefficients; trims and reef filled
   int steps = 0;
-  bool refused = false;  // not run: the sails touch (Evaluator::refused)
+  bool refused = false;    // not run: the sails touch (Evaluator::refused)
+  bool converged = false;  // the run met the coupled criteria (not its step budget)
+  /// The run began from a converged flying shape and ended at its step budget: that trim
+  /// has no equilibrium within reach (a backed sail creeping to windward, docs/vpp.md
+  /// §5.1d, §5.1f). Its forces are a drifting state's, not the trim's: the optimiser sees it
+  /// as infeasible (optimiser_drive, optimiser_moment) and a row of it is kNoEquilibrium.
+  bool no_equilibrium = false;
 };
+
+/// BestTrimRow::run_end of an evaluation.
+inline const char* run_end(const Evaluation& e) {
+  return e.refused ? "refused" : e.converged ? "converged" : "step_limit";
+}
 
 /// The status of a row whose trim was refused because its sails touch.
 inline constexpr const char* kSailsTouch = "infeasible:sails_touch";
+/// The status of a row whose trim's run has no equilibrium within reach (every trim tried
+/// over the limit or creeping): Evaluation::no_equilibrium.
+inline constexpr const char* kNoEquilibrium = "infeasible:no_equilibrium";
 /// A row no trim within the bounds made feasible: "infeasible" (the fully de-powered trim,
 /// over the limit) or kSailsTouch.
 inline bool row_infeasible(const BestTrimRow& r) {
-  return r.status == "infeasible" || r.status == kSailsTouch;
+  return r.status == "infeasible" || r.status == kSailsTouch || r.status == kNoEquilibrium;
+}
+
+/// What the optimiser (COBYLA's objective and constraint, the feasibility step) sees of an
+/// evaluation: its drive and heeling moment, except for a trim with no equilibrium within
+/// reach (Evaluation::no_equilibrium), which is infeasible as a refused one is: no drive, and
+/// at least twice the limit, so that COBYLA moves away from it and the feasibility step never
+/// ends on it. The row itself keeps the run's measured forces.
+inline double optimiser_drive_N(const Evaluation& e) {
+  return e.no_equilibrium ? 0.0 : e.row.drive_N;
+}
+inline double optimiser_moment_Nm(const Evaluation& e, double limit_Nm) {
+  return e.no_equilibrium ? std::max(e.row.heeling_moment_Nm, 2.0 * limit_Nm) : e.row.heeling_moment_Nm;
 }
 
 /// The table's reference areas, shared by every evaluator of one table (one per reef as a
@@ -66,6 +93,8 @@ class Evaluator {
 
   const coupling::Runner& runner() const { return *runner_; }
   int steps_taken() const { return runner_ ? runner_->steps_taken() : 0; }
+  /// Runs (over the evaluator's life) that ended at their step budget, not converged.
+  int runs_at_budget() const { return runs_at_budget_; }
   void forget() { cache_.clear(); }
   /// Whether the next run continues the last one's flying shape: a converged run's, or one
   /// that continued an unconverged run (the relaxation from the mould still under way). A
@@ -94,6 +123,7 @@ class Evaluator {
   double areas_luff_ = 1.0;      // the luff factor areas_ were measured at
   bool carry_shape_ = true;      // the next run continues the last one's flying shape
   bool last_converged_ = false;  // the last run converged (none yet: the mould's start)
+  int runs_at_budget_ = 0;
   std::unique_ptr<coupling::Runner> runner_;
   std::vector<double> areas_;
   std::map<std::pair<std::pair<double, double>, std::vector<double>>, Evaluation> cache_;
