@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -206,12 +207,16 @@ std::string status_name(TrimOptimizerStatus s) {
 // x0 (over the limit, g0 > 0) to the de-powered end x1, the smallest step t in [0, 1]
 // whose run is within the limit, by regula falsi with the Illinois halving, always
 // keeping the feasible end. It stops when -kFeasibilityBand <= g <= 0 or after
-// kFeasibilityRuns runs, and returns the feasible end; nullopt when x1 itself is over.
+// kFeasibilityRuns runs, and returns the feasible end; nullopt when no feasible end is found.
+// When x1's run has no equilibrium within reach (`unsettled`: a backed sail creeping,
+// docs/vpp.md §5.1f) the feasible end is looked for by bisection between the last point
+// over the limit and the nearest unsettled one, at most kFeasibleEndRuns runs.
 constexpr int kFeasibilityRuns = 8;
+constexpr int kFeasibleEndRuns = 3;
 
-std::optional<std::vector<double>> feasible_on_line(const std::vector<double>& x0, double g0,
-                                                    const std::vector<double>& x1, const TrimFunction& g,
-                                                    int& runs) {
+std::optional<std::vector<double>> feasible_on_line(
+    const std::vector<double>& x0, double g0, const std::vector<double>& x1, const TrimFunction& g,
+    const std::function<bool(const std::vector<double>&)>& unsettled, int& runs) {
   auto at = [&](double t) {
     std::vector<double> y(x0.size());
     for (size_t i = 0; i < y.size(); ++i) y[i] = x0[i] + t * (x1[i] - x0[i]);
@@ -221,13 +226,31 @@ std::optional<std::vector<double>> feasible_on_line(const std::vector<double>& x
   double t_ok = 1.0;
   double g_ok = g(x1);
   ++runs;
-  if (g_ok > 0.0) return std::nullopt;
+  if (g_ok > 0.0) {
+    if (!unsettled(x1)) return std::nullopt;  // settled over the limit: the line cannot reach it
+    double t_unsettled = 1.0;
+    bool found = false;
+    for (int k = 0; k < kFeasibleEndRuns && !found; ++k) {
+      const double t = 0.5 * (t_bad + t_unsettled);
+      const std::vector<double> y = at(t);
+      const double gt = g(y);
+      ++runs;
+      if (unsettled(y))
+        t_unsettled = t;
+      else if (gt > 0.0)
+        t_bad = t, g_bad = gt;
+      else
+        t_ok = t, g_ok = gt, found = true;
+    }
+    if (!found) return std::nullopt;
+  }
   int side = 0;  // which end the last two steps kept (Illinois: halve the stale end's g)
   for (int k = 0; k < kFeasibilityRuns && g_ok < -kFeasibilityBand; ++k) {
     const double t = t_bad + (t_ok - t_bad) * g_bad / (g_bad - g_ok);
-    const double gt = g(at(t));
+    const std::vector<double> y = at(t);
+    const double gt = g(y);
     ++runs;
-    if (gt <= 0.0) {
+    if (gt <= 0.0 && !unsettled(y)) {
       t_ok = t;
       g_ok = gt;
       if (side == -1) g_bad *= 0.5;
@@ -301,10 +324,13 @@ AwaOptimum feasible_optimum(Evaluator& ev, const TrimOptimizerResult& r, const B
       eased[3 * k + 2] = b.flat_min;
     }
     std::vector<double> last = eased;
-    auto y = feasible_on_line(x, g0, eased, g, extra_runs);
+    const auto unsettled = [&](const std::vector<double>& y) {
+      return ev.evaluate(y, aws, awa).no_equilibrium;
+    };
+    auto y = feasible_on_line(x, g0, eased, g, unsettled, extra_runs);
     if (!y && ev.has_reef_variable()) {
       last.back() = b.reef_min;
-      y = feasible_on_line(eased, g(eased), last, g, extra_runs);
+      y = feasible_on_line(eased, g(eased), last, g, unsettled, extra_runs);
     }
     if (y) {
       x = *y;
