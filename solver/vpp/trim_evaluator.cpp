@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -95,9 +96,13 @@ const Evaluation& Evaluator::evaluate(const std::vector<double>& x, double aws, 
   // its budget: that trim has no equilibrium within reach (a creep). A run that continued
   // an unconverged one (the relaxation from the mould still going) is carried on.
   const bool converged = s.termination == Termination::kConverged;
+  const bool creep = !converged && last_converged_;
   carry_shape_ = converged || !last_converged_;
   last_converged_ = converged;
+  if (!converged) ++runs_at_budget_;
   Evaluation e;
+  e.converged = converged;
+  e.no_equilibrium = creep;
   e.steps = runner_->steps_taken() - before;
   e.row = loads_row(s.history.back(), aws, awa, reef_of(x));
   e.row.trims = trims_of(x);
@@ -202,12 +207,16 @@ std::string status_name(TrimOptimizerStatus s) {
 // x0 (over the limit, g0 > 0) to the de-powered end x1, the smallest step t in [0, 1]
 // whose run is within the limit, by regula falsi with the Illinois halving, always
 // keeping the feasible end. It stops when -kFeasibilityBand <= g <= 0 or after
-// kFeasibilityRuns runs, and returns the feasible end; nullopt when x1 itself is over.
+// kFeasibilityRuns runs, and returns the feasible end; nullopt when no feasible end is found.
+// When x1's run has no equilibrium within reach (`unsettled`: a backed sail creeping,
+// docs/vpp.md §5.1f) the feasible end is looked for by bisection between the last point
+// over the limit and the nearest unsettled one, at most kFeasibleEndRuns runs.
 constexpr int kFeasibilityRuns = 8;
+constexpr int kFeasibleEndRuns = 3;
 
-std::optional<std::vector<double>> feasible_on_line(const std::vector<double>& x0, double g0,
-                                                    const std::vector<double>& x1, const TrimFunction& g,
-                                                    int& runs) {
+std::optional<std::vector<double>> feasible_on_line(
+    const std::vector<double>& x0, double g0, const std::vector<double>& x1, const TrimFunction& g,
+    const std::function<bool(const std::vector<double>&)>& unsettled, int& runs) {
   auto at = [&](double t) {
     std::vector<double> y(x0.size());
     for (size_t i = 0; i < y.size(); ++i) y[i] = x0[i] + t * (x1[i] - x0[i]);
@@ -217,13 +226,31 @@ std::optional<std::vector<double>> feasible_on_line(const std::vector<double>& x
   double t_ok = 1.0;
   double g_ok = g(x1);
   ++runs;
-  if (g_ok > 0.0) return std::nullopt;
+  if (g_ok > 0.0) {
+    if (!unsettled(x1)) return std::nullopt;  // settled over the limit: the line cannot reach it
+    double t_unsettled = 1.0;
+    bool found = false;
+    for (int k = 0; k < kFeasibleEndRuns && !found; ++k) {
+      const double t = 0.5 * (t_bad + t_unsettled);
+      const std::vector<double> y = at(t);
+      const double gt = g(y);
+      ++runs;
+      if (unsettled(y))
+        t_unsettled = t;
+      else if (gt > 0.0)
+        t_bad = t, g_bad = gt;
+      else
+        t_ok = t, g_ok = gt, found = true;
+    }
+    if (!found) return std::nullopt;
+  }
   int side = 0;  // which end the last two steps kept (Illinois: halve the stale end's g)
   for (int k = 0; k < kFeasibilityRuns && g_ok < -kFeasibilityBand; ++k) {
     const double t = t_bad + (t_ok - t_bad) * g_bad / (g_bad - g_ok);
-    const double gt = g(at(t));
+    const std::vector<double> y = at(t);
+    const double gt = g(y);
     ++runs;
-    if (gt <= 0.0) {
+    if (gt <= 0.0 && !unsettled(y)) {
       t_ok = t;
       g_ok = gt;
       if (side == -1) g_bad *= 0.5;
@@ -244,17 +271,19 @@ std::optional<std::vector<double>> feasible_on_line(const std::vector<double>& x
 AwaOptimum optimise_trim(Evaluator& ev, const std::vector<TrimVariable>& vars, const BestTrimOptions& o,
                          const TrimOptimizerOptions& topt, double aws, double awa) {
   const int steps0 = ev.steps_taken();
+  const int budget0 = ev.runs_at_budget();
   // Objective and constraint non-dimensional (drive / (q S) and M / M_limit - 1), so
   // that COBYLA's merit function weighs them alike.
   const double q = ev.dynamic_pressure_Pa(aws);
   const TrimOptimizer optimizer(vars, topt);
   const TrimFunction g = [&](const std::vector<double>& y) {
-    return ev.evaluate(y, aws, awa).row.heeling_moment_Nm / o.heeling_moment_limit_Nm - 1.0;
+    return optimiser_moment_Nm(ev.evaluate(y, aws, awa), o.heeling_moment_limit_Nm) /
+               o.heeling_moment_limit_Nm -
+           1.0;
   };
   const auto r = optimizer.maximise(
       [&](const std::vector<double>& x) {
-        const auto& e = ev.evaluate(x, aws, awa);
-        return e.row.drive_N / (q * ev.reference_area_m2());
+        return optimiser_drive_N(ev.evaluate(x, aws, awa)) / (q * ev.reference_area_m2());
       },
       g);
   if (r.status == TrimOptimizerStatus::kFailed && r.x.empty())
@@ -263,6 +292,7 @@ AwaOptimum optimise_trim(Evaluator& ev, const std::vector<TrimVariable>& vars, c
     throw RunError(Termination::kAborted, r.message);
   AwaOptimum out = feasible_optimum(ev, r, o, aws, awa);
   out.row.steps = ev.steps_taken() - steps0;
+  out.row.runs_at_budget = ev.runs_at_budget() - budget0;
   return out;
 }
 
@@ -272,7 +302,9 @@ AwaOptimum feasible_optimum(Evaluator& ev, const TrimOptimizerResult& r, const B
   const int n_sails = static_cast<int>(ev.sail_count());
   const auto& b = o.bounds;
   const TrimFunction g = [&](const std::vector<double>& y) {
-    return ev.evaluate(y, aws, awa).row.heeling_moment_Nm / o.heeling_moment_limit_Nm - 1.0;
+    return optimiser_moment_Nm(ev.evaluate(y, aws, awa), o.heeling_moment_limit_Nm) /
+               o.heeling_moment_limit_Nm -
+           1.0;
   };
   // The feasibility step: the row never exceeds the limit. First de-power along sheet,
   // twist and flat together (each sail eased to its sheeting upper bound, twist to
@@ -292,10 +324,13 @@ AwaOptimum feasible_optimum(Evaluator& ev, const TrimOptimizerResult& r, const B
       eased[3 * k + 2] = b.flat_min;
     }
     std::vector<double> last = eased;
-    auto y = feasible_on_line(x, g0, eased, g, extra_runs);
+    const auto unsettled = [&](const std::vector<double>& y) {
+      return ev.evaluate(y, aws, awa).no_equilibrium;
+    };
+    auto y = feasible_on_line(x, g0, eased, g, unsettled, extra_runs);
     if (!y && ev.has_reef_variable()) {
       last.back() = b.reef_min;
-      y = feasible_on_line(eased, g(eased), last, g, extra_runs);
+      y = feasible_on_line(eased, g(eased), last, g, unsettled, extra_runs);
     }
     if (y) {
       x = *y;
@@ -307,7 +342,8 @@ AwaOptimum feasible_optimum(Evaluator& ev, const TrimOptimizerResult& r, const B
   }
   const Evaluation& chosen = ev.evaluate(x, aws, awa);  // cached: the chosen trim's own run
   AwaOptimum out{chosen.row, x};
-  out.row.status = chosen.refused ? kSailsTouch : status;
+  out.row.status = chosen.refused ? kSailsTouch : chosen.no_equilibrium ? kNoEquilibrium : status;
+  out.row.run_end = run_end(chosen);
   out.row.evaluations = r.evaluations + extra_runs;
   out.row.reef_evaluations = 1;
   return out;
