@@ -65,10 +65,12 @@ find_package(LAPACK REQUIRED)
 # SuiteSparse (libsuitesparse-dev), by Eigen's UmfPackSupport: 5.6x less CPU than Eigen's own
 # SparseLU on a 40 x 40 structures grid (docs/theory.md §5, "The tangent's factorisation").
 find_path(UMFPACK_INCLUDE_DIR umfpack.h PATH_SUFFIXES suitesparse REQUIRED)
+# SuiteSparse_config: its memory functions, pointed at structure/detail/sparse_lu_memory.h.
 find_library(UMFPACK_LIBRARY umfpack REQUIRED)
+find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
 add_library(telltale_umfpack INTERFACE)
 target_include_directories(telltale_umfpack SYSTEM INTERFACE ${UMFPACK_INCLUDE_DIR})
-target_link_libraries(telltale_umfpack INTERFACE ${UMFPACK_LIBRARY})
+target_link_libraries(telltale_umfpack INTERFACE ${UMFPACK_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
 
 include(GNUInstallDirs)
 enable_testing()

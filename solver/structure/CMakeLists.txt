@@ -10,6 +10,7 @@ telltale_solver_library(structure
     network.cpp
     newton.cpp
     results.cpp
+    sparse_lu_memory.cpp
     spec_validate.cpp
     structures_grid.cpp
   DEPS telltale::core

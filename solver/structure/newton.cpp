@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "core/run.h"
+#include "structure/detail/sparse_lu_memory.h"
 
 namespace telltale::structure {
 namespace {
@@ -36,9 +37,10 @@ double max_node_norm(const Eigen::VectorXd& v) {
 // The unsymmetric tangent's LU: UMFPACK (Debian's SuiteSparse), about 5.6x less CPU than
 // Eigen's SparseLU on a 40 x 40 grid's 4,800 unknowns (factorise + solve 17 ms against 94 ms,
 // one thread), and its residual as small (docs/theory.md §5, "The tangent's factorisation").
-// Its symbolic analysis (column ordering, elimination tree) is done once per sparsity pattern:
-// a membrane's tangent keeps its pattern across Newton iterations and coupled steps (the
-// cords and free nodes do not change), so only the numeric factorisation is repeated. One
+// Its large blocks are kept for reuse (structure/detail/sparse_lu_memory.h): fresh pages would
+// cost more than the factorisation. Its symbolic analysis (column ordering, elimination tree)
+// is done once per sparsity pattern: a membrane's tangent keeps its pattern across Newton iterations and
+// coupled steps (the cords and free nodes do not change), so only the numeric factorisation is repeated. One
 // cached analysis per pattern, a few patterns per thread (one per sail of a rig).
 using TangentLu = Eigen::UmfPackLU<SpMat>;
 class PatternLu {
@@ -51,6 +53,7 @@ class PatternLu {
     e.rows = k.rows();
     e.outer.assign(k.outerIndexPtr(), k.outerIndexPtr() + k.outerSize() + 1);
     e.inner.assign(k.innerIndexPtr(), k.innerIndexPtr() + k.nonZeros());
+    detail::use_sparse_lu_memory();  // before UMFPACK's first allocation
     e.lu = std::make_unique<TangentLu>();
     e.lu->analyzePattern(k);
     cache_.push_back(std::move(e));

@@ -9,6 +9,7 @@ telltale_add_gtest(test_structure
     bad_input_test.cpp
     solver_test.cpp
     structures_grid_test.cpp
+    sparse_lu_memory_test.cpp
   LIBS telltale::structure LABELS solver)
 # The tests reach the internals of the library they test (solver/CMakeLists.txt).
 telltale_internal_headers(test_structure structure)
