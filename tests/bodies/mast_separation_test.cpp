@@ -118,6 +118,15 @@ TEST(MastSeparation, OpenWakeSeparatesNearTheMeasuredLineButItsBaseIsHigher) {
   EXPECT_GT(cp_min, kMeasuredBaseCpLow);
 }
 
+// The open wake with the measured base set (Parkinson & Jandali's input).
+SeparationIteration open_wake_with_the_measured_base() {
+  SeparationIteration it;
+  it.region = LeeRegion::kOpenWake;
+  it.pressure = BubblePressure::kSet;
+  it.cp_bubble = kMeasuredCylinderBaseCp;
+  return it;
+}
+
 // The measured base set (Parkinson & Jandali's input, kMeasuredCylinderBaseCp -1.1) and the
 // line left to the layer: the deeper base's larger outflow slows the front further and the
 // layer separates ever further upstream; the bracket closes on a jump of the layer's line
@@ -127,10 +136,7 @@ TEST(MastSeparation, OpenWakeSeparatesNearTheMeasuredLineButItsBaseIsHigher) {
 // line: with this model the line is an input too, as in Parkinson & Jandali's cylinder.
 TEST(MastSeparation, OpenWakeWithTheMeasuredBaseSetSeparatesUpstreamOfTheMeasuredLine) {
   const LongMast mast;
-  SeparationIteration it;
-  it.region = LeeRegion::kOpenWake;
-  it.pressure = BubblePressure::kSet;
-  it.cp_bubble = kMeasuredCylinderBaseCp;
+  SeparationIteration it = open_wake_with_the_measured_base();
   const SeparationFixedPoint f = mast.run(it);
   print("open wake, measured Cp_b set", f, mast.ring_cp_min(f));
   std::printf("  line speed / U %.4f against k %.4f\n", f.line_speed_mps / 8.0,
@@ -152,10 +158,7 @@ TEST(MastSeparation, OpenWakeWithTheMeasuredBaseSetSeparatesUpstreamOfTheMeasure
 // docs/bodies.md "The open wake's base pressure".
 TEST(MastSeparation, OpenWakeWithTheMeasuredLineAndBaseDoesNotJoinItsFront) {
   const LongMast mast;
-  SeparationIteration it;
-  it.region = LeeRegion::kOpenWake;
-  it.pressure = BubblePressure::kSet;
-  it.cp_bubble = kMeasuredCylinderBaseCp;
+  SeparationIteration it = open_wake_with_the_measured_base();
   it.set_lines_rad = std::array<double, 2>{kMeasuredSeparationDeg / kDeg, kMeasuredSeparationDeg / kDeg};
   const SeparationFixedPoint f = mast.run(it);
   print("open wake, measured line and Cp_b set", f, mast.ring_cp_min(f));
