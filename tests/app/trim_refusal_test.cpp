@@ -46,7 +46,12 @@ QString coarse_vpp_project(const QDir& dir) {
     s["grids"]["aero_span_panels"] = 5;
   }
   doc["coupling"]["relaxation_start_step"] = 20;
-  doc["coupling"]["max_steps"] = 60;
+  // A run that cannot end on its own while the test pauses, continues and refuses (it ends by
+  // the test's cancel): with a 60-step budget, a busy machine let the worker run the budget out
+  // before the starved GUI thread clicked Pause, and the wait for "paused" never ended.
+  doc["coupling"]["max_steps"] = 100000;
+  doc["coupling"]["force_tolerance_rel"] = 1e-9;
+  doc["coupling"]["shape_tolerance_rel"] = 1e-9;
   doc["wind"] = {{"mode", "apparent"}, {"apparent_angle_deg", 30.0}, {"apparent_speed_mps", 8.0}};
   const QString path = dir.filePath(QStringLiteral("coarse-vpp.json"));
   io::write_file_atomic(path.toStdString(), doc.dump(2));
