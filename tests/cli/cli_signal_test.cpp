@@ -66,12 +66,15 @@ void stop_inside_the_step(int sig, const char* name) {
   std::printf("%s: exit %.3f s after the signal\n", name, latency_s);
   ::testing::Test::RecordProperty("exit_latency_s", std::to_string(latency_s));
   EXPECT_EQ(status, 128 + sig) << c.stderr_text();
-  // Inside step 2 either way: the wait above aims at its structural update, but on a loaded
-  // machine under the sanitizers step 2's aero solve can outlast it (seen in a fresh-clone
-  // ASan pass), and the run then stops in the aero part: "cancelled after step 1".
+  // Inside step 2 whichever part of it is running: the wait above aims at its structural
+  // update, but on a loaded machine under the sanitizers step 2's aero solve can outlast it
+  // (seen in a fresh-clone ASan pass: "cancelled after step 1"), and with the UMFPACK tangent
+  // the update can be over before the signal, which then lands in the step's wake convection
+  // ("... of step 2; results of step 1", seen in a fresh-clone ASan pass too).
   const std::string err = c.stderr_text();
   EXPECT_TRUE(err.find("cancelled during the structure") != std::string::npos ||
-              err.find("cancelled after step 1") != std::string::npos)
+              err.find("cancelled after step 1") != std::string::npos ||
+              err.find("of step 2; results of step 1") != std::string::npos)
       << err;
   const auto summary = nlohmann::json::parse(io::read_file(out / "summary.json"));
   EXPECT_EQ(summary["termination"], "cancelled");
