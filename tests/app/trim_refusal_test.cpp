@@ -48,7 +48,8 @@ QString coarse_vpp_project(const QDir& dir) {
   doc["coupling"]["relaxation_start_step"] = 20;
   // A run that cannot end on its own while the test pauses, continues and refuses (it ends by
   // the test's cancel): with a 60-step budget, a busy machine let the worker run the budget out
-  // before the starved GUI thread clicked Pause, and the wait for "paused" never ended.
+  // before the starved GUI thread clicked Pause, and the wait for "paused" never ended. The
+  // values are the coupling table's own limits (most steps, smallest tolerances).
   doc["coupling"]["max_steps"] = 100000;
   doc["coupling"]["force_tolerance_rel"] = 1e-9;
   doc["coupling"]["shape_tolerance_rel"] = 1e-9;
